@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.25)
+project(vbi VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(VBI_BUILD_TESTS "Build the unit tests and validation cases" ON)
+option(VBI_BUILD_BENCHMARKS "Build the Google Benchmark drivers" ON)
+
+# ---- dependencies (all Debian 12 packages; scripts/deps installs them) --------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CHOLMOD REQUIRED)                       # cmake/FindCHOLMOD.cmake
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida cvode nvecserial)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+set(VBI_WARNINGS -Wall -Wextra -Wpedantic)
+
+configure_file(include/vbi/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vbi/core/version.hpp @ONLY)
+
+# ---- the library: everything but the command line ------------------------------------------------
+file(GLOB_RECURSE VBI_LIBRARY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER VBI_LIBRARY_SOURCES EXCLUDE REGEX "/src/app/")
+add_library(vbi_lib STATIC ${VBI_LIBRARY_SOURCES})
+target_include_directories(vbi_lib PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(vbi_lib PUBLIC Eigen3::Eigen CHOLMOD::CHOLMOD
+  SUNDIALS::ida SUNDIALS::nvecserial OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+  Boost::program_options)
+target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
+
+# ---- the command line -----------------------------------------------------------------------------
+file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+add_executable(vbi ${VBI_APP_SOURCES})
+target_link_libraries(vbi PRIVATE vbi_lib)
+target_compile_options(vbi PRIVATE ${VBI_WARNINGS})
+
+# ---- tests ------------------------------------------------------------------------------------------
+if(VBI_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2.13 REQUIRED)
+  include(Catch)
+  add_library(vbi_catch_main OBJECT tests/catch_main.cpp)
+  target_link_libraries(vbi_catch_main PUBLIC Catch2::Catch2)
+
+  file(GLOB_RECURSE VBI_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+  add_executable(vbi_tests ${VBI_TEST_SOURCES} $<TARGET_OBJECTS:vbi_catch_main>)
+  target_link_libraries(vbi_tests PRIVATE vbi_lib Catch2::Catch2)
+  target_compile_options(vbi_tests PRIVATE ${VBI_WARNINGS})
+  target_compile_definitions(vbi_tests PRIVATE VBI_EXECUTABLE="$<TARGET_FILE:vbi>"
+    VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(vbi_tests vbi)
+  catch_discover_tests(vbi_tests PROPERTIES LABELS unit)
+
+  # Verification against analytical and independent solutions: one folder a case, each a
+  # Catch2 file *_validation.cpp; shared references in validation/common/. CTest label
+  # `validation`; cases tagged [long] also get the label `long` (CI runs them, inner loops
+  # can skip them with `ctest -LE long`).
+  file(GLOB_RECURSE VBI_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*_validation.cpp)
+  if(VBI_VALIDATION_SOURCES)
+    add_executable(vbi_validation ${VBI_VALIDATION_SOURCES} $<TARGET_OBJECTS:vbi_catch_main>)
+    target_include_directories(vbi_validation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+    target_link_libraries(vbi_validation PRIVATE vbi_lib Catch2::Catch2 SUNDIALS::cvode)
+    target_compile_options(vbi_validation PRIVATE ${VBI_WARNINGS})
+    target_compile_definitions(vbi_validation PRIVATE VBI_EXECUTABLE="$<TARGET_FILE:vbi>"
+      VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    add_dependencies(vbi_validation vbi)
+    catch_discover_tests(vbi_validation TEST_SPEC "~[long]" PROPERTIES LABELS validation)
+    catch_discover_tests(vbi_validation TEST_SPEC "[long]" TEST_PREFIX "long:"
+      PROPERTIES LABELS "validation;long")
+  endif()
+endif()
+
+# ---- benchmarks -----------------------------------------------------------------------------------
+if(VBI_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB VBI_BENCHMARK_SOURCES CONFIGURE_DEPENDS benchmarks/*_benchmark.cpp)
+  foreach(source ${VBI_BENCHMARK_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE vbi_lib benchmark::benchmark)
+    target_compile_options(${name} PRIVATE ${VBI_WARNINGS})
+  endforeach()
+  file(GLOB VBI_DRIVER_SOURCES CONFIGURE_DEPENDS benchmarks/*_driver.cpp)
+  foreach(source ${VBI_DRIVER_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+    target_link_libraries(${name} PRIVATE vbi_lib)
+    target_compile_options(${name} PRIVATE ${VBI_WARNINGS})
+  endforeach()
+endif()

@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// The bridge as the integrators see it: the assembled beam plus its Rayleigh damping matrix.
+
+#include <memory>
+#include <vector>
+
+#include "vbi/structure/beam_structure.hpp"
+#include "vbi/structure/rayleigh_damping.hpp"
+
+namespace vbi {
+
+class Bridge {
+ public:
+  /// Assembles the beam, finds the modes needed for the Rayleigh fit, forms C.
+  Bridge(const BeamSpec& beam, const RayleighSpec& damping);
+
+  /// The same beam (shared, not re-assembled) with another damping ratio on the same two modes:
+  /// what an ensemble over damping levels needs.
+  Bridge with_damping_ratio(double damping_ratio) const;
+
+  const BeamStructure& beam() const { return *beam_; }
+  Index n_dofs() const { return beam_->n_dofs(); }
+  const SparseMatrix& mass() const { return beam_->mass(); }
+  const SparseMatrix& stiffness() const { return beam_->stiffness(); }
+  const SparseMatrix& damping() const { return damping_; }  ///< C = αM + βK
+  const RayleighSpec& damping_spec() const { return damping_spec_; }
+  const RayleighCoefficients& rayleigh() const { return rayleigh_; }
+  /// The lowest few circular frequencies ω [rad/s] (at least up to the damping modes).
+  const std::vector<double>& circular_frequencies() const { return omega_; }
+  double fundamental_frequency_hz() const;  ///< f_1 [Hz]
+
+ private:
+  Bridge(std::shared_ptr<const BeamStructure> beam, const RayleighSpec& damping,
+         std::vector<double> omega);
+  std::shared_ptr<const BeamStructure> beam_;
+  RayleighSpec damping_spec_;
+  std::vector<double> omega_;
+  RayleighCoefficients rayleigh_;
+  SparseMatrix damping_;
+};
+
+}  // namespace vbi

@@ -1,0 +1,114 @@
+#include "command_line.hpp"
+
+#include <boost/program_options.hpp>
+#include <sstream>
+
+#include "vbi/core/error.hpp"
+#include "vbi/io/config.hpp"
+
+namespace po = boost::program_options;
+
+namespace vbi::app {
+namespace {
+
+const char* const commands[] = {"run", "ensemble", "modes"};
+
+bool is_command(const std::string& word) {
+  for (const char* c : commands)
+    if (word == c) return true;
+  return false;
+}
+
+po::options_description command_options(const std::string& command) {
+  po::options_description desc("Options");
+  desc.add_options()("help", "this help")("config", po::value<std::string>(),
+                                            "INI file with [section] key = value lines");
+  if (command == "run" || command == "ensemble")
+    desc.add_options()("out", po::value<std::string>(), "output folder (default out/)");
+  if (command == "modes")
+    desc.add_options()("count", po::value<std::string>(), "number of modes to print (default 10)");
+  if (command == "ensemble")
+    desc.add_options()("threads", po::value<std::string>(), "OpenMP threads (default: all cores)")(
+        "resume", "continue an interrupted ensemble in --out without recomputing finished samples");
+  return desc;
+}
+
+po::options_description key_options() {
+  po::options_description desc("Keys (config file [section] key = value, or --section.key VALUE)");
+  for (const ConfigKey& k : config_keys())
+    desc.add_options()(k.name.c_str(), po::value<std::string>(), k.meaning.c_str());
+  return desc;
+}
+
+}  // namespace
+
+std::string help_text(const std::string& command) {
+  std::ostringstream out;
+  if (command.empty()) {
+    out << "vbi - vehicle-bridge interaction and drive-by bridge monitoring\n\n"
+           "Usage:\n"
+           "  vbi run      [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR]   one crossing\n"
+           "  vbi ensemble [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR] [--threads N] [--resume]\n"
+           "  vbi modes    [--config FILE] [--SECTION.KEY VALUE ...] [--count N]   bridge natural frequencies\n"
+           "  vbi --help | vbi COMMAND --help\n"
+           "  vbi --version\n";
+  } else {
+    out << "Usage: vbi " << command << " [options] [--SECTION.KEY VALUE ...]\n";
+    out << command_options(command) << "\n";
+  }
+  out << "\nKeys (SI units; in the config file as [section] key = value; on the command line as\n"
+         "--section.key VALUE or --section.key=VALUE; the command line wins):\n";
+  for (const ConfigKey& k : config_keys()) {
+    out << "  " << k.name;
+    for (std::size_t pad = k.name.size(); pad < 32; ++pad) out << ' ';
+    out << (k.unit.empty() ? "" : k.unit + " ") << k.meaning
+        << " (default: " << (k.default_value.empty() ? "none" : k.default_value) << ")\n";
+  }
+  return out.str();
+}
+
+CommandLine parse_command_line(int argc, const char* const argv[]) {
+  CommandLine cl;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && is_command(args.front())) {
+    cl.command = args.front();
+    args.erase(args.begin());
+  } else if (!args.empty() && args.front().rfind("-", 0) != 0) {
+    throw InputError("command", args.front(), "must be one of run, ensemble, modes");
+  }
+
+  po::options_description all = command_options(cl.command);
+  if (cl.command.empty()) all.add_options()("version", "print the version");
+  all.add(key_options());
+  po::variables_map vm;
+  try {
+    // Long options only, so that negative numbers ("--vehicle.start -10") are values.
+    const int style = po::command_line_style::unix_style & ~po::command_line_style::allow_short &
+                      ~po::command_line_style::allow_guessing;
+    po::store(po::command_line_parser(args).options(all).style(style).run(), vm);
+  } catch (const po::unknown_option& e) {
+    throw InputError(e.get_option_name(), "", "unknown option or key (see vbi --help)");
+  } catch (const po::error& e) {
+    throw InputError("command line", "", e.what());
+  }
+  cl.help = vm.count("help") > 0;
+  cl.version = vm.count("version") > 0;
+  if (vm.count("config")) cl.config_file = vm["config"].as<std::string>();
+  if (vm.count("out")) cl.out_dir = vm["out"].as<std::string>();
+  if (vm.count("count")) {
+    const long n = parse_integer("--count", vm["count"].as<std::string>());
+    if (n < 1) throw InputError("--count", vm["count"].as<std::string>(), "must be >= 1");
+    cl.count = static_cast<int>(n);
+  }
+  if (vm.count("threads")) {
+    const long n = parse_integer("--threads", vm["threads"].as<std::string>());
+    if (n < 1) throw InputError("--threads", vm["threads"].as<std::string>(), "must be >= 1");
+    cl.threads = static_cast<int>(n);
+  }
+  cl.resume = vm.count("resume") > 0;
+  for (const ConfigKey& k : config_keys())
+    if (vm.count(k.name)) cl.overrides[k.name] = vm[k.name].as<std::string>();
+  return cl;
+}
+
+}  // namespace vbi::app

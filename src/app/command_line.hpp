@@ -1,0 +1,30 @@
+#pragma once
+// The command line of `vbi`: COMMAND, its own options, and `--section.key VALUE` overrides, all
+// through one Boost.Program_options description (the keys come from vbi::config_keys()).
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vbi::app {
+
+struct CommandLine {
+  std::string command;                          ///< run, ensemble, modes ("" for top level)
+  bool help = false;
+  bool version = false;
+  std::optional<std::string> config_file;
+  std::map<std::string, std::string> overrides;  ///< section.key -> value
+  std::string out_dir = "out";
+  int count = 10;          ///< modes: how many
+  int threads = 0;         ///< ensemble: 0 = all cores
+  bool resume = false;     ///< ensemble
+};
+
+/// Parses argv. Throws vbi::InputError for unknown options or bad values.
+CommandLine parse_command_line(int argc, const char* const argv[]);
+
+/// The help text: usage of `command` ("" = top level) and every key with unit, default, meaning.
+std::string help_text(const std::string& command);
+
+}  // namespace vbi::app

@@ -1,0 +1,30 @@
+#include "commands.hpp"
+
+#include <iostream>
+
+#include "vbi/core/error.hpp"
+#include "vbi/io/config.hpp"
+#include "vbi/io/scenario.hpp"
+#include "vbi/structure/beam_structure.hpp"
+#include "vbi/structure/modal_analysis.hpp"
+
+namespace vbi::app {
+
+int run_command(const CommandLine& cl) {
+  if (cl.command == "modes") return modes_command(cl);
+  throw InputError("command", cl.command, "must be one of run, ensemble, modes");
+}
+
+int modes_command(const CommandLine& cl) {
+  const Config config = Config::from_sources(cl.config_file, cl.overrides);
+  const BeamStructure beam(read_beam_spec(config));
+  if (cl.count > beam.n_dofs())
+    throw InputError("--count", std::to_string(cl.count),
+                     "the mesh has " + std::to_string(beam.n_dofs()) + " DOFs; ask for at most that many modes");
+  const std::vector<double> f = lowest_frequencies_hz(beam.stiffness(), beam.mass(), cl.count);
+  std::cout << "mode,frequency_hz\n";
+  for (std::size_t i = 0; i < f.size(); ++i) std::cout << i + 1 << "," << format_number(f[i]) << "\n";
+  return 0;
+}
+
+}  // namespace vbi::app

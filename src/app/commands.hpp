@@ -1,0 +1,12 @@
+#pragma once
+// The commands of `vbi`; each returns the process exit status and throws vbi::InputError /
+// vbi::NumericalError for failures (main() turns those into one line on stderr).
+
+#include "command_line.hpp"
+
+namespace vbi::app {
+
+int run_command(const CommandLine& cl);  ///< dispatch on cl.command
+int modes_command(const CommandLine& cl);
+
+}  // namespace vbi::app

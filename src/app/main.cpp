@@ -1,0 +1,35 @@
+// vbi: the command-line entry point. Parses the command line, dispatches to a command, and turns
+// every failure into one line on stderr and a non-zero exit status:
+//   2 = bad input (InputError), 3 = numerical failure (NumericalError), 1 = anything else.
+
+#include <exception>
+#include <iostream>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "vbi/core/error.hpp"
+#include "vbi/core/version.hpp"
+
+int main(int argc, char* argv[]) {
+  try {
+    const vbi::app::CommandLine cl = vbi::app::parse_command_line(argc, argv);
+    if (cl.version) {
+      std::cout << "vbi " << vbi::version_string << "\n";
+      return 0;
+    }
+    if (cl.help || cl.command.empty()) {
+      std::cout << vbi::app::help_text(cl.command);
+      return cl.help ? 0 : 2;
+    }
+    return vbi::app::run_command(cl);
+  } catch (const vbi::InputError& e) {
+    std::cerr << "vbi: error: " << e.what() << "\n";
+    return 2;
+  } catch (const vbi::NumericalError& e) {
+    std::cerr << "vbi: numerical failure: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "vbi: error: " << e.what() << "\n";
+    return 1;
+  }
+}

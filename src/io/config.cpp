@@ -1,0 +1,171 @@
+#include "vbi/io/config.hpp"
+
+#include <boost/program_options.hpp>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "vbi/core/error.hpp"
+
+namespace po = boost::program_options;
+
+namespace vbi {
+
+const std::vector<ConfigKey>& config_keys() {
+  // A function-local constant table: the one place where keys, defaults and units are written.
+  static const std::vector<ConfigKey> keys = {
+      // bridge
+      {"bridge.spans", "15", "[m]", "span lengths, comma list for a continuous beam (intermediate supports pinned)"},
+      {"bridge.elements_per_span", "20", "", "Euler-Bernoulli elements per span"},
+      {"bridge.youngs_modulus", "3.5e10", "[Pa]", "Young's modulus E"},
+      {"bridge.second_moment_of_area", "0.5273", "[m^4]", "second moment of area J"},
+      {"bridge.mass_per_length", "28125", "[kg/m]", "mass per unit length mu"},
+      {"bridge.damping_ratio", "0.03", "", "Rayleigh damping ratio zeta, equal on the two modes below"},
+      {"bridge.damping_modes", "1,2", "", "the two modes that get zeta"},
+      {"bridge.damage", "", "", "x0:x1:factor,... - EJ of every element whose centre lies in [x0, x1] m is multiplied by factor"},
+  };
+  return keys;
+}
+
+namespace {
+
+const ConfigKey* find_key(const std::string& name) {
+  for (const ConfigKey& k : config_keys())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+po::options_description key_description() {
+  po::options_description desc;
+  for (const ConfigKey& k : config_keys())
+    desc.add_options()(k.name.c_str(), po::value<std::string>(), k.meaning.c_str());
+  return desc;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+Config::Config() {
+  for (const ConfigKey& k : config_keys())
+    if (!k.default_value.empty()) values_[k.name] = k.default_value;
+}
+
+Config Config::from_sources(const std::optional<std::string>& config_file,
+                            const std::map<std::string, std::string>& overrides) {
+  Config config;
+  if (config_file) {
+    std::ifstream in(*config_file);
+    if (!in) throw InputError("--config", *config_file, "cannot open the file");
+    const po::options_description desc = key_description();
+    po::parsed_options parsed(&desc);
+    try {
+      parsed = po::parse_config_file(in, desc, /*allow_unregistered=*/false);
+    } catch (const po::unknown_option& e) {
+      throw InputError(e.get_option_name(), *config_file,
+                       "unknown key in the config file (see vbi --help for the keys)");
+    } catch (const po::error& e) {
+      throw InputError("--config", *config_file, e.what());
+    }
+    std::map<std::string, bool> seen;
+    for (const po::option& o : parsed.options) {
+      if (seen[o.string_key])
+        throw InputError(o.string_key, *config_file, "key given twice in the config file");
+      seen[o.string_key] = true;
+      config.set(o.string_key, o.value.empty() ? std::string() : o.value.front());
+    }
+  }
+  for (const auto& [key, value] : overrides) config.set(key, value);
+  return config;
+}
+
+void Config::set(const std::string& key, const std::string& value) {
+  if (find_key(key) == nullptr)
+    throw InputError(key, value, "unknown key (see vbi --help for the keys)");
+  const std::string v = trim(value);
+  if (v.empty())
+    values_.erase(key);
+  else
+    values_[key] = v;
+  explicit_[key] = true;
+}
+
+bool Config::has(const std::string& key) const { return values_.count(key) > 0; }
+
+bool Config::is_explicit(const std::string& key) const {
+  const auto it = explicit_.find(key);
+  return it != explicit_.end() && it->second;
+}
+
+const std::string& Config::text(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end()) throw InputError(key, "", "a value is required");
+  return it->second;
+}
+
+double parse_number(const std::string& key, const std::string& text) {
+  const std::string t = trim(text);
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(value))
+    throw InputError(key, text, "must be a finite number");
+  return value;
+}
+
+long parse_integer(const std::string& key, const std::string& text) {
+  const std::string t = trim(text);
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(t.c_str(), &end, 10);
+  if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE)
+    throw InputError(key, text, "must be an integer");
+  return value;
+}
+
+double Config::number(const std::string& key) const { return parse_number(key, text(key)); }
+
+long Config::integer(const std::string& key) const { return parse_integer(key, text(key)); }
+
+std::vector<std::string> Config::text_list(const std::string& key) const {
+  std::vector<std::string> items;
+  if (!has(key)) return items;
+  std::stringstream stream(text(key));
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    item = trim(item);
+    if (item.empty()) throw InputError(key, text(key), "empty item in the comma list");
+    items.push_back(item);
+  }
+  return items;
+}
+
+std::vector<double> Config::number_list(const std::string& key) const {
+  std::vector<double> numbers;
+  for (const std::string& item : text_list(key)) {
+    try {
+      numbers.push_back(parse_number(key, item));
+    } catch (const InputError&) {
+      throw InputError(key, text(key), "must be a comma list of finite numbers");
+    }
+  }
+  return numbers;
+}
+
+std::vector<std::pair<std::string, std::string>> Config::resolved() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const ConfigKey& k : config_keys()) {
+    const auto it = values_.find(k.name);
+    if (it != values_.end()) out.emplace_back(k.name, it->second);
+  }
+  return out;
+}
+
+}  // namespace vbi

@@ -1,0 +1,103 @@
+#include "vbi/linalg/cholmod_factor.hpp"
+
+#include <cholmod.h>
+
+#include <cassert>
+#include <string>
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+namespace {
+
+/// A non-owning cholmod_sparse view of an Eigen column-major matrix (stype = 1: upper triangle).
+cholmod_sparse sparse_view(const SparseMatrix& matrix) {
+  assert(matrix.isCompressed());
+  cholmod_sparse view{};
+  view.nrow = static_cast<size_t>(matrix.rows());
+  view.ncol = static_cast<size_t>(matrix.cols());
+  view.nzmax = static_cast<size_t>(matrix.nonZeros());
+  view.p = const_cast<int*>(matrix.outerIndexPtr());
+  view.i = const_cast<int*>(matrix.innerIndexPtr());
+  view.x = const_cast<double*>(matrix.valuePtr());
+  view.stype = 1;
+  view.itype = CHOLMOD_INT;
+  view.xtype = CHOLMOD_REAL;
+  view.dtype = CHOLMOD_DOUBLE;
+  view.sorted = 1;
+  view.packed = 1;
+  return view;
+}
+
+}  // namespace
+
+CholmodFactor::CholmodFactor() : common_(new cholmod_common) {
+  cholmod_start(common_);
+  // vbi reports failures through exceptions; keep CHOLMOD quiet on stderr.
+  common_->print = 0;
+  common_->error_handler = nullptr;
+}
+
+CholmodFactor::~CholmodFactor() {
+  for (auto& w : workspaces_) {
+    cholmod_free_dense(&w.x, common_);
+    cholmod_free_dense(&w.y, common_);
+    cholmod_free_dense(&w.e, common_);
+  }
+  if (factor_ != nullptr) cholmod_free_factor(&factor_, common_);
+  cholmod_finish(common_);
+  delete common_;
+}
+
+void CholmodFactor::analyze(const SparseMatrix& matrix) {
+  if (matrix.rows() != matrix.cols() || matrix.rows() == 0)
+    throw NumericalError("CHOLMOD: matrix to factorise must be square and non-empty");
+  if (factor_ != nullptr) cholmod_free_factor(&factor_, common_);
+  cholmod_sparse view = sparse_view(matrix);
+  factor_ = cholmod_analyze(&view, common_);
+  if (factor_ == nullptr || common_->status < CHOLMOD_OK)
+    throw NumericalError("CHOLMOD symbolic analysis failed (status " +
+                         std::to_string(common_->status) + ")");
+  n_ = matrix.rows();
+  factorized_ = false;
+  ++n_symbolic_analyses_;
+}
+
+void CholmodFactor::factorize(const SparseMatrix& matrix) {
+  if (factor_ == nullptr) analyze(matrix);
+  assert(matrix.rows() == n_);
+  cholmod_sparse view = sparse_view(matrix);
+  const int ok = cholmod_factorize(&view, factor_, common_);
+  ++n_numeric_factorizations_;
+  if (!ok || common_->status == CHOLMOD_NOT_POSDEF || common_->status < CHOLMOD_OK) {
+    factorized_ = false;
+    throw NumericalError("CHOLMOD: matrix is not positive definite (leading minor of order " +
+                         std::to_string(factor_->minor) + " of " + std::to_string(n_) + ")");
+  }
+  factorized_ = true;
+}
+
+CholmodFactor::SolveWorkspace& CholmodFactor::workspace(int n_rhs) {
+  if (static_cast<int>(workspaces_.size()) < n_rhs) workspaces_.resize(n_rhs);
+  return workspaces_[n_rhs - 1];
+}
+
+void CholmodFactor::solve(const double* rhs, double* solution, int n_rhs) {
+  assert(factorized_ && n_rhs >= 1);
+  cholmod_dense b{};
+  b.nrow = static_cast<size_t>(n_);
+  b.ncol = static_cast<size_t>(n_rhs);
+  b.nzmax = b.nrow * b.ncol;
+  b.d = b.nrow;
+  b.x = const_cast<double*>(rhs);
+  b.xtype = CHOLMOD_REAL;
+  b.dtype = CHOLMOD_DOUBLE;
+  SolveWorkspace& w = workspace(n_rhs);
+  const int ok = cholmod_solve2(CHOLMOD_A, factor_, &b, nullptr, &w.x, nullptr, &w.y, &w.e, common_);
+  if (!ok) throw NumericalError("CHOLMOD solve failed (status " + std::to_string(common_->status) + ")");
+  const double* x = static_cast<const double*>(w.x->x);
+  std::copy(x, x + n_ * n_rhs, solution);
+  ++n_solves_;
+}
+
+}  // namespace vbi
