@@ -18,6 +18,7 @@ int run_command(const CommandLine& cl) {
 int modes_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   const BeamStructure beam(read_beam_spec(config));
+  read_rayleigh_spec(config);  // validated like every other key, though modes are undamped
   if (cl.count > beam.n_dofs())
     throw InputError("--count", std::to_string(cl.count),
                      "the mesh has " + std::to_string(beam.n_dofs()) + " DOFs; ask for at most that many modes");

@@ -69,7 +69,15 @@ std::vector<double> lowest_circular_frequencies(const SparseMatrix& stiffness,
                          " modes of " + std::to_string(n) + " DOFs");
   const Vector lambda = eigs.eigenvalues();
   std::vector<double> omega(count);
-  for (int i = 0; i < count; ++i) omega[i] = std::sqrt(std::max(0.0, lambda[i]));
+  for (int i = 0; i < count; ++i) {
+    // A 1-D fourth-order operator has cond(K) ~ (span/element)^4: past ~10^4 elements per span
+    // it exceeds 1/eps and the lowest eigenvalues are lost to round-off. Say so, don't print 0.
+    if (!(lambda[i] > 0.0) || !std::isfinite(lambda[i]))
+      throw NumericalError("eigenvalue " + std::to_string(i + 1) +
+                           " lost to round-off: the mesh is too fine for double precision "
+                           "(use fewer elements per span)");
+    omega[i] = std::sqrt(lambda[i]);
+  }
   std::sort(omega.begin(), omega.end());
   return omega;
 }

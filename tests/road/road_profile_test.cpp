@@ -1,0 +1,104 @@
+#include "vbi/road/road_profile.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "vbi/core/error.hpp"
+
+namespace {
+
+/// The key of the InputError f throws, or "" if it throws none.
+template <class F>
+std::string input_error_key(F&& f) {
+  try {
+    f();
+  } catch (const vbi::InputError& e) {
+    return e.key();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("SmoothRoad is zero everywhere", "[road]") {
+  const vbi::SmoothRoad road;
+  const vbi::RoadProfile& r = road;
+  for (const double x : {-100.0, 0.0, 3.5, 1e6}) {
+    CHECK(r.elevation(x) == 0.0);
+    CHECK(r.slope(x) == 0.0);
+  }
+}
+
+TEST_CASE("SampledProfile interpolates linearly and reports its grid", "[road]") {
+  // r = 0.002 x^2 sampled at x = -1, -0.5, ..., 2: between samples the interpolant is the chord.
+  std::vector<double> r;
+  for (int i = 0; i <= 6; ++i) {
+    const double x = -1.0 + 0.5 * i;
+    r.push_back(0.002 * x * x);
+  }
+  const vbi::SampledProfile p(-1.0, 0.5, r);
+  CHECK(p.x_begin() == -1.0);
+  CHECK(p.x_end() == 2.0);
+  CHECK(p.dx() == 0.5);
+  CHECK(p.n_samples() == 7);
+  CHECK(p.elevations() == r);
+
+  // At the samples: exact.
+  CHECK(p.elevation(-1.0) == r[0]);
+  CHECK(p.elevation(0.5) == Approx(r[3]).margin(1e-18));
+  CHECK(p.elevation(2.0) == r[6]);
+  // Between: the chord value and the chord slope.
+  const double x = 0.8;  // in [0.5, 1.0]
+  const double chord = r[3] + (x - 0.5) / 0.5 * (r[4] - r[3]);
+  CHECK(p.elevation(x) == Approx(chord).epsilon(1e-14));
+  CHECK(p.slope(x) == Approx((r[4] - r[3]) / 0.5).epsilon(1e-14));
+  // At a sample the right interval's slope, at x_end the last interval's.
+  CHECK(p.slope(0.5) == Approx((r[4] - r[3]) / 0.5).epsilon(1e-12));
+  CHECK(p.slope(2.0) == Approx((r[6] - r[5]) / 0.5).epsilon(1e-12));
+}
+
+TEST_CASE("SampledProfile is exact for a linear road and O(1) anywhere on it", "[road]") {
+  std::vector<double> r(100001);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = 0.01 + 0.003 * (static_cast<double>(i) * 0.01);
+  const vbi::SampledProfile p(0.0, 0.01, r);
+  for (const double x : {0.0, 0.005, 123.456, 999.999, 1000.0}) {
+    CHECK(p.elevation(x) == Approx(0.01 + 0.003 * x).epsilon(1e-12));
+    CHECK(p.slope(x) == Approx(0.003).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("SampledProfile refuses queries outside its range, naming x and the range", "[road]") {
+  const vbi::SampledProfile p(-2.0, 0.25, std::vector<double>(9, 0.001));  // covers [-2, 0]
+  REQUIRE(p.x_end() == 0.0);
+  CHECK(input_error_key([&] { p.elevation(-2.1); }) == "road");
+  CHECK(input_error_key([&] { p.elevation(0.01); }) == "road");
+  CHECK(input_error_key([&] { p.slope(0.3); }) == "road");
+  CHECK(input_error_key([&] { p.elevation(std::numeric_limits<double>::quiet_NaN()); }) == "road");
+  try {
+    p.elevation(5.0);
+    FAIL("no exception");
+  } catch (const vbi::InputError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("x = 5 m") != std::string::npos);
+    CHECK(what.find("[-2, 0] m") != std::string::npos);
+  }
+  // Rounding-level overshoot at the ends is clamped, not refused.
+  CHECK(p.elevation(0.0 + 1e-12) == 0.001);
+  CHECK(p.elevation(-2.0 - 1e-12) == 0.001);
+}
+
+TEST_CASE("SampledProfile validates its samples", "[road]") {
+  CHECK(input_error_key([] { vbi::SampledProfile(0.0, 0.0, {0.0, 0.0}); }) == "road");
+  CHECK(input_error_key([] { vbi::SampledProfile(0.0, -0.1, {0.0, 0.0}); }) == "road");
+  CHECK(input_error_key([] { vbi::SampledProfile(0.0, 0.1, {0.0}); }) == "road");
+  CHECK(input_error_key([] {
+          vbi::SampledProfile(0.0, 0.1, {0.0, std::numeric_limits<double>::infinity()});
+        }) == "road");
+  CHECK(input_error_key([] {
+          vbi::SampledProfile(std::numeric_limits<double>::quiet_NaN(), 0.1, {0.0, 0.0});
+        }) == "road");
+}
