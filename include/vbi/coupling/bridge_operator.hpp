@@ -1,0 +1,45 @@
+#pragma once
+/// \file
+/// The constant bridge part of every coupled system: M, C, K on one shared sparsity pattern, the
+/// fused products (cm M + cc C + ck K) x, and the CHOLMOD factor of the effective matrix.
+///
+/// The effective matrix is symmetric positive definite and constant for a fixed step, so it is
+/// factorised once per run (once per coefficient set: IDA changes cj now and then) — never in the
+/// time loop of Wilson-θ or Newmark. Values are combined on the shared pattern in place, so a
+/// refactorisation allocates nothing either.
+
+#include "vbi/linalg/cholmod_factor.hpp"
+#include "vbi/structure/bridge.hpp"
+#include "vbi/time/second_order_system.hpp"
+
+namespace vbi {
+
+class BridgeOperator {
+ public:
+  explicit BridgeOperator(const Bridge& bridge);
+
+  Index n_dofs() const { return pattern_.rows(); }
+
+  /// y = (cm M + cc C + ck K) x.
+  void apply(const EffectiveCoefficients& c, ConstVectorRef x, VectorRef y) const;
+
+  /// r −= M a + C v + K u (one pass over the pattern).
+  void subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) const;
+
+  /// Makes the factor hold cm M + cc C + ck K (numeric refactorisation only if c changed).
+  void factorize(const EffectiveCoefficients& c);
+
+  /// X = A⁻¹ B for n_rhs column-major right-hand sides (after factorize).
+  void solve(const double* rhs, double* solution, int n_rhs) { factor_.solve(rhs, solution, n_rhs); }
+
+  long n_factorizations() const { return factor_.n_numeric_factorizations(); }
+  long n_solves() const { return factor_.n_solves(); }
+
+ private:
+  SparseMatrix pattern_;  ///< the effective matrix; values rewritten by factorize()
+  Vector mass_, damping_, stiffness_;  ///< values on pattern_'s nonzeros
+  CholmodFactor factor_;
+  EffectiveCoefficients factorized_for_{-1.0, -1.0, -1.0};
+};
+
+}  // namespace vbi

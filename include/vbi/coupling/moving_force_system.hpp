@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// A constant force P moving at constant speed over the bridge (no vehicle dynamics):
+///   M ü + C u̇ + K u = −P N(x(t)),  x(t) = x0 + v t  (upward-positive DOFs, force downward).
+/// The reference case of Frýba (1972), ch. 1; PHYSICS.md §3.1.
+
+#include "vbi/coupling/bridge_operator.hpp"
+
+namespace vbi {
+
+struct MovingForce {
+  double force = 1e5;  ///< P [N], downward positive (`vehicle.force`)
+  double speed = 20;   ///< v [m/s] (`vehicle.speed`)
+  double start = 0;    ///< x0: position at t = 0 [m] (`vehicle.start`)
+  double position(double t) const { return start + speed * t; }  ///< [m]
+};
+
+class MovingForceSystem final : public SecondOrderSystem {
+ public:
+  MovingForceSystem(const Bridge& bridge, const MovingForce& load);
+
+  Index n_dofs() const override { return bridge_op_.n_dofs(); }
+  void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                VectorRef r) override;
+  void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
+  void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
+
+  const MovingForce& load() const { return load_; }
+  const Bridge& bridge() const { return bridge_; }
+  long n_factorizations() const { return bridge_op_.n_factorizations(); }
+
+ private:
+  const Bridge& bridge_;
+  MovingForce load_;
+  BridgeOperator bridge_op_;
+};
+
+}  // namespace vbi

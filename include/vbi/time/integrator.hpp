@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// The state of a second-order system and the interface every time integrator implements.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vbi/time/second_order_system.hpp"
+
+namespace vbi {
+
+struct State {
+  double t = 0.0;  ///< [s]
+  long step = 0;   ///< number of steps taken
+  Vector u;        ///< displacements [m, rad]
+  Vector v;        ///< velocities [m/s, rad/s]
+  Vector a;        ///< accelerations [m/s^2, rad/s^2]
+};
+
+/// Named counters an integrator reports (steps, residual evaluations, factorisations, ...).
+struct IntegratorStatistic {
+  std::string name;
+  long value;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// Sizes the work space for `system` and makes `state.a` consistent with u, v at state.t:
+  /// M a = f − C v − K u.
+  virtual void initialize(SecondOrderSystem& system, State& state) = 0;
+  /// Advances `state` from t to t + dt. Throws NumericalError on failure.
+  virtual void step(SecondOrderSystem& system, double dt, State& state) = 0;
+  virtual std::string name() const = 0;
+  virtual std::vector<IntegratorStatistic> statistics() const { return {}; }
+};
+
+/// Solves M a = f(t) − C v − K u for a (skips the solve when the right-hand side is exactly
+/// zero, as for a system at rest under no load, so no mass factorisation is made then).
+void consistent_acceleration(SecondOrderSystem& system, State& state, Vector& work);
+
+}  // namespace vbi

@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// The time loop: steps an integrator, checks the state stays finite, calls an observer.
+
+#include "vbi/time/integrator.hpp"
+
+namespace vbi {
+
+/// Called with the state at t = 0 and after every step. Recorders must not allocate.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void observe(const State& state) = 0;
+};
+
+/// Initialises `integrator` on `system` (consistent acceleration), then takes `n_steps` steps of
+/// `dt`. Throws NumericalError naming the step and time at which the state stopped being finite
+/// or the integrator failed.
+void integrate(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
+               long n_steps, Observer& observer);
+
+}  // namespace vbi

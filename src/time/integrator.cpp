@@ -1,0 +1,18 @@
+#include "vbi/time/integrator.hpp"
+
+namespace vbi {
+
+void consistent_acceleration(SecondOrderSystem& system, State& state, Vector& work) {
+  const Index n = system.n_dofs();
+  if (state.a.size() != n) state.a = Vector::Zero(n);
+  work.setZero(n);
+  const Vector zero = Vector::Zero(n);
+  system.residual(state.t, state.u, state.v, zero, work);
+  if (work.isZero(0.0)) {
+    state.a.setZero();
+    return;
+  }
+  system.solve({1.0, 0.0, 0.0}, state.t, work, state.a);
+}
+
+}  // namespace vbi
