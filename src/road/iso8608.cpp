@@ -9,10 +9,9 @@
 #include <memory>
 #include <random>
 #include <string_view>
+#include <unsupported/Eigen/FFT>
 #include <utility>
 #include <vector>
-
-#include <unsupported/Eigen/FFT>
 
 #include "vbi/core/error.hpp"
 
@@ -38,9 +37,9 @@ void check_range(double x_begin, double x_end) {
     throw InputError("road.x_begin", format_number(x_begin), "the road range must be finite [m]");
   }
   if (!std::isfinite(x_end) || !(x_end > x_begin)) {
-    throw InputError("road.x_end", format_number(x_end),
-                     "the road range must end after it begins (x_begin = " +
-                         format_number(x_begin) + " m) [m]");
+    throw InputError(
+        "road.x_end", format_number(x_end),
+        "the road range must end after it begins (x_begin = " + format_number(x_begin) + " m) [m]");
   }
 }
 
@@ -66,10 +65,10 @@ void validate(const Iso8608Spec& spec) {
   const double nyquist = 0.5 / spec.dx;
   if (!std::isfinite(spec.n_max) || !(spec.n_max > spec.n_min) ||
       spec.n_max > nyquist * (1.0 + 1e-12)) {
-    throw InputError("road.n_max", format_number(spec.n_max),
-                     "the highest spatial frequency must be > n_min = " +
-                         format_number(spec.n_min) + " and <= 1/(2 dx) = " +
-                         format_number(nyquist) + " [cycles/m]");
+    throw InputError(
+        "road.n_max", format_number(spec.n_max),
+        "the highest spatial frequency must be > n_min = " + format_number(spec.n_min) +
+            " and <= 1/(2 dx) = " + format_number(nyquist) + " [cycles/m]");
   }
   check_range(spec.x_begin, spec.x_end);
 }
@@ -94,8 +93,8 @@ Band band_of(const Iso8608Spec& spec, std::size_t n_period) {
   const double period = static_cast<double>(n_period) * spec.dx;
   // The 1e-9 keeps an n_min or n_max that lands on a grid frequency inside the band.
   const double k_low = std::max(1.0, std::ceil(spec.n_min * period - 1e-9));
-  const double k_high = std::min(static_cast<double>(n_period / 2),
-                                 std::floor(spec.n_max * period + 1e-9));
+  const double k_high =
+      std::min(static_cast<double>(n_period / 2), std::floor(spec.n_max * period + 1e-9));
   if (k_low > k_high) {
     throw InputError("road.n_max", format_number(spec.n_max),
                      "the band [n_min, n_max] holds no frequency of the grid k / L_p (L_p = " +
@@ -157,11 +156,11 @@ struct Iso8608Workspace {
   std::size_t n_period = 0;  ///< N
   std::size_t n_cover = 0;   ///< samples returned
   Band band{0, 0};
-  double period = 0.0;  ///< L_p [m]
-  std::vector<double> amplitude;            ///< a_k [m], k = k_min .. k_max
-  std::vector<double> offset_turns;         ///< n_k x_begin reduced to [0, 1) [turns]
-  std::vector<std::complex<double>> half;   ///< X_0 .. X_{N/2}
-  std::vector<double> samples;              ///< one period, N
+  double period = 0.0;                     ///< L_p [m]
+  std::vector<double> amplitude;           ///< a_k [m], k = k_min .. k_max
+  std::vector<double> offset_turns;        ///< n_k x_begin reduced to [0, 1) [turns]
+  std::vector<std::complex<double>> half;  ///< X_0 .. X_{N/2}
+  std::vector<double> samples;             ///< one period, N
   Eigen::FFT<double> fft;
 };
 
@@ -175,7 +174,7 @@ Iso8608Generator::Iso8608Generator(const Iso8608Spec& spec)
   w.n_cover = samples_covering(spec.x_end - spec.x_begin, spec.dx);
   w.band = band_of(spec, w.n_period);
   w.period = static_cast<double>(w.n_period) * spec.dx;
-  const double dn = 1.0 / w.period;  // [cycles/m]
+  const double dn = 1.0 / w.period;                 // [cycles/m]
   const double x_offset = spec.x_begin / w.period;  // [periods]
   const std::size_t n_k = w.band.k_max - w.band.k_min + 1;
   w.amplitude.resize(n_k);
@@ -213,9 +212,8 @@ SampledProfile Iso8608Generator::generate(unsigned long seed) {
     // 53 random bits onto [0, 1): fully specified, unlike std::uniform_real_distribution.
     const double u = static_cast<double>(engine() >> 11) * 0x1.0p-53;
     const double theta = 2.0 * pi * (u + w.offset_turns[j]);
-    w.half[k] = (2 * k == w.n_period)
-                    ? std::complex<double>(w.amplitude[j] * std::cos(theta), 0.0)
-                    : std::polar(0.5 * w.amplitude[j], theta);
+    w.half[k] = (2 * k == w.n_period) ? std::complex<double>(w.amplitude[j] * std::cos(theta), 0.0)
+                                      : std::polar(0.5 * w.amplitude[j], theta);
   }
   w.fft.inv(w.samples.data(), w.half.data(), static_cast<Eigen::Index>(w.n_period));
   return SampledProfile(
@@ -293,8 +291,7 @@ bool parse_double(std::string_view field, double& value) {
 
 }  // namespace
 
-SampledProfile read_profile_file(const std::string& path, double x_begin, double x_end,
-                                 double dx) {
+SampledProfile read_profile_file(const std::string& path, double x_begin, double x_end, double dx) {
   check_dx(dx);
   check_range(x_begin, x_end);
 

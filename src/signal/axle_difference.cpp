@@ -62,9 +62,7 @@ std::vector<double> time_shifted_difference(const std::vector<double>& front,
   const auto offset = static_cast<long long>(shift);
   for (std::size_t i = i_begin; i < i_end; ++i) {
     const auto j = static_cast<std::size_t>(static_cast<long long>(i) + offset);
-    const double rear_at = fraction == 0.0
-                               ? rear[j]
-                               : rear[j] + fraction * (rear[j + 1] - rear[j]);
+    const double rear_at = fraction == 0.0 ? rear[j] : rear[j] + fraction * (rear[j + 1] - rear[j]);
     difference[i - i_begin] = rear_at - front[i];
   }
   return difference;

@@ -4,9 +4,8 @@
 #include <cmath>
 #include <complex>
 #include <string>
-#include <utility>
-
 #include <unsupported/Eigen/FFT>
+#include <utility>
 
 #include "vbi/core/error.hpp"
 
@@ -21,9 +20,9 @@ struct PsdWorkspace {
   double sample_rate_hz = 0.0;  ///< [Hz]
   PsdOptions options;
   std::vector<double> window;
-  double window_power = 0.0;                ///< Σ w_i² [-]
-  std::vector<double> buffer;               ///< windowed record, zero padded to n_fft
-  std::vector<std::complex<double>> half;   ///< X_0 .. X_{n_fft/2}
+  double window_power = 0.0;               ///< Σ w_i² [-]
+  std::vector<double> buffer;              ///< windowed record, zero padded to n_fft
+  std::vector<std::complex<double>> half;  ///< X_0 .. X_{n_fft/2}
   Eigen::FFT<double> fft;
   Spectrum result;
 };
@@ -49,8 +48,7 @@ void check_length(std::size_t n) {
 
 }  // namespace
 
-PsdEstimator::PsdEstimator(std::size_t n_samples, double sample_rate_hz,
-                           const PsdOptions& options)
+PsdEstimator::PsdEstimator(std::size_t n_samples, double sample_rate_hz, const PsdOptions& options)
     : workspace_(std::make_unique<detail::PsdWorkspace>()) {
   check_length(n_samples);
   check_rate(sample_rate_hz);
@@ -69,7 +67,8 @@ PsdEstimator::PsdEstimator(std::size_t n_samples, double sample_rate_hz,
   if (options.window == Window::hann) {
     for (std::size_t i = 0; i < n_samples; ++i) {
       w.window[i] =
-          0.5 * (1.0 - std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(n_samples)));
+          0.5 *
+          (1.0 - std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(n_samples)));
     }
   }
   w.window_power = 0.0;
@@ -100,9 +99,9 @@ double PsdEstimator::window_power() const { return workspace_->window_power; }
 const Spectrum& PsdEstimator::compute(const double* x, std::size_t n) {
   detail::PsdWorkspace& w = *workspace_;
   if (n != w.n_samples) {
-    throw InputError("psd", std::to_string(n) + " samples",
-                     "this PsdEstimator was set up for records of " +
-                         std::to_string(w.n_samples) + " samples");
+    throw InputError(
+        "psd", std::to_string(n) + " samples",
+        "this PsdEstimator was set up for records of " + std::to_string(w.n_samples) + " samples");
   }
   double mean = 0.0;
   if (w.options.remove_mean) {
@@ -173,7 +172,8 @@ double band_power(const Spectrum& spectrum, double f_low_hz, double f_high_hz) {
   // Slack of a millionth of a bin so that e.g. the Nyquist frequency computed by the caller counts.
   const double slack = 1e-6 * (f[1] - f[0]);
   if (!(f_low_hz <= f_high_hz) || f_low_hz < f.front() - slack || f_high_hz > f.back() + slack) {
-    throw InputError("psd", "[" + format_number(f_low_hz) + ", " + format_number(f_high_hz) + "] Hz",
+    throw InputError("psd",
+                     "[" + format_number(f_low_hz) + ", " + format_number(f_high_hz) + "] Hz",
                      "the band must satisfy f_low <= f_high and lie within the spectrum's [" +
                          format_number(f.front()) + ", " + format_number(f.back()) + "] Hz");
   }

@@ -1,7 +1,6 @@
 #include "vbi/road/road_profile.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <string>

@@ -45,9 +45,13 @@ double iso8608_variance(const Iso8608Spec& spec);
 /// Shinozuka & Jan 1972, JSV 25:111–128)
 ///   r(x) = Σ_k sqrt(2 G_d(n_k) Δn) cos(2π n_k x + φ_k),  n_k = k / L_p,  Δn = 1 / L_p,
 /// over the integers k with n_min <= n_k <= n_max. With Δn = 1/L_p the cosines are orthogonal over
-/// a period, so the mean square over one period is exactly iso8608_variance(). The sum is
-/// evaluated at x_i = x_begin + i dx by one real inverse FFT of length N (Eigen FFT module), O(N
-/// log N), about 1 ms for 130 m at dx = 0.01 m.
+/// a period, so the mean square over one period is exactly iso8608_variance() (but for a term at
+/// n_max = 1/(2 dx), the Nyquist frequency, whose samples a cos θ (-1)^i have mean square
+/// a² cos²θ, a²/2 only on average). The sum is
+/// evaluated at x_i = x_begin + i dx by one real inverse FFT of length N (Eigen FFT module),
+/// O(N log N). For 130 m at dx = 0.01 m (N = 16384) that is ~0.2 ms with Iso8608Generator; this
+/// one-off call also builds the FFT tables, 0.3 ms, or ~3 ms where freshly allocated memory is
+/// slow to page in (measured on the 2-core VM), so Monte-Carlo loops should use the generator.
 ///
 /// Phases: φ_k = 2π (e() >> 11) 2^-53 with e = std::mt19937_64(seed), one draw per k in increasing
 /// k. Both the engine and this mapping are fully specified by the standard (unlike
@@ -91,21 +95,23 @@ class Iso8608Generator {
 /// linearly interpolated profile over a window of length `footprint` [m],
 ///   r̄(x_i) = (1/footprint) ∫_{x_i - footprint/2}^{x_i + footprint/2} r(s) ds,
 /// integrated exactly for the piecewise-linear r, so a sine of wavelength λ is scaled by
-/// sin(π L/λ)/(π L/λ) up to the interpolation error. Within footprint/2 of an end the window is
-/// cut to the covered range (and the mean taken over what is left): the result keeps the input's
-/// grid and range; make the input longer by footprint/2 at each end where that matters.
-/// footprint = 0 returns the input; footprint < 0 or not finite throws InputError("road.footprint").
+/// sin(π L/λ)/(π L/λ), L = footprint, up to the interpolation error. Within footprint/2 of an end
+/// the window is cut to the covered range (and the mean taken over what is left): the result keeps
+/// the input's grid and range; make the input longer by footprint/2 at each end where that matters.
+/// footprint = 0 returns the input; footprint < 0 or not finite throws
+/// InputError("road.footprint").
 SampledProfile moving_average(const SampledProfile& profile, double footprint);
 
 /// A measured profile from a CSV file with the header `x_m,elevation_m` and one `x,elevation` pair
 /// a line [m, m]; x may be non-uniform but must increase strictly, and must cover [x_begin, x_end].
 /// Blank lines are skipped. The data are resampled by linear interpolation onto the uniform grid
-/// from x_begin to x_end with the spacing dx' = (x_end - x_begin) / ceil((x_end - x_begin)/dx) <= dx
-/// (dx itself when it divides the range), so the result ends exactly at x_end and never needs data
-/// beyond the file. Throws InputError("road.file", path, what is wrong and on which line) for a
-/// missing or unreadable file, a wrong header, a field that is not a finite number, x not strictly
-/// increasing, or a file that does not cover the range; InputError("road.dx") for dx <= 0 and
-/// InputError("road.x_begin" / "road.x_end") for a range that is not finite or has x_end <= x_begin.
+/// from x_begin to x_end with m = ceil((x_end - x_begin)/dx) intervals, i.e. the spacing
+/// (x_end - x_begin)/m, which is dx itself when dx divides the range and slightly less otherwise:
+/// the result then ends exactly at x_end and never needs data beyond the file.
+/// Throws InputError("road.file", path, what is wrong and on which line) for a missing or
+/// unreadable file, a wrong header, a field that is not a finite number, x not strictly
+/// increasing, or a file that does not cover the range; InputError("road.dx") for dx <= 0, and
+/// InputError("road.x_begin") or ("road.x_end") for a range that is not finite or is empty.
 SampledProfile read_profile_file(const std::string& path, double x_begin, double x_end, double dx);
 
 }  // namespace vbi
