@@ -1,7 +1,8 @@
 // Frýba's moving constant force on a simply supported Euler–Bernoulli beam, by exact modal series.
 //
-// Independent reference for the FE code (PHYSICS.md §3.1): it shares no code with include/vbi and is
-// header-only so that it can be used from any validation case (`#include "common/fryba_series.hpp"`).
+// Independent reference for the FE code (PHYSICS.md §3.1): it shares no code with include/vbi and
+// is header-only so that it can be used from any validation case (`#include
+// "common/fryba_series.hpp"`).
 //
 // Governing equation (Frýba 1972, *Vibration of Solids and Structures under Moving Loads*, ch. 1;
 // w DOWNWARD positive, as in Frýba):
@@ -17,6 +18,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vbi::reference {
@@ -60,6 +62,11 @@ inline ModalDampingRatio fryba_damping_ratio(double zeta_1) {
   return [zeta_1](int j) { return zeta_1 / (double(j) * double(j)); };
 }
 
+/// ζ_j [-] from a table: zeta[j − 1] for mode j; modes beyond the table throw std::out_of_range.
+inline ModalDampingRatio tabulated_damping_ratio(std::vector<double> zeta) {
+  return [zeta = std::move(zeta)](int j) { return zeta.at(static_cast<std::size_t>(j - 1)); };
+}
+
 /// Rayleigh damping C = α M + β K (PHYSICS.md §2.3).
 struct RayleighCoefficients {
   double alpha = 0.0;  ///< mass coefficient α [1/s]
@@ -74,8 +81,9 @@ struct RayleighCoefficients {
 inline RayleighCoefficients rayleigh_coefficients(double omega_i, double zeta_i, double omega_j,
                                                   double zeta_j) {
   if (!(omega_i > 0.0) || !(omega_j > 0.0) || omega_i == omega_j)
-    throw std::invalid_argument("rayleigh_coefficients: need two distinct positive frequencies, got " +
-                                std::to_string(omega_i) + " and " + std::to_string(omega_j));
+    throw std::invalid_argument(
+        "rayleigh_coefficients: need two distinct positive frequencies, got " +
+        std::to_string(omega_i) + " and " + std::to_string(omega_j));
   const double f = 2.0 * omega_i * omega_j / (omega_j * omega_j - omega_i * omega_i);
   return {f * (omega_j * zeta_i - omega_i * zeta_j), f * (-zeta_i / omega_j + zeta_j / omega_i)};
 }
@@ -143,8 +151,8 @@ inline void free_kernels(double omega, double zeta, double tau, double& cc, doub
 
 }  // namespace detail
 
-/// Free vibration of q'' + 2ζωq' + ω²q = 0 from q(0) = q0 [m], q'(0) = dq0 [m/s], at time τ ≥ 0 [s];
-/// ω [rad/s] > 0, any ζ ≥ 0 [-]. With g the impulse response: q = q0 (g' + 2ζω g) + dq0 g.
+/// Free vibration of q'' + 2ζωq' + ω²q = 0 from q(0) = q0 [m], q'(0) = dq0 [m/s], at time τ ≥ 0
+/// [s]; ω [rad/s] > 0, any ζ ≥ 0 [-]. With g the impulse response: q = q0 (g' + 2ζω g) + dq0 g.
 inline SdofResponse sdof_free_vibration(double omega, double zeta, double q0, double dq0,
                                         double tau) {
   double cc = 0.0;
@@ -159,9 +167,9 @@ inline SdofResponse sdof_free_vibration(double omega, double zeta, double q0, do
 }
 
 /// Response from rest of q'' + 2ζωq' + ω²q = f0 sin(ω_f t), t ≥ 0 [s]; f0 [m/s²], ω, ω_f [rad/s].
-/// Steady part A sin ω_f t + B cos ω_f t (PHYSICS.md §3.1: A = f0(ω² − ω_f²)/Δ, B = −2 f0 ζ ω ω_f/Δ,
-/// Δ = (ω² − ω_f²)² + (2ζωω_f)²) plus the free vibration that cancels it at t = 0; the undamped
-/// resonance ω_f = ω uses its limit f0/(2ω²)(sin ωt − ωt cos ωt).
+/// Steady part A sin ω_f t + B cos ω_f t (PHYSICS.md §3.1: A = f0(ω² − ω_f²)/Δ, B = −2 f0 ζ ω
+/// ω_f/Δ, Δ = (ω² − ω_f²)² + (2ζωω_f)²) plus the free vibration that cancels it at t = 0; the
+/// undamped resonance ω_f = ω uses its limit f0/(2ω²)(sin ωt − ωt cos ωt).
 inline SdofResponse sdof_harmonic_from_rest(double omega, double zeta, double f0,
                                             double forcing_omega, double t) {
   const double wf = forcing_omega;
@@ -197,10 +205,11 @@ struct BeamPointResponse {
   double acceleration = 0.0;  ///< [m/s²]
 };
 
-/// Static deflection [m] (DOWNWARD positive) at x [m] of a simply supported beam under a point force
-/// P [N] (downward) at x_load [m]: P b x (L² − b² − x²)/(6 L EJ) for x ≤ x_load, b = L − x_load,
-/// mirrored otherwise. At midspan this is the quasi-static influence line of PHYSICS.md §3.1,
-/// w_qs = P b (3L² − 4b²)/(48 EJ), b = min(x_load, L − x_load); zero if the load is off the span.
+/// Static deflection [m] (DOWNWARD positive) at x [m] of a simply supported beam under a point
+/// force P [N] (downward) at x_load [m]: P b x (L² − b² − x²)/(6 L EJ) for x ≤ x_load, b = L −
+/// x_load, mirrored otherwise. At midspan this is the quasi-static influence line of PHYSICS.md
+/// §3.1, w_qs = P b (3L² − 4b²)/(48 EJ), b = min(x_load, L − x_load); zero if the load is off the
+/// span.
 inline double static_deflection(const SimplySupportedBeam& beam, double force, double x_load,
                                 double x) {
   const double L = beam.length;
@@ -224,9 +233,11 @@ class FrybaMovingForce {
                    const ModalDampingRatio& zeta, int n_modes)
       : beam_(beam), force_(force), speed_(speed), n_modes_(n_modes) {
     if (!(beam.length > 0.0) || !(beam.flexural_rigidity > 0.0) || !(beam.mass_per_length > 0.0))
-      throw std::invalid_argument("FrybaMovingForce: beam length, EJ and mass per length must be > 0");
+      throw std::invalid_argument(
+          "FrybaMovingForce: beam length, EJ and mass per length must be > 0");
     if (!(speed > 0.0))
-      throw std::invalid_argument("FrybaMovingForce: speed must be > 0, got " + std::to_string(speed));
+      throw std::invalid_argument("FrybaMovingForce: speed must be > 0, got " +
+                                  std::to_string(speed));
     if (n_modes < 1)
       throw std::invalid_argument("FrybaMovingForce: n_modes must be >= 1, got " +
                                   std::to_string(n_modes));
@@ -303,14 +314,14 @@ class FrybaMovingForce {
   double deflection_up(double x, double t) const { return -deflection_down(x, t); }
 
   /// Undamped amplitude [m] of the free vibration of modal coordinate q_j after the force has left
-  /// (PHYSICS.md §3.1): A_j = 2 v_0 α/(j³ (j² − α²)) · |cos(ω_j T/2)| (j odd), |sin(ω_j T/2)| (j even).
-  /// Independent of damping_ratio(): it is the ζ = 0 closed form.
+  /// (PHYSICS.md §3.1): A_j = 2 v_0 α/(j³ (j² − α²)) · |cos(ω_j T/2)| (j odd), |sin(ω_j T/2)| (j
+  /// even). Independent of damping_ratio(): it is the ζ = 0 closed form.
   double undamped_residual_amplitude(int j) const {
     const double a = speed_parameter();
     const double half = 0.5 * beam_.circular_frequency(j) * crossing_time();
     const double trig = (j % 2 == 1) ? std::cos(half) : std::sin(half);
-    return 2.0 * reference_deflection() * a / (double(j) * j * j * std::abs(double(j) * j - a * a)) *
-           std::abs(trig);
+    return 2.0 * reference_deflection() * a /
+           (double(j) * j * j * std::abs(double(j) * j - a * a)) * std::abs(trig);
   }
 
   /// Undamped closed form w(x,t) for 0 ≤ t ≤ T (PHYSICS.md §3.1), DOWNWARD positive [m]:

@@ -18,8 +18,8 @@
 //
 // An axle off the span (x_i < 0 or x_i > L) rides on the rigid road: w_i = ẇ_i = 0. A "rigid tyre"
 // axle (k_t = ∞, m_u = 0) connects the suspension directly to the contact point — Biggs' sprung
-// mass (1964, ch. 8) and the Yang–Lin–Yau (2004) vehicle: Fs_i = k_si (y_s + d_i θ − w_i − r_i) + …,
-// P_i = W_i − Fs_i. Static axle loads W_i follow from the static equilibrium of the vehicle on a
+// mass (1964, ch. 8) and the Yang–Lin–Yau (2004) vehicle: Fs_i = k_si (y_s + d_i θ − w_i − r_i) +
+// …, P_i = W_i − Fs_i. Static axle loads W_i follow from the static equilibrium of the vehicle on a
 // rigid road (for two axles W_1 = m_s g a_2/s + m_u1 g, W_2 = m_s g a_1/s + m_u2 g).
 //
 // The right-hand side is discontinuous when an axle enters or leaves the span, so the integration
@@ -27,7 +27,6 @@
 // within each smooth piece.
 #pragma once
 
-#include <Eigen/Dense>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -35,6 +34,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -43,6 +43,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "fryba_series.hpp"
@@ -120,13 +121,13 @@ struct RoadProfile {
 /// The coupled problem.
 struct ModalVbiProblem {
   SimplySupportedBeam beam;
-  int n_modes = 20;                  ///< number of exact sine modes N of the beam
-  ModalDampingRatio damping_ratio;   ///< ζ_j [-] (empty = undamped); any ζ_j ≥ 0
+  int n_modes = 20;                 ///< number of exact sine modes N of the beam
+  ModalDampingRatio damping_ratio;  ///< ζ_j [-] (empty = undamped); any ζ_j ≥ 0
   RigidBodyVehicle vehicle;
-  double speed = 0.0;                ///< v [m/s] > 0, constant
-  double front_axle_start = 0.0;     ///< x_0 [m], front-axle position at t = 0 (< 0: approach)
+  double speed = 0.0;             ///< v [m/s] > 0, constant
+  double front_axle_start = 0.0;  ///< x_0 [m], front-axle position at t = 0 (< 0: approach)
   RoadProfile road;
-  double gravity = 9.81;             ///< g [m/s²]
+  double gravity = 9.81;  ///< g [m/s²]
   /// If true and the road is not smooth, the vehicle starts in static equilibrium on the profile
   /// heights under its axles at t = 0 (at rest); otherwise it starts at the flat-road equilibrium.
   bool start_in_profile_equilibrium = true;
@@ -191,7 +192,8 @@ struct LinearSolverDeleter {
 using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
 using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
 using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
-using LinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
+using LinearSolverPtr =
+    std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
 using CvodeMemoryPtr = std::unique_ptr<void, CvodeMemoryDeleter>;
 
 inline void check_cvode(int flag, const char* what) {
@@ -216,7 +218,8 @@ class ModalVbiModel {
     const double inf = std::numeric_limits<double>::infinity();
     if (!(p.beam.length > 0.0) || !(p.beam.flexural_rigidity > 0.0) ||
         !(p.beam.mass_per_length > 0.0))
-      throw std::invalid_argument("modal VBI reference: beam length, EJ and mass per length must be > 0");
+      throw std::invalid_argument(
+          "modal VBI reference: beam length, EJ and mass per length must be > 0");
     if (p.n_modes < 1)
       throw std::invalid_argument("modal VBI reference: n_modes must be >= 1, got " +
                                   std::to_string(p.n_modes));
@@ -328,8 +331,8 @@ class ModalVbiModel {
   /// ẏ = f(t, y) for the smooth piece with axles `on`. If `homogeneous`, the static axle loads and
   /// road terms are dropped: the system is linear, ẏ = A(t) y + b(t), and this returns A(t) y (used
   /// for an exact Jacobian). `out`, if given, receives the contact quantities.
-  void rates(double t, const double* y, double* ydot, const std::vector<char>& on,
-             bool homogeneous, ModalVbiRates* out = nullptr) const {
+  void rates(double t, const double* y, double* ydot, const std::vector<char>& on, bool homogeneous,
+             ModalVbiRates* out = nullptr) const {
     const int n = n_;
     const double* q = y;
     const double* dq = y + n;
@@ -387,8 +390,7 @@ class ModalVbiModel {
       const int k = axle_dof_[i];
       if (k >= 0) {
         fs = a.suspension_stiffness * (yb - z[k]) + a.suspension_damping * (dyb - dz[k]);
-        const double ft =
-            a.tyre_stiffness * (z[k] - w - r) + a.tyre_damping * (dz[k] - dw - dr);
+        const double ft = a.tyre_stiffness * (z[k] - w - r) + a.tyre_damping * (dz[k] - dw - dr);
         ddz[k] += (fs - ft) / a.unsprung_mass;
         force = -ft;
       } else {
@@ -416,7 +418,8 @@ class ModalVbiModel {
     }
     const double modal_mass = p_.beam.modal_mass();
     for (int j = 0; j < n; ++j)
-      ddq[j] = ddq[j] / modal_mass - 2.0 * zeta_[j] * omega_[j] * dq[j] - omega_[j] * omega_[j] * q[j];
+      ddq[j] =
+          ddq[j] / modal_mass - 2.0 * zeta_[j] * omega_[j] * dq[j] - omega_[j] * omega_[j] * q[j];
   }
 
  private:
@@ -450,8 +453,8 @@ class ModalVbiModel {
     for (std::size_t i = 0; i < n_axles(); ++i) {
       const Axle& a = veh.axles[i];
       const double yb = u(0) + (n_body_ == 2 ? a.offset * u(1) : 0.0);
-      w_static_[i] = axle_dof_[i] >= 0 ? -a.tyre_stiffness * u(axle_dof_[i])
-                                       : -a.suspension_stiffness * yb;
+      w_static_[i] =
+          axle_dof_[i] >= 0 ? -a.tyre_stiffness * u(axle_dof_[i]) : -a.suspension_stiffness * yb;
     }
   }
 
@@ -506,14 +509,14 @@ inline int modal_vbi_jacobian(sunrealtype t, N_Vector, N_Vector, SUNMatrix J, vo
 
 }  // namespace detail
 
-/// Closed-form vehicle response of Yang, Lin & Yau (2004, JSV 272:471–493), PHYSICS.md §3.3: a light
-/// undamped sprung mass m_v [kg] on k_v [N/m] crossing the first mode of an undamped simply
+/// Closed-form vehicle response of Yang, Lin & Yau (2004, JSV 272:471–493), PHYSICS.md §3.3: a
+/// light undamped sprung mass m_v [kg] on k_v [N/m] crossing the first mode of an undamped simply
 /// supported beam excited by the moving gravity force m_v g only, from rest at x = 0, t = 0, for
 /// 0 ≤ t ≤ L/v. UPWARD positive. Exact in the limit m_v/(μL) → 0 (vehicle inertia not fed back).
 struct YangLinYauResponse {
-  double contact_displacement = 0.0;   ///< u_c(t), first-mode beam deflection under the mass [m]
-  double vehicle_displacement = 0.0;   ///< y(t) [m]
-  double vehicle_acceleration = 0.0;   ///< y''(t) [m/s²]
+  double contact_displacement = 0.0;  ///< u_c(t), first-mode beam deflection under the mass [m]
+  double vehicle_displacement = 0.0;  ///< y(t) [m]
+  double vehicle_acceleration = 0.0;  ///< y''(t) [m/s²]
 };
 
 /// The four spectral lines of the vehicle acceleration in the Yang–Lin–Yau closed form.
@@ -522,10 +525,10 @@ struct YangLinYauLines {
   double driving_frequency = 0.0;       ///< v/L [Hz]
   double bridge_minus_frequency = 0.0;  ///< f_b − v/(2L) [Hz]
   double bridge_plus_frequency = 0.0;   ///< f_b + v/(2L) [Hz]
-  double vehicle = 0.0;       ///< acceleration amplitude of the f_v line [m/s²]
-  double driving = 0.0;       ///< … of the driving line [m/s²]
-  double bridge_minus = 0.0;  ///< … of the f_b − v/(2L) line [m/s²]
-  double bridge_plus = 0.0;   ///< … of the f_b + v/(2L) line [m/s²]
+  double vehicle = 0.0;                 ///< acceleration amplitude of the f_v line [m/s²]
+  double driving = 0.0;                 ///< … of the driving line [m/s²]
+  double bridge_minus = 0.0;            ///< … of the f_b − v/(2L) line [m/s²]
+  double bridge_plus = 0.0;             ///< … of the f_b + v/(2L) line [m/s²]
 };
 
 namespace detail {
@@ -562,9 +565,9 @@ inline YangLinYauTerms yang_lin_yau_terms(const SimplySupportedBeam& beam, doubl
 
 }  // namespace detail
 
-/// u_c = Σ_k A_k cos W_k t,  y = Σ_k H_k (cos W_k t − cos ω_v t),  with W = {0, 2ω, ω_b − ω, ω_b + ω},
-/// A = D/(2(1 − S²))·{1, −1, −S, S}, H_k = A_k/(1 − W_k²/ω_v²), ω = πv/L, S = ω/ω_b,
-/// D = −2 m_v g L³/(π⁴ EJ), ω_v = sqrt(k_v/m_v). t [s], speed v [m/s], gravity g [m/s²].
+/// u_c = Σ_k A_k cos W_k t,  y = Σ_k H_k (cos W_k t − cos ω_v t),  with W = {0, 2ω, ω_b − ω, ω_b +
+/// ω}, A = D/(2(1 − S²))·{1, −1, −S, S}, H_k = A_k/(1 − W_k²/ω_v²), ω = πv/L, S = ω/ω_b, D = −2 m_v
+/// g L³/(π⁴ EJ), ω_v = sqrt(k_v/m_v). t [s], speed v [m/s], gravity g [m/s²].
 inline YangLinYauResponse yang_lin_yau_closed_form(const SimplySupportedBeam& beam,
                                                    double vehicle_mass, double vehicle_stiffness,
                                                    double speed, double t, double gravity = 9.81) {
@@ -601,7 +604,8 @@ inline YangLinYauLines yang_lin_yau_lines(const SimplySupportedBeam& beam, doubl
 }
 
 /// Static axle loads W_i [N] of `vehicle` on a rigid flat road under gravity g [m/s²].
-inline std::vector<double> static_axle_loads(const RigidBodyVehicle& vehicle, double gravity = 9.81) {
+inline std::vector<double> static_axle_loads(const RigidBodyVehicle& vehicle,
+                                             double gravity = 9.81) {
   ModalVbiProblem p;
   p.beam = {1.0, 1.0, 1.0};
   p.vehicle = vehicle;

@@ -2,7 +2,6 @@
 // reference, Yang–Lin–Yau closed form) against the numbers of PHYSICS.md §2.2, §2.3, §3.1 and §3.3,
 // against exact limits, and against each other. Nothing here uses the FE code.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <complex>
 #include <cstddef>
@@ -19,8 +18,8 @@ using namespace vbi::reference;
 /// The seed bridge of PHYSICS.md §1.2: L = 15 m, μ = 28 125 kg/m, J = 0.5273 m⁴, E = 3.5e10 N/m².
 SimplySupportedBeam seed_beam() { return {15.0, 3.5e10 * 0.5273, 28125.0}; }
 
-/// Does `value` round to `printed`, a number printed with `digits` significant digits? Allows 0.6 of
-/// a unit of the last printed digit (0.5 is exact rounding; the rest absorbs solver noise).
+/// Does `value` round to `printed`, a number printed with `digits` significant digits? Allows 0.6
+/// of a unit of the last printed digit (0.5 is exact rounding; the rest absorbs solver noise).
 bool rounds_to(double value, double printed, int digits) {
   const double unit = std::pow(10.0, std::floor(std::log10(std::abs(printed))) - (digits - 1));
   return std::abs(value - printed) <= 0.6 * unit;
@@ -69,7 +68,9 @@ Axle t2_axle() {
   a.tyre_stiffness = 1.75e6;
   return a;
 }
-RigidBodyVehicle t2_vehicle() { return half_car(16200.0, 93000.0, 2.75, 2.75, t2_axle(), t2_axle()); }
+RigidBodyVehicle t2_vehicle() {
+  return half_car(16200.0, 93000.0, 2.75, 2.75, t2_axle(), t2_axle());
+}
 
 /// Scales every mass, stiffness and damping of a vehicle by f: same frequencies and damping ratios,
 /// weight × f.
@@ -102,7 +103,8 @@ void rk4_step(const Rhs& f, double t, double dt, std::vector<double>& y) {
   f(tm, tm, tmp, k3);
   for (std::size_t i = 0; i < n; ++i) tmp[i] = y[i] + dt * k3[i];
   f(t + dt, tm, tmp, k4);
-  for (std::size_t i = 0; i < n; ++i) y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
 }
 
 }  // namespace
@@ -111,14 +113,16 @@ void rk4_step(const Rhs& f, double t, double dt, std::vector<double>& y) {
 // PHYSICS.md §2.2 and §2.3
 // ------------------------------------------------------------------------------------------------
 
-TEST_CASE("reference: exact frequencies and Rayleigh coefficients of the seed bridge", "[reference]") {
+TEST_CASE("reference: exact frequencies and Rayleigh coefficients of the seed bridge",
+          "[reference]") {
   const SimplySupportedBeam b = seed_beam();
   // PHYSICS §2.2 prints sqrt(EJ/μ) = 810.048 m²/s, but sqrt(3.5e10 · 0.5273 / 28125) = 810.0590;
   // its own f_1 = 5.65528 Hz follows from 810.059 (810.048 would give 5.65520 Hz): a typo there.
   CHECK_DIGITS(std::sqrt(b.flexural_rigidity / b.mass_per_length), 810.059, 6);
   CHECK_DIGITS(b.circular_frequency(1), 35.53316, 7);
   const double f_exact[] = {5.65528, 22.6211, 50.8975, 90.4845, 141.382, 203.590};
-  for (int j = 1; j <= 6; ++j) CHECK_DIGITS(b.circular_frequency(j) / (2.0 * pi), f_exact[j - 1], 6);
+  for (int j = 1; j <= 6; ++j)
+    CHECK_DIGITS(b.circular_frequency(j) / (2.0 * pi), f_exact[j - 1], 6);
   CHECK_DIGITS(b.mass(), 421875.0, 6);
 
   // §2.3 table: ζ, α [1/s], β [s], ζ_3, ζ_4 for equal ratios on modes 1 and 2.
@@ -172,7 +176,8 @@ TEST_CASE("reference: SDOF closed forms in every damping regime", "[reference]")
     const double c1 = (v0 - l2 * q0) / (l1 - l2), c2 = (l1 * q0 - v0) / (l1 - l2);
     for (double tau : {0.0, 1e-4, 1e-3, 0.01, 0.1, 1.0, 50.0}) {
       const SdofResponse r = sdof_free_vibration(w, z, q0, v0, tau);
-      CHECK(r.q == Approx(c1 * std::exp(l1 * tau) + c2 * std::exp(l2 * tau)).epsilon(1e-9).margin(1e-22));
+      CHECK(r.q ==
+            Approx(c1 * std::exp(l1 * tau) + c2 * std::exp(l2 * tau)).epsilon(1e-9).margin(1e-22));
       CHECK(r.dq == Approx(c1 * l1 * std::exp(l1 * tau) + c2 * l2 * std::exp(l2 * tau))
                         .epsilon(1e-8)
                         .margin(1e-19));
@@ -196,7 +201,8 @@ TEST_CASE("reference: SDOF closed forms in every damping regime", "[reference]")
         const double scale_q = f0 / (w * w);
         CHECK((p.q - m.q) / (2 * h) == Approx(c.dq).margin(1e-7 * scale_q * w));
         CHECK((p.dq - m.dq) / (2 * h) == Approx(c.ddq).margin(1e-7 * f0));
-        CHECK(c.ddq + 2 * z * w * c.dq + w * w * c.q == Approx(f0 * std::sin(wf * t)).margin(1e-12 * f0));
+        CHECK(c.ddq + 2 * z * w * c.dq + w * w * c.q ==
+              Approx(f0 * std::sin(wf * t)).margin(1e-12 * f0));
       }
     }
     // Undamped resonance uses its limit, and agrees with a slightly detuned forcing.
@@ -212,7 +218,7 @@ TEST_CASE("reference: SDOF closed forms in every damping regime", "[reference]")
 
 TEST_CASE("reference: Frýba series reproduces the PHYSICS §3.1 reference table", "[reference]") {
   const SimplySupportedBeam b = seed_beam();
-  const double v = 20.0;  // [m/s]
+  const double v = 20.0;                                                                  // [m/s]
   const double w_static = b.length * b.length * b.length / (48.0 * b.flexural_rigidity);  // [m/N]
   const RayleighCoefficients ray = rayleigh_coefficients(b, 1, 0.03, 2, 0.03);
 
@@ -224,20 +230,44 @@ TEST_CASE("reference: Frýba series reproduces the PHYSICS §3.1 reference table
   };
   const double sample_t[8] = {0.1875, 0.3, 0.375, 0.5625, 0.75, 1.0, 1.5, 2.0};
   const Case cases[] = {
-      {"zeta = 0", constant_damping_ratio(0.0), 4.166031e-9, 0.3177, 6.354, 1.093492, -4.466458e-10,
+      {"zeta = 0",
+       constant_damping_ratio(0.0),
+       4.166031e-9,
+       0.3177,
+       6.354,
+       1.093492,
+       -4.466458e-10,
        6.487050e-10,
        {2.489952e-9, 4.072427e-9, 3.554984e-9, 2.247865e-9, -4.466458e-10, 1.372743e-10,
         -4.933174e-10, -6.082613e-10}},
-      {"zeta = 3 % all modes", constant_damping_ratio(0.03), 4.042513e-9, 0.3212, 6.424, 1.061072,
-       -1.730512e-10, 4.875521e-10,
+      {"zeta = 3 % all modes",
+       constant_damping_ratio(0.03),
+       4.042513e-9,
+       0.3212,
+       6.424,
+       1.061072,
+       -1.730512e-10,
+       4.875521e-10,
        {2.522983e-9, 3.938468e-9, 3.670602e-9, 2.459841e-9, -1.730512e-10, -7.516988e-11,
         -2.175918e-10, -9.206024e-11}},
-      {"zeta = 3 % Rayleigh (modes 1,2)", rayleigh_damping_ratio(b, ray), 4.042333e-9, 0.3212, 6.424,
-       1.061024, -1.731249e-10, 4.872756e-10,
+      {"zeta = 3 % Rayleigh (modes 1,2)",
+       rayleigh_damping_ratio(b, ray),
+       4.042333e-9,
+       0.3212,
+       6.424,
+       1.061024,
+       -1.731249e-10,
+       4.872756e-10,
        {2.522995e-9, 3.938251e-9, 3.670580e-9, 2.459887e-9, -1.731249e-10, -7.502736e-11,
         -2.175929e-10, -9.206023e-11}},
-      {"Frýba zeta_j = 3 %/j^2", fryba_damping_ratio(0.03), 4.043537e-9, 0.3209, 6.418, 1.061340,
-       -1.722598e-10, 4.883686e-10,
+      {"Frýba zeta_j = 3 %/j^2",
+       fryba_damping_ratio(0.03),
+       4.043537e-9,
+       0.3209,
+       6.418,
+       1.061340,
+       -1.722598e-10,
+       4.883686e-10,
        {NAN, NAN, NAN, NAN, -1.722598e-10, NAN, NAN, NAN}},
   };
   for (const Case& c : cases) {
@@ -281,10 +311,11 @@ TEST_CASE("reference: Frýba series reproduces the PHYSICS §3.1 reference table
     for (int k = 0; k < 8; ++k) {
       const double x_load = v * sample_t[k];
       const double bb = std::min(x_load, b.length - x_load);
-      const double w_qs = x_load <= b.length
-                              ? bb * (3 * b.length * b.length - 4 * bb * bb) / (48 * b.flexural_rigidity)
-                              : 0.0;  // PHYSICS §3.1 influence line, P = 1 N
-      CHECK(static_deflection(b, 1.0, x_load, b.length / 2) == Approx(w_qs).epsilon(1e-13).margin(1e-25));
+      const double w_qs = x_load <= b.length ? bb * (3 * b.length * b.length - 4 * bb * bb) /
+                                                   (48 * b.flexural_rigidity)
+                                             : 0.0;  // PHYSICS §3.1 influence line, P = 1 N
+      CHECK(static_deflection(b, 1.0, x_load, b.length / 2) ==
+            Approx(w_qs).epsilon(1e-13).margin(1e-25));
       if (qs[k] != 0.0) {
         CHECK_DIGITS(w_qs, qs[k], 7);
       } else {
@@ -331,8 +362,10 @@ TEST_CASE("reference: Frýba series against its undamped closed form and residua
   for (int k = 0; k <= 40000; ++k) {
     const double t = k * 1e-4;
     const double w = f1.deflection_down(b.length / 2, t);
-    if (t <= 0.75) max_w = std::max(max_w, w);
-    else max_after = std::max(max_after, std::abs(w));
+    if (t <= 0.75)
+      max_w = std::max(max_w, w);
+    else
+      max_after = std::max(max_after, std::abs(w));
   }
   CHECK_DIGITS(max_w, 4.128731e-9, 7);
   CHECK_DIGITS(max_after, 6.515860e-10, 7);
@@ -433,7 +466,7 @@ TEST_CASE("reference: modal VBI with a vanishing vehicle mass is Frýba's moving
       force_error[k] = h.contact_force[0][k] / W - 1.0;
     }
     CHECK(relative_difference(h.midspan_displacement, ref) < 1e-6);  // measured ≈ 2e-7
-    CHECK(max_abs(force_error) < 1e-6);                               // measured ≈ 1e-7
+    CHECK(max_abs(force_error) < 1e-6);                              // measured ≈ 1e-7
   }
   SECTION("half car T2, undamped, starting on the approach (x_0 = -3 m)") {
     ModalVbiProblem p;
@@ -452,7 +485,8 @@ TEST_CASE("reference: modal VBI with a vanishing vehicle mass is Frýba's moving
     CHECK(relative_difference(h.midspan_displacement, ref) < 1e-6);
     for (std::size_t i = 0; i < 2; ++i) {
       double e = 0.0;
-      for (double P : h.contact_force[i]) e = std::max(e, std::abs(P / h.static_axle_load[i] - 1.0));
+      for (double P : h.contact_force[i])
+        e = std::max(e, std::abs(P / h.static_axle_load[i] - 1.0));
       CHECK(e < 1e-6);
     }
   }
@@ -481,12 +515,13 @@ TEST_CASE("reference: Yang–Lin–Yau closed form vs the coupled one-mode modal
       CHECK(r.contact_displacement == Approx(f.deflection_up(v * t, t)).epsilon(1e-12));
     }
   }
-  // Coupled sprung mass (rigid contact, Biggs' model) on one undamped mode vs the closed form, which
-  // neglects the vehicle's inertia force on the beam. The difference is that feedback, linear in m_v.
-  // Measured max |Δy''|/max |y''| over the crossing: 5.98e-4 (m_v = 1000 kg), 6.0e-7 (1 kg).
-  // PHYSICS §3.3 quotes 0.27 % "≈ m_v/(μL) = 0.24 %"; this model gives 0.060 %, consistent instead
-  // with the relative dynamic contact force max|y''|/g = 3.9e-4 (not reproduced: the setting behind
-  // 0.27 % is not stated). The bound checked is PHYSICS's 0.3 % plus the linear scaling.
+  // Coupled sprung mass (rigid contact, Biggs' model) on one undamped mode vs the closed form,
+  // which neglects the vehicle's inertia force on the beam. The difference is that feedback, linear
+  // in m_v. Measured max |Δy''|/max |y''| over the crossing: 5.98e-4 (m_v = 1000 kg), 6.0e-7 (1
+  // kg). PHYSICS §3.3 quotes 0.27 % "≈ m_v/(μL) = 0.24 %"; this model gives 0.060 %, consistent
+  // instead with the relative dynamic contact force max|y''|/g = 3.9e-4 (not reproduced: the
+  // setting behind 0.27 % is not stated). The bound checked is PHYSICS's 0.3 % plus the linear
+  // scaling.
   for (double m_v : {1000.0, 1.0}) {
     SECTION("sprung mass m_v = " + std::to_string(m_v) + " kg, k_v/m_v = 100 1/s²") {
       ModalVbiProblem p;
@@ -587,7 +622,8 @@ TEST_CASE("reference: modal VBI against an independent fixed-step RK4 of the sam
     p.speed = v;
     const ModalVbiHistory h = solve_modal_vbi(p, time_grid(1e-3, n_out));
     // y = [q, q', y_v, y_v'], upward.
-    const Rhs f = [&](double t, double t_mid, const std::vector<double>& y, std::vector<double>& d) {
+    const Rhs f = [&](double t, double t_mid, const std::vector<double>& y,
+                      std::vector<double>& d) {
       const double x = v * t, x_mid = v * t_mid;
       const bool on = x_mid > 0 && x_mid < L;
       const double s = std::sin(pi * x / L), co = std::cos(pi * x / L) * pi / L;
@@ -638,7 +674,8 @@ TEST_CASE("reference: modal VBI against an independent fixed-step RK4 of the sam
     const ModalVbiHistory h = solve_modal_vbi(p, time_grid(1e-3, n_out));
     const double W = (ms + mu) * g;
     // y = [q1, q2, q1', q2', y_s, y_u, y_s', y_u'].
-    const Rhs f = [&](double t, double t_mid, const std::vector<double>& y, std::vector<double>& d) {
+    const Rhs f = [&](double t, double t_mid, const std::vector<double>& y,
+                      std::vector<double>& d) {
       const double x = x0 + v * t, x_mid = x0 + v * t_mid;
       const bool on = x_mid > 0 && x_mid < L;
       double wc = 0, dwc = 0;
@@ -654,8 +691,8 @@ TEST_CASE("reference: modal VBI against an independent fixed-step RK4 of the sam
       for (int j = 0; j < 2; ++j) {
         const double wj = b.circular_frequency(j + 1);
         d[j] = y[2 + j];
-        d[2 + j] = (on ? -P * std::sin((j + 1) * pi * x / L) / mL2 : 0.0) - 2 * zeta * wj * y[2 + j] -
-                   wj * wj * y[j];
+        d[2 + j] = (on ? -P * std::sin((j + 1) * pi * x / L) / mL2 : 0.0) -
+                   2 * zeta * wj * y[2 + j] - wj * wj * y[j];
       }
       d[4] = y[6];
       d[5] = y[7];
@@ -736,7 +773,8 @@ TEST_CASE("reference: rigid-road harmonic steady state with tyre damping and pro
       const cd e = std::exp(cd(0, om * times[k]));
       e_body = std::max(e_body, std::abs(h.body_acceleration[k] - (-om * om * Ys * e).imag()));
       e_axle = std::max(e_axle, std::abs(h.axle_acceleration[0][k] - (-om * om * Yu * e).imag()));
-      e_force = std::max(e_force, std::abs(h.contact_force[0][k] - h.static_axle_load[0] - (Pd * e).imag()));
+      e_force = std::max(e_force,
+                         std::abs(h.contact_force[0][k] - h.static_axle_load[0] - (Pd * e).imag()));
     }
     CHECK(e_body < 1e-6 * om * om * std::abs(Ys));
     CHECK(e_axle < 1e-6 * om * om * std::abs(Yu));
