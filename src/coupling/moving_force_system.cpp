@@ -1,9 +1,33 @@
 #include "vbi/coupling/moving_force_system.hpp"
 
+#include "vbi/structure/modal_analysis.hpp"
+
 namespace vbi {
 
 MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& load)
-    : bridge_(bridge), load_(load), bridge_op_(bridge) {}
+    : bridge_(bridge),
+      load_(load),
+      bridge_op_(bridge),
+      midspan_(bridge.beam().locate(0.5 * bridge.beam().spec().span_lengths.front())) {}
+
+std::vector<std::string> MovingForceSystem::output_columns() const {
+  return {"t", "x_front", "bridge_mid_disp", "bridge_mid_acc"};
+}
+
+void MovingForceSystem::output_row(const State& state, double* row) const {
+  row[0] = state.t;
+  row[1] = load_.position(state.t);
+  row[2] = midspan_.interpolate(state.u);
+  row[3] = midspan_.interpolate(state.a);
+}
+
+double MovingForceSystem::exit_time() const {
+  return (bridge_.beam().length() - load_.start) / load_.speed;
+}
+
+double MovingForceSystem::highest_circular_frequency() const {
+  return vbi::highest_circular_frequency(bridge_.stiffness(), bridge_.mass());
+}
 
 void MovingForceSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                  VectorRef r) {

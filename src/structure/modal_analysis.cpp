@@ -2,7 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/MatOp/SparseCholesky.h>
 #include <Spectra/SymGEigsShiftSolver.h>
+#include <Spectra/SymGEigsSolver.h>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -80,6 +82,25 @@ std::vector<double> lowest_circular_frequencies(const SparseMatrix& stiffness,
   }
   std::sort(omega.begin(), omega.end());
   return omega;
+}
+
+double highest_circular_frequency(const SparseMatrix& stiffness, const SparseMatrix& mass) {
+  const Index n = stiffness.rows();
+  if (n <= 400) {
+    const Matrix k = Matrix(stiffness), m = Matrix(mass);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(k, m, Eigen::EigenvaluesOnly);
+    return std::sqrt(solver.eigenvalues()[n - 1]);
+  }
+  Spectra::SparseSymMatProd<double> k_op(stiffness);
+  Spectra::SparseCholesky<double> m_op(mass);
+  Spectra::SymGEigsSolver<Spectra::SparseSymMatProd<double>, Spectra::SparseCholesky<double>,
+                          Spectra::GEigsMode::Cholesky>
+      eigs(k_op, m_op, 1, std::min<Index>(n, 20));
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-6);
+  if (eigs.info() != Spectra::CompInfo::Successful)
+    throw NumericalError("Lanczos did not converge for the highest frequency");
+  return std::sqrt(eigs.eigenvalues()[0]);
 }
 
 std::vector<double> lowest_frequencies_hz(const SparseMatrix& stiffness, const SparseMatrix& mass,

@@ -5,6 +5,7 @@
 /// The reference case of Frýba (1972), ch. 1; PHYSICS.md §3.1.
 
 #include "vbi/coupling/bridge_operator.hpp"
+#include "vbi/coupling/crossing_system.hpp"
 
 namespace vbi {
 
@@ -15,7 +16,7 @@ struct MovingForce {
   double position(double t) const { return start + speed * t; }  ///< [m]
 };
 
-class MovingForceSystem final : public SecondOrderSystem {
+class MovingForceSystem final : public CrossingSystem {
  public:
   MovingForceSystem(const Bridge& bridge, const MovingForce& load);
 
@@ -27,12 +28,18 @@ class MovingForceSystem final : public SecondOrderSystem {
 
   const MovingForce& load() const { return load_; }
   const Bridge& bridge() const { return bridge_; }
-  long n_factorizations() const { return bridge_op_.n_factorizations(); }
+  long n_factorizations() const override { return bridge_op_.n_factorizations(); }
+  /// t, then: x_front, bridge_mid_disp, bridge_mid_acc (middle of the first span, upward +).
+  std::vector<std::string> output_columns() const override;
+  void output_row(const State& state, double* row) const override;
+  double exit_time() const override;
+  double highest_circular_frequency() const override;
 
  private:
   const Bridge& bridge_;
   MovingForce load_;
   BridgeOperator bridge_op_;
+  BeamLocation midspan_;  ///< middle of the first span
 };
 
 }  // namespace vbi

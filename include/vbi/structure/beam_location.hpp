@@ -35,13 +35,13 @@ struct BeamLocation {
   }
   /// f += scale·N(x) (a point force `scale` [N] added to the nodal load vector f).
   template <class V>
-  void scatter(double scale, V& f) const {
+  void scatter(double scale, V&& f) const {
     for (int k = 0; k < 4; ++k)
       if (dofs[k] >= 0) f[dofs[k]] += scale * shape[k];
   }
   /// f += scale·N'(x).
   template <class V>
-  void scatter_slope(double scale, V& f) const {
+  void scatter_slope(double scale, V&& f) const {
     for (int k = 0; k < 4; ++k)
       if (dofs[k] >= 0) f[dofs[k]] += scale * shape_slope[k];
   }

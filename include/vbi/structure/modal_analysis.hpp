@@ -20,4 +20,9 @@ std::vector<double> lowest_circular_frequencies(const SparseMatrix& stiffness,
 std::vector<double> lowest_frequencies_hz(const SparseMatrix& stiffness, const SparseMatrix& mass,
                                           int count);
 
+/// The highest circular frequency ω_max [rad/s] of K φ = ω² M φ (for stability limits of
+/// conditionally stable integrators): dense for small systems, Lanczos on M's Cholesky factor
+/// otherwise.
+double highest_circular_frequency(const SparseMatrix& stiffness, const SparseMatrix& mass);
+
 }  // namespace vbi

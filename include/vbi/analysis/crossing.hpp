@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// One crossing from start to end: builds the system, integrates, records the history.
+
+#include <memory>
+#include <vector>
+
+#include "vbi/analysis/scenario.hpp"
+#include "vbi/io/history_table.hpp"
+#include "vbi/structure/bridge.hpp"
+#include "vbi/time/integrator.hpp"
+
+namespace vbi {
+
+struct CrossingResult {
+  HistoryTable history{{}, 0};
+  long n_steps = 0;
+  long n_factorizations = 0;              ///< numeric factorisations of the bridge matrix
+  long n_vehicle_only_solves = 0;         ///< steps that skipped the bridge (approach)
+  std::vector<IntegratorStatistic> integrator_statistics;
+  double end_time = 0.0;                  ///< [s]
+  std::vector<double> static_axle_loads;  ///< [N]
+};
+
+/// Runs `scenario` on `bridge` (which must match scenario.beam / damping) over `road`.
+/// Throws InputError for inconsistent input, NumericalError with the step for failures.
+CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario, const RoadProfile& road);
+
+/// The same, building the bridge and the road from the scenario.
+CrossingResult simulate_crossing(const Scenario& scenario);
+
+/// The x-range the wheels travel over [m]: from the rear axle at t = 0 to the front axle at the
+/// end time (the road profile must cover it).
+std::pair<double, double> wheel_path(const Scenario& scenario, double end_time);
+
+/// The end time of `scenario` [s]: solver.end, or when the last axle leaves the bridge.
+double crossing_end_time(const Scenario& scenario);
+
+}  // namespace vbi

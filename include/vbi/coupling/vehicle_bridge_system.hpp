@@ -1,0 +1,101 @@
+#pragma once
+/// \file
+/// The coupled vehicle–bridge system, x = [u_b (bridge free DOFs); q (vehicle DOFs)]:
+///
+///   M_b ü + C_b u̇ + K_b u = Σ_i N_i (F_i − W_i)            (bridge, upward positive)
+///   M_v q̈ + C_s q̇ + K_s q = −Σ_i e_i F_i                   (vehicle; C_s, K_s: suspension only)
+///   F_i = k_ti (y_ui − w_i − r_i) + c_ti (ẏ_ui − ẇ_i − ṙ_i)  (tyre force, tension positive)
+///   w_i = N_i·u,  ẇ_i = N_i·u̇ + v N_i'·u  (convective term),  ṙ_i = v r'(x_i)
+///
+/// with N_i the Hermite location vector of axle i (zero off the bridge) and W_i its static load.
+/// Contact force (compression positive): P_i = W_i − F_i. PHYSICS.md §1.1.
+///
+/// The solve is the performance heart. The effective matrix is
+///   [ A_b + Σ N_i g_iᵀ    −Σ κ_i N_i e_iᵀ ]      A_b = cm M_b + cc C_b + ck K_b (constant, SPD)
+///   [ −Σ e_i g_iᵀ          A_v            ]      κ_i = cc c_ti + ck k_ti,  g_i = κ_i N_i + ck c_ti v N_i'
+/// (unsymmetric once c_t > 0). A_b is factorised ONCE by CHOLMOD; each step the wheel terms are
+/// removed exactly by a Schur complement on the vehicle DOFs and one auxiliary unknown per wheel
+/// on the bridge, q_i = g_iᵀ x_b − κ_i y_ui:
+///   X0 = A_b⁻¹ b_b,  Y_i = A_b⁻¹ N_i              (one CHOLMOD solve with 1 + n_wheels columns)
+///   [A_v − Σ κ_i e_i e_iᵀ   −E     ] [x_v]   [b_v    ]
+///   [diag(κ) Eᵀ             I + G  ] [q  ] = [gᵀ X0 ],   G_ij = g_iᵀ Y_j      (small dense LU)
+///   x_b = X0 − Σ Y_j q_j.
+/// No refactorisation and no allocation in the time loop. While no axle is on the bridge and the
+/// bridge is at rest, the bridge solve is skipped: only the vehicle is integrated.
+
+#include <memory>
+#include <vector>
+
+#include "vbi/coupling/bridge_operator.hpp"
+#include "vbi/coupling/crossing_system.hpp"
+#include "vbi/road/road_profile.hpp"
+#include "vbi/vehicle/vehicle.hpp"
+
+namespace vbi {
+
+struct VehicleMotion {
+  double speed = 20.0;  ///< v [m/s], > 0, constant
+  double start = 0.0;   ///< front-axle position at t = 0 [m]
+};
+
+class VehicleBridgeSystem final : public CrossingSystem {
+ public:
+  /// `bridge`, `vehicle` and `road` must outlive the system.
+  VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle, const RoadProfile& road,
+                      const VehicleMotion& motion);
+
+  Index n_dofs() const override { return n_bridge_ + vehicle_.n_dofs(); }
+  Index n_bridge_dofs() const { return n_bridge_; }
+  Index vehicle_offset() const { return n_bridge_; }  ///< index of the first vehicle DOF
+
+  void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                VectorRef r) override;
+  void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
+  void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
+
+  /// t, x_front, bridge_mid_disp, bridge_mid_acc, body_disp, body_acc, [body_pitch_acc],
+  /// axle<i>_disp, axle<i>_acc ..., contact<i>_force ..., road<i> ...
+  std::vector<std::string> output_columns() const override;
+  void output_row(const State& state, double* row) const override;
+  double exit_time() const override;
+  long n_factorizations() const override { return bridge_op_.n_factorizations(); }
+  double highest_circular_frequency() const override;
+  /// Steps whose solve skipped the bridge (no axle on it, bridge at rest).
+  long n_vehicle_only_solves() const { return n_vehicle_only_solves_; }
+
+  double axle_position(int i, double t) const {
+    return motion_.start + motion_.speed * t - vehicle_.distance_behind_front(i);
+  }
+  /// Contact force P_i = W_i − F_i [N] (compression positive) for state (u, v) at t.
+  double contact_force(int i, double t, ConstVectorRef u, ConstVectorRef v) const;
+  const Bridge& bridge() const { return bridge_; }
+  const Vehicle& vehicle() const { return vehicle_; }
+
+ private:
+  /// Tyre force F_i (tension positive) and, for the solve, the wheel's location.
+  double tyre_force(int i, double t, const BeamLocation& loc, ConstVectorRef u,
+                    ConstVectorRef v) const;
+
+  // Small dense matrices up to this many vehicle DOFs + wheels live on the stack.
+  static constexpr int max_small = 24;
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_small, max_small>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_small, 1>;
+
+  const Bridge& bridge_;
+  const Vehicle& vehicle_;
+  const RoadProfile& road_;
+  VehicleMotion motion_;
+  Index n_bridge_;
+  BridgeOperator bridge_op_;
+  BeamLocation midspan_;
+
+  // Solve workspace, sized once.
+  Matrix rhs_columns_;     ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
+  Matrix solution_columns_;
+  std::vector<BeamLocation> wheel_locations_;
+  std::vector<int> wheels_on_;  ///< indices of the axles on the bridge
+  Vector g_vectors_;            ///< not used for storage of g (sparse via locations)
+  long n_vehicle_only_solves_ = 0;
+};
+
+}  // namespace vbi

@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// Time histories: named columns, rows preallocated so that recording inside the time loop
+/// allocates nothing; written as CSV with round-trip precision.
+
+#include <string>
+#include <vector>
+
+namespace vbi {
+
+class HistoryTable {
+ public:
+  HistoryTable(std::vector<std::string> columns, std::size_t reserve_rows);
+  const std::vector<std::string>& columns() const { return columns_; }
+  std::size_t n_rows() const { return n_rows_; }
+  std::size_t n_columns() const { return columns_.size(); }
+  /// Appends a row and returns a pointer to its n_columns() values (no allocation while within
+  /// the reserved rows).
+  double* append_row();
+  double operator()(std::size_t row, std::size_t column) const {
+    return data_[row * columns_.size() + column];
+  }
+  /// The column named `name` as a vector; throws std::out_of_range if there is none.
+  std::vector<double> column(const std::string& name) const;
+  std::size_t column_index(const std::string& name) const;
+  bool has_column(const std::string& name) const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<double> data_;
+  std::size_t n_rows_ = 0;
+};
+
+/// Writes `table` as CSV (header, then one row per line, `%.17g`-equivalent shortest
+/// round-trip numbers) to `path` atomically: a temporary file renamed into place.
+void write_csv(const HistoryTable& table, const std::string& path);
+
+/// Writes `text` to `path` atomically (temporary file + rename). Throws std::runtime_error.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace vbi

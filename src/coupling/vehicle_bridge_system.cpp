@@ -1,0 +1,191 @@
+#include "vbi/coupling/vehicle_bridge_system.hpp"
+
+#include <Eigen/LU>
+#include <string>
+
+#include "vbi/core/error.hpp"
+#include "vbi/structure/modal_analysis.hpp"
+
+namespace vbi {
+
+VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle,
+                                         const RoadProfile& road, const VehicleMotion& motion)
+    : bridge_(bridge),
+      vehicle_(vehicle),
+      road_(road),
+      motion_(motion),
+      n_bridge_(bridge.n_dofs()),
+      bridge_op_(bridge),
+      midspan_(bridge.beam().locate(0.5 * bridge.beam().spec().span_lengths.front())) {
+  if (!(motion_.speed > 0.0))
+    throw InputError("vehicle.speed", format_number(motion_.speed), "must be > 0 [m/s]");
+  if (vehicle_.n_dofs() + vehicle_.n_axles() > max_small)
+    throw InputError("vehicle.axle_offsets", std::to_string(vehicle_.n_axles()) + " axles",
+                     "at most " + std::to_string((max_small - 2) / 2) + " axles are supported");
+  const int n_axles = vehicle_.n_axles();
+  rhs_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
+  solution_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
+  wheel_locations_.resize(n_axles);
+  wheels_on_.reserve(n_axles);
+}
+
+double VehicleBridgeSystem::tyre_force(int i, double t, const BeamLocation& loc, ConstVectorRef u,
+                                       ConstVectorRef v) const {
+  const Axle& axle = vehicle_.axle(i);
+  const double x = axle_position(i, t);
+  const Index dof = n_bridge_ + vehicle_.axle_dof(i);
+  const double w = loc.interpolate(u);
+  const double w_rate = loc.interpolate(v) + motion_.speed * loc.interpolate_slope(u);
+  const double r = road_.elevation(x);
+  const double r_rate = axle.tyre_damping != 0.0 ? motion_.speed * road_.slope(x) : 0.0;
+  return axle.tyre_stiffness * (u[dof] - w - r) + axle.tyre_damping * (v[dof] - w_rate - r_rate);
+}
+
+double VehicleBridgeSystem::contact_force(int i, double t, ConstVectorRef u, ConstVectorRef v) const {
+  const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
+  return vehicle_.static_axle_loads()[i] - tyre_force(i, t, loc, u, v);
+}
+
+void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                                   VectorRef r) {
+  const Index nv = vehicle_.n_dofs();
+  auto r_b = r.head(n_bridge_);
+  auto r_v = r.tail(nv);
+  r_b.setZero();
+  // The bridge's own forces; skipped while it is exactly at rest (a long approach costs nothing).
+  const bool bridge_at_rest = u.head(n_bridge_).isZero(0.0) && v.head(n_bridge_).isZero(0.0) &&
+                              a.head(n_bridge_).isZero(0.0);
+  if (!bridge_at_rest) bridge_op_.subtract_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
+  r_v.noalias() = -(vehicle_.mass() * a.tail(nv));
+  r_v.noalias() -= vehicle_.suspension_damping() * v.tail(nv);
+  r_v.noalias() -= vehicle_.suspension_stiffness() * u.tail(nv);
+  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+    const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
+    const double f = tyre_force(i, t, loc, u, v);
+    if (loc.on_beam) loc.scatter(f - vehicle_.static_axle_loads()[i], r_b);
+    r_v[vehicle_.axle_dof(i)] -= f;
+  }
+}
+
+void VehicleBridgeSystem::apply(const EffectiveCoefficients& c, double t, ConstVectorRef x,
+                                VectorRef y) {
+  const Index nv = vehicle_.n_dofs();
+  auto y_b = y.head(n_bridge_);
+  auto y_v = y.tail(nv);
+  bridge_op_.apply(c, x.head(n_bridge_), y_b);
+  y_v.noalias() = (c.mass * vehicle_.mass() + c.damping * vehicle_.damping() +
+                   c.stiffness * vehicle_.stiffness()) * x.tail(nv);
+  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+    const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
+    if (!loc.on_beam) continue;
+    const Axle& axle = vehicle_.axle(i);
+    const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
+    const double g_dot_x = kappa * loc.interpolate(x) +
+                           c.stiffness * axle.tyre_damping * motion_.speed * loc.interpolate_slope(x);
+    const double y_u = x[n_bridge_ + vehicle_.axle_dof(i)];
+    loc.scatter(g_dot_x - kappa * y_u, y_b);
+    y_v[vehicle_.axle_dof(i)] -= g_dot_x;
+  }
+}
+
+void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstVectorRef b,
+                                VectorRef x) {
+  const Index nv = vehicle_.n_dofs();
+  wheels_on_.clear();
+  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+    wheel_locations_[i] = bridge_.beam().locate(axle_position(i, t));
+    if (wheel_locations_[i].on_beam) wheels_on_.push_back(i);
+  }
+  const int n_on = static_cast<int>(wheels_on_.size());
+  const Index n_small = nv + n_on;
+
+  SmallMatrix s(n_small, n_small);
+  s.setZero();
+  s.topLeftCorner(nv, nv) = c.mass * vehicle_.mass() + c.damping * vehicle_.damping() +
+                            c.stiffness * vehicle_.stiffness();
+  SmallVector rhs(n_small);
+  rhs.head(nv) = b.tail(nv);
+
+  const auto b_b = b.head(n_bridge_);
+  if (n_on == 0 && b_b.isZero(0.0)) {
+    // Nothing acts on a bridge at rest: only the vehicle moves.
+    ++n_vehicle_only_solves_;
+    x.head(n_bridge_).setZero();
+    x.tail(nv) = Eigen::PartialPivLU<SmallMatrix>(s).solve(rhs);
+    return;
+  }
+
+  bridge_op_.factorize(c);
+  rhs_columns_.col(0) = b_b;
+  for (int j = 0; j < n_on; ++j) {
+    rhs_columns_.col(1 + j).setZero();
+    wheel_locations_[wheels_on_[j]].scatter(1.0, rhs_columns_.col(1 + j));
+  }
+  bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1 + n_on);
+  const auto x0 = solution_columns_.col(0);
+
+  // g_iᵀ z for wheel i (N_i and N_i' share the wheel's four DOFs).
+  const auto g_dot = [&](int i, const auto& z, double kappa) {
+    const BeamLocation& loc = wheel_locations_[i];
+    return kappa * loc.interpolate(z) +
+           c.stiffness * vehicle_.axle(i).tyre_damping * motion_.speed * loc.interpolate_slope(z);
+  };
+  for (int j = 0; j < n_on; ++j) {
+    const int i = wheels_on_[j];
+    const Axle& axle = vehicle_.axle(i);
+    const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
+    const Index u = vehicle_.axle_dof(i);
+    s(u, u) -= kappa;
+    s(u, nv + j) = -1.0;
+    s(nv + j, u) = kappa;
+    for (int k = 0; k < n_on; ++k) s(nv + j, nv + k) = g_dot(i, solution_columns_.col(1 + k), kappa);
+    s(nv + j, nv + j) += 1.0;
+    rhs[nv + j] = g_dot(i, x0, kappa);
+  }
+  const SmallVector z = Eigen::PartialPivLU<SmallMatrix>(s).solve(rhs);
+  auto x_b = x.head(n_bridge_);
+  x_b = x0;
+  for (int j = 0; j < n_on; ++j) x_b -= z[nv + j] * solution_columns_.col(1 + j);
+  x.tail(nv) = z.head(nv);
+}
+
+std::vector<std::string> VehicleBridgeSystem::output_columns() const {
+  std::vector<std::string> c{"t", "x_front", "bridge_mid_disp", "bridge_mid_acc", "body_disp", "body_acc"};
+  if (vehicle_.has_pitch()) c.push_back("body_pitch_acc");
+  const int n = vehicle_.n_axles();
+  for (int i = 1; i <= n; ++i) {
+    c.push_back("axle" + std::to_string(i) + "_disp");
+    c.push_back("axle" + std::to_string(i) + "_acc");
+  }
+  for (int i = 1; i <= n; ++i) c.push_back("contact" + std::to_string(i) + "_force");
+  for (int i = 1; i <= n; ++i) c.push_back("road" + std::to_string(i));
+  return c;
+}
+
+void VehicleBridgeSystem::output_row(const State& s, double* row) const {
+  int k = 0;
+  row[k++] = s.t;
+  row[k++] = motion_.start + motion_.speed * s.t;
+  row[k++] = midspan_.interpolate(s.u);
+  row[k++] = midspan_.interpolate(s.a);
+  row[k++] = s.u[n_bridge_];
+  row[k++] = s.a[n_bridge_];
+  if (vehicle_.has_pitch()) row[k++] = s.a[n_bridge_ + 1];
+  const int n = vehicle_.n_axles();
+  for (int i = 0; i < n; ++i) {
+    row[k++] = s.u[n_bridge_ + vehicle_.axle_dof(i)];
+    row[k++] = s.a[n_bridge_ + vehicle_.axle_dof(i)];
+  }
+  for (int i = 0; i < n; ++i) row[k++] = contact_force(i, s.t, s.u, s.v);
+  for (int i = 0; i < n; ++i) row[k++] = road_.elevation(axle_position(i, s.t));
+}
+
+double VehicleBridgeSystem::exit_time() const {
+  return (bridge_.beam().length() + vehicle_.length() - motion_.start) / motion_.speed;
+}
+
+double VehicleBridgeSystem::highest_circular_frequency() const {
+  return vbi::highest_circular_frequency(bridge_.stiffness(), bridge_.mass());
+}
+
+}  // namespace vbi

@@ -1,0 +1,35 @@
+#include "vbi/io/run_manifest.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "vbi/core/version.hpp"
+
+namespace vbi {
+
+std::string run_manifest_json(const Config& config, const Bridge& bridge, const CrossingResult& result,
+                              double wall_time_s) {
+  nlohmann::ordered_json j;
+  j["program"] = "vbi";
+  j["version"] = version_string;
+  nlohmann::ordered_json keys;
+  for (const auto& [key, value] : config.resolved()) keys[key] = value;
+  j["config"] = keys;
+  std::vector<double> f;
+  for (double w : bridge.circular_frequencies()) f.push_back(w / (2 * M_PI));
+  j["bridge"] = {{"n_dofs", bridge.n_dofs()},
+                 {"frequencies_hz", f},
+                 {"rayleigh_alpha_per_s", bridge.rayleigh().alpha},
+                 {"rayleigh_beta_s", bridge.rayleigh().beta}};
+  if (!result.static_axle_loads.empty()) j["static_axle_loads_n"] = result.static_axle_loads;
+  j["n_steps"] = result.n_steps;
+  j["end_time_s"] = result.end_time;
+  j["n_bridge_factorizations"] = result.n_factorizations;
+  j["n_vehicle_only_solves"] = result.n_vehicle_only_solves;
+  nlohmann::ordered_json stats = nlohmann::ordered_json::object();
+  for (const auto& s : result.integrator_statistics) stats[s.name] = s.value;
+  j["integrator_statistics"] = stats;
+  j["wall_time_s"] = wall_time_s;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace vbi
