@@ -289,6 +289,7 @@ class FrybaMovingForce {
 
   /// w, w_t, w_tt at x [m], t [s], DOWNWARD positive (Frýba's convention), summed over n_modes.
   /// The acceleration converges slowly with n_modes under a point force (PHYSICS.md §3.1 caveat).
+  /// At t = T the force is taken as still acting (left limit of the acceleration).
   BeamPointResponse response_down(double x, double t) const {
     BeamPointResponse r;
     for (int j = 1; j <= n_modes_; ++j) {

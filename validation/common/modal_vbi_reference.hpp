@@ -68,7 +68,7 @@ struct Axle {
 struct RigidBodyVehicle {
   double body_mass = 0.0;      ///< m_s [kg]
   double pitch_inertia = 0.0;  ///< I_s [kg m²] about the CoG; used only if has_pitch
-  bool has_pitch = false;      ///< pitch DOF θ (nose up +); needs ≥ 2 axles at distinct offsets
+  bool has_pitch = false;      ///< pitch DOF θ (nose up +), needs ≥ 2 axles; else bounce only
   std::vector<Axle> axles;     ///< any order; the front axle is the one with the largest offset
 };
 
@@ -512,7 +512,8 @@ inline int modal_vbi_jacobian(sunrealtype t, N_Vector, N_Vector, SUNMatrix J, vo
 /// Closed-form vehicle response of Yang, Lin & Yau (2004, JSV 272:471–493), PHYSICS.md §3.3: a
 /// light undamped sprung mass m_v [kg] on k_v [N/m] crossing the first mode of an undamped simply
 /// supported beam excited by the moving gravity force m_v g only, from rest at x = 0, t = 0, for
-/// 0 ≤ t ≤ L/v. UPWARD positive. Exact in the limit m_v/(μL) → 0 (vehicle inertia not fed back).
+/// 0 ≤ t ≤ L/v. UPWARD positive. Exact when the vehicle inertia force on the beam is negligible
+/// (limit m_v → 0 at fixed ω_v; for the coupled solution the error is ~ max|y''|/g).
 struct YangLinYauResponse {
   double contact_displacement = 0.0;  ///< u_c(t), first-mode beam deflection under the mass [m]
   double vehicle_displacement = 0.0;  ///< y(t) [m]
