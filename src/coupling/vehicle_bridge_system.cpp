@@ -149,6 +149,44 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
   x.tail(nv) = z.head(nv);
 }
 
+SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoefficients& c,
+                                                           double t) const {
+  const Index nv = vehicle_.n_dofs();
+  std::vector<Eigen::Triplet<double>> triplets;
+  const SparseMatrix bridge_part = c.mass * bridge_.mass() + c.damping * bridge_.damping() +
+                                   c.stiffness * bridge_.stiffness();
+  for (int j = 0; j < bridge_part.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(bridge_part, j); it; ++it)
+      triplets.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
+  const Matrix vehicle_part = c.mass * vehicle_.mass() + c.damping * vehicle_.damping() +
+                              c.stiffness * vehicle_.stiffness();
+  for (Index r = 0; r < nv; ++r)
+    for (Index q = 0; q < nv; ++q)
+      if (vehicle_part(r, q) != 0.0)
+        triplets.emplace_back(static_cast<int>(n_bridge_ + r), static_cast<int>(n_bridge_ + q), vehicle_part(r, q));
+  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+    const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
+    if (!loc.on_beam) continue;
+    const Axle& axle = vehicle_.axle(i);
+    const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
+    const double convective = c.stiffness * axle.tyre_damping * motion_.speed;
+    const int u = static_cast<int>(n_bridge_ + vehicle_.axle_dof(i));
+    for (int a = 0; a < 4; ++a) {
+      if (loc.dofs[a] < 0) continue;
+      const double g_a = kappa * loc.shape[a] + convective * loc.shape_slope[a];
+      for (int b = 0; b < 4; ++b)  // N g^T on the bridge block
+        if (loc.dofs[b] >= 0)
+          triplets.emplace_back(loc.dofs[b], loc.dofs[a], loc.shape[b] * g_a);
+      triplets.emplace_back(loc.dofs[a], u, -kappa * loc.shape[a]);  // −κ N e^T
+      triplets.emplace_back(u, loc.dofs[a], -g_a);                    // −e g^T
+    }
+  }
+  SparseMatrix a(n_dofs(), n_dofs());
+  a.setFromTriplets(triplets.begin(), triplets.end());
+  a.makeCompressed();
+  return a;
+}
+
 std::vector<std::string> VehicleBridgeSystem::output_columns() const {
   std::vector<std::string> c{"t", "x_front", "bridge_mid_disp", "bridge_mid_acc", "body_disp", "body_acc"};
   if (vehicle_.has_pitch()) c.push_back("body_pitch_acc");

@@ -66,6 +66,11 @@ class VehicleBridgeSystem final : public CrossingSystem {
   double axle_position(int i, double t) const {
     return motion_.start + motion_.speed * t - vehicle_.distance_behind_front(i);
   }
+  /// The full coupled effective matrix (cm M + cc C(t) + ck K(t)) as one sparse matrix — what
+  /// the Schur-complement solve avoids forming. For cross-checks and the naive baseline of the
+  /// benchmarks only; allocates.
+  SparseMatrix assemble_effective_matrix(const EffectiveCoefficients& c, double t) const;
+
   /// Contact force P_i = W_i − F_i [N] (compression positive) for state (u, v) at t.
   double contact_force(int i, double t, ConstVectorRef u, ConstVectorRef v) const;
   const Bridge& bridge() const { return bridge_; }
@@ -94,7 +99,6 @@ class VehicleBridgeSystem final : public CrossingSystem {
   Matrix solution_columns_;
   std::vector<BeamLocation> wheel_locations_;
   std::vector<int> wheels_on_;  ///< indices of the axles on the bridge
-  Vector g_vectors_;            ///< not used for storage of g (sparse via locations)
   long n_vehicle_only_solves_ = 0;
 };
 

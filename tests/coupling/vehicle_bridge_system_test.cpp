@@ -1,0 +1,110 @@
+// The condensed (Schur-complement) solve and the matrix-free products of the coupled system
+// against the monolithic coupled matrix, factorised by Eigen's SparseLU (it is unsymmetric with
+// tyre damping); factorisations and allocations in the time loop.
+#include "vbi/coupling/vehicle_bridge_system.hpp"
+
+#include <Eigen/SparseLU>
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "vbi/core/error.hpp"
+#include "vbi/time/newmark.hpp"
+#include "vbi/time/time_loop.hpp"
+#include "vbi/time/wilson_theta.hpp"
+
+using namespace vbi;
+
+namespace {
+
+VehicleSpec three_axle_truck(double tyre_damping) {
+  VehicleSpec spec;
+  spec.body_mass = 20000;
+  spec.body_pitch_inertia = 120000;
+  spec.axles = {{3.0, 700, 4e5, 1e4, 1.75e6, tyre_damping},
+                {-1.0, 1100, 1e6, 2e4, 3.5e6, tyre_damping},
+                {-2.3, 1100, 1e6, 2e4, 3.5e6, tyre_damping}};
+  return spec;
+}
+
+}  // namespace
+
+TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled matrix", "[coupling]") {
+  const Bridge bridge(BeamSpec{}, RayleighSpec{});
+  const SmoothRoad road;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (const double ct : {0.0, 5e3}) {
+    const Vehicle vehicle(three_axle_truck(ct));
+    VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -6.0});
+    const Index n = system.n_dofs();
+    // Positions: all off, partly on, all on, partly off the bridge; arbitrary coefficients.
+    for (const double t : {0.0, 0.35, 0.5, 0.8, 1.05}) {
+      for (const EffectiveCoefficients c : {EffectiveCoefficients{1.0, 0.0005, 1.6e-7},
+                                            EffectiveCoefficients{1.0, 0.0, 0.0},
+                                            EffectiveCoefficients{4e6, 2e3, 1.0}}) {
+        Vector b(n);
+        for (Index i = 0; i < n; ++i) b[i] = uniform(rng);
+        Vector x(n);
+        system.solve(c, t, b, x);
+        const SparseMatrix a = system.assemble_effective_matrix(c, t);
+        Eigen::SparseLU<SparseMatrix> lu(a);
+        REQUIRE(lu.info() == Eigen::Success);
+        const Vector x_lu = lu.solve(b);
+        INFO("t " << t << " c_t " << ct << " cm " << c.mass);
+        CHECK((x - x_lu).norm() <= 1e-10 * x_lu.norm());
+        // apply() is the same matrix.
+        Vector y(n);
+        system.apply(c, t, x, y);
+        CHECK((y - a * x).norm() <= 1e-10 * (a * x).norm());
+      }
+    }
+  }
+}
+
+TEST_CASE("residual is f - (M a + C v + K u) of the assembled matrices", "[coupling]") {
+  const Bridge bridge(BeamSpec{}, RayleighSpec{});
+  const SmoothRoad road;
+  const Vehicle vehicle(three_axle_truck(3e3));
+  VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -6.0});
+  const Index n = system.n_dofs();
+  const double t = 0.6;
+  const Vector zero = Vector::Zero(n);
+  Vector f(n), r(n);
+  system.residual(t, zero, zero, zero, f);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uniform(-1e-3, 1e-3);
+  Vector u(n), v(n), a(n);
+  for (Index i = 0; i < n; ++i) u[i] = uniform(rng), v[i] = uniform(rng), a[i] = uniform(rng);
+  system.residual(t, u, v, a, r);
+  const SparseMatrix m = system.assemble_effective_matrix({1, 0, 0}, t);
+  const SparseMatrix c = system.assemble_effective_matrix({0, 1, 0}, t);
+  const SparseMatrix k = system.assemble_effective_matrix({0, 0, 1}, t);
+  const Vector expected = f - (m * a + c * v + k * u);
+  CHECK((r - expected).norm() <= 1e-10 * expected.norm());
+}
+
+TEST_CASE("vehicle: static loads, frequencies, bad input", "[vehicle]") {
+  VehicleSpec half;
+  half.axles = {{2.75, 700, 4e5, 1e4, 1.75e6, 0}, {-2.75, 700, 4e5, 1e4, 1.75e6, 0}};
+  const Vehicle v(half);
+  CHECK(v.static_axle_loads()[0] == Approx(86328.0).epsilon(1e-12));  // (16200/2 + 700) 9.81
+  const auto f = v.rigid_ground_frequencies_hz();  // PHYSICS.md §1.2, T2
+  CHECK(f[0] == Approx(1.0075).epsilon(1e-4));
+  CHECK(f[1] == Approx(1.1558).epsilon(1e-4));
+  CHECK(f[2] == Approx(8.8338).epsilon(1e-4));
+  CHECK(f[3] == Approx(8.8381).epsilon(1e-4));
+  // A three-axle truck: the static loads balance the weight.
+  const Vehicle truck(three_axle_truck(0));
+  double total = 0;
+  for (double w : truck.static_axle_loads()) total += w;
+  CHECK(total == Approx((20000 + 700 + 1100 + 1100) * 9.81).epsilon(1e-12));
+  VehicleSpec bad = half;
+  bad.axles[1].unsprung_mass = -1;
+  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.axle_mass"));
+  bad = half;
+  bad.axles[1].offset = 3.0;
+  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.axle_offsets"));
+  bad = half;
+  bad.body_mass = 0;
+  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.body_mass"));
+}

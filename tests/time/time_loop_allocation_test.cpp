@@ -1,0 +1,80 @@
+// "The time loop allocates nothing" and "the bridge is factorised once per run", checked: global
+// operator new is counted while an integrator steps a coupled half-car / bridge system.
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <new>
+
+#include "vbi/coupling/moving_force_system.hpp"
+#include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/time/ida.hpp"
+#include "vbi/time/newmark.hpp"
+#include "vbi/time/wilson_theta.hpp"
+
+namespace {
+std::atomic<long> allocations{0};
+}
+
+// Replacing the global allocation functions counts every operator new in this test binary.
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace vbi;
+
+namespace {
+
+/// Steps `n` times after `warm_up` steps and returns the operator-new calls made while stepping.
+long allocations_while_stepping(SecondOrderSystem& system, Integrator& integrator, int warm_up, int n,
+                                double dt) {
+  State s;
+  s.u = Vector::Zero(system.n_dofs());
+  s.v = Vector::Zero(system.n_dofs());
+  integrator.initialize(system, s);
+  for (int i = 0; i < warm_up; ++i) integrator.step(system, dt, s);
+  const long before = allocations.load();
+  for (int i = 0; i < n; ++i) integrator.step(system, dt, s);
+  return allocations.load() - before;
+}
+
+VehicleSpec half_car() {
+  VehicleSpec spec;
+  spec.axles = {{2.75, 700, 4e5, 1e4, 1.75e6, 2e3}, {-2.75, 700, 4e5, 1e4, 1.75e6, 2e3}};
+  return spec;
+}
+
+}  // namespace
+
+TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[time]") {
+  const Bridge bridge(BeamSpec{}, RayleighSpec{});
+  const Vehicle vehicle(half_car());
+  const SmoothRoad road;
+  SECTION("Wilson-theta, half car, across the bridge") {
+    VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -2.0});
+    WilsonTheta wilson;
+    // Warm-up covers the first entry of each axle (a new number of right-hand sides).
+    CHECK(allocations_while_stepping(system, wilson, 450, 500, 1e-3) == 0);
+    CHECK(system.n_factorizations() == 1);
+  }
+  SECTION("Newmark, half car") {
+    VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -2.0});
+    Newmark newmark;
+    CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
+    CHECK(system.n_factorizations() == 1);
+  }
+  SECTION("IDA, moving force: no allocation by vbi's callbacks; refactorised only when cj changes") {
+    MovingForceSystem system(bridge, MovingForce{1e5, 20.0, 0.0});
+    Ida ida;
+    // SUNDIALS allocates with malloc (not counted); vbi's residual and linear solve must not.
+    CHECK(allocations_while_stepping(system, ida, 50, 200, 1e-3) == 0);
+    long cj_changes = 0;
+    for (const auto& s : ida.statistics())
+      if (s.name == "ida_cj_changes") cj_changes = s.value;
+    CHECK(system.n_factorizations() <= cj_changes);
+    CHECK(system.n_factorizations() >= 1);
+  }
+}
