@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <sys/wait.h>
 
@@ -62,4 +63,76 @@ TEST_CASE("vbi: bad input is one clear line and a non-zero exit", "[app]") {
     CHECK_THAT(r.out, Catch::Contains(c[1]));
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
   }
+}
+
+namespace {
+std::string read_file(const std::string& path) {
+  FILE* f = fopen(path.c_str(), "r");
+  if (!f) return "";
+  std::string s;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, f)) > 0) s.append(buffer, n);
+  fclose(f);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("vbi run writes history.csv and run.json", "[app]") {
+  const std::string out = "cli_test_run_out";
+  std::system(("rm -rf " + out).c_str());
+  const Result r = run_vbi("run --vehicle.model moving_force --solver.integrator ida --out " + out);
+  REQUIRE(r.status == 0);
+  const std::string history = read_file(out + "/history.csv");
+  CHECK_THAT(history, Catch::StartsWith("t,x_front,bridge_mid_disp,bridge_mid_acc\n0,0,0,0\n0.001,0.02,"));
+  CHECK(std::count(history.begin(), history.end(), '\n') == 752);  // header + t = 0 .. 0.75 s
+  const std::string manifest = read_file(out + "/run.json");
+  CHECK_THAT(manifest, Catch::Contains("\"ida_steps\"") && Catch::Contains("\"rayleigh_alpha_per_s\"") &&
+                           Catch::Contains("\"vehicle.model\": \"moving_force\"") &&
+                           Catch::Contains("\"wall_time_s\""));
+  // Default: the seed study's half car, every column of INTERFACE.md.
+  const Result half = run_vbi("run --out " + out);
+  REQUIRE(half.status == 0);
+  CHECK_THAT(read_file(out + "/history.csv"),
+             Catch::StartsWith("t,x_front,bridge_mid_disp,bridge_mid_acc,body_disp,body_acc,body_pitch_acc,"
+                               "axle1_disp,axle1_acc,axle2_disp,axle2_acc,contact1_force,contact2_force,road1,road2\n"));
+  std::system(("rm -rf " + out).c_str());
+}
+
+TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no output is written", "[app]") {
+  const std::string out = "cli_test_bad_out";
+  std::system(("rm -rf " + out).c_str());
+  const char* cases[][2] = {
+      {"--solver.dt 0", "solver.dt"},
+      {"--solver.dt -0.001", "solver.dt"},
+      {"--solver.theta 1.2", "solver.theta"},
+      {"--solver.integrator newmark --solver.newmark_gamma 0.3", "solver.newmark_gamma"},
+      {"--solver.integrator newmark --solver.newmark_beta -1", "solver.newmark_beta"},
+      {"--solver.integrator newmark --solver.newmark_beta 0.1666666667 --solver.dt 0.01", "solver.dt"},
+      {"--solver.integrator ida --solver.rtol 0", "solver.rtol"},
+      {"--solver.integrator euler", "solver.integrator"},
+      {"--solver.end soon", "solver.end"},
+      {"--vehicle.model bicycle", "vehicle.model"},
+      {"--vehicle.axle_mass 700,700,700", "vehicle.axle_mass"},
+      {"--vehicle.body_mass -5", "vehicle.body_mass"},
+      {"--vehicle.tyre_stiffness 0", "vehicle.tyre_stiffness"},
+      {"--vehicle.axle_spacing 0", "vehicle.axle_spacing"},
+      {"--vehicle.axle_offsets 2,3", "vehicle.axle_offsets"},
+      {"--vehicle.start 5", "vehicle.start"},
+      {"--vehicle.speed 0", "vehicle.speed"},
+      {"--road.profile bumpy", "road.profile"},
+  };
+  for (const auto& c : cases) {
+    INFO(c[0]);
+    const Result r = run_vbi(std::string("run ") + c[0] + " --out " + out);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.out, Catch::Contains(c[1]));
+    CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+    CHECK(read_file(out + "/history.csv").empty());
+  }
+  // Linear acceleration is allowed within its limit: sqrt(12)/omega_max = 4.79e-5 s here (the
+  // highest FE mode of 0.75 m elements is at 11.5 kHz).
+  CHECK(run_vbi("run --vehicle.model moving_force --solver.integrator newmark --solver.newmark_beta 0.1666666667 "
+                "--solver.dt 4e-5 --out " + out).status == 0);
+  std::system(("rm -rf " + out).c_str());
 }
