@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "vbi/analysis/crossing.hpp"
+#include "vbi/analysis/signals.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/history_table.hpp"
 #include "vbi/io/run_manifest.hpp"
@@ -24,12 +25,29 @@ int run_crossing_command(const CommandLine& cl) {
   const CrossingResult result = simulate_crossing(bridge, scenario, *road);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  // Spectra of the requested signals, computed before anything is written (a bad signal name
+  // must not leave a history.csv behind).
+  const std::vector<std::string> psd_signals = config.text_list("output.psd");
+  const PsdSettings psd = read_psd_settings(config);
+  HistoryTable psd_csv({}, 0);
+  BandPowerReport report;
+  if (!psd_signals.empty()) {
+    const CrossingGeometry geometry = crossing_geometry(scenario);
+    psd_csv = psd_table(result.history, geometry, psd_signals, scenario.solver.dt, psd);
+    const double f1 = bridge.fundamental_frequency_hz();
+    report.f_low_hz = f1 - psd.band_half_width_hz;
+    report.f_high_hz = f1 + psd.band_half_width_hz;
+    const std::vector<double> p = band_powers(result.history, geometry, psd_signals, scenario.solver.dt, psd, f1);
+    for (std::size_t i = 0; i < p.size(); ++i) report.values.emplace_back(psd_signals[i], p[i]);
+  }
+
   std::error_code ec;
   std::filesystem::create_directories(cl.out_dir, ec);
   if (ec) throw InputError("--out", cl.out_dir, "cannot create the output folder: " + ec.message());
   const std::filesystem::path out(cl.out_dir);
   write_csv(result.history, (out / "history.csv").string());
-  write_file_atomically((out / "run.json").string(), run_manifest_json(config, bridge, result, wall));
+  if (!psd_signals.empty()) write_csv(psd_csv, (out / "psd.csv").string());
+  write_file_atomically((out / "run.json").string(), run_manifest_json(config, bridge, result, wall, report));
   std::cerr << "vbi run: " << result.n_steps << " steps to t = " << result.end_time << " s in "
             << wall * 1e3 << " ms; wrote " << (out / "history.csv").string() << ", run.json\n";
   return 0;

@@ -60,6 +60,12 @@ const std::vector<ConfigKey>& config_keys() {
       {"solver.atol", "1e-12", "", "IDA absolute tolerance [m, m/s]"},
       {"solver.max_order", "5", "", "IDA maximum BDF order (1..5)"},
       {"solver.end", "exit", "[s]", "exit = when the rear axle leaves the bridge, or an end time"},
+      // outputs and spectra
+      {"output.psd", "", "", "signals whose PSD vbi run writes to psd.csv: history columns (e.g. axle1_acc, bridge_mid_acc) or axle_difference"},
+      {"psd.window", "hann", "", "hann or rectangular"},
+      {"psd.n_fft", "4096", "", "zero-padded DFT length (a common frequency grid for every signal)"},
+      {"psd.max_frequency", "60", "[Hz]", "psd.csv rows up to this frequency"},
+      {"psd.band_half_width", "1", "[Hz]", "band power = PSD integrated over f1 +- this"},
   };
   return keys;
 }

@@ -7,7 +7,7 @@
 namespace vbi {
 
 std::string run_manifest_json(const Config& config, const Bridge& bridge, const CrossingResult& result,
-                              double wall_time_s) {
+                              double wall_time_s, const BandPowerReport& band_powers) {
   nlohmann::ordered_json j;
   j["program"] = "vbi";
   j["version"] = version_string;
@@ -28,6 +28,13 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge, const 
   nlohmann::ordered_json stats = nlohmann::ordered_json::object();
   for (const auto& s : result.integrator_statistics) stats[s.name] = s.value;
   j["integrator_statistics"] = stats;
+  if (!band_powers.values.empty()) {
+    nlohmann::ordered_json bp;
+    bp["f_low_hz"] = band_powers.f_low_hz;
+    bp["f_high_hz"] = band_powers.f_high_hz;
+    for (const auto& [name, value] : band_powers.values) bp[name] = value;
+    j["psd_band_power"] = bp;
+  }
   j["wall_time_s"] = wall_time_s;
   return j.dump(2) + "\n";
 }

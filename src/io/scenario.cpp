@@ -176,6 +176,26 @@ RoadSpec read_road_spec(const Config& config) {
   return spec;
 }
 
+PsdSettings read_psd_settings(const Config& config) {
+  PsdSettings p;
+  const std::string window = config.text("psd.window");
+  if (window == "hann")
+    p.window = Window::hann;
+  else if (window == "rectangular")
+    p.window = Window::rectangular;
+  else
+    throw InputError("psd.window", window, "must be hann or rectangular");
+  const long n_fft = config.integer("psd.n_fft");
+  if (n_fft < 2) throw InputError("psd.n_fft", config.text("psd.n_fft"), "must be an integer >= 2");
+  p.n_fft = static_cast<std::size_t>(n_fft);
+  p.max_frequency_hz = config.number("psd.max_frequency");
+  if (!(p.max_frequency_hz > 0)) throw InputError("psd.max_frequency", config.text("psd.max_frequency"), "must be > 0 [Hz]");
+  p.band_half_width_hz = config.number("psd.band_half_width");
+  if (!(p.band_half_width_hz > 0))
+    throw InputError("psd.band_half_width", config.text("psd.band_half_width"), "must be > 0 [Hz]");
+  return p;
+}
+
 Scenario read_scenario(const Config& config) {
   Scenario s;
   s.beam = read_beam_spec(config);

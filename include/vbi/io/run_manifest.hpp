@@ -10,7 +10,13 @@
 
 namespace vbi {
 
+/// Band powers (`output.psd` signals): name -> ∫ PSD over [f1 − hw, f1 + hw] [unit²].
+struct BandPowerReport {
+  double f_low_hz = 0.0, f_high_hz = 0.0;
+  std::vector<std::pair<std::string, double>> values;
+};
+
 std::string run_manifest_json(const Config& config, const Bridge& bridge, const CrossingResult& result,
-                              double wall_time_s);
+                              double wall_time_s, const BandPowerReport& band_powers = {});
 
 }  // namespace vbi

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "vbi/analysis/scenario.hpp"
+#include "vbi/analysis/signals.hpp"
 #include "vbi/coupling/moving_force_system.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/io/config.hpp"
@@ -28,6 +29,7 @@ VehicleSpec read_vehicle_spec(const Config& config);
 MovingForce read_moving_force(const Config& config);  ///< moving_force model
 VehicleMotion read_vehicle_motion(const Config& config);
 RoadSpec read_road_spec(const Config& config);          ///< `road.*`
+PsdSettings read_psd_settings(const Config& config);    ///< `psd.*`
 /// Everything: the typed, validated scenario of one crossing.
 Scenario read_scenario(const Config& config);
 
