@@ -13,6 +13,7 @@ namespace vbi::app {
 int run_command(const CommandLine& cl) {
   if (cl.command == "modes") return modes_command(cl);
   if (cl.command == "run") return run_crossing_command(cl);
+  if (cl.command == "ensemble") return ensemble_command(cl);
   throw InputError("command", cl.command, "must be one of run, ensemble, modes");
 }
 

@@ -9,5 +9,6 @@ namespace vbi::app {
 int run_command(const CommandLine& cl);  ///< dispatch on cl.command
 int modes_command(const CommandLine& cl);
 int run_crossing_command(const CommandLine& cl);  ///< vbi run
+int ensemble_command(const CommandLine& cl);      ///< vbi ensemble
 
 }  // namespace vbi::app

@@ -66,6 +66,17 @@ const std::vector<ConfigKey>& config_keys() {
       {"psd.n_fft", "4096", "", "zero-padded DFT length (a common frequency grid for every signal)"},
       {"psd.max_frequency", "60", "[Hz]", "psd.csv rows up to this frequency"},
       {"psd.band_half_width", "1", "[Hz]", "band power = PSD integrated over f1 +- this"},
+      // ensemble
+      {"ensemble.damping_ratios", "0,0.01,0.02,0.03,0.04,0.05", "", "bridge damping levels, ascending; the first is the reference"},
+      {"ensemble.profiles", "20", "", "road realisations per damping level (seeds road.seed + i)"},
+      {"ensemble.speeds", "", "[m/s]", "nominal speeds (default: vehicle.speed)"},
+      {"ensemble.vehicles", "", "", "vehicle models, e.g. quarter_car,half_car (default: vehicle.model)"},
+      {"ensemble.road_classes", "", "", "ISO 8608 classes, e.g. A,B (default: road.class; road.profile = iso8608)"},
+      {"ensemble.signals", "", "", "signals analysed (default: axle1_acc, and axle_difference for vehicles with two or more axles)"},
+      {"ensemble.noise", "0", "[signal unit]", "RMS of white sensor noise added to each measured signal (m/s^2 for accelerations)"},
+      {"ensemble.speed_scatter", "0", "[m/s]", "RMS scatter of the speed about its nominal value, drawn per sample"},
+      {"ensemble.seed", "1", "", "base seed of the noise and speed draws (per sample from (seed, index))"},
+      {"ensemble.keep_histories", "false", "", "true: also write histories/sample_<index>.csv"},
   };
   return keys;
 }
