@@ -1,10 +1,45 @@
 #include "vbi/analysis/crossing.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "vbi/core/error.hpp"
+#include "vbi/coupling/vehicle_on_road_system.hpp"
 #include "vbi/time/time_loop.hpp"
 
 namespace vbi {
 namespace {
+
+/// Records the rows of the approach, where only the vehicle is integrated: the vehicle state is
+/// embedded in a coupled state whose bridge part is zero (as it is, exactly).
+class ApproachRecorder final : public Observer {
+ public:
+  ApproachRecorder(const VehicleBridgeSystem& system, HistoryTable& table) : system_(system), table_(table) {
+    full_.u = Vector::Zero(system.n_dofs());
+    full_.v = Vector::Zero(system.n_dofs());
+    full_.a = Vector::Zero(system.n_dofs());
+  }
+  void observe(const State& vehicle_state) override {
+    embed(vehicle_state, full_);
+    system_.output_row(full_, table_.append_row());
+  }
+  void embed(const State& vehicle_state, State& full) const {
+    const Index nb = system_.n_bridge_dofs();
+    full.t = vehicle_state.t;
+    full.step = vehicle_state.step;
+    full.u.tail(vehicle_state.u.size()) = vehicle_state.u;
+    full.v.tail(vehicle_state.v.size()) = vehicle_state.v;
+    full.a.tail(vehicle_state.a.size()) = vehicle_state.a;
+    full.u.head(nb).setZero();
+    full.v.head(nb).setZero();
+    full.a.head(nb).setZero();
+  }
+
+ private:
+  const VehicleBridgeSystem& system_;
+  HistoryTable& table_;
+  State full_;
+};
 
 /// Records every output row into a preallocated table.
 class HistoryRecorder final : public Observer {
@@ -59,7 +94,33 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   State state;
   state.u = Vector::Zero(system->n_dofs());
   state.v = Vector::Zero(system->n_dofs());
-  integrate(*system, *integrator, state, s.solver.dt, n_steps, recorder);
+  state.a = Vector::Zero(system->n_dofs());
+
+  // The approach: while every axle is before the bridge at every time the integrator evaluates
+  // the system (t_n + θΔt for Wilson, t_{n+1} for Newmark), integrate the vehicle alone — the
+  // coupled system's bridge rows are identically zero then. IDA keeps the coupled system (its
+  // BDF history cannot be handed over without a restart).
+  long n_approach = 0;
+  auto* coupled = dynamic_cast<VehicleBridgeSystem*>(system.get());
+  if (coupled != nullptr && s.solver.integrator != "ida") {
+    const double lag = s.solver.integrator == "wilson" ? s.solver.theta : 1.0;
+    const double t_enter = -s.motion.start / s.motion.speed;  // front axle at x = 0
+    n_approach = std::clamp(static_cast<long>(std::floor(t_enter / s.solver.dt - lag)), 0L, n_steps);
+  }
+  if (n_approach > 0) {
+    VehicleOnRoadSystem approach(*vehicle, road, s.motion);
+    ApproachRecorder approach_recorder(*coupled, result.history);
+    State vehicle_state;
+    vehicle_state.u = Vector::Zero(approach.n_dofs());
+    vehicle_state.v = Vector::Zero(approach.n_dofs());
+    integrate(approach, *integrator, vehicle_state, s.solver.dt, n_approach, approach_recorder);
+    approach_recorder.embed(vehicle_state, state);
+    integrator->resume(*system, state);
+    integrate_steps(*system, *integrator, state, s.solver.dt, n_steps - n_approach, recorder);
+  } else {
+    integrate(*system, *integrator, state, s.solver.dt, n_steps, recorder);
+  }
+  result.n_approach_steps = n_approach;
 
   result.n_steps = n_steps;
   result.n_factorizations = system->n_factorizations();

@@ -25,6 +25,7 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge, const 
   j["end_time_s"] = result.end_time;
   j["n_bridge_factorizations"] = result.n_factorizations;
   j["n_vehicle_only_solves"] = result.n_vehicle_only_solves;
+  j["n_approach_steps"] = result.n_approach_steps;
   nlohmann::ordered_json stats = nlohmann::ordered_json::object();
   for (const auto& s : result.integrator_statistics) stats[s.name] = s.value;
   j["integrator_statistics"] = stats;

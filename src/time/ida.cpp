@@ -132,13 +132,18 @@ Ida::Ida(const IdaOptions& options) : impl_(std::make_unique<Impl>()) {
 Ida::~Ida() = default;
 
 void Ida::initialize(SecondOrderSystem& system, State& state) {
+  Vector work;
+  consistent_acceleration(system, state, work);
+  resume(system, state);
+}
+
+void Ida::resume(SecondOrderSystem& system, State& state) {
   Impl& m = *impl_;
   m.release();
   m.system = &system;
   m.n = system.n_dofs();
   m.rhs.setZero(m.n);
   m.work.setZero(m.n);
-  consistent_acceleration(system, state, m.work);
 
   if (SUNContext_Create(detail::sundials_no_comm, &m.context) != 0)
     throw NumericalError("IDA: SUNContext_Create failed");

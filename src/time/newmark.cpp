@@ -20,12 +20,17 @@ double Newmark::max_stable_step(double omega_max) const {
 }
 
 void Newmark::initialize(SecondOrderSystem& system, State& state) {
+  resume(system, state);
+  consistent_acceleration(system, state, rhs_);
+}
+
+void Newmark::resume(SecondOrderSystem& system, State& state) {
+  (void)state;  // a is taken as given
   const Index n = system.n_dofs();
   u_predicted_.setZero(n);
   v_predicted_.setZero(n);
   zero_.setZero(n);
   rhs_.setZero(n);
-  consistent_acceleration(system, state, rhs_);
 }
 
 void Newmark::step(SecondOrderSystem& system, double dt, State& state) {

@@ -1,5 +1,7 @@
 #include "vbi/time/time_loop.hpp"
 
+#include <cmath>
+
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -8,13 +10,19 @@ void integrate(SecondOrderSystem& system, Integrator& integrator, State& state, 
                long n_steps, Observer& observer) {
   integrator.initialize(system, state);
   observer.observe(state);
+  integrate_steps(system, integrator, state, dt, n_steps, observer);
+}
+
+void integrate_steps(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
+                     long n_steps, Observer& observer) {
   for (long i = 0; i < n_steps; ++i) {
     try {
       integrator.step(system, dt, state);
     } catch (const NumericalError& e) {
-      throw NumericalError(std::string(integrator.name()) + ": " + e.what(), i + 1, state.t + dt);
+      throw NumericalError(std::string(integrator.name()) + ": " + e.what(), state.step + 1, state.t + dt);
     }
-    if (!state.u.allFinite() || !state.v.allFinite() || !state.a.allFinite())
+    // One pass: a NaN or an infinity anywhere makes the sum non-finite.
+    if (!std::isfinite(state.u.sum() + state.v.sum() + state.a.sum()))
       throw NumericalError(integrator.name() + ": the state is no longer finite", state.step, state.t);
     observer.observe(state);
   }

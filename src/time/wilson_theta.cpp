@@ -16,13 +16,18 @@ WilsonTheta::WilsonTheta(double theta) : theta_(theta) {
 }
 
 void WilsonTheta::initialize(SecondOrderSystem& system, State& state) {
+  resume(system, state);
+  consistent_acceleration(system, state, rhs_);
+}
+
+void WilsonTheta::resume(SecondOrderSystem& system, State& state) {
+  (void)state;  // a is taken as given
   const Index n = system.n_dofs();
   u_predicted_.setZero(n);
   v_predicted_.setZero(n);
   zero_.setZero(n);
   rhs_.setZero(n);
   a_theta_.setZero(n);
-  consistent_acceleration(system, state, rhs_);
 }
 
 void WilsonTheta::step(SecondOrderSystem& system, double dt, State& state) {

@@ -16,7 +16,8 @@ struct CrossingResult {
   HistoryTable history{{}, 0};
   long n_steps = 0;
   long n_factorizations = 0;              ///< numeric factorisations of the bridge matrix
-  long n_vehicle_only_solves = 0;         ///< steps that skipped the bridge (approach)
+  long n_vehicle_only_solves = 0;         ///< coupled solves that skipped the bridge
+  long n_approach_steps = 0;              ///< steps integrating the vehicle alone (approach)
   std::vector<IntegratorStatistic> integrator_statistics;
   double end_time = 0.0;                  ///< [s]
   std::vector<double> static_axle_loads;  ///< [N]

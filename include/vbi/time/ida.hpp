@@ -32,6 +32,8 @@ class Ida final : public Integrator {
   Ida& operator=(const Ida&) = delete;
 
   void initialize(SecondOrderSystem& system, State& state) override;
+  /// Starts IDA afresh from (u, v, a) as given (IDA's BDF history cannot be handed over).
+  void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
   std::string name() const override { return "ida"; }
   /// IDA's counters: steps, residual evaluations, nonlinear iterations, error-test failures,

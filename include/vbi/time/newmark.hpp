@@ -23,6 +23,7 @@ class Newmark final : public Integrator {
   double max_stable_step(double omega_max) const;
 
   void initialize(SecondOrderSystem& system, State& state) override;
+  void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
   std::string name() const override { return "newmark"; }
   double beta() const { return beta_; }

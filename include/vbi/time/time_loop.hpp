@@ -19,4 +19,9 @@ class Observer {
 void integrate(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
                long n_steps, Observer& observer);
 
+/// The loop alone: `n_steps` steps of an integrator already initialised (or resumed) on `system`,
+/// observing after each.
+void integrate_steps(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
+                     long n_steps, Observer& observer);
+
 }  // namespace vbi

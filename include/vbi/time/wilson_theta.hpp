@@ -19,6 +19,7 @@ class WilsonTheta final : public Integrator {
   explicit WilsonTheta(double theta = default_theta);
 
   void initialize(SecondOrderSystem& system, State& state) override;
+  void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
   std::string name() const override { return "wilson"; }
   double theta() const { return theta_; }

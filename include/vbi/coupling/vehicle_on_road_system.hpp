@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// The vehicle alone on a rigid road: the coupled system's vehicle rows while no axle is on the
+/// bridge and the bridge is at rest (then the bridge rows are identically zero). Integrating it
+/// instead of the coupled system makes a long approach road cost a few vehicle DOFs per step.
+
+#include "vbi/coupling/vehicle_bridge_system.hpp"
+
+namespace vbi {
+
+class VehicleOnRoadSystem final : public SecondOrderSystem {
+ public:
+  VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfile& road, const VehicleMotion& motion);
+
+  Index n_dofs() const override { return vehicle_.n_dofs(); }
+  /// r = −M a − C_s v − K_s q − Σ e_i F_i,  F_i = k_t (y_ui − r_i) + c_t (ẏ_ui − v r'_i).
+  void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) override;
+  void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
+  /// Dense LU of cm M + cc C + ck K, kept between calls with the same coefficients.
+  void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
+
+ private:
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 24, 24>;
+  const Vehicle& vehicle_;
+  const RoadProfile& road_;
+  VehicleMotion motion_;
+  EffectiveCoefficients factorized_for_{-1, -1, -1};
+  Eigen::PartialPivLU<SmallMatrix> lu_;
+};
+
+}  // namespace vbi

@@ -1,0 +1,42 @@
+#include "vbi/coupling/vehicle_on_road_system.hpp"
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+
+VehicleOnRoadSystem::VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfile& road,
+                                         const VehicleMotion& motion)
+    : vehicle_(vehicle), road_(road), motion_(motion) {
+  if (vehicle_.n_dofs() > 24)
+    throw InputError("vehicle.axle_offsets", std::to_string(vehicle_.n_axles()) + " axles", "too many axles");
+}
+
+void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                                   VectorRef r) {
+  r.noalias() = -(vehicle_.mass() * a);
+  r.noalias() -= vehicle_.suspension_damping() * v;
+  r.noalias() -= vehicle_.suspension_stiffness() * u;
+  const double x_front = motion_.start + motion_.speed * t;
+  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+    const Axle& axle = vehicle_.axle(i);
+    const double x = x_front - vehicle_.distance_behind_front(i);
+    const Index dof = vehicle_.axle_dof(i);
+    const double r_rate = axle.tyre_damping != 0.0 ? motion_.speed * road_.slope(x) : 0.0;
+    r[dof] -= axle.tyre_stiffness * (u[dof] - road_.elevation(x)) + axle.tyre_damping * (v[dof] - r_rate);
+  }
+}
+
+void VehicleOnRoadSystem::apply(const EffectiveCoefficients& c, double, ConstVectorRef x, VectorRef y) {
+  y.noalias() = (c.mass * vehicle_.mass() + c.damping * vehicle_.damping() + c.stiffness * vehicle_.stiffness()) * x;
+}
+
+void VehicleOnRoadSystem::solve(const EffectiveCoefficients& c, double, ConstVectorRef b, VectorRef x) {
+  if (c != factorized_for_) {
+    lu_.compute(SmallMatrix(c.mass * vehicle_.mass() + c.damping * vehicle_.damping() +
+                            c.stiffness * vehicle_.stiffness()));
+    factorized_for_ = c;
+  }
+  x = lu_.solve(b);
+}
+
+}  // namespace vbi
