@@ -23,16 +23,13 @@ class ApproachRecorder final : public Observer {
     embed(vehicle_state, full_);
     system_.output_row(full_, table_.append_row());
   }
+  /// Copies the vehicle state into the tail of `full`, whose bridge part must be zero.
   void embed(const State& vehicle_state, State& full) const {
-    const Index nb = system_.n_bridge_dofs();
     full.t = vehicle_state.t;
     full.step = vehicle_state.step;
     full.u.tail(vehicle_state.u.size()) = vehicle_state.u;
     full.v.tail(vehicle_state.v.size()) = vehicle_state.v;
     full.a.tail(vehicle_state.a.size()) = vehicle_state.a;
-    full.u.head(nb).setZero();
-    full.v.head(nb).setZero();
-    full.a.head(nb).setZero();
   }
 
  private:

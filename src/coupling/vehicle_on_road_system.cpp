@@ -9,13 +9,19 @@ VehicleOnRoadSystem::VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfi
     : vehicle_(vehicle), road_(road), motion_(motion) {
   if (vehicle_.n_dofs() > 24)
     throw InputError("vehicle.axle_offsets", std::to_string(vehicle_.n_axles()) + " axles", "too many axles");
+  mass_ = vehicle_.mass();
+  damping_ = vehicle_.damping();
+  stiffness_ = vehicle_.stiffness();
+  suspension_damping_ = vehicle_.suspension_damping();
+  suspension_stiffness_ = vehicle_.suspension_stiffness();
 }
 
 void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                    VectorRef r) {
-  r.noalias() = -(vehicle_.mass() * a);
-  r.noalias() -= vehicle_.suspension_damping() * v;
-  r.noalias() -= vehicle_.suspension_stiffness() * u;
+  // lazyProduct: coefficient loops inlined for these few DOFs instead of a matrix-vector kernel call.
+  const SmallVector force =
+      mass_.lazyProduct(a) + suspension_damping_.lazyProduct(v) + suspension_stiffness_.lazyProduct(u);
+  r = -force;
   const double x_front = motion_.start + motion_.speed * t;
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const Axle& axle = vehicle_.axle(i);
@@ -27,16 +33,18 @@ void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
 }
 
 void VehicleOnRoadSystem::apply(const EffectiveCoefficients& c, double, ConstVectorRef x, VectorRef y) {
-  y.noalias() = (c.mass * vehicle_.mass() + c.damping * vehicle_.damping() + c.stiffness * vehicle_.stiffness()) * x;
+  const SmallMatrix effective = c.mass * mass_ + c.damping * damping_ + c.stiffness * stiffness_;
+  y = effective.lazyProduct(x);
 }
 
 void VehicleOnRoadSystem::solve(const EffectiveCoefficients& c, double, ConstVectorRef b, VectorRef x) {
   if (c != factorized_for_) {
-    lu_.compute(SmallMatrix(c.mass * vehicle_.mass() + c.damping * vehicle_.damping() +
-                            c.stiffness * vehicle_.stiffness()));
+    const SmallMatrix effective = c.mass * mass_ + c.damping * damping_ + c.stiffness * stiffness_;
+    inverse_ = effective.partialPivLu().inverse();
     factorized_for_ = c;
   }
-  x = lu_.solve(b);
+  const SmallVector solution = inverse_.lazyProduct(b);
+  x = solution;
 }
 
 }  // namespace vbi

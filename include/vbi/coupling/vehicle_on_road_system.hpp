@@ -20,12 +20,16 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
  private:
+  // Fixed-capacity types: the products of these few-DOF matrices are inlined loops, not BLAS-like
+  // kernel calls, which matters at ~10^4 steps per crossing.
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 24, 24>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 24, 1>;
   const Vehicle& vehicle_;
   const RoadProfile& road_;
   VehicleMotion motion_;
+  SmallMatrix mass_, damping_, stiffness_, suspension_damping_, suspension_stiffness_;
   EffectiveCoefficients factorized_for_{-1, -1, -1};
-  Eigen::PartialPivLU<SmallMatrix> lu_;
+  SmallMatrix inverse_;  ///< (cm M + cc C + ck K)⁻¹ for factorized_for_ (a few DOFs, well conditioned)
 };
 
 }  // namespace vbi
