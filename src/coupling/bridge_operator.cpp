@@ -13,11 +13,11 @@ Vector values_on(const SparseMatrix& pattern, const SparseMatrix& m) {
 
 }  // namespace
 
-BridgeOperator::BridgeOperator(const Bridge& bridge) {
-  pattern_ = bridge.mass() + bridge.damping() + bridge.stiffness();
+BridgeOperator::BridgeOperator(const Bridge& bridge)
+    : alpha_(bridge.rayleigh().alpha), beta_(bridge.rayleigh().beta) {
+  pattern_ = bridge.mass() + bridge.stiffness();
   pattern_.makeCompressed();
   mass_ = values_on(pattern_, bridge.mass());
-  damping_ = values_on(pattern_, bridge.damping());
   stiffness_ = values_on(pattern_, bridge.stiffness());
   factor_.analyze(pattern_);
 }
@@ -25,11 +25,11 @@ BridgeOperator::BridgeOperator(const Bridge& bridge) {
 void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, VectorRef y) const {
   const int* outer = pattern_.outerIndexPtr();
   const int* inner = pattern_.innerIndexPtr();
+  const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
   y.setZero();
   for (Index j = 0; j < n_dofs(); ++j) {
-    const double xj = x[j];
-    for (int k = outer[j]; k < outer[j + 1]; ++k)
-      y[inner[k]] += (c.mass * mass_[k] + c.damping * damping_[k] + c.stiffness * stiffness_[k]) * xj;
+    const double mx = cm * x[j], kx = ck * x[j];
+    for (int k = outer[j]; k < outer[j + 1]; ++k) y[inner[k]] += mass_[k] * mx + stiffness_[k] * kx;
   }
 }
 
@@ -38,16 +38,15 @@ void BridgeOperator::subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVe
   const int* outer = pattern_.outerIndexPtr();
   const int* inner = pattern_.innerIndexPtr();
   for (Index j = 0; j < n_dofs(); ++j) {
-    const double uj = u[j], vj = v[j], aj = a[j];
-    for (int k = outer[j]; k < outer[j + 1]; ++k)
-      r[inner[k]] -= mass_[k] * aj + damping_[k] * vj + stiffness_[k] * uj;
+    const double inertial = a[j] + alpha_ * v[j], elastic = u[j] + beta_ * v[j];
+    for (int k = outer[j]; k < outer[j + 1]; ++k) r[inner[k]] -= mass_[k] * inertial + stiffness_[k] * elastic;
   }
 }
 
 void BridgeOperator::factorize(const EffectiveCoefficients& c) {
   if (c == factorized_for_ && factor_.is_factorized()) return;
   Eigen::Map<Vector>(pattern_.valuePtr(), pattern_.nonZeros()) =
-      c.mass * mass_ + c.damping * damping_ + c.stiffness * stiffness_;
+      (c.mass + c.damping * alpha_) * mass_ + (c.stiffness + c.damping * beta_) * stiffness_;
   factorized_for_ = c;
   factor_.factorize(pattern_);
 }

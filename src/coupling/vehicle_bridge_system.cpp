@@ -22,11 +22,24 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
   if (vehicle_.n_dofs() + vehicle_.n_axles() > max_small)
     throw InputError("vehicle.axle_offsets", std::to_string(vehicle_.n_axles()) + " axles",
                      "at most " + std::to_string((max_small - 2) / 2) + " axles are supported");
+  vehicle_mass_ = vehicle_.mass();
+  vehicle_damping_ = vehicle_.damping();
+  vehicle_stiffness_ = vehicle_.stiffness();
+  suspension_damping_ = vehicle_.suspension_damping();
+  suspension_stiffness_ = vehicle_.suspension_stiffness();
   const int n_axles = vehicle_.n_axles();
   rhs_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
   solution_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
   wheel_locations_.resize(n_axles);
   wheels_on_.reserve(n_axles);
+}
+
+const VehicleBridgeSystem::SmallMatrix& VehicleBridgeSystem::vehicle_effective(const EffectiveCoefficients& c) {
+  if (c != vehicle_effective_for_) {
+    vehicle_effective_ = c.mass * vehicle_mass_ + c.damping * vehicle_damping_ + c.stiffness * vehicle_stiffness_;
+    vehicle_effective_for_ = c;
+  }
+  return vehicle_effective_;
 }
 
 double VehicleBridgeSystem::tyre_force(int i, double t, const BeamLocation& loc, ConstVectorRef u,
@@ -56,9 +69,10 @@ void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
   const bool bridge_at_rest = u.head(n_bridge_).isZero(0.0) && v.head(n_bridge_).isZero(0.0) &&
                               a.head(n_bridge_).isZero(0.0);
   if (!bridge_at_rest) bridge_op_.subtract_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
-  r_v.noalias() = -(vehicle_.mass() * a.tail(nv));
-  r_v.noalias() -= vehicle_.suspension_damping() * v.tail(nv);
-  r_v.noalias() -= vehicle_.suspension_stiffness() * u.tail(nv);
+  const SmallVector vehicle_force = vehicle_mass_.lazyProduct(a.tail(nv)) +
+                                   suspension_damping_.lazyProduct(v.tail(nv)) +
+                                   suspension_stiffness_.lazyProduct(u.tail(nv));
+  r_v = -vehicle_force;
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     const double f = tyre_force(i, t, loc, u, v);
@@ -73,8 +87,8 @@ void VehicleBridgeSystem::apply(const EffectiveCoefficients& c, double t, ConstV
   auto y_b = y.head(n_bridge_);
   auto y_v = y.tail(nv);
   bridge_op_.apply(c, x.head(n_bridge_), y_b);
-  y_v.noalias() = (c.mass * vehicle_.mass() + c.damping * vehicle_.damping() +
-                   c.stiffness * vehicle_.stiffness()) * x.tail(nv);
+  const SmallVector vehicle_part = vehicle_effective(c).lazyProduct(x.tail(nv));
+  y_v = vehicle_part;
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
@@ -101,8 +115,7 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
 
   SmallMatrix s(n_small, n_small);
   s.setZero();
-  s.topLeftCorner(nv, nv) = c.mass * vehicle_.mass() + c.damping * vehicle_.damping() +
-                            c.stiffness * vehicle_.stiffness();
+  s.topLeftCorner(nv, nv) = vehicle_effective(c);
   SmallVector rhs(n_small);
   rhs.head(nv) = b.tail(nv);
 

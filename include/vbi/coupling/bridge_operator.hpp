@@ -1,7 +1,10 @@
 #pragma once
 /// \file
-/// The constant bridge part of every coupled system: M, C, K on one shared sparsity pattern, the
-/// fused products (cm M + cc C + ck K) x, and the CHOLMOD factor of the effective matrix.
+/// The constant bridge part of every coupled system: M and K on one shared sparsity pattern with
+/// Rayleigh damping C = αM + βK, the fused products (cm M + cc C + ck K) x, and the CHOLMOD
+/// factor of the effective matrix. C is never stored: (cm M + cc C + ck K) = (cm + cc α) M +
+/// (ck + cc β) K, and M a + C v + K u = M (a + α v) + K (u + β v), so a step reads two value
+/// arrays, not three.
 ///
 /// The effective matrix is symmetric positive definite and constant for a fixed step, so it is
 /// factorised once per run (once per coefficient set: IDA changes cj now and then) — never in the
@@ -37,7 +40,8 @@ class BridgeOperator {
 
  private:
   SparseMatrix pattern_;  ///< the effective matrix; values rewritten by factorize()
-  Vector mass_, damping_, stiffness_;  ///< values on pattern_'s nonzeros
+  Vector mass_, stiffness_;  ///< values on pattern_'s nonzeros
+  double alpha_, beta_;      ///< Rayleigh coefficients [1/s], [s]
   CholmodFactor factor_;
   EffectiveCoefficients factorized_for_{-1.0, -1.0, -1.0};
 };

@@ -94,6 +94,13 @@ class VehicleBridgeSystem final : public CrossingSystem {
   BridgeOperator bridge_op_;
   BeamLocation midspan_;
 
+  // The vehicle's matrices in fixed-capacity storage (inlined small products), and A_v for the
+  // last coefficients.
+  SmallMatrix vehicle_mass_, vehicle_damping_, vehicle_stiffness_, suspension_damping_, suspension_stiffness_;
+  EffectiveCoefficients vehicle_effective_for_{-1, -1, -1};
+  SmallMatrix vehicle_effective_;
+  const SmallMatrix& vehicle_effective(const EffectiveCoefficients& c);
+
   // Solve workspace, sized once.
   Matrix rhs_columns_;     ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
   Matrix solution_columns_;
