@@ -136,3 +136,20 @@ TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no outpu
                 "--solver.dt 4e-5 --out " + out).status == 0);
   std::system(("rm -rf " + out).c_str());
 }
+
+TEST_CASE("vbi run: a road file that does not cover the vehicle's path is a clear error", "[app]") {
+  {
+    std::FILE* f = std::fopen("short_road.csv", "w");
+    std::fputs("x_m,elevation_m\n-3,0\n0,0.001\n25,0\n", f);
+    std::fclose(f);
+  }
+  // The half car's rear axle starts 5.5 m behind the front one, at x = -5.5 m: off this road.
+  const Result r = run_vbi("run --road.profile file --road.file short_road.csv --out cli_short_out");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.out, Catch::Contains("road.file"));
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+  CHECK(run_vbi("run --road.profile file --road.file short_road.csv --vehicle.model quarter_car --out cli_short_out")
+            .status == 0);
+  std::remove("short_road.csv");
+  std::system("rm -rf cli_short_out");
+}

@@ -133,3 +133,29 @@ TEST_CASE("ensemble: bad plans are one clear line naming the key or the folder",
     CHECK(count_lines(r.out) == 1);
   }
 }
+
+TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on; histories on request",
+          "[app][ensemble]") {
+  std::system("rm -rf ens_fail");
+  // A speed scatter of 3 m/s about 2 m/s draws a non-positive speed for some samples.
+  const Result r = run("ensemble --road.profile iso8608 --vehicle.start -5 --ensemble.damping_ratios 0,0.05"
+                       " --ensemble.profiles 6 --ensemble.speeds 2 --ensemble.speed_scatter 3"
+                       " --ensemble.keep_histories true --out ens_fail");
+  REQUIRE(r.status == 0);
+  const std::string samples = slurp("ens_fail/samples.csv");
+  CHECK_THAT(samples, Catch::Contains(",ok,") && Catch::Contains(",failed,") && Catch::Contains("speed <= 0"));
+  CHECK_THAT(slurp("ens_fail/summary.json"), Catch::Contains("\"n_samples_failed\""));
+  // The first sample that succeeded has its history kept.
+  std::istringstream lines(samples);
+  std::string line;
+  std::getline(lines, line);
+  std::string ok_index;
+  while (std::getline(lines, line))
+    if (line.find(",ok,") != std::string::npos) {
+      ok_index = line.substr(0, line.find(','));
+      break;
+    }
+  REQUIRE_FALSE(ok_index.empty());
+  CHECK_THAT(slurp("ens_fail/histories/sample_" + ok_index + ".csv"), Catch::StartsWith("t,x_front,"));
+  std::system("rm -rf ens_fail");
+}
