@@ -14,12 +14,14 @@ namespace {
 /// embedded in a coupled state whose bridge part is zero (as it is, exactly).
 class ApproachRecorder final : public Observer {
  public:
-  ApproachRecorder(const VehicleBridgeSystem& system, HistoryTable& table) : system_(system), table_(table) {
+  ApproachRecorder(const VehicleBridgeSystem& system, HistoryTable& table, double record_from)
+      : system_(system), table_(table), record_from_(record_from) {
     full_.u = Vector::Zero(system.n_dofs());
     full_.v = Vector::Zero(system.n_dofs());
     full_.a = Vector::Zero(system.n_dofs());
   }
   void observe(const State& vehicle_state) override {
+    if (vehicle_state.t < record_from_) return;
     embed(vehicle_state, full_);
     system_.output_row(full_, table_.append_row());
   }
@@ -35,18 +37,23 @@ class ApproachRecorder final : public Observer {
  private:
   const VehicleBridgeSystem& system_;
   HistoryTable& table_;
+  double record_from_;
   State full_;
 };
 
 /// Records every output row into a preallocated table.
 class HistoryRecorder final : public Observer {
  public:
-  HistoryRecorder(const CrossingSystem& system, HistoryTable& table) : system_(system), table_(table) {}
-  void observe(const State& state) override { system_.output_row(state, table_.append_row()); }
+  HistoryRecorder(const CrossingSystem& system, HistoryTable& table, double record_from)
+      : system_(system), table_(table), record_from_(record_from) {}
+  void observe(const State& state) override {
+    if (state.t >= record_from_) system_.output_row(state, table_.append_row());
+  }
 
  private:
   const CrossingSystem& system_;
   HistoryTable& table_;
+  double record_from_;
 };
 
 double vehicle_length(const Scenario& s) {
@@ -65,7 +72,8 @@ std::pair<double, double> wheel_path(const Scenario& s, double end_time) {
   return {s.motion.start - vehicle_length(s), s.motion.start + s.motion.speed * end_time};
 }
 
-CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const RoadProfile& road) {
+CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const RoadProfile& road,
+                                 double record_from) {
   validate(s.solver);
   CrossingResult result;
   std::unique_ptr<CrossingSystem> system;
@@ -87,7 +95,9 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
       make_integrator(s.solver, needs_omega_max ? system->highest_circular_frequency() : 0.0);
 
   result.history = HistoryTable(system->output_columns(), static_cast<std::size_t>(n_steps + 1));
-  HistoryRecorder recorder(*system, result.history);
+  // Rows from the first step at or after record_from (half a step of slack for round-off).
+  const double record_time = record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;
+  HistoryRecorder recorder(*system, result.history, record_time);
   State state;
   state.u = Vector::Zero(system->n_dofs());
   state.v = Vector::Zero(system->n_dofs());
@@ -106,7 +116,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   }
   if (n_approach > 0) {
     VehicleOnRoadSystem approach(*vehicle, road, s.motion);
-    ApproachRecorder approach_recorder(*coupled, result.history);
+    ApproachRecorder approach_recorder(*coupled, result.history, record_time);
     State vehicle_state;
     vehicle_state.u = Vector::Zero(approach.n_dofs());
     vehicle_state.v = Vector::Zero(approach.n_dofs());

@@ -231,7 +231,11 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace, Histo
       road = make_road_profile(s.road, path_begin_, path_end_);
     }
 
-    CrossingResult crossing = simulate_crossing(bridges_[spec.damping], s, *road);
+    // Every signal's window starts when the front axle reaches the bridge: the approach rows are
+    // not kept (unless the user keeps histories), which saves most of the history's memory traffic.
+    const double record_from =
+        plan_.keep_histories ? 0.0 : std::max(0.0, (-1.0 - s.motion.start) / s.motion.speed);
+    CrossingResult crossing = simulate_crossing(bridges_[spec.damping], s, *road, record_from);
     HistoryTable& h = crossing.history;
     // Sensor noise on each measured signal (an axle difference is formed from noisy axles).
     if (plan_.noise_rms > 0) {
@@ -277,9 +281,9 @@ void Ensemble::run(const std::vector<std::size_t>& indices, int n_threads,
                    const std::function<void(std::vector<SampleResult>&)>& on_chunk,
                    const std::atomic<bool>& stop) const {
   const int threads = n_threads > 0 ? n_threads : omp_get_max_threads();
-  // Chunks of a few samples per thread: the journal is written between chunks, outside the
+  // Chunks of 32 samples per thread (~0.1 s of work): the journal is written between chunks, outside the
   // parallel loop, so an interruption loses at most one chunk of work.
-  const std::size_t chunk = static_cast<std::size_t>(threads) * 8;
+  const std::size_t chunk = static_cast<std::size_t>(threads) * 32;
   std::vector<Workspace> workspaces(static_cast<std::size_t>(threads));
   for (std::size_t begin = 0; begin < indices.size() && !stop.load(); begin += chunk) {
     const std::size_t end = std::min(indices.size(), begin + chunk);

@@ -64,7 +64,9 @@ std::vector<double> extract_signal(const HistoryTable& history, const CrossingGe
     throw InputError("output.psd", name,
                      "not a signal of this crossing (a history.csv column, or axle_difference with two or more axles)");
   const auto [t0, t1] = signal_window(g, name);
-  const auto [first, last] = samples_on_interval(t0, t1, dt, history.n_rows());
+  // The history may start later than t = 0 (an ensemble keeps only the rows it analyses).
+  const double t_first = history.n_rows() > 0 ? history(0, history.column_index("t")) : 0.0;
+  const auto [first, last] = samples_on_interval(t0 - t_first, t1 - t_first, dt, history.n_rows());
   if (last < first + 2)
     throw std::invalid_argument("signal " + name + " has fewer than 2 samples in its window");
   if (name == "axle_difference") {

@@ -24,8 +24,11 @@ struct CrossingResult {
 };
 
 /// Runs `scenario` on `bridge` (which must match scenario.beam / damping) over `road`.
-/// Throws InputError for inconsistent input, NumericalError with the step for failures.
-CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario, const RoadProfile& road);
+/// History rows are kept from `record_from` [s] on (0: every step; an ensemble that analyses the
+/// time on the bridge only skips the approach rows). Throws InputError for inconsistent input,
+/// NumericalError with the step for failures.
+CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario, const RoadProfile& road,
+                                 double record_from = 0.0);
 
 /// The same, building the bridge and the road from the scenario.
 CrossingResult simulate_crossing(const Scenario& scenario);

@@ -3,7 +3,7 @@
 /// Signals of a crossing for spectral analysis: a history column or the seed paper's time-shifted
 /// axle difference, cut to the time the axles concerned are on the bridge, and their PSDs.
 ///
-/// Windows (t from the history, which starts at t = 0 with step dt):
+/// Windows (t from the history: uniform step dt from its first row, usually t = 0):
 ///   axle<i>_*, contact<i>_force, road<i>: while axle i is on the bridge, 0 <= x_i(t) <= L;
 ///   axle_difference: D(t) = a_rear(t + s/v) − a_front(t) while the FRONT axle is on the bridge
 ///     (the rear is then where the front was, PHYSICS.md §1.1; s = front-to-rear distance);
