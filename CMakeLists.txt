@@ -57,7 +57,7 @@ if(VBI_BUILD_TESTS)
   target_compile_definitions(vbi_tests PRIVATE VBI_EXECUTABLE="$<TARGET_FILE:vbi>"
     VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(vbi_tests vbi)
-  catch_discover_tests(vbi_tests PROPERTIES LABELS unit)
+  catch_discover_tests(vbi_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS unit)
 
   # Verification against analytical and independent solutions: one folder a case, each a
   # Catch2 file *_validation.cpp; shared references in validation/common/. CTest label
@@ -72,8 +72,8 @@ if(VBI_BUILD_TESTS)
     target_compile_definitions(vbi_validation PRIVATE VBI_EXECUTABLE="$<TARGET_FILE:vbi>"
       VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_dependencies(vbi_validation vbi)
-    catch_discover_tests(vbi_validation TEST_SPEC "~[long]" PROPERTIES LABELS validation)
-    catch_discover_tests(vbi_validation TEST_SPEC "[long]" TEST_PREFIX "long:"
+    catch_discover_tests(vbi_validation TEST_SPEC "~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS validation)
+    catch_discover_tests(vbi_validation TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests
       PROPERTIES LABELS "validation;long")
   endif()
 endif()

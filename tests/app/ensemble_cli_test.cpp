@@ -78,7 +78,7 @@ TEST_CASE("ensemble: --resume finishes an interrupted plan without recomputing",
   std::system("rm -rf ens_full ens_cut");
 }
 
-TEST_CASE("ensemble: SIGINT stops cleanly with what is done written; --resume completes", "[app][ensemble]") {
+TEST_CASE("ensemble: SIGINT stops cleanly with what is done written, then --resume completes", "[app][ensemble]") {
   std::system("rm -rf ens_int ens_ref");
   const std::string big = " --road.profile iso8608 --vehicle.start -100 --ensemble.profiles 400 --threads 2";
   const pid_t pid = fork();
@@ -134,7 +134,7 @@ TEST_CASE("ensemble: bad plans are one clear line naming the key or the folder",
   }
 }
 
-TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on; histories on request",
+TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, histories on request",
           "[app][ensemble]") {
   std::system("rm -rf ens_fail");
   // A speed scatter of 3 m/s about 2 m/s draws a non-positive speed for some samples.

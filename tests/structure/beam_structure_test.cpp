@@ -72,7 +72,7 @@ TEST_CASE("damage lowers f1 by what a converged fine mesh gives", "[structure]")
   CHECK(std::abs(drop_20 - drop_fine) < 1e-4 * drop_fine * 10);  // 20 elements: within 0.1 %
 }
 
-TEST_CASE("location vector: off the bridge it is zero; on it, it interpolates", "[structure]") {
+TEST_CASE("location vector: zero off the bridge, interpolating on it", "[structure]") {
   const BeamStructure beam(BeamSpec{});
   CHECK_FALSE(beam.locate(-0.1).on_beam);
   CHECK_FALSE(beam.locate(15.01).on_beam);
