@@ -1,31 +1,16 @@
 // The `vbi` executable as a user runs it: exit codes, stdout, the one-line error messages.
 #include <algorithm>
 #include <catch2/catch.hpp>
+
+#include "../support/run_vbi.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <sys/wait.h>
 
-namespace {
-
-struct Result {
-  int status;
-  std::string out;
-};
-
-/// Runs `vbi ARGS` through the shell, capturing stdout and stderr together.
-Result run_vbi(const std::string& args) {
-  const std::string command = std::string(VBI_EXECUTABLE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buffer[4096];
-  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-}  // namespace
+using Result = vbi::test::CommandResult;
+using vbi::test::run_vbi;
+using vbi::test::read_file;
 
 TEST_CASE("vbi modes prints the CSV of the seed bridge", "[app]") {
   const Result r = run_vbi("modes --count 3");
@@ -65,18 +50,7 @@ TEST_CASE("vbi: bad input is one clear line and a non-zero exit", "[app]") {
   }
 }
 
-namespace {
-std::string read_file(const std::string& path) {
-  FILE* f = fopen(path.c_str(), "r");
-  if (!f) return "";
-  std::string s;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, f)) > 0) s.append(buffer, n);
-  fclose(f);
-  return s;
-}
-}  // namespace
+
 
 TEST_CASE("vbi run writes history.csv and run.json", "[app]") {
   const std::string out = "cli_test_run_out";

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+
+#include "../support/run_vbi.hpp"
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,28 +17,10 @@
 
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-};
+using Result = vbi::test::CommandResult;
 
-Result run(const std::string& args) {
-  const std::string command = std::string(VBI_EXECUTABLE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buffer[4096];
-  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+Result run(const std::string& args) { return vbi::test::run_vbi(args); }
+std::string slurp(const std::string& path) { return vbi::test::read_file(path); }
 
 long count_lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
 

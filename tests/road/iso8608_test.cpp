@@ -10,33 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "../support/input_error.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/signal/spectrum.hpp"
 
 namespace {
 
+using vbi::test::input_error_key;
+using vbi::test::input_error_message;
+
 constexpr double pi = 3.14159265358979323846;
-
-template <class F>
-std::string input_error_key(F&& f) {
-  try {
-    f();
-  } catch (const vbi::InputError& e) {
-    return e.key();
-  }
-  return "";
-}
-
-/// The message of the InputError f throws, or "" if it throws none.
-template <class F>
-std::string input_error_message(F&& f) {
-  try {
-    f();
-  } catch (const vbi::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 double mean_square(const std::vector<double>& r) {
   double sum = 0.0;

@@ -6,20 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "../support/input_error.hpp"
 #include "vbi/core/error.hpp"
 
 namespace {
 
-/// The key of the InputError f throws, or "" if it throws none.
-template <class F>
-std::string input_error_key(F&& f) {
-  try {
-    f();
-  } catch (const vbi::InputError& e) {
-    return e.key();
-  }
-  return "";
-}
+using vbi::test::input_error_key;
+using vbi::test::input_error_message;
 
 }  // namespace
 

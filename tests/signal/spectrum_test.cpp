@@ -7,21 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "../support/input_error.hpp"
 #include "vbi/core/error.hpp"
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using vbi::test::input_error_key;
+using vbi::test::input_error_message;
 
-template <class F>
-std::string input_error_key(F&& f) {
-  try {
-    f();
-  } catch (const vbi::InputError& e) {
-    return e.key();
-  }
-  return "";
-}
+constexpr double pi = 3.14159265358979323846;
 
 std::vector<double> gaussian_noise(std::size_t n, double sigma, unsigned long seed) {
   std::mt19937_64 engine(seed);

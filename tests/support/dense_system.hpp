@@ -3,6 +3,9 @@
 #include <Eigen/Dense>
 #include <functional>
 
+#include <cmath>
+
+#include "vbi/time/integrator.hpp"
 #include "vbi/time/second_order_system.hpp"
 
 namespace vbi::test {
@@ -32,6 +35,19 @@ class DenseSystem : public SecondOrderSystem {
 /// Undamped SDOF u'' + ω² u = 0.
 inline DenseSystem oscillator(double omega) {
   return DenseSystem(Matrix::Identity(1, 1), Matrix::Zero(1, 1), Matrix::Constant(1, 1, omega * omega));
+}
+
+/// Error of u at t = 1.125 s for u'' + (2π)² u = 0, u(0) = 1, u'(0) = 0, in n_steps steps
+/// (PHYSICS.md §4.4's convergence test: not at whole periods, where the phase error hides).
+inline double oscillator_error(Integrator& integrator, int n_steps) {
+  DenseSystem sdof = oscillator(2 * M_PI);
+  State s;
+  s.u = Vector::Constant(1, 1.0);
+  s.v = Vector::Zero(1);
+  integrator.initialize(sdof, s);
+  const double dt = 1.125 / n_steps;
+  for (int i = 0; i < n_steps; ++i) integrator.step(sdof, dt, s);
+  return std::abs(s.u[0] - std::cos(2 * M_PI * 1.125));
 }
 
 }  // namespace vbi::test

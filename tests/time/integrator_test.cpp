@@ -13,17 +13,8 @@ using namespace vbi;
 
 namespace {
 
-/// Error of u at t = 1.125 s for u'' + (2π)² u = 0, u(0) = 1 (PHYSICS.md §4.4).
-double oscillator_error(Integrator& integrator, int n_steps) {
-  test::DenseSystem sdof = test::oscillator(2 * M_PI);
-  State s;
-  s.u = Vector::Constant(1, 1.0);
-  s.v = Vector::Zero(1);
-  integrator.initialize(sdof, s);
-  const double dt = 1.125 / n_steps;
-  for (int i = 0; i < n_steps; ++i) integrator.step(sdof, dt, s);
-  return std::abs(s.u[0] - std::cos(2 * M_PI * 1.125));
-}
+using vbi::test::oscillator_error;
+
 
 }  // namespace
 

@@ -16,6 +16,8 @@ using namespace vbi;
 
 namespace {
 
+using vbi::test::oscillator_error;
+
 /// The one-step amplification matrix of [u, v, a] for u'' + ω² u = 0 (ω = 2π, T = 1 s), built
 /// column by column from the integrator itself.
 Eigen::Matrix3d amplification(Integrator& integrator, double dt) {
@@ -59,17 +61,6 @@ Dispersion dispersion(Integrator& integrator, double dt_over_t) {
   return {omega / omega_bar - 1, 1 - std::pow(std::abs(principal), steps_per_cycle), radius};
 }
 
-/// Error of u at t = 1.125 s for u'' + (2π)² u = 0, u(0) = 1 (PHYSICS.md §4.4).
-double oscillator_error(Integrator& integrator, int n_steps) {
-  test::DenseSystem sdof = test::oscillator(2 * M_PI);
-  State s;
-  s.u = Vector::Constant(1, 1.0);
-  s.v = Vector::Zero(1);
-  integrator.initialize(sdof, s);
-  const double dt = 1.125 / n_steps;
-  for (int i = 0; i < n_steps; ++i) integrator.step(sdof, dt, s);
-  return std::abs(s.u[0] - std::cos(2 * M_PI * 1.125));
-}
 
 }  // namespace
 
