@@ -127,3 +127,21 @@ TEST_CASE("vbi run: a road file that does not cover the vehicle's path is a clea
   std::remove("short_road.csv");
   std::system("rm -rf cli_short_out");
 }
+
+TEST_CASE("vbi run --output.psd writes psd.csv and the band powers, a bad signal writes nothing", "[app]") {
+  const std::string out = "cli_psd_out";
+  std::system(("rm -rf " + out).c_str());
+  const Result r = run_vbi("run --road.profile iso8608 --vehicle.start -20 --output.psd axle1_acc,axle_difference,bridge_mid_acc --out " + out);
+  REQUIRE(r.status == 0);
+  const std::string psd = read_file(out + "/psd.csv");
+  CHECK_THAT(psd, Catch::StartsWith("frequency_hz,axle1_acc,axle_difference,bridge_mid_acc\n0,"));
+  // 4096-point grid at 1 kHz up to psd.max_frequency = 60 Hz: bins 0 .. 245.
+  CHECK(std::count(psd.begin(), psd.end(), '\n') == 1 + 246);
+  CHECK_THAT(read_file(out + "/run.json"), Catch::Contains("\"psd_band_power\"") && Catch::Contains("\"f_low_hz\": 4.655"));
+  std::system(("rm -rf " + out).c_str());
+  const Result bad = run_vbi("run --vehicle.model quarter_car --output.psd axle_difference --out " + out);
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.out, Catch::Contains("output.psd") && Catch::Contains("axle_difference"));
+  CHECK(read_file(out + "/history.csv").empty());
+  std::system(("rm -rf " + out).c_str());
+}
