@@ -49,6 +49,23 @@ void BridgeOperator::factorize(const EffectiveCoefficients& c) {
       (c.mass + c.damping * alpha_) * mass_ + (c.stiffness + c.damping * beta_) * stiffness_;
   factorized_for_ = c;
   factor_.factorize(pattern_);
+  if (n_dofs() <= dense_inverse_limit) {
+    inverse_ = Matrix::Identity(n_dofs(), n_dofs());
+    Matrix columns = inverse_;
+    factor_.solve(columns.data(), inverse_.data(), static_cast<int>(n_dofs()));
+  }
+}
+
+void BridgeOperator::solve(const double* rhs, double* solution, int n_rhs) {
+  if (inverse_.size() == 0) {
+    factor_.solve(rhs, solution, n_rhs);
+    return;
+  }
+  const Index n = n_dofs();
+  Eigen::Map<const Matrix> b(rhs, n, n_rhs);
+  Eigen::Map<Matrix> x(solution, n, n_rhs);
+  // Column by column: matrix-vector products never allocate (a matrix-matrix product may).
+  for (int j = 0; j < n_rhs; ++j) x.col(j).noalias() = inverse_ * b.col(j);
 }
 
 }  // namespace vbi

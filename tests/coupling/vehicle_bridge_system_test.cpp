@@ -29,7 +29,12 @@ VehicleSpec three_axle_truck(double tyre_damping) {
 }  // namespace
 
 TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled matrix", "[coupling]") {
-  const Bridge bridge(BeamSpec{}, RayleighSpec{});
+  // 20 elements: the bridge solve goes through the dense inverse (40 DOFs); 60 elements (120
+  // DOFs): through CHOLMOD's triangular solves.
+  const int elements = GENERATE(20, 60);
+  BeamSpec spec;
+  spec.elements_per_span = elements;
+  const Bridge bridge(spec, RayleighSpec{});
   const SmoothRoad road;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -50,7 +55,7 @@ TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled mat
         Eigen::SparseLU<SparseMatrix> lu(a);
         REQUIRE(lu.info() == Eigen::Success);
         const Vector x_lu = lu.solve(b);
-        INFO("t " << t << " c_t " << ct << " cm " << c.mass);
+        INFO("elements " << elements << " t " << t << " c_t " << ct << " cm " << c.mass);
         CHECK((x - x_lu).norm() <= 1e-10 * x_lu.norm());
         // apply() is the same matrix.
         Vector y(n);

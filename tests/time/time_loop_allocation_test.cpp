@@ -60,6 +60,15 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     CHECK(allocations_while_stepping(system, wilson, 450, 500, 1e-3) == 0);
     CHECK(system.n_factorizations() == 1);
   }
+  SECTION("Newmark, half car, a bridge solved by CHOLMOD's triangular solves (120 DOFs)") {
+    BeamSpec spec;
+    spec.elements_per_span = 60;
+    const Bridge fine(spec, RayleighSpec{});
+    VehicleBridgeSystem system(fine, vehicle, road, VehicleMotion{20.0, -2.0});
+    Newmark newmark;
+    CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
+    CHECK(system.n_factorizations() == 1);
+  }
   SECTION("Newmark, half car") {
     VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -2.0});
     Newmark newmark;

@@ -33,16 +33,22 @@ class BridgeOperator {
   void factorize(const EffectiveCoefficients& c);
 
   /// X = A⁻¹ B for n_rhs column-major right-hand sides (after factorize).
-  void solve(const double* rhs, double* solution, int n_rhs) { factor_.solve(rhs, solution, n_rhs); }
+  void solve(const double* rhs, double* solution, int n_rhs);
+
+  /// Bridges up to this many DOFs also keep A⁻¹ densely (computed from the CHOLMOD factor, n
+  /// back-substitutions per factorisation) and solve by one dense product: for the seed bridge
+  /// (40 DOFs) that is ~5× fewer instructions than CHOLMOD's sparse triangular solves with their
+  /// per-call overhead (callgrind), and the factorisation still happens once per run.
+  static constexpr Index dense_inverse_limit = 96;
 
   long n_factorizations() const { return factor_.n_numeric_factorizations(); }
-  long n_solves() const { return factor_.n_solves(); }
 
  private:
   SparseMatrix pattern_;  ///< the effective matrix; values rewritten by factorize()
   Vector mass_, stiffness_;  ///< values on pattern_'s nonzeros
   double alpha_, beta_;      ///< Rayleigh coefficients [1/s], [s]
   CholmodFactor factor_;
+  Matrix inverse_;  ///< A⁻¹ when n_dofs() <= dense_inverse_limit (else empty)
   EffectiveCoefficients factorized_for_{-1.0, -1.0, -1.0};
 };
 
