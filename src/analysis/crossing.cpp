@@ -10,38 +10,7 @@
 namespace vbi {
 namespace {
 
-/// Records the rows of the approach, where only the vehicle is integrated: the vehicle state is
-/// embedded in a coupled state whose bridge part is zero (as it is, exactly).
-class ApproachRecorder final : public Observer {
- public:
-  ApproachRecorder(const VehicleBridgeSystem& system, HistoryTable& table, double record_from)
-      : system_(system), table_(table), record_from_(record_from) {
-    full_.u = Vector::Zero(system.n_dofs());
-    full_.v = Vector::Zero(system.n_dofs());
-    full_.a = Vector::Zero(system.n_dofs());
-  }
-  void observe(const State& vehicle_state) override {
-    if (vehicle_state.t < record_from_) return;
-    embed(vehicle_state, full_);
-    system_.output_row(full_, table_.append_row());
-  }
-  /// Copies the vehicle state into the tail of `full`, whose bridge part must be zero.
-  void embed(const State& vehicle_state, State& full) const {
-    full.t = vehicle_state.t;
-    full.step = vehicle_state.step;
-    full.u.tail(vehicle_state.u.size()) = vehicle_state.u;
-    full.v.tail(vehicle_state.v.size()) = vehicle_state.v;
-    full.a.tail(vehicle_state.a.size()) = vehicle_state.a;
-  }
-
- private:
-  const VehicleBridgeSystem& system_;
-  HistoryTable& table_;
-  double record_from_;
-  State full_;
-};
-
-/// Records every output row into a preallocated table.
+/// Records every output row from `record_from` on into a preallocated table.
 class HistoryRecorder final : public Observer {
  public:
   HistoryRecorder(const CrossingSystem& system, HistoryTable& table, double record_from)
@@ -54,6 +23,34 @@ class HistoryRecorder final : public Observer {
   const CrossingSystem& system_;
   HistoryTable& table_;
   double record_from_;
+};
+
+/// On the approach only the vehicle is integrated: its state is embedded in a coupled state whose
+/// bridge part is zero (as it is, exactly) and handed to the coupled system's recorder.
+class ApproachRecorder final : public Observer {
+ public:
+  ApproachRecorder(const VehicleBridgeSystem& system, Observer& coupled_recorder)
+      : coupled_recorder_(coupled_recorder) {
+    full_.u = Vector::Zero(system.n_dofs());
+    full_.v = Vector::Zero(system.n_dofs());
+    full_.a = Vector::Zero(system.n_dofs());
+  }
+  void observe(const State& vehicle_state) override {
+    embed(vehicle_state, full_);
+    coupled_recorder_.observe(full_);
+  }
+  /// Copies the vehicle state into the tail of `full`, whose bridge part must be zero.
+  static void embed(const State& vehicle_state, State& full) {
+    full.t = vehicle_state.t;
+    full.step = vehicle_state.step;
+    full.u.tail(vehicle_state.u.size()) = vehicle_state.u;
+    full.v.tail(vehicle_state.v.size()) = vehicle_state.v;
+    full.a.tail(vehicle_state.a.size()) = vehicle_state.a;
+  }
+
+ private:
+  Observer& coupled_recorder_;
+  State full_;
 };
 
 double vehicle_length(const Scenario& s) {
@@ -116,12 +113,12 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   }
   if (n_approach > 0) {
     VehicleOnRoadSystem approach(*vehicle, road, s.motion);
-    ApproachRecorder approach_recorder(*coupled, result.history, record_time);
+    ApproachRecorder approach_recorder(*coupled, recorder);
     State vehicle_state;
     vehicle_state.u = Vector::Zero(approach.n_dofs());
     vehicle_state.v = Vector::Zero(approach.n_dofs());
     integrate(approach, *integrator, vehicle_state, s.solver.dt, n_approach, approach_recorder);
-    approach_recorder.embed(vehicle_state, state);
+    ApproachRecorder::embed(vehicle_state, state);
     integrator->resume(*system, state);
     integrate_steps(*system, *integrator, state, s.solver.dt, n_steps - n_approach, recorder);
   } else {
