@@ -87,13 +87,15 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   }
   result.end_time = crossing_end_time(s);
   const long n_steps = step_count(result.end_time, s.solver.dt);
-  const bool needs_omega_max = s.solver.integrator == "newmark" && 2 * s.solver.newmark_beta < s.solver.newmark_gamma;
+  const bool needs_omega_max =
+      s.solver.integrator == "newmark" && 2 * s.solver.newmark_beta < s.solver.newmark_gamma;
   std::unique_ptr<Integrator> integrator =
       make_integrator(s.solver, needs_omega_max ? system->highest_circular_frequency() : 0.0);
 
   result.history = HistoryTable(system->output_columns(), static_cast<std::size_t>(n_steps + 1));
   // Rows from the first step at or after record_from (half a step of slack for round-off).
-  const double record_time = record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;
+  const double record_time =
+      record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;
   HistoryRecorder recorder(*system, result.history, record_time);
   State state;
   state.u = Vector::Zero(system->n_dofs());
@@ -109,7 +111,8 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   if (coupled != nullptr && s.solver.integrator != "ida") {
     const double lag = s.solver.integrator == "wilson" ? s.solver.theta : 1.0;
     const double t_enter = -s.motion.start / s.motion.speed;  // front axle at x = 0
-    n_approach = std::clamp(static_cast<long>(std::floor(t_enter / s.solver.dt - lag)), 0L, n_steps);
+    n_approach =
+        std::clamp(static_cast<long>(std::floor(t_enter / s.solver.dt - lag)), 0L, n_steps);
   }
   if (n_approach > 0) {
     VehicleOnRoadSystem approach(*vehicle, road, s.motion);

@@ -26,7 +26,8 @@ double roc_auc_decrease(const std::vector<double>& reference, const std::vector<
   return wins / (static_cast<double>(a.size()) * static_cast<double>(b.size()));
 }
 
-double paired_fraction_decrease(const std::vector<double>& reference, const std::vector<double>& changed) {
+double paired_fraction_decrease(const std::vector<double>& reference,
+                                const std::vector<double>& changed) {
   const std::size_t n = std::min(reference.size(), changed.size());
   double count = 0, valid = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -56,7 +57,8 @@ double effect_size_log(const std::vector<double>& reference, const std::vector<d
   for (double v : a) ss += (v - ma) * (v - ma);
   for (double v : b) ss += (v - mb) * (v - mb);
   const double pooled = std::sqrt(ss / static_cast<double>(a.size() + b.size() - 2));
-  if (pooled == 0.0) return ma == mb ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), ma - mb);
+  if (pooled == 0.0)
+    return ma == mb ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), ma - mb);
   return (ma - mb) / pooled;
 }
 

@@ -50,7 +50,8 @@ class NormalSource {
   bool have_spare_ = false;
 };
 
-std::vector<double> list_or(const Config& c, const std::string& key, const std::string& fallback_key) {
+std::vector<double> list_or(const Config& c, const std::string& key,
+                            const std::string& fallback_key) {
   return c.has(key) ? c.number_list(key) : std::vector<double>{c.number(fallback_key)};
 }
 
@@ -81,12 +82,15 @@ EnsemblePlan read_ensemble_plan(const Config& c) {
                                           : std::vector<std::string>{c.text("vehicle.model")};
   for (const std::string& v : p.vehicles)
     if (v != "quarter_car" && v != "half_car" && v != "multi_axle")
-      throw InputError("ensemble.vehicles", v, "each vehicle must be quarter_car, half_car or multi_axle");
+      throw InputError("ensemble.vehicles", v,
+                       "each vehicle must be quarter_car, half_car or multi_axle");
   if (c.text("road.profile") == "iso8608") {
-    p.road_classes = c.has("ensemble.road_classes") ? c.text_list("ensemble.road_classes")
-                                                    : std::vector<std::string>{c.text("road.class")};
+    p.road_classes = c.has("ensemble.road_classes")
+                         ? c.text_list("ensemble.road_classes")
+                         : std::vector<std::string>{c.text("road.class")};
     for (const std::string& k : p.road_classes) {
-      if (k.size() != 1) throw InputError("ensemble.road_classes", k, "each class must be one of A..H");
+      if (k.size() != 1)
+        throw InputError("ensemble.road_classes", k, "each class must be one of A..H");
       iso8608_class_level(k[0]);
     }
     if (c.has("road.psd_level") && p.road_classes.size() > 1)
@@ -94,26 +98,31 @@ EnsemblePlan read_ensemble_plan(const Config& c) {
                        "road.psd_level fixes one level; give either it or several classes");
   } else {
     if (c.has("ensemble.road_classes"))
-      throw InputError("ensemble.road_classes", c.text("ensemble.road_classes"), "needs road.profile = iso8608");
+      throw InputError("ensemble.road_classes", c.text("ensemble.road_classes"),
+                       "needs road.profile = iso8608");
     p.road_classes = {c.text("road.profile")};
   }
   p.speeds = list_or(c, "ensemble.speeds", "vehicle.speed");
   for (double v : p.speeds)
-    if (!(v > 0)) throw InputError("ensemble.speeds", format_number(v), "every speed must be > 0 [m/s]");
+    if (!(v > 0))
+      throw InputError("ensemble.speeds", format_number(v), "every speed must be > 0 [m/s]");
   p.damping_ratios = c.number_list("ensemble.damping_ratios");
   for (std::size_t i = 0; i < p.damping_ratios.size(); ++i) {
     const double z = p.damping_ratios[i];
     if (!(z >= 0.0 && z < 1.0))
-      throw InputError("ensemble.damping_ratios", format_number(z), "every ratio must satisfy 0 <= zeta < 1");
+      throw InputError("ensemble.damping_ratios", format_number(z),
+                       "every ratio must satisfy 0 <= zeta < 1");
     if (i > 0 && !(z > p.damping_ratios[i - 1]))
       throw InputError("ensemble.damping_ratios", c.text("ensemble.damping_ratios"),
                        "must increase strictly (the first is the reference level)");
   }
   if (p.damping_ratios.size() < 2)
-    throw InputError("ensemble.damping_ratios", c.has("ensemble.damping_ratios") ? c.text("ensemble.damping_ratios") : "",
+    throw InputError("ensemble.damping_ratios",
+                     c.has("ensemble.damping_ratios") ? c.text("ensemble.damping_ratios") : "",
                      "give at least two damping levels (the first is the reference)");
   const long n = c.integer("ensemble.profiles");
-  if (n < 1) throw InputError("ensemble.profiles", c.text("ensemble.profiles"), "must be an integer >= 1");
+  if (n < 1)
+    throw InputError("ensemble.profiles", c.text("ensemble.profiles"), "must be an integer >= 1");
   p.n_profiles = static_cast<std::size_t>(n);
   if (c.has("ensemble.signals")) {
     p.signals = c.text_list("ensemble.signals");
@@ -127,12 +136,15 @@ EnsemblePlan read_ensemble_plan(const Config& c) {
   }
   if (p.signals.empty()) throw InputError("ensemble.signals", "", "give at least one signal");
   p.noise_rms = c.number("ensemble.noise");
-  if (!(p.noise_rms >= 0)) throw InputError("ensemble.noise", c.text("ensemble.noise"), "must be >= 0 (RMS, signal unit)");
+  if (!(p.noise_rms >= 0))
+    throw InputError("ensemble.noise", c.text("ensemble.noise"), "must be >= 0 (RMS, signal unit)");
   p.speed_scatter = c.number("ensemble.speed_scatter");
   if (!(p.speed_scatter >= 0))
-    throw InputError("ensemble.speed_scatter", c.text("ensemble.speed_scatter"), "must be >= 0 [m/s]");
+    throw InputError("ensemble.speed_scatter", c.text("ensemble.speed_scatter"),
+                     "must be >= 0 [m/s]");
   const long seed = c.integer("ensemble.seed");
-  if (seed < 0) throw InputError("ensemble.seed", c.text("ensemble.seed"), "must be an integer >= 0");
+  if (seed < 0)
+    throw InputError("ensemble.seed", c.text("ensemble.seed"), "must be an integer >= 0");
   p.seed = static_cast<unsigned long>(seed);
   const std::string keep = c.text("ensemble.keep_histories");
   if (keep != "true" && keep != "false")
@@ -142,7 +154,10 @@ EnsemblePlan read_ensemble_plan(const Config& c) {
 }
 
 Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
-    : config_(config), plan_(std::move(plan)), base_(read_scenario(config)), psd_(read_psd_settings(config)) {
+    : config_(config),
+      plan_(std::move(plan)),
+      base_(read_scenario(config)),
+      psd_(read_psd_settings(config)) {
   if (plan_.n_samples() == 0) throw InputError("ensemble", "", "the plan is empty");
   double longest = 0.0;
   for (const std::string& model : plan_.vehicles) {
@@ -154,7 +169,8 @@ Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
   }
   // Which signals each vehicle has (axle_difference needs two axles; axle3_* three, ...).
   for (const VehicleSpec& v : vehicles_) {
-    std::vector<std::string> columns{"t", "x_front", "bridge_mid_disp", "bridge_mid_acc", "body_disp", "body_acc"};
+    std::vector<std::string> columns{"t",         "x_front", "bridge_mid_disp", "bridge_mid_acc",
+                                     "body_disp", "body_acc"};
     if (v.pitch) columns.push_back("body_pitch_acc");
     for (std::size_t i = 1; i <= v.axles.size(); ++i)
       for (const char* c : {"axle%_disp", "axle%_acc", "contact%_force", "road%"}) {
@@ -170,7 +186,8 @@ Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
     bool any = false;
     for (const auto& a : applies_) any = any || a[j];
     if (!any)
-      throw InputError("ensemble.signals", plan_.signals[j], "is a signal of none of the plan's vehicles");
+      throw InputError("ensemble.signals", plan_.signals[j],
+                       "is a signal of none of the plan's vehicles");
   }
   const Bridge reference(base_.beam, base_.damping);
   for (double z : plan_.damping_ratios) bridges_.push_back(reference.with_damping_ratio(z));
@@ -178,15 +195,18 @@ Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
   // One road coverage for every vehicle and speed: the same seed gives the same road for all.
   const double pad = 0.5 * base_.road.footprint + 2 * base_.road.iso.dx;
   path_begin_ = base_.motion.start - longest - pad;
-  path_end_ = base_.beam.total_length() + longest + pad + 1.0;  // the front axle when the rear exits
+  path_end_ =
+      base_.beam.total_length() + longest + pad + 1.0;  // the front axle when the rear exits
   if (base_.solver.end_time)
-    throw InputError("solver.end", config.text("solver.end"), "an ensemble runs every crossing to its exit (solver.end = exit)");
+    throw InputError("solver.end", config.text("solver.end"),
+                     "an ensemble runs every crossing to its exit (solver.end = exit)");
 }
 
 std::vector<double> Ensemble::frequency_grid() const {
   std::vector<double> f;
   const double df = 1.0 / (base_.solver.dt * static_cast<double>(psd_.n_fft));
-  for (std::size_t k = 0; k <= psd_.n_fft / 2 && k * df <= psd_.max_frequency_hz; ++k) f.push_back(k * df);
+  for (std::size_t k = 0; k <= psd_.n_fft / 2 && k * df <= psd_.max_frequency_hz; ++k)
+    f.push_back(k * df);
   return f;
 }
 
@@ -195,7 +215,8 @@ SampleResult Ensemble::run_sample(std::size_t index, HistoryTable* history) cons
   return run_sample(index, workspace, history);
 }
 
-SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace, HistoryTable* history) const {
+SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace,
+                                  HistoryTable* history) const {
   const SampleSpec spec = sample(index);
   SampleResult result;
   result.index = index;
@@ -218,14 +239,16 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace, Histo
       auto& generator = workspace.generators[spec.road_class];
       if (!generator) {
         Iso8608Spec iso = s.road.iso;
-        if (!config_.has("road.psd_level")) iso.psd_level = iso8608_class_level(plan_.road_classes[spec.road_class][0]);
+        if (!config_.has("road.psd_level"))
+          iso.psd_level = iso8608_class_level(plan_.road_classes[spec.road_class][0]);
         iso.x_begin = path_begin_;
         iso.x_end = path_end_;
         generator = std::make_unique<Iso8608Generator>(iso);
       }
       SampledProfile profile = generator->generate(spec.road_seed);
-      road = s.road.footprint > 0 ? std::make_unique<SampledProfile>(moving_average(profile, s.road.footprint))
-                                  : std::make_unique<SampledProfile>(std::move(profile));
+      road = s.road.footprint > 0
+                 ? std::make_unique<SampledProfile>(moving_average(profile, s.road.footprint))
+                 : std::make_unique<SampledProfile>(std::move(profile));
     } else {
       s.road.iso.seed = spec.road_seed;
       road = make_road_profile(s.road, path_begin_, path_end_);
@@ -261,12 +284,16 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace, Histo
     for (std::size_t j = 0; j < n_signals; ++j) {
       if (!applies_[spec.vehicle][j]) continue;
       const std::vector<double> x = extract_signal(h, geometry, plan_.signals[j], s.solver.dt);
-      const Spectrum spectrum = periodogram(x, 1.0 / s.solver.dt, PsdOptions{psd_.window, std::max(psd_.n_fft, x.size()), true});
-      result.band_power[j] = band_power(spectrum, f1_hz_ - psd_.band_half_width_hz, f1_hz_ + psd_.band_half_width_hz);
+      const Spectrum spectrum = periodogram(
+          x, 1.0 / s.solver.dt, PsdOptions{psd_.window, std::max(psd_.n_fft, x.size()), true});
+      result.band_power[j] =
+          band_power(spectrum, f1_hz_ - psd_.band_half_width_hz, f1_hz_ + psd_.band_half_width_hz);
       double ss = 0;
       for (double v : x) ss += v * v;
       result.rms[j] = std::sqrt(ss / static_cast<double>(x.size()));
-      result.psd[j].assign(spectrum.density.begin(), spectrum.density.begin() + static_cast<long>(std::min(n_bins, spectrum.density.size())));
+      result.psd[j].assign(
+          spectrum.density.begin(),
+          spectrum.density.begin() + static_cast<long>(std::min(n_bins, spectrum.density.size())));
     }
     result.status = "ok";
     if (history) *history = std::move(h);
@@ -281,8 +308,8 @@ void Ensemble::run(const std::vector<std::size_t>& indices, int n_threads,
                    const std::function<void(std::vector<SampleResult>&)>& on_chunk,
                    const std::atomic<bool>& stop) const {
   const int threads = n_threads > 0 ? n_threads : omp_get_max_threads();
-  // Chunks of 32 samples per thread (~0.1 s of work): the journal is written between chunks, outside the
-  // parallel loop, so an interruption loses at most one chunk of work.
+  // Chunks of 32 samples per thread (~0.1 s of work): the journal is written between chunks,
+  // outside the parallel loop, so an interruption loses at most one chunk of work.
   const std::size_t chunk = static_cast<std::size_t>(threads) * 32;
   std::vector<Workspace> workspaces(static_cast<std::size_t>(threads));
   for (std::size_t begin = 0; begin < indices.size() && !stop.load(); begin += chunk) {
@@ -291,7 +318,8 @@ void Ensemble::run(const std::vector<std::size_t>& indices, int n_threads,
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
     for (long k = static_cast<long>(begin); k < static_cast<long>(end); ++k) {
       Workspace& w = workspaces[static_cast<std::size_t>(omp_get_thread_num())];
-      results[static_cast<std::size_t>(k) - begin] = run_sample(indices[static_cast<std::size_t>(k)], w);
+      results[static_cast<std::size_t>(k) - begin] =
+          run_sample(indices[static_cast<std::size_t>(k)], w);
     }
     on_chunk(results);
   }

@@ -15,7 +15,8 @@ CrossingGeometry crossing_geometry(const Scenario& s) {
   g.bridge_length = s.beam.total_length();
   if (s.model != "moving_force") {
     g.distance_behind_front.clear();
-    for (const Axle& a : s.vehicle.axles) g.distance_behind_front.push_back(s.vehicle.axles.front().offset - a.offset);
+    for (const Axle& a : s.vehicle.axles)
+      g.distance_behind_front.push_back(s.vehicle.axles.front().offset - a.offset);
   }
   return g;
 }
@@ -26,7 +27,8 @@ namespace {
 int axle_of(const std::string& name) {
   for (const char* prefix : {"axle", "contact", "road"}) {
     const std::string p(prefix);
-    if (name.rfind(p, 0) == 0 && name.size() > p.size() && std::isdigit(static_cast<unsigned char>(name[p.size()])))
+    if (name.rfind(p, 0) == 0 && name.size() > p.size() &&
+        std::isdigit(static_cast<unsigned char>(name[p.size()])))
       return std::stoi(name.substr(p.size()));
   }
   return 0;
@@ -62,7 +64,8 @@ std::vector<double> extract_signal(const HistoryTable& history, const CrossingGe
                                    const std::string& name, double dt) {
   if (!is_signal_name(name, history.columns()))
     throw InputError("output.psd", name,
-                     "not a signal of this crossing (a history.csv column, or axle_difference with two or more axles)");
+                     "not a signal of this crossing (a history.csv column, or axle_difference with "
+                     "two or more axles)");
   const auto [t0, t1] = signal_window(g, name);
   // The history may start later than t = 0 (an ensemble keeps only the rows it analyses).
   const double t_first = history.n_rows() > 0 ? history(0, history.column_index("t")) : 0.0;
@@ -72,23 +75,27 @@ std::vector<double> extract_signal(const HistoryTable& history, const CrossingGe
   if (name == "axle_difference") {
     const std::size_t rear = g.distance_behind_front.size();
     const double delay = g.distance_behind_front.back() / g.speed;
-    return time_shifted_difference(history.column("axle1_acc"), history.column("axle" + std::to_string(rear) + "_acc"),
-                                   dt, delay, first, last);
+    return time_shifted_difference(history.column("axle1_acc"),
+                                   history.column("axle" + std::to_string(rear) + "_acc"), dt,
+                                   delay, first, last);
   }
   const std::vector<double> column = history.column(name);
-  return std::vector<double>(column.begin() + static_cast<long>(first), column.begin() + static_cast<long>(last));
+  return std::vector<double>(column.begin() + static_cast<long>(first),
+                             column.begin() + static_cast<long>(last));
 }
 
 HistoryTable psd_table(const HistoryTable& history, const CrossingGeometry& g,
-                       const std::vector<std::string>& signals, double dt, const PsdSettings& settings) {
+                       const std::vector<std::string>& signals, double dt,
+                       const PsdSettings& settings) {
   std::vector<std::string> columns{"frequency_hz"};
   columns.insert(columns.end(), signals.begin(), signals.end());
   std::vector<Spectrum> spectra;
   for (const std::string& name : signals) {
     const std::vector<double> x = extract_signal(history, g, name, dt);
     if (x.size() > settings.n_fft)
-      throw InputError("psd.n_fft", std::to_string(settings.n_fft),
-                       "must be at least the signal length (" + std::to_string(x.size()) + " samples)");
+      throw InputError(
+          "psd.n_fft", std::to_string(settings.n_fft),
+          "must be at least the signal length (" + std::to_string(x.size()) + " samples)");
     spectra.push_back(periodogram(x, 1.0 / dt, PsdOptions{settings.window, settings.n_fft, true}));
   }
   const std::size_t n_bins = spectra.empty() ? 0 : spectra.front().frequency_hz.size();
@@ -110,7 +117,8 @@ std::vector<double> band_powers(const HistoryTable& history, const CrossingGeome
   for (const std::string& name : signals) {
     const Spectrum s = periodogram(extract_signal(history, g, name, dt), 1.0 / dt,
                                    PsdOptions{settings.window, settings.n_fft, true});
-    powers.push_back(band_power(s, f1_hz - settings.band_half_width_hz, f1_hz + settings.band_half_width_hz));
+    powers.push_back(
+        band_power(s, f1_hz - settings.band_half_width_hz, f1_hz + settings.band_half_width_hz));
   }
   return powers;
 }

@@ -22,7 +22,7 @@ bool is_command(const std::string& word) {
 po::options_description command_options(const std::string& command) {
   po::options_description desc("Options");
   desc.add_options()("help", "this help")("config", po::value<std::string>(),
-                                            "INI file with [section] key = value lines");
+                                          "INI file with [section] key = value lines");
   if (command == "run" || command == "ensemble")
     desc.add_options()("out", po::value<std::string>(), "output folder (default out/)");
   if (command == "modes")
@@ -48,8 +48,10 @@ std::string help_text(const std::string& command) {
     out << "vbi - vehicle-bridge interaction and drive-by bridge monitoring\n\n"
            "Usage:\n"
            "  vbi run      [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR]   one crossing\n"
-           "  vbi ensemble [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR] [--threads N] [--resume]\n"
-           "  vbi modes    [--config FILE] [--SECTION.KEY VALUE ...] [--count N]   bridge natural frequencies\n"
+           "  vbi ensemble [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR] [--threads N] "
+           "[--resume]\n"
+           "  vbi modes    [--config FILE] [--SECTION.KEY VALUE ...] [--count N]   bridge natural "
+           "frequencies\n"
            "  vbi --help | vbi COMMAND --help\n"
            "  vbi --version\n";
   } else {

@@ -10,15 +10,15 @@
 namespace vbi::app {
 
 struct CommandLine {
-  std::string command;                          ///< run, ensemble, modes ("" for top level)
+  std::string command;  ///< run, ensemble, modes ("" for top level)
   bool help = false;
   bool version = false;
   std::optional<std::string> config_file;
   std::map<std::string, std::string> overrides;  ///< section.key -> value
   std::string out_dir = "out";
-  int count = 10;          ///< modes: how many
-  int threads = 0;         ///< ensemble: 0 = all cores
-  bool resume = false;     ///< ensemble
+  int count = 10;       ///< modes: how many
+  int threads = 0;      ///< ensemble: 0 = all cores
+  bool resume = false;  ///< ensemble
 };
 
 /// Parses argv. Throws vbi::InputError for unknown options or bad values.

@@ -22,11 +22,13 @@ int modes_command(const CommandLine& cl) {
   const BeamStructure beam(read_beam_spec(config));
   read_rayleigh_spec(config);  // validated like every other key, though modes are undamped
   if (cl.count > beam.n_dofs())
-    throw InputError("--count", std::to_string(cl.count),
-                     "the mesh has " + std::to_string(beam.n_dofs()) + " DOFs; ask for at most that many modes");
+    throw InputError(
+        "--count", std::to_string(cl.count),
+        "the mesh has " + std::to_string(beam.n_dofs()) + " DOFs; ask for at most that many modes");
   const std::vector<double> f = lowest_frequencies_hz(beam.stiffness(), beam.mass(), cl.count);
   std::cout << "mode,frequency_hz\n";
-  for (std::size_t i = 0; i < f.size(); ++i) std::cout << i + 1 << "," << format_number(f[i]) << "\n";
+  for (std::size_t i = 0; i < f.size(); ++i)
+    std::cout << i + 1 << "," << format_number(f[i]) << "\n";
   return 0;
 }
 

@@ -30,23 +30,29 @@ extern "C" void on_interrupt(int) { interrupted.store(true); }
 class Progress {
  public:
   Progress(std::size_t total, std::size_t already_done)
-      : total_(total), done_(already_done), start_done_(already_done), tty_(isatty(STDERR_FILENO) == 1),
+      : total_(total),
+        done_(already_done),
+        start_done_(already_done),
+        tty_(isatty(STDERR_FILENO) == 1),
         start_(std::chrono::steady_clock::now()) {}
   void advance(std::size_t n) {
     done_ += n;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double rate = elapsed > 0 ? static_cast<double>(done_ - start_done_) / elapsed : 0.0;
     const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
-    const int percent = static_cast<int>(100.0 * static_cast<double>(done_) / static_cast<double>(total_));
+    const int percent =
+        static_cast<int>(100.0 * static_cast<double>(done_) / static_cast<double>(total_));
     if (tty_) {
       const int width = 30, filled = percent * width / 100;
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu %3d%%  %.0f samples/s  ETA %.0f s ", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), done_, total_, percent, rate, eta);
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu %3d%%  %.0f samples/s  ETA %.0f s ",
+                   std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                   done_, total_, percent, rate, eta);
       if (done_ == total_) std::fprintf(stderr, "\n");
     } else if (percent / 10 > last_decile_ || done_ == total_) {
       last_decile_ = percent / 10;
-      std::fprintf(stderr, "vbi ensemble: %zu/%zu samples (%d %%), %.0f samples/s, ETA %.0f s\n", done_, total_,
-                   percent, rate, eta);
+      std::fprintf(stderr, "vbi ensemble: %zu/%zu samples (%d %%), %.0f samples/s, ETA %.0f s\n",
+                   done_, total_, percent, rate, eta);
     }
     std::fflush(stderr);
   }
@@ -73,7 +79,8 @@ int ensemble_command(const CommandLine& cl) {
   } else {
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
-    if (ec) throw InputError("--out", cl.out_dir, "cannot create the output folder: " + ec.message());
+    if (ec)
+      throw InputError("--out", cl.out_dir, "cannot create the output folder: " + ec.message());
     std::filesystem::remove(out / "journal.jsonl", ec);
     write_file_atomically((out / "plan.json").string(), plan_json);
   }
@@ -90,25 +97,32 @@ int ensemble_command(const CommandLine& cl) {
   if (!todo.empty())
     std::cerr << "vbi ensemble: " << todo.size() << " of " << plan.n_samples() << " samples to run"
               << (cl.resume ? " (resumed)" : "") << "\n";
-  ensemble.run(todo, cl.threads, [&](std::vector<SampleResult>& chunk) {
-    append_journal(cl.out_dir, chunk);
-    if (plan.keep_histories) {
-      std::filesystem::create_directories(out / "histories");
-      for (const SampleResult& r : chunk) {
-        HistoryTable history({}, 0);
-        ensemble.run_sample(r.index, &history);
-        if (history.n_rows() > 0)
-          write_csv(history, (out / "histories" / ("sample_" + std::to_string(r.index) + ".csv")).string());
-      }
-    }
-    for (auto& r : chunk) results.push_back(std::move(r));
-    progress.advance(chunk.size());
-  }, interrupted);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ensemble.run(
+      todo, cl.threads,
+      [&](std::vector<SampleResult>& chunk) {
+        append_journal(cl.out_dir, chunk);
+        if (plan.keep_histories) {
+          std::filesystem::create_directories(out / "histories");
+          for (const SampleResult& r : chunk) {
+            HistoryTable history({}, 0);
+            ensemble.run_sample(r.index, &history);
+            if (history.n_rows() > 0)
+              write_csv(
+                  history,
+                  (out / "histories" / ("sample_" + std::to_string(r.index) + ".csv")).string());
+          }
+        }
+        for (auto& r : chunk) results.push_back(std::move(r));
+        progress.advance(chunk.size());
+      },
+      interrupted);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
-  std::sort(results.begin(), results.end(), [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
+  std::sort(results.begin(), results.end(),
+            [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
   write_ensemble_outputs(cl.out_dir, ensemble, results, wall);
   std::size_t failed = 0;
   for (const auto& r : results) failed += r.status == "ok" ? 0 : 1;
@@ -117,9 +131,10 @@ int ensemble_command(const CommandLine& cl) {
               << " samples done and written to " << cl.out_dir << "; continue with --resume\n";
     return 130;
   }
-  std::cerr << "vbi ensemble: " << results.size() << " samples (" << failed << " failed) in " << wall << " s ("
-            << (wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0) << " samples/s); wrote "
-            << (out / "samples.csv").string() << ", summary.json, psd_*.csv\n";
+  std::cerr << "vbi ensemble: " << results.size() << " samples (" << failed << " failed) in "
+            << wall << " s (" << (wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0)
+            << " samples/s); wrote " << (out / "samples.csv").string()
+            << ", summary.json, psd_*.csv\n";
   return 0;
 }
 

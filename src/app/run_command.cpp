@@ -23,7 +23,8 @@ int run_crossing_command(const CommandLine& cl) {
   const auto [x0, x1] = wheel_path(scenario, end);
   const auto road = make_road_profile(scenario.road, x0, x1);
   const CrossingResult result = simulate_crossing(bridge, scenario, *road);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // Spectra of the requested signals, computed before anything is written (a bad signal name
   // must not leave a history.csv behind).
@@ -37,7 +38,8 @@ int run_crossing_command(const CommandLine& cl) {
     const double f1 = bridge.fundamental_frequency_hz();
     report.f_low_hz = f1 - psd.band_half_width_hz;
     report.f_high_hz = f1 + psd.band_half_width_hz;
-    const std::vector<double> p = band_powers(result.history, geometry, psd_signals, scenario.solver.dt, psd, f1);
+    const std::vector<double> p =
+        band_powers(result.history, geometry, psd_signals, scenario.solver.dt, psd, f1);
     for (std::size_t i = 0; i < p.size(); ++i) report.values.emplace_back(psd_signals[i], p[i]);
   }
 
@@ -47,7 +49,8 @@ int run_crossing_command(const CommandLine& cl) {
   const std::filesystem::path out(cl.out_dir);
   write_csv(result.history, (out / "history.csv").string());
   if (!psd_signals.empty()) write_csv(psd_csv, (out / "psd.csv").string());
-  write_file_atomically((out / "run.json").string(), run_manifest_json(config, bridge, result, wall, report));
+  write_file_atomically((out / "run.json").string(),
+                        run_manifest_json(config, bridge, result, wall, report));
   std::cerr << "vbi run: " << result.n_steps << " steps to t = " << result.end_time << " s in "
             << wall * 1e3 << " ms; wrote " << (out / "history.csv").string() << ", run.json\n";
   return 0;

@@ -39,7 +39,8 @@ void BridgeOperator::subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVe
   const int* inner = pattern_.innerIndexPtr();
   for (Index j = 0; j < n_dofs(); ++j) {
     const double inertial = a[j] + alpha_ * v[j], elastic = u[j] + beta_ * v[j];
-    for (int k = outer[j]; k < outer[j + 1]; ++k) r[inner[k]] -= mass_[k] * inertial + stiffness_[k] * elastic;
+    for (int k = outer[j]; k < outer[j + 1]; ++k)
+      r[inner[k]] -= mass_[k] * inertial + stiffness_[k] * elastic;
   }
 }
 

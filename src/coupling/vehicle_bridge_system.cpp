@@ -34,9 +34,11 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
   wheels_on_.reserve(n_axles);
 }
 
-const VehicleBridgeSystem::SmallMatrix& VehicleBridgeSystem::vehicle_effective(const EffectiveCoefficients& c) {
+const VehicleBridgeSystem::SmallMatrix& VehicleBridgeSystem::vehicle_effective(
+    const EffectiveCoefficients& c) {
   if (c != vehicle_effective_for_) {
-    vehicle_effective_ = c.mass * vehicle_mass_ + c.damping * vehicle_damping_ + c.stiffness * vehicle_stiffness_;
+    vehicle_effective_ =
+        c.mass * vehicle_mass_ + c.damping * vehicle_damping_ + c.stiffness * vehicle_stiffness_;
     vehicle_effective_for_ = c;
   }
   return vehicle_effective_;
@@ -54,7 +56,8 @@ double VehicleBridgeSystem::tyre_force(int i, double t, const BeamLocation& loc,
   return axle.tyre_stiffness * (u[dof] - w - r) + axle.tyre_damping * (v[dof] - w_rate - r_rate);
 }
 
-double VehicleBridgeSystem::contact_force(int i, double t, ConstVectorRef u, ConstVectorRef v) const {
+double VehicleBridgeSystem::contact_force(int i, double t, ConstVectorRef u,
+                                          ConstVectorRef v) const {
   const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
   return vehicle_.static_axle_loads()[i] - tyre_force(i, t, loc, u, v);
 }
@@ -68,10 +71,11 @@ void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
   // The bridge's own forces; skipped while it is exactly at rest (a long approach costs nothing).
   const bool bridge_at_rest = u.head(n_bridge_).isZero(0.0) && v.head(n_bridge_).isZero(0.0) &&
                               a.head(n_bridge_).isZero(0.0);
-  if (!bridge_at_rest) bridge_op_.subtract_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
+  if (!bridge_at_rest)
+    bridge_op_.subtract_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
   const SmallVector vehicle_force = vehicle_mass_.lazyProduct(a.tail(nv)) +
-                                   suspension_damping_.lazyProduct(v.tail(nv)) +
-                                   suspension_stiffness_.lazyProduct(u.tail(nv));
+                                    suspension_damping_.lazyProduct(v.tail(nv)) +
+                                    suspension_stiffness_.lazyProduct(u.tail(nv));
   r_v = -vehicle_force;
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
@@ -94,8 +98,9 @@ void VehicleBridgeSystem::apply(const EffectiveCoefficients& c, double t, ConstV
     if (!loc.on_beam) continue;
     const Axle& axle = vehicle_.axle(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
-    const double g_dot_x = kappa * loc.interpolate(x) +
-                           c.stiffness * axle.tyre_damping * motion_.speed * loc.interpolate_slope(x);
+    const double g_dot_x = kappa * loc.interpolate(x) + c.stiffness * axle.tyre_damping *
+                                                            motion_.speed *
+                                                            loc.interpolate_slope(x);
     const double y_u = x[n_bridge_ + vehicle_.axle_dof(i)];
     loc.scatter(g_dot_x - kappa * y_u, y_b);
     y_v[vehicle_.axle_dof(i)] -= g_dot_x;
@@ -151,7 +156,8 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
     s(u, u) -= kappa;
     s(u, nv + j) = -1.0;
     s(nv + j, u) = kappa;
-    for (int k = 0; k < n_on; ++k) s(nv + j, nv + k) = g_dot(i, solution_columns_.col(1 + k), kappa);
+    for (int k = 0; k < n_on; ++k)
+      s(nv + j, nv + k) = g_dot(i, solution_columns_.col(1 + k), kappa);
     s(nv + j, nv + j) += 1.0;
     rhs[nv + j] = g_dot(i, x0, kappa);
   }
@@ -163,11 +169,11 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
 }
 
 SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoefficients& c,
-                                                           double t) const {
+                                                            double t) const {
   const Index nv = vehicle_.n_dofs();
   std::vector<Eigen::Triplet<double>> triplets;
-  const SparseMatrix bridge_part = c.mass * bridge_.mass() + c.damping * bridge_.damping() +
-                                   c.stiffness * bridge_.stiffness();
+  const SparseMatrix bridge_part =
+      c.mass * bridge_.mass() + c.damping * bridge_.damping() + c.stiffness * bridge_.stiffness();
   for (int j = 0; j < bridge_part.outerSize(); ++j)
     for (SparseMatrix::InnerIterator it(bridge_part, j); it; ++it)
       triplets.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
@@ -176,7 +182,8 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
   for (Index r = 0; r < nv; ++r)
     for (Index q = 0; q < nv; ++q)
       if (vehicle_part(r, q) != 0.0)
-        triplets.emplace_back(static_cast<int>(n_bridge_ + r), static_cast<int>(n_bridge_ + q), vehicle_part(r, q));
+        triplets.emplace_back(static_cast<int>(n_bridge_ + r), static_cast<int>(n_bridge_ + q),
+                              vehicle_part(r, q));
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
@@ -188,10 +195,9 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
       if (loc.dofs[a] < 0) continue;
       const double g_a = kappa * loc.shape[a] + convective * loc.shape_slope[a];
       for (int b = 0; b < 4; ++b)  // N g^T on the bridge block
-        if (loc.dofs[b] >= 0)
-          triplets.emplace_back(loc.dofs[b], loc.dofs[a], loc.shape[b] * g_a);
+        if (loc.dofs[b] >= 0) triplets.emplace_back(loc.dofs[b], loc.dofs[a], loc.shape[b] * g_a);
       triplets.emplace_back(loc.dofs[a], u, -kappa * loc.shape[a]);  // −κ N e^T
-      triplets.emplace_back(u, loc.dofs[a], -g_a);                    // −e g^T
+      triplets.emplace_back(u, loc.dofs[a], -g_a);                   // −e g^T
     }
   }
   SparseMatrix a(n_dofs(), n_dofs());
@@ -201,7 +207,8 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
 }
 
 std::vector<std::string> VehicleBridgeSystem::output_columns() const {
-  std::vector<std::string> c{"t", "x_front", "bridge_mid_disp", "bridge_mid_acc", "body_disp", "body_acc"};
+  std::vector<std::string> c{"t",         "x_front", "bridge_mid_disp", "bridge_mid_acc",
+                             "body_disp", "body_acc"};
   if (vehicle_.has_pitch()) c.push_back("body_pitch_acc");
   const int n = vehicle_.n_axles();
   for (int i = 1; i <= n; ++i) {

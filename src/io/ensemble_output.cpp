@@ -1,12 +1,11 @@
 #include "vbi/io/ensemble_output.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "vbi/analysis/detectability.hpp"
@@ -38,7 +37,8 @@ std::string csv_text(const std::string& s) {
 
 std::string group_label(const Ensemble& e, const SampleSpec& s) {
   const EnsemblePlan& p = e.plan();
-  return p.vehicles[s.vehicle] + "_" + p.road_classes[s.road_class] + "_v" + number(p.speeds[s.speed]);
+  return p.vehicles[s.vehicle] + "_" + p.road_classes[s.road_class] + "_v" +
+         number(p.speeds[s.speed]);
 }
 
 }  // namespace
@@ -57,7 +57,8 @@ std::vector<SampleResult> read_journal(const std::string& folder, const std::str
   std::stringstream text;
   text << plan.rdbuf();
   if (json::parse(text.str(), nullptr, false) != json::parse(plan_json))
-    throw InputError("--resume", folder, "holds an ensemble of another plan (plan.json differs from these keys)");
+    throw InputError("--resume", folder,
+                     "holds an ensemble of another plan (plan.json differs from these keys)");
   std::vector<SampleResult> done;
   std::ifstream journal(dir / "journal.jsonl");
   std::string line;
@@ -119,9 +120,9 @@ std::string write_ensemble_outputs(const std::string& folder, const Ensemble& e,
   csv += ",message\n";
   for (const SampleResult& r : results) {
     const SampleSpec s = e.sample(r.index);
-    csv += std::to_string(r.index) + "," + p.vehicles[s.vehicle] + "," + p.road_classes[s.road_class] + "," +
-           number(p.damping_ratios[s.damping]) + "," + number(r.speed) + "," + std::to_string(s.road_seed) + "," +
-           r.status;
+    csv += std::to_string(r.index) + "," + p.vehicles[s.vehicle] + "," +
+           p.road_classes[s.road_class] + "," + number(p.damping_ratios[s.damping]) + "," +
+           number(r.speed) + "," + std::to_string(s.road_seed) + "," + r.status;
     for (double v : r.band_power) csv += "," + number(v);
     for (double v : r.rms) csv += "," + number(v);
     csv += "," + csv_text(r.message) + "\n";
@@ -130,14 +131,15 @@ std::string write_ensemble_outputs(const std::string& folder, const Ensemble& e,
 
   // Groups (vehicle, class, speed) in plan order; per group, signal, level: the samples' values.
   struct Cell {
-    std::vector<double> band_power;             // by profile index (NaN if failed)
+    std::vector<double> band_power;  // by profile index (NaN if failed)
     std::vector<const std::vector<double>*> psd;
   };
-  std::map<std::size_t, std::string> group_names;  // group key -> label
+  std::map<std::size_t, std::string> group_names;               // group key -> label
   std::map<std::size_t, std::vector<std::vector<Cell>>> cells;  // group -> signal -> level
   for (const SampleResult& r : results) {
     const SampleSpec s = e.sample(r.index);
-    const std::size_t g = (s.vehicle * p.road_classes.size() + s.road_class) * p.speeds.size() + s.speed;
+    const std::size_t g =
+        (s.vehicle * p.road_classes.size() + s.road_class) * p.speeds.size() + s.speed;
     group_names[g] = group_label(e, s);
     auto& by_signal = cells[g];
     if (by_signal.empty()) by_signal.assign(n_signals, std::vector<Cell>(p.damping_ratios.size()));
@@ -201,9 +203,11 @@ std::string write_ensemble_outputs(const std::string& folder, const Ensemble& e,
   summary["n_samples_failed"] = failed;
   summary["wall_time_s"] = wall_time_s;
   summary["f1_hz"] = e.f1_hz();
-  summary["band_hz"] = {e.f1_hz() - e.psd_settings().band_half_width_hz, e.f1_hz() + e.psd_settings().band_half_width_hz};
+  summary["band_hz"] = {e.f1_hz() - e.psd_settings().band_half_width_hz,
+                        e.f1_hz() + e.psd_settings().band_half_width_hz};
   summary["detectable_auc"] = 0.9;
-  summary["indicator"] = "band power: PSD integrated over f1 +- band_half_width; a damping increase should lower it";
+  summary["indicator"] =
+      "band power: PSD integrated over f1 +- band_half_width; a damping increase should lower it";
   json groups = json::array();
   for (const auto& [g, by_signal] : cells) {
     json group;
@@ -228,7 +232,8 @@ std::string write_ensemble_outputs(const std::string& folder, const Ensemble& e,
         if (l > 0) {
           const double auc = roc_auc_decrease(reference.band_power, c.band_power);
           level["auc"] = value(auc);
-          level["paired_fraction"] = value(paired_fraction_decrease(reference.band_power, c.band_power));
+          level["paired_fraction"] =
+              value(paired_fraction_decrease(reference.band_power, c.band_power));
           level["effect_size_log10"] = value(effect_size_log(reference.band_power, c.band_power));
           if (smallest.is_null() && std::isfinite(auc) && auc >= 0.9)
             smallest = p.damping_ratios[l] - p.damping_ratios[0];

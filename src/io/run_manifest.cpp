@@ -6,8 +6,9 @@
 
 namespace vbi {
 
-std::string run_manifest_json(const Config& config, const Bridge& bridge, const CrossingResult& result,
-                              double wall_time_s, const BandPowerReport& band_powers) {
+std::string run_manifest_json(const Config& config, const Bridge& bridge,
+                              const CrossingResult& result, double wall_time_s,
+                              const BandPowerReport& band_powers) {
   nlohmann::ordered_json j;
   j["program"] = "vbi";
   j["version"] = version_string;

@@ -77,8 +77,10 @@ SolverSpec read_solver_spec(const Config& config) {
 
 std::string read_vehicle_model(const Config& config) {
   const std::string model = config.text("vehicle.model");
-  if (model != "moving_force" && model != "quarter_car" && model != "half_car" && model != "multi_axle")
-    throw InputError("vehicle.model", model, "must be moving_force, quarter_car, half_car or multi_axle");
+  if (model != "moving_force" && model != "quarter_car" && model != "half_car" &&
+      model != "multi_axle")
+    throw InputError("vehicle.model", model,
+                     "must be moving_force, quarter_car, half_car or multi_axle");
   return model;
 }
 
@@ -98,7 +100,8 @@ std::vector<double> per_axle(const Config& config, const std::string& key, std::
 
 VehicleSpec read_vehicle_spec(const Config& config) {
   const std::string model = read_vehicle_model(config);
-  if (model == "moving_force") throw std::logic_error("read_vehicle_spec: moving_force has no vehicle");
+  if (model == "moving_force")
+    throw std::logic_error("read_vehicle_spec: moving_force has no vehicle");
   VehicleSpec spec;
   spec.body_mass = config.number("vehicle.body_mass");
   spec.body_pitch_inertia = config.number("vehicle.body_pitch_inertia");
@@ -111,7 +114,9 @@ VehicleSpec read_vehicle_spec(const Config& config) {
     offsets = config.number_list("vehicle.axle_offsets");
   } else if (model == "half_car") {
     const double s = config.number("vehicle.axle_spacing");
-    if (!(s > 0.0)) throw InputError("vehicle.axle_spacing", config.text("vehicle.axle_spacing"), "must be > 0 [m]");
+    if (!(s > 0.0))
+      throw InputError("vehicle.axle_spacing", config.text("vehicle.axle_spacing"),
+                       "must be > 0 [m]");
     offsets = {s / 2, -s / 2};
   } else {
     throw InputError("vehicle.axle_offsets", "", "multi_axle needs the list of axle offsets [m]");
@@ -120,14 +125,16 @@ VehicleSpec read_vehicle_spec(const Config& config) {
     throw InputError("vehicle.axle_offsets", config.text("vehicle.axle_offsets"),
                      "half_car has two axles; use multi_axle for more");
   if (model == "multi_axle" && offsets.size() < 2)
-    throw InputError("vehicle.axle_offsets", config.text("vehicle.axle_offsets"), "multi_axle needs at least two axles");
+    throw InputError("vehicle.axle_offsets", config.text("vehicle.axle_offsets"),
+                     "multi_axle needs at least two axles");
   const std::size_t n = offsets.size();
   const auto m = per_axle(config, "vehicle.axle_mass", n);
   const auto ks = per_axle(config, "vehicle.suspension_stiffness", n);
   const auto cs = per_axle(config, "vehicle.suspension_damping", n);
   const auto kt = per_axle(config, "vehicle.tyre_stiffness", n);
   const auto ct = per_axle(config, "vehicle.tyre_damping", n);
-  for (std::size_t i = 0; i < n; ++i) spec.axles.push_back({offsets[i], m[i], ks[i], cs[i], kt[i], ct[i]});
+  for (std::size_t i = 0; i < n; ++i)
+    spec.axles.push_back({offsets[i], m[i], ks[i], cs[i], kt[i], ct[i]});
   validate(spec);
   return spec;
 }
@@ -144,7 +151,8 @@ MovingForce read_moving_force(const Config& config) {
 VehicleMotion read_vehicle_motion(const Config& config) {
   VehicleMotion motion;
   motion.speed = config.number("vehicle.speed");
-  if (!(motion.speed > 0.0)) throw InputError("vehicle.speed", config.text("vehicle.speed"), "must be > 0 [m/s]");
+  if (!(motion.speed > 0.0))
+    throw InputError("vehicle.speed", config.text("vehicle.speed"), "must be > 0 [m/s]");
   motion.start = config.number("vehicle.start");
   if (motion.start > 0.0)
     throw InputError("vehicle.start", config.text("vehicle.start"),
@@ -169,7 +177,8 @@ RoadSpec read_road_spec(const Config& config) {
   spec.iso.dx = config.number("road.dx");
   if (!(spec.iso.dx > 0.0)) throw InputError("road.dx", config.text("road.dx"), "must be > 0 [m]");
   if (!(spec.iso.n_min > 0.0 && spec.iso.n_min < spec.iso.n_max))
-    throw InputError("road.n_min", config.text("road.n_min"), "needs 0 < road.n_min < road.n_max [cycles/m]");
+    throw InputError("road.n_min", config.text("road.n_min"),
+                     "needs 0 < road.n_min < road.n_max [cycles/m]");
   if (config.has("road.file")) spec.file = config.text("road.file");
   spec.footprint = config.number("road.footprint");
   validate(spec);
@@ -189,7 +198,8 @@ PsdSettings read_psd_settings(const Config& config) {
   if (n_fft < 2) throw InputError("psd.n_fft", config.text("psd.n_fft"), "must be an integer >= 2");
   p.n_fft = static_cast<std::size_t>(n_fft);
   p.max_frequency_hz = config.number("psd.max_frequency");
-  if (!(p.max_frequency_hz > 0)) throw InputError("psd.max_frequency", config.text("psd.max_frequency"), "must be > 0 [Hz]");
+  if (!(p.max_frequency_hz > 0))
+    throw InputError("psd.max_frequency", config.text("psd.max_frequency"), "must be > 0 [Hz]");
   p.band_half_width_hz = config.number("psd.band_half_width");
   if (!(p.band_half_width_hz > 0))
     throw InputError("psd.band_half_width", config.text("psd.band_half_width"), "must be > 0 [Hz]");

@@ -93,8 +93,10 @@ void CholmodFactor::solve(const double* rhs, double* solution, int n_rhs) {
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
   SolveWorkspace& w = workspace(n_rhs);
-  const int ok = cholmod_solve2(CHOLMOD_A, factor_, &b, nullptr, &w.x, nullptr, &w.y, &w.e, common_);
-  if (!ok) throw NumericalError("CHOLMOD solve failed (status " + std::to_string(common_->status) + ")");
+  const int ok =
+      cholmod_solve2(CHOLMOD_A, factor_, &b, nullptr, &w.x, nullptr, &w.y, &w.e, common_);
+  if (!ok)
+    throw NumericalError("CHOLMOD solve failed (status " + std::to_string(common_->status) + ")");
   const double* x = static_cast<const double*>(w.x->x);
   std::copy(x, x + n_ * n_rhs, solution);
   ++n_solves_;

@@ -26,7 +26,8 @@ std::unique_ptr<RoadProfile> make_road_profile(const RoadSpec& spec, double x_be
     iso.x_end = x_end + pad;
     return make_iso8608_profile(iso);
   }();
-  if (spec.footprint > 0.0) return std::make_unique<SampledProfile>(moving_average(raw, spec.footprint));
+  if (spec.footprint > 0.0)
+    return std::make_unique<SampledProfile>(moving_average(raw, spec.footprint));
   return std::make_unique<SampledProfile>(std::move(raw));
 }
 

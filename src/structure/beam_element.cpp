@@ -5,9 +5,9 @@ namespace vbi {
 Matrix4 beam_element_stiffness(double bending_stiffness, double length) {
   const double a = length;
   Matrix4 k;
-  k << 12, 6 * a, -12, 6 * a,         //
+  k << 12, 6 * a, -12, 6 * a,               //
       6 * a, 4 * a * a, -6 * a, 2 * a * a,  //
-      -12, -6 * a, 12, -6 * a,        //
+      -12, -6 * a, 12, -6 * a,              //
       6 * a, 2 * a * a, -6 * a, 4 * a * a;
   return (bending_stiffness / (a * a * a)) * k;
 }
@@ -15,9 +15,9 @@ Matrix4 beam_element_stiffness(double bending_stiffness, double length) {
 Matrix4 beam_element_mass(double mass_per_length, double length) {
   const double a = length;
   Matrix4 m;
-  m << 156, 22 * a, 54, -13 * a,            //
+  m << 156, 22 * a, 54, -13 * a,              //
       22 * a, 4 * a * a, 13 * a, -3 * a * a,  //
-      54, 13 * a, 156, -22 * a,             //
+      54, 13 * a, 156, -22 * a,               //
       -13 * a, -3 * a * a, -22 * a, 4 * a * a;
   return (mass_per_length * a / 420.0) * m;
 }

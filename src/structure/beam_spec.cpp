@@ -30,13 +30,14 @@ void validate(const BeamSpec& spec) {
   positive("bridge.mass_per_length", spec.mass_per_length, "[kg/m]");
   const double length = spec.total_length();
   for (const DamageRange& d : spec.damage) {
-    const std::string text =
-        format_number(d.x_begin) + ":" + format_number(d.x_end) + ":" + format_number(d.stiffness_factor);
+    const std::string text = format_number(d.x_begin) + ":" + format_number(d.x_end) + ":" +
+                             format_number(d.stiffness_factor);
     if (!(d.x_begin <= d.x_end))
       throw InputError("bridge.damage", text, "a range x0:x1:factor needs x0 <= x1 [m]");
     if (d.x_begin < 0.0 || d.x_end > length)
-      throw InputError("bridge.damage", text,
-                       "the range must lie on the bridge, within [0, " + format_number(length) + "] m");
+      throw InputError(
+          "bridge.damage", text,
+          "the range must lie on the bridge, within [0, " + format_number(length) + "] m");
     if (!(d.stiffness_factor > 0.0) || !std::isfinite(d.stiffness_factor))
       throw InputError("bridge.damage", text, "the stiffness factor must be > 0");
   }

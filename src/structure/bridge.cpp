@@ -32,9 +32,10 @@ Bridge::Bridge(std::shared_ptr<const BeamStructure> beam, const RayleighSpec& da
   if (omega_.empty()) omega_ = frequencies_for(*beam_, damping_spec_);
   const double wi = omega_[damping_spec_.mode_i - 1], wj = omega_[damping_spec_.mode_j - 1];
   if (!(std::abs(wj - wi) > 1e-9 * wj))
-    throw InputError("bridge.damping_modes",
-                     std::to_string(damping_spec_.mode_i) + "," + std::to_string(damping_spec_.mode_j),
-                     "the two modes have equal frequencies; choose modes with distinct frequencies");
+    throw InputError(
+        "bridge.damping_modes",
+        std::to_string(damping_spec_.mode_i) + "," + std::to_string(damping_spec_.mode_j),
+        "the two modes have equal frequencies; choose modes with distinct frequencies");
   const double zeta = damping_spec_.damping_ratio;
   rayleigh_ = rayleigh_coefficients(wi, wj, zeta, zeta);
   damping_ = rayleigh_damping_matrix(rayleigh_, beam_->mass(), beam_->stiffness());

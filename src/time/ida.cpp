@@ -35,8 +35,8 @@ struct Ida::Impl {
   SUNLinearSolver solver = nullptr;
   SecondOrderSystem* system = nullptr;
   Index n = 0;
-  Vector rhs, work;                   // linear-solve scratch
-  std::exception_ptr error;           // an exception thrown inside a SUNDIALS callback
+  Vector rhs, work;          // linear-solve scratch
+  std::exception_ptr error;  // an exception thrown inside a SUNDIALS callback
   double last_cj = -1.0;
   long n_cj_changes = 0, n_linear_solves = 0;
 
@@ -114,7 +114,8 @@ struct Ida::Impl {
       error = nullptr;
       std::rethrow_exception(e);
     }
-    if (flag < 0) throw NumericalError(std::string("IDA: ") + call + " failed: " + IDAGetReturnFlagName(flag));
+    if (flag < 0)
+      throw NumericalError(std::string("IDA: ") + call + " failed: " + IDAGetReturnFlagName(flag));
   }
 
   long counter(int (*get)(void*, long*)) const {
@@ -160,7 +161,8 @@ void Ida::resume(SecondOrderSystem& system, State& state) {
   m.check(IDASStolerances(m.ida, m.options.rtol, m.options.atol), "IDASStolerances");
   m.check(IDASetUserData(m.ida, &m), "IDASetUserData");
   // IDA would print its failures on stderr; vbi reports them as exceptions instead.
-  m.check(IDASetErrHandlerFn(m.ida, [](int, const char*, const char*, char*, void*) {}, nullptr),
+  m.check(IDASetErrHandlerFn(
+              m.ida, [](int, const char*, const char*, char*, void*) {}, nullptr),
           "IDASetErrHandlerFn");
   m.check(IDASetMaxOrd(m.ida, m.options.max_order), "IDASetMaxOrd");
   m.check(IDASetMaxNumSteps(m.ida, 1000000), "IDASetMaxNumSteps");

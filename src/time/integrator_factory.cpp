@@ -14,7 +14,8 @@ void validate(const SolverSpec& spec) {
   if (!(spec.dt > 0.0) || !std::isfinite(spec.dt))
     throw InputError("solver.dt", format_number(spec.dt), "must be > 0 [s]");
   if (spec.end_time && !(*spec.end_time > 0.0))
-    throw InputError("solver.end", format_number(*spec.end_time), "must be 'exit' or a time > 0 [s]");
+    throw InputError("solver.end", format_number(*spec.end_time),
+                     "must be 'exit' or a time > 0 [s]");
   if (spec.integrator == "wilson") WilsonTheta{spec.theta};
   if (spec.integrator == "newmark") Newmark(spec.newmark_beta, spec.newmark_gamma);
   if (spec.integrator == "ida") validate(spec.ida);
@@ -28,11 +29,11 @@ std::unique_ptr<Integrator> make_integrator(const SolverSpec& spec, double omega
   const double limit = newmark->max_stable_step(omega_max);
   if (spec.dt > limit)
     throw InputError("solver.dt", format_number(spec.dt),
-                     "Newmark with beta = " + format_number(spec.newmark_beta) + ", gamma = " +
-                         format_number(spec.newmark_gamma) +
+                     "Newmark with beta = " + format_number(spec.newmark_beta) +
+                         ", gamma = " + format_number(spec.newmark_gamma) +
                          " is only conditionally stable: for the highest mode (" +
-                         format_number(omega_max / (2 * M_PI)) + " Hz) dt must be <= " +
-                         format_number(limit) + " s");
+                         format_number(omega_max / (2 * M_PI)) +
+                         " Hz) dt must be <= " + format_number(limit) + " s");
   return newmark;
 }
 

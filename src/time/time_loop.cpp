@@ -19,11 +19,13 @@ void integrate_steps(SecondOrderSystem& system, Integrator& integrator, State& s
     try {
       integrator.step(system, dt, state);
     } catch (const NumericalError& e) {
-      throw NumericalError(std::string(integrator.name()) + ": " + e.what(), state.step + 1, state.t + dt);
+      throw NumericalError(std::string(integrator.name()) + ": " + e.what(), state.step + 1,
+                           state.t + dt);
     }
     // One pass: a NaN or an infinity anywhere makes the sum non-finite.
     if (!std::isfinite(state.u.sum() + state.v.sum() + state.a.sum()))
-      throw NumericalError(integrator.name() + ": the state is no longer finite", state.step, state.t);
+      throw NumericalError(integrator.name() + ": the state is no longer finite", state.step,
+                           state.t);
     observer.observe(state);
   }
 }

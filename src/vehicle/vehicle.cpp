@@ -21,9 +21,11 @@ void validate(const VehicleSpec& spec) {
   positive("vehicle.body_mass", spec.body_mass, "[kg]");
   if (spec.pitch) positive("vehicle.body_pitch_inertia", spec.body_pitch_inertia, "[kg m^2]");
   positive("vehicle.gravity", spec.gravity, "[m/s^2]");
-  if (spec.axles.empty()) throw InputError("vehicle.axle_offsets", "", "the vehicle needs at least one axle");
+  if (spec.axles.empty())
+    throw InputError("vehicle.axle_offsets", "", "the vehicle needs at least one axle");
   if (!spec.pitch && spec.axles.size() != 1)
-    throw InputError("vehicle.model", "quarter_car", "a vehicle without pitch has exactly one axle");
+    throw InputError("vehicle.model", "quarter_car",
+                     "a vehicle without pitch has exactly one axle");
   if (spec.pitch && spec.axles.size() < 2)
     throw InputError("vehicle.axle_offsets", std::to_string(spec.axles.size()) + " axle(s)",
                      "a vehicle with pitch needs at least two axles");
@@ -74,10 +76,12 @@ Vehicle::Vehicle(const VehicleSpec& spec) : spec_(spec) {
   // the tyre loads are then −k_t y_u (compression positive). Exact for any number of axles.
   Vector weight = Vector::Zero(n_dofs_);
   weight[0] = -spec_.body_mass * spec_.gravity;
-  for (int i = 0; i < n_axles; ++i) weight[axle_dof(i)] = -spec_.axles[i].unsprung_mass * spec_.gravity;
+  for (int i = 0; i < n_axles; ++i)
+    weight[axle_dof(i)] = -spec_.axles[i].unsprung_mass * spec_.gravity;
   const Vector sag = stiffness_.ldlt().solve(weight);
   static_loads_.resize(n_axles);
-  for (int i = 0; i < n_axles; ++i) static_loads_[i] = -spec_.axles[i].tyre_stiffness * sag[axle_dof(i)];
+  for (int i = 0; i < n_axles; ++i)
+    static_loads_[i] = -spec_.axles[i].tyre_stiffness * sag[axle_dof(i)];
 }
 
 std::vector<double> Vehicle::rigid_ground_frequencies_hz() const {

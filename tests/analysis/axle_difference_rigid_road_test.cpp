@@ -31,7 +31,8 @@ TEST_CASE("axle difference vanishes on a rigid road with identical uncoupled axl
   s.vehicle.axles = {{2.75, 700, 4e5, 1e4, 1.75e6, 300}, {-2.75, 700, 4e5, 1e4, 1.75e6, 300}};
   s.motion = {20.0, x0};
   s.solver.integrator = "newmark";
-  s.solver.end_time = 4.0;  // front axle at -120 m: never on the bridge, which stays rigid (at rest)
+  s.solver.end_time =
+      4.0;  // front axle at -120 m: never on the bridge, which stays rigid (at rest)
   const Bridge bridge(s.beam, s.damping);
   const CrossingResult r = simulate_crossing(bridge, s, road);
   const auto front = r.history.column("axle1_acc");
@@ -40,9 +41,10 @@ TEST_CASE("axle difference vanishes on a rigid road with identical uncoupled axl
   const std::size_t n = front.size() - 276;
   const auto d = time_shifted_difference(front, rear, 1e-3, delay, 0, n);
   double max_a = 0, max_d = 0;
-  for (std::size_t i = 0; i < n; ++i) max_a = std::max(max_a, std::abs(front[i])), max_d = std::max(max_d, std::abs(d[i]));
+  for (std::size_t i = 0; i < n; ++i)
+    max_a = std::max(max_a, std::abs(front[i])), max_d = std::max(max_d, std::abs(d[i]));
   INFO("max |a_front| " << max_a << ", max |D| " << max_d);
-  CHECK(max_a > 0.1);               // the road does excite the axles
-  CHECK(max_d <= 1e-9 * max_a);     // and the difference is round-off
-  CHECK(r.n_factorizations == 0);   // the bridge was never needed
+  CHECK(max_a > 0.1);              // the road does excite the axles
+  CHECK(max_d <= 1e-9 * max_a);    // and the difference is round-off
+  CHECK(r.n_factorizations == 0);  // the bridge was never needed
 }

@@ -1,16 +1,17 @@
 // The `vbi` executable as a user runs it: exit codes, stdout, the one-line error messages.
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
-
-#include "../support/run_vbi.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <sys/wait.h>
+
+#include "../support/run_vbi.hpp"
 
 using Result = vbi::test::CommandResult;
-using vbi::test::run_vbi;
 using vbi::test::read_file;
+using vbi::test::run_vbi;
 
 TEST_CASE("vbi modes prints the CSV of the seed bridge", "[app]") {
   const Result r = run_vbi("modes --count 3");
@@ -50,30 +51,33 @@ TEST_CASE("vbi: bad input is one clear line and a non-zero exit", "[app]") {
   }
 }
 
-
-
 TEST_CASE("vbi run writes history.csv and run.json", "[app]") {
   const std::string out = "cli_test_run_out";
   std::system(("rm -rf " + out).c_str());
   const Result r = run_vbi("run --vehicle.model moving_force --solver.integrator ida --out " + out);
   REQUIRE(r.status == 0);
   const std::string history = read_file(out + "/history.csv");
-  CHECK_THAT(history, Catch::StartsWith("t,x_front,bridge_mid_disp,bridge_mid_acc\n0,0,0,0\n0.001,0.02,"));
+  CHECK_THAT(history,
+             Catch::StartsWith("t,x_front,bridge_mid_disp,bridge_mid_acc\n0,0,0,0\n0.001,0.02,"));
   CHECK(std::count(history.begin(), history.end(), '\n') == 752);  // header + t = 0 .. 0.75 s
   const std::string manifest = read_file(out + "/run.json");
-  CHECK_THAT(manifest, Catch::Contains("\"ida_steps\"") && Catch::Contains("\"rayleigh_alpha_per_s\"") &&
+  CHECK_THAT(manifest, Catch::Contains("\"ida_steps\"") &&
+                           Catch::Contains("\"rayleigh_alpha_per_s\"") &&
                            Catch::Contains("\"vehicle.model\": \"moving_force\"") &&
                            Catch::Contains("\"wall_time_s\""));
   // Default: the seed study's half car, every column of INTERFACE.md.
   const Result half = run_vbi("run --out " + out);
   REQUIRE(half.status == 0);
-  CHECK_THAT(read_file(out + "/history.csv"),
-             Catch::StartsWith("t,x_front,bridge_mid_disp,bridge_mid_acc,body_disp,body_acc,body_pitch_acc,"
-                               "axle1_disp,axle1_acc,axle2_disp,axle2_acc,contact1_force,contact2_force,road1,road2\n"));
+  CHECK_THAT(
+      read_file(out + "/history.csv"),
+      Catch::StartsWith(
+          "t,x_front,bridge_mid_disp,bridge_mid_acc,body_disp,body_acc,body_pitch_acc,"
+          "axle1_disp,axle1_acc,axle2_disp,axle2_acc,contact1_force,contact2_force,road1,road2\n"));
   std::system(("rm -rf " + out).c_str());
 }
 
-TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no output is written", "[app]") {
+TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no output is written",
+          "[app]") {
   const std::string out = "cli_test_bad_out";
   std::system(("rm -rf " + out).c_str());
   const char* cases[][2] = {
@@ -82,7 +86,8 @@ TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no outpu
       {"--solver.theta 1.2", "solver.theta"},
       {"--solver.integrator newmark --solver.newmark_gamma 0.3", "solver.newmark_gamma"},
       {"--solver.integrator newmark --solver.newmark_beta -1", "solver.newmark_beta"},
-      {"--solver.integrator newmark --solver.newmark_beta 0.1666666667 --solver.dt 0.01", "solver.dt"},
+      {"--solver.integrator newmark --solver.newmark_beta 0.1666666667 --solver.dt 0.01",
+       "solver.dt"},
       {"--solver.integrator ida --solver.rtol 0", "solver.rtol"},
       {"--solver.integrator euler", "solver.integrator"},
       {"--solver.end soon", "solver.end"},
@@ -106,8 +111,11 @@ TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no outpu
   }
   // Linear acceleration is allowed within its limit: sqrt(12)/omega_max = 4.79e-5 s here (the
   // highest FE mode of 0.75 m elements is at 11.5 kHz).
-  CHECK(run_vbi("run --vehicle.model moving_force --solver.integrator newmark --solver.newmark_beta 0.1666666667 "
-                "--solver.dt 4e-5 --out " + out).status == 0);
+  CHECK(run_vbi("run --vehicle.model moving_force --solver.integrator newmark "
+                "--solver.newmark_beta 0.1666666667 "
+                "--solver.dt 4e-5 --out " +
+                out)
+            .status == 0);
   std::system(("rm -rf " + out).c_str());
 }
 
@@ -118,28 +126,36 @@ TEST_CASE("vbi run: a road file that does not cover the vehicle's path is a clea
     std::fclose(f);
   }
   // The half car's rear axle starts 5.5 m behind the front one, at x = -5.5 m: off this road.
-  const Result r = run_vbi("run --road.profile file --road.file short_road.csv --out cli_short_out");
+  const Result r =
+      run_vbi("run --road.profile file --road.file short_road.csv --out cli_short_out");
   CHECK(r.status == 2);
   CHECK_THAT(r.out, Catch::Contains("road.file"));
   CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
-  CHECK(run_vbi("run --road.profile file --road.file short_road.csv --vehicle.model quarter_car --out cli_short_out")
+  CHECK(run_vbi("run --road.profile file --road.file short_road.csv --vehicle.model quarter_car "
+                "--out cli_short_out")
             .status == 0);
   std::remove("short_road.csv");
   std::system("rm -rf cli_short_out");
 }
 
-TEST_CASE("vbi run --output.psd writes psd.csv and the band powers, a bad signal writes nothing", "[app]") {
+TEST_CASE("vbi run --output.psd writes psd.csv and the band powers, a bad signal writes nothing",
+          "[app]") {
   const std::string out = "cli_psd_out";
   std::system(("rm -rf " + out).c_str());
-  const Result r = run_vbi("run --road.profile iso8608 --vehicle.start -20 --output.psd axle1_acc,axle_difference,bridge_mid_acc --out " + out);
+  const Result r = run_vbi(
+      "run --road.profile iso8608 --vehicle.start -20 --output.psd "
+      "axle1_acc,axle_difference,bridge_mid_acc --out " +
+      out);
   REQUIRE(r.status == 0);
   const std::string psd = read_file(out + "/psd.csv");
   CHECK_THAT(psd, Catch::StartsWith("frequency_hz,axle1_acc,axle_difference,bridge_mid_acc\n0,"));
   // 4096-point grid at 1 kHz up to psd.max_frequency = 60 Hz: bins 0 .. 245.
   CHECK(std::count(psd.begin(), psd.end(), '\n') == 1 + 246);
-  CHECK_THAT(read_file(out + "/run.json"), Catch::Contains("\"psd_band_power\"") && Catch::Contains("\"f_low_hz\": 4.655"));
+  CHECK_THAT(read_file(out + "/run.json"),
+             Catch::Contains("\"psd_band_power\"") && Catch::Contains("\"f_low_hz\": 4.655"));
   std::system(("rm -rf " + out).c_str());
-  const Result bad = run_vbi("run --vehicle.model quarter_car --output.psd axle_difference --out " + out);
+  const Result bad =
+      run_vbi("run --vehicle.model quarter_car --output.psd axle_difference --out " + out);
   CHECK(bad.status == 2);
   CHECK_THAT(bad.out, Catch::Contains("output.psd") && Catch::Contains("axle_difference"));
   CHECK(read_file(out + "/history.csv").empty());

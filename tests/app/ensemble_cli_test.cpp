@@ -5,8 +5,6 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
-
-#include "../support/run_vbi.hpp"
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +12,8 @@
 #include <sstream>
 #include <string>
 #include <thread>
+
+#include "../support/run_vbi.hpp"
 
 namespace {
 
@@ -25,7 +25,8 @@ std::string slurp(const std::string& path) { return vbi::test::read_file(path); 
 long count_lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
 
 const std::string plan =
-    " --road.profile iso8608 --vehicle.start -20 --ensemble.damping_ratios 0,0.05 --ensemble.profiles 4"
+    " --road.profile iso8608 --vehicle.start -20 --ensemble.damping_ratios 0,0.05 "
+    "--ensemble.profiles 4"
     " --ensemble.noise 0.01 --ensemble.speed_scatter 0.5";
 
 }  // namespace
@@ -38,19 +39,24 @@ TEST_CASE("ensemble: identical samples.csv for any --threads", "[app][ensemble]"
   CHECK(count_lines(one) == 1 + 8);
   CHECK(one == slurp("ens_t2/samples.csv"));
   CHECK(slurp("ens_t1/psd_axle_difference.csv") == slurp("ens_t2/psd_axle_difference.csv"));
-  CHECK_THAT(slurp("ens_t1/summary.json"), Catch::Contains("\"auc\"") && Catch::Contains("\"paired_fraction\"") &&
+  CHECK_THAT(slurp("ens_t1/summary.json"), Catch::Contains("\"auc\"") &&
+                                               Catch::Contains("\"paired_fraction\"") &&
                                                Catch::Contains("\"smallest_detectable_change\""));
-  CHECK_THAT(one, Catch::StartsWith("index,vehicle,road_class,damping_ratio,speed,seed,status,axle1_acc_band_power"));
+  CHECK_THAT(one,
+             Catch::StartsWith(
+                 "index,vehicle,road_class,damping_ratio,speed,seed,status,axle1_acc_band_power"));
   std::system("rm -rf ens_t1 ens_t2");
 }
 
-TEST_CASE("ensemble: --resume finishes an interrupted plan without recomputing", "[app][ensemble]") {
+TEST_CASE("ensemble: --resume finishes an interrupted plan without recomputing",
+          "[app][ensemble]") {
   std::system("rm -rf ens_full ens_cut");
   REQUIRE(run("ensemble" + plan + " --out ens_full").status == 0);
   REQUIRE(run("ensemble" + plan + " --out ens_cut").status == 0);
   // Simulate a kill after three finished samples: keep three journal lines, drop the outputs.
-  std::system("head -n 3 ens_cut/journal.jsonl > ens_cut/j && mv ens_cut/j ens_cut/journal.jsonl && "
-              "rm ens_cut/samples.csv ens_cut/summary.json");
+  std::system(
+      "head -n 3 ens_cut/journal.jsonl > ens_cut/j && mv ens_cut/j ens_cut/journal.jsonl && "
+      "rm ens_cut/samples.csv ens_cut/summary.json");
   const Result resumed = run("ensemble" + plan + " --out ens_cut --resume");
   REQUIRE(resumed.status == 0);
   CHECK_THAT(resumed.out, Catch::Contains("5 of 8 samples to run (resumed)"));
@@ -62,15 +68,18 @@ TEST_CASE("ensemble: --resume finishes an interrupted plan without recomputing",
   std::system("rm -rf ens_full ens_cut");
 }
 
-TEST_CASE("ensemble: SIGINT stops cleanly with what is done written, then --resume completes", "[app][ensemble]") {
+TEST_CASE("ensemble: SIGINT stops cleanly with what is done written, then --resume completes",
+          "[app][ensemble]") {
   std::system("rm -rf ens_int ens_ref");
-  const std::string big = " --road.profile iso8608 --vehicle.start -100 --ensemble.profiles 400 --threads 2";
+  const std::string big =
+      " --road.profile iso8608 --vehicle.start -100 --ensemble.profiles 400 --threads 2";
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
     freopen("/dev/null", "w", stderr);
-    execl(VBI_EXECUTABLE, VBI_EXECUTABLE, "ensemble", "--road.profile", "iso8608", "--vehicle.start", "-100",
-          "--ensemble.profiles", "400", "--threads", "2", "--out", "ens_int", static_cast<char*>(nullptr));
+    execl(VBI_EXECUTABLE, VBI_EXECUTABLE, "ensemble", "--road.profile", "iso8608",
+          "--vehicle.start", "-100", "--ensemble.profiles", "400", "--threads", "2", "--out",
+          "ens_int", static_cast<char*>(nullptr));
     _exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
@@ -91,12 +100,14 @@ TEST_CASE("ensemble: SIGINT stops cleanly with what is done written, then --resu
   CHECK(count_lines(slurp("ens_int/journal.jsonl")) == done);
   const Result resumed = run("ensemble" + big + " --out ens_int --resume");
   REQUIRE(resumed.status == 0);
-  CHECK_THAT(resumed.out, Catch::Contains(std::to_string(2400 - done) + " of 2400 samples to run (resumed)"));
+  CHECK_THAT(resumed.out,
+             Catch::Contains(std::to_string(2400 - done) + " of 2400 samples to run (resumed)"));
   CHECK(count_lines(slurp("ens_int/samples.csv")) == 2401);
   std::system("rm -rf ens_int");
 }
 
-TEST_CASE("ensemble: bad plans are one clear line naming the key or the folder", "[app][ensemble]") {
+TEST_CASE("ensemble: bad plans are one clear line naming the key or the folder",
+          "[app][ensemble]") {
   const char* cases[][2] = {
       {"--ensemble.profiles 0", "ensemble.profiles"},
       {"--ensemble.profiles -3", "ensemble.profiles"},
@@ -122,12 +133,14 @@ TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, hist
           "[app][ensemble]") {
   std::system("rm -rf ens_fail");
   // A speed scatter of 3 m/s about 2 m/s draws a non-positive speed for some samples.
-  const Result r = run("ensemble --road.profile iso8608 --vehicle.start -5 --ensemble.damping_ratios 0,0.05"
-                       " --ensemble.profiles 6 --ensemble.speeds 2 --ensemble.speed_scatter 3"
-                       " --ensemble.keep_histories true --out ens_fail");
+  const Result r =
+      run("ensemble --road.profile iso8608 --vehicle.start -5 --ensemble.damping_ratios 0,0.05"
+          " --ensemble.profiles 6 --ensemble.speeds 2 --ensemble.speed_scatter 3"
+          " --ensemble.keep_histories true --out ens_fail");
   REQUIRE(r.status == 0);
   const std::string samples = slurp("ens_fail/samples.csv");
-  CHECK_THAT(samples, Catch::Contains(",ok,") && Catch::Contains(",failed,") && Catch::Contains("speed <= 0"));
+  CHECK_THAT(samples, Catch::Contains(",ok,") && Catch::Contains(",failed,") &&
+                          Catch::Contains("speed <= 0"));
   CHECK_THAT(slurp("ens_fail/summary.json"), Catch::Contains("\"n_samples_failed\""));
   // The first sample that succeeded has its history kept.
   std::istringstream lines(samples);
@@ -140,6 +153,7 @@ TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, hist
       break;
     }
   REQUIRE_FALSE(ok_index.empty());
-  CHECK_THAT(slurp("ens_fail/histories/sample_" + ok_index + ".csv"), Catch::StartsWith("t,x_front,"));
+  CHECK_THAT(slurp("ens_fail/histories/sample_" + ok_index + ".csv"),
+             Catch::StartsWith("t,x_front,"));
   std::system("rm -rf ens_fail");
 }

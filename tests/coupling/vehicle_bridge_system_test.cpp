@@ -28,7 +28,8 @@ VehicleSpec three_axle_truck(double tyre_damping) {
 
 }  // namespace
 
-TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled matrix", "[coupling]") {
+TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled matrix",
+          "[coupling]") {
   // 20 elements: the bridge solve goes through the dense inverse (40 DOFs); 60 elements (120
   // DOFs): through CHOLMOD's triangular solves.
   const int elements = GENERATE(20, 60);
@@ -44,9 +45,9 @@ TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled mat
     const Index n = system.n_dofs();
     // Positions: all off, partly on, all on, partly off the bridge; arbitrary coefficients.
     for (const double t : {0.0, 0.35, 0.5, 0.8, 1.05}) {
-      for (const EffectiveCoefficients c : {EffectiveCoefficients{1.0, 0.0005, 1.6e-7},
-                                            EffectiveCoefficients{1.0, 0.0, 0.0},
-                                            EffectiveCoefficients{4e6, 2e3, 1.0}}) {
+      for (const EffectiveCoefficients c :
+           {EffectiveCoefficients{1.0, 0.0005, 1.6e-7}, EffectiveCoefficients{1.0, 0.0, 0.0},
+            EffectiveCoefficients{4e6, 2e3, 1.0}}) {
         Vector b(n);
         for (Index i = 0; i < n; ++i) b[i] = uniform(rng);
         Vector x(n);
@@ -93,7 +94,7 @@ TEST_CASE("vehicle: static loads, frequencies, bad input", "[vehicle]") {
   half.axles = {{2.75, 700, 4e5, 1e4, 1.75e6, 0}, {-2.75, 700, 4e5, 1e4, 1.75e6, 0}};
   const Vehicle v(half);
   CHECK(v.static_axle_loads()[0] == Approx(86328.0).epsilon(1e-12));  // (16200/2 + 700) 9.81
-  const auto f = v.rigid_ground_frequencies_hz();  // PHYSICS.md §1.2, T2
+  const auto f = v.rigid_ground_frequencies_hz();                     // PHYSICS.md §1.2, T2
   CHECK(f[0] == Approx(1.0075).epsilon(1e-4));
   CHECK(f[1] == Approx(1.1558).epsilon(1e-4));
   CHECK(f[2] == Approx(8.8338).epsilon(1e-4));

@@ -24,7 +24,8 @@ TEST_CASE("seed bridge: 20-element frequencies and exact frequencies", "[structu
   for (int i = 0; i < 6; ++i) CHECK(relative(f[i], fe[i]) < 1e-5);
   // Exact: f_n = n^2 pi/(2 L^2) sqrt(EJ/mu).
   const double c = std::sqrt(3.5e10 * 0.5273 / 28125.0);
-  for (int n = 1; n <= 3; ++n) CHECK(relative(f[n - 1], n * n * M_PI / (2 * 15.0 * 15.0) * c) < 1e-3);
+  for (int n = 1; n <= 3; ++n)
+    CHECK(relative(f[n - 1], n * n * M_PI / (2 * 15.0 * 15.0) * c) < 1e-3);
 }
 
 TEST_CASE("static unit load at midspan gives L^3/(48 EJ)", "[structure]") {
@@ -68,7 +69,7 @@ TEST_CASE("damage lowers f1 by what a converged fine mesh gives", "[structure]")
   };
   const double drop_20 = 1 - f1_with(20, true) / f1_with(20, false);
   const double drop_fine = 1 - f1_with(320, true) / f1_with(320, false);
-  CHECK(drop_fine > 0.05);  // a real effect, not round-off
+  CHECK(drop_fine > 0.05);                                       // a real effect, not round-off
   CHECK(std::abs(drop_20 - drop_fine) < 1e-4 * drop_fine * 10);  // 20 elements: within 0.1 %
 }
 

@@ -1,9 +1,8 @@
 #pragma once
 // A small dense linear system M ü + C u̇ + K u = f(t) for integrator tests (test support only).
 #include <Eigen/Dense>
-#include <functional>
-
 #include <cmath>
+#include <functional>
 
 #include "vbi/time/integrator.hpp"
 #include "vbi/time/second_order_system.hpp"
@@ -34,7 +33,8 @@ class DenseSystem : public SecondOrderSystem {
 
 /// Undamped SDOF u'' + ω² u = 0.
 inline DenseSystem oscillator(double omega) {
-  return DenseSystem(Matrix::Identity(1, 1), Matrix::Zero(1, 1), Matrix::Constant(1, 1, omega * omega));
+  return DenseSystem(Matrix::Identity(1, 1), Matrix::Zero(1, 1),
+                     Matrix::Constant(1, 1, omega * omega));
 }
 
 /// Error of u at t = 1.125 s for u'' + (2π)² u = 0, u(0) = 1, u'(0) = 0, in n_steps steps

@@ -15,7 +15,6 @@ namespace {
 
 using vbi::test::oscillator_error;
 
-
 }  // namespace
 
 TEST_CASE("IDA: error falls as rtol falls", "[time]") {
@@ -40,7 +39,8 @@ TEST_CASE("integrator parameters out of range are clear errors", "[time]") {
 TEST_CASE("an exception inside an IDA callback is carried out, not swallowed", "[time]") {
   struct Throwing : test::DenseSystem {
     Throwing() : DenseSystem(Matrix::Identity(1, 1), Matrix::Zero(1, 1), Matrix::Identity(1, 1)) {}
-    void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) override {
+    void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                  VectorRef r) override {
       if (t > 0.5) throw std::domain_error("boom at t > 0.5");
       DenseSystem::residual(t, u, v, a, r);
     }
@@ -50,6 +50,8 @@ TEST_CASE("an exception inside an IDA callback is carried out, not swallowed", "
   s.u = Vector::Constant(1, 1.0);
   s.v = Vector::Zero(1);
   ida.initialize(system, s);
-  CHECK_THROWS_WITH(([&] { for (int i = 0; i < 10; ++i) ida.step(system, 0.1, s); })(),
+  CHECK_THROWS_WITH(([&] {
+                      for (int i = 0; i < 10; ++i) ida.step(system, 0.1, s);
+                    })(),
                     "boom at t > 0.5");
 }

@@ -29,8 +29,8 @@ using namespace vbi;
 namespace {
 
 /// Steps `n` times after `warm_up` steps and returns the operator-new calls made while stepping.
-long allocations_while_stepping(SecondOrderSystem& system, Integrator& integrator, int warm_up, int n,
-                                double dt) {
+long allocations_while_stepping(SecondOrderSystem& system, Integrator& integrator, int warm_up,
+                                int n, double dt) {
   State s;
   s.u = Vector::Zero(system.n_dofs());
   s.v = Vector::Zero(system.n_dofs());
@@ -75,7 +75,8 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
     CHECK(system.n_factorizations() == 1);
   }
-  SECTION("IDA, moving force: no allocation by vbi's callbacks; refactorised only when cj changes") {
+  SECTION(
+      "IDA, moving force: no allocation by vbi's callbacks; refactorised only when cj changes") {
     MovingForceSystem system(bridge, MovingForce{1e5, 20.0, 0.0});
     Ida ida;
     // SUNDIALS allocates with malloc (not counted); vbi's residual and linear solve must not.

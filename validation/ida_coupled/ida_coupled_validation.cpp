@@ -21,7 +21,8 @@ struct Peaks {
 };
 
 Peaks peaks(double zeta) {
-  Config config = Config::from_sources(std::string(VBI_SOURCE_DIR) + "/validation/ida_coupled/config.ini", {});
+  Config config =
+      Config::from_sources(std::string(VBI_SOURCE_DIR) + "/validation/ida_coupled/config.ini", {});
   config.set("bridge.damping_ratio", zeta == 0 ? "0" : "0.03");
   const CrossingResult r = simulate_crossing(read_scenario(config));
   const auto t = r.history.column("t");
@@ -38,7 +39,8 @@ Peaks peaks(double zeta) {
 }
 
 void check(const Peaks& p, double w, double t, double body, double axle) {
-  INFO("IDA: " << p.min_deflection << " at " << p.t_min << " s, body " << p.body << ", axle " << p.axle);
+  INFO("IDA: " << p.min_deflection << " at " << p.t_min << " s, body " << p.body << ", axle "
+               << p.axle);
   CHECK(std::abs(p.min_deflection - w) / std::abs(w) < 2e-4);
   CHECK(std::abs(p.t_min - t) < 1e-3 + 1e-9);
   CHECK(std::abs(p.body - body) / body < 2e-4);

@@ -6,6 +6,7 @@
 //   * measured order of convergence in Δt of the midspan deflection ≥ 1.95 (Wilson, Newmark);
 //     IDA's error falls as rtol falls;
 //   * free vibration after the load leaves: amplitude against the series / Frýba's formula.
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -13,9 +14,8 @@
 #include "common/fryba_series.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/time/time_loop.hpp"
-#include <Eigen/Eigenvalues>
 #include "vbi/io/scenario.hpp"
+#include "vbi/time/time_loop.hpp"
 
 using namespace vbi;
 namespace ref = vbi::reference;
@@ -23,7 +23,8 @@ namespace ref = vbi::reference;
 namespace {
 
 Scenario case_scenario(double zeta, const std::string& integrator, double dt) {
-  Config config = Config::from_sources(std::string(VBI_SOURCE_DIR) + "/validation/moving_force/config.ini", {});
+  Config config =
+      Config::from_sources(std::string(VBI_SOURCE_DIR) + "/validation/moving_force/config.ini", {});
   config.set("bridge.damping_ratio", std::to_string(zeta));
   config.set("solver.integrator", integrator);
   config.set("solver.dt", format_number(dt));
@@ -39,9 +40,9 @@ ref::FrybaMovingForce series(const Bridge& bridge, double zeta) {
 }
 
 struct Comparison {
-  double max_fe, max_ref;         // max upward-positive deflection magnitude [m] (downward peak)
-  double t_max_fe, t_max_ref;     // [s]
-  double max_error_relative;      // max_t |w_fe − w_ref| / max |w_ref| over the samples
+  double max_fe, max_ref;      // max upward-positive deflection magnitude [m] (downward peak)
+  double t_max_fe, t_max_ref;  // [s]
+  double max_error_relative;   // max_t |w_fe − w_ref| / max |w_ref| over the samples
 };
 
 Comparison compare(const CrossingResult& r, const ref::FrybaMovingForce& f) {
@@ -65,7 +66,8 @@ Comparison compare(const CrossingResult& r, const ref::FrybaMovingForce& f) {
 
 }  // namespace
 
-TEST_CASE("moving force: maximum midspan deflection at dt = 1 ms, all integrators", "[validation]") {
+TEST_CASE("moving force: maximum midspan deflection at dt = 1 ms, all integrators",
+          "[validation]") {
   for (const std::string integrator : {"wilson", "newmark", "ida"}) {
     for (const double zeta : {0.0, 0.03}) {
       const Scenario s = case_scenario(zeta, integrator, 1e-3);
@@ -102,7 +104,8 @@ TEST_CASE("moving force: measured order of convergence in dt >= 1.95", "[validat
     for (const double dt : {0.005, 0.0025, 0.00125}) {
       const Scenario s = case_scenario(0.03, integrator, dt);
       const Bridge bridge(s.beam, s.damping);
-      errors.push_back(compare(simulate_crossing(bridge, s, SmoothRoad()), series(bridge, 0.03)).max_error_relative);
+      errors.push_back(compare(simulate_crossing(bridge, s, SmoothRoad()), series(bridge, 0.03))
+                           .max_error_relative);
     }
     const double order = std::log2(errors[0] / errors[1]);
     INFO(integrator << ": errors " << errors[0] << " " << errors[1] << " " << errors[2]);
@@ -117,7 +120,8 @@ TEST_CASE("moving force: IDA error falls as rtol falls", "[validation]") {
     s.solver.ida.rtol = rtol;
     s.solver.ida.atol = rtol * 1e-4;
     const Bridge bridge(s.beam, s.damping);
-    const double error = compare(simulate_crossing(bridge, s, SmoothRoad()), series(bridge, 0.03)).max_error_relative;
+    const double error = compare(simulate_crossing(bridge, s, SmoothRoad()), series(bridge, 0.03))
+                             .max_error_relative;
     INFO("rtol " << rtol << " error " << error);
     CHECK(error < previous);
     previous = error;
@@ -132,7 +136,8 @@ TEST_CASE("moving force: free vibration after the load leaves", "[validation]") 
   // (6.487050e-10 m/N) within 1 % — Newmark keeps the FE's high modes ringing at FE (not exact)
   // frequencies, so only the modal amplitude is compared for it.
   const Bridge bridge(BeamSpec{}, RayleighSpec{0.0, 1, 2});
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> modes(Matrix(bridge.stiffness()), Matrix(bridge.mass()));
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> modes(Matrix(bridge.stiffness()),
+                                                               Matrix(bridge.mass()));
   Vector phi1 = modes.eigenvectors().col(0);
   const double omega1 = std::sqrt(modes.eigenvalues()[0]);
   phi1 /= bridge.beam().locate(7.5).interpolate(phi1);
@@ -153,7 +158,8 @@ TEST_CASE("moving force: free vibration after the load leaves", "[validation]") 
       const Vector& m_phi1;
       double modal_mass, omega1, lo = 1e300, hi = 0, w_max = 0;
       BeamLocation mid;
-      Amplitude(const Vector& m, double mm, double w, BeamLocation l) : m_phi1(m), modal_mass(mm), omega1(w), mid(l) {}
+      Amplitude(const Vector& m, double mm, double w, BeamLocation l)
+          : m_phi1(m), modal_mass(mm), omega1(w), mid(l) {}
       void observe(const State& st) override {
         if (st.t <= 0.75 + 1e-9) return;
         const double q = m_phi1.dot(st.u) / modal_mass, dq = m_phi1.dot(st.v) / modal_mass;
@@ -170,7 +176,8 @@ TEST_CASE("moving force: free vibration after the load leaves", "[validation]") 
     CHECK(std::abs(observer.hi - a1) / a1 < 5e-3);
     if (integrator == "wilson") {
       double reference = 0;
-      for (double t = 0.751; t <= 2.75; t += 1e-3) reference = std::max(reference, std::abs(f.deflection_up(7.5, t)));
+      for (double t = 0.751; t <= 2.75; t += 1e-3)
+        reference = std::max(reference, std::abs(f.deflection_up(7.5, t)));
       CHECK(reference / 1e5 == Approx(6.487050e-10).epsilon(2e-3));
       CHECK(std::abs(observer.w_max - reference) / reference < 1e-2);
     }

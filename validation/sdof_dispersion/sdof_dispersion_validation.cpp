@@ -61,7 +61,6 @@ Dispersion dispersion(Integrator& integrator, double dt_over_t) {
   return {omega / omega_bar - 1, 1 - std::pow(std::abs(principal), steps_per_cycle), radius};
 }
 
-
 }  // namespace
 
 TEST_CASE("Wilson theta = 1.420815: PE, AD at dt/T = 0.1 and spectral radius", "[validation]") {
@@ -97,4 +96,3 @@ TEST_CASE("observed order of convergence is 2 for Wilson and Newmark", "[validat
   CHECK(std::log2(w100 / w800) / 3 > 1.95);
   CHECK(std::log2(n100 / n800) / 3 > 1.95);
 }
-

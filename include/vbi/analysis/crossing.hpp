@@ -15,9 +15,9 @@ namespace vbi {
 struct CrossingResult {
   HistoryTable history{{}, 0};
   long n_steps = 0;
-  long n_factorizations = 0;              ///< numeric factorisations of the bridge matrix
-  long n_vehicle_only_solves = 0;         ///< coupled solves that skipped the bridge
-  long n_approach_steps = 0;              ///< steps integrating the vehicle alone (approach)
+  long n_factorizations = 0;       ///< numeric factorisations of the bridge matrix
+  long n_vehicle_only_solves = 0;  ///< coupled solves that skipped the bridge
+  long n_approach_steps = 0;       ///< steps integrating the vehicle alone (approach)
   std::vector<IntegratorStatistic> integrator_statistics;
   double end_time = 0.0;                  ///< [s]
   std::vector<double> static_axle_loads;  ///< [N]
@@ -27,8 +27,8 @@ struct CrossingResult {
 /// History rows are kept from `record_from` [s] on (0: every step; an ensemble that analyses the
 /// time on the bridge only skips the approach rows). Throws InputError for inconsistent input,
 /// NumericalError with the step for failures.
-CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario, const RoadProfile& road,
-                                 double record_from = 0.0);
+CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario,
+                                 const RoadProfile& road, double record_from = 0.0);
 
 /// The same, building the bridge and the road from the scenario.
 CrossingResult simulate_crossing(const Scenario& scenario);

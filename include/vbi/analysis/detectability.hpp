@@ -15,7 +15,8 @@ double roc_auc_decrease(const std::vector<double>& reference, const std::vector<
 
 /// Paired fraction: over pairs (reference[i], changed[i]) on the same road, the fraction in which
 /// the indicator falls [-]. Pairs with a NaN are skipped.
-double paired_fraction_decrease(const std::vector<double>& reference, const std::vector<double>& changed);
+double paired_fraction_decrease(const std::vector<double>& reference,
+                                const std::vector<double>& changed);
 
 /// Cohen's d of log10 indicators (band powers are multiplicative): (mean_ref − mean_changed) /
 /// pooled standard deviation [-]; positive when the indicator falls.

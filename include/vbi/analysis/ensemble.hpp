@@ -32,19 +32,21 @@ struct SampleSpec {
 };
 
 struct EnsemblePlan {
-  std::vector<std::string> vehicles;     ///< vehicle models (quarter_car, half_car, multi_axle)
-  std::vector<std::string> road_classes; ///< ISO 8608 classes; for road.profile = smooth: {"smooth"}
-  std::vector<double> speeds;            ///< nominal speeds [m/s]
-  std::vector<double> damping_ratios;    ///< ζ levels, ascending; the first is the reference
-  std::size_t n_profiles = 20;           ///< road realisations per level
-  std::vector<std::string> signals;      ///< signals analysed (history columns, axle_difference)
-  double noise_rms = 0.0;                ///< white sensor noise on each measured signal [signal unit]
-  double speed_scatter = 0.0;            ///< RMS scatter of the speed about its nominal value [m/s]
-  unsigned long seed = 1;                ///< base seed of noise and speed scatter
+  std::vector<std::string> vehicles;  ///< vehicle models (quarter_car, half_car, multi_axle)
+  std::vector<std::string>
+      road_classes;                    ///< ISO 8608 classes; for road.profile = smooth: {"smooth"}
+  std::vector<double> speeds;          ///< nominal speeds [m/s]
+  std::vector<double> damping_ratios;  ///< ζ levels, ascending; the first is the reference
+  std::size_t n_profiles = 20;         ///< road realisations per level
+  std::vector<std::string> signals;    ///< signals analysed (history columns, axle_difference)
+  double noise_rms = 0.0;              ///< white sensor noise on each measured signal [signal unit]
+  double speed_scatter = 0.0;          ///< RMS scatter of the speed about its nominal value [m/s]
+  unsigned long seed = 1;              ///< base seed of noise and speed scatter
   bool keep_histories = false;
 
   std::size_t n_samples() const {
-    return vehicles.size() * road_classes.size() * speeds.size() * damping_ratios.size() * n_profiles;
+    return vehicles.size() * road_classes.size() * speeds.size() * damping_ratios.size() *
+           n_profiles;
   }
   /// Sample i: profile index fastest, then damping, speed, road class, vehicle.
   SampleSpec sample(std::size_t i, unsigned long base_road_seed) const;
@@ -61,7 +63,8 @@ struct SampleResult {
   double speed = 0.0;              ///< the speed actually driven [m/s]
   std::vector<double> band_power;  ///< per plan signal [unit²]; NaN where the signal does not apply
   std::vector<double> rms;         ///< per plan signal [unit]
-  std::vector<std::vector<double>> psd;  ///< per plan signal, density on the common grid (empty if n/a)
+  std::vector<std::vector<double>>
+      psd;  ///< per plan signal, density on the common grid (empty if n/a)
 };
 
 class Ensemble {
@@ -89,7 +92,8 @@ class Ensemble {
   struct Workspace;
   /// One sample (thread-safe with one workspace per thread). If `history` is non-null the
   /// (noisy) history is kept there.
-  SampleResult run_sample(std::size_t index, Workspace& workspace, HistoryTable* history = nullptr) const;
+  SampleResult run_sample(std::size_t index, Workspace& workspace,
+                          HistoryTable* history = nullptr) const;
   SampleResult run_sample(std::size_t index, HistoryTable* history = nullptr) const;
 
  private:

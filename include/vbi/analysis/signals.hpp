@@ -20,9 +20,9 @@ namespace vbi {
 
 /// Where the axles are: x_i(t) = start + v t − distance_behind_front[i].
 struct CrossingGeometry {
-  double speed = 20.0;          ///< [m/s]
-  double start = 0.0;           ///< front axle at t = 0 [m]
-  double bridge_length = 15.0;  ///< [m]
+  double speed = 20.0;                             ///< [m/s]
+  double start = 0.0;                              ///< front axle at t = 0 [m]
+  double bridge_length = 15.0;                     ///< [m]
   std::vector<double> distance_behind_front{0.0};  ///< [m], one per axle (moving force: {0})
 };
 CrossingGeometry crossing_geometry(const Scenario& scenario);
@@ -30,9 +30,9 @@ CrossingGeometry crossing_geometry(const Scenario& scenario);
 /// PSD settings (`psd.*` keys).
 struct PsdSettings {
   Window window = Window::hann;
-  std::size_t n_fft = 4096;           ///< zero-padded DFT length (a common grid for every signal)
-  double max_frequency_hz = 60.0;     ///< psd.csv rows up to this frequency [Hz]
-  double band_half_width_hz = 1.0;    ///< band power over f1 ± this [Hz]
+  std::size_t n_fft = 4096;         ///< zero-padded DFT length (a common grid for every signal)
+  double max_frequency_hz = 60.0;   ///< psd.csv rows up to this frequency [Hz]
+  double band_half_width_hz = 1.0;  ///< band power over f1 ± this [Hz]
 };
 
 /// The names a crossing of `scenario` can analyse: its history columns (except t) and, with two
@@ -50,7 +50,8 @@ std::pair<double, double> signal_window(const CrossingGeometry& geometry, const 
 /// Hann (or rectangular) periodograms of each signal on one zero-padded grid, as a table:
 /// frequency_hz, then one column per signal, rows up to max_frequency_hz.
 HistoryTable psd_table(const HistoryTable& history, const CrossingGeometry& geometry,
-                       const std::vector<std::string>& signals, double dt, const PsdSettings& settings);
+                       const std::vector<std::string>& signals, double dt,
+                       const PsdSettings& settings);
 
 /// ∫ PSD over [f1 − hw, f1 + hw] for each signal [unit²], in `signals` order.
 std::vector<double> band_powers(const HistoryTable& history, const CrossingGeometry& geometry,

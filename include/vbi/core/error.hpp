@@ -14,7 +14,8 @@ namespace vbi {
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& key, const std::string& value, const std::string& allowed)
-      : std::runtime_error(value.empty() ? key + ": " + allowed : key + " = '" + value + "': " + allowed),
+      : std::runtime_error(value.empty() ? key + ": " + allowed
+                                         : key + " = '" + value + "': " + allowed),
         key_(key) {}
   /// The config key (`section.name`) or the file/folder the problem is about.
   const std::string& key() const { return key_; }
@@ -32,9 +33,10 @@ class NumericalError : public std::runtime_error {
       : std::runtime_error(step < 0 ? what
                                     : what + " (at step " + std::to_string(step) +
                                           ", t = " + std::to_string(time) + " s)"),
-        step_(step), time_(time) {}
-  long step() const { return step_; }      ///< time step index, -1 if before the time loop
-  double time() const { return time_; }    ///< [s]
+        step_(step),
+        time_(time) {}
+  long step() const { return step_; }    ///< time step index, -1 if before the time loop
+  double time() const { return time_; }  ///< [s]
 
  private:
   long step_;

@@ -44,7 +44,7 @@ class BridgeOperator {
   long n_factorizations() const { return factor_.n_numeric_factorizations(); }
 
  private:
-  SparseMatrix pattern_;  ///< the effective matrix; values rewritten by factorize()
+  SparseMatrix pattern_;     ///< the effective matrix; values rewritten by factorize()
   Vector mass_, stiffness_;  ///< values on pattern_'s nonzeros
   double alpha_, beta_;      ///< Rayleigh coefficients [1/s], [s]
   CholmodFactor factor_;

@@ -12,7 +12,8 @@
 ///
 /// The solve is the performance heart. The effective matrix is
 ///   [ A_b + Σ N_i g_iᵀ    −Σ κ_i N_i e_iᵀ ]      A_b = cm M_b + cc C_b + ck K_b (constant, SPD)
-///   [ −Σ e_i g_iᵀ          A_v            ]      κ_i = cc c_ti + ck k_ti,  g_i = κ_i N_i + ck c_ti v N_i'
+///   [ −Σ e_i g_iᵀ          A_v            ]      κ_i = cc c_ti + ck k_ti,  g_i = κ_i N_i + ck c_ti
+///   v N_i'
 /// (unsymmetric once c_t > 0). A_b is factorised ONCE by CHOLMOD; each step the wheel terms are
 /// removed exactly by a Schur complement on the vehicle DOFs and one auxiliary unknown per wheel
 /// on the bridge, q_i = g_iᵀ x_b − κ_i y_ui:
@@ -83,7 +84,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
 
   // Small dense matrices up to this many vehicle DOFs + wheels live on the stack.
   static constexpr int max_small = 24;
-  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_small, max_small>;
+  using SmallMatrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_small, max_small>;
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_small, 1>;
 
   const Bridge& bridge_;
@@ -96,13 +98,14 @@ class VehicleBridgeSystem final : public CrossingSystem {
 
   // The vehicle's matrices in fixed-capacity storage (inlined small products), and A_v for the
   // last coefficients.
-  SmallMatrix vehicle_mass_, vehicle_damping_, vehicle_stiffness_, suspension_damping_, suspension_stiffness_;
+  SmallMatrix vehicle_mass_, vehicle_damping_, vehicle_stiffness_, suspension_damping_,
+      suspension_stiffness_;
   EffectiveCoefficients vehicle_effective_for_{-1, -1, -1};
   SmallMatrix vehicle_effective_;
   const SmallMatrix& vehicle_effective(const EffectiveCoefficients& c);
 
   // Solve workspace, sized once.
-  Matrix rhs_columns_;     ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
+  Matrix rhs_columns_;  ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
   Matrix solution_columns_;
   std::vector<BeamLocation> wheel_locations_;
   std::vector<int> wheels_on_;  ///< indices of the axles on the bridge

@@ -14,7 +14,8 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
 
   Index n_dofs() const override { return vehicle_.n_dofs(); }
   /// r = −M a − C_s v − K_s q − Σ e_i F_i,  F_i = k_t (y_ui − r_i) + c_t (ẏ_ui − v r'_i).
-  void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) override;
+  void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                VectorRef r) override;
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   /// Dense LU of cm M + cc C + ck K, kept between calls with the same coefficients.
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
@@ -29,7 +30,8 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   VehicleMotion motion_;
   SmallMatrix mass_, damping_, stiffness_, suspension_damping_, suspension_stiffness_;
   EffectiveCoefficients factorized_for_{-1, -1, -1};
-  SmallMatrix inverse_;  ///< (cm M + cc C + ck K)⁻¹ for factorized_for_ (a few DOFs, well conditioned)
+  SmallMatrix
+      inverse_;  ///< (cm M + cc C + ck K)⁻¹ for factorized_for_ (a few DOFs, well conditioned)
 };
 
 }  // namespace vbi

@@ -37,9 +37,9 @@ class Config {
   bool is_explicit(const std::string& key) const;  ///< given in the file or on the command line
   const std::string& text(const std::string& key) const;  ///< throws InputError if unset
 
-  double number(const std::string& key) const;             ///< finite double
-  long integer(const std::string& key) const;              ///< integer
-  std::vector<double> number_list(const std::string& key) const;  ///< comma list of doubles
+  double number(const std::string& key) const;                       ///< finite double
+  long integer(const std::string& key) const;                        ///< integer
+  std::vector<double> number_list(const std::string& key) const;     ///< comma list of doubles
   std::vector<std::string> text_list(const std::string& key) const;  ///< comma list
 
   /// Sets a key programmatically (validation cases, ensembles). Throws for unknown keys.

@@ -16,7 +16,8 @@ struct BandPowerReport {
   std::vector<std::pair<std::string, double>> values;
 };
 
-std::string run_manifest_json(const Config& config, const Bridge& bridge, const CrossingResult& result,
-                              double wall_time_s, const BandPowerReport& band_powers = {});
+std::string run_manifest_json(const Config& config, const Bridge& bridge,
+                              const CrossingResult& result, double wall_time_s,
+                              const BandPowerReport& band_powers = {});
 
 }  // namespace vbi

@@ -11,8 +11,8 @@
 namespace vbi {
 
 struct BeamLocation {
-  bool on_beam = false;          ///< false: off the bridge (N = 0)
-  int element = -1;              ///< element index, -1 off the bridge
+  bool on_beam = false;                     ///< false: off the bridge (N = 0)
+  int element = -1;                         ///< element index, -1 off the bridge
   std::array<int, 4> dofs{-1, -1, -1, -1};  ///< free-DOF index of [w1 θ1 w2 θ2], -1 if constrained
   Vector4 shape = Vector4::Zero();          ///< N(x) [-, m, -, m]
   Vector4 shape_slope = Vector4::Zero();    ///< N'(x) = dN/dx [1/m, -, 1/m, -]

@@ -25,7 +25,7 @@ struct BeamSpec {
   double mass_per_length = 28125.0;        ///< μ [kg/m]
   std::vector<DamageRange> damage;         ///< EJ reductions
 
-  double total_length() const;             ///< [m]
+  double total_length() const;  ///< [m]
 };
 
 /// Throws InputError naming the `bridge.*` key for any value out of range.

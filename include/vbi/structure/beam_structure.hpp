@@ -17,15 +17,15 @@ class BeamStructure {
   /// Builds the mesh and assembles M and K. Throws InputError for an invalid spec.
   explicit BeamStructure(const BeamSpec& spec);
 
-  Index n_dofs() const { return mass_.rows(); }       ///< free DOFs
-  const SparseMatrix& mass() const { return mass_; }  ///< M [kg, kg m, kg m^2]
+  Index n_dofs() const { return mass_.rows(); }                 ///< free DOFs
+  const SparseMatrix& mass() const { return mass_; }            ///< M [kg, kg m, kg m^2]
   const SparseMatrix& stiffness() const { return stiffness_; }  ///< K [N/m, N, N m]
   const BeamSpec& spec() const { return spec_; }
 
-  double length() const { return node_x_.back(); }    ///< total length [m]
+  double length() const { return node_x_.back(); }  ///< total length [m]
   int n_elements() const { return static_cast<int>(element_length_.size()); }
   int n_nodes() const { return static_cast<int>(node_x_.size()); }
-  const std::vector<double>& node_positions() const { return node_x_; }  ///< [m]
+  const std::vector<double>& node_positions() const { return node_x_; }        ///< [m]
   const std::vector<double>& support_positions() const { return support_x_; }  ///< [m]
   /// Bending stiffness of element e after damage [N m^2].
   double element_bending_stiffness(int e) const { return element_ej_[e]; }

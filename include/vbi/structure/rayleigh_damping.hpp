@@ -12,7 +12,8 @@ struct RayleighCoefficients {
   double beta = 0.0;   ///< stiffness-proportional coefficient β [s]
 };
 
-/// What the user asks for: ratio ζ on modes i and j (`bridge.damping_ratio`, `bridge.damping_modes`).
+/// What the user asks for: ratio ζ on modes i and j (`bridge.damping_ratio`,
+/// `bridge.damping_modes`).
 struct RayleighSpec {
   double damping_ratio = 0.03;  ///< ζ [-], 0 <= ζ < 1
   int mode_i = 1;               ///< 1-based mode number

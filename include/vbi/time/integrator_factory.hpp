@@ -18,7 +18,7 @@ struct SolverSpec {
   double newmark_beta = 0.25;
   double newmark_gamma = 0.5;
   IdaOptions ida;
-  std::optional<double> end_time;     ///< [s]; empty = when the last axle leaves the bridge
+  std::optional<double> end_time;  ///< [s]; empty = when the last axle leaves the bridge
 };
 
 /// Throws InputError naming the key (solver.dt ≤ 0, unknown integrator, θ, β, γ, rtol, ...).

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Newmark-β (Newmark 1959, J. Eng. Mech. Div. ASCE 85(EM3):67–94), acceleration form:
-///   u_{n+1} = u_n + Δt v_n + Δt² [(1/2 − β) a_n + β a_{n+1}],  v_{n+1} = v_n + Δt [(1 − γ) a_n + γ a_{n+1}],
-///   (M + γΔt C + βΔt² K)(t_{n+1}) a_{n+1} = f(t_{n+1}) − C ṽ − K ũ   (ũ, ṽ: the predictors).
+///   u_{n+1} = u_n + Δt v_n + Δt² [(1/2 − β) a_n + β a_{n+1}],  v_{n+1} = v_n + Δt [(1 − γ) a_n + γ
+///   a_{n+1}], (M + γΔt C + βΔt² K)(t_{n+1}) a_{n+1} = f(t_{n+1}) − C ṽ − K ũ   (ũ, ṽ: the
+///   predictors).
 /// β = 1/4, γ = 1/2 (average acceleration, default): unconditionally stable, no numerical damping.
 /// 2β < γ (e.g. linear acceleration β = 1/6): stable only for ω_max Δt ≤ 1/sqrt(γ/2 − β).
 

@@ -16,20 +16,20 @@
 namespace vbi {
 
 struct Axle {
-  double offset = 0.0;                  ///< d: signed distance ahead of the body's centre of mass [m]
-  double unsprung_mass = 700.0;         ///< m_u [kg]
-  double suspension_stiffness = 4e5;    ///< k_s [N/m]
-  double suspension_damping = 1e4;      ///< c_s [N s/m]
-  double tyre_stiffness = 1.75e6;       ///< k_t [N/m]
-  double tyre_damping = 0.0;            ///< c_t [N s/m]
+  double offset = 0.0;                ///< d: signed distance ahead of the body's centre of mass [m]
+  double unsprung_mass = 700.0;       ///< m_u [kg]
+  double suspension_stiffness = 4e5;  ///< k_s [N/m]
+  double suspension_damping = 1e4;    ///< c_s [N s/m]
+  double tyre_stiffness = 1.75e6;     ///< k_t [N/m]
+  double tyre_damping = 0.0;          ///< c_t [N s/m]
 };
 
 struct VehicleSpec {
-  double body_mass = 16200.0;            ///< m_s [kg]
-  double body_pitch_inertia = 93000.0;   ///< I_s [kg m^2] (ignored without pitch)
-  bool pitch = true;                     ///< false: quarter-car (one axle)
-  std::vector<Axle> axles;               ///< front first (offsets strictly decreasing)
-  double gravity = 9.81;                 ///< g [m/s^2]
+  double body_mass = 16200.0;           ///< m_s [kg]
+  double body_pitch_inertia = 93000.0;  ///< I_s [kg m^2] (ignored without pitch)
+  bool pitch = true;                    ///< false: quarter-car (one axle)
+  std::vector<Axle> axles;              ///< front first (offsets strictly decreasing)
+  double gravity = 9.81;                ///< g [m/s^2]
 };
 
 /// Throws InputError naming the `vehicle.*` key for any value out of range.
@@ -58,7 +58,9 @@ class Vehicle {
   /// Static tyre loads W_i [N] (compression positive) from equilibrium on a rigid flat road.
   const std::vector<double>& static_axle_loads() const { return static_loads_; }
   /// Distance from the front axle back to axle i [m] (0 for the front axle).
-  double distance_behind_front(int i) const { return spec_.axles.front().offset - spec_.axles[i].offset; }
+  double distance_behind_front(int i) const {
+    return spec_.axles.front().offset - spec_.axles[i].offset;
+  }
   /// Front-to-rear axle distance [m].
   double length() const { return distance_behind_front(n_axles() - 1); }
   /// Natural frequencies on rigid ground [Hz], ascending.
