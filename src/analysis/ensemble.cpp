@@ -192,6 +192,7 @@ Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
   const Bridge reference(base_.beam, base_.damping);
   for (double z : plan_.damping_ratios) bridges_.push_back(reference.with_damping_ratio(z));
   f1_hz_ = reference.fundamental_frequency_hz();
+  check_band_resolved(base_.solver.dt, f1_hz_, psd_);
   // One road coverage for every vehicle and speed: the same seed gives the same road for all.
   const double pad = 0.5 * base_.road.footprint + 2 * base_.road.iso.dx;
   path_begin_ = base_.motion.start - longest - pad;

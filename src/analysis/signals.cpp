@@ -110,6 +110,16 @@ HistoryTable psd_table(const HistoryTable& history, const CrossingGeometry& g,
   return table;
 }
 
+void check_band_resolved(double dt, double f1_hz, const PsdSettings& settings) {
+  const double nyquist = 0.5 / dt;
+  if (!(nyquist > f1_hz + settings.band_half_width_hz))
+    throw InputError("solver.dt", format_number(dt),
+                     "the PSD band f1 +- " + format_number(settings.band_half_width_hz) +
+                         " Hz reaches " + format_number(f1_hz + settings.band_half_width_hz) +
+                         " Hz, above the Nyquist frequency 1/(2 dt) = " + format_number(nyquist) +
+                         " Hz");
+}
+
 std::vector<double> band_powers(const HistoryTable& history, const CrossingGeometry& g,
                                 const std::vector<std::string>& signals, double dt,
                                 const PsdSettings& settings, double f1_hz) {

@@ -17,8 +17,12 @@ namespace vbi::app {
 int run_crossing_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   const Scenario scenario = read_scenario(config);
+  const std::vector<std::string> psd_signals = config.text_list("output.psd");
+  const PsdSettings psd = read_psd_settings(config);
   const auto start = std::chrono::steady_clock::now();
   const Bridge bridge(scenario.beam, scenario.damping);
+  if (!psd_signals.empty())
+    check_band_resolved(scenario.solver.dt, bridge.fundamental_frequency_hz(), psd);
   const double end = crossing_end_time(scenario);
   const auto [x0, x1] = wheel_path(scenario, end);
   const auto road = make_road_profile(scenario.road, x0, x1);
@@ -28,8 +32,6 @@ int run_crossing_command(const CommandLine& cl) {
 
   // Spectra of the requested signals, computed before anything is written (a bad signal name
   // must not leave a history.csv behind).
-  const std::vector<std::string> psd_signals = config.text_list("output.psd");
-  const PsdSettings psd = read_psd_settings(config);
   HistoryTable psd_csv({}, 0);
   BandPowerReport report;
   if (!psd_signals.empty()) {

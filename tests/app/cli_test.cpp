@@ -100,6 +100,7 @@ TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no outpu
       {"--vehicle.start 5", "vehicle.start"},
       {"--vehicle.speed 0", "vehicle.speed"},
       {"--road.profile bumpy", "road.profile"},
+      {"--solver.dt 0.5 --output.psd axle1_acc", "solver.dt"},
   };
   for (const auto& c : cases) {
     INFO(c[0]);

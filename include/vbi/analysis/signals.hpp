@@ -53,6 +53,10 @@ HistoryTable psd_table(const HistoryTable& history, const CrossingGeometry& geom
                        const std::vector<std::string>& signals, double dt,
                        const PsdSettings& settings);
 
+/// Throws InputError("solver.dt") unless the sampling rate 1/dt resolves the band f1 ± hw
+/// (Nyquist frequency 1/(2 dt) above f1 + hw).
+void check_band_resolved(double dt, double f1_hz, const PsdSettings& settings);
+
 /// ∫ PSD over [f1 − hw, f1 + hw] for each signal [unit²], in `signals` order.
 std::vector<double> band_powers(const HistoryTable& history, const CrossingGeometry& geometry,
                                 const std::vector<std::string>& signals, double dt,
