@@ -61,7 +61,7 @@ if(VBI_BUILD_TESTS)
 
   # Verification against analytical and independent solutions: one folder a case, each a
   # Catch2 file *_validation.cpp; shared references in validation/common/. CTest label
-  # `validation`; cases tagged [long] also get the label `long` (CI runs them, inner loops
+  # `validation`; cases tagged [long] get the label `long` instead (CI runs them, inner loops
   # can skip them with `ctest -LE long`).
   file(GLOB_RECURSE VBI_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*_validation.cpp)
   if(VBI_VALIDATION_SOURCES)
@@ -74,7 +74,7 @@ if(VBI_BUILD_TESTS)
     add_dependencies(vbi_validation vbi)
     catch_discover_tests(vbi_validation TEST_SPEC "~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS validation)
     catch_discover_tests(vbi_validation TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests
-      PROPERTIES LABELS "validation;long")
+      PROPERTIES LABELS long)
   endif()
 endif()
 
