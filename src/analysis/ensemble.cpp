@@ -169,15 +169,8 @@ Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
   }
   // Which signals each vehicle has (axle_difference needs two axles; axle3_* three, ...).
   for (const VehicleSpec& v : vehicles_) {
-    std::vector<std::string> columns{"t",         "x_front", "bridge_mid_disp", "bridge_mid_acc",
-                                     "body_disp", "body_acc"};
-    if (v.pitch) columns.push_back("body_pitch_acc");
-    for (std::size_t i = 1; i <= v.axles.size(); ++i)
-      for (const char* c : {"axle%_disp", "axle%_acc", "contact%_force", "road%"}) {
-        std::string name(c);
-        name.replace(name.find('%'), 1, std::to_string(i));
-        columns.push_back(name);
-      }
+    const std::vector<std::string> columns =
+        VehicleBridgeSystem::output_columns_for(v.pitch, static_cast<int>(v.axles.size()));
     std::vector<bool> applies;
     for (const std::string& s : plan_.signals) applies.push_back(is_signal_name(s, columns));
     applies_.push_back(applies);
@@ -192,6 +185,7 @@ Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
   const Bridge reference(base_.beam, base_.damping);
   for (double z : plan_.damping_ratios) bridges_.push_back(reference.with_damping_ratio(z));
   f1_hz_ = reference.fundamental_frequency_hz();
+  frequency_grid_ = make_frequency_grid();
   check_band_resolved(base_.solver.dt, f1_hz_, psd_);
   // One road coverage for every vehicle and speed: the same seed gives the same road for all.
   const double pad = 0.5 * base_.road.footprint + 2 * base_.road.iso.dx;
@@ -203,7 +197,7 @@ Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
                      "an ensemble runs every crossing to its exit (solver.end = exit)");
 }
 
-std::vector<double> Ensemble::frequency_grid() const {
+std::vector<double> Ensemble::make_frequency_grid() const {
   std::vector<double> f;
   const double df = 1.0 / (base_.solver.dt * static_cast<double>(psd_.n_fft));
   for (std::size_t k = 0; k <= psd_.n_fft / 2 && k * df <= psd_.max_frequency_hz; ++k)
@@ -281,7 +275,7 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace,
       }
     }
     const CrossingGeometry geometry = crossing_geometry(s);
-    const std::size_t n_bins = frequency_grid().size();
+    const std::size_t n_bins = frequency_grid_.size();
     for (std::size_t j = 0; j < n_signals; ++j) {
       if (!applies_[spec.vehicle][j]) continue;
       const std::vector<double> x = extract_signal(h, geometry, plan_.signals[j], s.solver.dt);

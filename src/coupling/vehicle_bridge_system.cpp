@@ -207,10 +207,13 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
 }
 
 std::vector<std::string> VehicleBridgeSystem::output_columns() const {
+  return output_columns_for(vehicle_.has_pitch(), vehicle_.n_axles());
+}
+
+std::vector<std::string> VehicleBridgeSystem::output_columns_for(bool pitch, int n) {
   std::vector<std::string> c{"t",         "x_front", "bridge_mid_disp", "bridge_mid_acc",
                              "body_disp", "body_acc"};
-  if (vehicle_.has_pitch()) c.push_back("body_pitch_acc");
-  const int n = vehicle_.n_axles();
+  if (pitch) c.push_back("body_pitch_acc");
   for (int i = 1; i <= n; ++i) {
     c.push_back("axle" + std::to_string(i) + "_disp");
     c.push_back("axle" + std::to_string(i) + "_acc");

@@ -132,12 +132,6 @@ Ida::Ida(const IdaOptions& options) : impl_(std::make_unique<Impl>()) {
 
 Ida::~Ida() = default;
 
-void Ida::initialize(SecondOrderSystem& system, State& state) {
-  Vector work;
-  consistent_acceleration(system, state, work);
-  resume(system, state);
-}
-
 void Ida::resume(SecondOrderSystem& system, State& state) {
   Impl& m = *impl_;
   m.release();

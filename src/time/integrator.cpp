@@ -15,4 +15,10 @@ void consistent_acceleration(SecondOrderSystem& system, State& state, Vector& wo
   system.solve({1.0, 0.0, 0.0}, state.t, work, state.a);
 }
 
+void Integrator::initialize(SecondOrderSystem& system, State& state) {
+  Vector work;
+  consistent_acceleration(system, state, work);
+  resume(system, state);
+}
+
 }  // namespace vbi

@@ -19,11 +19,6 @@ double Newmark::max_stable_step(double omega_max) const {
   return 1.0 / (std::sqrt(gamma_ / 2.0 - beta_) * omega_max);
 }
 
-void Newmark::initialize(SecondOrderSystem& system, State& state) {
-  resume(system, state);
-  consistent_acceleration(system, state, rhs_);
-}
-
 void Newmark::resume(SecondOrderSystem& system, State& state) {
   (void)state;  // a is taken as given
   const Index n = system.n_dofs();

@@ -15,11 +15,6 @@ WilsonTheta::WilsonTheta(double theta) : theta_(theta) {
                          format_number(stability_limit()) + " (1.420815 is optimal)");
 }
 
-void WilsonTheta::initialize(SecondOrderSystem& system, State& state) {
-  resume(system, state);
-  consistent_acceleration(system, state, rhs_);
-}
-
 void WilsonTheta::resume(SecondOrderSystem& system, State& state) {
   (void)state;  // a is taken as given
   const Index n = system.n_dofs();

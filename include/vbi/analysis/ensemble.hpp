@@ -76,7 +76,7 @@ class Ensemble {
   const Scenario& base_scenario() const { return base_; }
   const PsdSettings& psd_settings() const { return psd_; }
   double f1_hz() const { return f1_hz_; }
-  std::vector<double> frequency_grid() const;  ///< [Hz], the rows of every PSD
+  const std::vector<double>& frequency_grid() const { return frequency_grid_; }  ///< [Hz], PSD rows
   SampleSpec sample(std::size_t i) const { return plan_.sample(i, base_.road.iso.seed); }
   /// Whether `signal` applies to plan vehicle v.
   bool applies(std::size_t signal, std::size_t vehicle) const { return applies_[vehicle][signal]; }
@@ -105,6 +105,8 @@ class Ensemble {
   std::vector<Bridge> bridges_;  ///< one per damping level
   std::vector<std::vector<bool>> applies_;
   double f1_hz_ = 0.0;
+  std::vector<double> frequency_grid_;
+  std::vector<double> make_frequency_grid() const;
   double path_begin_ = 0.0, path_end_ = 0.0;  ///< road coverage [m], every vehicle
 };
 

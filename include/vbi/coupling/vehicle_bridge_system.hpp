@@ -57,6 +57,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   /// t, x_front, bridge_mid_disp, bridge_mid_acc, body_disp, body_acc, [body_pitch_acc],
   /// axle<i>_disp, axle<i>_acc ..., contact<i>_force ..., road<i> ...
   std::vector<std::string> output_columns() const override;
+  /// The same list for any vehicle with or without pitch on n_axles axles.
+  static std::vector<std::string> output_columns_for(bool pitch, int n_axles);
   void output_row(const State& state, double* row) const override;
   double exit_time() const override;
   long n_factorizations() const override { return bridge_op_.n_factorizations(); }

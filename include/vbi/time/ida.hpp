@@ -31,7 +31,6 @@ class Ida final : public Integrator {
   Ida(const Ida&) = delete;
   Ida& operator=(const Ida&) = delete;
 
-  void initialize(SecondOrderSystem& system, State& state) override;
   /// Starts IDA afresh from (u, v, a) as given (IDA's BDF history cannot be handed over).
   void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;

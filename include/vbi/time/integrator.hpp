@@ -27,12 +27,11 @@ struct IntegratorStatistic {
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  /// Sizes the work space for `system` and makes `state.a` consistent with u, v at state.t:
-  /// M a = f − C v − K u.
-  virtual void initialize(SecondOrderSystem& system, State& state) = 0;
-  /// Like initialize(), but takes state.a as consistent: for a state handed over from a system of
-  /// which `system` is an extension (the vehicle alone on the approach road, then the vehicle on
-  /// the bridge), so that no mass factorisation is needed.
+  /// Makes `state.a` consistent with u, v at state.t (M a = f − C v − K u), then resume().
+  void initialize(SecondOrderSystem& system, State& state);
+  /// Sizes the work space for `system` and takes state.a as consistent: for a state handed over
+  /// from a system of which `system` is an extension (the vehicle alone on the approach road, then
+  /// the vehicle on the bridge), so that no mass factorisation is needed.
   virtual void resume(SecondOrderSystem& system, State& state) = 0;
   /// Advances `state` from t to t + dt. Throws NumericalError on failure.
   virtual void step(SecondOrderSystem& system, double dt, State& state) = 0;

@@ -23,7 +23,6 @@ class Newmark final : public Integrator {
   /// (undamped bound); +infinity when 2β ≥ γ (unconditionally stable).
   double max_stable_step(double omega_max) const;
 
-  void initialize(SecondOrderSystem& system, State& state) override;
   void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
   std::string name() const override { return "newmark"; }

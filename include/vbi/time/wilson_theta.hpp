@@ -18,7 +18,6 @@ class WilsonTheta final : public Integrator {
   /// Throws InputError("solver.theta") for θ below the stability limit.
   explicit WilsonTheta(double theta = default_theta);
 
-  void initialize(SecondOrderSystem& system, State& state) override;
   void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
   std::string name() const override { return "wilson"; }
