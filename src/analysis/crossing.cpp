@@ -5,6 +5,7 @@
 
 #include "vbi/core/error.hpp"
 #include "vbi/coupling/vehicle_on_road_system.hpp"
+#include "vbi/time/integrator_registry.hpp"
 #include "vbi/time/time_loop.hpp"
 
 namespace vbi {
@@ -29,7 +30,7 @@ class HistoryRecorder final : public Observer {
 /// bridge part is zero (as it is, exactly) and handed to the coupled system's recorder.
 class ApproachRecorder final : public Observer {
  public:
-  ApproachRecorder(const VehicleBridgeSystem& system, Observer& coupled_recorder)
+  ApproachRecorder(const CrossingSystem& system, Observer& coupled_recorder)
       : coupled_recorder_(coupled_recorder) {
     full_.u = Vector::Zero(system.n_dofs());
     full_.v = Vector::Zero(system.n_dofs());
@@ -54,8 +55,9 @@ class ApproachRecorder final : public Observer {
 };
 
 double vehicle_length(const Scenario& s) {
-  if (s.model == "moving_force") return 0.0;
-  return s.vehicle.axles.front().offset - s.vehicle.axles.back().offset;
+  const VehicleSpec* vehicle = vehicle_of(s);
+  if (vehicle == nullptr) return 0.0;
+  return vehicle->axles.front().offset - vehicle->axles.back().offset;
 }
 
 }  // namespace
@@ -66,73 +68,100 @@ double crossing_end_time(const Scenario& s) {
 }
 
 std::pair<double, double> wheel_path(const Scenario& s, double end_time) {
-  return {s.motion.start - vehicle_length(s), s.motion.start + s.motion.speed * end_time};
+  // The last step starts at t_{N-1} and evaluates the system up to evaluation_lead steps later
+  // (Wilson: t_{N-1} + θΔt, beyond t_N): the road must reach the front axle there.
+  const long n_steps = step_count(end_time, s.solver.dt);
+  const double lead = integrator_traits(s.solver.integrator).evaluation_lead;
+  const double t_last = std::max(end_time, (static_cast<double>(n_steps - 1) + lead) * s.solver.dt);
+  return {s.motion.start - vehicle_length(s), s.motion.start + s.motion.speed * t_last};
 }
+
+namespace {
+
+/// The integrator for `s`, its step checked against the stability limit of `system`.
+std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const CrossingSystem& system) {
+  const IntegratorOptions& options = s.solver.integrator;
+  if (!integrator_traits(options).unconditionally_stable) {
+    const double omega_max = system.highest_circular_frequency();
+    const double limit = max_stable_step(options, omega_max);
+    if (s.solver.dt > limit)
+      throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt),
+                      integrator_name(options) +
+                          " with these parameters is only conditionally stable: for the highest "
+                          "mode (" +
+                          format_number(omega_max / (2 * M_PI)) +
+                          " Hz) dt must be <= " + format_number(limit) + " s");
+  }
+  return make_integrator(options);
+}
+
+/// Integrates `system` from rest over n_steps, the approach first where the integrator allows.
+void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& integrator,
+                        const Vehicle* vehicle, const RoadProfile& road, Observer& recorder,
+                        long n_steps, CrossingResult& result) {
+  State state;
+  state.u = Vector::Zero(system.n_dofs());
+  state.v = Vector::Zero(system.n_dofs());
+  state.a = Vector::Zero(system.n_dofs());
+  // The approach: while every axle is before the bridge at every time the integrator evaluates
+  // the system (t_n + lead Δt), integrate the vehicle alone — the coupled system's bridge rows are
+  // identically zero then. An integrator that cannot resume (IDA) keeps the coupled system.
+  const IntegratorTraits traits = integrator_traits(s.solver.integrator);
+  long n_approach = 0;
+  if (vehicle != nullptr && traits.can_resume) {
+    const double t_enter = -s.motion.start / s.motion.speed;  // front axle at x = 0
+    n_approach = std::clamp(
+        static_cast<long>(std::floor(t_enter / s.solver.dt - traits.evaluation_lead)), 0L, n_steps);
+  }
+  if (n_approach > 0) {
+    VehicleOnRoadSystem approach(*vehicle, road, s.motion);
+    ApproachRecorder approach_recorder(system, recorder);
+    State vehicle_state;
+    vehicle_state.u = Vector::Zero(approach.n_dofs());
+    vehicle_state.v = Vector::Zero(approach.n_dofs());
+    integrate(approach, integrator, vehicle_state, s.solver.dt, n_approach, approach_recorder);
+    ApproachRecorder::embed(vehicle_state, state);
+    integrator.resume(system, state);
+    integrate_steps(system, integrator, state, s.solver.dt, n_steps - n_approach, recorder);
+  } else {
+    integrate(system, integrator, state, s.solver.dt, n_steps, recorder);
+  }
+  result.n_approach_steps = n_approach;
+}
+
+}  // namespace
 
 CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const RoadProfile& road,
                                  double record_from) {
-  validate(s.solver);
+  if (!(s.solver.dt > 0.0) || !std::isfinite(s.solver.dt))
+    throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt), "must be > 0 [s]");
   CrossingResult result;
   std::unique_ptr<CrossingSystem> system;
   std::unique_ptr<Vehicle> vehicle;
-  if (s.model == "moving_force") {
-    MovingForce load = s.force;
-    load.speed = s.motion.speed;
-    load.start = s.motion.start;
-    system = std::make_unique<MovingForceSystem>(bridge, load);
-  } else {
-    vehicle = std::make_unique<Vehicle>(s.vehicle);
+  if (const VehicleSpec* spec = vehicle_of(s)) {
+    vehicle = std::make_unique<Vehicle>(*spec);
     system = std::make_unique<VehicleBridgeSystem>(bridge, *vehicle, road, s.motion);
     result.static_axle_loads = vehicle->static_axle_loads();
+  } else {
+    const double force = std::get<MovingForceLoad>(s.load).force;
+    system = std::make_unique<MovingForceSystem>(
+        bridge, MovingForce{force, s.motion.speed, s.motion.start});
   }
   result.end_time = crossing_end_time(s);
   const long n_steps = step_count(result.end_time, s.solver.dt);
-  const bool needs_omega_max =
-      s.solver.integrator == "newmark" && 2 * s.solver.newmark_beta < s.solver.newmark_gamma;
-  std::unique_ptr<Integrator> integrator =
-      make_integrator(s.solver, needs_omega_max ? system->highest_circular_frequency() : 0.0);
+  std::unique_ptr<Integrator> integrator = checked_integrator(s, *system);
 
-  result.history = HistoryTable(system->output_columns(), static_cast<std::size_t>(n_steps + 1));
+  result.probes = system->probes();
+  result.history =
+      HistoryTable(probe_names(result.probes), static_cast<std::size_t>(n_steps + 1));
   // Rows from the first step at or after record_from (half a step of slack for round-off).
   const double record_time =
       record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;
   HistoryRecorder recorder(*system, result.history, record_time);
-  State state;
-  state.u = Vector::Zero(system->n_dofs());
-  state.v = Vector::Zero(system->n_dofs());
-  state.a = Vector::Zero(system->n_dofs());
-
-  // The approach: while every axle is before the bridge at every time the integrator evaluates
-  // the system (t_n + θΔt for Wilson, t_{n+1} for Newmark), integrate the vehicle alone — the
-  // coupled system's bridge rows are identically zero then. IDA keeps the coupled system (its
-  // BDF history cannot be handed over without a restart).
-  long n_approach = 0;
-  auto* coupled = dynamic_cast<VehicleBridgeSystem*>(system.get());
-  if (coupled != nullptr && s.solver.integrator != "ida") {
-    const double lag = s.solver.integrator == "wilson" ? s.solver.theta : 1.0;
-    const double t_enter = -s.motion.start / s.motion.speed;  // front axle at x = 0
-    n_approach =
-        std::clamp(static_cast<long>(std::floor(t_enter / s.solver.dt - lag)), 0L, n_steps);
-  }
-  if (n_approach > 0) {
-    VehicleOnRoadSystem approach(*vehicle, road, s.motion);
-    ApproachRecorder approach_recorder(*coupled, recorder);
-    State vehicle_state;
-    vehicle_state.u = Vector::Zero(approach.n_dofs());
-    vehicle_state.v = Vector::Zero(approach.n_dofs());
-    integrate(approach, *integrator, vehicle_state, s.solver.dt, n_approach, approach_recorder);
-    ApproachRecorder::embed(vehicle_state, state);
-    integrator->resume(*system, state);
-    integrate_steps(*system, *integrator, state, s.solver.dt, n_steps - n_approach, recorder);
-  } else {
-    integrate(*system, *integrator, state, s.solver.dt, n_steps, recorder);
-  }
-  result.n_approach_steps = n_approach;
+  integrate_crossing(s, *system, *integrator, vehicle.get(), road, recorder, n_steps, result);
 
   result.n_steps = n_steps;
-  result.n_factorizations = system->n_factorizations();
-  if (auto* vbs = dynamic_cast<VehicleBridgeSystem*>(system.get()))
-    result.n_vehicle_only_solves = vbs->n_vehicle_only_solves();
+  result.counters = system->counters();
   result.integrator_statistics = integrator->statistics();
   return result;
 }

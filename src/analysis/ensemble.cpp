@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -10,7 +11,6 @@
 
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/scenario.hpp"
 #include "vbi/road/iso8608.hpp"
 
 namespace vbi {
@@ -50,18 +50,24 @@ class NormalSource {
   bool have_spare_ = false;
 };
 
-std::vector<double> list_or(const Config& c, const std::string& key,
-                            const std::string& fallback_key) {
-  return c.has(key) ? c.number_list(key) : std::vector<double>{c.number(fallback_key)};
-}
-
 }  // namespace
 
+const char* to_string(SampleStatus status) {
+  switch (status) {
+    case SampleStatus::pending: return "pending";
+    case SampleStatus::ok: return "ok";
+    case SampleStatus::failed: return "failed";
+  }
+  return "pending";
+}
+
 struct Ensemble::Workspace {
-  std::map<std::size_t, std::unique_ptr<Iso8608Generator>> generators;  ///< by road-class index
+  Workspace(const PsdSettings& psd, double dt) : analyzer(psd, dt) {}
+  std::map<std::size_t, std::unique_ptr<Iso8608Generator>> generators;  ///< by plan road index
+  SpectralAnalyzer analyzer;
 };
 
-SampleSpec EnsemblePlan::sample(std::size_t i, unsigned long base_road_seed) const {
+SampleSpec EnsemblePlan::sample(std::size_t i) const {
   SampleSpec s;
   s.index = i;
   s.profile = i % n_profiles;
@@ -70,144 +76,82 @@ SampleSpec EnsemblePlan::sample(std::size_t i, unsigned long base_road_seed) con
   i /= damping_ratios.size();
   s.speed = i % speeds.size();
   i /= speeds.size();
-  s.road_class = i % road_classes.size();
-  s.vehicle = i / road_classes.size();
+  s.road = i % roads.size();
+  s.vehicle = i / roads.size();
   s.road_seed = base_road_seed + s.profile;
   return s;
 }
 
-EnsemblePlan read_ensemble_plan(const Config& c) {
-  EnsemblePlan p;
-  p.vehicles = c.has("ensemble.vehicles") ? c.text_list("ensemble.vehicles")
-                                          : std::vector<std::string>{c.text("vehicle.model")};
-  for (const std::string& v : p.vehicles)
-    if (v != "quarter_car" && v != "half_car" && v != "multi_axle")
-      throw InputError("ensemble.vehicles", v,
-                       "each vehicle must be quarter_car, half_car or multi_axle");
-  if (c.text("road.profile") == "iso8608") {
-    p.road_classes = c.has("ensemble.road_classes")
-                         ? c.text_list("ensemble.road_classes")
-                         : std::vector<std::string>{c.text("road.class")};
-    for (const std::string& k : p.road_classes) {
-      if (k.size() != 1)
-        throw InputError("ensemble.road_classes", k, "each class must be one of A..H");
-      iso8608_class_level(k[0]);
-    }
-    if (c.has("road.psd_level") && p.road_classes.size() > 1)
-      throw InputError("ensemble.road_classes", c.text("ensemble.road_classes"),
-                       "road.psd_level fixes one level; give either it or several classes");
-  } else {
-    if (c.has("ensemble.road_classes"))
-      throw InputError("ensemble.road_classes", c.text("ensemble.road_classes"),
-                       "needs road.profile = iso8608");
-    p.road_classes = {c.text("road.profile")};
-  }
-  p.speeds = list_or(c, "ensemble.speeds", "vehicle.speed");
-  for (double v : p.speeds)
-    if (!(v > 0))
-      throw InputError("ensemble.speeds", format_number(v), "every speed must be > 0 [m/s]");
-  p.damping_ratios = c.number_list("ensemble.damping_ratios");
-  for (std::size_t i = 0; i < p.damping_ratios.size(); ++i) {
-    const double z = p.damping_ratios[i];
-    if (!(z >= 0.0 && z < 1.0))
-      throw InputError("ensemble.damping_ratios", format_number(z),
-                       "every ratio must satisfy 0 <= zeta < 1");
-    if (i > 0 && !(z > p.damping_ratios[i - 1]))
-      throw InputError("ensemble.damping_ratios", c.text("ensemble.damping_ratios"),
-                       "must increase strictly (the first is the reference level)");
-  }
-  if (p.damping_ratios.size() < 2)
-    throw InputError("ensemble.damping_ratios",
-                     c.has("ensemble.damping_ratios") ? c.text("ensemble.damping_ratios") : "",
-                     "give at least two damping levels (the first is the reference)");
-  const long n = c.integer("ensemble.profiles");
-  if (n < 1)
-    throw InputError("ensemble.profiles", c.text("ensemble.profiles"), "must be an integer >= 1");
-  p.n_profiles = static_cast<std::size_t>(n);
-  if (c.has("ensemble.signals")) {
-    p.signals = c.text_list("ensemble.signals");
-  } else {
-    p.signals = {"axle1_acc"};
-    for (const std::string& v : p.vehicles)
-      if (v != "quarter_car") {
-        p.signals.push_back("axle_difference");
-        break;
-      }
-  }
-  if (p.signals.empty()) throw InputError("ensemble.signals", "", "give at least one signal");
-  p.noise_rms = c.number("ensemble.noise");
-  if (!(p.noise_rms >= 0))
-    throw InputError("ensemble.noise", c.text("ensemble.noise"), "must be >= 0 (RMS, signal unit)");
-  p.speed_scatter = c.number("ensemble.speed_scatter");
-  if (!(p.speed_scatter >= 0))
-    throw InputError("ensemble.speed_scatter", c.text("ensemble.speed_scatter"),
-                     "must be >= 0 [m/s]");
-  const long seed = c.integer("ensemble.seed");
-  if (seed < 0)
-    throw InputError("ensemble.seed", c.text("ensemble.seed"), "must be an integer >= 0");
-  p.seed = static_cast<unsigned long>(seed);
-  const std::string keep = c.text("ensemble.keep_histories");
-  if (keep != "true" && keep != "false")
-    throw InputError("ensemble.keep_histories", keep, "must be true or false");
-  p.keep_histories = keep == "true";
-  return p;
-}
-
-Ensemble::Ensemble(const Config& config, EnsemblePlan plan)
-    : config_(config),
-      plan_(std::move(plan)),
-      base_(read_scenario(config)),
-      psd_(read_psd_settings(config)) {
-  if (plan_.n_samples() == 0) throw InputError("ensemble", "", "the plan is empty");
+Ensemble::Ensemble(const Scenario& base, const PsdSettings& psd, EnsemblePlan plan)
+    : plan_(std::move(plan)), base_(base), psd_(psd) {
+  if (plan_.n_samples() == 0)
+    throw PreconditionError("Ensemble", "", "the plan is empty (an axis has no level)");
+  if (base_.solver.end_time)
+    throw SpecError(ParameterId::solver_end, format_number(*base_.solver.end_time),
+                    "an ensemble runs every crossing to its exit (solver.end = exit)");
+  const Bridge reference(base_.beam, base_.damping);
   double longest = 0.0;
-  for (const std::string& model : plan_.vehicles) {
-    Config c = config_;
-    c.set("vehicle.model", model);
-    vehicles_.push_back(read_vehicle_spec(c));
-    const auto& axles = vehicles_.back().axles;
-    longest = std::max(longest, axles.front().offset - axles.back().offset);
-  }
-  // Which signals each vehicle has (axle_difference needs two axles; axle3_* three, ...).
-  for (const VehicleSpec& v : vehicles_) {
-    const std::vector<std::string> columns =
-        VehicleBridgeSystem::output_columns_for(v.pitch, static_cast<int>(v.axles.size()));
+  for (const EnsembleVehicle& v : plan_.vehicles) {
+    validate(v.spec);
+    longest = std::max(longest, v.spec.axles.front().offset - v.spec.axles.back().offset);
+    catalogues_.emplace_back(VehicleBridgeSystem::make_probes(reference.beam(), v.spec));
     std::vector<bool> applies;
-    for (const std::string& s : plan_.signals) applies.push_back(is_signal_name(s, columns));
+    for (const std::string& s : plan_.signals)
+      applies.push_back(catalogues_.back().find(s) != nullptr);
     applies_.push_back(applies);
   }
   for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
     bool any = false;
     for (const auto& a : applies_) any = any || a[j];
     if (!any)
-      throw InputError("ensemble.signals", plan_.signals[j],
-                       "is a signal of none of the plan's vehicles");
+      throw SpecError(ParameterId::ensemble_signals, plan_.signals[j],
+                      "is a signal of none of the plan's vehicles");
   }
-  const Bridge reference(base_.beam, base_.damping);
   for (double z : plan_.damping_ratios) bridges_.push_back(reference.with_damping_ratio(z));
   f1_hz_ = reference.fundamental_frequency_hz();
-  frequency_grid_ = make_frequency_grid();
-  check_band_resolved(base_.solver.dt, f1_hz_, psd_);
+  const SpectralAnalyzer analyzer(psd_, base_.solver.dt);
+  frequency_grid_ = analyzer.output_frequencies();
+  analyzer.check_band_resolved(band());
+  // Every signal's window must fit the DFT at every nominal speed (a speed drawn lower by the
+  // scatter can still make one sample's window too long: that sample fails, naming psd.n_fft).
+  for (std::size_t v = 0; v < plan_.vehicles.size(); ++v) {
+    for (double speed : plan_.speeds) {
+      Scenario s = base_;
+      s.load = plan_.vehicles[v].spec;
+      s.motion.speed = speed;
+      const CrossingGeometry g = crossing_geometry(s);
+      for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
+        if (!applies_[v][j]) continue;
+        const auto [t0, t1] = window_times(g, catalogues_[v].find(plan_.signals[j])->window);
+        const double n = std::floor((t1 - t0) / base_.solver.dt + 1e-9) + 1;
+        if (n > static_cast<double>(psd_.n_fft))
+          throw SpecError(ParameterId::psd_n_fft, std::to_string(psd_.n_fft),
+                          "must be at least the longest signal window (" + plan_.signals[j] +
+                              " of " + plan_.vehicles[v].name + " at " + format_number(speed) +
+                              " m/s: " + format_number(n) + " samples)");
+      }
+    }
+  }
   // One road coverage for every vehicle and speed: the same seed gives the same road for all.
-  const double pad = 0.5 * base_.road.footprint + 2 * base_.road.iso.dx;
+  double dx = 0.01;
+  for (const EnsembleRoad& r : plan_.roads) {
+    if (const auto* iso = std::get_if<Iso8608RoadSource>(&r.source)) dx = iso->iso.dx;
+    if (const auto* measured = std::get_if<MeasuredRoadSource>(&r.source)) dx = measured->dx;
+  }
+  const double pad = 0.5 * base_.road.footprint + 2 * dx;
   path_begin_ = base_.motion.start - longest - pad;
   path_end_ =
       base_.beam.total_length() + longest + pad + 1.0;  // the front axle when the rear exits
-  if (base_.solver.end_time)
-    throw InputError("solver.end", config.text("solver.end"),
-                     "an ensemble runs every crossing to its exit (solver.end = exit)");
 }
 
-std::vector<double> Ensemble::make_frequency_grid() const {
-  std::vector<double> f;
-  const double df = 1.0 / (base_.solver.dt * static_cast<double>(psd_.n_fft));
-  for (std::size_t k = 0; k <= psd_.n_fft / 2 && k * df <= psd_.max_frequency_hz; ++k)
-    f.push_back(k * df);
-  return f;
+Ensemble::~Ensemble() = default;
+
+std::unique_ptr<Ensemble::Workspace> Ensemble::make_workspace() const {
+  return std::make_unique<Workspace>(psd_, base_.solver.dt);
 }
 
 SampleResult Ensemble::run_sample(std::size_t index, HistoryTable* history) const {
-  Workspace workspace;
-  return run_sample(index, workspace, history);
+  return run_sample(index, *make_workspace(), history);
 }
 
 SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace,
@@ -222,30 +166,28 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace,
   NormalSource normal(splitmix64(plan_.seed ^ splitmix64(index)));
   try {
     Scenario s = base_;
-    s.model = plan_.vehicles[spec.vehicle];
-    s.vehicle = vehicles_[spec.vehicle];
+    s.load = plan_.vehicles[spec.vehicle].spec;
     s.damping.damping_ratio = plan_.damping_ratios[spec.damping];
     s.motion.speed = plan_.speeds[spec.speed] + plan_.speed_scatter * normal();
     if (!(s.motion.speed > 0.0)) throw NumericalError("speed scatter drew a speed <= 0");
-    result.speed = s.motion.speed;
+    result.driven_speed = s.motion.speed;
 
     std::unique_ptr<RoadProfile> road;
-    if (s.road.profile == "iso8608") {
-      auto& generator = workspace.generators[spec.road_class];
+    const EnsembleRoad& plan_road = plan_.roads[spec.road];
+    if (const auto* iso = std::get_if<Iso8608RoadSource>(&plan_road.source)) {
+      auto& generator = workspace.generators[spec.road];
       if (!generator) {
-        Iso8608Spec iso = s.road.iso;
-        if (!config_.has("road.psd_level"))
-          iso.psd_level = iso8608_class_level(plan_.road_classes[spec.road_class][0]);
-        iso.x_begin = path_begin_;
-        iso.x_end = path_end_;
-        generator = std::make_unique<Iso8608Generator>(iso);
+        Iso8608Spec range = iso->iso;
+        range.x_begin = path_begin_;
+        range.x_end = path_end_;
+        generator = std::make_unique<Iso8608Generator>(range);
       }
       SampledProfile profile = generator->generate(spec.road_seed);
       road = s.road.footprint > 0
                  ? std::make_unique<SampledProfile>(moving_average(profile, s.road.footprint))
                  : std::make_unique<SampledProfile>(std::move(profile));
     } else {
-      s.road.iso.seed = spec.road_seed;
+      s.road.source = plan_road.source;
       road = make_road_profile(s.road, path_begin_, path_end_);
     }
 
@@ -255,17 +197,15 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace,
         plan_.keep_histories ? 0.0 : std::max(0.0, (-1.0 - s.motion.start) / s.motion.speed);
     CrossingResult crossing = simulate_crossing(bridges_[spec.damping], s, *road, record_from);
     HistoryTable& h = crossing.history;
-    // Sensor noise on each measured signal (an axle difference is formed from noisy axles).
+    const SignalCatalogue& catalogue = catalogues_[spec.vehicle];
+    // Sensor noise on each measured column (a derived signal is formed from noisy sources), in
+    // the order of the column names, so the draws do not depend on the order of the signals.
     if (plan_.noise_rms > 0) {
       std::vector<std::string> measured;
       for (std::size_t j = 0; j < n_signals; ++j) {
         if (!applies_[spec.vehicle][j]) continue;
-        if (plan_.signals[j] == "axle_difference") {
-          measured.push_back("axle1_acc");
-          measured.push_back("axle" + std::to_string(s.vehicle.axles.size()) + "_acc");
-        } else {
-          measured.push_back(plan_.signals[j]);
-        }
+        const auto& sources = catalogue.find(plan_.signals[j])->sources;
+        measured.insert(measured.end(), sources.begin(), sources.end());
       }
       std::sort(measured.begin(), measured.end());
       measured.erase(std::unique(measured.begin(), measured.end()), measured.end());
@@ -278,11 +218,10 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace,
     const std::size_t n_bins = frequency_grid_.size();
     for (std::size_t j = 0; j < n_signals; ++j) {
       if (!applies_[spec.vehicle][j]) continue;
-      const std::vector<double> x = extract_signal(h, geometry, plan_.signals[j], s.solver.dt);
-      const Spectrum spectrum = periodogram(
-          x, 1.0 / s.solver.dt, PsdOptions{psd_.window, std::max(psd_.n_fft, x.size()), true});
-      result.band_power[j] =
-          band_power(spectrum, f1_hz_ - psd_.band_half_width_hz, f1_hz_ + psd_.band_half_width_hz);
+      const std::vector<double> x =
+          extract_signal(h, geometry, *catalogue.find(plan_.signals[j]), s.solver.dt);
+      const Spectrum& spectrum = workspace.analyzer.periodogram(x);
+      result.band_power[j] = SpectralAnalyzer::band_power(spectrum, band());
       double ss = 0;
       for (double v : x) ss += v * v;
       result.rms[j] = std::sqrt(ss / static_cast<double>(x.size()));
@@ -290,10 +229,10 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace,
           spectrum.density.begin(),
           spectrum.density.begin() + static_cast<long>(std::min(n_bins, spectrum.density.size())));
     }
-    result.status = "ok";
+    result.status = SampleStatus::ok;
     if (history) *history = std::move(h);
   } catch (const std::exception& e) {
-    result.status = "failed";
+    result.status = SampleStatus::failed;
     result.message = e.what();
   }
   return result;
@@ -306,13 +245,14 @@ void Ensemble::run(const std::vector<std::size_t>& indices, int n_threads,
   // Chunks of 32 samples per thread (~0.1 s of work): the journal is written between chunks,
   // outside the parallel loop, so an interruption loses at most one chunk of work.
   const std::size_t chunk = static_cast<std::size_t>(threads) * 32;
-  std::vector<Workspace> workspaces(static_cast<std::size_t>(threads));
+  std::vector<std::unique_ptr<Workspace>> workspaces;
+  for (int t = 0; t < threads; ++t) workspaces.push_back(make_workspace());
   for (std::size_t begin = 0; begin < indices.size() && !stop.load(); begin += chunk) {
     const std::size_t end = std::min(indices.size(), begin + chunk);
     std::vector<SampleResult> results(end - begin);
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
     for (long k = static_cast<long>(begin); k < static_cast<long>(end); ++k) {
-      Workspace& w = workspaces[static_cast<std::size_t>(omp_get_thread_num())];
+      Workspace& w = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
       results[static_cast<std::size_t>(k) - begin] =
           run_sample(indices[static_cast<std::size_t>(k)], w);
     }

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "vbi/core/error.hpp"
-#include "vbi/io/config.hpp"
+#include "vbi/io/parameters.hpp"
 
 namespace po = boost::program_options;
 
@@ -35,8 +35,8 @@ po::options_description command_options(const std::string& command) {
 
 po::options_description key_options() {
   po::options_description desc("Keys (config file [section] key = value, or --section.key VALUE)");
-  for (const ConfigKey& k : config_keys())
-    desc.add_options()(k.name.c_str(), po::value<std::string>(), k.meaning.c_str());
+  for (const ParameterInfo& k : parameter_infos())
+    desc.add_options()(k.key.c_str(), po::value<std::string>(), k.help.c_str());
   return desc;
 }
 
@@ -60,11 +60,12 @@ std::string help_text(const std::string& command) {
   }
   out << "\nKeys (SI units; in the config file as [section] key = value; on the command line as\n"
          "--section.key VALUE or --section.key=VALUE; the command line wins):\n";
-  for (const ConfigKey& k : config_keys()) {
-    out << "  " << k.name;
-    for (std::size_t pad = k.name.size(); pad < 32; ++pad) out << ' ';
-    out << (k.unit.empty() ? "" : k.unit + " ") << k.meaning
-        << " (default: " << (k.default_value.empty() ? "none" : k.default_value) << ")\n";
+  for (const ParameterInfo& k : parameter_infos()) {
+    out << "  " << k.key;
+    for (std::size_t pad = k.key.size(); pad < 32; ++pad) out << ' ';
+    out << (k.unit.empty() ? "" : "[" + k.unit + "] ") << k.help
+        << (k.allowed.empty() ? "" : "; " + k.allowed)
+        << " (default: " << (k.default_text.empty() ? "none" : k.default_text) << ")\n";
   }
   return out.str();
 }
@@ -80,7 +81,9 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
   }
 
   po::options_description all = command_options(cl.command);
-  if (cl.command.empty()) all.add_options()("version", "print the version");
+  if (cl.command.empty())
+    all.add_options()("version", "print the version")(
+        "help-keys", po::value<std::string>(), "print the key table: text or markdown");
   all.add(key_options());
   po::variables_map vm;
   try {
@@ -95,6 +98,11 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
   }
   cl.help = vm.count("help") > 0;
   cl.version = vm.count("version") > 0;
+  if (vm.count("help-keys")) {
+    cl.help_keys = vm["help-keys"].as<std::string>();
+    if (cl.help_keys != "markdown" && cl.help_keys != "text")
+      throw InputError("--help-keys", cl.help_keys, "must be text or markdown");
+  }
   if (vm.count("config")) cl.config_file = vm["config"].as<std::string>();
   if (vm.count("out")) cl.out_dir = vm["out"].as<std::string>();
   if (vm.count("count")) {
@@ -108,8 +116,8 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     cl.threads = static_cast<int>(n);
   }
   cl.resume = vm.count("resume") > 0;
-  for (const ConfigKey& k : config_keys())
-    if (vm.count(k.name)) cl.overrides[k.name] = vm[k.name].as<std::string>();
+  for (const ParameterInfo& k : parameter_infos())
+    if (vm.count(k.key)) cl.overrides[k.key] = vm[k.key].as<std::string>();
   return cl;
 }
 

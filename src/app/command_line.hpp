@@ -13,6 +13,7 @@ struct CommandLine {
   std::string command;  ///< run, ensemble, modes ("" for top level)
   bool help = false;
   bool version = false;
+  std::string help_keys;  ///< --help-keys=markdown|text: print the key table
   std::optional<std::string> config_file;
   std::map<std::string, std::string> overrides;  ///< section.key -> value
   std::string out_dir = "out";

@@ -4,7 +4,7 @@
 
 #include "vbi/core/error.hpp"
 #include "vbi/io/config.hpp"
-#include "vbi/io/scenario.hpp"
+#include "vbi/io/parameters.hpp"
 #include "vbi/structure/beam_structure.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 
@@ -19,8 +19,9 @@ int run_command(const CommandLine& cl) {
 
 int modes_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
-  const BeamStructure beam(read_beam_spec(config));
-  read_rayleigh_spec(config);  // validated like every other key, though modes are undamped
+  // Every key is read and checked like for a run, though the modes are undamped.
+  const Scenario scenario = read_scenario(config);
+  const BeamStructure beam(scenario.beam);
   if (cl.count > beam.n_dofs())
     throw InputError(
         "--count", std::to_string(cl.count),

@@ -14,7 +14,8 @@
 #include "vbi/analysis/ensemble.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/ensemble_output.hpp"
-#include "vbi/io/history_table.hpp"
+#include "vbi/io/files.hpp"
+#include "vbi/io/parameters.hpp"
 
 namespace vbi::app {
 namespace {
@@ -68,8 +69,9 @@ class Progress {
 
 int ensemble_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
-  const EnsemblePlan plan = read_ensemble_plan(config);
-  const Ensemble ensemble(config, plan);
+  const RunParameters parameters = read_parameters(config);
+  const EnsemblePlan plan = to_ensemble_plan(parameters);
+  const Ensemble ensemble(to_scenario(parameters), parameters.psd, plan);
   const std::string plan_json = ensemble_plan_json(config);
   const std::filesystem::path out(cl.out_dir);
 
@@ -125,7 +127,7 @@ int ensemble_command(const CommandLine& cl) {
             [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
   write_ensemble_outputs(cl.out_dir, ensemble, results, wall);
   std::size_t failed = 0;
-  for (const auto& r : results) failed += r.status == "ok" ? 0 : 1;
+  for (const auto& r : results) failed += r.status == SampleStatus::ok ? 0 : 1;
   if (interrupted.load()) {
     std::cerr << "\nvbi ensemble: interrupted; " << results.size() << " of " << plan.n_samples()
               << " samples done and written to " << cl.out_dir << "; continue with --resume\n";

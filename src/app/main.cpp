@@ -1,6 +1,6 @@
 // vbi: the command-line entry point. Parses the command line, dispatches to a command, and turns
 // every failure into one line on stderr and a non-zero exit status:
-//   2 = bad input (InputError), 3 = numerical failure (NumericalError), 1 = anything else.
+//   2 = bad input (InputError, or a SpecError found by the library, named by its key), 3 = numerical failure (NumericalError), 1 = anything else.
 
 #include <exception>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/version.hpp"
+#include "vbi/io/parameters.hpp"
 
 int main(int argc, char* argv[]) {
   try {
@@ -17,11 +18,22 @@ int main(int argc, char* argv[]) {
       std::cout << "vbi " << vbi::version_string << "\n";
       return 0;
     }
+    if (cl.help_keys == "markdown") {
+      std::cout << vbi::parameter_table_markdown();
+      return 0;
+    }
+    if (cl.help_keys == "text") {
+      std::cout << vbi::app::help_text("");
+      return 0;
+    }
     if (cl.help || cl.command.empty()) {
       std::cout << vbi::app::help_text(cl.command);
       return cl.help ? 0 : 2;
     }
     return vbi::app::run_command(cl);
+  } catch (const vbi::SpecError& e) {
+    std::cerr << "vbi: error: " << vbi::with_key(e).what() << "\n";
+    return 2;
   } catch (const vbi::InputError& e) {
     std::cerr << "vbi: error: " << e.what() << "\n";
     return 2;

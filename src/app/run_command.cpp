@@ -6,23 +6,25 @@
 
 #include "commands.hpp"
 #include "vbi/analysis/crossing.hpp"
-#include "vbi/analysis/signals.hpp"
+#include "vbi/analysis/signal_catalogue.hpp"
+#include "vbi/analysis/spectral_analyzer.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/history_table.hpp"
+#include "vbi/io/files.hpp"
+#include "vbi/io/parameters.hpp"
 #include "vbi/io/run_manifest.hpp"
-#include "vbi/io/scenario.hpp"
 
 namespace vbi::app {
 
 int run_crossing_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
-  const Scenario scenario = read_scenario(config);
-  const std::vector<std::string> psd_signals = config.text_list("output.psd");
-  const PsdSettings psd = read_psd_settings(config);
+  const RunParameters parameters = read_parameters(config);
+  const Scenario scenario = to_scenario(parameters);
+  const std::vector<std::string> psd_signals = output_signals(parameters);
   const auto start = std::chrono::steady_clock::now();
   const Bridge bridge(scenario.beam, scenario.damping);
-  if (!psd_signals.empty())
-    check_band_resolved(scenario.solver.dt, bridge.fundamental_frequency_hz(), psd);
+  SpectralAnalyzer analyzer(parameters.psd, scenario.solver.dt);
+  const FrequencyBand band = band_around(bridge.fundamental_frequency_hz(), parameters.psd);
+  if (!psd_signals.empty()) analyzer.check_band_resolved(band);
   const double end = crossing_end_time(scenario);
   const auto [x0, x1] = wheel_path(scenario, end);
   const auto road = make_road_profile(scenario.road, x0, x1);
@@ -32,17 +34,33 @@ int run_crossing_command(const CommandLine& cl) {
 
   // Spectra of the requested signals, computed before anything is written (a bad signal name
   // must not leave a history.csv behind).
-  HistoryTable psd_csv({}, 0);
+  std::vector<std::string> columns{"frequency_hz"};
+  columns.insert(columns.end(), psd_signals.begin(), psd_signals.end());
+  HistoryTable psd_csv(columns, analyzer.output_frequencies().size());
   BandPowerReport report;
   if (!psd_signals.empty()) {
+    const SignalCatalogue catalogue(result.probes);
     const CrossingGeometry geometry = crossing_geometry(scenario);
-    psd_csv = psd_table(result.history, geometry, psd_signals, scenario.solver.dt, psd);
-    const double f1 = bridge.fundamental_frequency_hz();
-    report.f_low_hz = f1 - psd.band_half_width_hz;
-    report.f_high_hz = f1 + psd.band_half_width_hz;
-    const std::vector<double> p =
-        band_powers(result.history, geometry, psd_signals, scenario.solver.dt, psd, f1);
-    for (std::size_t i = 0; i < p.size(); ++i) report.values.emplace_back(psd_signals[i], p[i]);
+    std::vector<std::vector<double>> densities;
+    report.f_low_hz = band.low_hz;
+    report.f_high_hz = band.high_hz;
+    for (const std::string& name : psd_signals) {
+      const SignalDefinition* signal = catalogue.find(name);
+      if (signal == nullptr)
+        throw SpecError(ParameterId::output_psd, name,
+                        "not a signal of this crossing (a history.csv column, or axle_difference "
+                        "with two or more axles)");
+      const Spectrum& spectrum =
+          analyzer.periodogram(extract_signal(result.history, geometry, *signal, scenario.solver.dt));
+      densities.push_back(spectrum.density);
+      report.values.emplace_back(name, SpectralAnalyzer::band_power(spectrum, band));
+    }
+    const std::vector<double>& f = analyzer.output_frequencies();
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      double* row = psd_csv.append_row();
+      row[0] = f[k];
+      for (std::size_t j = 0; j < densities.size(); ++j) row[1 + j] = densities[j][k];
+    }
   }
 
   std::error_code ec;

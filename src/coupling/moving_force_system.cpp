@@ -8,17 +8,21 @@ MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& lo
     : bridge_(bridge),
       load_(load),
       bridge_op_(bridge),
-      midspan_(bridge.beam().locate(0.5 * bridge.beam().spec().span_lengths.front())) {}
-
-std::vector<std::string> MovingForceSystem::output_columns() const {
-  return {"t", "x_front", "bridge_mid_disp", "bridge_mid_acc"};
-}
+      probes_(bridge_probes(bridge.beam())) {}
 
 void MovingForceSystem::output_row(const State& state, double* row) const {
-  row[0] = state.t;
-  row[1] = load_.position(state.t);
-  row[2] = midspan_.interpolate(state.u);
-  row[3] = midspan_.interpolate(state.a);
+  for (const Probe& p : probes_) {
+    switch (p.quantity) {
+      case ProbeQuantity::time: *row++ = state.t; break;
+      case ProbeQuantity::front_position: *row++ = load_.position(state.t); break;
+      case ProbeQuantity::bridge_displacement: *row++ = p.location.interpolate(state.u); break;
+      case ProbeQuantity::bridge_acceleration: *row++ = p.location.interpolate(state.a); break;
+      case ProbeQuantity::dof_displacement: *row++ = state.u[p.dof]; break;
+      case ProbeQuantity::dof_acceleration: *row++ = state.a[p.dof]; break;
+      case ProbeQuantity::contact_force: *row++ = load_.force; break;
+      case ProbeQuantity::road_elevation: *row++ = 0.0; break;
+    }
+  }
 }
 
 double MovingForceSystem::exit_time() const {

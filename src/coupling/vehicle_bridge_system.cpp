@@ -16,11 +16,11 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
       motion_(motion),
       n_bridge_(bridge.n_dofs()),
       bridge_op_(bridge),
-      midspan_(bridge.beam().locate(0.5 * bridge.beam().spec().span_lengths.front())) {
+      probes_(make_probes(bridge.beam(), vehicle.spec())) {
   if (!(motion_.speed > 0.0))
-    throw InputError("vehicle.speed", format_number(motion_.speed), "must be > 0 [m/s]");
+    throw SpecError(ParameterId::vehicle_speed, format_number(motion_.speed), "must be > 0 [m/s]");
   if (vehicle_.n_dofs() + vehicle_.n_axles() > max_small)
-    throw InputError("vehicle.axle_offsets", std::to_string(vehicle_.n_axles()) + " axles",
+    throw SpecError(ParameterId::vehicle_axle_count, std::to_string(vehicle_.n_axles()) + " axles",
                      "at most " + std::to_string((max_small - 2) / 2) + " axles are supported");
   vehicle_mass_ = vehicle_.mass();
   vehicle_damping_ = vehicle_.damping();
@@ -206,39 +206,50 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
   return a;
 }
 
-std::vector<std::string> VehicleBridgeSystem::output_columns() const {
-  return output_columns_for(vehicle_.has_pitch(), vehicle_.n_axles());
-}
-
-std::vector<std::string> VehicleBridgeSystem::output_columns_for(bool pitch, int n) {
-  std::vector<std::string> c{"t",         "x_front", "bridge_mid_disp", "bridge_mid_acc",
-                             "body_disp", "body_acc"};
-  if (pitch) c.push_back("body_pitch_acc");
-  for (int i = 1; i <= n; ++i) {
-    c.push_back("axle" + std::to_string(i) + "_disp");
-    c.push_back("axle" + std::to_string(i) + "_acc");
+std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
+                                                    const VehicleSpec& vehicle) {
+  std::vector<Probe> p = bridge_probes(beam);
+  const SignalWindow crossing{};
+  const auto on_bridge = [](int axle) {
+    return SignalWindow{SignalWindow::Kind::axle_on_bridge, axle};
+  };
+  p.push_back({"body_disp", "m", crossing, ProbeQuantity::dof_displacement, 0, -1, {}});
+  p.push_back({"body_acc", "m/s^2", crossing, ProbeQuantity::dof_acceleration, 0, -1, {}});
+  if (vehicle.pitch)
+    p.push_back({"body_pitch_acc", "rad/s^2", crossing, ProbeQuantity::dof_acceleration, 1, -1, {}});
+  const int n = static_cast<int>(vehicle.axles.size());
+  const Index first_axle_dof = vehicle.pitch ? 2 : 1;  // as Vehicle::axle_dof
+  for (int i = 0; i < n; ++i) {
+    const std::string axle = "axle" + std::to_string(i + 1);
+    p.push_back({axle + "_disp", "m", on_bridge(i), ProbeQuantity::dof_displacement,
+                 first_axle_dof + i, i, {}});
+    p.push_back({axle + "_acc", "m/s^2", on_bridge(i), ProbeQuantity::dof_acceleration,
+                 first_axle_dof + i, i, {}});
   }
-  for (int i = 1; i <= n; ++i) c.push_back("contact" + std::to_string(i) + "_force");
-  for (int i = 1; i <= n; ++i) c.push_back("road" + std::to_string(i));
-  return c;
+  for (int i = 0; i < n; ++i)
+    p.push_back({"contact" + std::to_string(i + 1) + "_force", "N", on_bridge(i),
+                 ProbeQuantity::contact_force, -1, i, {}});
+  for (int i = 0; i < n; ++i)
+    p.push_back({"road" + std::to_string(i + 1), "m", on_bridge(i), ProbeQuantity::road_elevation,
+                 -1, i, {}});
+  return p;
 }
 
 void VehicleBridgeSystem::output_row(const State& s, double* row) const {
-  int k = 0;
-  row[k++] = s.t;
-  row[k++] = motion_.start + motion_.speed * s.t;
-  row[k++] = midspan_.interpolate(s.u);
-  row[k++] = midspan_.interpolate(s.a);
-  row[k++] = s.u[n_bridge_];
-  row[k++] = s.a[n_bridge_];
-  if (vehicle_.has_pitch()) row[k++] = s.a[n_bridge_ + 1];
-  const int n = vehicle_.n_axles();
-  for (int i = 0; i < n; ++i) {
-    row[k++] = s.u[n_bridge_ + vehicle_.axle_dof(i)];
-    row[k++] = s.a[n_bridge_ + vehicle_.axle_dof(i)];
+  for (const Probe& p : probes_) {
+    switch (p.quantity) {
+      case ProbeQuantity::time: *row++ = s.t; break;
+      case ProbeQuantity::front_position: *row++ = motion_.start + motion_.speed * s.t; break;
+      case ProbeQuantity::bridge_displacement: *row++ = p.location.interpolate(s.u); break;
+      case ProbeQuantity::bridge_acceleration: *row++ = p.location.interpolate(s.a); break;
+      case ProbeQuantity::dof_displacement: *row++ = s.u[n_bridge_ + p.dof]; break;
+      case ProbeQuantity::dof_acceleration: *row++ = s.a[n_bridge_ + p.dof]; break;
+      case ProbeQuantity::contact_force: *row++ = contact_force(p.axle, s.t, s.u, s.v); break;
+      case ProbeQuantity::road_elevation:
+        *row++ = road_.elevation(axle_position(p.axle, s.t));
+        break;
+    }
   }
-  for (int i = 0; i < n; ++i) row[k++] = contact_force(i, s.t, s.u, s.v);
-  for (int i = 0; i < n; ++i) row[k++] = road_.elevation(axle_position(i, s.t));
 }
 
 double VehicleBridgeSystem::exit_time() const {

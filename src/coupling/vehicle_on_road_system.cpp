@@ -8,8 +8,8 @@ VehicleOnRoadSystem::VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfi
                                          const VehicleMotion& motion)
     : vehicle_(vehicle), road_(road), motion_(motion) {
   if (vehicle_.n_dofs() > 24)
-    throw InputError("vehicle.axle_offsets", std::to_string(vehicle_.n_axles()) + " axles",
-                     "too many axles");
+    throw SpecError(ParameterId::vehicle_axle_count, std::to_string(vehicle_.n_axles()) + " axles",
+                    "too many axles");
   mass_ = vehicle_.mass();
   damping_ = vehicle_.damping();
   stiffness_ = vehicle_.stiffness();

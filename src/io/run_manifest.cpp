@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vbi/core/version.hpp"
+#include "vbi/io/parameters.hpp"
 
 namespace vbi {
 
@@ -13,7 +14,7 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge,
   j["program"] = "vbi";
   j["version"] = version_string;
   nlohmann::ordered_json keys;
-  for (const auto& [key, value] : config.resolved()) keys[key] = value;
+  for (const auto& [key, value] : resolved_keys(config)) keys[key] = value;
   j["config"] = keys;
   std::vector<double> f;
   for (double w : bridge.circular_frequencies()) f.push_back(w / (2 * M_PI));
@@ -24,8 +25,8 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge,
   if (!result.static_axle_loads.empty()) j["static_axle_loads_n"] = result.static_axle_loads;
   j["n_steps"] = result.n_steps;
   j["end_time_s"] = result.end_time;
-  j["n_bridge_factorizations"] = result.n_factorizations;
-  j["n_vehicle_only_solves"] = result.n_vehicle_only_solves;
+  j["n_bridge_factorizations"] = result.counters.n_factorizations;
+  j["n_vehicle_only_solves"] = result.counters.n_vehicle_only_solves;
   j["n_approach_steps"] = result.n_approach_steps;
   nlohmann::ordered_json stats = nlohmann::ordered_json::object();
   for (const auto& s : result.integrator_statistics) stats[s.name] = s.value;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <complex>
 #include <cstddef>
-#include <fstream>
 #include <memory>
 #include <random>
 #include <string_view>
@@ -34,39 +33,39 @@ std::size_t samples_covering(double span, double dx) {
 
 void check_range(double x_begin, double x_end) {
   if (!std::isfinite(x_begin)) {
-    throw InputError("road.x_begin", format_number(x_begin), "the road range must be finite [m]");
+    throw PreconditionError("Iso8608Spec x_begin", format_number(x_begin), "the road range must be finite [m]");
   }
   if (!std::isfinite(x_end) || !(x_end > x_begin)) {
-    throw InputError(
-        "road.x_end", format_number(x_end),
+    throw PreconditionError(
+        "Iso8608Spec x_end", format_number(x_end),
         "the road range must end after it begins (x_begin = " + format_number(x_begin) + " m) [m]");
   }
 }
 
 void check_dx(double dx) {
   if (!std::isfinite(dx) || !(dx > 0.0)) {
-    throw InputError("road.dx", format_number(dx), "the sample spacing must be > 0 [m]");
+    throw SpecError(ParameterId::road_dx, format_number(dx), "the sample spacing must be > 0 [m]");
   }
 }
 
 void validate(const Iso8608Spec& spec) {
   if (!std::isfinite(spec.psd_level) || !(spec.psd_level > 0.0)) {
-    throw InputError("road.psd_level", format_number(spec.psd_level), "G_d(n0) must be > 0 [m^3]");
+    throw SpecError(ParameterId::road_psd_level, format_number(spec.psd_level), "G_d(n0) must be > 0 [m^3]");
   }
   if (!std::isfinite(spec.waviness) || !(spec.waviness > 0.0)) {
-    throw InputError("road.waviness", format_number(spec.waviness),
+    throw PreconditionError("Iso8608Spec waviness", format_number(spec.waviness),
                      "the waviness must be > 0 (ISO 8608: 2) [-]");
   }
   check_dx(spec.dx);
   if (!std::isfinite(spec.n_min) || !(spec.n_min > 0.0)) {
-    throw InputError("road.n_min", format_number(spec.n_min),
+    throw SpecError(ParameterId::road_n_min, format_number(spec.n_min),
                      "the lowest spatial frequency must be > 0 [cycles/m]");
   }
   const double nyquist = 0.5 / spec.dx;
   if (!std::isfinite(spec.n_max) || !(spec.n_max > spec.n_min) ||
       spec.n_max > nyquist * (1.0 + 1e-12)) {
-    throw InputError(
-        "road.n_max", format_number(spec.n_max),
+    throw SpecError(
+        ParameterId::road_n_max, format_number(spec.n_max),
         "the highest spatial frequency must be > n_min = " + format_number(spec.n_min) +
             " and <= 1/(2 dx) = " + format_number(nyquist) + " [cycles/m]");
   }
@@ -96,7 +95,7 @@ Band band_of(const Iso8608Spec& spec, std::size_t n_period) {
   const double k_high =
       std::min(static_cast<double>(n_period / 2), std::floor(spec.n_max * period + 1e-9));
   if (k_low > k_high) {
-    throw InputError("road.n_max", format_number(spec.n_max),
+    throw SpecError(ParameterId::road_n_max, format_number(spec.n_max),
                      "the band [n_min, n_max] holds no frequency of the grid k / L_p (L_p = " +
                          format_number(period) + " m): widen the band [cycles/m]");
   }
@@ -114,7 +113,7 @@ double iso8608_class_level(char road_class) {
                          ? static_cast<char>(road_class - 'a' + 'A')
                          : road_class;
   if (upper < 'A' || upper > 'H') {
-    throw InputError("road.class", std::string(1, road_class), "one of A..H");
+    throw PreconditionError("iso8608_class_level", std::string(1, road_class), "one of A..H");
   }
   // Class A's geometric mean is 16e-6 m^3 and each class is 4 times the previous (ISO 8608 Table).
   return 16e-6 * std::pow(4.0, upper - 'A');
@@ -129,8 +128,8 @@ std::size_t iso8608_period_samples(const Iso8608Spec& spec) {
   const std::size_t n = power_of_two_at_least(needed);
   if (n == 0) {
     const bool band_limits = n_for_band >= static_cast<double>(n_cover);
-    throw InputError(band_limits ? "road.n_min" : "road.x_end",
-                     format_number(band_limits ? spec.n_min : spec.x_end),
+    throw SpecError(band_limits ? ParameterId::road_n_min : ParameterId::road_dx,
+                    format_number(band_limits ? spec.n_min : spec.dx),
                      "the profile would need more than " + std::to_string(max_period_samples) +
                          " samples at dx = " + format_number(spec.dx) + " m");
   }
@@ -228,7 +227,7 @@ SampledProfile make_iso8608_profile(const Iso8608Spec& spec) {
 
 SampledProfile moving_average(const SampledProfile& profile, double footprint) {
   if (!std::isfinite(footprint) || footprint < 0.0) {
-    throw InputError("road.footprint", format_number(footprint),
+    throw SpecError(ParameterId::road_footprint, format_number(footprint),
                      "the tyre footprint must be >= 0 [m]");
   }
   if (footprint == 0.0) return profile;
@@ -262,106 +261,5 @@ SampledProfile moving_average(const SampledProfile& profile, double footprint) {
   return SampledProfile(profile.x_begin(), dx, std::move(smoothed));
 }
 
-namespace {
-
-std::string_view trim(std::string_view s) {
-  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-/// Splits "a,b" into its two trimmed fields; false if the line does not have exactly two.
-bool split_pair(std::string_view line, std::string_view& first, std::string_view& second) {
-  const std::size_t comma = line.find(',');
-  if (comma == std::string_view::npos || line.find(',', comma + 1) != std::string_view::npos) {
-    return false;
-  }
-  first = trim(line.substr(0, comma));
-  second = trim(line.substr(comma + 1));
-  return true;
-}
-
-/// Locale-independent parse of the whole field.
-bool parse_double(std::string_view field, double& value) {
-  if (field.empty()) return false;
-  const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
-  return result.ec == std::errc() && result.ptr == field.data() + field.size();
-}
-
-}  // namespace
-
-SampledProfile read_profile_file(const std::string& path, double x_begin, double x_end, double dx) {
-  check_dx(dx);
-  check_range(x_begin, x_end);
-
-  std::ifstream in(path);
-  if (!in) throw InputError("road.file", path, "cannot open the file (missing or unreadable)");
-  const auto fail = [&](std::size_t line, const std::string& what) {
-    throw InputError("road.file", path, "line " + std::to_string(line) + ": " + what);
-  };
-
-  std::string line;
-  std::size_t line_number = 0;
-  if (!std::getline(in, line)) fail(1, "the file is empty; expected the header 'x_m,elevation_m'");
-  ++line_number;
-  std::string_view header = line;
-  if (header.substr(0, 3) == "\xEF\xBB\xBF") header.remove_prefix(3);  // UTF-8 byte-order mark
-  std::string_view h1, h2;
-  if (!split_pair(header, h1, h2) || h1 != "x_m" || h2 != "elevation_m") {
-    fail(1, "the header is '" + std::string(trim(header)) + "', expected 'x_m,elevation_m'");
-  }
-
-  std::vector<double> xs;
-  std::vector<double> rs;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::string_view content = trim(line);
-    if (content.empty()) continue;
-    std::string_view fx, fr;
-    if (!split_pair(content, fx, fr)) {
-      fail(line_number, "expected two comma-separated numbers 'x_m,elevation_m', got '" +
-                            std::string(content) + "'");
-    }
-    double x = 0.0;
-    double r = 0.0;
-    if (!parse_double(fx, x)) fail(line_number, "x_m '" + std::string(fx) + "' is not a number");
-    if (!parse_double(fr, r)) {
-      fail(line_number, "elevation_m '" + std::string(fr) + "' is not a number");
-    }
-    if (!std::isfinite(x)) fail(line_number, "x_m '" + std::string(fx) + "' is not finite");
-    if (!std::isfinite(r)) fail(line_number, "elevation_m '" + std::string(fr) + "' is not finite");
-    if (!xs.empty() && !(x > xs.back())) {
-      fail(line_number, "x_m = " + format_number(x) + " is not greater than the previous x_m = " +
-                            format_number(xs.back()) + " (x must increase strictly)");
-    }
-    xs.push_back(x);
-    rs.push_back(r);
-  }
-  if (in.bad()) fail(line_number, "read error");
-
-  const double tolerance = 1e-9 * (1.0 + std::max(std::abs(x_begin), std::abs(x_end)));  // [m]
-  if (xs.size() < 2 || xs.front() > x_begin + tolerance || xs.back() < x_end - tolerance) {
-    const std::string covered =
-        xs.empty() ? std::string("no data")
-                   : "[" + format_number(xs.front()) + ", " + format_number(xs.back()) + "] m";
-    fail(line_number, "the file ends here and covers " + covered + ", but the run needs [" +
-                          format_number(x_begin) + ", " + format_number(x_end) + "] m");
-  }
-
-  const double span = x_end - x_begin;
-  const std::size_t n_intervals = samples_covering(span, dx) - 1;
-  const double grid_dx = span / static_cast<double>(n_intervals);
-  std::vector<double> resampled(n_intervals + 1);
-  std::size_t j = 0;  // data interval [xs[j], xs[j+1]] holding the current grid point
-  for (std::size_t i = 0; i <= n_intervals; ++i) {
-    const double x = i == n_intervals ? x_end : x_begin + static_cast<double>(i) * grid_dx;
-    while (j + 2 < xs.size() && xs[j + 1] < x) ++j;
-    // Clamping handles the grid ends lying within `tolerance` outside the data.
-    const double t = std::clamp((x - xs[j]) / (xs[j + 1] - xs[j]), 0.0, 1.0);
-    resampled[i] = rs[j] + t * (rs[j + 1] - rs[j]);
-  }
-  return SampledProfile(x_begin, grid_dx, std::move(resampled));
-}
 
 }  // namespace vbi

@@ -8,14 +8,13 @@
 namespace vbi {
 
 void validate(const RayleighSpec& spec) {
-  if (!(spec.damping_ratio >= 0.0 && spec.damping_ratio < 1.0))
-    throw InputError("bridge.damping_ratio", format_number(spec.damping_ratio),
-                     "must satisfy 0 <= zeta < 1");
+  // Single values (0 <= zeta < 1, modes >= 1) are checked where the keys are read; this is the
+  // invariant between them (and the precondition the fit needs).
   const std::string modes = std::to_string(spec.mode_i) + "," + std::to_string(spec.mode_j);
   if (spec.mode_i < 1 || spec.mode_j < 1)
-    throw InputError("bridge.damping_modes", modes, "mode numbers start at 1");
+    throw SpecError(ParameterId::bridge_damping_modes, modes, "mode numbers start at 1");
   if (spec.mode_i == spec.mode_j)
-    throw InputError("bridge.damping_modes", modes, "needs two different modes");
+    throw SpecError(ParameterId::bridge_damping_modes, modes, "needs two different modes");
 }
 
 RayleighCoefficients rayleigh_coefficients(double omega_i, double omega_j, double zeta_i,

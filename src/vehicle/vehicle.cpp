@@ -10,39 +10,25 @@
 namespace vbi {
 
 void validate(const VehicleSpec& spec) {
-  const auto positive = [](const char* key, double value, const char* unit) {
-    if (!(value > 0.0) || !std::isfinite(value))
-      throw InputError(key, format_number(value), std::string("must be > 0 ") + unit);
+  // Single values (masses, stiffnesses > 0, dampings >= 0) are checked where the keys are read;
+  // these are the invariants between them.
+  const auto offsets_error = [](const std::string& value, const std::string& allowed) {
+    return SpecError(ParameterId::vehicle_axle_offsets, value, allowed);
   };
-  const auto non_negative = [](const char* key, double value, const char* unit) {
-    if (!(value >= 0.0) || !std::isfinite(value))
-      throw InputError(key, format_number(value), std::string("must be >= 0 ") + unit);
-  };
-  positive("vehicle.body_mass", spec.body_mass, "[kg]");
-  if (spec.pitch) positive("vehicle.body_pitch_inertia", spec.body_pitch_inertia, "[kg m^2]");
-  positive("vehicle.gravity", spec.gravity, "[m/s^2]");
-  if (spec.axles.empty())
-    throw InputError("vehicle.axle_offsets", "", "the vehicle needs at least one axle");
+  if (spec.axles.empty()) throw offsets_error("", "the vehicle needs at least one axle");
   if (!spec.pitch && spec.axles.size() != 1)
-    throw InputError("vehicle.model", "quarter_car",
-                     "a vehicle without pitch has exactly one axle");
+    throw offsets_error(std::to_string(spec.axles.size()) + " axles",
+                        "a vehicle without pitch has exactly one axle");
   if (spec.pitch && spec.axles.size() < 2)
-    throw InputError("vehicle.axle_offsets", std::to_string(spec.axles.size()) + " axle(s)",
-                     "a vehicle with pitch needs at least two axles");
-  for (std::size_t i = 0; i < spec.axles.size(); ++i) {
-    const Axle& a = spec.axles[i];
-    positive("vehicle.axle_mass", a.unsprung_mass, "[kg]");
-    positive("vehicle.suspension_stiffness", a.suspension_stiffness, "[N/m]");
-    non_negative("vehicle.suspension_damping", a.suspension_damping, "[N s/m]");
-    positive("vehicle.tyre_stiffness", a.tyre_stiffness, "[N/m]");
-    non_negative("vehicle.tyre_damping", a.tyre_damping, "[N s/m]");
-    if (i > 0 && !(a.offset < spec.axles[i - 1].offset))
-      throw InputError("vehicle.axle_offsets", format_number(a.offset),
-                       "axle offsets must decrease strictly from front to rear (axle spacing > 0)");
-  }
+    throw offsets_error(std::to_string(spec.axles.size()) + " axle(s)",
+                        "a vehicle with pitch needs at least two axles");
+  for (std::size_t i = 1; i < spec.axles.size(); ++i)
+    if (!(spec.axles[i].offset < spec.axles[i - 1].offset))
+      throw offsets_error(format_number(spec.axles[i].offset),
+                          "axle offsets must decrease strictly from front to rear (axle spacing > 0)");
   if (spec.pitch && !(spec.axles.front().offset > 0.0 && spec.axles.back().offset < 0.0))
-    throw InputError("vehicle.axle_offsets", format_number(spec.axles.front().offset),
-                     "the body's centre of mass must lie between the front and the rear axle");
+    throw offsets_error(format_number(spec.axles.front().offset),
+                        "the body's centre of mass must lie between the front and the rear axle");
 }
 
 Vehicle::Vehicle(const VehicleSpec& spec) : spec_(spec) {

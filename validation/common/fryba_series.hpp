@@ -1,7 +1,7 @@
 // Frýba's moving constant force on a simply supported Euler–Bernoulli beam, by exact modal series.
 //
-// Independent reference for the FE code (PHYSICS.md §3.1): it shares no code with include/vbi and
-// is header-only so that it can be used from any validation case (`#include
+// Independent reference for the FE code (docs/theory.md §3.1): it shares no code with include/vbi
+// and is header-only so that it can be used from any validation case (`#include
 // "common/fryba_series.hpp"`).
 //
 // Governing equation (Frýba 1972, *Vibration of Solids and Structures under Moving Loads*, ch. 1;
@@ -26,7 +26,7 @@ namespace vbi::reference {
 /// π to double precision (std::numbers is C++20).
 inline constexpr double pi = 3.14159265358979323846;
 
-/// Uniform simply supported Euler–Bernoulli beam and its exact (sine) modes, PHYSICS.md §2.2.
+/// Uniform simply supported Euler–Bernoulli beam and its exact (sine) modes, docs/theory.md §2.2.
 struct SimplySupportedBeam {
   double length = 0.0;             ///< L [m]
   double flexural_rigidity = 0.0;  ///< EJ [N m²]
@@ -57,7 +57,7 @@ inline ModalDampingRatio constant_damping_ratio(double zeta) {
   return [zeta](int) { return zeta; };
 }
 
-/// Frýba's mass-proportional damping 2μω_b w_t: ζ_j = ω_b/ω_j = ζ_1/j² (PHYSICS.md §3.1).
+/// Frýba's mass-proportional damping 2μω_b w_t: ζ_j = ω_b/ω_j = ζ_1/j² (docs/theory.md §3.1).
 inline ModalDampingRatio fryba_damping_ratio(double zeta_1) {
   return [zeta_1](int j) { return zeta_1 / (double(j) * double(j)); };
 }
@@ -67,7 +67,7 @@ inline ModalDampingRatio tabulated_damping_ratio(std::vector<double> zeta) {
   return [zeta = std::move(zeta)](int j) { return zeta.at(static_cast<std::size_t>(j - 1)); };
 }
 
-/// Rayleigh damping C = α M + β K (PHYSICS.md §2.3).
+/// Rayleigh damping C = α M + β K (docs/theory.md §2.3).
 struct RayleighCoefficients {
   double alpha = 0.0;  ///< mass coefficient α [1/s]
   double beta = 0.0;   ///< stiffness coefficient β [s]
@@ -76,7 +76,7 @@ struct RayleighCoefficients {
   double damping_ratio(double omega) const { return alpha / (2.0 * omega) + 0.5 * beta * omega; }
 };
 
-/// α, β that give ratio ζ_i at ω_i and ζ_j at ω_j [rad/s] (PHYSICS.md §2.3):
+/// α, β that give ratio ζ_i at ω_i and ζ_j at ω_j [rad/s] (docs/theory.md §2.3):
 /// [α; β] = 2 ω_i ω_j/(ω_j² − ω_i²) · [ω_j  −ω_i; −1/ω_j  1/ω_i] · [ζ_i; ζ_j].
 inline RayleighCoefficients rayleigh_coefficients(double omega_i, double zeta_i, double omega_j,
                                                   double zeta_j) {
@@ -167,7 +167,7 @@ inline SdofResponse sdof_free_vibration(double omega, double zeta, double q0, do
 }
 
 /// Response from rest of q'' + 2ζωq' + ω²q = f0 sin(ω_f t), t ≥ 0 [s]; f0 [m/s²], ω, ω_f [rad/s].
-/// Steady part A sin ω_f t + B cos ω_f t (PHYSICS.md §3.1: A = f0(ω² − ω_f²)/Δ, B = −2 f0 ζ ω
+/// Steady part A sin ω_f t + B cos ω_f t (docs/theory.md §3.1: A = f0(ω² − ω_f²)/Δ, B = −2 f0 ζ ω
 /// ω_f/Δ, Δ = (ω² − ω_f²)² + (2ζωω_f)²) plus the free vibration that cancels it at t = 0; the
 /// undamped resonance ω_f = ω uses its limit f0/(2ω²)(sin ωt − ωt cos ωt).
 inline SdofResponse sdof_harmonic_from_rest(double omega, double zeta, double f0,
@@ -207,7 +207,7 @@ struct BeamPointResponse {
 
 /// Static deflection [m] (DOWNWARD positive) at x [m] of a simply supported beam under a point
 /// force P [N] (downward) at x_load [m]: P b x (L² − b² − x²)/(6 L EJ) for x ≤ x_load, b = L −
-/// x_load, mirrored otherwise. At midspan this is the quasi-static influence line of PHYSICS.md
+/// x_load, mirrored otherwise. At midspan this is the quasi-static influence line of docs/theory.md
 /// §3.1, w_qs = P b (3L² − 4b²)/(48 EJ), b = min(x_load, L − x_load); zero if the load is off the
 /// span.
 inline double static_deflection(const SimplySupportedBeam& beam, double force, double x_load,
@@ -223,8 +223,8 @@ inline double static_deflection(const SimplySupportedBeam& beam, double force, d
 }
 
 /// Frýba's constant force P moving at constant speed v across a simply supported beam that is at
-/// rest and undeformed when the force enters at x = 0, t = 0 (PHYSICS.md §3.1). The force acts for
-/// 0 ≤ t ≤ T = L/v; afterwards the beam vibrates freely. Modal damping ratio ζ_j per mode, any
+/// rest and undeformed when the force enters at x = 0, t = 0 (docs/theory.md §3.1). The force acts
+/// for 0 ≤ t ≤ T = L/v; afterwards the beam vibrates freely. Modal damping ratio ζ_j per mode, any
 /// ζ_j ≥ 0. Results truncated to `n_modes` sine modes.
 class FrybaMovingForce {
  public:
@@ -288,8 +288,8 @@ class FrybaMovingForce {
   }
 
   /// w, w_t, w_tt at x [m], t [s], DOWNWARD positive (Frýba's convention), summed over n_modes.
-  /// The acceleration converges slowly with n_modes under a point force (PHYSICS.md §3.1 caveat).
-  /// At t = T the force is taken as still acting (left limit of the acceleration).
+  /// The acceleration converges slowly with n_modes under a point force (docs/theory.md §3.1
+  /// caveat). At t = T the force is taken as still acting (left limit of the acceleration).
   BeamPointResponse response_down(double x, double t) const {
     BeamPointResponse r;
     for (int j = 1; j <= n_modes_; ++j) {
@@ -303,7 +303,7 @@ class FrybaMovingForce {
     return r;
   }
 
-  /// Same, UPWARD positive (the convention of the FE code and of PHYSICS.md §1.1).
+  /// Same, UPWARD positive (the convention of the FE code and of docs/theory.md §1.1).
   BeamPointResponse response_up(double x, double t) const {
     const BeamPointResponse d = response_down(x, t);
     return {-d.displacement, -d.velocity, -d.acceleration};
@@ -315,8 +315,8 @@ class FrybaMovingForce {
   double deflection_up(double x, double t) const { return -deflection_down(x, t); }
 
   /// Undamped amplitude [m] of the free vibration of modal coordinate q_j after the force has left
-  /// (PHYSICS.md §3.1): A_j = 2 v_0 α/(j³ (j² − α²)) · |cos(ω_j T/2)| (j odd), |sin(ω_j T/2)| (j
-  /// even). Independent of damping_ratio(): it is the ζ = 0 closed form.
+  /// (docs/theory.md §3.1): A_j = 2 v_0 α/(j³ (j² − α²)) · |cos(ω_j T/2)| (j odd), |sin(ω_j T/2)|
+  /// (j even). Independent of damping_ratio(): it is the ζ = 0 closed form.
   double undamped_residual_amplitude(int j) const {
     const double a = speed_parameter();
     const double half = 0.5 * beam_.circular_frequency(j) * crossing_time();
@@ -325,7 +325,7 @@ class FrybaMovingForce {
            (double(j) * j * j * std::abs(double(j) * j - a * a)) * std::abs(trig);
   }
 
-  /// Undamped closed form w(x,t) for 0 ≤ t ≤ T (PHYSICS.md §3.1), DOWNWARD positive [m]:
+  /// Undamped closed form w(x,t) for 0 ≤ t ≤ T (docs/theory.md §3.1), DOWNWARD positive [m]:
   /// v_0 Σ_j sin(jπx/L)/(j²(j² − α²)) [sin(jΩt) − (α/j) sin(ω_j t)]. An independent check of the
   /// damped machinery at ζ = 0.
   double undamped_closed_form_down(double x, double t) const {

@@ -1,9 +1,11 @@
-// Independent modal-superposition reference for vehicle–bridge interaction (PHYSICS.md §1.1, §3.2).
+// Independent modal-superposition reference for vehicle–bridge interaction (docs/theory.md §1.1,
+// §3.2).
 //
 // A rigid-body vehicle on n axles (quarter car, half car with pitch, or any n-axle rigid body)
 // crosses a simply supported Euler–Bernoulli beam represented by N exact sine modes. The coupled
 // first-order system is integrated by SUNDIALS CVODE at tight tolerance. It shares no code with the
-// FE code (include/vbi), is header-only, and writes its own vehicle equations from PHYSICS.md §1.1:
+// FE code (include/vbi), is header-only, and writes its own vehicle equations from docs/theory.md
+// §1.1:
 //
 //   conventions: vertical displacements UPWARD positive; vehicle DOFs measured from static
 //   equilibrium on a rigid flat road; beam starts at rest, undeformed; the front axle is at x_0 at
@@ -72,7 +74,7 @@ struct RigidBodyVehicle {
   std::vector<Axle> axles;     ///< any order; the front axle is the one with the largest offset
 };
 
-/// Quarter car (PHYSICS.md §1.1): body m_s [kg] on one axle m_u [kg]; k_s [N/m], c_s [N s/m],
+/// Quarter car (docs/theory.md §1.1): body m_s [kg] on one axle m_u [kg]; k_s [N/m], c_s [N s/m],
 /// k_t [N/m], c_t [N s/m]. No pitch.
 inline RigidBodyVehicle quarter_car(double body_mass, double unsprung_mass,
                                     double suspension_stiffness, double suspension_damping,
@@ -84,8 +86,9 @@ inline RigidBodyVehicle quarter_car(double body_mass, double unsprung_mass,
   return v;
 }
 
-/// Half car (PHYSICS.md §1.1): body m_s [kg], pitch inertia I_s [kg m²]; front axle a_1 [m] ahead
-/// of the CoG, rear axle a_2 [m] behind it (the axles' offsets are overwritten with +a_1, −a_2).
+/// Half car (docs/theory.md §1.1): body m_s [kg], pitch inertia I_s [kg m²]; front axle a_1 [m]
+/// ahead of the CoG, rear axle a_2 [m] behind it (the axles' offsets are overwritten with +a_1,
+/// −a_2).
 inline RigidBodyVehicle half_car(double body_mass, double pitch_inertia, double a_1, double a_2,
                                  Axle front, Axle rear) {
   RigidBodyVehicle v;
@@ -509,7 +512,7 @@ inline int modal_vbi_jacobian(sunrealtype t, N_Vector, N_Vector, SUNMatrix J, vo
 
 }  // namespace detail
 
-/// Closed-form vehicle response of Yang, Lin & Yau (2004, JSV 272:471–493), PHYSICS.md §3.3: a
+/// Closed-form vehicle response of Yang, Lin & Yau (2004, JSV 272:471–493), docs/theory.md §3.3: a
 /// light undamped sprung mass m_v [kg] on k_v [N/m] crossing the first mode of an undamped simply
 /// supported beam excited by the moving gravity force m_v g only, from rest at x = 0, t = 0, for
 /// 0 ≤ t ≤ L/v. UPWARD positive. Exact when the vehicle inertia force on the beam is negligible

@@ -1,12 +1,13 @@
-// Measured orders of convergence of the coupled FE solution: quarter car T1 (PHYSICS.md §1.2) on
-// the seed bridge, smooth road, 20 m/s, front axle at the left support at t = 0, to the exit.
+// Measured orders of convergence of the coupled FE solution: quarter car T1 (docs/theory.md §1.2)
+// on the seed bridge, smooth road, 20 m/s, front axle at the left support at t = 0, to the exit.
 // Error measure: max_t |q − q_ref| / max_t |q_ref| over the crossing (every sample of the coarser
 // run), q = midspan deflection w(L/2) or body acceleration y_s''.
 //
 // 1. Time step (Wilson θ = 1.420815, Newmark average acceleration; 20 elements). Reference: the
 //    SAME FE model at Δt_fine = 1 ms/256 (isolates the time error from the spatial and modal ones;
 //    its own error is ≈ 1/256² of the 1 ms one). Δt = 1, 0.5, 0.25, 0.125 ms; order of each
-//    halving p = log2(e(Δt)/e(Δt/2)). Expected 2 (both schemes are second order, PHYSICS §4).
+//    halving p = log2(e(Δt)/e(Δt/2)). Expected 2 (both schemes are second order, docs/theory.md
+//    §4).
 //    * ζ = 3 % Rayleigh (modes 1, 2): p ≥ 1.95 for w and y_s'' (measured 1.99–2.00).
 //    * ζ = 0: y_s'' p ≥ 1.85 (measured 1.87–2.05). w is pre-asymptotic: the undamped FE modes far
 //      above the time resolution (ω_max ≈ 4e4 rad/s for 20 elements, ω_max Δt ≫ 1) ring with

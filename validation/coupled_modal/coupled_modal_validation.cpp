@@ -1,7 +1,7 @@
 // Coupled vehicle–bridge crossing (FE: 20 Hermite beam elements + rigid-body vehicle, Wilson-θ /
 // Newmark) against the independent modal-superposition reference of
 // validation/common/modal_vbi_reference.hpp (exact sine modes + CVODE at rtol 1e-11; shares no
-// code with include/vbi). PHYSICS.md §1.1 (equations), §1.2 (T1 quarter car, T2 half car with
+// code with include/vbi). docs/theory.md §1.1 (equations), §1.2 (T1 quarter car, T2 half car with
 // d = ±2.75 m), §3.2 (Biggs' model generalised to N modes), §3.3 (T1/T2 table, FE figures), §8.5
 // (tolerances).
 //
@@ -9,24 +9,24 @@
 // v = 20 m/s, front axle at the left support at t = 0 (one case starts at x = −10 m on the
 // approach), record until the rear axle leaves. Bridge damping ζ = 0 or Rayleigh 3 % on modes 1, 2;
 // the reference gets the SAME C = αM + βK (the FE's α, β) on its exact modes, ζ_j = α/(2ω_j) +
-// βω_j/2. Reference: 20 modes (N = 20 vs 40 changes the compared quantities by ≤ 3e-4, PHYSICS
-// §3.3, far below the FE differences measured here).
+// βω_j/2. Reference: 20 modes (N = 20 vs 40 changes the compared quantities by ≤ 3e-4,
+// docs/theory.md §3.3, far below the FE differences measured here).
 //
 // Measure: max_t |FE − ref| / max_t |ref| over the crossing (every FE step) of the midspan
 // deflection w(L/2), the body bounce acceleration y_s'' (and pitch θ'' for T2), and each axle
 // acceleration y_u''. (With tyre damping the accelerations jump at an axle entry/exit; the one
 // sample exactly at each such instant is not compared, see run_case.)
-// Tolerances (PHYSICS §8.5): w, y_s'' and θ'' within 0.2 %, y_u'' within 3 % at Δt = 1 ms for
-// Wilson θ = 1.420815 and Newmark average acceleration — met by every case EXCEPT the T2 axles on
-// the undamped bridge (measured 4.55 % Wilson, 3.35 % Newmark; 4.82 % / 3.65 % with tyre damping),
-// a time-step error (identical with 40 and 80 elements; 2.09 % / 1.24 % at 0.5 ms, 0.77 % / 0.49 %
-// at 0.25 ms): bound 5.5 % there at 1 ms. At Δt = 0.5 ms every quantity is smaller than at 1 ms
-// and below w 1e-3, y_s'' and θ'' 4e-4, y_u'' 2.6e-2 (measured maxima 8.1e-4, 3.2e-4, 2.9e-4,
-// 2.09e-2). The Wilson T1 figures quoted in PHYSICS §3.3 are reproduced to their two digits.
-// Also: tyre damping c_t = 2e3 N s/m (the convective term v ∂w/∂x in the contact velocity), and a
-// start on the approach (vehicle.start = −10 m), same tolerances; the approach start must equal the
-// start-at-the-support history delayed by 0.5 s (to round-off for Newmark, to O(Δt²) for Wilson).
-// All measured numbers: validation/README.md.
+// Tolerances (docs/theory.md §8.5): w, y_s'' and θ'' within 0.2 %, y_u'' within 3 % at Δt = 1 ms
+// for Wilson θ = 1.420815 and Newmark average acceleration — met by every case EXCEPT the T2 axles
+// on the undamped bridge (measured 4.55 % Wilson, 3.35 % Newmark; 4.82 % / 3.65 % with tyre
+// damping), a time-step error (identical with 40 and 80 elements; 2.09 % / 1.24 % at 0.5 ms,
+// 0.77 % / 0.49 % at 0.25 ms): bound 5.5 % there at 1 ms. At Δt = 0.5 ms every quantity is smaller
+// than at 1 ms and below w 1e-3, y_s'' and θ'' 4e-4, y_u'' 2.6e-2 (measured maxima 8.1e-4, 3.2e-4,
+// 2.9e-4, 2.09e-2). The Wilson T1 figures quoted in docs/theory.md §3.3 are reproduced to their two
+// digits. Also: tyre damping c_t = 2e3 N s/m (the convective term v ∂w/∂x in the contact velocity),
+// and a start on the approach (vehicle.start = −10 m), same tolerances; the approach start must
+// equal the start-at-the-support history delayed by 0.5 s (to round-off for Newmark, to O(Δt²) for
+// Wilson). All measured numbers: validation/README.md.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -203,7 +203,7 @@ Run run_case(const Case& c, References& references) {
   run.errors.pitch = s.vehicle.pitch ? pitch.value() : 0.0;
   for (const RelativeMax& a : axle) run.errors.axle.push_back(a.value());
   // The same vehicle in both models: static axle loads agree (catches a data mismatch), and they
-  // are PHYSICS §3.3's W = 165 789 N (T1) and W_i = 86 328 N (T2).
+  // are docs/theory.md §3.3's W = 165 789 N (T1) and W_i = 86 328 N (T2).
   for (int i = 0; i < n_axles; ++i) {
     CHECK(run.result.static_axle_loads[i] == Approx(r.static_axle_load[i]).epsilon(1e-12));
     CHECK(std::round(run.result.static_axle_loads[i]) == (c.half ? 86328.0 : 165789.0));
@@ -225,7 +225,8 @@ std::string report(const Errors& e) {
   return s;
 }
 
-/// PHYSICS §8.5 at Δt = 1 ms: w, y_s'', θ'' within 0.2 %, y_u'' within `axle_tolerance` (3 %).
+/// docs/theory.md §8.5 at Δt = 1 ms: w, y_s'', θ'' within 0.2 %, y_u'' within `axle_tolerance`
+/// (3 %).
 void check_physics_tolerance(const Errors& e, double axle_tolerance = 3e-2) {
   CHECK(e.deflection < 2e-3);
   CHECK(e.body < 2e-3);
@@ -255,8 +256,9 @@ TEST_CASE("coupled modal: T1 and T2 on a smooth road, dt = 1 ms and 0.5 ms, Wils
         const Errors& e = coarse.errors;
         const Errors fine = run_case(make_case(half, zeta, integrator, 5e-4), references).errors;
         INFO(describe(c) << ": " << report(e) << "; at dt = 0.5 ms: " << report(fine));
-        // The T2 axles on the undamped bridge miss PHYSICS's 3 % at 1 ms (4.55 % Wilson, 3.35 %
-        // Newmark): a time-step error, see the header. Bound 5.5 % at 1 ms, 2.6 % at 0.5 ms.
+        // The T2 axles on the undamped bridge miss the 3 % of docs/theory.md §8.5 at 1 ms (4.55 %
+        // Wilson, 3.35 % Newmark): a time-step error, see the header. Bound 5.5 % at 1 ms, 2.6 % at
+        // 0.5 ms.
         const bool t2_undamped = half && zeta == 0.0;
         check_physics_tolerance(e, t2_undamped ? 5.5e-2 : 3e-2);
         CHECK(coarse.result.n_factorizations == 1);
@@ -274,9 +276,10 @@ TEST_CASE("coupled modal: T1 and T2 on a smooth road, dt = 1 ms and 0.5 ms, Wils
 
 TEST_CASE("coupled modal: FE Wilson T1 reproduces the figures PHYSICS §3.3 quotes",
           "[validation]") {
-  // PHYSICS §3.3, 20-element FE + Wilson θ = 1.420815 vs the modal T1 solution, max|diff|/max|ref|:
-  // Δt = 1 ms: w 1.3e-3, y_s'' 1.2e-3, y_u'' 2.4e-2 (ζ = 0); 3.1e-4, 4.4e-4, 4.7e-3 (ζ = 3 %);
-  // Δt = 0.5 ms: 5.7e-4, 3.2e-4, 8.2e-3 (ζ = 0). Agreement to the two printed digits (±5 %).
+  // docs/theory.md §3.3, 20-element FE + Wilson θ = 1.420815 vs the modal T1 solution,
+  // max|diff|/max|ref|: Δt = 1 ms: w 1.3e-3, y_s'' 1.2e-3, y_u'' 2.4e-2 (ζ = 0); 3.1e-4, 4.4e-4,
+  // 4.7e-3 (ζ = 3 %); Δt = 0.5 ms: 5.7e-4, 3.2e-4, 8.2e-3 (ζ = 0). Agreement to the two printed
+  // digits (±5 %).
   References references;
   struct Row {
     double zeta, dt, w, body, axle;
@@ -308,13 +311,13 @@ TEST_CASE("coupled modal: tyre damping c_t = 2e3 N s/m (convective v dw/dx term)
 
 TEST_CASE("coupled modal: vehicle starting on the approach (vehicle.start = -10 m)",
           "[validation]") {
-  // Against the reference (which starts at x_0 = −10 m too), PHYSICS tolerances at 1 ms. And on the
-  // smooth approach the vehicle rests in equilibrium and the bridge is untouched, so the history
-  // is the start-at-the-support one delayed by 10/20 s: Newmark to round-off (< 1e-9, measured
-  // ≤ 5e-12). Wilson evaluates the system at t_n + θΔt, so in the step that ends at the entry it
-  // already sees the wheel on the bridge (x = (θ − 1)Δt v = 8.4 mm), which the start at x = 0 has
-  // no step for: an O(Δt²) difference (measured, max over w, y_s'', y_u1'': 5.8e-4 at 1 ms,
-  // 1.45e-4 at 0.5 ms, order 2.0), below Wilson's own error against the reference.
+  // Against the reference (which starts at x_0 = −10 m too), docs/theory.md §8.5 tolerances at
+  // 1 ms. And on the smooth approach the vehicle rests in equilibrium and the bridge is untouched,
+  // so the history is the start-at-the-support one delayed by 10/20 s: Newmark to round-off
+  // (< 1e-9, measured ≤ 5e-12). Wilson evaluates the system at t_n + θΔt, so in the step that ends
+  // at the entry it already sees the wheel on the bridge (x = (θ − 1)Δt v = 8.4 mm), which the
+  // start at x = 0 has no step for: an O(Δt²) difference (measured, max over w, y_s'', y_u1'':
+  // 5.8e-4 at 1 ms, 1.45e-4 at 0.5 ms, order 2.0), below Wilson's own error against the reference.
   References references;
   for (const bool half : {false, true})
     for (const std::string integrator : {"wilson", "newmark"}) {

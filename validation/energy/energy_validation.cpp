@@ -1,8 +1,8 @@
 // Energy balance of the coupled FE crossing (no dissipation anywhere): quarter car T1 masses and
-// stiffnesses (PHYSICS.md §1.2) with c_s = c_t = 0, undamped bridge (ζ = 0), smooth road, 20 m/s,
-// front axle at the left support at t = 0, to the exit. Reference: the exact balance below,
+// stiffnesses (docs/theory.md §1.2) with c_s = c_t = 0, undamped bridge (ζ = 0), smooth road,
+// 20 m/s, front axle at the left support at t = 0, to the exit. Reference: the exact balance below,
 // derived from the equations the FE solves (include/vbi/coupling/vehicle_bridge_system.hpp,
-// PHYSICS §1.1); the discrete solution must satisfy it up to the time-discretisation error.
+// docs/theory.md §1.1); the discrete solution must satisfy it up to the time-discretisation error.
 //
 // Equations (upward +, vehicle DOFs from static equilibrium on a rigid road, r = 0):
 //   M_b ü + K_b u = Σ_i N_i (F_i − W_i),   M_v q̈ + K_s q = −Σ_i e_i F_i,

@@ -1,5 +1,5 @@
 // SUNDIALS IDA on the coupled vehicle–bridge system (matrix-embedded linear solver through the
-// Schur-complement solve) against PHYSICS.md §3.3's T1 table, which the independent CVODE modal
+// Schur-complement solve) against docs/theory.md §3.3's T1 table, which the independent CVODE modal
 // reference reproduces to every printed digit (validation/reference_checks): min midspan
 // deflection (and its time), max |body acceleration|, max |axle acceleration| over the crossing
 // (front axle at x = 0 at t = 0 to the exit, 1 ms output grid), ζ = 0 and 3 % Rayleigh (modes 1,

@@ -1,4 +1,4 @@
-// Moving constant force on the seed bridge against Frýba's modal series (PHYSICS.md §3.1),
+// Moving constant force on the seed bridge against Frýba's modal series (docs/theory.md §3.1),
 // computed independently in validation/common/fryba_series.hpp from the formulas, 60 modes
 // (truncation < 3e-15 m/N). Cases of issue "time integration":
 //   * max midspan deflection within 0.3 % (ζ = 0) and 0.05 % (ζ = 3 % Rayleigh) at Δt = 1 ms,
@@ -74,7 +74,7 @@ TEST_CASE("moving force: maximum midspan deflection at dt = 1 ms, all integrator
       const Bridge bridge(s.beam, s.damping);
       const CrossingResult r = simulate_crossing(bridge, s, SmoothRoad());
       const Comparison c = compare(r, series(bridge, zeta));
-      const double tolerance = zeta == 0.0 ? 3e-3 : 5e-4;  // issue / PHYSICS.md §8.3
+      const double tolerance = zeta == 0.0 ? 3e-3 : 5e-4;  // issue / docs/theory.md §8.3
       INFO(integrator << " zeta " << zeta << ": max FE " << c.max_fe << " ref " << c.max_ref
                       << " t " << c.t_max_fe << " vs " << c.t_max_ref);
       CHECK(std::abs(c.max_fe - c.max_ref) / c.max_ref < tolerance);
@@ -131,7 +131,7 @@ TEST_CASE("moving force: IDA error falls as rtol falls", "[validation]") {
 TEST_CASE("moving force: free vibration after the load leaves", "[validation]") {
   // Undamped. (1) Mode 1's free-vibration amplitude, projected from the FE state (mass-orthogonal
   // projection on the FE's first mode, scaled to unit midspan value), against Frýba's formula
-  // A_1 = 2 v0 α |cos(π/2α)|/(1 − α²) = 6.515860e-10 m/N (PHYSICS.md §3.1), within 0.5 %, at
+  // A_1 = 2 v0 α |cos(π/2α)|/(1 − α²) = 6.515860e-10 m/N (docs/theory.md §3.1), within 0.5 %, at
   // every step of 2 s after exit. (2) Wilson: max |w(L/2)| after exit against the 60-mode series
   // (6.487050e-10 m/N) within 1 % — Newmark keeps the FE's high modes ringing at FE (not exact)
   // frequencies, so only the modal amplitude is compared for it.

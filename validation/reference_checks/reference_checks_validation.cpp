@@ -1,6 +1,6 @@
 // Self-checks of the independent reference solutions in validation/common (Frýba series, modal VBI
-// reference, Yang–Lin–Yau closed form) against the numbers of PHYSICS.md §2.2, §2.3, §3.1 and §3.3,
-// against exact limits, and against each other. Nothing here uses the FE code.
+// reference, Yang–Lin–Yau closed form) against the numbers of docs/theory.md §2.2, §2.3, §3.1 and
+// §3.3, against exact limits, and against each other. Nothing here uses the FE code.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -15,7 +15,8 @@ namespace {
 
 using namespace vbi::reference;
 
-/// The seed bridge of PHYSICS.md §1.2: L = 15 m, μ = 28 125 kg/m, J = 0.5273 m⁴, E = 3.5e10 N/m².
+/// The seed bridge of docs/theory.md §1.2: L = 15 m, μ = 28 125 kg/m, J = 0.5273 m⁴,
+/// E = 3.5e10 N/m².
 SimplySupportedBeam seed_beam() { return {15.0, 3.5e10 * 0.5273, 28125.0}; }
 
 /// Does `value` round to `printed`, a number printed with `digits` significant digits? Allows 0.6
@@ -58,7 +59,7 @@ std::vector<double> time_grid(double dt, int n_steps) {
   return t;
 }
 
-/// The T1 / T2 test vehicles of PHYSICS.md §1.2.
+/// The T1 / T2 test vehicles of docs/theory.md §1.2.
 RigidBodyVehicle t1_vehicle() { return quarter_car(16200.0, 700.0, 4.0e5, 1.0e4, 1.75e6); }
 Axle t2_axle() {
   Axle a;
@@ -110,14 +111,15 @@ void rk4_step(const Rhs& f, double t, double dt, std::vector<double>& y) {
 }  // namespace
 
 // ------------------------------------------------------------------------------------------------
-// PHYSICS.md §2.2 and §2.3
+// docs/theory.md §2.2 and §2.3
 // ------------------------------------------------------------------------------------------------
 
 TEST_CASE("reference: exact frequencies and Rayleigh coefficients of the seed bridge",
           "[reference]") {
   const SimplySupportedBeam b = seed_beam();
-  // PHYSICS §2.2 prints sqrt(EJ/μ) = 810.048 m²/s, but sqrt(3.5e10 · 0.5273 / 28125) = 810.0590;
-  // its own f_1 = 5.65528 Hz follows from 810.059 (810.048 would give 5.65520 Hz): a typo there.
+  // sqrt(EJ/μ) = sqrt(3.5e10 · 0.5273 / 28125) = 810.0590 m²/s (docs/theory.md §2.2); the 810.048
+  // of the project's first notes was a typo: f_1 = 5.65528 Hz follows from 810.059 (810.048 would
+  // give 5.65520 Hz).
   CHECK_DIGITS(std::sqrt(b.flexural_rigidity / b.mass_per_length), 810.059, 6);
   CHECK_DIGITS(b.circular_frequency(1), 35.53316, 7);
   const double f_exact[] = {5.65528, 22.6211, 50.8975, 90.4845, 141.382, 203.590};
@@ -213,7 +215,7 @@ TEST_CASE("reference: SDOF closed forms in every damping regime", "[reference]")
 }
 
 // ------------------------------------------------------------------------------------------------
-// PHYSICS.md §3.1 — Frýba's moving force
+// docs/theory.md §3.1 — Frýba's moving force
 // ------------------------------------------------------------------------------------------------
 
 TEST_CASE("reference: Frýba series reproduces the PHYSICS §3.1 reference table", "[reference]") {
@@ -313,7 +315,7 @@ TEST_CASE("reference: Frýba series reproduces the PHYSICS §3.1 reference table
       const double bb = std::min(x_load, b.length - x_load);
       const double w_qs = x_load <= b.length ? bb * (3 * b.length * b.length - 4 * bb * bb) /
                                                    (48 * b.flexural_rigidity)
-                                             : 0.0;  // PHYSICS §3.1 influence line, P = 1 N
+                                             : 0.0;  // docs/theory.md §3.1 influence line, P = 1 N
       CHECK(static_deflection(b, 1.0, x_load, b.length / 2) ==
             Approx(w_qs).epsilon(1e-13).margin(1e-25));
       if (qs[k] != 0.0) {
@@ -347,8 +349,8 @@ TEST_CASE("reference: Frýba series against its undamped closed form and residua
   }
   CHECK(diff < 1e-21);  // [m]; the series itself is ~4e-9 m (measured ≈ 7e-24)
 
-  // Mode 1 alone: the free-vibration amplitude after exit is A_1 (PHYSICS §3.1: 6.515860e-10 m/N),
-  // and the single-mode maximum during the crossing is 4.128731e-9 m/N.
+  // Mode 1 alone: the free-vibration amplitude after exit is A_1 (docs/theory.md §3.1:
+  // 6.515860e-10 m/N), and the single-mode maximum during the crossing is 4.128731e-9 m/N.
   const FrybaMovingForce f1(b, 1.0, 20.0, constant_damping_ratio(0.0), 1);
   const SdofResponse q = f1.modal_response(1, f1.crossing_time());
   const double amplitude = std::hypot(q.q, q.dq / b.circular_frequency(1));
@@ -518,10 +520,10 @@ TEST_CASE("reference: Yang–Lin–Yau closed form vs the coupled one-mode modal
   // Coupled sprung mass (rigid contact, Biggs' model) on one undamped mode vs the closed form,
   // which neglects the vehicle's inertia force on the beam. The difference is that feedback, linear
   // in m_v. Measured max |Δy''|/max |y''| over the crossing: 5.98e-4 (m_v = 1000 kg), 6.0e-7 (1
-  // kg). PHYSICS §3.3 quotes 0.27 % "≈ m_v/(μL) = 0.24 %"; this model gives 0.060 %, consistent
-  // instead with the relative dynamic contact force max|y''|/g = 3.9e-4 (not reproduced: the
-  // setting behind 0.27 % is not stated). The bound checked is PHYSICS's 0.3 % plus the linear
-  // scaling.
+  // kg). The project's first notes quoted 0.27 % "≈ m_v/(μL) = 0.24 %"; this model gives
+  // 0.060 % (docs/theory.md §3.3), consistent instead with the relative dynamic contact force
+  // max|y''|/g = 3.9e-4 (0.27 % is not reproduced: the setting behind it is not stated). The bound
+  // checked is 0.3 % plus the linear scaling.
   for (double m_v : {1000.0, 1.0}) {
     SECTION("sprung mass m_v = " + std::to_string(m_v) + " kg, k_v/m_v = 100 1/s²") {
       ModalVbiProblem p;
@@ -597,7 +599,7 @@ TEST_CASE("reference: modal VBI reproduces the PHYSICS §3.3 T1/T2 table", "[ref
         CHECK_DIGITS(max_abs(h.axle_acceleration[1]), r.axle_2, 6);
         CHECK_DIGITS(max_abs(h.pitch_acceleration), r.pitch, 6);
       } else if (!r.damped) {
-        // T1 DAF ≈ 1.092 (PHYSICS §3.3).
+        // T1 DAF ≈ 1.092 (docs/theory.md §3.3).
         const double w_static = 165789.0 * std::pow(b.length, 3) / (48.0 * b.flexural_rigidity);
         CHECK_DIGITS(-h.midspan_displacement[k_min] / w_static, 1.092, 4);
       }
@@ -799,7 +801,7 @@ TEST_CASE("reference: rigid-road harmonic steady state with tyre damping and pro
 
 TEST_CASE("reference: modal convergence N = 20 vs 40 and solver independence (PHYSICS §3.3)",
           "[reference][long]") {
-  // PHYSICS §3.3: T1, ζ = 0, relative (max|diff|/max|ref|) over the crossing 0 ≤ t ≤ L/v:
+  // docs/theory.md §3.3: T1, ζ = 0, relative (max|diff|/max|ref|) over the crossing 0 ≤ t ≤ L/v:
   // w 1.6e-5, y_s'' 2.5e-5, y_u'' 2.8e-4; the bridge midspan acceleration is not converged (14 %).
   const SimplySupportedBeam b = seed_beam();
   const std::vector<double> times = time_grid(1e-3, 750);

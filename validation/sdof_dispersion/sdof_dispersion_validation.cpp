@@ -1,4 +1,4 @@
-// Integrator properties on the undamped SDOF u'' + ω² u = 0 against PHYSICS.md §4.4 (computed
+// Integrator properties on the undamped SDOF u'' + ω² u = 0 against docs/theory.md §4.4 (computed
 // there by amplification-matrix analysis): period elongation and amplitude decay at Δt/T = 0.1
 // and 0.05 to 3 digits, spectral radius at Ω → ∞, and the observed order of convergence of u at
 // t = 1.125 s (errors listed in §4.4, to 0.2 %).
@@ -90,7 +90,7 @@ TEST_CASE("observed order of convergence is 2 for Wilson and Newmark", "[validat
   Newmark newmark;
   const double w100 = oscillator_error(wilson, 100), w800 = oscillator_error(wilson, 800);
   const double n100 = oscillator_error(newmark, 100), n800 = oscillator_error(newmark, 800);
-  CHECK(w100 == Approx(4.537e-3).epsilon(2e-3));  // PHYSICS.md §4.4 errors
+  CHECK(w100 == Approx(4.537e-3).epsilon(2e-3));  // docs/theory.md §4.4 errors
   CHECK(n100 == Approx(2.077e-3).epsilon(2e-3));
   CHECK(n800 == Approx(3.252e-5).epsilon(2e-3));
   CHECK(std::log2(w100 / w800) / 3 > 1.95);

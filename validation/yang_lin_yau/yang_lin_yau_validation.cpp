@@ -1,5 +1,5 @@
 // Light sprung mass crossing the seed bridge: the FE vehicle acceleration against the closed form
-// of Yang, Lin & Yau (2004, JSV 272:471–493; PHYSICS.md §3.3, §8.6), yang_lin_yau_closed_form /
+// of Yang, Lin & Yau (2004, JSV 272:471–493; docs/theory.md §3.3, §8.6), yang_lin_yau_closed_form /
 // yang_lin_yau_lines in validation/common/modal_vbi_reference.hpp, and against the coupled modal
 // reference (solve_modal_vbi) of the same sprung mass. Neither shares code with include/vbi.
 //
@@ -23,7 +23,8 @@
 //    and the four lines are fitted with the higher-mode lines (modes 2..10) in the basis.
 //  * Interaction (the vehicle inertia force on the bridge, neglected by the closed form):
 //    coupled 20-mode reference vs the mode-summed closed form 6.8e-4 of peak (0.060 % for one
-//    mode, validation/README.md; ≈ max|y''|/g, well below PHYSICS's m_v/(μL) = 0.24 %).
+//    mode, validation/README.md; ≈ max|y''|/g, well below the m_v/(μL) = 0.24 % of docs/theory.md
+//    §3.3).
 // Checks and tolerances (max_t |diff| / max_t |ref|; fitted amplitudes relative):
 //  * FE vs coupled modal reference (same physics): < 0.3 % at Δt = 1 ms, < 0.07 % at 0.25 ms.
 //  * FE vs mode-summed closed form: < 0.3 % at 1 ms, < 0.12 % at 0.25 ms (interaction + time).

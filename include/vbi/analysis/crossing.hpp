@@ -3,10 +3,11 @@
 /// One crossing from start to end: builds the system, integrates, records the history.
 
 #include <memory>
+#include <utility>
 #include <vector>
 
+#include "vbi/analysis/history_table.hpp"
 #include "vbi/analysis/scenario.hpp"
-#include "vbi/io/history_table.hpp"
 #include "vbi/structure/bridge.hpp"
 #include "vbi/time/integrator.hpp"
 
@@ -14,9 +15,9 @@ namespace vbi {
 
 struct CrossingResult {
   HistoryTable history{{}, 0};
+  std::vector<Probe> probes;       ///< what each history column is (name, unit, window)
   long n_steps = 0;
-  long n_factorizations = 0;       ///< numeric factorisations of the bridge matrix
-  long n_vehicle_only_solves = 0;  ///< coupled solves that skipped the bridge
+  SystemCounters counters;         ///< bridge factorisations, vehicle-only solves
   long n_approach_steps = 0;       ///< steps integrating the vehicle alone (approach)
   std::vector<IntegratorStatistic> integrator_statistics;
   double end_time = 0.0;                  ///< [s]
@@ -25,8 +26,8 @@ struct CrossingResult {
 
 /// Runs `scenario` on `bridge` (which must match scenario.beam / damping) over `road`.
 /// History rows are kept from `record_from` [s] on (0: every step; an ensemble that analyses the
-/// time on the bridge only skips the approach rows). Throws InputError for inconsistent input,
-/// NumericalError with the step for failures.
+/// time on the bridge only skips the approach rows). Throws SpecError for input the run refuses
+/// (a step above the stability limit), NumericalError with the step for failures.
 CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario,
                                  const RoadProfile& road, double record_from = 0.0);
 
@@ -34,7 +35,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario,
 CrossingResult simulate_crossing(const Scenario& scenario);
 
 /// The x-range the wheels travel over [m]: from the rear axle at t = 0 to the front axle at the
-/// end time (the road profile must cover it).
+/// last time the integrator evaluates the system (the road profile must cover it).
 std::pair<double, double> wheel_path(const Scenario& scenario, double end_time);
 
 /// The end time of `scenario` [s]: solver.end, or when the last axle leaves the bridge.

@@ -1,11 +1,15 @@
 #pragma once
 /// \file
-/// The two kinds of runtime failure vbi reports: bad input (the user can fix it by changing a key)
-/// and numerical failure (a factorisation that fails, a state that stops being finite).
-/// Programmer errors are asserts, not exceptions.
+/// The runtime failures vbi reports: bad input (the user can fix it by changing a key), found
+/// while the keys are read (InputError, io/) or by the library on typed specs (SpecError), and
+/// numerical failure (a factorisation that fails, a state that stops being finite).
+/// Programmer errors (a precondition of a function broken by its caller) are std::logic_error
+/// (std::invalid_argument, std::out_of_range) or asserts.
 
 #include <stdexcept>
 #include <string>
+
+#include "vbi/core/parameter_id.hpp"
 
 namespace vbi {
 
@@ -22,6 +26,36 @@ class InputError : public std::runtime_error {
 
  private:
   std::string key_;
+};
+
+/// A spec value the library refuses, found on typed input (a cross-field invariant, or a run-time
+/// limit such as the stable step). It names the parameter by its identity; io/ rethrows it as an
+/// InputError naming the key (vbi::rethrow_with_key), so a user sees the same one line.
+class SpecError : public std::invalid_argument {
+ public:
+  SpecError(ParameterId parameter, const std::string& value, const std::string& allowed)
+      : std::invalid_argument(value.empty() ? allowed : "'" + value + "': " + allowed),
+        parameter_(parameter),
+        value_(value),
+        allowed_(allowed) {}
+  ParameterId parameter() const { return parameter_; }
+  const std::string& value() const { return value_; }      ///< the offending value, as text
+  const std::string& allowed() const { return allowed_; }  ///< what is allowed
+
+ private:
+  ParameterId parameter_;
+  std::string value_;
+  std::string allowed_;
+};
+
+/// A broken precondition of a library function or class (a programmer error, not user input: the
+/// keys are checked before any of these is called). `subject` names the function or class.
+class PreconditionError : public std::invalid_argument {
+ public:
+  PreconditionError(const std::string& subject, const std::string& value,
+                    const std::string& allowed)
+      : std::invalid_argument(subject + ": " + (value.empty() ? "" : "'" + value + "': ") +
+                              allowed) {}
 };
 
 /// A numerical failure during a run: a factorisation that is not positive definite, a non-finite

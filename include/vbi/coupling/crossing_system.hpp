@@ -1,25 +1,31 @@
 #pragma once
 /// \file
-/// A second-order system that is a load or vehicle crossing the bridge: it also knows which
-/// output columns it has (INTERFACE.md `history.csv`) and how long the crossing takes.
+/// A second-order system that is a load or vehicle crossing the bridge: it also knows what it
+/// records (its probes, the history.csv columns of docs/interface.md), how long the crossing
+/// takes, and what it counted.
 
-#include <string>
 #include <vector>
 
+#include "vbi/coupling/probe.hpp"
 #include "vbi/time/integrator.hpp"
 
 namespace vbi {
 
+/// What a crossing system counts while it runs.
+struct SystemCounters {
+  long n_factorizations = 0;       ///< numeric factorisations of the bridge's effective matrix
+  long n_vehicle_only_solves = 0;  ///< coupled solves that skipped the bridge (it was at rest)
+};
+
 class CrossingSystem : public SecondOrderSystem {
  public:
-  /// history.csv columns after `t`, in INTERFACE.md order.
-  virtual std::vector<std::string> output_columns() const = 0;
-  /// Fills one row (output_columns().size() values) for `state`. Must not allocate.
+  /// What one history row holds, in column order (the first probe is t).
+  virtual const std::vector<Probe>& probes() const = 0;
+  /// Fills one row (probes().size() values) for `state`. Must not allocate.
   virtual void output_row(const State& state, double* row) const = 0;
   /// Time at which the last axle leaves the bridge [s] (`solver.end = exit`).
   virtual double exit_time() const = 0;
-  /// Numeric factorisations of the bridge's effective matrix so far.
-  virtual long n_factorizations() const = 0;
+  virtual SystemCounters counters() const = 0;
   /// Highest circular frequency of the coupled system's bridge part, for stability limits [rad/s].
   virtual double highest_circular_frequency() const = 0;
 };

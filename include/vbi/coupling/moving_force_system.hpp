@@ -28,9 +28,9 @@ class MovingForceSystem final : public CrossingSystem {
 
   const MovingForce& load() const { return load_; }
   const Bridge& bridge() const { return bridge_; }
-  long n_factorizations() const override { return bridge_op_.n_factorizations(); }
-  /// t, then: x_front, bridge_mid_disp, bridge_mid_acc (middle of the first span, upward +).
-  std::vector<std::string> output_columns() const override;
+  SystemCounters counters() const override { return {bridge_op_.n_factorizations(), 0}; }
+  /// bridge_probes(): t, x_front, bridge_mid_disp, bridge_mid_acc.
+  const std::vector<Probe>& probes() const override { return probes_; }
   void output_row(const State& state, double* row) const override;
   double exit_time() const override;
   double highest_circular_frequency() const override;
@@ -39,7 +39,7 @@ class MovingForceSystem final : public CrossingSystem {
   const Bridge& bridge_;
   MovingForce load_;
   BridgeOperator bridge_op_;
-  BeamLocation midspan_;  ///< middle of the first span
+  std::vector<Probe> probes_;
 };
 
 }  // namespace vbi

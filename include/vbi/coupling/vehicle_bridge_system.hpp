@@ -54,17 +54,19 @@ class VehicleBridgeSystem final : public CrossingSystem {
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
-  /// t, x_front, bridge_mid_disp, bridge_mid_acc, body_disp, body_acc, [body_pitch_acc],
-  /// axle<i>_disp, axle<i>_acc ..., contact<i>_force ..., road<i> ...
-  std::vector<std::string> output_columns() const override;
-  /// The same list for any vehicle with or without pitch on n_axles axles.
-  static std::vector<std::string> output_columns_for(bool pitch, int n_axles);
+  /// bridge_probes(), then body_disp, body_acc, [body_pitch_acc], axle<i>_disp, axle<i>_acc ...,
+  /// contact<i>_force ..., road<i> ... (axles from 1 = front).
+  const std::vector<Probe>& probes() const override { return probes_; }
+  /// The same list for `vehicle` on `beam`, without building a system. Adding a vehicle column is
+  /// one line here (src/coupling/vehicle_bridge_system.cpp).
+  static std::vector<Probe> make_probes(const BeamStructure& beam, const VehicleSpec& vehicle);
   void output_row(const State& state, double* row) const override;
   double exit_time() const override;
-  long n_factorizations() const override { return bridge_op_.n_factorizations(); }
+  /// n_vehicle_only_solves: steps whose solve skipped the bridge (no axle on it, bridge at rest).
+  SystemCounters counters() const override {
+    return {bridge_op_.n_factorizations(), n_vehicle_only_solves_};
+  }
   double highest_circular_frequency() const override;
-  /// Steps whose solve skipped the bridge (no axle on it, bridge at rest).
-  long n_vehicle_only_solves() const { return n_vehicle_only_solves_; }
 
   double axle_position(int i, double t) const {
     return motion_.start + motion_.speed * t - vehicle_.distance_behind_front(i);
@@ -96,7 +98,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   VehicleMotion motion_;
   Index n_bridge_;
   BridgeOperator bridge_op_;
-  BeamLocation midspan_;
+  std::vector<Probe> probes_;
 
   // The vehicle's matrices in fixed-capacity storage (inlined small products), and A_v for the
   // last coefficients.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "vbi/analysis/ensemble.hpp"
+#include "vbi/io/config.hpp"
 
 namespace vbi {
 
@@ -29,7 +30,8 @@ std::vector<SampleResult> read_journal(const std::string& folder, const std::str
 void append_journal(const std::string& folder, const std::vector<SampleResult>& results);
 
 /// Writes samples.csv, psd_<signal>.csv and summary.json from `results` (index order, any subset
-/// of the plan: an interrupted run writes what is done). Returns the summary text.
+/// of the plan: an interrupted run writes what is done); the statistics are analysis/'s
+/// summarize(). Returns the summary text.
 std::string write_ensemble_outputs(const std::string& folder, const Ensemble& ensemble,
                                    const std::vector<SampleResult>& results, double wall_time_s);
 

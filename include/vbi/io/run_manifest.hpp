@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// run.json: every resolved key, the program version, bridge frequencies, Rayleigh coefficients,
-/// step count, wall time and the integrator's counters (INTERFACE.md).
+/// step count, wall time and the integrator's counters (docs/interface.md).
 
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// ISO 8608 random road profiles (PHYSICS.md §5), tyre-patch smoothing and measured profiles read
-/// from a file. All three produce a SampledProfile.
+/// ISO 8608 random road profiles (docs/theory.md §5) and tyre-patch smoothing; both produce a
+/// SampledProfile. (Measured profiles: road/measured_profile.hpp.)
 
 #include <cstddef>
 #include <memory>
@@ -13,7 +13,7 @@ namespace vbi {
 
 /// The ISO 8608:1995 geometric-mean displacement PSD level G_d(n0), n0 = 0.1 cycles/m, of a road
 /// class [m^3]: A = 16e-6, B = 64e-6, ... H = 262144e-6 (a factor 4 a class). This is the ISO
-/// geometric mean, not VBI-2D's arithmetic class centre (20e-6 for A; PHYSICS.md §5.1).
+/// geometric mean, not VBI-2D's arithmetic class centre (20e-6 for A; docs/theory.md §5.1).
 /// Accepts 'A'..'H' (and lower case); throws InputError("road.class", ...) otherwise.
 double iso8608_class_level(char road_class);
 
@@ -41,7 +41,7 @@ std::size_t iso8608_period_samples(const Iso8608Spec& spec);
 /// near n_min for short profiles. Validates the spec.
 double iso8608_variance(const Iso8608Spec& spec);
 
-/// One realisation of an ISO 8608 profile, by the spectral representation (PHYSICS.md §5.2;
+/// One realisation of an ISO 8608 profile, by the spectral representation (docs/theory.md §5.2;
 /// Shinozuka & Jan 1972, JSV 25:111–128)
 ///   r(x) = Σ_k sqrt(2 G_d(n_k) Δn) cos(2π n_k x + φ_k),  n_k = k / L_p,  Δn = 1 / L_p,
 /// over the integers k with n_min <= n_k <= n_max. With Δn = 1/L_p the cosines are orthogonal over
@@ -91,7 +91,7 @@ class Iso8608Generator {
   std::unique_ptr<detail::Iso8608Workspace> workspace_;
 };
 
-/// Tyre-patch moving average (PHYSICS.md §5.2; Harris et al. 2007): the centred mean of the
+/// Tyre-patch moving average (docs/theory.md §5.2; Harris et al. 2007): the centred mean of the
 /// linearly interpolated profile over a window of length `footprint` [m],
 ///   r̄(x_i) = (1/footprint) ∫_{x_i - footprint/2}^{x_i + footprint/2} r(s) ds,
 /// integrated exactly for the piecewise-linear r, so a sine of wavelength λ is scaled by
@@ -102,16 +102,5 @@ class Iso8608Generator {
 /// InputError("road.footprint").
 SampledProfile moving_average(const SampledProfile& profile, double footprint);
 
-/// A measured profile from a CSV file with the header `x_m,elevation_m` and one `x,elevation` pair
-/// a line [m, m]; x may be non-uniform but must increase strictly, and must cover [x_begin, x_end].
-/// Blank lines are skipped. The data are resampled by linear interpolation onto the uniform grid
-/// from x_begin to x_end with m = ceil((x_end - x_begin)/dx) intervals, i.e. the spacing
-/// (x_end - x_begin)/m, which is dx itself when dx divides the range and slightly less otherwise:
-/// the result then ends exactly at x_end and never needs data beyond the file.
-/// Throws InputError("road.file", path, what is wrong and on which line) for a missing or
-/// unreadable file, a wrong header, a field that is not a finite number, x not strictly
-/// increasing, or a file that does not cover the range; InputError("road.dx") for dx <= 0, and
-/// InputError("road.x_begin") or ("road.x_end") for a range that is not finite or is empty.
-SampledProfile read_profile_file(const std::string& path, double x_begin, double x_end, double dx);
 
 }  // namespace vbi

@@ -1,9 +1,10 @@
 #pragma once
 /// \file
-/// The time-shifted axle difference of the drive-by method (Keenahan et al. 2012/2014, PHYSICS.md
-/// §6): two axles on one track meet the same road profile `delay` = axle spacing / speed apart,
-/// so subtracting the front axle's response from the rear's, shifted back by the delay, removes
-/// the common road component and leaves what differs, e.g. the bridge's contribution.
+/// The time-shifted axle difference of the drive-by method (Keenahan et al. 2012/2014,
+/// docs/theory.md §6): two axles on one track meet the same road profile `delay` = axle spacing /
+/// speed apart, so subtracting the front axle's response from the rear's, shifted back by the
+/// delay, removes the common road component and leaves what differs, e.g. the bridge's
+/// contribution.
 
 #include <cstddef>
 #include <utility>

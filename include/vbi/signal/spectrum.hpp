@@ -45,7 +45,7 @@ Spectrum periodogram(const std::vector<double>& x, double sample_rate_hz,
 /// of segment_length samples, each starting segment_length - round(overlap segment_length)
 /// samples after the previous one (as many as fit; the tail that does not fill a segment is not
 /// used), each windowed and with its own mean removed (if options.remove_mean), densities averaged
-/// arithmetically (averaging logarithms would bias the level low, PHYSICS.md §5.3). Throws
+/// arithmetically (averaging logarithms would bias the level low, docs/theory.md §5.3). Throws
 /// InputError (key "psd") for segment_length < 2 or longer than the signal, overlap outside
 /// [0, 1), and the cases of periodogram().
 Spectrum welch(const std::vector<double>& x, double sample_rate_hz, std::size_t segment_length,

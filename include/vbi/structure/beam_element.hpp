@@ -2,7 +2,7 @@
 /// \file
 /// The 2-node Euler–Bernoulli (Hermite) beam element, DOFs [w1, θ1, w2, θ2] (deflection upward
 /// positive [m], rotation [rad]). Pure functions returning fixed-size matrices by value: no scratch
-/// storage, so they are safe to call from any number of threads. PHYSICS.md §2.1.
+/// storage, so they are safe to call from any number of threads. docs/theory.md §2.1.
 
 #include <Eigen/Dense>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// What the user says about the bridge: the `bridge.*` keys of INTERFACE.md, in SI units.
+/// What the user says about the bridge: the `bridge.*` keys of docs/interface.md, in SI units.
 
 #include <vector>
 
@@ -16,7 +16,7 @@ struct DamageRange {
 
 /// A straight prismatic beam over one or more spans, pinned at every support (simply supported for
 /// one span, continuous over intermediate supports). Defaults: the seed study's 15 m bridge
-/// (Li 2006 T-beam table, PHYSICS.md §1.2).
+/// (Li 2006 T-beam table, docs/theory.md §1.2).
 struct BeamSpec {
   std::vector<double> span_lengths{15.0};  ///< [m], each > 0
   int elements_per_span = 20;              ///< Euler–Bernoulli elements per span, ≥ 1
@@ -28,7 +28,8 @@ struct BeamSpec {
   double total_length() const;  ///< [m]
 };
 
-/// Throws InputError naming the `bridge.*` key for any value out of range.
+/// The invariants between the fields (at least one span, damage ranges on the bridge):
+/// SpecError(bridge_spans / bridge_damage). Single values are checked by io/.
 void validate(const BeamSpec& spec);
 
 }  // namespace vbi

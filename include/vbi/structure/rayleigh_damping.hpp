@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Rayleigh damping C = α M + β K, with α, β chosen so that two modes get prescribed damping
-/// ratios (PHYSICS.md §2.3; Chopra, Dynamics of Structures, §11.4).
+/// ratios (docs/theory.md §2.3; Chopra, Dynamics of Structures, §11.4).
 
 #include "vbi/linalg/sparse.hpp"
 
@@ -20,7 +20,7 @@ struct RayleighSpec {
   int mode_j = 2;               ///< 1-based, != mode_i
 };
 
-/// Throws InputError naming `bridge.damping_ratio` / `bridge.damping_modes`.
+/// Two different modes, numbered from 1: SpecError(bridge_damping_modes).
 void validate(const RayleighSpec& spec);
 
 /// α, β giving ζ_i at ω_i and ζ_j at ω_j [rad/s] (ω_i != ω_j):

@@ -13,10 +13,15 @@
 
 namespace vbi {
 
+/// The options of Newmark-β (`solver.integrator = newmark`).
+struct NewmarkOptions {
+  double beta = 0.25;  ///< β [-], 0..1
+  double gamma = 0.5;  ///< γ [-], 1/2..1
+};
+
 class Newmark final : public Integrator {
  public:
-  /// Throws InputError("solver.newmark_beta"/"solver.newmark_gamma") outside
-  /// 0 ≤ β ≤ 1, 1/2 ≤ γ ≤ 1.
+  /// Precondition (PreconditionError): 0 ≤ β ≤ 1, 1/2 ≤ γ ≤ 1.
   explicit Newmark(double beta = 0.25, double gamma = 0.5);
 
   /// The largest stable Δt [s] for a system whose highest circular frequency is ω_max [rad/s]

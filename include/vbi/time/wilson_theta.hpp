@@ -4,18 +4,23 @@
 /// Linear acceleration over [t, t + θΔt]; equilibrium enforced at t + θΔt with the system's
 /// operators and load evaluated there (for a vehicle: contact positions at t + θΔt), then the
 /// acceleration is interpolated back to t + Δt. Unconditionally stable for θ ≥ (1+√3)/2; second
-/// order. θ = 1.420815 minimises the spectral radius at Ω → ∞ (0.521). PHYSICS.md §4.1.
+/// order. θ = 1.420815 minimises the spectral radius at Ω → ∞ (0.521). docs/theory.md §4.1.
 
 #include "vbi/time/integrator.hpp"
 
 namespace vbi {
 
+/// The options of Wilson-θ (`solver.integrator = wilson`).
+struct WilsonOptions {
+  double theta = 1.420815;  ///< θ [-], >= (1 + √3)/2
+};
+
 class WilsonTheta final : public Integrator {
  public:
-  static constexpr double default_theta = 1.420815;
+  static constexpr double default_theta = 1.420815;  ///< = WilsonOptions{}.theta
   static double stability_limit();  ///< (1 + √3)/2
 
-  /// Throws InputError("solver.theta") for θ below the stability limit.
+  /// Precondition (PreconditionError): θ at or above the stability limit.
   explicit WilsonTheta(double theta = default_theta);
 
   void resume(SecondOrderSystem& system, State& state) override;

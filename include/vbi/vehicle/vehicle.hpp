@@ -32,7 +32,8 @@ struct VehicleSpec {
   double gravity = 9.81;                ///< g [m/s^2]
 };
 
-/// Throws InputError naming the `vehicle.*` key for any value out of range.
+/// The invariants between the fields (axle count and pitch, offsets decreasing, centre of mass
+/// between the axles): SpecError(vehicle_axle_offsets). Single values are checked by io/.
 void validate(const VehicleSpec& spec);
 
 class Vehicle {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Time histories: named columns, rows preallocated so that recording inside the time loop
-/// allocates nothing; written as CSV with round-trip precision.
+/// allocates nothing. (Written as CSV by io/files.hpp.)
 
 #include <string>
 #include <vector>
@@ -33,12 +33,5 @@ class HistoryTable {
   std::vector<double> data_;
   std::size_t n_rows_ = 0;
 };
-
-/// Writes `table` as CSV (header, then one row per line, `%.17g`-equivalent shortest
-/// round-trip numbers) to `path` atomically: a temporary file renamed into place.
-void write_csv(const HistoryTable& table, const std::string& path);
-
-/// Writes `text` to `path` atomically (temporary file + rename). Throws std::runtime_error.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace vbi

@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// The signals a crossing can analyse: every recorded probe but t, each over its window, and the
+/// derived signals, which declare the recorded columns they are formed from (a sensor-noise model
+/// puts its noise on those sources). docs/theory.md, conventions:
+///   axle<i>_*, contact<i>_force, road<i>: while axle i is on the bridge, 0 <= x_i(t) <= L;
+///   axle_difference: D(t) = a_rear(t + s/v) − a_front(t) while the FRONT axle is on the bridge
+///     (the rear is then where the front was; s = front-to-rear distance);
+///   everything else (bridge_*, body_*, x_front): from the front axle entering to the rear leaving.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vbi/analysis/history_table.hpp"
+#include "vbi/analysis/scenario.hpp"
+#include "vbi/coupling/probe.hpp"
+
+namespace vbi {
+
+/// Where the axles are: x_i(t) = start + v t − distance_behind_front[i].
+struct CrossingGeometry {
+  double speed = 20.0;                             ///< [m/s]
+  double start = 0.0;                              ///< front axle at t = 0 [m]
+  double bridge_length = 15.0;                     ///< [m]
+  std::vector<double> distance_behind_front{0.0};  ///< [m], one per axle (moving force: {0})
+};
+CrossingGeometry crossing_geometry(const Scenario& scenario);
+
+struct SignalDefinition {
+  std::string name;  ///< e.g. axle1_acc, axle_difference
+  std::string unit;  ///< e.g. m/s^2
+  SignalWindow window;
+  /// The recorded columns it is formed from: {name} for a probe, {axle1_acc, axle<n>_acc} for
+  /// the axle difference.
+  std::vector<std::string> sources;
+  bool axle_difference = false;  ///< D(t) = a_rear(t + s/v) − a_front(t) of its two sources
+};
+
+class SignalCatalogue {
+ public:
+  /// Every probe but t; with two or more axles also axle_difference (front and last axle).
+  explicit SignalCatalogue(const std::vector<Probe>& probes);
+  const std::vector<SignalDefinition>& signals() const { return signals_; }
+  /// The signal called `name`, or nullptr.
+  const SignalDefinition* find(const std::string& name) const;
+
+ private:
+  std::vector<SignalDefinition> signals_;
+};
+
+/// The time window [s] of `window` for this geometry.
+std::pair<double, double> window_times(const CrossingGeometry& geometry,
+                                       const SignalWindow& window);
+
+/// The signal cut to its window. The history has a uniform step dt from its first row (usually
+/// t = 0, later when an ensemble keeps only the rows it analyses). Throws PreconditionError if
+/// the window has fewer than 2 samples or a source column is missing.
+std::vector<double> extract_signal(const HistoryTable& history, const CrossingGeometry& geometry,
+                                   const SignalDefinition& signal, double dt);
+
+}  // namespace vbi

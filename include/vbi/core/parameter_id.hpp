@@ -1,0 +1,33 @@
+#pragma once
+/// \file
+/// The user-facing parameters the library itself can find fault with at run time (a cross-field
+/// invariant of a spec, a step too large for the bridge's highest mode, a road file too short for
+/// the vehicle's path). The library names a parameter by this identity, never by the spelling of
+/// its key: io/ owns the keys (docs/interface.md) and maps each identity to the key a user wrote.
+
+namespace vbi {
+
+enum class ParameterId {
+  bridge_spans,
+  bridge_damage,
+  bridge_damping_ratio,
+  bridge_damping_modes,
+  vehicle_speed,
+  vehicle_start,
+  vehicle_axle_offsets,
+  vehicle_axle_count,
+  road_psd_level,
+  road_n_min,
+  road_n_max,
+  road_dx,
+  road_file,
+  road_footprint,
+  solver_dt,
+  solver_end,
+  solver_newmark_beta,
+  psd_n_fft,
+  output_psd,
+  ensemble_signals,
+};
+
+}  // namespace vbi

@@ -1,0 +1,55 @@
+#pragma once
+/// \file
+/// Output probes: what a crossing records every step. One list per system gives both the
+/// history.csv column names and the row values (the system evaluates each probe by its
+/// quantity), so a column can never be out of step with its value; each probe also carries its
+/// unit and the window over which it is analysed as a signal (docs/theory.md, conventions).
+
+#include <string>
+#include <vector>
+
+#include "vbi/linalg/sparse.hpp"
+#include "vbi/structure/beam_location.hpp"
+#include "vbi/structure/beam_structure.hpp"
+
+namespace vbi {
+
+/// The time window over which a signal is analysed.
+struct SignalWindow {
+  enum class Kind {
+    crossing,        ///< from the front axle entering the bridge to the last axle leaving it
+    axle_on_bridge,  ///< while axle `axle` is on the bridge, 0 <= x_axle(t) <= L
+  };
+  Kind kind = Kind::crossing;
+  int axle = 0;  ///< 0-based axle index (axle_on_bridge)
+};
+
+enum class ProbeQuantity {
+  time,                 ///< t [s]
+  front_position,       ///< x of the front axle (or the force) [m]
+  bridge_displacement,  ///< w at `location`, upward positive [m]
+  bridge_acceleration,  ///< ẅ at `location` [m/s²]
+  dof_displacement,     ///< state.u[dof] [m or rad]
+  dof_acceleration,     ///< state.a[dof] [m/s² or rad/s²]
+  contact_force,        ///< tyre contact force of `axle`, compression positive [N]
+  road_elevation,       ///< road under `axle` [m]
+};
+
+struct Probe {
+  std::string name;  ///< the history.csv column
+  std::string unit;  ///< of the value, e.g. "m/s^2"
+  SignalWindow window;
+  ProbeQuantity quantity = ProbeQuantity::time;
+  Index dof = -1;         ///< dof_*: index in the vehicle's DOFs (a coupled system) or the state
+  int axle = -1;          ///< contact_force, road_elevation: 0-based axle index
+  BeamLocation location;  ///< bridge_*: where on the beam
+};
+
+/// The probes every crossing has: t, x_front, then the bridge's own sensors (the middle of the
+/// first span). Adding a bridge column is one line here (src/coupling/probe.cpp).
+std::vector<Probe> bridge_probes(const BeamStructure& beam);
+
+/// The names of `probes`, in order (the history columns).
+std::vector<std::string> probe_names(const std::vector<Probe>& probes);
+
+}  // namespace vbi

@@ -1,0 +1,30 @@
+#pragma once
+/// \file
+/// Named vehicles as data: `vehicle.model = quarter_car` picks one of these, and the other
+/// `vehicle.*` keys, where given, change its values. Adding a preset is one entry in
+/// vehicle_presets() (src/vehicle/vehicle_presets.cpp).
+///
+/// The quarter and half car are the seed study's two-axle truck (docs/theory.md §1.2, T1/T2):
+/// body 16 200 kg, axles 700 kg, k_s 400 kN/m, c_s 10 kN s/m, k_t 1750 kN/m; the half car adds
+/// pitch (I = 93 000 kg m²) and 5.5 m between the axles, centre of mass midway.
+
+#include <string>
+#include <vector>
+
+#include "vbi/vehicle/vehicle.hpp"
+
+namespace vbi {
+
+struct VehiclePreset {
+  std::string name;         ///< the vehicle.model value
+  std::string description;  ///< one line for --help
+  VehicleSpec spec;         ///< its data; axles empty = given by vehicle.axle_offsets
+};
+
+/// Every preset, in help order.
+const std::vector<VehiclePreset>& vehicle_presets();
+
+/// The preset called `name`, or nullptr.
+const VehiclePreset* find_vehicle_preset(const std::string& name);
+
+}  // namespace vbi

@@ -1,0 +1,257 @@
+#include "vbi/io/parameter_list.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+
+bool Range::contains(double x) const {
+  if (min_open ? !(x > min) : !(x >= min)) return false;
+  if (max_open ? !(x < max) : !(x <= max)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
+  if (has_min && has_max) {
+    if (!min_open && !max_open) return format_number(min) + " .. " + format_number(max);
+    return std::string(min_open ? "(" : "[") + format_number(min) + ", " + format_number(max) +
+           (max_open ? ")" : "]");
+  }
+  if (has_min) return (min_open ? "> " : ">= ") + format_number(min);
+  if (has_max) return (max_open ? "< " : "<= ") + format_number(max);
+  return "";
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+double parse_number(const std::string& key, const std::string& text) {
+  const std::string t = trim(text);
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(value))
+    throw InputError(key, text, "must be a finite number");
+  return value;
+}
+
+long parse_integer(const std::string& key, const std::string& text) {
+  const std::string t = trim(text);
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(t.c_str(), &end, 10);
+  if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE)
+    throw InputError(key, text, "must be an integer");
+  return value;
+}
+
+std::vector<std::string> split_list(const std::string& key, const std::string& text) {
+  std::vector<std::string> items;
+  if (trim(text).empty()) return items;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    item = trim(item);
+    if (item.empty()) throw InputError(key, text, "empty item in the comma list");
+    items.push_back(item);
+  }
+  return items;
+}
+
+namespace {
+
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
+  return out;
+}
+
+std::string join_numbers(const std::vector<double>& values) {
+  std::vector<std::string> items;
+  for (double v : values) items.push_back(format_number(v));
+  return join(items, ",");
+}
+
+void check_range(const std::string& key, const std::string& text, double value, const Range& r,
+                 const std::string& unit) {
+  if (!r.contains(value))
+    throw InputError(key, text,
+                     "must be " + r.describe() + (unit.empty() ? "" : " [" + unit + "]"));
+}
+
+template <class Int>
+void add_integer(ParameterList& list, const std::string& key, Int& field, const std::string& unit,
+                 const std::string& help, Range range) {
+  list.declare(
+      {key, unit, "", range.describe().empty() ? "integer" : "integer " + range.describe(), help},
+      [&field, key, range, unit](const std::string& text) {
+        const long value = parse_integer(key, text);
+        if (!range.contains(static_cast<double>(value)))
+          throw InputError(key, text, "must be an integer " + range.describe());
+        field = static_cast<Int>(value);
+      },
+      [&field] { return std::to_string(field); });
+}
+
+}  // namespace
+
+void ParameterList::declare(ParameterInfo info, Parser parse, const Printer& print) {
+  if (is_declared(info.key))
+    throw std::logic_error("ParameterList: key " + info.key + " declared twice");
+  info.default_text = print();
+  infos_.push_back(std::move(info));
+  parsers_.push_back(std::move(parse));
+  printers_.push_back(print);
+}
+
+void ParameterList::add(const std::string& key, double& field, const std::string& unit,
+                        const std::string& help, Range range) {
+  declare(
+      {key, unit, "", range.describe(), help},
+      [&field, key, range, unit](const std::string& text) {
+        const double value = parse_number(key, text);
+        check_range(key, text, value, range, unit);
+        field = value;
+      },
+      [&field] { return format_number(field); });
+}
+
+void ParameterList::add(const std::string& key, int& field, const std::string& unit,
+                        const std::string& help, Range range) {
+  add_integer(*this, key, field, unit, help, range);
+}
+void ParameterList::add(const std::string& key, std::size_t& field, const std::string& unit,
+                        const std::string& help, Range range) {
+  add_integer(*this, key, field, unit, help, range);
+}
+
+void ParameterList::add(const std::string& key, bool& field, const std::string& help) {
+  declare(
+      {key, "", "", "true | false", help},
+      [&field, key](const std::string& text) {
+        const std::string t = trim(text);
+        if (t != "true" && t != "false") throw InputError(key, text, "must be true or false");
+        field = t == "true";
+      },
+      [&field] { return std::string(field ? "true" : "false"); });
+}
+
+void ParameterList::add(const std::string& key, std::string& field, const std::string& help) {
+  declare(
+      {key, "", "", "text", help}, [&field](const std::string& text) { field = trim(text); },
+      [&field] { return field; });
+}
+
+void ParameterList::add(const std::string& key, std::optional<double>& field,
+                        const std::string& unit, const std::string& help, Range range,
+                        const std::string& default_text) {
+  declare(
+      {key, unit, "", range.describe(), help},
+      [&field, key, range, unit](const std::string& text) {
+        if (trim(text).empty()) {
+          field.reset();
+          return;
+        }
+        const double value = parse_number(key, text);
+        check_range(key, text, value, range, unit);
+        field = value;
+      },
+      [&field] { return field ? format_number(*field) : std::string(); });
+  infos_.back().default_text = default_text;
+}
+
+void ParameterList::add(const std::string& key, std::vector<double>& field,
+                        const std::string& unit, const std::string& help, Range each,
+                        std::size_t min_count) {
+  std::string allowed = "comma list";
+  if (!each.describe().empty()) allowed += ", each " + each.describe();
+  declare(
+      {key, unit, "", allowed, help},
+      [&field, key, each, unit, min_count](const std::string& text) {
+        std::vector<double> values;
+        for (const std::string& item : split_list(key, text)) {
+          double v = 0.0;
+          try {
+            v = parse_number(key, item);
+          } catch (const InputError&) {
+            throw InputError(key, text, "must be a comma list of finite numbers");
+          }
+          if (!each.contains(v))
+            throw InputError(key, text,
+                             "every value must be " + each.describe() +
+                                 (unit.empty() ? "" : " [" + unit + "]"));
+          values.push_back(v);
+        }
+        if (values.size() < min_count)
+          throw InputError(key, text, "give at least " + std::to_string(min_count) + " values");
+        field = std::move(values);
+      },
+      [&field] { return join_numbers(field); });
+}
+
+void ParameterList::add(const std::string& key, std::vector<std::string>& field,
+                        const std::string& help, const std::vector<std::string>& choices) {
+  declare(
+      {key, "", "", choices.empty() ? "comma list" : "comma list of " + join(choices, " | "), help},
+      [&field, key, choices](const std::string& text) {
+        std::vector<std::string> items = split_list(key, text);
+        for (const std::string& item : items) {
+          bool ok = choices.empty();
+          for (const std::string& c : choices) ok = ok || item == c;
+          if (!ok) throw InputError(key, item, "each item must be one of " + join(choices, ", "));
+        }
+        field = std::move(items);
+      },
+      [&field] { return join(field, ","); });
+}
+
+void ParameterList::add_choice(const std::string& key, std::string& field, const std::string& help,
+                               const std::vector<std::string>& choices) {
+  declare(
+      {key, "", "", join(choices, " | "), help},
+      [&field, key, choices](const std::string& text) {
+        const std::string t = trim(text);
+        for (const std::string& c : choices)
+          if (t == c) {
+            field = t;
+            return;
+          }
+        throw InputError(key, text, "must be one of " + join(choices, ", "));
+      },
+      [&field] { return field; });
+}
+
+bool ParameterList::is_declared(const std::string& key) const {
+  for (const ParameterInfo& i : infos_)
+    if (i.key == key) return true;
+  return false;
+}
+
+void ParameterList::set(const std::string& key, const std::string& text) {
+  for (std::size_t i = 0; i < infos_.size(); ++i)
+    if (infos_[i].key == key) {
+      parsers_[i](text);
+      return;
+    }
+  throw InputError(key, text, "unknown key (see vbi --help for the keys)");
+}
+
+std::vector<std::pair<std::string, std::string>> ParameterList::values() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (std::size_t i = 0; i < infos_.size(); ++i) {
+    const std::string text = printers_[i]();
+    if (!text.empty()) out.emplace_back(infos_[i].key, text);
+  }
+  return out;
+}
+
+}  // namespace vbi

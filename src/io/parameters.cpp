@@ -1,0 +1,602 @@
+// Every key of vbi, declared once: its spelling (the constants below, the only place a key is
+// written), unit, range, help and the field it is bound to; then the conversion of the parsed
+// fields into the library's typed specs, with the checks that need more than one key.
+#include "vbi/io/parameters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "vbi/io/road_file.hpp"
+#include "vbi/road/iso8608.hpp"
+#include "vbi/structure/modal_analysis.hpp"
+#include "vbi/time/integrator_registry.hpp"
+#include "vbi/vehicle/vehicle_presets.hpp"
+
+namespace vbi {
+namespace key {
+// bridge
+constexpr const char* spans = "bridge.spans";
+constexpr const char* elements_per_span = "bridge.elements_per_span";
+constexpr const char* youngs_modulus = "bridge.youngs_modulus";
+constexpr const char* second_moment = "bridge.second_moment_of_area";
+constexpr const char* mass_per_length = "bridge.mass_per_length";
+constexpr const char* damping_ratio = "bridge.damping_ratio";
+constexpr const char* damping_modes = "bridge.damping_modes";
+constexpr const char* damage = "bridge.damage";
+// vehicle
+constexpr const char* model = "vehicle.model";
+constexpr const char* speed = "vehicle.speed";
+constexpr const char* start = "vehicle.start";
+constexpr const char* force = "vehicle.force";
+constexpr const char* body_mass = "vehicle.body_mass";
+constexpr const char* body_pitch_inertia = "vehicle.body_pitch_inertia";
+constexpr const char* axle_spacing = "vehicle.axle_spacing";
+constexpr const char* axle_offsets = "vehicle.axle_offsets";
+constexpr const char* axle_mass = "vehicle.axle_mass";
+constexpr const char* suspension_stiffness = "vehicle.suspension_stiffness";
+constexpr const char* suspension_damping = "vehicle.suspension_damping";
+constexpr const char* tyre_stiffness = "vehicle.tyre_stiffness";
+constexpr const char* tyre_damping = "vehicle.tyre_damping";
+constexpr const char* gravity = "vehicle.gravity";
+// road
+constexpr const char* profile = "road.profile";
+constexpr const char* road_class = "road.class";
+constexpr const char* psd_level = "road.psd_level";
+constexpr const char* seed = "road.seed";
+constexpr const char* n_min = "road.n_min";
+constexpr const char* n_max = "road.n_max";
+constexpr const char* dx = "road.dx";
+constexpr const char* file = "road.file";
+constexpr const char* footprint = "road.footprint";
+// solver
+constexpr const char* integrator = "solver.integrator";
+constexpr const char* dt = "solver.dt";
+constexpr const char* theta = "solver.theta";
+constexpr const char* newmark_beta = "solver.newmark_beta";
+constexpr const char* newmark_gamma = "solver.newmark_gamma";
+constexpr const char* rtol = "solver.rtol";
+constexpr const char* atol = "solver.atol";
+constexpr const char* max_order = "solver.max_order";
+constexpr const char* end = "solver.end";
+// outputs and spectra
+constexpr const char* output_psd = "output.psd";
+constexpr const char* psd_window = "psd.window";
+constexpr const char* psd_n_fft = "psd.n_fft";
+constexpr const char* psd_max_frequency = "psd.max_frequency";
+constexpr const char* psd_band_half_width = "psd.band_half_width";
+// ensemble
+constexpr const char* ensemble_damping_ratios = "ensemble.damping_ratios";
+constexpr const char* ensemble_profiles = "ensemble.profiles";
+constexpr const char* ensemble_speeds = "ensemble.speeds";
+constexpr const char* ensemble_vehicles = "ensemble.vehicles";
+constexpr const char* ensemble_road_classes = "ensemble.road_classes";
+constexpr const char* ensemble_signals = "ensemble.signals";
+constexpr const char* ensemble_noise = "ensemble.noise";
+constexpr const char* ensemble_speed_scatter = "ensemble.speed_scatter";
+constexpr const char* ensemble_seed = "ensemble.seed";
+constexpr const char* ensemble_keep_histories = "ensemble.keep_histories";
+}  // namespace key
+
+namespace {
+
+const std::vector<std::string> road_classes{"A", "B", "C", "D", "E", "F", "G", "H"};
+
+std::vector<std::string> vehicle_models() {
+  std::vector<std::string> names{"moving_force"};
+  for (const VehiclePreset& p : vehicle_presets()) names.push_back(p.name);
+  return names;
+}
+
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const VehiclePreset& p : vehicle_presets()) names.push_back(p.name);
+  return names;
+}
+
+std::vector<std::string> integrator_names() {
+  std::vector<std::string> names;
+  for (const IntegratorEntry& e : integrator_registry()) names.push_back(e.name);
+  return names;
+}
+
+std::string join(const std::vector<double>& values, const char* separator) {
+  std::string out;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out += (i ? separator : "") + format_number(values[i]);
+  return out;
+}
+
+std::string damage_text(const std::vector<DamageRange>& damage) {
+  std::string out;
+  for (std::size_t i = 0; i < damage.size(); ++i)
+    out += (i ? "," : "") + join({damage[i].x_begin, damage[i].x_end, damage[i].stiffness_factor}, ":");
+  return out;
+}
+
+void declare_bridge(ParameterList& l, RunParameters& p) {
+  l.add(key::spans, p.beam.span_lengths, "m",
+        "span lengths, comma list for a continuous beam (intermediate supports pinned)",
+        Range::positive(), 1);
+  l.add(key::elements_per_span, p.beam.elements_per_span, "",
+        "Euler-Bernoulli elements per span", Range::at_least(1));
+  l.add(key::youngs_modulus, p.beam.youngs_modulus, "Pa", "Young's modulus E", Range::positive());
+  l.add(key::second_moment, p.beam.second_moment_of_area, "m^4", "second moment of area J",
+        Range::positive());
+  l.add(key::mass_per_length, p.beam.mass_per_length, "kg/m", "mass per unit length mu",
+        Range::positive());
+  l.add(key::damping_ratio, p.damping.damping_ratio, "",
+        "Rayleigh damping ratio zeta, equal on the two modes below", {0.0, 1.0, false, true});
+  l.declare(
+      {key::damping_modes, "", "", "two different integers >= 1", "the two modes that get zeta"},
+      [&p](const std::string& text) {
+        const auto items = split_list(key::damping_modes, text);
+        long modes[2] = {0, 0};
+        bool ok = items.size() == 2;
+        for (std::size_t i = 0; ok && i < 2; ++i) {
+          try {
+            modes[i] = parse_integer(key::damping_modes, items[i]);
+          } catch (const InputError&) {
+            ok = false;
+          }
+          ok = ok && modes[i] >= 1;
+        }
+        if (!ok || modes[0] == modes[1])
+          throw InputError(key::damping_modes, text,
+                           "must be two different mode numbers i,j (integers >= 1)");
+        p.damping.mode_i = static_cast<int>(modes[0]);
+        p.damping.mode_j = static_cast<int>(modes[1]);
+      },
+      [&p] { return std::to_string(p.damping.mode_i) + "," + std::to_string(p.damping.mode_j); });
+  l.declare(
+      {key::damage, "m", "", "x0:x1:factor,... with 0 <= x0 <= x1 <= L, factor > 0",
+       "EJ of every element whose centre lies in [x0, x1] m is multiplied by factor"},
+      [&p](const std::string& text) {
+        std::vector<DamageRange> ranges;
+        for (const std::string& item : split_list(key::damage, text)) {
+          std::stringstream stream(item);
+          std::string part;
+          std::vector<double> parts;
+          while (std::getline(stream, part, ':')) {
+            try {
+              parts.push_back(parse_number(key::damage, part));
+            } catch (const InputError&) {
+              parts.clear();
+              break;
+            }
+          }
+          if (parts.size() != 3)
+            throw InputError(key::damage, item, "each range must be x0:x1:factor (numbers, x in m)");
+          if (!(parts[0] <= parts[1]))
+            throw InputError(key::damage, item, "a range x0:x1:factor needs x0 <= x1 [m]");
+          if (!(parts[2] > 0.0)) throw InputError(key::damage, item, "the stiffness factor must be > 0");
+          ranges.push_back({parts[0], parts[1], parts[2]});
+        }
+        p.beam.damage = std::move(ranges);
+      },
+      [&p] { return damage_text(p.beam.damage); });
+}
+
+void declare_vehicle(ParameterList& l, RunParameters& p) {
+  std::string models = "moving_force (a constant force, no dynamics)";
+  for (const VehiclePreset& v : vehicle_presets()) models += "; " + v.name + ": " + v.description;
+  l.add_choice(key::model, p.vehicle_model, models, vehicle_models());
+  l.add(key::speed, p.motion.speed, "m/s", "constant speed", Range::positive());
+  l.add(key::start, p.motion.start, "m",
+        "front-axle position at t = 0 (x = 0 is the left support, negative = on the approach "
+        "road); the vehicle starts off the bridge",
+        {-std::numeric_limits<double>::infinity(), 0.0});
+  l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
+  const std::string preset = "preset";
+  l.add(key::body_mass, p.body_mass, "kg", "sprung mass", Range::positive(), preset);
+  l.add(key::body_pitch_inertia, p.body_pitch_inertia, "kg m^2",
+        "pitch inertia of a pitching body", Range::positive(), preset);
+  l.add(key::axle_spacing, p.axle_spacing, "m",
+        "half_car: front-to-rear axle distance, centre of mass midway unless vehicle.axle_offsets "
+        "is given",
+        Range::positive(), preset);
+  l.add(key::axle_offsets, p.axle_offsets, "m",
+        "signed distance of each axle ahead of the body's centre of mass, front first (overrides "
+        "vehicle.axle_spacing; not used by quarter_car)");
+  l.add(key::axle_mass, p.axle_mass, "kg", "unsprung mass per axle, one value or a list front to rear",
+        Range::positive());
+  l.add(key::suspension_stiffness, p.suspension_stiffness, "N/m", "one value or a list",
+        Range::positive());
+  l.add(key::suspension_damping, p.suspension_damping, "N s/m", "one value or a list",
+        Range::non_negative());
+  l.add(key::tyre_stiffness, p.tyre_stiffness, "N/m", "one value or a list", Range::positive());
+  l.add(key::tyre_damping, p.tyre_damping, "N s/m", "one value or a list", Range::non_negative());
+  l.add(key::gravity, p.gravity, "m/s^2", "acceleration of gravity (static axle loads)",
+        Range::positive(), preset);
+}
+
+void declare_road(ParameterList& l, RunParameters& p) {
+  l.add_choice(key::profile, p.road_profile, "smooth, iso8608 or file",
+               {"smooth", "iso8608", "file"});
+  l.add_choice(key::road_class, p.road_class,
+               "ISO 8608 class (geometric-mean G_d(n0) of the class unless road.psd_level is set)",
+               road_classes);
+  l.add(key::psd_level, p.road_psd_level, "m^3", "G_d(n0 = 0.1 cycles/m), overrides the class",
+        Range::positive(), "");
+  l.add(key::seed, p.iso.seed, "", "random seed of the profile (std::mt19937_64)",
+        Range::non_negative());
+  l.add(key::n_min, p.iso.n_min, "cycles/m", "lowest spatial frequency of the ISO profile",
+        Range::positive());
+  l.add(key::n_max, p.iso.n_max, "cycles/m", "highest spatial frequency of the ISO profile",
+        Range::positive());
+  l.add(key::dx, p.iso.dx, "m", "sample spacing of the generated or resampled profile",
+        Range::positive());
+  l.add(key::file, p.road_file,
+        "CSV with header x_m,elevation_m, x in bridge coordinates, linear interpolation");
+  l.add(key::footprint, p.road_footprint, "m", "tyre-patch moving-average length (0.24 is usual)",
+        Range::non_negative());
+}
+
+void declare_solver(ParameterList& l, RunParameters& p) {
+  std::string help;
+  for (const IntegratorEntry& e : integrator_registry())
+    help += (help.empty() ? "" : "; ") + e.name + ": " + e.description;
+  l.add_choice(key::integrator, p.integrator, help, integrator_names());
+  l.add(key::dt, p.dt, "s", "time step (for ida: output interval)", Range::positive());
+  l.add(key::theta, p.wilson.theta, "",
+        "Wilson theta (>= (1+sqrt(3))/2 for unconditional stability; 1.420815 is optimal)",
+        Range::at_least(WilsonTheta::stability_limit()));
+  l.add(key::newmark_beta, p.newmark.beta, "", "Newmark beta", {0.0, 1.0});
+  l.add(key::newmark_gamma, p.newmark.gamma, "", "Newmark gamma (gamma < 1/2 is unstable)",
+        {0.5, 1.0});
+  l.add(key::rtol, p.ida.rtol, "", "IDA relative tolerance", Range::positive());
+  l.add(key::atol, p.ida.atol, "m, m/s", "IDA absolute tolerance", Range::positive());
+  l.add(key::max_order, p.ida.max_order, "", "IDA maximum BDF order", {1.0, 5.0});
+  l.declare({key::end, "s", "", "exit | a time > 0",
+             "exit = when the rear axle leaves the bridge, or an end time"},
+            [&p](const std::string& text) {
+              const std::string t = trim(text);
+              if (t != "exit") {
+                double v = 0.0;
+                try {
+                  v = parse_number(key::end, t);
+                } catch (const InputError&) {
+                  throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+                }
+                if (!(v > 0.0)) throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+              }
+              p.end = t;
+            },
+            [&p] { return p.end; });
+}
+
+void declare_output(ParameterList& l, RunParameters& p) {
+  l.add(key::output_psd, p.output_psd,
+        "signals whose PSD vbi run writes to psd.csv: history columns (e.g. axle1_acc, "
+        "bridge_mid_acc) or axle_difference");
+  l.declare({key::psd_window, "", "", "hann | rectangular", "data window of the periodograms"},
+            [&p](const std::string& text) {
+              const std::string t = trim(text);
+              if (t == "hann")
+                p.psd.window = Window::hann;
+              else if (t == "rectangular")
+                p.psd.window = Window::rectangular;
+              else
+                throw InputError(key::psd_window, text, "must be hann or rectangular");
+            },
+            [&p] { return std::string(p.psd.window == Window::hann ? "hann" : "rectangular"); });
+  l.add(key::psd_n_fft, p.psd.n_fft, "",
+        "zero-padded DFT length (a common frequency grid for every signal)", Range::at_least(2));
+  l.add(key::psd_max_frequency, p.psd.max_frequency_hz, "Hz",
+        "psd.csv rows up to this frequency", Range::positive());
+  l.add(key::psd_band_half_width, p.psd.band_half_width_hz, "Hz",
+        "band power = PSD integrated over f1 +- this", Range::positive());
+}
+
+void declare_ensemble(ParameterList& l, RunParameters& p) {
+  l.add(key::ensemble_damping_ratios, p.ensemble_damping_ratios, "",
+        "bridge damping levels, ascending; the first is the reference", {0.0, 1.0, false, true},
+        2);
+  l.add(key::ensemble_profiles, p.ensemble_profiles, "",
+        "road realisations per damping level (seeds road.seed + i)", Range::at_least(1));
+  l.add(key::ensemble_speeds, p.ensemble_speeds, "m/s", "nominal speeds (default: vehicle.speed)",
+        Range::positive());
+  l.add(key::ensemble_vehicles, p.ensemble_vehicles,
+        "vehicle presets, e.g. quarter_car,half_car (default: vehicle.model)", preset_names());
+  l.add(key::ensemble_road_classes, p.ensemble_road_classes,
+        "ISO 8608 classes, e.g. A,B (default: road.class; needs road.profile = iso8608)",
+        road_classes);
+  l.add(key::ensemble_signals, p.ensemble_signals,
+        "signals analysed (default: axle1_acc, and axle_difference for vehicles with two or more "
+        "axles)");
+  l.add(key::ensemble_noise, p.ensemble_noise, "signal unit",
+        "RMS of white sensor noise added to each measured signal (m/s^2 for accelerations)",
+        Range::non_negative());
+  l.add(key::ensemble_speed_scatter, p.ensemble_speed_scatter, "m/s",
+        "RMS scatter of the speed about its nominal value, drawn per sample",
+        Range::non_negative());
+  l.add(key::ensemble_seed, p.ensemble_seed, "",
+        "base seed of the noise and speed draws (per sample from (seed, index))",
+        Range::non_negative());
+  l.add(key::ensemble_keep_histories, p.ensemble_keep_histories,
+        "true: also write histories/sample_<index>.csv");
+}
+
+}  // namespace
+
+void declare_parameters(ParameterList& list, RunParameters& p) {
+  declare_bridge(list, p);
+  declare_vehicle(list, p);
+  declare_road(list, p);
+  declare_solver(list, p);
+  declare_output(list, p);
+  declare_ensemble(list, p);
+}
+
+const std::vector<ParameterInfo>& parameter_infos() {
+  static const std::vector<ParameterInfo> infos = [] {
+    RunParameters defaults;
+    ParameterList list;
+    declare_parameters(list, defaults);
+    return list.infos();
+  }();
+  return infos;
+}
+
+RunParameters read_parameters(const Config& config) {
+  RunParameters p;
+  ParameterList list;
+  declare_parameters(list, p);
+  // In declaration order, so that the first bad key reported is the same whatever the source.
+  for (const ParameterInfo& info : list.infos())
+    if (config.has(info.key)) list.set(info.key, config.text(info.key));
+  return p;
+}
+
+std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& config) {
+  RunParameters p;
+  ParameterList list;
+  declare_parameters(list, p);
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const ParameterInfo& info : list.infos()) {
+    if (config.has(info.key))
+      out.emplace_back(info.key, config.text(info.key));  // as the user wrote it
+    else if (!info.default_text.empty() && info.default_text != "preset")
+      out.emplace_back(info.key, info.default_text);
+  }
+  return out;
+}
+
+const char* key_of(ParameterId parameter) {
+  switch (parameter) {
+    case ParameterId::bridge_spans: return key::spans;
+    case ParameterId::bridge_damage: return key::damage;
+    case ParameterId::bridge_damping_ratio: return key::damping_ratio;
+    case ParameterId::bridge_damping_modes: return key::damping_modes;
+    case ParameterId::vehicle_speed: return key::speed;
+    case ParameterId::vehicle_start: return key::start;
+    case ParameterId::vehicle_axle_offsets: return key::axle_offsets;
+    case ParameterId::vehicle_axle_count: return key::axle_offsets;
+    case ParameterId::road_psd_level: return key::psd_level;
+    case ParameterId::road_n_min: return key::n_min;
+    case ParameterId::road_n_max: return key::n_max;
+    case ParameterId::road_dx: return key::dx;
+    case ParameterId::road_file: return key::file;
+    case ParameterId::road_footprint: return key::footprint;
+    case ParameterId::solver_dt: return key::dt;
+    case ParameterId::solver_end: return key::end;
+    case ParameterId::solver_newmark_beta: return key::newmark_beta;
+    case ParameterId::psd_n_fft: return key::psd_n_fft;
+    case ParameterId::output_psd: return key::output_psd;
+    case ParameterId::ensemble_signals: return key::ensemble_signals;
+  }
+  return "";
+}
+
+InputError with_key(const SpecError& error) {
+  return InputError(key_of(error.parameter()), error.value(), error.allowed());
+}
+
+namespace {
+
+/// Runs `f`, turning a SpecError into the InputError naming its key.
+template <class F>
+auto keyed(F&& f) {
+  try {
+    return f();
+  } catch (const SpecError& e) {
+    throw with_key(e);
+  }
+}
+
+/// A per-axle key: one value for every axle, or one per axle.
+std::vector<double> per_axle(const char* k, const std::vector<double>& values, std::size_t n_axles) {
+  if (values.size() == 1) return std::vector<double>(n_axles, values.front());
+  if (values.size() != n_axles)
+    throw InputError(k, join(values, ","),
+                     "give one value or one per axle (" + std::to_string(n_axles) + " axles)");
+  return values;
+}
+
+}  // namespace
+
+VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
+  const VehiclePreset* preset = find_vehicle_preset(model);
+  if (preset == nullptr) throw InputError(key::model, model, "is not a vehicle preset");
+  VehicleSpec spec = preset->spec;
+  if (p.body_mass) spec.body_mass = *p.body_mass;
+  if (p.body_pitch_inertia) spec.body_pitch_inertia = *p.body_pitch_inertia;
+  if (p.gravity) spec.gravity = *p.gravity;
+  // The axle positions: the offsets if given (not for a vehicle without pitch, whose one axle is
+  // under the centre of mass), else a two-axle preset's spacing, else the preset's own.
+  std::vector<double> offsets;
+  if (spec.pitch && !p.axle_offsets.empty()) {
+    offsets = p.axle_offsets;
+    if (spec.axles.size() == 2 && offsets.size() != 2)
+      throw InputError(key::axle_offsets, join(offsets, ","),
+                       model + " has two axles; use multi_axle for more");
+    if (offsets.size() < 2)
+      throw InputError(key::axle_offsets, join(offsets, ","), "needs at least two axles");
+  } else if (spec.pitch && spec.axles.size() == 2 && p.axle_spacing) {
+    offsets = {*p.axle_spacing / 2, -*p.axle_spacing / 2};
+  } else if (spec.axles.empty()) {
+    throw InputError(key::axle_offsets, "", model + " needs the list of axle offsets [m]");
+  }
+  if (!offsets.empty()) {
+    const Axle like = spec.axles.empty() ? find_vehicle_preset("quarter_car")->spec.axles.front()
+                                         : spec.axles.front();
+    spec.axles.assign(offsets.size(), like);
+    for (std::size_t i = 0; i < offsets.size(); ++i) spec.axles[i].offset = offsets[i];
+  }
+  const std::size_t n = spec.axles.size();
+  const auto apply = [&](const char* k, const std::vector<double>& values, double Axle::*field) {
+    if (values.empty()) return;
+    const std::vector<double> v = per_axle(k, values, n);
+    for (std::size_t i = 0; i < n; ++i) spec.axles[i].*field = v[i];
+  };
+  apply(key::axle_mass, p.axle_mass, &Axle::unsprung_mass);
+  apply(key::suspension_stiffness, p.suspension_stiffness, &Axle::suspension_stiffness);
+  apply(key::suspension_damping, p.suspension_damping, &Axle::suspension_damping);
+  apply(key::tyre_stiffness, p.tyre_stiffness, &Axle::tyre_stiffness);
+  apply(key::tyre_damping, p.tyre_damping, &Axle::tyre_damping);
+  keyed([&] {
+    validate(spec);
+    return 0;
+  });
+  return spec;
+}
+
+namespace {
+
+IntegratorOptions integrator_options(const RunParameters& p) {
+  if (p.integrator == "newmark") return p.newmark;
+  if (p.integrator == "ida") return p.ida;
+  return p.wilson;
+}
+
+RoadSpec to_road(const RunParameters& p) {
+  RoadSpec road;
+  road.footprint = p.road_footprint;
+  if (!(p.iso.n_min < p.iso.n_max))
+    throw InputError(key::n_min, format_number(p.iso.n_min),
+                     "needs 0 < road.n_min < road.n_max [cycles/m]");
+  if (p.road_profile == "iso8608") {
+    Iso8608RoadSource iso{p.iso};
+    iso.iso.psd_level =
+        p.road_psd_level ? *p.road_psd_level : iso8608_class_level(p.road_class.front());
+    road.source = iso;
+  } else if (p.road_profile == "file") {
+    if (p.road_file.empty())
+      throw InputError(key::file, "", "road.profile = file needs road.file (CSV x_m,elevation_m)");
+    try {
+      road.source = MeasuredRoadSource{
+          std::make_shared<const MeasuredProfile>(read_road_file(p.road_file)), p.iso.dx};
+    } catch (const RoadFileError& e) {
+      throw InputError(key::file, p.road_file, e.what());
+    }
+  }
+  return road;
+}
+
+}  // namespace
+
+Scenario to_scenario(const RunParameters& p) {
+  Scenario s;
+  s.beam = p.beam;
+  s.damping = p.damping;
+  keyed([&] {
+    validate(s.beam);
+    validate(s.damping);
+    return 0;
+  });
+  if (p.vehicle_model == "moving_force")
+    s.load = p.force;
+  else
+    s.load = to_vehicle(p, p.vehicle_model);
+  s.motion = p.motion;
+  s.road = to_road(p);
+  s.solver.integrator = integrator_options(p);
+  s.solver.dt = p.dt;
+  if (p.end != "exit") s.solver.end_time = parse_number(key::end, p.end);
+  return s;
+}
+
+std::vector<std::string> output_signals(const RunParameters& p) { return p.output_psd; }
+
+EnsemblePlan to_ensemble_plan(const RunParameters& p) {
+  EnsemblePlan plan;
+  const std::vector<std::string> models =
+      p.ensemble_vehicles.empty() ? std::vector<std::string>{p.vehicle_model} : p.ensemble_vehicles;
+  for (const std::string& m : models) {
+    if (find_vehicle_preset(m) == nullptr)
+      throw InputError(p.ensemble_vehicles.empty() ? key::model : key::ensemble_vehicles, m,
+                       "each ensemble vehicle must be a vehicle preset, not a moving force");
+    plan.vehicles.push_back({m, to_vehicle(p, m)});
+  }
+  const RoadSpec base_road = to_road(p);
+  if (p.road_profile == "iso8608") {
+    const std::vector<std::string> classes = p.ensemble_road_classes.empty()
+                                                 ? std::vector<std::string>{p.road_class}
+                                                 : p.ensemble_road_classes;
+    if (p.road_psd_level && classes.size() > 1)
+      throw InputError(key::ensemble_road_classes, classes.front() + ",...",
+                       "road.psd_level fixes one level; give either it or several classes");
+    for (const std::string& c : classes) {
+      Iso8608RoadSource iso = std::get<Iso8608RoadSource>(base_road.source);
+      if (!p.road_psd_level) iso.iso.psd_level = iso8608_class_level(c.front());
+      plan.roads.push_back({c, iso});
+    }
+  } else {
+    if (!p.ensemble_road_classes.empty())
+      throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front(),
+                       "needs road.profile = iso8608");
+    plan.roads.push_back({p.road_profile, base_road.source});
+  }
+  plan.speeds = p.ensemble_speeds.empty() ? std::vector<double>{p.motion.speed} : p.ensemble_speeds;
+  plan.damping_ratios = p.ensemble_damping_ratios;
+  for (std::size_t i = 1; i < plan.damping_ratios.size(); ++i)
+    if (!(plan.damping_ratios[i] > plan.damping_ratios[i - 1]))
+      throw InputError(key::ensemble_damping_ratios, join(plan.damping_ratios, ","),
+                       "must increase strictly (the first is the reference level)");
+  plan.n_profiles = p.ensemble_profiles;
+  plan.base_road_seed = p.iso.seed;
+  plan.signals = p.ensemble_signals;
+  if (plan.signals.empty()) {
+    plan.signals = {"axle1_acc"};
+    for (const EnsembleVehicle& v : plan.vehicles)
+      if (v.spec.axles.size() >= 2) {
+        plan.signals.push_back("axle_difference");
+        break;
+      }
+  }
+  plan.noise_rms = p.ensemble_noise;
+  plan.speed_scatter = p.ensemble_speed_scatter;
+  plan.seed = p.ensemble_seed;
+  plan.keep_histories = p.ensemble_keep_histories;
+  return plan;
+}
+
+Scenario read_scenario(const Config& config) { return to_scenario(read_parameters(config)); }
+
+std::string parameter_table_markdown() {
+  std::string out = "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  for (const ParameterInfo& i : parameter_infos()) {
+    out += "| `" + i.key + "` | " + i.unit + " | " + (i.default_text.empty() ? "" : "`" + i.default_text + "`") +
+           " | " + i.allowed + " | " + i.help + " |\n";
+  }
+  out += "\nVehicle presets (`vehicle.model`; the `vehicle.*` keys marked `preset` change their "
+         "values):\n\n| preset | body mass [kg] | pitch inertia [kg m^2] | axle offsets [m] | "
+         "axle mass [kg] | k_s [N/m] | c_s [N s/m] | k_t [N/m] | c_t [N s/m] |\n"
+         "|---|---|---|---|---|---|---|---|---|\n";
+  for (const VehiclePreset& v : vehicle_presets()) {
+    std::vector<double> offsets;
+    for (const Axle& a : v.spec.axles) offsets.push_back(a.offset);
+    const Axle a = v.spec.axles.empty() ? find_vehicle_preset("quarter_car")->spec.axles.front()
+                                        : v.spec.axles.front();
+    out += "| `" + v.name + "` | " + format_number(v.spec.body_mass) + " | " +
+           (v.spec.pitch ? format_number(v.spec.body_pitch_inertia) : std::string("-")) + " | " +
+           (offsets.empty() ? std::string("vehicle.axle_offsets") : join(offsets, ", ")) + " | " +
+           format_number(a.unsprung_mass) + " | " + format_number(a.suspension_stiffness) + " | " +
+           format_number(a.suspension_damping) + " | " + format_number(a.tyre_stiffness) + " | " +
+           format_number(a.tyre_damping) + " |\n";
+  }
+  return out;
+}
+
+}  // namespace vbi
