@@ -88,7 +88,7 @@ class NaiveSystem final : public vbi::SecondOrderSystem {
 class RowSink final : public vbi::Observer {
  public:
   explicit RowSink(const vbi::VehicleBridgeSystem& system)
-      : system_(system), row_(system.output_columns().size()) {}
+      : system_(system), row_(system.probes().size()) {}
   void observe(const vbi::State& state) override {
     system_.output_row(state, row_.data());
     benchmark::DoNotOptimize(row_.data());
@@ -127,7 +127,7 @@ struct Crossing {
 };
 
 long factorizations(const Crossing& c, bool naive) {
-  return naive ? c.naive.n_factorizations() : c.system.n_factorizations();
+  return naive ? c.naive.n_factorizations() : c.system.counters().n_factorizations;
 }
 
 void time_loop(benchmark::State& bm, Crossing& c, bool naive, long n_steps) {

@@ -26,8 +26,8 @@
 #include "common/fryba_series.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/history_table.hpp"
-#include "vbi/io/scenario.hpp"
+#include "vbi/io/files.hpp"
+#include "vbi/io/parameters.hpp"
 
 namespace ref = vbi::reference;
 
@@ -207,17 +207,17 @@ int main(int argc, char** argv) {
     for (const Case& c : cases) {
       vbi::Scenario s = make_scenario(zeta, c.integrator, c.dt);
       if (c.rtol > 0) {
-        s.solver.ida.rtol = c.rtol;
-        s.solver.ida.atol = c.rtol * 1e-4;
+        std::get<vbi::IdaOptions>(s.solver.integrator).rtol = c.rtol;
+        std::get<vbi::IdaOptions>(s.solver.integrator).atol = c.rtol * 1e-4;
       }
       const Timed t = time_crossing(bridge, s);                  // timed: the crossing only
       const Errors e = errors(t.result.history, c.dt, f, fine);  // not timed
       csv << c.integrator << ',' << vbi::format_number(zeta) << ',' << vbi::format_number(c.dt)
           << ',' << (c.rtol > 0 ? vbi::format_number(c.rtol) : "") << ','
-          << (c.rtol > 0 ? vbi::format_number(s.solver.ida.atol) : "") << ','
+          << (c.rtol > 0 ? vbi::format_number(std::get<vbi::IdaOptions>(s.solver.integrator).atol) : "") << ','
           << vbi::format_number(e.vs_series) << ',' << vbi::format_number(e.vs_fine) << ','
           << vbi::format_number(t.cpu_time) << ',' << vbi::format_number(t.wall_time) << ','
-          << t.n_repeats << ',' << t.result.n_steps << ',' << t.result.n_factorizations;
+          << t.n_repeats << ',' << t.result.n_steps << ',' << t.result.counters.n_factorizations;
       for (const auto& name : ida_counters) csv << ',' << optional_text(statistic(t.result, name));
       csv << '\n';
       std::cerr << c.integrator << " zeta " << zeta << " dt " << c.dt << " rtol " << c.rtol

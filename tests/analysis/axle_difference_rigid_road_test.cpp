@@ -25,12 +25,13 @@ TEST_CASE("axle difference vanishes on a rigid road with identical uncoupled axl
     if (rough.x_begin() + i * rough.dx() < x0 + rough.dx()) elevations[i] = 0.0;
   const SampledProfile road(rough.x_begin(), rough.dx(), elevations);
   Scenario s;
-  s.model = "half_car";
-  s.vehicle.body_mass = 1e12;  // the body does not move: the axles are independent oscillators
-  s.vehicle.body_pitch_inertia = 1e13;
-  s.vehicle.axles = {{2.75, 700, 4e5, 1e4, 1.75e6, 300}, {-2.75, 700, 4e5, 1e4, 1.75e6, 300}};
+  VehicleSpec vehicle = find_vehicle_preset("half_car")->spec;
+  vehicle.body_mass = 1e12;  // the body does not move: the axles are independent oscillators
+  vehicle.body_pitch_inertia = 1e13;
+  vehicle.axles = {{2.75, 700, 4e5, 1e4, 1.75e6, 300}, {-2.75, 700, 4e5, 1e4, 1.75e6, 300}};
+  s.load = vehicle;
   s.motion = {20.0, x0};
-  s.solver.integrator = "newmark";
+  s.solver.integrator = NewmarkOptions{};
   s.solver.end_time =
       4.0;  // front axle at -120 m: never on the bridge, which stays rigid (at rest)
   const Bridge bridge(s.beam, s.damping);
@@ -46,5 +47,5 @@ TEST_CASE("axle difference vanishes on a rigid road with identical uncoupled axl
   INFO("max |a_front| " << max_a << ", max |D| " << max_d);
   CHECK(max_a > 0.1);              // the road does excite the axles
   CHECK(max_d <= 1e-9 * max_a);    // and the difference is round-off
-  CHECK(r.n_factorizations == 0);  // the bridge was never needed
+  CHECK(r.counters.n_factorizations == 0);  // the bridge was never needed
 }

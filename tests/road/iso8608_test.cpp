@@ -1,3 +1,5 @@
+#include "vbi/io/parameters.hpp"
+#include "vbi/io/road_file.hpp"
 #include "vbi/road/iso8608.hpp"
 
 #include <catch2/catch.hpp>
@@ -27,7 +29,7 @@ double mean_square(const std::vector<double>& r) {
   return sum / static_cast<double>(r.size());
 }
 
-/// PHYSICS.md §5.3 steps 2–3: Welch (Hann, 2048 samples, 50 %, mean removed), then in
+/// docs/theory.md §5.3 steps 2–3: Welch (Hann, 2048 samples, 50 %, mean removed), then in
 /// 0.05 <= n <= 2 c/m the least-squares slope of log10 G vs log10 n and the arithmetic mean of
 /// G (n/n0)^2.
 struct PsdFit {
@@ -244,8 +246,9 @@ TEST_CASE("ISO 8608 class A: RMS over a period equals the discrete variance and 
     REQUIRE(p.n_samples() == n_period);
     const double variance = vbi::iso8608_variance(s);
     CHECK(mean_square(p.elevations()) == Approx(variance).epsilon(1e-10));
-    // PHYSICS §5.2: class A (16e-6), 0.01–4 c/m: RMS 3.995 mm (continuous integral); the discrete
-    // spectrum starts at k/L_p = 0.0104 c/m, so ~3 % is the stated tolerance (measured 0.4 %).
+    // docs/theory.md §5.2: class A (16e-6), 0.01–4 c/m: RMS 3.995 mm (continuous integral); the
+    // discrete spectrum starts at k/L_p = 0.0104 c/m, so ~3 % is the stated tolerance (measured
+    // 0.4 %).
     CHECK(std::sqrt(mean_square(p.elevations())) == Approx(3.995e-3).epsilon(0.03));
   }
   // The continuous formula G_d(n0) n0² (1/n_min - 1/n_max) for comparison.
@@ -331,11 +334,23 @@ TEST_CASE("moving average: zero footprint, constants, ends, bad footprint", "[ro
   CHECK(m.elevations()[0] == Approx((3.0 * 1.0 + 2.0) / 4.0).epsilon(1e-12));
 }
 
+// The reader (io/road_file) and the resampling (road/measured_profile) together, with the
+// errors as a user sees them: InputError naming road.file.
+vbi::SampledProfile read_profile_file(const std::string& path, double x0, double x1, double dx) {
+  try {
+    return vbi::resample(vbi::read_road_file(path), x0, x1, dx);
+  } catch (const vbi::RoadFileError& e) {
+    throw vbi::InputError("road.file", path, e.what());
+  } catch (const vbi::SpecError& e) {
+    throw vbi::with_key(e);
+  }
+}
+
 TEST_CASE("read_profile_file resamples a non-uniform CSV", "[road]") {
   // r = 0.001 + 0.002 x is linear, so any resampling of it is exact.
   const TempFile file("good.csv",
                       "x_m,elevation_m\r\n-1.0,-0.001\r\n0.3,0.0016\n\n2.0, 0.005\n 7.5 ,0.016\n");
-  const vbi::SampledProfile p = vbi::read_profile_file(file.path(), -0.5, 7.0, 0.1);
+  const vbi::SampledProfile p = read_profile_file(file.path(), -0.5, 7.0, 0.1);
   CHECK(p.x_begin() == -0.5);
   CHECK(p.dx() == Approx(0.1).epsilon(1e-12));  // 7.5 m is a multiple of 0.1 m
   CHECK(p.n_samples() == 76);
@@ -345,12 +360,12 @@ TEST_CASE("read_profile_file resamples a non-uniform CSV", "[road]") {
     CHECK(p.elevations()[i] == Approx(0.001 + 0.002 * x).margin(1e-15));
   }
   // A range that is not a multiple of dx: the spacing shrinks so the grid ends at x_end.
-  const vbi::SampledProfile q = vbi::read_profile_file(file.path(), 0.0, 1.0, 0.3);
+  const vbi::SampledProfile q = read_profile_file(file.path(), 0.0, 1.0, 0.3);
   CHECK(q.n_samples() == 5);
   CHECK(q.dx() == Approx(0.25).epsilon(1e-14));
   CHECK(q.elevations().back() == Approx(0.003).epsilon(1e-12));
   // The file's own end points are usable.
-  CHECK_NOTHROW(vbi::read_profile_file(file.path(), -1.0, 7.5, 0.5));
+  CHECK_NOTHROW(read_profile_file(file.path(), -1.0, 7.5, 0.5));
 }
 
 TEST_CASE("read_profile_file errors name road.file, the path and the line", "[road]") {
@@ -359,7 +374,7 @@ TEST_CASE("read_profile_file errors name road.file, the path and the line", "[ro
     const TempFile file(name, content);
     INFO(name);
     try {
-      vbi::read_profile_file(file.path(), 0.0, 10.0, 0.1);
+      read_profile_file(file.path(), 0.0, 10.0, 0.1);
       FAIL("no exception");
     } catch (const vbi::InputError& e) {
       CHECK(e.key() == "road.file");
@@ -387,8 +402,9 @@ TEST_CASE("read_profile_file errors name road.file, the path and the line", "[ro
 
   const std::string missing =
       (std::filesystem::temp_directory_path() / "vbi_road_test_does_not_exist.csv").string();
-  CHECK(input_error_key([&] { vbi::read_profile_file(missing, 0.0, 10.0, 0.1); }) == "road.file");
+  CHECK(input_error_key([&] { read_profile_file(missing, 0.0, 10.0, 0.1); }) == "road.file");
   const TempFile ok("ok.csv", "x_m,elevation_m\n0,0\n10,0\n");
-  CHECK(input_error_key([&] { vbi::read_profile_file(ok.path(), 0.0, 10.0, 0.0); }) == "road.dx");
-  CHECK(input_error_key([&] { vbi::read_profile_file(ok.path(), 5.0, 5.0, 0.1); }) == "road.x_end");
+  // dx and the range come from the library (checked keys, the vehicle's path): preconditions.
+  CHECK_THROWS_AS(read_profile_file(ok.path(), 0.0, 10.0, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(read_profile_file(ok.path(), 5.0, 5.0, 0.1), std::invalid_argument);
 }

@@ -1,5 +1,5 @@
 // Element kernels: symmetry, rigid-body null space, total mass, shape-function properties
-// (PHYSICS.md §2.1).
+// (docs/theory.md §2.1).
 #include "vbi/structure/beam_element.hpp"
 
 #include <catch2/catch.hpp>

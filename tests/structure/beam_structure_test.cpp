@@ -1,4 +1,4 @@
-// Assembled seed bridge: frequencies (PHYSICS.md §2.2), static deflection, continuous spans,
+// Assembled seed bridge: frequencies (docs/theory.md §2.2), static deflection, continuous spans,
 // damage, location vector.
 #include "vbi/structure/beam_structure.hpp"
 
@@ -19,7 +19,7 @@ TEST_CASE("seed bridge: 20-element frequencies and exact frequencies", "[structu
   const BeamStructure beam(BeamSpec{});
   REQUIRE(beam.n_dofs() == 40);
   const std::vector<double> f = lowest_frequencies_hz(beam.stiffness(), beam.mass(), 6);
-  // PHYSICS.md §2.2, 20-element consistent-mass values (5 significant digits given there).
+  // docs/theory.md §2.2, 20-element consistent-mass values (5 significant digits given there).
   const double fe[] = {5.65528, 22.6213, 50.8992, 90.4941, 141.4187, 203.6988};
   for (int i = 0; i < 6; ++i) CHECK(relative(f[i], fe[i]) < 1e-5);
   // Exact: f_n = n^2 pi/(2 L^2) sqrt(EJ/mu).

@@ -1,4 +1,4 @@
-// Rayleigh damping: the two chosen modes get exactly ζ (PHYSICS.md §2.3).
+// Rayleigh damping: the two chosen modes get exactly ζ (docs/theory.md §2.3).
 #include "vbi/structure/rayleigh_damping.hpp"
 
 #include <catch2/catch.hpp>
@@ -9,7 +9,7 @@
 using namespace vbi;
 
 TEST_CASE("Rayleigh coefficients of the seed bridge", "[structure]") {
-  // Exact ω1, ω2 of PHYSICS.md §2.3 and its tabulated α, β.
+  // Exact ω1, ω2 of docs/theory.md §2.3 and its tabulated α, β.
   const RayleighCoefficients c = rayleigh_coefficients(35.5332, 142.1327, 0.03, 0.03);
   CHECK(c.alpha == Approx(1.705592).epsilon(2e-6));
   CHECK(c.beta == Approx(3.377127e-4).epsilon(2e-6));

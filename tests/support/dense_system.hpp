@@ -38,7 +38,7 @@ inline DenseSystem oscillator(double omega) {
 }
 
 /// Error of u at t = 1.125 s for u'' + (2π)² u = 0, u(0) = 1, u'(0) = 0, in n_steps steps
-/// (PHYSICS.md §4.4's convergence test: not at whole periods, where the phase error hides).
+/// (docs/theory.md §4.4's convergence test: not at whole periods, where the phase error hides).
 inline double oscillator_error(Integrator& integrator, int n_steps) {
   DenseSystem sdof = oscillator(2 * M_PI);
   State s;

@@ -58,7 +58,7 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     WilsonTheta wilson;
     // Warm-up covers the first entry of each axle (a new number of right-hand sides).
     CHECK(allocations_while_stepping(system, wilson, 450, 500, 1e-3) == 0);
-    CHECK(system.n_factorizations() == 1);
+    CHECK(system.counters().n_factorizations == 1);
   }
   SECTION("Newmark, half car, a bridge solved by CHOLMOD's triangular solves (120 DOFs)") {
     BeamSpec spec;
@@ -67,13 +67,13 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     VehicleBridgeSystem system(fine, vehicle, road, VehicleMotion{20.0, -2.0});
     Newmark newmark;
     CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
-    CHECK(system.n_factorizations() == 1);
+    CHECK(system.counters().n_factorizations == 1);
   }
   SECTION("Newmark, half car") {
     VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -2.0});
     Newmark newmark;
     CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
-    CHECK(system.n_factorizations() == 1);
+    CHECK(system.counters().n_factorizations == 1);
   }
   SECTION(
       "IDA, moving force: no allocation by vbi's callbacks; refactorised only when cj changes") {
@@ -84,7 +84,7 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     long cj_changes = 0;
     for (const auto& s : ida.statistics())
       if (s.name == "ida_cj_changes") cj_changes = s.value;
-    CHECK(system.n_factorizations() <= cj_changes);
-    CHECK(system.n_factorizations() >= 1);
+    CHECK(system.counters().n_factorizations <= cj_changes);
+    CHECK(system.counters().n_factorizations >= 1);
   }
 }

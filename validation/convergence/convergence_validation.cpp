@@ -36,7 +36,7 @@
 
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/scenario.hpp"
+#include "vbi/io/parameters.hpp"
 
 using namespace vbi;
 

@@ -39,7 +39,7 @@
 #include "common/modal_vbi_reference.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/scenario.hpp"
+#include "vbi/io/parameters.hpp"
 
 using namespace vbi;
 namespace ref = vbi::reference;
@@ -82,10 +82,10 @@ ref::ModalVbiProblem reference_problem(const Scenario& s, const Bridge& bridge, 
   p.n_modes = n_modes;
   p.damping_ratio = ref::rayleigh_damping_ratio(
       p.beam, ref::RayleighCoefficients{bridge.rayleigh().alpha, bridge.rayleigh().beta});
-  p.vehicle.body_mass = s.vehicle.body_mass;
-  p.vehicle.pitch_inertia = s.vehicle.body_pitch_inertia;
-  p.vehicle.has_pitch = s.vehicle.pitch;
-  for (const Axle& a : s.vehicle.axles) {
+  p.vehicle.body_mass = vehicle_of(s)->body_mass;
+  p.vehicle.pitch_inertia = vehicle_of(s)->body_pitch_inertia;
+  p.vehicle.has_pitch = vehicle_of(s)->pitch;
+  for (const Axle& a : vehicle_of(s)->axles) {
     ref::Axle r;
     r.offset = a.offset;
     r.unsprung_mass = a.unsprung_mass;
@@ -97,7 +97,7 @@ ref::ModalVbiProblem reference_problem(const Scenario& s, const Bridge& bridge, 
   }
   p.speed = s.motion.speed;
   p.front_axle_start = s.motion.start;
-  p.gravity = s.vehicle.gravity;
+  p.gravity = vehicle_of(s)->gravity;
   return p;
 }
 
@@ -159,8 +159,8 @@ struct Run {
 /// Entry and exit instants of every axle [s].
 std::vector<double> axle_events(const Scenario& s) {
   std::vector<double> events;
-  const double front = s.vehicle.axles.front().offset;
-  for (const Axle& a : s.vehicle.axles)
+  const double front = vehicle_of(s)->axles.front().offset;
+  for (const Axle& a : vehicle_of(s)->axles)
     for (const double edge : {0.0, s.beam.total_length()})
       events.push_back((edge - (s.motion.start - (front - a.offset))) / s.motion.speed);
   return events;
@@ -172,7 +172,7 @@ Run run_case(const Case& c, References& references) {
   Run run{simulate_crossing(bridge, s, SmoothRoad()), {}};
   const ref::ModalVbiHistory& r = references.get(c);
   const HistoryTable& h = run.result.history;
-  const int n_axles = static_cast<int>(s.vehicle.axles.size());
+  const int n_axles = static_cast<int>(vehicle_of(s)->axles.size());
   // With tyre damping the accelerations jump when an axle enters or leaves the deflected span
   // (the contact velocity gains or loses v w'(0 or L)). Exactly at those instants the reference
   // reports the left limit, the FE whichever side the rounding of x = x_0 + v t puts the wheel
@@ -192,7 +192,7 @@ Run run_case(const Case& c, References& references) {
     if (std::any_of(events.begin(), events.end(), [t](double e) { return std::abs(t - e) < 1e-9; }))
       continue;
     body.add(h(row, ib), r.body_acceleration[k]);
-    if (s.vehicle.pitch)
+    if (vehicle_of(s)->pitch)
       pitch.add(h(row, h.column_index("body_pitch_acc")), r.pitch_acceleration[k]);
     for (int i = 0; i < n_axles; ++i)
       axle[i].add(h(row, h.column_index("axle" + std::to_string(i + 1) + "_acc")),
@@ -200,7 +200,7 @@ Run run_case(const Case& c, References& references) {
   }
   run.errors.deflection = w.value();
   run.errors.body = body.value();
-  run.errors.pitch = s.vehicle.pitch ? pitch.value() : 0.0;
+  run.errors.pitch = vehicle_of(s)->pitch ? pitch.value() : 0.0;
   for (const RelativeMax& a : axle) run.errors.axle.push_back(a.value());
   // The same vehicle in both models: static axle loads agree (catches a data mismatch), and they
   // are docs/theory.md §3.3's W = 165 789 N (T1) and W_i = 86 328 N (T2).
@@ -261,7 +261,7 @@ TEST_CASE("coupled modal: T1 and T2 on a smooth road, dt = 1 ms and 0.5 ms, Wils
         // 0.5 ms.
         const bool t2_undamped = half && zeta == 0.0;
         check_physics_tolerance(e, t2_undamped ? 5.5e-2 : 3e-2);
-        CHECK(coarse.result.n_factorizations == 1);
+        CHECK(coarse.result.counters.n_factorizations == 1);
         // Tighter at 0.5 ms: every quantity falls, and stays below the measured maxima + ≈ 25 %.
         CHECK(fine.deflection < e.deflection);
         CHECK(fine.body < e.body);

@@ -41,7 +41,7 @@
 
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/scenario.hpp"
+#include "vbi/io/parameters.hpp"
 #include "vbi/time/time_loop.hpp"
 
 using namespace vbi;
@@ -114,10 +114,10 @@ struct Residuals {
 Residuals energy_residuals(const std::string& integrator, double dt) {
   const Scenario s = make_scenario(integrator, dt);
   const Bridge bridge(s.beam, s.damping);
-  const Vehicle vehicle(s.vehicle);
+  const Vehicle vehicle(*vehicle_of(s));
   const SmoothRoad road;
   VehicleBridgeSystem system(bridge, vehicle, road, s.motion);
-  const auto stepper = make_integrator(s.solver, 0.0);
+  const auto stepper = make_integrator(s.solver.integrator);
   State state;
   state.u = Vector::Zero(system.n_dofs());
   state.v = Vector::Zero(system.n_dofs());

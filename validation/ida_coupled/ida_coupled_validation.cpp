@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "vbi/analysis/crossing.hpp"
-#include "vbi/io/scenario.hpp"
+#include "vbi/io/parameters.hpp"
 
 using namespace vbi;
 

@@ -14,7 +14,7 @@
 #include "common/fryba_series.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/scenario.hpp"
+#include "vbi/io/parameters.hpp"
 #include "vbi/time/time_loop.hpp"
 
 using namespace vbi;
@@ -79,7 +79,7 @@ TEST_CASE("moving force: maximum midspan deflection at dt = 1 ms, all integrator
                       << " t " << c.t_max_fe << " vs " << c.t_max_ref);
       CHECK(std::abs(c.max_fe - c.max_ref) / c.max_ref < tolerance);
       CHECK(std::abs(c.t_max_fe - c.t_max_ref) <= 1e-3 + 1e-9);
-      CHECK(r.n_factorizations == (integrator == "ida" ? r.n_factorizations : 1));
+      CHECK(r.counters.n_factorizations == (integrator == "ida" ? r.counters.n_factorizations : 1));
     }
   }
 }
@@ -117,8 +117,8 @@ TEST_CASE("moving force: IDA error falls as rtol falls", "[validation]") {
   double previous = 1;
   for (const double rtol : {1e-4, 1e-6}) {
     Scenario s = case_scenario(0.03, "ida", 1e-3);
-    s.solver.ida.rtol = rtol;
-    s.solver.ida.atol = rtol * 1e-4;
+    std::get<IdaOptions>(s.solver.integrator).rtol = rtol;
+    std::get<IdaOptions>(s.solver.integrator).atol = rtol * 1e-4;
     const Bridge bridge(s.beam, s.damping);
     const double error = compare(simulate_crossing(bridge, s, SmoothRoad()), series(bridge, 0.03))
                              .max_error_relative;
@@ -150,7 +150,7 @@ TEST_CASE("moving force: free vibration after the load leaves", "[validation]") 
   for (const std::string integrator : {"wilson", "newmark"}) {
     Scenario s = case_scenario(0.0, integrator, 1e-3);
     MovingForceSystem system(bridge, MovingForce{1e5, 20.0, 0.0});
-    auto stepper = make_integrator(s.solver, 0.0);
+    auto stepper = make_integrator(s.solver.integrator);
     State state;
     state.u = Vector::Zero(system.n_dofs());
     state.v = Vector::Zero(system.n_dofs());

@@ -48,7 +48,7 @@
 #include "common/modal_vbi_reference.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/scenario.hpp"
+#include "vbi/io/parameters.hpp"
 
 using namespace vbi;
 namespace ref = vbi::reference;
@@ -77,11 +77,11 @@ struct SprungMass {
   double mass, stiffness;
 };
 SprungMass equivalent_sprung_mass(const Scenario& s) {
-  const Axle& a = s.vehicle.axles.front();
+  const Axle& a = vehicle_of(s)->axles.front();
   const double k_eq =
       a.suspension_stiffness * a.tyre_stiffness / (a.suspension_stiffness + a.tyre_stiffness);
-  const double m = s.vehicle.body_mass + a.unsprung_mass;
-  return {m, k_eq * m / s.vehicle.body_mass};
+  const double m = vehicle_of(s)->body_mass + a.unsprung_mass;
+  return {m, k_eq * m / vehicle_of(s)->body_mass};
 }
 
 /// One cosine line of the vehicle acceleration: coefficient [m/s²] of cos(ω t), ω [rad/s].
