@@ -57,11 +57,9 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
 
 void Config::set(const std::string& key, const std::string& value) {
   if (!is_key(key)) throw InputError(key, value, "unknown key (see vbi --help for the keys)");
-  const std::string v = trim(value);
-  if (v.empty())
-    values_.erase(key);
-  else
-    values_[key] = v;
+  // An empty value is kept: the key's declaration decides what it means (an empty list is refused
+  // where levels are needed, an optional number is unset), never a silent default.
+  values_[key] = trim(value);
 }
 
 bool Config::has(const std::string& key) const { return values_.count(key) > 0; }

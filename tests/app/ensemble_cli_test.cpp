@@ -132,10 +132,11 @@ TEST_CASE("ensemble: bad plans are one clear line naming the key or the folder",
 TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, histories on request",
           "[app][ensemble]") {
   std::system("rm -rf ens_fail");
-  // A speed scatter of 3 m/s about 2 m/s draws a non-positive speed for some samples.
+  // A speed scatter of 3 m/s about 2 m/s draws a non-positive speed for some samples (and at
+  // 2 m/s the axle's 7.5 s on the bridge needs a DFT longer than the default 4096 samples).
   const Result r =
       run("ensemble --road.profile iso8608 --vehicle.start -5 --ensemble.damping_ratios 0,0.05"
-          " --ensemble.profiles 6 --ensemble.speeds 2 --ensemble.speed_scatter 3"
+          " --ensemble.profiles 6 --ensemble.speeds 2 --ensemble.speed_scatter 3 --psd.n_fft 16384"
           " --ensemble.keep_histories true --out ens_fail");
   REQUIRE(r.status == 0);
   const std::string samples = slurp("ens_fail/samples.csv");
@@ -156,4 +157,57 @@ TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, hist
   CHECK_THAT(slurp("ens_fail/histories/sample_" + ok_index + ".csv"),
              Catch::StartsWith("t,x_front,"));
   std::system("rm -rf ens_fail");
+}
+
+namespace {
+
+/// Frequency [Hz] of the largest value of column `column` of a CSV (header first) whose first
+/// column is frequency_hz, searched from `f_min` up.
+double peak_frequency(const std::string& csv, std::size_t column, double f_min) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  double best = -1, f_best = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> fields;
+    std::istringstream row(line);
+    std::string field;
+    while (std::getline(row, field, ',')) fields.push_back(std::stod(field));
+    if (fields[0] >= f_min && fields[column] > best) best = fields[column], f_best = fields[0];
+  }
+  return f_best;
+}
+
+}  // namespace
+
+// The PSD-label bug of the first ensemble (issue 9): a window longer than psd.n_fft was
+// transformed at its own length but written on the n_fft grid, so at 2 m/s the quarter car's axle
+// peak (~7.6 Hz) was labelled 13.9 Hz. There is one spectral path now: the ensemble refuses the
+// plan naming psd.n_fft, and with a DFT long enough its peak sits where `vbi run` finds it.
+TEST_CASE("ensemble: PSD labels are the frequencies vbi run finds (2 m/s, long windows)",
+          "[app][ensemble]") {
+  std::system("rm -rf ens_slow run_slow");
+  const std::string slow =
+      " --vehicle.model quarter_car --vehicle.speed 2 --road.profile iso8608 --vehicle.start -5";
+  const Result refused = run("ensemble" + slow +
+                             " --ensemble.damping_ratios 0,0.05 --ensemble.profiles 2 --out "
+                             "ens_slow");
+  CHECK(refused.status == 2);
+  CHECK_THAT(refused.out, Catch::Contains("psd.n_fft") && Catch::Contains("7501 samples"));
+  REQUIRE(run("ensemble" + slow +
+              " --psd.n_fft 8192 --ensemble.damping_ratios 0,0.05 --ensemble.profiles 2"
+              " --ensemble.signals axle1_acc --out ens_slow")
+              .status == 0);
+  REQUIRE(run("run" + slow + " --psd.n_fft 8192 --output.psd axle1_acc --out run_slow").status ==
+          0);
+  // Column 1: the first group's mean PSD at the first level; the run's only signal. Above 3 Hz
+  // (the body's bounce is lower) the largest peak is the axle's.
+  const double f_run = peak_frequency(slurp("run_slow/psd.csv"), 1, 3.0);
+  const double f_ensemble = peak_frequency(slurp("ens_slow/psd_axle1_acc.csv"), 1, 3.0);
+  const double bin = 1.0 / (8192 * 1e-3);  // [Hz]
+  INFO("vbi run peak " << f_run << " Hz, ensemble peak " << f_ensemble << " Hz");
+  CHECK(f_run > 6.0);
+  CHECK(f_run < 10.0);
+  CHECK(std::abs(f_ensemble - f_run) <= bin);
+  std::system("rm -rf ens_slow run_slow");
 }

@@ -104,13 +104,13 @@ TEST_CASE("vehicle: static loads, frequencies, bad input", "[vehicle]") {
   double total = 0;
   for (double w : truck.static_axle_loads()) total += w;
   CHECK(total == Approx((20000 + 700 + 1100 + 1100) * 9.81).epsilon(1e-12));
+  // Single values are checked where the keys are read; validate() holds the invariants.
   VehicleSpec bad = half;
-  bad.axles[1].unsprung_mass = -1;
-  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.axle_mass"));
-  bad = half;
   bad.axles[1].offset = 3.0;
-  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.axle_offsets"));
-  bad = half;
-  bad.body_mass = 0;
-  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.body_mass"));
+  try {
+    validate(bad);
+    FAIL("no exception");
+  } catch (const SpecError& e) {
+    CHECK(e.parameter() == ParameterId::vehicle_axle_offsets);
+  }
 }

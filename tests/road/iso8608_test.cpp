@@ -20,6 +20,7 @@ namespace {
 
 using vbi::test::input_error_key;
 using vbi::test::input_error_message;
+using vbi::test::throws_precondition_error;
 
 constexpr double pi = 3.14159265358979323846;
 
@@ -98,10 +99,9 @@ TEST_CASE("ISO 8608 class levels are the geometric means", "[road][iso8608]") {
   CHECK(vbi::iso8608_class_level('H') == Approx(262144e-6).epsilon(1e-15));
   CHECK(vbi::iso8608_class_level('c') == vbi::iso8608_class_level('C'));
   for (const char bad : {'I', 'Z', '1', ' ', '@'}) {
-    CHECK(input_error_key([&] { vbi::iso8608_class_level(bad); }) == "road.class");
+    // road.class is checked where the key is read; here a bad letter is a programmer error.
+    CHECK(throws_precondition_error([&] { vbi::iso8608_class_level(bad); }));
   }
-  CHECK(input_error_message([] { vbi::iso8608_class_level('X'); }).find("one of A..H") !=
-        std::string::npos);
 }
 
 TEST_CASE("ISO 8608 spec validation names the key", "[road][iso8608]") {
@@ -116,7 +116,12 @@ TEST_CASE("ISO 8608 spec validation names the key", "[road][iso8608]") {
   CHECK(key_for([](auto& s) { s.psd_level = 0.0; }) == "road.psd_level");
   CHECK(key_for([](auto& s) { s.psd_level = -1e-6; }) == "road.psd_level");
   CHECK(key_for([&](auto& s) { s.psd_level = nan; }) == "road.psd_level");
-  CHECK(key_for([](auto& s) { s.waviness = 0.0; }) == "road.waviness");
+  // The waviness has no key (ISO 8608 fixes w = 2); the range comes from the vehicle's path.
+  CHECK(throws_precondition_error([&] {
+    vbi::Iso8608Spec s = good;
+    s.waviness = 0.0;
+    vbi::make_iso8608_profile(s);
+  }));
   CHECK(key_for([](auto& s) { s.n_min = 0.0; }) == "road.n_min");
   CHECK(key_for([](auto& s) { s.n_min = -0.01; }) == "road.n_min");
   CHECK(key_for([](auto& s) { s.n_max = 0.01; }) == "road.n_max");    // = n_min
@@ -125,8 +130,11 @@ TEST_CASE("ISO 8608 spec validation names the key", "[road][iso8608]") {
   CHECK(key_for([](auto& s) { s.dx = 0.0; }) == "road.dx");
   CHECK(key_for([](auto& s) { s.dx = -0.01; }) == "road.dx");
   CHECK(key_for([&](auto& s) { s.dx = nan; }) == "road.dx");
-  CHECK(key_for([](auto& s) { s.x_end = s.x_begin; }) == "road.x_end");
-  CHECK(key_for([&](auto& s) { s.x_begin = nan; }) == "road.x_begin");
+  for (const double x_begin : {good.x_end, nan}) {
+    vbi::Iso8608Spec s = good;
+    s.x_begin = x_begin;
+    CHECK(throws_precondition_error([&] { vbi::make_iso8608_profile(s); }));
+  }
   CHECK(key_for([](auto& s) { s.n_min = 1e-9; }) == "road.n_min");  // period of 2e10 samples
   // n_max at exactly the Nyquist frequency is allowed.
   vbi::Iso8608Spec nyquist = good;

@@ -13,6 +13,7 @@ namespace {
 
 using vbi::test::input_error_key;
 using vbi::test::input_error_message;
+using vbi::test::throws_precondition_error;
 
 }  // namespace
 
@@ -66,14 +67,14 @@ TEST_CASE("SampledProfile is exact for a linear road and O(1) anywhere on it", "
 TEST_CASE("SampledProfile refuses queries outside its range, naming x and the range", "[road]") {
   const vbi::SampledProfile p(-2.0, 0.25, std::vector<double>(9, 0.001));  // covers [-2, 0]
   REQUIRE(p.x_end() == 0.0);
-  CHECK(input_error_key([&] { p.elevation(-2.1); }) == "road");
-  CHECK(input_error_key([&] { p.elevation(0.01); }) == "road");
-  CHECK(input_error_key([&] { p.slope(0.3); }) == "road");
-  CHECK(input_error_key([&] { p.elevation(std::numeric_limits<double>::quiet_NaN()); }) == "road");
+  CHECK(throws_precondition_error([&] { p.elevation(-2.1); }));
+  CHECK(throws_precondition_error([&] { p.elevation(0.01); }));
+  CHECK(throws_precondition_error([&] { p.slope(0.3); }));
+  CHECK(throws_precondition_error([&] { p.elevation(std::numeric_limits<double>::quiet_NaN()); }));
   try {
     p.elevation(5.0);
     FAIL("no exception");
-  } catch (const vbi::InputError& e) {
+  } catch (const vbi::PreconditionError& e) {
     const std::string what = e.what();
     CHECK(what.find("x = 5 m") != std::string::npos);
     CHECK(what.find("[-2, 0] m") != std::string::npos);
@@ -84,13 +85,13 @@ TEST_CASE("SampledProfile refuses queries outside its range, naming x and the ra
 }
 
 TEST_CASE("SampledProfile validates its samples", "[road]") {
-  CHECK(input_error_key([] { vbi::SampledProfile(0.0, 0.0, {0.0, 0.0}); }) == "road");
-  CHECK(input_error_key([] { vbi::SampledProfile(0.0, -0.1, {0.0, 0.0}); }) == "road");
-  CHECK(input_error_key([] { vbi::SampledProfile(0.0, 0.1, {0.0}); }) == "road");
-  CHECK(input_error_key([] {
+  CHECK(throws_precondition_error([] { vbi::SampledProfile(0.0, 0.0, {0.0, 0.0}); }));
+  CHECK(throws_precondition_error([] { vbi::SampledProfile(0.0, -0.1, {0.0, 0.0}); }));
+  CHECK(throws_precondition_error([] { vbi::SampledProfile(0.0, 0.1, {0.0}); }));
+  CHECK(throws_precondition_error([] {
           vbi::SampledProfile(0.0, 0.1, {0.0, std::numeric_limits<double>::infinity()});
-        }) == "road");
-  CHECK(input_error_key([] {
+        }));
+  CHECK(throws_precondition_error([] {
           vbi::SampledProfile(std::numeric_limits<double>::quiet_NaN(), 0.1, {0.0, 0.0});
-        }) == "road");
+        }));
 }

@@ -14,6 +14,7 @@ namespace {
 
 using vbi::test::input_error_key;
 using vbi::test::input_error_message;
+using vbi::test::throws_precondition_error;
 
 constexpr double pi = 3.14159265358979323846;
 
@@ -187,7 +188,7 @@ TEST_CASE("PsdEstimator equals periodogram, call after call", "[signal][psd]") {
   vbi::PsdEstimator moved = std::move(estimator);
   const std::vector<double> x = gaussian_noise(1200, 0.5, 9);
   CHECK(moved.compute(x).density == vbi::periodogram(x, 250.0, options).density);
-  CHECK(input_error_key([&] { moved.compute(gaussian_noise(1199, 1.0, 1)); }) == "psd");
+  CHECK(throws_precondition_error([&] { moved.compute(gaussian_noise(1199, 1.0, 1)); }));
 }
 
 TEST_CASE("band_power: trapezoid with interpolated ends", "[signal][psd]") {
@@ -200,27 +201,27 @@ TEST_CASE("band_power: trapezoid with interpolated ends", "[signal][psd]") {
   // A non-linear density: the trapezoid on the bins (not the exact integral).
   const vbi::Spectrum q{{0.0, 1.0, 2.0}, {0.0, 1.0, 4.0}};
   CHECK(vbi::band_power(q, 0.0, 2.0) == Approx(0.5 + 2.5).epsilon(1e-15));
-  CHECK(input_error_key([&] { vbi::band_power(s, -0.1, 2.0); }) == "psd");
-  CHECK(input_error_key([&] { vbi::band_power(s, 1.0, 4.5); }) == "psd");
-  CHECK(input_error_key([&] { vbi::band_power(s, 2.0, 1.0); }) == "psd");
-  CHECK(input_error_key([&] { vbi::band_power(vbi::Spectrum{}, 0.0, 1.0); }) == "psd");
+  CHECK(throws_precondition_error([&] { vbi::band_power(s, -0.1, 2.0); }));
+  CHECK(throws_precondition_error([&] { vbi::band_power(s, 1.0, 4.5); }));
+  CHECK(throws_precondition_error([&] { vbi::band_power(s, 2.0, 1.0); }));
+  CHECK(throws_precondition_error([&] { vbi::band_power(vbi::Spectrum{}, 0.0, 1.0); }));
 }
 
 TEST_CASE("PSD input validation", "[signal][psd]") {
   const std::vector<double> x(100, 1.0);
-  CHECK(input_error_key([] { vbi::periodogram({}, 10.0); }) == "psd");
-  CHECK(input_error_key([] { vbi::periodogram({1.0}, 10.0); }) == "psd");
-  CHECK(input_error_key([&] { vbi::periodogram(x, 0.0); }) == "psd");
-  CHECK(input_error_key([&] { vbi::periodogram(x, -5.0); }) == "psd");
-  CHECK(input_error_key([&] { vbi::periodogram(x, std::nan("")); }) == "psd");
+  CHECK(throws_precondition_error([] { vbi::periodogram({}, 10.0); }));
+  CHECK(throws_precondition_error([] { vbi::periodogram({1.0}, 10.0); }));
+  CHECK(throws_precondition_error([&] { vbi::periodogram(x, 0.0); }));
+  CHECK(throws_precondition_error([&] { vbi::periodogram(x, -5.0); }));
+  CHECK(throws_precondition_error([&] { vbi::periodogram(x, std::nan("")); }));
   vbi::PsdOptions short_fft;
   short_fft.n_fft = 99;
-  CHECK(input_error_key([&] { vbi::periodogram(x, 10.0, short_fft); }) == "psd");
-  CHECK(input_error_key([&] { vbi::welch(x, 10.0, 101); }) == "psd");
-  CHECK(input_error_key([&] { vbi::welch(x, 10.0, 1); }) == "psd");
-  CHECK(input_error_key([&] { vbi::welch(x, 10.0, 50, 1.0); }) == "psd");
-  CHECK(input_error_key([&] { vbi::welch(x, 10.0, 50, -0.1); }) == "psd");
-  CHECK(input_error_key([&] { vbi::welch({}, 10.0, 50); }) == "psd");
-  CHECK(input_error_key([&] { vbi::welch(x, 0.0, 50); }) == "psd");
-  CHECK(input_error_key([&] { vbi::PsdEstimator(0, 10.0); }) == "psd");
+  CHECK(throws_precondition_error([&] { vbi::periodogram(x, 10.0, short_fft); }));
+  CHECK(throws_precondition_error([&] { vbi::welch(x, 10.0, 101); }));
+  CHECK(throws_precondition_error([&] { vbi::welch(x, 10.0, 1); }));
+  CHECK(throws_precondition_error([&] { vbi::welch(x, 10.0, 50, 1.0); }));
+  CHECK(throws_precondition_error([&] { vbi::welch(x, 10.0, 50, -0.1); }));
+  CHECK(throws_precondition_error([&] { vbi::welch({}, 10.0, 50); }));
+  CHECK(throws_precondition_error([&] { vbi::welch(x, 0.0, 50); }));
+  CHECK(throws_precondition_error([&] { vbi::PsdEstimator(0, 10.0); }));
 }

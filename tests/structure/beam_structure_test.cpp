@@ -3,6 +3,8 @@
 #include "vbi/structure/beam_structure.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "vbi/io/parameters.hpp"
 #include <cmath>
 
 #include "vbi/core/error.hpp"
@@ -85,26 +87,24 @@ TEST_CASE("location vector: zero off the bridge, interpolating on it", "[structu
   CHECK(loc.shape[0] + loc.shape[2] == Approx(1.0));
 }
 
+// Single values (spans > 0, elements >= 1, factors > 0) are checked where the keys are read
+// (tests/io/config_test.cpp); validate() holds the invariants between fields, reported as the
+// user sees them (SpecError named by its key).
 TEST_CASE("bad bridge input is a clear error naming the key", "[structure]") {
   const auto message = [](BeamSpec spec) {
     try {
       validate(spec);
-    } catch (const InputError& e) {
-      return std::string(e.what());
+    } catch (const SpecError& e) {
+      return std::string(with_key(e).what());
     }
     return std::string("no error");
   };
   BeamSpec s;
-  s.span_lengths = {-15};
+  s.span_lengths = {};
   CHECK_THAT(message(s), Catch::StartsWith("bridge.spans"));
-  s = BeamSpec{};
-  s.elements_per_span = 0;
-  CHECK_THAT(message(s), Catch::StartsWith("bridge.elements_per_span"));
   s = BeamSpec{};
   s.damage = {{9, 6, 0.5}};
   CHECK_THAT(message(s), Catch::StartsWith("bridge.damage") && Catch::Contains("x0 <= x1"));
   s.damage = {{10, 16, 0.5}};
   CHECK_THAT(message(s), Catch::StartsWith("bridge.damage") && Catch::Contains("on the bridge"));
-  s.damage = {{1, 2, 0.0}};
-  CHECK_THAT(message(s), Catch::StartsWith("bridge.damage"));
 }

@@ -33,8 +33,7 @@ TEST_CASE("the bridge's modes i and j get exactly zeta, unequal ratios too", "[s
 }
 
 TEST_CASE("bad damping input is a clear error", "[structure]") {
-  CHECK_THROWS_WITH(validate(RayleighSpec{1.0, 1, 2}), Catch::StartsWith("bridge.damping_ratio"));
-  CHECK_THROWS_WITH(validate(RayleighSpec{-0.1, 1, 2}), Catch::StartsWith("bridge.damping_ratio"));
-  CHECK_THROWS_WITH(validate(RayleighSpec{0.03, 2, 2}), Catch::StartsWith("bridge.damping_modes"));
-  CHECK_THROWS_AS(Bridge(BeamSpec{}, RayleighSpec{0.03, 1, 99}), InputError);
+  // The ratio's range is checked where bridge.damping_ratio is read (tests/io/config_test.cpp).
+  CHECK_THROWS_AS(validate(RayleighSpec{0.03, 2, 2}), SpecError);
+  CHECK_THROWS_AS(Bridge(BeamSpec{}, RayleighSpec{0.03, 1, 99}), SpecError);
 }

@@ -29,9 +29,10 @@ TEST_CASE("IDA: error falls as rtol falls", "[time]") {
 }
 
 TEST_CASE("integrator parameters out of range are clear errors", "[time]") {
-  CHECK_THROWS_WITH(WilsonTheta(1.3), Catch::StartsWith("solver.theta"));
-  CHECK_THROWS_WITH(Newmark(0.25, 0.4), Catch::StartsWith("solver.newmark_gamma"));
-  CHECK_THROWS_WITH(Newmark(-0.1, 0.5), Catch::StartsWith("solver.newmark_beta"));
+  // The keys are range-checked where they are read; a library call outside is a programmer error.
+  CHECK_THROWS_AS(WilsonTheta(1.3), PreconditionError);
+  CHECK_THROWS_AS(Newmark(0.25, 0.4), PreconditionError);
+  CHECK_THROWS_AS(Newmark(-0.1, 0.5), PreconditionError);
   CHECK_THROWS_WITH(Ida(IdaOptions{0.0, 1e-12, 5}), Catch::StartsWith("solver.rtol"));
   CHECK_THROWS_WITH(Ida(IdaOptions{1e-8, -1.0, 5}), Catch::StartsWith("solver.atol"));
 }

@@ -21,8 +21,7 @@ class Config {
   static Config from_sources(const std::optional<std::string>& config_file,
                              const std::map<std::string, std::string>& overrides);
 
-  /// Sets a key (validation cases, tests). Throws InputError for unknown keys. An empty value
-  /// unsets it.
+  /// Sets a key (validation cases, tests). Throws InputError for unknown keys.
   void set(const std::string& key, const std::string& value);
   bool has(const std::string& key) const;                 ///< given in the file or the command line
   const std::string& text(const std::string& key) const;  ///< throws InputError if not given
