@@ -16,7 +16,12 @@ option(VBI_BUILD_BENCHMARKS "Build the Google Benchmark drivers" ON)
 # ---- dependencies (all Debian 12 packages; scripts/deps installs them) --------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)                       # cmake/FindCHOLMOD.cmake
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida cvode nvecserial)
+# SUNDIALS' version file accepts only its own major version, so ask for none and check the range
+# here: 6.4 or later, 6.x or 7.x (src/time/sundials_compat.hpp handles the differences).
+find_package(SUNDIALS REQUIRED COMPONENTS ida cvode nvecserial)
+if(SUNDIALS_VERSION VERSION_LESS 6.4 OR NOT SUNDIALS_VERSION VERSION_LESS 8)
+  message(FATAL_ERROR "vbi needs SUNDIALS 6.4 or later 6.x, or 7.x; found ${SUNDIALS_VERSION}")
+endif()
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "sundials_compat.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/time/sundials_compat.hpp"
 
 namespace vbi {
 
@@ -85,7 +85,7 @@ struct Ida::Impl {
       void* user = nullptr;
       if (IDAGetNonlinearSystemData(self.ida, &t, &yy_pred, &yp_pred, &yy_n, &yp_n, &res, &cj,
                                     &user) != IDA_SUCCESS)
-        return SUNLS_PACKAGE_FAIL_UNREC;
+        return detail::linear_solver_unrecoverable_failure;
       if (cj != self.last_cj) {
         self.last_cj = cj;
         ++self.n_cj_changes;
@@ -101,10 +101,11 @@ struct Ida::Impl {
       self.system->solve({cj * cj, cj, 1.0}, t, self.rhs, x_u);
       x_v = cj * x_u - b_u;
       ++self.n_linear_solves;
-      return x_u.allFinite() ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_REC;
+      return x_u.allFinite() ? detail::linear_solver_success
+                             : detail::linear_solver_recoverable_failure;
     } catch (...) {
       self.error = std::current_exception();
-      return SUNLS_PACKAGE_FAIL_UNREC;
+      return detail::linear_solver_unrecoverable_failure;
     }
   }
 
@@ -140,7 +141,7 @@ void Ida::resume(SecondOrderSystem& system, State& state) {
   m.rhs.setZero(m.n);
   m.work.setZero(m.n);
 
-  if (SUNContext_Create(detail::sundials_no_comm, &m.context) != 0)
+  if (detail::create_context(&m.context) != 0)
     throw NumericalError("IDA: SUNContext_Create failed");
   m.y = N_VNew_Serial(2 * m.n, m.context);
   m.yp = N_VNew_Serial(2 * m.n, m.context);
@@ -155,9 +156,8 @@ void Ida::resume(SecondOrderSystem& system, State& state) {
   m.check(IDASStolerances(m.ida, m.options.rtol, m.options.atol), "IDASStolerances");
   m.check(IDASetUserData(m.ida, &m), "IDASetUserData");
   // IDA would print its failures on stderr; vbi reports them as exceptions instead.
-  m.check(IDASetErrHandlerFn(
-              m.ida, [](int, const char*, const char*, char*, void*) {}, nullptr),
-          "IDASetErrHandlerFn");
+  if (!detail::silence_ida_errors(m.context, m.ida))
+    throw NumericalError("IDA: silencing its error output failed");
   m.check(IDASetMaxOrd(m.ida, m.options.max_order), "IDASetMaxOrd");
   m.check(IDASetMaxNumSteps(m.ida, 1000000), "IDASetMaxNumSteps");
 
