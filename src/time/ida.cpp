@@ -5,7 +5,10 @@
 #include <sundials/sundials_linearsolver.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <string>
+#include <type_traits>
 
 #include "sundials_compat.hpp"
 #include "vbi/core/error.hpp"
@@ -24,15 +27,55 @@ void validate(const IdaOptions& o) {
 namespace {
 using Map = Eigen::Map<Vector>;
 using ConstMap = Eigen::Map<const Vector>;
+
+// Owners of the SUNDIALS handles: each is freed exactly once, by its unique_ptr, on every path
+// (normal release, re-initialisation, an exception half-way through setting IDA up).
+struct ContextDeleter {
+  void operator()(SUNContext context) const { SUNContext_Free(&context); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct IdaMemoryDeleter {
+  void operator()(void* ida) const { IDAFree(&ida); }
+};
+/// The linear solver is an empty shell whose content is the Ida::Impl (not owned) and whose ops
+/// are Impl's static functions: only the shell is freed.
+struct LinearSolverDeleter {
+  void operator()(SUNLinearSolver solver) const {
+    solver->content = nullptr;
+    SUNLinSolFreeEmpty(solver);
+  }
+};
+struct FreeDeleter {
+  void operator()(char* p) const { std::free(p); }
+};
+using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using IdaMemoryPtr = std::unique_ptr<void, IdaMemoryDeleter>;
+using LinearSolverPtr =
+    std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
+
+/// Everything one IDA run owns. Members are destroyed in reverse order: the IDA memory first, then
+/// the linear solver and the vectors it was given, the context they were all created in last.
+struct IdaHandles {
+  ContextPtr context;
+  VectorPtr y, yp;
+  LinearSolverPtr solver;
+  IdaMemoryPtr ida;
+};
+
+/// IDAGetReturnFlagName's name for `flag` (it returns a malloc'd string, freed here).
+std::string flag_name(int flag) {
+  const std::unique_ptr<char, FreeDeleter> name(IDAGetReturnFlagName(flag));
+  return name ? std::string(name.get()) : std::to_string(flag);
+}
+
 }  // namespace
 
 struct Ida::Impl {
   IdaOptions options;
-  SUNContext context = nullptr;
-  void* ida = nullptr;
-  N_Vector y = nullptr;
-  N_Vector yp = nullptr;
-  SUNLinearSolver solver = nullptr;
+  std::optional<IdaHandles> handles;  ///< engaged from a successful resume() on
   SecondOrderSystem* system = nullptr;
   Index n = 0;
   Vector rhs, work;          // linear-solve scratch
@@ -40,18 +83,9 @@ struct Ida::Impl {
   double last_cj = -1.0;
   long n_cj_changes = 0, n_linear_solves = 0;
 
-  ~Impl() { release(); }
   void release() {
-    if (ida) IDAFree(&ida);
-    if (solver) {
-      solver->content = nullptr;
-      SUNLinSolFreeEmpty(solver);
-      solver = nullptr;
-    }
-    if (y) N_VDestroy(y);
-    if (yp) N_VDestroy(yp);
-    y = yp = nullptr;
-    if (context) SUNContext_Free(&context);
+    handles.reset();
+    system = nullptr;
   }
 
   // F(t, y, ẏ) = [u̇ − v; −(f − M v̇ − C v − K u)].
@@ -83,8 +117,8 @@ struct Ida::Impl {
       double t = 0.0, cj = 0.0;
       N_Vector yy_pred, yp_pred, yy_n, yp_n, res;
       void* user = nullptr;
-      if (IDAGetNonlinearSystemData(self.ida, &t, &yy_pred, &yp_pred, &yy_n, &yp_n, &res, &cj,
-                                    &user) != IDA_SUCCESS)
+      if (IDAGetNonlinearSystemData(self.handles->ida.get(), &t, &yy_pred, &yp_pred, &yy_n, &yp_n,
+                                    &res, &cj, &user) != IDA_SUCCESS)
         return detail::linear_solver_unrecoverable_failure;
       if (cj != self.last_cj) {
         self.last_cj = cj;
@@ -115,13 +149,12 @@ struct Ida::Impl {
       error = nullptr;
       std::rethrow_exception(e);
     }
-    if (flag < 0)
-      throw NumericalError(std::string("IDA: ") + call + " failed: " + IDAGetReturnFlagName(flag));
+    if (flag < 0) throw NumericalError(std::string("IDA: ") + call + " failed: " + flag_name(flag));
   }
 
   long counter(int (*get)(void*, long*)) const {
     long value = 0;
-    if (ida) get(ida, &value);
+    if (handles) get(handles->ida.get(), &value);
     return value;
   }
 };
@@ -136,48 +169,64 @@ Ida::~Ida() = default;
 void Ida::resume(SecondOrderSystem& system, State& state) {
   Impl& m = *impl_;
   m.release();
-  m.system = &system;
   m.n = system.n_dofs();
   m.rhs.setZero(m.n);
   m.work.setZero(m.n);
 
-  if (detail::create_context(&m.context) != 0)
-    throw NumericalError("IDA: SUNContext_Create failed");
-  m.y = N_VNew_Serial(2 * m.n, m.context);
-  m.yp = N_VNew_Serial(2 * m.n, m.context);
-  Map(N_VGetArrayPointer(m.y), m.n) = state.u;
-  Map(N_VGetArrayPointer(m.y) + m.n, m.n) = state.v;
-  Map(N_VGetArrayPointer(m.yp), m.n) = state.v;
-  Map(N_VGetArrayPointer(m.yp) + m.n, m.n) = state.a;
+  // Set up in a local: should anything below throw, it frees what was made so far and leaves
+  // this integrator released (step() then refuses to run) rather than half set up.
+  IdaHandles h;
+  {
+    SUNContext context = nullptr;
+    const int flag = detail::create_context(&context);
+    h.context.reset(context);
+    if (flag != 0 || !h.context) throw NumericalError("IDA: SUNContext_Create failed");
+  }
+  h.y.reset(N_VNew_Serial(2 * m.n, h.context.get()));
+  h.yp.reset(N_VNew_Serial(2 * m.n, h.context.get()));
+  if (!h.y || !h.yp) throw NumericalError("IDA: N_VNew_Serial failed");
+  double* y = N_VGetArrayPointer(h.y.get());
+  double* yp = N_VGetArrayPointer(h.yp.get());
+  Map(y, m.n) = state.u;
+  Map(y + m.n, m.n) = state.v;
+  Map(yp, m.n) = state.v;
+  Map(yp + m.n, m.n) = state.a;
 
-  m.ida = IDACreate(m.context);
-  if (m.ida == nullptr) throw NumericalError("IDA: IDACreate failed");
-  m.check(IDAInit(m.ida, &Impl::residual, state.t, m.y, m.yp), "IDAInit");
-  m.check(IDASStolerances(m.ida, m.options.rtol, m.options.atol), "IDASStolerances");
-  m.check(IDASetUserData(m.ida, &m), "IDASetUserData");
+  h.ida.reset(IDACreate(h.context.get()));
+  void* ida = h.ida.get();
+  if (ida == nullptr) throw NumericalError("IDA: IDACreate failed");
+  m.check(IDAInit(ida, &Impl::residual, state.t, h.y.get(), h.yp.get()), "IDAInit");
+  m.check(IDASStolerances(ida, m.options.rtol, m.options.atol), "IDASStolerances");
+  m.check(IDASetUserData(ida, &m), "IDASetUserData");
   // IDA would print its failures on stderr; vbi reports them as exceptions instead.
-  if (!detail::silence_ida_errors(m.context, m.ida))
+  if (!detail::silence_ida_errors(h.context.get(), ida))
     throw NumericalError("IDA: silencing its error output failed");
-  m.check(IDASetMaxOrd(m.ida, m.options.max_order), "IDASetMaxOrd");
-  m.check(IDASetMaxNumSteps(m.ida, 1000000), "IDASetMaxNumSteps");
+  m.check(IDASetMaxOrd(ida, m.options.max_order), "IDASetMaxOrd");
+  m.check(IDASetMaxNumSteps(ida, 1000000), "IDASetMaxNumSteps");
 
-  m.solver = SUNLinSolNewEmpty(m.context);
-  if (m.solver == nullptr) throw NumericalError("IDA: SUNLinSolNewEmpty failed");
-  m.solver->content = &m;
-  m.solver->ops->gettype = &Impl::type;
-  m.solver->ops->solve = &Impl::solve;
-  m.check(IDASetLinearSolver(m.ida, m.solver, nullptr), "IDASetLinearSolver");
+  h.solver.reset(SUNLinSolNewEmpty(h.context.get()));
+  if (!h.solver) throw NumericalError("IDA: SUNLinSolNewEmpty failed");
+  h.solver->content = &m;
+  h.solver->ops->gettype = &Impl::type;
+  h.solver->ops->solve = &Impl::solve;
+  m.check(IDASetLinearSolver(ida, h.solver.get(), nullptr), "IDASetLinearSolver");
+
+  m.handles.emplace(std::move(h));
+  m.system = &system;
 }
 
 void Ida::step(SecondOrderSystem& system, double dt, State& state) {
   Impl& m = *impl_;
-  if (&system != m.system) throw std::logic_error("Ida::step: initialize() with this system first");
+  if (!m.handles || &system != m.system)
+    throw std::logic_error("Ida::step: initialize() with this system first");
+  IdaHandles& h = *m.handles;
   double t_reached = state.t;
-  const int flag = IDASolve(m.ida, state.t + dt, &t_reached, m.y, m.yp, IDA_NORMAL);
+  const int flag =
+      IDASolve(h.ida.get(), state.t + dt, &t_reached, h.y.get(), h.yp.get(), IDA_NORMAL);
   m.check(flag, "IDASolve");
-  state.u = ConstMap(N_VGetArrayPointer(m.y), m.n);
-  state.v = ConstMap(N_VGetArrayPointer(m.y) + m.n, m.n);
-  state.a = ConstMap(N_VGetArrayPointer(m.yp) + m.n, m.n);
+  state.u = ConstMap(N_VGetArrayPointer(h.y.get()), m.n);
+  state.v = ConstMap(N_VGetArrayPointer(h.y.get()) + m.n, m.n);
+  state.a = ConstMap(N_VGetArrayPointer(h.yp.get()) + m.n, m.n);
   state.t = t_reached;
   ++state.step;
 }
