@@ -2,6 +2,7 @@
 
 #include <cholmod.h>
 
+#include <algorithm>
 #include <cassert>
 #include <string>
 
@@ -29,32 +30,55 @@ cholmod_sparse sparse_view(const SparseMatrix& matrix) {
   return view;
 }
 
+/// Lends a unique_ptr's pointer to a C function that may free it and store another in its place
+/// (a `T**` in-out argument, like C++23 std::inout_ptr); the unique_ptr owns the result again
+/// when this goes out of scope.
+template <class Ptr>
+class InOutPtr {
+ public:
+  explicit InOutPtr(Ptr& owner) : owner_(owner), raw_(owner.release()) {}
+  ~InOutPtr() { owner_.reset(raw_); }
+  InOutPtr(const InOutPtr&) = delete;
+  InOutPtr& operator=(const InOutPtr&) = delete;
+  operator typename Ptr::pointer *() { return &raw_; }
+
+ private:
+  Ptr& owner_;
+  typename Ptr::pointer raw_;
+};
+
 }  // namespace
 
-CholmodFactor::CholmodFactor() : common_(new cholmod_common) {
-  cholmod_start(common_);
+void CholmodFactor::CommonDeleter::operator()(cholmod_common* common) const {
+  cholmod_finish(common);
+  delete common;
+}
+
+void CholmodFactor::FactorDeleter::operator()(cholmod_factor* factor) const {
+  cholmod_free_factor(&factor, common);
+}
+
+void CholmodFactor::DenseDeleter::operator()(cholmod_dense* dense) const {
+  cholmod_free_dense(&dense, common);
+}
+
+CholmodFactor::CholmodFactor()
+    : common_(new cholmod_common), factor_(nullptr, FactorDeleter{common_.get()}) {
+  cholmod_start(common_.get());
   // vbi reports failures through exceptions; keep CHOLMOD quiet on stderr.
   common_->print = 0;
   common_->error_handler = nullptr;
 }
 
-CholmodFactor::~CholmodFactor() {
-  for (auto& w : workspaces_) {
-    cholmod_free_dense(&w.x, common_);
-    cholmod_free_dense(&w.y, common_);
-    cholmod_free_dense(&w.e, common_);
-  }
-  if (factor_ != nullptr) cholmod_free_factor(&factor_, common_);
-  cholmod_finish(common_);
-  delete common_;
-}
+// Members go in reverse order: the workspaces and the factor, then the cholmod_common.
+CholmodFactor::~CholmodFactor() = default;
 
 void CholmodFactor::analyze(const SparseMatrix& matrix) {
   if (matrix.rows() != matrix.cols() || matrix.rows() == 0)
     throw NumericalError("CHOLMOD: matrix to factorise must be square and non-empty");
-  if (factor_ != nullptr) cholmod_free_factor(&factor_, common_);
+  factor_.reset();
   cholmod_sparse view = sparse_view(matrix);
-  factor_ = cholmod_analyze(&view, common_);
+  factor_.reset(cholmod_analyze(&view, common_.get()));
   if (factor_ == nullptr || common_->status < CHOLMOD_OK)
     throw NumericalError("CHOLMOD symbolic analysis failed (status " +
                          std::to_string(common_->status) + ")");
@@ -67,7 +91,7 @@ void CholmodFactor::factorize(const SparseMatrix& matrix) {
   if (factor_ == nullptr) analyze(matrix);
   assert(matrix.rows() == n_);
   cholmod_sparse view = sparse_view(matrix);
-  const int ok = cholmod_factorize(&view, factor_, common_);
+  const int ok = cholmod_factorize(&view, factor_.get(), common_.get());
   ++n_numeric_factorizations_;
   if (!ok || common_->status == CHOLMOD_NOT_POSDEF || common_->status < CHOLMOD_OK) {
     factorized_ = false;
@@ -78,7 +102,10 @@ void CholmodFactor::factorize(const SparseMatrix& matrix) {
 }
 
 CholmodFactor::SolveWorkspace& CholmodFactor::workspace(int n_rhs) {
-  if (static_cast<int>(workspaces_.size()) < n_rhs) workspaces_.resize(n_rhs);
+  if (static_cast<int>(workspaces_.size()) < n_rhs) {
+    workspaces_.reserve(n_rhs);
+    while (static_cast<int>(workspaces_.size()) < n_rhs) workspaces_.emplace_back(common_.get());
+  }
   return workspaces_[n_rhs - 1];
 }
 
@@ -93,8 +120,9 @@ void CholmodFactor::solve(const double* rhs, double* solution, int n_rhs) {
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
   SolveWorkspace& w = workspace(n_rhs);
-  const int ok =
-      cholmod_solve2(CHOLMOD_A, factor_, &b, nullptr, &w.x, nullptr, &w.y, &w.e, common_);
+  // cholmod_solve2 reuses X, Y and E when their sizes fit, else frees and reallocates them.
+  const int ok = cholmod_solve2(CHOLMOD_A, factor_.get(), &b, nullptr, InOutPtr(w.x), nullptr,
+                                InOutPtr(w.y), InOutPtr(w.e), common_.get());
   if (!ok)
     throw NumericalError("CHOLMOD solve failed (status " + std::to_string(common_->status) + ")");
   const double* x = static_cast<const double*>(w.x->x);
