@@ -36,15 +36,19 @@ list(FILTER VBI_LIBRARY_SOURCES EXCLUDE REGEX "/src/app/")
 add_library(vbi_lib STATIC ${VBI_LIBRARY_SOURCES})
 target_include_directories(vbi_lib PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(vbi_lib PUBLIC Eigen3::Eigen CHOLMOD::CHOLMOD
-  SUNDIALS::ida SUNDIALS::nvecserial OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  Boost::program_options)
+# Only Eigen appears in the public headers (include/vbi/**.hpp); everything else is an
+# implementation detail of src/ (a static library still passes it on to the link). A target that
+# includes one of these itself links it itself.
+target_link_libraries(vbi_lib
+  PUBLIC Eigen3::Eigen
+  PRIVATE CHOLMOD::CHOLMOD SUNDIALS::ida SUNDIALS::nvecserial OpenMP::OpenMP_CXX
+          nlohmann_json::nlohmann_json Boost::program_options)
 target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
 
 # ---- the command line -----------------------------------------------------------------------------
 file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(vbi ${VBI_APP_SOURCES})
-target_link_libraries(vbi PRIVATE vbi_lib)
+target_link_libraries(vbi PRIVATE vbi_lib Boost::program_options)  # src/app/command_line.cpp
 target_compile_options(vbi PRIVATE ${VBI_WARNINGS})
 
 # ---- tests ------------------------------------------------------------------------------------------
@@ -72,7 +76,10 @@ if(VBI_BUILD_TESTS)
   if(VBI_VALIDATION_SOURCES)
     add_executable(vbi_validation ${VBI_VALIDATION_SOURCES} $<TARGET_OBJECTS:vbi_catch_main>)
     target_include_directories(vbi_validation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation)
-    target_link_libraries(vbi_validation PRIVATE vbi_lib Catch2::Catch2 SUNDIALS::cvode)
+    # validation/common/modal_vbi_reference.hpp: CVODE on a serial N_Vector, dense SUNMatrix and
+    # SUNLinearSolver (both in libsundials_cvode).
+    target_link_libraries(vbi_validation PRIVATE vbi_lib Catch2::Catch2 SUNDIALS::cvode
+      SUNDIALS::nvecserial)
     target_compile_options(vbi_validation PRIVATE ${VBI_WARNINGS})
     target_compile_definitions(vbi_validation PRIVATE VBI_EXECUTABLE="$<TARGET_FILE:vbi>"
       VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
