@@ -17,11 +17,11 @@ namespace vbi {
 
 void validate(const IdaOptions& o) {
   if (!(o.rtol > 0.0) || !std::isfinite(o.rtol))
-    throw InputError("solver.rtol", format_number(o.rtol), "must be > 0");
+    throw PreconditionError("IdaOptions", "rtol = " + format_number(o.rtol), "must be > 0");
   if (!(o.atol > 0.0) || !std::isfinite(o.atol))
-    throw InputError("solver.atol", format_number(o.atol), "must be > 0");
+    throw PreconditionError("IdaOptions", "atol = " + format_number(o.atol), "must be > 0");
   if (o.max_order < 1 || o.max_order > 5)
-    throw InputError("solver.max_order", std::to_string(o.max_order), "must be 1..5");
+    throw PreconditionError("IdaOptions", "max_order = " + std::to_string(o.max_order), "must be 1..5");
 }
 
 namespace {

@@ -1,4 +1,4 @@
-// PHYSICS.md §8.7: on a rigid road, with two identical axles that the body does not couple
+// docs/theory.md §8.7: on a rigid road, with two identical axles that the body does not couple
 // (a body so heavy it does not move) and r = 0 behind the front axle's start, the time-shifted
 // difference D(t) = a_rear(t + s/v) − a_front(t) vanishes to round-off: a test of the delay
 // bookkeeping (rear axle position, road lookup, time shift).

@@ -65,7 +65,7 @@ TEST_CASE("vbi run writes history.csv and run.json", "[app]") {
                            Catch::Contains("\"rayleigh_alpha_per_s\"") &&
                            Catch::Contains("\"vehicle.model\": \"moving_force\"") &&
                            Catch::Contains("\"wall_time_s\""));
-  // Default: the seed study's half car, every column of INTERFACE.md.
+  // Default: the seed study's half car, every column of docs/interface.md.
   const Result half = run_vbi("run --out " + out);
   REQUIRE(half.status == 0);
   CHECK_THAT(

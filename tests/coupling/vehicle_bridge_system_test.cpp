@@ -94,7 +94,7 @@ TEST_CASE("vehicle: static loads, frequencies, bad input", "[vehicle]") {
   half.axles = {{2.75, 700, 4e5, 1e4, 1.75e6, 0}, {-2.75, 700, 4e5, 1e4, 1.75e6, 0}};
   const Vehicle v(half);
   CHECK(v.static_axle_loads()[0] == Approx(86328.0).epsilon(1e-12));  // (16200/2 + 700) 9.81
-  const auto f = v.rigid_ground_frequencies_hz();                     // PHYSICS.md §1.2, T2
+  const auto f = v.rigid_ground_frequencies_hz();                     // docs/theory.md §1.2, T2
   CHECK(f[0] == Approx(1.0075).epsilon(1e-4));
   CHECK(f[1] == Approx(1.1558).epsilon(1e-4));
   CHECK(f[2] == Approx(8.8338).epsilon(1e-4));

@@ -228,7 +228,7 @@ TEST_CASE("ISO 8608 profile is reproducible from its seed", "[road][iso8608]") {
   CHECK(pinned.elevations()[2000] == Approx(0.0041602163690433822).epsilon(1e-9));
 }
 
-TEST_CASE("ISO 8608 class A: Welch PSD slope and level (PHYSICS §5.3)", "[road][iso8608]") {
+TEST_CASE("ISO 8608 class A: Welch PSD slope and level (docs/theory.md §5.3)", "[road][iso8608]") {
   // 1000 m, dx = 0.05 m, band 0.01–4 c/m, three seeds. Tolerances: slope -2 ± 0.1, level
   // (arithmetic mean of G (n/n0)^2 over 0.05–2 c/m) within 10 % of G_d(n0) = 16e-6 m^3.
   for (const unsigned long seed : {1ul, 2ul, 3ul}) {

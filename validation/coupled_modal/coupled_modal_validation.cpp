@@ -274,7 +274,7 @@ TEST_CASE("coupled modal: T1 and T2 on a smooth road, dt = 1 ms and 0.5 ms, Wils
       }
 }
 
-TEST_CASE("coupled modal: FE Wilson T1 reproduces the figures PHYSICS §3.3 quotes",
+TEST_CASE("coupled modal: FE Wilson T1 reproduces the figures docs/theory.md §3.3 quotes",
           "[validation]") {
   // docs/theory.md §3.3, 20-element FE + Wilson θ = 1.420815 vs the modal T1 solution,
   // max|diff|/max|ref|: Δt = 1 ms: w 1.3e-3, y_s'' 1.2e-3, y_u'' 2.4e-2 (ζ = 0); 3.1e-4, 4.4e-4,

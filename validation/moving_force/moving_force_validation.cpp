@@ -84,7 +84,7 @@ TEST_CASE("moving force: maximum midspan deflection at dt = 1 ms, all integrator
   }
 }
 
-TEST_CASE("moving force: reference maximum is the PHYSICS.md table value", "[validation]") {
+TEST_CASE("moving force: reference maximum is the docs/theory.md table value", "[validation]") {
   // The series itself against §3.1 (P = 1 N there): 4.166031e-9 and 4.042333e-9 m/N.
   const Bridge bridge(BeamSpec{}, RayleighSpec{});
   double m0 = 0, m3 = 0;

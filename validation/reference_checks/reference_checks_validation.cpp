@@ -218,7 +218,7 @@ TEST_CASE("reference: SDOF closed forms in every damping regime", "[reference]")
 // docs/theory.md §3.1 — Frýba's moving force
 // ------------------------------------------------------------------------------------------------
 
-TEST_CASE("reference: Frýba series reproduces the PHYSICS §3.1 reference table", "[reference]") {
+TEST_CASE("reference: Frýba series reproduces the docs/theory.md §3.1 reference table", "[reference]") {
   const SimplySupportedBeam b = seed_beam();
   const double v = 20.0;                                                                  // [m/s]
   const double w_static = b.length * b.length * b.length / (48.0 * b.flexural_rigidity);  // [m/N]
@@ -500,7 +500,7 @@ TEST_CASE("reference: Yang–Lin–Yau closed form vs the coupled one-mode modal
   const double v = 20.0;
   const std::vector<double> times = time_grid(1e-3, 750);  // the crossing, 0 ≤ t ≤ L/v
 
-  SECTION("spectral lines (PHYSICS §3.3)") {
+  SECTION("spectral lines (docs/theory.md §3.3)") {
     const YangLinYauLines l = yang_lin_yau_lines(b, 1000.0, 1e5, v);
     CHECK_DIGITS(l.driving_frequency, 1.3333, 5);
     CHECK_DIGITS(l.bridge_minus_frequency, 4.9886, 5);
@@ -548,7 +548,7 @@ TEST_CASE("reference: Yang–Lin–Yau closed form vs the coupled one-mode modal
   }
 }
 
-TEST_CASE("reference: modal VBI reproduces the PHYSICS §3.3 T1/T2 table", "[reference]") {
+TEST_CASE("reference: modal VBI reproduces the docs/theory.md §3.3 T1/T2 table", "[reference]") {
   // The table's lost header, as reconstructed here (all rows match to every printed digit):
   //   columns: min w(L/2) [m] (upward +, i.e. maximum downward deflection) with its time [s] |
   //            max |y_s''| body bounce | max |y_u1''| (front) axle | max |y_u2''| rear axle |
@@ -799,7 +799,7 @@ TEST_CASE("reference: rigid-road harmonic steady state with tyre damping and pro
   }
 }
 
-TEST_CASE("reference: modal convergence N = 20 vs 40 and solver independence (PHYSICS §3.3)",
+TEST_CASE("reference: modal convergence N = 20 vs 40 and solver independence (docs/theory.md §3.3)",
           "[reference][long]") {
   // docs/theory.md §3.3: T1, ζ = 0, relative (max|diff|/max|ref|) over the crossing 0 ≤ t ≤ L/v:
   // w 1.6e-5, y_s'' 2.5e-5, y_u'' 2.8e-4; the bridge midspan acceleration is not converged (14 %).

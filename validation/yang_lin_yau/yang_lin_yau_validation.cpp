@@ -201,7 +201,7 @@ constexpr int fitted_modes = 10;  // modes whose lines are in the fit basis
 
 }  // namespace
 
-TEST_CASE("yang-lin-yau: closed-form lines (PHYSICS 3.3) and the mode-summed extension",
+TEST_CASE("yang-lin-yau: closed-form lines (docs/theory.md §3.3) and the mode-summed extension",
           "[validation]") {
   const Scenario s = make_scenario("wilson", 1e-3);
   const ref::SimplySupportedBeam b = beam_of(s);

@@ -2,7 +2,7 @@
 /// \file
 /// A constant force P moving at constant speed over the bridge (no vehicle dynamics):
 ///   M ü + C u̇ + K u = −P N(x(t)),  x(t) = x0 + v t  (upward-positive DOFs, force downward).
-/// The reference case of Frýba (1972), ch. 1; PHYSICS.md §3.1.
+/// The reference case of Frýba (1972), ch. 1; docs/theory.md §3.1.
 
 #include "vbi/coupling/bridge_operator.hpp"
 #include "vbi/coupling/crossing_system.hpp"

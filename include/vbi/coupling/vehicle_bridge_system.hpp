@@ -8,7 +8,7 @@
 ///   w_i = N_i·u,  ẇ_i = N_i·u̇ + v N_i'·u  (convective term),  ṙ_i = v r'(x_i)
 ///
 /// with N_i the Hermite location vector of axle i (zero off the bridge) and W_i its static load.
-/// Contact force (compression positive): P_i = W_i − F_i. PHYSICS.md §1.1.
+/// Contact force (compression positive): P_i = W_i − F_i. docs/theory.md §1.1.
 ///
 /// The solve is the performance heart. The effective matrix is
 ///   [ A_b + Σ N_i g_iᵀ    −Σ κ_i N_i e_iᵀ ]      A_b = cm M_b + cc C_b + ck K_b (constant, SPD)

@@ -14,7 +14,7 @@ namespace vbi {
 /// The ISO 8608:1995 geometric-mean displacement PSD level G_d(n0), n0 = 0.1 cycles/m, of a road
 /// class [m^3]: A = 16e-6, B = 64e-6, ... H = 262144e-6 (a factor 4 a class). This is the ISO
 /// geometric mean, not VBI-2D's arithmetic class centre (20e-6 for A; docs/theory.md §5.1).
-/// Accepts 'A'..'H' (and lower case); throws InputError("road.class", ...) otherwise.
+/// Accepts 'A'..'H' (and lower case); PreconditionError otherwise (the key is checked by io/).
 double iso8608_class_level(char road_class);
 
 /// What to generate. G_d(n) = psd_level (n / n0)^(-waviness), n0 = 0.1 cycles/m, one-sided.
@@ -99,7 +99,7 @@ class Iso8608Generator {
 /// the window is cut to the covered range (and the mean taken over what is left): the result keeps
 /// the input's grid and range; make the input longer by footprint/2 at each end where that matters.
 /// footprint = 0 returns the input; footprint < 0 or not finite throws
-/// InputError("road.footprint").
+/// SpecError(road_footprint).
 SampledProfile moving_average(const SampledProfile& profile, double footprint);
 
 

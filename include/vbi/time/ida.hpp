@@ -21,7 +21,7 @@ struct IdaOptions {
   int max_order = 5;    ///< maximum BDF order, 1..5
 };
 
-/// Throws InputError("solver.rtol" / "solver.atol" / "solver.max_order").
+/// Precondition (PreconditionError): rtol, atol > 0, max_order 1..5 (the keys are checked by io/).
 void validate(const IdaOptions& options);
 
 class Ida final : public Integrator {

@@ -3,7 +3,7 @@
 /// A vehicle as data: a rigid body (bounce, optionally pitch) on N axles, each an unsprung mass on
 /// a suspension spring/dashpot below the body and a tyre spring/dashpot on the road. Quarter-car
 /// (one axle, no pitch), half-car (two axles and pitch) and any N-axle rigid vehicle are the same
-/// code with different data. PHYSICS.md §1.1.
+/// code with different data. docs/theory.md §1.1.
 ///
 /// DOFs, upward positive and measured from static equilibrium on a rigid flat road:
 ///   [y_s (body bounce) [m], θ (pitch, nose up +) [rad] if pitch, y_u1 .. y_uN (axles) [m]].
