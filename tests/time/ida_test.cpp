@@ -1,13 +1,12 @@
-// Integrator behaviour: IDA tolerance response, parameter errors, exceptions out of callbacks.
-// (Dispersion and convergence order: validation/sdof_dispersion.)
+// SUNDIALS IDA (vbi/time/ida.hpp): tolerance response, parameter errors, exceptions out of
+// callbacks. (Dispersion and convergence order: validation/sdof_dispersion.)
+#include "vbi/time/ida.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "../support/dense_system.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/time/ida.hpp"
-#include "vbi/time/newmark.hpp"
-#include "vbi/time/wilson_theta.hpp"
 
 using namespace vbi;
 
@@ -28,10 +27,7 @@ TEST_CASE("IDA: error falls as rtol falls", "[time]") {
   CHECK(previous < 1e-6);
 }
 
-TEST_CASE("integrator parameters out of range are clear errors", "[time]") {
-  CHECK_THROWS_WITH(WilsonTheta(1.3), Catch::StartsWith("solver.theta"));
-  CHECK_THROWS_WITH(Newmark(0.25, 0.4), Catch::StartsWith("solver.newmark_gamma"));
-  CHECK_THROWS_WITH(Newmark(-0.1, 0.5), Catch::StartsWith("solver.newmark_beta"));
+TEST_CASE("IDA: tolerances out of range are clear errors", "[time]") {
   CHECK_THROWS_WITH(Ida(IdaOptions{0.0, 1e-12, 5}), Catch::StartsWith("solver.rtol"));
   CHECK_THROWS_WITH(Ida(IdaOptions{1e-8, -1.0, 5}), Catch::StartsWith("solver.atol"));
 }
