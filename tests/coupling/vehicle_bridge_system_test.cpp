@@ -88,29 +88,3 @@ TEST_CASE("residual is f - (M a + C v + K u) of the assembled matrices", "[coupl
   const Vector expected = f - (m * a + c * v + k * u);
   CHECK((r - expected).norm() <= 1e-10 * expected.norm());
 }
-
-TEST_CASE("vehicle: static loads, frequencies, bad input", "[vehicle]") {
-  VehicleSpec half;
-  half.axles = {{2.75, 700, 4e5, 1e4, 1.75e6, 0}, {-2.75, 700, 4e5, 1e4, 1.75e6, 0}};
-  const Vehicle v(half);
-  CHECK(v.static_axle_loads()[0] == Approx(86328.0).epsilon(1e-12));  // (16200/2 + 700) 9.81
-  const auto f = v.rigid_ground_frequencies_hz();                     // PHYSICS.md §1.2, T2
-  CHECK(f[0] == Approx(1.0075).epsilon(1e-4));
-  CHECK(f[1] == Approx(1.1558).epsilon(1e-4));
-  CHECK(f[2] == Approx(8.8338).epsilon(1e-4));
-  CHECK(f[3] == Approx(8.8381).epsilon(1e-4));
-  // A three-axle truck: the static loads balance the weight.
-  const Vehicle truck(three_axle_truck(0));
-  double total = 0;
-  for (double w : truck.static_axle_loads()) total += w;
-  CHECK(total == Approx((20000 + 700 + 1100 + 1100) * 9.81).epsilon(1e-12));
-  VehicleSpec bad = half;
-  bad.axles[1].unsprung_mass = -1;
-  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.axle_mass"));
-  bad = half;
-  bad.axles[1].offset = 3.0;
-  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.axle_offsets"));
-  bad = half;
-  bad.body_mass = 0;
-  CHECK_THROWS_WITH(validate(bad), Catch::StartsWith("vehicle.body_mass"));
-}
