@@ -58,7 +58,8 @@ TEST_CASE("vbi run writes history.csv and run.json", "[app]") {
   REQUIRE(r.status == 0);
   const std::string history = read_file(out + "/history.csv");
   CHECK_THAT(history,
-             Catch::StartsWith("t,x_front,bridge_mid_disp,bridge_mid_acc\n0,0,0,0\n0.001,0.02,"));
+             Catch::StartsWith("t,x_front,bridge_mid_disp,bridge_mid_acc,bridge_quarter_disp,"
+                                      "bridge_quarter_acc\n0,0,0,0,0,0\n0.001,0.02,"));
   CHECK(std::count(history.begin(), history.end(), '\n') == 752);  // header + t = 0 .. 0.75 s
   const std::string manifest = read_file(out + "/run.json");
   CHECK_THAT(manifest, Catch::Contains("\"ida_steps\"") &&
@@ -71,7 +72,8 @@ TEST_CASE("vbi run writes history.csv and run.json", "[app]") {
   CHECK_THAT(
       read_file(out + "/history.csv"),
       Catch::StartsWith(
-          "t,x_front,bridge_mid_disp,bridge_mid_acc,body_disp,body_acc,body_pitch_acc,"
+          "t,x_front,bridge_mid_disp,bridge_mid_acc,bridge_quarter_disp,bridge_quarter_acc,"
+          "body_disp,body_acc,body_pitch_acc,"
           "axle1_disp,axle1_acc,axle2_disp,axle2_acc,contact1_force,contact2_force,road1,road2\n"));
   std::system(("rm -rf " + out).c_str());
 }

@@ -183,3 +183,28 @@ TEST_CASE("moving force: free vibration after the load leaves", "[validation]") 
     }
   }
 }
+
+// The quarter-span probe (bridge_quarter_disp) against the same series evaluated at x = L/4:
+// the probe is a second sensor location, not a second midspan, so it must follow the series there
+// with the midspan's tolerance (docs/theory.md §8.3), and differ from the midspan history.
+TEST_CASE("moving force: quarter-span deflection against Fryba's series at L/4", "[validation]") {
+  const Scenario s = case_scenario(0.03, "newmark", 1e-3);
+  const Bridge bridge(s.beam, s.damping);
+  const CrossingResult r = simulate_crossing(bridge, s, SmoothRoad());
+  const ref::FrybaMovingForce f = series(bridge, 0.03);
+  const auto t = r.history.column("t");
+  const auto w = r.history.column("bridge_quarter_disp");
+  const auto w_mid = r.history.column("bridge_mid_disp");
+  double max_ref = 0, max_fe = 0, max_diff = 0, max_mid_gap = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double wr = f.deflection_up(3.75, t[i]);
+    max_ref = std::max(max_ref, -wr);
+    max_fe = std::max(max_fe, -w[i]);
+    max_diff = std::max(max_diff, std::abs(w[i] - wr));
+    max_mid_gap = std::max(max_mid_gap, std::abs(w[i] - w_mid[i]));
+  }
+  INFO("max FE " << max_fe << " m, ref " << max_ref << " m, max |diff| " << max_diff << " m");
+  CHECK(std::abs(max_fe - max_ref) / max_ref < 5e-4);
+  CHECK(max_diff / max_ref < 1e-2);
+  CHECK(max_mid_gap > 0.1 * max_ref);  // really another location
+}

@@ -29,7 +29,7 @@ class MovingForceSystem final : public CrossingSystem {
   const MovingForce& load() const { return load_; }
   const Bridge& bridge() const { return bridge_; }
   SystemCounters counters() const override { return {bridge_op_.n_factorizations(), 0}; }
-  /// bridge_probes(): t, x_front, bridge_mid_disp, bridge_mid_acc.
+  /// bridge_probes(): t, x_front, bridge_mid_disp, bridge_mid_acc, bridge_quarter_disp/acc.
   const std::vector<Probe>& probes() const override { return probes_; }
   void output_row(const State& state, double* row) const override;
   double exit_time() const override;

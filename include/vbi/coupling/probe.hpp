@@ -45,8 +45,9 @@ struct Probe {
   BeamLocation location;  ///< bridge_*: where on the beam
 };
 
-/// The probes every crossing has: t, x_front, then the bridge's own sensors (the middle of the
-/// first span). Adding a bridge column is one line here (src/coupling/probe.cpp).
+/// The probes every crossing has: t, x_front, then the bridge's own sensors (the middle and the
+/// quarter point of the first span). Adding a bridge column is one line there
+/// (src/coupling/probe.cpp).
 std::vector<Probe> bridge_probes(const BeamStructure& beam);
 
 /// The names of `probes`, in order (the history columns).
