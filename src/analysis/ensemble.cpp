@@ -146,8 +146,10 @@ Ensemble::Ensemble(const Scenario& base, const PsdSettings& psd, EnsemblePlan pl
 
 Ensemble::~Ensemble() = default;
 
-std::unique_ptr<Ensemble::Workspace> Ensemble::make_workspace() const {
-  return std::make_unique<Workspace>(psd_, base_.solver.dt);
+void Ensemble::WorkspaceDeleter::operator()(Workspace* w) const { delete w; }
+
+Ensemble::WorkspacePtr Ensemble::make_workspace() const {
+  return WorkspacePtr(new Workspace(psd_, base_.solver.dt));
 }
 
 SampleResult Ensemble::run_sample(std::size_t index, HistoryTable* history) const {
@@ -245,7 +247,7 @@ void Ensemble::run(const std::vector<std::size_t>& indices, int n_threads,
   // Chunks of 32 samples per thread (~0.1 s of work): the journal is written between chunks,
   // outside the parallel loop, so an interruption loses at most one chunk of work.
   const std::size_t chunk = static_cast<std::size_t>(threads) * 32;
-  std::vector<std::unique_ptr<Workspace>> workspaces;
+  std::vector<WorkspacePtr> workspaces;
   for (int t = 0; t < threads; ++t) workspaces.push_back(make_workspace());
   for (std::size_t begin = 0; begin < indices.size() && !stop.load(); begin += chunk) {
     const std::size_t end = std::min(indices.size(), begin + chunk);

@@ -28,6 +28,8 @@ const Spectrum& SpectralAnalyzer::periodogram(const std::vector<double>& x) {
                     "must be at least the signal length (" + std::to_string(x.size()) +
                         " samples in its window)");
   auto it = estimators_.find(x.size());
+  if (it == estimators_.end() && estimators_.size() >= max_cached_lengths)
+    estimators_.clear();  // a speed scatter makes most lengths new: keep the memory bounded
   if (it == estimators_.end())
     it = estimators_
              .emplace(x.size(), PsdEstimator(x.size(), 1.0 / dt_,

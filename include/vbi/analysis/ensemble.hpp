@@ -107,7 +107,11 @@ class Ensemble {
 
   /// Per-thread scratch: ISO 8608 generators (FFT plans) by road, the spectral analyzer.
   struct Workspace;
-  std::unique_ptr<Workspace> make_workspace() const;
+  struct WorkspaceDeleter {
+    void operator()(Workspace* w) const;
+  };
+  using WorkspacePtr = std::unique_ptr<Workspace, WorkspaceDeleter>;
+  WorkspacePtr make_workspace() const;
   /// One sample (thread-safe with one workspace per thread). If `history` is non-null the
   /// (noisy) history is kept there.
   SampleResult run_sample(std::size_t index, Workspace& workspace,

@@ -3,7 +3,8 @@
 /// The one spectral path of vbi (`vbi run --output.psd` and every ensemble sample): Hann (or
 /// rectangular) periodograms zero-padded to psd.n_fft on one frequency grid f_k = k / (n_fft dt),
 /// and band powers over a band. One analyzer per thread: it keeps a PsdEstimator (FFT plan,
-/// window, buffers) per record length, so repeated records of a length allocate nothing.
+/// window, buffers) for each of the last few record lengths, so repeated records of a length
+/// allocate nothing.
 
 #include <cstddef>
 #include <map>
@@ -53,7 +54,11 @@ class SpectralAnalyzer {
  private:
   PsdSettings settings_;
   double dt_;
-  std::map<std::size_t, PsdEstimator> estimators_;  ///< by record length
+  /// Estimators by record length, at most max_cached_lengths of them (~150 kB each at n_fft =
+  /// 4096): enough for every signal of a fixed-speed plan, bounded when each sample's driven speed
+  /// gives new lengths.
+  static constexpr std::size_t max_cached_lengths = 4;
+  std::map<std::size_t, PsdEstimator> estimators_;
   std::vector<double> output_frequencies_;
 };
 
