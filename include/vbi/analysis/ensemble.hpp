@@ -50,7 +50,8 @@ struct EnsemblePlan {
   std::vector<EnsembleVehicle> vehicles;
   std::vector<EnsembleRoad> roads;
   std::vector<double> speeds;          ///< nominal speeds [m/s]
-  std::vector<double> damping_ratios;  ///< ζ levels, ascending; the first is the reference
+  /// ζ levels, ascending; the first is the reference (default: the seed study's six levels).
+  std::vector<double> damping_ratios{0.0, 0.01, 0.02, 0.03, 0.04, 0.05};
   std::size_t n_profiles = 20;         ///< road realisations per level
   unsigned long base_road_seed = 1;    ///< profile i uses seed base_road_seed + i
   std::vector<std::string> signals;    ///< signals analysed (catalogue names)

@@ -28,7 +28,7 @@ using Load = std::variant<MovingForceLoad, VehicleSpec>;
 struct Scenario {
   BeamSpec beam;
   RayleighSpec damping;
-  Load load = find_vehicle_preset("half_car")->spec;
+  Load load = find_vehicle_preset(default_vehicle_preset)->spec;
   VehicleMotion motion;
   RoadSpec road;
   SolverSpec solver;

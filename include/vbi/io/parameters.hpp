@@ -14,6 +14,8 @@
 #include "vbi/core/error.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/parameter_list.hpp"
+#include "vbi/time/integrator_registry.hpp"
+#include "vbi/vehicle/vehicle_presets.hpp"
 
 namespace vbi {
 
@@ -23,7 +25,7 @@ struct RunParameters {
   BeamSpec beam;
   RayleighSpec damping;
 
-  std::string vehicle_model = "half_car";  ///< moving_force or a vehicle preset
+  std::string vehicle_model = default_vehicle_preset;  ///< moving_force or a vehicle preset
   MovingForceLoad force;
   VehicleMotion motion;
   /// Changes to the preset's values; unset = the preset's.
@@ -31,14 +33,14 @@ struct RunParameters {
   std::vector<double> axle_offsets, axle_mass, suspension_stiffness, suspension_damping,
       tyre_stiffness, tyre_damping;  ///< empty = the preset's; one value or one per axle
 
-  std::string road_profile = "smooth";  ///< smooth, iso8608, file
-  std::string road_class = "A";
+  std::string road_profile = road_source_name(RoadSpec{}.source);  ///< smooth, iso8608, file
+  std::string road_class = "A";  ///< (its level is Iso8608Spec{}.psd_level, class A)
   std::optional<double> road_psd_level;
   Iso8608Spec iso;
   std::string road_file;
-  double road_footprint = 0.0;
+  double road_footprint = RoadSpec{}.footprint;
 
-  std::string integrator = "wilson";
+  std::string integrator = integrator_name(SolverSpec{}.integrator);
   WilsonOptions wilson;
   NewmarkOptions newmark;
   IdaOptions ida;
@@ -48,16 +50,16 @@ struct RunParameters {
   std::vector<std::string> output_psd;
   PsdSettings psd;
 
-  std::vector<double> ensemble_damping_ratios{0, 0.01, 0.02, 0.03, 0.04, 0.05};
-  std::size_t ensemble_profiles = 20;
+  std::vector<double> ensemble_damping_ratios = EnsemblePlan{}.damping_ratios;
+  std::size_t ensemble_profiles = EnsemblePlan{}.n_profiles;
   std::vector<double> ensemble_speeds;            ///< empty = vehicle.speed
   std::vector<std::string> ensemble_vehicles;     ///< empty = vehicle.model
   std::vector<std::string> ensemble_road_classes; ///< empty = road.class
   std::vector<std::string> ensemble_signals;      ///< empty = axle1_acc (+ axle_difference)
-  double ensemble_noise = 0.0;
-  double ensemble_speed_scatter = 0.0;
-  unsigned long ensemble_seed = 1;
-  bool ensemble_keep_histories = false;
+  double ensemble_noise = EnsemblePlan{}.noise_rms;
+  double ensemble_speed_scatter = EnsemblePlan{}.speed_scatter;
+  unsigned long ensemble_seed = EnsemblePlan{}.seed;
+  bool ensemble_keep_histories = EnsemblePlan{}.keep_histories;
 };
 
 /// Binds every key to its field of `p` (declaration order = help order).

@@ -15,6 +15,9 @@
 
 namespace vbi {
 
+/// The preset a scenario uses unless told otherwise (the seed study's half car).
+inline constexpr const char* default_vehicle_preset = "half_car";
+
 struct VehiclePreset {
   std::string name;         ///< the vehicle.model value
   std::string description;  ///< one line for --help
