@@ -27,7 +27,7 @@ TEST_CASE("crossing: the road reaches Wilson's last evaluation at t + theta dt",
   CHECK(r.history.n_rows() == static_cast<std::size_t>(n + 1));
 }
 
-TEST_CASE("crossing: approach only where the integrator can resume; probes name the columns",
+TEST_CASE("crossing: approach only where the integrator can resume, probes name the columns",
           "[analysis]") {
   Scenario s;
   s.motion.start = -20.0;  // 1 s of approach at 20 m/s
