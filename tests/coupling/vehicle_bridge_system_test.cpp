@@ -1,6 +1,7 @@
 // The condensed (Schur-complement) solve and the matrix-free products of the coupled system
 // against the monolithic coupled matrix, factorised by Eigen's SparseLU (it is unsymmetric with
 // tyre damping); factorisations and allocations in the time loop.
+#include "../support/vehicles.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 
 #include <Eigen/SparseLU>
@@ -16,15 +17,7 @@ using namespace vbi;
 
 namespace {
 
-VehicleSpec three_axle_truck(double tyre_damping) {
-  VehicleSpec spec;
-  spec.body_mass = 20000;
-  spec.body_pitch_inertia = 120000;
-  spec.axles = {{3.0, 700, 4e5, 1e4, 1.75e6, tyre_damping},
-                {-1.0, 1100, 1e6, 2e4, 3.5e6, tyre_damping},
-                {-2.3, 1100, 1e6, 2e4, 3.5e6, tyre_damping}};
-  return spec;
-}
+using vbi::test::three_axle_truck;
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // The vehicle as data (vbi/vehicle/vehicle.hpp) against references worked out by hand: static
 // tyre loads from the equilibrium of the whole vehicle and of the body, the closed-form
 // eigenvalues of the quarter car, the hand-assembled half-car matrices; and bad input.
+#include "../support/vehicles.hpp"
 #include "vbi/vehicle/vehicle.hpp"
 
 #include <Eigen/Cholesky>
@@ -17,15 +18,7 @@ namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-VehicleSpec three_axle_truck(double tyre_damping) {
-  VehicleSpec spec;
-  spec.body_mass = 20000;
-  spec.body_pitch_inertia = 120000;
-  spec.axles = {{3.0, 700, 4e5, 1e4, 1.75e6, tyre_damping},
-                {-1.0, 1100, 1e6, 2e4, 3.5e6, tyre_damping},
-                {-2.3, 1100, 1e6, 2e4, 3.5e6, tyre_damping}};
-  return spec;
-}
+using vbi::test::three_axle_truck;
 
 /// A half car with nothing symmetric about it: the centre of mass is not midway, the two axles
 /// differ in mass, springs and dashpots.
