@@ -1,5 +1,7 @@
 #include "vbi/analysis/crossing.hpp"
 
+#include "vbi/analysis/growth_guard.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -158,7 +160,8 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   const double record_time =
       record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;
   HistoryRecorder recorder(*system, result.history, record_time);
-  integrate_crossing(s, *system, *integrator, vehicle.get(), road, recorder, n_steps, result);
+  GrowthGuard guarded(*system, recorder);
+  integrate_crossing(s, *system, *integrator, vehicle.get(), road, guarded, n_steps, result);
 
   result.n_steps = n_steps;
   result.counters = system->counters();

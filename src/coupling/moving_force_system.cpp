@@ -1,5 +1,6 @@
 #include "vbi/coupling/moving_force_system.hpp"
 
+#include "vbi/coupling/growth_bounds.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 
 namespace vbi {
@@ -8,7 +9,13 @@ MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& lo
     : bridge_(bridge),
       load_(load),
       bridge_op_(bridge),
-      probes_(bridge_probes(bridge.beam())) {}
+      probes_(bridge_probes(bridge.beam())),
+      bounds_(deck_displacement_bounds(bridge.beam(),
+                                       deck_static_scale(bridge.beam(), load.force))) {}
+
+std::string MovingForceSystem::describe_dof(Index i) const {
+  return describe_deck_dof(bridge_.beam(), i);
+}
 
 void MovingForceSystem::output_row(const State& state, double* row) const {
   for (const Probe& p : probes_) {

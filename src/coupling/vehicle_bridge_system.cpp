@@ -1,9 +1,12 @@
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "vbi/core/error.hpp"
+#include "vbi/coupling/growth_bounds.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 
 namespace vbi {
@@ -32,6 +35,31 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
   solution_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
   wheel_locations_.resize(n_axles);
   wheels_on_.reserve(n_axles);
+
+  // Growth bounds: the deck under the whole weight, the vehicle's static compressions and the road.
+  double weight = 0.0, compression = 0.0, spacing = vehicle_.length();
+  for (int i = 0; i < n_axles; ++i) {
+    const double w = vehicle_.static_axle_loads()[i];
+    const Axle& a = vehicle_.axle(i);
+    weight += w;
+    compression = std::max(compression, w / a.tyre_stiffness + w / a.suspension_stiffness);
+    if (i > 0) spacing = std::min(spacing, vehicle_.distance_behind_front(i) -
+                                               vehicle_.distance_behind_front(i - 1));
+  }
+  const double deck = deck_static_scale(bridge_.beam(), weight);
+  const double scale = std::max({deck, compression, road_.amplitude()});
+  bounds_.resize(n_dofs());
+  bounds_.head(n_bridge_) = deck_displacement_bounds(bridge_.beam(), std::max(deck, road_.amplitude()));
+  bounds_.tail(vehicle_.n_dofs()).setConstant(growth_factor * scale);
+  if (vehicle_.has_pitch()) bounds_[n_bridge_ + 1] = growth_factor * scale / spacing;
+}
+
+std::string VehicleBridgeSystem::describe_dof(Index i) const {
+  if (i < n_bridge_) return describe_deck_dof(bridge_.beam(), i);
+  const Index v = i - n_bridge_;
+  if (v == 0) return "the body's bounce";
+  if (vehicle_.has_pitch() && v == 1) return "the body's pitch";
+  return "axle " + std::to_string(v - (vehicle_.has_pitch() ? 2 : 1) + 1);
 }
 
 const VehicleBridgeSystem::SmallMatrix& VehicleBridgeSystem::vehicle_effective(
@@ -257,7 +285,13 @@ double VehicleBridgeSystem::exit_time() const {
 }
 
 double VehicleBridgeSystem::highest_circular_frequency() const {
-  return vbi::highest_circular_frequency(bridge_.stiffness(), bridge_.mass());
+  const double bridge = vbi::highest_circular_frequency(bridge_.stiffness(), bridge_.mass());
+  const double vehicle = 2 * M_PI * vehicle_.rigid_ground_frequencies_hz().back();
+  const double compliance = max_location_compliance(bridge_.beam());  // max Nᵀ M_b⁻¹ N [1/kg]
+  double omega2 = std::max(bridge * bridge, vehicle * vehicle);
+  for (int i = 0; i < vehicle_.n_axles(); ++i)
+    omega2 += vehicle_.axle(i).tyre_stiffness * (1.0 / vehicle_.axle(i).unsprung_mass + compliance);
+  return std::sqrt(omega2);
 }
 
 }  // namespace vbi

@@ -1,5 +1,6 @@
 #include "vbi/road/road_profile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -26,6 +27,7 @@ SampledProfile::SampledProfile(double x_begin, double dx, std::vector<double> el
                        "every elevation must be finite (sample " + std::to_string(i) + ")");
     }
   }
+  for (const double r : elevations_) amplitude_ = std::max(amplitude_, std::abs(r));
 }
 
 double SampledProfile::x_end() const {

@@ -90,6 +90,11 @@ TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no outpu
       {"--solver.integrator newmark --solver.newmark_beta -1", "solver.newmark_beta"},
       {"--solver.integrator newmark --solver.newmark_beta 0.1666666667 --solver.dt 0.01",
        "solver.dt"},
+      // Explicit Newmark with a stiff tyre: stable for the bridge's highest mode (11.5 kHz) but
+      // not for the tyre's (20 kHz); it used to write 1e275 m/s^2 and exit 0 (issue 16).
+      {"--solver.integrator newmark --solver.newmark_beta 0 --solver.dt 2.7e-5 "
+       "--vehicle.tyre_stiffness 3.5e12",
+       "solver.dt"},
       {"--solver.integrator ida --solver.rtol 0", "solver.rtol"},
       {"--solver.integrator euler", "solver.integrator"},
       {"--solver.end soon", "solver.end"},

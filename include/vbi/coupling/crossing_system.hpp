@@ -26,8 +26,15 @@ class CrossingSystem : public SecondOrderSystem {
   /// Time at which the last axle leaves the bridge [s] (`solver.end = exit`).
   virtual double exit_time() const = 0;
   virtual SystemCounters counters() const = 0;
-  /// Highest circular frequency of the coupled system's bridge part, for stability limits [rad/s].
+  /// An upper bound of the coupled system's highest circular frequency, for the stability limit
+  /// of conditionally stable integrators [rad/s]: bridge, vehicle and tyres together.
   virtual double highest_circular_frequency() const = 0;
+  /// Per DOF, a magnitude no physical state of this crossing reaches (about 1000 times the static
+  /// response or the road's amplitude, whichever is larger) [m or rad]: a state beyond it has
+  /// grown numerically (an unstable step) even while it is still finite.
+  virtual const Vector& displacement_bounds() const = 0;
+  /// What DOF i is, for messages ("bridge DOF 7 (deflection at x = 5.25 m)", "axle 2").
+  virtual std::string describe_dof(Index i) const = 0;
 };
 
 }  // namespace vbi

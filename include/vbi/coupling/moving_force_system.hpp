@@ -34,12 +34,15 @@ class MovingForceSystem final : public CrossingSystem {
   void output_row(const State& state, double* row) const override;
   double exit_time() const override;
   double highest_circular_frequency() const override;
+  const Vector& displacement_bounds() const override { return bounds_; }
+  std::string describe_dof(Index i) const override;
 
  private:
   const Bridge& bridge_;
   MovingForce load_;
   BridgeOperator bridge_op_;
   std::vector<Probe> probes_;
+  Vector bounds_;
 };
 
 }  // namespace vbi

@@ -66,7 +66,11 @@ class VehicleBridgeSystem final : public CrossingSystem {
   SystemCounters counters() const override {
     return {bridge_op_.n_factorizations(), n_vehicle_only_solves_};
   }
+  /// The bound of coupling/growth_bounds.hpp: bridge, vehicle on rigid ground, and each tyre
+  /// between its axle and the deck.
   double highest_circular_frequency() const override;
+  const Vector& displacement_bounds() const override { return bounds_; }
+  std::string describe_dof(Index i) const override;
 
   double axle_position(int i, double t) const {
     return motion_.start + motion_.speed * t - vehicle_.distance_behind_front(i);
@@ -99,6 +103,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   Index n_bridge_;
   BridgeOperator bridge_op_;
   std::vector<Probe> probes_;
+  Vector bounds_;  ///< per DOF [m or rad], coupling/growth_bounds.hpp
 
   // The vehicle's matrices in fixed-capacity storage (inlined small products), and A_v for the
   // last coefficients.

@@ -15,6 +15,7 @@ class RoadProfile {
   virtual ~RoadProfile() = default;
   virtual double elevation(double x) const = 0;  ///< r(x) [m], x [m]
   virtual double slope(double x) const = 0;      ///< dr/dx [-], x [m]
+  virtual double amplitude() const = 0;          ///< max |r| over the profile [m]
 };
 
 /// A perfectly smooth road: r = 0 everywhere, defined for every x.
@@ -22,6 +23,7 @@ class SmoothRoad final : public RoadProfile {
  public:
   double elevation(double /*x*/) const override { return 0.0; }  ///< [m]
   double slope(double /*x*/) const override { return 0.0; }      ///< [-]
+  double amplitude() const override { return 0.0; }               ///< [m]
 };
 
 /// A profile sampled on the uniform grid x_i = x_begin + i dx, i = 0 .. n-1, and interpolated
@@ -43,6 +45,7 @@ class SampledProfile final : public RoadProfile {
   /// Slope of the linear interpolant [-]: constant on each interval; at a sample point the
   /// interval to its right is used (the left one at x_end).
   double slope(double x) const override;
+  double amplitude() const override { return amplitude_; }  ///< max |r_i| [m]
 
   double x_begin() const { return x_begin_; }  ///< first sample [m]
   double x_end() const;                        ///< last sample [m]
@@ -58,6 +61,7 @@ class SampledProfile final : public RoadProfile {
   double x_begin_;                  ///< [m]
   double dx_;                       ///< [m]
   std::vector<double> elevations_;  ///< [m]
+  double amplitude_ = 0.0;          ///< max |r_i| [m]
 };
 
 }  // namespace vbi

@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// What no physical crossing reaches, to tell numerical growth (an unstable step) from a response:
+/// the stability bound of the coupled system's highest frequency and per-DOF displacement bounds.
+///
+/// Highest frequency. With M = M_b ⊕ M_v and K = (K_b ⊕ K_v,susp) + Σ_i k_t,i d_i d_iᵀ,
+/// d_i = e_{u_i} − N_i (the tyre spring between axle i and the deck), Weyl's inequality on
+/// M^{-1/2} K M^{-1/2} gives
+///   ω_max² ≤ max(ω_b,max², ω_v,max²) + Σ_i k_t,i (1/m_u,i + max_x N(x)ᵀ M_b⁻¹ N(x)),
+/// with ω_v,max the vehicle's highest frequency on rigid ground (its tyres included, so the bound
+/// is conservative). N ᵀM_b⁻¹N is sampled at every node and element midpoint (every few elements
+/// beyond 2 000 elements).
+///
+/// Displacement bounds: 1000 × the larger of the static scale (the deck's deflection W L³/(48 EJ)
+/// under the whole weight W at the middle of the whole length, with the smallest EJ; an axle's
+/// static tyre and suspension compression) and the road's amplitude; rotations that over the
+/// shortest span (deck) or axle spacing (pitch). A linear crossing amplifies its static response
+/// by a few times, resonance by tens: three orders of magnitude is growth.
+
+#include <string>
+
+#include "vbi/linalg/sparse.hpp"
+#include "vbi/structure/beam_structure.hpp"
+
+namespace vbi {
+
+/// max over sampled x of N(x)ᵀ M⁻¹ N(x) [1/kg] for the beam's mass matrix.
+double max_location_compliance(const BeamStructure& beam);
+
+/// The deck's static scale W L³/(48 EJ_min) [m] under the total weight W [N].
+double deck_static_scale(const BeamStructure& beam, double total_weight);
+
+/// Bounds for the deck's free DOFs: translations 1000 × scale, rotations 1000 × 3 scale / shortest
+/// span (the slope at a support under a central load is 3 w_mid / L).
+Vector deck_displacement_bounds(const BeamStructure& beam, double scale);
+
+/// "bridge DOF 7 (deflection at x = 5.25 m)".
+std::string describe_deck_dof(const BeamStructure& beam, Index dof);
+
+/// The growth factor of the bounds (1000).
+inline constexpr double growth_factor = 1000.0;
+
+}  // namespace vbi

@@ -1,0 +1,59 @@
+#include "vbi/coupling/growth_bounds.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+
+double max_location_compliance(const BeamStructure& beam) {
+  Eigen::SimplicialLDLT<SparseMatrix> mass(beam.mass());
+  if (mass.info() != Eigen::Success)
+    throw NumericalError("the bridge's mass matrix is not positive definite");
+  const std::vector<double>& x = beam.node_positions();
+  const std::size_t n_elements = x.size() - 1;
+  const std::size_t stride = std::max<std::size_t>(1, n_elements / 2000);
+  Vector n = Vector::Zero(beam.n_dofs());
+  double best = 0.0;
+  for (std::size_t e = 0; e < n_elements; e += stride) {
+    for (const double at : {x[e], 0.5 * (x[e] + x[e + 1]), x[e + 1]}) {
+      const BeamLocation loc = beam.locate(at);
+      if (!loc.on_beam) continue;
+      n.setZero();
+      loc.scatter(1.0, n);
+      best = std::max(best, n.dot(mass.solve(n)));
+    }
+  }
+  return best;
+}
+
+double deck_static_scale(const BeamStructure& beam, double total_weight) {
+  double ej_min = beam.element_bending_stiffness(0);
+  for (int e = 1; e < beam.n_elements(); ++e) ej_min = std::min(ej_min, beam.element_bending_stiffness(e));
+  const double length = beam.length();
+  return std::abs(total_weight) * length * length * length / (48.0 * ej_min);
+}
+
+Vector deck_displacement_bounds(const BeamStructure& beam, double scale) {
+  double shortest = beam.length();
+  for (double span : beam.spec().span_lengths) shortest = std::min(shortest, span);
+  Vector bounds = Vector::Constant(beam.n_dofs(), growth_factor * scale);
+  for (int node = 0; node < beam.n_nodes(); ++node) {
+    const int rotation = beam.free_dof(node, 1);
+    if (rotation >= 0) bounds[rotation] = growth_factor * 3.0 * scale / shortest;
+  }
+  return bounds;
+}
+
+std::string describe_deck_dof(const BeamStructure& beam, Index dof) {
+  for (int node = 0; node < beam.n_nodes(); ++node)
+    for (int k = 0; k < 2; ++k)
+      if (beam.free_dof(node, k) == dof)
+        return "bridge DOF " + std::to_string(dof) + " (" + (k == 0 ? "deflection" : "rotation") +
+               " at x = " + format_number(beam.node_positions()[node]) + " m)";
+  return "bridge DOF " + std::to_string(dof);
+}
+
+}  // namespace vbi
