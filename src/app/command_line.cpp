@@ -90,7 +90,26 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     // Long options only, so that negative numbers ("--vehicle.start -10") are values.
     const int style = po::command_line_style::unix_style & ~po::command_line_style::allow_short &
                       ~po::command_line_style::allow_guessing;
-    po::store(po::command_line_parser(args).options(all).style(style).run(), vm);
+    // No positional words: a stray word ("vbi run my.ini") is refused, not ignored.
+    const po::positional_options_description no_positional;
+    po::store(
+        po::command_line_parser(args).options(all).positional(no_positional).style(style).run(),
+        vm);
+  } catch (const po::too_many_positional_options_error&) {
+    std::string word;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      if (args[i].rfind("--", 0) == 0) {
+        // An option's value follows it unless it is given as --key=value or is a flag.
+        const bool flag = args[i] == "--help" || args[i] == "--resume" || args[i] == "--version";
+        if (!flag && args[i].find('=') == std::string::npos) ++i;
+        continue;
+      }
+      word = args[i];
+      break;
+    }
+    throw InputError("command line", word,
+                     "unexpected word: options and keys start with -- (a config file is --config "
+                     "FILE)");
   } catch (const po::unknown_option& e) {
     throw InputError(e.get_option_name(), "", "unknown option or key (see vbi --help)");
   } catch (const po::error& e) {

@@ -133,6 +133,9 @@ int ensemble_command(const CommandLine& cl) {
               << " samples done and written to " << cl.out_dir << "; continue with --resume\n";
     return 130;
   }
+  if (!results.empty() && failed == results.size())
+    throw NumericalError("every sample failed (outputs written to " + cl.out_dir +
+                         "); the first: " + results.front().message);
   std::cerr << "vbi ensemble: " << results.size() << " samples (" << failed << " failed) in "
             << wall << " s (" << (wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0)
             << " samples/s); wrote " << (out / "samples.csv").string()

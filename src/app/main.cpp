@@ -11,26 +11,42 @@
 #include "vbi/core/version.hpp"
 #include "vbi/io/parameters.hpp"
 
+namespace {
+
+/// Output that could not be written (a full disk, a closed pipe) is an error, not a success.
+void flush_stdout() {
+  std::cout.flush();
+  if (!std::cout) throw vbi::InputError("standard output", "", "cannot write (disk full or closed)");
+}
+
+}  // namespace
+
 int main(int argc, char* argv[]) {
   try {
     const vbi::app::CommandLine cl = vbi::app::parse_command_line(argc, argv);
     if (cl.version) {
       std::cout << "vbi " << vbi::version_string << "\n";
+      flush_stdout();
       return 0;
     }
     if (cl.help_keys == "markdown") {
       std::cout << vbi::parameter_table_markdown();
+      flush_stdout();
       return 0;
     }
     if (cl.help_keys == "text") {
       std::cout << vbi::app::help_text("");
+      flush_stdout();
       return 0;
     }
     if (cl.help || cl.command.empty()) {
       std::cout << vbi::app::help_text(cl.command);
+      flush_stdout();
       return cl.help ? 0 : 2;
     }
-    return vbi::app::run_command(cl);
+    const int status = vbi::app::run_command(cl);
+    flush_stdout();
+    return status;
   } catch (const vbi::SpecError& e) {
     std::cerr << "vbi: error: " << vbi::with_key(e).what() << "\n";
     return 2;

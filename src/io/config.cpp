@@ -1,6 +1,7 @@
 #include "vbi/io/config.hpp"
 
 #include <boost/program_options.hpp>
+#include <filesystem>
 #include <fstream>
 
 #include "vbi/core/error.hpp"
@@ -31,6 +32,15 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
                             const std::map<std::string, std::string>& overrides) {
   Config config;
   if (config_file) {
+    // A directory or a device (/dev/zero) would read as an empty or endless file.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(*config_file, ec))
+      throw InputError("--config", *config_file,
+                       std::filesystem::exists(*config_file, ec) ? "is not a regular file"
+                                                                 : "cannot open the file");
+    constexpr std::uintmax_t max_bytes = 16u << 20;
+    if (std::filesystem::file_size(*config_file, ec) > max_bytes)
+      throw InputError("--config", *config_file, "is larger than 16 MiB: not a config file");
     std::ifstream in(*config_file);
     if (!in) throw InputError("--config", *config_file, "cannot open the file");
     const po::options_description desc = key_description();

@@ -169,3 +169,40 @@ TEST_CASE("vbi run --output.psd writes psd.csv and the band powers, a bad signal
   CHECK(read_file(out + "/history.csv").empty());
   std::system(("rm -rf " + out).c_str());
 }
+
+// Silent acceptance found by the reliability audit (issue 16): each was exit 0 with the defaults.
+TEST_CASE("vbi: stray words, unreadable config paths and unwritable output are errors", "[app]") {
+  const char* cases[][2] = {
+      {"run my.ini --out cli_stray", "'my.ini': unexpected word"},
+      {"run --out cli_stray extra", "'extra': unexpected word"},
+      {"run --config . --out cli_stray", "is not a regular file"},
+      {"run --config /dev/zero --out cli_stray", "is not a regular file"},
+      {"run --config no_such.ini --out cli_stray", "cannot open the file"},
+  };
+  for (const auto& c : cases) {
+    INFO(c[0]);
+    const vbi::test::CommandResult r = run_vbi(c[0]);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.out, Catch::Contains(c[1]));
+    CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+    CHECK(read_file("cli_stray/history.csv").empty());
+  }
+  // Output that cannot be written is not a success.
+  CHECK(run_vbi("modes > /dev/full").status == 2);
+  CHECK(run_vbi("--version > /dev/full").status == 2);
+  CHECK(run_vbi("modes > /dev/null").status == 0);
+  std::system("rm -rf cli_stray");
+}
+
+TEST_CASE("vbi ensemble: every sample failed is a numerical failure, with the samples written",
+          "[app][ensemble]") {
+  std::system("rm -rf ens_all_failed");
+  // IDA cannot meet a relative tolerance of 1e-300: every sample fails the same way.
+  const vbi::test::CommandResult r = run_vbi(
+      "ensemble --vehicle.start -1 --ensemble.damping_ratios 0,0.05 --ensemble.profiles 2 "
+      "--solver.integrator ida --solver.rtol 1e-300 --solver.atol 1e-300 --out ens_all_failed");
+  CHECK(r.status == 3);
+  CHECK_THAT(r.out, Catch::Contains("every sample failed"));
+  CHECK_THAT(read_file("ens_all_failed/samples.csv"), Catch::Contains(",failed,"));
+  std::system("rm -rf ens_all_failed");
+}
