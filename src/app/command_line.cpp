@@ -23,6 +23,9 @@ po::options_description command_options(const std::string& command) {
   po::options_description desc("Options");
   desc.add_options()("help", "this help")("config", po::value<std::string>(),
                                           "INI file with [section] key = value lines");
+  if (!command.empty())
+    desc.add_options()("max-memory", po::value<std::string>(),
+                       "refuse a run estimated to need more memory [GiB] (default 8)");
   if (command == "run" || command == "ensemble")
     desc.add_options()("out", po::value<std::string>(), "output folder (default out/)");
   if (command == "modes")
@@ -124,14 +127,23 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
   }
   if (vm.count("config")) cl.config_file = vm["config"].as<std::string>();
   if (vm.count("out")) cl.out_dir = vm["out"].as<std::string>();
+  if (vm.count("max-memory")) {
+    const double gib = parse_number("--max-memory", vm["max-memory"].as<std::string>());
+    if (!(gib > 0.0) || gib > 1e6)
+      throw InputError("--max-memory", vm["max-memory"].as<std::string>(),
+                       "must be > 0 and at most 1e6 [GiB]");
+    cl.max_memory_bytes = gib * static_cast<double>(1u << 30);
+  }
   if (vm.count("count")) {
     const long n = parse_integer("--count", vm["count"].as<std::string>());
-    if (n < 1) throw InputError("--count", vm["count"].as<std::string>(), "must be >= 1");
+    if (n < 1 || n > 1000000)
+      throw InputError("--count", vm["count"].as<std::string>(), "must be 1 .. 1000000");
     cl.count = static_cast<int>(n);
   }
   if (vm.count("threads")) {
     const long n = parse_integer("--threads", vm["threads"].as<std::string>());
-    if (n < 1) throw InputError("--threads", vm["threads"].as<std::string>(), "must be >= 1");
+    if (n < 1 || n > 4096)
+      throw InputError("--threads", vm["threads"].as<std::string>(), "must be 1 .. 4096");
     cl.threads = static_cast<int>(n);
   }
   cl.resume = vm.count("resume") > 0;

@@ -20,6 +20,7 @@ struct CommandLine {
   int count = 10;       ///< modes: how many
   int threads = 0;      ///< ensemble: 0 = all cores
   bool resume = false;  ///< ensemble
+  double max_memory_bytes = 8.0 * (1u << 30);  ///< --max-memory GiB: refuse runs estimated above
 };
 
 /// Parses argv. Throws vbi::InputError for unknown options or bad values.

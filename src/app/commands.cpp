@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "run_limits.hpp"
 
 #include <iostream>
 
@@ -21,6 +22,7 @@ int modes_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   // Every key is read and checked like for a run, though the modes are undamped.
   const Scenario scenario = read_scenario(config);
+  check_run_fits(cl, scenario, 1.0, 0.0);  // the mesh alone
   const BeamStructure beam(scenario.beam);
   if (cl.count > beam.n_dofs())
     throw InputError(

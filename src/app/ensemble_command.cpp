@@ -2,6 +2,7 @@
 // interruption (Ctrl-C, kill) loses at most one chunk and `--resume` continues where it stopped.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -11,6 +12,7 @@
 #include <set>
 
 #include "commands.hpp"
+#include "run_limits.hpp"
 #include "vbi/analysis/ensemble.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/ensemble_output.hpp"
@@ -71,6 +73,13 @@ int ensemble_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   const RunParameters parameters = read_parameters(config);
   const EnsemblePlan plan = to_ensemble_plan(parameters);
+  {
+    // One bridge per damping level; one history per thread (from the front axle's arrival).
+    Scenario slowest = to_scenario(parameters);
+    for (double v : plan.speeds) slowest.motion.speed = std::min(slowest.motion.speed, v);
+    check_run_fits(cl, slowest, static_cast<double>(plan.damping_ratios.size()),
+                   static_cast<double>(cl.threads > 0 ? cl.threads : 2));
+  }
   const Ensemble ensemble(to_scenario(parameters), parameters.psd, plan);
   const std::string plan_json = ensemble_plan_json(config);
   const std::filesystem::path out(cl.out_dir);

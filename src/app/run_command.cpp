@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "run_limits.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/analysis/signal_catalogue.hpp"
 #include "vbi/analysis/spectral_analyzer.hpp"
@@ -20,6 +21,7 @@ int run_crossing_command(const CommandLine& cl) {
   const RunParameters parameters = read_parameters(config);
   const Scenario scenario = to_scenario(parameters);
   const std::vector<std::string> psd_signals = output_signals(parameters);
+  check_run_fits(cl, scenario);
   const auto start = std::chrono::steady_clock::now();
   const Bridge bridge(scenario.beam, scenario.damping);
   SpectralAnalyzer analyzer(parameters.psd, scenario.solver.dt);

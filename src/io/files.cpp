@@ -1,48 +1,117 @@
 #include "vbi/io/files.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <charconv>
-#include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
+#include <string>
+
+#include "vbi/core/error.hpp"
 
 namespace vbi {
+namespace {
+
+/// The user's environment refused a write (disk full, permission, a missing folder): exit 2 like
+/// bad input, naming the path and the system's reason.
+[[noreturn]] void io_failure(const std::string& path, const std::string& what, int error) {
+  throw InputError(path, "", what + ": " + std::strerror(error));
+}
+
+/// A file written under a name no other process or thread uses, fsynced, then renamed into place
+/// and the folder fsynced, so a reader sees the old file or the whole new one, even after a crash.
+/// On any failure the temporary is removed and the old file is left as it was.
+class AtomicFile {
+ public:
+  explicit AtomicFile(const std::string& path) : path_(path) {
+    static std::atomic<unsigned long> counter{0};
+    temporary_ = path + ".partial." + std::to_string(::getpid()) + "." +
+                 std::to_string(counter.fetch_add(1));
+    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd_ < 0) io_failure(path_, "cannot create " + temporary_, errno);
+  }
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  ~AtomicFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!committed_) ::unlink(temporary_.c_str());
+  }
+
+  void write(const char* data, std::size_t n) {
+    while (n > 0) {
+      const ssize_t written = ::write(fd_, data, n);
+      if (written < 0) {
+        if (errno == EINTR) continue;
+        io_failure(path_, "cannot write " + temporary_, errno);
+      }
+      data += written;
+      n -= static_cast<std::size_t>(written);
+    }
+  }
+
+  void commit() {
+    if (::fsync(fd_) != 0) io_failure(path_, "cannot write " + temporary_ + " to disk", errno);
+    if (::close(fd_) != 0) {
+      fd_ = -1;
+      io_failure(path_, "cannot close " + temporary_, errno);
+    }
+    fd_ = -1;
+    if (::rename(temporary_.c_str(), path_.c_str()) != 0)
+      io_failure(path_, "cannot rename " + temporary_ + " into place", errno);
+    committed_ = true;
+    // The rename itself is durable once the folder is synced.
+    std::string folder = std::filesystem::path(path_).parent_path().string();
+    if (folder.empty()) folder = ".";
+    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir >= 0) {
+      ::fsync(dir);
+      ::close(dir);
+    }
+  }
+
+ private:
+  std::string path_, temporary_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
+}  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("failed writing " + temporary);
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw std::runtime_error("cannot rename " + temporary + " to " + path);
-  }
+  AtomicFile file(path);
+  file.write(text.data(), text.size());
+  file.commit();
 }
 
 void write_csv(const HistoryTable& table, const std::string& path) {
-  std::string text;
-  text.reserve(table.n_rows() * table.n_columns() * 24 + 256);
+  AtomicFile file(path);
+  // Streamed through a fixed buffer: a long history is never held twice in memory.
+  std::string buffer;
+  constexpr std::size_t flush_at = 1 << 20;
+  buffer.reserve(flush_at + 4096);
   for (std::size_t j = 0; j < table.n_columns(); ++j) {
-    if (j) text += ',';
-    text += table.columns()[j];
+    if (j) buffer += ',';
+    buffer += table.columns()[j];
   }
-  text += '\n';
-  char buffer[32];
+  buffer += '\n';
+  char number[32];
   for (std::size_t i = 0; i < table.n_rows(); ++i) {
     for (std::size_t j = 0; j < table.n_columns(); ++j) {
-      if (j) text += ',';
-      const auto r = std::to_chars(buffer, buffer + sizeof buffer, table(i, j));
-      text.append(buffer, r.ptr);
+      if (j) buffer += ',';
+      const auto r = std::to_chars(number, number + sizeof number, table(i, j));
+      buffer.append(number, r.ptr);
     }
-    text += '\n';
+    buffer += '\n';
+    if (buffer.size() >= flush_at) {
+      file.write(buffer.data(), buffer.size());
+      buffer.clear();
+    }
   }
-  write_file_atomically(path, text);
+  file.write(buffer.data(), buffer.size());
+  file.commit();
 }
 
 }  // namespace vbi

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "vbi/core/error.hpp"
@@ -97,6 +98,15 @@ void add_integer(ParameterList& list, const std::string& key, Int& field, const 
         const long value = parse_integer(key, text);
         if (!range.contains(static_cast<double>(value)))
           throw InputError(key, text, "must be an integer " + range.describe());
+        // The field's own type bounds it too: 4294967316 must not wrap to 20 in an int.
+        const bool too_small = value < 0 ? value < static_cast<long>(std::numeric_limits<Int>::min())
+                                         : false;
+        const bool too_large =
+            value > 0 && static_cast<unsigned long>(value) >
+                             static_cast<unsigned long>(std::numeric_limits<Int>::max());
+        if (too_small || too_large)
+          throw InputError(key, text,
+                           "must be at most " + std::to_string(std::numeric_limits<Int>::max()));
         field = static_cast<Int>(value);
       },
       [&field] { return std::to_string(field); });

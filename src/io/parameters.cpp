@@ -366,6 +366,7 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
 const char* key_of(ParameterId parameter) {
   switch (parameter) {
     case ParameterId::bridge_spans: return key::spans;
+    case ParameterId::bridge_elements_per_span: return key::elements_per_span;
     case ParameterId::bridge_damage: return key::damage;
     case ParameterId::bridge_damping_ratio: return key::damping_ratio;
     case ParameterId::bridge_damping_modes: return key::damping_modes;
@@ -569,6 +570,16 @@ EnsemblePlan to_ensemble_plan(const RunParameters& p) {
   plan.speed_scatter = p.ensemble_speed_scatter;
   plan.seed = p.ensemble_seed;
   plan.keep_histories = p.ensemble_keep_histories;
+  // The plan's size, in floating point so that a product that would wrap cannot pass.
+  const double n_samples = static_cast<double>(plan.vehicles.size()) *
+                           static_cast<double>(plan.roads.size()) *
+                           static_cast<double>(plan.speeds.size()) *
+                           static_cast<double>(plan.damping_ratios.size()) *
+                           static_cast<double>(plan.n_profiles);
+  if (n_samples > 1e10)
+    throw InputError(key::ensemble_profiles, std::to_string(plan.n_profiles),
+                     "the plan would have " + format_number(n_samples) +
+                         " samples; at most 1e10 in one ensemble");
   return plan;
 }
 

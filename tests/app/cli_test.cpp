@@ -206,3 +206,37 @@ TEST_CASE("vbi ensemble: every sample failed is a numerical failure, with the sa
   CHECK_THAT(read_file("ens_all_failed/samples.csv"), Catch::Contains(",failed,"));
   std::system("rm -rf ens_all_failed");
 }
+
+// Unbounded inputs (issue 16): refused before anything is built, with the estimate.
+TEST_CASE("vbi: sizes are checked before they are cast or allocated", "[app]") {
+  const char* cases[][2] = {
+      {"run --bridge.elements_per_span 4294967316", "must be at most 2147483647"},
+      {"run --solver.end 1e308", "solver.end"},
+      {"run --bridge.elements_per_span 10000000", "GiB"},
+      {"run --solver.dt 1e-6 --solver.end 1000 --max-memory 1", "solver.dt"},
+      {"ensemble --ensemble.profiles 100000000000", "ensemble.profiles"},
+      {"run --max-memory -1", "--max-memory"},
+  };
+  for (const auto& c : cases) {
+    INFO(c[0]);
+    const vbi::test::CommandResult r = run_vbi(std::string(c[0]) + " --out cli_sizes");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.out, Catch::Contains(c[1]));
+    CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+  }
+  CHECK(run_vbi("modes --count 3000000000").status == 2);
+  // The message carries the estimate and the limit.
+  const vbi::test::CommandResult big = run_vbi("run --bridge.elements_per_span 10000000");
+  CHECK_THAT(big.out, Catch::Contains("2e+07 bridge DOFs") && Catch::Contains("--max-memory"));
+  std::system("rm -rf cli_sizes");
+}
+
+TEST_CASE("vbi run: outputs are written whole, under names no other writer uses", "[app]") {
+  std::system("rm -rf cli_atomic");
+  REQUIRE(run_vbi("run --vehicle.model quarter_car --out cli_atomic").status == 0);
+  std::system("ls cli_atomic > cli_atomic_listing.txt");
+  const std::string listing = read_file("cli_atomic_listing.txt");
+  CHECK_THAT(listing, Catch::Contains("history.csv") && !Catch::Contains("partial"));
+  std::system("rm -f cli_atomic_listing.txt");
+  std::system("rm -rf cli_atomic");
+}

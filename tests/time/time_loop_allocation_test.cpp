@@ -15,14 +15,28 @@ namespace {
 std::atomic<long> allocations{0};
 }
 
-// Replacing the global allocation functions counts every operator new in this test binary.
+// Replacing the global allocation functions counts every operator new in this test binary. Every
+// form is replaced (scalar and array, sized, nothrow), so that each new meets its own delete:
+// replacing only some makes AddressSanitizer report alloc-dealloc mismatches at exit.
 void* operator new(std::size_t size) {
   ++allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  ++allocations;
+  return std::malloc(size ? size : 1);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
+  return operator new(size, tag);
+}
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 using namespace vbi;
 

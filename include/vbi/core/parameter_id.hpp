@@ -9,6 +9,7 @@ namespace vbi {
 
 enum class ParameterId {
   bridge_spans,
+  bridge_elements_per_span,
   bridge_damage,
   bridge_damping_ratio,
   bridge_damping_modes,

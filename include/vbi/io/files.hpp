@@ -9,10 +9,13 @@
 namespace vbi {
 
 /// Writes `table` as CSV (header, then one row per line, `%.17g`-equivalent shortest
-/// round-trip numbers) to `path` atomically: a temporary file renamed into place.
+/// round-trip numbers) to `path` atomically, as write_file_atomically, streamed through a 1 MiB
+/// buffer.
 void write_csv(const HistoryTable& table, const std::string& path);
 
-/// Writes `text` to `path` atomically (temporary file + rename). Throws std::runtime_error.
+/// Writes `text` to `path` atomically: a temporary file of a name no other writer uses, fsynced,
+/// renamed into place, the folder fsynced. On failure the old file is left as it was and an
+/// InputError names the path and the system's reason (errno): exit 2, as for bad input.
 void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace vbi

@@ -1,0 +1,31 @@
+#include "vbi/analysis/run_estimate.hpp"
+
+#include <cmath>
+
+#include "vbi/analysis/crossing.hpp"
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+
+RunEstimate estimate_run(const Scenario& s) {
+  RunEstimate e;
+  const double n_spans = static_cast<double>(s.beam.span_lengths.size());
+  const double n_elements = n_spans * static_cast<double>(s.beam.elements_per_span);
+  e.n_bridge_dofs = 2.0 * (n_elements + 1.0) - (n_spans + 1.0);  // pinned at every support
+  const double end = crossing_end_time(s);
+  e.n_steps = std::ceil(end / s.solver.dt);
+  if (!(e.n_steps <= 1e12))
+    throw SpecError(s.solver.end_time ? ParameterId::solver_end : ParameterId::solver_dt,
+                    format_number(s.solver.end_time ? *s.solver.end_time : s.solver.dt),
+                    "the crossing to t = " + format_number(end) + " s would take " +
+                        format_number(e.n_steps) + " steps; at most 1e12");
+  const VehicleSpec* vehicle = vehicle_of(s);
+  const double n_axles = vehicle ? static_cast<double>(vehicle->axles.size()) : 0.0;
+  e.n_columns = 6.0 + (vehicle ? 2.0 + (vehicle->pitch ? 1.0 : 0.0) + 4.0 * n_axles : 0.0);
+  e.bridge_bytes = 700.0 * e.n_bridge_dofs;
+  e.history_bytes = 8.0 * (e.n_steps + 1.0) * e.n_columns;
+  e.seconds = e.n_steps * (1e-6 + 25e-9 * e.n_bridge_dofs);
+  return e;
+}
+
+}  // namespace vbi
