@@ -231,6 +231,10 @@ SampleResult Ensemble::run_sample(std::size_t index, Workspace& workspace,
           spectrum.density.begin(),
           spectrum.density.begin() + static_cast<long>(std::min(n_bins, spectrum.density.size())));
     }
+    for (std::size_t j = 0; j < n_signals; ++j)
+      if (applies_[spec.vehicle][j] &&
+          !(std::isfinite(result.band_power[j]) && std::isfinite(result.rms[j])))
+        throw NumericalError("the indicators of " + plan_.signals[j] + " are not finite");
     result.status = SampleStatus::ok;
     if (history) *history = std::move(h);
   } catch (const std::exception& e) {

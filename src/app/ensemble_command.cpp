@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <set>
 
 #include "commands.hpp"
@@ -17,6 +18,7 @@
 #include "vbi/core/error.hpp"
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/files.hpp"
+#include "vbi/io/folder_lock.hpp"
 #include "vbi/io/parameters.hpp"
 
 namespace vbi::app {
@@ -85,14 +87,28 @@ int ensemble_command(const CommandLine& cl) {
   const std::filesystem::path out(cl.out_dir);
 
   std::vector<SampleResult> results;
+  std::unique_ptr<FolderLock> lock;  // one writer per folder, for the whole run
+  const JournalShape shape{plan.n_samples(), plan.signals.size(), ensemble.frequency_grid().size()};
   if (cl.resume) {
-    results = read_journal(cl.out_dir, plan_json, plan.signals.size());
+    if (!std::filesystem::is_directory(out))
+      throw InputError("--resume", cl.out_dir, "holds no plan.json: nothing to resume");
+    lock = std::make_unique<FolderLock>(cl.out_dir);
+    results = read_journal(cl.out_dir, plan_json, shape);
   } else {
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec)
       throw InputError("--out", cl.out_dir, "cannot create the output folder: " + ec.message());
-    std::filesystem::remove(out / "journal.jsonl", ec);
+    lock = std::make_unique<FolderLock>(cl.out_dir);
+    // A new ensemble: nothing of an older one stays to be mixed with it (every input has been
+    // checked by now, so a refused plan leaves the folder as it was).
+    for (const auto& entry : std::filesystem::directory_iterator(out, ec)) {
+      const std::string name = entry.path().filename().string();
+      const bool output = name == "journal.jsonl" || name == "samples.csv" ||
+                          name == "summary.json" || name == "histories" ||
+                          (name.rfind("psd_", 0) == 0 && entry.path().extension() == ".csv");
+      if (output) std::filesystem::remove_all(entry.path(), ec);
+    }
     write_file_atomically((out / "plan.json").string(), plan_json);
   }
   std::set<std::size_t> done;

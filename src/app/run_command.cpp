@@ -69,10 +69,15 @@ int run_crossing_command(const CommandLine& cl) {
   std::filesystem::create_directories(cl.out_dir, ec);
   if (ec) throw InputError("--out", cl.out_dir, "cannot create the output folder: " + ec.message());
   const std::filesystem::path out(cl.out_dir);
-  write_csv(result.history, (out / "history.csv").string());
-  if (!psd_signals.empty()) write_csv(psd_csv, (out / "psd.csv").string());
-  write_file_atomically((out / "run.json").string(),
-                        run_manifest_json(config, bridge, result, wall, report));
+  // All or nothing: the three files appear together (run.json last), and a psd.csv of an older
+  // run is not left beside this run's history.
+  OutputFiles files;
+  files.add_csv((out / "history.csv").string(), result.history);
+  if (!psd_signals.empty()) files.add_csv((out / "psd.csv").string(), psd_csv);
+  files.add_text((out / "run.json").string(),
+                 run_manifest_json(config, bridge, result, wall, report));
+  files.commit();
+  if (psd_signals.empty()) std::filesystem::remove(out / "psd.csv", ec);
   std::cerr << "vbi run: " << result.n_steps << " steps to t = " << result.end_time << " s in "
             << wall * 1e3 << " ms; wrote " << (out / "history.csv").string() << ", run.json\n";
   return 0;

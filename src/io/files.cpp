@@ -8,7 +8,9 @@
 #include <charconv>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "vbi/core/error.hpp"
 
@@ -53,12 +55,22 @@ class AtomicFile {
   }
 
   void commit() {
+    finish();
+    rename();
+  }
+
+  /// Everything on disk under the temporary name.
+  void finish() {
     if (::fsync(fd_) != 0) io_failure(path_, "cannot write " + temporary_ + " to disk", errno);
     if (::close(fd_) != 0) {
       fd_ = -1;
       io_failure(path_, "cannot close " + temporary_, errno);
     }
     fd_ = -1;
+  }
+
+  /// The temporary renamed into place, and the folder synced.
+  void rename() {
     if (::rename(temporary_.c_str(), path_.c_str()) != 0)
       io_failure(path_, "cannot rename " + temporary_ + " into place", errno);
     committed_ = true;
@@ -78,17 +90,9 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-}  // namespace
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-  AtomicFile file(path);
-  file.write(text.data(), text.size());
-  file.commit();
-}
-
-void write_csv(const HistoryTable& table, const std::string& path) {
-  AtomicFile file(path);
-  // Streamed through a fixed buffer: a long history is never held twice in memory.
+/// CSV text of `table`, streamed into `file` through a fixed buffer: a long history is never
+/// held twice in memory.
+void stream_csv(const HistoryTable& table, AtomicFile& file) {
   std::string buffer;
   constexpr std::size_t flush_at = 1 << 20;
   buffer.reserve(flush_at + 4096);
@@ -111,6 +115,45 @@ void write_csv(const HistoryTable& table, const std::string& path) {
     }
   }
   file.write(buffer.data(), buffer.size());
+}
+
+}  // namespace
+
+struct OutputFiles::Pending {
+  std::vector<std::unique_ptr<AtomicFile>> files;
+};
+
+OutputFiles::OutputFiles() : pending_(std::make_unique<Pending>()) {}
+OutputFiles::~OutputFiles() = default;
+
+void OutputFiles::add_text(const std::string& path, const std::string& text) {
+  auto file = std::make_unique<AtomicFile>(path);
+  file->write(text.data(), text.size());
+  file->finish();
+  pending_->files.push_back(std::move(file));
+}
+
+void OutputFiles::add_csv(const std::string& path, const HistoryTable& table) {
+  auto file = std::make_unique<AtomicFile>(path);
+  stream_csv(table, *file);
+  file->finish();
+  pending_->files.push_back(std::move(file));
+}
+
+void OutputFiles::commit() {
+  for (auto& file : pending_->files) file->rename();
+  pending_->files.clear();
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  AtomicFile file(path);
+  file.write(text.data(), text.size());
+  file.commit();
+}
+
+void write_csv(const HistoryTable& table, const std::string& path) {
+  AtomicFile file(path);
+  stream_csv(table, file);
   file.commit();
 }
 

@@ -211,3 +211,71 @@ TEST_CASE("ensemble: PSD labels are the frequencies vbi run finds (2 m/s, long w
   CHECK(std::abs(f_ensemble - f_run) <= bin);
   std::system("rm -rf ens_slow run_slow");
 }
+
+// A results folder that cannot be misread (issue 16): each of these crashed, resumed another
+// plan's rows, or redid every sample after a cut line.
+TEST_CASE("ensemble --resume: damaged plan.json and journal lines are refused or skipped",
+          "[app][ensemble]") {
+  std::system("rm -rf ens_tamper ens_ref");
+  REQUIRE(run("ensemble" + plan + " --out ens_ref").status == 0);
+  const std::string reference = slurp("ens_ref/samples.csv");
+  const auto fresh_copy = [] {
+    std::system("rm -rf ens_tamper && cp -r ens_ref ens_tamper && rm ens_tamper/samples.csv");
+  };
+  // An empty or garbage plan.json is no plan.
+  for (const char* content : {"", "garbage", "[]"}) {
+    fresh_copy();
+    std::ofstream("ens_tamper/plan.json") << content;
+    const Result r = run("ensemble" + plan + " --out ens_tamper --resume");
+    INFO("plan.json: '" << content << "'");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.out, Catch::Contains("plan.json is not a valid plan"));
+  }
+  // Tampered lines ({}, an index past the plan, a short psd, a duplicate) are skipped and those
+  // samples run again; a line cut mid-way is cut back. The result equals the uninterrupted run.
+  fresh_copy();
+  std::system(
+      "head -n 5 ens_ref/journal.jsonl > ens_tamper/journal.jsonl && "
+      "echo '{}' >> ens_tamper/journal.jsonl && "
+      "echo '{\"index\":99999,\"status\":\"ok\",\"message\":\"\",\"speed\":20,"
+      "\"band_power\":[1,1],\"rms\":[1,1],\"psd\":[[],[]]}' >> ens_tamper/journal.jsonl && "
+      "sed -n 6p ens_ref/journal.jsonl | sed 's/\\[[^][]*\\]\\]/[[1,2]]/' >> "
+      "ens_tamper/journal.jsonl && "
+      "head -n 2 ens_ref/journal.jsonl >> ens_tamper/journal.jsonl && "
+      "sed -n 7p ens_ref/journal.jsonl | head -c 40 >> ens_tamper/journal.jsonl");
+  const Result resumed = run("ensemble" + plan + " --out ens_tamper --resume");
+  REQUIRE(resumed.status == 0);
+  CHECK_THAT(resumed.out, Catch::Contains("3 of 8 samples to run (resumed)"));
+  CHECK(slurp("ens_tamper/samples.csv") == reference);
+  std::system("rm -rf ens_tamper ens_ref");
+}
+
+TEST_CASE("ensemble: one writer per folder, and a new plan leaves nothing of the old one",
+          "[app][ensemble]") {
+  std::system("rm -rf ens_lock");
+  REQUIRE(run("ensemble" + plan + " --ensemble.signals axle1_acc,axle_difference,body_acc"
+              " --out ens_lock")
+              .status == 0);
+  CHECK_FALSE(slurp("ens_lock/psd_body_acc.csv").empty());
+  // A second plan into the same folder: the old psd_body_acc.csv must not stay beside it.
+  REQUIRE(run("ensemble" + plan + " --out ens_lock").status == 0);
+  CHECK(slurp("ens_lock/psd_body_acc.csv").empty());
+  // While a process holds the folder, another is refused.
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stderr);
+    execl(VBI_EXECUTABLE, VBI_EXECUTABLE, "ensemble", "--road.profile", "iso8608",
+          "--vehicle.start", "-100", "--ensemble.profiles", "400", "--threads", "1", "--out",
+          "ens_lock", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const Result second = run("ensemble" + plan + " --out ens_lock");
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  CHECK(second.status == 2);
+  CHECK_THAT(second.out, Catch::Contains("another vbi is writing to this folder"));
+  std::system("rm -rf ens_lock");
+}

@@ -2,6 +2,7 @@
 /// \file
 /// Files written so that a reader never sees half of one: a temporary name, then a rename.
 
+#include <memory>
 #include <string>
 
 #include "vbi/analysis/history_table.hpp"
@@ -17,5 +18,24 @@ void write_csv(const HistoryTable& table, const std::string& path);
 /// renamed into place, the folder fsynced. On failure the old file is left as it was and an
 /// InputError names the path and the system's reason (errno): exit 2, as for bad input.
 void write_file_atomically(const std::string& path, const std::string& text);
+
+/// Several outputs that appear together or not at all: each is written and synced under its
+/// temporary name as it is added; commit() renames them all into place (in the order added, so
+/// the last one, e.g. run.json, marks a complete set). Destroyed without commit(), it removes its
+/// temporaries and leaves the folder as it was.
+class OutputFiles {
+ public:
+  OutputFiles();
+  ~OutputFiles();
+  OutputFiles(const OutputFiles&) = delete;
+  OutputFiles& operator=(const OutputFiles&) = delete;
+  void add_text(const std::string& path, const std::string& text);
+  void add_csv(const std::string& path, const HistoryTable& table);
+  void commit();
+
+ private:
+  struct Pending;
+  std::unique_ptr<Pending> pending_;
+};
 
 }  // namespace vbi
