@@ -3,7 +3,7 @@
 /// What no physical crossing reaches, to tell numerical growth (an unstable step) from a response:
 /// the stability bound of the coupled system's highest frequency and per-DOF displacement bounds.
 ///
-/// Highest frequency. With M = M_b ⊕ M_v and K = (K_b ⊕ K_v,susp) + Σ_i k_t,i d_i d_iᵀ,
+/// Highest frequency (docs/theory.md §4.5). With M = M_b ⊕ M_v and K = (K_b ⊕ K_v,susp) + Σ_i k_t,i d_i d_iᵀ,
 /// d_i = e_{u_i} − N_i (the tyre spring between axle i and the deck), Weyl's inequality on
 /// M^{-1/2} K M^{-1/2} gives
 ///   ω_max² ≤ max(ω_b,max², ω_v,max²) + Σ_i k_t,i (1/m_u,i + max_x N(x)ᵀ M_b⁻¹ N(x)),
