@@ -68,6 +68,11 @@ if(VBI_BUILD_TESTS)
   add_dependencies(vbi_tests vbi)
   catch_discover_tests(vbi_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS unit)
 
+  # Hostile inputs against the binary (README.md, Reliability): every case a clear one-line error.
+  add_test(NAME hostile_inputs
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/hostile/run_hostile_inputs.sh $<TARGET_FILE:vbi>)
+  set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 900)
+
   # Verification against analytical and independent solutions: one folder a case, each a
   # Catch2 file *_validation.cpp; shared references in validation/common/. CTest label
   # `validation`; cases tagged [long] get the label `long` instead (CI runs them, inner loops

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,9 @@ bool parse_double(std::string_view field, double& value) {
 }  // namespace
 
 MeasuredProfile read_road_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw RoadFileError("is not a regular file");
 
   std::ifstream in(path);
   if (!in) throw RoadFileError("cannot open the file (missing or unreadable)");

@@ -13,13 +13,18 @@
 
 namespace vbi {
 
+/// `text` fit for a one-line message: control bytes shown as \xNN, and cut to `max_length`
+/// characters with the full length noted (a 50 MB value or a binary file must not be echoed).
+std::string printable(const std::string& text, std::size_t max_length = 200);
+
 /// Bad user input. The message names the key, the offending value and what is allowed, so that the
 /// command line can print it as its one line: `bridge.spans = '-3': every span must be > 0 [m]`.
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& key, const std::string& value, const std::string& allowed)
-      : std::runtime_error(value.empty() ? key + ": " + allowed
-                                         : key + " = '" + value + "': " + allowed),
+      : std::runtime_error(value.empty() ? printable(key) + ": " + printable(allowed, 600)
+                                         : printable(key) + " = '" + printable(value) +
+                                               "': " + printable(allowed, 600)),
         key_(key) {}
   /// The config key (`section.name`) or the file/folder the problem is about.
   const std::string& key() const { return key_; }
@@ -34,7 +39,9 @@ class InputError : public std::runtime_error {
 class SpecError : public std::invalid_argument {
  public:
   SpecError(ParameterId parameter, const std::string& value, const std::string& allowed)
-      : std::invalid_argument(value.empty() ? allowed : "'" + value + "': " + allowed),
+      : std::invalid_argument(value.empty() ? printable(allowed, 600)
+                                            : "'" + printable(value) + "': " +
+                                                  printable(allowed, 600)),
         parameter_(parameter),
         value_(value),
         allowed_(allowed) {}

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# Hostile inputs against the vbi binary: every case must end in a clear one-line error (exit 2 or
+# 3), never a crash (a signal), a hang (over the time limit), a success on nonsense, or a partial
+# file left behind. Prints one row per case and the totals as a markdown table (README.md,
+# Reliability). Usage: tests/hostile/run_hostile_inputs.sh [path/to/vbi]
+set -uo pipefail
+vbi=${1:-build/release/vbi}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+printf 'x_m,elevation_m\n0,0\n1,0\n' > short_road.csv
+printf 'x_m,elevation_m\n0,0\nabc,1\n' > bad_road.csv
+printf '\x00\x01\x02binary' > binary.ini
+printf '[bridge]\nspans = 15\nspans = 16\n' > twice.ini
+printf '[bridge]\ncolour = red\n' > unknown.ini
+head -c 100000 /dev/zero | tr '\0' 'a' > long_value.txt
+cases=(
+  "run --bridge.spans -15"
+  "run --bridge.spans 0"
+  "run --bridge.spans abc"
+  "run --bridge.spans 15,,15"
+  "run --bridge.elements_per_span 0"
+  "run --bridge.elements_per_span 4294967316"
+  "run --bridge.elements_per_span 10000000"
+  "run --bridge.youngs_modulus nan"
+  "run --bridge.youngs_modulus 1e400"
+  "run --bridge.damping_ratio 1"
+  "run --bridge.damping_modes 1,1"
+  "run --bridge.damping_modes 1,999"
+  "run --bridge.damage 20:30:0.5"
+  "run --bridge.damage 9:6:0.5"
+  "run --bridge.damage 6:9:0"
+  "run --vehicle.model bicycle"
+  "run --vehicle.speed 0"
+  "run --vehicle.speed -20"
+  "run --vehicle.start 5"
+  "run --vehicle.axle_mass 700,700,700"
+  "run --vehicle.axle_offsets -1,1"
+  "run --vehicle.model multi_axle"
+  "run --vehicle.tyre_stiffness 0"
+  "run --road.profile iso8608 --road.class Z"
+  "run --road.profile iso8608 --road.n_min 5"
+  "run --road.profile iso8608 --road.n_min 1e-9"
+  "run --road.profile file"
+  "run --road.profile file --road.file no_such.csv"
+  "run --road.profile file --road.file short_road.csv"
+  "run --road.profile file --road.file bad_road.csv"
+  "run --road.profile file --road.file ."
+  "run --solver.dt 0"
+  "run --solver.dt -1"
+  "run --solver.end 1e308"
+  "run --solver.end soon"
+  "run --solver.theta 1.2"
+  "run --solver.integrator euler"
+  "run --solver.integrator newmark --solver.newmark_beta 0 --solver.dt 2.7e-5 --vehicle.tyre_stiffness 3.5e12"
+  "run --solver.integrator newmark --solver.newmark_beta 0.1666666667 --solver.dt 0.01"
+  "run --solver.integrator ida --solver.rtol 0"
+  "run --output.psd wheel_spin"
+  "run --vehicle.model quarter_car --output.psd axle_difference"
+  "run --psd.n_fft 1"
+  "run --psd.n_fft 16 --output.psd axle1_acc"
+  "run --solver.dt 0.08 --output.psd axle1_acc"
+  "run my.ini"
+  "run --config ."
+  "run --config /dev/zero"
+  "run --config binary.ini"
+  "run --config twice.ini"
+  "run --config unknown.ini"
+  "run --bridge.spans $(cat long_value.txt)"
+  "run --max-memory 0"
+  "run --frobnicate"
+  "frobnicate"
+  "modes --count 0"
+  "modes --count 3000000000"
+  "ensemble --ensemble.profiles 0"
+  "ensemble --ensemble.profiles 100000000000"
+  "ensemble --ensemble.damping_ratios 0.03"
+  "ensemble --ensemble.damping_ratios 0.05,0"
+  "ensemble --ensemble.vehicles moving_force"
+  "ensemble --ensemble.signals wheel_spin"
+  "ensemble --ensemble.road_classes A,B"
+  "ensemble --vehicle.speed 2"
+  "ensemble --resume"
+  "run --road.profile file --road.file binary.ini"
+  "ensemble --threads 0"
+  "ensemble --solver.end 1"
+)
+n=0; clear=0; crash=0; hang=0; partial=0; accepted=0; long_message=0
+printf '| # | input | exit | first line |\n|---|---|---|---|\n' > cases.md
+for c in "${cases[@]}"; do
+  n=$((n + 1))
+  rm -rf out
+  # shellcheck disable=SC2086
+  timeout 60 "$vbi" $c --out out > stdout.txt 2> stderr.txt < /dev/null
+  status=$?
+  if [[ $c == "modes"* ]]; then timeout 60 "$vbi" $c > stdout.txt 2> stderr.txt; status=$?; fi
+  line=$(head -c 300 stderr.txt | head -n 1 | tr -d '\000' | tr '|' '/')
+  lines=$(wc -l < stderr.txt)
+  if (( status == 124 )); then hang=$((hang + 1)); verdict="HANG"
+  elif (( status > 128 )); then crash=$((crash + 1)); verdict="CRASH"
+  elif (( status == 0 )); then accepted=$((accepted + 1)); verdict="ACCEPTED"
+  elif (( status == 2 || status == 3 )) && (( lines == 1 )); then clear=$((clear + 1)); verdict="clear"
+  else verdict="UNCLEAR"; fi
+  (( $(wc -c < stderr.txt) > 2000 )) && long_message=$((long_message + 1))
+  if [[ -d out ]] && find out -name '*partial*' | grep -q .; then partial=$((partial + 1)); verdict="$verdict+PARTIAL"; fi
+  printf '| %d | `%.80s` | %d %s | %s |\n' "$n" "$c" "$status" "$verdict" "${line:0:160}" >> cases.md
+done
+cat cases.md
+echo
+echo "| inputs tried | clear errors | crashes | hangs | accepted nonsense | partial files | messages over 2 kB |"
+echo "|---|---|---|---|---|---|---|"
+echo "| $n | $clear | $crash | $hang | $accepted | $partial | $long_message |"
+(( clear == n && partial == 0 && long_message == 0 ))
