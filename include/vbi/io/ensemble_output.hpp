@@ -15,29 +15,12 @@
 
 #include "vbi/analysis/ensemble.hpp"
 #include "vbi/io/config.hpp"
+#include "vbi/io/journal.hpp"
 
 namespace vbi {
 
 /// The canonical plan text (JSON) of `config`.
 std::string ensemble_plan_json(const Config& config);
-
-/// What a journal record of this plan must hold.
-struct JournalShape {
-  std::size_t n_samples = 0;  ///< indices are below this
-  std::size_t n_signals = 0;  ///< band_power, rms, psd have this many entries
-  std::size_t n_bins = 0;     ///< a psd entry is empty or has this many values
-};
-
-/// For --resume: throws InputError("--resume", folder, ...) if the folder has no plan.json, an
-/// unreadable one, or one of another plan; returns the finished samples of its journal. Invalid
-/// lines and repeated indices are skipped (those samples run again); a last line cut by a kill is
-/// cut back in the file.
-std::vector<SampleResult> read_journal(const std::string& folder, const std::string& plan_json,
-                                       const JournalShape& shape);
-
-/// Appends finished samples to the journal, fsynced. Non-finite numbers are stored as "nan",
-/// "inf", "-inf" so that they read back.
-void append_journal(const std::string& folder, const std::vector<SampleResult>& results);
 
 /// Writes samples.csv, psd_<signal>.csv and summary.json from `results` (index order, any subset
 /// of the plan: an interrupted run writes what is done); the statistics are analysis/'s
