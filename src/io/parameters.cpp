@@ -150,7 +150,7 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
       },
       [&p] { return std::to_string(p.damping.mode_i) + "," + std::to_string(p.damping.mode_j); });
   l.declare(
-      {key::damage, "m", "", "x0:x1:factor,... with 0 <= x0 <= x1 <= L, factor > 0",
+      {key::damage, "m", "", "x0:x1:factor,... with 0 <= x0 <= x1 <= L, 1e-6 <= factor <= 1e6",
        "EJ of every element whose centre lies in [x0, x1] m is multiplied by factor"},
       [&p](const std::string& text) {
         std::vector<DamageRange> ranges;
@@ -170,7 +170,11 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
             throw InputError(key::damage, item, "each range must be x0:x1:factor (numbers, x in m)");
           if (!(parts[0] <= parts[1]))
             throw InputError(key::damage, item, "a range x0:x1:factor needs x0 <= x1 [m]");
-          if (!(parts[2] > 0.0)) throw InputError(key::damage, item, "the stiffness factor must be > 0");
+          // A factor of 1e-300 is not a damaged beam but a mechanism: the modes lose all
+          // precision (1e-150 Hz from the dense path, a failure from Lanczos).
+          if (!(parts[2] >= 1e-6 && parts[2] <= 1e6))
+            throw InputError(key::damage, item,
+                             "the stiffness factor must be in [1e-6, 1e6] (EJ times factor)");
           ranges.push_back({parts[0], parts[1], parts[2]});
         }
         p.beam.damage = std::move(ranges);

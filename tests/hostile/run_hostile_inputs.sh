@@ -30,6 +30,7 @@ cases=(
   "run --bridge.damage 20:30:0.5"
   "run --bridge.damage 9:6:0.5"
   "run --bridge.damage 6:9:0"
+  "run --bridge.damage 6:9:1e-300"
   "run --vehicle.model bicycle"
   "run --vehicle.speed 0"
   "run --vehicle.speed -20"
