@@ -25,7 +25,9 @@ po::options_description command_options(const std::string& command) {
                                           "INI file with [section] key = value lines");
   if (!command.empty())
     desc.add_options()("max-memory", po::value<std::string>(),
-                       "refuse a run estimated to need more memory [GiB] (default 8)");
+                       "refuse a run estimated to need more memory [GiB] (default 8)")(
+        "max-time", po::value<std::string>(),
+        "refuse a crossing estimated to take longer [s] (default 86400)");
   if (command == "run" || command == "ensemble")
     desc.add_options()("out", po::value<std::string>(), "output folder (default out/)");
   if (command == "modes")
@@ -133,6 +135,12 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
       throw InputError("--max-memory", vm["max-memory"].as<std::string>(),
                        "must be > 0 and at most 1e6 [GiB]");
     cl.max_memory_bytes = gib * static_cast<double>(1u << 30);
+  }
+  if (vm.count("max-time")) {
+    const double s = parse_number("--max-time", vm["max-time"].as<std::string>());
+    if (!(s > 0.0))
+      throw InputError("--max-time", vm["max-time"].as<std::string>(), "must be > 0 [s]");
+    cl.max_seconds = s;
   }
   if (vm.count("count")) {
     const long n = parse_integer("--count", vm["count"].as<std::string>());

@@ -21,6 +21,7 @@ struct CommandLine {
   int threads = 0;      ///< ensemble: 0 = all cores
   bool resume = false;  ///< ensemble
   double max_memory_bytes = 8.0 * (1u << 30);  ///< --max-memory GiB: refuse runs estimated above
+  double max_seconds = 86400.0;  ///< --max-time s: refuse a crossing estimated to take longer
 };
 
 /// Parses argv. Throws vbi::InputError for unknown options or bad values.

@@ -216,6 +216,8 @@ TEST_CASE("vbi: sizes are checked before they are cast or allocated", "[app]") {
       {"run --solver.dt 1e-6 --solver.end 1000 --max-memory 1", "solver.dt"},
       {"ensemble --ensemble.profiles 100000000000", "ensemble.profiles"},
       {"run --max-memory -1", "--max-memory"},
+      // 4e5 DOFs fit in memory, but the crossing would take ~100 s.
+      {"run --bridge.elements_per_span 200000 --solver.dt 1e-4 --max-time 60", "--max-time"},
   };
   for (const auto& c : cases) {
     INFO(c[0]);
