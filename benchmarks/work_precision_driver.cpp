@@ -214,8 +214,9 @@ int main(int argc, char** argv) {
       const Errors e = errors(t.result.history, c.dt, f, fine);  // not timed
       csv << c.integrator << ',' << vbi::format_number(zeta) << ',' << vbi::format_number(c.dt)
           << ',' << (c.rtol > 0 ? vbi::format_number(c.rtol) : "") << ','
-          << (c.rtol > 0 ? vbi::format_number(std::get<vbi::IdaOptions>(s.solver.integrator).atol) : "") << ','
-          << vbi::format_number(e.vs_series) << ',' << vbi::format_number(e.vs_fine) << ','
+          << (c.rtol > 0 ? vbi::format_number(std::get<vbi::IdaOptions>(s.solver.integrator).atol)
+                         : "")
+          << ',' << vbi::format_number(e.vs_series) << ',' << vbi::format_number(e.vs_fine) << ','
           << vbi::format_number(t.cpu_time) << ',' << vbi::format_number(t.wall_time) << ','
           << t.n_repeats << ',' << t.result.n_steps << ',' << t.result.counters.n_factorizations;
       for (const auto& name : ida_counters) csv << ',' << optional_text(statistic(t.result, name));

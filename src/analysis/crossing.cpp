@@ -1,10 +1,9 @@
 #include "vbi/analysis/crossing.hpp"
 
-#include "vbi/analysis/growth_guard.hpp"
-
 #include <algorithm>
 #include <cmath>
 
+#include "vbi/analysis/growth_guard.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/coupling/vehicle_on_road_system.hpp"
 #include "vbi/time/integrator_registry.hpp"
@@ -154,8 +153,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   std::unique_ptr<Integrator> integrator = checked_integrator(s, *system);
 
   result.probes = system->probes();
-  result.history =
-      HistoryTable(probe_names(result.probes), static_cast<std::size_t>(n_steps + 1));
+  result.history = HistoryTable(probe_names(result.probes), static_cast<std::size_t>(n_steps + 1));
   // Rows from the first step at or after record_from (half a step of slack for round-off).
   const double record_time =
       record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;

@@ -54,9 +54,12 @@ class NormalSource {
 
 const char* to_string(SampleStatus status) {
   switch (status) {
-    case SampleStatus::pending: return "pending";
-    case SampleStatus::ok: return "ok";
-    case SampleStatus::failed: return "failed";
+    case SampleStatus::pending:
+      return "pending";
+    case SampleStatus::ok:
+      return "ok";
+    case SampleStatus::failed:
+      return "failed";
   }
   return "pending";
 }

@@ -60,8 +60,7 @@ std::vector<double> extract_signal(const HistoryTable& history, const CrossingGe
                                    const SignalDefinition& signal, double dt) {
   for (const std::string& source : signal.sources)
     if (!history.has_column(source))
-      throw PreconditionError("extract_signal", signal.name,
-                              "the history has no column " + source);
+      throw PreconditionError("extract_signal", signal.name, "the history has no column " + source);
   const auto [t0, t1] = window_times(g, signal.window);
   const double t_first = history.n_rows() > 0 ? history(0, history.column_index("t")) : 0.0;
   const auto [first, last] = samples_on_interval(t0 - t_first, t1 - t_first, dt, history.n_rows());

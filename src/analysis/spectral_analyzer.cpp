@@ -45,11 +45,11 @@ double SpectralAnalyzer::band_power(const Spectrum& spectrum, const FrequencyBan
 void SpectralAnalyzer::check_band_resolved(const FrequencyBand& band) const {
   const double nyquist = 0.5 / dt_;
   if (!(nyquist > band.high_hz))
-    throw SpecError(ParameterId::solver_dt, format_number(dt_),
-                    "the PSD band [" + format_number(band.low_hz) + ", " +
-                        format_number(band.high_hz) +
-                        "] Hz reaches above the Nyquist frequency 1/(2 dt) = " +
-                        format_number(nyquist) + " Hz");
+    throw SpecError(
+        ParameterId::solver_dt, format_number(dt_),
+        "the PSD band [" + format_number(band.low_hz) + ", " + format_number(band.high_hz) +
+            "] Hz reaches above the Nyquist frequency 1/(2 dt) = " + format_number(nyquist) +
+            " Hz");
 }
 
 }  // namespace vbi

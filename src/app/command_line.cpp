@@ -87,8 +87,8 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
 
   po::options_description all = command_options(cl.command);
   if (cl.command.empty())
-    all.add_options()("version", "print the version")(
-        "help-keys", po::value<std::string>(), "print the key table: text or markdown");
+    all.add_options()("version", "print the version")("help-keys", po::value<std::string>(),
+                                                      "print the key table: text or markdown");
   all.add(key_options());
   po::variables_map vm;
   try {

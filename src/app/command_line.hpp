@@ -17,9 +17,9 @@ struct CommandLine {
   std::optional<std::string> config_file;
   std::map<std::string, std::string> overrides;  ///< section.key -> value
   std::string out_dir = "out";
-  int count = 10;       ///< modes: how many
-  int threads = 0;      ///< ensemble: 0 = all cores
-  bool resume = false;  ///< ensemble
+  int count = 10;                              ///< modes: how many
+  int threads = 0;                             ///< ensemble: 0 = all cores
+  bool resume = false;                         ///< ensemble
   double max_memory_bytes = 8.0 * (1u << 30);  ///< --max-memory GiB: refuse runs estimated above
   double max_seconds = 86400.0;  ///< --max-time s: refuse a crossing estimated to take longer
 };

@@ -1,8 +1,8 @@
 #include "commands.hpp"
-#include "run_limits.hpp"
 
 #include <iostream>
 
+#include "run_limits.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/parameters.hpp"

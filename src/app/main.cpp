@@ -16,7 +16,8 @@ namespace {
 /// Output that could not be written (a full disk, a closed pipe) is an error, not a success.
 void flush_stdout() {
   std::cout.flush();
-  if (!std::cout) throw vbi::InputError("standard output", "", "cannot write (disk full or closed)");
+  if (!std::cout)
+    throw vbi::InputError("standard output", "", "cannot write (disk full or closed)");
 }
 
 }  // namespace

@@ -52,8 +52,8 @@ int run_crossing_command(const CommandLine& cl) {
         throw SpecError(ParameterId::output_psd, name,
                         "not a signal of this crossing (a history.csv column, or axle_difference "
                         "with two or more axles)");
-      const Spectrum& spectrum =
-          analyzer.periodogram(extract_signal(result.history, geometry, *signal, scenario.solver.dt));
+      const Spectrum& spectrum = analyzer.periodogram(
+          extract_signal(result.history, geometry, *signal, scenario.solver.dt));
       densities.push_back(spectrum.density);
       report.values.emplace_back(name, SpectralAnalyzer::band_power(spectrum, band));
     }

@@ -31,7 +31,8 @@ double max_location_compliance(const BeamStructure& beam) {
 
 double deck_static_scale(const BeamStructure& beam, double total_weight) {
   double ej_min = beam.element_bending_stiffness(0);
-  for (int e = 1; e < beam.n_elements(); ++e) ej_min = std::min(ej_min, beam.element_bending_stiffness(e));
+  for (int e = 1; e < beam.n_elements(); ++e)
+    ej_min = std::min(ej_min, beam.element_bending_stiffness(e));
   const double length = beam.length();
   return std::abs(total_weight) * length * length * length / (48.0 * ej_min);
 }

@@ -10,26 +10,18 @@ MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& lo
       load_(load),
       bridge_op_(bridge),
       probes_(bridge_probes(bridge.beam())),
-      bounds_(deck_displacement_bounds(bridge.beam(),
-                                       deck_static_scale(bridge.beam(), load.force))) {}
+      bounds_(
+          deck_displacement_bounds(bridge.beam(), deck_static_scale(bridge.beam(), load.force))) {}
 
 std::string MovingForceSystem::describe_dof(Index i) const {
   return describe_deck_dof(bridge_.beam(), i);
 }
 
 void MovingForceSystem::output_row(const State& state, double* row) const {
-  for (const Probe& p : probes_) {
-    switch (p.quantity) {
-      case ProbeQuantity::time: *row++ = state.t; break;
-      case ProbeQuantity::front_position: *row++ = load_.position(state.t); break;
-      case ProbeQuantity::bridge_displacement: *row++ = p.location.interpolate(state.u); break;
-      case ProbeQuantity::bridge_acceleration: *row++ = p.location.interpolate(state.a); break;
-      case ProbeQuantity::dof_displacement: *row++ = state.u[p.dof]; break;
-      case ProbeQuantity::dof_acceleration: *row++ = state.a[p.dof]; break;
-      case ProbeQuantity::contact_force: *row++ = load_.force; break;
-      case ProbeQuantity::road_elevation: *row++ = 0.0; break;
-    }
-  }
+  evaluate_probes(probes_, state, 0, row, [&](const Probe& p) {
+    if (p.quantity == ProbeQuantity::front_position) return load_.position(state.t);
+    return p.quantity == ProbeQuantity::contact_force ? load_.force : 0.0;  // no road
+  });
 }
 
 double MovingForceSystem::exit_time() const {

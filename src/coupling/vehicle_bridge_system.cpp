@@ -24,7 +24,7 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
     throw SpecError(ParameterId::vehicle_speed, format_number(motion_.speed), "must be > 0 [m/s]");
   if (vehicle_.n_dofs() + vehicle_.n_axles() > max_small)
     throw SpecError(ParameterId::vehicle_axle_count, std::to_string(vehicle_.n_axles()) + " axles",
-                     "at most " + std::to_string((max_small - 2) / 2) + " axles are supported");
+                    "at most " + std::to_string((max_small - 2) / 2) + " axles are supported");
   vehicle_mass_ = vehicle_.mass();
   vehicle_damping_ = vehicle_.damping();
   vehicle_stiffness_ = vehicle_.stiffness();
@@ -43,13 +43,15 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
     const Axle& a = vehicle_.axle(i);
     weight += w;
     compression = std::max(compression, w / a.tyre_stiffness + w / a.suspension_stiffness);
-    if (i > 0) spacing = std::min(spacing, vehicle_.distance_behind_front(i) -
-                                               vehicle_.distance_behind_front(i - 1));
+    if (i > 0)
+      spacing = std::min(spacing,
+                         vehicle_.distance_behind_front(i) - vehicle_.distance_behind_front(i - 1));
   }
   const double deck = deck_static_scale(bridge_.beam(), weight);
   const double scale = std::max({deck, compression, road_.amplitude()});
   bounds_.resize(n_dofs());
-  bounds_.head(n_bridge_) = deck_displacement_bounds(bridge_.beam(), std::max(deck, road_.amplitude()));
+  bounds_.head(n_bridge_) =
+      deck_displacement_bounds(bridge_.beam(), std::max(deck, road_.amplitude()));
   bounds_.tail(vehicle_.n_dofs()).setConstant(growth_factor * scale);
   if (vehicle_.has_pitch()) bounds_[n_bridge_ + 1] = growth_factor * scale / spacing;
 }
@@ -244,40 +246,52 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
   p.push_back({"body_disp", "m", crossing, ProbeQuantity::dof_displacement, 0, -1, {}});
   p.push_back({"body_acc", "m/s^2", crossing, ProbeQuantity::dof_acceleration, 0, -1, {}});
   if (vehicle.pitch)
-    p.push_back({"body_pitch_acc", "rad/s^2", crossing, ProbeQuantity::dof_acceleration, 1, -1, {}});
+    p.push_back(
+        {"body_pitch_acc", "rad/s^2", crossing, ProbeQuantity::dof_acceleration, 1, -1, {}});
   const int n = static_cast<int>(vehicle.axles.size());
   const Index first_axle_dof = vehicle.pitch ? 2 : 1;  // as Vehicle::axle_dof
   for (int i = 0; i < n; ++i) {
     const std::string axle = "axle" + std::to_string(i + 1);
-    p.push_back({axle + "_disp", "m", on_bridge(i), ProbeQuantity::dof_displacement,
-                 first_axle_dof + i, i, {}});
-    p.push_back({axle + "_acc", "m/s^2", on_bridge(i), ProbeQuantity::dof_acceleration,
-                 first_axle_dof + i, i, {}});
+    p.push_back({axle + "_disp",
+                 "m",
+                 on_bridge(i),
+                 ProbeQuantity::dof_displacement,
+                 first_axle_dof + i,
+                 i,
+                 {}});
+    p.push_back({axle + "_acc",
+                 "m/s^2",
+                 on_bridge(i),
+                 ProbeQuantity::dof_acceleration,
+                 first_axle_dof + i,
+                 i,
+                 {}});
   }
   for (int i = 0; i < n; ++i)
-    p.push_back({"contact" + std::to_string(i + 1) + "_force", "N", on_bridge(i),
-                 ProbeQuantity::contact_force, -1, i, {}});
+    p.push_back({"contact" + std::to_string(i + 1) + "_force",
+                 "N",
+                 on_bridge(i),
+                 ProbeQuantity::contact_force,
+                 -1,
+                 i,
+                 {}});
   for (int i = 0; i < n; ++i)
-    p.push_back({"road" + std::to_string(i + 1), "m", on_bridge(i), ProbeQuantity::road_elevation,
-                 -1, i, {}});
+    p.push_back({"road" + std::to_string(i + 1),
+                 "m",
+                 on_bridge(i),
+                 ProbeQuantity::road_elevation,
+                 -1,
+                 i,
+                 {}});
   return p;
 }
 
 void VehicleBridgeSystem::output_row(const State& s, double* row) const {
-  for (const Probe& p : probes_) {
-    switch (p.quantity) {
-      case ProbeQuantity::time: *row++ = s.t; break;
-      case ProbeQuantity::front_position: *row++ = motion_.start + motion_.speed * s.t; break;
-      case ProbeQuantity::bridge_displacement: *row++ = p.location.interpolate(s.u); break;
-      case ProbeQuantity::bridge_acceleration: *row++ = p.location.interpolate(s.a); break;
-      case ProbeQuantity::dof_displacement: *row++ = s.u[n_bridge_ + p.dof]; break;
-      case ProbeQuantity::dof_acceleration: *row++ = s.a[n_bridge_ + p.dof]; break;
-      case ProbeQuantity::contact_force: *row++ = contact_force(p.axle, s.t, s.u, s.v); break;
-      case ProbeQuantity::road_elevation:
-        *row++ = road_.elevation(axle_position(p.axle, s.t));
-        break;
-    }
-  }
+  evaluate_probes(probes_, s, n_bridge_, row, [&](const Probe& p) {
+    if (p.quantity == ProbeQuantity::front_position) return motion_.start + motion_.speed * s.t;
+    if (p.quantity == ProbeQuantity::contact_force) return contact_force(p.axle, s.t, s.u, s.v);
+    return road_.elevation(axle_position(p.axle, s.t));
+  });
 }
 
 double VehicleBridgeSystem::exit_time() const {

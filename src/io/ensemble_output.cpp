@@ -4,12 +4,12 @@
 #include <unistd.h>
 
 #include <charconv>
-#include <cstring>
-#include <iterator>
-#include <limits>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -131,10 +131,10 @@ std::string write_ensemble_outputs(const std::string& folder, const Ensemble& e,
         }
         levels.push_back(level);
       }
-      signals[s.signal] = {{"levels", levels},
-                           {"smallest_detectable_change",
-                            s.smallest_detectable_change ? json(*s.smallest_detectable_change)
-                                                         : json(nullptr)}};
+      signals[s.signal] = {
+          {"levels", levels},
+          {"smallest_detectable_change",
+           s.smallest_detectable_change ? json(*s.smallest_detectable_change) : json(nullptr)}};
     }
     group["signals"] = signals;
     groups.push_back(group);

@@ -15,8 +15,8 @@ FolderLock::FolderLock(const std::string& folder) {
   const std::string path = folder + "/.vbi.lock";
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0)
-    throw InputError("--out", folder, std::string("cannot create its lock file: ") +
-                                          std::strerror(errno));
+    throw InputError("--out", folder,
+                     std::string("cannot create its lock file: ") + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     ::close(fd_);

@@ -36,10 +36,14 @@ bool read_journal_number(const json& j, double& x) {
   }
   if (!j.is_string()) return false;
   const std::string s = j.get<std::string>();
-  if (s == "nan") x = std::nan("");
-  else if (s == "inf") x = std::numeric_limits<double>::infinity();
-  else if (s == "-inf") x = -std::numeric_limits<double>::infinity();
-  else return false;
+  if (s == "nan")
+    x = std::nan("");
+  else if (s == "inf")
+    x = std::numeric_limits<double>::infinity();
+  else if (s == "-inf")
+    x = -std::numeric_limits<double>::infinity();
+  else
+    return false;
   return true;
 }
 
@@ -104,7 +108,8 @@ std::vector<SampleResult> read_journal(const std::string& folder, const std::str
   std::ifstream journal(journal_path, std::ios::binary);
   std::string content((std::istreambuf_iterator<char>(journal)), std::istreambuf_iterator<char>());
   // A last line cut by a kill is cut back, so that the next append starts a line of its own.
-  const std::size_t complete = content.rfind('\n') == std::string::npos ? 0 : content.rfind('\n') + 1;
+  const std::size_t complete =
+      content.rfind('\n') == std::string::npos ? 0 : content.rfind('\n') + 1;
   if (complete < content.size()) {
     std::error_code ec;
     std::filesystem::resize_file(journal_path, complete, ec);
@@ -168,7 +173,8 @@ void append_journal(const std::string& folder, const std::vector<SampleResult>& 
   const bool synced = ::fsync(fd) == 0;
   const int error = errno;
   ::close(fd);
-  if (!synced) throw InputError(path, "", std::string("cannot write to disk: ") + std::strerror(error));
+  if (!synced)
+    throw InputError(path, "", std::string("cannot write to disk: ") + std::strerror(error));
 }
 
 }  // namespace vbi

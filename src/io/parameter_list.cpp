@@ -99,8 +99,8 @@ void add_integer(ParameterList& list, const std::string& key, Int& field, const 
         if (!range.contains(static_cast<double>(value)))
           throw InputError(key, text, "must be an integer " + range.describe());
         // The field's own type bounds it too: 4294967316 must not wrap to 20 in an int.
-        const bool too_small = value < 0 ? value < static_cast<long>(std::numeric_limits<Int>::min())
-                                         : false;
+        const bool too_small =
+            value < 0 ? value < static_cast<long>(std::numeric_limits<Int>::min()) : false;
         const bool too_large =
             value > 0 && static_cast<unsigned long>(value) >
                              static_cast<unsigned long>(std::numeric_limits<Int>::max());
@@ -179,9 +179,8 @@ void ParameterList::add(const std::string& key, std::optional<double>& field,
   infos_.back().default_text = default_text;
 }
 
-void ParameterList::add(const std::string& key, std::vector<double>& field,
-                        const std::string& unit, const std::string& help, Range each,
-                        std::size_t min_count) {
+void ParameterList::add(const std::string& key, std::vector<double>& field, const std::string& unit,
+                        const std::string& help, Range each, std::size_t min_count) {
   std::string allowed = "comma list";
   if (!each.describe().empty()) allowed += ", each " + each.describe();
   declare(
@@ -196,9 +195,9 @@ void ParameterList::add(const std::string& key, std::vector<double>& field,
             throw InputError(key, text, "must be a comma list of finite numbers");
           }
           if (!each.contains(v))
-            throw InputError(key, text,
-                             "every value must be " + each.describe() +
-                                 (unit.empty() ? "" : " [" + unit + "]"));
+            throw InputError(
+                key, text,
+                "every value must be " + each.describe() + (unit.empty() ? "" : " [" + unit + "]"));
           values.push_back(v);
         }
         if (values.size() < min_count)

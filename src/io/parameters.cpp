@@ -111,7 +111,8 @@ std::string join(const std::vector<double>& values, const char* separator) {
 std::string damage_text(const std::vector<DamageRange>& damage) {
   std::string out;
   for (std::size_t i = 0; i < damage.size(); ++i)
-    out += (i ? "," : "") + join({damage[i].x_begin, damage[i].x_end, damage[i].stiffness_factor}, ":");
+    out += (i ? "," : "") +
+           join({damage[i].x_begin, damage[i].x_end, damage[i].stiffness_factor}, ":");
   return out;
 }
 
@@ -119,8 +120,8 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
   l.add(key::spans, p.beam.span_lengths, "m",
         "span lengths, comma list for a continuous beam (intermediate supports pinned)",
         Range::positive(), 1);
-  l.add(key::elements_per_span, p.beam.elements_per_span, "",
-        "Euler-Bernoulli elements per span", Range::at_least(1));
+  l.add(key::elements_per_span, p.beam.elements_per_span, "", "Euler-Bernoulli elements per span",
+        Range::at_least(1));
   l.add(key::youngs_modulus, p.beam.youngs_modulus, "Pa", "Young's modulus E", Range::positive());
   l.add(key::second_moment, p.beam.second_moment_of_area, "m^4", "second moment of area J",
         Range::positive());
@@ -167,7 +168,8 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
             }
           }
           if (parts.size() != 3)
-            throw InputError(key::damage, item, "each range must be x0:x1:factor (numbers, x in m)");
+            throw InputError(key::damage, item,
+                             "each range must be x0:x1:factor (numbers, x in m)");
           if (!(parts[0] <= parts[1]))
             throw InputError(key::damage, item, "a range x0:x1:factor needs x0 <= x1 [m]");
           // A factor of 1e-300 is not a damaged beam but a mechanism: the modes lose all
@@ -194,8 +196,8 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
   l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
   const std::string preset = "preset";
   l.add(key::body_mass, p.body_mass, "kg", "sprung mass", Range::positive(), preset);
-  l.add(key::body_pitch_inertia, p.body_pitch_inertia, "kg m^2",
-        "pitch inertia of a pitching body", Range::positive(), preset);
+  l.add(key::body_pitch_inertia, p.body_pitch_inertia, "kg m^2", "pitch inertia of a pitching body",
+        Range::positive(), preset);
   l.add(key::axle_spacing, p.axle_spacing, "m",
         "half_car: front-to-rear axle distance, centre of mass midway unless vehicle.axle_offsets "
         "is given",
@@ -203,8 +205,8 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
   l.add(key::axle_offsets, p.axle_offsets, "m",
         "signed distance of each axle ahead of the body's centre of mass, front first (overrides "
         "vehicle.axle_spacing; not used by quarter_car)");
-  l.add(key::axle_mass, p.axle_mass, "kg", "unsprung mass per axle, one value or a list front to rear",
-        Range::positive());
+  l.add(key::axle_mass, p.axle_mass, "kg",
+        "unsprung mass per axle, one value or a list front to rear", Range::positive());
   l.add(key::suspension_stiffness, p.suspension_stiffness, "N/m", "one value or a list",
         Range::positive());
   l.add(key::suspension_damping, p.suspension_damping, "N s/m", "one value or a list",
@@ -252,51 +254,52 @@ void declare_solver(ParameterList& l, RunParameters& p) {
   l.add(key::rtol, p.ida.rtol, "", "IDA relative tolerance", Range::positive());
   l.add(key::atol, p.ida.atol, "m, m/s", "IDA absolute tolerance", Range::positive());
   l.add(key::max_order, p.ida.max_order, "", "IDA maximum BDF order", {1.0, 5.0});
-  l.declare({key::end, "s", "", "exit | a time > 0",
-             "exit = when the rear axle leaves the bridge, or an end time"},
-            [&p](const std::string& text) {
-              const std::string t = trim(text);
-              if (t != "exit") {
-                double v = 0.0;
-                try {
-                  v = parse_number(key::end, t);
-                } catch (const InputError&) {
-                  throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
-                }
-                if (!(v > 0.0)) throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
-              }
-              p.end = t;
-            },
-            [&p] { return p.end; });
+  l.declare(
+      {key::end, "s", "", "exit | a time > 0",
+       "exit = when the rear axle leaves the bridge, or an end time"},
+      [&p](const std::string& text) {
+        const std::string t = trim(text);
+        if (t != "exit") {
+          double v = 0.0;
+          try {
+            v = parse_number(key::end, t);
+          } catch (const InputError&) {
+            throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+          }
+          if (!(v > 0.0)) throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+        }
+        p.end = t;
+      },
+      [&p] { return p.end; });
 }
 
 void declare_output(ParameterList& l, RunParameters& p) {
   l.add(key::output_psd, p.output_psd,
         "signals whose PSD vbi run writes to psd.csv: history columns (e.g. axle1_acc, "
         "bridge_mid_acc) or axle_difference");
-  l.declare({key::psd_window, "", "", "hann | rectangular", "data window of the periodograms"},
-            [&p](const std::string& text) {
-              const std::string t = trim(text);
-              if (t == "hann")
-                p.psd.window = Window::hann;
-              else if (t == "rectangular")
-                p.psd.window = Window::rectangular;
-              else
-                throw InputError(key::psd_window, text, "must be hann or rectangular");
-            },
-            [&p] { return std::string(p.psd.window == Window::hann ? "hann" : "rectangular"); });
+  l.declare(
+      {key::psd_window, "", "", "hann | rectangular", "data window of the periodograms"},
+      [&p](const std::string& text) {
+        const std::string t = trim(text);
+        if (t == "hann")
+          p.psd.window = Window::hann;
+        else if (t == "rectangular")
+          p.psd.window = Window::rectangular;
+        else
+          throw InputError(key::psd_window, text, "must be hann or rectangular");
+      },
+      [&p] { return std::string(p.psd.window == Window::hann ? "hann" : "rectangular"); });
   l.add(key::psd_n_fft, p.psd.n_fft, "",
         "zero-padded DFT length (a common frequency grid for every signal)", Range::at_least(2));
-  l.add(key::psd_max_frequency, p.psd.max_frequency_hz, "Hz",
-        "psd.csv rows up to this frequency", Range::positive());
+  l.add(key::psd_max_frequency, p.psd.max_frequency_hz, "Hz", "psd.csv rows up to this frequency",
+        Range::positive());
   l.add(key::psd_band_half_width, p.psd.band_half_width_hz, "Hz",
         "band power = PSD integrated over f1 +- this", Range::positive());
 }
 
 void declare_ensemble(ParameterList& l, RunParameters& p) {
   l.add(key::ensemble_damping_ratios, p.ensemble_damping_ratios, "",
-        "bridge damping levels, ascending; the first is the reference", {0.0, 1.0, false, true},
-        2);
+        "bridge damping levels, ascending; the first is the reference", {0.0, 1.0, false, true}, 2);
   l.add(key::ensemble_profiles, p.ensemble_profiles, "",
         "road realisations per damping level (seeds road.seed + i)", Range::at_least(1));
   l.add(key::ensemble_speeds, p.ensemble_speeds, "m/s", "nominal speeds (default: vehicle.speed)",
@@ -369,27 +372,48 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
 
 const char* key_of(ParameterId parameter) {
   switch (parameter) {
-    case ParameterId::bridge_spans: return key::spans;
-    case ParameterId::bridge_elements_per_span: return key::elements_per_span;
-    case ParameterId::bridge_damage: return key::damage;
-    case ParameterId::bridge_damping_ratio: return key::damping_ratio;
-    case ParameterId::bridge_damping_modes: return key::damping_modes;
-    case ParameterId::vehicle_speed: return key::speed;
-    case ParameterId::vehicle_start: return key::start;
-    case ParameterId::vehicle_axle_offsets: return key::axle_offsets;
-    case ParameterId::vehicle_axle_count: return key::axle_offsets;
-    case ParameterId::road_psd_level: return key::psd_level;
-    case ParameterId::road_n_min: return key::n_min;
-    case ParameterId::road_n_max: return key::n_max;
-    case ParameterId::road_dx: return key::dx;
-    case ParameterId::road_file: return key::file;
-    case ParameterId::road_footprint: return key::footprint;
-    case ParameterId::solver_dt: return key::dt;
-    case ParameterId::solver_end: return key::end;
-    case ParameterId::solver_newmark_beta: return key::newmark_beta;
-    case ParameterId::psd_n_fft: return key::psd_n_fft;
-    case ParameterId::output_psd: return key::output_psd;
-    case ParameterId::ensemble_signals: return key::ensemble_signals;
+    case ParameterId::bridge_spans:
+      return key::spans;
+    case ParameterId::bridge_elements_per_span:
+      return key::elements_per_span;
+    case ParameterId::bridge_damage:
+      return key::damage;
+    case ParameterId::bridge_damping_ratio:
+      return key::damping_ratio;
+    case ParameterId::bridge_damping_modes:
+      return key::damping_modes;
+    case ParameterId::vehicle_speed:
+      return key::speed;
+    case ParameterId::vehicle_start:
+      return key::start;
+    case ParameterId::vehicle_axle_offsets:
+      return key::axle_offsets;
+    case ParameterId::vehicle_axle_count:
+      return key::axle_offsets;
+    case ParameterId::road_psd_level:
+      return key::psd_level;
+    case ParameterId::road_n_min:
+      return key::n_min;
+    case ParameterId::road_n_max:
+      return key::n_max;
+    case ParameterId::road_dx:
+      return key::dx;
+    case ParameterId::road_file:
+      return key::file;
+    case ParameterId::road_footprint:
+      return key::footprint;
+    case ParameterId::solver_dt:
+      return key::dt;
+    case ParameterId::solver_end:
+      return key::end;
+    case ParameterId::solver_newmark_beta:
+      return key::newmark_beta;
+    case ParameterId::psd_n_fft:
+      return key::psd_n_fft;
+    case ParameterId::output_psd:
+      return key::output_psd;
+    case ParameterId::ensemble_signals:
+      return key::ensemble_signals;
   }
   return "";
 }
@@ -411,7 +435,8 @@ auto keyed(F&& f) {
 }
 
 /// A per-axle key: one value for every axle, or one per axle.
-std::vector<double> per_axle(const char* k, const std::vector<double>& values, std::size_t n_axles) {
+std::vector<double> per_axle(const char* k, const std::vector<double>& values,
+                             std::size_t n_axles) {
   if (values.size() == 1) return std::vector<double>(n_axles, values.front());
   if (values.size() != n_axles)
     throw InputError(k, join(values, ","),
@@ -575,11 +600,10 @@ EnsemblePlan to_ensemble_plan(const RunParameters& p) {
   plan.seed = p.ensemble_seed;
   plan.keep_histories = p.ensemble_keep_histories;
   // The plan's size, in floating point so that a product that would wrap cannot pass.
-  const double n_samples = static_cast<double>(plan.vehicles.size()) *
-                           static_cast<double>(plan.roads.size()) *
-                           static_cast<double>(plan.speeds.size()) *
-                           static_cast<double>(plan.damping_ratios.size()) *
-                           static_cast<double>(plan.n_profiles);
+  const double n_samples =
+      static_cast<double>(plan.vehicles.size()) * static_cast<double>(plan.roads.size()) *
+      static_cast<double>(plan.speeds.size()) * static_cast<double>(plan.damping_ratios.size()) *
+      static_cast<double>(plan.n_profiles);
   if (n_samples > 1e10)
     throw InputError(key::ensemble_profiles, std::to_string(plan.n_profiles),
                      "the plan would have " + format_number(n_samples) +
@@ -592,13 +616,15 @@ Scenario read_scenario(const Config& config) { return to_scenario(read_parameter
 std::string parameter_table_markdown() {
   std::string out = "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
   for (const ParameterInfo& i : parameter_infos()) {
-    out += "| `" + i.key + "` | " + i.unit + " | " + (i.default_text.empty() ? "" : "`" + i.default_text + "`") +
-           " | " + i.allowed + " | " + i.help + " |\n";
+    out += "| `" + i.key + "` | " + i.unit + " | " +
+           (i.default_text.empty() ? "" : "`" + i.default_text + "`") + " | " + i.allowed + " | " +
+           i.help + " |\n";
   }
-  out += "\nVehicle presets (`vehicle.model`; the `vehicle.*` keys marked `preset` change their "
-         "values):\n\n| preset | body mass [kg] | pitch inertia [kg m^2] | axle offsets [m] | "
-         "axle mass [kg] | k_s [N/m] | c_s [N s/m] | k_t [N/m] | c_t [N s/m] |\n"
-         "|---|---|---|---|---|---|---|---|---|\n";
+  out +=
+      "\nVehicle presets (`vehicle.model`; the `vehicle.*` keys marked `preset` change their "
+      "values):\n\n| preset | body mass [kg] | pitch inertia [kg m^2] | axle offsets [m] | "
+      "axle mass [kg] | k_s [N/m] | c_s [N s/m] | k_t [N/m] | c_t [N s/m] |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const VehiclePreset& v : vehicle_presets()) {
     std::vector<double> offsets;
     for (const Axle& a : v.spec.axles) offsets.push_back(a.offset);

@@ -33,7 +33,8 @@ std::size_t samples_covering(double span, double dx) {
 
 void check_range(double x_begin, double x_end) {
   if (!std::isfinite(x_begin)) {
-    throw PreconditionError("Iso8608Spec x_begin", format_number(x_begin), "the road range must be finite [m]");
+    throw PreconditionError("Iso8608Spec x_begin", format_number(x_begin),
+                            "the road range must be finite [m]");
   }
   if (!std::isfinite(x_end) || !(x_end > x_begin)) {
     throw PreconditionError(
@@ -50,24 +51,24 @@ void check_dx(double dx) {
 
 void validate(const Iso8608Spec& spec) {
   if (!std::isfinite(spec.psd_level) || !(spec.psd_level > 0.0)) {
-    throw SpecError(ParameterId::road_psd_level, format_number(spec.psd_level), "G_d(n0) must be > 0 [m^3]");
+    throw SpecError(ParameterId::road_psd_level, format_number(spec.psd_level),
+                    "G_d(n0) must be > 0 [m^3]");
   }
   if (!std::isfinite(spec.waviness) || !(spec.waviness > 0.0)) {
     throw PreconditionError("Iso8608Spec waviness", format_number(spec.waviness),
-                     "the waviness must be > 0 (ISO 8608: 2) [-]");
+                            "the waviness must be > 0 (ISO 8608: 2) [-]");
   }
   check_dx(spec.dx);
   if (!std::isfinite(spec.n_min) || !(spec.n_min > 0.0)) {
     throw SpecError(ParameterId::road_n_min, format_number(spec.n_min),
-                     "the lowest spatial frequency must be > 0 [cycles/m]");
+                    "the lowest spatial frequency must be > 0 [cycles/m]");
   }
   const double nyquist = 0.5 / spec.dx;
   if (!std::isfinite(spec.n_max) || !(spec.n_max > spec.n_min) ||
       spec.n_max > nyquist * (1.0 + 1e-12)) {
-    throw SpecError(
-        ParameterId::road_n_max, format_number(spec.n_max),
-        "the highest spatial frequency must be > n_min = " + format_number(spec.n_min) +
-            " and <= 1/(2 dx) = " + format_number(nyquist) + " [cycles/m]");
+    throw SpecError(ParameterId::road_n_max, format_number(spec.n_max),
+                    "the highest spatial frequency must be > n_min = " + format_number(spec.n_min) +
+                        " and <= 1/(2 dx) = " + format_number(nyquist) + " [cycles/m]");
   }
   check_range(spec.x_begin, spec.x_end);
 }
@@ -96,8 +97,8 @@ Band band_of(const Iso8608Spec& spec, std::size_t n_period) {
       std::min(static_cast<double>(n_period / 2), std::floor(spec.n_max * period + 1e-9));
   if (k_low > k_high) {
     throw SpecError(ParameterId::road_n_max, format_number(spec.n_max),
-                     "the band [n_min, n_max] holds no frequency of the grid k / L_p (L_p = " +
-                         format_number(period) + " m): widen the band [cycles/m]");
+                    "the band [n_min, n_max] holds no frequency of the grid k / L_p (L_p = " +
+                        format_number(period) + " m): widen the band [cycles/m]");
   }
   return {static_cast<std::size_t>(k_low), static_cast<std::size_t>(k_high)};
 }
@@ -130,8 +131,8 @@ std::size_t iso8608_period_samples(const Iso8608Spec& spec) {
     const bool band_limits = n_for_band >= static_cast<double>(n_cover);
     throw SpecError(band_limits ? ParameterId::road_n_min : ParameterId::road_dx,
                     format_number(band_limits ? spec.n_min : spec.dx),
-                     "the profile would need more than " + std::to_string(max_period_samples) +
-                         " samples at dx = " + format_number(spec.dx) + " m");
+                    "the profile would need more than " + std::to_string(max_period_samples) +
+                        " samples at dx = " + format_number(spec.dx) + " m");
   }
   return n;
 }
@@ -228,7 +229,7 @@ SampledProfile make_iso8608_profile(const Iso8608Spec& spec) {
 SampledProfile moving_average(const SampledProfile& profile, double footprint) {
   if (!std::isfinite(footprint) || footprint < 0.0) {
     throw SpecError(ParameterId::road_footprint, format_number(footprint),
-                     "the tyre footprint must be >= 0 [m]");
+                    "the tyre footprint must be >= 0 [m]");
   }
   if (footprint == 0.0) return profile;
 
@@ -260,6 +261,5 @@ SampledProfile moving_average(const SampledProfile& profile, double footprint) {
   }
   return SampledProfile(profile.x_begin(), dx, std::move(smoothed));
 }
-
 
 }  // namespace vbi

@@ -12,19 +12,21 @@ namespace vbi {
 SampledProfile::SampledProfile(double x_begin, double dx, std::vector<double> elevations)
     : x_begin_(x_begin), dx_(dx), elevations_(std::move(elevations)) {
   if (!std::isfinite(x_begin_)) {
-    throw PreconditionError("SampledProfile", format_number(x_begin_), "the profile's first x must be finite [m]");
+    throw PreconditionError("SampledProfile", format_number(x_begin_),
+                            "the profile's first x must be finite [m]");
   }
   if (!(dx_ > 0.0) || !std::isfinite(dx_)) {
-    throw PreconditionError("SampledProfile", format_number(dx_), "the profile's sample spacing must be > 0 [m]");
+    throw PreconditionError("SampledProfile", format_number(dx_),
+                            "the profile's sample spacing must be > 0 [m]");
   }
   if (elevations_.size() < 2) {
     throw PreconditionError("SampledProfile", std::to_string(elevations_.size()) + " samples",
-                     "a sampled profile needs at least 2 samples");
+                            "a sampled profile needs at least 2 samples");
   }
   for (std::size_t i = 0; i < elevations_.size(); ++i) {
     if (!std::isfinite(elevations_[i])) {
       throw PreconditionError("SampledProfile", format_number(elevations_[i]),
-                       "every elevation must be finite (sample " + std::to_string(i) + ")");
+                              "every elevation must be finite (sample " + std::to_string(i) + ")");
     }
   }
   for (const double r : elevations_) amplitude_ = std::max(amplitude_, std::abs(r));
@@ -42,8 +44,9 @@ void SampledProfile::locate(double x, std::size_t& i, double& t) const {
   constexpr double tolerance = 1e-6;
   if (!(s >= -tolerance && s <= static_cast<double>(n_intervals) + tolerance)) {
     throw PreconditionError("SampledProfile", format_number(x),
-                     "x = " + format_number(x) + " m is outside the road profile, which covers [" +
-                         format_number(x_begin_) + ", " + format_number(x_end()) + "] m");
+                            "x = " + format_number(x) +
+                                " m is outside the road profile, which covers [" +
+                                format_number(x_begin_) + ", " + format_number(x_end()) + "] m");
   }
   if (s < 0.0) s = 0.0;
   const double cell = std::floor(s);

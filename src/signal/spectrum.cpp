@@ -35,14 +35,15 @@ constexpr double pi = 3.14159265358979323846;
 
 void check_rate(double sample_rate_hz) {
   if (!std::isfinite(sample_rate_hz) || !(sample_rate_hz > 0.0)) {
-    throw PreconditionError("spectrum", format_number(sample_rate_hz), "the sample rate must be > 0 [Hz]");
+    throw PreconditionError("spectrum", format_number(sample_rate_hz),
+                            "the sample rate must be > 0 [Hz]");
   }
 }
 
 void check_length(std::size_t n) {
   if (n < 2) {
     throw PreconditionError("spectrum", std::to_string(n) + " samples",
-                     "a spectrum needs a signal of at least 2 samples");
+                            "a spectrum needs a signal of at least 2 samples");
   }
 }
 
@@ -53,9 +54,10 @@ PsdEstimator::PsdEstimator(std::size_t n_samples, double sample_rate_hz, const P
   check_length(n_samples);
   check_rate(sample_rate_hz);
   if (options.n_fft != 0 && options.n_fft < n_samples) {
-    throw PreconditionError("spectrum", "n_fft " + std::to_string(options.n_fft),
-                     "the DFT length must be 0 (the record length) or >= the record length (" +
-                         std::to_string(n_samples) + " samples)");
+    throw PreconditionError(
+        "spectrum", "n_fft " + std::to_string(options.n_fft),
+        "the DFT length must be 0 (the record length) or >= the record length (" +
+            std::to_string(n_samples) + " samples)");
   }
   detail::PsdWorkspace& w = *workspace_;
   w.n_samples = n_samples;
@@ -134,12 +136,12 @@ Spectrum welch(const std::vector<double>& x, double sample_rate_hz, std::size_t 
   check_rate(sample_rate_hz);
   if (segment_length < 2 || segment_length > x.size()) {
     throw PreconditionError("spectrum", "segment_length " + std::to_string(segment_length),
-                     "a Welch segment must have from 2 samples up to the signal length (" +
-                         std::to_string(x.size()) + " samples)");
+                            "a Welch segment must have from 2 samples up to the signal length (" +
+                                std::to_string(x.size()) + " samples)");
   }
   if (!(overlap >= 0.0 && overlap < 1.0)) {
     throw PreconditionError("spectrum", "overlap " + format_number(overlap),
-                     "the Welch overlap must be in [0, 1)");
+                            "the Welch overlap must be in [0, 1)");
   }
   const auto n_overlap =
       static_cast<std::size_t>(std::lround(overlap * static_cast<double>(segment_length)));
@@ -166,16 +168,17 @@ double band_power(const Spectrum& spectrum, double f_low_hz, double f_high_hz) {
   const std::vector<double>& f = spectrum.frequency_hz;
   const std::vector<double>& d = spectrum.density;
   if (f.size() < 2 || d.size() != f.size()) {
-    throw PreconditionError("spectrum", std::to_string(f.size()) + " frequencies",
-                     "band_power needs a spectrum of at least 2 bins with one density a bin");
+    throw PreconditionError(
+        "spectrum", std::to_string(f.size()) + " frequencies",
+        "band_power needs a spectrum of at least 2 bins with one density a bin");
   }
   // Slack of a millionth of a bin so that e.g. the Nyquist frequency computed by the caller counts.
   const double slack = 1e-6 * (f[1] - f[0]);
   if (!(f_low_hz <= f_high_hz) || f_low_hz < f.front() - slack || f_high_hz > f.back() + slack) {
-    throw PreconditionError("spectrum",
-                     "[" + format_number(f_low_hz) + ", " + format_number(f_high_hz) + "] Hz",
-                     "the band must satisfy f_low <= f_high and lie within the spectrum's [" +
-                         format_number(f.front()) + ", " + format_number(f.back()) + "] Hz");
+    throw PreconditionError(
+        "spectrum", "[" + format_number(f_low_hz) + ", " + format_number(f_high_hz) + "] Hz",
+        "the band must satisfy f_low <= f_high and lie within the spectrum's [" +
+            format_number(f.front()) + ", " + format_number(f.back()) + "] Hz");
   }
   double power = 0.0;
   for (std::size_t j = 0; j + 1 < f.size(); ++j) {

@@ -15,8 +15,8 @@ std::vector<double> frequencies_for(const BeamStructure& beam, const RayleighSpe
   const int count = static_cast<int>(std::min<Index>(needed, beam.n_dofs()));
   if (std::max(damping.mode_i, damping.mode_j) > count)
     throw SpecError(ParameterId::bridge_damping_modes,
-                     std::to_string(damping.mode_i) + "," + std::to_string(damping.mode_j),
-                     "the mesh has only " + std::to_string(beam.n_dofs()) + " modes");
+                    std::to_string(damping.mode_i) + "," + std::to_string(damping.mode_j),
+                    "the mesh has only " + std::to_string(beam.n_dofs()) + " modes");
   return lowest_circular_frequencies(beam.stiffness(), beam.mass(), count);
 }
 

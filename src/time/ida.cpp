@@ -21,7 +21,8 @@ void validate(const IdaOptions& o) {
   if (!(o.atol > 0.0) || !std::isfinite(o.atol))
     throw PreconditionError("IdaOptions", "atol = " + format_number(o.atol), "must be > 0");
   if (o.max_order < 1 || o.max_order > 5)
-    throw PreconditionError("IdaOptions", "max_order = " + std::to_string(o.max_order), "must be 1..5");
+    throw PreconditionError("IdaOptions", "max_order = " + std::to_string(o.max_order),
+                            "must be 1..5");
 }
 
 namespace {

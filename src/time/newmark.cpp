@@ -9,9 +9,10 @@ namespace vbi {
 Newmark::Newmark(double beta, double gamma) : beta_(beta), gamma_(gamma) {
   if (!(gamma >= 0.5 && gamma <= 1.0))
     throw PreconditionError("Newmark", "gamma = " + format_number(gamma),
-                     "must satisfy 1/2 <= gamma <= 1 (gamma < 1/2 is unstable)");
+                            "must satisfy 1/2 <= gamma <= 1 (gamma < 1/2 is unstable)");
   if (!(beta >= 0.0 && beta <= 1.0))
-    throw PreconditionError("Newmark", "beta = " + format_number(beta), "must satisfy 0 <= beta <= 1");
+    throw PreconditionError("Newmark", "beta = " + format_number(beta),
+                            "must satisfy 0 <= beta <= 1");
 }
 
 double Newmark::max_stable_step(double omega_max) const {

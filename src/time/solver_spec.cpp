@@ -11,8 +11,8 @@ long step_count(double end_time, double dt) {
   // A count past what a long holds is undefined behaviour to cast: refuse it (io/ checks the
   // keys against a far smaller limit first, analysis/run_estimate).
   if (!(n >= 0.0 && n < 9e18))
-    throw PreconditionError("step_count", format_number(end_time) + " s / " + format_number(dt) +
-                                              " s",
+    throw PreconditionError("step_count",
+                            format_number(end_time) + " s / " + format_number(dt) + " s",
                             "the step count must be a non-negative long");
   return static_cast<long>(n);
 }

@@ -10,9 +10,10 @@ double WilsonTheta::stability_limit() { return 0.5 * (1.0 + std::sqrt(3.0)); }
 
 WilsonTheta::WilsonTheta(double theta) : theta_(theta) {
   if (!(theta >= stability_limit()) || !std::isfinite(theta))
-    throw PreconditionError("WilsonTheta", format_number(theta),
-                     "Wilson-theta is unconditionally stable only for theta >= (1+sqrt(3))/2 = " +
-                         format_number(stability_limit()) + " (1.420815 is optimal)");
+    throw PreconditionError(
+        "WilsonTheta", format_number(theta),
+        "Wilson-theta is unconditionally stable only for theta >= (1+sqrt(3))/2 = " +
+            format_number(stability_limit()) + " (1.420815 is optimal)");
 }
 
 void WilsonTheta::resume(SecondOrderSystem& system, State& state) {

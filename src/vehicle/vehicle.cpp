@@ -24,8 +24,9 @@ void validate(const VehicleSpec& spec) {
                         "a vehicle with pitch needs at least two axles");
   for (std::size_t i = 1; i < spec.axles.size(); ++i)
     if (!(spec.axles[i].offset < spec.axles[i - 1].offset))
-      throw offsets_error(format_number(spec.axles[i].offset),
-                          "axle offsets must decrease strictly from front to rear (axle spacing > 0)");
+      throw offsets_error(
+          format_number(spec.axles[i].offset),
+          "axle offsets must decrease strictly from front to rear (axle spacing > 0)");
   if (spec.pitch && !(spec.axles.front().offset > 0.0 && spec.axles.back().offset < 0.0))
     throw offsets_error(format_number(spec.axles.front().offset),
                         "the body's centre of mass must lie between the front and the rear axle");

@@ -45,7 +45,7 @@ TEST_CASE("axle difference vanishes on a rigid road with identical uncoupled axl
   for (std::size_t i = 0; i < n; ++i)
     max_a = std::max(max_a, std::abs(front[i])), max_d = std::max(max_d, std::abs(d[i]));
   INFO("max |a_front| " << max_a << ", max |D| " << max_d);
-  CHECK(max_a > 0.1);              // the road does excite the axles
-  CHECK(max_d <= 1e-9 * max_a);    // and the difference is round-off
+  CHECK(max_a > 0.1);                       // the road does excite the axles
+  CHECK(max_d <= 1e-9 * max_a);             // and the difference is round-off
   CHECK(r.counters.n_factorizations == 0);  // the bridge was never needed
 }

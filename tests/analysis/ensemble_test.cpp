@@ -179,7 +179,8 @@ TEST_CASE("ensemble: plans the crossings cannot run are refused naming the param
         static_cast<int>(ParameterId::ensemble_signals));
   p = small_plan();
   p.speeds = {2.0};  // 7.5 s on the bridge: 7501 samples > 4096
-  CHECK(parameter_of(base_scenario(), PsdSettings{}, p) == static_cast<int>(ParameterId::psd_n_fft));
+  CHECK(parameter_of(base_scenario(), PsdSettings{}, p) ==
+        static_cast<int>(ParameterId::psd_n_fft));
   Scenario s = base_scenario();
   s.solver.end_time = 0.5;
   CHECK(parameter_of(s, PsdSettings{}, small_plan()) == static_cast<int>(ParameterId::solver_end));

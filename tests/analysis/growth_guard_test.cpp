@@ -58,7 +58,7 @@ TEST_CASE("growth bounds: 1000 times the static deck deflection and axle compres
   const SmoothRoad road;
   const Vehicle vehicle(find_vehicle_preset("quarter_car")->spec);
   const VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, 0.0});
-  const double weight = (16200.0 + 700.0) * 9.81;                          // [N]
+  const double weight = (16200.0 + 700.0) * 9.81;                             // [N]
   const double deck = weight * std::pow(15.0, 3) / (48.0 * 3.5e10 * 0.5273);  // W L³/(48 EJ) [m]
   const Vector& b = system.displacement_bounds();
   const BeamStructure& beam = bridge.beam();
@@ -67,9 +67,8 @@ TEST_CASE("growth bounds: 1000 times the static deck deflection and axle compres
   const double compression = weight / 1.75e6 + weight / 4e5;  // tyre and suspension [m]
   CHECK(b[system.n_bridge_dofs() + 1] == Approx(1000.0 * compression).epsilon(1e-12));
   CHECK(system.describe_dof(system.n_bridge_dofs() + 1) == "axle 1");
-  CHECK(system.describe_dof(beam.free_dof(10, 0)) == "bridge DOF " +
-                                                         std::to_string(beam.free_dof(10, 0)) +
-                                                         " (deflection at x = 7.5 m)");
+  CHECK(system.describe_dof(beam.free_dof(10, 0)) ==
+        "bridge DOF " + std::to_string(beam.free_dof(10, 0)) + " (deflection at x = 7.5 m)");
 }
 
 TEST_CASE("growth guard: passes physical states on, stops a grown one naming step, time, DOF",

@@ -59,7 +59,7 @@ TEST_CASE("vbi run writes history.csv and run.json", "[app]") {
   const std::string history = read_file(out + "/history.csv");
   CHECK_THAT(history,
              Catch::StartsWith("t,x_front,bridge_mid_disp,bridge_mid_acc,bridge_quarter_disp,"
-                                      "bridge_quarter_acc\n0,0,0,0,0,0\n0.001,0.02,"));
+                               "bridge_quarter_acc\n0,0,0,0,0,0\n0.001,0.02,"));
   CHECK(std::count(history.begin(), history.end(), '\n') == 752);  // header + t = 0 .. 0.75 s
   const std::string manifest = read_file(out + "/run.json");
   CHECK_THAT(manifest, Catch::Contains("\"ida_steps\"") &&

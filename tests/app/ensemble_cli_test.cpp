@@ -253,7 +253,8 @@ TEST_CASE("ensemble --resume: damaged plan.json and journal lines are refused or
 TEST_CASE("ensemble: one writer per folder, and a new plan leaves nothing of the old one",
           "[app][ensemble]") {
   std::system("rm -rf ens_lock");
-  REQUIRE(run("ensemble" + plan + " --ensemble.signals axle1_acc,axle_difference,body_acc"
+  REQUIRE(run("ensemble" + plan +
+              " --ensemble.signals axle1_acc,axle_difference,body_acc"
               " --out ens_lock")
               .status == 0);
   CHECK_FALSE(slurp("ens_lock/psd_body_acc.csv").empty());

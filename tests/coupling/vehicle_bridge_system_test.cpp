@@ -1,13 +1,13 @@
 // The condensed (Schur-complement) solve and the matrix-free products of the coupled system
 // against the monolithic coupled matrix, factorised by Eigen's SparseLU (it is unsymmetric with
 // tyre damping); factorisations and allocations in the time loop.
-#include "../support/vehicles.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 
 #include <Eigen/SparseLU>
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "../support/vehicles.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/time/newmark.hpp"
 #include "vbi/time/time_loop.hpp"

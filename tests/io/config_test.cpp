@@ -67,8 +67,7 @@ TEST_CASE("config: bad input names the key", "[io]") {
   std::remove(path.c_str());
 }
 
-TEST_CASE("parameters: every key declared once, with its default taken from the specs",
-          "[io]") {
+TEST_CASE("parameters: every key declared once, with its default taken from the specs", "[io]") {
   const auto& infos = parameter_infos();
   for (std::size_t i = 0; i < infos.size(); ++i)
     for (std::size_t j = i + 1; j < infos.size(); ++j) CHECK(infos[i].key != infos[j].key);

@@ -89,9 +89,9 @@ TEST_CASE("SampledProfile validates its samples", "[road]") {
   CHECK(throws_precondition_error([] { vbi::SampledProfile(0.0, -0.1, {0.0, 0.0}); }));
   CHECK(throws_precondition_error([] { vbi::SampledProfile(0.0, 0.1, {0.0}); }));
   CHECK(throws_precondition_error([] {
-          vbi::SampledProfile(0.0, 0.1, {0.0, std::numeric_limits<double>::infinity()});
-        }));
+    vbi::SampledProfile(0.0, 0.1, {0.0, std::numeric_limits<double>::infinity()});
+  }));
   CHECK(throws_precondition_error([] {
-          vbi::SampledProfile(std::numeric_limits<double>::quiet_NaN(), 0.1, {0.0, 0.0});
-        }));
+    vbi::SampledProfile(std::numeric_limits<double>::quiet_NaN(), 0.1, {0.0, 0.0});
+  }));
 }

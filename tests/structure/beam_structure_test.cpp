@@ -3,11 +3,10 @@
 #include "vbi/structure/beam_structure.hpp"
 
 #include <catch2/catch.hpp>
-
-#include "vbi/io/parameters.hpp"
 #include <cmath>
 
 #include "vbi/core/error.hpp"
+#include "vbi/io/parameters.hpp"
 #include "vbi/linalg/cholmod_factor.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 

@@ -1,9 +1,10 @@
 // Newmark-β (vbi/time/newmark.hpp): parameter errors.
 // (Dispersion and convergence order: validation/sdof_dispersion.)
-#include "vbi/core/error.hpp"
 #include "vbi/time/newmark.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "vbi/core/error.hpp"
 
 using namespace vbi;
 

@@ -1,9 +1,10 @@
 // Wilson-θ (vbi/time/wilson_theta.hpp): parameter errors.
 // (Dispersion and convergence order: validation/sdof_dispersion.)
-#include "vbi/core/error.hpp"
 #include "vbi/time/wilson_theta.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "vbi/core/error.hpp"
 
 using namespace vbi;
 

@@ -1,7 +1,6 @@
 // The vehicle as data (vbi/vehicle/vehicle.hpp) against references worked out by hand: static
 // tyre loads from the equilibrium of the whole vehicle and of the body, the closed-form
 // eigenvalues of the quarter car, the hand-assembled half-car matrices; and bad input.
-#include "../support/vehicles.hpp"
 #include "vbi/vehicle/vehicle.hpp"
 
 #include <Eigen/Cholesky>
@@ -10,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "../support/vehicles.hpp"
 #include "vbi/core/error.hpp"
 
 using namespace vbi;

@@ -218,7 +218,8 @@ TEST_CASE("reference: SDOF closed forms in every damping regime", "[reference]")
 // docs/theory.md §3.1 — Frýba's moving force
 // ------------------------------------------------------------------------------------------------
 
-TEST_CASE("reference: Frýba series reproduces the docs/theory.md §3.1 reference table", "[reference]") {
+TEST_CASE("reference: Frýba series reproduces the docs/theory.md §3.1 reference table",
+          "[reference]") {
   const SimplySupportedBeam b = seed_beam();
   const double v = 20.0;                                                                  // [m/s]
   const double w_static = b.length * b.length * b.length / (48.0 * b.flexural_rigidity);  // [m/N]

@@ -15,10 +15,10 @@ namespace vbi {
 
 struct CrossingResult {
   HistoryTable history{{}, 0};
-  std::vector<Probe> probes;       ///< what each history column is (name, unit, window)
+  std::vector<Probe> probes;  ///< what each history column is (name, unit, window)
   long n_steps = 0;
-  SystemCounters counters;         ///< bridge factorisations, vehicle-only solves
-  long n_approach_steps = 0;       ///< steps integrating the vehicle alone (approach)
+  SystemCounters counters;    ///< bridge factorisations, vehicle-only solves
+  long n_approach_steps = 0;  ///< steps integrating the vehicle alone (approach)
   std::vector<IntegratorStatistic> integrator_statistics;
   double end_time = 0.0;                  ///< [s]
   std::vector<double> static_axle_loads;  ///< [N]

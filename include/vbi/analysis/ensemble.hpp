@@ -49,15 +49,15 @@ struct SampleSpec {
 struct EnsemblePlan {
   std::vector<EnsembleVehicle> vehicles;
   std::vector<EnsembleRoad> roads;
-  std::vector<double> speeds;          ///< nominal speeds [m/s]
+  std::vector<double> speeds;  ///< nominal speeds [m/s]
   /// ζ levels, ascending; the first is the reference (default: the seed study's six levels).
   std::vector<double> damping_ratios{0.0, 0.01, 0.02, 0.03, 0.04, 0.05};
-  std::size_t n_profiles = 20;         ///< road realisations per level
-  unsigned long base_road_seed = 1;    ///< profile i uses seed base_road_seed + i
-  std::vector<std::string> signals;    ///< signals analysed (catalogue names)
-  double noise_rms = 0.0;              ///< white sensor noise on each measured signal [signal unit]
-  double speed_scatter = 0.0;          ///< RMS scatter of the speed about its nominal value [m/s]
-  unsigned long seed = 1;              ///< base seed of noise and speed scatter
+  std::size_t n_profiles = 20;       ///< road realisations per level
+  unsigned long base_road_seed = 1;  ///< profile i uses seed base_road_seed + i
+  std::vector<std::string> signals;  ///< signals analysed (catalogue names)
+  double noise_rms = 0.0;            ///< white sensor noise on each measured signal [signal unit]
+  double speed_scatter = 0.0;        ///< RMS scatter of the speed about its nominal value [m/s]
+  unsigned long seed = 1;            ///< base seed of noise and speed scatter
   bool keep_histories = false;
 
   std::size_t n_samples() const {
@@ -123,8 +123,8 @@ class Ensemble {
   EnsemblePlan plan_;
   Scenario base_;
   PsdSettings psd_;
-  std::vector<Bridge> bridges_;                ///< one per damping level
-  std::vector<SignalCatalogue> catalogues_;    ///< one per plan vehicle
+  std::vector<Bridge> bridges_;              ///< one per damping level
+  std::vector<SignalCatalogue> catalogues_;  ///< one per plan vehicle
   std::vector<std::vector<bool>> applies_;
   double f1_hz_ = 0.0;
   std::vector<double> frequency_grid_;

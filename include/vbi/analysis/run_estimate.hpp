@@ -14,12 +14,12 @@
 namespace vbi {
 
 struct RunEstimate {
-  double n_bridge_dofs = 0;    ///< free DOFs of the mesh
-  double n_steps = 0;          ///< time steps to the end
-  double n_columns = 0;        ///< history columns
-  double bridge_bytes = 0;     ///< [B]
-  double history_bytes = 0;    ///< [B]
-  double seconds = 0;          ///< [s]
+  double n_bridge_dofs = 0;  ///< free DOFs of the mesh
+  double n_steps = 0;        ///< time steps to the end
+  double n_columns = 0;      ///< history columns
+  double bridge_bytes = 0;   ///< [B]
+  double history_bytes = 0;  ///< [B]
+  double seconds = 0;        ///< [s]
   double bytes() const { return bridge_bytes + history_bytes; }
 };
 

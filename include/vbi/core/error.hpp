@@ -39,9 +39,9 @@ class InputError : public std::runtime_error {
 class SpecError : public std::invalid_argument {
  public:
   SpecError(ParameterId parameter, const std::string& value, const std::string& allowed)
-      : std::invalid_argument(value.empty() ? printable(allowed, 600)
-                                            : "'" + printable(value) + "': " +
-                                                  printable(allowed, 600)),
+      : std::invalid_argument(value.empty()
+                                  ? printable(allowed, 600)
+                                  : "'" + printable(value) + "': " + printable(allowed, 600)),
         parameter_(parameter),
         value_(value),
         allowed_(allowed) {}

@@ -11,6 +11,7 @@
 #include "vbi/linalg/sparse.hpp"
 #include "vbi/structure/beam_location.hpp"
 #include "vbi/structure/beam_structure.hpp"
+#include "vbi/time/integrator.hpp"
 
 namespace vbi {
 
@@ -49,6 +50,38 @@ struct Probe {
 /// quarter point of the first span). Adding a bridge column is one line there
 /// (src/coupling/probe.cpp).
 std::vector<Probe> bridge_probes(const BeamStructure& beam);
+
+/// Fills one history row: the quantities every system shares are read from the state (DOFs from
+/// `dof_offset` on: the vehicle's first DOF in a coupled system); front_position, contact_force
+/// and road_elevation are asked of the system through `specific(probe)`. Allocates nothing.
+template <class Specific>
+void evaluate_probes(const std::vector<Probe>& probes, const State& state, Index dof_offset,
+                     double* row, Specific&& specific) {
+  for (const Probe& p : probes) {
+    switch (p.quantity) {
+      case ProbeQuantity::time:
+        *row++ = state.t;
+        break;
+      case ProbeQuantity::bridge_displacement:
+        *row++ = p.location.interpolate(state.u);
+        break;
+      case ProbeQuantity::bridge_acceleration:
+        *row++ = p.location.interpolate(state.a);
+        break;
+      case ProbeQuantity::dof_displacement:
+        *row++ = state.u[dof_offset + p.dof];
+        break;
+      case ProbeQuantity::dof_acceleration:
+        *row++ = state.a[dof_offset + p.dof];
+        break;
+      case ProbeQuantity::front_position:
+      case ProbeQuantity::contact_force:
+      case ProbeQuantity::road_elevation:
+        *row++ = specific(p);
+        break;
+    }
+  }
+}
 
 /// The names of `probes`, in order (the history columns).
 std::vector<std::string> probe_names(const std::vector<Probe>& probes);

@@ -47,8 +47,8 @@ class ParameterList {
   /// value (the default text is taken from it now; an empty text means "no default").
   void declare(ParameterInfo info, Parser parse, const Printer& print);
 
-  void add(const std::string& key, double& field, const std::string& unit,
-           const std::string& help, Range range = {});
+  void add(const std::string& key, double& field, const std::string& unit, const std::string& help,
+           Range range = {});
   void add(const std::string& key, int& field, const std::string& unit, const std::string& help,
            Range range = {});
   void add(const std::string& key, std::size_t& field, const std::string& unit,

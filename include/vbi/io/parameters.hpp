@@ -52,10 +52,10 @@ struct RunParameters {
 
   std::vector<double> ensemble_damping_ratios = EnsemblePlan{}.damping_ratios;
   std::size_t ensemble_profiles = EnsemblePlan{}.n_profiles;
-  std::vector<double> ensemble_speeds;            ///< empty = vehicle.speed
-  std::vector<std::string> ensemble_vehicles;     ///< empty = vehicle.model
-  std::vector<std::string> ensemble_road_classes; ///< empty = road.class
-  std::vector<std::string> ensemble_signals;      ///< empty = axle1_acc (+ axle_difference)
+  std::vector<double> ensemble_speeds;             ///< empty = vehicle.speed
+  std::vector<std::string> ensemble_vehicles;      ///< empty = vehicle.model
+  std::vector<std::string> ensemble_road_classes;  ///< empty = road.class
+  std::vector<std::string> ensemble_signals;       ///< empty = axle1_acc (+ axle_difference)
   double ensemble_noise = EnsemblePlan{}.noise_rms;
   double ensemble_speed_scatter = EnsemblePlan{}.speed_scatter;
   unsigned long ensemble_seed = EnsemblePlan{}.seed;

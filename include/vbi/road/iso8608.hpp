@@ -102,5 +102,4 @@ class Iso8608Generator {
 /// SpecError(road_footprint).
 SampledProfile moving_average(const SampledProfile& profile, double footprint);
 
-
 }  // namespace vbi

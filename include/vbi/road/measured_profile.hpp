@@ -11,9 +11,9 @@
 namespace vbi {
 
 struct MeasuredProfile {
-  std::string source;              ///< where the data came from (a file name), for messages
-  std::vector<double> x;           ///< positions in bridge coordinates [m], strictly increasing
-  std::vector<double> elevation;   ///< r(x) [m], one per position
+  std::string source;             ///< where the data came from (a file name), for messages
+  std::vector<double> x;          ///< positions in bridge coordinates [m], strictly increasing
+  std::vector<double> elevation;  ///< r(x) [m], one per position
 };
 
 /// The profile resampled by linear interpolation onto the uniform grid from x_begin to x_end with

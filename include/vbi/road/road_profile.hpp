@@ -23,7 +23,7 @@ class SmoothRoad final : public RoadProfile {
  public:
   double elevation(double /*x*/) const override { return 0.0; }  ///< [m]
   double slope(double /*x*/) const override { return 0.0; }      ///< [-]
-  double amplitude() const override { return 0.0; }               ///< [m]
+  double amplitude() const override { return 0.0; }              ///< [m]
 };
 
 /// A profile sampled on the uniform grid x_i = x_begin + i dx, i = 0 .. n-1, and interpolated

@@ -30,8 +30,8 @@ struct MeasuredRoadSource {
 using RoadSource = std::variant<SmoothRoadSource, Iso8608RoadSource, MeasuredRoadSource>;
 
 struct RoadSpec {
-  RoadSource source;        ///< default: smooth
-  double footprint = 0.0;   ///< tyre-patch moving-average length [m] (0: point contact)
+  RoadSource source;       ///< default: smooth
+  double footprint = 0.0;  ///< tyre-patch moving-average length [m] (0: point contact)
 };
 
 /// The name of the source kind: smooth, iso8608, file.

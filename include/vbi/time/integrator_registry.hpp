@@ -36,9 +36,9 @@ struct IntegratorTraits {
 };
 
 struct IntegratorEntry {
-  std::string name;              ///< solver.integrator value
-  std::string description;       ///< one line for --help
-  IntegratorOptions defaults;    ///< the alternative and its default options
+  std::string name;            ///< solver.integrator value
+  std::string description;     ///< one line for --help
+  IntegratorOptions defaults;  ///< the alternative and its default options
 };
 
 /// Every integrator, in help order.

@@ -18,7 +18,7 @@ struct WilsonOptions {
 class WilsonTheta final : public Integrator {
  public:
   static constexpr double default_theta = 1.420815;  ///< = WilsonOptions{}.theta
-  static double stability_limit();  ///< (1 + √3)/2
+  static double stability_limit();                   ///< (1 + √3)/2
 
   /// Precondition (PreconditionError): θ at or above the stability limit.
   explicit WilsonTheta(double theta = default_theta);
