@@ -74,15 +74,16 @@ class Progress {
 int ensemble_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   const RunParameters parameters = read_parameters(config);
-  const EnsemblePlan plan = to_ensemble_plan(parameters);
+  const Scenario base = to_scenario(parameters);  // reads a road file once
+  const EnsemblePlan plan = to_ensemble_plan(parameters, base);
   {
     // One bridge per damping level; one history per thread (from the front axle's arrival).
-    Scenario slowest = to_scenario(parameters);
+    Scenario slowest = base;
     for (double v : plan.speeds) slowest.motion.speed = std::min(slowest.motion.speed, v);
     check_run_fits(cl, slowest, static_cast<double>(plan.damping_ratios.size()),
                    static_cast<double>(cl.threads > 0 ? cl.threads : 2));
   }
-  const Ensemble ensemble(to_scenario(parameters), parameters.psd, plan);
+  const Ensemble ensemble(base, parameters.psd, plan);
   const std::string plan_json = ensemble_plan_json(config);
   const std::filesystem::path out(cl.out_dir);
 

@@ -549,7 +549,7 @@ Scenario to_scenario(const RunParameters& p) {
 
 std::vector<std::string> output_signals(const RunParameters& p) { return p.output_psd; }
 
-EnsemblePlan to_ensemble_plan(const RunParameters& p) {
+EnsemblePlan to_ensemble_plan(const RunParameters& p, const Scenario& base) {
   EnsemblePlan plan;
   const std::vector<std::string> models =
       p.ensemble_vehicles.empty() ? std::vector<std::string>{p.vehicle_model} : p.ensemble_vehicles;
@@ -559,7 +559,7 @@ EnsemblePlan to_ensemble_plan(const RunParameters& p) {
                        "each ensemble vehicle must be a vehicle preset, not a moving force");
     plan.vehicles.push_back({m, to_vehicle(p, m)});
   }
-  const RoadSpec base_road = to_road(p);
+  const RoadSpec& base_road = base.road;
   if (p.road_profile == "iso8608") {
     const std::vector<std::string> classes = p.ensemble_road_classes.empty()
                                                  ? std::vector<std::string>{p.road_class}

@@ -18,8 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const vbi::Config config = vbi::Config::from_sources(path, {});
     const vbi::RunParameters p = vbi::read_parameters(config);
-    vbi::to_scenario(p);
-    vbi::to_ensemble_plan(p);
+    vbi::to_ensemble_plan(p, vbi::to_scenario(p));
   } catch (const vbi::InputError&) {
   }
   ::unlink(path.c_str());

@@ -85,8 +85,9 @@ Scenario to_scenario(const RunParameters& p);
 VehicleSpec to_vehicle(const RunParameters& p, const std::string& model);
 /// The signals of output.psd.
 std::vector<std::string> output_signals(const RunParameters& p);
-/// The ensemble plan of the `ensemble.*` keys. Throws InputError naming the key.
-EnsemblePlan to_ensemble_plan(const RunParameters& p);
+/// The ensemble plan of the `ensemble.*` keys around `base` = to_scenario(p), whose road source
+/// (a measured file already read) the plan reuses. Throws InputError naming the key.
+EnsemblePlan to_ensemble_plan(const RunParameters& p, const Scenario& base);
 
 /// read_parameters + to_scenario.
 Scenario read_scenario(const Config& config);
