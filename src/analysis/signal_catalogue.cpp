@@ -1,5 +1,7 @@
 #include "vbi/analysis/signal_catalogue.hpp"
 
+#include <algorithm>
+
 #include "vbi/core/error.hpp"
 #include "vbi/signal/axle_difference.hpp"
 
@@ -14,11 +16,11 @@ CrossingGeometry crossing_geometry(const Scenario& s) {
   return g;
 }
 
-SignalCatalogue::SignalCatalogue(const std::vector<Probe>& probes) {
+SignalCatalogue::SignalCatalogue(const std::vector<Probe>& probes, const VehicleSpec* vehicle) {
   int n_axles = 0;
   for (const Probe& p : probes) {
     if (p.quantity == ProbeQuantity::time) continue;
-    signals_.push_back({p.name, p.unit, p.window, {p.name}, false});
+    signals_.push_back({p.name, p.unit, p.window, {p.name}});
     if (p.quantity == ProbeQuantity::dof_acceleration && p.axle >= 0)
       n_axles = std::max(n_axles, p.axle + 1);
   }
@@ -28,7 +30,24 @@ SignalCatalogue::SignalCatalogue(const std::vector<Probe>& probes) {
                         "m/s^2",
                         front_on_bridge,
                         {"axle1_acc", "axle" + std::to_string(n_axles) + "_acc"},
-                        true});
+                        SignalDefinition::Kind::axle_difference});
+  }
+  if (vehicle != nullptr) {
+    const Vehicle v(*vehicle);
+    for (int i = 0; i < v.n_axles(); ++i) {
+      const std::string n = std::to_string(i + 1);
+      const SignalWindow on_bridge{SignalWindow::Kind::axle_on_bridge, i};
+      const Axle& axle = v.axle(i);
+      const double load = v.static_axle_loads()[static_cast<std::size_t>(i)];
+      signals_.push_back({"contact" + n + "_disp", "m", on_bridge,
+                          {"axle" + n + "_disp", "contact" + n + "_force"},
+                          SignalDefinition::Kind::contact_displacement, axle.tyre_stiffness,
+                          axle.tyre_damping, load});
+      signals_.push_back({"contact" + n + "_acc", "m/s^2", on_bridge,
+                          {"axle" + n + "_acc", "contact" + n + "_force"},
+                          SignalDefinition::Kind::contact_acceleration, axle.tyre_stiffness,
+                          axle.tyre_damping, load});
+    }
   }
 }
 
@@ -43,6 +62,43 @@ namespace {
 /// Time at which axle i is at x [s].
 double time_at(const CrossingGeometry& g, std::size_t i, double x) {
   return (x + g.distance_behind_front[i] - g.start) / g.speed;
+}
+
+/// The tyre's compression e = u_c − y_axle at every history row: k_t e + c_t ė = F − W, by the
+/// trapezoid rule (exact for c_t = 0: e = (F − W)/k_t), from a quasi-static start at the first
+/// row (the start-up error decays with the tyre's time constant c_t/k_t, ~1 ms for usual tyres).
+std::vector<double> tyre_compression(const std::vector<double>& force, double k, double c,
+                                     double load, double dt) {
+  std::vector<double> e(force.size());
+  if (force.empty()) return e;
+  e[0] = (force[0] - load) / k;
+  const double lhs = c / dt + 0.5 * k;
+  const double keep = c / dt - 0.5 * k;
+  for (std::size_t n = 1; n < force.size(); ++n)
+    e[n] = c == 0.0 ? (force[n] - load) / k
+                    : (keep * e[n - 1] + 0.5 * (force[n] + force[n - 1]) - load) / lhs;
+  return e;
+}
+
+/// The contact-point response over rows [first, last): u_c = y + e, or ü_c = ÿ + ë with ë by
+/// central second differences (one row beyond the window on either side where the history has
+/// it, the nearest one-sided difference otherwise).
+std::vector<double> contact_point_response(const HistoryTable& h, const SignalDefinition& s,
+                                           double dt, std::size_t first, std::size_t last) {
+  const std::vector<double> axle = h.column(s.sources[0]);
+  const std::vector<double> e =
+      tyre_compression(h.column(s.sources[1]), s.tyre_stiffness, s.tyre_damping, s.static_load, dt);
+  std::vector<double> x(last - first);
+  const std::size_t n = e.size();
+  for (std::size_t i = first; i < last; ++i) {
+    if (s.kind == SignalDefinition::Kind::contact_displacement) {
+      x[i - first] = axle[i] + e[i];
+    } else {
+      const std::size_t c = std::min(std::max<std::size_t>(i, 1), n - 2);  // centre of the stencil
+      x[i - first] = axle[i] + (e[c - 1] - 2.0 * e[c] + e[c + 1]) / (dt * dt);
+    }
+  }
+  return x;
 }
 
 }  // namespace
@@ -67,11 +123,14 @@ std::vector<double> extract_signal(const HistoryTable& history, const CrossingGe
   if (last < first + 2)
     throw PreconditionError("extract_signal", signal.name,
                             "fewer than 2 samples in the signal's window");
-  if (signal.axle_difference) {
+  if (signal.kind == SignalDefinition::Kind::axle_difference) {
     const double delay = g.distance_behind_front.back() / g.speed;
     return time_shifted_difference(history.column(signal.sources[0]),
                                    history.column(signal.sources[1]), dt, delay, first, last);
   }
+  if (signal.kind == SignalDefinition::Kind::contact_displacement ||
+      signal.kind == SignalDefinition::Kind::contact_acceleration)
+    return contact_point_response(history, signal, dt, first, last);
   const std::size_t column = history.column_index(signal.sources[0]);
   std::vector<double> x(last - first);
   for (std::size_t i = first; i < last; ++i) x[i - first] = history(i, column);

@@ -14,12 +14,13 @@
 
 #include "commands.hpp"
 #include "run_limits.hpp"
-#include "vbi/analysis/ensemble.hpp"
+#include "vbi/analysis/study.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/folder_lock.hpp"
 #include "vbi/io/parameters.hpp"
+#include "vbi/io/study_parameters.hpp"
 
 namespace vbi::app {
 namespace {
@@ -73,23 +74,37 @@ class Progress {
 
 int ensemble_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
-  const RunParameters parameters = read_parameters(config);
-  const Scenario base = to_scenario(parameters);  // reads a road file once
-  const EnsemblePlan plan = to_ensemble_plan(parameters, base);
+  const StudyInput input = read_study(config);
+  const StudyPlan& plan = input.plan;
   {
-    // One bridge per damping level; one history per thread (from the front axle's arrival).
-    Scenario slowest = base;
-    for (double v : plan.speeds) slowest.motion.speed = std::min(slowest.motion.speed, v);
-    check_run_fits(cl, slowest, static_cast<double>(plan.damping_ratios.size()),
+    // One bridge per structure; one history per thread (from the front axle's arrival).
+    Scenario slowest = input.cells.front();
+    for (const Scenario& c : input.cells)
+      if (c.motion.speed < slowest.motion.speed) slowest = c;
+    std::size_t structures = 0;
+    for (std::size_t c = 0; c < input.cells.size(); ++c) {
+      bool seen = false;
+      for (std::size_t k = 0; k < c && !seen; ++k)
+        seen = same_structure(input.cells[k], input.cells[c]);
+      structures += seen ? 0 : 1;
+    }
+    check_run_fits(cl, slowest, static_cast<double>(structures),
                    static_cast<double>(cl.threads > 0 ? cl.threads : 2));
   }
-  const Ensemble ensemble(base, parameters.psd, plan);
+  const Study ensemble = [&] {
+    try {
+      return Study(plan, input.cells, input.parameters.psd, input.drawn, input.nominal);
+    } catch (const SpecError& e) {
+      throw with_key(e);
+    }
+  }();
   const std::string plan_json = ensemble_plan_json(config);
   const std::filesystem::path out(cl.out_dir);
 
   std::vector<SampleResult> results;
   std::unique_ptr<FolderLock> lock;  // one writer per folder, for the whole run
-  const JournalShape shape{plan.n_samples(), plan.signals.size(), ensemble.frequency_grid().size()};
+  const JournalShape shape{plan.n_samples(), plan.signals.size(), plan.indicators.size(),
+                           plan.draws.size(), ensemble.frequency_grid().size()};
   if (cl.resume) {
     if (!std::filesystem::is_directory(out))
       throw InputError("--resume", cl.out_dir, "holds no plan.json: nothing to resume");
@@ -106,7 +121,8 @@ int ensemble_command(const CommandLine& cl) {
     for (const auto& entry : std::filesystem::directory_iterator(out, ec)) {
       const std::string name = entry.path().filename().string();
       const bool output = name == "journal.jsonl" || name == "samples.csv" ||
-                          name == "summary.json" || name == "histories" ||
+                          name == "samples.units.json" || name == "spectra.csv" ||
+                          name == "power.csv" || name == "summary.json" || name == "histories" ||
                           (name.rfind("psd_", 0) == 0 && entry.path().extension() == ".csv");
       if (output) std::filesystem::remove_all(entry.path(), ec);
     }
@@ -151,7 +167,7 @@ int ensemble_command(const CommandLine& cl) {
 
   std::sort(results.begin(), results.end(),
             [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
-  write_ensemble_outputs(cl.out_dir, ensemble, results, wall);
+  write_ensemble_outputs(cl.out_dir, ensemble, input, results, wall, cl.threads);
   std::size_t failed = 0;
   for (const auto& r : results) failed += r.status == SampleStatus::ok ? 0 : 1;
   if (interrupted.load()) {
@@ -165,7 +181,7 @@ int ensemble_command(const CommandLine& cl) {
   std::cerr << "vbi ensemble: " << results.size() << " samples (" << failed << " failed) in "
             << wall << " s (" << (wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0)
             << " samples/s); wrote " << (out / "samples.csv").string()
-            << ", summary.json, psd_*.csv\n";
+            << ", samples.units.json, spectra.csv, power.csv, summary.json\n";
   return 0;
 }
 

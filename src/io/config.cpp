@@ -23,7 +23,7 @@ po::options_description key_description() {
 bool is_key(const std::string& key) {
   for (const ParameterInfo& k : parameter_infos())
     if (k.key == key) return true;
-  return false;
+  return is_open_study_key(key);  // study.axis.<key>, ...: checked when the study is read
 }
 
 }  // namespace
@@ -46,7 +46,9 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
     const po::options_description desc = key_description();
     po::parsed_options parsed(&desc);
     try {
-      parsed = po::parse_config_file(in, desc, /*allow_unregistered=*/false);
+      // Unregistered options are the open study sections ([study.axis] ...); every one is
+      // checked below.
+      parsed = po::parse_config_file(in, desc, /*allow_unregistered=*/true);
     } catch (const po::unknown_option& e) {
       throw InputError(e.get_option_name(), *config_file,
                        "unknown key in the config file (see vbi --help for the keys)");
@@ -55,6 +57,9 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
     }
     std::map<std::string, bool> seen;
     for (const po::option& o : parsed.options) {
+      if (o.unregistered && !is_key(o.string_key))
+        throw InputError(o.string_key, *config_file,
+                         "unknown key in the config file (see vbi --help for the keys)");
       if (seen[o.string_key])
         throw InputError(o.string_key, *config_file, "key given twice in the config file");
       seen[o.string_key] = true;

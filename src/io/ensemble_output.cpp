@@ -1,20 +1,11 @@
 #include "vbi/io/ensemble_output.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <limits>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "vbi/analysis/ensemble_summary.hpp"
+#include "vbi/analysis/study_summary.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/version.hpp"
 #include "vbi/io/files.hpp"
@@ -42,61 +33,116 @@ std::string csv_text(const std::string& s) {
   return out + "\"";
 }
 
+/// A value as a CSV field: numbers as they are, text quoted where needed.
+std::string field(const std::string& text) { return csv_text(text); }
+
+bool is_number(const std::string& t) {
+  double x = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+/// The road's label in a cell: its ISO class, or its profile kind.
+std::string road_label(const RunParameters& p) {
+  return p.road_profile == "iso8608" ? p.road_class : p.road_profile;
+}
+
 }  // namespace
 
 std::string ensemble_plan_json(const Config& config) {
   json j;
   for (const auto& [key, v] : resolved_keys(config)) j[key] = v;
+  // The open study sections are part of the plan too.
+  for (const auto& [key, v] : config.given())
+    if (is_open_study_key(key)) j[key] = v;
   return j.dump(2) + "\n";
 }
 
-std::string write_ensemble_outputs(const std::string& folder, const Ensemble& e,
-                                   const std::vector<SampleResult>& results, double wall_time_s) {
-  const EnsemblePlan& p = e.plan();
+std::string write_ensemble_outputs(const std::string& folder, const Study& study,
+                                   const StudyInput& input,
+                                   const std::vector<SampleResult>& results, double wall_time_s,
+                                   int n_threads) {
+  const StudyPlan& p = study.plan();
   const std::filesystem::path dir(folder);
   const std::size_t n_signals = p.signals.size();
+  const std::size_t n_ind = p.indicators.size();
+  OutputFiles files;
 
-  // samples.csv
-  std::string csv = "index,vehicle,road_class,damping_ratio,speed,seed,status";
-  for (const auto& s : p.signals) csv += "," + s + "_band_power";
-  for (const auto& s : p.signals) csv += "," + s + "_rms";
-  csv += ",message\n";
+  // samples.csv and its units.
+  json units = json::object();
+  const auto column = [&](const std::string& name, const std::string& unit,
+                          const std::string& type, const std::string& meaning) {
+    units[name] = {{"unit", unit}, {"type", type}, {"meaning", meaning}};
+    return name;
+  };
+  std::vector<std::string> header{
+      column("index", "", "integer", "global sample index (docs/interface.md: index layout)"),
+      column("group", "", "integer", "the cell without its condition"),
+      column("condition", "", "text", "condition level label (" + p.condition.key + ")"),
+      column("condition_value", "", is_number(p.condition.values.front()) ? "number" : "text",
+             "the condition key's value"),
+      column("replicate", "", "integer", "road realisation, shared by a group's levels")};
+  for (const StudyAxis& a : p.axes)
+    header.push_back(column(a.key, "", is_number(a.values.front()) ? "number" : "text",
+                            "axis: the key's value in this cell"));
+  for (const auto& c :
+       {column("vehicle", "", "text", "vehicle.model of the cell"),
+        column("road_class", "", "text", "ISO 8608 class, or the road profile kind"),
+        column("road_seed", "", "integer", "road.seed of the cell + replicate"),
+        column("speed_nominal", "m/s", "number", "vehicle.speed of the cell"),
+        column("speed_driven", "m/s", "number", "the speed driven (after any scatter)"),
+        column("study_seed", "", "integer",
+               "every random stream is seeded by (study_seed, index, name of the draw)")})
+    header.push_back(c);
+  for (const StudyDraw& d : p.draws)
+    header.push_back(column((d.additive ? "scattered_" : "drawn_") + d.key, "", "number",
+                            d.key + " drawn from " + d.distribution.describe() +
+                                (d.additive ? " about the cell's value" : "")));
+  for (std::size_t j = 0; j < n_signals; ++j)
+    for (std::size_t k = 0; k < n_ind; ++k)
+      header.push_back(column(p.signals[j] + "_" + to_string(p.indicators[k]),
+                              indicator_unit(p.indicators[k], study.signal_unit(j)), "number",
+                              std::string(to_string(p.indicators[k])) + " of " + p.signals[j]));
+  header.push_back(column("status", "", "text", "ok or failed"));
+  header.push_back(column("message", "", "text", "why a sample failed"));
+  std::string csv;
+  for (std::size_t c = 0; c < header.size(); ++c) csv += (c ? "," : "") + header[c];
+  csv += "\n";
   for (const SampleResult& r : results) {
-    const SampleSpec s = e.sample(r.index);
-    csv += std::to_string(r.index) + "," + p.vehicles[s.vehicle].name + "," +
-           p.roads[s.road].label + "," + number(p.damping_ratios[s.damping]) + "," +
-           number(r.driven_speed) + "," + std::to_string(s.road_seed) + "," + to_string(r.status);
-    for (double v : r.band_power) csv += "," + number(v);
-    for (double v : r.rms) csv += "," + number(v);
-    csv += "," + csv_text(r.message) + "\n";
+    const SampleCoordinates s = study.sample(r.index);
+    const RunParameters& cp = input.cell_parameters[s.cell];
+    csv += std::to_string(r.index) + "," + std::to_string(s.group) + "," +
+           field(p.condition.labels[s.level]) + "," + field(p.condition.values[s.level]) + "," +
+           std::to_string(s.replicate);
+    for (std::size_t a = 0; a < p.axes.size(); ++a)
+      csv += "," + field(p.axes[a].values[s.axis_levels[a]]);
+    csv += "," + field(cp.vehicle_model) + "," + field(road_label(cp)) + "," +
+           std::to_string(cp.iso.seed + s.replicate) + "," + number(cp.motion.speed) + "," +
+           number(r.driven_speed) + "," + std::to_string(p.seed);
+    for (std::size_t d = 0; d < p.draws.size(); ++d)
+      csv += "," + (d < r.draws.size() ? number(r.draws[d]) : std::string());
+    for (double v : r.indicators) csv += "," + number(v);
+    csv += "," + std::string(to_string(r.status)) + "," + csv_text(r.message) + "\n";
   }
-  write_file_atomically((dir / "samples.csv").string(), csv);
+  files.add_text((dir / "samples.csv").string(), csv);
+  files.add_text((dir / "samples.units.json").string(), units.dump(2) + "\n");
 
-  const EnsembleSummary summary = summarize(e, results);
+  const StudySummary summary = summarize(study, results, n_threads);
 
-  // psd_<signal>.csv
-  const std::vector<double>& f = e.frequency_grid();
-  for (std::size_t k = 0; k < n_signals; ++k) {
-    if (summary.psd[k].empty()) continue;
-    std::vector<std::string> columns{"frequency_hz"};
-    std::vector<const std::vector<double>*> data{&f};
-    for (const PsdQuantiles& q : summary.psd[k]) {
-      const std::string prefix = q.group + "_zeta_" + number(q.damping_ratio) + "_";
-      for (const char* stat : {"mean", "p05", "p50", "p95"}) columns.push_back(prefix + stat);
-      data.push_back(&q.mean);
-      data.push_back(&q.p05);
-      data.push_back(&q.p50);
-      data.push_back(&q.p95);
-    }
-    HistoryTable table(columns, f.size());
-    for (std::size_t b = 0; b < f.size(); ++b) {
-      double* row = table.append_row();
-      for (std::size_t c = 0; c < data.size(); ++c) row[c] = (*data[c])[b];
-    }
-    write_csv(table, (dir / ("psd_" + p.signals[k] + ".csv")).string());
-  }
+  // spectra.csv, long form.
+  const std::vector<double>& f = study.frequency_grid();
+  std::string spectra = "group,condition,signal,frequency_hz,mean,p05,p50,p95\n";
+  for (const PsdQuantiles& q : summary.psd)
+    for (std::size_t b = 0; b < f.size(); ++b)
+      spectra += std::to_string(q.group) + "," + field(p.condition.labels[q.level]) + "," +
+                 p.signals[q.signal] + "," + number(f[b]) + "," + number(q.mean[b]) + "," +
+                 number(q.p05[b]) + "," + number(q.p50[b]) + "," + number(q.p95[b]) + "\n";
+  files.add_text((dir / "spectra.csv").string(), spectra);
 
-  // summary.json
+  // power.csv, long form; summary.json.
+  std::string power =
+      "group,signal,indicator,condition,change,n_crossings,auc,auc_low,auc_high,detection_rate,"
+      "detection_low,detection_high\n";
   json out;
   out["program"] = "vbi";
   out["version"] = version_string;
@@ -105,43 +151,81 @@ std::string write_ensemble_outputs(const std::string& folder, const Ensemble& e,
   out["n_samples_ok"] = summary.n_ok;
   out["n_samples_failed"] = summary.n_failed;
   out["wall_time_s"] = wall_time_s;
-  out["f1_hz"] = summary.f1_hz;
-  out["band_hz"] = {summary.band.low_hz, summary.band.high_hz};
-  out["detectable_auc"] = summary.detectable_auc;
-  out["indicator"] =
-      "band power: PSD integrated over f1 +- band_half_width; a damping increase should lower it";
+  out["condition"] = {{"key", p.condition.key},
+                      {"values", p.condition.values},
+                      {"labels", p.condition.labels}};
+  out["axes"] = json::array();
+  for (const StudyAxis& a : p.axes) out["axes"].push_back({{"key", a.key}, {"values", a.values}});
+  out["replicates"] = p.replicates;
+  out["target_auc"] = p.power.target_auc;
+  out["false_alarm_rate"] = p.power.false_alarm_rate;
+  out["crossings"] = p.power.crossings;
+  out["auc"] =
+      "auc: P(indicator at the level > at the reference) + ties/2; auc_two_sided: max(auc, 1 - "
+      "auc), the direction taken from the data; power[n]: the two-sided AUC of the mean over n "
+      "crossings";
   json groups = json::array();
   for (const GroupSummary& g : summary.groups) {
     json group;
-    group["group"] = g.label;
-    json signals = json::object();
-    for (const SignalSummary& s : g.signals) {
+    group["group"] = g.group;
+    group["label"] = g.label;
+    group["reference_f1_hz"] = g.reference_f1_hz;
+    group["band_hz"] = {g.band.low_hz, g.band.high_hz};
+    group["search_band_hz"] = {g.search_band.low_hz, g.search_band.high_hz};
+    json indicators = json::object();
+    for (const IndicatorSummary& ind : g.indicators) {
       json levels = json::array();
-      for (const LevelSummary& l : s.levels) {
+      for (const LevelSummary& l : ind.levels) {
         json level;
-        level["damping_ratio"] = l.damping_ratio;
+        level["condition"] = l.label;
+        level["change"] = l.change ? json(*l.change) : json(nullptr);
         level["n_ok"] = l.n_ok;
-        level["band_power_median"] = value(l.band_power_median);
-        level["band_power_p05"] = value(l.band_power_p05);
-        level["band_power_p95"] = value(l.band_power_p95);
+        level["median"] = value(l.median);
+        level["p05"] = value(l.p05);
+        level["p95"] = value(l.p95);
         if (!l.is_reference) {
-          level["auc"] = value(l.auc);
-          level["paired_fraction"] = value(l.paired_fraction);
-          level["effect_size_log10"] = value(l.effect_size_log10);
+          const PowerAnalysis& pa = l.power;
+          level["auc"] = value(pa.auc);
+          level["auc_two_sided"] = value(pa.auc_two_sided);
+          level["auc_ci"] = {value(pa.auc_low), value(pa.auc_high)};
+          level["direction"] = pa.direction;
+          level["paired_fraction_increase"] = value(l.paired_fraction_increase);
+          level["crossings_needed"] =
+              pa.crossings_needed ? json(*pa.crossings_needed) : json("not within the plan");
+          json points = json::array();
+          for (const PowerPoint& pt : pa.points) {
+            points.push_back({{"n_crossings", pt.n_crossings},
+                              {"auc", value(pt.auc)},
+                              {"auc_ci", {value(pt.auc_low), value(pt.auc_high)}},
+                              {"detection_rate", value(pt.detection_rate)},
+                              {"detection_ci", {value(pt.detection_low), value(pt.detection_high)}}});
+            power += std::to_string(g.group) + "," + p.signals[ind.signal] + "," +
+                     to_string(ind.indicator) + "," + field(l.label) + "," +
+                     (l.change ? number(*l.change) : std::string()) + "," +
+                     std::to_string(pt.n_crossings) + "," + number(pt.auc) + "," +
+                     number(pt.auc_low) + "," + number(pt.auc_high) + "," +
+                     number(pt.detection_rate) + "," + number(pt.detection_low) + "," +
+                     number(pt.detection_high) + "\n";
+          }
+          level["power"] = points;
         }
         levels.push_back(level);
       }
-      signals[s.signal] = {
+      indicators[ind.name] = {
+          {"unit", ind.unit},
           {"levels", levels},
-          {"smallest_detectable_change",
-           s.smallest_detectable_change ? json(*s.smallest_detectable_change) : json(nullptr)}};
+          {"first_detected_level", ind.first_detected_level
+                                       ? json(p.condition.labels[*ind.first_detected_level])
+                                       : json(nullptr)}};
     }
-    group["signals"] = signals;
+    group["indicators"] = indicators;
     groups.push_back(group);
   }
   out["groups"] = groups;
+  files.add_text((dir / "power.csv").string(), power);
   const std::string text = out.dump(2) + "\n";
-  write_file_atomically((dir / "summary.json").string(), text);
+  files.add_text((dir / "summary.json").string(), text);
+  files.commit();
   return text;
 }
 

@@ -56,11 +56,11 @@ bool parse_journal_line(const std::string& line, const JournalShape& shape, Samp
     return it == j.end() ? nullptr : &*it;
   };
   const json *index = field("index"), *status = field("status"), *message = field("message"),
-             *speed = field("speed"), *bp = field("band_power"), *rms = field("rms"),
-             *psd = field("psd");
+             *speed = field("speed"), *indicators = field("indicators"),
+             *draws = field("draws"), *psd = field("psd");
   if (!index || !index->is_number_unsigned() || !status || !status->is_string() || !message ||
-      !message->is_string() || !speed || !bp || !bp->is_array() || !rms || !rms->is_array() ||
-      !psd || !psd->is_array())
+      !message->is_string() || !speed || !indicators || !indicators->is_array() || !draws ||
+      !draws->is_array() || !psd || !psd->is_array())
     return false;
   r.index = index->get<std::size_t>();
   if (r.index >= shape.n_samples) return false;
@@ -70,14 +70,19 @@ bool parse_journal_line(const std::string& line, const JournalShape& shape, Samp
   r.message = message->get<std::string>();
   if (!read_journal_number(*speed, r.driven_speed)) return false;
   const std::size_t n = shape.n_signals;
-  if (bp->size() != n || rms->size() != n || psd->size() != n) return false;
-  r.band_power.assign(n, 0.0);
-  r.rms.assign(n, 0.0);
+  if (indicators->size() != n * shape.n_indicators || psd->size() != n) return false;
+  // A failed sample may have stopped before its draws were all made.
+  if (draws->size() != shape.n_draws && !(r.status == SampleStatus::failed && draws->empty()))
+    return false;
+  r.indicators.assign(indicators->size(), 0.0);
+  for (std::size_t q = 0; q < indicators->size(); ++q)
+    if (!read_journal_number((*indicators)[q], r.indicators[q])) return false;
+  r.draws.assign(draws->size(), 0.0);
+  for (std::size_t q = 0; q < draws->size(); ++q)
+    if (!read_journal_number((*draws)[q], r.draws[q])) return false;
   r.psd.assign(n, {});
   for (std::size_t k = 0; k < n; ++k) {
-    if (!read_journal_number((*bp)[k], r.band_power[k]) ||
-        !read_journal_number((*rms)[k], r.rms[k]) || !(*psd)[k].is_array())
-      return false;
+    if (!(*psd)[k].is_array()) return false;
     const json& spectrum = (*psd)[k];
     if (!spectrum.empty() && spectrum.size() != shape.n_bins) return false;
     r.psd[k].resize(spectrum.size());
@@ -140,16 +145,16 @@ void append_journal(const std::string& folder, const std::vector<SampleResult>& 
     j["status"] = to_string(r.status);
     j["message"] = r.message;
     j["speed"] = journal_number(r.driven_speed);
-    json bp = json::array(), rms = json::array(), psd = json::array();
-    for (std::size_t k = 0; k < r.band_power.size(); ++k) {
-      bp.push_back(journal_number(r.band_power[k]));
-      rms.push_back(journal_number(r.rms[k]));
+    json indicators = json::array(), draws = json::array(), psd = json::array();
+    for (double v : r.indicators) indicators.push_back(journal_number(v));
+    for (double v : r.draws) draws.push_back(journal_number(v));
+    for (const auto& spectrum_values : r.psd) {
       json spectrum = json::array();
-      for (double d : r.psd[k]) spectrum.push_back(journal_number(d));
+      for (double d : spectrum_values) spectrum.push_back(journal_number(d));
       psd.push_back(spectrum);
     }
-    j["band_power"] = bp;
-    j["rms"] = rms;
+    j["indicators"] = indicators;
+    j["draws"] = draws;
     j["psd"] = psd;
     text += j.dump() + "\n";
   }

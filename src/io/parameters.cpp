@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "keys.hpp"
 #include "vbi/io/road_file.hpp"
 #include "vbi/road/iso8608.hpp"
 #include "vbi/structure/modal_analysis.hpp"
@@ -15,69 +16,6 @@
 #include "vbi/vehicle/vehicle_presets.hpp"
 
 namespace vbi {
-namespace key {
-// bridge
-constexpr const char* spans = "bridge.spans";
-constexpr const char* elements_per_span = "bridge.elements_per_span";
-constexpr const char* youngs_modulus = "bridge.youngs_modulus";
-constexpr const char* second_moment = "bridge.second_moment_of_area";
-constexpr const char* mass_per_length = "bridge.mass_per_length";
-constexpr const char* damping_ratio = "bridge.damping_ratio";
-constexpr const char* damping_modes = "bridge.damping_modes";
-constexpr const char* damage = "bridge.damage";
-// vehicle
-constexpr const char* model = "vehicle.model";
-constexpr const char* speed = "vehicle.speed";
-constexpr const char* start = "vehicle.start";
-constexpr const char* force = "vehicle.force";
-constexpr const char* body_mass = "vehicle.body_mass";
-constexpr const char* body_pitch_inertia = "vehicle.body_pitch_inertia";
-constexpr const char* axle_spacing = "vehicle.axle_spacing";
-constexpr const char* axle_offsets = "vehicle.axle_offsets";
-constexpr const char* axle_mass = "vehicle.axle_mass";
-constexpr const char* suspension_stiffness = "vehicle.suspension_stiffness";
-constexpr const char* suspension_damping = "vehicle.suspension_damping";
-constexpr const char* tyre_stiffness = "vehicle.tyre_stiffness";
-constexpr const char* tyre_damping = "vehicle.tyre_damping";
-constexpr const char* gravity = "vehicle.gravity";
-// road
-constexpr const char* profile = "road.profile";
-constexpr const char* road_class = "road.class";
-constexpr const char* psd_level = "road.psd_level";
-constexpr const char* seed = "road.seed";
-constexpr const char* n_min = "road.n_min";
-constexpr const char* n_max = "road.n_max";
-constexpr const char* dx = "road.dx";
-constexpr const char* file = "road.file";
-constexpr const char* footprint = "road.footprint";
-// solver
-constexpr const char* integrator = "solver.integrator";
-constexpr const char* dt = "solver.dt";
-constexpr const char* theta = "solver.theta";
-constexpr const char* newmark_beta = "solver.newmark_beta";
-constexpr const char* newmark_gamma = "solver.newmark_gamma";
-constexpr const char* rtol = "solver.rtol";
-constexpr const char* atol = "solver.atol";
-constexpr const char* max_order = "solver.max_order";
-constexpr const char* end = "solver.end";
-// outputs and spectra
-constexpr const char* output_psd = "output.psd";
-constexpr const char* psd_window = "psd.window";
-constexpr const char* psd_n_fft = "psd.n_fft";
-constexpr const char* psd_max_frequency = "psd.max_frequency";
-constexpr const char* psd_band_half_width = "psd.band_half_width";
-// ensemble
-constexpr const char* ensemble_damping_ratios = "ensemble.damping_ratios";
-constexpr const char* ensemble_profiles = "ensemble.profiles";
-constexpr const char* ensemble_speeds = "ensemble.speeds";
-constexpr const char* ensemble_vehicles = "ensemble.vehicles";
-constexpr const char* ensemble_road_classes = "ensemble.road_classes";
-constexpr const char* ensemble_signals = "ensemble.signals";
-constexpr const char* ensemble_noise = "ensemble.noise";
-constexpr const char* ensemble_speed_scatter = "ensemble.speed_scatter";
-constexpr const char* ensemble_seed = "ensemble.seed";
-constexpr const char* ensemble_keep_histories = "ensemble.keep_histories";
-}  // namespace key
 
 namespace {
 
@@ -151,11 +89,15 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
       },
       [&p] { return std::to_string(p.damping.mode_i) + "," + std::to_string(p.damping.mode_j); });
   l.declare(
-      {key::damage, "m", "", "x0:x1:factor,... with 0 <= x0 <= x1 <= L, 1e-6 <= factor <= 1e6",
+      {key::damage, "m", "",
+       "none, or x0:x1:factor,... with 0 <= x0 <= x1 <= L, 1e-6 <= factor <= 1e6, each range "
+       "holding an element centre",
        "EJ of every element whose centre lies in [x0, x1] m is multiplied by factor"},
       [&p](const std::string& text) {
         std::vector<DamageRange> ranges;
-        for (const std::string& item : split_list(key::damage, text)) {
+        // `none` (a healthy level of a study's condition) is no range, as an empty value.
+        const std::string items = trim(text) == "none" ? std::string() : text;
+        for (const std::string& item : split_list(key::damage, items)) {
           std::stringstream stream(item);
           std::string part;
           std::vector<double> parts;
@@ -325,7 +267,56 @@ void declare_ensemble(ParameterList& l, RunParameters& p) {
         "true: also write histories/sample_<index>.csv");
 }
 
+void declare_study(ParameterList& l, RunParameters& p) {
+  l.add(key::study_condition, p.study_condition,
+        "the key whose levels the indicators must tell apart, e.g. bridge.damage (default: "
+        "bridge.damping_ratio with the levels ensemble.damping_ratios)");
+  l.add(key::study_levels, p.study_levels,
+        "the condition's values separated by |, the first the reference, e.g. none | "
+        "6.75:8.25:0.9");
+  l.add(key::study_labels, p.study_labels,
+        "a label per condition level, e.g. healthy,EJ-10% (default: the values)");
+  l.add(key::study_replicates, p.study_replicates, "",
+        "road realisations per cell, seeds road.seed + replicate, shared by the condition's "
+        "levels (paired)",
+        Range::at_least(1), "ensemble.profiles");
+  l.add(key::study_seed, p.study_seed, "",
+        "study seed: every draw and noise stream is a function of (seed, sample index, name)",
+        Range::non_negative(), "ensemble.seed");
+  l.add(key::study_signals, p.study_signals,
+        "signals analysed: history columns, axle_difference, contact<i>_disp, contact<i>_acc "
+        "(default: ensemble.signals)");
+  l.add(key::study_indicators, p.study_indicators, "indicators of every signal",
+        {"band_power", "rms", "peak_frequency"});
+  l.add(key::study_band, p.study_band,
+        "band power band low:high [Hz] (default: the reference condition's f1 +- "
+        "psd.band_half_width)");
+  l.add(key::study_search_band, p.study_search_band,
+        "peak_frequency search band low:high [Hz] (default: the reference f1 x [0.5, 1.5])");
+  l.add(key::study_sampling_rate, p.study_sampling_rate, "Hz",
+        "the sensors' sampling rate (0 = the solver's 1/solver.dt; else resampled)",
+        Range::non_negative());
+  l.add(key::study_anti_alias, p.study_anti_alias, "Hz",
+        "cutoff of the sensors' anti-alias low-pass, order-4 Butterworth, zero phase (0 = none)",
+        Range::non_negative());
+  l.add(key::study_crossings, p.study_crossings, "",
+        "numbers of crossings averaged in the power analysis", Range::at_least(1), 1);
+  l.add(key::study_target_auc, p.study_target_auc, "",
+        "AUC at which a change counts as detected", {0.5, 1.0, true, true});
+  l.add(key::study_false_alarm_rate, p.study_false_alarm_rate, "",
+        "false-alarm rate of the detection threshold", {0.0, 1.0, true, true});
+  l.add(key::study_bootstrap, p.study_bootstrap, "",
+        "bootstrap resamples of the confidence intervals", Range::at_least(10));
+}
 }  // namespace
+
+bool is_open_study_key(const std::string& k) {
+  for (const char* prefix : key::open_prefixes) {
+    const std::string pre(prefix);
+    if (k.size() > pre.size() && k.compare(0, pre.size(), pre) == 0) return true;
+  }
+  return false;
+}
 
 void declare_parameters(ParameterList& list, RunParameters& p) {
   declare_bridge(list, p);
@@ -334,6 +325,7 @@ void declare_parameters(ParameterList& list, RunParameters& p) {
   declare_solver(list, p);
   declare_output(list, p);
   declare_ensemble(list, p);
+  declare_study(list, p);
 }
 
 const std::vector<ParameterInfo>& parameter_infos() {
@@ -414,6 +406,12 @@ const char* key_of(ParameterId parameter) {
       return key::output_psd;
     case ParameterId::ensemble_signals:
       return key::ensemble_signals;
+    case ParameterId::study_signals:
+      return key::study_signals;
+    case ParameterId::study_sampling_rate:
+      return key::study_sampling_rate;
+    case ParameterId::study_anti_alias:
+      return key::study_anti_alias;
   }
   return "";
 }
@@ -526,6 +524,15 @@ RoadSpec to_road(const RunParameters& p) {
 
 }  // namespace
 
+Scenario to_scenario(const RunParameters& p, const RoadSpec& reuse_road) {
+  if (p.road_profile != "file") return to_scenario(p);
+  RunParameters smooth = p;
+  smooth.road_profile = "smooth";
+  Scenario s = to_scenario(smooth);
+  s.road.source = reuse_road.source;
+  return s;
+}
+
 Scenario to_scenario(const RunParameters& p) {
   Scenario s;
   s.beam = p.beam;
@@ -548,68 +555,6 @@ Scenario to_scenario(const RunParameters& p) {
 }
 
 std::vector<std::string> output_signals(const RunParameters& p) { return p.output_psd; }
-
-EnsemblePlan to_ensemble_plan(const RunParameters& p, const Scenario& base) {
-  EnsemblePlan plan;
-  const std::vector<std::string> models =
-      p.ensemble_vehicles.empty() ? std::vector<std::string>{p.vehicle_model} : p.ensemble_vehicles;
-  for (const std::string& m : models) {
-    if (find_vehicle_preset(m) == nullptr)
-      throw InputError(p.ensemble_vehicles.empty() ? key::model : key::ensemble_vehicles, m,
-                       "each ensemble vehicle must be a vehicle preset, not a moving force");
-    plan.vehicles.push_back({m, to_vehicle(p, m)});
-  }
-  const RoadSpec& base_road = base.road;
-  if (p.road_profile == "iso8608") {
-    const std::vector<std::string> classes = p.ensemble_road_classes.empty()
-                                                 ? std::vector<std::string>{p.road_class}
-                                                 : p.ensemble_road_classes;
-    if (p.road_psd_level && classes.size() > 1)
-      throw InputError(key::ensemble_road_classes, classes.front() + ",...",
-                       "road.psd_level fixes one level; give either it or several classes");
-    for (const std::string& c : classes) {
-      Iso8608RoadSource iso = std::get<Iso8608RoadSource>(base_road.source);
-      if (!p.road_psd_level) iso.iso.psd_level = iso8608_class_level(c.front());
-      plan.roads.push_back({c, iso});
-    }
-  } else {
-    if (!p.ensemble_road_classes.empty())
-      throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front(),
-                       "needs road.profile = iso8608");
-    plan.roads.push_back({p.road_profile, base_road.source});
-  }
-  plan.speeds = p.ensemble_speeds.empty() ? std::vector<double>{p.motion.speed} : p.ensemble_speeds;
-  plan.damping_ratios = p.ensemble_damping_ratios;
-  for (std::size_t i = 1; i < plan.damping_ratios.size(); ++i)
-    if (!(plan.damping_ratios[i] > plan.damping_ratios[i - 1]))
-      throw InputError(key::ensemble_damping_ratios, join(plan.damping_ratios, ","),
-                       "must increase strictly (the first is the reference level)");
-  plan.n_profiles = p.ensemble_profiles;
-  plan.base_road_seed = p.iso.seed;
-  plan.signals = p.ensemble_signals;
-  if (plan.signals.empty()) {
-    plan.signals = {"axle1_acc"};
-    for (const EnsembleVehicle& v : plan.vehicles)
-      if (v.spec.axles.size() >= 2) {
-        plan.signals.push_back("axle_difference");
-        break;
-      }
-  }
-  plan.noise_rms = p.ensemble_noise;
-  plan.speed_scatter = p.ensemble_speed_scatter;
-  plan.seed = p.ensemble_seed;
-  plan.keep_histories = p.ensemble_keep_histories;
-  // The plan's size, in floating point so that a product that would wrap cannot pass.
-  const double n_samples =
-      static_cast<double>(plan.vehicles.size()) * static_cast<double>(plan.roads.size()) *
-      static_cast<double>(plan.speeds.size()) * static_cast<double>(plan.damping_ratios.size()) *
-      static_cast<double>(plan.n_profiles);
-  if (n_samples > 1e10)
-    throw InputError(key::ensemble_profiles, std::to_string(plan.n_profiles),
-                     "the plan would have " + format_number(n_samples) +
-                         " samples; at most 1e10 in one ensemble");
-  return plan;
-}
 
 Scenario read_scenario(const Config& config) { return to_scenario(read_parameters(config)); }
 

@@ -27,7 +27,28 @@ void validate(const BeamSpec& spec) {
       throw SpecError(
           ParameterId::bridge_damage, text,
           "the range must lie on the bridge, within [0, " + format_number(length) + "] m");
+    if (spec.elements_per_span >= 1 && damaged_elements(spec, d).empty())
+      throw SpecError(ParameterId::bridge_damage, text,
+                      "the range holds no element centre, so it would damage nothing (elements "
+                      "are " +
+                          format_number(spec.span_lengths.front() / spec.elements_per_span) +
+                          " m long on the first span; widen the range or refine the mesh)");
   }
+}
+
+std::vector<int> damaged_elements(const BeamSpec& spec, const DamageRange& range) {
+  std::vector<int> elements;
+  double x0 = 0.0;
+  int index = 0;
+  for (double span : spec.span_lengths) {
+    const double h = span / spec.elements_per_span;
+    for (int k = 0; k < spec.elements_per_span; ++k, ++index) {
+      const double centre = x0 + (k + 0.5) * h;
+      if (centre >= range.x_begin && centre <= range.x_end) elements.push_back(index);
+    }
+    x0 += span;
+  }
+  return elements;
 }
 
 }  // namespace vbi

@@ -6,6 +6,11 @@
 ///   axle<i>_*, contact<i>_force, road<i>: while axle i is on the bridge, 0 <= x_i(t) <= L;
 ///   axle_difference: D(t) = a_rear(t + s/v) − a_front(t) while the FRONT axle is on the bridge
 ///     (the rear is then where the front was; s = front-to-rear distance);
+///   contact<i>_disp, contact<i>_acc: the contact-point response of wheel i (Yang et al.): the
+///     elevation u_c of the point where the tyre touches the deck (bridge deflection + road) and
+///     its acceleration, recovered from the axle's response and its tyre force (theory §5.6):
+///       k_t e + c_t ė = F − W,   e = u_c − y_axle,   u_c = y_axle + e,   ü_c = ÿ_axle + ë,
+///     while axle i is on the bridge;
 ///   everything else (bridge_*, body_*, x_front): from the front axle entering to the rear leaving.
 
 #include <string>
@@ -15,6 +20,7 @@
 #include "vbi/analysis/history_table.hpp"
 #include "vbi/analysis/scenario.hpp"
 #include "vbi/coupling/probe.hpp"
+#include "vbi/vehicle/vehicle.hpp"
 
 namespace vbi {
 
@@ -34,13 +40,24 @@ struct SignalDefinition {
   /// The recorded columns it is formed from: {name} for a probe, {axle1_acc, axle<n>_acc} for
   /// the axle difference.
   std::vector<std::string> sources;
-  bool axle_difference = false;  ///< D(t) = a_rear(t + s/v) − a_front(t) of its two sources
+  enum class Kind {
+    probe,                 ///< the recorded column itself
+    axle_difference,       ///< D(t) = a_rear(t + s/v) − a_front(t) of its two sources
+    contact_displacement,  ///< u_c from sources {axle<i>_disp, contact<i>_force}
+    contact_acceleration,  ///< ü_c from sources {axle<i>_acc, contact<i>_force}
+  };
+  Kind kind = Kind::probe;
+  /// Contact-point signals: the wheel's tyre and its static load.
+  double tyre_stiffness = 0.0;  ///< k_t [N/m]
+  double tyre_damping = 0.0;    ///< c_t [N s/m]
+  double static_load = 0.0;     ///< W [N]
 };
 
 class SignalCatalogue {
  public:
-  /// Every probe but t; with two or more axles also axle_difference (front and last axle).
-  explicit SignalCatalogue(const std::vector<Probe>& probes);
+  /// Every probe but t; with two or more axles also axle_difference (front and last axle); with
+  /// `vehicle` given, the contact-point response of each wheel (contact<i>_disp, contact<i>_acc).
+  explicit SignalCatalogue(const std::vector<Probe>& probes, const VehicleSpec* vehicle = nullptr);
   const std::vector<SignalDefinition>& signals() const { return signals_; }
   /// The signal called `name`, or nullptr.
   const SignalDefinition* find(const std::string& name) const;

@@ -29,6 +29,9 @@ enum class ParameterId {
   psd_n_fft,
   output_psd,
   ensemble_signals,
+  study_signals,        ///< the signals a study analyses
+  study_sampling_rate,  ///< the sensors' sampling rate
+  study_anti_alias,     ///< the anti-alias cutoff
 };
 
 }  // namespace vbi

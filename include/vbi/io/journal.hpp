@@ -8,15 +8,17 @@
 #include <string>
 #include <vector>
 
-#include "vbi/analysis/ensemble.hpp"
+#include "vbi/analysis/study.hpp"
 
 namespace vbi {
 
 /// What a journal record of this plan must hold.
 struct JournalShape {
   std::size_t n_samples = 0;  ///< indices are below this
-  std::size_t n_signals = 0;  ///< band_power, rms, psd have this many entries
-  std::size_t n_bins = 0;     ///< a psd entry is empty or has this many values
+  std::size_t n_signals = 0;     ///< psd has this many entries
+  std::size_t n_indicators = 0;  ///< indicators has n_signals × this many entries
+  std::size_t n_draws = 0;       ///< draws has this many entries (a failed sample: or none)
+  std::size_t n_bins = 0;        ///< a psd entry is empty or has this many values
 };
 
 /// For --resume: throws InputError("--resume", folder, ...) if the folder has no plan.json, an

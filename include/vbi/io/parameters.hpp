@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "vbi/analysis/ensemble.hpp"
+#include "vbi/analysis/study_plan.hpp"
 #include "vbi/analysis/scenario.hpp"
 #include "vbi/analysis/spectral_analyzer.hpp"
 #include "vbi/core/error.hpp"
@@ -50,16 +50,31 @@ struct RunParameters {
   std::vector<std::string> output_psd;
   PsdSettings psd;
 
-  std::vector<double> ensemble_damping_ratios = EnsemblePlan{}.damping_ratios;
-  std::size_t ensemble_profiles = EnsemblePlan{}.n_profiles;
+  std::vector<double> ensemble_damping_ratios{0.0, 0.01, 0.02, 0.03, 0.04, 0.05};
+  std::size_t ensemble_profiles = 20;
   std::vector<double> ensemble_speeds;             ///< empty = vehicle.speed
   std::vector<std::string> ensemble_vehicles;      ///< empty = vehicle.model
   std::vector<std::string> ensemble_road_classes;  ///< empty = road.class
   std::vector<std::string> ensemble_signals;       ///< empty = axle1_acc (+ axle_difference)
-  double ensemble_noise = EnsemblePlan{}.noise_rms;
-  double ensemble_speed_scatter = EnsemblePlan{}.speed_scatter;
-  unsigned long ensemble_seed = EnsemblePlan{}.seed;
-  bool ensemble_keep_histories = EnsemblePlan{}.keep_histories;
+  double ensemble_noise = 0.0;
+  double ensemble_speed_scatter = 0.0;
+  unsigned long ensemble_seed = 1;
+  bool ensemble_keep_histories = false;
+
+  /// study.*: the general plan (io/study_parameters.hpp); unset = the ensemble.* shorthand.
+  std::string study_condition;      ///< a key; empty = bridge.damping_ratio (ensemble.*)
+  std::string study_levels;         ///< `|`-separated values of the condition key
+  std::vector<std::string> study_labels;
+  std::optional<double> study_replicates, study_seed;  ///< unset = ensemble.profiles, .seed
+  std::vector<std::string> study_signals;              ///< empty = ensemble.signals
+  std::vector<std::string> study_indicators{"band_power", "rms"};
+  std::string study_band, study_search_band;  ///< low:high [Hz]; empty = from the reference f1
+  double study_sampling_rate = 0.0;           ///< [Hz]; 0 = the solver's rate
+  double study_anti_alias = 0.0;              ///< [Hz]; 0 = no filter
+  std::vector<double> study_crossings{1, 2, 5, 10, 20, 50, 100};
+  double study_target_auc = 0.9;
+  double study_false_alarm_rate = 0.05;
+  std::size_t study_bootstrap = 200;
 };
 
 /// Binds every key to its field of `p` (declaration order = help order).
@@ -85,9 +100,11 @@ Scenario to_scenario(const RunParameters& p);
 VehicleSpec to_vehicle(const RunParameters& p, const std::string& model);
 /// The signals of output.psd.
 std::vector<std::string> output_signals(const RunParameters& p);
-/// The ensemble plan of the `ensemble.*` keys around `base` = to_scenario(p), whose road source
-/// (a measured file already read) the plan reuses. Throws InputError naming the key.
-EnsemblePlan to_ensemble_plan(const RunParameters& p, const Scenario& base);
+/// The same, reusing `reuse_road`'s road source when the road keys of `p` are those it was made
+/// from (a measured file is read once, not once per cell or sample).
+Scenario to_scenario(const RunParameters& p, const RoadSpec& reuse_road);
+/// Whether `key` is an open study key (`study.axis.<key>`, `study.draw.<key>`, ...).
+bool is_open_study_key(const std::string& key);
 
 /// read_parameters + to_scenario.
 Scenario read_scenario(const Config& config);

@@ -28,8 +28,13 @@ struct BeamSpec {
   double total_length() const;  ///< [m]
 };
 
-/// The invariants between the fields (at least one span, damage ranges on the bridge):
+/// The invariants between the fields (at least one span, damage ranges on the bridge, each range
+/// holding at least one element centre: a range between two centres would damage nothing):
 /// SpecError(bridge_spans / bridge_damage). Single values are checked by io/.
 void validate(const BeamSpec& spec);
+
+/// The elements (0-based, left to right over the spans) whose centre lies in damage range `range`
+/// — the elements whose EJ it multiplies.
+std::vector<int> damaged_elements(const BeamSpec& spec, const DamageRange& range);
 
 }  // namespace vbi

@@ -1,0 +1,130 @@
+#pragma once
+/// \file
+/// A Monte Carlo study (analysis/study_plan.hpp): every sample one crossing of its cell's
+/// scenario (with its random draws) over its replicate's road, seen through the sensors and
+/// reduced to indicators (band power, RMS, identified peak frequency) and the PSD of each signal.
+///
+/// Determinism: sample i depends only on the plan and i. Its road seed is the cell's road.seed +
+/// replicate (the same road for every condition level of its group: a paired design), and every
+/// random number it uses comes from a stream seeded by (study seed, i, name of the draw): draws
+/// of parameters "draw:<key>", sensor noise "noise:<column>". So results are identical for any
+/// number of threads and any partition of the samples.
+///
+/// Shared structure: the bridges (one per distinct structure among the cells: beam and damping)
+/// are built once and shared read-only; a sample whose draws change the structure builds its own.
+/// Threads: OpenMP `parallel for schedule(dynamic)`; each thread owns its road generators and
+/// spectral analyzer; every crossing its solver state.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vbi/analysis/history_table.hpp"
+#include "vbi/analysis/scenario.hpp"
+#include "vbi/analysis/signal_catalogue.hpp"
+#include "vbi/analysis/spectral_analyzer.hpp"
+#include "vbi/analysis/study_plan.hpp"
+#include "vbi/structure/bridge.hpp"
+
+namespace vbi {
+
+enum class SampleStatus { pending, ok, failed };
+const char* to_string(SampleStatus status);  ///< pending, ok, failed
+
+struct SampleResult {
+  std::size_t index = 0;
+  SampleStatus status = SampleStatus::pending;
+  std::string message;        ///< why it failed
+  double driven_speed = 0.0;  ///< the speed actually driven [m/s]
+  std::vector<double> draws;  ///< the value of each plan draw (the key's value, after scatter)
+  /// Per plan signal and indicator (signal-major): NaN where the signal does not apply.
+  std::vector<double> indicators;
+  std::vector<std::vector<double>> psd;  ///< per plan signal, density on the grid (empty if n/a)
+  double indicator(std::size_t signal, std::size_t k, std::size_t n_indicators) const {
+    return indicators[signal * n_indicators + k];
+  }
+};
+
+class Study {
+ public:
+  /// The scenario of cell `cell` with the plan's draws set to `values` (one per plan draw, the
+  /// key's final value). Called concurrently from the sample threads: must be thread-safe.
+  using DrawnScenario =
+      std::function<Scenario(std::size_t cell, const std::vector<double>& values)>;
+  /// The nominal value of draw `draw` in cell `cell` (an additive draw scatters about it).
+  using NominalValue = std::function<double(std::size_t cell, std::size_t draw)>;
+
+  /// `cells[c]` is the scenario of cell c (plan.n_cells() of them); `drawn` and `nominal` are
+  /// needed when the plan has draws. Throws SpecError for a plan the crossings cannot run
+  /// (solver.end not at the exit, a band above Nyquist, a signal of no cell, a window longer than
+  /// psd.n_fft), PreconditionError for inconsistent arguments.
+  Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd,
+        DrawnScenario drawn = {}, NominalValue nominal = {});
+  ~Study();
+
+  const StudyPlan& plan() const { return plan_; }
+  const PsdSettings& psd_settings() const { return psd_; }
+  const Scenario& cell_scenario(std::size_t cell) const { return cells_[cell]; }
+  SampleCoordinates sample(std::size_t i) const { return plan_.sample(i); }
+  /// f1 of the group's reference (first condition level) bridge [Hz].
+  double reference_f1_hz(std::size_t group) const { return reference_f1_[group]; }
+  /// Band power band: study.band, or the reference f1 ± psd.band_half_width (never the sample's
+  /// own f1: a damaged bridge's f1 would tell the indicator the answer).
+  FrequencyBand band(std::size_t group) const;
+  /// Peak search band: study.search_band, or the reference f1 × [0.5, 1.5].
+  FrequencyBand search_band(std::size_t group) const;
+  /// The sensors' sample step [s]: 1 / study.sampling_rate, or the solver's dt.
+  double sensor_dt() const { return sensor_dt_; }
+  const std::vector<double>& frequency_grid() const { return frequency_grid_; }  ///< [Hz]
+  /// Whether plan signal `signal` exists in cell `cell` (axle_difference needs two axles).
+  bool applies(std::size_t signal, std::size_t cell) const { return applies_[cell][signal]; }
+  /// The unit of plan signal `signal`.
+  const std::string& signal_unit(std::size_t signal) const { return signal_units_[signal]; }
+  /// Structures built: distinct bridges among the cells.
+  std::size_t n_structures() const { return bridges_.size(); }
+
+  /// Runs the samples `indices` on `n_threads` threads (0 = OpenMP default), in chunks; after each
+  /// chunk, outside the parallel region, `on_chunk(results of the chunk)` is called on the calling
+  /// thread (journal, progress). Stops early, after the current chunk, once `stop` is set.
+  void run(const std::vector<std::size_t>& indices, int n_threads,
+           const std::function<void(std::vector<SampleResult>&)>& on_chunk,
+           const std::atomic<bool>& stop) const;
+
+  /// Per-thread scratch: ISO 8608 generators (FFT plans), the spectral analyzer.
+  struct Workspace;
+  struct WorkspaceDeleter {
+    void operator()(Workspace* w) const;
+  };
+  using WorkspacePtr = std::unique_ptr<Workspace, WorkspaceDeleter>;
+  WorkspacePtr make_workspace() const;
+  /// One sample (thread-safe with one workspace per thread). If `history` is non-null the
+  /// sensors' history (resampled, noisy) is kept there.
+  SampleResult run_sample(std::size_t index, Workspace& workspace,
+                          HistoryTable* history = nullptr) const;
+  SampleResult run_sample(std::size_t index, HistoryTable* history = nullptr) const;
+
+ private:
+  Scenario sample_scenario(const SampleCoordinates& s, std::vector<double>& draws) const;
+
+  StudyPlan plan_;
+  std::vector<Scenario> cells_;
+  PsdSettings psd_;
+  DrawnScenario drawn_;
+  NominalValue nominal_;
+  std::vector<Bridge> bridges_;             ///< distinct structures
+  std::vector<std::size_t> cell_bridge_;    ///< cell -> bridges_ index
+  std::vector<SignalCatalogue> catalogues_; ///< one per cell
+  std::vector<std::vector<bool>> applies_;  ///< cell -> signal
+  std::vector<std::string> signal_units_;
+  std::vector<double> reference_f1_;        ///< per group [Hz]
+  double sensor_dt_ = 0.0;
+  std::vector<double> frequency_grid_;
+  double path_begin_ = 0.0, path_end_ = 0.0;  ///< road coverage [m], every cell
+};
+
+/// Whether two scenarios have the same structure (beam and damping): then they share a bridge.
+bool same_structure(const Scenario& a, const Scenario& b);
+
+}  // namespace vbi

@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// What a study's results say, computed from the results alone (io/ only writes it): per group,
+/// signal and indicator, each condition level's quantiles and, against the reference level, the
+/// power analysis (analysis/power_analysis.hpp: AUC with its bootstrap CI, AUC of the mean over n
+/// crossings, the crossings needed to reach the target AUC, the detection rate at the false-alarm
+/// rate) and the paired fraction; per group, level and signal the PSD's quantiles over the
+/// replicates.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vbi/analysis/power_analysis.hpp"
+#include "vbi/analysis/study.hpp"
+
+namespace vbi {
+
+struct LevelSummary {
+  std::size_t level = 0;
+  std::string label;
+  std::optional<double> change;  ///< level − reference, for a numeric condition
+  std::size_t n_ok = 0;
+  double median = 0.0, p05 = 0.0, p95 = 0.0;  ///< of the indicator [indicator unit]
+  bool is_reference = false;                  ///< the first level: no comparison
+  PowerAnalysis power;                        ///< against the reference (not for it)
+  /// Fraction of replicates whose value rose from the reference road to this level's on the
+  /// same road (the paired comparison) [-].
+  double paired_fraction_increase = 0.0;
+};
+
+struct IndicatorSummary {
+  std::size_t signal = 0;  ///< plan signal
+  Indicator indicator = Indicator::band_power;
+  std::string name;  ///< <signal>_<indicator>
+  std::string unit;
+  std::vector<LevelSummary> levels;
+  /// The first level (in plan order) whose two-sided AUC for one crossing reaches the target.
+  std::optional<std::size_t> first_detected_level;
+};
+
+struct GroupSummary {
+  std::size_t group = 0;
+  std::string label;
+  double reference_f1_hz = 0.0;
+  FrequencyBand band, search_band;
+  std::vector<IndicatorSummary> indicators;
+};
+
+/// PSD quantiles over the replicates of one group, level and signal, on the study's grid.
+struct PsdQuantiles {
+  std::size_t group = 0, level = 0, signal = 0;
+  std::vector<double> mean, p05, p50, p95;  ///< [unit²/Hz]
+};
+
+struct StudySummary {
+  std::size_t n_planned = 0, n_done = 0, n_ok = 0, n_failed = 0;
+  std::vector<GroupSummary> groups;
+  std::vector<PsdQuantiles> psd;
+};
+
+/// Summarises `results` (index order, any subset of the plan: an interrupted run summarises
+/// what is done). The power analyses run in parallel on `n_threads` (0 = OpenMP default); the
+/// numbers do not depend on it.
+StudySummary summarize(const Study& study, const std::vector<SampleResult>& results,
+                       int n_threads = 0);
+
+}  // namespace vbi

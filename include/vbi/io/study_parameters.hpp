@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// A study read from the keys (docs/interface.md, "Studies"): the `study.*` keys, the open
+/// sections `[study.axis]`, `[study.draw]`, `[study.scatter]`, `[study.noise]`,
+/// `[study.noise_density]` (each entry names a key or a signal), and the `ensemble.*` shorthands.
+/// Every cell's scenario is made here from the keys, so an axis can be any declared key.
+
+#include <string>
+#include <vector>
+
+#include "vbi/analysis/study.hpp"
+#include "vbi/io/config.hpp"
+#include "vbi/io/parameters.hpp"
+
+namespace vbi {
+
+struct StudyInput {
+  RunParameters parameters;  ///< the keys as given (the base of every cell)
+  StudyPlan plan;
+  std::vector<Scenario> cells;  ///< one per plan cell
+  std::vector<RunParameters> cell_parameters;  ///< the keys of each cell (labels of the outputs)
+  Study::DrawnScenario drawn;   ///< set when the plan has draws
+  Study::NominalValue nominal;
+};
+
+/// Reads the study of `config`. Throws InputError naming the key for anything the plan cannot
+/// be: an axis over an unknown key or a value the key refuses, a condition with one level, a
+/// distribution with invalid parameters, a draw over a key that is not a number, ...
+StudyInput read_study(const Config& config);
+
+/// Splits `a | b | c` into its trimmed values; an empty value is an InputError naming `key`.
+std::vector<std::string> split_levels(const std::string& key, const std::string& text);
+
+/// Parses `normal(m, s)`, `truncated_normal(m, s, lo, hi)`, `uniform(lo, hi)`,
+/// `lognormal(mu, sigma)`; InputError naming `key` for anything else or invalid parameters.
+Distribution parse_distribution(const std::string& key, const std::string& text);
+
+}  // namespace vbi

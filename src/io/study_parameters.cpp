@@ -1,0 +1,462 @@
+// A study from the keys: the condition, the axes, the draws and the sensors, each checked where it
+// is read (one line naming the key); then every cell's scenario made by setting the axis and
+// condition keys on the given configuration, so that any declared key can be an axis.
+#include "vbi/io/study_parameters.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "keys.hpp"
+#include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/structure/bridge.hpp"
+
+namespace vbi {
+namespace {
+
+/// Keys that configure the study itself (or its outputs), never an axis or a draw.
+bool is_study_setting(const std::string& k) {
+  for (const char* section : {"study.", "ensemble.", "psd.", "output."})
+    if (k.rfind(section, 0) == 0) return true;
+  return false;
+}
+
+bool is_declared(const std::string& k) {
+  for (const ParameterInfo& i : parameter_infos())
+    if (i.key == k) return true;
+  return false;
+}
+
+/// The key an open entry `<prefix><key>` varies: declared, and a parameter of the crossing.
+std::string varied_key(const std::string& entry, const std::string& prefix) {
+  const std::string k = entry.substr(prefix.size());
+  if (!is_declared(k))
+    throw InputError(entry, "", "'" + k + "' is not a key (see vbi --help for the keys)");
+  if (is_study_setting(k))
+    throw InputError(entry, "", "'" + k + "' sets up the study; it cannot vary within it");
+  return k;
+}
+
+/// The shortest text that reads back as exactly `x`.
+std::string exact_text(double x) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
+}
+
+/// The value text of every key of `p` (as --help would print it).
+std::map<std::string, std::string> value_texts(RunParameters p) {
+  ParameterList list;
+  declare_parameters(list, p);
+  std::map<std::string, std::string> out;
+  for (auto& [k, v] : list.values()) out[k] = v;
+  return out;
+}
+
+FrequencyBand parse_band(const std::string& k, const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw InputError(k, text, "must be low:high in Hz, 0 <= low < high");
+  const double low = parse_number(k, trim(text.substr(0, colon)));
+  const double high = parse_number(k, trim(text.substr(colon + 1)));
+  if (!(low >= 0 && low < high)) throw InputError(k, text, "must be low:high in Hz, 0 <= low < high");
+  return {low, high};
+}
+
+/// The road keys of `a` and `b` make the same road source (a measured file can be reused).
+bool same_road_keys(const RunParameters& a, const RunParameters& b) {
+  return a.road_profile == b.road_profile && a.road_file == b.road_file && a.iso.dx == b.iso.dx;
+}
+
+}  // namespace
+
+std::vector<std::string> split_levels(const std::string& k, const std::string& text) {
+  std::vector<std::string> values;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t bar = text.find('|', begin);
+    const std::string value = trim(text.substr(begin, bar == std::string::npos ? bar : bar - begin));
+    if (value.empty())
+      throw InputError(k, text, "values are separated by |, and none may be empty");
+    values.push_back(value);
+    if (bar == std::string::npos) break;
+    begin = bar + 1;
+  }
+  return values;
+}
+
+Distribution parse_distribution(const std::string& k, const std::string& text) {
+  const std::string allowed =
+      "must be normal(mean, sd), truncated_normal(mean, sd, low, high), uniform(low, high) or "
+      "lognormal(mu, sigma)";
+  const std::string t = trim(text);
+  const auto open = t.find('(');
+  if (open == std::string::npos || t.back() != ')') throw InputError(k, text, allowed);
+  const std::string name = trim(t.substr(0, open));
+  std::vector<double> args;
+  for (const std::string& a : split_list(k, t.substr(open + 1, t.size() - open - 2)))
+    args.push_back(parse_number(k, a));
+  Distribution d;
+  const std::map<std::string, std::pair<Distribution::Kind, std::size_t>> kinds{
+      {"normal", {Distribution::Kind::normal, 2}},
+      {"truncated_normal", {Distribution::Kind::truncated_normal, 4}},
+      {"uniform", {Distribution::Kind::uniform, 2}},
+      {"lognormal", {Distribution::Kind::lognormal, 2}}};
+  const auto it = kinds.find(name);
+  if (it == kinds.end() || args.size() != it->second.second) throw InputError(k, text, allowed);
+  d.kind = it->second.first;
+  d.a = args[0];
+  d.b = args[1];
+  if (args.size() == 4) {
+    d.low = args[2];
+    d.high = args[3];
+  }
+  const std::string problem = distribution_problem(d);
+  if (!problem.empty()) throw InputError(k, text, problem);
+  return d;
+}
+
+namespace {
+
+/// A value typical of `d` (to check that the key takes such numbers before any sample runs).
+double typical_value(const Distribution& d) {
+  switch (d.kind) {
+    case Distribution::Kind::uniform:
+      return 0.5 * (d.a + d.b);
+    case Distribution::Kind::lognormal:
+      return std::exp(d.a);
+    case Distribution::Kind::truncated_normal:
+      return std::clamp(d.a, d.low, d.high);
+    case Distribution::Kind::normal:
+      return d.a;
+  }
+  return d.a;
+}
+
+StudyCondition read_condition(const Config& config, const RunParameters& p) {
+  StudyCondition c;
+  if (p.study_condition.empty()) {
+    if (config.has(key::study_levels) || config.has(key::study_labels))
+      throw InputError(config.has(key::study_levels) ? key::study_levels : key::study_labels, "",
+                       "needs study.condition (the key whose levels these are)");
+    // The ensemble.* shorthand: damping levels, ascending.
+    c.key = key::damping_ratio;
+    const std::vector<double>& z = p.ensemble_damping_ratios;
+    for (std::size_t i = 1; i < z.size(); ++i)
+      if (!(z[i] > z[i - 1])) {
+        std::string text;
+        for (double v : z) text += (text.empty() ? "" : ",") + format_number(v);
+        throw InputError(key::ensemble_damping_ratios, text,
+                         "must increase strictly (the first is the reference level)");
+      }
+    for (double v : z) c.values.push_back(format_number(v));
+  } else {
+    c.key = p.study_condition;
+    if (!is_declared(c.key))
+      throw InputError(key::study_condition, c.key, "is not a key (see vbi --help for the keys)");
+    if (is_study_setting(c.key))
+      throw InputError(key::study_condition, c.key,
+                       "sets up the study; the condition must be a parameter of the crossing");
+    if (!config.has(key::study_levels))
+      throw InputError(key::study_levels, "",
+                       "give the condition's levels, the reference first, e.g. none | "
+                       "6.75:8.25:0.8");
+    c.values = split_levels(key::study_levels, p.study_levels);
+  }
+  if (c.values.size() < 2)
+    throw InputError(c.key == p.study_condition ? key::study_levels : key::ensemble_damping_ratios,
+                     c.values.front(),
+                     "a condition needs at least two levels: the reference first, then the "
+                     "changes to tell from it");
+  c.labels = p.study_labels.empty() ? c.values : p.study_labels;
+  if (c.labels.size() != c.values.size())
+    throw InputError(key::study_labels, std::to_string(c.labels.size()) + " labels",
+                     "give one label per level (" + std::to_string(c.values.size()) + ")");
+  if (std::set<std::string>(c.labels.begin(), c.labels.end()).size() != c.labels.size())
+    throw InputError(p.study_labels.empty() ? key::study_levels : key::study_labels, "",
+                     "two levels have the same label; give study.labels to tell them apart");
+  // A numeric condition (a damping ratio, a modulus) is measured from the reference.
+  std::vector<double> numbers;
+  for (const std::string& v : c.values) {
+    double x = 0;
+    const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (r.ec != std::errc() || r.ptr != v.data() + v.size()) break;
+    numbers.push_back(x);
+  }
+  if (numbers.size() == c.values.size())
+    for (double x : numbers) c.change.push_back(x - numbers.front());
+  return c;
+}
+
+std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
+                                 const StudyCondition& condition) {
+  std::vector<StudyAxis> axes;
+  std::set<std::string> taken{condition.key};
+  const auto add = [&](const std::string& entry, const std::string& k,
+                       std::vector<std::string> values) {
+    if (taken.count(k))
+      throw InputError(entry, "", "'" + k + "' is already the condition or another axis");
+    taken.insert(k);
+    axes.push_back({k, std::move(values)});
+  };
+  const auto texts = [](const auto& list) {
+    std::vector<std::string> out;
+    for (const auto& v : list) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
+        out.push_back(format_number(v));
+      else
+        out.push_back(v);
+    }
+    return out;
+  };
+  const bool shorthand = p.study_condition.empty();
+  // The ensemble.* axes, in the seed study's order (vehicle, road class, speed); without
+  // study.condition they are always there, so that every group is labelled by them.
+  if (!p.ensemble_vehicles.empty() || shorthand)
+    add(key::ensemble_vehicles, key::model,
+        p.ensemble_vehicles.empty() ? std::vector<std::string>{p.vehicle_model}
+                                    : p.ensemble_vehicles);
+  if (!p.ensemble_road_classes.empty()) {
+    if (p.road_profile != "iso8608")
+      throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front(),
+                       "needs road.profile = iso8608");
+    if (p.road_psd_level && p.ensemble_road_classes.size() > 1)
+      throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front() + ",...",
+                       "road.psd_level fixes one level; give either it or several classes");
+  }
+  if (!p.ensemble_road_classes.empty() || (shorthand && p.road_profile == "iso8608"))
+    add(key::ensemble_road_classes, key::road_class,
+        p.ensemble_road_classes.empty() ? std::vector<std::string>{p.road_class}
+                                        : p.ensemble_road_classes);
+  if (!p.ensemble_speeds.empty() || shorthand)
+    add(key::ensemble_speeds, key::speed,
+        p.ensemble_speeds.empty() ? std::vector<std::string>{format_number(p.motion.speed)}
+                                  : texts(p.ensemble_speeds));
+  for (const auto& [entry, text] : config.given()) {
+    if (entry.rfind(key::study_axis_prefix, 0) != 0) continue;
+    add(entry, varied_key(entry, key::study_axis_prefix), split_levels(entry, text));
+  }
+  return axes;
+}
+
+std::map<std::string, NoiseSpec> read_noise(const Config& config, const RunParameters& p) {
+  std::map<std::string, NoiseSpec> noise;
+  for (const auto& [entry, text] : config.given()) {
+    const bool rms = entry.rfind(key::study_noise_prefix, 0) == 0;
+    const bool density = entry.rfind(key::study_noise_density_prefix, 0) == 0;
+    if (!rms && !density) continue;
+    const std::string name =
+        entry.substr(std::string(rms ? key::study_noise_prefix : key::study_noise_density_prefix)
+                         .size());
+    const double value = parse_number(entry, text);
+    if (!(value >= 0))
+      throw InputError(entry, text,
+                       rms ? "the noise RMS must be >= 0 [signal unit]"
+                           : "the noise density must be >= 0 [signal unit/sqrt(Hz)]");
+    NoiseSpec& n = noise[name];
+    if ((rms && n.density > 0) || (density && n.rms > 0))
+      throw InputError(entry, text, "give an RMS or a density for '" + name + "', not both");
+    (rms ? n.rms : n.density) = value;
+  }
+  if (p.ensemble_noise > 0) {
+    if (noise.count("acc"))
+      throw InputError(key::ensemble_noise, format_number(p.ensemble_noise),
+                       "is the shorthand of study.noise.acc; give one of them");
+    noise["acc"].rms = p.ensemble_noise;
+  }
+  return noise;
+}
+
+}  // namespace
+
+StudyInput read_study(const Config& config) {
+  StudyInput in;
+  in.parameters = read_parameters(config);
+  const RunParameters& p = in.parameters;
+  StudyPlan& plan = in.plan;
+  plan.condition = read_condition(config, p);
+  plan.axes = read_axes(config, p, plan.condition);
+
+  const auto integer = [](const char* k, double x) {
+    if (x != std::floor(x) || x > 9e15)
+      throw InputError(k, format_number(x), "must be an integer");
+    return static_cast<unsigned long>(x);
+  };
+  plan.replicates = p.study_replicates ? integer(key::study_replicates, *p.study_replicates)
+                                       : p.ensemble_profiles;
+  plan.seed = p.study_seed ? integer(key::study_seed, *p.study_seed) : p.ensemble_seed;
+  plan.keep_histories = p.ensemble_keep_histories;
+  plan.indicators.clear();
+  for (const std::string& name : p.study_indicators)
+    plan.indicators.push_back(name == "rms"              ? Indicator::rms
+                              : name == "peak_frequency" ? Indicator::peak_frequency
+                                                         : Indicator::band_power);
+  if (plan.indicators.empty())
+    throw InputError(key::study_indicators, "", "give at least one indicator");
+  if (!p.study_band.empty()) plan.band = parse_band(key::study_band, p.study_band);
+  if (!p.study_search_band.empty())
+    plan.search_band = parse_band(key::study_search_band, p.study_search_band);
+  plan.sensors.sampling_rate_hz = p.study_sampling_rate;
+  plan.sensors.anti_alias_hz = p.study_anti_alias;
+  if (p.study_anti_alias > 0 && p.study_sampling_rate > 0 &&
+      !(p.study_anti_alias < 0.5 * p.study_sampling_rate))
+    throw InputError(key::study_anti_alias, format_number(p.study_anti_alias),
+                     "must lie below the sensors' Nyquist frequency study.sampling_rate / 2 = " +
+                         format_number(0.5 * p.study_sampling_rate) + " Hz");
+  plan.sensors.noise = read_noise(config, p);
+  plan.power.crossings.clear();
+  for (double n : p.study_crossings)
+    plan.power.crossings.push_back(static_cast<std::size_t>(integer(key::study_crossings, n)));
+  plan.power.target_auc = p.study_target_auc;
+  plan.power.false_alarm_rate = p.study_false_alarm_rate;
+  plan.power.bootstrap_resamples = p.study_bootstrap;
+
+  // The plan's size, in floating point so that a product that would wrap cannot pass.
+  double n_cells = static_cast<double>(plan.n_levels());
+  for (const StudyAxis& a : plan.axes) n_cells *= static_cast<double>(a.values.size());
+  if (n_cells > 1e5)
+    throw InputError("study.axis", format_number(n_cells) + " cells",
+                     "at most 1e5 cells (levels x axis values) in one study");
+  if (n_cells * static_cast<double>(plan.replicates) > 1e10)
+    throw InputError(p.study_replicates ? key::study_replicates : key::ensemble_profiles,
+                     std::to_string(plan.replicates),
+                     "the plan would have " + format_number(n_cells * plan.replicates) +
+                         " samples; at most 1e10 in one study");
+
+  // Every cell: the given keys with the axis and condition values set.
+  const Scenario base = to_scenario(p);  // reads a road file once
+  auto cell_parameters = std::make_shared<std::vector<RunParameters>>();
+  for (std::size_t g = 0; g < plan.n_groups(); ++g) {
+    const std::vector<std::size_t> levels = plan.axis_levels(g);
+    for (std::size_t l = 0; l < plan.n_levels(); ++l) {
+      Config cell = config;
+      std::vector<std::pair<std::string, std::string>> set;  // (entry, key)
+      for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+        cell.set(plan.axes[a].key, plan.axes[a].values[levels[a]]);
+        set.push_back({key::study_axis_prefix + plan.axes[a].key, plan.axes[a].key});
+      }
+      cell.set(plan.condition.key, plan.condition.values[l]);
+      set.push_back({p.study_condition.empty() ? key::ensemble_damping_ratios : key::study_levels,
+                     plan.condition.key});
+      try {
+        RunParameters cp = read_parameters(cell);
+        Scenario s = same_road_keys(cp, p) ? to_scenario(cp, base.road) : to_scenario(cp);
+        if (vehicle_of(s) == nullptr)
+          throw InputError(key::model, cp.vehicle_model,
+                           "a study needs a vehicle preset, not a moving force");
+        in.cells.push_back(std::move(s));
+        cell_parameters->push_back(std::move(cp));
+      } catch (const InputError& e) {
+        // Name the study entry that set the refused value, if one did.
+        for (const auto& [entry, k] : set)
+          if (e.key() == k) throw InputError(entry, "", e.what());
+        throw;
+      }
+    }
+  }
+
+  in.cell_parameters = *cell_parameters;
+  // Signals: the given ones, or the seed study's.
+  plan.signals = !p.study_signals.empty() ? p.study_signals : p.ensemble_signals;
+  if (plan.signals.empty()) {
+    plan.signals = {"axle1_acc"};
+    for (const Scenario& s : in.cells)
+      if (vehicle_of(s)->axles.size() >= 2) {
+        plan.signals.push_back("axle_difference");
+        break;
+      }
+  }
+  // A noise entry names a kind or a recorded column of some cell.
+  for (const auto& [name, spec] : plan.sensors.noise) {
+    bool known = false;
+    for (const char* kind : {"acc", "disp", "force", "rot", "rot_acc"}) known = known || name == kind;
+    for (std::size_t c = 0; c < std::min<std::size_t>(in.cells.size(), 64) && !known; ++c) {
+      const BeamStructure beam(in.cells[c].beam);
+      for (const Probe& probe : VehicleBridgeSystem::make_probes(beam, *vehicle_of(in.cells[c])))
+        known = known || probe.name == name;
+    }
+    if (!known)
+      throw InputError(std::string(spec.rms > 0 ? key::study_noise_prefix
+                                                : key::study_noise_density_prefix) +
+                           name,
+                       "",
+                       "'" + name + "' is neither a recorded column nor a kind (acc, disp, force, "
+                                    "rot, rot_acc)");
+  }
+
+  // Draws: absolute ([study.draw]) or about the cell's value ([study.scatter]), in name order.
+  const auto add_draw = [&](const std::string& entry, const std::string& k, Distribution d,
+                            bool additive) {
+    for (const StudyAxis& a : plan.axes)
+      if (a.key == k && !additive)
+        throw InputError(entry, "", "'" + k + "' is an axis; draw it or vary it, not both");
+    if (k == plan.condition.key && !additive)
+      throw InputError(entry, "", "'" + k + "' is the condition; it cannot also be drawn");
+    for (const StudyDraw& other : plan.draws)
+      if (other.key == k) throw InputError(entry, "", "'" + k + "' is drawn twice");
+    plan.draws.push_back({k, d, additive});
+  };
+  for (const auto& [entry, text] : config.given()) {
+    const bool draw = entry.rfind(key::study_draw_prefix, 0) == 0;
+    const bool scatter = entry.rfind(key::study_scatter_prefix, 0) == 0;
+    if (!draw && !scatter) continue;
+    const std::string k = varied_key(entry, draw ? key::study_draw_prefix : key::study_scatter_prefix);
+    add_draw(entry, k, parse_distribution(entry, text), scatter);
+  }
+  if (p.ensemble_speed_scatter > 0)
+    add_draw(key::ensemble_speed_scatter, key::speed,
+             Distribution{Distribution::Kind::normal, 0.0, p.ensemble_speed_scatter}, true);
+  std::sort(plan.draws.begin(), plan.draws.end(),
+            [](const StudyDraw& a, const StudyDraw& b) { return a.name() < b.name(); });
+
+  if (!plan.draws.empty()) {
+    // The nominal value of each draw's key in each cell (a scatter needs a number there), and
+    // a check that every key takes a typical drawn value.
+    auto nominal = std::make_shared<std::vector<std::vector<double>>>();
+    for (const RunParameters& cp : *cell_parameters) {
+      const auto texts = value_texts(cp);
+      std::vector<double> row;
+      for (const StudyDraw& d : plan.draws) {
+        const std::string entry =
+            (d.additive ? key::study_scatter_prefix : key::study_draw_prefix) + d.key;
+        double x = 0.0;
+        const std::string& t = texts.at(d.key);
+        const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
+        const bool number = r.ec == std::errc() && r.ptr == t.data() + t.size();
+        if (d.additive && !number)
+          throw InputError(entry, t,
+                           "a scatter needs a number to scatter about; give the key a value, or "
+                           "use study.draw");
+        row.push_back(number ? x : 0.0);
+        RunParameters trial = cp;
+        ParameterList list;
+        declare_parameters(list, trial);
+        try {
+          list.set(d.key, exact_text((d.additive ? x : 0.0) + typical_value(d.distribution)));
+        } catch (const InputError& e) {
+          throw InputError(entry, "", e.what());
+        }
+      }
+      nominal->push_back(std::move(row));
+    }
+    in.nominal = [nominal](std::size_t cell, std::size_t draw) { return (*nominal)[cell][draw]; };
+    const std::vector<StudyDraw> draws = plan.draws;
+    const std::vector<Scenario> cells = in.cells;
+    in.drawn = [cell_parameters, draws, cells](std::size_t cell, const std::vector<double>& values) {
+      RunParameters cp = (*cell_parameters)[cell];
+      {
+        ParameterList list;
+        declare_parameters(list, cp);
+        for (std::size_t k = 0; k < draws.size(); ++k) list.set(draws[k].key, exact_text(values[k]));
+      }
+      return same_road_keys(cp, (*cell_parameters)[cell]) ? to_scenario(cp, cells[cell].road)
+                                                          : to_scenario(cp);
+    };
+  }
+  return in;
+}
+
+}  // namespace vbi
