@@ -213,9 +213,14 @@ std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
     return out;
   };
   const bool shorthand = p.study_condition.empty();
+  std::set<std::string> user_axes;  // a study.axis entry replaces the shorthand's default axis
+  for (const auto& [entry, text] : config.given())
+    if (entry.rfind(key::study_axis_prefix, 0) == 0)
+      user_axes.insert(entry.substr(std::string(key::study_axis_prefix).size()));
+  const auto by_default = [&](const std::string& k) { return shorthand && !user_axes.count(k); };
   // The ensemble.* axes, in the seed study's order (vehicle, road class, speed); without
   // study.condition they are always there, so that every group is labelled by them.
-  if (!p.ensemble_vehicles.empty() || shorthand)
+  if (!p.ensemble_vehicles.empty() || by_default(key::model))
     add(key::ensemble_vehicles, key::model,
         p.ensemble_vehicles.empty() ? std::vector<std::string>{p.vehicle_model}
                                     : p.ensemble_vehicles);
@@ -227,11 +232,12 @@ std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
       throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front() + ",...",
                        "road.psd_level fixes one level; give either it or several classes");
   }
-  if (!p.ensemble_road_classes.empty() || (shorthand && p.road_profile == "iso8608"))
+  if (!p.ensemble_road_classes.empty() ||
+      (by_default(key::road_class) && p.road_profile == "iso8608"))
     add(key::ensemble_road_classes, key::road_class,
         p.ensemble_road_classes.empty() ? std::vector<std::string>{p.road_class}
                                         : p.ensemble_road_classes);
-  if (!p.ensemble_speeds.empty() || shorthand)
+  if (!p.ensemble_speeds.empty() || by_default(key::speed))
     add(key::ensemble_speeds, key::speed,
         p.ensemble_speeds.empty() ? std::vector<std::string>{format_number(p.motion.speed)}
                                   : texts(p.ensemble_speeds));
@@ -423,7 +429,8 @@ StudyInput read_study(const Config& config) {
         const std::string entry =
             (d.additive ? key::study_scatter_prefix : key::study_draw_prefix) + d.key;
         double x = 0.0;
-        const std::string& t = texts.at(d.key);
+        const auto found = texts.find(d.key);
+        const std::string t = found == texts.end() ? std::string() : found->second;
         const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
         const bool number = r.ec == std::errc() && r.ptr == t.data() + t.size();
         if (d.additive && !number)

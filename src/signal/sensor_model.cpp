@@ -17,9 +17,15 @@ constexpr double pi = 3.14159265358979323846;
 /// sensor rate computed as 1/dt is the input rate, and t_k that "is" an input sample uses it.
 constexpr double tolerance = 1e-9;
 
-/// Samples of odd extension at each end (scipy.signal.sosfiltfilt's default padlen for two
-/// sections, 3 × (2 × 2 + 1)).
-constexpr std::size_t pad_length = 15;
+/// Length of the odd extension at each end, in units of fs / f_c samples (the filter's time
+/// scale): long enough for the start-up transient to die out (the slowest pole decays as
+/// exp(-2π sin(π/8) f_c t), by e^-7 over 3 fs / f_c samples) before the record begins; and at
+/// least scipy.signal.sosfiltfilt's default for two sections, 3 × (2 × 2 + 1) = 15 samples, which
+/// alone, not scaled with f_c, would leave 8 % of a sine's amplitude at the ends for a sine at
+/// f_c / 10 with f_c = fs / 50 (0.26 % with this length), and move a straight line by up to
+/// 0.34 slope / f_c at f_c = fs / 200 (10⁻⁴ with this length).
+constexpr double pad_time_scales = 3.0;
+constexpr std::size_t min_pad_length = 15;
 
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
@@ -135,7 +141,10 @@ void lowpass_zero_phase(std::vector<double>& x, double sample_rate_hz, double cu
   const std::array<Biquad, 2> sections = butterworth_lowpass4(sample_rate_hz, cutoff_hz);
   const std::size_t n = x.size();
   if (n < 2) return;
-  const std::size_t pad = std::min(pad_length, n - 1);
+  const std::size_t wanted =
+      std::max(min_pad_length,
+               static_cast<std::size_t>(std::ceil(pad_time_scales * sample_rate_hz / cutoff_hz)));
+  const std::size_t pad = std::min(wanted, n - 1);
   std::vector<double> extended(n + 2 * pad);
   for (std::size_t j = 1; j <= pad; ++j) {
     extended[pad - j] = 2.0 * x.front() - x[j];

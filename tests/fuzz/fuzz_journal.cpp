@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::ofstream(dir / "journal.jsonl", std::ios::binary)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
-    const vbi::JournalShape shape{8, 2, 5};
+    const vbi::JournalShape shape{8, 2, 2, 1, 5};
     for (const vbi::SampleResult& r : vbi::read_journal(dir.string(), plan, shape)) {
       if (r.index >= shape.n_samples || r.band_power.size() != shape.n_signals) __builtin_trap();
       for (const auto& psd : r.psd)

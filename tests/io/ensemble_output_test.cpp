@@ -24,26 +24,30 @@ TEST_CASE("journal: non-finite values read back as they were written", "[io]") {
   r.status = vbi::SampleStatus::failed;
   r.message = "a \"quoted\" reason, with a comma";
   r.driven_speed = 19.5;
-  r.band_power = {nan, 0.25};
-  r.rms = {inf, 0.5};
+  r.indicators = {nan, 0.25, inf, 0.5};  // 2 signals x 2 indicators
+  r.draws = {16000.5};
   r.psd = {{}, {1.0, -inf, nan}};
   vbi::append_journal(dir.string(), {r});
-  const auto back = vbi::read_journal(dir.string(), plan, vbi::JournalShape{2, 2, 3});
+  const auto back = vbi::read_journal(dir.string(), plan, vbi::JournalShape{2, 2, 2, 1, 3});
   REQUIRE(back.size() == 1);
   const vbi::SampleResult& b = back.front();
   CHECK(b.index == 1);
   CHECK(b.status == vbi::SampleStatus::failed);
   CHECK(b.message == r.message);
   CHECK(b.driven_speed == 19.5);
-  CHECK(std::isnan(b.band_power[0]));
-  CHECK(b.band_power[1] == 0.25);
-  CHECK(b.rms[0] == inf);
+  REQUIRE(b.indicators.size() == 4);
+  CHECK(std::isnan(b.indicators[0]));
+  CHECK(b.indicators[1] == 0.25);
+  CHECK(b.indicators[2] == inf);
+  CHECK(b.draws == std::vector<double>{16000.5});
   CHECK(b.psd[0].empty());
   REQUIRE(b.psd[1].size() == 3);
   CHECK(b.psd[1][1] == -inf);
   CHECK(std::isnan(b.psd[1][2]));
   // The same record under a plan of other sizes is not this plan's: skipped.
-  CHECK(vbi::read_journal(dir.string(), plan, vbi::JournalShape{2, 3, 3}).empty());
-  CHECK(vbi::read_journal(dir.string(), plan, vbi::JournalShape{1, 2, 3}).empty());
+  CHECK(vbi::read_journal(dir.string(), plan, vbi::JournalShape{2, 3, 2, 1, 3}).empty());
+  CHECK(vbi::read_journal(dir.string(), plan, vbi::JournalShape{2, 2, 3, 1, 3}).empty());
+  CHECK(vbi::read_journal(dir.string(), plan, vbi::JournalShape{2, 2, 2, 2, 3}).empty());
+  CHECK(vbi::read_journal(dir.string(), plan, vbi::JournalShape{1, 2, 2, 1, 3}).empty());
   fs::remove_all(dir);
 }

@@ -36,7 +36,7 @@ inline std::uint64_t fnv1a64(std::string_view text) {
 }
 
 /// The seed of the stream of draws called `name` for sample `index` of a study seeded `seed`:
-///   splitmix64(splitmix64(splitmix64(seed) ^ index) ).
+///   splitmix64(splitmix64(splitmix64(seed) ^ index) ^ fnv1a64(name)).
 /// Each step goes through the SplitMix64 finaliser, so that neighbouring seeds and indices (0, 1,
 /// 2, ...) give unrelated generator seeds, and a new draw added under a new name leaves the
 /// streams of the existing names unchanged.

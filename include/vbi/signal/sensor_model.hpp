@@ -23,7 +23,7 @@ struct SensorSpec {
   double sampling_rate_hz = 0.0;  ///< [Hz]; 0 = the input rate (no resampling)
   /// Cutoff of the zero-phase anti-alias filter [Hz]; 0 = no filter. To keep aliasing small it
   /// should lie below the sensor's Nyquist frequency sampling_rate_hz / 2, with margin: the
-  /// filter's amplitude response is 1/(1 + (f/f_c)^8) (lowpass_zero_phase), only 0.14 at
+  /// filter's amplitude response is ≈ 1/(1 + (f/f_c)^8) (lowpass_zero_phase), still 0.14 at
   /// f = 1.25 f_c.
   double anti_alias_hz = 0.0;
 
@@ -65,17 +65,23 @@ double amplitude_response(const std::array<Biquad, 2>& sections, double sample_r
                           double frequency_hz);
 
 /// Filters x in place with butterworth_lowpass4(sample_rate_hz, cutoff_hz), forward and then
-/// backward, as scipy.signal.sosfiltfilt does by default: x is first extended at each end by
-/// odd reflection (x_{-j} = 2 x_0 - x_j, x_{n-1+j} = 2 x_{n-1} - x_{n-1-j}) of
-/// 15 = 3 × (2 × sections + 1) samples (n - 1 if the record is shorter), each pass starts from
-/// the state the filter would have after a constant input equal to the first sample it sees
-/// (sosfilt_zi), and the extension is cut off afterwards. The result is zero phase, with the
-/// amplitude response squared: |H(f)|² = 1 / (1 + (tan(π f/fs) / tan(π f_c/fs))^8), so 1 at DC
-/// (a constant, also at the ends, stays itself to rounding), 1/2 at f_c. The first and last
-/// ~2 fs / f_c samples (two periods of the cutoff) carry an edge transient, the extension being
-/// only a guess of the signal beyond the record: for a sine at f_c / 2, 3 % of its amplitude at
-/// the ends, 6·10⁻⁴ after 2 fs / f_c samples. Records of 0 or 1 samples are left as they are.
-/// Throws as butterworth_lowpass4.
+/// backward, as scipy.signal.sosfiltfilt(sos, x, padtype='odd', padlen=L) does: x is first
+/// extended at each end by odd reflection (x_{-j} = 2 x_0 - x_j, x_{n-1+j} = 2 x_{n-1} -
+/// x_{n-1-j}, j = 1 .. L), each pass starts from the state the filter would have after a
+/// constant input equal to the first sample it sees (sosfilt_zi), and the extension is cut off
+/// afterwards. L = max(15, ceil(3 fs / f_c)), at most n - 1: three of the filter's time scales
+/// fs / f_c, so that the start-up transient has died out before the record begins (scipy's
+/// default L = 15, not scaled with f_c, leaves it in the record when f_c << fs).
+/// The result is zero phase, with the amplitude response squared:
+///   |H(f)|² = 1 / (1 + (tan(π f/fs) / tan(π f_c/fs))^8),
+/// so 1 at DC, 1/2 at f_c (≈ 1 / (1 + (f/f_c)^8) for f_c << fs). A constant stays itself to
+/// rounding, a straight line to ~10⁻⁴ slope / f_c (the odd extension continues both exactly;
+/// what is left is the start-up transient, decayed by e^-7). Otherwise the reflection is only a
+/// guess of the signal beyond the record: measured at f_c = fs / 50 over all phases, relative to
+/// the amplitude, a sine at f_c / 10 is within 2.6·10⁻³ of the ideal output |H|² x everywhere
+/// and 3·10⁻⁴ beyond fs / f_c samples from the ends; a sine at f_c / 2 within 7.9·10⁻² and
+/// 8·10⁻³ (the worst ~8 samples from an end; 6·10⁻⁴ beyond 2 fs / f_c). Records of 0 or 1
+/// samples are left as they are. Throws as butterworth_lowpass4.
 void lowpass_zero_phase(std::vector<double>& x, double sample_rate_hz, double cutoff_hz);
 
 /// Resamples x, uniform with step input_dt [s] and first sample at t = 0, to the rate fs =

@@ -1,0 +1,200 @@
+// Studies at library level: the plan's index layout, the draws, and the answers a study must get
+// right whatever it is asked (no leakage between identical levels, a bridge sensor's identified
+// frequency at the damaged f1). The CLI tests (tests/app/ensemble_cli_test.cpp) check the files,
+// the threads and the partitions.
+#include "vbi/analysis/study.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "vbi/analysis/study_summary.hpp"
+#include "vbi/core/error.hpp"
+#include "vbi/io/study_parameters.hpp"
+#include "vbi/structure/bridge.hpp"
+
+using namespace vbi;
+
+namespace {
+
+/// Runs every sample of the study of `config` (2 threads) and returns the results in index order.
+std::vector<SampleResult> run_all(const Study& study) {
+  std::vector<std::size_t> all(study.plan().n_samples());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<SampleResult> results;
+  const std::atomic<bool> stop{false};
+  study.run(all, 2, [&](std::vector<SampleResult>& chunk) {
+    for (auto& r : chunk) results.push_back(std::move(r));
+  }, stop);
+  return results;
+}
+
+Study make_study(const StudyInput& in) {
+  return Study(in.plan, in.cells, in.parameters.psd, in.drawn, in.nominal);
+}
+
+}  // namespace
+
+TEST_CASE("study plan: every sample once, replicate fastest, then level, then the axes",
+          "[analysis][study]") {
+  StudyPlan p;
+  p.condition = {"bridge.damage", {"none", "a", "b"}, {"none", "a", "b"}, {}};
+  p.axes = {{"vehicle.model", {"quarter_car", "half_car"}}, {"vehicle.speed", {"15", "20"}}};
+  p.replicates = 4;
+  REQUIRE(p.n_groups() == 4);
+  REQUIRE(p.n_samples() == 4 * 3 * 4);
+  std::set<std::tuple<std::size_t, std::size_t, std::size_t>> seen;
+  for (std::size_t i = 0; i < p.n_samples(); ++i) {
+    const SampleCoordinates s = p.sample(i);
+    CHECK(s.replicate == i % 4);
+    CHECK(s.level == (i / 4) % 3);
+    CHECK(s.group == i / 12);
+    CHECK(s.cell == s.group * 3 + s.level);
+    CHECK(s.axis_levels[0] == s.group / 2);  // axis 0 the most significant
+    CHECK(s.axis_levels[1] == s.group % 2);
+    seen.insert({s.group, s.level, s.replicate});
+  }
+  CHECK(seen.size() == p.n_samples());
+  CHECK(p.group_label(1) == "vehicle.model=quarter_car vehicle.speed=20");
+  CHECK_THROWS_AS(p.sample(p.n_samples()), PreconditionError);
+}
+
+TEST_CASE("distributions: moments, bounds and invalid parameters", "[analysis][study]") {
+  const auto moments = [](const Distribution& d) {
+    std::mt19937_64 engine(42);
+    double s = 0, ss = 0, lo = 1e300, hi = -1e300;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      const double x = d.draw(engine);
+      s += x, ss += x * x, lo = std::min(lo, x), hi = std::max(hi, x);
+    }
+    const double mean = s / n;
+    return std::array<double, 4>{mean, std::sqrt(ss / n - mean * mean), lo, hi};
+  };
+  // Standard errors at n = 2e5: mean sd/447, sd ~ sd/632; the tolerances are > 4 of them.
+  const auto normal = moments({Distribution::Kind::normal, 16200, 1500});
+  CHECK(normal[0] == Approx(16200).margin(15));
+  CHECK(normal[1] == Approx(1500).margin(10));
+  const auto uniform = moments({Distribution::Kind::uniform, 3.3e10, 3.7e10});
+  CHECK(uniform[0] == Approx(3.5e10).margin(5e7));
+  CHECK(uniform[1] == Approx(4e9 / std::sqrt(12.0)).margin(4e6));
+  CHECK(uniform[2] >= 3.3e10);
+  CHECK(uniform[3] < 3.7e10);
+  Distribution t{Distribution::Kind::truncated_normal, 0, 1};
+  t.low = 0.0, t.high = 10.0;  // the half-normal: mean sqrt(2/pi), sd sqrt(1 - 2/pi)
+  const auto half = moments(t);
+  CHECK(half[0] == Approx(std::sqrt(2 / M_PI)).margin(0.005));
+  CHECK(half[1] == Approx(std::sqrt(1 - 2 / M_PI)).margin(0.005));
+  CHECK(half[2] >= 0.0);
+  // lognormal(mu, sigma): mean exp(mu + sigma^2/2).
+  const auto logn = moments({Distribution::Kind::lognormal, 0.0, 0.25});
+  CHECK(logn[0] == Approx(std::exp(0.25 * 0.25 / 2)).margin(0.003));
+  CHECK(logn[2] > 0.0);
+  CHECK_FALSE(distribution_problem({Distribution::Kind::normal, 1, 0}).empty());
+  CHECK_FALSE(distribution_problem({Distribution::Kind::uniform, 2, 1}).empty());
+  Distribution far{Distribution::Kind::truncated_normal, 0, 1};
+  far.low = 8, far.high = 9;  // 6e-16 of the probability
+  CHECK_FALSE(distribution_problem(far).empty());
+}
+
+TEST_CASE("study: identical condition levels cannot be told apart (AUC 0.5 +- 0.1)",
+          "[analysis][study]") {
+  // No leakage through the band (fixed from the reference) or the seeds: two levels with the
+  // same value meet the same roads with independent sensor noise, so every indicator's AUC must be
+  // 0.5 up to the noise's scatter (SE of an AUC of 40 vs 40 independent values is 0.065; the paired
+  // roads make it far smaller).
+  Config c;
+  c.set("road.profile", "iso8608");
+  c.set("vehicle.start", "-10");
+  c.set("study.condition", "bridge.damping_ratio");
+  c.set("study.levels", "0.03 | 0.03");
+  c.set("study.labels", "first,second");
+  c.set("study.replicates", "40");
+  c.set("study.signals", "axle1_acc,axle_difference,contact1_acc,bridge_mid_acc");
+  c.set("study.indicators", "band_power,rms,peak_frequency");
+  c.set("study.noise_density.acc", "1e-3");
+  c.set("study.scatter.vehicle.speed", "normal(0, 0.5)");
+  c.set("study.bootstrap", "20");
+  const StudyInput in = read_study(c);
+  const Study study = make_study(in);
+  REQUIRE(study.n_structures() == 1);  // identical levels share one bridge
+  const StudySummary summary = summarize(study, run_all(study), 2);
+  REQUIRE(summary.n_ok == 80);
+  std::size_t checked = 0;
+  for (const GroupSummary& g : summary.groups)
+    for (const IndicatorSummary& ind : g.indicators)
+      for (const LevelSummary& l : ind.levels) {
+        if (l.is_reference) continue;
+        INFO(ind.name);
+        CHECK(l.power.auc == Approx(0.5).margin(0.1));
+        ++checked;
+      }
+  CHECK(checked == 12);
+}
+
+TEST_CASE("study: a bridge sensor's identified frequency tracks the damaged f1",
+          "[analysis][study]") {
+  // A quarter car at 2 m/s: the midspan record lasts T = 7.5 s, a Rayleigh resolution 1/T of
+  // 0.13 Hz; EJ x 0.7 and x 0.5 over the whole span lower f1 by sqrt(factor). The identified peak
+  // must lie within 1/T of each bridge's own f1 (found: within 0.01 Hz).
+  Config c;
+  c.set("vehicle.model", "quarter_car");
+  c.set("vehicle.speed", "2");
+  c.set("vehicle.start", "-1");
+  c.set("psd.n_fft", "16384");
+  c.set("study.condition", "bridge.damage");
+  c.set("study.levels", "none | 0:15:0.7 | 0:15:0.5");
+  c.set("study.replicates", "1");
+  c.set("study.signals", "bridge_mid_acc");
+  c.set("study.indicators", "peak_frequency");
+  c.set("study.search_band", "3:8");
+  const StudyInput in = read_study(c);
+  const Study study = make_study(in);
+  CHECK(study.n_structures() == 3);
+  const std::vector<SampleResult> results = run_all(study);
+  const double resolution = 1.0 / (15.0 / 2.0);
+  for (const SampleResult& r : results) {
+    REQUIRE(r.status == SampleStatus::ok);
+    const Scenario& cell = study.cell_scenario(study.sample(r.index).cell);
+    const double f1 = Bridge(cell.beam, cell.damping).fundamental_frequency_hz();
+    CHECK(r.indicators[0] == Approx(f1).margin(resolution));
+  }
+  CHECK(results[2].indicators[0] < results[1].indicators[0] - 0.5);
+}
+
+TEST_CASE("study: bad plans are one line naming the study key", "[analysis][study]") {
+  const auto refused = [](std::vector<std::pair<std::string, std::string>> keys) {
+    Config c;
+    for (const auto& [k, v] : keys) c.set(k, v);
+    try {
+      read_study(c);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  using Keys = std::vector<std::pair<std::string, std::string>>;
+  CHECK_THAT(refused(Keys{{"study.axis.vehicle.sped", "10|20"}}),
+             Catch::StartsWith("study.axis.vehicle.sped"));
+  CHECK_THAT(refused(Keys{{"study.axis.vehicle.speed", "10|-20"}}),
+             Catch::StartsWith("study.axis.vehicle.speed") && Catch::Contains("-20"));
+  CHECK_THAT(refused(Keys{{"study.condition", "bridge.damage"}, {"study.levels", "none"}}),
+             Catch::StartsWith("study.levels") && Catch::Contains("at least two levels"));
+  CHECK_THAT(refused(Keys{{"study.condition", "bridge.damage"},
+                          {"study.levels", "none | 7.0:7.1:0.8"}}),
+             Catch::StartsWith("study.levels") && Catch::Contains("no element centre"));
+  CHECK_THAT(refused(Keys{{"study.draw.vehicle.body_mass", "normal(16200, -3)"}}),
+             Catch::StartsWith("study.draw.vehicle.body_mass") && Catch::Contains("sd > 0"));
+  CHECK_THAT(refused(Keys{{"study.draw.vehicle.body_mass", "gamma(2, 3)"}}),
+             Catch::StartsWith("study.draw.vehicle.body_mass"));
+  CHECK_THAT(refused(Keys{{"study.draw.vehicle.model", "uniform(1, 2)"}}),
+             Catch::StartsWith("study.draw.vehicle.model"));
+  CHECK_THAT(refused(Keys{{"study.scatter.vehicle.body_mass", "normal(0, 100)"}}),
+             Catch::StartsWith("study.scatter.vehicle.body_mass") && Catch::Contains("number"));
+  CHECK_THAT(refused(Keys{{"study.noise.axle9_acc", "0.1"}}),
+             Catch::StartsWith("study.noise.axle9_acc"));
+  CHECK_THAT(refused(Keys{{"study.axis.study.seed", "1|2"}}),
+             Catch::StartsWith("study.axis.study.seed"));
+  CHECK_THAT(refused(Keys{{"study.band", "6:4"}}), Catch::StartsWith("study.band"));
+}
