@@ -175,7 +175,16 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
   for (const Scenario& c : cells_) footprint = std::max(footprint, c.road.footprint);
   const double pad = 0.5 * footprint + 2 * dx;
   path_begin_ = earliest - longest - pad;
-  path_end_ = beam_length + longest + pad + 1.0;  // the front axle when the rear exits
+  // Resampled sensors need the crossing to run on past the exit (run_sample).
+  double fastest = 0.0;
+  for (const Scenario& c : cells_) fastest = std::max(fastest, c.motion.speed);
+  tail_time_ = plan_.sensors.resamples()
+                   ? 2.0 * sensor_dt_ + (plan_.sensors.anti_alias_hz > 0
+                                             ? 10.0 / plan_.sensors.anti_alias_hz
+                                             : 0.0)
+                   : 0.0;
+  path_end_ = beam_length + longest + pad + 1.0 +  // the front axle when the rear exits
+              1.5 * fastest * tail_time_;
 }
 
 Study::~Study() = default;
@@ -220,6 +229,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
   const std::size_t n_indicators = plan_.indicators.size();
   result.indicators.assign(n_signals * n_indicators, nan);
   result.psd.assign(n_signals, {});
+  result.driven_speed = nan;  // until the scenario is drawn
   try {
     Scenario s = sample_scenario(c, result.draws);
     if (!(s.motion.speed > 0.0))
@@ -247,6 +257,10 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     } else {
       road = make_road_profile(s.road, path_begin_, path_end_);
     }
+    // Resampled records end at the last sensor sample at or before the last solver step: run two
+    // sensor steps past the exit so that every window (the axle difference's rear record reaches
+    // the exit itself) lies inside the sensor's record, and the filter's end transient outside.
+    if (tail_time_ > 0) s.solver.end_time = crossing_end_time(s) + tail_time_;
     const auto [path_first, path_last] = wheel_path(s, crossing_end_time(s));
     if (path_first < path_begin_ || path_last > path_end_)
       throw NumericalError("the drawn vehicle travels beyond the study's road coverage [" +

@@ -95,6 +95,9 @@ int ensemble_command(const CommandLine& cl) {
     try {
       return Study(plan, input.cells, input.parameters.psd, input.drawn, input.nominal);
     } catch (const SpecError& e) {
+      // The signals may have come from the ensemble.* shorthand: name the key the user wrote.
+      if (e.parameter() == ParameterId::study_signals && input.parameters.study_signals.empty())
+        throw InputError("ensemble.signals", e.value(), e.allowed());
       throw with_key(e);
     }
   }();

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <algorithm>
 #include <set>
 
 #include "vbi/analysis/study_summary.hpp"
@@ -197,4 +198,67 @@ TEST_CASE("study: bad plans are one line naming the study key", "[analysis][stud
   CHECK_THAT(refused(Keys{{"study.axis.study.seed", "1|2"}}),
              Catch::StartsWith("study.axis.study.seed"));
   CHECK_THAT(refused(Keys{{"study.band", "6:4"}}), Catch::StartsWith("study.band"));
+}
+
+TEST_CASE("study: identical results for 1 and 2 threads and for two halves joined",
+          "[analysis][study]") {
+  // Every random number is a function of (seed, index, name): a draw of the body mass, a speed
+  // scatter, sensor noise on two kinds of column, class A roads.
+  Config c;
+  c.set("road.profile", "iso8608");
+  c.set("vehicle.start", "-10");
+  c.set("study.condition", "bridge.damage");
+  c.set("study.levels", "none | 6.75:8.25:0.7");
+  c.set("study.replicates", "5");
+  c.set("study.axis.vehicle.speed", "15 | 25");
+  c.set("study.draw.vehicle.body_mass", "truncated_normal(16200, 1500, 12000, 20000)");
+  c.set("study.scatter.vehicle.speed", "normal(0, 0.3)");
+  c.set("study.signals", "axle1_acc,axle_difference,contact1_disp,bridge_mid_disp");
+  c.set("study.indicators", "band_power,rms,peak_frequency");
+  c.set("study.noise.acc", "0.02");
+  c.set("study.noise_density.disp", "1e-6");
+  c.set("study.sampling_rate", "200");
+  c.set("study.anti_alias", "60");
+  const StudyInput in = read_study(c);
+  const Study study = make_study(in);
+  const std::size_t n = study.plan().n_samples();
+  REQUIRE(n == 20);
+  const auto same = [](const SampleResult& a, const SampleResult& b) {
+    return a.index == b.index && a.status == b.status && a.indicators == b.indicators &&
+           a.draws == b.draws && a.psd == b.psd && a.driven_speed == b.driven_speed;
+  };
+  std::vector<SampleResult> one;
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  const std::atomic<bool> stop{false};
+  study.run(all, 1, [&](std::vector<SampleResult>& chunk) {
+    for (auto& r : chunk) one.push_back(std::move(r));
+  }, stop);
+  const std::vector<SampleResult> two = run_all(study);
+  // Two halves, each run by its own Study (as two processes would), joined.
+  std::vector<SampleResult> halves;
+  for (const auto& part : {std::pair<std::size_t, std::size_t>{n / 2, n}, {0, n / 2}}) {
+    const Study own = make_study(read_study(c));
+    std::vector<std::size_t> indices;
+    for (std::size_t i = part.first; i < part.second; ++i) indices.push_back(i);
+    own.run(indices, 2, [&](std::vector<SampleResult>& chunk) {
+      for (auto& r : chunk) halves.push_back(std::move(r));
+    }, stop);
+  }
+  std::sort(halves.begin(), halves.end(),
+            [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
+  REQUIRE(one.size() == n);
+  REQUIRE(two.size() == n);
+  REQUIRE(halves.size() == n);
+  for (std::size_t i = 0; i < n; ++i) {
+    INFO("sample " << i << ": " << one[i].message);
+    CHECK(one[i].status == SampleStatus::ok);
+    CHECK(same(one[i], two[i]));
+    CHECK(same(one[i], halves[i]));
+  }
+  // The draws are the plan's: two draws per sample, the body mass within its truncation, and the
+  // paired design: both levels of a group meet the same road but not the same draws.
+  CHECK(one[0].draws.size() == 2);
+  for (const SampleResult& r : one) CHECK((r.draws[0] >= 12000 && r.draws[0] <= 20000));
+  CHECK(one[0].draws != one[5].draws);
 }

@@ -38,13 +38,16 @@ TEST_CASE("ensemble: identical samples.csv for any --threads", "[app][ensemble]"
   const std::string one = slurp("ens_t1/samples.csv");
   CHECK(count_lines(one) == 1 + 8);
   CHECK(one == slurp("ens_t2/samples.csv"));
-  CHECK(slurp("ens_t1/psd_axle_difference.csv") == slurp("ens_t2/psd_axle_difference.csv"));
-  CHECK_THAT(slurp("ens_t1/summary.json"), Catch::Contains("\"auc\"") &&
-                                               Catch::Contains("\"paired_fraction\"") &&
-                                               Catch::Contains("\"smallest_detectable_change\""));
-  CHECK_THAT(one,
-             Catch::StartsWith(
-                 "index,vehicle,road_class,damping_ratio,speed,seed,status,axle1_acc_band_power"));
+  CHECK(slurp("ens_t1/spectra.csv") == slurp("ens_t2/spectra.csv"));
+  CHECK(slurp("ens_t1/power.csv") == slurp("ens_t2/power.csv"));
+  CHECK_THAT(slurp("ens_t1/summary.json"), Catch::Contains("\"auc_two_sided\"") &&
+                                               Catch::Contains("\"paired_fraction_increase\"") &&
+                                               Catch::Contains("\"crossings_needed\""));
+  CHECK_THAT(one, Catch::StartsWith("index,group,condition,condition_value,replicate,"
+                                    "vehicle.model,road.class,vehicle.speed,vehicle,road_class,"
+                                    "road_seed,speed_nominal,speed_driven,study_seed,"
+                                    "scattered_vehicle.speed,axle1_acc_band_power"));
+  CHECK_THAT(slurp("ens_t1/samples.units.json"), Catch::Contains("\"speed_driven\""));
   std::system("rm -rf ens_t1 ens_t2");
 }
 
@@ -141,7 +144,7 @@ TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, hist
   REQUIRE(r.status == 0);
   const std::string samples = slurp("ens_fail/samples.csv");
   CHECK_THAT(samples, Catch::Contains(",ok,") && Catch::Contains(",failed,") &&
-                          Catch::Contains("speed <= 0"));
+                          Catch::Contains("vehicle.speed = ") && Catch::Contains("must be > 0"));
   CHECK_THAT(slurp("ens_fail/summary.json"), Catch::Contains("\"n_samples_failed\""));
   // The first sample that succeeded has its history kept.
   std::istringstream lines(samples);
@@ -162,15 +165,18 @@ TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, hist
 namespace {
 
 /// Frequency [Hz] of the largest value of column `column` of a CSV (header first) whose first
-/// column is frequency_hz, searched from `f_min` up.
-double peak_frequency(const std::string& csv, std::size_t column, double f_min) {
+/// column is frequency_hz, searched from `f_min` up; with `prefix`, only the rows that start with
+/// it, their fields counted after it (spectra.csv: "group,condition,signal,").
+double peak_frequency(const std::string& csv, std::size_t column, double f_min,
+                      const std::string& prefix = "") {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
   double best = -1, f_best = 0;
   while (std::getline(in, line)) {
+    if (line.rfind(prefix, 0) != 0) continue;
     std::vector<double> fields;
-    std::istringstream row(line);
+    std::istringstream row(line.substr(prefix.size()));
     std::string field;
     while (std::getline(row, field, ',')) fields.push_back(std::stod(field));
     if (fields[0] >= f_min && fields[column] > best) best = fields[column], f_best = fields[0];
@@ -200,10 +206,11 @@ TEST_CASE("ensemble: PSD labels are the frequencies vbi run finds (2 m/s, long w
               .status == 0);
   REQUIRE(run("run" + slow + " --psd.n_fft 8192 --output.psd axle1_acc --out run_slow").status ==
           0);
-  // Column 1: the first group's mean PSD at the first level; the run's only signal. Above 3 Hz
-  // (the body's bounce is lower) the largest peak is the axle's.
+  // The first group's mean PSD at the first level; the run's only signal. Above 3 Hz (the body's
+  // bounce is lower) the largest peak is the axle's.
   const double f_run = peak_frequency(slurp("run_slow/psd.csv"), 1, 3.0);
-  const double f_ensemble = peak_frequency(slurp("ens_slow/psd_axle1_acc.csv"), 1, 3.0);
+  const double f_ensemble =
+      peak_frequency(slurp("ens_slow/spectra.csv"), 1, 3.0, "0,0,axle1_acc,");
   const double bin = 1.0 / (8192 * 1e-3);  // [Hz]
   INFO("vbi run peak " << f_run << " Hz, ensemble peak " << f_ensemble << " Hz");
   CHECK(f_run > 6.0);
@@ -238,7 +245,7 @@ TEST_CASE("ensemble --resume: damaged plan.json and journal lines are refused or
       "head -n 5 ens_ref/journal.jsonl > ens_tamper/journal.jsonl && "
       "echo '{}' >> ens_tamper/journal.jsonl && "
       "echo '{\"index\":99999,\"status\":\"ok\",\"message\":\"\",\"speed\":20,"
-      "\"band_power\":[1,1],\"rms\":[1,1],\"psd\":[[],[]]}' >> ens_tamper/journal.jsonl && "
+      "\"indicators\":[1,1,1,1],\"draws\":[20],\"psd\":[[],[]]}' >> ens_tamper/journal.jsonl && "
       "sed -n 6p ens_ref/journal.jsonl | sed 's/\\[[^][]*\\]\\]/[[1,2]]/' >> "
       "ens_tamper/journal.jsonl && "
       "head -n 2 ens_ref/journal.jsonl >> ens_tamper/journal.jsonl && "
@@ -257,10 +264,10 @@ TEST_CASE("ensemble: one writer per folder, and a new plan leaves nothing of the
               " --ensemble.signals axle1_acc,axle_difference,body_acc"
               " --out ens_lock")
               .status == 0);
-  CHECK_FALSE(slurp("ens_lock/psd_body_acc.csv").empty());
-  // A second plan into the same folder: the old psd_body_acc.csv must not stay beside it.
+  CHECK_THAT(slurp("ens_lock/spectra.csv"), Catch::Contains(",body_acc,"));
+  // A second plan into the same folder: nothing of the old one (its body_acc rows) stays.
   REQUIRE(run("ensemble" + plan + " --out ens_lock").status == 0);
-  CHECK(slurp("ens_lock/psd_body_acc.csv").empty());
+  CHECK_THAT(slurp("ens_lock/spectra.csv"), !Catch::Contains(",body_acc,"));
   // While a process holds the folder, another is refused.
   const pid_t pid = fork();
   REQUIRE(pid >= 0);

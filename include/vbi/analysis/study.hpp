@@ -122,6 +122,7 @@ class Study {
   double sensor_dt_ = 0.0;
   std::vector<double> frequency_grid_;
   double path_begin_ = 0.0, path_end_ = 0.0;  ///< road coverage [m], every cell
+  double tail_time_ = 0.0;  ///< resampled sensors: the crossing runs this long past the exit [s]
 };
 
 /// Whether two scenarios have the same structure (beam and damping): then they share a bridge.
