@@ -1,7 +1,11 @@
 #include "vbi/analysis/power_analysis.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <random>
 #include <string>
@@ -39,33 +43,13 @@ std::uint64_t stream_seed(std::uint64_t seed, std::size_t n, std::size_t replica
                     static_cast<std::uint64_t>(replicate));
 }
 
-// Uniform indices from std::mt19937_64, whose output sequence the standard fixes (unlike that of
-// std::uniform_int_distribution, which is up to the library).
-class IndexStream {
+// 32-bit words from std::mt19937_64, whose output sequence the standard fixes (unlike that of
+// std::uniform_int_distribution, which is up to the library): two a 64-bit output, low half first.
+class WordStream {
  public:
-  explicit IndexStream(std::uint64_t seed) : engine_(seed) {}
+  explicit WordStream(std::uint64_t seed) : engine_(seed) {}
 
-  /// Uniform in [0, size), size >= 1.
-  std::uint32_t below(std::uint32_t size) {
-    // Lemire (2019), "Fast random integer generation in an interval": the high word of x * size
-    // is uniform once the products whose low word is below 2^32 mod size are rejected; the
-    // modulo is needed only when the low word is below size (rarely).
-    std::uint64_t product = std::uint64_t{next32()} * size;
-    auto low = static_cast<std::uint32_t>(product);
-    if (low < size) {
-      const auto threshold = static_cast<std::uint32_t>((std::uint64_t{1} << 32) % size);
-      while (low < threshold) {
-        product = std::uint64_t{next32()} * size;
-        low = static_cast<std::uint32_t>(product);
-      }
-    }
-    return static_cast<std::uint32_t>(product >> 32);
-  }
-
- private:
-  // Two 32-bit words from each 64-bit output (low half first): the engine is most of the cost of
-  // the n-means, and 32 bits are plenty for sample sizes below 2^32.
-  std::uint32_t next32() {
+  std::uint32_t next() {
     if (has_high_) {
       has_high_ = false;
       return static_cast<std::uint32_t>(word_ >> 32);
@@ -75,9 +59,70 @@ class IndexStream {
     return static_cast<std::uint32_t>(word_);
   }
 
+ private:
   std::mt19937_64 engine_;
   std::uint64_t word_ = 0;
   bool has_high_ = false;
+};
+
+// Uniform indices in [0, size), without bias, several from one 32-bit word: the indices are the
+// cost of the n-means (2 M n per n and replicate), and a 300-value sample needs 8.2 bits an index.
+//
+// Lemire's multiply-shift method (Lemire 2019, "Fast random integer generation in an interval";
+// batched: Brackett-Rozinsky & Lemire 2024). For a word w and P = size^k, multiplying the low
+// word by size k times gives digits r_1..r_k with w P = (r_1 size^(k-1) + ... + r_k) 2^32 + l:
+// the digits are those of floor(w P / 2^32), which is uniform in [0, P) (so the digits are
+// independent and uniform) once the words with l < 2^32 mod P are rejected.
+class IndexStream {
+ public:
+  IndexStream(WordStream& words, std::uint32_t size) : words_(words), size_(size) {
+    // k with the most indices a word on average, k (1 - (2^32 mod P) / 2^32), P = size^k <= 2^32:
+    // 3 for 300 values (P = 2.7e7, 0.6 % of the words rejected), 4 for 100, 1 above 65536.
+    constexpr std::uint64_t two_32 = std::uint64_t{1} << 32;
+    double best_yield = 0;
+    std::uint64_t range = 1;
+    for (std::size_t k = 1; k <= max_batch && range * size <= two_32; ++k) {
+      range *= size;
+      const double yield =
+          static_cast<double>(k) * (1.0 - static_cast<double>(two_32 % range) / 0x1.0p32);
+      if (yield > best_yield) {
+        best_yield = yield;
+        batch_ = k;
+        threshold_ = static_cast<std::uint32_t>(two_32 % range);
+      }
+    }
+  }
+
+  /// Fills out[0, count). The digits of a last, partial batch that are not needed are dropped.
+  void fill(std::uint32_t* out, std::size_t count) {
+    std::size_t i = 0;
+    for (; i + batch_ <= count; i += batch_) decode(out + i);
+    if (i < count) {
+      std::uint32_t tail[max_batch];
+      decode(tail);
+      std::copy(tail, tail + (count - i), out + i);
+    }
+  }
+
+ private:
+  static constexpr std::size_t max_batch = 8;
+
+  void decode(std::uint32_t* digits) {
+    for (;;) {
+      std::uint32_t low = words_.next();
+      for (std::size_t i = 0; i < batch_; ++i) {
+        const std::uint64_t product = std::uint64_t{low} * size_;
+        digits[i] = static_cast<std::uint32_t>(product >> 32);
+        low = static_cast<std::uint32_t>(product);
+      }
+      if (low >= threshold_) return;
+    }
+  }
+
+  WordStream& words_;
+  std::uint32_t size_;
+  std::size_t batch_ = 1;
+  std::uint32_t threshold_ = 0;
 };
 
 // P(c > r) + ½ P(c = r) of two ascending samples in one merge pass. Twice the Mann–Whitney U is
@@ -95,6 +140,38 @@ double auc_of_sorted(const std::vector<double>& r, const std::vector<double>& c)
          (2.0 * static_cast<double>(r.size()) * static_cast<double>(c.size()));
 }
 
+// The number of values of the ascending, non-empty r that are <= v, by a binary search without
+// branches on the data (the compiler selects with a conditional move): the searches of the M
+// changed means replace their sort.
+std::size_t count_not_above(const std::vector<double>& r, double v) {
+  const double* base = r.data();
+  std::size_t size = r.size();
+  // The count is in [base - r, base - r + size].
+  while (size > 1) {
+    const std::size_t half = size / 2;
+    base = base[half] <= v ? base + half : base;
+    size -= half;
+  }
+  return static_cast<std::size_t>(base - r.data()) + (*base <= v ? 1 : 0);
+}
+
+// P(c > r) + ½ P(c = r) for an ascending r and any c, by one search a value of c:
+// 2 U = sum over c of (#r < c) + (#r <= c).
+double auc_against_sorted(const std::vector<double>& r, const std::vector<double>& c) {
+  std::uint64_t twice_u = 0;
+  for (double v : c) {
+    const std::size_t not_above = count_not_above(r, v);
+    // Ties are rare for continuous indicators; only then is the second search needed.
+    const bool tie = not_above > 0 && r[not_above - 1] == v;
+    const std::size_t below =
+        tie ? static_cast<std::size_t>(std::lower_bound(r.begin(), r.end(), v) - r.begin())
+            : not_above;
+    twice_u += static_cast<std::uint64_t>(below) + not_above;
+  }
+  return static_cast<double>(twice_u) /
+         (2.0 * static_cast<double>(r.size()) * static_cast<double>(c.size()));
+}
+
 // Quantile q in [0, 1] of an ascending sample: the definition of vbi::percentile (linear
 // interpolation between order statistics), without its copy and sort.
 double quantile_of_sorted(const std::vector<double>& s, double q) {
@@ -104,30 +181,38 @@ double quantile_of_sorted(const std::vector<double>& s, double q) {
   return s[lo] + (position - static_cast<double>(lo)) * (s[hi] - s[lo]);
 }
 
-// Fraction of c above the (1 − α) quantile of r, both ascending (the samples are oriented so that
+// Fraction of c above the (1 − α) quantile of the ascending r (the samples are oriented so that
 // the change is a rise).
-double detection_of_sorted(const std::vector<double>& r, const std::vector<double>& c,
-                           double alpha) {
+double detection_against_sorted(const std::vector<double>& r, const std::vector<double>& c,
+                                double alpha) {
   const double threshold = quantile_of_sorted(r, 1.0 - alpha);
-  const auto above = c.end() - std::upper_bound(c.begin(), c.end(), threshold);
+  std::size_t above = 0;
+  for (double v : c) above += v > threshold ? 1 : 0;
   return static_cast<double>(above) / static_cast<double>(c.size());
 }
 
-void resample(const std::vector<double>& x, IndexStream& stream, std::vector<double>& out) {
-  const auto size = static_cast<std::uint32_t>(x.size());
+void resample(const std::vector<double>& x, WordStream& words, std::vector<std::uint32_t>& indices,
+              std::vector<double>& out) {
+  IndexStream index(words, static_cast<std::uint32_t>(x.size()));
+  indices.resize(x.size());
+  index.fill(indices.data(), indices.size());
   out.resize(x.size());
-  for (double& v : out) v = x[stream.below(size)];
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = x[indices[i]];
 }
 
-void draw_means(const std::vector<double>& x, std::size_t n, std::size_t draws, IndexStream& stream,
-                std::vector<double>& out) {
-  const auto size = static_cast<std::uint32_t>(x.size());
-  out.resize(draws);
-  for (double& mean : out) {
-    double sum = 0;
-    for (std::size_t i = 0; i < n; ++i) sum += x[stream.below(size)];
-    mean = sum / static_cast<double>(n);
+// `draws` means of n values drawn with replacement from x. The sums grow one draw at a time for
+// all means together: no chain of dependent additions, and each mean is still summed in the
+// order of its draws.
+void draw_means(const std::vector<double>& x, std::size_t n, std::size_t draws, WordStream& words,
+                std::vector<std::uint32_t>& indices, std::vector<double>& out) {
+  IndexStream index(words, static_cast<std::uint32_t>(x.size()));
+  indices.resize(draws);
+  out.assign(draws, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    index.fill(indices.data(), draws);
+    for (std::size_t j = 0; j < draws; ++j) out[j] += x[indices[j]];
   }
+  for (double& mean : out) mean /= static_cast<double>(n);
 }
 
 struct Estimate {
@@ -137,6 +222,7 @@ struct Estimate {
 
 struct Buffers {
   std::vector<double> r, c, r_means, c_means;
+  std::vector<std::uint32_t> indices;
 };
 
 // The statistics of one replicate for n crossings: replicate 0 is the data itself, replicate
@@ -144,12 +230,12 @@ struct Buffers {
 // (n, replicate): reference resample, changed resample, reference means, changed means.
 Estimate estimate(const std::vector<double>& r, const std::vector<double>& c, std::size_t n,
                   std::size_t replicate, const PowerAnalysisOptions& options, Buffers& buffers) {
-  IndexStream stream(stream_seed(options.seed, n, replicate));
+  WordStream words(stream_seed(options.seed, n, replicate));
   const std::vector<double>* rs = &r;
   const std::vector<double>* cs = &c;
   if (replicate > 0) {
-    resample(r, stream, buffers.r);
-    resample(c, stream, buffers.c);
+    resample(r, words, buffers.indices, buffers.r);
+    resample(c, words, buffers.indices, buffers.c);
     rs = &buffers.r;
     cs = &buffers.c;
   }
@@ -157,33 +243,65 @@ Estimate estimate(const std::vector<double>& r, const std::vector<double>& c, st
     buffers.r_means = *rs;
     buffers.c_means = *cs;
   } else {
-    draw_means(*rs, n, options.mean_draws, stream, buffers.r_means);
-    draw_means(*cs, n, options.mean_draws, stream, buffers.c_means);
+    draw_means(*rs, n, options.mean_draws, words, buffers.indices, buffers.r_means);
+    draw_means(*cs, n, options.mean_draws, words, buffers.indices, buffers.c_means);
   }
   std::sort(buffers.r_means.begin(), buffers.r_means.end());
-  std::sort(buffers.c_means.begin(), buffers.c_means.end());
-  return {auc_of_sorted(buffers.r_means, buffers.c_means),
-          detection_of_sorted(buffers.r_means, buffers.c_means, options.false_alarm_rate)};
+  return {auc_against_sorted(buffers.r_means, buffers.c_means),
+          detection_against_sorted(buffers.r_means, buffers.c_means, options.false_alarm_rate)};
 }
 
-// The point estimates and percentile-bootstrap intervals for n crossings.
-PowerPoint power_point(const std::vector<double>& r, const std::vector<double>& c, std::size_t n,
-                       const PowerAnalysisOptions& options) {
-  Buffers buffers;
-  const Estimate point = estimate(r, c, n, 0, options, buffers);
-  std::vector<double> aucs(options.bootstrap_resamples), detections(options.bootstrap_resamples);
-  for (std::size_t b = 0; b < options.bootstrap_resamples; ++b) {
-    const Estimate e = estimate(r, c, n, b + 1, options, buffers);
-    aucs[b] = e.auc;
-    detections[b] = e.detection;
+// The estimates of every distinct n of the plan (and n = 1, for the summary) and every replicate,
+// in parallel. Each (n, replicate) is a task with its own stream and its own slot, so the result
+// does not depend on the number of threads nor on the schedule.
+std::vector<std::vector<Estimate>> estimate_all(const std::vector<double>& r,
+                                                const std::vector<double>& c,
+                                                const std::vector<std::size_t>& ns,
+                                                const PowerAnalysisOptions& options) {
+  const std::size_t replicates = options.bootstrap_resamples + 1;
+  std::vector<std::vector<Estimate>> estimates(ns.size(), std::vector<Estimate>(replicates));
+  const auto tasks = static_cast<long>(ns.size() * replicates);
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  // Small analyses stay on the calling thread: waking a team costs milliseconds on a busy machine.
+  double draws = 0;
+  for (std::size_t n : ns)
+    draws += static_cast<double>(replicates) *
+             static_cast<double>(r.size() + c.size() + (n > 1 ? 2 * options.mean_draws * n : 0));
+  const bool parallel = threads > 1 && draws > 1e6;
+  std::exception_ptr failure;  // an exception must not leave the parallel region
+#pragma omp parallel num_threads(threads) if (parallel)
+  {
+    Buffers buffers;
+#pragma omp for schedule(dynamic)
+    for (long t = 0; t < tasks; ++t) {
+      const auto i = static_cast<std::size_t>(t) / replicates;
+      const auto b = static_cast<std::size_t>(t) % replicates;
+      try {
+        estimates[i][b] = estimate(r, c, ns[i], b, options, buffers);
+      } catch (...) {
+#pragma omp critical(vbi_power_analysis_failure)
+        if (!failure) failure = std::current_exception();
+      }
+    }
   }
-  const double low = 50.0 * (1.0 - options.confidence), high = 50.0 * (1.0 + options.confidence);
+  if (failure) std::rethrow_exception(failure);
+  return estimates;
+}
+
+// The point estimates (replicate 0) and the percentile-bootstrap intervals for n crossings.
+PowerPoint summarise(std::size_t n, const std::vector<Estimate>& estimates, double confidence) {
+  std::vector<double> aucs, detections;
+  for (std::size_t b = 1; b < estimates.size(); ++b) {
+    aucs.push_back(estimates[b].auc);
+    detections.push_back(estimates[b].detection);
+  }
+  const double low = 50.0 * (1.0 - confidence), high = 50.0 * (1.0 + confidence);
   PowerPoint p;
   p.n_crossings = n;
-  p.auc = point.auc;
+  p.auc = estimates[0].auc;
   p.auc_low = percentile(aucs, low);
   p.auc_high = percentile(aucs, high);
-  p.detection_rate = point.detection;
+  p.detection_rate = estimates[0].detection;
   p.detection_low = percentile(detections, low);
   p.detection_high = percentile(detections, high);
   return p;
@@ -205,6 +323,7 @@ void check_options(const PowerAnalysisOptions& o) {
     refuse("confidence " + format_number(o.confidence), "must be in (0, 1)");
   if (o.bootstrap_resamples == 0) refuse("bootstrap_resamples 0", "must be >= 1");
   if (o.mean_draws == 0) refuse("mean_draws 0", "must be >= 1");
+  if (o.threads < 0) refuse("threads " + std::to_string(o.threads), "must be >= 0");
 }
 
 }  // namespace
@@ -246,13 +365,24 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
     for (double& v : c) v = -v;
   }
 
-  // n = 1 gives the summary's interval; evaluated once even if the plan also holds it.
-  const PowerPoint single = power_point(r, c, 1, options);
+  // Each distinct n once, n = 1 always (the summary's interval), the largest first: they take the
+  // longest, and the dynamic schedule balances the rest around them.
+  std::vector<std::size_t> ns = options.crossings;
+  ns.push_back(1);
+  std::sort(ns.begin(), ns.end(), std::greater<>());
+  ns.erase(std::unique(ns.begin(), ns.end()), ns.end());
+  const std::vector<std::vector<Estimate>> estimates = estimate_all(r, c, ns, options);
+  const auto point = [&](std::size_t n) {
+    const auto i = static_cast<std::size_t>(std::find(ns.begin(), ns.end(), n) - ns.begin());
+    return summarise(n, estimates[i], options.confidence);
+  };
+
+  const PowerPoint single = point(1);
   result.auc_two_sided = single.auc;
   result.auc_low = single.auc_low;
   result.auc_high = single.auc_high;
   for (std::size_t n : options.crossings) {
-    result.points.push_back(n == 1 ? single : power_point(r, c, n, options));
+    result.points.push_back(point(n));
     const PowerPoint& p = result.points.back();
     if (p.auc >= options.target_auc && (!result.crossings_needed || n < *result.crossings_needed))
       result.crossings_needed = n;

@@ -75,9 +75,9 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
   if (plan_.n_samples() == 0)
     throw PreconditionError("Study", "", "the plan is empty (an axis has no level)");
   if (cells_.size() != plan_.n_cells())
-    throw PreconditionError("Study", std::to_string(cells_.size()),
-                            "needs one scenario per cell (" + std::to_string(plan_.n_cells()) +
-                                ")");
+    throw PreconditionError(
+        "Study", std::to_string(cells_.size()),
+        "needs one scenario per cell (" + std::to_string(plan_.n_cells()) + ")");
   if (!plan_.draws.empty() && !(drawn_ && nominal_))
     throw PreconditionError("Study", "", "a plan with draws needs the drawn-scenario functions");
   // The sensors' rate: one for the whole study, so that every spectrum is on one grid.
@@ -115,7 +115,8 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
     cell_bridge_.push_back(b);
   }
   for (std::size_t g = 0; g < plan_.n_groups(); ++g)
-    reference_f1_.push_back(bridges_[cell_bridge_[g * plan_.n_levels()]].fundamental_frequency_hz());
+    reference_f1_.push_back(
+        bridges_[cell_bridge_[g * plan_.n_levels()]].fundamental_frequency_hz());
 
   // Signals: each cell's catalogue; every plan signal must exist somewhere.
   signal_units_.assign(plan_.signals.size(), "");
@@ -178,11 +179,11 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
   // Resampled sensors need the crossing to run on past the exit (run_sample).
   double fastest = 0.0;
   for (const Scenario& c : cells_) fastest = std::max(fastest, c.motion.speed);
-  tail_time_ = plan_.sensors.resamples()
-                   ? 2.0 * sensor_dt_ + (plan_.sensors.anti_alias_hz > 0
-                                             ? 10.0 / plan_.sensors.anti_alias_hz
-                                             : 0.0)
-                   : 0.0;
+  tail_time_ =
+      plan_.sensors.resamples()
+          ? 2.0 * sensor_dt_ +
+                (plan_.sensors.anti_alias_hz > 0 ? 10.0 / plan_.sensors.anti_alias_hz : 0.0)
+          : 0.0;
   path_end_ = beam_length + longest + pad + 1.0 +  // the front axle when the rear exits
               1.5 * fastest * tail_time_;
 }
@@ -268,9 +269,9 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
 
     // Every window starts when the front axle reaches the bridge: the approach rows are not kept
     // (unless histories are), less the anti-alias filter's settling time.
-    const double lead = std::max(1.0 / s.motion.speed, plan_.sensors.anti_alias_hz > 0
-                                                           ? 10.0 / plan_.sensors.anti_alias_hz
-                                                           : 0.0);
+    const double lead =
+        std::max(1.0 / s.motion.speed,
+                 plan_.sensors.anti_alias_hz > 0 ? 10.0 / plan_.sensors.anti_alias_hz : 0.0);
     const double record_from =
         plan_.keep_histories ? 0.0 : std::max(0.0, -s.motion.start / s.motion.speed - lead);
     std::unique_ptr<Bridge> own_bridge;

@@ -87,8 +87,7 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
           if (l > 0) {
             level.paired_fraction_increase = 1.0 - paired_fraction_decrease(reference, v);
             tasks.push_back({summary.groups.size(), group.indicators.size(), ind.levels.size(),
-                             &reference, &v,
-                             stream_seed(p.seed, cell * n_columns + q, "power")});
+                             &reference, &v, stream_seed(p.seed, cell * n_columns + q, "power")});
           }
           ind.levels.push_back(std::move(level));
         }
@@ -118,8 +117,8 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
   for (GroupSummary& g : summary.groups)
     for (IndicatorSummary& ind : g.indicators)
       for (const LevelSummary& l : ind.levels)
-        if (!l.is_reference && !ind.first_detected_level &&
-            std::isfinite(l.power.auc_two_sided) && l.power.auc_two_sided >= p.power.target_auc)
+        if (!l.is_reference && !ind.first_detected_level && std::isfinite(l.power.auc_two_sided) &&
+            l.power.auc_two_sided >= p.power.target_auc)
           ind.first_detected_level = l.level;
 
   // PSD quantiles per group, level and signal over the replicates.

@@ -70,8 +70,8 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
 
   // samples.csv and its units.
   json units = json::object();
-  const auto column = [&](const std::string& name, const std::string& unit,
-                          const std::string& type, const std::string& meaning) {
+  const auto column = [&](const std::string& name, const std::string& unit, const std::string& type,
+                          const std::string& meaning) {
     units[name] = {{"unit", unit}, {"type", type}, {"meaning", meaning}};
     return name;
   };
@@ -151,9 +151,8 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
   out["n_samples_ok"] = summary.n_ok;
   out["n_samples_failed"] = summary.n_failed;
   out["wall_time_s"] = wall_time_s;
-  out["condition"] = {{"key", p.condition.key},
-                      {"values", p.condition.values},
-                      {"labels", p.condition.labels}};
+  out["condition"] = {
+      {"key", p.condition.key}, {"values", p.condition.values}, {"labels", p.condition.labels}};
   out["axes"] = json::array();
   for (const StudyAxis& a : p.axes) out["axes"].push_back({{"key", a.key}, {"values", a.values}});
   out["replicates"] = p.replicates;
@@ -194,11 +193,12 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
               pa.crossings_needed ? json(*pa.crossings_needed) : json("not within the plan");
           json points = json::array();
           for (const PowerPoint& pt : pa.points) {
-            points.push_back({{"n_crossings", pt.n_crossings},
-                              {"auc", value(pt.auc)},
-                              {"auc_ci", {value(pt.auc_low), value(pt.auc_high)}},
-                              {"detection_rate", value(pt.detection_rate)},
-                              {"detection_ci", {value(pt.detection_low), value(pt.detection_high)}}});
+            points.push_back(
+                {{"n_crossings", pt.n_crossings},
+                 {"auc", value(pt.auc)},
+                 {"auc_ci", {value(pt.auc_low), value(pt.auc_high)}},
+                 {"detection_rate", value(pt.detection_rate)},
+                 {"detection_ci", {value(pt.detection_low), value(pt.detection_high)}}});
             power += std::to_string(g.group) + "," + p.signals[ind.signal] + "," +
                      to_string(ind.indicator) + "," + field(l.label) + "," +
                      (l.change ? number(*l.change) : std::string()) + "," +

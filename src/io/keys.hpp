@@ -88,8 +88,8 @@ constexpr const char* study_scatter_prefix = "study.scatter.";
 constexpr const char* study_noise_prefix = "study.noise.";
 constexpr const char* study_noise_density_prefix = "study.noise_density.";
 inline constexpr const char* open_prefixes[] = {study_axis_prefix, study_draw_prefix,
-                                                 study_scatter_prefix, study_noise_prefix,
-                                                 study_noise_density_prefix};
+                                                study_scatter_prefix, study_noise_prefix,
+                                                study_noise_density_prefix};
 }  // namespace key
 
 }  // namespace vbi

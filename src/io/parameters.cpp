@@ -301,8 +301,8 @@ void declare_study(ParameterList& l, RunParameters& p) {
         Range::non_negative());
   l.add(key::study_crossings, p.study_crossings, "",
         "numbers of crossings averaged in the power analysis", Range::at_least(1), 1);
-  l.add(key::study_target_auc, p.study_target_auc, "",
-        "AUC at which a change counts as detected", {0.5, 1.0, true, true});
+  l.add(key::study_target_auc, p.study_target_auc, "", "AUC at which a change counts as detected",
+        {0.5, 1.0, true, true});
   l.add(key::study_false_alarm_rate, p.study_false_alarm_rate, "",
         "false-alarm rate of the detection threshold", {0.0, 1.0, true, true});
   l.add(key::study_bootstrap, p.study_bootstrap, "",

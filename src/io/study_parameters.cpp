@@ -62,7 +62,8 @@ FrequencyBand parse_band(const std::string& k, const std::string& text) {
     throw InputError(k, text, "must be low:high in Hz, 0 <= low < high");
   const double low = parse_number(k, trim(text.substr(0, colon)));
   const double high = parse_number(k, trim(text.substr(colon + 1)));
-  if (!(low >= 0 && low < high)) throw InputError(k, text, "must be low:high in Hz, 0 <= low < high");
+  if (!(low >= 0 && low < high))
+    throw InputError(k, text, "must be low:high in Hz, 0 <= low < high");
   return {low, high};
 }
 
@@ -78,7 +79,8 @@ std::vector<std::string> split_levels(const std::string& k, const std::string& t
   std::size_t begin = 0;
   for (;;) {
     const std::size_t bar = text.find('|', begin);
-    const std::string value = trim(text.substr(begin, bar == std::string::npos ? bar : bar - begin));
+    const std::string value =
+        trim(text.substr(begin, bar == std::string::npos ? bar : bar - begin));
     if (value.empty())
       throw InputError(k, text, "values are separated by |, and none may be empty");
     values.push_back(value);
@@ -254,9 +256,8 @@ std::map<std::string, NoiseSpec> read_noise(const Config& config, const RunParam
     const bool rms = entry.rfind(key::study_noise_prefix, 0) == 0;
     const bool density = entry.rfind(key::study_noise_density_prefix, 0) == 0;
     if (!rms && !density) continue;
-    const std::string name =
-        entry.substr(std::string(rms ? key::study_noise_prefix : key::study_noise_density_prefix)
-                         .size());
+    const std::string name = entry.substr(
+        std::string(rms ? key::study_noise_prefix : key::study_noise_density_prefix).size());
     const double value = parse_number(entry, text);
     if (!(value >= 0))
       throw InputError(entry, text,
@@ -287,8 +288,7 @@ StudyInput read_study(const Config& config) {
   plan.axes = read_axes(config, p, plan.condition);
 
   const auto integer = [](const char* k, double x) {
-    if (x != std::floor(x) || x > 9e15)
-      throw InputError(k, format_number(x), "must be an integer");
+    if (x != std::floor(x) || x > 9e15) throw InputError(k, format_number(x), "must be an integer");
     return static_cast<unsigned long>(x);
   };
   plan.replicates = p.study_replicates ? integer(key::study_replicates, *p.study_replicates)
@@ -378,19 +378,21 @@ StudyInput read_study(const Config& config) {
   // A noise entry names a kind or a recorded column of some cell.
   for (const auto& [name, spec] : plan.sensors.noise) {
     bool known = false;
-    for (const char* kind : {"acc", "disp", "force", "rot", "rot_acc"}) known = known || name == kind;
+    for (const char* kind : {"acc", "disp", "force", "rot", "rot_acc"})
+      known = known || name == kind;
     for (std::size_t c = 0; c < std::min<std::size_t>(in.cells.size(), 64) && !known; ++c) {
       const BeamStructure beam(in.cells[c].beam);
       for (const Probe& probe : VehicleBridgeSystem::make_probes(beam, *vehicle_of(in.cells[c])))
         known = known || probe.name == name;
     }
     if (!known)
-      throw InputError(std::string(spec.rms > 0 ? key::study_noise_prefix
-                                                : key::study_noise_density_prefix) +
-                           name,
-                       "",
-                       "'" + name + "' is neither a recorded column nor a kind (acc, disp, force, "
-                                    "rot, rot_acc)");
+      throw InputError(
+          std::string(spec.rms > 0 ? key::study_noise_prefix : key::study_noise_density_prefix) +
+              name,
+          "",
+          "'" + name +
+              "' is neither a recorded column nor a kind (acc, disp, force, "
+              "rot, rot_acc)");
   }
 
   // Draws: absolute ([study.draw]) or about the cell's value ([study.scatter]), in name order.
@@ -409,7 +411,8 @@ StudyInput read_study(const Config& config) {
     const bool draw = entry.rfind(key::study_draw_prefix, 0) == 0;
     const bool scatter = entry.rfind(key::study_scatter_prefix, 0) == 0;
     if (!draw && !scatter) continue;
-    const std::string k = varied_key(entry, draw ? key::study_draw_prefix : key::study_scatter_prefix);
+    const std::string k =
+        varied_key(entry, draw ? key::study_draw_prefix : key::study_scatter_prefix);
     add_draw(entry, k, parse_distribution(entry, text), scatter);
   }
   if (p.ensemble_speed_scatter > 0)
@@ -452,12 +455,14 @@ StudyInput read_study(const Config& config) {
     in.nominal = [nominal](std::size_t cell, std::size_t draw) { return (*nominal)[cell][draw]; };
     const std::vector<StudyDraw> draws = plan.draws;
     const std::vector<Scenario> cells = in.cells;
-    in.drawn = [cell_parameters, draws, cells](std::size_t cell, const std::vector<double>& values) {
+    in.drawn = [cell_parameters, draws, cells](std::size_t cell,
+                                               const std::vector<double>& values) {
       RunParameters cp = (*cell_parameters)[cell];
       {
         ParameterList list;
         declare_parameters(list, cp);
-        for (std::size_t k = 0; k < draws.size(); ++k) list.set(draws[k].key, exact_text(values[k]));
+        for (std::size_t k = 0; k < draws.size(); ++k)
+          list.set(draws[k].key, exact_text(values[k]));
       }
       return same_road_keys(cp, (*cell_parameters)[cell]) ? to_scenario(cp, cells[cell].road)
                                                           : to_scenario(cp);

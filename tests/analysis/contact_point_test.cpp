@@ -94,8 +94,7 @@ TEST_CASE("contact point: displacement and acceleration against the deck under t
     const std::vector<double> acc =
         extract_signal(r.history, g, *catalogue.find("contact1_acc"), dt);
     // The same window of the independent series: rows while axle 1 is on the bridge.
-    const std::size_t first =
-        static_cast<std::size_t>(std::ceil((-g.start / g.speed) / dt - 1e-9));
+    const std::size_t first = static_cast<std::size_t>(std::ceil((-g.start / g.speed) / dt - 1e-9));
     REQUIRE(first + disp.size() + 1 < r.contact.size());
     std::vector<double> disp_error(disp.size()), acc_error(acc.size()), reference_acc(acc.size());
     for (std::size_t i = 0; i < disp.size(); ++i) {

@@ -4,10 +4,10 @@
 // the threads and the partitions.
 #include "vbi/analysis/study.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
-#include <algorithm>
 #include <set>
 
 #include "vbi/analysis/study_summary.hpp"
@@ -25,9 +25,12 @@ std::vector<SampleResult> run_all(const Study& study) {
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   std::vector<SampleResult> results;
   const std::atomic<bool> stop{false};
-  study.run(all, 2, [&](std::vector<SampleResult>& chunk) {
-    for (auto& r : chunk) results.push_back(std::move(r));
-  }, stop);
+  study.run(
+      all, 2,
+      [&](std::vector<SampleResult>& chunk) {
+        for (auto& r : chunk) results.push_back(std::move(r));
+      },
+      stop);
   return results;
 }
 
@@ -182,9 +185,9 @@ TEST_CASE("study: bad plans are one line naming the study key", "[analysis][stud
              Catch::StartsWith("study.axis.vehicle.speed") && Catch::Contains("-20"));
   CHECK_THAT(refused(Keys{{"study.condition", "bridge.damage"}, {"study.levels", "none"}}),
              Catch::StartsWith("study.levels") && Catch::Contains("at least two levels"));
-  CHECK_THAT(refused(Keys{{"study.condition", "bridge.damage"},
-                          {"study.levels", "none | 7.0:7.1:0.8"}}),
-             Catch::StartsWith("study.levels") && Catch::Contains("no element centre"));
+  CHECK_THAT(
+      refused(Keys{{"study.condition", "bridge.damage"}, {"study.levels", "none | 7.0:7.1:0.8"}}),
+      Catch::StartsWith("study.levels") && Catch::Contains("no element centre"));
   CHECK_THAT(refused(Keys{{"study.draw.vehicle.body_mass", "normal(16200, -3)"}}),
              Catch::StartsWith("study.draw.vehicle.body_mass") && Catch::Contains("sd > 0"));
   CHECK_THAT(refused(Keys{{"study.draw.vehicle.body_mass", "gamma(2, 3)"}}),
@@ -231,9 +234,12 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
   std::vector<std::size_t> all(n);
   for (std::size_t i = 0; i < n; ++i) all[i] = i;
   const std::atomic<bool> stop{false};
-  study.run(all, 1, [&](std::vector<SampleResult>& chunk) {
-    for (auto& r : chunk) one.push_back(std::move(r));
-  }, stop);
+  study.run(
+      all, 1,
+      [&](std::vector<SampleResult>& chunk) {
+        for (auto& r : chunk) one.push_back(std::move(r));
+      },
+      stop);
   const std::vector<SampleResult> two = run_all(study);
   // Two halves, each run by its own Study (as two processes would), joined.
   std::vector<SampleResult> halves;
@@ -241,9 +247,12 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
     const Study own = make_study(read_study(c));
     std::vector<std::size_t> indices;
     for (std::size_t i = part.first; i < part.second; ++i) indices.push_back(i);
-    own.run(indices, 2, [&](std::vector<SampleResult>& chunk) {
-      for (auto& r : chunk) halves.push_back(std::move(r));
-    }, stop);
+    own.run(
+        indices, 2,
+        [&](std::vector<SampleResult>& chunk) {
+          for (auto& r : chunk) halves.push_back(std::move(r));
+        },
+        stop);
   }
   std::sort(halves.begin(), halves.end(),
             [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });

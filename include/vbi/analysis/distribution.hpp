@@ -17,8 +17,8 @@ namespace vbi {
 struct Distribution {
   enum class Kind { normal, truncated_normal, uniform, lognormal };
   Kind kind = Kind::normal;
-  double a = 0.0;  ///< mean (normal, truncated), low (uniform), mu (lognormal)
-  double b = 1.0;  ///< sd (normal, truncated), high (uniform), sigma (lognormal)
+  double a = 0.0;                ///< mean (normal, truncated), low (uniform), mu (lognormal)
+  double b = 1.0;                ///< sd (normal, truncated), high (uniform), sigma (lognormal)
   double low = 0.0, high = 0.0;  ///< truncated_normal: the interval
 
   /// One draw from `engine`. PreconditionError for invalid parameters (see validate_distribution).

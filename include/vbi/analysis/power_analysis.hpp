@@ -10,17 +10,21 @@
 ///   `reference`, the exact Mann–Whitney statistic of the two samples.
 /// - AUC of the mean of n crossings: A_n = P(mean of n values drawn with replacement from
 ///   `changed` > mean of n drawn from `reference`) + ½ P(tie). A_1 = A (exact). For n > 1 it is
-///   estimated from `mean_draws` such means a side (the rank AUC of the two sets of means), so it
-///   carries a Monte Carlo error of about 0.02 at 400 draws.
+///   estimated from `mean_draws` (M) such means a side (the rank AUC of the two sets of means),
+///   with a Monte Carlo standard error of up to 0.02 at M = 400 (less as A_n nears 1).
 /// - Direction: +1 if A >= 0.5 (the indicator rises with the change), −1 otherwise. It is chosen
 ///   from the data (the n = 1 sample), because which way a damage moves an indicator is not
 ///   known in advance; two-sided AUC = A_n in that direction (A_n or 1 − A_n), the same direction
 ///   for every n (not re-maximised per n). The price of not knowing the sign: for two samples of
-///   the same distribution the two-sided AUC is biased above 0.5, by O(1/sqrt(sample size)).
+///   the same distribution the two-sided AUC is biased above 0.5, by O(1/sqrt(sample size)) at
+///   n = 1 (0.8 sqrt((m + k + 1) / (12 m k)) = 0.023 for 200 a side), and more as n grows (below).
 /// - Detection rate at false-alarm rate α for n crossings: the threshold is the (1 − α) quantile
 ///   of the reference n-means (direction −1: the α quantile); the rate is the fraction of changed
 ///   n-means beyond it (above; direction −1: below) [-]. n = 1 uses the samples themselves.
-///   Quantiles interpolate linearly between order statistics (as vbi::percentile).
+///   Quantiles interpolate linearly between order statistics (as vbi::percentile). For two samples
+///   of the same distribution the rate exceeds α a little, from the sample quantile and the
+///   direction chosen from the data: 0.062 on average for α = 0.05, n = 1, 200 a side (4000
+///   simulated data sets).
 /// - Confidence intervals: percentile bootstrap. Each of B replicates resamples both samples with
 ///   replacement (same sizes), recomputes the quantity (n-means drawn from the resamples) and the
 ///   interval is the (1 − c)/2 and (1 + c)/2 percentiles of the B values. The direction is held at
@@ -31,7 +35,12 @@
 /// populations. For n large against the sample sizes, A_n is dominated by the difference of the
 /// two sample means, which is partly chance: A_n -> 1 as n grows for any non-zero difference,
 /// including one between two samples of the same population. The confidence interval shows this
-/// (it widens with n); `crossings_needed` is from the point estimates and does not.
+/// (it widens with n); `crossings_needed` is from the point estimates and does not: for two
+/// samples of 200 of one normal distribution and the default plan it named an n (50 or 100) in
+/// 11 of 300 simulated data sets, while the 95 % interval at n = 100 reached down to 0.5 in 289.
+///
+/// Cost: about 2 M (sum of the n > 1 of the plan) (B + 1) random indices, 3e7 for the defaults,
+/// whatever the sample sizes; the (n, replicate) pairs run on `threads` OpenMP threads.
 ///
 /// Determinism: the result is a pure function of the finite input values (in their order) and the
 /// options; the random numbers are std::mt19937_64 (its output is fixed by the standard) seeded
@@ -62,6 +71,8 @@ struct PowerAnalysisOptions {
   double confidence = 0.95;
   /// Seed of every random number of the analysis.
   std::uint64_t seed = 1;
+  /// OpenMP threads (0: the OpenMP default). The result does not depend on it.
+  int threads = 0;
 };
 
 /// The separability of reference and changed when the indicator is averaged over n crossings.

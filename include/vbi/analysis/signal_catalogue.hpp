@@ -8,7 +8,7 @@
 ///     (the rear is then where the front was; s = front-to-rear distance);
 ///   contact<i>_disp, contact<i>_acc: the contact-point response of wheel i (Yang et al.): the
 ///     elevation u_c of the point where the tyre touches the deck (bridge deflection + road) and
-///     its acceleration, recovered from the axle's response and its tyre force (theory §5.6):
+///     its acceleration, recovered from the axle's response and its tyre force (theory §6.2):
 ///       k_t e + c_t ė = F − W,   e = u_c − y_axle,   u_c = y_axle + e,   ü_c = ÿ_axle + ë,
 ///     while axle i is on the bridge;
 ///   everything else (bridge_*, body_*, x_front): from the front axle entering to the rear leaving.

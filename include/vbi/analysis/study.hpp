@@ -113,12 +113,12 @@ class Study {
   PsdSettings psd_;
   DrawnScenario drawn_;
   NominalValue nominal_;
-  std::vector<Bridge> bridges_;             ///< distinct structures
-  std::vector<std::size_t> cell_bridge_;    ///< cell -> bridges_ index
-  std::vector<SignalCatalogue> catalogues_; ///< one per cell
-  std::vector<std::vector<bool>> applies_;  ///< cell -> signal
+  std::vector<Bridge> bridges_;              ///< distinct structures
+  std::vector<std::size_t> cell_bridge_;     ///< cell -> bridges_ index
+  std::vector<SignalCatalogue> catalogues_;  ///< one per cell
+  std::vector<std::vector<bool>> applies_;   ///< cell -> signal
   std::vector<std::string> signal_units_;
-  std::vector<double> reference_f1_;        ///< per group [Hz]
+  std::vector<double> reference_f1_;  ///< per group [Hz]
   double sensor_dt_ = 0.0;
   std::vector<double> frequency_grid_;
   double path_begin_ = 0.0, path_end_ = 0.0;  ///< road coverage [m], every cell

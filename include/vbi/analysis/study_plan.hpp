@@ -91,10 +91,10 @@ struct PowerSettings {
 /// A sample's place in the plan.
 struct SampleCoordinates {
   std::size_t index = 0;
-  std::size_t group = 0;      ///< the cell without its condition
-  std::size_t level = 0;      ///< condition level
-  std::size_t cell = 0;       ///< group × n_levels + level
-  std::size_t replicate = 0;  ///< road realisation
+  std::size_t group = 0;                 ///< the cell without its condition
+  std::size_t level = 0;                 ///< condition level
+  std::size_t cell = 0;                  ///< group × n_levels + level
+  std::size_t replicate = 0;             ///< road realisation
   std::vector<std::size_t> axis_levels;  ///< one per axis
 };
 
@@ -102,8 +102,8 @@ struct StudyPlan {
   StudyCondition condition;
   std::vector<StudyAxis> axes;
   std::vector<StudyDraw> draws;
-  std::size_t replicates = 20;  ///< road realisations per cell: seeds road.seed + replicate
-  unsigned long seed = 1;       ///< study seed of every draw and of the noise
+  std::size_t replicates = 20;       ///< road realisations per cell: seeds road.seed + replicate
+  unsigned long seed = 1;            ///< study seed of every draw and of the noise
   std::vector<std::string> signals;  ///< catalogue names
   std::vector<Indicator> indicators{Indicator::band_power, Indicator::rms};
   std::optional<FrequencyBand> band;         ///< fixed band power band (else reference f1 ± hw)
