@@ -178,7 +178,10 @@ double quantile_of_sorted(const std::vector<double>& s, double q) {
   const double position = q * static_cast<double>(s.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(position));
   const std::size_t hi = std::min(lo + 1, s.size() - 1);
-  return s[lo] + (position - static_cast<double>(lo)) * (s[hi] - s[lo]);
+  // Two statements, so that no compiler fuses them into one FMA (clang does within an expression
+  // on targets that have it): the threshold is the same on every platform.
+  const double step = (position - static_cast<double>(lo)) * (s[hi] - s[lo]);
+  return s[lo] + step;
 }
 
 // Fraction of c above the (1 − α) quantile of the ascending r (the samples are oriented so that

@@ -1,10 +1,13 @@
 #include "vbi/analysis/power_analysis.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "vbi/analysis/detectability.hpp"
