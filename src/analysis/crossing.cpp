@@ -133,7 +133,7 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
 }  // namespace
 
 CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const RoadProfile& road,
-                                 double record_from) {
+                                 double record_from, BridgeOperator* shared_operator) {
   if (!(s.solver.dt > 0.0) || !std::isfinite(s.solver.dt))
     throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt), "must be > 0 [s]");
   CrossingResult result;
@@ -141,7 +141,8 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   std::unique_ptr<Vehicle> vehicle;
   if (const VehicleSpec* spec = vehicle_of(s)) {
     vehicle = std::make_unique<Vehicle>(*spec);
-    system = std::make_unique<VehicleBridgeSystem>(bridge, *vehicle, road, s.motion);
+    system =
+        std::make_unique<VehicleBridgeSystem>(bridge, *vehicle, road, s.motion, shared_operator);
     result.static_axle_loads = vehicle->static_axle_loads();
   } else {
     const double force = std::get<MovingForceLoad>(s.load).force;

@@ -39,6 +39,22 @@ bool same_generator(const Iso8608Spec& a, const Iso8608Spec& b) {
          a.n_max == b.n_max && a.dx == b.dx;
 }
 
+/// The identified frequency: the highest local maximum of the PSD strictly inside the search band,
+/// refined between the bins (signal/peak_frequency). The largest bin of the band alone would be
+/// a band edge whenever a stronger peak outside (the axle hop of a vehicle spectrum) lifts the
+/// flank: that is no identification. NaN when the band holds no local maximum.
+double identified_frequency(const Spectrum& spectrum, const FrequencyBand& band) {
+  const std::vector<double>& f = spectrum.frequency_hz;
+  const std::vector<double>& p = spectrum.density;
+  std::size_t best = 0;
+  for (std::size_t k = 1; k + 1 < f.size(); ++k) {
+    if (f[k - 1] < band.low_hz || f[k + 1] > band.high_hz) continue;
+    if (p[k] > p[k - 1] && p[k] >= p[k + 1] && (best == 0 || p[k] > p[best])) best = k;
+  }
+  if (best == 0) return nan;
+  return find_peak(spectrum, f[best - 1], f[best + 1]).frequency_hz;
+}
+
 }  // namespace
 
 bool same_structure(const Scenario& a, const Scenario& b) {
@@ -63,6 +79,9 @@ struct Study::Workspace {
   /// Generators of the ISO 8608 sources met so far (a few: one per road class of the plan).
   std::vector<std::pair<Iso8608Spec, std::unique_ptr<Iso8608Generator>>> generators;
   SpectralAnalyzer analyzer;
+  /// The operator (and so the factorisation) of each shared bridge, built on the thread's first
+  /// crossing of it and kept: a bridge is factorised once per thread, not once per crossing.
+  std::vector<std::unique_ptr<BridgeOperator>> operators;
 };
 
 Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd,
@@ -275,12 +294,18 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     const double record_from =
         plan_.keep_histories ? 0.0 : std::max(0.0, -s.motion.start / s.motion.speed - lead);
     std::unique_ptr<Bridge> own_bridge;
-    const Bridge* bridge = &bridges_[cell_bridge_[c.cell]];
-    if (!same_structure(s, cell)) {  // the draws changed the structure
+    const std::size_t b = cell_bridge_[c.cell];
+    const Bridge* bridge = &bridges_[b];
+    BridgeOperator* shared_operator = nullptr;
+    if (!same_structure(s, cell)) {  // the draws changed the structure: a bridge of its own
       own_bridge = std::make_unique<Bridge>(s.beam, s.damping);
       bridge = own_bridge.get();
+    } else {
+      if (workspace.operators.size() < bridges_.size()) workspace.operators.resize(bridges_.size());
+      if (!workspace.operators[b]) workspace.operators[b] = std::make_unique<BridgeOperator>(*bridge);
+      shared_operator = workspace.operators[b].get();
     }
-    CrossingResult crossing = simulate_crossing(*bridge, s, *road, record_from);
+    CrossingResult crossing = simulate_crossing(*bridge, s, *road, record_from, shared_operator);
     HistoryTable& h = crossing.history;
     const SignalCatalogue& catalogue = catalogues_[c.cell];
 
@@ -350,10 +375,13 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
             break;
           }
           case Indicator::peak_frequency:
-            value = find_peak(spectrum, peak_band.low_hz, peak_band.high_hz).frequency_hz;
+            value = identified_frequency(spectrum, peak_band);
             break;
         }
-        if (!std::isfinite(value))
+        // A spectrum without a peak in the search band identifies nothing: NaN, the sample stays
+        // ok (the summary counts the values it has, n_ok).
+        const bool unidentified = plan_.indicators[k] == Indicator::peak_frequency;
+        if (!std::isfinite(value) && !unidentified)
           throw NumericalError(std::string("the ") + to_string(plan_.indicators[k]) + " of " +
                                plan_.signals[j] + " is not finite");
         result.indicators[j * n_indicators + k] = value;

@@ -12,14 +12,21 @@
 namespace vbi {
 
 VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle,
-                                         const RoadProfile& road, const VehicleMotion& motion)
+                                         const RoadProfile& road, const VehicleMotion& motion,
+                                         BridgeOperator* shared_operator)
     : bridge_(bridge),
       vehicle_(vehicle),
       road_(road),
       motion_(motion),
       n_bridge_(bridge.n_dofs()),
-      bridge_op_(bridge),
+      own_operator_(shared_operator ? nullptr : std::make_unique<BridgeOperator>(bridge)),
+      bridge_op_(shared_operator ? *shared_operator : *own_operator_),
+      factorizations_before_(bridge_op_.n_factorizations()),
       probes_(make_probes(bridge.beam(), vehicle.spec())) {
+  if (bridge_op_.n_dofs() != n_bridge_)
+    throw PreconditionError("VehicleBridgeSystem", std::to_string(bridge_op_.n_dofs()),
+                            "the shared operator is not this bridge's (" +
+                                std::to_string(n_bridge_) + " DOFs)");
   if (!(motion_.speed > 0.0))
     throw SpecError(ParameterId::vehicle_speed, format_number(motion_.speed), "must be > 0 [m/s]");
   if (vehicle_.n_dofs() + vehicle_.n_axles() > max_small)

@@ -10,6 +10,7 @@
 #include "vbi/core/version.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/parameters.hpp"
+#include "vbi/io/run_manifest.hpp"
 
 namespace vbi {
 namespace {
@@ -153,6 +154,11 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
   out["wall_time_s"] = wall_time_s;
   out["condition"] = {
       {"key", p.condition.key}, {"values", p.condition.values}, {"labels", p.condition.labels}};
+  // What each level damages (in the first group's cells): the elements a range really reaches.
+  json damage = json::array();
+  for (std::size_t l = 0; l < p.n_levels(); ++l)
+    damage.push_back(json::parse(damage_json(study.cell_scenario(l).beam)));
+  out["condition"]["damage"] = damage;
   out["axes"] = json::array();
   for (const StudyAxis& a : p.axes) out["axes"].push_back({{"key", a.key}, {"values", a.values}});
   out["replicates"] = p.replicates;

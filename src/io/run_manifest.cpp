@@ -7,6 +7,19 @@
 
 namespace vbi {
 
+namespace {
+nlohmann::ordered_json damage_value(const BeamSpec& spec) {
+  nlohmann::ordered_json ranges = nlohmann::ordered_json::array();
+  for (const DamageRange& d : spec.damage)
+    ranges.push_back({{"x_m", {d.x_begin, d.x_end}},
+                      {"stiffness_factor", d.stiffness_factor},
+                      {"elements", damaged_elements(spec, d)}});
+  return ranges;
+}
+}  // namespace
+
+std::string damage_json(const BeamSpec& spec) { return damage_value(spec).dump(); }
+
 std::string run_manifest_json(const Config& config, const Bridge& bridge,
                               const CrossingResult& result, double wall_time_s,
                               const BandPowerReport& band_powers) {
@@ -22,6 +35,7 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge,
                  {"frequencies_hz", f},
                  {"rayleigh_alpha_per_s", bridge.rayleigh().alpha},
                  {"rayleigh_beta_s", bridge.rayleigh().beta}};
+  j["bridge"]["damage"] = damage_value(bridge.beam().spec());
   if (!result.static_axle_loads.empty()) j["static_axle_loads_n"] = result.static_axle_loads;
   j["n_steps"] = result.n_steps;
   j["end_time_s"] = result.end_time;

@@ -226,8 +226,15 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
   const Study study = make_study(in);
   const std::size_t n = study.plan().n_samples();
   REQUIRE(n == 20);
-  const auto same = [](const SampleResult& a, const SampleResult& b) {
-    return a.index == b.index && a.status == b.status && a.indicators == b.indicators &&
+  // Equal values, NaN (an unidentified peak) equal to NaN.
+  const auto same_values = [](const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+    return true;
+  };
+  const auto same = [&](const SampleResult& a, const SampleResult& b) {
+    return a.index == b.index && a.status == b.status && same_values(a.indicators, b.indicators) &&
            a.draws == b.draws && a.psd == b.psd && a.driven_speed == b.driven_speed;
   };
   std::vector<SampleResult> one;

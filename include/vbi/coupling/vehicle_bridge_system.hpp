@@ -41,9 +41,13 @@ struct VehicleMotion {
 
 class VehicleBridgeSystem final : public CrossingSystem {
  public:
-  /// `bridge`, `vehicle` and `road` must outlive the system.
+  /// `bridge`, `vehicle` and `road` must outlive the system. `shared_operator`, if given, is the
+  /// bridge's operator kept from earlier crossings of the same bridge (and the same thread): its
+  /// factorisation is reused when the step's coefficients are the same, so a study factorises
+  /// each bridge once per thread, not once per crossing. It must be an operator of `bridge` and
+  /// outlive the system; otherwise the system builds its own.
   VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle, const RoadProfile& road,
-                      const VehicleMotion& motion);
+                      const VehicleMotion& motion, BridgeOperator* shared_operator = nullptr);
 
   Index n_dofs() const override { return n_bridge_ + vehicle_.n_dofs(); }
   Index n_bridge_dofs() const { return n_bridge_; }
@@ -64,7 +68,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   double exit_time() const override;
   /// n_vehicle_only_solves: steps whose solve skipped the bridge (no axle on it, bridge at rest).
   SystemCounters counters() const override {
-    return {bridge_op_.n_factorizations(), n_vehicle_only_solves_};
+    return {bridge_op_.n_factorizations() - factorizations_before_, n_vehicle_only_solves_};
   }
   /// The bound of coupling/growth_bounds.hpp: bridge, vehicle on rigid ground, and each tyre
   /// between its axle and the deck.
@@ -101,7 +105,9 @@ class VehicleBridgeSystem final : public CrossingSystem {
   const RoadProfile& road_;
   VehicleMotion motion_;
   Index n_bridge_;
-  BridgeOperator bridge_op_;
+  std::unique_ptr<BridgeOperator> own_operator_;  ///< when no shared operator is given
+  BridgeOperator& bridge_op_;
+  long factorizations_before_;  ///< the shared operator's count at construction
   std::vector<Probe> probes_;
   Vector bounds_;  ///< per DOF [m or rad], coupling/growth_bounds.hpp
 

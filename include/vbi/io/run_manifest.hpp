@@ -16,6 +16,10 @@ struct BandPowerReport {
   std::vector<std::pair<std::string, double>> values;
 };
 
+/// The damage ranges of `spec`, each with the elements (0-based) whose EJ it multiplies, as a
+/// JSON array: [{"x_m": [x0, x1], "stiffness_factor": f, "elements": [...]}, ...].
+std::string damage_json(const BeamSpec& spec);
+
 std::string run_manifest_json(const Config& config, const Bridge& bridge,
                               const CrossingResult& result, double wall_time_s,
                               const BandPowerReport& band_powers = {});
