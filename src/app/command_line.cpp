@@ -85,6 +85,28 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     throw InputError("command", args.front(), "must be one of run, ensemble, modes");
   }
 
+  // The open study sections (--study.axis.KEY VALUE, ...) name keys of the user's choosing: they
+  // are taken out here, checked when the study is read (io/study_parameters).
+  for (std::size_t i = 0; i < args.size();) {
+    const std::string& a = args[i];
+    const std::size_t eq = a.find('=');
+    const std::string name =
+        a.rfind("--", 0) == 0 ? a.substr(2, eq == std::string::npos ? eq : eq - 2) : std::string();
+    if (name.empty() || !is_open_study_key(name)) {
+      ++i;
+      continue;
+    }
+    if (eq != std::string::npos) {
+      cl.overrides[name] = a.substr(eq + 1);
+      args.erase(args.begin() + static_cast<long>(i));
+    } else {
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
+        throw InputError(name, "", "needs a value");
+      cl.overrides[name] = args[i + 1];
+      args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
+    }
+  }
+
   po::options_description all = command_options(cl.command);
   if (cl.command.empty())
     all.add_options()("version", "print the version")("help-keys", po::value<std::string>(),
