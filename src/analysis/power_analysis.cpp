@@ -361,12 +361,23 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
 
   result.auc = roc_auc(r, c);
   result.direction = result.auc >= 0.5 ? 1 : -1;
+  // The mean over n > 1 crossings converges on the sample mean, so its direction is the sign of
+  // the difference of the means, which need not be the ranks' (a skewed or two-humped
+  // indicator: an identified frequency that sometimes locks onto another peak). Each n is
+  // compared in the direction of its own statistic: n = 1 by the ranks, n > 1 by the means.
+  const auto mean = [](const std::vector<double>& x) {
+    double sum = 0;
+    for (double v : x) sum += v;
+    return sum / static_cast<double>(x.size());
+  };
+  const int mean_direction = mean(c) >= mean(r) ? 1 : -1;
   // Orient the samples so that the change is a rise: negation is exact (also of sums and means),
   // so one code path serves both directions and a mirrored input gives the mirrored answer.
-  if (result.direction < 0) {
-    for (double& v : r) v = -v;
-    for (double& v : c) v = -v;
-  }
+  const auto oriented = [](std::vector<double> x, int direction) {
+    if (direction < 0)
+      for (double& v : x) v = -v;
+    return x;
+  };
 
   // Each distinct n once, n = 1 always (the summary's interval), the largest first: they take the
   // longest, and the dynamic schedule balances the rest around them.
@@ -374,10 +385,17 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
   ns.push_back(1);
   std::sort(ns.begin(), ns.end(), std::greater<>());
   ns.erase(std::unique(ns.begin(), ns.end()), ns.end());
-  const std::vector<std::vector<Estimate>> estimates = estimate_all(r, c, ns, options);
+  std::vector<std::size_t> many(ns.begin(), ns.end() - 1);  // n > 1 (ns ends with 1)
+  const std::vector<std::vector<Estimate>> one =
+      estimate_all(oriented(r, result.direction), oriented(c, result.direction), {1}, options);
+  const std::vector<std::vector<Estimate>> more =
+      many.empty()
+          ? std::vector<std::vector<Estimate>>{}
+          : estimate_all(oriented(r, mean_direction), oriented(c, mean_direction), many, options);
   const auto point = [&](std::size_t n) {
-    const auto i = static_cast<std::size_t>(std::find(ns.begin(), ns.end(), n) - ns.begin());
-    return summarise(n, estimates[i], options.confidence);
+    if (n == 1) return summarise(1, one[0], options.confidence);
+    const auto i = static_cast<std::size_t>(std::find(many.begin(), many.end(), n) - many.begin());
+    return summarise(n, more[i], options.confidence);
   };
 
   const PowerPoint single = point(1);

@@ -12,6 +12,7 @@
 
 #include "vbi/analysis/detectability.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/random.hpp"
 
 using namespace vbi;
 
@@ -386,4 +387,24 @@ TEST_CASE("power analysis: options outside their ranges are refused with Precond
   bad.mean_draws = 0;
   CHECK_THROWS_AS(analyse_power({}, {}, bad), PreconditionError);
   CHECK_FALSE(refused([](PowerAnalysisOptions&) {}));
+}
+
+TEST_CASE("power analysis: n > 1 is compared in the direction of the means", "[analysis][power]") {
+  // The changed sample rises in rank (90 % of it shifted up by 0.5) but its mean falls (10 % of
+  // it at -10, an indicator that sometimes locks onto another value): one crossing sees the rise,
+  // the mean of many sees the fall, and both count as detected change.
+  vbi::NormalSource normal(11);
+  std::vector<double> reference(400), changed(400);
+  for (double& v : reference) v = normal();
+  for (std::size_t i = 0; i < changed.size(); ++i)
+    changed[i] = i % 10 == 0 ? -10.0 : 0.5 + normal();
+  vbi::PowerAnalysisOptions o;
+  o.crossings = {1, 50};
+  o.bootstrap_resamples = 20;
+  const vbi::PowerAnalysis a = vbi::analyse_power(reference, changed, o);
+  CHECK(a.direction == 1);
+  CHECK(a.auc > 0.55);
+  // Means of 50: reference ~ N(0, 0.14), changed ~ mean -0.55, sd ~0.44: separated downward.
+  CHECK(a.points[1].auc > 0.85);
+  CHECK(a.points[1].auc_low >= 0.5);
 }

@@ -12,12 +12,14 @@
 ///   `changed` > mean of n drawn from `reference`) + ½ P(tie). A_1 = A (exact). For n > 1 it is
 ///   estimated from `mean_draws` (M) such means a side (the rank AUC of the two sets of means),
 ///   with a Monte Carlo standard error of up to 0.02 at M = 400 (less as A_n nears 1).
-/// - Direction: +1 if A >= 0.5 (the indicator rises with the change), −1 otherwise. It is chosen
-///   from the data (the n = 1 sample), because which way a damage moves an indicator is not
-///   known in advance; two-sided AUC = A_n in that direction (A_n or 1 − A_n), the same direction
-///   for every n (not re-maximised per n). The price of not knowing the sign: for two samples of
-///   the same distribution the two-sided AUC is biased above 0.5, by O(1/sqrt(sample size)) at
-///   n = 1 (0.8 sqrt((m + k + 1) / (12 m k)) = 0.023 for 200 a side), and more as n grows (below).
+/// - Direction: for n = 1, +1 if A >= 0.5 (the indicator rises with the change), −1 otherwise;
+///   for n > 1, the sign of the difference of the two sample means, the quantity the mean of n
+///   crossings converges on (it can differ from the ranks' for a skewed or two-humped indicator,
+///   e.g. an identified frequency that sometimes locks onto another peak). Both are chosen from
+///   the data, because which way a damage moves an indicator is not known in advance; two-sided
+///   AUC = A_n in its direction. The price of not knowing the sign: for two samples of the same
+///   distribution the two-sided AUC is biased above 0.5, by O(1/sqrt(sample size)) at n = 1
+///   (0.8 sqrt((m + k + 1) / (12 m k)) = 0.023 for 200 a side), and more as n grows (below).
 /// - Detection rate at false-alarm rate α for n crossings: the threshold is the (1 − α) quantile
 ///   of the reference n-means (direction −1: the α quantile); the rate is the fraction of changed
 ///   n-means beyond it (above; direction −1: below) [-]. n = 1 uses the samples themselves.
@@ -95,7 +97,7 @@ struct PowerAnalysis {
   double auc_two_sided = 0;     ///< max(A, 1 − A) [-]
   double auc_low = 0;           ///< bootstrap confidence interval of auc_two_sided [-]
   double auc_high = 0;
-  int direction = 0;  ///< +1 if A >= 0.5 (the indicator rises with the change), −1 otherwise
+  int direction = 0;  ///< n = 1: +1 if A >= 0.5 (the indicator rises with the change), else −1
   std::vector<PowerPoint> points;  ///< one per options.crossings, in that order
   /// The smallest n of options.crossings whose point AUC reaches options.target_auc; empty if
   /// none does ("not within the plan").
