@@ -18,7 +18,7 @@ TEST_CASE("splitmix64 and fnv1a64 give their reference values", "[core][random]"
 
 TEST_CASE("NormalSource draws the numbers of the ensemble's generator, bit for bit",
           "[core][random]") {
-  // Produced by the generator in the anonymous namespace of src/analysis/ensemble.cpp (the code
+  // Produced by the generator of the first ensemble, src/analysis/ensemble.cpp at 8917e1d (the code
   // cut out of it and compiled alone, g++ 12, glibc), printed with %a: exact equality.
   const std::vector<double> seed_1 = {0x1.501709ad7f203p+0, 0x1.841511f1310adp+0,
                                       0x1.4027941db59aep+0, 0x1.5451a939359d2p-3,

@@ -52,7 +52,7 @@ inline double uniform01(std::mt19937_64& engine) {
 
 /// Standard normal draws by Box–Muller on the raw 64-bit output, so that the numbers are the same
 /// with any standard library (std::normal_distribution is implementation-defined).
-/// (The same numbers, bit for bit, as the generator src/analysis/ensemble.cpp has used for the
+/// (The same numbers, bit for bit, as the generator of the first ensemble (vbi 0.1.0) used for the
 /// speed scatter: u1 is shifted by half a step onto (0, 1) so that log(u1) is finite; each pair
 /// of raw outputs gives two normal numbers, the cosine one first.)
 class NormalSource {
