@@ -110,23 +110,21 @@ int ensemble_command(const CommandLine& cl) {
   {
     // The results are kept until the summary (the PSD quantiles need every spectrum): refuse a
     // plan whose results alone would not fit, before any crossing runs.
-    const double per_sample =
-        8.0 * (static_cast<double>(plan.signals.size()) *
-                   (static_cast<double>(ensemble.frequency_grid().size()) +
-                    static_cast<double>(plan.indicators.size())) +
-               static_cast<double>(plan.draws.size())) +
-        160.0;  // the vectors' and the message's own size
+    const double per_sample = 8.0 * (static_cast<double>(plan.signals.size()) *
+                                         (static_cast<double>(ensemble.frequency_grid().size()) +
+                                          static_cast<double>(plan.indicators.size())) +
+                                     static_cast<double>(plan.draws.size())) +
+                              160.0;  // the vectors' and the message's own size
     const double bytes = per_sample * static_cast<double>(plan.n_samples());
     if (bytes > cl.max_memory_bytes)
-      throw InputError(input.parameters.study_replicates ? "study.replicates" : "ensemble.profiles",
-                       std::to_string(plan.replicates),
-                       "the results of " + std::to_string(plan.n_samples()) +
-                           " samples would need about " +
-                           format_number(std::round(bytes / (1u << 30) * 100) / 100) +
-                           " GiB (every sample keeps its spectra, " +
-                           format_number(std::round(per_sample)) +
-                           " B); lower psd.max_frequency, the signals or the samples, or raise "
-                           "--max-memory");
+      throw InputError(
+          input.parameters.study_replicates ? "study.replicates" : "ensemble.profiles",
+          std::to_string(plan.replicates),
+          "the results of " + std::to_string(plan.n_samples()) + " samples would need about " +
+              format_number(std::round(bytes / (1u << 30) * 100) / 100) +
+              " GiB (every sample keeps its spectra, " + format_number(std::round(per_sample)) +
+              " B); lower psd.max_frequency, the signals or the samples, or raise "
+              "--max-memory");
   }
   const JournalShape shape{plan.n_samples(), plan.signals.size(), plan.indicators.size(),
                            plan.draws.size(), ensemble.frequency_grid().size()};

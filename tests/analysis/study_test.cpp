@@ -278,3 +278,71 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
   for (const SampleResult& r : one) CHECK((r.draws[0] >= 12000 && r.draws[0] <= 20000));
   CHECK(one[0].draws != one[5].draws);
 }
+
+TEST_CASE("study summary: quantiles, AUC, paired fraction and crossings needed by hand",
+          "[analysis][study]") {
+  Config c;
+  c.set("vehicle.model", "quarter_car");
+  c.set("vehicle.start", "-5");
+  c.set("study.condition", "bridge.damping_ratio");
+  c.set("study.levels", "0 | 0.02 | 0.05");
+  c.set("study.replicates", "4");
+  c.set("study.signals", "axle1_acc");
+  c.set("study.indicators", "band_power");
+  c.set("study.bootstrap", "20");
+  const StudyInput in = read_study(c);
+  const Study study = make_study(in);
+  REQUIRE(study.plan().n_samples() == 12);
+  // Reference 1, 2, 3, 4; level 1 the same +0.5 on replicates 0..2 and -0.5 on replicate 3;
+  // level 2 at 10 + replicate: separated. Replicate 1 of level 2 failed.
+  std::vector<SampleResult> results;
+  const std::size_t n_bins = study.frequency_grid().size();
+  for (std::size_t i = 0; i < 12; ++i) {
+    const SampleCoordinates s = study.sample(i);
+    SampleResult r;
+    r.index = i;
+    r.status = SampleStatus::ok;
+    r.driven_speed = 20;
+    const double x = 1.0 + static_cast<double>(s.replicate);
+    const double v = s.level == 0 ? x : s.level == 1 ? x + (s.replicate < 3 ? 0.5 : -0.5) : 9 + x;
+    r.indicators = {v};
+    r.psd = {std::vector<double>(n_bins, v)};
+    if (s.level == 2 && s.replicate == 1) {
+      r.status = SampleStatus::failed;
+      r.indicators = {std::nan("")};
+      r.psd = {{}};
+    }
+    results.push_back(r);
+  }
+  const StudySummary summary = summarize(study, results, 1);
+  CHECK(summary.n_ok == 11);
+  CHECK(summary.n_failed == 1);
+  REQUIRE(summary.groups.size() == 1);
+  REQUIRE(summary.groups[0].indicators.size() == 1);
+  const IndicatorSummary& ind = summary.groups[0].indicators[0];
+  CHECK(ind.name == "axle1_acc_band_power");
+  REQUIRE(ind.levels.size() == 3);
+  CHECK(ind.levels[0].is_reference);
+  CHECK(ind.levels[0].median == Approx(2.5));
+  CHECK(ind.levels[0].n_ok == 4);
+  CHECK(*ind.levels[1].change == Approx(0.02));
+  // Level 1 is {1.5, 2.5, 3.5, 3.5} against {1, 2, 3, 4}: 1 + 2 + 3 + 3 = 9 of 16 pairs up.
+  CHECK(ind.levels[1].power.auc == Approx(9.0 / 16));
+  CHECK(ind.levels[1].paired_fraction_increase == Approx(0.75));
+  CHECK(ind.levels[2].n_ok == 3);
+  CHECK(ind.levels[2].power.auc == 1.0);
+  CHECK(ind.levels[2].power.auc_two_sided == 1.0);
+  REQUIRE(ind.levels[2].power.crossings_needed);
+  CHECK(*ind.levels[2].power.crossings_needed == 1);
+  REQUIRE(ind.first_detected_level);
+  CHECK(*ind.first_detected_level == 2);
+  // PSD quantiles over the replicates: the mean of a constant spectrum per sample.
+  bool found = false;
+  for (const PsdQuantiles& q : summary.psd)
+    if (q.level == 2) {
+      found = true;
+      CHECK(q.mean[0] == Approx((10 + 12 + 13) / 3.0));
+      CHECK(q.p50[0] == Approx(12));
+    }
+  CHECK(found);
+}
