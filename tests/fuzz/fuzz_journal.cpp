@@ -1,4 +1,4 @@
-// libFuzzer target: the ensemble journal reader (io/journal), as --resume meets a damaged
+// libFuzzer target: the study journal reader (io/journal), as --resume meets a damaged
 // journal.jsonl. Any input must end in a list of valid records (or an InputError).
 #include <unistd.h>
 
@@ -21,7 +21,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const vbi::JournalShape shape{8, 2, 2, 1, 5};
     for (const vbi::SampleResult& r : vbi::read_journal(dir.string(), plan, shape)) {
-      if (r.index >= shape.n_samples || r.band_power.size() != shape.n_signals) __builtin_trap();
+      if (r.index >= shape.n_samples || r.psd.size() != shape.n_signals ||
+          r.indicators.size() != shape.n_signals * shape.n_indicators)
+        __builtin_trap();
+      if (r.draws.size() != shape.n_draws &&
+          !(r.status == vbi::SampleStatus::failed && r.draws.empty()))
+        __builtin_trap();
       for (const auto& psd : r.psd)
         if (!psd.empty() && psd.size() != shape.n_bins) __builtin_trap();
     }
