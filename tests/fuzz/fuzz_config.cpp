@@ -1,5 +1,6 @@
 // libFuzzer target: the INI reader and the parameter declarations (Config, read_parameters,
-// to_scenario, to_ensemble_plan). Any input must end in typed values or an InputError.
+// to_scenario, read_study with its open sections). Any input must end in typed values or an
+// InputError.
 #include <unistd.h>
 
 #include <cstddef>
@@ -10,6 +11,7 @@
 #include "vbi/core/error.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/parameters.hpp"
+#include "vbi/io/study_parameters.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = "/tmp/vbi_fuzz_config_" + std::to_string(::getpid()) + ".ini";
@@ -17,8 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
     const vbi::Config config = vbi::Config::from_sources(path, {});
-    const vbi::RunParameters p = vbi::read_parameters(config);
-    vbi::to_ensemble_plan(p, vbi::to_scenario(p));
+    vbi::read_study(config);
   } catch (const vbi::InputError&) {
   }
   ::unlink(path.c_str());
