@@ -73,6 +73,11 @@ if(VBI_BUILD_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/hostile/run_hostile_inputs.sh $<TARGET_FILE:vbi>)
   set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 900)
 
+  # The study figures from a small study (scripts/plot_study.py, Debian's matplotlib).
+  add_test(NAME plot_study
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/run_plot_study.sh $<TARGET_FILE:vbi>)
+  set_tests_properties(plot_study PROPERTIES LABELS plots TIMEOUT 300)
+
   # Verification against analytical and independent solutions: one folder a case, each a
   # Catch2 file *_validation.cpp; shared references in validation/common/. CTest label
   # `validation`; cases tagged [long] get the label `long` instead (CI runs them, inner loops
