@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cassert>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "vbi/core/error.hpp"
 
@@ -47,66 +49,90 @@ class InOutPtr {
   typename Ptr::pointer raw_;
 };
 
+// Owners of the CHOLMOD handles. A factor or a dense matrix is freed through the cholmod_common it
+// was made with, which its deleter points to.
+struct CommonDeleter {
+  void operator()(cholmod_common* common) const {
+    cholmod_finish(common);
+    delete common;
+  }
+};
+struct FactorDeleter {
+  cholmod_common* common = nullptr;
+  void operator()(cholmod_factor* factor) const { cholmod_free_factor(&factor, common); }
+};
+struct DenseDeleter {
+  cholmod_common* common = nullptr;
+  void operator()(cholmod_dense* dense) const { cholmod_free_dense(&dense, common); }
+};
+using CommonPtr = std::unique_ptr<cholmod_common, CommonDeleter>;
+using FactorPtr = std::unique_ptr<cholmod_factor, FactorDeleter>;
+using DensePtr = std::unique_ptr<cholmod_dense, DenseDeleter>;
+
+/// cholmod_solve2's solution and workspaces for one number of right-hand sides.
+struct SolveWorkspace {
+  explicit SolveWorkspace(cholmod_common* common)
+      : x(nullptr, DenseDeleter{common}),
+        y(nullptr, DenseDeleter{common}),
+        e(nullptr, DenseDeleter{common}) {}
+  DensePtr x, y, e;
+};
+
 }  // namespace
 
-void CholmodFactor::CommonDeleter::operator()(cholmod_common* common) const {
-  cholmod_finish(common);
-  delete common;
-}
+struct CholmodFactor::Impl {
+  Impl() : common(new cholmod_common), factor(nullptr, FactorDeleter{common.get()}) {
+    cholmod_start(common.get());
+    // vbi reports failures through exceptions; keep CHOLMOD quiet on stderr.
+    common->print = 0;
+    common->error_handler = nullptr;
+  }
 
-void CholmodFactor::FactorDeleter::operator()(cholmod_factor* factor) const {
-  cholmod_free_factor(&factor, common);
-}
+  SolveWorkspace& workspace(int n_rhs) {
+    if (static_cast<int>(workspaces.size()) < n_rhs) {
+      workspaces.reserve(n_rhs);
+      while (static_cast<int>(workspaces.size()) < n_rhs) workspaces.emplace_back(common.get());
+    }
+    return workspaces[n_rhs - 1];
+  }
 
-void CholmodFactor::DenseDeleter::operator()(cholmod_dense* dense) const {
-  cholmod_free_dense(&dense, common);
-}
+  // Members go in reverse order: the workspaces and the factor, then the cholmod_common (declared
+  // first, so it is destroyed last).
+  CommonPtr common;
+  FactorPtr factor;
+  std::vector<SolveWorkspace> workspaces;  ///< indexed by n_rhs - 1
+};
 
-CholmodFactor::CholmodFactor()
-    : common_(new cholmod_common), factor_(nullptr, FactorDeleter{common_.get()}) {
-  cholmod_start(common_.get());
-  // vbi reports failures through exceptions; keep CHOLMOD quiet on stderr.
-  common_->print = 0;
-  common_->error_handler = nullptr;
-}
+CholmodFactor::CholmodFactor() : impl_(std::make_unique<Impl>()) {}
 
-// Members go in reverse order: the workspaces and the factor, then the cholmod_common.
 CholmodFactor::~CholmodFactor() = default;
 
 void CholmodFactor::analyze(const SparseMatrix& matrix) {
   if (matrix.rows() != matrix.cols() || matrix.rows() == 0)
     throw NumericalError("CHOLMOD: matrix to factorise must be square and non-empty");
-  factor_.reset();
+  impl_->factor.reset();
   cholmod_sparse view = sparse_view(matrix);
-  factor_.reset(cholmod_analyze(&view, common_.get()));
-  if (factor_ == nullptr || common_->status < CHOLMOD_OK)
+  impl_->factor.reset(cholmod_analyze(&view, impl_->common.get()));
+  if (impl_->factor == nullptr || impl_->common->status < CHOLMOD_OK)
     throw NumericalError("CHOLMOD symbolic analysis failed (status " +
-                         std::to_string(common_->status) + ")");
+                         std::to_string(impl_->common->status) + ")");
   n_ = matrix.rows();
   factorized_ = false;
   ++n_symbolic_analyses_;
 }
 
 void CholmodFactor::factorize(const SparseMatrix& matrix) {
-  if (factor_ == nullptr) analyze(matrix);
+  if (impl_->factor == nullptr) analyze(matrix);
   assert(matrix.rows() == n_);
   cholmod_sparse view = sparse_view(matrix);
-  const int ok = cholmod_factorize(&view, factor_.get(), common_.get());
+  const int ok = cholmod_factorize(&view, impl_->factor.get(), impl_->common.get());
   ++n_numeric_factorizations_;
-  if (!ok || common_->status == CHOLMOD_NOT_POSDEF || common_->status < CHOLMOD_OK) {
+  if (!ok || impl_->common->status == CHOLMOD_NOT_POSDEF || impl_->common->status < CHOLMOD_OK) {
     factorized_ = false;
     throw NumericalError("CHOLMOD: matrix is not positive definite (leading minor of order " +
-                         std::to_string(factor_->minor) + " of " + std::to_string(n_) + ")");
+                         std::to_string(impl_->factor->minor) + " of " + std::to_string(n_) + ")");
   }
   factorized_ = true;
-}
-
-CholmodFactor::SolveWorkspace& CholmodFactor::workspace(int n_rhs) {
-  if (static_cast<int>(workspaces_.size()) < n_rhs) {
-    workspaces_.reserve(n_rhs);
-    while (static_cast<int>(workspaces_.size()) < n_rhs) workspaces_.emplace_back(common_.get());
-  }
-  return workspaces_[n_rhs - 1];
 }
 
 void CholmodFactor::solve(const double* rhs, double* solution, int n_rhs) {
@@ -119,12 +145,13 @@ void CholmodFactor::solve(const double* rhs, double* solution, int n_rhs) {
   b.x = const_cast<double*>(rhs);
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
-  SolveWorkspace& w = workspace(n_rhs);
+  SolveWorkspace& w = impl_->workspace(n_rhs);
   // cholmod_solve2 reuses X, Y and E when their sizes fit, else frees and reallocates them.
-  const int ok = cholmod_solve2(CHOLMOD_A, factor_.get(), &b, nullptr, InOutPtr(w.x), nullptr,
-                                InOutPtr(w.y), InOutPtr(w.e), common_.get());
+  const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor.get(), &b, nullptr, InOutPtr(w.x), nullptr,
+                                InOutPtr(w.y), InOutPtr(w.e), impl_->common.get());
   if (!ok)
-    throw NumericalError("CHOLMOD solve failed (status " + std::to_string(common_->status) + ")");
+    throw NumericalError("CHOLMOD solve failed (status " + std::to_string(impl_->common->status) +
+                         ")");
   const double* x = static_cast<const double*>(w.x->x);
   std::copy(x, x + n_ * n_rhs, solution);
   ++n_solves_;

@@ -11,13 +11,8 @@
 /// threads must never use the same object; give each thread its own.
 
 #include <memory>
-#include <vector>
 
 #include "vbi/linalg/sparse.hpp"
-
-struct cholmod_common_struct;
-struct cholmod_factor_struct;
-struct cholmod_dense_struct;
 
 namespace vbi {
 
@@ -51,37 +46,11 @@ class CholmodFactor {
   long n_solves() const { return n_solves_; }
 
  private:
-  // Owners of the CHOLMOD handles (the deleters are defined in the .cpp, so that cholmod.h stays
-  // out of this header). A factor or a dense matrix is freed through the cholmod_common it was
-  // made with, which its deleter points to: common_ is declared first, so it is destroyed last.
-  struct CommonDeleter {
-    void operator()(cholmod_common_struct* common) const;  ///< cholmod_finish, then delete
-  };
-  struct FactorDeleter {
-    cholmod_common_struct* common = nullptr;
-    void operator()(cholmod_factor_struct* factor) const;  ///< cholmod_free_factor
-  };
-  struct DenseDeleter {
-    cholmod_common_struct* common = nullptr;
-    void operator()(cholmod_dense_struct* dense) const;  ///< cholmod_free_dense
-  };
-  using CommonPtr = std::unique_ptr<cholmod_common_struct, CommonDeleter>;
-  using FactorPtr = std::unique_ptr<cholmod_factor_struct, FactorDeleter>;
-  using DensePtr = std::unique_ptr<cholmod_dense_struct, DenseDeleter>;
-
-  /// cholmod_solve2's solution and workspaces for one number of right-hand sides.
-  struct SolveWorkspace {
-    explicit SolveWorkspace(cholmod_common_struct* common)
-        : x(nullptr, DenseDeleter{common}),
-          y(nullptr, DenseDeleter{common}),
-          e(nullptr, DenseDeleter{common}) {}
-    DensePtr x, y, e;
-  };
-  SolveWorkspace& workspace(int n_rhs);
-
-  CommonPtr common_;
-  FactorPtr factor_;
-  std::vector<SolveWorkspace> workspaces_;  ///< indexed by n_rhs - 1
+  // The CHOLMOD handles (cholmod_common, the factor, cholmod_solve2's workspaces) live in Impl,
+  // defined in src/linalg/cholmod_factor.cpp, so that no CHOLMOD type or header is part of the
+  // public API.
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
   Index n_ = 0;
   bool factorized_ = false;
   long n_numeric_factorizations_ = 0;
