@@ -3,10 +3,10 @@
 /// The signals a crossing can analyse: every recorded probe but t, each over its window, and the
 /// derived signals, which declare the recorded columns they are formed from (a sensor-noise model
 /// puts its noise on those sources). docs/theory.md, conventions:
-///   axle<i>_*, contact<i>_force, road<i>: while axle i is on the bridge, 0 <= x_i(t) <= L;
+///   `axle<i>_*`, `contact<i>_force`, `road<i>`: while axle i is on the bridge, 0 <= x_i(t) <= L;
 ///   axle_difference: D(t) = a_rear(t + s/v) − a_front(t) while the FRONT axle is on the bridge
 ///     (the rear is then where the front was; s = front-to-rear distance);
-///   contact<i>_disp, contact<i>_acc: the contact-point response of wheel i (Yang et al.): the
+///   `contact<i>_disp`, `contact<i>_acc`: the contact-point response of wheel i (Yang et al.): the
 ///     elevation u_c of the point where the tyre touches the deck (bridge deflection + road) and
 ///     its acceleration, recovered from the axle's response and its tyre force (theory §6.2):
 ///       k_t e + c_t ė = F − W,   e = u_c − y_axle,   u_c = y_axle + e,   ü_c = ÿ_axle + ë,
@@ -43,8 +43,8 @@ struct SignalDefinition {
   enum class Kind {
     probe,                 ///< the recorded column itself
     axle_difference,       ///< D(t) = a_rear(t + s/v) − a_front(t) of its two sources
-    contact_displacement,  ///< u_c from sources {axle<i>_disp, contact<i>_force}
-    contact_acceleration,  ///< ü_c from sources {axle<i>_acc, contact<i>_force}
+    contact_displacement,  ///< u_c from sources {`axle<i>_disp`, `contact<i>_force`}
+    contact_acceleration,  ///< ü_c from sources {`axle<i>_acc`, `contact<i>_force`}
   };
   Kind kind = Kind::probe;
   /// Contact-point signals: the wheel's tyre and its static load.
@@ -56,7 +56,8 @@ struct SignalDefinition {
 class SignalCatalogue {
  public:
   /// Every probe but t; with two or more axles also axle_difference (front and last axle); with
-  /// `vehicle` given, the contact-point response of each wheel (contact<i>_disp, contact<i>_acc).
+  /// `vehicle` given, the contact-point response of each wheel (`contact<i>_disp`,
+  /// `contact<i>_acc`).
   explicit SignalCatalogue(const std::vector<Probe>& probes, const VehicleSpec* vehicle = nullptr);
   const std::vector<SignalDefinition>& signals() const { return signals_; }
   /// The signal called `name`, or nullptr.

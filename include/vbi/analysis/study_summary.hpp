@@ -32,7 +32,7 @@ struct LevelSummary {
 struct IndicatorSummary {
   std::size_t signal = 0;  ///< plan signal
   Indicator indicator = Indicator::band_power;
-  std::string name;  ///< <signal>_<indicator>
+  std::string name;  ///< `<signal>_<indicator>`
   std::string unit;
   std::vector<LevelSummary> levels;
   /// The first level (in plan order) whose two-sided AUC for one crossing reaches the target.

@@ -13,7 +13,7 @@
 
 namespace vbi {
 
-/// `text` fit for a one-line message: control bytes shown as \xNN, and cut to `max_length`
+/// `text` fit for a one-line message: control bytes shown as `\xNN`, and cut to `max_length`
 /// characters with the full length noted (a 50 MB value or a binary file must not be echoed).
 std::string printable(const std::string& text, std::size_t max_length = 200);
 

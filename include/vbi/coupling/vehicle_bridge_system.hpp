@@ -58,8 +58,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
-  /// bridge_probes(), then body_disp, body_acc, [body_pitch_acc], axle<i>_disp, axle<i>_acc ...,
-  /// contact<i>_force ..., road<i> ... (axles from 1 = front).
+  /// bridge_probes(), then body_disp, body_acc, [body_pitch_acc], `axle<i>_disp`,
+  /// `axle<i>_acc` ..., `contact<i>_force` ..., `road<i>` ... (axles from 1 = front).
   const std::vector<Probe>& probes() const override { return probes_; }
   /// The same list for `vehicle` on `beam`, without building a system. Adding a vehicle column is
   /// one line here (src/coupling/vehicle_bridge_system.cpp).
