@@ -51,6 +51,8 @@ add_executable(vbi ${VBI_APP_SOURCES})
 target_link_libraries(vbi PRIVATE vbi_lib Boost::program_options)  # src/app/command_line.cpp
 target_compile_options(vbi PRIVATE ${VBI_WARNINGS})
 
+add_subdirectory(python)  # the Python module vbi (option VBI_PYTHON; python/CMakeLists.txt)
+
 # ---- tests ------------------------------------------------------------------------------------------
 if(VBI_BUILD_TESTS)
   enable_testing()

@@ -77,55 +77,16 @@ int ensemble_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   const StudyInput input = read_study(config);
   const StudyPlan& plan = input.plan;
-  {
-    // One bridge per structure; one history per thread (from the front axle's arrival).
-    Scenario slowest = input.cells.front();
-    for (const Scenario& c : input.cells)
-      if (c.motion.speed < slowest.motion.speed) slowest = c;
-    std::size_t structures = 0;
-    for (std::size_t c = 0; c < input.cells.size(); ++c) {
-      bool seen = false;
-      for (std::size_t k = 0; k < c && !seen; ++k)
-        seen = same_structure(input.cells[k], input.cells[c]);
-      structures += seen ? 0 : 1;
-    }
-    check_run_fits(cl, slowest, static_cast<double>(structures),
-                   static_cast<double>(cl.threads > 0 ? cl.threads : 2));
-  }
-  const Study ensemble = [&] {
-    try {
-      return Study(plan, input.cells, input.parameters.psd, input.drawn, input.nominal);
-    } catch (const SpecError& e) {
-      // The signals may have come from the ensemble.* shorthand: name the key the user wrote.
-      if (e.parameter() == ParameterId::study_signals && input.parameters.study_signals.empty())
-        throw InputError("ensemble.signals", e.value(), e.allowed());
-      throw with_key(e);
-    }
-  }();
+  check_study_fits(cl, input);
+  const Study ensemble = make_study(input);
   const std::string plan_json = ensemble_plan_json(config);
   const std::filesystem::path out(cl.out_dir);
 
   std::vector<SampleResult> results;
   std::unique_ptr<FolderLock> lock;  // one writer per folder, for the whole run
-  {
-    // The results are kept until the summary (the PSD quantiles need every spectrum): refuse a
-    // plan whose results alone would not fit, before any crossing runs.
-    const double per_sample = 8.0 * (static_cast<double>(plan.signals.size()) *
-                                         (static_cast<double>(ensemble.frequency_grid().size()) +
-                                          static_cast<double>(plan.indicators.size())) +
-                                     static_cast<double>(plan.draws.size())) +
-                              160.0;  // the vectors' and the message's own size
-    const double bytes = per_sample * static_cast<double>(plan.n_samples());
-    if (bytes > cl.max_memory_bytes)
-      throw InputError(
-          input.parameters.study_replicates ? "study.replicates" : "ensemble.profiles",
-          std::to_string(plan.replicates),
-          "the results of " + std::to_string(plan.n_samples()) + " samples would need about " +
-              format_number(std::round(bytes / (1u << 30) * 100) / 100) +
-              " GiB (every sample keeps its spectra, " + format_number(std::round(per_sample)) +
-              " B); lower psd.max_frequency, the signals or the samples, or raise "
-              "--max-memory");
-  }
+  // The results are kept until the summary (the PSD quantiles need every spectrum): refuse a
+  // plan whose results alone would not fit, before any crossing runs.
+  check_study_results_fit(cl, ensemble, input);
   const JournalShape shape{plan.n_samples(), plan.signals.size(), plan.indicators.size(),
                            plan.draws.size(), ensemble.frequency_grid().size()};
   if (cl.resume) {

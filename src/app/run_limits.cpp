@@ -36,4 +36,37 @@ void check_run_fits(const CommandLine& cl, const Scenario& scenario, double brid
   throw with_key(SpecError(ParameterId::solver_dt, format_number(scenario.solver.dt), what));
 }
 
+void check_study_fits(const CommandLine& cl, const StudyInput& input) {
+  Scenario slowest = input.cells.front();
+  for (const Scenario& c : input.cells)
+    if (c.motion.speed < slowest.motion.speed) slowest = c;
+  std::size_t structures = 0;
+  for (std::size_t c = 0; c < input.cells.size(); ++c) {
+    bool seen = false;
+    for (std::size_t k = 0; k < c && !seen; ++k)
+      seen = same_structure(input.cells[k], input.cells[c]);
+    structures += seen ? 0 : 1;
+  }
+  check_run_fits(cl, slowest, static_cast<double>(structures),
+                 static_cast<double>(cl.threads > 0 ? cl.threads : 2));
+}
+
+void check_study_results_fit(const CommandLine& cl, const Study& study, const StudyInput& input) {
+  const StudyPlan& plan = study.plan();
+  const double per_sample = 8.0 * (static_cast<double>(plan.signals.size()) *
+                                       (static_cast<double>(study.frequency_grid().size()) +
+                                        static_cast<double>(plan.indicators.size())) +
+                                   static_cast<double>(plan.draws.size())) +
+                            160.0;  // the vectors' and the message's own size
+  const double bytes = per_sample * static_cast<double>(plan.n_samples());
+  if (bytes > cl.max_memory_bytes)
+    throw InputError(
+        input.parameters.study_replicates ? "study.replicates" : "ensemble.profiles",
+        std::to_string(plan.replicates),
+        "the results of " + std::to_string(plan.n_samples()) + " samples would need about " +
+            format_number(std::round(bytes / (1u << 30) * 100) / 100) +
+            " GiB (every sample keeps its spectra, " + format_number(std::round(per_sample)) +
+            " B); lower psd.max_frequency, the signals or the samples, or raise --max-memory");
+}
+
 }  // namespace vbi::app

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "vbi/analysis/study_summary.hpp"
@@ -59,91 +60,85 @@ std::string ensemble_plan_json(const Config& config) {
   return j.dump(2) + "\n";
 }
 
-std::string write_ensemble_outputs(const std::string& folder, const Study& study,
-                                   const StudyInput& input,
-                                   const std::vector<SampleResult>& results, double wall_time_s,
-                                   int n_threads) {
+std::vector<SampleColumn> sample_columns(const Study& study, const StudyInput& input,
+                                         const std::vector<SampleResult>& results) {
   const StudyPlan& p = study.plan();
-  const std::filesystem::path dir(folder);
   const std::size_t n_signals = p.signals.size();
   const std::size_t n_ind = p.indicators.size();
-  OutputFiles files;
-
-  // samples.csv and its units.
-  json units = json::object();
+  using Storage = SampleColumn::Storage;
+  std::vector<SampleColumn> columns;
   const auto column = [&](const std::string& name, const std::string& unit, const std::string& type,
-                          const std::string& meaning) {
-    units[name] = {{"unit", unit}, {"type", type}, {"meaning", meaning}};
-    return name;
+                          const std::string& meaning, Storage storage) {
+    SampleColumn c;
+    c.name = name;
+    c.unit = unit;
+    c.type = type;
+    c.meaning = meaning;
+    c.storage = storage;
+    columns.push_back(std::move(c));
   };
-  std::vector<std::string> header{
-      column("index", "", "integer", "global sample index (docs/interface.md: index layout)"),
-      column("group", "", "integer", "the cell without its condition"),
-      column("condition", "", "text", "condition level label (" + p.condition.key + ")"),
-      column("condition_value", "", is_number(p.condition.values.front()) ? "number" : "text",
-             "the condition key's value"),
-      column("replicate", "", "integer", "road realisation, shared by a group's levels")};
+  column("index", "", "integer", "global sample index (docs/interface.md: index layout)",
+         Storage::integer);
+  column("group", "", "integer", "the cell without its condition", Storage::integer);
+  column("condition", "", "text", "condition level label (" + p.condition.key + ")", Storage::text);
+  column("condition_value", "", is_number(p.condition.values.front()) ? "number" : "text",
+         "the condition key's value", Storage::text);
+  column("replicate", "", "integer", "road realisation, shared by a group's levels",
+         Storage::integer);
   for (const StudyAxis& a : p.axes)
-    header.push_back(column(a.key, "", is_number(a.values.front()) ? "number" : "text",
-                            "axis: the key's value in this cell"));
-  for (const auto& c :
-       {column("vehicle", "", "text", "vehicle.model of the cell"),
-        column("road_class", "", "text", "ISO 8608 class, or the road profile kind"),
-        column("road_seed", "", "integer", "road.seed of the cell + replicate"),
-        column("speed_nominal", "m/s", "number", "vehicle.speed of the cell"),
-        column("speed_driven", "m/s", "number", "the speed driven (after any scatter)"),
-        column("study_seed", "", "integer",
-               "every random stream is seeded by (study_seed, index, name of the draw)")})
-    header.push_back(c);
+    column(a.key, "", is_number(a.values.front()) ? "number" : "text",
+           "axis: the key's value in this cell", Storage::text);
+  column("vehicle", "", "text", "vehicle.model of the cell", Storage::text);
+  column("road_class", "", "text", "ISO 8608 class, or the road profile kind", Storage::text);
+  column("road_seed", "", "integer", "road.seed of the cell + replicate", Storage::integer);
+  column("speed_nominal", "m/s", "number", "vehicle.speed of the cell", Storage::number);
+  column("speed_driven", "m/s", "number", "the speed driven (after any scatter)", Storage::number);
+  column("study_seed", "", "integer",
+         "every random stream is seeded by (study_seed, index, name of the draw)",
+         Storage::integer);
   for (const StudyDraw& d : p.draws)
-    header.push_back(column((d.additive ? "scattered_" : "drawn_") + d.key, "", "number",
-                            d.key + " drawn from " + d.distribution.describe() +
-                                (d.additive ? " about the cell's value" : "")));
+    column((d.additive ? "scattered_" : "drawn_") + d.key, "", "number",
+           d.key + " drawn from " + d.distribution.describe() +
+               (d.additive ? " about the cell's value" : ""),
+           Storage::number);
   for (std::size_t j = 0; j < n_signals; ++j)
     for (std::size_t k = 0; k < n_ind; ++k)
-      header.push_back(column(p.signals[j] + "_" + to_string(p.indicators[k]),
-                              indicator_unit(p.indicators[k], study.signal_unit(j)), "number",
-                              std::string(to_string(p.indicators[k])) + " of " + p.signals[j]));
-  header.push_back(column("status", "", "text", "ok or failed"));
-  header.push_back(column("message", "", "text", "why a sample failed"));
-  std::string csv;
-  for (std::size_t c = 0; c < header.size(); ++c) csv += (c ? "," : "") + header[c];
-  csv += "\n";
+      column(p.signals[j] + "_" + to_string(p.indicators[k]),
+             indicator_unit(p.indicators[k], study.signal_unit(j)), "number",
+             std::string(to_string(p.indicators[k])) + " of " + p.signals[j], Storage::number);
+  column("status", "", "text", "ok or failed", Storage::text);
+  column("message", "", "text", "why a sample failed", Storage::text);
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const SampleResult& r : results) {
     const SampleCoordinates s = study.sample(r.index);
     const RunParameters& cp = input.cell_parameters[s.cell];
-    csv += std::to_string(r.index) + "," + std::to_string(s.group) + "," +
-           field(p.condition.labels[s.level]) + "," + field(p.condition.values[s.level]) + "," +
-           std::to_string(s.replicate);
-    for (std::size_t a = 0; a < p.axes.size(); ++a)
-      csv += "," + field(p.axes[a].values[s.axis_levels[a]]);
-    csv += "," + field(cp.vehicle_model) + "," + field(road_label(cp)) + "," +
-           std::to_string(cp.iso.seed + s.replicate) + "," + number(cp.motion.speed) + "," +
-           number(r.driven_speed) + "," + std::to_string(p.seed);
-    for (std::size_t d = 0; d < p.draws.size(); ++d)
-      csv += "," + (d < r.draws.size() ? number(r.draws[d]) : std::string());
-    for (double v : r.indicators) csv += "," + number(v);
-    csv += "," + std::string(to_string(r.status)) + "," + csv_text(r.message) + "\n";
+    std::size_t c = 0;
+    const auto text = [&](const std::string& v) { columns[c++].texts.push_back(v); };
+    const auto integer = [&](std::uint64_t v) { columns[c++].integers.push_back(v); };
+    const auto numeric = [&](double v) { columns[c++].numbers.push_back(v); };
+    integer(r.index);
+    integer(s.group);
+    text(p.condition.labels[s.level]);
+    text(p.condition.values[s.level]);
+    integer(s.replicate);
+    for (std::size_t a = 0; a < p.axes.size(); ++a) text(p.axes[a].values[s.axis_levels[a]]);
+    text(cp.vehicle_model);
+    text(road_label(cp));
+    integer(cp.iso.seed + s.replicate);
+    numeric(cp.motion.speed);
+    numeric(r.driven_speed);
+    integer(p.seed);
+    for (std::size_t d = 0; d < p.draws.size(); ++d) numeric(d < r.draws.size() ? r.draws[d] : nan);
+    for (double v : r.indicators) numeric(v);
+    text(to_string(r.status));
+    text(r.message);
   }
-  files.add_text((dir / "samples.csv").string(), csv);
-  files.add_text((dir / "samples.units.json").string(), units.dump(2) + "\n");
+  return columns;
+}
 
-  const StudySummary summary = summarize(study, results, n_threads);
-
-  // spectra.csv, long form.
-  const std::vector<double>& f = study.frequency_grid();
-  std::string spectra = "group,condition,signal,frequency_hz,mean,p05,p50,p95\n";
-  for (const PsdQuantiles& q : summary.psd)
-    for (std::size_t b = 0; b < f.size(); ++b)
-      spectra += std::to_string(q.group) + "," + field(p.condition.labels[q.level]) + "," +
-                 p.signals[q.signal] + "," + number(f[b]) + "," + number(q.mean[b]) + "," +
-                 number(q.p05[b]) + "," + number(q.p50[b]) + "," + number(q.p95[b]) + "\n";
-  files.add_text((dir / "spectra.csv").string(), spectra);
-
-  // power.csv, long form; summary.json.
-  std::string power =
-      "group,signal,indicator,condition,change,n_crossings,auc,auc_low,auc_high,detection_rate,"
-      "detection_low,detection_high\n";
+std::string summary_json(const Study& study, const StudySummary& summary, double wall_time_s) {
+  const StudyPlan& p = study.plan();
   json out;
   out["program"] = "vbi";
   out["version"] = version_string;
@@ -198,21 +193,13 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
           level["crossings_needed"] =
               pa.crossings_needed ? json(*pa.crossings_needed) : json("not within the plan");
           json points = json::array();
-          for (const PowerPoint& pt : pa.points) {
+          for (const PowerPoint& pt : pa.points)
             points.push_back(
                 {{"n_crossings", pt.n_crossings},
                  {"auc", value(pt.auc)},
                  {"auc_ci", {value(pt.auc_low), value(pt.auc_high)}},
                  {"detection_rate", value(pt.detection_rate)},
                  {"detection_ci", {value(pt.detection_low), value(pt.detection_high)}}});
-            power += std::to_string(g.group) + "," + p.signals[ind.signal] + "," +
-                     to_string(ind.indicator) + "," + field(l.label) + "," +
-                     (l.change ? number(*l.change) : std::string()) + "," +
-                     std::to_string(pt.n_crossings) + "," + number(pt.auc) + "," +
-                     number(pt.auc_low) + "," + number(pt.auc_high) + "," +
-                     number(pt.detection_rate) + "," + number(pt.detection_low) + "," +
-                     number(pt.detection_high) + "\n";
-          }
           level["power"] = points;
         }
         levels.push_back(level);
@@ -228,8 +215,79 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
     groups.push_back(group);
   }
   out["groups"] = groups;
+  return out.dump(2) + "\n";
+}
+
+std::string write_ensemble_outputs(const std::string& folder, const Study& study,
+                                   const StudyInput& input,
+                                   const std::vector<SampleResult>& results, double wall_time_s,
+                                   int n_threads) {
+  const StudyPlan& p = study.plan();
+  const std::filesystem::path dir(folder);
+  OutputFiles files;
+
+  // samples.csv and its units.
+  const std::vector<SampleColumn> columns = sample_columns(study, input, results);
+  json units = json::object();
+  std::string csv;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    units[columns[c].name] = {
+        {"unit", columns[c].unit}, {"type", columns[c].type}, {"meaning", columns[c].meaning}};
+    csv += (c ? "," : "") + columns[c].name;
+  }
+  csv += "\n";
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (c) csv += ",";
+      const SampleColumn& col = columns[c];
+      switch (col.storage) {
+        case SampleColumn::Storage::text:
+          csv += csv_text(col.texts[r]);
+          break;
+        case SampleColumn::Storage::integer:
+          csv += std::to_string(col.integers[r]);
+          break;
+        case SampleColumn::Storage::number:
+          csv += number(col.numbers[r]);
+          break;
+      }
+    }
+    csv += "\n";
+  }
+  files.add_text((dir / "samples.csv").string(), csv);
+  files.add_text((dir / "samples.units.json").string(), units.dump(2) + "\n");
+
+  const StudySummary summary = summarize(study, results, n_threads);
+
+  // spectra.csv, long form.
+  const std::vector<double>& f = study.frequency_grid();
+  std::string spectra = "group,condition,signal,frequency_hz,mean,p05,p50,p95\n";
+  for (const PsdQuantiles& q : summary.psd)
+    for (std::size_t b = 0; b < f.size(); ++b)
+      spectra += std::to_string(q.group) + "," + field(p.condition.labels[q.level]) + "," +
+                 p.signals[q.signal] + "," + number(f[b]) + "," + number(q.mean[b]) + "," +
+                 number(q.p05[b]) + "," + number(q.p50[b]) + "," + number(q.p95[b]) + "\n";
+  files.add_text((dir / "spectra.csv").string(), spectra);
+
+  // power.csv, long form.
+  std::string power =
+      "group,signal,indicator,condition,change,n_crossings,auc,auc_low,auc_high,detection_rate,"
+      "detection_low,detection_high\n";
+  for (const GroupSummary& g : summary.groups)
+    for (const IndicatorSummary& ind : g.indicators)
+      for (const LevelSummary& l : ind.levels) {
+        if (l.is_reference) continue;
+        for (const PowerPoint& pt : l.power.points)
+          power += std::to_string(g.group) + "," + p.signals[ind.signal] + "," +
+                   to_string(ind.indicator) + "," + field(l.label) + "," +
+                   (l.change ? number(*l.change) : std::string()) + "," +
+                   std::to_string(pt.n_crossings) + "," + number(pt.auc) + "," +
+                   number(pt.auc_low) + "," + number(pt.auc_high) + "," +
+                   number(pt.detection_rate) + "," + number(pt.detection_low) + "," +
+                   number(pt.detection_high) + "\n";
+      }
   files.add_text((dir / "power.csv").string(), power);
-  const std::string text = out.dump(2) + "\n";
+  const std::string text = summary_json(study, summary, wall_time_s);
   files.add_text((dir / "summary.json").string(), text);
   files.commit();
   return text;

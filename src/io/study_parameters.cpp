@@ -471,4 +471,15 @@ StudyInput read_study(const Config& config) {
   return in;
 }
 
+Study make_study(const StudyInput& input) {
+  try {
+    return Study(input.plan, input.cells, input.parameters.psd, input.drawn, input.nominal);
+  } catch (const SpecError& e) {
+    // The signals may have come from the ensemble.* shorthand: name the key the user wrote.
+    if (e.parameter() == ParameterId::study_signals && input.parameters.study_signals.empty())
+      throw InputError("ensemble.signals", e.value(), e.allowed());
+    throw with_key(e);
+  }
+}
+
 }  // namespace vbi

@@ -34,10 +34,6 @@ std::vector<SampleResult> run_all(const Study& study) {
   return results;
 }
 
-Study make_study(const StudyInput& in) {
-  return Study(in.plan, in.cells, in.parameters.psd, in.drawn, in.nominal);
-}
-
 }  // namespace
 
 TEST_CASE("study plan: every sample once, replicate fastest, then level, then the axes",

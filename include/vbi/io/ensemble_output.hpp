@@ -15,10 +15,12 @@
 ///   summary.json        per group, indicator and level: quantiles, AUC (directional and
 ///                       two-sided, with CI), paired fraction, crossings needed; numbers as numbers
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "vbi/analysis/study.hpp"
+#include "vbi/analysis/study_summary.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/journal.hpp"
 #include "vbi/io/study_parameters.hpp"
@@ -27,6 +29,29 @@ namespace vbi {
 
 /// The canonical plan text (JSON) of `config`.
 std::string ensemble_plan_json(const Config& config);
+
+/// One column of samples.csv, with its entry of samples.units.json.
+struct SampleColumn {
+  enum class Storage { text, integer, number };
+  std::string name, unit;
+  std::string type;  ///< integer, number or text (samples.units.json)
+  std::string meaning;
+  /// Where the values are: `texts` for values taken from the keys as the user wrote them (the
+  /// condition and axis values, vehicle, road class; a `number` column of these holds the key's
+  /// text) and for status and message, `integers` for indices and seeds, `numbers` for computed
+  /// values (NaN: an empty field).
+  Storage storage = Storage::number;
+  std::vector<std::string> texts;
+  std::vector<std::uint64_t> integers;
+  std::vector<double> numbers;
+};
+
+/// The columns of samples.csv for `results` (one row per result, in the order given).
+std::vector<SampleColumn> sample_columns(const Study& study, const StudyInput& input,
+                                         const std::vector<SampleResult>& results);
+
+/// summary.json's text (what write_ensemble_outputs writes) for `summary` of `study`.
+std::string summary_json(const Study& study, const StudySummary& summary, double wall_time_s);
 
 /// Writes samples.csv, samples.units.json, spectra.csv, power.csv and summary.json from
 /// `results` (index order, any subset of the plan: an interrupted run writes what is done); the

@@ -28,6 +28,11 @@ struct StudyInput {
 /// distribution with invalid parameters, a draw over a key that is not a number, ...
 StudyInput read_study(const Config& config);
 
+/// The Study of `input` (its cells, draws and PSD settings). A SpecError of the plan becomes the
+/// InputError naming the key the user wrote (ensemble.signals when the signals came from the
+/// ensemble.* shorthand).
+Study make_study(const StudyInput& input);
+
 /// Splits `a | b | c` into its trimmed values; an empty value is an InputError naming `key`.
 std::vector<std::string> split_levels(const std::string& key, const std::string& text);
 
