@@ -130,7 +130,8 @@ def _sample_column(unit_type, storage, values):
 
 def study(keys=None, threads=0, progress=None, *, config=None, as_frame=False, max_memory=8.0,
           max_time=86400.0):
-    """A study, as ``vbi ensemble`` (docs/interface.md, "Studies"), in memory: nothing is written.
+    """A study, as ``vbi ensemble`` (docs/interface.md, "Studies"), in memory: nothing is written
+    (no journal, no ``--resume``; ``ensemble.keep_histories`` writes no histories).
 
     `keys` may hold the open study keys (``"study.axis.vehicle.speed": "15 | 20"`` or
     ``[15, 20]``, ``"study.draw.vehicle.body_mass": "normal(16200, 500)"``, ...). `threads`: 0 =
