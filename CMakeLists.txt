@@ -52,6 +52,7 @@ target_link_libraries(vbi PRIVATE vbi_lib Boost::program_options)  # src/app/com
 target_compile_options(vbi PRIVATE ${VBI_WARNINGS})
 
 include(cmake/install.cmake)  # cmake --install, find_package(vbi), vbi::vbi, the `doc` target
+add_subdirectory(python)  # the Python module vbi (option VBI_PYTHON; python/CMakeLists.txt)
 
 # ---- tests ------------------------------------------------------------------------------------------
 if(VBI_BUILD_TESTS)
