@@ -119,7 +119,17 @@ def finish_layout(fig):
         fig.subplots_adjust(top=fig.subplotpars.top - overlap)
 
 
+def label_panels(fig):
+    """Panel labels (a), (b), ... in reading order, so that a caption can refer to each panel."""
+    visible = [ax for ax in fig.axes if ax.get_visible() and ax.has_data()]
+    for i, ax in enumerate(visible):
+        label = "(%s)" % (chr(ord("a") + i) if i < 26 else str(i + 1))
+        ax.text(0.015, 0.985, label, transform=ax.transAxes, ha="left", va="top",
+                fontsize=9, fontweight="bold")
+
+
 def save(fig, folder, stem, written):
+    label_panels(fig)
     for ext in ("png", "pdf"):
         path = os.path.join(folder, "%s.%s" % (stem, ext))
         # bbox_inches='tight' keeps the legends placed outside the axes
@@ -715,7 +725,13 @@ def fig_spectra(study, folder, fmax, written):
                            label="reference f1 = %s Hz"
                            % ", ".join("%g" % f for f in f1s)),
                     Patch(color="tab:red", alpha=0.15, label="band_hz")]
-        fig.suptitle(study.suptitle("median PSD (p50) of %s" % signal),
+        # The resolution: the zero-padded grid, and what a record can separate (~1/T, T the
+        # signal's window: 0.75 s for an axle on the 15 m bridge at 20 m/s resolves ~1.3 Hz).
+        freqs = sorted({float(f) for k, rows in spec.items() if k[1] == signal
+                        for f in rows["f"]})
+        grid = freqs[1] - freqs[0] if len(freqs) > 1 else float("nan")
+        fig.suptitle(study.suptitle("median PSD (p50) of %s; grid %.3g Hz, a record of T s "
+                                    "resolves ~1/T" % (signal, grid)),
                      fontsize=10)
         finish_layout(fig)
         fig.legend(handles=handles, loc="center left",

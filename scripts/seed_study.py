@@ -7,7 +7,8 @@ start-up transient decays there; all PSDs are taken while the axles are on the b
   fig2b  quarter-car axle acceleration PSD, smooth road
   fig3   quarter-car axle acceleration PSD, ISO 8608 class A road (one profile for all six)
   fig5   half car with two identical axles, PSD of the time-shifted axle difference, class A
-Writes out/paper/fig*.csv (frequency_hz, one column per damping level), a PNG of each and
+Writes out/paper/fig*.csv (frequency_hz, one column per damping level), a PNG and a PDF of each
+(the damping levels in sequential colours, the spectrum's grid and record resolution stated) and
 out/paper/README.md with the band power P (PSD integrated over f1 +- 1 Hz) per level and the
 relative sensitivity S = 1 - P(5 %)/P(0 %).
 
@@ -81,18 +82,30 @@ def main():
             for i, fr in enumerate(freq):
                 w.writerow([repr(fr)] + [repr(c[i]) for c in columns])
         plt.figure(figsize=(7, 4.5))
-        for zeta, c in zip(DAMPING, columns):
-            plt.semilogy(freq, c, label=f"$\\zeta$ = {100 * zeta:.0f} %")
+        # Ordered levels in sequential colours (viridis, light = more damping).
+        colours = plt.cm.viridis([i / (len(DAMPING) - 1) * 0.9 for i in range(len(DAMPING))])
+        for zeta, c, colour in zip(DAMPING, columns, colours):
+            plt.semilogy(freq, c, color=colour, label=f"$\\zeta$ = {100 * zeta:.0f} %")
         f1 = manifest["bridge"]["frequencies_hz"][0]
         plt.axvspan(f1 - 1, f1 + 1, color="0.9", zorder=0, label="$f_1 \\pm$ 1 Hz")
         plt.xlim(0, 30)
         plt.xlabel("frequency [Hz]")
         plt.ylabel(f"PSD [{unit}]")
-        plt.title(title)
+        # What the spectrum can resolve: the zero-padded grid 1/(n_fft dt) and the record's own 1/T
+        # (T: the window, while the axle is on the bridge; for the bridge sensor, from the front
+        # axle's arrival to the rear's exit).
+        cfg = manifest["config"]
+        dt, n_fft, v = float(cfg["solver.dt"]), int(cfg["psd.n_fft"]), float(cfg["vehicle.speed"])
+        length = sum(float(x) for x in cfg["bridge.spans"].split(","))
+        spacing = 5.5 if keys["vehicle.model"] == "half_car" else 0.0
+        record = (length + (spacing if signal.startswith("bridge") else 0.0)) / v
+        plt.title(f"{fig[3:]}: {title}\ngrid {1 / (n_fft * dt):.3f} Hz, record {record:.2f} s "
+                  f"resolves ~{1 / record:.2f} Hz", fontsize=10)
         plt.grid(True, which="both", alpha=0.3)
         plt.legend(fontsize=8)
         plt.tight_layout()
-        plt.savefig(os.path.join(OUT, f"{fig}_{signal}.png"), dpi=110)
+        plt.savefig(os.path.join(OUT, f"{fig}_{signal}.png"), dpi=150)
+        plt.savefig(os.path.join(OUT, f"{fig}_{signal}.pdf"))
         plt.close()
         summary.append((fig, title, signal, powers))
 
