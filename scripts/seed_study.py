@@ -99,7 +99,7 @@ def main():
         length = sum(float(x) for x in cfg["bridge.spans"].split(","))
         spacing = 5.5 if keys["vehicle.model"] == "half_car" else 0.0
         record = (length + (spacing if signal.startswith("bridge") else 0.0)) / v
-        plt.title(f"{fig[3:]}: {title}\ngrid {1 / (n_fft * dt):.3f} Hz, record {record:.2f} s "
+        plt.title(f"Fig. {fig[3:]}: {title}\ngrid {1 / (n_fft * dt):.3f} Hz, record {record:.2f} s "
                   f"resolves ~{1 / record:.2f} Hz", fontsize=10)
         plt.grid(True, which="both", alpha=0.3)
         plt.legend(fontsize=8)
