@@ -302,7 +302,8 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
       bridge = own_bridge.get();
     } else {
       if (workspace.operators.size() < bridges_.size()) workspace.operators.resize(bridges_.size());
-      if (!workspace.operators[b]) workspace.operators[b] = std::make_unique<BridgeOperator>(*bridge);
+      if (!workspace.operators[b])
+        workspace.operators[b] = std::make_unique<BridgeOperator>(*bridge);
       shared_operator = workspace.operators[b].get();
     }
     CrossingResult crossing = simulate_crossing(*bridge, s, *road, record_from, shared_operator);
@@ -320,19 +321,17 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     std::sort(measured.begin(), measured.end());
     measured.erase(std::unique(measured.begin(), measured.end()), measured.end());
 
-    // The sensors: anti-alias filter and resampling to the sensor rate, then noise.
-    HistoryTable sensed({}, 0);
+    // The sensors (signal/sensor_model): each recorded column anti-alias filtered, resampled to
+    // the sensor rate and given its noise, from a stream named by the column.
     const SensorSettings& sensors = plan_.sensors;
-    const double fs = 1.0 / sensor_dt_;
-    if (sensors.resamples()) {
-      std::vector<std::vector<double>> columns;
-      for (const std::string& name : measured) {
-        std::vector<double> x = h.column(name);
-        if (sensors.anti_alias_hz > 0)
-          lowpass_zero_phase(x, 1.0 / s.solver.dt, sensors.anti_alias_hz);
-        columns.push_back(s.solver.dt == sensor_dt_ ? std::move(x)
-                                                    : resample_linear(x, s.solver.dt, fs));
-      }
+    std::vector<std::vector<double>> columns;
+    for (const std::string& name : measured) {
+      NormalSource normal(stream_seed(plan_.seed, index, "noise:" + name));
+      columns.push_back(apply_sensor(sensors.sensor_for(name, catalogue.find(name)->unit),
+                                     h.column(name), s.solver.dt, normal));
+    }
+    HistoryTable sensed({}, 0);
+    if (sensors.resamples()) {  // a record of its own, on the sensor's time grid
       std::vector<std::string> names{"t"};
       names.insert(names.end(), measured.begin(), measured.end());
       const std::size_t n_rows = columns.empty() ? 0 : columns.front().size();
@@ -343,16 +342,13 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
         row[0] = t0 + static_cast<double>(i) * sensor_dt_;
         for (std::size_t k = 0; k < columns.size(); ++k) row[1 + k] = columns[k][i];
       }
+    } else {  // the solver's grid: the noisy columns go back in place
+      for (std::size_t k = 0; k < measured.size(); ++k) {
+        const std::size_t col = h.column_index(measured[k]);
+        for (std::size_t i = 0; i < h.n_rows(); ++i) h(i, col) = columns[k][i];
+      }
     }
     HistoryTable& record = sensors.resamples() ? sensed : h;
-    for (const std::string& name : measured) {
-      const NoiseSpec noise = sensors.noise_for(name, catalogue.find(name)->unit);
-      if (!noise.any()) continue;
-      const double sigma = noise.sigma(fs);
-      NormalSource normal(stream_seed(plan_.seed, index, "noise:" + name));
-      const std::size_t col = record.column_index(name);
-      for (std::size_t i = 0; i < record.n_rows(); ++i) record(i, col) += sigma * normal();
-    }
 
     const CrossingGeometry geometry = crossing_geometry(s);
     const std::size_t n_bins = frequency_grid_.size();

@@ -6,12 +6,6 @@
 
 namespace vbi {
 
-double NoiseSpec::sigma(double sample_rate_hz) const {
-  // Band-limited white noise of one-sided density D up to the Nyquist frequency fs/2 has the
-  // variance D² fs/2.
-  return rms > 0.0 ? rms : density * std::sqrt(0.5 * sample_rate_hz);
-}
-
 std::string signal_kind(const std::string& unit) {
   if (unit == "m/s^2") return "acc";
   if (unit == "m") return "disp";
@@ -25,6 +19,16 @@ NoiseSpec SensorSettings::noise_for(const std::string& column, const std::string
   if (const auto it = noise.find(column); it != noise.end()) return it->second;
   if (const auto it = noise.find(signal_kind(unit)); it != noise.end()) return it->second;
   return {};
+}
+
+SensorSpec SensorSettings::sensor_for(const std::string& column, const std::string& unit) const {
+  const NoiseSpec n = noise_for(column, unit);
+  SensorSpec spec;
+  spec.noise_rms = n.rms;
+  spec.noise_density = n.density;
+  spec.sampling_rate_hz = sampling_rate_hz;
+  spec.anti_alias_hz = anti_alias_hz;
+  return spec;
 }
 
 const char* to_string(Indicator indicator) {

@@ -22,6 +22,7 @@
 
 #include "vbi/analysis/distribution.hpp"
 #include "vbi/analysis/spectral_analyzer.hpp"
+#include "vbi/signal/sensor_model.hpp"
 
 namespace vbi {
 
@@ -51,12 +52,10 @@ struct StudyDraw {
 };
 
 /// White sensor noise: an RMS in the signal's unit, or a one-sided density [unit/√Hz] giving the
-/// RMS density √(fs/2) at the sensor's rate fs.
+/// RMS density √(fs/2) at the sensor's rate fs (signal/sensor_model.hpp, SensorSpec::noise_sigma).
 struct NoiseSpec {
   double rms = 0.0;
   double density = 0.0;
-  bool any() const { return rms > 0.0 || density > 0.0; }
-  double sigma(double sample_rate_hz) const;
 };
 
 /// The instruments: one sampling rate (0 = the solver's 1/dt), an optional anti-alias low-pass
@@ -67,6 +66,9 @@ struct SensorSettings {
   double anti_alias_hz = 0.0;
   std::map<std::string, NoiseSpec> noise;  ///< by column name or kind
   NoiseSpec noise_for(const std::string& column, const std::string& unit) const;
+  /// The instrument on recorded column `column` of unit `unit`: the study's rate and filter with
+  /// the column's noise.
+  SensorSpec sensor_for(const std::string& column, const std::string& unit) const;
   bool resamples() const { return sampling_rate_hz > 0.0 || anti_alias_hz > 0.0; }
 };
 
