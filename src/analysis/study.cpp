@@ -39,22 +39,6 @@ bool same_generator(const Iso8608Spec& a, const Iso8608Spec& b) {
          a.n_max == b.n_max && a.dx == b.dx;
 }
 
-/// The identified frequency: the highest local maximum of the PSD strictly inside the search band,
-/// refined between the bins (signal/peak_frequency). The largest bin of the band alone would be
-/// a band edge whenever a stronger peak outside (the axle hop of a vehicle spectrum) lifts the
-/// flank: that is no identification. NaN when the band holds no local maximum.
-double identified_frequency(const Spectrum& spectrum, const FrequencyBand& band) {
-  const std::vector<double>& f = spectrum.frequency_hz;
-  const std::vector<double>& p = spectrum.density;
-  std::size_t best = 0;
-  for (std::size_t k = 1; k + 1 < f.size(); ++k) {
-    if (f[k - 1] < band.low_hz || f[k + 1] > band.high_hz) continue;
-    if (p[k] > p[k - 1] && p[k] >= p[k + 1] && (best == 0 || p[k] > p[best])) best = k;
-  }
-  if (best == 0) return nan;
-  return find_peak(spectrum, f[best - 1], f[best + 1]).frequency_hz;
-}
-
 }  // namespace
 
 bool same_structure(const Scenario& a, const Scenario& b) {
@@ -371,7 +355,8 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
             break;
           }
           case Indicator::peak_frequency:
-            value = identified_frequency(spectrum, peak_band);
+            if (const auto peak = find_interior_peak(spectrum, peak_band.low_hz, peak_band.high_hz))
+              value = peak->frequency_hz;
             break;
         }
         // A spectrum without a peak in the search band identifies nothing: NaN, the sample stays

@@ -184,3 +184,28 @@ TEST_CASE("zero padding does not resolve peaks closer than the window allows", "
     CHECK(vbi::find_peak(resolved, 10.2, 10.6).frequency_hz == Approx(10.4).margin(0.005));
   }
 }
+
+TEST_CASE("find_interior_peak: a local maximum inside the band, never a rising flank's edge",
+          "[signal][peak]") {
+  // Two Gaussian peaks on a 0.25 Hz grid: a weak one at 5.6 Hz and a strong one at 9 Hz whose
+  // flank rises through the band's upper edge (8.5 Hz).
+  vbi::Spectrum s;
+  for (int k = 0; k <= 80; ++k) {
+    const double f = 0.25 * k;
+    s.frequency_hz.push_back(f);
+    s.density.push_back(0.01 * std::exp(-(f - 5.6) * (f - 5.6) / 0.5) +
+                        std::exp(-(f - 9.0) * (f - 9.0) / 0.5));
+  }
+  // The largest bin of the band is its edge; the local maximum is the weak peak, refined.
+  CHECK(vbi::find_peak(s, 3.0, 8.5).at_edge);
+  const auto interior = vbi::find_interior_peak(s, 3.0, 8.5);
+  REQUIRE(interior);
+  CHECK_FALSE(interior->at_edge);
+  // The Gaussian interpolation is exact for a Gaussian peak; the strong peak's tail shifts the
+  // weak one by a little (the tail's slope at 5.6 Hz over the peak's curvature): < 0.01 Hz.
+  CHECK(interior->frequency_hz == Approx(5.6).margin(0.01));
+  // A band on the rising flank alone holds no local maximum.
+  CHECK_FALSE(vbi::find_interior_peak(s, 7.0, 8.5));
+  // Checked as find_peak: an inverted band is a programmer error.
+  CHECK_THROWS_AS(vbi::find_interior_peak(s, 8.0, 7.0), vbi::PreconditionError);
+}

@@ -11,6 +11,8 @@
 /// amount of zero padding improves either. The interpolation below only removes the grid's
 /// quantisation, to well under a bin, for an isolated peak.
 
+#include <optional>
+
 #include "vbi/signal/spectrum.hpp"
 
 namespace vbi {
@@ -39,6 +41,14 @@ struct SpectralPeak {
 /// size, f_low_hz >= f_high_hz (or either is not finite), the band reaches outside
 /// [f_0, f_last], or no bin lies in it.
 SpectralPeak find_peak(const Spectrum& spectrum, double f_low_hz, double f_high_hz);
+
+/// The highest local maximum of `spectrum` strictly inside the band: the largest bin k of the band
+/// with P_{k-1} < P_k >= P_{k+1} and both neighbours in the band, refined as find_peak refines
+/// it. Unlike find_peak's largest bin, it is never the edge of a band whose flank a stronger
+/// peak outside lifts (a vehicle spectrum's axle hop above a bridge frequency): that is no
+/// identification, and then the band holds no local maximum: nullopt. Throws as find_peak.
+std::optional<SpectralPeak> find_interior_peak(const Spectrum& spectrum, double f_low_hz,
+                                               double f_high_hz);
 
 /// The Rayleigh resolution 1 / T of a record of duration T [s] [Hz]: roughly the closest two
 /// peaks can be and still be separated (see the file comment). Throws PreconditionError for
