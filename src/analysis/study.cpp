@@ -46,6 +46,17 @@ bool same_structure(const Scenario& a, const Scenario& b) {
          a.damping.mode_i == b.damping.mode_i && a.damping.mode_j == b.damping.mode_j;
 }
 
+std::vector<std::size_t> structure_indices(const std::vector<Scenario>& cells) {
+  std::vector<std::size_t> index;
+  std::size_t n_distinct = 0;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    std::size_t k = 0;
+    while (k < c && !same_structure(cells[k], cells[c])) ++k;
+    index.push_back(k < c ? index[k] : n_distinct++);
+  }
+  return index;
+}
+
 const char* to_string(SampleStatus status) {
   switch (status) {
     case SampleStatus::pending:
@@ -106,17 +117,11 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
                           format_number(0.5 / c.solver.dt) + " Hz");
   }
 
-  // Bridges: one per distinct structure.
-  for (const Scenario& c : cells_) {
-    std::size_t b = bridges_.size();
-    for (std::size_t k = 0; k < cell_bridge_.size(); ++k)
-      if (same_structure(cells_[k], c)) {
-        b = cell_bridge_[k];
-        break;
-      }
-    if (b == bridges_.size()) bridges_.emplace_back(c.beam, c.damping);
-    cell_bridge_.push_back(b);
-  }
+  // Bridges: one per distinct structure, built by its first cell.
+  cell_bridge_ = structure_indices(cells_);
+  for (std::size_t c = 0; c < cells_.size(); ++c)
+    if (cell_bridge_[c] == bridges_.size())
+      bridges_.emplace_back(cells_[c].beam, cells_[c].damping);
   for (std::size_t g = 0; g < plan_.n_groups(); ++g)
     reference_f1_.push_back(
         bridges_[cell_bridge_[g * plan_.n_levels()]].fundamental_frequency_hz());

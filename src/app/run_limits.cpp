@@ -1,5 +1,6 @@
 #include "run_limits.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vbi/core/error.hpp"
@@ -40,13 +41,8 @@ void check_study_fits(const CommandLine& cl, const StudyInput& input) {
   Scenario slowest = input.cells.front();
   for (const Scenario& c : input.cells)
     if (c.motion.speed < slowest.motion.speed) slowest = c;
-  std::size_t structures = 0;
-  for (std::size_t c = 0; c < input.cells.size(); ++c) {
-    bool seen = false;
-    for (std::size_t k = 0; k < c && !seen; ++k)
-      seen = same_structure(input.cells[k], input.cells[c]);
-    structures += seen ? 0 : 1;
-  }
+  const std::vector<std::size_t> structure = structure_indices(input.cells);
+  const std::size_t structures = *std::max_element(structure.begin(), structure.end()) + 1;
   check_run_fits(cl, slowest, static_cast<double>(structures),
                  static_cast<double>(cl.threads > 0 ? cl.threads : 2));
 }
@@ -64,8 +60,8 @@ void check_study_results_fit(const CommandLine& cl, const Study& study, const St
         input.parameters.study_replicates ? "study.replicates" : "ensemble.profiles",
         std::to_string(plan.replicates),
         "the results of " + std::to_string(plan.n_samples()) + " samples would need about " +
-            format_number(std::round(bytes / (1u << 30) * 100) / 100) +
-            " GiB (every sample keeps its spectra, " + format_number(std::round(per_sample)) +
+            gib(bytes) + " GiB (every sample keeps its spectra, " +
+            format_number(std::round(per_sample)) +
             " B); lower psd.max_frequency, the signals or the samples, or raise --max-memory");
 }
 

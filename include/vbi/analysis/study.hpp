@@ -128,4 +128,8 @@ class Study {
 /// Whether two scenarios have the same structure (beam and damping): then they share a bridge.
 bool same_structure(const Scenario& a, const Scenario& b);
 
+/// The distinct structure of each cell: 0, 1, ... in order of first appearance (cells of one
+/// structure share one index, and so one bridge).
+std::vector<std::size_t> structure_indices(const std::vector<Scenario>& cells);
+
 }  // namespace vbi
