@@ -35,15 +35,6 @@ std::string csv_text(const std::string& s) {
   return out + "\"";
 }
 
-/// A value as a CSV field: numbers as they are, text quoted where needed.
-std::string field(const std::string& text) { return csv_text(text); }
-
-bool is_number(const std::string& t) {
-  double x = 0;
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size();
-}
-
 /// The road's label in a cell: its ISO class, or its profile kind.
 std::string road_label(const RunParameters& p) {
   return p.road_profile == "iso8608" ? p.road_class : p.road_profile;
@@ -81,12 +72,12 @@ std::vector<SampleColumn> sample_columns(const Study& study, const StudyInput& i
          Storage::integer);
   column("group", "", "integer", "the cell without its condition", Storage::integer);
   column("condition", "", "text", "condition level label (" + p.condition.key + ")", Storage::text);
-  column("condition_value", "", is_number(p.condition.values.front()) ? "number" : "text",
+  column("condition_value", "", as_number(p.condition.values.front()) ? "number" : "text",
          "the condition key's value", Storage::text);
   column("replicate", "", "integer", "road realisation, shared by a group's levels",
          Storage::integer);
   for (const StudyAxis& a : p.axes)
-    column(a.key, "", is_number(a.values.front()) ? "number" : "text",
+    column(a.key, "", as_number(a.values.front()) ? "number" : "text",
            "axis: the key's value in this cell", Storage::text);
   column("vehicle", "", "text", "vehicle.model of the cell", Storage::text);
   column("road_class", "", "text", "ISO 8608 class, or the road profile kind", Storage::text);
@@ -264,7 +255,7 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
   std::string spectra = "group,condition,signal,frequency_hz,mean,p05,p50,p95\n";
   for (const PsdQuantiles& q : summary.psd)
     for (std::size_t b = 0; b < f.size(); ++b)
-      spectra += std::to_string(q.group) + "," + field(p.condition.labels[q.level]) + "," +
+      spectra += std::to_string(q.group) + "," + csv_text(p.condition.labels[q.level]) + "," +
                  p.signals[q.signal] + "," + number(f[b]) + "," + number(q.mean[b]) + "," +
                  number(q.p05[b]) + "," + number(q.p50[b]) + "," + number(q.p95[b]) + "\n";
   files.add_text((dir / "spectra.csv").string(), spectra);
@@ -279,7 +270,7 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
         if (l.is_reference) continue;
         for (const PowerPoint& pt : l.power.points)
           power += std::to_string(g.group) + "," + p.signals[ind.signal] + "," +
-                   to_string(ind.indicator) + "," + field(l.label) + "," +
+                   to_string(ind.indicator) + "," + csv_text(l.label) + "," +
                    (l.change ? number(*l.change) : std::string()) + "," +
                    std::to_string(pt.n_crossings) + "," + number(pt.auc) + "," +
                    number(pt.auc_low) + "," + number(pt.auc_high) + "," +

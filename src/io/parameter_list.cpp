@@ -1,6 +1,7 @@
 #include "vbi/io/parameter_list.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -43,6 +44,13 @@ double parse_number(const std::string& key, const std::string& text) {
   if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(value))
     throw InputError(key, text, "must be a finite number");
   return value;
+}
+
+std::optional<double> as_number(const std::string& text) {
+  double x = 0.0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), x);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) return std::nullopt;
+  return x;
 }
 
 long parse_integer(const std::string& key, const std::string& text) {

@@ -183,10 +183,9 @@ StudyCondition read_condition(const Config& config, const RunParameters& p) {
   // A numeric condition (a damping ratio, a modulus) is measured from the reference.
   std::vector<double> numbers;
   for (const std::string& v : c.values) {
-    double x = 0;
-    const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
-    if (r.ec != std::errc() || r.ptr != v.data() + v.size()) break;
-    numbers.push_back(x);
+    const std::optional<double> x = as_number(v);
+    if (!x) break;
+    numbers.push_back(*x);
   }
   if (numbers.size() == c.values.size())
     for (double x : numbers) c.change.push_back(x - numbers.front());
@@ -431,16 +430,16 @@ StudyInput read_study(const Config& config) {
       for (const StudyDraw& d : plan.draws) {
         const std::string entry =
             (d.additive ? key::study_scatter_prefix : key::study_draw_prefix) + d.key;
-        double x = 0.0;
         const auto found = texts.find(d.key);
         const std::string t = found == texts.end() ? std::string() : found->second;
-        const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
-        const bool number = r.ec == std::errc() && r.ptr == t.data() + t.size();
+        const std::optional<double> value = as_number(t);
+        const bool number = value.has_value();
+        const double x = value.value_or(0.0);
         if (d.additive && !number)
           throw InputError(entry, t,
                            "a scatter needs a number to scatter about; give the key a value, or "
                            "use study.draw");
-        row.push_back(number ? x : 0.0);
+        row.push_back(x);
         RunParameters trial = cp;
         ParameterList list;
         declare_parameters(list, trial);

@@ -86,6 +86,9 @@ class ParameterList {
 /// Parses the whole of `text` as a finite number / integer; throws InputError(key, text, ...).
 double parse_number(const std::string& key, const std::string& text);
 long parse_integer(const std::string& key, const std::string& text);
+/// The whole of `text` as a number (std::from_chars), or nullopt: whether a value is a number,
+/// where both are allowed (a study level, an axis value).
+std::optional<double> as_number(const std::string& text);
 /// Splits a comma list into trimmed items; an empty item is an InputError.
 std::vector<std::string> split_list(const std::string& key, const std::string& text);
 std::string trim(const std::string& text);
