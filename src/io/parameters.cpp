@@ -33,6 +33,12 @@ std::vector<std::string> preset_names() {
   return names;
 }
 
+std::vector<std::string> indicator_names() {
+  std::vector<std::string> names;
+  for (Indicator i : all_indicators) names.push_back(to_string(i));
+  return names;
+}
+
 std::vector<std::string> integrator_names() {
   std::vector<std::string> names;
   for (const IntegratorEntry& e : integrator_registry()) names.push_back(e.name);
@@ -286,8 +292,7 @@ void declare_study(ParameterList& l, RunParameters& p) {
   l.add(key::study_signals, p.study_signals,
         "signals analysed: history columns, axle_difference, contact<i>_disp, contact<i>_acc "
         "(default: ensemble.signals)");
-  l.add(key::study_indicators, p.study_indicators, "indicators of every signal",
-        {"band_power", "rms", "peak_frequency"});
+  l.add(key::study_indicators, p.study_indicators, "indicators of every signal", indicator_names());
   l.add(key::study_band, p.study_band,
         "band power band low:high [Hz] (default: the reference condition's f1 +- "
         "psd.band_half_width)");

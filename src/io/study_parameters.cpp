@@ -295,10 +295,9 @@ StudyInput read_study(const Config& config) {
   plan.seed = p.study_seed ? integer(key::study_seed, *p.study_seed) : p.ensemble_seed;
   plan.keep_histories = p.ensemble_keep_histories;
   plan.indicators.clear();
-  for (const std::string& name : p.study_indicators)
-    plan.indicators.push_back(name == "rms"              ? Indicator::rms
-                              : name == "peak_frequency" ? Indicator::peak_frequency
-                                                         : Indicator::band_power);
+  for (const std::string& name : p.study_indicators)  // names checked by the declaration
+    for (Indicator i : all_indicators)
+      if (name == to_string(i)) plan.indicators.push_back(i);
   if (plan.indicators.empty())
     throw InputError(key::study_indicators, "", "give at least one indicator");
   if (!p.study_band.empty()) plan.band = parse_band(key::study_band, p.study_band);

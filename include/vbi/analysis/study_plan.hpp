@@ -78,6 +78,8 @@ std::string signal_kind(const std::string& unit);
 
 /// The indicators of a signal (analysis/indicators.hpp gives their units and meanings).
 enum class Indicator { band_power, rms, peak_frequency };
+inline constexpr Indicator all_indicators[] = {Indicator::band_power, Indicator::rms,
+                                               Indicator::peak_frequency};
 const char* to_string(Indicator indicator);
 /// "unit^2" for band_power, "unit" for rms, "Hz" for peak_frequency.
 std::string indicator_unit(Indicator indicator, const std::string& signal_unit);
