@@ -39,22 +39,20 @@ SignalCatalogue::SignalCatalogue(const std::vector<Probe>& probes, const Vehicle
       const SignalWindow on_bridge{SignalWindow::Kind::axle_on_bridge, i};
       const Axle& axle = v.axle(i);
       const double load = v.static_axle_loads()[static_cast<std::size_t>(i)];
-      signals_.push_back({"contact" + n + "_disp",
-                          "m",
-                          on_bridge,
-                          {"axle" + n + "_disp", "contact" + n + "_force"},
-                          SignalDefinition::Kind::contact_displacement,
-                          axle.tyre_stiffness,
-                          axle.tyre_damping,
-                          load});
-      signals_.push_back({"contact" + n + "_acc",
-                          "m/s^2",
-                          on_bridge,
-                          {"axle" + n + "_acc", "contact" + n + "_force"},
-                          SignalDefinition::Kind::contact_acceleration,
-                          axle.tyre_stiffness,
-                          axle.tyre_damping,
-                          load});
+      // u_c from the axle displacement, ü_c from its acceleration; both with the tyre force.
+      const auto contact = [&](const char* quantity, const char* unit,
+                               SignalDefinition::Kind kind) {
+        signals_.push_back({"contact" + n + "_" + quantity,
+                            unit,
+                            on_bridge,
+                            {"axle" + n + "_" + quantity, "contact" + n + "_force"},
+                            kind,
+                            axle.tyre_stiffness,
+                            axle.tyre_damping,
+                            load});
+      };
+      contact("disp", "m", SignalDefinition::Kind::contact_displacement);
+      contact("acc", "m/s^2", SignalDefinition::Kind::contact_acceleration);
     }
   }
 }
