@@ -19,6 +19,15 @@ using namespace vbi;
 
 namespace {
 
+using Keys = std::vector<std::pair<std::string, std::string>>;
+
+/// The configuration of `keys`, as a config file or the command line would give them.
+Config config_of(const Keys& keys) {
+  Config c;
+  for (const auto& [k, v] : keys) c.set(k, v);
+  return c;
+}
+
 /// Runs every sample of the study of `config` (2 threads) and returns the results in index order.
 std::vector<SampleResult> run_all(const Study& study) {
   std::vector<std::size_t> all(study.plan().n_samples());
@@ -104,18 +113,18 @@ TEST_CASE("study: identical condition levels cannot be told apart (AUC 0.5 +- 0.
   // same value meet the same roads with independent sensor noise, so every indicator's AUC must be
   // 0.5 up to the noise's scatter (SE of an AUC of 40 vs 40 independent values is 0.065; the paired
   // roads make it far smaller).
-  Config c;
-  c.set("road.profile", "iso8608");
-  c.set("vehicle.start", "-10");
-  c.set("study.condition", "bridge.damping_ratio");
-  c.set("study.levels", "0.03 | 0.03");
-  c.set("study.labels", "first,second");
-  c.set("study.replicates", "40");
-  c.set("study.signals", "axle1_acc,axle_difference,contact1_acc,bridge_mid_acc");
-  c.set("study.indicators", "band_power,rms,peak_frequency");
-  c.set("study.noise_density.acc", "1e-3");
-  c.set("study.scatter.vehicle.speed", "normal(0, 0.5)");
-  c.set("study.bootstrap", "20");
+  const Config c =
+      config_of({{"road.profile", "iso8608"},
+                 {"vehicle.start", "-10"},
+                 {"study.condition", "bridge.damping_ratio"},
+                 {"study.levels", "0.03 | 0.03"},
+                 {"study.labels", "first,second"},
+                 {"study.replicates", "40"},
+                 {"study.signals", "axle1_acc,axle_difference,contact1_acc,bridge_mid_acc"},
+                 {"study.indicators", "band_power,rms,peak_frequency"},
+                 {"study.noise_density.acc", "1e-3"},
+                 {"study.scatter.vehicle.speed", "normal(0, 0.5)"},
+                 {"study.bootstrap", "20"}});
   const StudyInput in = read_study(c);
   const Study study = make_study(in);
   REQUIRE(study.n_structures() == 1);  // identical levels share one bridge
@@ -138,17 +147,16 @@ TEST_CASE("study: a bridge sensor's identified frequency tracks the damaged f1",
   // A quarter car at 2 m/s: the midspan record lasts T = 7.5 s, a Rayleigh resolution 1/T of
   // 0.13 Hz; EJ x 0.7 and x 0.5 over the whole span lower f1 by sqrt(factor). The identified peak
   // must lie within 1/T of each bridge's own f1 (found: within 0.01 Hz).
-  Config c;
-  c.set("vehicle.model", "quarter_car");
-  c.set("vehicle.speed", "2");
-  c.set("vehicle.start", "-1");
-  c.set("psd.n_fft", "16384");
-  c.set("study.condition", "bridge.damage");
-  c.set("study.levels", "none | 0:15:0.7 | 0:15:0.5");
-  c.set("study.replicates", "1");
-  c.set("study.signals", "bridge_mid_acc");
-  c.set("study.indicators", "peak_frequency");
-  c.set("study.search_band", "3:8");
+  const Config c = config_of({{"vehicle.model", "quarter_car"},
+                              {"vehicle.speed", "2"},
+                              {"vehicle.start", "-1"},
+                              {"psd.n_fft", "16384"},
+                              {"study.condition", "bridge.damage"},
+                              {"study.levels", "none | 0:15:0.7 | 0:15:0.5"},
+                              {"study.replicates", "1"},
+                              {"study.signals", "bridge_mid_acc"},
+                              {"study.indicators", "peak_frequency"},
+                              {"study.search_band", "3:8"}});
   const StudyInput in = read_study(c);
   const Study study = make_study(in);
   CHECK(study.n_structures() == 3);
@@ -164,17 +172,14 @@ TEST_CASE("study: a bridge sensor's identified frequency tracks the damaged f1",
 }
 
 TEST_CASE("study: bad plans are one line naming the study key", "[analysis][study]") {
-  const auto refused = [](std::vector<std::pair<std::string, std::string>> keys) {
-    Config c;
-    for (const auto& [k, v] : keys) c.set(k, v);
+  const auto refused = [](const Keys& keys) {
     try {
-      read_study(c);
+      read_study(config_of(keys));
     } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string("accepted");
   };
-  using Keys = std::vector<std::pair<std::string, std::string>>;
   CHECK_THAT(refused(Keys{{"study.axis.vehicle.sped", "10|20"}}),
              Catch::StartsWith("study.axis.vehicle.sped"));
   CHECK_THAT(refused(Keys{{"study.axis.vehicle.speed", "10|-20"}}),
@@ -203,21 +208,21 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
           "[analysis][study]") {
   // Every random number is a function of (seed, index, name): a draw of the body mass, a speed
   // scatter, sensor noise on two kinds of column, class A roads.
-  Config c;
-  c.set("road.profile", "iso8608");
-  c.set("vehicle.start", "-10");
-  c.set("study.condition", "bridge.damage");
-  c.set("study.levels", "none | 6.75:8.25:0.7");
-  c.set("study.replicates", "5");
-  c.set("study.axis.vehicle.speed", "15 | 25");
-  c.set("study.draw.vehicle.body_mass", "truncated_normal(16200, 1500, 12000, 20000)");
-  c.set("study.scatter.vehicle.speed", "normal(0, 0.3)");
-  c.set("study.signals", "axle1_acc,axle_difference,contact1_disp,bridge_mid_disp");
-  c.set("study.indicators", "band_power,rms,peak_frequency");
-  c.set("study.noise.acc", "0.02");
-  c.set("study.noise_density.disp", "1e-6");
-  c.set("study.sampling_rate", "200");
-  c.set("study.anti_alias", "60");
+  const Config c =
+      config_of({{"road.profile", "iso8608"},
+                 {"vehicle.start", "-10"},
+                 {"study.condition", "bridge.damage"},
+                 {"study.levels", "none | 6.75:8.25:0.7"},
+                 {"study.replicates", "5"},
+                 {"study.axis.vehicle.speed", "15 | 25"},
+                 {"study.draw.vehicle.body_mass", "truncated_normal(16200, 1500, 12000, 20000)"},
+                 {"study.scatter.vehicle.speed", "normal(0, 0.3)"},
+                 {"study.signals", "axle1_acc,axle_difference,contact1_disp,bridge_mid_disp"},
+                 {"study.indicators", "band_power,rms,peak_frequency"},
+                 {"study.noise.acc", "0.02"},
+                 {"study.noise_density.disp", "1e-6"},
+                 {"study.sampling_rate", "200"},
+                 {"study.anti_alias", "60"}});
   const StudyInput in = read_study(c);
   const Study study = make_study(in);
   const std::size_t n = study.plan().n_samples();
@@ -277,15 +282,14 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
 
 TEST_CASE("study summary: quantiles, AUC, paired fraction and crossings needed by hand",
           "[analysis][study]") {
-  Config c;
-  c.set("vehicle.model", "quarter_car");
-  c.set("vehicle.start", "-5");
-  c.set("study.condition", "bridge.damping_ratio");
-  c.set("study.levels", "0 | 0.02 | 0.05");
-  c.set("study.replicates", "4");
-  c.set("study.signals", "axle1_acc");
-  c.set("study.indicators", "band_power");
-  c.set("study.bootstrap", "20");
+  const Config c = config_of({{"vehicle.model", "quarter_car"},
+                              {"vehicle.start", "-5"},
+                              {"study.condition", "bridge.damping_ratio"},
+                              {"study.levels", "0 | 0.02 | 0.05"},
+                              {"study.replicates", "4"},
+                              {"study.signals", "axle1_acc"},
+                              {"study.indicators", "band_power"},
+                              {"study.bootstrap", "20"}});
   const StudyInput in = read_study(c);
   const Study study = make_study(in);
   REQUIRE(study.plan().n_samples() == 12);
