@@ -315,9 +315,14 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     const SensorSettings& sensors = plan_.sensors;
     std::vector<std::vector<double>> columns;
     for (const std::string& name : measured) {
+      const SensorSpec sensor = sensors.sensor_for(name, catalogue.find(name)->unit);
+      const bool noisy = sensor.noise_rms > 0 || sensor.noise_density > 0;
+      if (!sensors.resamples() && !noisy) {  // the column as recorded: nothing to do
+        columns.emplace_back();
+        continue;
+      }
       NormalSource normal(stream_seed(plan_.seed, index, "noise:" + name));
-      columns.push_back(apply_sensor(sensors.sensor_for(name, catalogue.find(name)->unit),
-                                     h.column(name), s.solver.dt, normal));
+      columns.push_back(apply_sensor(sensor, h.column(name), s.solver.dt, normal));
     }
     HistoryTable sensed({}, 0);
     if (sensors.resamples()) {  // a record of its own, on the sensor's time grid
@@ -333,6 +338,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
       }
     } else {  // the solver's grid: the noisy columns go back in place
       for (std::size_t k = 0; k < measured.size(); ++k) {
+        if (columns[k].empty()) continue;
         const std::size_t col = h.column_index(measured[k]);
         for (std::size_t i = 0; i < h.n_rows(); ++i) h(i, col) = columns[k][i];
       }
