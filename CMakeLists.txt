@@ -29,6 +29,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 set(VBI_WARNINGS -Wall -Wextra -Wpedantic)
 
 configure_file(include/vbi/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vbi/core/version.hpp @ONLY)
+# The bridge table of bridge.preset, compiled in (a private header of src/io).
+file(READ data/bridges.csv VBI_BRIDGE_TABLE_CSV)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/bridges.csv)
+configure_file(src/io/bridge_table_data.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated_private/bridge_table_data.hpp @ONLY)
 
 # ---- the library: everything but the command line ------------------------------------------------
 file(GLOB_RECURSE VBI_LIBRARY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
@@ -44,6 +49,7 @@ target_link_libraries(vbi_lib
   PRIVATE CHOLMOD::CHOLMOD SUNDIALS::ida SUNDIALS::nvecserial OpenMP::OpenMP_CXX
           nlohmann_json::nlohmann_json Boost::program_options)
 target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
+target_include_directories(vbi_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated_private)
 
 # ---- the command line -----------------------------------------------------------------------------
 file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)

@@ -142,12 +142,13 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   if (const VehicleSpec* spec = vehicle_of(s)) {
     vehicle = std::make_unique<Vehicle>(*spec);
     system =
-        std::make_unique<VehicleBridgeSystem>(bridge, *vehicle, road, s.motion, shared_operator);
+        std::make_unique<VehicleBridgeSystem>(bridge, *vehicle, road, s.motion, shared_operator,
+                                              s.sensors);
     result.static_axle_loads = vehicle->static_axle_loads();
   } else {
     const double force = std::get<MovingForceLoad>(s.load).force;
     system = std::make_unique<MovingForceSystem>(
-        bridge, MovingForce{force, s.motion.speed, s.motion.start});
+        bridge, MovingForce{force, s.motion.speed, s.motion.start}, s.sensors);
   }
   result.end_time = crossing_end_time(s);
   const long n_steps = step_count(result.end_time, s.solver.dt);

@@ -21,17 +21,7 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-bool same_beam(const BeamSpec& a, const BeamSpec& b) {
-  if (a.span_lengths != b.span_lengths || a.elements_per_span != b.elements_per_span ||
-      a.youngs_modulus != b.youngs_modulus || a.second_moment_of_area != b.second_moment_of_area ||
-      a.mass_per_length != b.mass_per_length || a.damage.size() != b.damage.size())
-    return false;
-  for (std::size_t i = 0; i < a.damage.size(); ++i)
-    if (a.damage[i].x_begin != b.damage[i].x_begin || a.damage[i].x_end != b.damage[i].x_end ||
-        a.damage[i].stiffness_factor != b.damage[i].stiffness_factor)
-      return false;
-  return true;
-}
+bool same_beam(const BeamSpec& a, const BeamSpec& b) { return a == b; }
 
 /// Two ISO 8608 sources that generate the same profile for the same seed.
 bool same_generator(const Iso8608Spec& a, const Iso8608Spec& b) {
@@ -135,7 +125,8 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
       throw PreconditionError("Study", "moving_force", "a study needs a vehicle in every cell");
     validate(*vehicle);
     catalogues_.emplace_back(
-        VehicleBridgeSystem::make_probes(bridges_[cell_bridge_[c]].beam(), *vehicle), vehicle);
+        VehicleBridgeSystem::make_probes(bridges_[cell_bridge_[c]].beam(), *vehicle, s.sensors),
+        vehicle);
     std::vector<bool> applies;
     for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
       const SignalDefinition* d = catalogues_.back().find(plan_.signals[j]);

@@ -12,6 +12,10 @@ std::string signal_kind(const std::string& unit) {
   if (unit == "N") return "force";
   if (unit == "rad") return "rot";
   if (unit == "rad/s^2") return "rot_acc";
+  if (unit == "m/s") return "vel";
+  if (unit == "1/m") return "curv";
+  if (unit == "1") return "strain";
+  if (unit == "N m") return "moment";
   return unit;
 }
 

@@ -5,11 +5,22 @@
 
 namespace vbi {
 
-MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& load)
+namespace {
+std::vector<Probe> all_probes(const BeamStructure& beam, const SensorLayout& sensors) {
+  std::vector<Probe> probes = bridge_probes(beam);
+  const std::vector<Probe> deck = sensor_probes(beam, sensors, 1);
+  probes.insert(probes.end(), deck.begin(), deck.end());
+  return probes;
+}
+}  // namespace
+
+MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& load,
+                                     const SensorLayout& sensors)
     : bridge_(bridge),
       load_(load),
       bridge_op_(bridge),
-      probes_(bridge_probes(bridge.beam())),
+      probes_(all_probes(bridge.beam(), sensors)),
+      deck_(bridge.beam(), probes_),
       bounds_(
           deck_displacement_bounds(bridge.beam(), deck_static_scale(bridge.beam(), load.force))) {}
 
@@ -18,9 +29,19 @@ std::string MovingForceSystem::describe_dof(Index i) const {
 }
 
 void MovingForceSystem::output_row(const State& state, double* row) const {
+  const double position = load_.position(state.t);
+  deck_.update(&position, &load_.force, 1);
   evaluate_probes(probes_, state, 0, row, [&](const Probe& p) {
-    if (p.quantity == ProbeQuantity::front_position) return load_.position(state.t);
-    return p.quantity == ProbeQuantity::contact_force ? load_.force : 0.0;  // no road
+    switch (p.quantity) {
+      case ProbeQuantity::front_position:
+        return position;
+      case ProbeQuantity::contact_force:
+        return load_.force;
+      case ProbeQuantity::road_elevation:
+        return 0.0;  // no road
+      default:
+        return deck_.value(p, state.u);
+    }
   });
 }
 

@@ -1,6 +1,56 @@
 #include "vbi/coupling/probe.hpp"
 
+#include "vbi/core/error.hpp"
+
 namespace vbi {
+
+const char* suffix(SensorQuantity q) {
+  switch (q) {
+    case SensorQuantity::disp:
+      return "disp";
+    case SensorQuantity::vel:
+      return "vel";
+    case SensorQuantity::acc:
+      return "acc";
+    case SensorQuantity::rot:
+      return "rot";
+    case SensorQuantity::curv:
+      return "curv";
+    case SensorQuantity::strain:
+      return "strain";
+    case SensorQuantity::moment:
+      return "moment";
+    case SensorQuantity::shear:
+      return "shear";
+  }
+  return "";
+}
+
+const char* unit(SensorQuantity q) {
+  switch (q) {
+    case SensorQuantity::disp:
+      return "m";
+    case SensorQuantity::vel:
+      return "m/s";
+    case SensorQuantity::acc:
+      return "m/s^2";
+    case SensorQuantity::rot:
+      return "rad";
+    case SensorQuantity::curv:
+      return "1/m";
+    case SensorQuantity::strain:
+      return "1";
+    case SensorQuantity::moment:
+      return "N m";
+    case SensorQuantity::shear:
+      return "N";
+  }
+  return "";
+}
+
+bool has_static_part(SensorQuantity q) {
+  return q != SensorQuantity::vel && q != SensorQuantity::acc;
+}
 
 std::vector<Probe> bridge_probes(const BeamStructure& beam) {
   const double first_span = beam.spec().span_lengths.front();  // [m]
@@ -17,6 +67,89 @@ std::vector<Probe> bridge_probes(const BeamStructure& beam) {
       {"bridge_quarter_acc", "m/s^2", crossing, ProbeQuantity::bridge_acceleration, -1, -1,
        quarter},
   };
+}
+
+namespace {
+
+/// The functional of quantity q at x and the state rate it is applied to.
+BeamFunctional sensor_functional(const BeamStructure& beam, double x, SensorQuantity q,
+                                 double fibre_distance, int& rate) {
+  rate = 0;
+  switch (q) {
+    case SensorQuantity::disp:
+      return beam.section(x, SectionQuantity::deflection);
+    case SensorQuantity::vel:
+      rate = 1;
+      return beam.section(x, SectionQuantity::deflection);
+    case SensorQuantity::acc:
+      rate = 2;
+      return beam.section(x, SectionQuantity::deflection);
+    case SensorQuantity::rot:
+      return beam.section(x, SectionQuantity::rotation);
+    case SensorQuantity::curv:
+      return beam.section(x, SectionQuantity::curvature);
+    case SensorQuantity::strain: {
+      BeamFunctional f = beam.section(x, SectionQuantity::curvature);
+      f.weights *= fibre_distance;
+      return f;
+    }
+    case SensorQuantity::moment:
+      return beam.section(x, SectionQuantity::moment);
+    case SensorQuantity::shear:
+      return beam.section(x, SectionQuantity::shear);
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<Probe> sensor_probes(const BeamStructure& beam, const SensorLayout& layout,
+                                 int n_loads) {
+  std::vector<Probe> probes;
+  const SignalWindow crossing{};
+  for (const BridgeSensor& sensor : layout.sensors) {
+    if (!(sensor.x >= 0.0 && sensor.x <= beam.length()))
+      throw SpecError(ParameterId::output_sensors, sensor.name + ":" + format_number(sensor.x),
+                      "the sensor must lie on the deck, within [0, " +
+                          format_number(beam.length()) + "] m");
+    for (SensorQuantity q : layout.quantities) {
+      Probe p{sensor.name + "_" + suffix(q), unit(q), crossing, ProbeQuantity::bridge_section,
+              -1, -1, {}};
+      p.section = sensor_functional(beam, sensor.x, q, layout.fibre_distance, p.rate);
+      probes.push_back(p);
+    }
+    if (!layout.static_response) continue;
+    for (SensorQuantity q : layout.quantities) {
+      if (!has_static_part(q)) continue;
+      Probe p{sensor.name + "_" + suffix(q) + "_static", unit(q), crossing,
+              ProbeQuantity::static_section, -1, -1, {}};
+      p.section = sensor_functional(beam, sensor.x, q, layout.fibre_distance, p.rate);
+      probes.push_back(p);
+    }
+  }
+  if (layout.under_wheels) {
+    for (int i = 0; i < n_loads; ++i) {
+      const std::string name = "deck_under" + std::to_string(i + 1);
+      const SignalWindow on_bridge{SignalWindow::Kind::axle_on_bridge, i};
+      probes.push_back({name + "_disp", "m", on_bridge, ProbeQuantity::wheel_deflection, -1, i, {}});
+      probes.push_back({name + "_moment", "N m", on_bridge, ProbeQuantity::wheel_moment, -1, i, {}});
+      if (!layout.static_response) continue;
+      probes.push_back({name + "_disp_static", "m", on_bridge,
+                        ProbeQuantity::wheel_static_deflection, -1, i, {}});
+      probes.push_back({name + "_moment_static", "N m", on_bridge,
+                        ProbeQuantity::wheel_static_moment, -1, i, {}});
+    }
+  }
+  return probes;
+}
+
+bool needs_static_state(const std::vector<Probe>& probes) {
+  for (const Probe& p : probes)
+    if (p.quantity == ProbeQuantity::static_section ||
+        p.quantity == ProbeQuantity::wheel_static_deflection ||
+        p.quantity == ProbeQuantity::wheel_static_moment)
+      return true;
+  return false;
 }
 
 std::vector<std::string> probe_names(const std::vector<Probe>& probes) {

@@ -13,7 +13,8 @@ namespace vbi {
 
 VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle,
                                          const RoadProfile& road, const VehicleMotion& motion,
-                                         BridgeOperator* shared_operator)
+                                         BridgeOperator* shared_operator,
+                                         const SensorLayout& sensors)
     : bridge_(bridge),
       vehicle_(vehicle),
       road_(road),
@@ -22,7 +23,9 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
       own_operator_(shared_operator ? nullptr : std::make_unique<BridgeOperator>(bridge)),
       bridge_op_(shared_operator ? *shared_operator : *own_operator_),
       factorizations_before_(bridge_op_.n_factorizations()),
-      probes_(make_probes(bridge.beam(), vehicle.spec())) {
+      probes_(make_probes(bridge.beam(), vehicle.spec(), sensors)),
+      deck_(bridge.beam(), probes_),
+      row_positions_(vehicle.n_axles()) {
   if (bridge_op_.n_dofs() != n_bridge_)
     throw PreconditionError("VehicleBridgeSystem", std::to_string(bridge_op_.n_dofs()),
                             "the shared operator is not this bridge's (" +
@@ -244,7 +247,8 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
 }
 
 std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
-                                                    const VehicleSpec& vehicle) {
+                                                    const VehicleSpec& vehicle,
+                                                    const SensorLayout& sensors) {
   std::vector<Probe> p = bridge_probes(beam);
   const SignalWindow crossing{};
   const auto on_bridge = [](int axle) {
@@ -290,14 +294,26 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
                  -1,
                  i,
                  {}});
+  const std::vector<Probe> deck = sensor_probes(beam, sensors, n);
+  p.insert(p.end(), deck.begin(), deck.end());
   return p;
 }
 
 void VehicleBridgeSystem::output_row(const State& s, double* row) const {
+  // The workspace of one row (the system is const for its observers; nothing here is state).
+  for (int i = 0; i < vehicle_.n_axles(); ++i) row_positions_[i] = axle_position(i, s.t);
+  deck_.update(row_positions_.data(), vehicle_.static_axle_loads().data(), vehicle_.n_axles());
   evaluate_probes(probes_, s, n_bridge_, row, [&](const Probe& p) {
-    if (p.quantity == ProbeQuantity::front_position) return motion_.start + motion_.speed * s.t;
-    if (p.quantity == ProbeQuantity::contact_force) return contact_force(p.axle, s.t, s.u, s.v);
-    return road_.elevation(axle_position(p.axle, s.t));
+    switch (p.quantity) {
+      case ProbeQuantity::front_position:
+        return motion_.start + motion_.speed * s.t;
+      case ProbeQuantity::contact_force:
+        return contact_force(p.axle, s.t, s.u, s.v);
+      case ProbeQuantity::road_elevation:
+        return road_.elevation(axle_position(p.axle, s.t));
+      default:
+        return deck_.value(p, s.u.head(n_bridge_));
+    }
   });
 }
 

@@ -13,6 +13,13 @@ constexpr const char* mass_per_length = "bridge.mass_per_length";
 constexpr const char* damping_ratio = "bridge.damping_ratio";
 constexpr const char* damping_modes = "bridge.damping_modes";
 constexpr const char* damage = "bridge.damage";
+constexpr const char* bridge_table = "bridge.table";
+constexpr const char* bridge_preset = "bridge.preset";
+constexpr const char* supports = "bridge.supports";
+constexpr const char* support_damage = "bridge.support_damage";
+constexpr const char* mass_damage = "bridge.mass_damage";
+constexpr const char* stiffness_profile = "bridge.stiffness_profile";
+constexpr const char* mass_profile = "bridge.mass_profile";
 // vehicle
 constexpr const char* model = "vehicle.model";
 constexpr const char* speed = "vehicle.speed";
@@ -50,6 +57,11 @@ constexpr const char* max_order = "solver.max_order";
 constexpr const char* end = "solver.end";
 // outputs and spectra
 constexpr const char* output_psd = "output.psd";
+constexpr const char* output_sensors = "output.sensors";
+constexpr const char* output_sensor_quantities = "output.sensor_quantities";
+constexpr const char* output_fibre_distance = "output.fibre_distance";
+constexpr const char* output_under_wheels = "output.under_wheels";
+constexpr const char* output_static_response = "output.static_response";
 constexpr const char* psd_window = "psd.window";
 constexpr const char* psd_n_fft = "psd.n_fft";
 constexpr const char* psd_max_frequency = "psd.max_frequency";

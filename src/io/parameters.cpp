@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "keys.hpp"
+#include "vbi/io/bridge_table.hpp"
 #include "vbi/io/road_file.hpp"
 #include "vbi/road/iso8608.hpp"
 #include "vbi/structure/modal_analysis.hpp"
@@ -60,11 +61,195 @@ std::string damage_text(const std::vector<DamageRange>& damage) {
   return out;
 }
 
+/// `x0:x1:factor,...` ranges of `key` (`none` = no range).
+std::vector<DamageRange> parse_ranges(const char* k, const std::string& text, const char* what) {
+  std::vector<DamageRange> ranges;
+  // `none` (a healthy level of a study's condition) is no range, as an empty value.
+  const std::string items = trim(text) == "none" ? std::string() : text;
+  for (const std::string& item : split_list(k, items)) {
+    std::stringstream stream(item);
+    std::string part;
+    std::vector<double> parts;
+    while (std::getline(stream, part, ':')) {
+      try {
+        parts.push_back(parse_number(k, part));
+      } catch (const InputError&) {
+        parts.clear();
+        break;
+      }
+    }
+    if (parts.size() != 3)
+      throw InputError(k, item, "each range must be x0:x1:factor (numbers, x in m)");
+    if (!(parts[0] < parts[1]))
+      throw InputError(k, item, "a range x0:x1:factor needs x0 < x1 [m]");
+    // A factor of 1e-300 is not a damaged beam but a mechanism: the modes lose all
+    // precision (1e-150 Hz from the dense path, a failure from Lanczos).
+    if (!(parts[2] > 0.0))
+      throw InputError(k, item, std::string("the factor must be > 0 (") + what + " times factor)");
+    if (!(parts[2] >= 1e-6 && parts[2] <= 1e6))
+      throw InputError(k, item, std::string("the factor must be in [1e-6, 1e6] (") + what +
+                                    " times factor)");
+    ranges.push_back({parts[0], parts[1], parts[2]});
+  }
+  return ranges;
+}
+
+/// A support condition: fixed, free or a spring stiffness > 0.
+std::optional<SupportCondition> parse_condition(const std::string& text) {
+  const std::string t = trim(text);
+  if (t == "fixed") return SupportCondition::fixed();
+  if (t == "free") return SupportCondition::free();
+  const std::optional<double> k = as_number(t);
+  if (k && *k > 0.0 && std::isfinite(*k)) return SupportCondition::spring(*k);
+  return std::nullopt;
+}
+
+std::vector<Support> parse_supports(const std::string& text) {
+  std::vector<Support> supports;
+  if (trim(text) == "default") return supports;
+  const char* allowed =
+      "each support is x:pinned, x:clamped or x:VERTICAL:ROTATIONAL with each fixed, free or a "
+      "spring stiffness > 0 (N/m, N m/rad), x in m";
+  for (const std::string& item : split_list(key::supports, text)) {
+    std::vector<std::string> parts;
+    std::stringstream stream(item);
+    std::string part;
+    while (std::getline(stream, part, ':')) parts.push_back(trim(part));
+    const std::optional<double> x = parts.empty() ? std::nullopt : as_number(parts[0]);
+    if (!x || parts.size() < 2 || parts.size() > 3) throw InputError(key::supports, item, allowed);
+    Support s;
+    s.x = *x;
+    if (parts.size() == 2) {
+      if (parts[1] == "pinned")
+        s.rotational = SupportCondition::free();
+      else if (parts[1] == "clamped")
+        s.rotational = SupportCondition::fixed();
+      else
+        throw InputError(key::supports, item, allowed);
+    } else {
+      const auto v = parse_condition(parts[1]), r = parse_condition(parts[2]);
+      if (!v || !r) throw InputError(key::supports, item, allowed);
+      s.vertical = *v;
+      s.rotational = *r;
+    }
+    supports.push_back(s);
+  }
+  return supports;
+}
+
+std::string supports_text(const std::vector<Support>& supports) {
+  if (supports.empty()) return "default";
+  std::string out;
+  for (const Support& s : supports)
+    out += (out.empty() ? "" : ",") + format_number(s.x) + ":" + to_string(s.vertical) + ":" +
+           to_string(s.rotational);
+  return out;
+}
+
+std::vector<SupportDamage> parse_support_damage(const std::string& text) {
+  std::vector<SupportDamage> out;
+  const std::string items = trim(text) == "none" ? std::string() : text;
+  for (const std::string& item : split_list(key::support_damage, items)) {
+    std::vector<std::string> parts;
+    std::stringstream stream(item);
+    std::string part;
+    while (std::getline(stream, part, ':')) parts.push_back(trim(part));
+    SupportDamage d;
+    const std::optional<double> n = parts.size() == 3 ? as_number(parts[0]) : std::nullopt;
+    const std::optional<double> f = parts.size() == 3 ? as_number(parts[2]) : std::nullopt;
+    if (!n || !f || *n != std::floor(*n) || *n < 1 ||
+        (parts[1] != "vertical" && parts[1] != "rotational"))
+      throw InputError(key::support_damage, item,
+                       "each entry is SUPPORT:vertical:FACTOR or SUPPORT:rotational:FACTOR, "
+                       "SUPPORT numbered 1.. from the left");
+    if (!(*f > 0.0)) throw InputError(key::support_damage, item, "the factor must be > 0");
+    d.support = static_cast<int>(*n);
+    d.rotational = parts[1] == "rotational";
+    d.factor = *f;
+    out.push_back(d);
+  }
+  return out;
+}
+
+std::string support_damage_text(const std::vector<SupportDamage>& list) {
+  std::string out;
+  for (const SupportDamage& d : list)
+    out += (out.empty() ? "" : ",") + std::to_string(d.support) + ":" +
+           (d.rotational ? "rotational" : "vertical") + ":" + format_number(d.factor);
+  return out;
+}
+
+FactorProfile read_profile(const char* k, const std::string& path) {
+  FactorProfile profile;
+  if (trim(path).empty() || trim(path) == "none") return profile;
+  try {
+    XyData data = read_xy_file(path, "x_m", "factor");
+    if (data.x.empty()) throw RoadFileError("the file has no data rows");
+    profile.source = path;
+    profile.x = std::move(data.x);
+    profile.factor = std::move(data.y);
+  } catch (const RoadFileError& e) {
+    throw InputError(k, path, e.what());
+  }
+  for (std::size_t i = 0; i < profile.factor.size(); ++i)
+    if (!(profile.factor[i] > 0.0))
+      throw InputError(k, path,
+                       "data row " + std::to_string(i + 1) + ": the factor " +
+                           format_number(profile.factor[i]) + " must be > 0");
+  return profile;
+}
+
+std::vector<std::string> preset_bridge_names(const std::vector<BridgePreset>& table) {
+  std::vector<std::string> names;
+  for (const BridgePreset& b : table) names.push_back(b.name);
+  return names;
+}
+
 void declare_bridge(ParameterList& l, RunParameters& p) {
+  l.declare({key::bridge_table, "", "", "a CSV file in the format of data/bridges.csv",
+             "your own table of bridge property sets for bridge.preset (searched before vbi's)"},
+            [&p](const std::string& text) {
+              p.bridge_table_file = trim(text);
+              p.bridge_table = p.bridge_table_file.empty()
+                                   ? std::vector<BridgePreset>{}
+                                   : read_bridge_table(key::bridge_table, p.bridge_table_file);
+            },
+            [&p] { return p.bridge_table_file; });
+  {
+    std::string names;
+    for (const std::string& n : preset_bridge_names(builtin_bridge_presets()))
+      names += (names.empty() ? "" : " | ") + n;
+    l.declare({key::bridge_preset, "", "", names + " (or a name of bridge.table)",
+               "a bridge property set: spans, E, J and mu from the table (the keys below, if "
+               "given, override it)"},
+              [&p](const std::string& text) {
+                const std::string name = trim(text);
+                const BridgePreset* found = nullptr;
+                const std::vector<BridgePreset>* tables[] = {&p.bridge_table,
+                                                             &builtin_bridge_presets()};
+                for (const auto* table : tables)
+                  for (const BridgePreset& b : *table)
+                    if (!found && b.name == name) found = &b;
+                if (found == nullptr) {
+                  std::string known;
+                  for (const auto* table : tables)
+                    for (const BridgePreset& b : *table) known += (known.empty() ? "" : ", ") + b.name;
+                  throw InputError(key::bridge_preset, text, "is not a bridge preset (" + known + ")");
+                }
+                p.bridge_preset = found->name;
+                p.beam.span_lengths = found->span_lengths;
+                p.beam.youngs_modulus = found->youngs_modulus;
+                p.beam.second_moment_of_area = found->second_moment_of_area;
+                p.beam.mass_per_length = found->mass_per_length;
+              },
+              [&p] { return p.bridge_preset; });
+  }
   l.add(key::spans, p.beam.span_lengths, "m",
-        "span lengths, comma list for a continuous beam (intermediate supports pinned)",
+        "span lengths, comma list for a continuous beam (the default supports are pinned at "
+        "every span end)",
         Range::positive(), 1);
-  l.add(key::elements_per_span, p.beam.elements_per_span, "", "Euler-Bernoulli elements per span",
+  l.add(key::elements_per_span, p.beam.elements_per_span, "",
+        "Euler-Bernoulli elements per span (a span split by a support shares them by length)",
         Range::at_least(1));
   l.add(key::youngs_modulus, p.beam.youngs_modulus, "Pa", "Young's modulus E", Range::positive());
   l.add(key::second_moment, p.beam.second_moment_of_area, "m^4", "second moment of area J",
@@ -94,42 +279,50 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
         p.damping.mode_j = static_cast<int>(modes[1]);
       },
       [&p] { return std::to_string(p.damping.mode_i) + "," + std::to_string(p.damping.mode_j); });
+  l.declare({key::supports, "m, N/m, N m/rad", "",
+             "default, or x:pinned | x:clamped | x:V:R,... with V, R each fixed, free or a spring "
+             "stiffness > 0; 0 <= x <= L, distinct, not a mechanism",
+             "the supports (default: pinned at both ends and at every joint between spans); a "
+             "node is placed at each"},
+            [&p](const std::string& text) { p.beam.supports = parse_supports(text); },
+            [&p] { return supports_text(p.beam.supports); });
   l.declare(
       {key::damage, "m", "",
-       "none, or x0:x1:factor,... with 0 <= x0 <= x1 <= L, 1e-6 <= factor <= 1e6, each range "
-       "holding an element centre",
-       "EJ of every element whose centre lies in [x0, x1] m is multiplied by factor"},
-      [&p](const std::string& text) {
-        std::vector<DamageRange> ranges;
-        // `none` (a healthy level of a study's condition) is no range, as an empty value.
-        const std::string items = trim(text) == "none" ? std::string() : text;
-        for (const std::string& item : split_list(key::damage, items)) {
-          std::stringstream stream(item);
-          std::string part;
-          std::vector<double> parts;
-          while (std::getline(stream, part, ':')) {
-            try {
-              parts.push_back(parse_number(key::damage, part));
-            } catch (const InputError&) {
-              parts.clear();
-              break;
-            }
-          }
-          if (parts.size() != 3)
-            throw InputError(key::damage, item,
-                             "each range must be x0:x1:factor (numbers, x in m)");
-          if (!(parts[0] <= parts[1]))
-            throw InputError(key::damage, item, "a range x0:x1:factor needs x0 <= x1 [m]");
-          // A factor of 1e-300 is not a damaged beam but a mechanism: the modes lose all
-          // precision (1e-150 Hz from the dense path, a failure from Lanczos).
-          if (!(parts[2] >= 1e-6 && parts[2] <= 1e6))
-            throw InputError(key::damage, item,
-                             "the stiffness factor must be in [1e-6, 1e6] (EJ times factor)");
-          ranges.push_back({parts[0], parts[1], parts[2]});
-        }
-        p.beam.damage = std::move(ranges);
-      },
+       "none, or x0:x1:factor,... with 0 <= x0 < x1 <= L, 1e-6 <= factor <= 1e6",
+       "EJ times factor over [x0, x1] m; an element partly inside gets 1 + (factor-1) x the "
+       "fraction of its length inside"},
+      [&p](const std::string& text) { p.beam.damage = parse_ranges(key::damage, text, "EJ"); },
       [&p] { return damage_text(p.beam.damage); });
+  l.declare({key::mass_damage, "m", "",
+             "none, or x0:x1:factor,... with 0 <= x0 < x1 <= L, 1e-6 <= factor <= 1e6",
+             "mass per length mu times factor over [x0, x1] m (overlap fractions as "
+             "bridge.damage)"},
+            [&p](const std::string& text) {
+              p.beam.mass_damage = parse_ranges(key::mass_damage, text, "mu");
+            },
+            [&p] { return damage_text(p.beam.mass_damage); });
+  l.declare({key::stiffness_profile, "", "",
+             "none, or a CSV x_m,factor covering [0, L], x increasing, factors > 0",
+             "EJ(x) factor, linear between the points; each element gets its mean"},
+            [&p](const std::string& text) {
+              p.beam.stiffness_profile = read_profile(key::stiffness_profile, text);
+            },
+            [&p] { return p.beam.stiffness_profile.source; });
+  l.declare({key::mass_profile, "", "",
+             "none, or a CSV x_m,factor covering [0, L], x increasing, factors > 0",
+             "mu(x) factor, linear between the points; each element gets its mean"},
+            [&p](const std::string& text) {
+              p.beam.mass_profile = read_profile(key::mass_profile, text);
+            },
+            [&p] { return p.beam.mass_profile.source; });
+  l.declare({key::support_damage, "", "",
+             "none, or N:vertical:factor | N:rotational:factor,... on a spring of bridge.supports "
+             "(N = 1.. from the left), factor > 0",
+             "a bearing's stiffness change: that spring times factor"},
+            [&p](const std::string& text) {
+              p.beam.support_damage = parse_support_damage(text);
+            },
+            [&p] { return support_damage_text(p.beam.support_damage); });
 }
 
 void declare_vehicle(ParameterList& l, RunParameters& p) {
@@ -225,6 +418,70 @@ void declare_output(ParameterList& l, RunParameters& p) {
   l.add(key::output_psd, p.output_psd,
         "signals whose PSD vbi run writes to psd.csv: history columns (e.g. axle1_acc, "
         "bridge_mid_acc) or axle_difference");
+  l.declare(
+      {key::output_sensors, "m", "",
+       "x or name:x,... with 0 <= x <= L; a name is a letter then letters, digits or _",
+       "deck sensors anywhere: columns <name>_<quantity> (default names sensor1, sensor2, ...)"},
+      [&p](const std::string& text) {
+        std::vector<BridgeSensor> sensors;
+        const std::string items = trim(text) == "none" ? std::string() : text;
+        for (const std::string& item : split_list(key::output_sensors, items)) {
+          const std::size_t colon = item.rfind(':');
+          BridgeSensor sensor;
+          sensor.name = colon == std::string::npos ? "sensor" + std::to_string(sensors.size() + 1)
+                                                   : trim(item.substr(0, colon));
+          const std::optional<double> x =
+              as_number(trim(colon == std::string::npos ? item : item.substr(colon + 1)));
+          if (!x)
+            throw InputError(key::output_sensors, item,
+                             "each sensor is x or name:x with x a number [m]");
+          sensor.x = *x;
+          const bool name_ok =
+              !sensor.name.empty() && std::isalpha(static_cast<unsigned char>(sensor.name[0])) &&
+              std::all_of(sensor.name.begin(), sensor.name.end(), [](char c) {
+                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+              });
+          if (!name_ok)
+            throw InputError(key::output_sensors, item,
+                             "a sensor name is a letter followed by letters, digits or _");
+          for (const char* reserved : {"bridge_", "body", "axle", "contact", "road", "deck_under",
+                                       "x_front"})
+            if (sensor.name.rfind(reserved, 0) == 0)
+              throw InputError(key::output_sensors, item,
+                               std::string("a sensor name must not start with '") + reserved +
+                                   "' (the name of other history columns)");
+          for (const BridgeSensor& s : sensors)
+            if (s.name == sensor.name)
+              throw InputError(key::output_sensors, item,
+                               "two sensors are named '" + sensor.name + "'");
+          sensors.push_back(sensor);
+        }
+        p.sensors.sensors = std::move(sensors);
+      },
+      [&p] {
+        std::string out;
+        for (const BridgeSensor& s : p.sensors.sensors)
+          out += (out.empty() ? "" : ",") + s.name + ":" + format_number(s.x);
+        return out;
+      });
+  {
+    std::vector<std::string> names;
+    for (SensorQuantity q : all_sensor_quantities) names.push_back(suffix(q));
+    l.add(key::output_sensor_quantities, p.sensor_quantities,
+          "what each sensor records: disp, vel, acc, rot, curv, strain (needs "
+          "output.fibre_distance), moment, shear",
+          names);
+  }
+  l.add(key::output_fibre_distance, p.sensors.fibre_distance, "m",
+        "distance of the strain fibre below the neutral axis (bottom fibre: positive; strain = "
+        "distance x curvature, tension positive)");
+  l.add(key::output_under_wheels, p.sensors.under_wheels,
+        "true: also record the deck deflection and bending moment under each wheel "
+        "(deck_under<i>_disp, deck_under<i>_moment)");
+  l.add(key::output_static_response, p.sensors.static_response,
+        "true: beside every sensor and under-wheel column of a quasi-static quantity, its static "
+        "response to the same loads at the same positions (<column>_static); extremes.csv gives "
+        "the dynamic amplification");
   l.declare(
       {key::psd_window, "", "", "hann | rectangular", "data window of the periodograms"},
       [&p](const std::string& text) {
@@ -357,10 +614,25 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
   RunParameters p;
   ParameterList list;
   declare_parameters(list, p);
+  for (const ParameterInfo& info : list.infos())
+    if (config.has(info.key)) list.set(info.key, config.text(info.key));
+  // A bridge preset changes the defaults of the keys it sets: report what was used.
+  std::vector<std::pair<std::string, std::string>> used;
+  if (!p.bridge_preset.empty()) used = list.values();
+  const auto preset_value = [&](const std::string& k) -> const std::string* {
+    for (const char* set : {key::spans, key::youngs_modulus, key::second_moment,
+                            key::mass_per_length})
+      if (k == set)
+        for (const auto& [name, text] : used)
+          if (name == k) return &text;
+    return nullptr;
+  };
   std::vector<std::pair<std::string, std::string>> out;
   for (const ParameterInfo& info : list.infos()) {
     if (config.has(info.key))
       out.emplace_back(info.key, config.text(info.key));  // as the user wrote it
+    else if (const std::string* text = preset_value(info.key))
+      out.emplace_back(info.key, *text);
     else if (!info.default_text.empty() && info.default_text != "preset")
       out.emplace_back(info.key, info.default_text);
   }
@@ -375,6 +647,18 @@ const char* key_of(ParameterId parameter) {
       return key::elements_per_span;
     case ParameterId::bridge_damage:
       return key::damage;
+    case ParameterId::bridge_mass_damage:
+      return key::mass_damage;
+    case ParameterId::bridge_stiffness_profile:
+      return key::stiffness_profile;
+    case ParameterId::bridge_mass_profile:
+      return key::mass_profile;
+    case ParameterId::bridge_supports:
+      return key::supports;
+    case ParameterId::bridge_support_damage:
+      return key::support_damage;
+    case ParameterId::output_sensors:
+      return key::output_sensors;
     case ParameterId::bridge_damping_ratio:
       return key::damping_ratio;
     case ParameterId::bridge_damping_modes:
@@ -556,6 +840,25 @@ Scenario to_scenario(const RunParameters& p) {
   s.solver.integrator = integrator_options(p);
   s.solver.dt = p.dt;
   if (p.end != "exit") s.solver.end_time = parse_number(key::end, p.end);
+  s.sensors = p.sensors;
+  s.sensors.quantities.clear();
+  for (const std::string& name : p.sensor_quantities)
+    for (SensorQuantity q : all_sensor_quantities)
+      if (name == suffix(q) &&
+          std::find(s.sensors.quantities.begin(), s.sensors.quantities.end(), q) ==
+              s.sensors.quantities.end())
+        s.sensors.quantities.push_back(q);
+  const bool strain = std::find(s.sensors.quantities.begin(), s.sensors.quantities.end(),
+                                SensorQuantity::strain) != s.sensors.quantities.end();
+  if (strain && !p.sensors.sensors.empty() && !(p.sensors.fibre_distance != 0.0))
+    throw InputError(key::output_sensor_quantities, "strain",
+                     "strain needs output.fibre_distance (the fibre's distance below the neutral "
+                     "axis [m], not 0)");
+  for (const BridgeSensor& sensor : s.sensors.sensors)
+    if (!(sensor.x >= 0.0 && sensor.x <= s.beam.total_length()))
+      throw InputError(key::output_sensors, sensor.name + ":" + format_number(sensor.x),
+                       "the sensor must lie on the deck, within [0, " +
+                           format_number(s.beam.total_length()) + "] m");
   return s;
 }
 

@@ -40,7 +40,8 @@ bool parse_double(std::string_view field, double& value) {
 
 }  // namespace
 
-MeasuredProfile read_road_file(const std::string& path) {
+XyData read_xy_file(const std::string& path, const std::string& x_name, const std::string& y_name) {
+  const std::string expected = x_name + "," + y_name;
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw RoadFileError("is not a regular file");
@@ -53,13 +54,13 @@ MeasuredProfile read_road_file(const std::string& path) {
 
   std::string line;
   std::size_t line_number = 0;
-  if (!std::getline(in, line)) fail(1, "the file is empty; expected the header 'x_m,elevation_m'");
+  if (!std::getline(in, line)) fail(1, "the file is empty; expected the header '" + expected + "'");
   ++line_number;
   std::string_view header = line;
   if (header.substr(0, 3) == "\xEF\xBB\xBF") header.remove_prefix(3);  // UTF-8 byte-order mark
   std::string_view h1, h2;
-  if (!split_pair(header, h1, h2) || h1 != "x_m" || h2 != "elevation_m") {
-    fail(1, "the header is '" + std::string(trim(header)) + "', expected 'x_m,elevation_m'");
+  if (!split_pair(header, h1, h2) || h1 != x_name || h2 != y_name) {
+    fail(1, "the header is '" + std::string(trim(header)) + "', expected '" + expected + "'");
   }
 
   std::vector<double> xs;
@@ -70,27 +71,33 @@ MeasuredProfile read_road_file(const std::string& path) {
     if (content.empty()) continue;
     std::string_view fx, fr;
     if (!split_pair(content, fx, fr)) {
-      fail(line_number, "expected two comma-separated numbers 'x_m,elevation_m', got '" +
+      fail(line_number, "expected two comma-separated numbers '" + expected + "', got '" +
                             std::string(content) + "'");
     }
     double x = 0.0;
     double r = 0.0;
-    if (!parse_double(fx, x)) fail(line_number, "x_m '" + std::string(fx) + "' is not a number");
-    if (!parse_double(fr, r)) {
-      fail(line_number, "elevation_m '" + std::string(fr) + "' is not a number");
-    }
-    if (!std::isfinite(x)) fail(line_number, "x_m '" + std::string(fx) + "' is not finite");
-    if (!std::isfinite(r)) fail(line_number, "elevation_m '" + std::string(fr) + "' is not finite");
+    if (!parse_double(fx, x))
+      fail(line_number, x_name + " '" + std::string(fx) + "' is not a number");
+    if (!parse_double(fr, r))
+      fail(line_number, y_name + " '" + std::string(fr) + "' is not a number");
+    if (!std::isfinite(x)) fail(line_number, x_name + " '" + std::string(fx) + "' is not finite");
+    if (!std::isfinite(r)) fail(line_number, y_name + " '" + std::string(fr) + "' is not finite");
     if (!xs.empty() && !(x > xs.back())) {
-      fail(line_number, "x_m = " + format_number(x) + " is not greater than the previous x_m = " +
-                            format_number(xs.back()) + " (x must increase strictly)");
+      fail(line_number, x_name + " = " + format_number(x) + " is not greater than the previous " +
+                            x_name + " = " + format_number(xs.back()) +
+                            " (x must increase strictly)");
     }
     xs.push_back(x);
     rs.push_back(r);
   }
   if (in.bad()) fail(line_number, "read error");
 
-  return MeasuredProfile{path, std::move(xs), std::move(rs)};
+  return {std::move(xs), std::move(rs)};
+}
+
+MeasuredProfile read_road_file(const std::string& path) {
+  XyData data = read_xy_file(path, "x_m", "elevation_m");
+  return MeasuredProfile{path, std::move(data.x), std::move(data.y)};
 }
 
 }  // namespace vbi

@@ -8,14 +8,79 @@
 namespace vbi {
 
 namespace {
-nlohmann::ordered_json damage_value(const BeamSpec& spec) {
-  nlohmann::ordered_json ranges = nlohmann::ordered_json::array();
-  for (const DamageRange& d : spec.damage)
-    ranges.push_back({{"x_m", {d.x_begin, d.x_end}},
-                      {"stiffness_factor", d.stiffness_factor},
-                      {"elements", damaged_elements(spec, d)}});
-  return ranges;
+
+using json = nlohmann::ordered_json;
+
+/// The elements a set of ranges or a profile reaches, with the factor it gives each.
+json element_factors(const BeamStructure& beam, const std::vector<DamageRange>& ranges,
+                     const FactorProfile& profile) {
+  std::vector<int> elements;
+  std::vector<double> factors;
+  const std::vector<double>& x = beam.node_positions();
+  for (int e = 0; e < beam.n_elements(); ++e) {
+    const double f = element_factor(ranges, profile, x[e], x[e + 1]);
+    if (f != 1.0) {
+      elements.push_back(e);
+      factors.push_back(f);
+    }
+  }
+  return {{"elements", elements}, {"element_factors", factors}};
 }
+
+json condition_json(const SupportCondition& c) {
+  if (c.kind == SupportCondition::Kind::spring) return c.stiffness;
+  return to_string(c);
+}
+
+json damage_value(const BeamSpec& spec) {
+  json out = json::array();
+  if (spec.damage.empty() && spec.mass_damage.empty() && spec.stiffness_profile.empty() &&
+      spec.mass_profile.empty() && spec.support_damage.empty())
+    return out;
+  const BeamStructure beam(spec);  // the mesh the factors apply to
+  const auto ranges = [&](const std::vector<DamageRange>& list, const char* kind,
+                          const char* factor_name) {
+    for (const DamageRange& d : list) {
+      json entry = {{"kind", kind}, {"x_m", {d.x_begin, d.x_end}}, {factor_name, d.stiffness_factor}};
+      entry.update(element_factors(beam, {d}, {}));
+      out.push_back(entry);
+    }
+  };
+  ranges(spec.damage, "stiffness", "stiffness_factor");
+  ranges(spec.mass_damage, "mass", "mass_factor");
+  for (const auto& [profile, kind] : {std::pair{&spec.stiffness_profile, "stiffness_profile"},
+                                      std::pair{&spec.mass_profile, "mass_profile"}}) {
+    if (profile->empty()) continue;
+    json entry = {{"kind", kind}, {"file", profile->source}};
+    entry.update(element_factors(beam, {}, *profile));
+    out.push_back(entry);
+  }
+  BeamSpec healthy = spec;
+  healthy.support_damage.clear();
+  const std::vector<Support> before = healthy.effective_supports();
+  for (const SupportDamage& d : spec.support_damage) {
+    const Support& s = before[d.support - 1];
+    const SupportCondition& c = d.rotational ? s.rotational : s.vertical;
+    out.push_back({{"kind", "support"},
+                   {"support", d.support},
+                   {"x_m", s.x},
+                   {"direction", d.rotational ? "rotational" : "vertical"},
+                   {"factor", d.factor},
+                   {"stiffness_before", c.stiffness},
+                   {"stiffness_after", c.stiffness * d.factor}});
+  }
+  return out;
+}
+
+json supports_value(const BeamStructure& beam) {
+  json out = json::array();
+  for (const Support& s : beam.supports())
+    out.push_back({{"x_m", s.x},
+                   {"vertical", condition_json(s.vertical)},
+                   {"rotational", condition_json(s.rotational)}});
+  return out;
+}
+
 }  // namespace
 
 std::string damage_json(const BeamSpec& spec) { return damage_value(spec).dump(); }
@@ -35,6 +100,7 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge,
                  {"frequencies_hz", f},
                  {"rayleigh_alpha_per_s", bridge.rayleigh().alpha},
                  {"rayleigh_beta_s", bridge.rayleigh().beta}};
+  j["bridge"]["supports"] = supports_value(bridge.beam());
   j["bridge"]["damage"] = damage_value(bridge.beam().spec());
   if (!result.static_axle_loads.empty()) j["static_axle_loads_n"] = result.static_axle_loads;
   j["n_steps"] = result.n_steps;

@@ -376,11 +376,13 @@ StudyInput read_study(const Config& config) {
   // A noise entry names a kind or a recorded column of some cell.
   for (const auto& [name, spec] : plan.sensors.noise) {
     bool known = false;
-    for (const char* kind : {"acc", "disp", "force", "rot", "rot_acc"})
+    for (const char* kind : {"acc", "disp", "force", "rot", "rot_acc", "vel", "curv", "strain",
+                             "moment"})
       known = known || name == kind;
     for (std::size_t c = 0; c < std::min<std::size_t>(in.cells.size(), 64) && !known; ++c) {
       const BeamStructure beam(in.cells[c].beam);
-      for (const Probe& probe : VehicleBridgeSystem::make_probes(beam, *vehicle_of(in.cells[c])))
+      for (const Probe& probe : VehicleBridgeSystem::make_probes(beam, *vehicle_of(in.cells[c]),
+                                                                       in.cells[c].sensors))
         known = known || probe.name == name;
     }
     if (!known)
@@ -390,7 +392,7 @@ StudyInput read_study(const Config& config) {
           "",
           "'" + name +
               "' is neither a recorded column nor a kind (acc, disp, force, "
-              "rot, rot_acc)");
+              "rot, rot_acc, vel, curv, strain, moment)");
   }
 
   // Draws: absolute ([study.draw]) or about the cell's value ([study.scatter]), in name order.

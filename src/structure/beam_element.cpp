@@ -38,4 +38,17 @@ Vector4 hermite_shape_derivatives(double s, double length) {
                  s * (3 * s - 2 * a) / a2);
 }
 
+Vector4 hermite_shape_second_derivatives(double s, double length) {
+  const double a = length;
+  const double a2 = a * a, a3 = a2 * a;
+  return Vector4((12 * s - 6 * a) / a3, (6 * s - 4 * a) / a2, (6 * a - 12 * s) / a3,
+                 (6 * s - 2 * a) / a2);
+}
+
+Vector4 hermite_shape_third_derivatives(double length) {
+  const double a = length;
+  const double a2 = a * a, a3 = a2 * a;
+  return Vector4(12 / a3, 6 / a2, -12 / a3, 6 / a2);
+}
+
 }  // namespace vbi

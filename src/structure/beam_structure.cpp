@@ -3,52 +3,83 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vbi/core/error.hpp"
+
 namespace vbi {
 
 BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
   validate(spec_);
+  supports_ = spec_.effective_supports();
   const int n_per_span = spec_.elements_per_span;
   const double ej = spec_.youngs_modulus * spec_.second_moment_of_area;
+  const double length = spec_.total_length();
+  const double coincident = 1e-9 * length;  // a support this close to a node is at the node
 
-  // Nodes: span by span; a support at the first node and at the end of every span.
+  // Nodes span by span. A support inside a span splits it into pieces, each meshed with its
+  // share of the span's elements (at least one), so that every support sits on a node.
   node_x_.push_back(0.0);
-  support_x_.push_back(0.0);
-  std::vector<int> support_nodes{0};
+  bool split = false;
   double x0 = 0.0;
   for (double span : spec_.span_lengths) {
-    for (int i = 1; i <= n_per_span; ++i) {
-      // Exact end points of each span; interior nodes equally spaced.
-      node_x_.push_back(i == n_per_span ? x0 + span : x0 + span * i / n_per_span);
-      element_length_.push_back(node_x_.back() - node_x_[node_x_.size() - 2]);
+    std::vector<double> breaks{x0};
+    for (const Support& s : supports_)
+      if (s.x > x0 + coincident && s.x < x0 + span - coincident) breaks.push_back(s.x);
+    breaks.push_back(x0 + span);
+    split = split || breaks.size() > 2;
+    for (std::size_t p = 0; p + 1 < breaks.size(); ++p) {
+      const double a = breaks[p], b = breaks[p + 1];
+      const int n = breaks.size() == 2
+                        ? n_per_span
+                        : std::max(1, static_cast<int>(std::lround(n_per_span * (b - a) / span)));
+      for (int i = 1; i <= n; ++i) {
+        // Exact end points of each piece; interior nodes equally spaced.
+        node_x_.push_back(i == n ? b : (breaks.size() == 2 ? x0 + span * i / n : a + (b - a) * i / n));
+        element_length_.push_back(node_x_.back() - node_x_[node_x_.size() - 2]);
+      }
     }
     x0 += span;
-    support_nodes.push_back(static_cast<int>(node_x_.size()) - 1);
-    support_x_.push_back(node_x_.back());
   }
-  uniform_ = std::all_of(spec_.span_lengths.begin(), spec_.span_lengths.end(),
-                         [&](double s) { return s == spec_.span_lengths.front(); });
+  uniform_ = !split && std::all_of(spec_.span_lengths.begin(), spec_.span_lengths.end(), [&](double s) {
+    return s == spec_.span_lengths.front();
+  });
 
-  // Bending stiffness, with damage on the elements whose centre lies in a range.
-  element_ej_.assign(element_length_.size(), ej);
+  // Bending stiffness and mass per length after damage (docs/theory.md §2.5).
+  element_ej_.resize(element_length_.size());
+  element_mu_.resize(element_length_.size());
   for (int e = 0; e < n_elements(); ++e) {
-    const double centre = 0.5 * (node_x_[e] + node_x_[e + 1]);
-    for (const DamageRange& d : spec_.damage)
-      if (centre >= d.x_begin && centre <= d.x_end) element_ej_[e] *= d.stiffness_factor;
+    element_ej_[e] = ej * element_factor(spec_.damage, spec_.stiffness_profile, node_x_[e],
+                                         node_x_[e + 1]);
+    element_mu_[e] = spec_.mass_per_length * element_factor(spec_.mass_damage, spec_.mass_profile,
+                                                            node_x_[e], node_x_[e + 1]);
   }
 
-  // DOF map: pinned supports remove the deflection DOF; rotations stay free.
+  // The node of each support (supports are ordered and distinct, so nodes are too).
+  std::vector<int> support_node(supports_.size());
+  for (std::size_t i = 0; i < supports_.size(); ++i) {
+    const auto it = std::min_element(node_x_.begin(), node_x_.end(), [&](double a, double b) {
+      return std::abs(a - supports_[i].x) < std::abs(b - supports_[i].x);
+    });
+    support_node[i] = static_cast<int>(it - node_x_.begin());
+  }
+
+  // DOF map: a fixed direction removes its DOF; free and spring directions keep it.
   dof_map_.assign(2 * node_x_.size(), 0);
-  for (int n : support_nodes) dof_map_[2 * n] = -1;
+  for (std::size_t i = 0; i < supports_.size(); ++i) {
+    if (supports_[i].vertical.kind == SupportCondition::Kind::fixed)
+      dof_map_[2 * support_node[i]] = -1;
+    if (supports_[i].rotational.kind == SupportCondition::Kind::fixed)
+      dof_map_[2 * support_node[i] + 1] = -1;
+  }
   int next = 0;
   for (int& d : dof_map_) d = (d == 0) ? next++ : -1;
 
   // Assembly by triplets (Eigen sums duplicates), then compression.
   std::vector<Eigen::Triplet<double>> k_triplets, m_triplets;
-  k_triplets.reserve(16 * element_length_.size());
+  k_triplets.reserve(16 * element_length_.size() + 2 * supports_.size());
   m_triplets.reserve(16 * element_length_.size());
   for (int e = 0; e < n_elements(); ++e) {
     const Matrix4 ke = beam_element_stiffness(element_ej_[e], element_length_[e]);
-    const Matrix4 me = beam_element_mass(spec_.mass_per_length, element_length_[e]);
+    const Matrix4 me = beam_element_mass(element_mu_[e], element_length_[e]);
     int dofs[4];
     for (int k = 0; k < 4; ++k) dofs[k] = dof_map_[2 * e + k];
     for (int r = 0; r < 4; ++r) {
@@ -60,12 +91,27 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
       }
     }
   }
+  // Elastic supports: a spring to the ground on the node's DOF.
+  for (std::size_t i = 0; i < supports_.size(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
+      if (c.kind == SupportCondition::Kind::spring) {
+        const int dof = dof_map_[2 * support_node[i] + k];
+        k_triplets.emplace_back(dof, dof, c.stiffness);
+      }
+    }
   stiffness_.resize(next, next);
   mass_.resize(next, next);
   stiffness_.setFromTriplets(k_triplets.begin(), k_triplets.end());
   mass_.setFromTriplets(m_triplets.begin(), m_triplets.end());
   stiffness_.makeCompressed();
   mass_.makeCompressed();
+}
+
+std::vector<double> BeamStructure::support_positions() const {
+  std::vector<double> x;
+  for (const Support& s : supports_) x.push_back(s.x);
+  return x;
 }
 
 int BeamStructure::element_containing(double x) const {
@@ -90,6 +136,42 @@ BeamLocation BeamStructure::locate(double x) const {
   loc.shape = hermite_shape_functions(s, a);
   loc.shape_slope = hermite_shape_derivatives(s, a);
   return loc;
+}
+
+BeamFunctional BeamStructure::section(double x, SectionQuantity q) const {
+  if (!(x >= 0.0 && x <= length()))
+    throw PreconditionError("BeamStructure::section", format_number(x),
+                            "must lie on the deck [0, " + format_number(length()) + "] m");
+  // The element to the right of a node (binary search, not the uniform shortcut, whose floor()
+  // may land on either side of a node after rounding); a point within round-off of a node is
+  // taken as the node.
+  const double snap = 1e-9 * length();
+  auto it = std::upper_bound(node_x_.begin(), node_x_.end(), x + snap);
+  const int e = std::clamp(static_cast<int>(it - node_x_.begin()) - 1, 0, n_elements() - 1);
+  const double a = element_length_[e];
+  double s = std::clamp(x - node_x_[e], 0.0, a);
+  if (s <= snap) s = 0.0;
+  if (a - s <= snap) s = a;
+  BeamFunctional f;
+  for (int k = 0; k < 4; ++k) f.dofs[k] = dof_map_[2 * e + k];
+  switch (q) {
+    case SectionQuantity::deflection:
+      f.weights = hermite_shape_functions(s, a);
+      break;
+    case SectionQuantity::rotation:
+      f.weights = hermite_shape_derivatives(s, a);
+      break;
+    case SectionQuantity::curvature:
+      f.weights = hermite_shape_second_derivatives(s, a);
+      break;
+    case SectionQuantity::moment:
+      f.weights = element_ej_[e] * hermite_shape_second_derivatives(s, a);
+      break;
+    case SectionQuantity::shear:
+      f.weights = element_ej_[e] * hermite_shape_third_derivatives(a);
+      break;
+  }
+  return f;
 }
 
 }  // namespace vbi

@@ -187,8 +187,11 @@ TEST_CASE("study: bad plans are one line naming the study key", "[analysis][stud
   CHECK_THAT(refused(Keys{{"study.condition", "bridge.damage"}, {"study.levels", "none"}}),
              Catch::StartsWith("study.levels") && Catch::Contains("at least two levels"));
   CHECK_THAT(
-      refused(Keys{{"study.condition", "bridge.damage"}, {"study.levels", "none | 7.0:7.1:0.8"}}),
-      Catch::StartsWith("study.levels") && Catch::Contains("no element centre"));
+      refused(Keys{{"study.condition", "bridge.damage"}, {"study.levels", "none | 7.1:7.0:0.8"}}),
+      Catch::StartsWith("study.levels") && Catch::Contains("x0 < x1"));
+  CHECK_THAT(refused(Keys{{"study.condition", "bridge.support_damage"},
+                          {"study.levels", "none | 2:vertical:0.5"}}),
+             Catch::StartsWith("study.levels") && Catch::Contains("only a spring"));
   CHECK_THAT(refused(Keys{{"study.draw.vehicle.body_mass", "normal(16200, -3)"}}),
              Catch::StartsWith("study.draw.vehicle.body_mass") && Catch::Contains("sd > 0"));
   CHECK_THAT(refused(Keys{{"study.draw.vehicle.body_mass", "gamma(2, 3)"}}),

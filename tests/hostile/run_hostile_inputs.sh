@@ -10,6 +10,9 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 printf 'x_m,elevation_m\n0,0\n1,0\n' > short_road.csv
 printf 'x_m,elevation_m\n0,0\nabc,1\n' > bad_road.csv
+printf 'x_m,factor\n0,1\n5,\n15,1\n' > gap_profile.csv
+printf 'x_m,factor\n0,1\n10,0.8\n' > short_profile.csv
+printf 'x_m,factor\n0,1\n7,-0.5\n15,1\n' > negative_profile.csv
 printf '\x00\x01\x02binary' > binary.ini
 printf '[bridge]\nspans = 15\nspans = 16\n' > twice.ini
 printf '[bridge]\ncolour = red\n' > unknown.ini
@@ -93,7 +96,31 @@ cases=(
   "ensemble --study.condition bridge.damage --study.levels none"
   "ensemble --study.condition bridge.damage"
   "ensemble --study.condition colour --study.levels a|b"
-  "ensemble --study.condition bridge.damage --study.levels none|7.0:7.1:0.8"
+  "ensemble --study.condition bridge.damage --study.levels none|7.1:7.0:0.8"
+  "run --bridge.supports 0:pinned,20:pinned"
+  "run --bridge.supports 0:pinned,0:clamped,15:pinned"
+  "run --bridge.supports 7.5:pinned"
+  "run --bridge.supports 0:free:fixed"
+  "run --bridge.supports 0:free:free,15:pinned"
+  "run --bridge.supports 0:hinged,15:pinned"
+  "run --bridge.supports 0:-5:free,15:pinned"
+  "run --bridge.support_damage 1:vertical:0.5"
+  "run --bridge.supports 0:1e9:free,15:pinned --bridge.support_damage 1:vertical:0"
+  "run --bridge.support_damage 3:vertical:0.5"
+  "run --bridge.mass_damage 6:9:0"
+  "run --bridge.damage 6:9:-1"
+  "run --bridge.stiffness_profile gap_profile.csv"
+  "run --bridge.stiffness_profile short_profile.csv"
+  "run --bridge.mass_profile negative_profile.csv"
+  "run --bridge.stiffness_profile no_such.csv"
+  "run --bridge.preset tbeam_99m"
+  "run --bridge.table no_such.csv --bridge.preset x"
+  "run --output.sensors 20"
+  "run --output.sensors mid:-1"
+  "run --output.sensors 1x:5"
+  "run --output.sensors a:5,a:6"
+  "run --output.sensors 5 --output.sensor_quantities strain"
+  "run --output.sensors 5 --output.sensor_quantities torque"
   "ensemble --study.condition bridge.damage --study.levels none|none"
   "ensemble --study.draw.vehicle.body_mass normal(16200,-3)"
   "ensemble --study.draw.vehicle.body_mass gamma(2,3)"

@@ -103,7 +103,7 @@ TEST_CASE("bad bridge input is a clear error naming the key", "[structure]") {
   CHECK_THAT(message(s), Catch::StartsWith("bridge.spans"));
   s = BeamSpec{};
   s.damage = {{9, 6, 0.5}};
-  CHECK_THAT(message(s), Catch::StartsWith("bridge.damage") && Catch::Contains("x0 <= x1"));
+  CHECK_THAT(message(s), Catch::StartsWith("bridge.damage") && Catch::Contains("x0 < x1"));
   s.damage = {{10, 16, 0.5}};
-  CHECK_THAT(message(s), Catch::StartsWith("bridge.damage") && Catch::Contains("on the bridge"));
+  CHECK_THAT(message(s), Catch::StartsWith("bridge.damage") && Catch::Contains("on the deck"));
 }

@@ -32,6 +32,7 @@ struct Scenario {
   VehicleMotion motion;
   RoadSpec road;
   SolverSpec solver;
+  SensorLayout sensors;  ///< deck sensors beyond the fixed bridge columns (output.sensors)
 };
 
 /// The vehicle of `scenario`, or nullptr for a moving force.

@@ -60,7 +60,8 @@ struct NoiseSpec {
 
 /// The instruments: one sampling rate (0 = the solver's 1/dt), an optional anti-alias low-pass
 /// (order-4 Butterworth, zero phase), and noise per recorded column, found by the column's name
-/// (axle1_acc) or else its kind (acc, disp, force, rot, rot_acc: from the column's unit).
+/// (axle1_acc) or else its kind (acc, disp, force, rot, rot_acc, vel, curv, strain, moment: from
+/// the column's unit).
 struct SensorSettings {
   double sampling_rate_hz = 0.0;
   double anti_alias_hz = 0.0;
@@ -72,8 +73,9 @@ struct SensorSettings {
   bool resamples() const { return sampling_rate_hz > 0.0 || anti_alias_hz > 0.0; }
 };
 
-/// The kind of a column by its unit: m/s^2 -> acc, m -> disp, N -> force, rad -> rot,
-/// rad/s^2 -> rot_acc, anything else -> the unit itself.
+/// The kind of a column by its unit: m/s^2 -> acc, m -> disp, N -> force (shear too), rad -> rot,
+/// rad/s^2 -> rot_acc, m/s -> vel, 1/m -> curv, 1 -> strain, N m -> moment, anything else -> the
+/// unit itself.
 std::string signal_kind(const std::string& unit);
 
 /// The indicators of a signal (analysis/indicators.hpp gives their units and meanings).

@@ -11,6 +11,12 @@ enum class ParameterId {
   bridge_spans,
   bridge_elements_per_span,
   bridge_damage,
+  bridge_mass_damage,
+  bridge_stiffness_profile,
+  bridge_mass_profile,
+  bridge_supports,
+  bridge_support_damage,
+  output_sensors,  ///< a sensor position or name
   bridge_damping_ratio,
   bridge_damping_modes,
   vehicle_speed,

@@ -6,6 +6,7 @@
 
 #include "vbi/coupling/bridge_operator.hpp"
 #include "vbi/coupling/crossing_system.hpp"
+#include "vbi/coupling/deck_response.hpp"
 
 namespace vbi {
 
@@ -18,7 +19,9 @@ struct MovingForce {
 
 class MovingForceSystem final : public CrossingSystem {
  public:
-  MovingForceSystem(const Bridge& bridge, const MovingForce& load);
+  /// `sensors`: the deck sensors recorded beside the fixed columns (copied, not kept).
+  MovingForceSystem(const Bridge& bridge, const MovingForce& load,
+                    const SensorLayout& sensors = SensorLayout{});
 
   Index n_dofs() const override { return bridge_op_.n_dofs(); }
   void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
@@ -29,7 +32,8 @@ class MovingForceSystem final : public CrossingSystem {
   const MovingForce& load() const { return load_; }
   const Bridge& bridge() const { return bridge_; }
   SystemCounters counters() const override { return {bridge_op_.n_factorizations(), 0}; }
-  /// bridge_probes(): t, x_front, bridge_mid_disp, bridge_mid_acc, bridge_quarter_disp/acc.
+  /// bridge_probes(): t, x_front, bridge_mid_disp, bridge_mid_acc, bridge_quarter_disp/acc, then
+  /// the sensor_probes() of the layout (one load: deck_under1_*).
   const std::vector<Probe>& probes() const override { return probes_; }
   void output_row(const State& state, double* row) const override;
   double exit_time() const override;
@@ -42,6 +46,7 @@ class MovingForceSystem final : public CrossingSystem {
   MovingForce load_;
   BridgeOperator bridge_op_;
   std::vector<Probe> probes_;
+  mutable DeckResponse deck_;  ///< sensor columns needing the load's position or the static state
   Vector bounds_;
 };
 

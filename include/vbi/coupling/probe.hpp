@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "vbi/coupling/sensor_layout.hpp"
 #include "vbi/linalg/sparse.hpp"
+#include "vbi/structure/beam_functional.hpp"
 #include "vbi/structure/beam_location.hpp"
 #include "vbi/structure/beam_structure.hpp"
 #include "vbi/time/integrator.hpp"
@@ -34,6 +36,12 @@ enum class ProbeQuantity {
   dof_acceleration,     ///< state.a[dof] [m/s² or rad/s²]
   contact_force,        ///< tyre contact force of `axle`, compression positive [N]
   road_elevation,       ///< road under `axle` [m]
+  bridge_section,       ///< `section` applied to u, v or a (`rate` 0, 1, 2): a deck sensor
+  static_section,       ///< `section` applied to the static deck state under the current loads
+  wheel_deflection,     ///< deck deflection under `axle` [m] (0 off the deck)
+  wheel_moment,         ///< bending moment under `axle` [N m] (0 off the deck)
+  wheel_static_deflection,  ///< the same in the static deck state
+  wheel_static_moment,
 };
 
 struct Probe {
@@ -44,12 +52,25 @@ struct Probe {
   Index dof = -1;         ///< dof_*: index in the vehicle's DOFs (a coupled system) or the state
   int axle = -1;          ///< contact_force, road_elevation: 0-based axle index
   BeamLocation location;  ///< bridge_*: where on the beam
+  BeamFunctional section;  ///< bridge_section, static_section: what is measured where
+  int rate = 0;            ///< bridge_section: 0 displacement, 1 velocity, 2 acceleration
 };
 
-/// The probes every crossing has: t, x_front, then the bridge's own sensors (the middle and the
+/// The probes every crossing has: t, x_front, then the bridge's fixed sensors (the middle and the
 /// quarter point of the first span). Adding a bridge column is one line there
 /// (src/coupling/probe.cpp).
 std::vector<Probe> bridge_probes(const BeamStructure& beam);
+
+/// The probes of `layout` (appended after the vehicle's, if any): `<sensor>_<quantity>` for every
+/// sensor and quantity, `<sensor>_<quantity>_static` for the quasi-static quantities when the
+/// static response is asked for, then `deck_under<i>_disp`, `deck_under<i>_moment` (and their
+/// `_static`) for each of `n_loads` wheels (1 = front). Throws SpecError(output_sensors) for a
+/// sensor off the deck.
+std::vector<Probe> sensor_probes(const BeamStructure& beam, const SensorLayout& layout,
+                                 int n_loads);
+
+/// Whether any probe needs the static deck state (DeckResponse::update before a row).
+bool needs_static_state(const std::vector<Probe>& probes);
 
 /// Fills one history row: the quantities every system shares are read from the state (DOFs from
 /// `dof_offset` on: the vehicle's first DOF in a coupled system); front_position, contact_force
@@ -74,9 +95,19 @@ void evaluate_probes(const std::vector<Probe>& probes, const State& state, Index
       case ProbeQuantity::dof_acceleration:
         *row++ = state.a[dof_offset + p.dof];
         break;
+      case ProbeQuantity::bridge_section:
+        *row++ = p.rate == 0   ? p.section.apply(state.u)
+                 : p.rate == 1 ? p.section.apply(state.v)
+                               : p.section.apply(state.a);
+        break;
       case ProbeQuantity::front_position:
       case ProbeQuantity::contact_force:
       case ProbeQuantity::road_elevation:
+      case ProbeQuantity::static_section:
+      case ProbeQuantity::wheel_deflection:
+      case ProbeQuantity::wheel_moment:
+      case ProbeQuantity::wheel_static_deflection:
+      case ProbeQuantity::wheel_static_moment:
         *row++ = specific(p);
         break;
     }

@@ -29,6 +29,7 @@
 
 #include "vbi/coupling/bridge_operator.hpp"
 #include "vbi/coupling/crossing_system.hpp"
+#include "vbi/coupling/deck_response.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/vehicle/vehicle.hpp"
 
@@ -46,8 +47,10 @@ class VehicleBridgeSystem final : public CrossingSystem {
   /// factorisation is reused when the step's coefficients are the same, so a study factorises
   /// each bridge once per thread, not once per crossing. It must be an operator of `bridge` and
   /// outlive the system; otherwise the system builds its own.
+  /// `sensors`: the deck sensors recorded beside the fixed columns (copied, not kept).
   VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle, const RoadProfile& road,
-                      const VehicleMotion& motion, BridgeOperator* shared_operator = nullptr);
+                      const VehicleMotion& motion, BridgeOperator* shared_operator = nullptr,
+                      const SensorLayout& sensors = SensorLayout{});
 
   Index n_dofs() const override { return n_bridge_ + vehicle_.n_dofs(); }
   Index n_bridge_dofs() const { return n_bridge_; }
@@ -59,11 +62,13 @@ class VehicleBridgeSystem final : public CrossingSystem {
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
   /// bridge_probes(), then body_disp, body_acc, [body_pitch_acc], `axle<i>_disp`,
-  /// `axle<i>_acc` ..., `contact<i>_force` ..., `road<i>` ... (axles from 1 = front).
+  /// `axle<i>_acc` ..., `contact<i>_force` ..., `road<i>` ... (axles from 1 = front), then the
+  /// sensor_probes() of the layout.
   const std::vector<Probe>& probes() const override { return probes_; }
   /// The same list for `vehicle` on `beam`, without building a system. Adding a vehicle column is
   /// one line here (src/coupling/vehicle_bridge_system.cpp).
-  static std::vector<Probe> make_probes(const BeamStructure& beam, const VehicleSpec& vehicle);
+  static std::vector<Probe> make_probes(const BeamStructure& beam, const VehicleSpec& vehicle,
+                                        const SensorLayout& sensors = SensorLayout{});
   void output_row(const State& state, double* row) const override;
   double exit_time() const override;
   /// n_vehicle_only_solves: steps whose solve skipped the bridge (no axle on it, bridge at rest).
@@ -109,6 +114,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   BridgeOperator& bridge_op_;
   long factorizations_before_;  ///< the shared operator's count at construction
   std::vector<Probe> probes_;
+  mutable DeckResponse deck_;  ///< under-wheel and static columns (workspace updated per row)
+  mutable std::vector<double> row_positions_;  ///< axle positions of the row being written [m]
   Vector bounds_;  ///< per DOF [m or rad], coupling/growth_bounds.hpp
 
   // The vehicle's matrices in fixed-capacity storage (inlined small products), and A_v for the

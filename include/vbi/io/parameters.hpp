@@ -12,6 +12,7 @@
 #include "vbi/analysis/scenario.hpp"
 #include "vbi/analysis/spectral_analyzer.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/io/bridge_table.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/parameter_list.hpp"
 #include "vbi/time/integrator_registry.hpp"
@@ -22,6 +23,9 @@ namespace vbi {
 /// The user-facing view of every key, in SI units. Defaults come from the library's own specs
 /// (BeamSpec, RayleighSpec, WilsonOptions, ...) and the vehicle presets.
 struct RunParameters {
+  std::string bridge_table_file;          ///< bridge.table; empty = vbi's table only
+  std::vector<BridgePreset> bridge_table;  ///< its rows
+  std::string bridge_preset;              ///< the property set applied, empty = none
   BeamSpec beam;
   RayleighSpec damping;
 
@@ -48,6 +52,9 @@ struct RunParameters {
   std::string end = "exit";
 
   std::vector<std::string> output_psd;
+  SensorLayout sensors;  ///< its quantities from sensor_quantities (to_scenario)
+  std::vector<std::string> sensor_quantities{"disp", "vel", "acc", "rot", "curv", "moment",
+                                             "shear"};
   PsdSettings psd;
 
   std::vector<double> ensemble_damping_ratios{0.0, 0.01, 0.02, 0.03, 0.04, 0.05};

@@ -27,4 +27,11 @@ Vector4 hermite_shape_functions(double s, double length);
 /// Their derivatives dN/dx at s [1/m, -, 1/m, -] (the slope of the deflected beam is dN·u_e).
 Vector4 hermite_shape_derivatives(double s, double length);
 
+/// Second derivatives d²N/dx² at s [1/m², 1/m, 1/m², 1/m] (the curvature is N''·u_e, linear along
+/// the element).
+Vector4 hermite_shape_second_derivatives(double s, double length);
+
+/// Third derivatives d³N/dx³ [1/m³, 1/m², 1/m³, 1/m²], constant along the element.
+Vector4 hermite_shape_third_derivatives(double length);
+
 }  // namespace vbi
