@@ -1,4 +1,4 @@
-// `vbi run`: one crossing -> out/history.csv and out/run.json (written atomically, run.json last,
+// `vbi run`: one crossing -> out/history.csv, extremes.csv and out/run.json (written atomically, run.json last,
 // so a failed run leaves no half-written file). The crossing itself is io/run_outputs (shared with
 // the Python module).
 #include <filesystem>
@@ -23,17 +23,18 @@ int run_crossing_command(const CommandLine& cl) {
   std::filesystem::create_directories(cl.out_dir, ec);
   if (ec) throw InputError("--out", cl.out_dir, "cannot create the output folder: " + ec.message());
   const std::filesystem::path out(cl.out_dir);
-  // All or nothing: the three files appear together (run.json last), and a psd.csv of an older
+  // All or nothing: the files appear together (run.json last), and a psd.csv of an older
   // run is not left beside this run's history.
   OutputFiles files;
   files.add_csv((out / "history.csv").string(), run.result.history);
   if (run.has_psd) files.add_csv((out / "psd.csv").string(), run.psd);
+  files.add_text((out / "extremes.csv").string(), extremes_csv(run.extremes));
   files.add_text((out / "run.json").string(), run.manifest);
   files.commit();
   if (!run.has_psd) std::filesystem::remove(out / "psd.csv", ec);
   std::cerr << "vbi run: " << run.result.n_steps << " steps to t = " << run.result.end_time
             << " s in " << run.wall_time_s * 1e3 << " ms; wrote " << (out / "history.csv").string()
-            << ", run.json\n";
+            << ", extremes.csv, run.json\n";
   return 0;
 }
 

@@ -20,7 +20,7 @@ MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& lo
       load_(load),
       bridge_op_(bridge),
       probes_(all_probes(bridge.beam(), sensors)),
-      deck_(bridge.beam(), probes_),
+      deck_(bridge.beam(), probes_, 1),
       bounds_(
           deck_displacement_bounds(bridge.beam(), deck_static_scale(bridge.beam(), load.force))) {}
 
@@ -30,7 +30,7 @@ std::string MovingForceSystem::describe_dof(Index i) const {
 
 void MovingForceSystem::output_row(const State& state, double* row) const {
   const double position = load_.position(state.t);
-  deck_.update(&position, &load_.force, 1);
+  deck_.update(&position, &load_.force, &load_.force, 1);
   evaluate_probes(probes_, state, 0, row, [&](const Probe& p) {
     switch (p.quantity) {
       case ProbeQuantity::front_position:

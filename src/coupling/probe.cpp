@@ -112,20 +112,39 @@ std::vector<Probe> sensor_probes(const BeamStructure& beam, const SensorLayout& 
       throw SpecError(ParameterId::output_sensors, sensor.name + ":" + format_number(sensor.x),
                       "the sensor must lie on the deck, within [0, " +
                           format_number(beam.length()) + "] m");
-    for (SensorQuantity q : layout.quantities) {
-      Probe p{sensor.name + "_" + suffix(q), unit(q), crossing, ProbeQuantity::bridge_section,
-              -1, -1, {}};
+    const SectionPoint point = beam.section_point(sensor.x);
+    const double ej = beam.element_bending_stiffness(point.element);
+    // The load part of the section forces (beam_functional.hpp): per unit clamped-element moment.
+    const auto load_scale = [&](SensorQuantity q) {
+      switch (q) {
+        case SensorQuantity::curv:
+          return 1.0 / ej;
+        case SensorQuantity::strain:
+          return layout.fibre_distance / ej;
+        case SensorQuantity::moment:
+        case SensorQuantity::shear:
+          return 1.0;
+        default:
+          return 0.0;
+      }
+    };
+    const auto make = [&](SensorQuantity q, ProbeQuantity kind, const std::string& name) {
+      Probe p{name, unit(q), crossing, kind, -1, -1, {}};
       p.section = sensor_functional(beam, sensor.x, q, layout.fibre_distance, p.rate);
-      probes.push_back(p);
-    }
+      p.point = point;
+      p.load_part_scale = load_scale(q);
+      p.shear_like = q == SensorQuantity::shear;
+      if (kind == ProbeQuantity::bridge_section && p.load_part_scale != 0.0)
+        p.quantity = ProbeQuantity::section_force;
+      return p;
+    };
+    for (SensorQuantity q : layout.quantities)
+      probes.push_back(make(q, ProbeQuantity::bridge_section, sensor.name + "_" + suffix(q)));
     if (!layout.static_response) continue;
-    for (SensorQuantity q : layout.quantities) {
-      if (!has_static_part(q)) continue;
-      Probe p{sensor.name + "_" + suffix(q) + "_static", unit(q), crossing,
-              ProbeQuantity::static_section, -1, -1, {}};
-      p.section = sensor_functional(beam, sensor.x, q, layout.fibre_distance, p.rate);
-      probes.push_back(p);
-    }
+    for (SensorQuantity q : layout.quantities)
+      if (has_static_part(q))
+        probes.push_back(
+            make(q, ProbeQuantity::static_section, sensor.name + "_" + suffix(q) + "_static"));
   }
   if (layout.under_wheels) {
     for (int i = 0; i < n_loads; ++i) {

@@ -24,8 +24,9 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
       bridge_op_(shared_operator ? *shared_operator : *own_operator_),
       factorizations_before_(bridge_op_.n_factorizations()),
       probes_(make_probes(bridge.beam(), vehicle.spec(), sensors)),
-      deck_(bridge.beam(), probes_),
-      row_positions_(vehicle.n_axles()) {
+      deck_(bridge.beam(), probes_, vehicle.n_axles()),
+      row_positions_(vehicle.n_axles()),
+      row_loads_(vehicle.n_axles()) {
   if (bridge_op_.n_dofs() != n_bridge_)
     throw PreconditionError("VehicleBridgeSystem", std::to_string(bridge_op_.n_dofs()),
                             "the shared operator is not this bridge's (" +
@@ -301,8 +302,12 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
 
 void VehicleBridgeSystem::output_row(const State& s, double* row) const {
   // The workspace of one row (the system is const for its observers; nothing here is state).
-  for (int i = 0; i < vehicle_.n_axles(); ++i) row_positions_[i] = axle_position(i, s.t);
-  deck_.update(row_positions_.data(), vehicle_.static_axle_loads().data(), vehicle_.n_axles());
+  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+    row_positions_[i] = axle_position(i, s.t);
+    row_loads_[i] = deck_.needs_loads() ? contact_force(i, s.t, s.u, s.v) : 0.0;
+  }
+  deck_.update(row_positions_.data(), vehicle_.static_axle_loads().data(), row_loads_.data(),
+               vehicle_.n_axles());
   evaluate_probes(probes_, s, n_bridge_, row, [&](const Probe& p) {
     switch (p.quantity) {
       case ProbeQuantity::front_position:

@@ -1,9 +1,11 @@
 #include "vbi/io/run_manifest.hpp"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "vbi/core/version.hpp"
 #include "vbi/io/parameters.hpp"
+#include "vbi/structure/beam_structure.hpp"
 
 namespace vbi {
 
@@ -87,7 +89,8 @@ std::string damage_json(const BeamSpec& spec) { return damage_value(spec).dump()
 
 std::string run_manifest_json(const Config& config, const Bridge& bridge,
                               const CrossingResult& result, double wall_time_s,
-                              const BandPowerReport& band_powers) {
+                              const BandPowerReport& band_powers,
+                              const std::vector<ColumnExtremes>& extremes) {
   nlohmann::ordered_json j;
   j["program"] = "vbi";
   j["version"] = version_string;
@@ -118,6 +121,10 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge,
     for (const auto& [name, value] : band_powers.values) bp[name] = value;
     j["psd_band_power"] = bp;
   }
+  nlohmann::ordered_json amplification = nlohmann::ordered_json::object();
+  for (const ColumnExtremes& e : extremes)
+    if (!std::isnan(e.dynamic_amplification)) amplification[e.column] = e.dynamic_amplification;
+  if (!amplification.empty()) j["dynamic_amplification"] = amplification;
   j["wall_time_s"] = wall_time_s;
   return j.dump(2) + "\n";
 }

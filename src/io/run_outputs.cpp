@@ -58,7 +58,9 @@ RunOutputs run_outputs(const Config& config,
       for (std::size_t j = 0; j < densities.size(); ++j) row[1 + j] = densities[j][k];
     }
   }
-  out.manifest = run_manifest_json(config, bridge, out.result, out.wall_time_s, report);
+  out.extremes = column_extremes(out.result.history, out.result.probes);
+  out.manifest =
+      run_manifest_json(config, bridge, out.result, out.wall_time_s, report, out.extremes);
   return out;
 }
 

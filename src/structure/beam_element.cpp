@@ -1,5 +1,7 @@
 #include "vbi/structure/beam_element.hpp"
 
+#include "vbi/structure/beam_functional.hpp"
+
 namespace vbi {
 
 Matrix4 beam_element_stiffness(double bending_stiffness, double length) {
@@ -49,6 +51,18 @@ Vector4 hermite_shape_third_derivatives(double length) {
   const double a = length;
   const double a2 = a * a, a3 = a2 * a;
   return Vector4(12 / a3, 6 / a2, -12 / a3, 6 / a2);
+}
+
+double clamped_point_load_moment(double load, double a, double s, double length) {
+  const double b = length - a;
+  const double reaction = load * b * b * (3 * a + b) / (length * length * length);
+  return -load * a * b * b / (length * length) + reaction * s - (s > a ? load * (s - a) : 0.0);
+}
+
+double clamped_point_load_shear(double load, double a, double s, double length) {
+  const double b = length - a;
+  const double reaction = load * b * b * (3 * a + b) / (length * length * length);
+  return reaction - (s > a ? load : 0.0);
 }
 
 }  // namespace vbi

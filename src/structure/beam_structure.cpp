@@ -138,7 +138,7 @@ BeamLocation BeamStructure::locate(double x) const {
   return loc;
 }
 
-BeamFunctional BeamStructure::section(double x, SectionQuantity q) const {
+SectionPoint BeamStructure::section_point(double x) const {
   if (!(x >= 0.0 && x <= length()))
     throw PreconditionError("BeamStructure::section", format_number(x),
                             "must lie on the deck [0, " + format_number(length()) + "] m");
@@ -147,11 +147,19 @@ BeamFunctional BeamStructure::section(double x, SectionQuantity q) const {
   // taken as the node.
   const double snap = 1e-9 * length();
   auto it = std::upper_bound(node_x_.begin(), node_x_.end(), x + snap);
-  const int e = std::clamp(static_cast<int>(it - node_x_.begin()) - 1, 0, n_elements() - 1);
-  const double a = element_length_[e];
-  double s = std::clamp(x - node_x_[e], 0.0, a);
-  if (s <= snap) s = 0.0;
-  if (a - s <= snap) s = a;
+  SectionPoint p;
+  p.element = std::clamp(static_cast<int>(it - node_x_.begin()) - 1, 0, n_elements() - 1);
+  p.length = element_length_[p.element];
+  p.s = std::clamp(x - node_x_[p.element], 0.0, p.length);
+  if (p.s <= snap) p.s = 0.0;
+  if (p.length - p.s <= snap) p.s = p.length;
+  return p;
+}
+
+BeamFunctional BeamStructure::section(double x, SectionQuantity q) const {
+  const SectionPoint point = section_point(x);
+  const int e = point.element;
+  const double a = point.length, s = point.s;
   BeamFunctional f;
   for (int k = 0; k < 4; ++k) f.dofs[k] = dof_map_[2 * e + k];
   switch (q) {

@@ -37,7 +37,9 @@ enum class ProbeQuantity {
   contact_force,        ///< tyre contact force of `axle`, compression positive [N]
   road_elevation,       ///< road under `axle` [m]
   bridge_section,       ///< `section` applied to u, v or a (`rate` 0, 1, 2): a deck sensor
-  static_section,       ///< `section` applied to the static deck state under the current loads
+  section_force,        ///< `section`·u plus the part of the loads in the element: moment, shear,
+                        ///< curvature or strain of a deck sensor (DeckResponse)
+  static_section,       ///< the same in the static deck state under the current loads
   wheel_deflection,     ///< deck deflection under `axle` [m] (0 off the deck)
   wheel_moment,         ///< bending moment under `axle` [N m] (0 off the deck)
   wheel_static_deflection,  ///< the same in the static deck state
@@ -52,8 +54,14 @@ struct Probe {
   Index dof = -1;         ///< dof_*: index in the vehicle's DOFs (a coupled system) or the state
   int axle = -1;          ///< contact_force, road_elevation: 0-based axle index
   BeamLocation location;  ///< bridge_*: where on the beam
-  BeamFunctional section;  ///< bridge_section, static_section: what is measured where
+  BeamFunctional section;  ///< bridge_section, section_force, static_section: what, where
   int rate = 0;            ///< bridge_section: 0 displacement, 1 velocity, 2 acceleration
+  /// section_force, static_section: where the point lies, and the factor on the clamped-element
+  /// moment (or shear, if `shear_like`) of a load in its element (0: no load part; 1 for a
+  /// moment, 1/EJ for a curvature, c/EJ for a strain). beam_functional.hpp.
+  SectionPoint point;
+  double load_part_scale = 0.0;
+  bool shear_like = false;
 };
 
 /// The probes every crossing has: t, x_front, then the bridge's fixed sensors (the middle and the
@@ -103,6 +111,7 @@ void evaluate_probes(const std::vector<Probe>& probes, const State& state, Index
       case ProbeQuantity::front_position:
       case ProbeQuantity::contact_force:
       case ProbeQuantity::road_elevation:
+      case ProbeQuantity::section_force:
       case ProbeQuantity::static_section:
       case ProbeQuantity::wheel_deflection:
       case ProbeQuantity::wheel_moment:

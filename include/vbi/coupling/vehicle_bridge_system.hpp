@@ -116,6 +116,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   std::vector<Probe> probes_;
   mutable DeckResponse deck_;  ///< under-wheel and static columns (workspace updated per row)
   mutable std::vector<double> row_positions_;  ///< axle positions of the row being written [m]
+  mutable std::vector<double> row_loads_;      ///< contact forces of that row [N]
   Vector bounds_;  ///< per DOF [m or rad], coupling/growth_bounds.hpp
 
   // The vehicle's matrices in fixed-capacity storage (inlined small products), and A_v for the

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "vbi/analysis/crossing.hpp"
+#include "vbi/analysis/load_effects.hpp"
 #include "vbi/io/config.hpp"
 
 namespace vbi {
@@ -16,12 +17,18 @@ struct BandPowerReport {
   std::vector<std::pair<std::string, double>> values;
 };
 
-/// The damage ranges of `spec`, each with the elements (0-based) whose EJ it multiplies, as a
-/// JSON array: [{"x_m": [x0, x1], "stiffness_factor": f, "elements": [...]}, ...].
+/// The damage of `spec` as a JSON array, one entry per range, profile or support change, each
+/// with what it reaches: [{"kind": "stiffness", "x_m": [x0, x1], "stiffness_factor": f,
+/// "elements": [...], "element_factors": [...]}, {"kind": "mass", ...}, {"kind":
+/// "stiffness_profile", "file": ...}, {"kind": "support", "support": n, "direction": ...,
+/// "stiffness_before": k, "stiffness_after": k'}, ...] (docs/interface.md, run.json).
 std::string damage_json(const BeamSpec& spec);
 
+/// `extremes`: the dynamic amplification factors listed under "dynamic_amplification" (columns
+/// that have a static counterpart).
 std::string run_manifest_json(const Config& config, const Bridge& bridge,
                               const CrossingResult& result, double wall_time_s,
-                              const BandPowerReport& band_powers = {});
+                              const BandPowerReport& band_powers = {},
+                              const std::vector<ColumnExtremes>& extremes = {});
 
 }  // namespace vbi

@@ -10,6 +10,7 @@
 
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/analysis/history_table.hpp"
+#include "vbi/analysis/load_effects.hpp"
 #include "vbi/io/config.hpp"
 
 namespace vbi {
@@ -19,6 +20,7 @@ struct RunOutputs {
   HistoryTable psd{{}, 0};   ///< psd.csv: frequency_hz, one column per output.psd signal
   bool has_psd = false;      ///< output.psd named signals (else psd.csv is not written)
   std::string manifest;      ///< run.json
+  std::vector<ColumnExtremes> extremes;  ///< extremes.csv: every column's max and min, DAF
   double wall_time_s = 0.0;  ///< from the bridge's assembly to the end of the crossing
 };
 

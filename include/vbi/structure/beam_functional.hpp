@@ -17,6 +17,22 @@ namespace vbi {
 /// V = dM/dx = EJ w'''.
 enum class SectionQuantity { deflection, rotation, curvature, moment, shear };
 
+/// Where a section point lies: its element and local coordinate.
+struct SectionPoint {
+  int element = -1;     ///< 0-based
+  double s = 0.0;       ///< local coordinate [m], 0 <= s <= length
+  double length = 0.0;  ///< element length [m]
+};
+
+/// The part of the bending moment and the shear at local coordinate s that the element's cubic
+/// field cannot hold when a point load P [N, downward] acts inside the element at local a: the
+/// clamped–clamped element under that load (the nodal values of the Hermite solution are exact,
+/// so the exact field in the element is the cubic interpolant plus this particular solution).
+///   M_p(s) = −P a b²/ℓ² + R s − P⟨s − a⟩,  V_p(s) = R − P·[s > a],  R = P b²(3a + b)/ℓ³,
+/// b = ℓ − a; sagging moment positive, V = dM/dx. docs/theory.md §2.6.
+double clamped_point_load_moment(double load, double a, double s, double length);
+double clamped_point_load_shear(double load, double a, double s, double length);
+
 struct BeamFunctional {
   std::array<int, 4> dofs{-1, -1, -1, -1};  ///< free-DOF index of [w1 θ1 w2 θ2], -1 if constrained
   Vector4 weights = Vector4::Zero();         ///< per DOF, in the quantity's unit per DOF unit

@@ -47,6 +47,8 @@ class BeamStructure {
   /// At a node the element on its right is used (on its left at the deck's right end), so the
   /// shear just right of a support includes that support's reaction. Precondition 0 <= x <= L.
   BeamFunctional section(double x, SectionQuantity q) const;
+  /// The element and local coordinate section() uses at x.
+  SectionPoint section_point(double x) const;
 
  private:
   int element_containing(double x) const;
