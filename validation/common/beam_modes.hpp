@@ -64,12 +64,14 @@ inline double characteristic(double beta, double length, const EndCondition& lef
   return a.determinant() / std::max(1.0, std::cosh(beta * length));
 }
 
-/// The lowest `count` roots β [1/m] of `f` on (0, beta_max], by a fine scan for sign changes and
-/// bisection to machine precision.
+/// The lowest `count` roots β [1/m] of `f` on [1e-3 beta_max, beta_max], by a fine scan for sign
+/// changes and bisection to machine precision. (Near β = 0 the determinant of a clamped beam is
+/// round-off around zero and changes sign spuriously: roots below the scan's start are not
+/// sought; every case here has β1 L > 1.8.)
 inline std::vector<double> roots(const std::function<double(double)>& f, double beta_max,
                                  int count, int n_scan = 200000) {
   std::vector<double> out;
-  double a = beta_max * 1e-9, fa = f(a);
+  double a = beta_max * 1e-3, fa = f(a);
   for (int i = 1; i <= n_scan && static_cast<int>(out.size()) < count; ++i) {
     const double b = beta_max * i / n_scan, fb = f(b);
     if ((fa < 0) != (fb < 0)) {
