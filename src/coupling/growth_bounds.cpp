@@ -3,6 +3,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "vbi/core/error.hpp"
 
@@ -34,7 +35,27 @@ double deck_static_scale(const BeamStructure& beam, double total_weight) {
   for (int e = 1; e < beam.n_elements(); ++e)
     ej_min = std::min(ej_min, beam.element_bending_stiffness(e));
   const double length = beam.length();
-  return std::abs(total_weight) * length * length * length / (48.0 * ej_min);
+  const double w = std::abs(total_weight);
+  // The classic bound (both deck ends held vertically): the whole deck as one span.
+  std::vector<double> held;  // positions of vertical restraints
+  double softest_vertical = std::numeric_limits<double>::infinity();
+  double softest_rotational = std::numeric_limits<double>::infinity();
+  for (const Support& s : beam.supports()) {
+    if (s.vertical.kind != SupportCondition::Kind::free) held.push_back(s.x);
+    if (s.vertical.kind == SupportCondition::Kind::spring)
+      softest_vertical = std::min(softest_vertical, s.vertical.stiffness);
+    if (s.rotational.kind == SupportCondition::Kind::spring)
+      softest_rotational = std::min(softest_rotational, s.rotational.stiffness);
+  }
+  double bending = length * length * length / 48.0;
+  if (!held.empty()) {
+    const double left = held.front(), right = length - held.back();
+    bending = std::max(bending, std::max(left * left * left, right * right * right) / 3.0);
+  }
+  double scale = w * bending / ej_min;
+  if (std::isfinite(softest_vertical)) scale += w / softest_vertical;
+  if (std::isfinite(softest_rotational)) scale += w * length * length / softest_rotational;
+  return scale;
 }
 
 Vector deck_displacement_bounds(const BeamStructure& beam, double scale) {

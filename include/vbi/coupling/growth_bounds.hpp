@@ -27,7 +27,11 @@ namespace vbi {
 /// max over sampled x of N(x)ᵀ M⁻¹ N(x) [1/kg] for the beam's mass matrix.
 double max_location_compliance(const BeamStructure& beam);
 
-/// The deck's static scale W L³/(48 EJ_min) [m] under the total weight W [N].
+/// The deck's static scale under the total weight W [N], an upper estimate of its static
+/// deflection [m]: W L³/(48 EJ_min) over the whole deck for a beam held vertically at both ends;
+/// with other supports, the worse of each stretch between vertical restraints (W s³/(48 EJ_min))
+/// and each overhang past the last one (a cantilever, W c³/(3 EJ_min)), plus W/k for the softest
+/// vertical spring and W L²/k_r for the softest rotational one.
 double deck_static_scale(const BeamStructure& beam, double total_weight);
 
 /// Bounds for the deck's free DOFs: translations 1000 × scale, rotations 1000 × 3 scale / shortest
