@@ -54,7 +54,8 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
   }
 
   // The node of each support (supports are ordered and distinct, so nodes are too).
-  std::vector<int> support_node(supports_.size());
+  std::vector<int>& support_node = support_node_;
+  support_node.assign(supports_.size(), 0);
   for (std::size_t i = 0; i < supports_.size(); ++i) {
     const auto it = std::min_element(node_x_.begin(), node_x_.end(), [&](double a, double b) {
       return std::abs(a - supports_[i].x) < std::abs(b - supports_[i].x);
@@ -112,6 +113,33 @@ std::vector<double> BeamStructure::support_positions() const {
   std::vector<double> x;
   for (const Support& s : supports_) x.push_back(s.x);
   return x;
+}
+
+SparseMatrix BeamStructure::stiffness_root() const {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(8 * element_length_.size() + 2 * supports_.size());
+  for (int e = 0; e < n_elements(); ++e) {
+    const Eigen::Matrix<double, 2, 4> ge =
+        beam_element_stiffness_root(element_ej_[e], element_length_[e]);
+    for (int k = 0; k < 4; ++k) {
+      const int dof = dof_map_[2 * e + k];
+      if (dof < 0) continue;
+      for (int r = 0; r < 2; ++r)
+        if (ge(r, k) != 0.0) triplets.emplace_back(2 * e + r, dof, ge(r, k));
+    }
+  }
+  // A spring k on a DOF adds k to K's diagonal: one row √k on that DOF.
+  int row = 2 * n_elements();
+  for (std::size_t i = 0; i < supports_.size(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
+      if (c.kind == SupportCondition::Kind::spring)
+        triplets.emplace_back(row++, dof_map_[2 * support_node_[i] + k], std::sqrt(c.stiffness));
+    }
+  SparseMatrix root(row, n_dofs());
+  root.setFromTriplets(triplets.begin(), triplets.end());
+  root.makeCompressed();
+  return root;
 }
 
 int BeamStructure::element_containing(double x) const {
