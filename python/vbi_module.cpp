@@ -35,6 +35,7 @@
 #include "vbi/io/study_parameters.hpp"
 #include "vbi/structure/beam_structure.hpp"
 #include "vbi/structure/modal_analysis.hpp"
+#include "vbi/structure/mode_shapes.hpp"
 
 namespace py = pybind11;
 
@@ -135,28 +136,60 @@ py::dict run(const Keys& keys, const std::optional<std::string>& config_file, do
   return out;
 }
 
+/// The bridge of `keys`, checked as `vbi modes` checks it (every key read, the mesh within the
+/// limits, `count` modes available).
+vbi::BeamStructure modes_bridge(const Keys& keys, int count,
+                                const std::optional<std::string>& config_file,
+                                double max_memory_gib, double max_time_s) {
+  vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s);
+  if (count < 1 || count > 1000000)
+    throw vbi::InputError("count", std::to_string(count), "must be 1 .. 1000000");
+  const vbi::Config config = vbi::Config::from_sources(config_file, keys);
+  // Every key is read and checked like for a run, though the modes are undamped.
+  const vbi::Scenario scenario = vbi::read_scenario(config);
+  vbi::app::check_run_fits(cl, scenario, 1.0, 0.0);  // the mesh alone
+  vbi::BeamStructure beam(scenario.beam);
+  if (count > beam.n_dofs())
+    throw vbi::InputError("count", std::to_string(count),
+                          "the mesh has " + std::to_string(beam.n_dofs()) +
+                              " DOFs; ask for at most that many modes");
+  return beam;
+}
+
 /// `vbi modes`: the lowest `count` natural frequencies of the (undamped) bridge [Hz].
 py::array_t<double> modes(const Keys& keys, int count,
                           const std::optional<std::string>& config_file, double max_memory_gib,
                           double max_time_s) {
   const std::vector<double> f = without_gil([&] {
-    vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s);
-    if (count < 1 || count > 1000000)
-      throw vbi::InputError("count", std::to_string(count), "must be 1 .. 1000000");
-    const vbi::Config config = vbi::Config::from_sources(config_file, keys);
-    // Every key is read and checked like for a run, though the modes are undamped.
-    const vbi::Scenario scenario = vbi::read_scenario(config);
-    vbi::app::check_run_fits(cl, scenario, 1.0, 0.0);  // the mesh alone
-    const vbi::BeamStructure beam(scenario.beam);
-    if (count > beam.n_dofs())
-      throw vbi::InputError("count", std::to_string(count),
-                            "the mesh has " + std::to_string(beam.n_dofs()) +
-                                " DOFs; ask for at most that many modes");
+    const vbi::BeamStructure beam =
+        modes_bridge(keys, count, config_file, max_memory_gib, max_time_s);
     std::vector<double> f = vbi::lowest_modes(beam, count, false).omega;
     for (double& x : f) x /= 2.0 * M_PI;  // [Hz]
     return f;
   });
   return array_of(f);
+}
+
+/// `vbi modes --shapes`: {"frequencies_hz", "modal_mass_kg", "shapes": {column: array}}.
+py::dict mode_shapes(const Keys& keys, int count, const std::optional<std::string>& config_file,
+                     double max_memory_gib, double max_time_s) {
+  struct Outcome {
+    std::vector<double> f;
+    vbi::ModeShapeTable table;
+  };
+  const Outcome o = without_gil([&] {
+    const vbi::BeamStructure beam =
+        modes_bridge(keys, count, config_file, max_memory_gib, max_time_s);
+    const vbi::Modes m = vbi::lowest_modes(beam, count, true);
+    Outcome out{m.omega, vbi::mode_shape_table(beam, m)};
+    for (double& x : out.f) x /= 2.0 * M_PI;  // [Hz]
+    return out;
+  });
+  py::dict out;
+  out["frequencies_hz"] = array_of(o.f);
+  out["modal_mass_kg"] = array_of(o.table.modal_mass_kg);
+  out["shapes"] = columns_of(o.table.shapes);
+  return out;
 }
 
 /// `vbi ensemble` in memory: {"samples": [(name, unit, type, meaning, storage, values)], "spectra":
@@ -305,6 +338,10 @@ PYBIND11_MODULE(_vbi, m) {
   m.def("modes", &modes, py::arg("keys"), py::arg("count") = 6, py::arg("config") = py::none(),
         py::arg("max_memory") = 8.0, py::arg("max_time") = 86400.0,
         "The bridge's lowest natural frequencies [Hz], as `vbi modes`.");
+  m.def("mode_shapes", &mode_shapes, py::arg("keys"), py::arg("count") = 6,
+        py::arg("config") = py::none(), py::arg("max_memory") = 8.0,
+        py::arg("max_time") = 86400.0,
+        "Frequencies, modal masses and mode shapes, as `vbi modes --shapes`.");
   m.def("study", &study, py::arg("keys"), py::arg("threads") = 0, py::arg("progress") = py::none(),
         py::arg("config") = py::none(), py::arg("max_memory") = 8.0, py::arg("max_time") = 86400.0,
         "A study of `keys`, as `vbi ensemble`, in memory.");

@@ -34,3 +34,35 @@ def test_modes_errors(vbi_exe):
         vbi.modes({"bridge.elements_per_span": 2}, count=1000)
     with pytest.raises(ValueError, match=r"^count"):
         vbi.modes({}, count=0)
+
+
+def test_mode_shapes_equal_cli_file_and_sine_modes(tmp_path, vbi_exe):
+    """`vbi.mode_shapes` and `vbi modes --shapes FILE` agree; the simply supported beam's shapes
+    are sin(n pi x / L) at the nodes (scaled to a peak of 1) and the modal mass is mu L / 2."""
+    path = tmp_path / "shapes.csv"
+    r = run_cli(vbi_exe, "modes", "--count", "3", "--shapes", str(path))
+    lines = r.stdout.strip().splitlines()
+    assert lines[0] == "mode,frequency_hz,modal_mass_kg"
+    out = vbi.mode_shapes({}, count=3)
+    assert [repr(x) for x in out["frequencies_hz"]] == [line.split(",")[1] for line in lines[1:]]
+    table = np.genfromtxt(path, delimiter=",", names=True)
+    x = out["shapes"]["x_m"]
+    assert np.array_equal(table["x_m"], x)
+    for n in (1, 2, 3):
+        w = out["shapes"][f"mode{n}_disp"]
+        assert np.array_equal(table[f"mode{n}_disp"], w)
+        exact = np.sin(n * np.pi * x / 15.0)
+        exact /= exact[np.argmax(np.abs(exact))]
+        # The nodal values of the Hermite modes: within 1e-5 of the exact shapes (20 elements).
+        assert np.max(np.abs(w - exact)) < 1e-5
+        # Consistent-mass FE modes: measured 1.4e-4 for mode 3 at 20 elements.
+        assert abs(out["modal_mass_kg"][n - 1] / (28125 * 15 / 2) - 1) < 1e-3
+
+
+def test_mode_shapes_of_a_cantilever_have_a_clamped_root():
+    out = vbi.mode_shapes({"bridge.supports": "0:clamped"}, count=2)
+    s = out["shapes"]
+    assert s["mode1_disp"][0] == 0 and s["mode1_rot"][0] == 0
+    assert abs(s["mode1_disp"][-1] - 1.0) < 1e-15  # the tip carries the largest deflection
+    # Modal mass of the first cantilever mode at unit tip deflection: mu L / 4.
+    assert abs(out["modal_mass_kg"][0] / (28125 * 15 / 4) - 1) < 1e-4

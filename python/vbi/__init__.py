@@ -30,7 +30,7 @@ import numpy as _np
 from ._vbi import InputError, NumericalError, __version__  # noqa: F401
 from . import _vbi
 
-__all__ = ["run", "modes", "study", "key_text", "InputError", "NumericalError", "__version__"]
+__all__ = ["run", "modes", "mode_shapes", "study", "key_text", "InputError", "NumericalError", "__version__"]
 
 _LEVEL_KEYS = ("study.levels",)
 _LEVEL_PREFIXES = ("study.axis.",)
@@ -115,6 +115,18 @@ def modes(keys=None, count=6, *, config=None, max_memory=8.0, max_time=86400.0):
     if isinstance(count, bool) or not isinstance(count, _numbers.Integral):
         raise TypeError("count must be an integer")
     return _vbi.modes(_keys(keys), int(count), config, max_memory, max_time)
+
+
+def mode_shapes(keys=None, count=6, *, config=None, max_memory=8.0, max_time=86400.0):
+    """Frequencies, modal masses and mode shapes, as ``vbi modes --shapes FILE``.
+
+    Returns ``{"frequencies_hz": array, "modal_mass_kg": array, "shapes": {column: array}}``;
+    the columns are ``x_m`` (every node) and ``mode<i>_disp`` [-], ``mode<i>_rot`` [1/m], each
+    mode scaled to a largest deflection of +1 (its modal mass is that of this scaling).
+    """
+    if isinstance(count, bool) or not isinstance(count, _numbers.Integral):
+        raise TypeError("count must be an integer")
+    return _vbi.mode_shapes(_keys(keys), int(count), config, max_memory, max_time)
 
 
 def _sample_column(unit_type, storage, values):

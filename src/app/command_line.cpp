@@ -31,7 +31,9 @@ po::options_description command_options(const std::string& command) {
   if (command == "run" || command == "ensemble")
     desc.add_options()("out", po::value<std::string>(), "output folder (default out/)");
   if (command == "modes")
-    desc.add_options()("count", po::value<std::string>(), "number of modes to print (default 10)");
+    desc.add_options()("count", po::value<std::string>(), "number of modes to print (default 10)")(
+        "shapes", po::value<std::string>(),
+        "also write the mode shapes to this CSV (deflection and rotation at every node)");
   if (command == "ensemble")
     desc.add_options()("threads", po::value<std::string>(), "OpenMP threads (default: all cores)")(
         "resume", "continue an interrupted ensemble in --out without recomputing finished samples");
@@ -55,8 +57,8 @@ std::string help_text(const std::string& command) {
            "  vbi run      [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR]   one crossing\n"
            "  vbi ensemble [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR] [--threads N] "
            "[--resume]\n"
-           "  vbi modes    [--config FILE] [--SECTION.KEY VALUE ...] [--count N]   bridge natural "
-           "frequencies\n"
+           "  vbi modes    [--config FILE] [--SECTION.KEY VALUE ...] [--count N] [--shapes FILE]   "
+           "bridge natural frequencies (and mode shapes)\n"
            "  vbi --help | vbi COMMAND --help\n"
            "  vbi --version\n";
   } else {
@@ -164,6 +166,7 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
       throw InputError("--max-time", vm["max-time"].as<std::string>(), "must be > 0 [s]");
     cl.max_seconds = s;
   }
+  if (vm.count("shapes")) cl.shapes_file = vm["shapes"].as<std::string>();
   if (vm.count("count")) {
     const long n = parse_integer("--count", vm["count"].as<std::string>());
     if (n < 1 || n > 1000000)

@@ -18,6 +18,7 @@ struct CommandLine {
   std::map<std::string, std::string> overrides;  ///< section.key -> value
   std::string out_dir = "out";
   int count = 10;                              ///< modes: how many
+  std::string shapes_file;                     ///< modes: where to write the shapes ("" = not)
   int threads = 0;                             ///< ensemble: 0 = all cores
   bool resume = false;                         ///< ensemble
   double max_memory_bytes = 8.0 * (1u << 30);  ///< --max-memory GiB: refuse runs estimated above

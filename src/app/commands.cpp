@@ -6,6 +6,8 @@
 #include "run_limits.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/config.hpp"
+#include "vbi/io/files.hpp"
+#include "vbi/structure/mode_shapes.hpp"
 #include "vbi/io/parameters.hpp"
 #include "vbi/structure/beam_structure.hpp"
 #include "vbi/structure/modal_analysis.hpp"
@@ -29,11 +31,22 @@ int modes_command(const CommandLine& cl) {
     throw InputError(
         "--count", std::to_string(cl.count),
         "the mesh has " + std::to_string(beam.n_dofs()) + " DOFs; ask for at most that many modes");
-  std::vector<double> f = lowest_modes(beam, cl.count, false).omega;
-  for (double& x : f) x /= 2.0 * M_PI;  // [Hz]
-  std::cout << "mode,frequency_hz\n";
-  for (std::size_t i = 0; i < f.size(); ++i)
-    std::cout << i + 1 << "," << format_number(f[i]) << "\n";
+  const bool shapes = !cl.shapes_file.empty();
+  const Modes modes = lowest_modes(beam, cl.count, shapes);
+  if (!shapes) {
+    std::cout << "mode,frequency_hz\n";
+    for (std::size_t i = 0; i < modes.omega.size(); ++i)
+      std::cout << i + 1 << "," << format_number(modes.omega[i] / (2 * M_PI)) << "\n";
+    return 0;
+  }
+  const ModeShapeTable table = mode_shape_table(beam, modes);
+  OutputFiles files;
+  files.add_csv(cl.shapes_file, table.shapes);
+  files.commit();
+  std::cout << "mode,frequency_hz,modal_mass_kg\n";
+  for (std::size_t i = 0; i < modes.omega.size(); ++i)
+    std::cout << i + 1 << "," << format_number(modes.omega[i] / (2 * M_PI)) << ","
+              << format_number(table.modal_mass_kg[i]) << "\n";
   return 0;
 }
 

@@ -25,7 +25,7 @@ TEST_CASE("the shipped table holds the seed bridge and the Li (2006) T-beams", "
     if (b.name == "tbeam_2x15m") CHECK(b.span_lengths == std::vector<double>{15, 15});
 }
 
-TEST_CASE("bridge.preset sets spans and section; explicit keys override it", "[io][bridges]") {
+TEST_CASE("bridge.preset sets spans and section, explicit keys override it", "[io][bridges]") {
   Config c;
   c.set("bridge.preset", "tbeam_21m");
   RunParameters p = read_parameters(c);
