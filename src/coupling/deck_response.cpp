@@ -7,9 +7,16 @@ namespace vbi {
 DeckResponse::DeckResponse(const BeamStructure& beam, const std::vector<Probe>& probes,
                            int n_loads)
     : beam_(beam), static_needed_(needs_static_state(probes)) {
-  for (const Probe& p : probes)
+  for (const Probe& p : probes) {
     needs_loads_ = needs_loads_ || p.quantity == ProbeQuantity::section_force ||
                    p.quantity == ProbeQuantity::wheel_moment;
+    active_ = active_ || p.quantity == ProbeQuantity::section_force ||
+              p.quantity == ProbeQuantity::static_section ||
+              p.quantity == ProbeQuantity::wheel_deflection ||
+              p.quantity == ProbeQuantity::wheel_moment ||
+              p.quantity == ProbeQuantity::wheel_static_deflection ||
+              p.quantity == ProbeQuantity::wheel_static_moment;
+  }
   const std::size_t n = static_cast<std::size_t>(std::max(n_loads, 1));
   positions_.assign(n, -1.0);
   static_loads_.assign(n, 0.0);
@@ -26,6 +33,7 @@ DeckResponse::DeckResponse(const BeamStructure& beam, const std::vector<Probe>& 
 
 void DeckResponse::update(const double* positions, const double* static_loads,
                           const double* loads, int n_loads) {
+  if (!active_) return;
   n_loads = std::min<int>(n_loads, static_cast<int>(positions_.size()));
   for (int i = 0; i < n_loads; ++i) {
     positions_[i] = positions[i];

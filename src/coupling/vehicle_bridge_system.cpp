@@ -302,12 +302,14 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
 
 void VehicleBridgeSystem::output_row(const State& s, double* row) const {
   // The workspace of one row (the system is const for its observers; nothing here is state).
-  for (int i = 0; i < vehicle_.n_axles(); ++i) {
-    row_positions_[i] = axle_position(i, s.t);
-    row_loads_[i] = deck_.needs_loads() ? contact_force(i, s.t, s.u, s.v) : 0.0;
+  if (deck_.active()) {
+    for (int i = 0; i < vehicle_.n_axles(); ++i) {
+      row_positions_[i] = axle_position(i, s.t);
+      row_loads_[i] = deck_.needs_loads() ? contact_force(i, s.t, s.u, s.v) : 0.0;
+    }
+    deck_.update(row_positions_.data(), vehicle_.static_axle_loads().data(), row_loads_.data(),
+                 vehicle_.n_axles());
   }
-  deck_.update(row_positions_.data(), vehicle_.static_axle_loads().data(), row_loads_.data(),
-               vehicle_.n_axles());
   evaluate_probes(probes_, s, n_bridge_, row, [&](const Probe& p) {
     switch (p.quantity) {
       case ProbeQuantity::front_position:

@@ -28,6 +28,9 @@ class DeckResponse {
               int n_loads);
   /// Whether a probe needs the loads' current values (else `loads` may be the static ones).
   bool needs_loads() const { return needs_loads_; }
+  /// Whether any probe is this object's (else update() is a no-op: the seed's columns cost
+  /// nothing extra).
+  bool active() const { return active_; }
 
   /// The value of probe `p` (section_force, static_section or wheel_*) for the dynamic deck
   /// displacements `u` (the bridge's free DOFs) and the loads of the last update.
@@ -38,7 +41,7 @@ class DeckResponse {
   double load_part(const SectionPoint& point, bool shear, const double* loads) const;
 
   const BeamStructure& beam_;
-  bool static_needed_ = false, needs_loads_ = false;
+  bool static_needed_ = false, needs_loads_ = false, active_ = false;
   std::unique_ptr<CholmodFactor> stiffness_factor_;
   Vector load_, static_state_;  ///< f(t) and u_s(t) over the free DOFs
   std::vector<double> positions_, static_loads_, loads_;
