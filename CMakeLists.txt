@@ -16,6 +16,9 @@ option(VBI_BUILD_BENCHMARKS "Build the Google Benchmark drivers" ON)
 # ---- dependencies (all Debian 12 packages; scripts/deps installs them) --------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)                       # cmake/FindCHOLMOD.cmake
+if(NOT TARGET CHOLMOD::SPQR)
+  message(FATAL_ERROR "vbi needs SuiteSparseQR (libspqr, Debian's libsuitesparse-dev)")
+endif()
 # SUNDIALS' version file accepts only its own major version, so ask for none and check the range
 # here: 6.4 or later, 6.x or 7.x (src/time/sundials_compat.hpp handles the differences).
 find_package(SUNDIALS REQUIRED COMPONENTS ida cvode nvecserial)
@@ -41,7 +44,7 @@ target_include_directories(vbi_lib PUBLIC
 # includes one of these itself links it itself.
 target_link_libraries(vbi_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE CHOLMOD::CHOLMOD SUNDIALS::ida SUNDIALS::nvecserial OpenMP::OpenMP_CXX
+  PRIVATE CHOLMOD::SPQR CHOLMOD::CHOLMOD SUNDIALS::ida SUNDIALS::nvecserial OpenMP::OpenMP_CXX
           nlohmann_json::nlohmann_json Boost::program_options)
 target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
 

@@ -11,6 +11,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -150,7 +152,9 @@ py::array_t<double> modes(const Keys& keys, int count,
       throw vbi::InputError("count", std::to_string(count),
                             "the mesh has " + std::to_string(beam.n_dofs()) +
                                 " DOFs; ask for at most that many modes");
-    return vbi::lowest_frequencies_hz(beam.stiffness(), beam.mass(), count);
+    std::vector<double> f = vbi::lowest_modes(beam, count, false).omega;
+    for (double& x : f) x /= 2.0 * M_PI;  // [Hz]
+    return f;
   });
   return array_of(f);
 }

@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include <cmath>
 #include <iostream>
 
 #include "run_limits.hpp"
@@ -28,7 +29,8 @@ int modes_command(const CommandLine& cl) {
     throw InputError(
         "--count", std::to_string(cl.count),
         "the mesh has " + std::to_string(beam.n_dofs()) + " DOFs; ask for at most that many modes");
-  const std::vector<double> f = lowest_frequencies_hz(beam.stiffness(), beam.mass(), cl.count);
+  std::vector<double> f = lowest_modes(beam, cl.count, false).omega;
+  for (double& x : f) x /= 2.0 * M_PI;  // [Hz]
   std::cout << "mode,frequency_hz\n";
   for (std::size_t i = 0; i < f.size(); ++i)
     std::cout << i + 1 << "," << format_number(f[i]) << "\n";

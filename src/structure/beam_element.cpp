@@ -1,5 +1,7 @@
 #include "vbi/structure/beam_element.hpp"
 
+#include <cmath>
+
 namespace vbi {
 
 Matrix4 beam_element_stiffness(double bending_stiffness, double length) {
@@ -10,6 +12,15 @@ Matrix4 beam_element_stiffness(double bending_stiffness, double length) {
       -12, -6 * a, 12, -6 * a,              //
       6 * a, 2 * a * a, -6 * a, 4 * a * a;
   return (bending_stiffness / (a * a * a)) * k;
+}
+
+Eigen::Matrix<double, 2, 4> beam_element_stiffness_root(double bending_stiffness, double length) {
+  const double a = length;
+  const double d = std::sqrt(bending_stiffness / a), c = std::sqrt(12.0 * bending_stiffness / (a * a * a));
+  Eigen::Matrix<double, 2, 4> g;
+  g << 0.0, -d, 0.0, d,  //
+      -c, -0.5 * a * c, c, -0.5 * a * c;
+  return g;
 }
 
 Matrix4 beam_element_mass(double mass_per_length, double length) {

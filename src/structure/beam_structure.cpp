@@ -68,6 +68,25 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
   mass_.makeCompressed();
 }
 
+SparseMatrix BeamStructure::stiffness_root() const {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(8 * element_length_.size());
+  for (int e = 0; e < n_elements(); ++e) {
+    const Eigen::Matrix<double, 2, 4> ge =
+        beam_element_stiffness_root(element_ej_[e], element_length_[e]);
+    for (int k = 0; k < 4; ++k) {
+      const int dof = dof_map_[2 * e + k];
+      if (dof < 0) continue;
+      for (int r = 0; r < 2; ++r)
+        if (ge(r, k) != 0.0) triplets.emplace_back(2 * e + r, dof, ge(r, k));
+    }
+  }
+  SparseMatrix root(2 * n_elements(), n_dofs());
+  root.setFromTriplets(triplets.begin(), triplets.end());
+  root.makeCompressed();
+  return root;
+}
+
 int BeamStructure::element_containing(double x) const {
   const int n = n_elements();
   if (uniform_) {

@@ -17,7 +17,7 @@ std::vector<double> frequencies_for(const BeamStructure& beam, const RayleighSpe
     throw SpecError(ParameterId::bridge_damping_modes,
                     std::to_string(damping.mode_i) + "," + std::to_string(damping.mode_j),
                     "the mesh has only " + std::to_string(beam.n_dofs()) + " modes");
-  return lowest_circular_frequencies(beam.stiffness(), beam.mass(), count);
+  return lowest_modes(beam, count, false).omega;
 }
 
 }  // namespace

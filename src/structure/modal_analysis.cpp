@@ -1,5 +1,6 @@
 #include "vbi/structure/modal_analysis.hpp"
 
+#include <SuiteSparseQR.hpp>
 #include <Spectra/MatOp/SparseCholesky.h>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
@@ -7,86 +8,257 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "vbi/core/error.hpp"
 #include "vbi/linalg/cholmod_factor.hpp"
+#include "vbi/structure/beam_structure.hpp"
 
 namespace vbi {
 namespace {
 
-/// Spectra's shift-invert operator y = (K − σM)⁻¹ x, through CHOLMOD. Only σ = 0 is used (K is
-/// positive definite for a beam pinned at its supports), so K is factorised once.
-class CholmodShiftInvert {
+/// Spectra's shift-invert operator y = K⁻¹ x through CHOLMOD's Cholesky factor of K. Only the
+/// shift σ = 0 is used: K is positive definite for any supported structure (pinned, clamped or
+/// on springs), so one factorisation serves the whole iteration.
+class CholeskyInverse {
  public:
   using Scalar = double;
-  CholmodShiftInvert(const SparseMatrix& stiffness, const SparseMatrix& mass)
-      : stiffness_(stiffness), mass_(mass) {}
-  Index rows() const { return stiffness_.rows(); }
-  Index cols() const { return stiffness_.cols(); }
-  void set_shift(const Scalar& sigma) {
-    SparseMatrix shifted = stiffness_ - sigma * mass_;
-    shifted.makeCompressed();
-    factor_.factorize(shifted);
+  explicit CholeskyInverse(const SparseMatrix& stiffness) : n_(stiffness.rows()) {
+    factor_.analyze(stiffness);
+    factor_.factorize(stiffness);
   }
+  Index rows() const { return n_; }
+  Index cols() const { return n_; }
+  void set_shift(const Scalar& sigma) { assert(sigma == 0.0), (void)sigma; }
   void perform_op(const Scalar* x_in, Scalar* y_out) const { factor_.solve(x_in, y_out, 1); }
 
  private:
-  const SparseMatrix& stiffness_;
-  const SparseMatrix& mass_;
+  Index n_;
   mutable CholmodFactor factor_;  // solve() reuses CHOLMOD workspace; Spectra calls it as const
 };
 
-std::vector<double> dense_frequencies(const SparseMatrix& stiffness, const SparseMatrix& mass,
-                                      int count) {
+/// y = K⁻¹ x for K = Gᵀ G through the sparse QR G E = Q R (Q discarded, E a column permutation):
+/// Eᵀ K E = Rᵀ R, so K⁻¹ = E R⁻¹ R⁻ᵀ Eᵀ — two triangular solves on R, whose condition number is
+/// cond(G) = √cond(K).
+class QrInverse {
+ public:
+  using Scalar = double;
+  explicit QrInverse(const SparseMatrix& root) : n_(root.cols()), work_(root.cols()) {
+    cholmod_l_start(&common_);
+    // SuiteSparseQR takes 64-bit indices: a one-off copy of G, freed before the iteration.
+    {
+      Eigen::SparseMatrix<double, Eigen::ColMajor, SuiteSparse_long> g = root;
+      g.makeCompressed();
+      cholmod_sparse view{};
+      view.nrow = static_cast<size_t>(g.rows());
+      view.ncol = static_cast<size_t>(g.cols());
+      view.nzmax = static_cast<size_t>(g.nonZeros());
+      view.p = g.outerIndexPtr();
+      view.i = g.innerIndexPtr();
+      view.x = g.valuePtr();
+      view.stype = 0;
+      view.itype = CHOLMOD_LONG;
+      view.xtype = CHOLMOD_REAL;
+      view.dtype = CHOLMOD_DOUBLE;
+      view.sorted = 1;
+      view.packed = 1;
+      // No rank detection (SPQR_NO_TOL): a stable structure has full column rank, and a
+      // dropped column would silently change the problem.
+      const SuiteSparse_long rank = SuiteSparseQR<double>(
+          SPQR_ORDERING_DEFAULT, SPQR_NO_TOL, static_cast<SuiteSparse_long>(n_), &view, &r_,
+          &permutation_, &common_);
+      if (r_ == nullptr || common_.status != CHOLMOD_OK)
+        throw NumericalError("sparse QR of the stiffness root failed (CHOLMOD status " +
+                             std::to_string(common_.status) + ")");
+      if (rank < static_cast<SuiteSparse_long>(n_))
+        throw NumericalError("the stiffness matrix is singular (rank " + std::to_string(rank) +
+                             " of " + std::to_string(n_) +
+                             "): the structure is not supported against rigid-body motion");
+    }
+    outer_ = static_cast<const SuiteSparse_long*>(r_->p);
+    inner_ = static_cast<const SuiteSparse_long*>(r_->i);
+    values_ = static_cast<const double*>(r_->x);
+    // The diagonal of R is the last entry of each column (R is upper triangular, sorted).
+    for (Index j = 0; j < n_; ++j) {
+      const SuiteSparse_long last = outer_[j + 1] - 1;
+      if (last < outer_[j] || inner_[last] != j || !(values_[last] != 0.0))
+        throw NumericalError("the stiffness matrix is singular: R(" + std::to_string(j) + "," +
+                             std::to_string(j) + ") = 0");
+    }
+  }
+  ~QrInverse() {
+    cholmod_l_free_sparse(&r_, &common_);
+    if (permutation_ != nullptr)
+      cholmod_l_free(static_cast<size_t>(n_), sizeof(SuiteSparse_long), permutation_, &common_);
+    cholmod_l_finish(&common_);
+  }
+  QrInverse(const QrInverse&) = delete;
+  QrInverse& operator=(const QrInverse&) = delete;
+
+  Index rows() const { return n_; }
+  Index cols() const { return n_; }
+  void set_shift(const Scalar& sigma) { assert(sigma == 0.0), (void)sigma; }
+  void perform_op(const Scalar* x_in, Scalar* y_out) const {
+    double* t = work_.data();
+    for (Index k = 0; k < n_; ++k) t[k] = x_in[column(k)];
+    // Rᵀ s = t (forward; column j of R is row j of Rᵀ), in place.
+    for (Index j = 0; j < n_; ++j) {
+      double sum = t[j];
+      const SuiteSparse_long last = outer_[j + 1] - 1;
+      for (SuiteSparse_long p = outer_[j]; p < last; ++p) sum -= values_[p] * t[inner_[p]];
+      t[j] = sum / values_[last];
+    }
+    // R z = s (backward, column-oriented), in place.
+    for (Index j = n_ - 1; j >= 0; --j) {
+      const SuiteSparse_long last = outer_[j + 1] - 1;
+      const double z = t[j] / values_[last];
+      t[j] = z;
+      for (SuiteSparse_long p = outer_[j]; p < last; ++p) t[inner_[p]] -= values_[p] * z;
+    }
+    for (Index k = 0; k < n_; ++k) y_out[column(k)] = t[k];
+  }
+
+ private:
+  Index column(Index k) const { return permutation_ ? static_cast<Index>(permutation_[k]) : k; }
+
+  Index n_;
+  mutable cholmod_common common_{};
+  cholmod_sparse* r_ = nullptr;
+  SuiteSparse_long* permutation_ = nullptr;
+  const SuiteSparse_long* outer_ = nullptr;
+  const SuiteSparse_long* inner_ = nullptr;
+  const double* values_ = nullptr;
+  mutable Vector work_;  // perform_op is const for Spectra; the scratch vector is not shared
+};
+
+/// Fixes each column's sign: its largest-magnitude entry positive (a reproducible choice).
+void fix_signs(Matrix& shapes) {
+  for (Index i = 0; i < shapes.cols(); ++i) {
+    Index at = 0;
+    shapes.col(i).cwiseAbs().maxCoeff(&at);
+    if (shapes(at, i) < 0.0) shapes.col(i) *= -1.0;
+  }
+}
+
+Modes dense_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count,
+                  bool with_shapes) {
   const Matrix k = Matrix(stiffness), m = Matrix(mass);
-  Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(k, m, Eigen::EigenvaluesOnly);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(
+      k, m, with_shapes ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
   if (solver.info() != Eigen::Success) throw NumericalError("dense eigen-solver failed");
-  std::vector<double> omega(count);
-  for (int i = 0; i < count; ++i) omega[i] = std::sqrt(std::max(0.0, solver.eigenvalues()[i]));
-  return omega;
+  Modes modes;
+  modes.omega.resize(count);
+  for (int i = 0; i < count; ++i) {
+    if (!(solver.eigenvalues()[i] > 0.0))
+      throw NumericalError("the stiffness matrix is singular or indefinite (eigenvalue " +
+                           std::to_string(i + 1) + " is " + format_number(solver.eigenvalues()[i]) +
+                           ")");
+    modes.omega[i] = std::sqrt(solver.eigenvalues()[i]);
+  }
+  if (with_shapes) {
+    // Eigen normalises the eigenvectors of the generalised problem to φᵀ M φ = 1.
+    modes.shapes = solver.eigenvectors().leftCols(count);
+    fix_signs(modes.shapes);
+  }
+  return modes;
+}
+
+/// Lanczos on (K⁻¹ M) in the M inner product; `inverse` applies K⁻¹. With a stiffness root G,
+/// each eigenvalue is then taken as the Rayleigh quotient λ = |G φ|² / (φᵀ M φ) of its Lanczos
+/// vector: the Ritz values inherit the O(ε cond(G)) error of the triangular solves (1e-5 on ω₁ at
+/// 5·10⁴ elements per span), whereas the quotient is quadratic in the error of φ and G φ has
+/// no cancellation of large terms, so it is accurate to ~1e-11 there (benchmarks/README.md).
+template <class Inverse>
+Modes lanczos_modes(Inverse& inverse, const SparseMatrix& mass, int count, bool with_shapes,
+                    const SparseMatrix* stiffness_root) {
+  const Index n = mass.rows();
+  Spectra::SparseSymMatProd<double> mass_op(mass);
+  // A basis of 2·count + 1 vectors (at least 20) converges in a few restarts for well-separated
+  // frequencies. Many equal spans cluster the lowest frequencies (N spans: N modes in a narrow
+  // band), and restarting a narrow basis then crawls; a wider basis converges in fewer
+  // operator applications, so widen it and try again rather than fail.
+  Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
+  for (int attempt = 0;; ++attempt) {
+    Spectra::SymGEigsShiftSolver<Inverse, Spectra::SparseSymMatProd<double>,
+                                 Spectra::GEigsMode::ShiftInvert>
+        eigs(inverse, mass_op, count, ncv, 0.0);
+    eigs.init();
+    // Relative tolerance on the Ritz residuals; the eigenvalues are accurate to about its square.
+    eigs.compute(Spectra::SortRule::LargestMagn, 300, 1e-10);
+    if (eigs.info() == Spectra::CompInfo::Successful) {
+      // Spectra sorts the back-transformed λ = 1/ν largest first: reverse to ascending.
+      Vector lambda = eigs.eigenvalues().reverse();
+      Modes modes;
+      if (with_shapes || stiffness_root != nullptr) {
+        // M-orthonormal (Lanczos in the M inner product), in the order of lambda.
+        modes.shapes = eigs.eigenvectors().rowwise().reverse();
+        fix_signs(modes.shapes);
+      }
+      if (stiffness_root != nullptr)
+        for (int i = 0; i < count; ++i) {
+          const auto phi = modes.shapes.col(i);
+          lambda[i] = (*stiffness_root * phi).squaredNorm() / phi.dot(mass * phi);
+        }
+      if (!with_shapes) modes.shapes.resize(0, 0);
+      modes.omega.resize(count);
+      for (int i = 0; i < count; ++i) {
+        if (!(lambda[i] > 0.0) || !std::isfinite(lambda[i]))
+          throw NumericalError("eigenvalue " + std::to_string(i + 1) + " is " +
+                               format_number(lambda[i]) +
+                               ": the stiffness matrix is singular or the mesh too fine for "
+                               "its assembled form (use the stiffness root)");
+        modes.omega[i] = std::sqrt(lambda[i]);
+      }
+      if (!std::is_sorted(modes.omega.begin(), modes.omega.end()))
+        throw NumericalError("Lanczos returned unsorted frequencies");
+      return modes;
+    }
+    if (ncv >= n || attempt >= 3)
+      throw NumericalError("Lanczos eigen-solver did not converge for " + std::to_string(count) +
+                           " modes of " + std::to_string(n) + " DOFs (basis of " +
+                           std::to_string(ncv) + " vectors)");
+    ncv = std::min<Index>(n, 2 * ncv);
+  }
 }
 
 }  // namespace
 
-std::vector<double> lowest_circular_frequencies(const SparseMatrix& stiffness,
-                                                const SparseMatrix& mass, int count) {
+Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count,
+                   bool with_shapes, const SparseMatrix* stiffness_root) {
   const Index n = stiffness.rows();
   if (count < 1 || count > n)
     throw std::invalid_argument("mode count " + std::to_string(count) + " outside [1, " +
                                 std::to_string(n) + "]");
-  if (n <= 400) return dense_frequencies(stiffness, mass, count);
-
-  CholmodShiftInvert op(stiffness, mass);
-  Spectra::SparseSymMatProd<double> mass_op(mass);
-  const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
-  Spectra::SymGEigsShiftSolver<CholmodShiftInvert, Spectra::SparseSymMatProd<double>,
-                               Spectra::GEigsMode::ShiftInvert>
-      eigs(op, mass_op, count, ncv, 0.0);
-  eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12);
-  if (eigs.info() != Spectra::CompInfo::Successful)
-    throw NumericalError("Lanczos eigen-solver did not converge for " + std::to_string(count) +
-                         " modes of " + std::to_string(n) + " DOFs");
-  const Vector lambda = eigs.eigenvalues();
-  std::vector<double> omega(count);
-  for (int i = 0; i < count; ++i) {
-    // A 1-D fourth-order operator has cond(K) ~ (span/element)^4: past ~10^4 elements per span
-    // it exceeds 1/eps and the lowest eigenvalues are lost to round-off. Say so, don't print 0.
-    if (!(lambda[i] > 0.0) || !std::isfinite(lambda[i]))
-      throw NumericalError("eigenvalue " + std::to_string(i + 1) +
-                           " lost to round-off: the mesh is too fine for double precision "
-                           "(use fewer elements per span)");
-    omega[i] = std::sqrt(lambda[i]);
+  // Spectra needs count < n; the dense path covers the rest.
+  if (n <= dense_modal_limit || count >= n) return dense_modes(stiffness, mass, count, with_shapes);
+  if (stiffness_root != nullptr) {
+    QrInverse inverse(*stiffness_root);
+    return lanczos_modes(inverse, mass, count, with_shapes, stiffness_root);
   }
-  std::sort(omega.begin(), omega.end());
-  return omega;
+  CholeskyInverse inverse(stiffness);
+  return lanczos_modes(inverse, mass, count, with_shapes, nullptr);
+}
+
+Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes) {
+  if (beam.n_dofs() <= dense_modal_limit)
+    return lowest_modes(beam.stiffness(), beam.mass(), count, with_shapes);
+  const SparseMatrix root = beam.stiffness_root();
+  return lowest_modes(beam.stiffness(), beam.mass(), count, with_shapes, &root);
+}
+
+std::vector<double> lowest_circular_frequencies(const SparseMatrix& stiffness,
+                                                const SparseMatrix& mass, int count) {
+  return lowest_modes(stiffness, mass, count, false).omega;
 }
 
 double highest_circular_frequency(const SparseMatrix& stiffness, const SparseMatrix& mass) {
   const Index n = stiffness.rows();
+  // The highest mode is a grid-scale oscillation, unaffected by cond(K); the dense limit here is
+  // the one the stability bounds and growth guards were validated with.
   if (n <= 400) {
     const Matrix k = Matrix(stiffness), m = Matrix(mass);
     Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(k, m, Eigen::EigenvaluesOnly);

@@ -16,6 +16,14 @@ using Vector4 = Eigen::Matrix<double, 4, 1>;
 /// \param length a [m], > 0
 Matrix4 beam_element_stiffness(double bending_stiffness, double length);
 
+/// A square root of the element stiffness, G_e with G_eᵀ G_e = K_e [√(N m)·(1/m, -)]: the two
+/// rows are the element's independent deformations, weighted so that ½ uᵀK_e u = ½ |G_e u|²:
+///   g1 = √(EJ/a) (θ2 − θ1)                       (mean curvature × √(EJ a)),
+///   g2 = √(12 EJ/a³) (w2 − w1 − a (θ1 + θ2)/2)   (chord rotation minus mean rotation).
+/// A rigid-body motion gives exactly g = 0 here, whereas K_e u loses it to cancellation of
+/// O(EJ/a³) terms; that is why the modal analysis of fine meshes works from G (docs/theory.md).
+Eigen::Matrix<double, 2, 4> beam_element_stiffness_root(double bending_stiffness, double length);
+
 /// Consistent element mass M_e = μ a/420 [156 22a 54 -13a; ...] [kg, kg m, kg m^2].
 /// \param mass_per_length μ [kg/m], > 0
 /// \param length a [m], > 0

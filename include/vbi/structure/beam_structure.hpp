@@ -21,6 +21,11 @@ class BeamStructure {
   const SparseMatrix& mass() const { return mass_; }            ///< M [kg, kg m, kg m^2]
   const SparseMatrix& stiffness() const { return stiffness_; }  ///< K [N/m, N, N m]
   const BeamSpec& spec() const { return spec_; }
+  /// G with Gᵀ G = K (one row per independent element deformation, and one per spring support
+  /// when there are any), assembled on demand and not stored: the well-conditioned form of K that
+  /// the modal analysis of fine meshes needs (beam_element_stiffness_root). Every term added to K
+  /// must add its rows here too; tests/structure/beam_structure_test.cpp checks Gᵀ G = K.
+  SparseMatrix stiffness_root() const;
 
   double length() const { return node_x_.back(); }  ///< total length [m]
   int n_elements() const { return static_cast<int>(element_length_.size()); }

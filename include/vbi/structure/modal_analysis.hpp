@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The lowest natural frequencies of K φ = ω² M φ.
+/// The lowest natural modes of K φ = ω² M φ (docs/theory.md §2.3).
 
 #include <vector>
 
@@ -8,11 +8,42 @@
 
 namespace vbi {
 
-/// The lowest `count` circular frequencies ω [rad/s], ascending.
-/// Small systems (n <= 400) are solved densely; larger ones by Lanczos in shift-invert mode
-/// (Spectra's SymGEigsShiftSolver, shift 0) with K factorised by CHOLMOD — one factorisation,
-/// one back-substitution per Lanczos vector, so 10^5 DOFs take well under a second.
-/// Throws std::invalid_argument if count < 1 or count > n.
+class BeamStructure;
+
+/// The lowest modes of a structure.
+struct Modes {
+  std::vector<double> omega;  ///< circular frequencies ω [rad/s], ascending
+  /// n_dofs × count, column i the mode shape of omega[i] over the free DOFs, M-normalised
+  /// (φᵢᵀ M φᵢ = 1 [kg m² units of M], φᵢᵀ M φⱼ = 0), signed so that its largest-magnitude
+  /// entry is positive. Empty unless the shapes were asked for.
+  Matrix shapes;
+};
+
+/// The lowest `count` modes of K φ = ω² M φ (K and M symmetric positive definite).
+///
+/// Up to `dense_limit` DOFs the problem is solved densely (Eigen's generalised self-adjoint
+/// solver); above, by Lanczos in shift-invert mode (Spectra), one factorisation of K and one pair
+/// of triangular solves per Lanczos vector. The Krylov basis widens with the request and again
+/// when a clustered spectrum (many equal spans) has not converged.
+///
+/// `stiffness_root`, if given, is a G with Gᵀ G = K (BeamStructure::stiffness_root). K⁻¹ is then
+/// applied through the R of a sparse QR of G (SuiteSparseQR), not the Cholesky factor of K:
+/// cond(G) = √cond(K), and cond(K) ~ (elements per span)⁴ exceeds 1/ε past ~10⁴ elements per
+/// span, where the Cholesky path loses the lowest eigenvalues to round-off.
+///
+/// Throws std::invalid_argument if count < 1 or count > n; NumericalError if the solver fails
+/// (K singular or not converged) — never returns a wrong frequency silently.
+Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count,
+                   bool with_shapes, const SparseMatrix* stiffness_root = nullptr);
+
+/// The same for a beam, always through its stiffness root (accurate on any mesh).
+Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes);
+
+/// Systems up to this many DOFs are solved densely: at 100 DOFs the dense solver and Lanczos
+/// cost about the same (benchmarks/README.md, "Modal analysis").
+constexpr Index dense_modal_limit = 100;
+
+/// The lowest `count` circular frequencies ω [rad/s], ascending (lowest_modes without shapes).
 std::vector<double> lowest_circular_frequencies(const SparseMatrix& stiffness,
                                                 const SparseMatrix& mass, int count);
 
