@@ -38,7 +38,10 @@ Bridge::Bridge(std::shared_ptr<const BeamStructure> beam, const RayleighSpec& da
         "the two modes have equal frequencies; choose modes with distinct frequencies");
   const double zeta = damping_spec_.damping_ratio;
   rayleigh_ = rayleigh_coefficients(wi, wj, zeta, zeta);
-  damping_ = rayleigh_damping_matrix(rayleigh_, beam_->mass(), beam_->stiffness());
+}
+
+SparseMatrix Bridge::damping() const {
+  return rayleigh_damping_matrix(rayleigh_, beam_->mass(), beam_->stiffness());
 }
 
 Bridge Bridge::with_damping_ratio(double damping_ratio) const {

@@ -4,7 +4,8 @@
 /// Rayleigh damping C = αM + βK, the fused products (cm M + cc C + ck K) x, and the CHOLMOD
 /// factor of the effective matrix. C is never stored: (cm M + cc C + ck K) = (cm + cc α) M +
 /// (ck + cc β) K, and M a + C v + K u = M (a + α v) + K (u + β v), so a step reads two value
-/// arrays, not three.
+/// arrays, not three. Only the upper triangles are stored (CHOLMOD reads no more): half the
+/// memory and half the memory traffic of the products of full symmetric storage.
 ///
 /// The effective matrix is symmetric positive definite and constant for a fixed step, so it is
 /// factorised once per run (once per coefficient set: IDA changes cj now and then) — never in the
@@ -44,8 +45,8 @@ class BridgeOperator {
   long n_factorizations() const { return factor_.n_numeric_factorizations(); }
 
  private:
-  SparseMatrix pattern_;     ///< the effective matrix; values rewritten by factorize()
-  Vector mass_, stiffness_;  ///< values on pattern_'s nonzeros
+  SparseMatrix pattern_;     ///< upper triangle of the effective matrix; values: factorize()
+  Vector mass_, stiffness_;  ///< upper-triangle values on pattern_'s nonzeros
   double alpha_, beta_;      ///< Rayleigh coefficients [1/s], [s]
   CholmodFactor factor_;
   Matrix inverse_;  ///< A⁻¹ when n_dofs() <= dense_inverse_limit (else empty)

@@ -23,7 +23,9 @@ class Bridge {
   Index n_dofs() const { return beam_->n_dofs(); }
   const SparseMatrix& mass() const { return beam_->mass(); }
   const SparseMatrix& stiffness() const { return beam_->stiffness(); }
-  const SparseMatrix& damping() const { return damping_; }  ///< C = αM + βK
+  /// C = αM + βK, formed on each call: nothing in the time loop needs C itself (BridgeOperator
+  /// works with M and K and the two coefficients), so a bridge does not hold a third matrix.
+  SparseMatrix damping() const;
   const RayleighSpec& damping_spec() const { return damping_spec_; }
   const RayleighCoefficients& rayleigh() const { return rayleigh_; }
   /// The lowest few circular frequencies ω [rad/s] (at least up to the damping modes).
@@ -37,7 +39,6 @@ class Bridge {
   RayleighSpec damping_spec_;
   std::vector<double> omega_;
   RayleighCoefficients rayleigh_;
-  SparseMatrix damping_;
 };
 
 }  // namespace vbi
