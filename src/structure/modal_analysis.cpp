@@ -9,6 +9,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cassert>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -21,19 +24,24 @@
 namespace vbi {
 namespace {
 
-/// Spectra's shift-invert operator y = K⁻¹ x through CHOLMOD's Cholesky factor of K. Only the
-/// shift σ = 0 is used: K is positive definite for any supported structure (pinned, clamped or
-/// on springs), so one factorisation serves the whole iteration.
+/// Spectra's shift-invert operator y = (K − σM)⁻¹ x through CHOLMOD's Cholesky factor. σ = 0
+/// unless the spectrum is clustered (see lanczos_modes); K is positive definite for any
+/// supported structure (pinned, clamped or on springs), and σ is kept below ω₁², so one
+/// factorisation serves the whole iteration. Throws NumericalError if K − σM is not positive
+/// definite (σ above ω₁²).
 class CholeskyInverse {
  public:
   using Scalar = double;
-  explicit CholeskyInverse(const SparseMatrix& stiffness) : n_(stiffness.rows()) {
-    factor_.analyze(stiffness);
-    factor_.factorize(stiffness);
+  CholeskyInverse(const SparseMatrix& stiffness, const SparseMatrix& mass, double sigma)
+      : n_(stiffness.rows()) {
+    SparseMatrix shifted = stiffness - sigma * mass;
+    shifted.makeCompressed();
+    factor_.analyze(shifted);
+    factor_.factorize(shifted);
   }
   Index rows() const { return n_; }
   Index cols() const { return n_; }
-  void set_shift(const Scalar& sigma) { assert(sigma == 0.0), (void)sigma; }
+  void set_shift(const Scalar&) {}  // the shift is built into the factor
   void perform_op(const Scalar* x_in, Scalar* y_out) const { factor_.solve(x_in, y_out, 1); }
 
  private:
@@ -80,6 +88,7 @@ class QrInverse {
                              "): the structure is not supported against rigid-body motion");
     }
     outer_ = static_cast<const SuiteSparse_long*>(r_->p);
+    if (std::getenv("VBI_MODAL_DEBUG")) fprintf(stderr, "nnz(R) %ld for n %ld\n", (long)static_cast<const SuiteSparse_long*>(r_->p)[n_], (long)n_);
     inner_ = static_cast<const SuiteSparse_long*>(r_->i);
     values_ = static_cast<const double*>(r_->x);
     // The diagonal of R is the last entry of each column (R is upper triangular, sorted).
@@ -167,62 +176,158 @@ Modes dense_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int c
   return modes;
 }
 
-/// Lanczos on (K⁻¹ M) in the M inner product; `inverse` applies K⁻¹. With a stiffness root G,
-/// each eigenvalue is then taken as the Rayleigh quotient λ = |G φ|² / (φᵀ M φ) of its Lanczos
-/// vector: the Ritz values inherit the O(ε cond(G)) error of the triangular solves (1e-5 on ω₁ at
-/// 5·10⁴ elements per span), whereas the quotient is quadratic in the error of φ and G φ has
-/// no cancellation of large terms, so it is accurate to ~1e-11 there (benchmarks/README.md).
+/// The converged eigenpairs of Spectra's shift-invert Lanczos, or nothing.
+struct LanczosResult {
+  bool converged = false;
+  Vector lambda;   ///< ascending λ = ω² [1/s²]
+  Matrix vectors;  ///< M-orthonormal, in the order of lambda
+};
+
 template <class Inverse>
-Modes lanczos_modes(Inverse& inverse, const SparseMatrix& mass, int count, bool with_shapes,
-                    const SparseMatrix* stiffness_root) {
-  const Index n = mass.rows();
+LanczosResult shift_invert_lanczos(Inverse& inverse, const SparseMatrix& mass, int count,
+                                   Index ncv, double sigma, int max_restarts) {
   Spectra::SparseSymMatProd<double> mass_op(mass);
-  // A basis of 2·count + 1 vectors (at least 20) converges in a few restarts for well-separated
-  // frequencies. Many equal spans cluster the lowest frequencies (N spans: N modes in a narrow
-  // band), and restarting a narrow basis then crawls; a wider basis converges in fewer
-  // operator applications, so widen it and try again rather than fail.
-  Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
-  for (int attempt = 0;; ++attempt) {
-    Spectra::SymGEigsShiftSolver<Inverse, Spectra::SparseSymMatProd<double>,
-                                 Spectra::GEigsMode::ShiftInvert>
-        eigs(inverse, mass_op, count, ncv, 0.0);
-    eigs.init();
-    // Relative tolerance on the Ritz residuals; the eigenvalues are accurate to about its square.
-    eigs.compute(Spectra::SortRule::LargestMagn, 300, 1e-10);
-    if (eigs.info() == Spectra::CompInfo::Successful) {
-      // Spectra sorts the back-transformed λ = 1/ν largest first: reverse to ascending.
-      Vector lambda = eigs.eigenvalues().reverse();
-      Modes modes;
-      if (with_shapes || stiffness_root != nullptr) {
-        // M-orthonormal (Lanczos in the M inner product), in the order of lambda.
-        modes.shapes = eigs.eigenvectors().rowwise().reverse();
-        fix_signs(modes.shapes);
-      }
-      if (stiffness_root != nullptr)
-        for (int i = 0; i < count; ++i) {
-          const auto phi = modes.shapes.col(i);
-          lambda[i] = (*stiffness_root * phi).squaredNorm() / phi.dot(mass * phi);
-        }
-      if (!with_shapes) modes.shapes.resize(0, 0);
-      modes.omega.resize(count);
-      for (int i = 0; i < count; ++i) {
-        if (!(lambda[i] > 0.0) || !std::isfinite(lambda[i]))
-          throw NumericalError("eigenvalue " + std::to_string(i + 1) + " is " +
-                               format_number(lambda[i]) +
-                               ": the stiffness matrix is singular or the mesh too fine for "
-                               "its assembled form (use the stiffness root)");
-        modes.omega[i] = std::sqrt(lambda[i]);
-      }
-      if (!std::is_sorted(modes.omega.begin(), modes.omega.end()))
-        throw NumericalError("Lanczos returned unsorted frequencies");
-      return modes;
-    }
-    if (ncv >= n || attempt >= 3)
-      throw NumericalError("Lanczos eigen-solver did not converge for " + std::to_string(count) +
-                           " modes of " + std::to_string(n) + " DOFs (basis of " +
-                           std::to_string(ncv) + " vectors)");
-    ncv = std::min<Index>(n, 2 * ncv);
+  Spectra::SymGEigsShiftSolver<Inverse, Spectra::SparseSymMatProd<double>,
+                               Spectra::GEigsMode::ShiftInvert>
+      eigs(inverse, mass_op, count, ncv, sigma);
+  eigs.init();
+  // Relative tolerance on the Ritz residuals; the eigenvalues are accurate to about its square.
+  eigs.compute(Spectra::SortRule::LargestMagn, max_restarts, 1e-10);
+  LanczosResult result;
+  if (eigs.info() != Spectra::CompInfo::Successful) return result;
+  result.converged = true;
+  // Spectra sorts the back-transformed λ = σ + 1/ν largest first: reverse to ascending.
+  result.lambda = eigs.eigenvalues().reverse();
+  result.vectors = eigs.eigenvectors().rowwise().reverse();
+  return result;
+}
+
+/// An upper bound of the lowest eigenvalue λ₁ = ω₁², close to it: the smallest Ritz value of
+/// `steps` plain (three-term, unrestarted) Lanczos steps on K⁻¹M in the M inner product. The
+/// extreme Ritz value converges fast in value even inside a cluster, where the vectors do not.
+struct LowestEstimate {
+  double lambda1;  ///< ≥ λ₁, close to it [1/s²]
+  double ratio;    ///< λ̃₂/λ̃₁ (≥ 1): near 1 for a clustered spectrum
+};
+
+template <class Inverse>
+LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const SparseMatrix& mass,
+                                          int steps) {
+  const Index n = mass.rows();
+  Vector q = Vector::Ones(n), q_previous = Vector::Zero(n), w(n), mq(n);
+  // A smooth-free start: alternate signs over a deterministic pattern (no RNG needed).
+  for (Index i = 0; i < n; ++i) q[i] = 1.0 + 0.5 * std::sin(0.7 * static_cast<double>(i));
+  q /= std::sqrt(q.dot(mass * q));
+  std::vector<double> alpha, beta;
+  double beta_previous = 0.0;
+  for (int j = 0; j < steps; ++j) {
+    mq.noalias() = mass * q;
+    inverse.perform_op(mq.data(), w.data());
+    const double a = w.dot(mq);
+    w -= a * q + beta_previous * q_previous;
+    const double b = std::sqrt(std::max(0.0, w.dot(mass * w)));
+    alpha.push_back(a);
+    if (!(b > 1e-14 * std::abs(a))) break;  // invariant subspace found
+    beta.push_back(b);
+    q_previous.swap(q);
+    q = w / b;
+    beta_previous = b;
   }
+  const Index m = static_cast<Index>(alpha.size());
+  Matrix t = Matrix::Zero(m, m);
+  for (Index i = 0; i < m; ++i) {
+    t(i, i) = alpha[i];
+    if (i + 1 < m) t(i, i + 1) = t(i + 1, i) = beta[i];
+  }
+  const Vector nu =
+      Eigen::SelfAdjointEigenSolver<Matrix>(t, Eigen::EigenvaluesOnly).eigenvalues();  // ascending
+  if (!(nu[m - 1] > 0.0)) throw NumericalError("the stiffness matrix is not positive definite");
+  // Plain Lanczos may repeat a converged Ritz value ("ghosts"); the next distinct one counts.
+  double second = m > 1 ? nu[m - 2] : 0.0;
+  for (Index i = m - 2; i >= 0 && nu[m - 1] - nu[i] < 1e-6 * nu[m - 1]; --i) second = i ? nu[i - 1] : 0.0;
+  return {1.0 / nu[m - 1], second > 0.0 ? nu[m - 1] / second : 1e300};
+}
+
+/// Lanczos on (K − σM)⁻¹ M in the M inner product. With a stiffness root G, each eigenvalue is
+/// then taken as the Rayleigh quotient λ = |G φ|² / (φᵀ M φ) of its Lanczos vector: the Ritz
+/// values inherit the O(ε cond(G)) error of the triangular solves (1e-5 on ω₁ at 5·10⁴ elements
+/// per span), whereas the quotient is quadratic in the error of φ and G φ has no cancellation of
+/// large terms, so it is accurate to ~1e-11 there (benchmarks/README.md, "Modal analysis").
+///
+/// σ = 0 first, with a basis of 2·count + 1 vectors (at least 20): that converges in a few
+/// restarts when the wanted frequencies are well separated. Many equal spans cluster them (N
+/// spans: N modes in one narrow band, the lowest ten within ~10⁻³ of each other for N = 1000),
+/// and a restarted Lanczos at σ = 0 then crawls (its speed depends on the gaps relative to the
+/// whole spectrum). If σ = 0 has not converged after a few restarts, the shift moves just below
+/// ω₁²: σ = λ̃₁ (1 − δ) from a Lanczos estimate λ̃₁ ≥ λ₁, so that 1/(λ − σ) spreads the cluster
+/// over a wide range. δ starts at 10⁻³ and grows ×4 while K − σM is not positive definite
+/// (σ above λ₁), which CHOLMOD's Cholesky detects.
+template <class Inverse>
+Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const SparseMatrix& mass,
+                    int count, bool with_shapes, const SparseMatrix* stiffness_root) {
+  const Index n = mass.rows();
+  const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
+  const bool debug = std::getenv("VBI_MODAL_DEBUG") != nullptr;
+  const auto clock = [] { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };
+  double t0 = clock();
+  // 40 plain Lanczos steps tell a clustered spectrum (λ₂ < 1.5 λ₁: three or more nearly equal
+  // spans) from a separated one before any restarted run is spent on it.
+  const LowestEstimate estimate = lowest_eigenvalue_estimate(inverse, mass, 40);
+  if (debug) fprintf(stderr, "estimate %.3f s: %.12g ratio %g\n", clock() - t0, estimate.lambda1, estimate.ratio);
+  LanczosResult result;
+  if (estimate.ratio > 1.5) {
+    t0 = clock();
+    result = shift_invert_lanczos(inverse, mass, count, ncv, 0.0, 50);
+    if (debug) fprintf(stderr, "unshifted %.3f s converged %d\n", clock() - t0, result.converged);
+  }
+  if (!result.converged) {
+    t0 = clock();
+    for (double delta = 1e-3; !result.converged; delta *= 4.0) {
+      if (delta > 0.5)
+        throw NumericalError("Lanczos eigen-solver did not converge for " +
+                             std::to_string(count) + " modes of " + std::to_string(n) + " DOFs");
+      const double sigma = estimate.lambda1 * (1.0 - delta);
+      std::unique_ptr<CholeskyInverse> shifted;
+      try {
+        shifted = std::make_unique<CholeskyInverse>(stiffness, mass, sigma);
+      } catch (const NumericalError&) {
+        continue;  // σ above λ₁: K − σM indefinite; move it down
+      }
+      result = shift_invert_lanczos(*shifted, mass, count, ncv, sigma, 300);
+      // The shifted factor is only as accurate as K's Cholesky: on a mesh too fine for it the
+      // run can converge to wrong pairs. The estimate bounds λ₁ from above; a lowest λ far
+      // above it means the shifted run missed modes, and the unshifted run decides.
+      if (result.converged && !(result.lambda[0] <= estimate.lambda1 * (1.0 + 1e-6))) {
+        result = shift_invert_lanczos(inverse, mass, count, ncv, 0.0, 300);
+        if (!result.converged) continue;
+      }
+      if (debug) fprintf(stderr, "shifted (delta %g) %.3f s converged %d\n", delta, clock() - t0, result.converged);
+    }
+  }
+  Vector& lambda = result.lambda;
+  Modes modes;
+  if (with_shapes || stiffness_root != nullptr) {
+    modes.shapes = std::move(result.vectors);  // M-orthonormal, in the order of lambda
+    fix_signs(modes.shapes);
+  }
+  if (stiffness_root != nullptr)
+    for (int i = 0; i < count; ++i) {
+      const auto phi = modes.shapes.col(i);
+      lambda[i] = (*stiffness_root * phi).squaredNorm() / phi.dot(mass * phi);
+    }
+  if (!with_shapes) modes.shapes.resize(0, 0);
+  modes.omega.resize(count);
+  for (int i = 0; i < count; ++i) {
+    if (!(lambda[i] > 0.0) || !std::isfinite(lambda[i]))
+      throw NumericalError("eigenvalue " + std::to_string(i + 1) + " is " +
+                           format_number(lambda[i]) +
+                           ": the stiffness matrix is singular or the mesh too fine for its "
+                           "assembled form (use the stiffness root)");
+    modes.omega[i] = std::sqrt(lambda[i]);
+  }
+  if (!std::is_sorted(modes.omega.begin(), modes.omega.end()))
+    throw NumericalError("Lanczos returned unsorted frequencies");
+  return modes;
 }
 
 }  // namespace
@@ -237,10 +342,10 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
   if (n <= dense_modal_limit || count >= n) return dense_modes(stiffness, mass, count, with_shapes);
   if (stiffness_root != nullptr) {
     QrInverse inverse(*stiffness_root);
-    return lanczos_modes(inverse, mass, count, with_shapes, stiffness_root);
+    return lanczos_modes(inverse, stiffness, mass, count, with_shapes, stiffness_root);
   }
-  CholeskyInverse inverse(stiffness);
-  return lanczos_modes(inverse, mass, count, with_shapes, nullptr);
+  CholeskyInverse inverse(stiffness, mass, 0.0);
+  return lanczos_modes(inverse, stiffness, mass, count, with_shapes, nullptr);
 }
 
 Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes) {
