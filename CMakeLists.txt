@@ -31,6 +31,37 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 set(VBI_WARNINGS -Wall -Wextra -Wpedantic)
 
+# ---- how executables link the solver libraries (process start; benchmarks/README.md) -----------
+# Half the instructions of a `vbi --version` went to the dynamic loader's symbol lookups in
+# CHOLMOD's dependency chain (LAPACK, BLAS, libgfortran), SUNDIALS, Boost and libstdc++. A target
+# with the property VBI_STATIC_LINK set links those as static archives instead (the shared
+# METIS stays); libraries like the Python module keep the shared ones (Debian's archives are not
+# position-independent). Linked statically, BLAS is Debian's reference BLAS: CHOLMOD's supernodal
+# path is the only caller, and the beams' banded matrices take the simplicial path at every size.
+option(VBI_STATIC_SOLVERS "Link the vbi executable against static solver libraries" ON)
+find_library(VBI_BOOST_PROGRAM_OPTIONS_STATIC NAMES libboost_program_options.a)
+mark_as_advanced(VBI_BOOST_PROGRAM_OPTIONS_STATIC)
+add_library(vbi_solvers_shared INTERFACE)
+target_link_libraries(vbi_solvers_shared INTERFACE CHOLMOD::SPQR CHOLMOD::CHOLMOD SUNDIALS::ida
+                      SUNDIALS::nvecserial Boost::program_options)
+add_library(vbi_solvers INTERFACE)
+if(VBI_STATIC_SOLVERS AND CHOLMOD_STATIC_LIBRARIES AND TARGET SUNDIALS::ida_static AND
+   TARGET SUNDIALS::nvecserial_static AND VBI_BOOST_PROGRAM_OPTIONS_STATIC)
+  add_library(vbi_solvers_static INTERFACE)
+  target_include_directories(vbi_solvers_static INTERFACE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(vbi_solvers_static INTERFACE SUNDIALS::ida_static
+                        SUNDIALS::nvecserial_static ${VBI_BOOST_PROGRAM_OPTIONS_STATIC}
+                        ${CHOLMOD_STATIC_LIBRARIES})
+  target_link_options(vbi_solvers_static INTERFACE -static-libstdc++ -static-libgcc)
+  target_link_libraries(vbi_solvers INTERFACE
+    "$<IF:$<BOOL:$<TARGET_PROPERTY:VBI_STATIC_LINK>>,$<TARGET_NAME:vbi_solvers_static>,$<TARGET_NAME:vbi_solvers_shared>>")
+else()
+  if(VBI_STATIC_SOLVERS)
+    message(STATUS "vbi: not every static solver library was found; linking shared ones")
+  endif()
+  target_link_libraries(vbi_solvers INTERFACE vbi_solvers_shared)
+endif()
+
 configure_file(include/vbi/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vbi/core/version.hpp @ONLY)
 
 # ---- the library: everything but the command line ------------------------------------------------
@@ -44,14 +75,18 @@ target_include_directories(vbi_lib PUBLIC
 # includes one of these itself links it itself.
 target_link_libraries(vbi_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE CHOLMOD::SPQR CHOLMOD::CHOLMOD SUNDIALS::ida SUNDIALS::nvecserial OpenMP::OpenMP_CXX
-          nlohmann_json::nlohmann_json Boost::program_options)
+  PRIVATE vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+# The headers of the solver libraries (the link items may be archives without usage requirements).
+target_include_directories(vbi_lib PRIVATE ${CHOLMOD_INCLUDE_DIR}
+  $<TARGET_PROPERTY:SUNDIALS::ida,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:Boost::program_options,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
 
 # ---- the command line -----------------------------------------------------------------------------
 file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(vbi ${VBI_APP_SOURCES})
-target_link_libraries(vbi PRIVATE vbi_lib Boost::program_options)  # src/app/command_line.cpp
+target_link_libraries(vbi PRIVATE vbi_lib vbi_solvers)  # Boost.Program_options: command_line.cpp
+set_target_properties(vbi PROPERTIES VBI_STATIC_LINK ON)
 target_compile_options(vbi PRIVATE ${VBI_WARNINGS})
 
 include(cmake/install.cmake)  # cmake --install, find_package(vbi), vbi::vbi, the `doc` target

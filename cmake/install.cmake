@@ -30,7 +30,13 @@ set_property(TARGET vbi_lib PROPERTY INTERFACE_INCLUDE_DIRECTORIES
 
 set(VBI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/vbi)
 
-install(TARGETS vbi_lib EXPORT vbiTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# vbi_solvers*: the INTERFACE targets naming libvbi.a's solver libraries (CMakeLists.txt).
+set(_vbi_solver_targets vbi_solvers vbi_solvers_shared)
+if(TARGET vbi_solvers_static)
+  list(APPEND _vbi_solver_targets vbi_solvers_static)
+endif()
+install(TARGETS vbi_lib ${_vbi_solver_targets} EXPORT vbiTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS vbi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/vbi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.hpp")

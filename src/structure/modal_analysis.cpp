@@ -9,9 +9,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cassert>
-#include <cstdio>
-#include <cstdlib>
-#include <ctime>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -88,7 +85,6 @@ class QrInverse {
                              "): the structure is not supported against rigid-body motion");
     }
     outer_ = static_cast<const SuiteSparse_long*>(r_->p);
-    if (std::getenv("VBI_MODAL_DEBUG")) fprintf(stderr, "nnz(R) %ld for n %ld\n", (long)static_cast<const SuiteSparse_long*>(r_->p)[n_], (long)n_);
     inner_ = static_cast<const SuiteSparse_long*>(r_->i);
     values_ = static_cast<const double*>(r_->x);
     // The diagonal of R is the last entry of each column (R is upper triangular, sorted).
@@ -267,21 +263,14 @@ Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const Spars
                     int count, bool with_shapes, const SparseMatrix* stiffness_root) {
   const Index n = mass.rows();
   const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
-  const bool debug = std::getenv("VBI_MODAL_DEBUG") != nullptr;
-  const auto clock = [] { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };
-  double t0 = clock();
   // 40 plain Lanczos steps tell a clustered spectrum (λ₂ < 1.5 λ₁: three or more nearly equal
   // spans) from a separated one before any restarted run is spent on it.
   const LowestEstimate estimate = lowest_eigenvalue_estimate(inverse, mass, 40);
-  if (debug) fprintf(stderr, "estimate %.3f s: %.12g ratio %g\n", clock() - t0, estimate.lambda1, estimate.ratio);
   LanczosResult result;
   if (estimate.ratio > 1.5) {
-    t0 = clock();
     result = shift_invert_lanczos(inverse, mass, count, ncv, 0.0, 50);
-    if (debug) fprintf(stderr, "unshifted %.3f s converged %d\n", clock() - t0, result.converged);
   }
   if (!result.converged) {
-    t0 = clock();
     for (double delta = 1e-3; !result.converged; delta *= 4.0) {
       if (delta > 0.5)
         throw NumericalError("Lanczos eigen-solver did not converge for " +
@@ -301,7 +290,6 @@ Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const Spars
         result = shift_invert_lanczos(inverse, mass, count, ncv, 0.0, 300);
         if (!result.converged) continue;
       }
-      if (debug) fprintf(stderr, "shifted (delta %g) %.3f s converged %d\n", delta, clock() - t0, result.converged);
     }
   }
   Vector& lambda = result.lambda;
