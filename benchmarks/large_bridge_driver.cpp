@@ -1,0 +1,109 @@
+// Large bridges (issue 15): peak memory per DOF and CPU time per step of the seed quarter car on
+// continuous 15 m spans of 500 elements (1 000 spans = 10^6 DOFs), beside a fused-loop
+// estimate: the bytes one step must stream (the upper-triangle values and indices of M and K,
+// the factor twice per solve, the state and work vectors) over the bandwidth of a triad
+// measured in the same run.
+//   build/release/large_bridge_driver [spans=1000] [steps=20]
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <vector>
+
+#include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/road/road_profile.hpp"
+#include "vbi/structure/bridge.hpp"
+#include "vbi/time/newmark.hpp"
+#include "vbi/time/time_loop.hpp"
+#include "vbi/vehicle/vehicle.hpp"
+
+namespace {
+
+constexpr double dt = 1e-3;     // [s]
+constexpr double speed = 20.0;  // [m/s]
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double peak_rss_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return 1024.0 * static_cast<double>(usage.ru_maxrss);
+}
+
+vbi::VehicleSpec seed_quarter_car() {
+  vbi::VehicleSpec spec;
+  spec.body_mass = 16200.0;
+  spec.pitch = false;
+  spec.axles = {vbi::Axle{0.0, 700.0, 4e5, 1e4, 1.75e6, 0.0}};
+  return spec;
+}
+
+vbi::BeamSpec beam(int n_spans, int elements_per_span) {
+  vbi::BeamSpec spec;
+  spec.span_lengths.assign(static_cast<std::size_t>(n_spans), 15.0);
+  spec.elements_per_span = elements_per_span;
+  return spec;
+}
+
+
+/// Writes each output row into one reused buffer, as the history recorder does.
+class RowSink final : public vbi::Observer {
+ public:
+  explicit RowSink(const vbi::VehicleBridgeSystem& system)
+      : system_(system), row_(system.probes().size()) {}
+  void observe(const vbi::State& state) override { system_.output_row(state, row_.data()); }
+  double first() const { return row_.front(); }
+
+ private:
+  const vbi::VehicleBridgeSystem& system_;
+  std::vector<double> row_;
+};
+
+/// Sustained bandwidth [B/s] of a = b + s c over vectors of n doubles (24 bytes an entry).
+double triad_bandwidth(long n) {
+  vbi::Vector a = vbi::Vector::Zero(n), b = vbi::Vector::Ones(n), c = vbi::Vector::Ones(n);
+  const double t0 = cpu_seconds();
+  const int repeats = 20;
+  for (int r = 0; r < repeats; ++r) a.noalias() = b + 0.5 * c, b[r] += a[n - 1 - r];
+  return 24.0 * static_cast<double>(n) * repeats / (cpu_seconds() - t0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n_spans = argc > 1 ? std::atoi(argv[1]) : 1000;
+  const long steps = argc > 2 ? std::atol(argv[2]) : 20;
+  const double t0 = cpu_seconds();
+  const vbi::Bridge bridge(beam(n_spans, 500), vbi::RayleighSpec{0.03, 1, 2});
+  const double t_bridge = cpu_seconds();
+  const vbi::Vehicle vehicle(seed_quarter_car());
+  const vbi::SmoothRoad road;
+  vbi::VehicleBridgeSystem system(bridge, vehicle, road, vbi::VehicleMotion{speed, 0.0});
+  vbi::Newmark newmark;
+  RowSink sink(system);
+  vbi::State state;
+  state.u = vbi::Vector::Zero(system.n_dofs());
+  state.v = vbi::Vector::Zero(system.n_dofs());
+  vbi::integrate(system, newmark, state, dt, 1, sink);  // the factorisation
+  const double t_setup = cpu_seconds();
+  vbi::integrate(system, newmark, state, dt, steps, sink);
+  const double per_step = (cpu_seconds() - t_setup) / static_cast<double>(steps);
+  const double n = static_cast<double>(bridge.n_dofs());
+  const double rss = peak_rss_bytes();
+
+  // Bytes a fused step must stream: M and K upper values (2 × 8 B) and indices (4 B) on
+  // nnz_upper entries; two solves (the seed quarter car: one wheel + 1) each reading the factor
+  // forward and backward (nnz(L) ≈ nnz_upper, 12 B an entry); 10 vectors of n doubles touched
+  // once (u, v, a read and written, the predictors, the residual).
+  const double nnz_upper = (static_cast<double>(bridge.mass().nonZeros()) + n) / 2.0;
+  const double bytes = nnz_upper * 20.0 + 2.0 * 2.0 * nnz_upper * 12.0 + 10.0 * 8.0 * n;
+  const double bandwidth = triad_bandwidth(static_cast<long>(4 * n));
+  std::printf("dofs %.0f\nbridge set-up (assembly, modes) %.3f s CPU\n", n, t_bridge - t0);
+  std::printf("system set-up and factorisation %.3f s CPU\n", t_setup - t_bridge);
+  std::printf("peak RSS %.1f MiB = %.0f B per DOF\n", rss / 1048576.0, rss / n);
+  std::printf("per step %.3f ms CPU\n", 1e3 * per_step);
+  std::printf("triad bandwidth %.2f GB/s; fused-loop estimate %.0f B = %.3f ms; ratio %.2f\n",
+              bandwidth / 1e9, bytes, 1e3 * bytes / bandwidth, per_step / (bytes / bandwidth));
+  return 0;
+}
