@@ -153,3 +153,20 @@ TEST_CASE("clamped-element load part: fixed-end moments and equilibrium", "[stru
   CHECK(clamped_point_load_shear(p, a, a - 1e-9, l) - clamped_point_load_shear(p, a, a + 1e-9, l) ==
         Approx(p));
 }
+
+TEST_CASE("the stiffness root holds the supports: G^T G = K with springs and clamps",
+          "[structure][supports]") {
+  // The modal analysis of fine meshes works from G (modal_analysis.hpp): a spring missing from
+  // G would give the frequencies of another bridge.
+  BeamSpec spec;
+  spec.span_lengths = {10, 12};
+  spec.elements_per_span = 6;
+  spec.supports = {{0, fixed, fixed},
+                   {10, SupportCondition::spring(3e9), SupportCondition::spring(2e8)},
+                   {22, SupportCondition::spring(1e9), free_}};
+  const BeamStructure beam(spec);
+  const SparseMatrix g = beam.stiffness_root();
+  const Matrix gtg = Matrix(g).transpose() * Matrix(g);
+  const Matrix k = Matrix(beam.stiffness());
+  CHECK((gtg - k).norm() <= 1e-12 * k.norm());
+}
