@@ -25,6 +25,22 @@ endif()
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED)
+# The spectra store of studies (io/hdf5_store): HDF5's C library, Debian's serial build.
+find_package(HDF5 REQUIRED COMPONENTS C)
+# MPI for `mpirun -n N vbi study` (app/mpi_driver); built when found (Debian: libopenmpi-dev),
+# VBI_MPI=OFF leaves it out (then `vbi study` under mpirun refuses to run).
+option(VBI_MPI "Build the MPI scheduler of vbi study when MPI is found" ON)
+if(VBI_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+
+# The commit of the source, for the provenance in manifest.json (at configure time).
+execute_process(COMMAND git -C ${CMAKE_CURRENT_SOURCE_DIR} rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE VBI_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE vbi_git_status)
+if(NOT vbi_git_status EQUAL 0 OR VBI_GIT_COMMIT STREQUAL "")
+  set(VBI_GIT_COMMIT unknown)
+endif()
 
 set(VBI_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -42,13 +58,18 @@ target_include_directories(vbi_lib PUBLIC
 target_link_libraries(vbi_lib
   PUBLIC Eigen3::Eigen
   PRIVATE CHOLMOD::CHOLMOD SUNDIALS::ida SUNDIALS::nvecserial OpenMP::OpenMP_CXX
-          nlohmann_json::nlohmann_json Boost::program_options)
+          nlohmann_json::nlohmann_json Boost::program_options HDF5::HDF5)
 target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
 
 # ---- the command line -----------------------------------------------------------------------------
 file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(vbi ${VBI_APP_SOURCES})
 target_link_libraries(vbi PRIVATE vbi_lib Boost::program_options)  # src/app/command_line.cpp
+if(MPI_C_FOUND)
+  target_link_libraries(vbi PRIVATE MPI::MPI_C)
+  # The C API only (Open MPI's mpi.h would pull in its removed C++ bindings from C++).
+  target_compile_definitions(vbi PRIVATE VBI_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
 target_compile_options(vbi PRIVATE ${VBI_WARNINGS})
 
 include(cmake/install.cmake)  # cmake --install, find_package(vbi), vbi::vbi, the `doc` target

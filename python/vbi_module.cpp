@@ -163,6 +163,7 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
   struct Outcome {
     std::vector<vbi::SampleColumn> columns;
     std::string summary;
+    double wall_time_s = 0.0;
     std::vector<double> frequencies;
     std::vector<vbi::PsdQuantiles> psd;
     std::vector<std::string> signals, labels;
@@ -211,7 +212,8 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
       throw vbi::NumericalError("every sample failed; the first: " + results.front().message);
     const vbi::StudySummary summary = vbi::summarize(study, results, threads);
     o.columns = vbi::sample_columns(study, input, results);
-    o.summary = vbi::summary_json(study, summary, wall);
+    o.summary = vbi::summary_json(study, summary);
+    o.wall_time_s = wall;
     o.frequencies = study.frequency_grid();
     o.psd = summary.psd;
     o.signals = study.plan().signals;
@@ -274,6 +276,7 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
   out["samples"] = samples;
   out["spectra"] = spectra;
   out["summary"] = outcome.summary;
+  out["wall_time_s"] = outcome.wall_time_s;
   return out;
 }
 

@@ -43,8 +43,8 @@ def compare_with_cli(out, folder):
             assert_same_numbers(columns[name], out["spectra"][name], f"spectra {name}")
 
     summary = json.loads((folder / "summary.json").read_text())
-    for s in (summary, out["summary"]):
-        assert s.pop("wall_time_s") >= 0
+    assert "wall_time_s" not in summary  # run times are in manifest.json
+    assert out["wall_time_s"] >= 0
     assert out["summary"] == summary
 
 

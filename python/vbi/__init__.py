@@ -146,7 +146,8 @@ def study(keys=None, threads=0, progress=None, *, config=None, as_frame=False, m
     * ``units``: column -> {"unit", "type", "meaning"} (samples.units.json);
     * ``spectra``: spectra.csv's long form (group, condition, signal, frequency_hz, mean, p05,
       p50, p95 of the PSD over the replicates);
-    * ``summary``: summary.json as a dict (quantiles, AUCs with their CIs, crossings needed, ...).
+    * ``summary``: summary.json as a dict (quantiles, AUCs with their CIs, crossings needed, ...);
+    * ``wall_time_s``: how long the samples took to run [s].
     """
     if isinstance(threads, bool) or not isinstance(threads, _numbers.Integral):
         raise TypeError("threads must be an integer")
@@ -165,4 +166,5 @@ def study(keys=None, threads=0, progress=None, *, config=None, as_frame=False, m
         "units": units,
         "spectra": _frame(spectra, as_frame),
         "summary": _json.loads(raw["summary"]),
+        "wall_time_s": raw["wall_time_s"],
     }

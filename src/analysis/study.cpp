@@ -391,23 +391,42 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
   return result;
 }
 
+std::size_t Study::chunk_size(int n_threads) {
+  // Chunks of 32 samples per thread (~0.1 s of work): the journal is written between chunks,
+  // outside the parallel loop, so an interruption loses at most one chunk of work.
+  return static_cast<std::size_t>(n_threads > 0 ? n_threads : omp_get_max_threads()) * 32;
+}
+
 void Study::run(const std::vector<std::size_t>& indices, int n_threads,
                 const std::function<void(std::vector<SampleResult>&)>& on_chunk,
                 const std::atomic<bool>& stop) const {
+  const std::size_t chunk = chunk_size(n_threads);
+  std::size_t begin = 0;
+  run(
+      [&] {
+        const std::size_t end = std::min(indices.size(), begin + chunk);
+        std::vector<std::size_t> next(indices.begin() + static_cast<long>(begin),
+                                      indices.begin() + static_cast<long>(end));
+        begin = end;
+        return next;
+      },
+      n_threads, on_chunk, stop);
+}
+
+void Study::run(const NextIndices& next, int n_threads,
+                const std::function<void(std::vector<SampleResult>&)>& on_chunk,
+                const std::atomic<bool>& stop) const {
   const int threads = n_threads > 0 ? n_threads : omp_get_max_threads();
-  // Chunks of 32 samples per thread (~0.1 s of work): the journal is written between chunks,
-  // outside the parallel loop, so an interruption loses at most one chunk of work.
-  const std::size_t chunk = static_cast<std::size_t>(threads) * 32;
   std::vector<WorkspacePtr> workspaces;
   for (int t = 0; t < threads; ++t) workspaces.push_back(make_workspace());
-  for (std::size_t begin = 0; begin < indices.size() && !stop.load(); begin += chunk) {
-    const std::size_t end = std::min(indices.size(), begin + chunk);
-    std::vector<SampleResult> results(end - begin);
+  while (!stop.load()) {
+    const std::vector<std::size_t> indices = next();
+    if (indices.empty()) break;
+    std::vector<SampleResult> results(indices.size());
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
-    for (long k = static_cast<long>(begin); k < static_cast<long>(end); ++k) {
+    for (long k = 0; k < static_cast<long>(indices.size()); ++k) {
       Workspace& w = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
-      results[static_cast<std::size_t>(k) - begin] =
-          run_sample(indices[static_cast<std::size_t>(k)], w);
+      results[static_cast<std::size_t>(k)] = run_sample(indices[static_cast<std::size_t>(k)], w);
     }
     on_chunk(results);
   }

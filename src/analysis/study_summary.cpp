@@ -16,6 +16,21 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 StudySummary summarize(const Study& study, const std::vector<SampleResult>& results,
                        int n_threads) {
+  StudyTable table(study.plan());
+  std::vector<const SampleResult*> by_index(study.plan().n_samples(), nullptr);
+  for (const SampleResult& r : results)
+    if (table.add(r)) by_index[r.index] = &r;
+  return summarize(
+      study, table,
+      [&](std::size_t index, std::size_t signal) -> const std::vector<double>* {
+        const SampleResult* r = by_index[index];
+        return r && signal < r->psd.size() && !r->psd[signal].empty() ? &r->psd[signal] : nullptr;
+      },
+      n_threads);
+}
+
+StudySummary summarize(const Study& study, const StudyTable& table, const SpectrumFetch& fetch,
+                       int n_threads) {
   const StudyPlan& p = study.plan();
   const std::size_t n_signals = p.signals.size();
   const std::size_t n_ind = p.indicators.size();
@@ -23,26 +38,12 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
   const std::size_t n_levels = p.n_levels();
   StudySummary summary;
   summary.n_planned = p.n_samples();
-  summary.n_done = results.size();
-  for (const auto& r : results) (r.status == SampleStatus::ok ? summary.n_ok : summary.n_failed)++;
-
-  // By cell, column and replicate: the indicator values (NaN where not done or failed).
-  std::vector<std::vector<std::vector<double>>> values(p.n_cells());
-  std::vector<std::vector<std::vector<const std::vector<double>*>>> spectra(p.n_cells());
+  summary.n_done = table.n_done();
+  for (std::size_t i = 0; i < table.n_samples(); ++i)
+    if (table.done(i)) (table.status(i) == SampleStatus::ok ? summary.n_ok : summary.n_failed)++;
   std::vector<bool> group_seen(p.n_groups(), false);
-  for (const SampleResult& r : results) {
-    const SampleCoordinates s = study.sample(r.index);
-    group_seen[s.group] = true;
-    auto& cell = values[s.cell];
-    if (cell.empty()) {
-      cell.assign(n_columns, std::vector<double>(p.replicates, nan));
-      spectra[s.cell].assign(n_signals, {});
-    }
-    if (r.status != SampleStatus::ok) continue;
-    for (std::size_t q = 0; q < n_columns; ++q) cell[q][s.replicate] = r.indicators[q];
-    for (std::size_t j = 0; j < n_signals; ++j)
-      if (!r.psd[j].empty()) spectra[s.cell][j].push_back(&r.psd[j]);
-  }
+  for (std::size_t cell = 0; cell < p.n_cells(); ++cell)
+    if (table.cell_seen(cell)) group_seen[cell / n_levels] = true;
 
   // The groups' indicator summaries; the power analyses are the work, run in parallel.
   struct Task {
@@ -62,7 +63,7 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
     group.search_band = study.search_band(g);
     const std::size_t reference_cell = g * n_levels;
     for (std::size_t j = 0; j < n_signals; ++j) {
-      if (!study.applies(j, reference_cell) || values[reference_cell].empty()) continue;
+      if (!study.applies(j, reference_cell) || !table.cell_seen(reference_cell)) continue;
       for (std::size_t k = 0; k < n_ind; ++k) {
         const std::size_t q = j * n_ind + k;
         IndicatorSummary ind;
@@ -70,11 +71,11 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
         ind.indicator = p.indicators[k];
         ind.name = p.signals[j] + "_" + to_string(p.indicators[k]);
         ind.unit = indicator_unit(p.indicators[k], study.signal_unit(j));
-        const std::vector<double>& reference = values[reference_cell][q];
+        const std::vector<double>& reference = table.values(reference_cell, q);
         for (std::size_t l = 0; l < n_levels; ++l) {
           const std::size_t cell = g * n_levels + l;
-          if (values[cell].empty() || !study.applies(j, cell)) continue;
-          const std::vector<double>& v = values[cell][q];
+          if (!table.cell_seen(cell) || !study.applies(j, cell)) continue;
+          const std::vector<double>& v = table.values(cell, q);
           LevelSummary level;
           level.level = l;
           level.label = p.condition.labels[l];
@@ -121,13 +122,30 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
             l.power.auc_two_sided >= p.power.target_auc)
           ind.first_detected_level = l.level;
 
-  // PSD quantiles per group, level and signal over the replicates.
+  // PSD quantiles per group, level and signal over the replicates, streamed one cell and signal
+  // at a time: the sum over every ok replicate (in index order, as a single pass over a list
+  // would add them), the quantiles over the reservoir of the first ones.
   const std::size_t n_bins = study.frequency_grid().size();
+  std::vector<double> reservoir;  // reservoir × n_bins, sample-major
   for (std::size_t cell = 0; cell < p.n_cells(); ++cell) {
-    if (spectra[cell].empty()) continue;
+    if (!table.cell_seen(cell)) continue;
     for (std::size_t j = 0; j < n_signals; ++j) {
-      const auto& list = spectra[cell][j];
-      if (list.empty()) continue;
+      std::vector<double> sum(n_bins, 0.0);
+      std::size_t count = 0, kept = 0;
+      reservoir.clear();
+      for (std::size_t r = 0; r < p.replicates; ++r) {
+        const std::size_t index = cell * p.replicates + r;
+        if (table.status(index) != SampleStatus::ok) continue;
+        const std::vector<double>* psd = fetch(index, j);
+        if (psd == nullptr || psd->empty()) continue;
+        for (std::size_t b = 0; b < n_bins; ++b) sum[b] += (*psd)[b];
+        ++count;
+        if (kept < psd_quantile_reservoir) {
+          reservoir.insert(reservoir.end(), psd->begin(), psd->begin() + static_cast<long>(n_bins));
+          ++kept;
+        }
+      }
+      if (count == 0) continue;
       PsdQuantiles q;
       q.group = cell / n_levels;
       q.level = cell % n_levels;
@@ -136,11 +154,10 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
       q.p05.resize(n_bins);
       q.p50.resize(n_bins);
       q.p95.resize(n_bins);
-      std::vector<double> column(list.size());
+      std::vector<double> column(kept);
       for (std::size_t b = 0; b < n_bins; ++b) {
-        double sum = 0;
-        for (std::size_t i = 0; i < list.size(); ++i) sum += column[i] = (*list[i])[b];
-        q.mean[b] = sum / static_cast<double>(list.size());
+        for (std::size_t i = 0; i < kept; ++i) column[i] = reservoir[i * n_bins + b];
+        q.mean[b] = sum[b] / static_cast<double>(count);
         q.p05[b] = percentile(column, 5);
         q.p50[b] = percentile(column, 50);
         q.p95[b] = percentile(column, 95);

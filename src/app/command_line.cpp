@@ -11,7 +11,7 @@ namespace po = boost::program_options;
 namespace vbi::app {
 namespace {
 
-const char* const commands[] = {"run", "ensemble", "modes"};
+const char* const commands[] = {"run", "study", "ensemble", "merge", "modes"};
 
 bool is_command(const std::string& word) {
   for (const char* c : commands)
@@ -28,13 +28,23 @@ po::options_description command_options(const std::string& command) {
                        "refuse a run estimated to need more memory [GiB] (default 8)")(
         "max-time", po::value<std::string>(),
         "refuse a crossing estimated to take longer [s] (default 86400)");
-  if (command == "run" || command == "ensemble")
+  const bool study = command == "study" || command == "ensemble";
+  if (command == "run" || study || command == "merge")
     desc.add_options()("out", po::value<std::string>(), "output folder (default out/)");
   if (command == "modes")
     desc.add_options()("count", po::value<std::string>(), "number of modes to print (default 10)");
-  if (command == "ensemble")
-    desc.add_options()("threads", po::value<std::string>(), "OpenMP threads (default: all cores)")(
-        "resume", "continue an interrupted ensemble in --out without recomputing finished samples");
+  if (study || command == "merge")
+    desc.add_options()("threads", po::value<std::string>(),
+                       "OpenMP threads (per MPI rank; default: all cores)");
+  if (study)
+    desc.add_options()(
+        "resume", "continue an interrupted study in --out without recomputing finished samples")(
+        "part", po::value<std::string>(),
+        "k/N: run only part k of N of the sample indices (index mod N = k - 1); merge the parts' "
+        "folders with vbi merge")(
+        "indices", po::value<std::string>(),
+        "run only these global sample indices, e.g. 0-99,250 (a rerun of missing or failed "
+        "samples; merge its folder with the others)");
   return desc;
 }
 
@@ -53,8 +63,12 @@ std::string help_text(const std::string& command) {
     out << "vbi - vehicle-bridge interaction and drive-by bridge monitoring\n\n"
            "Usage:\n"
            "  vbi run      [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR]   one crossing\n"
-           "  vbi ensemble [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR] [--threads N] "
+           "  vbi study    [--config FILE] [--SECTION.KEY VALUE ...] [--out DIR] [--threads N] "
            "[--resume]\n"
+           "               [--part K/N | --indices LIST]   a Monte Carlo study (old name: vbi "
+           "ensemble;\n"
+           "               under mpirun -n N it runs across the ranks)\n"
+           "  vbi merge    --out DIR [--threads N] FOLDER...   the outputs of parts run apart\n"
            "  vbi modes    [--config FILE] [--SECTION.KEY VALUE ...] [--count N]   bridge natural "
            "frequencies\n"
            "  vbi --help | vbi COMMAND --help\n"
@@ -82,8 +96,18 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     cl.command = args.front();
     args.erase(args.begin());
   } else if (!args.empty() && args.front().rfind("-", 0) != 0) {
-    throw InputError("command", args.front(), "must be one of run, ensemble, modes");
+    throw InputError("command", args.front(), "must be one of run, study, ensemble, merge, modes");
   }
+  // vbi merge FOLDER...: the words that are not options are the folders.
+  if (cl.command == "merge")
+    for (std::size_t i = 0; i < args.size();) {
+      if (args[i].rfind("--", 0) == 0) {
+        i += args[i].find('=') == std::string::npos && args[i] != "--help" ? 2 : 1;
+        continue;
+      }
+      cl.folders.push_back(args[i]);
+      args.erase(args.begin() + static_cast<long>(i));
+    }
 
   // The open study sections (--study.axis.KEY VALUE, ...) name keys of the user's choosing: they
   // are taken out here, checked when the study is read (io/study_parameters).
@@ -177,6 +201,27 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     cl.threads = static_cast<int>(n);
   }
   cl.resume = vm.count("resume") > 0;
+  if (vm.count("part")) {
+    const std::string text = vm["part"].as<std::string>();
+    const std::size_t slash = text.find('/');
+    const std::string what = "must be k/N with 1 <= k <= N <= 1000000, e.g. 2/8";
+    if (slash == std::string::npos) throw InputError("--part", text, what);
+    long k = 0, n = 0;
+    try {
+      k = parse_integer("--part", text.substr(0, slash));
+      n = parse_integer("--part", text.substr(slash + 1));
+    } catch (const InputError&) {
+      throw InputError("--part", text, what);
+    }
+    if (k < 1 || n < 1 || k > n || n > 1000000) throw InputError("--part", text, what);
+    cl.part = static_cast<int>(k);
+    cl.n_parts = static_cast<int>(n);
+  }
+  if (vm.count("indices")) cl.indices = vm["indices"].as<std::string>();
+  if (cl.n_parts > 0 && !cl.indices.empty())
+    throw InputError("--indices", cl.indices, "cannot be combined with --part");
+  if (cl.command == "merge" && !cl.help && cl.folders.empty())
+    throw InputError("vbi merge", "", "needs the study folders to merge: vbi merge --out DIR FOLDER...");
   for (const ParameterInfo& k : parameter_infos())
     if (vm.count(k.key)) cl.overrides[k.key] = vm[k.key].as<std::string>();
   return cl;

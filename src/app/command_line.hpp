@@ -10,7 +10,7 @@
 namespace vbi::app {
 
 struct CommandLine {
-  std::string command;  ///< run, ensemble, modes ("" for top level)
+  std::string command;  ///< run, study (or its old name ensemble), merge, modes ("" for top level)
   bool help = false;
   bool version = false;
   std::string help_keys;  ///< --help-keys=markdown|text: print the key table
@@ -19,7 +19,11 @@ struct CommandLine {
   std::string out_dir = "out";
   int count = 10;                              ///< modes: how many
   int threads = 0;                             ///< ensemble: 0 = all cores
-  bool resume = false;                         ///< ensemble
+  bool resume = false;                         ///< study
+  /// study --part k/N: the part k (1-based) of N of the global sample indices (i mod N = k - 1).
+  int part = 0, n_parts = 0;
+  std::string indices;                 ///< study --indices LIST: "0-4,7" (as given)
+  std::vector<std::string> folders;    ///< merge: the study folders to merge
   double max_memory_bytes = 8.0 * (1u << 30);  ///< --max-memory GiB: refuse runs estimated above
   double max_seconds = 86400.0;  ///< --max-time s: refuse a crossing estimated to take longer
 };

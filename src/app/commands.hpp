@@ -9,6 +9,7 @@ namespace vbi::app {
 int run_command(const CommandLine& cl);  ///< dispatch on cl.command
 int modes_command(const CommandLine& cl);
 int run_crossing_command(const CommandLine& cl);  ///< vbi run
-int ensemble_command(const CommandLine& cl);      ///< vbi ensemble
+int study_command(const CommandLine& cl);  ///< vbi study (and its old name, vbi ensemble)
+int merge_command(const CommandLine& cl);  ///< vbi merge
 
 }  // namespace vbi::app

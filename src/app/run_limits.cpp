@@ -48,21 +48,22 @@ void check_study_fits(const CommandLine& cl, const StudyInput& input) {
 }
 
 void check_study_results_fit(const CommandLine& cl, const Study& study, const StudyInput& input) {
+  // The spectra are streamed (io/hdf5_store); what the summary holds per sample is its scalars
+  // (analysis/study_table): indicators, draws, driven speed, status, and where its spectra are.
   const StudyPlan& plan = study.plan();
   const double per_sample = 8.0 * (static_cast<double>(plan.signals.size()) *
-                                       (static_cast<double>(study.frequency_grid().size()) +
-                                        static_cast<double>(plan.indicators.size())) +
-                                   static_cast<double>(plan.draws.size())) +
-                            160.0;  // the vectors' and the message's own size
+                                       static_cast<double>(plan.indicators.size()) +
+                                   static_cast<double>(plan.draws.size()) + 1.0) +
+                            8.0 + 4.0 + 1.0;  // spectra row, spectra file, status
   const double bytes = per_sample * static_cast<double>(plan.n_samples());
   if (bytes > cl.max_memory_bytes)
     throw InputError(
         input.parameters.study_replicates ? "study.replicates" : "ensemble.profiles",
         std::to_string(plan.replicates),
-        "the results of " + std::to_string(plan.n_samples()) + " samples would need about " +
-            gib(bytes) + " GiB (every sample keeps its spectra, " +
+        "the per-sample values of " + std::to_string(plan.n_samples()) +
+            " samples would need about " + gib(bytes) + " GiB (" +
             format_number(std::round(per_sample)) +
-            " B); lower psd.max_frequency, the signals or the samples, or raise --max-memory");
+            " B a sample); lower the signals, indicators or samples, or raise --max-memory");
 }
 
 }  // namespace vbi::app

@@ -18,8 +18,8 @@ void check_run_fits(const CommandLine& cl, const Scenario& scenario, double brid
 void check_study_fits(const CommandLine& cl, const StudyInput& input);
 
 /// Throws InputError (naming study.replicates, or ensemble.profiles for the shorthand) when the
-/// kept results of `study` (every sample keeps its spectra until the summary) alone would exceed
-/// cl.max_memory_bytes.
+/// per-sample values the summary holds (analysis/study_table; the spectra are streamed) alone
+/// would exceed cl.max_memory_bytes.
 void check_study_results_fit(const CommandLine& cl, const Study& study, const StudyInput& input);
 
 }  // namespace vbi::app

@@ -128,7 +128,7 @@ std::vector<SampleColumn> sample_columns(const Study& study, const StudyInput& i
   return columns;
 }
 
-std::string summary_json(const Study& study, const StudySummary& summary, double wall_time_s) {
+std::string summary_json(const Study& study, const StudySummary& summary) {
   const StudyPlan& p = study.plan();
   json out;
   out["program"] = "vbi";
@@ -137,7 +137,6 @@ std::string summary_json(const Study& study, const StudySummary& summary, double
   out["n_samples_done"] = summary.n_done;
   out["n_samples_ok"] = summary.n_ok;
   out["n_samples_failed"] = summary.n_failed;
-  out["wall_time_s"] = wall_time_s;
   out["condition"] = {
       {"key", p.condition.key}, {"values", p.condition.values}, {"labels", p.condition.labels}};
   // What each level damages (in the first group's cells): the elements a range really reaches.
@@ -209,25 +208,12 @@ std::string summary_json(const Study& study, const StudySummary& summary, double
   return out.dump(2) + "\n";
 }
 
-std::string write_ensemble_outputs(const std::string& folder, const Study& study,
-                                   const StudyInput& input,
-                                   const std::vector<SampleResult>& results, double wall_time_s,
-                                   int n_threads) {
-  const StudyPlan& p = study.plan();
-  const std::filesystem::path dir(folder);
-  OutputFiles files;
+namespace {
 
-  // samples.csv and its units.
-  const std::vector<SampleColumn> columns = sample_columns(study, input, results);
-  json units = json::object();
-  std::string csv;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    units[columns[c].name] = {
-        {"unit", columns[c].unit}, {"type", columns[c].type}, {"meaning", columns[c].meaning}};
-    csv += (c ? "," : "") + columns[c].name;
-  }
-  csv += "\n";
-  for (std::size_t r = 0; r < results.size(); ++r) {
+/// The CSV rows of `columns` (as sample_columns made them for n_rows results).
+void append_csv_rows(const std::vector<SampleColumn>& columns, std::size_t n_rows,
+                     std::string& csv) {
+  for (std::size_t r = 0; r < n_rows; ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (c) csv += ",";
       const SampleColumn& col = columns[c];
@@ -245,10 +231,48 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
     }
     csv += "\n";
   }
-  files.add_text((dir / "samples.csv").string(), csv);
+}
+
+}  // namespace
+
+std::string write_study_outputs(const std::string& folder, const Study& study,
+                                const StudyInput& input, const StudyTable& table,
+                                const SpectrumFetch& fetch, int n_threads) {
+  const StudyPlan& p = study.plan();
+  const std::filesystem::path dir(folder);
+  OutputFiles files;
+
+  // samples.csv and its units; the rows streamed in index order, a batch at a time.
+  const std::vector<SampleColumn> header = sample_columns(study, input, {});
+  json units = json::object();
+  std::string head;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    units[header[c].name] = {
+        {"unit", header[c].unit}, {"type", header[c].type}, {"meaning", header[c].meaning}};
+    head += (c ? "," : "") + header[c].name;
+  }
+  head += "\n";
+  files.add_streamed((dir / "samples.csv").string(),
+                     [&](const std::function<void(const std::string&)>& write) {
+                       write(head);
+                       std::vector<SampleResult> batch;
+                       std::string csv;
+                       const auto flush = [&] {
+                         csv.clear();
+                         append_csv_rows(sample_columns(study, input, batch), batch.size(), csv);
+                         write(csv);
+                         batch.clear();
+                       };
+                       for (std::size_t i = 0; i < table.n_samples(); ++i) {
+                         if (!table.done(i)) continue;
+                         batch.push_back(table.result(i));
+                         if (batch.size() == 4096) flush();
+                       }
+                       flush();
+                     });
   files.add_text((dir / "samples.units.json").string(), units.dump(2) + "\n");
 
-  const StudySummary summary = summarize(study, results, n_threads);
+  const StudySummary summary = summarize(study, table, fetch, n_threads);
 
   // spectra.csv, long form.
   const std::vector<double>& f = study.frequency_grid();
@@ -278,7 +302,7 @@ std::string write_ensemble_outputs(const std::string& folder, const Study& study
                    number(pt.detection_high) + "\n";
       }
   files.add_text((dir / "power.csv").string(), power);
-  const std::string text = summary_json(study, summary, wall_time_s);
+  const std::string text = summary_json(study, summary);
   files.add_text((dir / "summary.json").string(), text);
   files.commit();
   return text;

@@ -140,6 +140,24 @@ void OutputFiles::add_csv(const std::string& path, const HistoryTable& table) {
   pending_->files.push_back(std::move(file));
 }
 
+void OutputFiles::add_streamed(
+    const std::string& path,
+    const std::function<void(const std::function<void(const std::string&)>&)>& produce) {
+  auto file = std::make_unique<AtomicFile>(path);
+  std::string buffer;
+  constexpr std::size_t flush_at = 1 << 20;
+  produce([&](const std::string& text) {
+    buffer += text;
+    if (buffer.size() >= flush_at) {
+      file->write(buffer.data(), buffer.size());
+      buffer.clear();
+    }
+  });
+  file->write(buffer.data(), buffer.size());
+  file->finish();
+  pending_->files.push_back(std::move(file));
+}
+
 void OutputFiles::commit() {
   for (auto& file : pending_->files) file->rename();
   pending_->files.clear();

@@ -48,7 +48,8 @@ bool read_journal_number(const json& j, double& x) {
 }
 
 /// One journal line as a result, or false if the line is not a valid record of this plan.
-bool parse_journal_line(const std::string& line, const JournalShape& shape, SampleResult& r) {
+bool parse_journal_line(const std::string& line, const JournalShape& shape, SampleResult& r,
+                        std::string& spectra_file, std::uint64_t& spectra_row) {
   const json j = json::parse(line, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return false;
   const auto field = [&](const char* name) -> const json* {
@@ -57,11 +58,27 @@ bool parse_journal_line(const std::string& line, const JournalShape& shape, Samp
   };
   const json *index = field("index"), *status = field("status"), *message = field("message"),
              *speed = field("speed"), *indicators = field("indicators"),
-             *draws = field("draws"), *psd = field("psd");
+             *draws = field("draws"), *psd = field("psd"), *spectra = field("spectra");
   if (!index || !index->is_number_unsigned() || !status || !status->is_string() || !message ||
       !message->is_string() || !speed || !indicators || !indicators->is_array() || !draws ||
-      !draws->is_array() || !psd || !psd->is_array())
+      !draws->is_array())
     return false;
+  // The spectra: in the record (psd), or a reference to a row of a spectra store.
+  spectra_file.clear();
+  spectra_row = 0;
+  if (spectra) {
+    if (psd || !spectra->is_array() || spectra->size() != 2 || !(*spectra)[0].is_string() ||
+        !(*spectra)[1].is_number_unsigned())
+      return false;
+    spectra_file = (*spectra)[0].get<std::string>();
+    spectra_row = (*spectra)[1].get<std::uint64_t>();
+    // A name inside the folder's spectra/ store, never a path elsewhere.
+    if (spectra_file.rfind("spectra/", 0) != 0 || spectra_file.find("..") != std::string::npos ||
+        spectra_file.size() > 200)
+      return false;
+  } else if (!psd || !psd->is_array()) {
+    return false;
+  }
   r.index = index->get<std::size_t>();
   if (r.index >= shape.n_samples) return false;
   const std::string s = status->get<std::string>();
@@ -70,7 +87,7 @@ bool parse_journal_line(const std::string& line, const JournalShape& shape, Samp
   r.message = message->get<std::string>();
   if (!read_journal_number(*speed, r.driven_speed)) return false;
   const std::size_t n = shape.n_signals;
-  if (indicators->size() != n * shape.n_indicators || psd->size() != n) return false;
+  if (indicators->size() != n * shape.n_indicators || (psd && psd->size() != n)) return false;
   // A failed sample may have stopped before its draws were all made.
   if (draws->size() != shape.n_draws && !(r.status == SampleStatus::failed && draws->empty()))
     return false;
@@ -81,6 +98,7 @@ bool parse_journal_line(const std::string& line, const JournalShape& shape, Samp
   for (std::size_t q = 0; q < draws->size(); ++q)
     if (!read_journal_number((*draws)[q], r.draws[q])) return false;
   r.psd.assign(n, {});
+  if (!psd) return true;
   for (std::size_t k = 0; k < n; ++k) {
     if (!(*psd)[k].is_array()) return false;
     const json& spectrum = (*psd)[k];
@@ -94,71 +112,112 @@ bool parse_journal_line(const std::string& line, const JournalShape& shape, Samp
 
 }  // namespace
 
-std::vector<SampleResult> read_journal(const std::string& folder, const std::string& plan_json,
-                                       const JournalShape& shape) {
+void check_plan_file(const std::string& folder, const std::string& plan_json,
+                     const std::string& option) {
   const std::filesystem::path dir(folder);
   std::ifstream plan(dir / "plan.json");
-  if (!plan) throw InputError("--resume", folder, "holds no plan.json: nothing to resume");
+  if (!plan) throw InputError(option, folder, "holds no plan.json: nothing to resume");
   std::stringstream text;
   text << plan.rdbuf();
   // Parsed strictly: an empty or garbage plan.json is no plan, not "not unequal" to this one.
   const json found = json::parse(text.str(), nullptr, false);
   if (found.is_discarded() || !found.is_object())
-    throw InputError("--resume", folder, "its plan.json is not a valid plan (empty or damaged)");
+    throw InputError(option, folder, "its plan.json is not a valid plan (empty or damaged)");
   if (found != json::parse(plan_json))
-    throw InputError("--resume", folder,
+    throw InputError(option, folder,
                      "holds an ensemble of another plan (plan.json differs from these keys)");
+}
 
-  const std::filesystem::path journal_path = dir / "journal.jsonl";
-  std::ifstream journal(journal_path, std::ios::binary);
-  std::string content((std::istreambuf_iterator<char>(journal)), std::istreambuf_iterator<char>());
-  // A last line cut by a kill is cut back, so that the next append starts a line of its own.
-  const std::size_t complete =
-      content.rfind('\n') == std::string::npos ? 0 : content.rfind('\n') + 1;
-  if (complete < content.size()) {
-    std::error_code ec;
-    std::filesystem::resize_file(journal_path, complete, ec);
-    if (ec) throw InputError("--resume", folder, "cannot repair journal.jsonl: " + ec.message());
-    content.resize(complete);
+void for_each_journal_record(
+    const std::string& path, const JournalShape& shape, bool repair,
+    const std::function<void(SampleResult&, const std::string&, std::uint64_t)>& record) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return;
+  if (repair) {
+    // A last line cut by a kill is cut back, so that the next append starts a line of its own:
+    // look back from the end for the last newline.
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const std::streamoff size = in.tellg();
+    std::streamoff complete = 0;
+    std::vector<char> block(1 << 16);
+    for (std::streamoff end = size; end > 0 && complete == 0;) {
+      const std::streamoff begin = std::max<std::streamoff>(0, end - static_cast<long>(block.size()));
+      in.seekg(begin);
+      in.read(block.data(), end - begin);
+      for (std::streamoff k = end - begin; k > 0; --k)
+        if (block[static_cast<std::size_t>(k - 1)] == '\n') {
+          complete = begin + k;
+          break;
+        }
+      end = begin;
+    }
+    in.close();
+    if (complete < size) {
+      std::filesystem::resize_file(path, static_cast<std::uintmax_t>(complete), ec);
+      if (ec) throw InputError("--resume", path, "cannot repair the journal: " + ec.message());
+    }
   }
+  std::ifstream lines(path, std::ios::binary);
+  std::string line, spectra_file;
+  std::uint64_t spectra_row = 0;
+  while (std::getline(lines, line)) {
+    if (lines.eof()) break;  // a last line without its newline is not complete
+    SampleResult r;
+    if (!parse_journal_line(line, shape, r, spectra_file, spectra_row)) continue;
+    record(r, spectra_file, spectra_row);
+  }
+}
+
+std::vector<SampleResult> read_journal(const std::string& folder, const std::string& plan_json,
+                                       const JournalShape& shape) {
+  check_plan_file(folder, plan_json, "--resume");
   std::vector<SampleResult> done;
   std::vector<bool> seen(shape.n_samples, false);
-  std::istringstream lines(content);
-  std::string line;
-  while (std::getline(lines, line)) {
-    SampleResult r;
-    // An invalid line (tampered, another plan's) or a repeated index is skipped: that sample is
-    // simply run again, and the rest of the journal still counts.
-    if (!parse_journal_line(line, shape, r) || seen[r.index]) continue;
-    seen[r.index] = true;
-    done.push_back(std::move(r));
-  }
+  // An invalid line (tampered, another plan's) or a repeated index is skipped: that sample is
+  // simply run again, and the rest of the journal still counts.
+  for_each_journal_record(
+      (std::filesystem::path(folder) / "journal.jsonl").string(), shape, true,
+      [&](SampleResult& r, const std::string&, std::uint64_t) {
+        if (seen[r.index]) return;
+        seen[r.index] = true;
+        done.push_back(std::move(r));
+      });
   return done;
 }
 
 void append_journal(const std::string& folder, const std::vector<SampleResult>& results) {
+  append_journal_file((std::filesystem::path(folder) / "journal.jsonl").string(), results);
+}
+
+void append_journal_file(const std::string& path, const std::vector<SampleResult>& results,
+                         const std::string& spectra_file, std::uint64_t first_row) {
   std::string text;
-  for (const SampleResult& r : results) {
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const SampleResult& r = results[k];
     if (r.status == SampleStatus::pending) continue;
     json j;
     j["index"] = r.index;
     j["status"] = to_string(r.status);
     j["message"] = r.message;
     j["speed"] = journal_number(r.driven_speed);
-    json indicators = json::array(), draws = json::array(), psd = json::array();
+    json indicators = json::array(), draws = json::array();
     for (double v : r.indicators) indicators.push_back(journal_number(v));
     for (double v : r.draws) draws.push_back(journal_number(v));
-    for (const auto& spectrum_values : r.psd) {
-      json spectrum = json::array();
-      for (double d : spectrum_values) spectrum.push_back(journal_number(d));
-      psd.push_back(spectrum);
-    }
     j["indicators"] = indicators;
     j["draws"] = draws;
-    j["psd"] = psd;
+    if (spectra_file.empty()) {
+      json psd = json::array();
+      for (const auto& spectrum_values : r.psd) {
+        json spectrum = json::array();
+        for (double d : spectrum_values) spectrum.push_back(journal_number(d));
+        psd.push_back(spectrum);
+      }
+      j["psd"] = psd;
+    } else {
+      j["spectra"] = {spectra_file, first_row + k};
+    }
     text += j.dump() + "\n";
   }
-  const std::string path = (std::filesystem::path(folder) / "journal.jsonl").string();
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(path, "", std::string("cannot append: ") + std::strerror(errno));
   const char* data = text.data();

@@ -92,6 +92,18 @@ class Study {
            const std::function<void(std::vector<SampleResult>&)>& on_chunk,
            const std::atomic<bool>& stop) const;
 
+  /// Where the indices come from when they are not known up front (a scheduler: another MPI rank
+  /// hands them out): each call returns the next indices to run, empty when there are no more.
+  /// Called on the calling thread between chunks.
+  using NextIndices = std::function<std::vector<std::size_t>()>;
+  /// As run() above, over the indices `next` hands out, one call a chunk; the results are
+  /// delivered to `on_chunk` in the order of the indices handed out.
+  void run(const NextIndices& next, int n_threads,
+           const std::function<void(std::vector<SampleResult>&)>& on_chunk,
+           const std::atomic<bool>& stop) const;
+  /// The samples a chunk of run() holds on `n_threads` threads (0 = OpenMP default).
+  static std::size_t chunk_size(int n_threads);
+
   /// Per-thread scratch: ISO 8608 generators (FFT plans), the spectral analyzer.
   struct Workspace;
   struct WorkspaceDeleter {

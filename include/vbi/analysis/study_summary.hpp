@@ -13,6 +13,7 @@
 
 #include "vbi/analysis/power_analysis.hpp"
 #include "vbi/analysis/study.hpp"
+#include "vbi/analysis/study_table.hpp"
 
 namespace vbi {
 
@@ -63,6 +64,18 @@ struct StudySummary {
 /// what is done). The power analyses run in parallel on `n_threads` (0 = OpenMP default); the
 /// numbers do not depend on it.
 StudySummary summarize(const Study& study, const std::vector<SampleResult>& results,
+                       int n_threads = 0);
+
+/// The PSD quantiles of a cell are taken over its first this many ok replicates (in index order;
+/// all of them when it has no more), the mean over all of them: a fixed, deterministic reservoir,
+/// so that a study of 10^6 samples summarises its spectra in O(reservoir × bins) memory and any
+/// split of the samples gives the same numbers. (The replicates are independent roads, so the
+/// first ones are a random sample of them.)
+constexpr std::size_t psd_quantile_reservoir = 2048;
+
+/// The same from the compact table: the indicator values from `table`, each ok sample's spectra
+/// through `fetch`, called in index order, one cell and signal at a time.
+StudySummary summarize(const Study& study, const StudyTable& table, const SpectrumFetch& fetch,
                        int n_threads = 0);
 
 }  // namespace vbi

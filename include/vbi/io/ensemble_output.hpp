@@ -21,6 +21,7 @@
 
 #include "vbi/analysis/study.hpp"
 #include "vbi/analysis/study_summary.hpp"
+#include "vbi/analysis/study_table.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/journal.hpp"
 #include "vbi/io/study_parameters.hpp"
@@ -50,15 +51,17 @@ struct SampleColumn {
 std::vector<SampleColumn> sample_columns(const Study& study, const StudyInput& input,
                                          const std::vector<SampleResult>& results);
 
-/// summary.json's text (what write_ensemble_outputs writes) for `summary` of `study`.
-std::string summary_json(const Study& study, const StudySummary& summary, double wall_time_s);
+/// summary.json's text (what write_study_outputs writes) for `summary` of `study`. It holds
+/// nothing of the run itself (times, hosts: manifest.json), so that any split of the samples
+/// gives the same bytes.
+std::string summary_json(const Study& study, const StudySummary& summary);
 
-/// Writes samples.csv, samples.units.json, spectra.csv, power.csv and summary.json from
-/// `results` (index order, any subset of the plan: an interrupted run writes what is done); the
-/// statistics are analysis/'s summarize(). Returns the summary text.
-std::string write_ensemble_outputs(const std::string& folder, const Study& study,
-                                   const StudyInput& input,
-                                   const std::vector<SampleResult>& results, double wall_time_s,
-                                   int n_threads = 0);
+/// Writes samples.csv, samples.units.json, spectra.csv, power.csv and summary.json from the
+/// done samples of `table` (any subset of the plan: an interrupted run writes what is done) and
+/// their spectra through `fetch` (called in index order); the statistics are analysis/'s
+/// summarize(). samples.csv is streamed: memory does not grow with it. Returns the summary text.
+std::string write_study_outputs(const std::string& folder, const Study& study,
+                                const StudyInput& input, const StudyTable& table,
+                                const SpectrumFetch& fetch, int n_threads = 0);
 
 }  // namespace vbi

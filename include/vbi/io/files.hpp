@@ -2,6 +2,7 @@
 /// \file
 /// Files written so that a reader never sees half of one: a temporary name, then a rename.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -31,6 +32,11 @@ class OutputFiles {
   OutputFiles& operator=(const OutputFiles&) = delete;
   void add_text(const std::string& path, const std::string& text);
   void add_csv(const std::string& path, const HistoryTable& table);
+  /// A file too large to hold as one string (samples.csv of 10^6 samples): `produce(write)`
+  /// calls write(text) with successive pieces, which go to the file through a 1 MiB buffer.
+  void add_streamed(const std::string& path,
+                    const std::function<void(const std::function<void(const std::string&)>&)>&
+                        produce);
   void commit();
 
  private:

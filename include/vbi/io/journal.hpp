@@ -5,6 +5,8 @@
 /// read defensively: every record is checked against the plan's shape.
 
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,25 @@ struct JournalShape {
   std::size_t n_draws = 0;       ///< draws has this many entries (a failed sample: or none)
   std::size_t n_bins = 0;        ///< a psd entry is empty or has this many values
 };
+
+/// Throws InputError(option, folder, ...) unless `folder` holds a plan.json equal to `plan_json`
+/// (parsed strictly: an empty or garbage plan.json is no plan).
+void check_plan_file(const std::string& folder, const std::string& plan_json,
+                     const std::string& option);
+
+/// Reads the journal file `path` line by line (a missing file has no records), calling
+/// `record(result, spectra_file, spectra_row)` for each valid record: `spectra_file` is the
+/// spectra store (a path relative to the journal's folder) holding the sample's spectra at
+/// `spectra_row`, or empty when the record holds its spectra itself (result.psd). Invalid lines
+/// are skipped; a last line cut by a kill is cut back in the file when `repair`.
+void for_each_journal_record(
+    const std::string& path, const JournalShape& shape, bool repair,
+    const std::function<void(SampleResult&, const std::string&, std::uint64_t)>& record);
+
+/// Appends `results` to the journal file `path`, fsynced. With `spectra_file` non-empty each
+/// record names its spectra (row first_row + k of that store) instead of holding them.
+void append_journal_file(const std::string& path, const std::vector<SampleResult>& results,
+                         const std::string& spectra_file = {}, std::uint64_t first_row = 0);
 
 /// For --resume: throws InputError("--resume", folder, ...) if the folder has no plan.json, an
 /// unreadable one, or one of another plan; returns the finished samples of its journal. Invalid

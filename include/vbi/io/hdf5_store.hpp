@@ -1,0 +1,78 @@
+#pragma once
+/// \file
+/// The spectra of a study's samples in HDF5 (docs/interface.md, "The spectra store"): one file a
+/// writing process and session, `spectra/<writer>.h5`, laid out for h5py and pandas:
+///   /index              uint64 [rows]            the global sample index of each row
+///   /frequency_hz       float64 [bins]           the study's frequency grid
+///   /psd/<signal>       float64 [rows × bins]    the sample's PSD of the signal [unit²/Hz];
+///                                                NaN where the signal does not apply or the
+///                                                sample failed
+/// Datasets are chunked (64 rows) and compressed (shuffle + deflate 4); rows are appended a chunk
+/// of samples at a time in the order the samples finished. The file is written in HDF5's
+/// single-writer/multiple-reader mode and flushed after every chunk: a process killed at any
+/// moment leaves a file whose flushed rows can be read (open it with SWMR read, as SpectraReader
+/// does, or after `h5clear -s`). A resumed run writes a new file; it never appends to an old one.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vbi/analysis/study.hpp"
+
+namespace vbi {
+
+class SpectraWriter {
+ public:
+  /// Creates `path` (refusing an existing one) for `signals` on the grid `frequency_hz`.
+  SpectraWriter(const std::string& path, const std::vector<std::string>& signals,
+                const std::vector<double>& frequency_hz);
+  ~SpectraWriter();
+  SpectraWriter(const SpectraWriter&) = delete;
+  SpectraWriter& operator=(const SpectraWriter&) = delete;
+
+  /// Appends one row per result (its spectra, NaN rows where it has none) and flushes the file
+  /// to the system: when this returns, the rows survive the process. Returns the first row.
+  std::uint64_t append(const std::vector<SampleResult>& results);
+  std::uint64_t n_rows() const { return n_rows_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Handles;
+  std::unique_ptr<Handles> h_;
+  std::string path_;
+  std::size_t n_bins_;
+  std::uint64_t n_rows_ = 0;
+};
+
+/// Reads rows of a spectra file, a block of rows at a time (a cache of one block per signal),
+/// so that rows read in increasing order cost one decompression a chunk.
+class SpectraReader {
+ public:
+  /// Opens `path` read-only (SWMR read: a file whose writer was killed opens too). Throws
+  /// InputError naming the path when it is not a spectra file of `signals` on `n_bins` bins.
+  SpectraReader(const std::string& path, const std::vector<std::string>& signals,
+                std::size_t n_bins);
+  ~SpectraReader();
+  SpectraReader(const SpectraReader&) = delete;
+  SpectraReader& operator=(const SpectraReader&) = delete;
+
+  std::uint64_t n_rows() const { return n_rows_; }
+  /// The global sample index of each row.
+  std::vector<std::uint64_t> indices() const;
+  /// Row `row` of signal `signal` (n_bins values; NaN where there is no spectrum). Valid until
+  /// the next call.
+  const std::vector<double>& row(std::uint64_t row, std::size_t signal);
+
+ private:
+  struct Handles;
+  std::unique_ptr<Handles> h_;
+  std::string path_;
+  std::size_t n_bins_;
+  std::uint64_t n_rows_ = 0;
+  std::vector<std::uint64_t> block_start_;     ///< per signal: first row of the cached block
+  std::vector<std::vector<double>> block_;     ///< per signal: the cached block
+  std::vector<double> row_;
+};
+
+}  // namespace vbi

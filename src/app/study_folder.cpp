@@ -1,0 +1,107 @@
+#include "study_folder.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "vbi/core/error.hpp"
+#include "vbi/io/ensemble_output.hpp"
+#include "vbi/io/files.hpp"
+
+namespace vbi::app {
+namespace fs = std::filesystem;
+
+void create_folder(const std::string& folder) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw InputError("--out", folder, "cannot create the output folder: " + ec.message());
+}
+
+void remove_study_files(const std::string& folder) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool output =
+        name == "journal.jsonl" || name == "samples.csv" || name == "samples.units.json" ||
+        name == "spectra.csv" || name == "power.csv" || name == "summary.json" ||
+        name == "histories" || name == "spectra" || name == "manifest.json" ||
+        name == "keys.json" || name == "missing_indices.txt" ||
+        (name.rfind("journal.rank", 0) == 0 && entry.path().extension() == ".jsonl") ||
+        (name.rfind("psd_", 0) == 0 && entry.path().extension() == ".csv");
+    if (output) fs::remove_all(entry.path(), ec);
+  }
+}
+
+void write_plan_files(const std::string& folder, const std::string& plan_json,
+                      const Config& config) {
+  nlohmann::ordered_json keys = nlohmann::ordered_json::object();
+  for (const auto& [key, value] : config.given()) keys[key] = value;
+  write_file_atomically((fs::path(folder) / "keys.json").string(), keys.dump(2) + "\n");
+  write_file_atomically((fs::path(folder) / "plan.json").string(), plan_json);
+}
+
+Config read_keys_file(const std::string& folder) {
+  std::ifstream in(fs::path(folder) / "keys.json");
+  if (!in) throw InputError("vbi merge", folder, "holds no keys.json: not a vbi study folder");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto j = nlohmann::json::parse(text.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw InputError("vbi merge", folder, "its keys.json is not valid JSON (damaged)");
+  std::map<std::string, std::string> keys;
+  for (const auto& [key, value] : j.items()) {
+    if (!value.is_string())
+      throw InputError("vbi merge", folder, "its keys.json holds a value that is not text");
+    keys[key] = value.get<std::string>();
+  }
+  return Config::from_sources(std::nullopt, keys);
+}
+
+void count_samples(const CollectedSamples& samples, const std::vector<std::size_t>& selected,
+                   StudyManifest& m) {
+  m.n_selected = selected.size();
+  m.n_done = m.n_ok = m.n_failed = 0;
+  m.failed.clear();
+  m.missing.clear();
+  for (std::size_t i : selected) {
+    const SampleStatus s = samples.table.status(i);
+    if (s == SampleStatus::pending) {
+      m.missing.push_back(i);
+      continue;
+    }
+    ++m.n_done;
+    if (s == SampleStatus::ok) {
+      ++m.n_ok;
+    } else {
+      ++m.n_failed;
+      m.failed.push_back(i);
+    }
+  }
+}
+
+void write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
+                   const CollectedSamples& samples, int n_threads) {
+  CollectedSpectra spectra(samples, study);
+  write_study_outputs(
+      folder, study, input, samples.table,
+      [&](std::size_t index, std::size_t signal) { return spectra(index, signal); }, n_threads);
+}
+
+std::string host_name() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) return "unknown";
+  return host;
+}
+
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+}  // namespace vbi::app

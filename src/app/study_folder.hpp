@@ -1,0 +1,39 @@
+#pragma once
+// What `vbi study` and `vbi merge` share: preparing an output folder (the old outputs of another
+// plan removed first), the plan's files in it, and writing the outputs and manifest.json from the
+// stores of one or more folders.
+#include <string>
+#include <vector>
+
+#include "vbi/analysis/study.hpp"
+#include "vbi/io/config.hpp"
+#include "vbi/io/study_manifest.hpp"
+#include "vbi/io/study_parameters.hpp"
+#include "vbi/io/study_store.hpp"
+
+namespace vbi::app {
+
+/// Creates `folder` (InputError naming --out if it cannot be).
+void create_folder(const std::string& folder);
+/// Removes every study output and store of `folder` (a new study starts there).
+void remove_study_files(const std::string& folder);
+/// Writes plan.json and keys.json (the keys as given: vbi merge rebuilds the plan from them).
+void write_plan_files(const std::string& folder, const std::string& plan_json,
+                      const Config& config);
+/// The keys a folder's keys.json holds (InputError naming the folder if it has none).
+Config read_keys_file(const std::string& folder);
+
+/// The samples done, ok, failed and missing (of `selected`) in `samples`, into `m`.
+void count_samples(const CollectedSamples& samples, const std::vector<std::size_t>& selected,
+                   StudyManifest& m);
+
+/// Writes the outputs (samples.csv, samples.units.json, spectra.csv, power.csv, summary.json)
+/// of the collected samples into `folder`.
+void write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
+                   const CollectedSamples& samples, int n_threads);
+
+/// The host name, and this process's CPU time so far [s] (every thread).
+std::string host_name();
+double process_cpu_seconds();
+
+}  // namespace vbi::app

@@ -1,0 +1,228 @@
+#include "vbi/io/hdf5_store.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+namespace {
+
+constexpr hsize_t rows_per_chunk = 64;
+
+/// HDF5 prints its error stack to stderr by default; vbi reports one line of its own instead.
+void quiet_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+/// An HDF5 identifier closed by its own close function when it goes out of scope.
+class Id {
+ public:
+  Id() = default;
+  Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Id& operator=(Id&& o) noexcept {
+    std::swap(id_, o.id_);
+    std::swap(close_, o.close_);
+    return *this;
+  }
+  ~Id() {
+    if (id_ >= 0 && close_) close_(id_);
+  }
+  operator hid_t() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw InputError(path, "", what);
+}
+
+void check(herr_t status, const std::string& path, const char* what) {
+  if (status < 0) fail(path, std::string("HDF5: cannot ") + what);
+}
+
+Id check_id(hid_t id, herr_t (*close)(hid_t), const std::string& path, const char* what) {
+  if (id < 0) fail(path, std::string("HDF5: cannot ") + what);
+  return Id(id, close);
+}
+
+/// The extent of a dataset's first dimension.
+hsize_t rows_of(hid_t dataset, const std::string& path) {
+  const Id space = check_id(H5Dget_space(dataset), H5Sclose, path, "read a dataset's shape");
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_dims(space, dims, nullptr) < 0) fail(path, "HDF5: cannot read a shape");
+  return dims[0];
+}
+
+}  // namespace
+
+struct SpectraWriter::Handles {
+  Id file, index;
+  std::vector<Id> psd;
+};
+
+SpectraWriter::SpectraWriter(const std::string& path, const std::vector<std::string>& signals,
+                             const std::vector<double>& frequency_hz)
+    : h_(std::make_unique<Handles>()), path_(path), n_bins_(frequency_hz.size()) {
+  quiet_hdf5();
+  // The latest format: single-writer/multiple-reader mode needs it.
+  const Id fapl = check_id(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "create a property list");
+  check(H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), path, "set the format");
+  h_->file = check_id(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl), H5Fclose, path,
+                      "create the file (it exists, or the folder cannot be written)");
+
+  const hsize_t n_bins = n_bins_;
+  {
+    const hsize_t dims[1] = {0}, max[1] = {H5S_UNLIMITED}, chunk[1] = {rows_per_chunk};
+    const Id space = check_id(H5Screate_simple(1, dims, max), H5Sclose, path, "create a space");
+    const Id dcpl = check_id(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, "create a property");
+    check(H5Pset_chunk(dcpl, 1, chunk), path, "set the chunks");
+    check(H5Pset_deflate(dcpl, 4), path, "set the compression");
+    h_->index = check_id(H5Dcreate2(h_->file, "index", H5T_STD_U64LE, space, H5P_DEFAULT, dcpl,
+                                    H5P_DEFAULT),
+                         H5Dclose, path, "create /index");
+  }
+  {
+    const hsize_t dims[1] = {n_bins};
+    const Id space = check_id(H5Screate_simple(1, dims, nullptr), H5Sclose, path, "create a space");
+    const Id f = check_id(H5Dcreate2(h_->file, "frequency_hz", H5T_IEEE_F64LE, space, H5P_DEFAULT,
+                                     H5P_DEFAULT, H5P_DEFAULT),
+                          H5Dclose, path, "create /frequency_hz");
+    check(H5Dwrite(f, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, frequency_hz.data()), path,
+          "write /frequency_hz");
+  }
+  const Id group = check_id(H5Gcreate2(h_->file, "psd", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                            H5Gclose, path, "create /psd");
+  for (const std::string& name : signals) {
+    const hsize_t dims[2] = {0, n_bins}, max[2] = {H5S_UNLIMITED, n_bins},
+                  chunk[2] = {rows_per_chunk, std::max<hsize_t>(n_bins, 1)};
+    const Id space = check_id(H5Screate_simple(2, dims, max), H5Sclose, path, "create a space");
+    const Id dcpl = check_id(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, "create a property");
+    check(H5Pset_chunk(dcpl, 2, chunk), path, "set the chunks");
+    // Shuffle first: the bytes of doubles of similar magnitude then compress far better.
+    check(H5Pset_shuffle(dcpl), path, "set the shuffle filter");
+    check(H5Pset_deflate(dcpl, 4), path, "set the compression");
+    h_->psd.push_back(check_id(
+        H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+        H5Dclose, path, "create a /psd dataset"));
+  }
+  check(H5Fstart_swmr_write(h_->file), path, "start single-writer mode");
+}
+
+SpectraWriter::~SpectraWriter() = default;
+
+std::uint64_t SpectraWriter::append(const std::vector<SampleResult>& results) {
+  const std::uint64_t first = n_rows_;
+  const hsize_t k = results.size(), n_bins = n_bins_;
+  if (k == 0) return first;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> block(k * n_bins_);
+  // The spectra first, the index last: a reader takes the rows every dataset holds.
+  for (std::size_t j = 0; j < h_->psd.size(); ++j) {
+    for (std::size_t r = 0; r < k; ++r) {
+      const SampleResult& s = results[r];
+      const bool has = s.status == SampleStatus::ok && j < s.psd.size() && s.psd[j].size() == n_bins_;
+      for (std::size_t b = 0; b < n_bins_; ++b) block[r * n_bins_ + b] = has ? s.psd[j][b] : nan;
+    }
+    const hsize_t size[2] = {first + k, n_bins};
+    check(H5Dset_extent(h_->psd[j], size), path_, "extend a /psd dataset");
+    const Id file_space = check_id(H5Dget_space(h_->psd[j]), H5Sclose, path_, "select rows");
+    const hsize_t start[2] = {first, 0}, count[2] = {k, n_bins};
+    check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr), path_,
+          "select rows");
+    const Id memory = check_id(H5Screate_simple(2, count, nullptr), H5Sclose, path_, "select rows");
+    check(H5Dwrite(h_->psd[j], H5T_NATIVE_DOUBLE, memory, file_space, H5P_DEFAULT, block.data()),
+          path_, "write spectra (disk full?)");
+  }
+  std::vector<std::uint64_t> index(k);
+  for (std::size_t r = 0; r < k; ++r) index[r] = results[r].index;
+  const hsize_t size[1] = {first + k};
+  check(H5Dset_extent(h_->index, size), path_, "extend /index");
+  const Id file_space = check_id(H5Dget_space(h_->index), H5Sclose, path_, "select rows");
+  const hsize_t start[1] = {first}, count[1] = {k};
+  check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr), path_,
+        "select rows");
+  const Id memory = check_id(H5Screate_simple(1, count, nullptr), H5Sclose, path_, "select rows");
+  check(H5Dwrite(h_->index, H5T_NATIVE_UINT64, memory, file_space, H5P_DEFAULT, index.data()),
+        path_, "write /index (disk full?)");
+  check(H5Fflush(h_->file, H5F_SCOPE_GLOBAL), path_, "flush the file (disk full?)");
+  n_rows_ = first + k;
+  return first;
+}
+
+struct SpectraReader::Handles {
+  Id file, index;
+  std::vector<Id> psd;
+};
+
+SpectraReader::SpectraReader(const std::string& path, const std::vector<std::string>& signals,
+                             std::size_t n_bins)
+    : h_(std::make_unique<Handles>()), path_(path), n_bins_(n_bins) {
+  quiet_hdf5();
+  h_->file = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT), H5Fclose);
+  if (!h_->file.valid()) fail(path, "is not a readable HDF5 spectra file");
+  h_->index = Id(H5Dopen2(h_->file, "index", H5P_DEFAULT), H5Dclose);
+  if (!h_->index.valid()) fail(path, "has no /index dataset: not a vbi spectra file");
+  n_rows_ = rows_of(h_->index, path);
+  const Id group(H5Gopen2(h_->file, "psd", H5P_DEFAULT), H5Gclose);
+  if (!group.valid()) fail(path, "has no /psd group: not a vbi spectra file");
+  for (const std::string& signal : signals) {
+    const char* name = signal.c_str();
+    h_->psd.emplace_back(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+    if (!h_->psd.back().valid())
+      fail(path, "has no /psd/" + signal + ": spectra of another plan's signals");
+    const Id space = check_id(H5Dget_space(h_->psd.back()), H5Sclose, path, "read a shape");
+    hsize_t dims[2] = {0, 0};
+    if (H5Sget_simple_extent_ndims(space) != 2 || H5Sget_simple_extent_dims(space, dims, nullptr) < 0 ||
+        dims[1] != n_bins)
+      fail(path, "/psd/" + std::string(name) + " is not on the plan's " + std::to_string(n_bins) +
+                     " frequency bins");
+    n_rows_ = std::min<std::uint64_t>(n_rows_, dims[0]);
+  }
+  block_start_.assign(signals.size(), std::numeric_limits<std::uint64_t>::max());
+  block_.resize(signals.size());
+}
+
+SpectraReader::~SpectraReader() = default;
+
+std::vector<std::uint64_t> SpectraReader::indices() const {
+  std::vector<std::uint64_t> index(n_rows_);
+  if (n_rows_ == 0) return index;
+  const Id file_space = check_id(H5Dget_space(h_->index), H5Sclose, path_, "select rows");
+  const hsize_t start[1] = {0}, count[1] = {n_rows_};
+  check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr), path_,
+        "select rows");
+  const Id memory = check_id(H5Screate_simple(1, count, nullptr), H5Sclose, path_, "select rows");
+  check(H5Dread(h_->index, H5T_NATIVE_UINT64, memory, file_space, H5P_DEFAULT, index.data()), path_,
+        "read /index");
+  return index;
+}
+
+const std::vector<double>& SpectraReader::row(std::uint64_t row, std::size_t signal) {
+  if (row >= n_rows_ || signal >= h_->psd.size())
+    throw InputError(path_, std::to_string(row), "has no such row of spectra");
+  const std::uint64_t start = row / rows_per_chunk * rows_per_chunk;
+  if (block_start_[signal] != start) {
+    const hsize_t k = std::min<hsize_t>(rows_per_chunk, n_rows_ - start), n_bins = n_bins_;
+    block_[signal].resize(k * n_bins_);
+    const Id file_space = check_id(H5Dget_space(h_->psd[signal]), H5Sclose, path_, "select rows");
+    const hsize_t first[2] = {start, 0}, count[2] = {k, n_bins};
+    check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, first, nullptr, count, nullptr), path_,
+          "select rows");
+    const Id memory = check_id(H5Screate_simple(2, count, nullptr), H5Sclose, path_, "select rows");
+    check(H5Dread(h_->psd[signal], H5T_NATIVE_DOUBLE, memory, file_space, H5P_DEFAULT,
+                  block_[signal].data()),
+          path_, "read spectra (damaged file?)");
+    block_start_[signal] = start;
+  }
+  const auto begin = block_[signal].begin() + static_cast<long>((row - start) * n_bins_);
+  row_.assign(begin, begin + static_cast<long>(n_bins_));
+  return row_;
+}
+
+}  // namespace vbi

@@ -1,0 +1,139 @@
+#include "vbi/io/study_store.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+namespace fs = std::filesystem;
+
+JournalShape journal_shape(const Study& study) {
+  const StudyPlan& plan = study.plan();
+  return JournalShape{plan.n_samples(), plan.signals.size(), plan.indicators.size(),
+                      plan.draws.size(), study.frequency_grid().size()};
+}
+
+StudyStoreWriter::StudyStoreWriter(const std::string& folder, const std::string& writer,
+                                   const Study& study)
+    : journal_path_((fs::path(folder) /
+                     (writer == "main" ? std::string("journal.jsonl")
+                                       : "journal." + writer + ".jsonl"))
+                        .string()) {
+  std::error_code ec;
+  fs::create_directories(fs::path(folder) / "spectra", ec);
+  if (ec)
+    throw InputError("--out", folder, "cannot create its spectra/ folder: " + ec.message());
+  // A new file for this session: the first unused number.
+  for (int session = 1;; ++session) {
+    spectra_name_ = "spectra/" + writer + "." + std::to_string(session) + ".h5";
+    if (!fs::exists(fs::path(folder) / spectra_name_, ec)) break;
+  }
+  spectra_ = std::make_unique<SpectraWriter>((fs::path(folder) / spectra_name_).string(),
+                                             study.plan().signals, study.frequency_grid());
+}
+
+void StudyStoreWriter::append(const std::vector<SampleResult>& chunk) {
+  const std::uint64_t first = spectra_->append(chunk);
+  append_journal_file(journal_path_, chunk, spectra_name_, first);
+}
+
+std::vector<std::string> journal_files(const std::string& folder) {
+  std::vector<std::pair<long, std::string>> ranks;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("journal.rank", 0) != 0 || entry.path().extension() != ".jsonl") continue;
+    const std::string number = name.substr(12, name.size() - 12 - 6);
+    if (number.empty() || number.size() > 9 ||
+        !std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      continue;
+    ranks.emplace_back(std::stol(number), entry.path().string());
+  }
+  std::sort(ranks.begin(), ranks.end());
+  std::vector<std::string> files{(fs::path(folder) / "journal.jsonl").string()};
+  for (const auto& [rank, path] : ranks) files.push_back(path);
+  return files;
+}
+
+CollectedSamples collect_samples(const std::vector<std::string>& folders, const Study& study,
+                                 bool repair) {
+  const StudyPlan& plan = study.plan();
+  const JournalShape shape = journal_shape(study);
+  CollectedSamples c(plan);
+  c.file_of.assign(plan.n_samples(), CollectedSamples::none);
+  c.row_of.assign(plan.n_samples(), 0);
+  // Each spectra file's /index, read once: a record's row must hold its own sample.
+  std::map<std::string, std::uint32_t> file_number;
+  std::vector<std::vector<std::uint64_t>> file_index;
+  const auto spectra_file = [&](const std::string& path) -> std::uint32_t {
+    const auto found = file_number.find(path);
+    if (found != file_number.end()) return found->second;
+    const auto number = static_cast<std::uint32_t>(c.spectra_files.size());
+    c.spectra_files.push_back(path);
+    try {
+      SpectraReader reader(path, plan.signals, study.frequency_grid().size());
+      file_index.push_back(reader.indices());
+    } catch (const std::exception& e) {
+      c.problems.push_back(e.what());
+      file_index.emplace_back();
+    }
+    file_number[path] = number;
+    return number;
+  };
+  for (const std::string& folder : folders)
+    for (const std::string& journal : journal_files(folder))
+      for_each_journal_record(
+          journal, shape, repair,
+          [&](SampleResult& r, const std::string& spectra, std::uint64_t row) {
+            ++c.n_records;
+            std::uint32_t file = CollectedSamples::none;
+            if (!spectra.empty()) {
+              file = spectra_file((fs::path(folder) / spectra).string());
+              const auto& index = file_index[file];
+              if (row >= index.size() || index[row] != r.index) {
+                ++c.n_unreadable;
+                return;
+              }
+            }
+            const bool was_done = c.table.done(r.index);
+            if (!c.table.add(r)) {
+              ++c.n_duplicates;
+              return;
+            }
+            if (was_done) ++c.n_duplicates;
+            c.file_of[r.index] = file;
+            c.row_of[r.index] = row;
+            if (file == CollectedSamples::none)
+              c.inline_psd[r.index] = std::move(r.psd);
+            else
+              c.inline_psd.erase(r.index);
+          });
+  return c;
+}
+
+CollectedSpectra::CollectedSpectra(const CollectedSamples& samples, const Study& study)
+    : samples_(samples), study_(study), readers_(samples.spectra_files.size()) {}
+
+CollectedSpectra::~CollectedSpectra() = default;
+
+const std::vector<double>* CollectedSpectra::operator()(std::size_t index, std::size_t signal) {
+  const std::uint32_t file = samples_.file_of[index];
+  if (file == CollectedSamples::none) {
+    const auto found = samples_.inline_psd.find(index);
+    if (found == samples_.inline_psd.end() || signal >= found->second.size() ||
+        found->second[signal].empty())
+      return nullptr;
+    return &found->second[signal];
+  }
+  if (!readers_[file])
+    readers_[file] = std::make_unique<SpectraReader>(
+        samples_.spectra_files[file], study_.plan().signals, study_.frequency_grid().size());
+  const std::vector<double>& row = readers_[file]->row(samples_.row_of[index], signal);
+  // A NaN row: the signal does not apply in the sample's cell.
+  if (row.empty() || std::isnan(row.front())) return nullptr;
+  return &row;
+}
+
+}  // namespace vbi
