@@ -275,7 +275,9 @@ int study_command(const CommandLine& cl) {
   count_samples(samples, selected, m);
   m.n_ranks = n_ranks;
   m.n_threads = cl.threads;
+  double n_run_all = 0.0;  // every rank's samples of this session
   for (const RankReport& r : reports) {
+    n_run_all += r.n_samples;
     m.hosts.push_back(r.host);
     m.cpu_time_s += r.cpu_time_s;
   }
@@ -294,7 +296,7 @@ int study_command(const CommandLine& cl) {
                          "); the first: " + samples.table.result(m.failed.front()).message);
   std::cerr << "vbi study: " << m.n_done << " samples (" << m.n_failed << " failed) in "
             << m.wall_time_s << " s ("
-            << (m.wall_time_s > 0 ? static_cast<double>(n_run) / m.wall_time_s : 0.0)
+            << (m.wall_time_s > 0 ? n_run_all / m.wall_time_s : 0.0)
             << " samples/s); wrote ";
   if (whole)
     std::cerr << (out / "samples.csv").string()

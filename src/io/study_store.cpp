@@ -25,16 +25,20 @@ StudyStoreWriter::StudyStoreWriter(const std::string& folder, const std::string&
   fs::create_directories(fs::path(folder) / "spectra", ec);
   if (ec)
     throw InputError("--out", folder, "cannot create its spectra/ folder: " + ec.message());
-  // A new file for this session: the first unused number.
+  // A new file for this session: the first unused number (created with the first chunk, so a
+  // rank that gets no work leaves no file).
   for (int session = 1;; ++session) {
     spectra_name_ = "spectra/" + writer + "." + std::to_string(session) + ".h5";
     if (!fs::exists(fs::path(folder) / spectra_name_, ec)) break;
   }
-  spectra_ = std::make_unique<SpectraWriter>((fs::path(folder) / spectra_name_).string(),
-                                             study.plan().signals, study.frequency_grid());
+  spectra_path_ = (fs::path(folder) / spectra_name_).string();
+  signals_ = study.plan().signals;
+  frequency_hz_ = study.frequency_grid();
 }
 
 void StudyStoreWriter::append(const std::vector<SampleResult>& chunk) {
+  if (chunk.empty()) return;
+  if (!spectra_) spectra_ = std::make_unique<SpectraWriter>(spectra_path_, signals_, frequency_hz_);
   const std::uint64_t first = spectra_->append(chunk);
   append_journal_file(journal_path_, chunk, spectra_name_, first);
 }

@@ -39,7 +39,9 @@ class StudyStoreWriter {
   const std::string& spectra_name() const { return spectra_name_; }
 
  private:
-  std::string journal_path_, spectra_name_;
+  std::string journal_path_, spectra_name_, spectra_path_;
+  std::vector<std::string> signals_;
+  std::vector<double> frequency_hz_;
   std::unique_ptr<SpectraWriter> spectra_;
 };
 

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# A study past one workstation (README.md, "Studies across machines"): peak memory and output
+# size against the number of samples, and crossings per second for 1 and 2 MPI ranks × 1 and 2
+# OpenMP threads. The seed plan: half car, ISO 8608 class A, 100 m approach, dt = 1 ms, the six
+# damping levels of ensemble.damping_ratios (each sample one 6 025-step crossing).
+# Usage:
+#   benchmarks/study_scaling.sh memory N [build/release/vbi] [out/benchmarks]   # one size: N samples
+#   benchmarks/study_scaling.sh throughput [build/release/vbi] [out/benchmarks]
+# Appends one line per measurement to OUT/study_scaling.txt (the 10^6-sample size takes ~25 min
+# on 2 cores and writes ~4 GB: run it alone, not in CI).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=$1
+shift
+if [[ $mode == memory ]]; then samples=$1; shift; fi
+vbi=$(realpath "${1:-build/release/vbi}")
+out=${2:-out/benchmarks}
+mkdir -p "$out"
+log="$out/study_scaling.txt"
+# START=-5 (a 5 m approach instead of 100 m: 1 275 steps instead of 6 025, the same spectra, draws
+# and indicators per sample, so the same memory and output per sample) makes the 10^6 size fit
+# in an afternoon on a shared machine.
+start_m=${START:--100}
+plan=(--road.profile iso8608 --vehicle.start "$start_m" --vehicle.model half_car --solver.integrator wilson)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_btl=self,vader OMPI_MCA_hwloc_base_binding_policy=none
+
+# Peak RSS of the largest process (ru_maxrss of the children: the largest of them), wall time.
+measure() {  # measure FOLDER COMMAND... -> "rss_mib wall_s"
+  local folder=$1
+  shift
+  /usr/bin/python3 - "$@" <<'PY'
+import resource, subprocess, sys, time
+start = time.monotonic()
+subprocess.run(sys.argv[1:], check=True, stderr=subprocess.DEVNULL)
+wall = time.monotonic() - start
+print(f"{resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024:.1f} {wall:.1f}")
+PY
+}
+
+if [[ $mode == memory ]]; then
+  profiles=$(( (samples + 5) / 6 ))
+  folder="$out/study_$samples"
+  rm -rf "$folder"
+  read -r rss wall < <(measure "$folder" "$vbi" study "${plan[@]}" --ensemble.profiles "$profiles" \
+    --threads 2 --out "$folder")
+  n=$((6 * profiles))
+  spectra=$(du -sb "$folder/spectra" | cut -f1)
+  journal=$(du -cb "$folder"/journal*.jsonl | tail -1 | cut -f1)
+  csv=$(du -b "$folder/samples.csv" | cut -f1)
+  printf '%s memory start=%s samples=%d peak_rss_mib=%s wall_s=%s rate=%.0f spectra_bytes=%s journal_bytes=%s samples_csv_bytes=%s\n' \
+    "$(date -u +%FT%TZ)" "$start_m" "$n" "$rss" "$wall" "$(echo "$n / $wall" | bc -l)" "$spectra" "$journal" "$csv" | tee -a "$log"
+  rm -rf "$folder"
+  exit 0
+fi
+
+# Throughput: 1 200 crossings (200 roads × 6 levels), best of 3, for ranks × threads.
+for config in "1 1" "1 2" "2 1" "2 2"; do
+  read -r ranks threads <<<"$config"
+  best=0
+  for _ in 1 2 3; do
+    folder="$out/study_rate"
+    rm -rf "$folder"
+    if [[ $ranks == 1 ]]; then
+      cmd=("$vbi" study "${plan[@]}" --ensemble.profiles 200 --threads "$threads" --out "$folder")
+    else
+      cmd=(mpirun --oversubscribe -n "$ranks" "$vbi" study "${plan[@]}" --ensemble.profiles 200 \
+           --threads "$threads" --out "$folder")
+    fi
+    start=$(date +%s.%N)
+    "${cmd[@]}" 2>/dev/null
+    end=$(date +%s.%N)
+    rate=$(echo "1200 / ($end - $start)" | bc -l)
+    best=$(echo "if ($rate > $best) $rate else $best" | bc -l)
+  done
+  rm -rf "$out/study_rate"
+  printf '%s throughput ranks=%s threads=%s crossings_per_s=%.0f\n' "$(date -u +%FT%TZ)" \
+    "$ranks" "$threads" "$best" | tee -a "$log"
+done
