@@ -97,6 +97,22 @@ if(VBI_BUILD_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/hostile/run_hostile_inputs.sh $<TARGET_FILE:vbi>)
   set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 900)
 
+  # Studies split across processes, parts and machines give the same bytes as one process
+  # (tests/cluster/, README.md "Studies across machines"); Slurm: scripts/slurm_test.
+  add_test(NAME study_split_identity
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster/study_identity.sh $<TARGET_FILE:vbi>)
+  set_tests_properties(study_split_identity PROPERTIES LABELS cluster TIMEOUT 600)
+  if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME study_mpi_identity
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster/mpi_identity.sh $<TARGET_FILE:vbi>
+                     ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(study_mpi_identity PROPERTIES LABELS mpi TIMEOUT 600)
+  endif()
+  add_test(NAME slurm_example
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_test $<TARGET_FILE:vbi>)
+  # Its own Slurm daemons on fixed ports: never two at once.
+  set_tests_properties(slurm_example PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
+
   # The study figures from a small study (scripts/plot_study.py, Debian's matplotlib).
   add_test(NAME plot_study
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/run_plot_study.sh $<TARGET_FILE:vbi>)

@@ -14,6 +14,7 @@ printf '\x00\x01\x02binary' > binary.ini
 printf '[bridge]\nspans = 15\nspans = 16\n' > twice.ini
 printf '[bridge]\ncolour = red\n' > unknown.ini
 head -c 100000 /dev/zero | tr '\0' 'a' > long_value.txt
+mkdir -p bad_part empty_part && echo garbage > bad_part/keys.json
 cases=(
   "run --bridge.spans -15"
   "run --bridge.spans 0"
@@ -109,6 +110,18 @@ cases=(
   "ensemble --study.crossings 0"
   "ensemble --study.target_auc 0.4"
   "ensemble --study.signals contact9_acc"
+  "study --part 0/3"
+  "study --part 4/3"
+  "study --part 1/x"
+  "study --part 2"
+  "study --indices 5-2"
+  "study --indices 99999999"
+  "study --indices 1,,2"
+  "study --part 1/2 --indices 3"
+  "merge"
+  "merge no_such_folder"
+  "merge empty_part"
+  "merge bad_part"
 )
 n=0; clear=0; crash=0; hang=0; partial=0; accepted=0; long_message=0
 printf '| # | input | exit | first line |\n|---|---|---|---|\n' > cases.md
