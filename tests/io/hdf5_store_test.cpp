@@ -1,0 +1,100 @@
+// The spectra store (io/hdf5_store): rows read back bit for bit, in any order and across the
+// chunk boundaries of the file; a store whose writer was killed without closing it still reads
+// up to its last flushed chunk; a file of other signals or bins is refused naming the path.
+#include "vbi/io/hdf5_store.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "vbi/core/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+vbi::SampleResult sample(std::size_t index, std::size_t n_bins, bool ok = true) {
+  vbi::SampleResult r;
+  r.index = index;
+  r.status = ok ? vbi::SampleStatus::ok : vbi::SampleStatus::failed;
+  r.psd.resize(2);
+  // Signal 0 on every bin; signal 1 does not apply to odd indices (empty).
+  for (std::size_t b = 0; b < n_bins; ++b) r.psd[0].push_back(std::ldexp(1.0 + index, -static_cast<int>(b)) / 3.0);
+  if (index % 2 == 0)
+    for (std::size_t b = 0; b < n_bins; ++b) r.psd[1].push_back(std::sqrt(index + 0.1 * b));
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("spectra store: rows read back exactly, NaN where a sample has none", "[io]") {
+  const fs::path dir = fs::temp_directory_path() / "vbi_hdf5_store_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "s.h5").string();
+  const std::size_t n_bins = 7;
+  const std::vector<double> f{0, 1, 2, 3, 4, 5, 6};
+  {
+    vbi::SpectraWriter w(path, {"a", "b"}, f);
+    // 150 rows in chunks of 50 (the file's chunks are 64 rows), indices out of order.
+    for (std::size_t c = 0; c < 3; ++c) {
+      std::vector<vbi::SampleResult> chunk;
+      for (std::size_t k = 0; k < 50; ++k) chunk.push_back(sample(1000 - (50 * c + k), n_bins, k != 7));
+      CHECK(w.append(chunk) == 50 * c);
+    }
+    CHECK(w.n_rows() == 150);
+    // An existing file is never overwritten.
+    CHECK_THROWS_AS(vbi::SpectraWriter(path, {"a", "b"}, f), vbi::InputError);
+  }
+  vbi::SpectraReader r(path, {"a", "b"}, n_bins);
+  REQUIRE(r.n_rows() == 150);
+  const std::vector<std::uint64_t> index = r.indices();
+  for (std::uint64_t row : {149u, 0u, 64u, 63u, 128u, 7u, 57u}) {
+    const std::size_t i = index[row];
+    CHECK(i == 1000 - row);
+    const bool ok = row % 50 != 7;
+    const vbi::SampleResult expected = sample(i, n_bins);
+    const std::vector<double> a = r.row(row, 0);
+    const std::vector<double> b = r.row(row, 1);
+    for (std::size_t k = 0; k < n_bins; ++k) {
+      if (ok) CHECK(a[k] == expected.psd[0][k]);  // bit for bit
+      else CHECK(std::isnan(a[k]));               // a failed sample has no spectra
+      if (ok && i % 2 == 0) CHECK(b[k] == expected.psd[1][k]);
+      else CHECK(std::isnan(b[k]));
+    }
+  }
+  CHECK_THROWS_AS(r.row(150, 0), vbi::InputError);
+  CHECK_THROWS_WITH(vbi::SpectraReader(path, {"a", "c"}, n_bins), Catch::Contains("/psd/c"));
+  CHECK_THROWS_WITH(vbi::SpectraReader(path, {"a", "b"}, 8), Catch::Contains("frequency bins"));
+  CHECK_THROWS_WITH(vbi::SpectraReader((dir / "none.h5").string(), {"a"}, 1),
+                    Catch::Contains("none.h5"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("spectra store: a writer killed without closing leaves its flushed rows readable",
+          "[io]") {
+  const fs::path dir = fs::temp_directory_path() / "vbi_hdf5_kill_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "k.h5").string();
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {  // write two chunks, then die as kill -9 would: no destructor, no close
+    vbi::SpectraWriter w(path, {"a", "b"}, {0, 1, 2});
+    w.append({sample(3, 3), sample(4, 3)});
+    w.append({sample(5, 3)});
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  vbi::SpectraReader r(path, {"a", "b"}, 3);
+  REQUIRE(r.n_rows() == 3);
+  CHECK(r.indices() == std::vector<std::uint64_t>{3, 4, 5});
+  CHECK(r.row(2, 0) == sample(5, 3).psd[0]);
+  fs::remove_all(dir);
+}
