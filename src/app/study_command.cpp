@@ -216,6 +216,7 @@ int study_command(const CommandLine& cl) {
               << (cl.resume ? " (resumed)" : "")
               << (n_ranks > 1 ? " on " + std::to_string(n_ranks) + " ranks" : "") << "\n";
   std::size_t n_run = 0;
+  const auto run_start = std::chrono::steady_clock::now();
   on_every_rank([&] {
     StudyStoreWriter store(cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study);
     std::size_t finished = 0;  // since the last request (MPI)
@@ -256,6 +257,8 @@ int study_command(const CommandLine& cl) {
   });
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  const double run_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
 
   // Every rank's report; then rank 0 alone writes the outputs from every store in the folder.
   RankReport mine{host_name(), process_cpu_seconds() - cpu_start, static_cast<double>(n_run)};
@@ -294,10 +297,10 @@ int study_command(const CommandLine& cl) {
   if (m.n_done > 0 && m.n_failed == m.n_done)
     throw NumericalError("every sample failed (outputs written to " + cl.out_dir +
                          "); the first: " + samples.table.result(m.failed.front()).message);
+  // The rate of the samples run (the summary and the files after them are in the total).
   std::cerr << "vbi study: " << m.n_done << " samples (" << m.n_failed << " failed) in "
-            << m.wall_time_s << " s ("
-            << (m.wall_time_s > 0 ? n_run_all / m.wall_time_s : 0.0)
-            << " samples/s); wrote ";
+            << run_wall << " s (" << (run_wall > 0 ? n_run_all / run_wall : 0.0)
+            << " samples/s), " << m.wall_time_s << " s with the outputs; wrote ";
   if (whole)
     std::cerr << (out / "samples.csv").string()
               << ", samples.units.json, spectra.csv, power.csv, summary.json, manifest.json\n";
