@@ -218,7 +218,8 @@ int study_command(const CommandLine& cl) {
   std::size_t n_run = 0;
   const auto run_start = std::chrono::steady_clock::now();
   on_every_rank([&] {
-    StudyStoreWriter store(cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study);
+    StudyStoreWriter store(cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study,
+                           Study::chunk_size(cl.threads));
     std::size_t finished = 0;  // since the last request (MPI)
     const auto on_chunk = [&](std::vector<SampleResult>& chunk) {
       store.append(chunk);

@@ -11,7 +11,9 @@
 namespace vbi {
 namespace {
 
-constexpr hsize_t rows_per_chunk = 64;
+/// /index is read in slabs of this many rows: one read over thousands of chunks makes HDF5 hold
+/// per-chunk bookkeeping for all of them at once (tens of MB at 10^6 rows).
+constexpr hsize_t index_slab = 1 << 16;
 
 /// HDF5 prints its error stack to stderr by default; vbi reports one line of its own instead.
 void quiet_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
@@ -67,8 +69,9 @@ struct SpectraWriter::Handles {
 };
 
 SpectraWriter::SpectraWriter(const std::string& path, const std::vector<std::string>& signals,
-                             const std::vector<double>& frequency_hz)
+                             const std::vector<double>& frequency_hz, std::size_t rows_per_chunk)
     : h_(std::make_unique<Handles>()), path_(path), n_bins_(frequency_hz.size()) {
+  if (rows_per_chunk == 0) rows_per_chunk = 64;
   quiet_hdf5();
   // The latest format: single-writer/multiple-reader mode needs it.
   const Id fapl = check_id(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "create a property list");
@@ -79,6 +82,7 @@ SpectraWriter::SpectraWriter(const std::string& path, const std::vector<std::str
   const hsize_t n_bins = n_bins_;
   {
     const hsize_t dims[1] = {0}, max[1] = {H5S_UNLIMITED}, chunk[1] = {rows_per_chunk};
+    static_assert(sizeof(hsize_t) >= sizeof(std::size_t));
     const Id space = check_id(H5Screate_simple(1, dims, max), H5Sclose, path, "create a space");
     const Id dcpl = check_id(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, "create a property");
     check(H5Pset_chunk(dcpl, 1, chunk), path, "set the chunks");
@@ -184,6 +188,15 @@ SpectraReader::SpectraReader(const std::string& path, const std::vector<std::str
                      " frequency bins");
     n_rows_ = std::min<std::uint64_t>(n_rows_, dims[0]);
   }
+  // Blocks of the file's own chunk rows: one decompression a block.
+  rows_per_block_ = 64;
+  if (!h_->psd.empty()) {
+    const Id dcpl(H5Dget_create_plist(h_->psd.front()), H5Pclose);
+    hsize_t chunk[2] = {0, 0};
+    if (dcpl.valid() && H5Pget_layout(dcpl) == H5D_CHUNKED && H5Pget_chunk(dcpl, 2, chunk) == 2 &&
+        chunk[0] > 0)
+      rows_per_block_ = chunk[0];
+  }
   block_start_.assign(signals.size(), std::numeric_limits<std::uint64_t>::max());
   block_.resize(signals.size());
 }
@@ -192,23 +205,25 @@ SpectraReader::~SpectraReader() = default;
 
 std::vector<std::uint64_t> SpectraReader::indices() const {
   std::vector<std::uint64_t> index(n_rows_);
-  if (n_rows_ == 0) return index;
-  const Id file_space = check_id(H5Dget_space(h_->index), H5Sclose, path_, "select rows");
-  const hsize_t start[1] = {0}, count[1] = {n_rows_};
-  check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr), path_,
-        "select rows");
-  const Id memory = check_id(H5Screate_simple(1, count, nullptr), H5Sclose, path_, "select rows");
-  check(H5Dread(h_->index, H5T_NATIVE_UINT64, memory, file_space, H5P_DEFAULT, index.data()), path_,
-        "read /index");
+  for (hsize_t first = 0; first < n_rows_; first += index_slab) {
+    const hsize_t count[1] = {std::min<hsize_t>(index_slab, n_rows_ - first)}, start[1] = {first};
+    const Id file_space = check_id(H5Dget_space(h_->index), H5Sclose, path_, "select rows");
+    check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr), path_,
+          "select rows");
+    const Id memory = check_id(H5Screate_simple(1, count, nullptr), H5Sclose, path_, "select rows");
+    check(H5Dread(h_->index, H5T_NATIVE_UINT64, memory, file_space, H5P_DEFAULT,
+                  index.data() + first),
+          path_, "read /index");
+  }
   return index;
 }
 
 const std::vector<double>& SpectraReader::row(std::uint64_t row, std::size_t signal) {
   if (row >= n_rows_ || signal >= h_->psd.size())
     throw InputError(path_, std::to_string(row), "has no such row of spectra");
-  const std::uint64_t start = row / rows_per_chunk * rows_per_chunk;
+  const std::uint64_t start = row / rows_per_block_ * rows_per_block_;
   if (block_start_[signal] != start) {
-    const hsize_t k = std::min<hsize_t>(rows_per_chunk, n_rows_ - start), n_bins = n_bins_;
+    const hsize_t k = std::min<hsize_t>(rows_per_block_, n_rows_ - start), n_bins = n_bins_;
     block_[signal].resize(k * n_bins_);
     const Id file_space = check_id(H5Dget_space(h_->psd[signal]), H5Sclose, path_, "select rows");
     const hsize_t first[2] = {start, 0}, count[2] = {k, n_bins};

@@ -16,8 +16,9 @@ JournalShape journal_shape(const Study& study) {
 }
 
 StudyStoreWriter::StudyStoreWriter(const std::string& folder, const std::string& writer,
-                                   const Study& study)
-    : journal_path_((fs::path(folder) /
+                                   const Study& study, std::size_t rows_per_chunk)
+    : rows_per_chunk_(rows_per_chunk),
+      journal_path_((fs::path(folder) /
                      (writer == "main" ? std::string("journal.jsonl")
                                        : "journal." + writer + ".jsonl"))
                         .string()) {
@@ -38,7 +39,9 @@ StudyStoreWriter::StudyStoreWriter(const std::string& folder, const std::string&
 
 void StudyStoreWriter::append(const std::vector<SampleResult>& chunk) {
   if (chunk.empty()) return;
-  if (!spectra_) spectra_ = std::make_unique<SpectraWriter>(spectra_path_, signals_, frequency_hz_);
+  if (!spectra_)
+    spectra_ = std::make_unique<SpectraWriter>(spectra_path_, signals_, frequency_hz_,
+                                               rows_per_chunk_);
   const std::uint64_t first = spectra_->append(chunk);
   append_journal_file(journal_path_, chunk, spectra_name_, first);
 }

@@ -7,8 +7,9 @@
 ///   /psd/<signal>       float64 [rows × bins]    the sample's PSD of the signal [unit²/Hz];
 ///                                                NaN where the signal does not apply or the
 ///                                                sample failed
-/// Datasets are chunked (64 rows) and compressed (shuffle + deflate 4); rows are appended a chunk
-/// of samples at a time in the order the samples finished. The file is written in HDF5's
+/// Datasets are chunked (as many rows as a run's chunk of samples, so that every append fills
+/// whole chunks and no chunk is rewritten) and compressed (shuffle + deflate 4); rows are
+/// appended a chunk of samples at a time in the order the samples finished. The file is written in HDF5's
 /// single-writer/multiple-reader mode and flushed after every chunk: a process killed at any
 /// moment leaves a file whose flushed rows can be read (open it with SWMR read, as SpectraReader
 /// does, or after `h5clear -s`). A resumed run writes a new file; it never appends to an old one.
@@ -24,9 +25,10 @@ namespace vbi {
 
 class SpectraWriter {
  public:
-  /// Creates `path` (refusing an existing one) for `signals` on the grid `frequency_hz`.
+  /// Creates `path` (refusing an existing one) for `signals` on the grid `frequency_hz`, in
+  /// chunks of `rows_per_chunk` rows (the rows append() is given at a time).
   SpectraWriter(const std::string& path, const std::vector<std::string>& signals,
-                const std::vector<double>& frequency_hz);
+                const std::vector<double>& frequency_hz, std::size_t rows_per_chunk = 64);
   ~SpectraWriter();
   SpectraWriter(const SpectraWriter&) = delete;
   SpectraWriter& operator=(const SpectraWriter&) = delete;
@@ -70,6 +72,7 @@ class SpectraReader {
   std::string path_;
   std::size_t n_bins_;
   std::uint64_t n_rows_ = 0;
+  std::uint64_t rows_per_block_ = 64;          ///< the file's chunk rows
   std::vector<std::uint64_t> block_start_;     ///< per signal: first row of the cached block
   std::vector<std::vector<double>> block_;     ///< per signal: the cached block
   std::vector<double> row_;

@@ -32,13 +32,17 @@ JournalShape journal_shape(const Study& study);
 /// journal.rank<r>.jsonl) and a new spectra file.
 class StudyStoreWriter {
  public:
-  StudyStoreWriter(const std::string& folder, const std::string& writer, const Study& study);
+  /// `rows_per_chunk`: the samples a chunk of the run holds (Study::chunk_size), the spectra
+  /// file's chunk rows.
+  StudyStoreWriter(const std::string& folder, const std::string& writer, const Study& study,
+                   std::size_t rows_per_chunk = 64);
   /// Appends finished samples: spectra written and flushed, then the journal lines fsynced.
   void append(const std::vector<SampleResult>& chunk);
   /// The spectra file's name relative to the folder (spectra/<writer>.<session>.h5).
   const std::string& spectra_name() const { return spectra_name_; }
 
  private:
+  std::size_t rows_per_chunk_;
   std::string journal_path_, spectra_name_, spectra_path_;
   std::vector<std::string> signals_;
   std::vector<double> frequency_hz_;
