@@ -5,7 +5,9 @@
 # damping levels of ensemble.damping_ratios (each sample one 6 025-step crossing).
 # Usage:
 #   benchmarks/study_scaling.sh memory N [build/release/vbi] [out/benchmarks]   # one size: N samples
-#   benchmarks/study_scaling.sh throughput [build/release/vbi] [out/benchmarks]
+#   benchmarks/study_scaling.sh throughput [build/release/vbi] [out/benchmarks] [baseline-vbi]
+#     (a baseline binary, e.g. a build before the store, is run at 1 and 2 threads in the same
+#     session: `vbi ensemble`, which both know)
 # Appends one line per measurement to OUT/study_scaling.txt (the 10^6-sample size takes ~25 min
 # on 2 cores and writes ~4 GB: run it alone, not in CI).
 set -euo pipefail
@@ -54,14 +56,20 @@ if [[ $mode == memory ]]; then
   exit 0
 fi
 
-# Throughput: 1 200 crossings (200 roads × 6 levels), best of 3, for ranks × threads.
-for config in "1 1" "1 2" "2 1" "2 2"; do
+# Throughput: 1 200 crossings (200 roads × 6 levels), best of 3, for ranks × threads; the rate
+# of the whole command (the summary and files included), wall clock.
+baseline=${3:-}
+configs=("1 1" "1 2" "2 1" "2 2")
+[[ -n $baseline ]] && configs+=("base 1" "base 2")
+for config in "${configs[@]}"; do
   read -r ranks threads <<<"$config"
   best=0
   for _ in 1 2 3; do
     folder="$out/study_rate"
     rm -rf "$folder"
-    if [[ $ranks == 1 ]]; then
+    if [[ $ranks == base ]]; then
+      cmd=("$baseline" ensemble "${plan[@]}" --ensemble.profiles 200 --threads "$threads" --out "$folder")
+    elif [[ $ranks == 1 ]]; then
       cmd=("$vbi" study "${plan[@]}" --ensemble.profiles 200 --threads "$threads" --out "$folder")
     else
       cmd=(mpirun --oversubscribe -n "$ranks" "$vbi" study "${plan[@]}" --ensemble.profiles 200 \
