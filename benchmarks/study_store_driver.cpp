@@ -5,6 +5,7 @@
 // `vbi study` does at its end. Prints the peak resident memory after each phase and the sizes.
 //   study_store_driver [N = 1000002] [FOLDER = out/benchmarks/study_store]
 // benchmarks/README.md, "Studies across machines".
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
   const vbi::StudyPlan& plan = study.plan();
   const std::size_t n_bins = study.frequency_grid().size();
   const double rss_start = peak_rss_mib();
+  const auto clock = [] { return std::chrono::steady_clock::now(); };
+  const auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  const auto t0 = clock();
 
   // Phase 1, as the run: chunks of 64 samples appended to the store.
   {
@@ -83,6 +87,7 @@ int main(int argc, char** argv) {
     }
   }
   const double rss_run = peak_rss_mib();
+  const auto t1 = clock();
   const std::uintmax_t store_bytes = bytes_in(folder);
 
   // Phase 2, as the end of a run or vbi merge: collect the store, write the outputs.
@@ -93,12 +98,14 @@ int main(int argc, char** argv) {
       folder, study, input, samples.table,
       [&](std::size_t index, std::size_t signal) { return spectra(index, signal); });
   const double rss_outputs = peak_rss_mib();
+  const auto t2 = clock();
   std::printf(
       "{\"samples\": %zu, \"bins\": %zu, \"signals\": %zu, \"peak_rss_mib\": {\"start\": %.1f, "
-      "\"run\": %.1f, \"collected\": %.1f, \"outputs\": %.1f}, \"store_bytes\": %ju, "
+      "\"run\": %.1f, \"collected\": %.1f, \"outputs\": %.1f}, \"wall_s\": {\"store\": %.1f, "
+      "\"collect_and_outputs\": %.1f}, \"store_bytes\": %ju, "
       "\"spectra_bytes\": %ju, \"samples_csv_bytes\": %ju}\n",
       plan.n_samples(), n_bins, plan.signals.size(), rss_start, rss_run, rss_collected,
-      rss_outputs, store_bytes, bytes_in(std::filesystem::path(folder) / "spectra"),
+      rss_outputs, seconds(t0, t1), seconds(t1, t2), store_bytes, bytes_in(std::filesystem::path(folder) / "spectra"),
       bytes_in(std::filesystem::path(folder) / "samples.csv"));
   return 0;
 }

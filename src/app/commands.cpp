@@ -1,10 +1,13 @@
 #include "commands.hpp"
 
+#include <cmath>
 #include <iostream>
 
 #include "run_limits.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/config.hpp"
+#include "vbi/io/files.hpp"
+#include "vbi/structure/mode_shapes.hpp"
 #include "vbi/io/parameters.hpp"
 #include "vbi/structure/beam_structure.hpp"
 #include "vbi/structure/modal_analysis.hpp"
@@ -29,10 +32,22 @@ int modes_command(const CommandLine& cl) {
     throw InputError(
         "--count", std::to_string(cl.count),
         "the mesh has " + std::to_string(beam.n_dofs()) + " DOFs; ask for at most that many modes");
-  const std::vector<double> f = lowest_frequencies_hz(beam.stiffness(), beam.mass(), cl.count);
-  std::cout << "mode,frequency_hz\n";
-  for (std::size_t i = 0; i < f.size(); ++i)
-    std::cout << i + 1 << "," << format_number(f[i]) << "\n";
+  const bool shapes = !cl.shapes_file.empty();
+  const Modes modes = lowest_modes(beam, cl.count, shapes);
+  if (!shapes) {
+    std::cout << "mode,frequency_hz\n";
+    for (std::size_t i = 0; i < modes.omega.size(); ++i)
+      std::cout << i + 1 << "," << format_number(modes.omega[i] / (2 * M_PI)) << "\n";
+    return 0;
+  }
+  const ModeShapeTable table = mode_shape_table(beam, modes);
+  OutputFiles files;
+  files.add_csv(cl.shapes_file, table.shapes);
+  files.commit();
+  std::cout << "mode,frequency_hz,modal_mass_kg\n";
+  for (std::size_t i = 0; i < modes.omega.size(); ++i)
+    std::cout << i + 1 << "," << format_number(modes.omega[i] / (2 * M_PI)) << ","
+              << format_number(table.modal_mass_kg[i]) << "\n";
   return 0;
 }
 
