@@ -28,6 +28,22 @@ endif()
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED)
+# The spectra store of studies (io/hdf5_store): HDF5's C library, Debian's serial build.
+find_package(HDF5 REQUIRED COMPONENTS C)
+# MPI for `mpirun -n N vbi study` (app/mpi_driver); built when found (Debian: libopenmpi-dev),
+# VBI_MPI=OFF leaves it out (then `vbi study` under mpirun refuses to run).
+option(VBI_MPI "Build the MPI scheduler of vbi study when MPI is found" ON)
+if(VBI_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+
+# The commit of the source, for the provenance in manifest.json (at configure time).
+execute_process(COMMAND git -C ${CMAKE_CURRENT_SOURCE_DIR} rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE VBI_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE vbi_git_status)
+if(NOT vbi_git_status EQUAL 0 OR VBI_GIT_COMMIT STREQUAL "")
+  set(VBI_GIT_COMMIT unknown)
+endif()
 
 set(VBI_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -80,7 +96,7 @@ target_include_directories(vbi_lib PUBLIC
 # includes one of these itself links it itself.
 target_link_libraries(vbi_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+  PRIVATE vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json HDF5::HDF5)
 # The headers of the solver libraries (the link items may be archives without usage requirements).
 target_include_directories(vbi_lib PRIVATE ${CHOLMOD_INCLUDE_DIR}
   $<TARGET_PROPERTY:SUNDIALS::ida,INTERFACE_INCLUDE_DIRECTORIES>
@@ -93,6 +109,11 @@ file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(vbi ${VBI_APP_SOURCES})
 target_link_libraries(vbi PRIVATE vbi_lib vbi_solvers)  # Boost.Program_options: command_line.cpp
 set_target_properties(vbi PROPERTIES VBI_STATIC_LINK ON)
+if(MPI_C_FOUND)
+  target_link_libraries(vbi PRIVATE MPI::MPI_C)
+  # The C API only (Open MPI's mpi.h would pull in its removed C++ bindings from C++).
+  target_compile_definitions(vbi PRIVATE VBI_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
 target_compile_options(vbi PRIVATE ${VBI_WARNINGS})
 
 include(cmake/install.cmake)  # cmake --install, find_package(vbi), vbi::vbi, the `doc` target
@@ -119,6 +140,22 @@ if(VBI_BUILD_TESTS)
   add_test(NAME hostile_inputs
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/hostile/run_hostile_inputs.sh $<TARGET_FILE:vbi>)
   set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 900)
+
+  # Studies split across processes, parts and machines give the same bytes as one process
+  # (tests/cluster/, README.md "Studies across machines"); Slurm: scripts/slurm_test.
+  add_test(NAME study_split_identity
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster/study_identity.sh $<TARGET_FILE:vbi>)
+  set_tests_properties(study_split_identity PROPERTIES LABELS cluster TIMEOUT 600)
+  if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME study_mpi_identity
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster/mpi_identity.sh $<TARGET_FILE:vbi>
+                     ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(study_mpi_identity PROPERTIES LABELS mpi TIMEOUT 600)
+  endif()
+  add_test(NAME slurm_example
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_test $<TARGET_FILE:vbi>)
+  # Its own Slurm daemons on fixed ports: never two at once.
+  set_tests_properties(slurm_example PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
 
   # The study figures from a small study (scripts/plot_study.py, Debian's matplotlib).
   add_test(NAME plot_study
