@@ -74,7 +74,8 @@ double DeckResponse::value(const Probe& p, ConstVectorRef u) const {
   const auto wheel_moment = [&](int i, const auto& state, const double* loads) {
     const SectionPoint& at = load_points_[i];
     if (at.element < 0) return 0.0;  // off the deck
-    const BeamFunctional f = beam_.section(positions_[i], SectionQuantity::moment);
+    // The wheel was located in update(): no second search.
+    const BeamFunctional f = beam_.section(at, SectionQuantity::moment);
     return f.apply(state) + load_part(at, false, loads);
   };
   switch (p.quantity) {

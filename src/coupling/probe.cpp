@@ -4,49 +4,24 @@
 
 namespace vbi {
 
-const char* suffix(SensorQuantity q) {
-  switch (q) {
-    case SensorQuantity::disp:
-      return "disp";
-    case SensorQuantity::vel:
-      return "vel";
-    case SensorQuantity::acc:
-      return "acc";
-    case SensorQuantity::rot:
-      return "rot";
-    case SensorQuantity::curv:
-      return "curv";
-    case SensorQuantity::strain:
-      return "strain";
-    case SensorQuantity::moment:
-      return "moment";
-    case SensorQuantity::shear:
-      return "shear";
-  }
-  return "";
-}
+namespace {
+/// Column suffix and unit of each SensorQuantity, in the enum's order (all_sensor_quantities).
+struct QuantityName {
+  const char* suffix;
+  const char* unit;
+};
+constexpr QuantityName quantity_names[] = {
+    {"disp", "m"},    {"vel", "m/s"},   {"acc", "m/s^2"},    {"rot", "rad"},
+    {"curv", "1/m"},  {"strain", "1"},  {"moment", "N m"},   {"shear", "N"},
+};
+static_assert(sizeof(quantity_names) / sizeof(quantity_names[0]) ==
+                  sizeof(all_sensor_quantities) / sizeof(all_sensor_quantities[0]),
+              "one name per sensor quantity");
+}  // namespace
 
-const char* unit(SensorQuantity q) {
-  switch (q) {
-    case SensorQuantity::disp:
-      return "m";
-    case SensorQuantity::vel:
-      return "m/s";
-    case SensorQuantity::acc:
-      return "m/s^2";
-    case SensorQuantity::rot:
-      return "rad";
-    case SensorQuantity::curv:
-      return "1/m";
-    case SensorQuantity::strain:
-      return "1";
-    case SensorQuantity::moment:
-      return "N m";
-    case SensorQuantity::shear:
-      return "N";
-  }
-  return "";
-}
+const char* suffix(SensorQuantity q) { return quantity_names[static_cast<int>(q)].suffix; }
+
+const char* unit(SensorQuantity q) { return quantity_names[static_cast<int>(q)].unit; }
 
 bool has_static_part(SensorQuantity q) {
   return q != SensorQuantity::vel && q != SensorQuantity::acc;

@@ -185,7 +185,10 @@ SectionPoint BeamStructure::section_point(double x) const {
 }
 
 BeamFunctional BeamStructure::section(double x, SectionQuantity q) const {
-  const SectionPoint point = section_point(x);
+  return section(section_point(x), q);
+}
+
+BeamFunctional BeamStructure::section(const SectionPoint& point, SectionQuantity q) const {
   const int e = point.element;
   const double a = point.length, s = point.s;
   BeamFunctional f;

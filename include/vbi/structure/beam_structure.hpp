@@ -54,6 +54,8 @@ class BeamStructure {
   BeamFunctional section(double x, SectionQuantity q) const;
   /// The element and local coordinate section() uses at x.
   SectionPoint section_point(double x) const;
+  /// Quantity `q` at a point already located (section(x, q) = section(section_point(x), q)).
+  BeamFunctional section(const SectionPoint& point, SectionQuantity q) const;
 
  private:
   int element_containing(double x) const;
