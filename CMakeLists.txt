@@ -31,19 +31,25 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # The spectra store of studies (io/hdf5_store): HDF5's C library, Debian's serial build.
 find_package(HDF5 REQUIRED COMPONENTS C)
 # MPI for `mpirun -n N vbi study` (app/mpi_driver); built when found (Debian: libopenmpi-dev),
-# VBI_MPI=OFF leaves it out (then `vbi study` under mpirun refuses to run).
+# VBI_MPI=OFF leaves it out (then `vbi study` under mpirun refuses to run). vbi does not link MPI:
+# the MPI calls are in a small module, libvbi_mpi.so (app/mpi_module.c), that vbi loads only when
+# an MPI launcher started it (Open MPI and its ~30 shared libraries cost ~10 ms of every start).
 option(VBI_MPI "Build the MPI scheduler of vbi study when MPI is found" ON)
 if(VBI_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 
-# The commit of the source, for the provenance in manifest.json (at configure time).
-execute_process(COMMAND git -C ${CMAKE_CURRENT_SOURCE_DIR} rev-parse --short=12 HEAD
-                OUTPUT_VARIABLE VBI_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE vbi_git_status)
-if(NOT vbi_git_status EQUAL 0 OR VBI_GIT_COMMIT STREQUAL "")
-  set(VBI_GIT_COMMIT unknown)
-endif()
+# The commit of the source, for the provenance in manifest.json: vbi::git_commit(), written at
+# every build by cmake/git_commit.cmake (the target vbi_git_commit; the file changes only with the
+# commit), and once here so that it exists before the first build.
+set(VBI_GIT_COMMIT_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated_private/git_commit.cpp)
+execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                -DOUTPUT=${VBI_GIT_COMMIT_SOURCE} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit.cmake)
+add_custom_target(vbi_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUTPUT=${VBI_GIT_COMMIT_SOURCE} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${VBI_GIT_COMMIT_SOURCE}
+  COMMENT "vbi: the git commit of the source" VERBATIM)
 
 set(VBI_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -57,17 +63,29 @@ set(VBI_WARNINGS -Wall -Wextra -Wpedantic)
 option(VBI_STATIC_SOLVERS "Link the vbi executable against static solver libraries" ON)
 find_library(VBI_BOOST_PROGRAM_OPTIONS_STATIC NAMES libboost_program_options.a)
 mark_as_advanced(VBI_BOOST_PROGRAM_OPTIONS_STATIC)
+# HDF5 too: Debian's shared libhdf5 brings libcurl and its TLS and Kerberos chain (~25 libraries,
+# for the S3 driver vbi never uses); the static archive needs only libsz and libz.
+get_filename_component(vbi_hdf5_dir "${HDF5_C_LIBRARY_hdf5}" DIRECTORY)
+find_library(VBI_HDF5_STATIC NAMES libhdf5.a libhdf5_serial.a HINTS ${vbi_hdf5_dir} NO_DEFAULT_PATH)
+find_library(VBI_SZIP_LIBRARY NAMES sz)
+find_library(VBI_ZLIB_LIBRARY NAMES z)
+mark_as_advanced(VBI_HDF5_STATIC VBI_SZIP_LIBRARY VBI_ZLIB_LIBRARY)
+if(VBI_HDF5_STATIC AND VBI_SZIP_LIBRARY AND VBI_ZLIB_LIBRARY)
+  set(VBI_HDF5_STATIC_LIBRARIES ${VBI_HDF5_STATIC} ${VBI_SZIP_LIBRARY} ${VBI_ZLIB_LIBRARY}
+      ${CMAKE_DL_LIBS} m)
+endif()
 add_library(vbi_solvers_shared INTERFACE)
 target_link_libraries(vbi_solvers_shared INTERFACE CHOLMOD::SPQR CHOLMOD::CHOLMOD SUNDIALS::ida
-                      SUNDIALS::nvecserial Boost::program_options)
+                      SUNDIALS::nvecserial Boost::program_options HDF5::HDF5)
 add_library(vbi_solvers INTERFACE)
 if(VBI_STATIC_SOLVERS AND CHOLMOD_STATIC_LIBRARIES AND TARGET SUNDIALS::ida_static AND
-   TARGET SUNDIALS::nvecserial_static AND VBI_BOOST_PROGRAM_OPTIONS_STATIC)
+   TARGET SUNDIALS::nvecserial_static AND VBI_BOOST_PROGRAM_OPTIONS_STATIC AND
+   VBI_HDF5_STATIC_LIBRARIES)
   add_library(vbi_solvers_static INTERFACE)
   target_include_directories(vbi_solvers_static INTERFACE ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(vbi_solvers_static INTERFACE SUNDIALS::ida_static
                         SUNDIALS::nvecserial_static ${VBI_BOOST_PROGRAM_OPTIONS_STATIC}
-                        ${CHOLMOD_STATIC_LIBRARIES})
+                        ${CHOLMOD_STATIC_LIBRARIES} ${VBI_HDF5_STATIC_LIBRARIES})
   target_link_options(vbi_solvers_static INTERFACE -static-libstdc++ -static-libgcc)
   target_link_libraries(vbi_solvers INTERFACE
     "$<IF:$<BOOL:$<TARGET_PROPERTY:VBI_STATIC_LINK>>,$<TARGET_NAME:vbi_solvers_static>,$<TARGET_NAME:vbi_solvers_shared>>")
@@ -88,7 +106,8 @@ configure_file(src/io/bridge_table_data.hpp.in
 # ---- the library: everything but the command line ------------------------------------------------
 file(GLOB_RECURSE VBI_LIBRARY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER VBI_LIBRARY_SOURCES EXCLUDE REGEX "/src/app/")
-add_library(vbi_lib STATIC ${VBI_LIBRARY_SOURCES})
+add_library(vbi_lib STATIC ${VBI_LIBRARY_SOURCES} ${VBI_GIT_COMMIT_SOURCE})
+add_dependencies(vbi_lib vbi_git_commit)
 target_include_directories(vbi_lib PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # Only Eigen appears in the public headers (include/vbi/**.hpp); everything else is an
@@ -96,9 +115,9 @@ target_include_directories(vbi_lib PUBLIC
 # includes one of these itself links it itself.
 target_link_libraries(vbi_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json HDF5::HDF5)
+  PRIVATE vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 # The headers of the solver libraries (the link items may be archives without usage requirements).
-target_include_directories(vbi_lib PRIVATE ${CHOLMOD_INCLUDE_DIR}
+target_include_directories(vbi_lib PRIVATE ${CHOLMOD_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS}
   $<TARGET_PROPERTY:SUNDIALS::ida,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:Boost::program_options,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
@@ -109,10 +128,21 @@ file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(vbi ${VBI_APP_SOURCES})
 target_link_libraries(vbi PRIVATE vbi_lib vbi_solvers)  # Boost.Program_options: command_line.cpp
 set_target_properties(vbi PROPERTIES VBI_STATIC_LINK ON)
+target_link_libraries(vbi PRIVATE ${CMAKE_DL_LIBS})  # dlopen of the MPI module
 if(MPI_C_FOUND)
-  target_link_libraries(vbi PRIVATE MPI::MPI_C)
-  # The C API only (Open MPI's mpi.h would pull in its removed C++ bindings from C++).
-  target_compile_definitions(vbi PRIVATE VBI_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  # The MPI module: next to vbi in the build tree, in <libdir>/vbi when installed (the path from
+  # the installed vbi to it is compiled in, relative, so an installed tree can be moved).
+  add_library(vbi_mpi MODULE src/app/mpi_module.c)
+  target_link_libraries(vbi_mpi PRIVATE MPI::MPI_C)
+  target_include_directories(vbi_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/app)
+  set_target_properties(vbi_mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                        C_VISIBILITY_PRESET hidden)
+  add_dependencies(vbi vbi_mpi)
+  include(GNUInstallDirs)
+  file(RELATIVE_PATH vbi_mpi_module_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_FULL_LIBDIR}/vbi/libvbi_mpi.so)
+  target_compile_definitions(vbi PRIVATE VBI_HAVE_MPI=1
+    VBI_MPI_MODULE_INSTALLED="${vbi_mpi_module_from_bin}")
 endif()
 target_compile_options(vbi PRIVATE ${VBI_WARNINGS})
 

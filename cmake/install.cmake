@@ -6,6 +6,7 @@
 #     P/include/vbi/**                   the public headers, with the generated vbi/core/version.hpp
 #     P/lib/libvbi.a                     the library, imported as vbi::vbi
 #     P/bin/vbi                          the command line
+#     P/lib/vbi/libvbi_mpi.so            the MPI module it loads under mpirun (when MPI was found)
 #     P/lib/cmake/vbi/                   vbiConfig.cmake, vbiConfigVersion.cmake, vbiTargets.cmake
 #                                        and FindCHOLMOD.cmake (used by vbiConfig.cmake)
 #
@@ -38,6 +39,11 @@ endif()
 install(TARGETS vbi_lib ${_vbi_solver_targets} EXPORT vbiTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS vbi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The MPI module vbi loads under mpirun (app/mpi_module.h); CMakeLists.txt compiles its path
+# relative to the installed vbi into vbi.
+if(TARGET vbi_mpi)
+  install(TARGETS vbi_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/vbi)
+endif()
 install(DIRECTORY include/vbi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/vbi/core/version.hpp

@@ -8,8 +8,10 @@
 // of them once every rank has finished. The results depend only on the plan and the global
 // indices, so they are the same for any number of ranks and threads.
 //
-// Without MPI at build time (VBI_HAVE_MPI undefined) only launched() works: a run under mpirun
-// with more than one rank is refused.
+// The MPI calls themselves are in the module libvbi_mpi.so (app/mpi_module.h), loaded by the
+// constructor: vbi does not link MPI, so a process that no MPI launcher started never loads it.
+// Without MPI at build time (VBI_HAVE_MPI undefined) or without the module, only
+// launched_size() works: a run under mpirun with more than one rank is refused.
 
 #include <atomic>
 #include <cstddef>
@@ -17,6 +19,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+struct vbi_mpi_api;
 
 namespace vbi::app {
 
@@ -32,10 +36,10 @@ class MpiDriver {
   /// The number of ranks an MPI launcher started this process among (its environment: Open MPI,
   /// PMI, PMIx, Slurm's srun --mpi), 0 when it was not started by one.
   static int launched_size();
-  /// Whether MPI support was built in.
+  /// Whether MPI support was built in and its module loads.
   static bool available();
 
-  MpiDriver();  ///< MPI_Init_thread (funneled)
+  MpiDriver();  ///< loads the module, MPI_Init_thread (funneled)
   ~MpiDriver();  ///< MPI_Finalize
   MpiDriver(const MpiDriver&) = delete;
   MpiDriver& operator=(const MpiDriver&) = delete;
@@ -71,6 +75,10 @@ class MpiDriver {
   [[noreturn]] void abort(int status) const;
 
  private:
+  /// Throws a vbi::NumericalError naming the call when `status` is not MPI_SUCCESS.
+  void check(int status, const char* call) const;
+
+  const vbi_mpi_api* mpi_ = nullptr;  ///< the module's table (app/mpi_module.h)
   int rank_ = 0, size_ = 1;
 };
 

@@ -40,7 +40,7 @@ std::string manifest_json(const StudyManifest& m) {
   json j;
   j["program"] = "vbi";
   j["version"] = version_string;
-  j["git_commit"] = git_commit;
+  j["git_commit"] = git_commit();
   j["plan_hash"] = m.plan_hash;
   j["study_seed"] = m.study_seed;
   j["road_seed"] = m.road_seed;

@@ -51,3 +51,14 @@ wait $pid 2>/dev/null || true
 grep -q "(resumed) on 2 ranks" resume.txt || fail "$(cat resume.txt)"
 same big_ref killed
 echo "ok: killed on 3 ranks, resumed on 2: the outputs identical"
+
+# vbi does not link MPI (app/mpi_module.h): it loads libvbi_mpi.so under a launcher, and a module
+# that is not there is one line naming it and a non-zero exit on every rank.
+! ldd "$vbi" | grep -q 'libmpi\.' || fail "vbi links libmpi: $(ldd "$vbi" | grep libmpi)"
+if VBI_MPI_MODULE=/nonexistent/libvbi_mpi.so "${mpi[@]}" -x VBI_MPI_MODULE -n 2 "$vbi" study \
+     "${plan[@]}" --out missing 2>missing.txt; then
+  fail "a missing MPI module was not refused"
+fi
+grep -q "the MPI module was not found at /nonexistent/libvbi_mpi.so" missing.txt ||
+  fail "missing module: $(cat missing.txt)"
+echo "ok: MPI loaded only under a launcher; a missing module refused in one line"

@@ -4,10 +4,11 @@
 #   1 thread = 2 threads; parts 1/3 + 2/3 + 3/3 merged; a merge that lacks a part names the missing
 #   indices and a rerun of just those (--indices) completes it; a part of another plan is refused;
 #   kill -9 at three moments, then --resume: no finished sample is lost or run again; the spectra
-#   store reads with h5py and pandas.
+#   store reads with h5py and pandas; the manifest names the build's git commit.
 #   tests/cluster/study_identity.sh VBI
 set -euo pipefail
 vbi=$(realpath "$1")
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -26,6 +27,12 @@ same() {  # same A B: every output byte for byte
 "$vbi" ensemble "${plan[@]}" --threads 2 --out two 2>/dev/null   # the old name
 same one two
 echo "ok: 1 thread = 2 threads (${#outputs[@]} files, $(($(wc -l < one/samples.csv) - 1)) samples)"
+# The manifest names the commit vbi was built from (cmake/git_commit.cmake runs at every build).
+if head=$(git -C "$source_dir" rev-parse --short=12 HEAD 2>/dev/null); then
+  grep -Eq "\"git_commit\": \"$head(-dirty)?\"" one/manifest.json ||
+    fail "manifest.json: $(grep git_commit one/manifest.json), but the source is at $head"
+  echo "ok: manifest.json names the build's commit $head"
+fi
 
 for k in 1 2 3; do "$vbi" study "${plan[@]}" --threads 1 --part $k/3 --out part$k 2>/dev/null; done
 [[ ! -e part1/samples.csv ]] || fail "a part wrote the study's outputs"
