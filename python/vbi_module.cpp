@@ -30,6 +30,7 @@
 #include "vbi/core/version.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/ensemble_output.hpp"
+#include "vbi/io/history_store.hpp"
 #include "vbi/io/parameters.hpp"
 #include "vbi/io/run_outputs.hpp"
 #include "vbi/io/study_parameters.hpp"
@@ -204,6 +205,8 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
     std::vector<double> frequencies;
     std::vector<vbi::PsdQuantiles> psd;
     std::vector<std::string> signals, labels;
+    /// ensemble.keep_histories: each ok sample's history, by index.
+    std::vector<std::pair<std::size_t, std::shared_ptr<const vbi::HistoryTable>>> histories;
   };
   std::optional<py::error_already_set> callback_error;  // set (GIL held) by on_chunk
   std::atomic<bool> stop{false};
@@ -255,6 +258,8 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
     o.psd = summary.psd;
     o.signals = study.plan().signals;
     o.labels = study.plan().condition.labels;
+    for (const auto& r : results)
+      if (r.history) o.histories.emplace_back(r.index, r.history);
     return o;
   });
   if (callback_error) {
@@ -314,7 +319,18 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
   out["spectra"] = spectra;
   out["summary"] = outcome.summary;
   out["wall_time_s"] = outcome.wall_time_s;
+  if (!outcome.histories.empty()) {
+    py::dict histories;
+    for (const auto& [index, table] : outcome.histories) histories[py::int_(index)] = columns_of(*table);
+    out["histories"] = histories;
+  }
   return out;
+}
+
+/// A kept history of a `vbi study` folder (io/history_store), as columns.
+py::dict read_history(const std::string& folder, std::size_t index) {
+  const vbi::HistoryTable table = without_gil([&] { return vbi::read_history(folder, index); });
+  return columns_of(table);
 }
 
 }  // namespace
@@ -348,4 +364,6 @@ PYBIND11_MODULE(_vbi, m) {
   m.def("study", &study, py::arg("keys"), py::arg("threads") = 0, py::arg("progress") = py::none(),
         py::arg("config") = py::none(), py::arg("max_memory") = 8.0, py::arg("max_time") = 86400.0,
         "A study of `keys`, as `vbi ensemble`, in memory.");
+  m.def("read_history", &read_history, py::arg("folder"), py::arg("index"),
+        "The kept history of sample `index` of a `vbi study` folder (histories/*.h5).");
 }

@@ -123,3 +123,23 @@ def test_as_frame():
     pandas = pytest.importorskip("pandas")
     out = vbi.study(STUDY, as_frame=True)
     assert isinstance(out["samples"], pandas.DataFrame) and len(out["samples"]) == 6
+
+
+def test_kept_histories_in_memory_and_from_a_study_folder(vbi_exe, tmp_path):
+    """ensemble.keep_histories: vbi.study returns every ok sample's history; a `vbi study`
+    folder's HDF5 histories read back (vbi.read_history) with the same values."""
+    keys = dict(STUDY, **{"ensemble.keep_histories": "true"})
+    run_cli(vbi_exe, "study", "--out", tmp_path, "--threads", "2", *cli_args(keys))
+    out = vbi.study(keys, threads=2)
+    assert sorted(out["histories"]) == list(range(6))
+    for i in range(6):
+        from_file = vbi.read_history(tmp_path, i)
+        in_memory = out["histories"][i]
+        assert list(from_file) == list(in_memory) and list(from_file)[:2] == ["t", "x_front"]
+        for name in from_file:
+            assert np.array_equal(from_file[name], in_memory[name]), (i, name)
+    frame = vbi.read_history(tmp_path, 3, as_frame=True)
+    assert frame.shape == (len(out["histories"][3]["t"]), len(out["histories"][3]))
+    with pytest.raises(vbi.InputError, match="no kept history"):
+        vbi.read_history(tmp_path, 99)
+    assert "histories" not in vbi.study(STUDY, threads=1)

@@ -30,7 +30,7 @@ import numpy as _np
 from ._vbi import InputError, NumericalError, __version__  # noqa: F401
 from . import _vbi
 
-__all__ = ["run", "modes", "mode_shapes", "study", "key_text", "InputError", "NumericalError", "__version__"]
+__all__ = ["run", "modes", "mode_shapes", "study", "read_history", "key_text", "InputError", "NumericalError", "__version__"]
 
 _LEVEL_KEYS = ("study.levels",)
 _LEVEL_PREFIXES = ("study.axis.",)
@@ -143,7 +143,8 @@ def _sample_column(unit_type, storage, values):
 def study(keys=None, threads=0, progress=None, *, config=None, as_frame=False, max_memory=8.0,
           max_time=86400.0):
     """A study, as ``vbi ensemble`` (docs/interface.md, "Studies"), in memory: nothing is written
-    (no journal, no ``--resume``; ``ensemble.keep_histories`` writes no histories).
+    (no journal, no ``--resume``; with ``ensemble.keep_histories`` the histories are returned,
+    not written).
 
     `keys` may hold the open study keys (``"study.axis.vehicle.speed": "15 | 20"`` or
     ``[15, 20]``, ``"study.draw.vehicle.body_mass": "normal(16200, 500)"``, ...). `threads`: 0 =
@@ -159,7 +160,9 @@ def study(keys=None, threads=0, progress=None, *, config=None, as_frame=False, m
     * ``spectra``: spectra.csv's long form (group, condition, signal, frequency_hz, mean, p05,
       p50, p95 of the PSD over the replicates);
     * ``summary``: summary.json as a dict (quantiles, AUCs with their CIs, crossings needed, ...);
-    * ``wall_time_s``: how long the samples took to run [s].
+    * ``wall_time_s``: how long the samples took to run [s];
+    * ``histories`` (with ``ensemble.keep_histories``): sample index -> its sensors' history,
+      column -> numpy array (a DataFrame with ``as_frame=True``), every ok sample.
     """
     if isinstance(threads, bool) or not isinstance(threads, _numbers.Integral):
         raise TypeError("threads must be an integer")
@@ -173,10 +176,21 @@ def study(keys=None, threads=0, progress=None, *, config=None, as_frame=False, m
     spectra = dict(raw["spectra"])
     for k in ("condition", "signal"):
         spectra[k] = _np.array(spectra[k], dtype=object)
-    return {
+    out = {
         "samples": _frame(samples, as_frame),
         "units": units,
         "spectra": _frame(spectra, as_frame),
         "summary": _json.loads(raw["summary"]),
         "wall_time_s": raw["wall_time_s"],
     }
+    if "histories" in raw:
+        out["histories"] = {int(i): _frame(dict(h), as_frame) for i, h in raw["histories"].items()}
+    return out
+
+
+def read_history(folder, index, *, as_frame=False):
+    """The kept history of sample `index` of a ``vbi study`` folder run with
+    ``ensemble.keep_histories`` (its ``histories/*.h5``; docs/interface.md, "Kept histories"):
+    column -> numpy array, or a DataFrame with ``as_frame=True``. Raises :class:`InputError`
+    naming the folder when no file there holds it."""
+    return _frame(dict(_vbi.read_history(str(folder), int(index))), as_frame)

@@ -417,7 +417,15 @@ void Study::run(const NextIndices& next, int n_threads,
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
     for (long k = 0; k < static_cast<long>(indices.size()); ++k) {
       Workspace& w = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
-      results[static_cast<std::size_t>(k)] = run_sample(indices[static_cast<std::size_t>(k)], w);
+      const std::size_t index = indices[static_cast<std::size_t>(k)];
+      SampleResult& result = results[static_cast<std::size_t>(k)];
+      if (plan_.keep_histories) {
+        auto history = std::make_shared<HistoryTable>(std::vector<std::string>{}, 0);
+        result = run_sample(index, w, history.get());
+        if (result.status == SampleStatus::ok) result.history = std::move(history);
+      } else {
+        result = run_sample(index, w);
+      }
     }
     on_chunk(results);
   }

@@ -15,6 +15,7 @@
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/folder_lock.hpp"
+#include "vbi/io/history_store.hpp"
 #include "vbi/io/journal.hpp"
 
 namespace vbi::app {
@@ -84,6 +85,7 @@ int merge_command(const CommandLine& cl) {
   }
   write_plan_files(cl.out_dir, plan_json, config);
   write_outputs(cl.out_dir, study, input, samples, cl.threads);
+  const std::size_t n_history_files = gather_histories(cl.folders, cl.out_dir);
   m.cpu_time_s = process_cpu_seconds() - cpu_start;
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically((fs::path(cl.out_dir) / "manifest.json").string(), manifest_json(m));
@@ -91,7 +93,9 @@ int merge_command(const CommandLine& cl) {
             << cl.folders.size() << " folders";
   if (samples.n_duplicates > 0) std::cerr << ", " << samples.n_duplicates << " found twice";
   std::cerr << "; wrote " << (fs::path(cl.out_dir) / "samples.csv").string()
-            << ", samples.units.json, spectra.csv, power.csv, summary.json, manifest.json\n";
+            << ", samples.units.json, spectra.csv, power.csv, summary.json, manifest.json";
+  if (n_history_files > 0) std::cerr << " and " << n_history_files << " history files";
+  std::cerr << "\n";
   if (!m.failed.empty())
     std::cerr << "vbi merge: failed samples (see samples.csv, message): --indices "
               << index_ranges(m.failed) << "\n";

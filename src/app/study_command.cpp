@@ -219,20 +219,13 @@ int study_command(const CommandLine& cl) {
   const auto run_start = std::chrono::steady_clock::now();
   on_every_rank([&] {
     StudyStoreWriter store(cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study,
-                           Study::chunk_size(cl.threads));
+                           Study::chunk_size(cl.threads),
+                           input.parameters.ensemble_history_format == "csv" ? HistoryFormat::csv
+                                                                           : HistoryFormat::hdf5);
     std::size_t finished = 0;  // since the last request (MPI)
     const auto on_chunk = [&](std::vector<SampleResult>& chunk) {
-      store.append(chunk);
-      if (plan.keep_histories) {
-        std::filesystem::create_directories(out / "histories");
-        for (const SampleResult& r : chunk) {
-          HistoryTable history({}, 0);
-          study.run_sample(r.index, &history);
-          if (history.n_rows() > 0)
-            write_csv(history,
-                      (out / "histories" / ("sample_" + std::to_string(r.index) + ".csv")).string());
-        }
-      }
+      store.append(chunk);  // spectra, kept histories, then the journal lines
+      for (SampleResult& r : chunk) r.history.reset();  // held no longer than its chunk
       n_run += chunk.size();
       if (!mpi || n_ranks == 1 || rank == 0)
         advance(chunk.size());

@@ -1,57 +1,22 @@
 #include "vbi/io/hdf5_store.hpp"
 
-#include <hdf5.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <limits>
 
+#include "hdf5_handle.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
 namespace {
+using hdf5::check;
+using hdf5::check_id;
+using hdf5::fail;
+using hdf5::Id;
 
 /// /index is read in slabs of this many rows: one read over thousands of chunks makes HDF5 hold
 /// per-chunk bookkeeping for all of them at once (tens of MB at 10^6 rows).
 constexpr hsize_t index_slab = 1 << 16;
-
-/// HDF5 prints its error stack to stderr by default; vbi reports one line of its own instead.
-void quiet_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-
-/// An HDF5 identifier closed by its own close function when it goes out of scope.
-class Id {
- public:
-  Id() = default;
-  Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
-  Id& operator=(Id&& o) noexcept {
-    std::swap(id_, o.id_);
-    std::swap(close_, o.close_);
-    return *this;
-  }
-  ~Id() {
-    if (id_ >= 0 && close_) close_(id_);
-  }
-  operator hid_t() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  hid_t id_ = -1;
-  herr_t (*close_)(hid_t) = nullptr;
-};
-
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw InputError(path, "", what);
-}
-
-void check(herr_t status, const std::string& path, const char* what) {
-  if (status < 0) fail(path, std::string("HDF5: cannot ") + what);
-}
-
-Id check_id(hid_t id, herr_t (*close)(hid_t), const std::string& path, const char* what) {
-  if (id < 0) fail(path, std::string("HDF5: cannot ") + what);
-  return Id(id, close);
-}
 
 /// The extent of a dataset's first dimension.
 hsize_t rows_of(hid_t dataset, const std::string& path) {
@@ -72,7 +37,7 @@ SpectraWriter::SpectraWriter(const std::string& path, const std::vector<std::str
                              const std::vector<double>& frequency_hz, std::size_t rows_per_chunk)
     : h_(std::make_unique<Handles>()), path_(path), n_bins_(frequency_hz.size()) {
   if (rows_per_chunk == 0) rows_per_chunk = 64;
-  quiet_hdf5();
+  hdf5::quiet();
   // The latest format: single-writer/multiple-reader mode needs it.
   const Id fapl = check_id(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "create a property list");
   check(H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), path, "set the format");
@@ -167,7 +132,7 @@ struct SpectraReader::Handles {
 SpectraReader::SpectraReader(const std::string& path, const std::vector<std::string>& signals,
                              std::size_t n_bins)
     : h_(std::make_unique<Handles>()), path_(path), n_bins_(n_bins) {
-  quiet_hdf5();
+  hdf5::quiet();
   h_->file = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT), H5Fclose);
   if (!h_->file.valid()) fail(path, "is not a readable HDF5 spectra file");
   h_->index = Id(H5Dopen2(h_->file, "index", H5P_DEFAULT), H5Dclose);

@@ -77,6 +77,7 @@ constexpr const char* ensemble_noise = "ensemble.noise";
 constexpr const char* ensemble_speed_scatter = "ensemble.speed_scatter";
 constexpr const char* ensemble_seed = "ensemble.seed";
 constexpr const char* ensemble_keep_histories = "ensemble.keep_histories";
+constexpr const char* ensemble_history_format = "ensemble.history_format";
 // study
 constexpr const char* study_condition = "study.condition";
 constexpr const char* study_levels = "study.levels";

@@ -527,7 +527,11 @@ void declare_ensemble(ParameterList& l, RunParameters& p) {
         "base seed of the noise and speed draws (per sample from (seed, index))",
         Range::non_negative());
   l.add(key::ensemble_keep_histories, p.ensemble_keep_histories,
-        "true: also write histories/sample_<index>.csv");
+        "true: also keep every sample's sensor history (histories/, ensemble.history_format)");
+  l.add_choice(key::ensemble_history_format, p.ensemble_history_format,
+               "the kept histories: hdf5 (histories/<writer>.<session>.<chunk>.h5, a dataset "
+               "sample_<index> each) or csv (histories/sample_<index>.csv)",
+               {"hdf5", "csv"});
 }
 
 void declare_study(ParameterList& l, RunParameters& p) {

@@ -16,7 +16,8 @@ JournalShape journal_shape(const Study& study) {
 }
 
 StudyStoreWriter::StudyStoreWriter(const std::string& folder, const std::string& writer,
-                                   const Study& study, std::size_t rows_per_chunk)
+                                   const Study& study, std::size_t rows_per_chunk,
+                                   HistoryFormat histories)
     : rows_per_chunk_(rows_per_chunk),
       journal_path_((fs::path(folder) /
                      (writer == "main" ? std::string("journal.jsonl")
@@ -28,11 +29,14 @@ StudyStoreWriter::StudyStoreWriter(const std::string& folder, const std::string&
     throw InputError("--out", folder, "cannot create its spectra/ folder: " + ec.message());
   // A new file for this session: the first unused number (created with the first chunk, so a
   // rank that gets no work leaves no file).
-  for (int session = 1;; ++session) {
+  int session = 1;
+  for (;; ++session) {
     spectra_name_ = "spectra/" + writer + "." + std::to_string(session) + ".h5";
     if (!fs::exists(fs::path(folder) / spectra_name_, ec)) break;
   }
   spectra_path_ = (fs::path(folder) / spectra_name_).string();
+  if (study.plan().keep_histories)
+    histories_ = std::make_unique<HistoryStoreWriter>(folder, writer, session, histories);
   signals_ = study.plan().signals;
   frequency_hz_ = study.frequency_grid();
 }
@@ -43,6 +47,7 @@ void StudyStoreWriter::append(const std::vector<SampleResult>& chunk) {
     spectra_ = std::make_unique<SpectraWriter>(spectra_path_, signals_, frequency_hz_,
                                                rows_per_chunk_);
   const std::uint64_t first = spectra_->append(chunk);
+  if (histories_) histories_->append(chunk);
   append_journal_file(journal_path_, chunk, spectra_name_, first);
 }
 

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "../support/run_vbi.hpp"
+#include "vbi/io/history_store.hpp"
 
 namespace {
 
@@ -157,8 +158,10 @@ TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, hist
       break;
     }
   REQUIRE_FALSE(ok_index.empty());
-  CHECK_THAT(slurp("ens_fail/histories/sample_" + ok_index + ".csv"),
-             Catch::StartsWith("t,x_front,"));
+  const vbi::HistoryTable kept = vbi::read_history("ens_fail", std::stoul(ok_index));
+  CHECK(kept.columns().at(0) == "t");
+  CHECK(kept.columns().at(1) == "x_front");
+  CHECK(kept.n_rows() > 0);
   std::system("rm -rf ens_fail");
 }
 

@@ -4,7 +4,8 @@
 #   1 thread = 2 threads; parts 1/3 + 2/3 + 3/3 merged; a merge that lacks a part names the missing
 #   indices and a rerun of just those (--indices) completes it; a part of another plan is refused;
 #   kill -9 at three moments, then --resume: no finished sample is lost or run again; the spectra
-#   store reads with h5py and pandas; the manifest names the build's git commit.
+#   store reads with h5py and pandas; the manifest names the build's git commit; kept histories
+#   (HDF5 and CSV) survive parts, merges, kill -9 and --resume.
 #   tests/cluster/study_identity.sh VBI
 set -euo pipefail
 vbi=$(realpath "$1")
@@ -104,4 +105,46 @@ psd = psd[~psd.index.duplicated()].sort_index()   # a killed session's rows run 
 samples = pd.read_csv("big_ref/samples.csv")
 assert len(psd) >= len(samples) and set(samples["index"]) <= set(psd.index)
 print(f"ok: h5py + pandas read {len(psd)} spectra rows of {psd.shape[1]} bins")
+PY
+
+# Kept histories (ensemble.keep_histories): recorded by the parallel run, one HDF5 file a chunk;
+# parts merged carry them; after kill -9 and --resume every finished sample has its history; they
+# read with h5py + pandas and equal the CSV format's files value for value.
+kept=("${base[@]}" --ensemble.profiles 30 --ensemble.keep_histories true)
+"$vbi" study "${kept[@]}" --threads 2 --out kept 2>/dev/null
+"$vbi" study "${kept[@]}" --threads 1 --ensemble.history_format csv --out kept_csv 2>/dev/null
+same kept kept_csv
+for k in 1 2; do "$vbi" study "${kept[@]}" --threads 1 --part $k/2 --out kept_part$k 2>/dev/null; done
+"$vbi" merge --out kept_merged kept_part1 kept_part2 2>/dev/null
+same kept kept_merged
+"$vbi" study "${kept[@]}" --threads 2 --out kept_killed 2>/dev/null &
+pid=$!
+while [[ $(cat kept_killed/journal.jsonl 2>/dev/null | wc -l) -lt 40 ]]; do sleep 0.02; done
+kill -9 $pid
+wait $pid 2>/dev/null || true
+"$vbi" study "${kept[@]}" --threads 2 --out kept_killed --resume 2>/dev/null
+same kept kept_killed
+/usr/bin/python3 - <<'PY'
+import glob, h5py, numpy as np, pandas as pd
+samples = pd.read_csv("kept/samples.csv")
+ok = set(samples.loc[samples["status"] == "ok", "index"])
+for folder in ["kept", "kept_merged", "kept_killed"]:
+    assert not glob.glob(f"{folder}/histories/*.partial.*"), f"{folder}: a temporary left"
+    seen = {}
+    for path in sorted(glob.glob(f"{folder}/histories/*.h5")):
+        with h5py.File(path, "r") as f:
+            for name, d in f.items():
+                i = int(d.attrs["index"])
+                assert name == f"sample_{i}" and d.compression == "gzip"
+                table = pd.DataFrame(d[:], columns=list(d.attrs["columns"]))
+                if i in seen:   # run again after the kill: the same values
+                    assert seen[i].equals(table), f"{folder}: sample {i} differs in two files"
+                seen[i] = table
+    assert set(seen) == ok, f"{folder}: histories of {len(seen)} samples, {len(ok)} ok"
+    for i in sorted(ok)[::17]:
+        csv = pd.read_csv(f"kept_csv/histories/sample_{i}.csv", float_precision="round_trip")
+        assert list(csv.columns) == list(seen[i].columns)
+        assert np.array_equal(csv.to_numpy(), seen[i].to_numpy()), f"{folder}: sample {i} != CSV"
+print(f"ok: kept histories of {len(ok)} samples in HDF5 (one run, 2 parts merged, killed and "
+      "resumed) = the CSV format's")
 PY

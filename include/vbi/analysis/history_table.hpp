@@ -23,6 +23,8 @@ class HistoryTable {
   double& operator()(std::size_t row, std::size_t column) {
     return data_[row * columns_.size() + column];
   }
+  /// The values, row after row (n_rows() × n_columns()).
+  const double* data() const { return data_.data(); }
   /// The column named `name` as a vector; throws std::out_of_range if there is none.
   std::vector<double> column(const std::string& name) const;
   std::size_t column_index(const std::string& name) const;

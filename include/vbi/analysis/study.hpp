@@ -42,6 +42,9 @@ struct SampleResult {
   /// Per plan signal and indicator (signal-major): NaN where the signal does not apply.
   std::vector<double> indicators;
   std::vector<std::vector<double>> psd;  ///< per plan signal, density on the grid (empty if n/a)
+  /// The sensors' history of an ok sample when plan.keep_histories (recorded by the run that
+  /// computed the indicators, on its thread), else null.
+  std::shared_ptr<const HistoryTable> history;
   double indicator(std::size_t signal, std::size_t k, std::size_t n_indicators) const {
     return indicators[signal * n_indicators + k];
   }
@@ -87,7 +90,8 @@ class Study {
 
   /// Runs the samples `indices` on `n_threads` threads (0 = OpenMP default), in chunks; after each
   /// chunk, outside the parallel region, `on_chunk(results of the chunk)` is called on the calling
-  /// thread (journal, progress). Stops early, after the current chunk, once `stop` is set.
+  /// thread (journal, progress). Stops early, after the current chunk, once `stop` is set. With
+  /// plan.keep_histories every ok result carries its history (SampleResult::history).
   void run(const std::vector<std::size_t>& indices, int n_threads,
            const std::function<void(std::vector<SampleResult>&)>& on_chunk,
            const std::atomic<bool>& stop) const;

@@ -67,6 +67,7 @@ struct RunParameters {
   double ensemble_speed_scatter = 0.0;
   unsigned long ensemble_seed = 1;
   bool ensemble_keep_histories = false;
+  std::string ensemble_history_format = "hdf5";  ///< of the kept histories: hdf5 or csv
 
   /// study.*: the general plan (io/study_parameters.hpp); unset = the ensemble.* shorthand.
   std::string study_condition;      ///< a key; empty = bridge.damping_ratio (ensemble.*)

@@ -8,6 +8,8 @@
 ///   spectra/<writer>.<session>.h5          the spectra (io/hdf5_store.hpp), a new file for
 ///                                          every session (a resumed run never appends to a file
 ///                                          a killed one left)
+///   histories/<writer>.<session>.<k>.h5    the kept histories, when the plan keeps them
+///                                          (io/history_store.hpp)
 /// A sample counts as finished when its journal line is on disk; the line is written after its
 /// spectra are flushed, so a kill at any moment loses at most the chunk being written, and a
 /// journal line never points at spectra that are not there. collect_samples() reads every store
@@ -21,6 +23,7 @@
 
 #include "vbi/analysis/study_table.hpp"
 #include "vbi/io/hdf5_store.hpp"
+#include "vbi/io/history_store.hpp"
 #include "vbi/io/journal.hpp"
 
 namespace vbi {
@@ -34,9 +37,12 @@ class StudyStoreWriter {
  public:
   /// `rows_per_chunk`: the samples a chunk of the run holds (Study::chunk_size), the spectra
   /// file's chunk rows.
+  /// `histories`: the format of the kept histories (used when the plan keeps them).
   StudyStoreWriter(const std::string& folder, const std::string& writer, const Study& study,
-                   std::size_t rows_per_chunk = 64);
-  /// Appends finished samples: spectra written and flushed, then the journal lines fsynced.
+                   std::size_t rows_per_chunk = 64,
+                   HistoryFormat histories = HistoryFormat::hdf5);
+  /// Appends finished samples: spectra written and flushed, the histories written and synced,
+  /// then the journal lines fsynced.
   void append(const std::vector<SampleResult>& chunk);
   /// The spectra file's name relative to the folder (spectra/<writer>.<session>.h5).
   const std::string& spectra_name() const { return spectra_name_; }
@@ -47,6 +53,7 @@ class StudyStoreWriter {
   std::vector<std::string> signals_;
   std::vector<double> frequency_hz_;
   std::unique_ptr<SpectraWriter> spectra_;
+  std::unique_ptr<HistoryStoreWriter> histories_;  ///< when the plan keeps histories
 };
 
 /// Every finished sample in the stores of `folders` (in the order given; within a folder

@@ -1,0 +1,64 @@
+#pragma once
+/// \file
+/// The kept histories of a study's samples (`ensemble.keep_histories`; docs/interface.md, "Kept
+/// histories"): the sensors' record of every finished sample, as the sample's own run saw it,
+/// recorded by the thread that ran it. Two formats (`ensemble.history_format`):
+///   hdf5 (default)  histories/<writer>.<session>.<chunk>.h5: one file per chunk of samples a
+///                   process finished, each sample a dataset
+///                     /sample_<index>   float64 [rows × columns], chunked, shuffle + deflate,
+///                                       attribute `columns` (the column names, strings) and
+///                                       `index` (uint64, the global sample index)
+///   csv             histories/sample_<index>.csv (the format before HDF5)
+/// Each file is written whole under a temporary name, synced and renamed into place before the
+/// chunk's journal lines are written: every sample the journal counts as finished has its whole
+/// history on disk, and a kill leaves at most a temporary (`*.partial.*`, removed by the next
+/// writer of that name). A sample run again after a kill (its journal line lost) may appear in
+/// two files, with the same values: a sample's history depends only on the plan and its index.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "vbi/analysis/history_table.hpp"
+#include "vbi/analysis/study.hpp"
+
+namespace vbi {
+
+enum class HistoryFormat { hdf5, csv };
+const char* to_string(HistoryFormat format);  ///< hdf5, csv
+
+/// Writes the histories of `samples` (those that have one) to the HDF5 file `path`, atomically.
+void write_history_file(const std::string& path, const std::vector<SampleResult>& samples);
+
+/// The global sample indices an HDF5 history file holds, in increasing order.
+std::vector<std::size_t> history_file_indices(const std::string& path);
+/// The history of sample `index` from the HDF5 history file `path`; InputError naming the file
+/// when it is not there.
+HistoryTable read_history_file(const std::string& path, std::size_t index);
+
+/// The history of sample `index` in the HDF5 history files of the study folder `folder`
+/// (histories/*.h5); InputError naming the folder and the index when none holds it.
+HistoryTable read_history(const std::string& folder, std::size_t index);
+
+/// `vbi merge`: the kept history files of `folders` into `out`/histories/, hard-linked where
+/// the file system allows (else copied); HDF5 files renamed part<k>.<name> (k: the folder's
+/// position, from 1), CSV files kept by name (a sample found twice keeps its first). Returns the
+/// number of files.
+std::size_t gather_histories(const std::vector<std::string>& folders, const std::string& out);
+
+/// One process's kept histories in `folder` (histories/), as StudyStoreWriter appends them.
+class HistoryStoreWriter {
+ public:
+  /// `writer` and `session` name the process's files (main.1, rank2.1, ...).
+  HistoryStoreWriter(const std::string& folder, const std::string& writer, int session,
+                     HistoryFormat format);
+  /// Writes the histories of `chunk`, synced, before returning.
+  void append(const std::vector<SampleResult>& chunk);
+
+ private:
+  std::string folder_, prefix_;
+  HistoryFormat format_;
+  int n_files_ = 0;
+};
+
+}  // namespace vbi

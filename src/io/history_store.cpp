@@ -1,0 +1,253 @@
+#include "vbi/io/history_store.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "hdf5_handle.hpp"
+#include "vbi/core/error.hpp"
+#include "vbi/io/files.hpp"
+
+namespace vbi {
+namespace fs = std::filesystem;
+using hdf5::check;
+using hdf5::check_id;
+using hdf5::fail;
+using hdf5::Id;
+
+namespace {
+
+/// Rows a compressed chunk holds: ~64 KiB of values a chunk for the usual few dozen columns.
+constexpr hsize_t rows_per_chunk = 1024;
+
+std::string dataset_name(std::size_t index) { return "sample_" + std::to_string(index); }
+
+/// fsync of a file or folder by path; the system's reason in an InputError on failure.
+void sync_path(const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int error = errno;
+    if (fd >= 0) ::close(fd);
+    throw InputError(path, "", std::string("cannot sync it: ") + std::strerror(error));
+  }
+  ::close(fd);
+}
+
+void write_sample(hid_t file, const std::string& path, std::size_t index,
+                  const HistoryTable& history) {
+  const hsize_t n_rows = history.n_rows(), n_columns = history.n_columns();
+  const hsize_t dims[2] = {n_rows, n_columns};
+  const Id space = check_id(H5Screate_simple(2, dims, nullptr), H5Sclose, path, "create a space");
+  const Id dcpl = check_id(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, "create a property");
+  if (n_rows > 0 && n_columns > 0) {
+    const hsize_t chunk[2] = {std::min(n_rows, rows_per_chunk), n_columns};
+    check(H5Pset_chunk(dcpl, 2, chunk), path, "set the chunks");
+    check(H5Pset_shuffle(dcpl), path, "set the shuffle filter");
+    // Level 1: histories are ~100 times the spectra, and deflate's higher levels gain little on
+    // the mantissas of doubles while costing the writing thread several times the time.
+    check(H5Pset_deflate(dcpl, 1), path, "set the compression");
+  }
+  const std::string name = dataset_name(index);
+  const Id dataset = check_id(H5Dcreate2(file, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT,
+                                         dcpl, H5P_DEFAULT),
+                              H5Dclose, path, "create a history dataset");
+  if (n_rows > 0 && n_columns > 0)
+    check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, history.data()),
+          path, "write a history (disk full?)");
+
+  // Attributes: the column names (variable-length UTF-8 strings: h5py reads them as str) and
+  // the index.
+  const Id text = check_id(H5Tcopy(H5T_C_S1), H5Tclose, path, "create a string type");
+  check(H5Tset_size(text, H5T_VARIABLE), path, "create a string type");
+  check(H5Tset_cset(text, H5T_CSET_UTF8), path, "create a string type");
+  std::vector<const char*> names;
+  for (const std::string& c : history.columns()) names.push_back(c.c_str());
+  const hsize_t n_names[1] = {names.size()};
+  const Id names_space =
+      check_id(H5Screate_simple(1, n_names, nullptr), H5Sclose, path, "create a space");
+  const Id columns = check_id(H5Acreate2(dataset, "columns", text, names_space, H5P_DEFAULT,
+                                         H5P_DEFAULT),
+                              H5Aclose, path, "create the columns attribute");
+  check(H5Awrite(columns, text, names.data()), path, "write the columns attribute");
+  const Id scalar = check_id(H5Screate(H5S_SCALAR), H5Sclose, path, "create a space");
+  const Id index_attribute = check_id(
+      H5Acreate2(dataset, "index", H5T_STD_U64LE, scalar, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+      path, "create the index attribute");
+  const std::uint64_t value = index;
+  check(H5Awrite(index_attribute, H5T_NATIVE_UINT64, &value), path, "write the index attribute");
+}
+
+}  // namespace
+
+const char* to_string(HistoryFormat format) {
+  return format == HistoryFormat::csv ? "csv" : "hdf5";
+}
+
+void write_history_file(const std::string& path, const std::vector<SampleResult>& samples) {
+  hdf5::quiet();
+  const std::string temporary = path + ".partial." + std::to_string(::getpid());
+  try {
+    {
+      const Id file = check_id(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                               H5Fclose, path, "create the file (can the folder be written?)");
+      for (const SampleResult& s : samples)
+        if (s.history) write_sample(file, path, s.index, *s.history);
+      check(H5Fflush(file, H5F_SCOPE_GLOBAL), path, "flush the file (disk full?)");
+    }  // closed
+    sync_path(temporary, O_RDONLY);
+    std::error_code ec;
+    fs::rename(temporary, path, ec);
+    if (ec) throw InputError(path, "", "cannot rename " + temporary + " into place: " + ec.message());
+    sync_path(fs::path(path).parent_path().string(), O_RDONLY | O_DIRECTORY);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(temporary, ec);
+    throw;
+  }
+}
+
+std::vector<std::size_t> history_file_indices(const std::string& path) {
+  hdf5::quiet();
+  const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) fail(path, "is not a readable HDF5 history file");
+  H5G_info_t info{};
+  check(H5Gget_info(file, &info), path, "list the file");
+  std::vector<std::size_t> indices;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char name[64] = {};
+    if (H5Lget_name_by_idx(file, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
+                           H5P_DEFAULT) < 0)
+      fail(path, "HDF5: cannot list the file");
+    const Id dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+    const Id attribute(dataset.valid() ? H5Aopen(dataset, "index", H5P_DEFAULT) : -1, H5Aclose);
+    std::uint64_t index = 0;
+    if (!attribute.valid() || H5Aread(attribute, H5T_NATIVE_UINT64, &index) < 0)
+      fail(path, "holds /" + std::string(name) + " without an index: not a vbi history file");
+    indices.push_back(index);
+  }
+  std::sort(indices.begin(), indices.end());
+  return indices;
+}
+
+HistoryTable read_history_file(const std::string& path, std::size_t index) {
+  hdf5::quiet();
+  const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) fail(path, "is not a readable HDF5 history file");
+  const std::string name = dataset_name(index);
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
+    fail(path, "holds no history of sample " + std::to_string(index));
+  const Id dataset = check_id(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, path,
+                              "open a history");
+  const Id space = check_id(H5Dget_space(dataset), H5Sclose, path, "read a shape");
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space) != 2 || H5Sget_simple_extent_dims(space, dims, nullptr) < 0)
+    fail(path, "/" + name + " is not a table of rows × columns");
+
+  const Id attribute = check_id(H5Aopen(dataset, "columns", H5P_DEFAULT), H5Aclose, path,
+                                "read the columns attribute");
+  const Id text = check_id(H5Tcopy(H5T_C_S1), H5Tclose, path, "create a string type");
+  check(H5Tset_size(text, H5T_VARIABLE), path, "create a string type");
+  check(H5Tset_cset(text, H5T_CSET_UTF8), path, "create a string type");
+  std::vector<char*> names(dims[1], nullptr);
+  const Id names_space = check_id(H5Aget_space(attribute), H5Sclose, path, "read a shape");
+  if (H5Sget_simple_extent_npoints(names_space) != static_cast<hssize_t>(dims[1]))
+    fail(path, "/" + name + " has not one column name per column");
+  check(H5Aread(attribute, text, names.data()), path, "read the column names");
+  std::vector<std::string> columns(names.begin(), names.end());
+  H5Dvlen_reclaim(text, names_space, H5P_DEFAULT, names.data());
+
+  HistoryTable table(columns, dims[0]);
+  std::vector<double> values(dims[0] * dims[1]);
+  if (!values.empty())
+    check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), path,
+          "read a history (damaged file?)");
+  for (hsize_t i = 0; i < dims[0]; ++i)
+    std::copy_n(values.begin() + static_cast<long>(i * dims[1]), dims[1], table.append_row());
+  return table;
+}
+
+HistoryTable read_history(const std::string& folder, std::size_t index) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(fs::path(folder) / "histories", ec))
+    if (entry.path().extension() == ".h5") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  hdf5::quiet();
+  const std::string name = dataset_name(index);
+  for (const std::string& path : files) {
+    const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (file.valid() && H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0)
+      return read_history_file(path, index);
+  }
+  throw InputError(folder, std::to_string(index),
+                   "no kept history of this sample in its histories/ (was "
+                   "ensemble.keep_histories true, with ensemble.history_format hdf5?)");
+}
+
+std::size_t gather_histories(const std::vector<std::string>& folders, const std::string& out) {
+  const fs::path target = fs::path(out) / "histories";
+  std::size_t n_files = 0;
+  for (std::size_t k = 0; k < folders.size(); ++k) {
+    std::error_code ec;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(fs::path(folders[k]) / "histories", ec)) {
+      const std::string name = entry.path().filename().string();
+      const std::string extension = entry.path().extension().string();
+      if (name.find(".partial.") == std::string::npos && (extension == ".h5" || extension == ".csv"))
+        files.push_back(entry.path());
+    }
+    if (files.empty()) continue;
+    fs::create_directories(target, ec);
+    if (ec) throw InputError("--out", out, "cannot create its histories/ folder: " + ec.message());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& file : files) {
+      const std::string name = file.filename().string();
+      const fs::path to = target / (file.extension() == ".h5"
+                                        ? "part" + std::to_string(k + 1) + "." + name : name);
+      if (fs::exists(to, ec)) continue;  // a CSV history of a sample found twice
+      fs::create_hard_link(file, to, ec);
+      if (ec) fs::copy_file(file, to, ec);
+      if (ec)
+        throw InputError("--out", out, "cannot copy " + file.string() + ": " + ec.message());
+      ++n_files;
+    }
+  }
+  return n_files;
+}
+
+HistoryStoreWriter::HistoryStoreWriter(const std::string& folder, const std::string& writer,
+                                       int session, HistoryFormat format)
+    : folder_((fs::path(folder) / "histories").string()),
+      prefix_(writer + "." + std::to_string(session) + "."),
+      format_(format) {
+  std::error_code ec;
+  fs::create_directories(folder_, ec);
+  if (ec)
+    throw InputError("--out", folder, "cannot create its histories/ folder: " + ec.message());
+  // What a killed writer of this name left half-written (this process holds the folder's lock).
+  for (const auto& entry : fs::directory_iterator(folder_, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind(writer + ".", 0) == 0 && file.find(".partial.") != std::string::npos)
+      fs::remove(entry.path(), ec);
+  }
+}
+
+void HistoryStoreWriter::append(const std::vector<SampleResult>& chunk) {
+  if (format_ == HistoryFormat::csv) {
+    for (const SampleResult& s : chunk)
+      if (s.history)
+        write_csv(*s.history,
+                  (fs::path(folder_) / ("sample_" + std::to_string(s.index) + ".csv")).string());
+    return;
+  }
+  if (std::none_of(chunk.begin(), chunk.end(), [](const SampleResult& s) { return s.history; }))
+    return;
+  write_history_file(
+      (fs::path(folder_) / (prefix_ + std::to_string(++n_files_) + ".h5")).string(), chunk);
+}
+
+}  // namespace vbi
