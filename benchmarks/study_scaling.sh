@@ -6,6 +6,9 @@
 # Usage:
 #   benchmarks/study_scaling.sh memory N [build/release/vbi] [out/benchmarks]   # one size: N samples
 #   benchmarks/study_scaling.sh throughput [build/release/vbi] [out/benchmarks] [baseline-vbi]
+#   benchmarks/study_scaling.sh histories [build/release/vbi] [out/benchmarks] [baseline-vbi]
+#     (CPU time of 240 crossings on 2 threads without and with ensemble.keep_histories, HDF5 and
+#     CSV, and the baseline's, whose histories were a serial second run of every sample)
 #     (a baseline binary, e.g. a build before the store, is run at 1 and 2 threads in the same
 #     session: `vbi ensemble`, which both know)
 # Appends one line per measurement to OUT/study_scaling.txt (the 10^6-sample size takes ~25 min
@@ -53,6 +56,43 @@ if [[ $mode == memory ]]; then
   printf '%s memory start=%s samples=%d peak_rss_mib=%s wall_s=%s rate=%.0f spectra_bytes=%s journal_bytes=%s samples_csv_bytes=%s\n' \
     "$(date -u +%FT%TZ)" "$start_m" "$n" "$rss" "$wall" "$(echo "$n / $wall" | bc -l)" "$spectra" "$journal" "$csv" | tee -a "$log"
   rm -rf "$folder"
+  exit 0
+fi
+
+if [[ $mode == histories ]]; then
+  baseline=${3:-}
+  cpu() {  # cpu VBI ARGS... -> "cpu_s histories_bytes": user + system CPU of the command
+    local folder="$out/study_histories"
+    rm -rf "$folder"
+    local seconds
+    seconds=$(/usr/bin/python3 - "$@" --out "$folder" <<'PY2'
+import resource, subprocess, sys
+subprocess.run(sys.argv[1:], check=True, stderr=subprocess.DEVNULL)
+r = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(f"{r.ru_utime + r.ru_stime:.2f}")
+PY2
+)
+    echo "$seconds $( (du -sb "$folder/histories" 2>/dev/null || echo 0) | cut -f1)"
+    rm -rf "$folder"
+  }
+  run=(study "${plan[@]}" --ensemble.profiles 40 --threads 2)
+  for config in "none" "hdf5" "csv" ${baseline:+"base_none" "base_csv"}; do
+    bin=$vbi
+    extra=()
+    case $config in
+      hdf5) extra=(--ensemble.keep_histories true) ;;
+      csv) extra=(--ensemble.keep_histories true --ensemble.history_format csv) ;;
+      base_none) bin=$baseline ;;
+      base_csv) bin=$baseline; extra=(--ensemble.keep_histories true) ;;
+    esac
+    best=""
+    for _ in 1 2 3; do
+      read -r seconds bytes < <(cpu "$bin" "${run[@]}" "${extra[@]}")
+      if [[ -z $best ]] || (( $(echo "$seconds < $best" | bc -l) )); then best=$seconds; fi
+    done
+    printf '%s histories config=%s crossings=240 cpu_s=%s histories_bytes=%s\n' \
+      "$(date -u +%FT%TZ)" "$config" "$best" "${bytes:-0}" | tee -a "$log"
+  done
   exit 0
 fi
 

@@ -64,6 +64,17 @@ struct Study::Workspace {
   /// Generators of the ISO 8608 sources met so far (a few: one per road class of the plan).
   std::vector<std::pair<Iso8608Spec, std::unique_ptr<Iso8608Generator>>> generators;
   SpectralAnalyzer analyzer;
+  /// The last few road realisations generated (an ISO 8608 road is shared by every condition
+  /// level and axis cell of its replicate; Study::run orders the samples so that those run close
+  /// together): generating one costs an inverse FFT of the whole coverage.
+  struct CachedRoad {
+    const Iso8608Generator* generator;
+    unsigned long seed;
+    double footprint;
+    std::unique_ptr<const SampledProfile> profile;
+  };
+  static constexpr std::size_t road_cache_size = 16;
+  std::vector<CachedRoad> roads;  ///< oldest first
   /// The operator (and so the factorisation) of each shared bridge, built on the thread's first
   /// crossing of it and kept: a bridge is factorised once per thread, not once per crossing.
   std::vector<std::unique_ptr<BridgeOperator>> operators;
@@ -238,7 +249,8 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     const Scenario& cell = cells_[c.cell];
 
     // The road: the replicate's realisation of the cell's source, over the study's coverage.
-    std::unique_ptr<RoadProfile> road;
+    std::unique_ptr<RoadProfile> road;  // a road of this sample alone (not ISO 8608)
+    const RoadProfile* road_used = nullptr;
     if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) {
       Iso8608Generator* generator = nullptr;
       for (auto& [spec, g] : workspace.generators)
@@ -250,12 +262,25 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
         workspace.generators.emplace_back(range, std::make_unique<Iso8608Generator>(range));
         generator = workspace.generators.back().second.get();
       }
-      SampledProfile profile = generator->generate(iso->iso.seed + c.replicate);
-      road = s.road.footprint > 0
-                 ? std::make_unique<SampledProfile>(moving_average(profile, s.road.footprint))
-                 : std::make_unique<SampledProfile>(std::move(profile));
+      const unsigned long seed = iso->iso.seed + c.replicate;
+      auto& cache = workspace.roads;
+      const auto hit = std::find_if(cache.begin(), cache.end(), [&](const Workspace::CachedRoad& r) {
+        return r.generator == generator && r.seed == seed && r.footprint == s.road.footprint;
+      });
+      if (hit != cache.end()) {
+        road_used = hit->profile.get();
+      } else {
+        SampledProfile profile = generator->generate(seed);
+        auto made = s.road.footprint > 0
+                        ? std::make_unique<const SampledProfile>(moving_average(profile, s.road.footprint))
+                        : std::make_unique<const SampledProfile>(std::move(profile));
+        if (cache.size() == Workspace::road_cache_size) cache.erase(cache.begin());
+        cache.push_back({generator, seed, s.road.footprint, std::move(made)});
+        road_used = cache.back().profile.get();
+      }
     } else {
       road = make_road_profile(s.road, path_begin_, path_end_);
+      road_used = road.get();
     }
     // Resampled records end at the last sensor sample at or before the last solver step: run two
     // sensor steps past the exit so that every window (the axle difference's rear record reaches
@@ -286,7 +311,8 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
         workspace.operators[b] = std::make_unique<BridgeOperator>(*bridge);
       shared_operator = workspace.operators[b].get();
     }
-    CrossingResult crossing = simulate_crossing(*bridge, s, *road, record_from, shared_operator);
+    CrossingResult crossing =
+        simulate_crossing(*bridge, s, *road_used, record_from, shared_operator);
     HistoryTable& h = crossing.history;
     const SignalCatalogue& catalogue = catalogues_[c.cell];
 
@@ -388,9 +414,18 @@ std::size_t Study::chunk_size(int n_threads) {
   return static_cast<std::size_t>(n_threads > 0 ? n_threads : omp_get_max_threads()) * 32;
 }
 
-void Study::run(const std::vector<std::size_t>& indices, int n_threads,
+std::vector<std::size_t> Study::road_order(std::vector<std::size_t> indices) const {
+  std::stable_sort(indices.begin(), indices.end(), [&](std::size_t a, std::size_t b) {
+    const std::size_t ra = plan_.sample(a).replicate, rb = plan_.sample(b).replicate;
+    return ra != rb ? ra < rb : a < b;
+  });
+  return indices;
+}
+
+void Study::run(const std::vector<std::size_t>& given, int n_threads,
                 const std::function<void(std::vector<SampleResult>&)>& on_chunk,
                 const std::atomic<bool>& stop) const {
+  const std::vector<std::size_t> indices = road_order(given);
   const std::size_t chunk = chunk_size(n_threads);
   std::size_t begin = 0;
   run(

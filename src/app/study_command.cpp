@@ -188,6 +188,7 @@ int study_command(const CommandLine& cl) {
         write_plan_files(cl.out_dir, plan_json, config);
         todo = selected;
       }
+      todo = study.road_order(std::move(todo));  // the samples of one road close together
     } catch (const std::exception& e) {
       if (!mpi || n_ranks == 1) throw;
       ready = false;

@@ -28,7 +28,7 @@ Config config_of(const Keys& keys) {
   return c;
 }
 
-/// Runs every sample of the study of `config` (2 threads) and returns the results in index order.
+/// Runs every sample of the study (2 threads) and returns the results in index order.
 std::vector<SampleResult> run_all(const Study& study) {
   std::vector<std::size_t> all(study.plan().n_samples());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
@@ -40,6 +40,9 @@ std::vector<SampleResult> run_all(const Study& study) {
         for (auto& r : chunk) results.push_back(std::move(r));
       },
       stop);
+  // Delivered in the order run() takes them (Study::road_order), not by index.
+  std::sort(results.begin(), results.end(),
+            [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
   return results;
 }
 
@@ -207,6 +210,28 @@ TEST_CASE("study: bad plans are one line naming the study key", "[analysis][stud
   CHECK_THAT(refused(Keys{{"study.band", "6:4"}}), Catch::StartsWith("study.band"));
 }
 
+TEST_CASE("study: the run order groups the samples of one road (replicate), then by index",
+          "[analysis][study]") {
+  const Study study = make_study(read_study(config_of(
+      {{"road.profile", "iso8608"}, {"vehicle.start", "-5"}, {"ensemble.damping_ratios", "0,0.05"},
+       {"ensemble.speeds", "15,20"}, {"ensemble.profiles", "3"}})));
+  const std::size_t n = study.plan().n_samples();
+  REQUIRE(n == 12);
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = n - 1 - i;  // any order in
+  const std::vector<std::size_t> order = study.road_order(all);
+  REQUIRE(order.size() == n);
+  for (std::size_t k = 1; k < n; ++k) {
+    const std::size_t ra = study.sample(order[k - 1]).replicate, rb = study.sample(order[k]).replicate;
+    INFO("position " << k);
+    CHECK((ra < rb || (ra == rb && order[k - 1] < order[k])));
+  }
+  // A part keeps only its own indices.
+  CHECK(study.road_order({7, 2}) == (study.sample(7).replicate < study.sample(2).replicate
+                                         ? std::vector<std::size_t>{7, 2}
+                                         : std::vector<std::size_t>{2, 7}));
+}
+
 TEST_CASE("study: identical results for 1 and 2 threads and for two halves joined",
           "[analysis][study]") {
   // Every random number is a function of (seed, index, name): a draw of the body mass, a speed
@@ -251,6 +276,8 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
         for (auto& r : chunk) one.push_back(std::move(r));
       },
       stop);
+  std::sort(one.begin(), one.end(),
+            [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
   const std::vector<SampleResult> two = run_all(study);
   // Two halves, each run by its own Study (as two processes would), joined.
   std::vector<SampleResult> halves;

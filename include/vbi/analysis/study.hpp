@@ -100,13 +100,18 @@ class Study {
   /// hands them out): each call returns the next indices to run, empty when there are no more.
   /// Called on the calling thread between chunks.
   using NextIndices = std::function<std::vector<std::size_t>()>;
-  /// As run() above, over the indices `next` hands out, one call a chunk; the results are
-  /// delivered to `on_chunk` in the order of the indices handed out.
+  /// As run() above, over the indices `next` hands out, one call a chunk (in the caller's order:
+  /// road_order() them for the road cache); the results are delivered to `on_chunk` in the
+  /// order of the indices handed out.
   void run(const NextIndices& next, int n_threads,
            const std::function<void(std::vector<SampleResult>&)>& on_chunk,
            const std::atomic<bool>& stop) const;
   /// The samples a chunk of run() holds on `n_threads` threads (0 = OpenMP default).
   static std::size_t chunk_size(int n_threads);
+  /// `indices` in the order run() takes them: by replicate, then by index, so that the samples
+  /// that share a road (every level and cell of a replicate) run close together and each
+  /// thread's road cache generates it once. The results do not depend on the order.
+  std::vector<std::size_t> road_order(std::vector<std::size_t> indices) const;
 
   /// Per-thread scratch: ISO 8608 generators (FFT plans), the spectral analyzer.
   struct Workspace;
