@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vbi/analysis/growth_guard.hpp"
+#include "vbi/analysis/static_start.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/coupling/vehicle_on_road_system.hpp"
 #include "vbi/time/integrator_registry.hpp"
@@ -61,9 +62,24 @@ double vehicle_length(const Scenario& s) {
   return vehicle->axles.front().offset - vehicle->axles.back().offset;
 }
 
+/// The start position the crossing can begin from (SpecError(vehicle_start) otherwise).
+void check_start(const Scenario& s) {
+  if (!std::isfinite(s.motion.start))
+    throw SpecError(ParameterId::vehicle_start, format_number(s.motion.start), "must be finite [m]");
+  if (vehicle_of(s) == nullptr && s.motion.start > 0.0)
+    throw SpecError(ParameterId::vehicle_start, format_number(s.motion.start),
+                    "a moving force starts off the bridge, at <= 0 [m] (it starts the bridge at "
+                    "rest, undeformed)");
+  if (!(s.motion.start < s.beam.total_length() + vehicle_length(s)))
+    throw SpecError(ParameterId::vehicle_start, format_number(s.motion.start),
+                    "the last axle must still be on or before the bridge at t = 0: < " +
+                        format_number(s.beam.total_length() + vehicle_length(s)) + " [m]");
+}
+
 }  // namespace
 
 double crossing_end_time(const Scenario& s) {
+  check_start(s);
   if (s.solver.end_time) return *s.solver.end_time;
   return (s.beam.total_length() + vehicle_length(s) - s.motion.start) / s.motion.speed;
 }
@@ -96,7 +112,9 @@ std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const Crossing
   return make_integrator(options);
 }
 
-/// Integrates `system` from rest over n_steps, the approach first where the integrator allows.
+/// Integrates `system` over n_steps, the approach first where the integrator allows. A vehicle
+/// starts at rest in static equilibrium on the road under its wheels (and on the bridge, if it
+/// starts there): static_start.hpp. A moving force starts with the bridge at rest, undeflected.
 void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& integrator,
                         const Vehicle* vehicle, const RoadProfile& road, Observer& recorder,
                         long n_steps, CrossingResult& result) {
@@ -106,10 +124,12 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
   state.a = Vector::Zero(system.n_dofs());
   // The approach: while every axle is before the bridge at every time the integrator evaluates
   // the system (t_n + lead Δt), integrate the vehicle alone — the coupled system's bridge rows are
-  // identically zero then. An integrator that cannot resume (IDA) keeps the coupled system.
+  // identically zero then. An integrator that cannot resume (IDA), or a vehicle too large for
+  // VehicleOnRoadSystem, keeps the coupled system (whose solve then skips the bridge as well).
   const IntegratorTraits traits = integrator_traits(s.solver.integrator);
   long n_approach = 0;
-  if (vehicle != nullptr && traits.can_resume) {
+  if (vehicle != nullptr && traits.can_resume &&
+      vehicle->n_dofs() <= VehicleOnRoadSystem::max_dofs) {
     const double t_enter = -s.motion.start / s.motion.speed;  // front axle at x = 0
     n_approach = std::clamp(
         static_cast<long>(std::floor(t_enter / s.solver.dt - traits.evaluation_lead)), 0L, n_steps);
@@ -120,11 +140,13 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
     State vehicle_state;
     vehicle_state.u = Vector::Zero(approach.n_dofs());
     vehicle_state.v = Vector::Zero(approach.n_dofs());
+    set_static_start(approach, 0.0, vehicle_state);
     integrate(approach, integrator, vehicle_state, s.solver.dt, n_approach, approach_recorder);
     ApproachRecorder::embed(vehicle_state, state);
     integrator.resume(system, state);
     integrate_steps(system, integrator, state, s.solver.dt, n_steps - n_approach, recorder);
   } else {
+    if (vehicle != nullptr) set_static_start(system, 0.0, state);
     integrate(system, integrator, state, s.solver.dt, n_steps, recorder);
   }
   result.n_approach_steps = n_approach;
@@ -136,6 +158,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
                                  double record_from, BridgeOperator* shared_operator) {
   if (!(s.solver.dt > 0.0) || !std::isfinite(s.solver.dt))
     throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt), "must be > 0 [s]");
+  check_start(s);
   CrossingResult result;
   std::unique_ptr<CrossingSystem> system;
   std::unique_ptr<Vehicle> vehicle;

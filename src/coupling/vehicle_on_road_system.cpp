@@ -7,7 +7,7 @@ namespace vbi {
 VehicleOnRoadSystem::VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfile& road,
                                          const VehicleMotion& motion)
     : vehicle_(vehicle), road_(road), motion_(motion) {
-  if (vehicle_.n_dofs() > 24)
+  if (vehicle_.n_dofs() > max_dofs)
     throw SpecError(ParameterId::vehicle_axle_count, std::to_string(vehicle_.n_axles()) + " axles",
                     "too many axles");
   mass_ = vehicle_.mass();

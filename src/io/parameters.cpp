@@ -332,8 +332,8 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
   l.add(key::speed, p.motion.speed, "m/s", "constant speed", Range::positive());
   l.add(key::start, p.motion.start, "m",
         "front-axle position at t = 0 (x = 0 is the left support, negative = on the approach "
-        "road); the vehicle starts off the bridge",
-        {-std::numeric_limits<double>::infinity(), 0.0});
+        "road); a vehicle with axles on the bridge starts in the coupled static equilibrium, a "
+        "moving force starts at <= 0");
   l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
   const std::string preset = "preset";
   l.add(key::body_mass, p.body_mass, "kg", "sprung mass", Range::positive(), preset);

@@ -10,6 +10,9 @@ namespace vbi {
 
 class VehicleOnRoadSystem final : public SecondOrderSystem {
  public:
+  /// Vehicles up to this many DOFs (fixed-capacity storage); a larger one integrates its approach
+  /// in the coupled system, whose vehicle-only solve does the same work.
+  static constexpr Index max_dofs = 24;
   VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfile& road, const VehicleMotion& motion);
 
   Index n_dofs() const override { return vehicle_.n_dofs(); }
@@ -23,8 +26,9 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
  private:
   // Fixed-capacity types: the products of these few-DOF matrices are inlined loops, not BLAS-like
   // kernel calls, which matters at ~10^4 steps per crossing.
-  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 24, 24>;
-  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 24, 1>;
+  using SmallMatrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_dofs, max_dofs>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_dofs, 1>;
   const Vehicle& vehicle_;
   const RoadProfile& road_;
   VehicleMotion motion_;

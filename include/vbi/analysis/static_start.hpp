@@ -1,0 +1,17 @@
+#pragma once
+/// \file
+/// The state a crossing starts from: the system at rest in static equilibrium at t = 0 on the
+/// road (and, for a vehicle already on the bridge, on the deflected bridge). docs/theory.md §0 (Initial state).
+
+#include "vbi/time/integrator.hpp"
+
+namespace vbi {
+
+/// Sets state.u so that the system's residual at (t, u, 0, 0) vanishes, with v = a = 0: the
+/// static equilibrium K(t) u = f(t), solved with the system's own solver (coefficients 0, 0, 1)
+/// and one step of iterative refinement. A system whose residual at rest is exactly zero (a
+/// vehicle on a smooth road before the bridge) keeps u = 0 exactly, without a solve.
+/// Allocates (once per crossing, before the time loop).
+void set_static_start(SecondOrderSystem& system, double t, State& state);
+
+}  // namespace vbi
