@@ -33,14 +33,10 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
                                 std::to_string(n_bridge_) + " DOFs)");
   if (!(motion_.speed > 0.0))
     throw SpecError(ParameterId::vehicle_speed, format_number(motion_.speed), "must be > 0 [m/s]");
-  if (vehicle_.n_dofs() + vehicle_.n_axles() > max_small)
-    throw SpecError(ParameterId::vehicle_axle_count, std::to_string(vehicle_.n_axles()) + " axles",
-                    "at most " + std::to_string((max_small - 2) / 2) + " axles are supported");
-  vehicle_mass_ = vehicle_.mass();
-  vehicle_damping_ = vehicle_.damping();
-  vehicle_stiffness_ = vehicle_.stiffness();
-  suspension_damping_ = vehicle_.suspension_damping();
-  suspension_stiffness_ = vehicle_.suspension_stiffness();
+  if (vehicle_.n_dofs() + vehicle_.n_axles() <= small_capacity)
+    small_ = std::make_unique<SmallAlgebra>(vehicle_);
+  else
+    large_ = std::make_unique<LargeAlgebra>(vehicle_);
   const int n_axles = vehicle_.n_axles();
   rhs_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
   solution_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
@@ -75,14 +71,32 @@ std::string VehicleBridgeSystem::describe_dof(Index i) const {
   return "axle " + std::to_string(v - (vehicle_.has_pitch() ? 2 : 1) + 1);
 }
 
-const VehicleBridgeSystem::SmallMatrix& VehicleBridgeSystem::vehicle_effective(
-    const EffectiveCoefficients& c) {
-  if (c != vehicle_effective_for_) {
-    vehicle_effective_ =
-        c.mass * vehicle_mass_ + c.damping * vehicle_damping_ + c.stiffness * vehicle_stiffness_;
-    vehicle_effective_for_ = c;
+template <class DenseMatrix, class DenseVector>
+VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::DenseAlgebra(const Vehicle& vehicle)
+    : mass(vehicle.mass()),
+      damping(vehicle.damping()),
+      stiffness(vehicle.stiffness()),
+      suspension_damping(vehicle.suspension_damping()),
+      suspension_stiffness(vehicle.suspension_stiffness()),
+      effective_matrix(DenseMatrix::Zero(vehicle.n_dofs(), vehicle.n_dofs())),
+      vehicle_force(DenseVector::Zero(vehicle.n_dofs())) {
+  for (int k = 0; k <= vehicle.n_axles(); ++k) {
+    const Index n = vehicle.n_dofs() + k;
+    schur.push_back(DenseMatrix::Zero(n, n));
+    lu.emplace_back(n);  // sized now: compute() on an n × n matrix then allocates nothing
+    rhs.push_back(DenseVector::Zero(n));
+    solution.push_back(DenseVector::Zero(n));
   }
-  return vehicle_effective_;
+}
+
+template <class DenseMatrix, class DenseVector>
+const DenseMatrix& VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::effective(
+    const EffectiveCoefficients& c) {
+  if (c != effective_for) {
+    effective_matrix = c.mass * mass + c.damping * damping + c.stiffness * stiffness;
+    effective_for = c;
+  }
+  return effective_matrix;
 }
 
 double VehicleBridgeSystem::tyre_force(int i, double t, const BeamLocation& loc, ConstVectorRef u,
@@ -105,6 +119,15 @@ double VehicleBridgeSystem::contact_force(int i, double t, ConstVectorRef u,
 
 void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                    VectorRef r) {
+  if (small_)
+    residual_with(*small_, t, u, v, a, r);
+  else
+    residual_with(*large_, t, u, v, a, r);
+}
+
+template <class Algebra>
+void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorRef u,
+                                        ConstVectorRef v, ConstVectorRef a, VectorRef r) {
   const Index nv = vehicle_.n_dofs();
   auto r_b = r.head(n_bridge_);
   auto r_v = r.tail(nv);
@@ -114,10 +137,10 @@ void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
                               a.head(n_bridge_).isZero(0.0);
   if (!bridge_at_rest)
     bridge_op_.subtract_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
-  const SmallVector vehicle_force = vehicle_mass_.lazyProduct(a.tail(nv)) +
-                                    suspension_damping_.lazyProduct(v.tail(nv)) +
-                                    suspension_stiffness_.lazyProduct(u.tail(nv));
-  r_v = -vehicle_force;
+  algebra.vehicle_force = algebra.mass.lazyProduct(a.tail(nv)) +
+                          algebra.suspension_damping.lazyProduct(v.tail(nv)) +
+                          algebra.suspension_stiffness.lazyProduct(u.tail(nv));
+  r_v = -algebra.vehicle_force;
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     const double f = tyre_force(i, t, loc, u, v);
@@ -128,12 +151,21 @@ void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
 
 void VehicleBridgeSystem::apply(const EffectiveCoefficients& c, double t, ConstVectorRef x,
                                 VectorRef y) {
+  if (small_)
+    apply_with(*small_, c, t, x, y);
+  else
+    apply_with(*large_, c, t, x, y);
+}
+
+template <class Algebra>
+void VehicleBridgeSystem::apply_with(Algebra& algebra, const EffectiveCoefficients& c, double t,
+                                     ConstVectorRef x, VectorRef y) {
   const Index nv = vehicle_.n_dofs();
   auto y_b = y.head(n_bridge_);
   auto y_v = y.tail(nv);
   bridge_op_.apply(c, x.head(n_bridge_), y_b);
-  const SmallVector vehicle_part = vehicle_effective(c).lazyProduct(x.tail(nv));
-  y_v = vehicle_part;
+  algebra.vehicle_force = algebra.effective(c).lazyProduct(x.tail(nv));
+  y_v = algebra.vehicle_force;
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
@@ -150,6 +182,15 @@ void VehicleBridgeSystem::apply(const EffectiveCoefficients& c, double t, ConstV
 
 void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstVectorRef b,
                                 VectorRef x) {
+  if (small_)
+    solve_with(*small_, c, t, b, x);
+  else
+    solve_with(*large_, c, t, b, x);
+}
+
+template <class Algebra>
+void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficients& c, double t,
+                                     ConstVectorRef b, VectorRef x) {
   const Index nv = vehicle_.n_dofs();
   wheels_on_.clear();
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
@@ -157,20 +198,22 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
     if (wheel_locations_[i].on_beam) wheels_on_.push_back(i);
   }
   const int n_on = static_cast<int>(wheels_on_.size());
-  const Index n_small = nv + n_on;
-
-  SmallMatrix s(n_small, n_small);
+  auto& s = algebra.schur[n_on];
   s.setZero();
-  s.topLeftCorner(nv, nv) = vehicle_effective(c);
-  SmallVector rhs(n_small);
+  s.topLeftCorner(nv, nv) = algebra.effective(c);
+  auto& rhs = algebra.rhs[n_on];
   rhs.head(nv) = b.tail(nv);
+  auto& lu = algebra.lu[n_on];
+  auto& z = algebra.solution[n_on];
 
   const auto b_b = b.head(n_bridge_);
   if (n_on == 0 && b_b.isZero(0.0)) {
     // Nothing acts on a bridge at rest: only the vehicle moves.
     ++n_vehicle_only_solves_;
     x.head(n_bridge_).setZero();
-    x.tail(nv) = Eigen::PartialPivLU<SmallMatrix>(s).solve(rhs);
+    lu.compute(s);
+    z = lu.solve(rhs);
+    x.tail(nv) = z;
     return;
   }
 
@@ -202,7 +245,8 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
     s(nv + j, nv + j) += 1.0;
     rhs[nv + j] = g_dot(i, x0, kappa);
   }
-  const SmallVector z = Eigen::PartialPivLU<SmallMatrix>(s).solve(rhs);
+  lu.compute(s);
+  z = lu.solve(rhs);
   auto x_b = x.head(n_bridge_);
   x_b = x0;
   for (int j = 0; j < n_on; ++j) x_b -= z[nv + j] * solution_columns_.col(1 + j);

@@ -17,6 +17,7 @@ using namespace vbi;
 
 namespace {
 
+using vbi::test::rigid_train;
 using vbi::test::three_axle_truck;
 
 }  // namespace
@@ -32,12 +33,16 @@ TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled mat
   const SmoothRoad road;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  // The three-axle truck (fixed-capacity algebra) and a 32-axle rigid train (34 DOFs + 32
+  // wheels: the heap algebra; up to 12 wheels on the 15 m deck at once).
+  const int n_train_axles = GENERATE(0, 32);
   for (const double ct : {0.0, 5e3}) {
-    const Vehicle vehicle(three_axle_truck(ct));
+    const Vehicle vehicle(n_train_axles == 0 ? three_axle_truck(ct)
+                                             : rigid_train(n_train_axles, ct));
     VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -6.0});
     const Index n = system.n_dofs();
     // Positions: all off, partly on, all on, partly off the bridge; arbitrary coefficients.
-    for (const double t : {0.0, 0.35, 0.5, 0.8, 1.05}) {
+    for (const double t : {0.0, 0.35, 0.5, 0.8, 1.05, 1.6, 2.5}) {
       for (const EffectiveCoefficients c :
            {EffectiveCoefficients{1.0, 0.0005, 1.6e-7}, EffectiveCoefficients{1.0, 0.0, 0.0},
             EffectiveCoefficients{4e6, 2e3, 1.0}}) {
@@ -49,7 +54,8 @@ TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled mat
         Eigen::SparseLU<SparseMatrix> lu(a);
         REQUIRE(lu.info() == Eigen::Success);
         const Vector x_lu = lu.solve(b);
-        INFO("elements " << elements << " t " << t << " c_t " << ct << " cm " << c.mass);
+        INFO("elements " << elements << " axles " << vehicle.n_axles() << " t " << t << " c_t "
+                          << ct << " cm " << c.mass);
         CHECK((x - x_lu).norm() <= 1e-10 * x_lu.norm());
         // apply() is the same matrix.
         Vector y(n);
@@ -63,7 +69,8 @@ TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled mat
 TEST_CASE("residual is f - (M a + C v + K u) of the assembled matrices", "[coupling]") {
   const Bridge bridge(BeamSpec{}, RayleighSpec{});
   const SmoothRoad road;
-  const Vehicle vehicle(three_axle_truck(3e3));
+  const int n_train_axles = GENERATE(0, 32);
+  const Vehicle vehicle(n_train_axles == 0 ? three_axle_truck(3e3) : rigid_train(n_train_axles, 3e3));
   VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -6.0});
   const Index n = system.n_dofs();
   const double t = 0.6;

@@ -24,6 +24,7 @@
 /// No refactorisation and no allocation in the time loop. While no axle is on the bridge and the
 /// bridge is at rest, the bridge solve is skipped: only the vehicle is integrated.
 
+#include <Eigen/LU>
 #include <memory>
 #include <vector>
 
@@ -99,11 +100,39 @@ class VehicleBridgeSystem final : public CrossingSystem {
   double tyre_force(int i, double t, const BeamLocation& loc, ConstVectorRef u,
                     ConstVectorRef v) const;
 
-  // Small dense matrices up to this many vehicle DOFs + wheels live on the stack.
-  static constexpr int max_small = 24;
+  // The vehicle's dense algebra: its matrices, A_v for the last coefficients and, for each
+  // number k of wheels on the bridge, the (n_v + k)² Schur system of the solve with its LU and
+  // vectors, all sized at construction (no allocation in the time loop, any number of axles).
+  // Up to small_capacity rows the storage is fixed-capacity (inline buffers, small products
+  // inlined: the seed vehicles' speed); above, heap storage sized once.
+  static constexpr int small_capacity = 24;
   using SmallMatrix =
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_small, max_small>;
-  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_small, 1>;
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, small_capacity, small_capacity>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_capacity, 1>;
+  template <class DenseMatrix, class DenseVector>
+  struct DenseAlgebra {
+    explicit DenseAlgebra(const Vehicle& vehicle);
+    /// A_v = cm M_v + cc C_v + ck K_v, recomputed only when c changes.
+    const DenseMatrix& effective(const EffectiveCoefficients& c);
+    DenseMatrix mass, damping, stiffness, suspension_damping, suspension_stiffness;
+    EffectiveCoefficients effective_for{-1, -1, -1};
+    DenseMatrix effective_matrix;
+    std::vector<DenseMatrix> schur;                 ///< [k]: (n_v + k) × (n_v + k)
+    std::vector<Eigen::PartialPivLU<DenseMatrix>> lu;  ///< [k]
+    std::vector<DenseVector> rhs, solution;         ///< [k]: n_v + k
+    DenseVector vehicle_force;                      ///< n_v
+  };
+  using SmallAlgebra = DenseAlgebra<SmallMatrix, SmallVector>;
+  using LargeAlgebra = DenseAlgebra<Matrix, Vector>;
+  template <class Algebra>
+  void residual_with(Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v,
+                     ConstVectorRef a, VectorRef r);
+  template <class Algebra>
+  void apply_with(Algebra& algebra, const EffectiveCoefficients& c, double t, ConstVectorRef x,
+                  VectorRef y);
+  template <class Algebra>
+  void solve_with(Algebra& algebra, const EffectiveCoefficients& c, double t, ConstVectorRef b,
+                  VectorRef x);
 
   const Bridge& bridge_;
   const Vehicle& vehicle_;
@@ -119,13 +148,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   mutable std::vector<double> row_loads_;      ///< contact forces of that row [N]
   Vector bounds_;  ///< per DOF [m or rad], coupling/growth_bounds.hpp
 
-  // The vehicle's matrices in fixed-capacity storage (inlined small products), and A_v for the
-  // last coefficients.
-  SmallMatrix vehicle_mass_, vehicle_damping_, vehicle_stiffness_, suspension_damping_,
-      suspension_stiffness_;
-  EffectiveCoefficients vehicle_effective_for_{-1, -1, -1};
-  SmallMatrix vehicle_effective_;
-  const SmallMatrix& vehicle_effective(const EffectiveCoefficients& c);
+  std::unique_ptr<SmallAlgebra> small_;  ///< exactly one of small_ and large_ is set
+  std::unique_ptr<LargeAlgebra> large_;
 
   // Solve workspace, sized once.
   Matrix rhs_columns_;  ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
