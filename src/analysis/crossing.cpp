@@ -80,8 +80,17 @@ void check_start(const Scenario& s) {
 
 double crossing_end_time(const Scenario& s) {
   check_start(s);
+  // The exit: the first time the front axle is a vehicle length past the deck's end.
+  const double exit = s.motion.time_at(s.beam.total_length() + vehicle_length(s));
+  if (!std::isfinite(exit))
+    throw SpecError(ParameterId::vehicle_acceleration, format_number(s.motion.acceleration),
+                    "the vehicle stops after " +
+                        format_number(s.motion.speed * s.motion.stop_time() / 2) +
+                        " m, before its last axle leaves the bridge (front axle at " +
+                        format_number(s.beam.total_length() + vehicle_length(s)) +
+                        " m): a braking vehicle must leave the bridge before it stops [m/s^2]");
   if (s.solver.end_time) return *s.solver.end_time;
-  return (s.beam.total_length() + vehicle_length(s) - s.motion.start) / s.motion.speed;
+  return exit;
 }
 
 std::pair<double, double> wheel_path(const Scenario& s, double end_time) {
@@ -90,7 +99,12 @@ std::pair<double, double> wheel_path(const Scenario& s, double end_time) {
   const long n_steps = step_count(end_time, s.solver.dt);
   const double lead = integrator_traits(s.solver.integrator).evaluation_lead;
   const double t_last = std::max(end_time, (static_cast<double>(n_steps - 1) + lead) * s.solver.dt);
-  return {s.motion.start - vehicle_length(s), s.motion.start + s.motion.speed * t_last};
+  if (!(t_last < s.motion.stop_time()))
+    throw SpecError(ParameterId::vehicle_acceleration, format_number(s.motion.acceleration),
+                    "the braking vehicle stops at t = " + format_number(s.motion.stop_time()) +
+                        " s, before the run's last step (t = " + format_number(t_last) +
+                        " s): the run must end while it still moves (solver.end) [m/s^2]");
+  return {s.motion.start - vehicle_length(s), s.motion.position(t_last)};
 }
 
 namespace {
@@ -130,7 +144,7 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
   long n_approach = 0;
   if (vehicle != nullptr && traits.can_resume &&
       vehicle->n_dofs() <= VehicleOnRoadSystem::max_dofs) {
-    const double t_enter = -s.motion.start / s.motion.speed;  // front axle at x = 0
+    const double t_enter = s.motion.time_at(0.0);  // front axle at x = 0
     n_approach = std::clamp(
         static_cast<long>(std::floor(t_enter / s.solver.dt - traits.evaluation_lead)), 0L, n_steps);
   }
@@ -171,9 +185,11 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   } else {
     const double force = std::get<MovingForceLoad>(s.load).force;
     system = std::make_unique<MovingForceSystem>(
-        bridge, MovingForce{force, s.motion.speed, s.motion.start}, s.sensors);
+        bridge, MovingForce{force, s.motion.speed, s.motion.start, s.motion.acceleration},
+        s.sensors);
   }
   result.end_time = crossing_end_time(s);
+  wheel_path(s, result.end_time);  // refuses a run that outlasts a braking vehicle's stop
   const long n_steps = step_count(result.end_time, s.solver.dt);
   std::unique_ptr<Integrator> integrator = checked_integrator(s, *system);
 

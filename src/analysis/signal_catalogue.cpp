@@ -11,6 +11,7 @@ CrossingGeometry crossing_geometry(const Scenario& s) {
   CrossingGeometry g;
   g.speed = s.motion.speed;
   g.start = s.motion.start;
+  g.acceleration = s.motion.acceleration;
   g.bridge_length = s.beam.total_length();
   g.distance_behind_front = axle_distances_behind_front(s.load);
   return g;
@@ -67,7 +68,9 @@ namespace {
 
 /// Time at which axle i is at x [s].
 double time_at(const CrossingGeometry& g, std::size_t i, double x) {
-  return (x + g.distance_behind_front[i] - g.start) / g.speed;
+  const double x_front = x + g.distance_behind_front[i];  // the front axle when axle i is at x
+  if (g.acceleration == 0.0) return (x_front - g.start) / g.speed;  // (negative: before t = 0)
+  return VehicleMotion{g.speed, g.start, g.acceleration}.time_at(x_front);
 }
 
 /// The tyre's compression e = u_c − y_axle at every history row: k_t e + c_t ė = F − W, by the
@@ -130,6 +133,10 @@ std::vector<double> extract_signal(const HistoryTable& history, const CrossingGe
     throw PreconditionError("extract_signal", signal.name,
                             "fewer than 2 samples in the signal's window");
   if (signal.kind == SignalDefinition::Kind::axle_difference) {
+    if (g.acceleration != 0.0)
+      throw SpecError(ParameterId::vehicle_acceleration, format_number(g.acceleration),
+                      "the signal axle_difference needs a constant speed (its delay is the axle "
+                      "spacing over the speed): 0 [m/s^2]");
     const double delay = g.distance_behind_front.back() / g.speed;
     return time_shifted_difference(history.column(signal.sources[0]),
                                    history.column(signal.sources[1]), dt, delay, first, last);

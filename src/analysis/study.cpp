@@ -272,7 +272,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
         std::max(1.0 / s.motion.speed,
                  plan_.sensors.anti_alias_hz > 0 ? 10.0 / plan_.sensors.anti_alias_hz : 0.0);
     const double record_from =
-        plan_.keep_histories ? 0.0 : std::max(0.0, -s.motion.start / s.motion.speed - lead);
+        plan_.keep_histories ? 0.0 : std::max(0.0, s.motion.time_at(0.0) - lead);
     std::unique_ptr<Bridge> own_bridge;
     const std::size_t b = cell_bridge_[c.cell];
     const Bridge* bridge = &bridges_[b];

@@ -46,7 +46,7 @@ void MovingForceSystem::output_row(const State& state, double* row) const {
 }
 
 double MovingForceSystem::exit_time() const {
-  return (bridge_.beam().length() - load_.start) / load_.speed;
+  return load_.motion().time_at(bridge_.beam().length());
 }
 
 double MovingForceSystem::highest_circular_frequency() const {

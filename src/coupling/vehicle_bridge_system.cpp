@@ -105,9 +105,10 @@ double VehicleBridgeSystem::tyre_force(int i, double t, const BeamLocation& loc,
   const double x = axle_position(i, t);
   const Index dof = n_bridge_ + vehicle_.axle_dof(i);
   const double w = loc.interpolate(u);
-  const double w_rate = loc.interpolate(v) + motion_.speed * loc.interpolate_slope(u);
+  const double speed = motion_.velocity(t);  // the convective terms use the current speed
+  const double w_rate = loc.interpolate(v) + speed * loc.interpolate_slope(u);
   const double r = road_.elevation(x);
-  const double r_rate = axle.tyre_damping != 0.0 ? motion_.speed * road_.slope(x) : 0.0;
+  const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
   return axle.tyre_stiffness * (u[dof] - w - r) + axle.tyre_damping * (v[dof] - w_rate - r_rate);
 }
 
@@ -172,7 +173,7 @@ void VehicleBridgeSystem::apply_with(Algebra& algebra, const EffectiveCoefficien
     const Axle& axle = vehicle_.axle(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
     const double g_dot_x = kappa * loc.interpolate(x) + c.stiffness * axle.tyre_damping *
-                                                            motion_.speed *
+                                                            motion_.velocity(t) *
                                                             loc.interpolate_slope(x);
     const double y_u = x[n_bridge_ + vehicle_.axle_dof(i)];
     loc.scatter(g_dot_x - kappa * y_u, y_b);
@@ -227,10 +228,11 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
   const auto x0 = solution_columns_.col(0);
 
   // g_iᵀ z for wheel i (N_i and N_i' share the wheel's four DOFs).
+  const double speed = motion_.velocity(t);
   const auto g_dot = [&](int i, const auto& z, double kappa) {
     const BeamLocation& loc = wheel_locations_[i];
     return kappa * loc.interpolate(z) +
-           c.stiffness * vehicle_.axle(i).tyre_damping * motion_.speed * loc.interpolate_slope(z);
+           c.stiffness * vehicle_.axle(i).tyre_damping * speed * loc.interpolate_slope(z);
   };
   for (int j = 0; j < n_on; ++j) {
     const int i = wheels_on_[j];
@@ -274,7 +276,7 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
     if (!loc.on_beam) continue;
     const Axle& axle = vehicle_.axle(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
-    const double convective = c.stiffness * axle.tyre_damping * motion_.speed;
+    const double convective = c.stiffness * axle.tyre_damping * motion_.velocity(t);
     const int u = static_cast<int>(n_bridge_ + vehicle_.axle_dof(i));
     for (int a = 0; a < 4; ++a) {
       if (loc.dofs[a] < 0) continue;
@@ -357,7 +359,7 @@ void VehicleBridgeSystem::output_row(const State& s, double* row) const {
   evaluate_probes(probes_, s, n_bridge_, row, [&](const Probe& p) {
     switch (p.quantity) {
       case ProbeQuantity::front_position:
-        return motion_.start + motion_.speed * s.t;
+        return motion_.position(s.t);
       case ProbeQuantity::contact_force:
         return contact_force(p.axle, s.t, s.u, s.v);
       case ProbeQuantity::road_elevation:
@@ -369,7 +371,7 @@ void VehicleBridgeSystem::output_row(const State& s, double* row) const {
 }
 
 double VehicleBridgeSystem::exit_time() const {
-  return (bridge_.beam().length() + vehicle_.length() - motion_.start) / motion_.speed;
+  return motion_.time_at(bridge_.beam().length() + vehicle_.length());
 }
 
 double VehicleBridgeSystem::highest_circular_frequency() const {

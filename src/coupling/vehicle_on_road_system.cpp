@@ -24,12 +24,13 @@ void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
   const SmallVector force = mass_.lazyProduct(a) + suspension_damping_.lazyProduct(v) +
                             suspension_stiffness_.lazyProduct(u);
   r = -force;
-  const double x_front = motion_.start + motion_.speed * t;
+  const double x_front = motion_.position(t);
+  const double speed = motion_.velocity(t);
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const Axle& axle = vehicle_.axle(i);
     const double x = x_front - vehicle_.distance_behind_front(i);
     const Index dof = vehicle_.axle_dof(i);
-    const double r_rate = axle.tyre_damping != 0.0 ? motion_.speed * road_.slope(x) : 0.0;
+    const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
     r[dof] -=
         axle.tyre_stiffness * (u[dof] - road_.elevation(x)) + axle.tyre_damping * (v[dof] - r_rate);
   }

@@ -329,11 +329,16 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
   std::string models = "moving_force (a constant force, no dynamics)";
   for (const VehiclePreset& v : vehicle_presets()) models += "; " + v.name + ": " + v.description;
   l.add_choice(key::model, p.vehicle_model, models, vehicle_models());
-  l.add(key::speed, p.motion.speed, "m/s", "constant speed", Range::positive());
+  l.add(key::speed, p.motion.speed, "m/s",
+        "speed at t = 0 (constant unless vehicle.acceleration is given)", Range::positive());
   l.add(key::start, p.motion.start, "m",
         "front-axle position at t = 0 (x = 0 is the left support, negative = on the approach "
         "road); a vehicle with axles on the bridge starts in the coupled static equilibrium, a "
         "moving force starts at <= 0");
+  l.add(key::acceleration, p.motion.acceleration, "m/s^2",
+        "constant acceleration from vehicle.speed at t = 0 (negative = braking; the vehicle must "
+        "leave the bridge before it stops); the convective terms use the current speed, braking "
+        "forces on the deck are not modelled");
   l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
   const std::string preset = "preset";
   l.add(key::body_mass, p.body_mass, "kg", "sprung mass", Range::positive(), preset);
@@ -667,6 +672,8 @@ const char* key_of(ParameterId parameter) {
       return key::speed;
     case ParameterId::vehicle_start:
       return key::start;
+    case ParameterId::vehicle_acceleration:
+      return key::acceleration;
     case ParameterId::vehicle_axle_offsets:
       return key::axle_offsets;
     case ParameterId::vehicle_axle_count:

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "../support/vehicles.hpp"
 #include "vbi/coupling/moving_force_system.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/time/ida.hpp"
@@ -87,6 +88,14 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -2.0});
     Newmark newmark;
     CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
+    CHECK(system.counters().n_factorizations == 1);
+  }
+  SECTION("Newmark, a 32-axle rigid train (the heap storage of the dense algebra)") {
+    // Up to 12 of its wheels are on the 15 m deck at once; the warm-up (24 m) sees every count.
+    const Vehicle train(test::rigid_train(32, 2e3));
+    VehicleBridgeSystem system(bridge, train, road, VehicleMotion{20.0, -2.0});
+    Newmark newmark;
+    CHECK(allocations_while_stepping(system, newmark, 1300, 500, 1e-3) == 0);
     CHECK(system.counters().n_factorizations == 1);
   }
   SECTION(

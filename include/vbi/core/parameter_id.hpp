@@ -21,6 +21,7 @@ enum class ParameterId {
   bridge_damping_modes,
   vehicle_speed,
   vehicle_start,
+  vehicle_acceleration,
   vehicle_axle_offsets,
   vehicle_axle_count,
   road_psd_level,

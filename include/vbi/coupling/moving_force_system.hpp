@@ -1,20 +1,24 @@
 #pragma once
 /// \file
 /// A constant force P moving at constant speed over the bridge (no vehicle dynamics):
-///   M ü + C u̇ + K u = −P N(x(t)),  x(t) = x0 + v t  (upward-positive DOFs, force downward).
+///   M ü + C u̇ + K u = −P N(x(t)),  x(t) = x0 + v0 t + a t²/2  (upward-positive DOFs, force
+///   downward; constant acceleration a, vehicle_motion.hpp).
 /// The reference case of Frýba (1972), ch. 1; docs/theory.md §3.1.
 
 #include "vbi/coupling/bridge_operator.hpp"
 #include "vbi/coupling/crossing_system.hpp"
 #include "vbi/coupling/deck_response.hpp"
+#include "vbi/vehicle/vehicle_motion.hpp"
 
 namespace vbi {
 
 struct MovingForce {
-  double force = 1e5;  ///< P [N], downward positive (`vehicle.force`)
-  double speed = 20;   ///< v [m/s] (`vehicle.speed`)
-  double start = 0;    ///< x0: position at t = 0 [m] (`vehicle.start`)
-  double position(double t) const { return start + speed * t; }  ///< [m]
+  double force = 1e5;         ///< P [N], downward positive (`vehicle.force`)
+  double speed = 20;          ///< v0 [m/s] at t = 0 (`vehicle.speed`)
+  double start = 0;           ///< x0: position at t = 0 [m] (`vehicle.start`)
+  double acceleration = 0;    ///< a [m/s^2] (`vehicle.acceleration`)
+  VehicleMotion motion() const { return {speed, start, acceleration}; }
+  double position(double t) const { return motion().position(t); }  ///< [m]
 };
 
 class MovingForceSystem final : public CrossingSystem {

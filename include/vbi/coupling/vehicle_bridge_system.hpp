@@ -5,7 +5,7 @@
 ///   M_b ü + C_b u̇ + K_b u = Σ_i N_i (F_i − W_i)            (bridge, upward positive)
 ///   M_v q̈ + C_s q̇ + K_s q = −Σ_i e_i F_i                   (vehicle; C_s, K_s: suspension only)
 ///   F_i = k_ti (y_ui − w_i − r_i) + c_ti (ẏ_ui − ẇ_i − ṙ_i)  (tyre force, tension positive)
-///   w_i = N_i·u,  ẇ_i = N_i·u̇ + v N_i'·u  (convective term),  ṙ_i = v r'(x_i)
+///   w_i = N_i·u,  ẇ_i = N_i·u̇ + v N_i'·u  (convective term),  ṙ_i = v r'(x_i),  v = v(t)
 ///
 /// with N_i the Hermite location vector of axle i (zero off the bridge) and W_i its static load.
 /// Contact force (compression positive): P_i = W_i − F_i. docs/theory.md §1.1.
@@ -33,13 +33,9 @@
 #include "vbi/coupling/deck_response.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/vehicle/vehicle.hpp"
+#include "vbi/vehicle/vehicle_motion.hpp"
 
 namespace vbi {
-
-struct VehicleMotion {
-  double speed = 20.0;  ///< v [m/s], > 0, constant
-  double start = 0.0;   ///< front-axle position at t = 0 [m]
-};
 
 class VehicleBridgeSystem final : public CrossingSystem {
  public:
@@ -83,7 +79,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   std::string describe_dof(Index i) const override;
 
   double axle_position(int i, double t) const {
-    return motion_.start + motion_.speed * t - vehicle_.distance_behind_front(i);
+    return motion_.position(t) - vehicle_.distance_behind_front(i);
   }
   /// The full coupled effective matrix (cm M + cc C(t) + ck K(t)) as one sparse matrix — what
   /// the Schur-complement solve avoids forming. For cross-checks and the naive baseline of the

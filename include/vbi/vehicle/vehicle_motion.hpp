@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// How the vehicle (or the moving force) travels along the bridge: its front axle at
+///   x(t) = x0 + v0 t + a t²/2,   v(t) = v0 + a t
+/// (constant acceleration a; a < 0 brakes). docs/theory.md §0 (Coordinates). The speed enters the
+/// equations only through the convective terms (v ∂w/∂x, v r'), which use the current v(t);
+/// braking or traction forces on the deck are not modelled.
+
+namespace vbi {
+
+struct VehicleMotion {
+  double speed = 20.0;        ///< v0 [m/s] at t = 0, > 0 (`vehicle.speed`)
+  double start = 0.0;         ///< x0: front-axle position at t = 0 [m] (`vehicle.start`)
+  double acceleration = 0.0;  ///< a [m/s²], constant; < 0 brakes (`vehicle.acceleration`)
+
+  /// Front-axle position at t [m] (exactly x0 + v0 t at constant speed).
+  double position(double t) const {
+    return acceleration == 0.0 ? start + speed * t : start + (speed + 0.5 * acceleration * t) * t;
+  }
+  /// Speed at t [m/s] (negative past the stop of a braking vehicle: callers stop before).
+  double velocity(double t) const { return speed + acceleration * t; }
+  /// The first time t ≥ 0 at which the front axle is at x [s] (0 for x ≤ x0); +infinity when a
+  /// braking vehicle stops before x.
+  double time_at(double x) const;
+  /// The time a braking vehicle stops, v0/|a| [s]; +infinity when a ≥ 0.
+  double stop_time() const;
+};
+
+}  // namespace vbi

@@ -1,0 +1,93 @@
+// A constant force crossing the seed bridge with constant acceleration or braking
+// (vehicle.acceleration; docs/theory.md §0) against the modal series with the Duhamel integral
+// evaluated by quadrature (validation/common/accelerating_force_series.hpp, 20 exact sine modes,
+// written from the equations and sharing no code with include/vbi).
+//   * The reference itself: with a = 0 it equals Frýba's closed form (fryba_series.hpp) to 1e-9.
+//   * FE (20 elements, Newmark average acceleration), x0 = 0, v0 = 20 m/s, a = +8 m/s² (exit at
+//     0.662 s at 25.3 m/s) and a = −10 m/s² (exit at exactly 1 s at 10 m/s), 0.2 s of free
+//     vibration after the exit, ζ = 3 % Rayleigh (modes 1, 2, on the exact frequencies as the
+//     moving-force case): max_t |w_FE − w_ref| / max_t |w_ref| at midspan below 2e-3 at
+//     Δt = 0.5 ms, and the error falls with order ≥ 1.9 from 1 ms to 0.5 ms (a time-step error).
+//   * The crossing's end time solves x(t) = L for the exit.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "common/accelerating_force_series.hpp"
+#include "common/fryba_series.hpp"
+#include "vbi/analysis/crossing.hpp"
+
+using namespace vbi;
+namespace ref = vbi::reference;
+
+namespace {
+
+const ref::SimplySupportedBeam beam{15.0, 3.5e10 * 0.5273, 28125.0};
+
+ref::ModalDampingRatio rayleigh_3_percent() {
+  return ref::rayleigh_damping_ratio(beam, ref::rayleigh_coefficients(beam, 1, 0.03, 2, 0.03));
+}
+
+Scenario force_scenario(double acceleration, double dt) {
+  Scenario s;
+  s.load = MovingForceLoad{1e5};
+  s.motion.speed = 20.0;
+  s.motion.start = 0.0;
+  s.motion.acceleration = acceleration;
+  s.solver.integrator = NewmarkOptions{0.25, 0.5};
+  s.solver.dt = dt;
+  return s;
+}
+
+/// max_t |FE − series| / max_t |series| of the midspan deflection, through the exit + 0.2 s.
+double midspan_error(double acceleration, double dt) {
+  Scenario s = force_scenario(acceleration, dt);
+  s.solver.end_time = crossing_end_time(s) + 0.2;
+  const CrossingResult fe = simulate_crossing(s);
+  std::vector<double> times = fe.history.column("t");
+  const ref::AcceleratingForceSeries series(beam, 1e5, 0.0, 20.0, acceleration,
+                                            rayleigh_3_percent(), 20);
+  std::vector<double> w, w_tt;
+  series.midspan_history(7.5, times, w, w_tt);
+  const std::vector<double> w_fe = fe.history.column("bridge_mid_disp");
+  double diff = 0.0, peak = 0.0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    diff = std::max(diff, std::abs(w_fe[k] - (-w[k])));  // the series is downward positive
+    peak = std::max(peak, std::abs(w[k]));
+  }
+  return diff / peak;
+}
+
+}  // namespace
+
+TEST_CASE("vehicle motion: the accelerating-force series at a = 0 is Fryba's closed form",
+          "[validation]") {
+  const ref::AcceleratingForceSeries series(beam, 1e5, 0.0, 20.0, 0.0, rayleigh_3_percent(), 20);
+  const ref::FrybaMovingForce fryba(beam, 1e5, 20.0, rayleigh_3_percent(), 20);
+  std::vector<double> times;
+  for (int k = 0; k <= 1000; ++k) times.push_back(k * 1e-3);
+  std::vector<double> w, w_tt;
+  series.midspan_history(7.5, times, w, w_tt);
+  double diff = 0.0, peak = 0.0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    diff = std::max(diff, std::abs(w[k] - fryba.deflection_down(7.5, times[k])));
+    peak = std::max(peak, std::abs(w[k]));
+  }
+  INFO("max difference / peak " << diff / peak);
+  CHECK(diff / peak < 1e-9);
+}
+
+TEST_CASE("vehicle motion: accelerating and braking force against the modal series",
+          "[validation]") {
+  for (const double a : {8.0, -10.0}) {
+    const double coarse = midspan_error(a, 1e-3), fine = midspan_error(a, 5e-4);
+    INFO("a = " << a << " m/s^2: error " << coarse << " at 1 ms, " << fine << " at 0.5 ms");
+    CHECK(fine < 2e-3);
+    CHECK(std::log2(coarse / fine) >= 1.9);
+  }
+  // The exit: 15 = 20 t − 5 t² at t = 1 s exactly; 15 = 20 t + 4 t² at t = (√640 − 20)/8.
+  CHECK(crossing_end_time(force_scenario(-10.0, 1e-3)) == Approx(1.0).epsilon(1e-14));
+  CHECK(crossing_end_time(force_scenario(8.0, 1e-3)) ==
+        Approx((std::sqrt(640.0) - 20.0) / 8.0).epsilon(1e-14));
+}
