@@ -45,10 +45,14 @@ class AcceleratingForceSeries {
     return 2.0 * d / (v0_ + std::sqrt(disc));  // the smaller root, without cancellation
   }
 
-  /// Midspan-like point histories: w(x, t_k) DOWNWARD [m] (and its acceleration [m/s²]) at the
-  /// increasing times `times` (times[0] = 0).
-  void midspan_history(double x, const std::vector<double>& times, std::vector<double>& w,
-                       std::vector<double>& w_tt) const {
+  /// Point histories: w(x, t_k) DOWNWARD [m] (and its acceleration [m/s²], modes only) at the
+  /// increasing times `times` (times[0] = 0). With `static_correction` the modes beyond n_modes
+  /// are added quasi-statically (the mode-acceleration method): the exact static deflection under
+  /// the force minus its first n_modes modal terms f_j φ_j(x)/ω_j², which leaves a truncation
+  /// error of the dynamic part of the high modes only (the quasi-static part alone is ~4e-5 of the
+  /// deflection at 20 modes).
+  void point_history(double x, const std::vector<double>& times, std::vector<double>& w,
+                     std::vector<double>& w_tt, bool static_correction = true) const {
     const double t_in = time_at(0.0), t_out = time_at(beam_.length);
     w.assign(times.size(), 0.0);
     w_tt.assign(times.size(), 0.0);
@@ -66,9 +70,13 @@ class AcceleratingForceSeries {
           advance(j, omega, zeta, cuts[c], cuts[c + 1], q, dq);
         const double f = forcing(j, times[k]);
         w[k] += phi * q;
+        if (static_correction) w[k] -= phi * f / (omega * omega);
         w_tt[k] += phi * (f - 2.0 * zeta * omega * dq - omega * omega * q);
       }
     }
+    if (static_correction)
+      for (std::size_t k = 0; k < times.size(); ++k)
+        w[k] += static_deflection(beam_, force_, position(times[k]), x);
   }
 
  private:

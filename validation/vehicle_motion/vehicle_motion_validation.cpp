@@ -1,13 +1,18 @@
 // A constant force crossing the seed bridge with constant acceleration or braking
 // (vehicle.acceleration; docs/theory.md §0) against the modal series with the Duhamel integral
-// evaluated by quadrature (validation/common/accelerating_force_series.hpp, 20 exact sine modes,
-// written from the equations and sharing no code with include/vbi).
-//   * The reference itself: with a = 0 it equals Frýba's closed form (fryba_series.hpp) to 1e-9.
+// evaluated by quadrature (validation/common/accelerating_force_series.hpp, 20 exact sine modes
+// plus the quasi-static correction for the higher ones, written from the equations and sharing no
+// code with include/vbi).
+//   * The reference itself: with a = 0 its 20 modes equal Frýba's closed form (fryba_series.hpp)
+//     on 20 modes to 1e-9 (measured 3.1e-15), and with the correction the closed form on 200 modes
+//     to 1e-6 (measured 6.3e-7).
 //   * FE (20 elements, Newmark average acceleration), x0 = 0, v0 = 20 m/s, a = +8 m/s² (exit at
 //     0.662 s at 25.3 m/s) and a = −10 m/s² (exit at exactly 1 s at 10 m/s), 0.2 s of free
 //     vibration after the exit, ζ = 3 % Rayleigh (modes 1, 2, on the exact frequencies as the
 //     moving-force case): max_t |w_FE − w_ref| / max_t |w_ref| at midspan below 2e-3 at
 //     Δt = 0.5 ms, and the error falls with order ≥ 1.9 from 1 ms to 0.5 ms (a time-step error).
+//     Measured (a = +8 / −10): 1.78e-4 / 1.44e-4 at 1 ms, 4.48e-5 / 3.56e-5 at 0.5 ms (order 1.99 /
+//     2.01; at 2 ms 6.9e-4 / 5.8e-4, at 0.25 ms 1.0e-5 / 8.9e-6).
 //   * The crossing's end time solves x(t) = L for the exit.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -49,7 +54,7 @@ double midspan_error(double acceleration, double dt) {
   const ref::AcceleratingForceSeries series(beam, 1e5, 0.0, 20.0, acceleration,
                                             rayleigh_3_percent(), 20);
   std::vector<double> w, w_tt;
-  series.midspan_history(7.5, times, w, w_tt);
+  series.point_history(7.5, times, w, w_tt);
   const std::vector<double> w_fe = fe.history.column("bridge_mid_disp");
   double diff = 0.0, peak = 0.0;
   for (std::size_t k = 0; k < times.size(); ++k) {
@@ -67,15 +72,23 @@ TEST_CASE("vehicle motion: the accelerating-force series at a = 0 is Fryba's clo
   const ref::FrybaMovingForce fryba(beam, 1e5, 20.0, rayleigh_3_percent(), 20);
   std::vector<double> times;
   for (int k = 0; k <= 1000; ++k) times.push_back(k * 1e-3);
-  std::vector<double> w, w_tt;
-  series.midspan_history(7.5, times, w, w_tt);
-  double diff = 0.0, peak = 0.0;
+  std::vector<double> w, w_tt, w_corrected, unused;
+  series.point_history(7.5, times, w, w_tt, false);
+  series.point_history(7.5, times, w_corrected, unused);
+  const ref::FrybaMovingForce fryba_200(beam, 1e5, 20.0, rayleigh_3_percent(), 200);
+  double diff = 0.0, diff_corrected = 0.0, peak = 0.0;
   for (std::size_t k = 0; k < times.size(); ++k) {
     diff = std::max(diff, std::abs(w[k] - fryba.deflection_down(7.5, times[k])));
+    diff_corrected =
+        std::max(diff_corrected, std::abs(w_corrected[k] - fryba_200.deflection_down(7.5, times[k])));
     peak = std::max(peak, std::abs(w[k]));
   }
-  INFO("max difference / peak " << diff / peak);
+  // The quadrature against the closed form, both on 20 modes; and the 20 modes with the static
+  // correction against the closed form on 200 modes (its truncation error is below 1e-9).
+  INFO("max difference / peak " << diff / peak << ", corrected vs 200 modes "
+                                << diff_corrected / peak);
   CHECK(diff / peak < 1e-9);
+  CHECK(diff_corrected / peak < 1e-6);
 }
 
 TEST_CASE("vehicle motion: accelerating and braking force against the modal series",

@@ -144,7 +144,11 @@ TEST_CASE("vehicle start: the half car starts in equilibrium on a rough road as 
 }
 
 TEST_CASE("vehicle start: a 32-axle rigid vehicle against the modal reference", "[validation]") {
-  const Scenario s = make_scenario(vbi::test::rigid_train(32, 0.0));
+  Scenario s = make_scenario(vbi::test::rigid_train(32, 0.0));
+  // The train's axle spacings are multiples of 5 cm, so with the front axle at the support its
+  // entries and exits fall on the 0.5 ms grid, where the reference's restart would sit within
+  // rounding of an output time (CVODE's CV_TOO_CLOSE): start 12.3 mm before the support instead.
+  s.motion.start = -0.0123;
   const Bridge bridge(s.beam, s.damping);
   const double end = crossing_end_time(s);
   const CrossingResult fe = simulate_crossing(bridge, s, SmoothRoad());
