@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "../support/run_vbi.hpp"
+#include "vbi/io/history_store.hpp"
 
 namespace {
 
@@ -157,8 +158,10 @@ TEST_CASE("ensemble: a failing sample is recorded and the ensemble goes on, hist
       break;
     }
   REQUIRE_FALSE(ok_index.empty());
-  CHECK_THAT(slurp("ens_fail/histories/sample_" + ok_index + ".csv"),
-             Catch::StartsWith("t,x_front,"));
+  const vbi::HistoryTable kept = vbi::read_history("ens_fail", std::stoul(ok_index));
+  CHECK(kept.columns().at(0) == "t");
+  CHECK(kept.columns().at(1) == "x_front");
+  CHECK(kept.n_rows() > 0);
   std::system("rm -rf ens_fail");
 }
 
@@ -238,15 +241,16 @@ TEST_CASE("ensemble --resume: damaged plan.json and journal lines are refused or
     CHECK(r.status == 2);
     CHECK_THAT(r.out, Catch::Contains("plan.json is not a valid plan"));
   }
-  // Tampered lines ({}, an index past the plan, a short psd, a duplicate) are skipped and those
-  // samples run again; a line cut mid-way is cut back. The result equals the uninterrupted run.
+  // Tampered lines ({}, an index past the plan, a spectra reference to another sample's row, a
+  // duplicate) are skipped and those samples run again; a line cut mid-way is cut back. The
+  // result equals the uninterrupted run.
   fresh_copy();
   std::system(
       "head -n 5 ens_ref/journal.jsonl > ens_tamper/journal.jsonl && "
       "echo '{}' >> ens_tamper/journal.jsonl && "
       "echo '{\"index\":99999,\"status\":\"ok\",\"message\":\"\",\"speed\":20,"
       "\"indicators\":[1,1,1,1],\"draws\":[20],\"psd\":[[],[]]}' >> ens_tamper/journal.jsonl && "
-      "sed -n 6p ens_ref/journal.jsonl | sed 's/\\[[^][]*\\]\\]/[[1,2]]/' >> "
+      "sed -n 6p ens_ref/journal.jsonl | sed 's/,[0-9]*\\]}$/,0]}/' >> "
       "ens_tamper/journal.jsonl && "
       "head -n 2 ens_ref/journal.jsonl >> ens_tamper/journal.jsonl && "
       "sed -n 7p ens_ref/journal.jsonl | head -c 40 >> ens_tamper/journal.jsonl");
