@@ -5,7 +5,7 @@
 ///   M_b ü + C_b u̇ + K_b u = Σ_i N_i (F_i − W_i)            (bridge, upward positive)
 ///   M_v q̈ + C_s q̇ + K_s q = −Σ_i e_i F_i                   (vehicle; C_s, K_s: suspension only)
 ///   F_i = k_ti (y_ui − w_i − r_i) + c_ti (ẏ_ui − ẇ_i − ṙ_i)  (tyre force, tension positive)
-///   w_i = N_i·u,  ẇ_i = N_i·u̇ + v N_i'·u  (convective term),  ṙ_i = v r'(x_i)
+///   w_i = N_i·u,  ẇ_i = N_i·u̇ + v N_i'·u  (convective term),  ṙ_i = v r'(x_i),  v = v(t)
 ///
 /// with N_i the Hermite location vector of axle i (zero off the bridge) and W_i its static load.
 /// Contact force (compression positive): P_i = W_i − F_i. docs/theory.md §1.1.
@@ -24,6 +24,7 @@
 /// No refactorisation and no allocation in the time loop. While no axle is on the bridge and the
 /// bridge is at rest, the bridge solve is skipped: only the vehicle is integrated.
 
+#include <Eigen/LU>
 #include <memory>
 #include <vector>
 
@@ -32,13 +33,9 @@
 #include "vbi/coupling/deck_response.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/vehicle/vehicle.hpp"
+#include "vbi/vehicle/vehicle_motion.hpp"
 
 namespace vbi {
-
-struct VehicleMotion {
-  double speed = 20.0;  ///< v [m/s], > 0, constant
-  double start = 0.0;   ///< front-axle position at t = 0 [m]
-};
 
 class VehicleBridgeSystem final : public CrossingSystem {
  public:
@@ -82,7 +79,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   std::string describe_dof(Index i) const override;
 
   double axle_position(int i, double t) const {
-    return motion_.start + motion_.speed * t - vehicle_.distance_behind_front(i);
+    return motion_.position(t) - vehicle_.distance_behind_front(i);
   }
   /// The full coupled effective matrix (cm M + cc C(t) + ck K(t)) as one sparse matrix — what
   /// the Schur-complement solve avoids forming. For cross-checks and the naive baseline of the
@@ -99,11 +96,39 @@ class VehicleBridgeSystem final : public CrossingSystem {
   double tyre_force(int i, double t, const BeamLocation& loc, ConstVectorRef u,
                     ConstVectorRef v) const;
 
-  // Small dense matrices up to this many vehicle DOFs + wheels live on the stack.
-  static constexpr int max_small = 24;
+  // The vehicle's dense algebra: its matrices, A_v for the last coefficients and, for each
+  // number k of wheels on the bridge, the (n_v + k)² Schur system of the solve with its LU and
+  // vectors, all sized at construction (no allocation in the time loop, any number of axles).
+  // Up to small_capacity rows the storage is fixed-capacity (inline buffers, small products
+  // inlined: the seed vehicles' speed); above, heap storage sized once.
+  static constexpr int small_capacity = 24;
   using SmallMatrix =
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_small, max_small>;
-  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_small, 1>;
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, small_capacity, small_capacity>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_capacity, 1>;
+  template <class DenseMatrix, class DenseVector>
+  struct DenseAlgebra {
+    explicit DenseAlgebra(const Vehicle& vehicle);
+    /// A_v = cm M_v + cc C_v + ck K_v, recomputed only when c changes.
+    const DenseMatrix& effective(const EffectiveCoefficients& c);
+    DenseMatrix mass, damping, stiffness, suspension_damping, suspension_stiffness;
+    EffectiveCoefficients effective_for{-1, -1, -1};
+    DenseMatrix effective_matrix;
+    std::vector<DenseMatrix> schur;                 ///< [k]: (n_v + k) × (n_v + k)
+    std::vector<Eigen::PartialPivLU<DenseMatrix>> lu;  ///< [k]
+    std::vector<DenseVector> rhs, solution;         ///< [k]: n_v + k
+    DenseVector vehicle_force;                      ///< n_v
+  };
+  using SmallAlgebra = DenseAlgebra<SmallMatrix, SmallVector>;
+  using LargeAlgebra = DenseAlgebra<Matrix, Vector>;
+  template <class Algebra>
+  void residual_with(Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v,
+                     ConstVectorRef a, VectorRef r);
+  template <class Algebra>
+  void apply_with(Algebra& algebra, const EffectiveCoefficients& c, double t, ConstVectorRef x,
+                  VectorRef y);
+  template <class Algebra>
+  void solve_with(Algebra& algebra, const EffectiveCoefficients& c, double t, ConstVectorRef b,
+                  VectorRef x);
 
   const Bridge& bridge_;
   const Vehicle& vehicle_;
@@ -119,13 +144,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   mutable std::vector<double> row_loads_;      ///< contact forces of that row [N]
   Vector bounds_;  ///< per DOF [m or rad], coupling/growth_bounds.hpp
 
-  // The vehicle's matrices in fixed-capacity storage (inlined small products), and A_v for the
-  // last coefficients.
-  SmallMatrix vehicle_mass_, vehicle_damping_, vehicle_stiffness_, suspension_damping_,
-      suspension_stiffness_;
-  EffectiveCoefficients vehicle_effective_for_{-1, -1, -1};
-  SmallMatrix vehicle_effective_;
-  const SmallMatrix& vehicle_effective(const EffectiveCoefficients& c);
+  std::unique_ptr<SmallAlgebra> small_;  ///< exactly one of small_ and large_ is set
+  std::unique_ptr<LargeAlgebra> large_;
 
   // Solve workspace, sized once.
   Matrix rhs_columns_;  ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
