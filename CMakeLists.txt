@@ -30,6 +30,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED)
 # The spectra store of studies (io/hdf5_store): HDF5's C library, Debian's serial build.
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(ZLIB REQUIRED)  # the kept histories' chunks are deflated on the run's threads
 # MPI for `mpirun -n N vbi study` (app/mpi_driver); built when found (Debian: libopenmpi-dev),
 # VBI_MPI=OFF leaves it out (then `vbi study` under mpirun refuses to run). vbi does not link MPI:
 # the MPI calls are in a small module, libvbi_mpi.so (app/mpi_module.c), that vbi loads only when
@@ -115,7 +116,7 @@ target_include_directories(vbi_lib PUBLIC
 # includes one of these itself links it itself.
 target_link_libraries(vbi_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+  PRIVATE vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json ZLIB::ZLIB)
 # The headers of the solver libraries (the link items may be archives without usage requirements).
 target_include_directories(vbi_lib PRIVATE ${CHOLMOD_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS}
   $<TARGET_PROPERTY:SUNDIALS::ida,INTERFACE_INCLUDE_DIRECTORIES>

@@ -221,8 +221,11 @@ int study_command(const CommandLine& cl) {
   on_every_rank([&] {
     StudyStoreWriter store(cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study,
                            Study::chunk_size(cl.threads),
-                           input.parameters.ensemble_history_format == "csv" ? HistoryFormat::csv
-                                                                           : HistoryFormat::hdf5);
+                           HistoryOptions{input.parameters.ensemble_history_format == "csv"
+                                              ? HistoryFormat::csv
+                                              : HistoryFormat::hdf5,
+                                          input.parameters.ensemble_history_compression,
+                                          cl.threads});
     std::size_t finished = 0;  // since the last request (MPI)
     const auto on_chunk = [&](std::vector<SampleResult>& chunk) {
       store.append(chunk);  // spectra, kept histories, then the journal lines

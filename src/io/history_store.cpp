@@ -1,7 +1,9 @@
 #include "vbi/io/history_store.hpp"
 
 #include <fcntl.h>
+#include <omp.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -37,27 +39,67 @@ void sync_path(const std::string& path, int flags) {
   ::close(fd);
 }
 
+/// The stored chunks of one history: as HDF5's shuffle and deflate filters would store them, so
+/// that any reader decodes them; made on the run's threads (compression is most of the cost of
+/// keeping histories), stored as they are by the one writing thread (H5Dwrite_chunk).
+using EncodedChunks = std::vector<std::vector<unsigned char>>;
+
+hsize_t chunk_rows_of(const HistoryTable& h) {
+  return std::max<hsize_t>(1, std::min<hsize_t>(h.n_rows(), rows_per_chunk));
+}
+
+/// Chunk `c` of `h` (its rows, zero-padded to a whole chunk), shuffled then deflated at `level`.
+std::vector<unsigned char> encode_chunk(const HistoryTable& h, hsize_t c, int level) {
+  const hsize_t chunk_rows = chunk_rows_of(h), n_columns = h.n_columns();
+  const hsize_t first = c * chunk_rows, rows = std::min<hsize_t>(chunk_rows, h.n_rows() - first);
+  const std::size_t n = chunk_rows * n_columns;
+  std::vector<double> values(n, 0.0);
+  std::copy_n(h.data() + first * n_columns, rows * n_columns, values.begin());
+  // The shuffle filter: byte j of every element, then byte j + 1, ...
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+  std::vector<unsigned char> shuffled(n * sizeof(double));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < sizeof(double); ++j) shuffled[j * n + i] = bytes[i * sizeof(double) + j];
+  uLongf size = compressBound(static_cast<uLong>(shuffled.size()));
+  std::vector<unsigned char> out(size);
+  if (compress2(out.data(), &size, shuffled.data(), static_cast<uLong>(shuffled.size()), level) != Z_OK)
+    throw std::runtime_error("zlib could not compress a history chunk");
+  out.resize(size);
+  return out;
+}
+
+/// Whether chunks encoded in memory are the file's bytes: the file type is little-endian float64.
+bool native_is_file_type() { return H5Tequal(H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE) > 0; }
+
 void write_sample(hid_t file, const std::string& path, std::size_t index,
-                  const HistoryTable& history) {
+                  const HistoryTable& history, int level, const EncodedChunks& encoded) {
   const hsize_t n_rows = history.n_rows(), n_columns = history.n_columns();
   const hsize_t dims[2] = {n_rows, n_columns};
   const Id space = check_id(H5Screate_simple(2, dims, nullptr), H5Sclose, path, "create a space");
   const Id dcpl = check_id(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, "create a property");
-  if (n_rows > 0 && n_columns > 0) {
-    const hsize_t chunk[2] = {std::min(n_rows, rows_per_chunk), n_columns};
+  const bool has_values = n_rows > 0 && n_columns > 0;
+  if (has_values) {
+    const hsize_t chunk[2] = {chunk_rows_of(history), n_columns};
     check(H5Pset_chunk(dcpl, 2, chunk), path, "set the chunks");
-    check(H5Pset_shuffle(dcpl), path, "set the shuffle filter");
-    // Level 1: histories are ~100 times the spectra, and deflate's higher levels gain little on
-    // the mantissas of doubles while costing the writing thread several times the time.
-    check(H5Pset_deflate(dcpl, 1), path, "set the compression");
+    if (level > 0) {
+      check(H5Pset_shuffle(dcpl), path, "set the shuffle filter");
+      check(H5Pset_deflate(dcpl, static_cast<unsigned>(level)), path, "set the compression");
+    }
   }
   const std::string name = dataset_name(index);
   const Id dataset = check_id(H5Dcreate2(file, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT,
                                          dcpl, H5P_DEFAULT),
                               H5Dclose, path, "create a history dataset");
-  if (n_rows > 0 && n_columns > 0)
+  if (has_values && !encoded.empty()) {
+    for (hsize_t c = 0; c < encoded.size(); ++c) {
+      const hsize_t offset[2] = {c * chunk_rows_of(history), 0};
+      check(H5Dwrite_chunk(dataset, H5P_DEFAULT, 0, offset, encoded[c].size(), encoded[c].data()),
+            path, "write a history chunk (disk full?)");
+    }
+  } else if (has_values) {
     check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, history.data()),
           path, "write a history (disk full?)");
+  }
 
   // Attributes: the column names (variable-length UTF-8 strings: h5py reads them as str) and
   // the index.
@@ -87,15 +129,43 @@ const char* to_string(HistoryFormat format) {
   return format == HistoryFormat::csv ? "csv" : "hdf5";
 }
 
-void write_history_file(const std::string& path, const std::vector<SampleResult>& samples) {
+void write_history_file(const std::string& path, const std::vector<SampleResult>& samples,
+                        int compression, int n_threads) {
+  if (compression < 0 || compression > 9)
+    throw PreconditionError("write_history_file", std::to_string(compression),
+                            "the compression level must be 0 to 9");
   hdf5::quiet();
+  // The chunks compressed first, on `n_threads` threads.
+  std::vector<EncodedChunks> encoded(samples.size());
+  std::vector<std::pair<std::size_t, hsize_t>> tasks;  // (sample, chunk)
+  if (compression > 0 && native_is_file_type())
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const HistoryTable* h = samples[k].history.get();
+      if (!h || h->n_rows() == 0 || h->n_columns() == 0) continue;
+      const hsize_t n_chunks = (h->n_rows() + chunk_rows_of(*h) - 1) / chunk_rows_of(*h);
+      encoded[k].resize(n_chunks);
+      for (hsize_t c = 0; c < n_chunks; ++c) tasks.emplace_back(k, c);
+    }
+  bool encode_failed = false;
+#pragma omp parallel for schedule(dynamic) num_threads(std::max(1, n_threads))
+  for (long t = 0; t < static_cast<long>(tasks.size()); ++t) {
+    const auto [k, c] = tasks[static_cast<std::size_t>(t)];
+    try {
+      encoded[k][c] = encode_chunk(*samples[k].history, c, compression);
+    } catch (const std::exception&) {
+#pragma omp atomic write
+      encode_failed = true;
+    }
+  }
+  if (encode_failed) fail(path, "zlib could not compress a history");
   const std::string temporary = path + ".partial." + std::to_string(::getpid());
   try {
     {
       const Id file = check_id(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                                H5Fclose, path, "create the file (can the folder be written?)");
-      for (const SampleResult& s : samples)
-        if (s.history) write_sample(file, path, s.index, *s.history);
+      for (std::size_t k = 0; k < samples.size(); ++k)
+        if (samples[k].history)
+          write_sample(file, path, samples[k].index, *samples[k].history, compression, encoded[k]);
       check(H5Fflush(file, H5F_SCOPE_GLOBAL), path, "flush the file (disk full?)");
     }  // closed
     sync_path(temporary, O_RDONLY);
@@ -220,10 +290,12 @@ std::size_t gather_histories(const std::vector<std::string>& folders, const std:
 }
 
 HistoryStoreWriter::HistoryStoreWriter(const std::string& folder, const std::string& writer,
-                                       int session, HistoryFormat format)
+                                       int session, const HistoryOptions& options)
     : folder_((fs::path(folder) / "histories").string()),
       prefix_(writer + "." + std::to_string(session) + "."),
-      format_(format) {
+      format_(options.format),
+      compression_(options.compression),
+      n_threads_(options.n_threads > 0 ? options.n_threads : omp_get_max_threads()) {
   std::error_code ec;
   fs::create_directories(folder_, ec);
   if (ec)
@@ -247,7 +319,8 @@ void HistoryStoreWriter::append(const std::vector<SampleResult>& chunk) {
   if (std::none_of(chunk.begin(), chunk.end(), [](const SampleResult& s) { return s.history; }))
     return;
   write_history_file(
-      (fs::path(folder_) / (prefix_ + std::to_string(++n_files_) + ".h5")).string(), chunk);
+      (fs::path(folder_) / (prefix_ + std::to_string(++n_files_) + ".h5")).string(), chunk,
+      compression_, n_threads_);
 }
 
 }  // namespace vbi

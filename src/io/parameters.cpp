@@ -537,6 +537,10 @@ void declare_ensemble(ParameterList& l, RunParameters& p) {
                "the kept histories: hdf5 (histories/<writer>.<session>.<chunk>.h5, a dataset "
                "sample_<index> each) or csv (histories/sample_<index>.csv)",
                {"hdf5", "csv"});
+  l.add(key::ensemble_history_compression, p.ensemble_history_compression, "",
+        "deflate level of the kept HDF5 histories (after the shuffle filter; 0: none); the "
+        "chunks are compressed on the study's threads",
+        Range{0.0, 9.0});
 }
 
 void declare_study(ParameterList& l, RunParameters& p) {

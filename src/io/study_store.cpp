@@ -17,7 +17,7 @@ JournalShape journal_shape(const Study& study) {
 
 StudyStoreWriter::StudyStoreWriter(const std::string& folder, const std::string& writer,
                                    const Study& study, std::size_t rows_per_chunk,
-                                   HistoryFormat histories)
+                                   const HistoryOptions& histories)
     : rows_per_chunk_(rows_per_chunk),
       journal_path_((fs::path(folder) /
                      (writer == "main" ? std::string("journal.jsonl")

@@ -1,5 +1,6 @@
 // Kept histories (io/history_store): a chunk's histories read back bit for bit with their column
-// names; a sample without a history (failed) is not written; the file appears whole or not at
+// names, at any compression level (chunks deflated on several threads and written as they are);
+// a sample without a history (failed) is not written; the file appears whole or not at
 // all; `vbi merge`'s gathering names the parts' files apart; and a study that keeps histories
 // records, in its parallel run, exactly what a serial rerun of each sample records.
 #include "vbi/io/history_store.hpp"
@@ -74,6 +75,17 @@ TEST_CASE("history store: a chunk's histories read back exactly, failed samples 
   std::size_t n_files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n_files;
   CHECK(n_files == 1);
+  // Uncompressed and at the highest level, the chunks encoded on 2 threads: the same values.
+  for (int level : {0, 9}) {
+    const std::string other = (dir / ("level" + std::to_string(level) + ".h5")).string();
+    write_history_file(other, chunk, level, 2);
+    for (std::size_t k : {0, 1, 2}) {
+      INFO("level " << level << ", sample " << chunk[k].index);
+      CHECK(same_table(read_history_file(other, chunk[k].index), *chunk[k].history));
+    }
+    fs::remove(other);
+  }
+  CHECK_THROWS_AS(write_history_file(path + "x", chunk, 10, 1), PreconditionError);
   // An unwritable place: one line naming the file, and nothing written.
   CHECK_THROWS_AS(write_history_file((dir / "no" / "b.h5").string(), chunk), InputError);
   CHECK_FALSE(fs::exists(dir / "no"));
@@ -87,7 +99,7 @@ TEST_CASE("history store: the writer's files, the folder lookup and merge's gath
     fs::create_directories(one / "histories");
     std::ofstream(one / "histories" / "main.1.3.h5.partial.99") << "half";
     std::ofstream(one / "histories" / "rank1.1.1.h5.partial.98") << "half";
-    HistoryStoreWriter w(one.string(), "main", 2, HistoryFormat::hdf5);
+    HistoryStoreWriter w(one.string(), "main", 2, HistoryOptions{HistoryFormat::hdf5, 1, 2});
     CHECK_FALSE(fs::exists(one / "histories" / "main.1.3.h5.partial.99"));
     CHECK(fs::exists(one / "histories" / "rank1.1.1.h5.partial.98"));
     fs::remove(one / "histories" / "rank1.1.1.h5.partial.98");
@@ -96,7 +108,7 @@ TEST_CASE("history store: the writer's files, the folder lookup and merge's gath
     CHECK(fs::exists(one / "histories" / "main.2.1.h5"));
     CHECK(fs::exists(one / "histories" / "main.2.2.h5"));
   }
-  HistoryStoreWriter(two.string(), "main", 1, HistoryFormat::hdf5).append({sample_with_history(3, 6)});
+  HistoryStoreWriter(two.string(), "main", 1, HistoryOptions{HistoryFormat::hdf5, 1, 2}).append({sample_with_history(3, 6)});
   CHECK(same_table(read_history(one.string(), 4), *sample_with_history(4, 4).history));
   CHECK_THROWS_WITH(read_history(one.string(), 3), Catch::Contains("no kept history"));
   CHECK(gather_histories({one.string(), two.string()}, out.string()) == 3);
@@ -105,7 +117,7 @@ TEST_CASE("history store: the writer's files, the folder lookup and merge's gath
   for (std::size_t i : {1, 2, 4}) CHECK(same_table(read_history(out.string(), i), *sample_with_history(i, 4).history));
   CHECK(same_table(read_history(out.string(), 3), *sample_with_history(3, 6).history));
   // The CSV format: one file a sample.
-  HistoryStoreWriter(two.string(), "main", 2, HistoryFormat::csv).append({sample_with_history(9, 3)});
+  HistoryStoreWriter(two.string(), "main", 2, HistoryOptions{HistoryFormat::csv, 1, 1}).append({sample_with_history(9, 3)});
   CHECK(fs::exists(two / "histories" / "sample_9.csv"));
 }
 

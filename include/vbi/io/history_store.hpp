@@ -5,7 +5,8 @@
 /// recorded by the thread that ran it. Two formats (`ensemble.history_format`):
 ///   hdf5 (default)  histories/<writer>.<session>.<chunk>.h5: one file per chunk of samples a
 ///                   process finished, each sample a dataset
-///                     /sample_<index>   float64 [rows × columns], chunked, shuffle + deflate,
+///                     /sample_<index>   float64 [rows × columns], chunks of 1 024 rows,
+///                                       shuffle + deflate (`ensemble.history_compression`),
 ///                                       attribute `columns` (the column names, strings) and
 ///                                       `index` (uint64, the global sample index)
 ///   csv             histories/sample_<index>.csv (the format before HDF5)
@@ -27,8 +28,18 @@ namespace vbi {
 enum class HistoryFormat { hdf5, csv };
 const char* to_string(HistoryFormat format);  ///< hdf5, csv
 
+/// How kept histories are written (`ensemble.history_format`, `ensemble.history_compression`).
+struct HistoryOptions {
+  HistoryFormat format = HistoryFormat::hdf5;
+  int compression = 1;  ///< deflate level 0 (none) to 9 (hdf5 only)
+  int n_threads = 0;    ///< that compress the chunks (0: OpenMP's default)
+};
+
 /// Writes the histories of `samples` (those that have one) to the HDF5 file `path`, atomically.
-void write_history_file(const std::string& path, const std::vector<SampleResult>& samples);
+/// `compression`: deflate level 0 (none) to 9, after the shuffle filter; the chunks are
+/// compressed on `n_threads` threads, then written by this one.
+void write_history_file(const std::string& path, const std::vector<SampleResult>& samples,
+                        int compression = 1, int n_threads = 1);
 
 /// The global sample indices an HDF5 history file holds, in increasing order.
 std::vector<std::size_t> history_file_indices(const std::string& path);
@@ -51,13 +62,14 @@ class HistoryStoreWriter {
  public:
   /// `writer` and `session` name the process's files (main.1, rank2.1, ...).
   HistoryStoreWriter(const std::string& folder, const std::string& writer, int session,
-                     HistoryFormat format);
+                     const HistoryOptions& options);
   /// Writes the histories of `chunk`, synced, before returning.
   void append(const std::vector<SampleResult>& chunk);
 
  private:
   std::string folder_, prefix_;
   HistoryFormat format_;
+  int compression_, n_threads_;
   int n_files_ = 0;
 };
 

@@ -68,6 +68,7 @@ struct RunParameters {
   unsigned long ensemble_seed = 1;
   bool ensemble_keep_histories = false;
   std::string ensemble_history_format = "hdf5";  ///< of the kept histories: hdf5 or csv
+  int ensemble_history_compression = 1;  ///< deflate level of the kept HDF5 histories, 0 to 9
 
   /// study.*: the general plan (io/study_parameters.hpp); unset = the ensemble.* shorthand.
   std::string study_condition;      ///< a key; empty = bridge.damping_ratio (ensemble.*)

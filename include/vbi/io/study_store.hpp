@@ -37,10 +37,9 @@ class StudyStoreWriter {
  public:
   /// `rows_per_chunk`: the samples a chunk of the run holds (Study::chunk_size), the spectra
   /// file's chunk rows.
-  /// `histories`: the format of the kept histories (used when the plan keeps them).
+  /// `histories`: how the kept histories are written (used when the plan keeps them).
   StudyStoreWriter(const std::string& folder, const std::string& writer, const Study& study,
-                   std::size_t rows_per_chunk = 64,
-                   HistoryFormat histories = HistoryFormat::hdf5);
+                   std::size_t rows_per_chunk = 64, const HistoryOptions& histories = {});
   /// Appends finished samples: spectra written and flushed, the histories written and synced,
   /// then the journal lines fsynced.
   void append(const std::vector<SampleResult>& chunk);
