@@ -185,7 +185,8 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   } else {
     const double force = std::get<MovingForceLoad>(s.load).force;
     system = std::make_unique<MovingForceSystem>(
-        bridge, MovingForce{force, s.motion.speed, s.motion.start, s.motion.acceleration},
+        bridge, MovingForce{force, s.motion.speed, s.motion.start, s.motion.acceleration,
+                            s.motion.profile},
         s.sensors);
   }
   result.end_time = crossing_end_time(s);

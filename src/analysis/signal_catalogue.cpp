@@ -12,6 +12,7 @@ CrossingGeometry crossing_geometry(const Scenario& s) {
   g.speed = s.motion.speed;
   g.start = s.motion.start;
   g.acceleration = s.motion.acceleration;
+  g.profile = s.motion.profile;
   g.bridge_length = s.beam.total_length();
   g.distance_behind_front = axle_distances_behind_front(s.load);
   return g;
@@ -69,8 +70,9 @@ namespace {
 /// Time at which axle i is at x [s].
 double time_at(const CrossingGeometry& g, std::size_t i, double x) {
   const double x_front = x + g.distance_behind_front[i];  // the front axle when axle i is at x
-  if (g.acceleration == 0.0) return (x_front - g.start) / g.speed;  // (negative: before t = 0)
-  return VehicleMotion{g.speed, g.start, g.acceleration}.time_at(x_front);
+  if (g.profile) return g.profile->travel_time(g.start, x_front);  // (negative: before t = 0)
+  if (g.acceleration == 0.0) return (x_front - g.start) / g.speed;
+  return VehicleMotion{g.speed, g.start, g.acceleration, nullptr}.time_at(x_front);
 }
 
 /// The tyre's compression e = u_c − y_axle at every history row: k_t e + c_t ė = F − W, by the
@@ -137,6 +139,10 @@ std::vector<double> extract_signal(const HistoryTable& history, const CrossingGe
       throw SpecError(ParameterId::vehicle_acceleration, format_number(g.acceleration),
                       "the signal axle_difference needs a constant speed (its delay is the axle "
                       "spacing over the speed): 0 [m/s^2]");
+    if (g.profile)
+      throw SpecError(ParameterId::vehicle_speed_profile, g.profile->source(),
+                      "the signal axle_difference needs a constant speed (its delay is the axle "
+                      "spacing over the speed): none");
     const double delay = g.distance_behind_front.back() / g.speed;
     return time_shifted_difference(history.column(signal.sources[0]),
                                    history.column(signal.sources[1]), dt, delay, first, last);

@@ -25,6 +25,7 @@ constexpr const char* model = "vehicle.model";
 constexpr const char* speed = "vehicle.speed";
 constexpr const char* start = "vehicle.start";
 constexpr const char* acceleration = "vehicle.acceleration";
+constexpr const char* speed_profile = "vehicle.speed_profile";
 constexpr const char* force = "vehicle.force";
 constexpr const char* body_mass = "vehicle.body_mass";
 constexpr const char* body_pitch_inertia = "vehicle.body_pitch_inertia";

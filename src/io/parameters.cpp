@@ -199,6 +199,18 @@ FactorProfile read_profile(const char* k, const std::string& path) {
   return profile;
 }
 
+std::shared_ptr<const SpeedProfile> read_speed_profile(const std::string& path) {
+  if (trim(path).empty() || trim(path) == "none") return nullptr;
+  try {
+    XyData data = read_xy_file(path, "x_m", "speed_m_s");
+    return std::make_shared<const SpeedProfile>(data.x, data.y, path);
+  } catch (const RoadFileError& e) {
+    throw InputError(key::speed_profile, path, e.what());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(key::speed_profile, path, e.what());
+  }
+}
+
 std::vector<std::string> preset_bridge_names(const std::vector<BridgePreset>& table) {
   std::vector<std::string> names;
   for (const BridgePreset& b : table) names.push_back(b.name);
@@ -339,6 +351,14 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
         "constant acceleration from vehicle.speed at t = 0 (negative = braking; the vehicle must "
         "leave the bridge before it stops); the convective terms use the current speed, braking "
         "forces on the deck are not modelled");
+  l.declare({key::speed_profile, "", "",
+             "none, or a CSV x_m,speed_m_s: at least 2 rows, x increasing, speeds > 0; not with "
+             "vehicle.speed or vehicle.acceleration",
+             "the front axle's speed v(x) over its position x (as vehicle.start), linear between "
+             "the rows, the end values before the first and after the last; the speed at t = 0 is "
+             "v(vehicle.start)"},
+            [&p](const std::string& text) { p.motion.profile = read_speed_profile(text); },
+            [&p] { return p.motion.profile ? p.motion.profile->source() : std::string(); });
   l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
   const std::string preset = "preset";
   l.add(key::body_mass, p.body_mass, "kg", "sprung mass", Range::positive(), preset);
@@ -609,6 +629,23 @@ const std::vector<ParameterInfo>& parameter_infos() {
   return infos;
 }
 
+namespace {
+
+/// With a speed profile: refuses vehicle.acceleration beside it, and sets vehicle.speed to the
+/// speed at t = 0, v(vehicle.start).
+void apply_speed_profile(VehicleMotion& motion) {
+  if (!motion.profile) return;
+  if (motion.acceleration != 0.0)
+    throw InputError(key::speed_profile, motion.profile->source(),
+                     "not together with vehicle.acceleration = " +
+                         format_number(motion.acceleration) +
+                         " (the profile gives the speed everywhere): vehicle.acceleration = 0 or "
+                         "vehicle.speed_profile = none");
+  motion.speed = motion.profile->speed_at(motion.start);
+}
+
+}  // namespace
+
 RunParameters read_parameters(const Config& config) {
   RunParameters p;
   ParameterList list;
@@ -616,6 +653,12 @@ RunParameters read_parameters(const Config& config) {
   // In declaration order, so that the first bad key reported is the same whatever the source.
   for (const ParameterInfo& info : list.infos())
     if (config.has(info.key)) list.set(info.key, config.text(info.key));
+  if (p.motion.profile && config.has(key::speed))
+    throw InputError(key::speed_profile, p.motion.profile->source(),
+                     "not together with vehicle.speed = '" + config.text(key::speed) +
+                         "' (the speed at t = 0 is the profile's at vehicle.start): remove "
+                         "vehicle.speed or set vehicle.speed_profile = none");
+  apply_speed_profile(p.motion);
   return p;
 }
 
@@ -638,7 +681,9 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
   };
   std::vector<std::pair<std::string, std::string>> out;
   for (const ParameterInfo& info : list.infos()) {
-    if (config.has(info.key))
+    if (info.key == key::speed && p.motion.profile && !config.has(info.key))
+      out.emplace_back(info.key, format_number(p.motion.profile->speed_at(p.motion.start)));
+    else if (config.has(info.key))
       out.emplace_back(info.key, config.text(info.key));  // as the user wrote it
     else if (const std::string* text = preset_value(info.key))
       out.emplace_back(info.key, *text);
@@ -678,6 +723,8 @@ const char* key_of(ParameterId parameter) {
       return key::start;
     case ParameterId::vehicle_acceleration:
       return key::acceleration;
+    case ParameterId::vehicle_speed_profile:
+      return key::speed_profile;
     case ParameterId::vehicle_axle_offsets:
       return key::axle_offsets;
     case ParameterId::vehicle_axle_count:
@@ -847,6 +894,7 @@ Scenario to_scenario(const RunParameters& p) {
   else
     s.load = to_vehicle(p, p.vehicle_model);
   s.motion = p.motion;
+  apply_speed_profile(s.motion);
   s.road = to_road(p);
   s.solver.integrator = integrator_options(p);
   s.solver.dt = p.dt;

@@ -90,7 +90,8 @@ std::string damage_json(const BeamSpec& spec) { return damage_value(spec).dump()
 std::string run_manifest_json(const Config& config, const Bridge& bridge,
                               const CrossingResult& result, double wall_time_s,
                               const BandPowerReport& band_powers,
-                              const std::vector<ColumnExtremes>& extremes) {
+                              const std::vector<ColumnExtremes>& extremes,
+                              const Scenario* scenario) {
   nlohmann::ordered_json j;
   j["program"] = "vbi";
   j["version"] = version_string;
@@ -105,6 +106,16 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge,
                  {"rayleigh_beta_s", bridge.rayleigh().beta}};
   j["bridge"]["supports"] = supports_value(bridge.beam());
   j["bridge"]["damage"] = damage_value(bridge.beam().spec());
+  if (scenario != nullptr && scenario->motion.profile) {
+    const VehicleMotion& m = scenario->motion;
+    const double length = scenario->beam.total_length();
+    j["motion"] = {{"speed_profile", m.profile->source()},
+                   {"speed_at_start_m_s", m.profile->speed_at(m.start)},
+                   {"speed_at_entry_m_s", m.profile->speed_at(0.0)},
+                   {"speed_at_exit_m_s", m.profile->speed_at(length)},
+                   {"entry_time_s", m.profile->travel_time(m.start, 0.0)},
+                   {"exit_time_s", m.profile->travel_time(m.start, length)}};
+  }
   if (!result.static_axle_loads.empty()) j["static_axle_loads_n"] = result.static_axle_loads;
   j["n_steps"] = result.n_steps;
   j["end_time_s"] = result.end_time;

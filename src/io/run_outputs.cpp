@@ -60,7 +60,7 @@ RunOutputs run_outputs(const Config& config,
   }
   out.extremes = column_extremes(out.result.history, out.result.probes);
   out.manifest =
-      run_manifest_json(config, bridge, out.result, out.wall_time_s, report, out.extremes);
+      run_manifest_json(config, bridge, out.result, out.wall_time_s, report, out.extremes, &scenario);
   return out;
 }
 

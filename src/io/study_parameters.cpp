@@ -282,6 +282,10 @@ StudyInput read_study(const Config& config) {
   StudyInput in;
   in.parameters = read_parameters(config);
   const RunParameters& p = in.parameters;
+  if (p.motion.profile)
+    throw InputError(key::speed_profile, p.motion.profile->source(),
+                     "a study or ensemble sets and draws vehicle.speed: its crossings run at "
+                     "constant speed or acceleration (vehicle.speed_profile = none)");
   StudyPlan& plan = in.plan;
   plan.condition = read_condition(config, p);
   plan.axes = read_axes(config, p, plan.condition);

@@ -8,6 +8,7 @@ namespace vbi {
 double VehicleMotion::time_at(double x) const {
   const double d = x - start;
   if (d <= 0.0) return 0.0;
+  if (profile) return profile->travel_time(start, x);
   if (acceleration == 0.0) return d / speed;
   const double discriminant = speed * speed + 2.0 * acceleration * d;
   if (discriminant < 0.0) return std::numeric_limits<double>::infinity();  // stops before x
@@ -16,7 +17,7 @@ double VehicleMotion::time_at(double x) const {
 }
 
 double VehicleMotion::stop_time() const {
-  return acceleration < 0.0 ? speed / -acceleration : std::numeric_limits<double>::infinity();
+  return acceleration < 0.0 && !profile ? speed / -acceleration : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace vbi

@@ -29,6 +29,7 @@ struct CrossingGeometry {
   double speed = 20.0;                             ///< v0 [m/s]
   double start = 0.0;                              ///< front axle at t = 0 [m]
   double acceleration = 0.0;                       ///< a [m/s^2] (vehicle_motion.hpp)
+  std::shared_ptr<const SpeedProfile> profile = nullptr;     ///< v(x), or none (vehicle_motion.hpp)
   double bridge_length = 15.0;                     ///< [m]
   std::vector<double> distance_behind_front{0.0};  ///< [m], one per axle (moving force: {0})
 };

@@ -22,6 +22,7 @@ enum class ParameterId {
   vehicle_speed,
   vehicle_start,
   vehicle_acceleration,
+  vehicle_speed_profile,
   vehicle_axle_offsets,
   vehicle_axle_count,
   road_psd_level,

@@ -2,7 +2,8 @@
 /// \file
 /// A constant force P moving at constant speed over the bridge (no vehicle dynamics):
 ///   M ü + C u̇ + K u = −P N(x(t)),  x(t) = x0 + v0 t + a t²/2  (upward-positive DOFs, force
-///   downward; constant acceleration a, vehicle_motion.hpp).
+///   downward; constant acceleration a, or a speed profile v(x),
+///   vehicle_motion.hpp).
 /// The reference case of Frýba (1972), ch. 1; docs/theory.md §3.1.
 
 #include "vbi/coupling/bridge_operator.hpp"
@@ -17,8 +18,11 @@ struct MovingForce {
   double speed = 20;          ///< v0 [m/s] at t = 0 (`vehicle.speed`)
   double start = 0;           ///< x0: position at t = 0 [m] (`vehicle.start`)
   double acceleration = 0;    ///< a [m/s^2] (`vehicle.acceleration`)
-  VehicleMotion motion() const { return {speed, start, acceleration}; }
-  double position(double t) const { return motion().position(t); }  ///< [m]
+  std::shared_ptr<const SpeedProfile> profile = nullptr;  ///< v(x) (`vehicle.speed_profile`), or none
+  VehicleMotion motion() const { return {speed, start, acceleration, profile}; }
+  double position(double t) const {  ///< [m]
+    return profile ? profile->position(start, t) : VehicleMotion{speed, start, acceleration, nullptr}.position(t);
+  }
 };
 
 class MovingForceSystem final : public CrossingSystem {

@@ -25,10 +25,13 @@ struct BandPowerReport {
 std::string damage_json(const BeamSpec& spec);
 
 /// `extremes`: the dynamic amplification factors listed under "dynamic_amplification" (columns
-/// that have a static counterpart).
+/// that have a static counterpart). `scenario`, when given with a speed profile, adds "motion":
+/// {"speed_profile": file, "speed_at_start_m_s", "speed_at_entry_m_s" (front axle at x = 0),
+/// "speed_at_exit_m_s" (front axle at the deck's end), "entry_time_s", "exit_time_s"}.
 std::string run_manifest_json(const Config& config, const Bridge& bridge,
                               const CrossingResult& result, double wall_time_s,
                               const BandPowerReport& band_powers = {},
-                              const std::vector<ColumnExtremes>& extremes = {});
+                              const std::vector<ColumnExtremes>& extremes = {},
+                              const Scenario* scenario = nullptr);
 
 }  // namespace vbi
