@@ -13,6 +13,12 @@ printf 'x_m,elevation_m\n0,0\nabc,1\n' > bad_road.csv
 printf 'x_m,factor\n0,1\n5,\n15,1\n' > gap_profile.csv
 printf 'x_m,factor\n0,1\n10,0.8\n' > short_profile.csv
 printf 'x_m,factor\n0,1\n7,-0.5\n15,1\n' > negative_profile.csv
+printf 'x_m,speed_m_s\n0,20\n' > one_row_speed.csv
+printf 'x_m,speed_m_s\n0,20\n10,abc\n' > bad_speed.csv
+printf 'x_m,speed_m_s\n0,20\n10,18\n10,15\n' > repeated_speed.csv
+printf 'x_m,speed_m_s\n0,20\n10,0\n' > zero_speed.csv
+printf 'x_m,elevation_m\n0,20\n10,15\n' > wrong_header_speed.csv
+printf 'x_m,speed_m_s\n0,20\n15,15\n' > good_speed.csv
 printf '\x00\x01\x02binary' > binary.ini
 printf '[bridge]\nspans = 15\nspans = 16\n' > twice.ini
 printf '[bridge]\ncolour = red\n' > unknown.ini
@@ -43,6 +49,16 @@ cases=(
   "run --vehicle.acceleration -10"
   "run --vehicle.acceleration -9 --solver.end 3"
   "run --vehicle.acceleration 1 --output.psd axle_difference"
+  "run --vehicle.speed_profile no_such.csv"
+  "run --vehicle.speed_profile one_row_speed.csv"
+  "run --vehicle.speed_profile bad_speed.csv"
+  "run --vehicle.speed_profile repeated_speed.csv"
+  "run --vehicle.speed_profile zero_speed.csv"
+  "run --vehicle.speed_profile wrong_header_speed.csv"
+  "run --vehicle.speed_profile good_speed.csv --vehicle.speed 20"
+  "run --vehicle.speed_profile good_speed.csv --vehicle.acceleration -2"
+  "run --vehicle.speed_profile good_speed.csv --output.psd axle_difference"
+  "ensemble --vehicle.speed_profile good_speed.csv"
   "run --vehicle.axle_mass 700,700,700"
   "run --vehicle.axle_offsets -1,1"
   "run --vehicle.model multi_axle"

@@ -84,6 +84,14 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
     CHECK(system.counters().n_factorizations == 1);
   }
+  SECTION("Newmark, half car, a speed profile v(x) (slowing on the bridge)") {
+    const auto profile = std::make_shared<const SpeedProfile>(std::vector<double>{0.0, 7.0, 15.0},
+                                                              std::vector<double>{22.0, 18.0, 15.0});
+    VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{22.0, -2.0, 0.0, profile});
+    Newmark newmark;
+    CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
+    CHECK(system.counters().n_factorizations == 1);
+  }
   SECTION("Newmark, half car") {
     VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -2.0});
     Newmark newmark;
