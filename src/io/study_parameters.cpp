@@ -278,14 +278,21 @@ std::map<std::string, NoiseSpec> read_noise(const Config& config, const RunParam
 
 }  // namespace
 
+namespace {
+
+[[noreturn]] void throw_speed_profile_in_study(const VehicleMotion& motion) {
+  throw InputError(key::speed_profile, motion.profile->source(),
+                   "a study or ensemble sets and draws vehicle.speed: its crossings run at "
+                   "constant speed or acceleration (vehicle.speed_profile = none)");
+}
+
+}  // namespace
+
 StudyInput read_study(const Config& config) {
   StudyInput in;
   in.parameters = read_parameters(config);
   const RunParameters& p = in.parameters;
-  if (p.motion.profile)
-    throw InputError(key::speed_profile, p.motion.profile->source(),
-                     "a study or ensemble sets and draws vehicle.speed: its crossings run at "
-                     "constant speed or acceleration (vehicle.speed_profile = none)");
+  if (p.motion.profile) throw_speed_profile_in_study(p.motion);
   StudyPlan& plan = in.plan;
   plan.condition = read_condition(config, p);
   plan.axes = read_axes(config, p, plan.condition);
@@ -351,6 +358,7 @@ StudyInput read_study(const Config& config) {
                      plan.condition.key});
       try {
         RunParameters cp = read_parameters(cell);
+        if (cp.motion.profile) throw_speed_profile_in_study(cp.motion);
         Scenario s = same_road_keys(cp, p) ? to_scenario(cp, base.road) : to_scenario(cp);
         if (vehicle_of(s) == nullptr)
           throw InputError(key::model, cp.vehicle_model,

@@ -59,6 +59,7 @@ cases=(
   "run --vehicle.speed_profile good_speed.csv --vehicle.acceleration -2"
   "run --vehicle.speed_profile good_speed.csv --output.psd axle_difference"
   "ensemble --vehicle.speed_profile good_speed.csv"
+  "study --study.condition vehicle.speed_profile --study.levels none|good_speed.csv"
   "run --vehicle.axle_mass 700,700,700"
   "run --vehicle.axle_offsets -1,1"
   "run --vehicle.model multi_axle"
