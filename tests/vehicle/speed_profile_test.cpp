@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "../support/same_motion.hpp"
 #include "../support/vehicles.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/vehicle/vehicle_motion.hpp"
@@ -158,15 +159,7 @@ TEST_CASE("speed profile: the coupled system at t is the constant-speed system t
     for (Index i = 0; i < b.size(); ++i) b[i] = std::sin(1.0 + 0.7 * static_cast<double>(i));
     const double v_t = motion.velocity(t), x_t = motion.position(t);
     CHECK(system.axle_position(0, t) == x_t);
-    VehicleBridgeSystem same(bridge, vehicle, road, VehicleMotion{v_t, x_t - v_t * t, 0.0});
-    Vector y(b.size()), y_same(b.size()), r(b.size()), r_same(b.size());
-    system.apply(c, t, b, y);
-    same.apply(c, t, b, y_same);
-    CHECK((y - y_same).norm() <= 1e-12 * y.norm());
-    const Vector u = 1e-3 * b, v = 1e-2 * b, acc = b;
-    system.residual(t, u, v, acc, r);
-    same.residual(t, u, v, acc, r_same);
-    CHECK((r - r_same).norm() <= 1e-12 * r.norm());
+    vbi::test::check_same_as_constant_speed(system, bridge, vehicle, road, c, t, x_t, v_t, b);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "../support/same_motion.hpp"
 #include "../support/vehicles.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
@@ -72,14 +73,6 @@ TEST_CASE("vehicle motion: the coupled solve with the current speed in the conve
     // At t the braking system is the constant-speed system at the same place and speed: the
     // same matrix and the same forces.
     const double v_t = 20.0 - 6.0 * t, x_t = -6.0 + 20.0 * t - 3.0 * t * t;
-    VehicleBridgeSystem same(bridge, vehicle, road, VehicleMotion{v_t, x_t - v_t * t, 0.0});
-    Vector y(b.size()), y_same(b.size()), r(b.size()), r_same(b.size());
-    system.apply(c, t, b, y);
-    same.apply(c, t, b, y_same);
-    CHECK((y - y_same).norm() <= 1e-12 * y.norm());
-    const Vector u = 1e-3 * b, v = 1e-2 * b, acc = b;
-    system.residual(t, u, v, acc, r);
-    same.residual(t, u, v, acc, r_same);
-    CHECK((r - r_same).norm() <= 1e-12 * r.norm());
+    vbi::test::check_same_as_constant_speed(system, bridge, vehicle, road, c, t, x_t, v_t, b);
   }
 }
