@@ -228,8 +228,8 @@ int study_command(const CommandLine& cl) {
                                           cl.threads});
     std::size_t finished = 0;  // since the last request (MPI)
     const auto on_chunk = [&](std::vector<SampleResult>& chunk) {
-      store.append(chunk);  // spectra, kept histories, then the journal lines
-      for (SampleResult& r : chunk) r.history.reset();  // held no longer than its chunk
+      store.append(chunk);  // spectra, kept histories, then the journal lines (the chunk, and
+                            // its histories, are dropped when Study::run takes the next one)
       n_run += chunk.size();
       if (!mpi || n_ranks == 1 || rank == 0)
         advance(chunk.size());
