@@ -104,6 +104,20 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/bridges.csv)
 configure_file(src/io/bridge_table_data.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated_private/bridge_table_data.hpp @ONLY)
 
+# The multibody vehicle presets (data/vehicles/<name>.ini, the format of vehicle.file), compiled in
+# (a private header of src/vehicle).
+file(GLOB VBI_VEHICLE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/vehicles/*.ini)
+list(SORT VBI_VEHICLE_FILES)
+set(VBI_VEHICLE_PRESETS "")
+foreach(vehicle_file IN LISTS VBI_VEHICLE_FILES)
+  get_filename_component(vehicle_name ${vehicle_file} NAME_WE)
+  file(READ ${vehicle_file} vehicle_text)
+  string(APPEND VBI_VEHICLE_PRESETS "    {\"${vehicle_name}\", R\"vbi_ini(${vehicle_text})vbi_ini\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${vehicle_file})
+endforeach()
+configure_file(src/vehicle/vehicle_files_data.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated_private/vehicle_files_data.hpp @ONLY)
+
 # ---- the library: everything but the command line ------------------------------------------------
 file(GLOB_RECURSE VBI_LIBRARY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER VBI_LIBRARY_SOURCES EXCLUDE REGEX "/src/app/")

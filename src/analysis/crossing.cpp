@@ -59,7 +59,7 @@ class ApproachRecorder final : public Observer {
 double vehicle_length(const Scenario& s) {
   const VehicleSpec* vehicle = vehicle_of(s);
   if (vehicle == nullptr) return 0.0;
-  return vehicle->axles.front().offset - vehicle->axles.back().offset;
+  return axle_distances_behind_front(*vehicle).back();
 }
 
 /// The start position the crossing can begin from (SpecError(vehicle_start) otherwise).

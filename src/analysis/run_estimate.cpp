@@ -20,8 +20,12 @@ RunEstimate estimate_run(const Scenario& s) {
                     "the crossing to t = " + format_number(end) + " s would take " +
                         format_number(e.n_steps) + " steps; at most 1e12");
   const VehicleSpec* vehicle = vehicle_of(s);
-  const double n_axles = vehicle ? static_cast<double>(vehicle->axles.size()) : 0.0;
-  e.n_columns = 6.0 + (vehicle ? 2.0 + (vehicle->pitch ? 1.0 : 0.0) + 4.0 * n_axles : 0.0);
+  const double n_columns =
+      vehicle ? static_cast<double>(VehicleBridgeSystem::make_probes(BeamStructure(s.beam), *vehicle,
+                                                                     s.sensors)
+                                        .size())
+              : 6.0;
+  e.n_columns = n_columns;
   e.bridge_bytes = 700.0 * e.n_bridge_dofs;
   e.history_bytes = 8.0 * (e.n_steps + 1.0) * e.n_columns;
   e.seconds = e.n_steps * (1e-6 + 25e-9 * e.n_bridge_dofs);

@@ -39,7 +39,7 @@ SignalCatalogue::SignalCatalogue(const std::vector<Probe>& probes, const Vehicle
     for (int i = 0; i < v.n_axles(); ++i) {
       const std::string n = std::to_string(i + 1);
       const SignalWindow on_bridge{SignalWindow::Kind::axle_on_bridge, i};
-      const Axle& axle = v.axle(i);
+      const Wheel& axle = v.axle(i);
       const double load = v.static_axle_loads()[static_cast<std::size_t>(i)];
       // u_c from the axle displacement, ü_c from its acceleration; both with the tyre force.
       const auto contact = [&](const char* quantity, const char* unit,

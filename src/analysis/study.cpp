@@ -163,7 +163,7 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const Scenario& s = cells_[c];
     const VehicleSpec& v = *vehicle_of(s);
-    longest = std::max(longest, v.axles.front().offset - v.axles.back().offset);
+    longest = std::max(longest, axle_distances_behind_front(v).back());
     earliest = std::min(earliest, s.motion.start);
     beam_length = std::max(beam_length, s.beam.total_length());
     if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) dx = iso->iso.dx;

@@ -23,7 +23,7 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
       own_operator_(shared_operator ? nullptr : std::make_unique<BridgeOperator>(bridge)),
       bridge_op_(shared_operator ? *shared_operator : *own_operator_),
       factorizations_before_(bridge_op_.n_factorizations()),
-      probes_(make_probes(bridge.beam(), vehicle.spec(), sensors)),
+      probes_(make_probes(bridge.beam(), vehicle, sensors)),
       deck_(bridge.beam(), probes_, vehicle.n_axles()),
       row_positions_(vehicle.n_axles()),
       row_loads_(vehicle.n_axles()) {
@@ -47,7 +47,7 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
   double weight = 0.0, compression = 0.0, spacing = vehicle_.length();
   for (int i = 0; i < n_axles; ++i) {
     const double w = vehicle_.static_axle_loads()[i];
-    const Axle& a = vehicle_.axle(i);
+    const Wheel& a = vehicle_.axle(i);
     weight += w;
     compression = std::max(compression, w / a.tyre_stiffness + w / a.suspension_stiffness);
     if (i > 0)
@@ -60,15 +60,13 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& ve
   bounds_.head(n_bridge_) =
       deck_displacement_bounds(bridge_.beam(), std::max(deck, road_.amplitude()));
   bounds_.tail(vehicle_.n_dofs()).setConstant(growth_factor * scale);
-  if (vehicle_.has_pitch()) bounds_[n_bridge_ + 1] = growth_factor * scale / spacing;
+  for (Index j = 0; j < vehicle_.n_dofs(); ++j)  // a pitch [rad]: the scale over the spacing
+    if (vehicle_.is_rotation(j)) bounds_[n_bridge_ + j] = growth_factor * scale / spacing;
 }
 
 std::string VehicleBridgeSystem::describe_dof(Index i) const {
   if (i < n_bridge_) return describe_deck_dof(bridge_.beam(), i);
-  const Index v = i - n_bridge_;
-  if (v == 0) return "the body's bounce";
-  if (vehicle_.has_pitch() && v == 1) return "the body's pitch";
-  return "axle " + std::to_string(v - (vehicle_.has_pitch() ? 2 : 1) + 1);
+  return vehicle_.describe_dof(i - n_bridge_);
 }
 
 template <class DenseMatrix, class DenseVector>
@@ -101,7 +99,7 @@ const DenseMatrix& VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::
 
 double VehicleBridgeSystem::tyre_force(int i, double t, const BeamLocation& loc, ConstVectorRef u,
                                        ConstVectorRef v) const {
-  const Axle& axle = vehicle_.axle(i);
+  const Wheel& axle = vehicle_.axle(i);
   const double x = axle_position(i, t);
   const Index dof = n_bridge_ + vehicle_.axle_dof(i);
   const double w = loc.interpolate(u);
@@ -170,7 +168,7 @@ void VehicleBridgeSystem::apply_with(Algebra& algebra, const EffectiveCoefficien
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
-    const Axle& axle = vehicle_.axle(i);
+    const Wheel& axle = vehicle_.axle(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
     const double g_dot_x = kappa * loc.interpolate(x) + c.stiffness * axle.tyre_damping *
                                                             motion_.velocity(t) *
@@ -236,7 +234,7 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
   };
   for (int j = 0; j < n_on; ++j) {
     const int i = wheels_on_[j];
-    const Axle& axle = vehicle_.axle(i);
+    const Wheel& axle = vehicle_.axle(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
     const Index u = vehicle_.axle_dof(i);
     s(u, u) -= kappa;
@@ -274,7 +272,7 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
-    const Axle& axle = vehicle_.axle(i);
+    const Wheel& axle = vehicle_.axle(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
     const double convective = c.stiffness * axle.tyre_damping * motion_.velocity(t);
     const int u = static_cast<int>(n_bridge_ + vehicle_.axle_dof(i));
@@ -296,35 +294,57 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
 std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
                                                     const VehicleSpec& vehicle,
                                                     const SensorLayout& sensors) {
+  return make_probes(beam, Vehicle(vehicle), sensors);
+}
+
+std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
+                                                    const Vehicle& vehicle,
+                                                    const SensorLayout& sensors) {
   std::vector<Probe> p = bridge_probes(beam);
-  const SignalWindow crossing{};
+  append_vehicle_probes(p, vehicle, sensors.all_vehicle_dofs);
+  const int n = vehicle.n_axles();
+  const std::vector<Probe> deck = sensor_probes(beam, sensors, n);
+  p.insert(p.end(), deck.begin(), deck.end());
+  return p;
+}
+
+void VehicleBridgeSystem::append_vehicle_probes(std::vector<Probe>& p, const Vehicle& vehicle,
+                                                bool all_dofs) {
   const auto on_bridge = [](int axle) {
     return SignalWindow{SignalWindow::Kind::axle_on_bridge, axle};
   };
-  p.push_back({"body_disp", "m", crossing, ProbeQuantity::dof_displacement, 0, -1, {}});
-  p.push_back({"body_acc", "m/s^2", crossing, ProbeQuantity::dof_acceleration, 0, -1, {}});
-  if (vehicle.pitch)
-    p.push_back(
-        {"body_pitch_acc", "rad/s^2", crossing, ProbeQuantity::dof_acceleration, 1, -1, {}});
-  const int n = static_cast<int>(vehicle.axles.size());
-  const Index first_axle_dof = vehicle.pitch ? 2 : 1;  // as Vehicle::axle_dof
-  for (int i = 0; i < n; ++i) {
-    const std::string axle = "axle" + std::to_string(i + 1);
-    p.push_back({axle + "_disp",
-                 "m",
-                 on_bridge(i),
-                 ProbeQuantity::dof_displacement,
-                 first_axle_dof + i,
-                 i,
-                 {}});
-    p.push_back({axle + "_acc",
-                 "m/s^2",
-                 on_bridge(i),
-                 ProbeQuantity::dof_acceleration,
-                 first_axle_dof + i,
-                 i,
-                 {}});
+  // Each coordinate's columns: a unit row is the DOF itself, otherwise (a coordinate a hinge
+  // eliminated) its combination of the DOFs.
+  const auto add = [&](const VehicleCoordinate& c, const char* suffix, int rate) {
+    Probe probe;
+    probe.name = c.name + suffix;
+    probe.unit = std::string(c.rotation ? "rad" : "m") + (rate == 0 ? "" : rate == 1 ? "/s" : "/s^2");
+    probe.window = c.axle >= 0 ? on_bridge(c.axle) : SignalWindow{};
+    probe.axle = c.axle;
+    probe.rate = rate;
+    if (c.dof >= 0) {
+      probe.quantity = rate == 0   ? ProbeQuantity::dof_displacement
+                       : rate == 1 ? ProbeQuantity::dof_velocity
+                                   : ProbeQuantity::dof_acceleration;
+      probe.dof = c.dof;
+    } else {
+      probe.quantity = ProbeQuantity::vehicle_coordinate;
+      probe.combination = c.row;
+    }
+    p.push_back(std::move(probe));
+  };
+  for (const VehicleCoordinate& c : vehicle.coordinates()) {
+    if (all_dofs) {
+      add(c, "_disp", 0);
+      add(c, "_vel", 1);
+      add(c, "_acc", 2);
+    } else {
+      // The standard columns: bounce and axle displacement and acceleration, pitch acceleration.
+      if (!c.rotation) add(c, "_disp", 0);
+      add(c, "_acc", 2);
+    }
   }
+  const int n = vehicle.n_axles();
   for (int i = 0; i < n; ++i)
     p.push_back({"contact" + std::to_string(i + 1) + "_force",
                  "N",
@@ -341,9 +361,6 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
                  -1,
                  i,
                  {}});
-  const std::vector<Probe> deck = sensor_probes(beam, sensors, n);
-  p.insert(p.end(), deck.begin(), deck.end());
-  return p;
 }
 
 void VehicleBridgeSystem::output_row(const State& s, double* row) const {

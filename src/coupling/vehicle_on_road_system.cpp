@@ -27,7 +27,7 @@ void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
   const double x_front = motion_.position(t);
   const double speed = motion_.velocity(t);
   for (int i = 0; i < vehicle_.n_axles(); ++i) {
-    const Axle& axle = vehicle_.axle(i);
+    const Wheel& axle = vehicle_.axle(i);
     const double x = x_front - vehicle_.distance_behind_front(i);
     const Index dof = vehicle_.axle_dof(i);
     const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;

@@ -14,6 +14,7 @@
 #include "vbi/road/iso8608.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 #include "vbi/time/integrator_registry.hpp"
+#include "vbi/vehicle/multibody_file.hpp"
 #include "vbi/vehicle/vehicle_presets.hpp"
 
 namespace vbi {
@@ -25,6 +26,7 @@ const std::vector<std::string> road_classes{"A", "B", "C", "D", "E", "F", "G", "
 std::vector<std::string> vehicle_models() {
   std::vector<std::string> names{"moving_force"};
   for (const VehiclePreset& p : vehicle_presets()) names.push_back(p.name);
+  names.push_back("file");
   return names;
 }
 
@@ -340,7 +342,11 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
 void declare_vehicle(ParameterList& l, RunParameters& p) {
   std::string models = "moving_force (a constant force, no dynamics)";
   for (const VehiclePreset& v : vehicle_presets()) models += "; " + v.name + ": " + v.description;
+  models += "; file: the multibody vehicle of vehicle.file";
   l.add_choice(key::model, p.vehicle_model, models, vehicle_models());
+  l.add(key::vehicle_file, p.vehicle_file,
+        "vehicle.model = file: an INI file of [body.NAME], [axle.NAME], [spring.NAME] and "
+        "[hinge.NAME] sections (docs/interface.md, Vehicle files; data/vehicles/ has examples)");
   l.add(key::speed, p.motion.speed, "m/s",
         "speed at t = 0 (constant unless vehicle.acceleration is given)", Range::positive());
   l.add(key::start, p.motion.start, "m",
@@ -503,6 +509,10 @@ void declare_output(ParameterList& l, RunParameters& p) {
   l.add(key::output_under_wheels, p.sensors.under_wheels,
         "true: also record the deck deflection and bending moment under each wheel "
         "(deck_under<i>_disp, deck_under<i>_moment)");
+  l.add_choice(key::output_vehicle_dofs, p.vehicle_dofs,
+               "standard: each body's bounce _disp and _acc, its pitch _acc, each axle's _disp and "
+               "_acc; all: _disp, _vel and _acc of every body bounce and pitch and every axle",
+               {"standard", "all"});
   l.add(key::output_static_response, p.sensors.static_response,
         "true: beside every sensor and under-wheel column of a quasi-static quantity, its static "
         "response to the same loads at the same positions (<column>_static); extremes.csv gives "
@@ -733,6 +743,8 @@ const char* key_of(ParameterId parameter) {
       return key::axle_offsets;
     case ParameterId::vehicle_axle_count:
       return key::axle_offsets;
+    case ParameterId::vehicle_file:
+      return key::vehicle_file;
     case ParameterId::road_psd_level:
       return key::psd_level;
     case ParameterId::road_n_min:
@@ -795,9 +807,54 @@ std::vector<double> per_axle(const char* k, const std::vector<double>& values,
 
 }  // namespace
 
+namespace {
+
+/// A multibody vehicle (a preset's data or vehicle.file): only vehicle.gravity changes it; the
+/// rigid presets' keys are refused (its values are in its file).
+VehicleSpec to_multibody_vehicle(const RunParameters& p, const std::string& model,
+                                 MultibodySpec spec) {
+  const std::vector<std::pair<const char*, bool>> rigid_keys = {
+      {key::body_mass, p.body_mass.has_value()},
+      {key::body_pitch_inertia, p.body_pitch_inertia.has_value()},
+      {key::axle_spacing, p.axle_spacing.has_value()},
+      {key::axle_offsets, !p.axle_offsets.empty()},
+      {key::axle_mass, !p.axle_mass.empty()},
+      {key::suspension_stiffness, !p.suspension_stiffness.empty()},
+      {key::suspension_damping, !p.suspension_damping.empty()},
+      {key::tyre_stiffness, !p.tyre_stiffness.empty()},
+      {key::tyre_damping, !p.tyre_damping.empty()}};
+  for (const auto& [k, given] : rigid_keys)
+    if (given)
+      throw InputError(k, "", "changes the rigid presets (quarter_car, half_car, multi_axle) only: " +
+                                  model + " is a multibody vehicle whose values are in its file (" +
+                                  spec.source + ")");
+  if (p.gravity) spec.gravity = *p.gravity;
+  VehicleSpec v;
+  v.gravity = spec.gravity;
+  v.multibody = std::make_shared<const MultibodySpec>(std::move(spec));
+  keyed([&] {
+    (void)Vehicle(v);  // the assembly's checks: a mechanism, an axle without load
+    return 0;
+  });
+  return v;
+}
+
+}  // namespace
+
 VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
+  if (model == "file") {
+    if (p.vehicle_file.empty())
+      throw InputError(key::vehicle_file, "",
+                       "vehicle.model = file needs vehicle.file (an INI file of the vehicle)");
+    return to_multibody_vehicle(p, model,
+                                keyed([&] { return read_multibody_file(p.vehicle_file); }));
+  }
+  if (!p.vehicle_file.empty())
+    throw InputError(key::vehicle_file, p.vehicle_file,
+                     "is read only with vehicle.model = file (vehicle.model is " + model + ")");
   const VehiclePreset* preset = find_vehicle_preset(model);
   if (preset == nullptr) throw InputError(key::model, model, "is not a vehicle preset");
+  if (preset->spec.multibody) return to_multibody_vehicle(p, model, *preset->spec.multibody);
   VehicleSpec spec = preset->spec;
   if (p.body_mass) spec.body_mass = *p.body_mass;
   if (p.body_pitch_inertia) spec.body_pitch_inertia = *p.body_pitch_inertia;
@@ -904,6 +961,7 @@ Scenario to_scenario(const RunParameters& p) {
   s.solver.dt = p.dt;
   if (p.end != "exit") s.solver.end_time = parse_number(key::end, p.end);
   s.sensors = p.sensors;
+  s.sensors.all_vehicle_dofs = p.vehicle_dofs == "all";
   s.sensors.quantities.clear();
   for (const std::string& name : p.sensor_quantities)
     for (SensorQuantity q : all_sensor_quantities)

@@ -380,7 +380,7 @@ StudyInput read_study(const Config& config) {
   if (plan.signals.empty()) {
     plan.signals = {"axle1_acc"};
     for (const Scenario& s : in.cells)
-      if (vehicle_of(s)->axles.size() >= 2) {
+      if (axle_distances_behind_front(*vehicle_of(s)).size() >= 2) {
         plan.signals.push_back("axle_difference");
         break;
       }

@@ -1,5 +1,10 @@
 #include "vbi/vehicle/vehicle_presets.hpp"
 
+#include <memory>
+
+#include "vbi/vehicle/multibody_file.hpp"
+#include "vehicle_files_data.hpp"
+
 namespace vbi {
 namespace {
 
@@ -26,7 +31,19 @@ const std::vector<VehiclePreset>& vehicle_presets() {
       {"multi_axle", "a pitching body on the axles of vehicle.axle_offsets (seed-study values)",
        seed_body(true, {})},
   };
-  return presets;
+  static const std::vector<VehiclePreset> with_files = [] {
+    std::vector<VehiclePreset> all = presets;
+    // The multibody presets are data (data/vehicles/<name>.ini, the format of vehicle.file).
+    for (const auto& [name, text] : builtin_vehicle_files) {
+      VehicleSpec spec;
+      spec.multibody = std::make_shared<const MultibodySpec>(
+          parse_multibody(text, std::string("data/vehicles/") + name + ".ini"));
+      spec.gravity = spec.multibody->gravity;
+      all.push_back({name, multibody_description(text), spec});
+    }
+    return all;
+  }();
+  return with_files;
 }
 
 const VehiclePreset* find_vehicle_preset(const std::string& name) {

@@ -25,6 +25,7 @@ enum class ParameterId {
   vehicle_speed_profile,
   vehicle_axle_offsets,
   vehicle_axle_count,
+  vehicle_file,  ///< a multibody vehicle's data (a file or a preset's)
   road_psd_level,
   road_n_min,
   road_n_max,

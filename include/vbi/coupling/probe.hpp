@@ -33,7 +33,9 @@ enum class ProbeQuantity {
   bridge_displacement,  ///< w at `location`, upward positive [m]
   bridge_acceleration,  ///< ẅ at `location` [m/s²]
   dof_displacement,     ///< state.u[dof] [m or rad]
+  dof_velocity,         ///< state.v[dof] [m/s or rad/s]
   dof_acceleration,     ///< state.a[dof] [m/s² or rad/s²]
+  vehicle_coordinate,   ///< combination · (u, v or a by `rate`) over the vehicle's DOFs
   contact_force,        ///< tyre contact force of `axle`, compression positive [N]
   road_elevation,       ///< road under `axle` [m]
   bridge_section,       ///< `section` applied to u, v or a (`rate` 0, 1, 2): a deck sensor
@@ -55,7 +57,8 @@ struct Probe {
   int axle = -1;          ///< contact_force, road_elevation: 0-based axle index
   BeamLocation location;  ///< bridge_*: where on the beam
   BeamFunctional section;  ///< bridge_section, section_force, static_section: what, where
-  int rate = 0;            ///< bridge_section: 0 displacement, 1 velocity, 2 acceleration
+  int rate = 0;  ///< bridge_section, vehicle_coordinate: 0 displacement, 1 velocity, 2 acceleration
+  Vector combination;  ///< vehicle_coordinate: its row over the vehicle DOFs
   /// section_force, static_section: where the point lies, and the factor on the clamped-element
   /// moment (or shear, if `shear_like`) of a load in its element (0: no load part; 1 for a
   /// moment, 1/EJ for a curvature, c/EJ for a strain). beam_functional.hpp.
@@ -100,9 +103,19 @@ void evaluate_probes(const std::vector<Probe>& probes, const State& state, Index
       case ProbeQuantity::dof_displacement:
         *row++ = state.u[dof_offset + p.dof];
         break;
+      case ProbeQuantity::dof_velocity:
+        *row++ = state.v[dof_offset + p.dof];
+        break;
       case ProbeQuantity::dof_acceleration:
         *row++ = state.a[dof_offset + p.dof];
         break;
+      case ProbeQuantity::vehicle_coordinate: {
+        const Index n = p.combination.size();
+        *row++ = p.rate == 0   ? state.u.segment(dof_offset, n).dot(p.combination)
+                 : p.rate == 1 ? state.v.segment(dof_offset, n).dot(p.combination)
+                               : state.a.segment(dof_offset, n).dot(p.combination);
+        break;
+      }
       case ProbeQuantity::bridge_section:
         *row++ = p.rate == 0   ? p.section.apply(state.u)
                  : p.rate == 1 ? p.section.apply(state.v)

@@ -42,6 +42,9 @@ struct SensorLayout {
   double fibre_distance = 0.0;  ///< c [m] below the neutral axis (strain only)
   bool under_wheels = false;    ///< deck deflection and moment under each wheel
   bool static_response = false;  ///< `<column>_static` beside every quasi-static column
+  /// Every vehicle coordinate's _disp, _vel and _acc (output.vehicle_dofs = all); otherwise the
+  /// bodies' bounce disp and acc, their pitch acc and the axles' disp and acc.
+  bool all_vehicle_dofs = false;
   bool empty() const { return sensors.empty() && !under_wheels; }
 };
 

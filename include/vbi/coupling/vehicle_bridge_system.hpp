@@ -58,14 +58,21 @@ class VehicleBridgeSystem final : public CrossingSystem {
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
-  /// bridge_probes(), then body_disp, body_acc, [body_pitch_acc], `axle<i>_disp`,
-  /// `axle<i>_acc` ..., `contact<i>_force` ..., `road<i>` ... (axles from 1 = front), then the
+  /// bridge_probes(), then the vehicle's coordinates (append_vehicle_probes), then the
   /// sensor_probes() of the layout.
   const std::vector<Probe>& probes() const override { return probes_; }
   /// The same list for `vehicle` on `beam`, without building a system. Adding a vehicle column is
-  /// one line here (src/coupling/vehicle_bridge_system.cpp).
+  /// one line in append_vehicle_probes (src/coupling/vehicle_bridge_system.cpp).
   static std::vector<Probe> make_probes(const BeamStructure& beam, const VehicleSpec& vehicle,
                                         const SensorLayout& sensors = SensorLayout{});
+  static std::vector<Probe> make_probes(const BeamStructure& beam, const Vehicle& vehicle,
+                                        const SensorLayout& sensors = SensorLayout{});
+  /// The vehicle's columns: for each coordinate (Vehicle::coordinates(): `body` or `body<k>`,
+  /// `..._pitch`, `axle<i>`, axles from 1 = front) `_disp` and `_acc` (a pitch: `_acc` only), or
+  /// with `all_dofs` `_disp`, `_vel`, `_acc` of every one; then `contact<i>_force` ... and
+  /// `road<i>` ....
+  static void append_vehicle_probes(std::vector<Probe>& probes, const Vehicle& vehicle,
+                                    bool all_dofs);
   void output_row(const State& state, double* row) const override;
   double exit_time() const override;
   /// n_vehicle_only_solves: steps whose solve skipped the bridge (no axle on it, bridge at rest).

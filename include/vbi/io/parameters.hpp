@@ -31,6 +31,7 @@ struct RunParameters {
 
   std::string vehicle_model = default_vehicle_preset;  ///< moving_force or a vehicle preset
   MovingForceLoad force;
+  std::string vehicle_file;  ///< vehicle.file: a multibody vehicle (vehicle.model = file)
   VehicleMotion motion;
   /// Changes to the preset's values; unset = the preset's.
   std::optional<double> body_mass, body_pitch_inertia, axle_spacing, gravity;
@@ -53,6 +54,7 @@ struct RunParameters {
 
   std::vector<std::string> output_psd;
   SensorLayout sensors;  ///< its quantities from sensor_quantities (to_scenario)
+  std::string vehicle_dofs = "standard";  ///< output.vehicle_dofs: standard or all
   std::vector<std::string> sensor_quantities{"disp", "vel", "acc", "rot", "curv", "moment",
                                              "shear"};
   PsdSettings psd;

@@ -1,8 +1,10 @@
 #pragma once
 /// \file
-/// Named vehicles as data: `vehicle.model = quarter_car` picks one of these, and the other
-/// `vehicle.*` keys, where given, change its values. Adding a preset is one entry in
-/// vehicle_presets() (src/vehicle/vehicle_presets.cpp).
+/// Named vehicles as data: `vehicle.model = quarter_car` picks one of these. The rigid presets
+/// (one body on N axles) are entries in vehicle_presets() (src/vehicle/vehicle_presets.cpp), and
+/// the other `vehicle.*` keys, where given, change their values; the multibody presets are the
+/// files data/vehicles/<name>.ini (compiled in; the format of `vehicle.file`,
+/// multibody_file.hpp): adding one is adding a file.
 ///
 /// The quarter and half car are the seed study's two-axle truck (docs/theory.md §1.2, T1/T2):
 /// body 16 200 kg, axles 700 kg, k_s 400 kN/m, c_s 10 kN s/m, k_t 1750 kN/m; the half car adds
@@ -21,7 +23,7 @@ inline constexpr const char* default_vehicle_preset = "half_car";
 struct VehiclePreset {
   std::string name;         ///< the vehicle.model value
   std::string description;  ///< one line for --help
-  VehicleSpec spec;         ///< its data; axles empty = given by vehicle.axle_offsets
+  VehicleSpec spec;  ///< its data; axles empty = given by vehicle.axle_offsets; or multibody
 };
 
 /// Every preset, in help order.

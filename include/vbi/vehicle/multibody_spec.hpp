@@ -1,0 +1,70 @@
+#pragma once
+/// \file
+/// A planar vehicle as data: rigid bodies (bounce, optionally pitch), axles (an unsprung mass on
+/// a suspension below a body, with a tyre on the road), springs between two bodies and hinges
+/// joining two bodies at a point (a tractor's fifth wheel, a bogie's pivot). Read from an INI file
+/// (`vehicle.file`, io/vehicle_file.hpp) or a preset's data (data/vehicles/); assembled into the
+/// matrices of the coupled solve by Vehicle (vehicle.hpp). docs/theory.md §1.3.
+///
+/// Positions x are along the vehicle, forward positive [m], from any origin the file chooses
+/// (the presets put the front axle at 0). Every spring and hinge is vertical at its x.
+
+#include <string>
+#include <vector>
+
+namespace vbi {
+
+struct BodySpec {
+  std::string name;
+  double mass = 0.0;           ///< m [kg], > 0
+  double pitch_inertia = 0.0;  ///< I about the centre of mass [kg m^2]; 0 = no pitch DOF
+  double x = 0.0;              ///< centre of mass [m]
+  double front = 0.0;          ///< the body's extent, front >= x >= rear [m]: where a hinge or
+  double rear = 0.0;           ///< a spring may attach
+  bool has_pitch() const { return pitch_inertia > 0.0; }
+};
+
+/// An unsprung mass below `body` on a suspension spring/dashpot at x, on a tyre to the road.
+struct AxleSpec {
+  std::string name;
+  std::string body;                   ///< the body (or bogie) it hangs from
+  double x = 0.0;                     ///< [m]
+  double mass = 700.0;                ///< m_u [kg], > 0
+  double suspension_stiffness = 4e5;  ///< k_s [N/m], > 0
+  double suspension_damping = 1e4;    ///< c_s [N s/m], >= 0
+  double tyre_stiffness = 1.75e6;     ///< k_t [N/m], > 0
+  double tyre_damping = 0.0;          ///< c_t [N s/m], >= 0
+};
+
+/// A vertical spring/dashpot between body_a and body_b at x (e.g. a bogie on its frame).
+struct SpringSpec {
+  std::string name;
+  std::string body_a, body_b;
+  double x = 0.0;          ///< [m]
+  double stiffness = 0.0;  ///< [N/m], > 0
+  double damping = 0.0;    ///< [N s/m], >= 0
+};
+
+/// body_a and body_b share the point x (vertical displacement; free rotation).
+struct HingeSpec {
+  std::string name;
+  std::string body_a, body_b;
+  double x = 0.0;  ///< [m]
+};
+
+struct MultibodySpec {
+  std::string source;  ///< the file or preset it came from (for messages)
+  std::vector<BodySpec> bodies;
+  std::vector<AxleSpec> axles;  ///< any order; the assembled vehicle numbers them front first
+  std::vector<SpringSpec> springs;
+  std::vector<HingeSpec> hinges;
+  double gravity = 9.81;  ///< g [m/s^2]
+};
+
+/// Checks what the fields cannot say alone: names unique and resolvable, a hinge or spring
+/// within the extent of both its bodies, an axle on a known body, positive masses and
+/// stiffnesses, at least one axle, no two axles at the same x. Throws
+/// SpecError(vehicle_file) whose value names the section (`hinge.fifth_wheel x = 3`).
+void validate(const MultibodySpec& spec);
+
+}  // namespace vbi

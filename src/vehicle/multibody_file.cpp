@@ -1,0 +1,196 @@
+#include "vbi/vehicle/multibody_file.hpp"
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <fstream>
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+namespace {
+
+namespace po = boost::program_options;
+
+/// `key = value` pairs of the text in file order (Boost's INI reader: `[a]` then `b = v` gives
+/// "a.b"), without a description of the keys: the sections are checked here.
+std::vector<std::pair<std::string, std::string>> entries_of(const std::string& text,
+                                                            const std::string& source) {
+  std::istringstream in(text);
+  po::parsed_options parsed(nullptr);
+  try {
+    parsed = po::parse_config_file(in, po::options_description(), true);
+  } catch (const po::error& e) {
+    throw SpecError(ParameterId::vehicle_file, source, std::string("not a vehicle file: ") + e.what());
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const po::option& o : parsed.options)
+    out.emplace_back(o.string_key, o.value.empty() ? std::string() : o.value.front());
+  return out;
+}
+
+/// The keys of one section as text, each given once.
+struct Section {
+  std::string kind, name;
+  std::map<std::string, std::string> values;
+};
+
+class Reader {
+ public:
+  Reader(const MultibodySpec& spec, const Section& s) : spec_(spec), s_(s) {}
+
+  double number(const std::string& key, std::optional<double> fallback = std::nullopt) const {
+    const auto it = s_.values.find(key);
+    if (it == s_.values.end()) {
+      if (fallback) return *fallback;
+      throw error(key, "", "is missing");
+    }
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(it->second, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || it->second.find_first_not_of(" \t", used) != std::string::npos ||
+        !std::isfinite(v))
+      throw error(key, it->second, "must be a finite number");
+    return v;
+  }
+  std::string word(const std::string& key) const {
+    const auto it = s_.values.find(key);
+    if (it == s_.values.end() || it->second.empty()) throw error(key, "", "is missing");
+    return trim(it->second);
+  }
+  /// `bodies = a, b`.
+  std::pair<std::string, std::string> two_bodies() const {
+    const std::string text = word("bodies");
+    const auto comma = text.find(',');
+    if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+      throw error("bodies", text, "must name two bodies: bodies = a, b");
+    return {trim(text.substr(0, comma)), trim(text.substr(comma + 1))};
+  }
+  void allow(std::initializer_list<const char*> keys) const {
+    for (const auto& [key, value] : s_.values) {
+      bool known = false;
+      std::string list;
+      for (const char* k : keys) {
+        known = known || key == k;
+        list += (list.empty() ? "" : ", ") + std::string(k);
+      }
+      if (!known) throw error(key, value, "is not a key of a [" + s_.kind + ".*] section (" + list + ")");
+    }
+  }
+
+ private:
+  static std::string trim(const std::string& t) {
+    const auto a = t.find_first_not_of(" \t");
+    const auto b = t.find_last_not_of(" \t");
+    return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
+  }
+  SpecError error(const std::string& key, const std::string& value,
+                  const std::string& allowed) const {
+    return SpecError(ParameterId::vehicle_file,
+                     spec_.source + ": [" + s_.kind + "." + s_.name + "] " + key +
+                         (value.empty() ? "" : " = " + value),
+                     allowed);
+  }
+  const MultibodySpec& spec_;
+  const Section& s_;
+};
+
+}  // namespace
+
+MultibodySpec parse_multibody(const std::string& text, const std::string& source) {
+  MultibodySpec spec;
+  spec.source = source;
+  std::vector<Section> sections;
+  for (const auto& [full_key, value] : entries_of(text, source)) {
+    if (full_key == "description") continue;
+    const auto first = full_key.find('.');
+    const auto last = full_key.rfind('.');
+    if (first == std::string::npos || first == last)
+      throw SpecError(ParameterId::vehicle_file, source + ": " + full_key,
+                      "is not in a section: the sections are [body.NAME], [axle.NAME], "
+                      "[spring.NAME] and [hinge.NAME]");
+    Section probe{full_key.substr(0, first), full_key.substr(first + 1, last - first - 1), {}};
+    const std::string key = full_key.substr(last + 1);
+    if (probe.kind != "body" && probe.kind != "axle" && probe.kind != "spring" &&
+        probe.kind != "hinge")
+      throw SpecError(ParameterId::vehicle_file, source + ": [" + probe.kind + "." + probe.name + "]",
+                      "is not a section of a vehicle: [body.NAME], [axle.NAME], [spring.NAME] "
+                      "or [hinge.NAME]");
+    auto it = std::find_if(sections.begin(), sections.end(), [&](const Section& s) {
+      return s.kind == probe.kind && s.name == probe.name;
+    });
+    if (it == sections.end()) it = sections.insert(sections.end(), probe);
+    if (!it->values.emplace(key, value).second)
+      throw SpecError(ParameterId::vehicle_file,
+                      source + ": [" + probe.kind + "." + probe.name + "] " + key,
+                      "is given twice");
+  }
+  for (const Section& s : sections) {
+    const Reader r(spec, s);
+    if (s.kind == "body") {
+      r.allow({"mass", "pitch_inertia", "x", "front", "rear"});
+      BodySpec b;
+      b.name = s.name;
+      b.mass = r.number("mass");
+      b.pitch_inertia = r.number("pitch_inertia", 0.0);
+      b.x = r.number("x");
+      b.front = r.number("front");
+      b.rear = r.number("rear");
+      spec.bodies.push_back(b);
+    } else if (s.kind == "axle") {
+      r.allow({"body", "x", "mass", "suspension_stiffness", "suspension_damping",
+               "tyre_stiffness", "tyre_damping"});
+      AxleSpec a;
+      a.name = s.name;
+      a.body = r.word("body");
+      a.x = r.number("x");
+      a.mass = r.number("mass");
+      a.suspension_stiffness = r.number("suspension_stiffness");
+      a.suspension_damping = r.number("suspension_damping", 0.0);
+      a.tyre_stiffness = r.number("tyre_stiffness");
+      a.tyre_damping = r.number("tyre_damping", 0.0);
+      spec.axles.push_back(a);
+    } else if (s.kind == "spring") {
+      r.allow({"bodies", "x", "stiffness", "damping"});
+      SpringSpec sp;
+      sp.name = s.name;
+      std::tie(sp.body_a, sp.body_b) = r.two_bodies();
+      sp.x = r.number("x");
+      sp.stiffness = r.number("stiffness");
+      sp.damping = r.number("damping", 0.0);
+      spec.springs.push_back(sp);
+    } else {
+      r.allow({"bodies", "x"});
+      HingeSpec h;
+      h.name = s.name;
+      std::tie(h.body_a, h.body_b) = r.two_bodies();
+      h.x = r.number("x");
+      spec.hinges.push_back(h);
+    }
+  }
+  validate(spec);
+  return spec;
+}
+
+MultibodySpec read_multibody_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SpecError(ParameterId::vehicle_file, path, "cannot be read (no such file?)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_multibody(text.str(), path);
+}
+
+std::string multibody_description(const std::string& text) {
+  for (const auto& [key, value] : entries_of(text, "description"))
+    if (key == "description") return value;
+  return {};
+}
+
+}  // namespace vbi

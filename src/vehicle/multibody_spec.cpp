@@ -1,0 +1,114 @@
+#include "vbi/vehicle/multibody_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+namespace {
+
+/// A fault of one section of the vehicle's data: "<source>: [kind.name] what".
+SpecError fault(const MultibodySpec& spec, const std::string& section, const std::string& what,
+                const std::string& allowed) {
+  return SpecError(ParameterId::vehicle_file,
+                   spec.source + ": [" + section + "]" + (what.empty() ? "" : " " + what), allowed);
+}
+
+const BodySpec* find_body(const MultibodySpec& spec, const std::string& name) {
+  for (const BodySpec& b : spec.bodies)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+std::string extent_text(const BodySpec& b) {
+  return b.name + " extends over " + format_number(b.rear) + " .. " + format_number(b.front) +
+         " m";
+}
+
+/// `x` must lie on body `name` (within its extent; 1 µm of slack for round-off).
+void check_on_body(const MultibodySpec& spec, const std::string& section, const std::string& name,
+                   double x, const std::string& key) {
+  const BodySpec* b = find_body(spec, name);
+  if (b == nullptr) {
+    std::string names;
+    for (const BodySpec& body : spec.bodies) names += (names.empty() ? "" : ", ") + body.name;
+    throw fault(spec, section, key + " = " + name,
+                "is not a body of this vehicle (bodies: " + names + ")");
+  }
+  if (!(x >= b->rear - 1e-6 && x <= b->front + 1e-6))
+    throw fault(spec, section, "x = " + format_number(x),
+                "must lie on " + name + " (" + extent_text(*b) + ")");
+}
+
+void check_positive(const MultibodySpec& spec, const std::string& section, const char* key,
+                    double value, const char* unit) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw fault(spec, section, std::string(key) + " = " + format_number(value),
+                std::string("must be > 0 [") + unit + "]");
+}
+
+void check_non_negative(const MultibodySpec& spec, const std::string& section, const char* key,
+                        double value, const char* unit) {
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw fault(spec, section, std::string(key) + " = " + format_number(value),
+                std::string("must be >= 0 [") + unit + "]");
+}
+
+}  // namespace
+
+void validate(const MultibodySpec& spec) {
+  if (spec.bodies.empty())
+    throw fault(spec, "body.*", "", "the vehicle needs at least one [body.NAME] section");
+  if (spec.axles.empty())
+    throw fault(spec, "axle.*", "", "the vehicle needs at least one [axle.NAME] section");
+  std::set<std::string> names;
+  for (const BodySpec& b : spec.bodies) {
+    const std::string section = "body." + b.name;
+    if (!names.insert(b.name).second)
+      throw fault(spec, section, "", "a second body of that name: names must be unique");
+    check_positive(spec, section, "mass", b.mass, "kg");
+    check_non_negative(spec, section, "pitch_inertia", b.pitch_inertia, "kg m^2");
+    if (!(b.rear <= b.x && b.x <= b.front))
+      throw fault(spec, section, "x = " + format_number(b.x),
+                  "the centre of mass must lie within the body: rear <= x <= front (" +
+                      extent_text(b) + ")");
+  }
+  for (const AxleSpec& a : spec.axles) {
+    const std::string section = "axle." + a.name;
+    check_on_body(spec, section, a.body, a.x, "body");
+    check_positive(spec, section, "mass", a.mass, "kg");
+    check_positive(spec, section, "suspension_stiffness", a.suspension_stiffness, "N/m");
+    check_non_negative(spec, section, "suspension_damping", a.suspension_damping, "N s/m");
+    check_positive(spec, section, "tyre_stiffness", a.tyre_stiffness, "N/m");
+    check_non_negative(spec, section, "tyre_damping", a.tyre_damping, "N s/m");
+    for (const AxleSpec& other : spec.axles)
+      if (&other != &a && other.x == a.x)
+        throw fault(spec, section, "x = " + format_number(a.x),
+                    "two axles at the same position (" + other.name +
+                        "): axles need distinct x along the vehicle");
+  }
+  for (const SpringSpec& s : spec.springs) {
+    const std::string section = "spring." + s.name;
+    if (s.body_a == s.body_b)
+      throw fault(spec, section, "bodies = " + s.body_a + ", " + s.body_b,
+                  "a spring joins two different bodies");
+    check_on_body(spec, section, s.body_a, s.x, "bodies");
+    check_on_body(spec, section, s.body_b, s.x, "bodies");
+    check_positive(spec, section, "stiffness", s.stiffness, "N/m");
+    check_non_negative(spec, section, "damping", s.damping, "N s/m");
+  }
+  for (const HingeSpec& h : spec.hinges) {
+    const std::string section = "hinge." + h.name;
+    if (h.body_a == h.body_b)
+      throw fault(spec, section, "bodies = " + h.body_a + ", " + h.body_b,
+                  "a hinge joins two different bodies");
+    check_on_body(spec, section, h.body_a, h.x, "bodies");
+    check_on_body(spec, section, h.body_b, h.x, "bodies");
+  }
+  if (!(spec.gravity > 0.0))
+    throw fault(spec, "gravity", format_number(spec.gravity), "must be > 0 [m/s^2]");
+}
+
+}  // namespace vbi
