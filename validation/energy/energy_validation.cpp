@@ -48,21 +48,38 @@ using namespace vbi;
 
 namespace {
 
-Scenario make_scenario(const std::string& integrator, double dt) {
+/// The quarter car of config.ini, or (`articulated`) the tractor–semitrailer preset with every
+/// dashpot removed (tractor_semitrailer_undamped.ini: two bodies hinged at the fifth wheel, five
+/// axles) on the same bridge, its front axle at the left support at t = 0.
+Scenario make_scenario(const std::string& integrator, double dt, bool articulated = false) {
   Config config =
       Config::from_sources(std::string(VBI_SOURCE_DIR) + "/validation/energy/config.ini", {});
   config.set("solver.integrator", integrator);
   config.set("solver.dt", format_number(dt));
-  return read_scenario(config);
+  if (!articulated) return read_scenario(config);
+  RunParameters p = read_parameters(config);
+  p.vehicle_model = "file";
+  p.vehicle_file = std::string(VBI_SOURCE_DIR) + "/validation/energy/tractor_semitrailer_undamped.ini";
+  p.body_mass.reset();
+  p.axle_mass.clear();
+  p.suspension_stiffness.clear();
+  p.suspension_damping.clear();
+  p.tyre_stiffness.clear();
+  p.tyre_damping.clear();
+  return to_scenario(p);
 }
 
 struct Sample {
   double t = 0;
   double mechanical = 0;      ///< E_b + E_v + E_t [J]
   double load_potential = 0;  ///< Σ W_i w_i [J]
-  double power_a = 0;         ///< Π_A [W]
-  double power_b = 0;         ///< Π_B [W]
-  double power_material = 0;  ///< Π_A without the convective term [W]
+  // Per axle: its terms of the powers and where it is (the powers jump when an axle enters or
+  // leaves the span, where w' ≠ 0: the work is integrated from the crossing of the support).
+  std::vector<double> power_a;         ///< Π_A [W]
+  std::vector<double> power_b;         ///< Π_B [W]
+  std::vector<double> power_material;  ///< Π_A without the convective term [W]
+  std::vector<double> position;        ///< x_i [m]
+  std::vector<bool> on;                ///< 0 <= x_i <= L
 };
 
 /// Energies and powers of every state the integrator produces.
@@ -79,6 +96,12 @@ class EnergyRecorder final : public Observer {
     const auto q = s.u.tail(vehicle.n_dofs()), q_rate = s.v.tail(vehicle.n_dofs());
     Sample x;
     x.t = s.t;
+    const int n = vehicle.n_axles();
+    x.power_a.assign(n, 0.0);
+    x.power_b.assign(n, 0.0);
+    x.power_material.assign(n, 0.0);
+    x.position.assign(n, 0.0);
+    x.on.assign(n, false);
     x.mechanical = 0.5 * u.dot(bridge.stiffness() * u) + 0.5 * u_rate.dot(bridge.mass() * u_rate) +
                    0.5 * q_rate.dot(vehicle.mass() * q_rate) +
                    0.5 * q.dot(vehicle.suspension_stiffness() * q);
@@ -92,9 +115,11 @@ class EnergyRecorder final : public Observer {
       const double weight = vehicle.static_axle_loads()[i];
       x.mechanical += 0.5 * f * f / k_t;
       x.load_potential += weight * w;
-      x.power_material += -weight * w_material_rate;
-      x.power_a += -weight * w_material_rate - f * speed_ * slope;
-      x.power_b += (weight - f) * speed_ * slope;
+      x.power_material[i] = -weight * w_material_rate;
+      x.power_a[i] = -weight * w_material_rate - f * speed_ * slope;
+      x.power_b[i] = (weight - f) * speed_ * slope;
+      x.position[i] = system_.axle_position(i, s.t);
+      x.on[i] = loc.on_beam;
     }
     samples.push_back(x);
   }
@@ -111,8 +136,8 @@ struct Residuals {
   double max_energy = 0;                                  ///< [J]
 };
 
-Residuals energy_residuals(const std::string& integrator, double dt) {
-  const Scenario s = make_scenario(integrator, dt);
+Residuals energy_residuals(const std::string& integrator, double dt, bool articulated = false) {
+  const Scenario s = make_scenario(integrator, dt, articulated);
   const Bridge bridge(s.beam, s.damping);
   const Vehicle vehicle(*vehicle_of(s));
   const SmoothRoad road;
@@ -134,9 +159,24 @@ Residuals energy_residuals(const std::string& integrator, double dt) {
     if (k > 0) {
       const Sample& p = recorder.samples[k - 1];
       const double h = x.t - p.t;
-      work_a += 0.5 * h * (x.power_a + p.power_a);
-      work_b += 0.5 * h * (x.power_b + p.power_b);
-      work_material += 0.5 * h * (x.power_material + p.power_material);
+      for (std::size_t i = 0; i < x.on.size(); ++i) {
+        // Trapezoid while the axle stays on the span; over a step in which it enters (leaves),
+        // its power from (until) the time it crosses the support, taken at the step's end
+        // (start): a local error O(Δt²) at each of the few crossings.
+        double wp = 0.5, wx = 0.5;
+        if (p.on[i] != x.on[i]) {
+          const double support = x.on[i] ? (p.position[i] < 0.0 ? 0.0 : s.beam.total_length())
+                                         : (x.position[i] < 0.0 ? 0.0 : s.beam.total_length());
+          const double fraction = (x.position[i] - support) / (x.position[i] - p.position[i]);
+          wp = x.on[i] ? 0.0 : 1.0 - fraction;
+          wx = x.on[i] ? fraction : 0.0;
+        } else if (!x.on[i]) {
+          continue;
+        }
+        work_a += h * (wp * p.power_a[i] + wx * x.power_a[i]);
+        work_b += h * (wp * p.power_b[i] + wx * x.power_b[i]);
+        work_material += h * (wp * p.power_material[i] + wx * x.power_material[i]);
+      }
     }
     const double de = x.mechanical - first.mechanical;
     r.max_energy = std::max(r.max_energy, x.mechanical);
@@ -178,5 +218,41 @@ TEST_CASE("energy: balance of the undamped crossing closes at the integrator's o
     INFO("without the convective term at 0.125 ms: " << r.back().without_convective);
     CHECK(r.back().without_convective > 50 * r.back().form_a);
     CHECK(r.back().without_convective > 1e-3);
+  }
+}
+
+// The same balance for a multibody vehicle: the tractor–semitrailer (two pitching bodies hinged at
+// the fifth wheel, the semitrailer's bounce eliminated by the hinge; five axles, all on the bridge
+// at once for part of the run) without dashpots, on the undamped bridge. The equations are those
+// above with q the vehicle's DOFs after the hinge's elimination (M_v = TᵀMT, K_s = TᵀK_sT): the
+// hinge does no work, so the balance holds unchanged. Each axle's power jumps where it crosses a
+// support (w' ≠ 0 there), ten times in the run: the work is integrated from (until) the crossing
+// (EnergyRecorder), which keeps the residual O(Δt²). Measured (Δt = 2, 1, 0.5, 0.25, 0.125 ms),
+// relative to max E = 69.1 J:
+//   Newmark: form A 4.23e-5, 7.32e-6, 3.26e-6, 7.68e-7, 1.64e-7 (mean order 2.00);
+//   Wilson:  form A 1.19e-4, 2.72e-5, 1.20e-5, 5.08e-6, 8.48e-7 (mean order 1.78).
+// The order of single halvings scatters (1.2–2.5): the residual is a maximum over the run, and
+// where it is reached moves between the axles' crossings. So the test takes the mean order over
+// the four halvings. Tolerances: at 1 ms R < 2e-5 (Newmark), 6e-5 (Wilson); mean order ≥ 1.9
+// (Newmark), ≥ 1.7 (Wilson); without the convective term the residual must not fall (> 50 × R).
+TEST_CASE("energy: the balance closes for the articulated tractor-semitrailer",
+          "[validation]") {
+  const std::vector<double> steps{2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4};
+  for (const std::string integrator : {"newmark", "wilson"}) {
+    std::vector<Residuals> r;
+    for (const double dt : steps) r.push_back(energy_residuals(integrator, dt, true));
+    const bool newmark = integrator == "newmark";
+    const double mean_order_a = std::log2(r.front().form_a / r.back().form_a) / 4;
+    const double mean_order_b = std::log2(r.front().form_b / r.back().form_b) / 4;
+    INFO(integrator << " at 1 ms: residual form A " << r[1].form_a << ", form B " << r[1].form_b
+                    << "; max energy " << r[1].max_energy << " J; mean order A " << mean_order_a
+                    << ", B " << mean_order_b << "; without the convective term at 0.125 ms "
+                    << r.back().without_convective);
+    CHECK(r[1].max_energy == Approx(69.1).epsilon(2e-3));
+    CHECK(r[1].form_a < (newmark ? 2e-5 : 6e-5));
+    CHECK(r[1].form_b < (newmark ? 2e-5 : 6e-5));
+    CHECK(mean_order_a >= (newmark ? 1.9 : 1.7));
+    CHECK(mean_order_b >= (newmark ? 1.9 : 1.7));
+    CHECK(r.back().without_convective > 50 * r.back().form_a);
   }
 }
