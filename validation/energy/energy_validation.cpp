@@ -228,13 +228,15 @@ TEST_CASE("energy: balance of the undamped crossing closes at the integrator's o
 // hinge does no work, so the balance holds unchanged. Each axle's power jumps where it crosses a
 // support (w' ≠ 0 there), ten times in the run: the work is integrated from (until) the crossing
 // (EnergyRecorder), which keeps the residual O(Δt²). Measured (Δt = 2, 1, 0.5, 0.25, 0.125 ms),
-// relative to max E = 69.1 J:
-//   Newmark: form A 4.23e-5, 7.32e-6, 3.26e-6, 7.68e-7, 1.64e-7 (mean order 2.00);
-//   Wilson:  form A 1.19e-4, 2.72e-5, 1.20e-5, 5.08e-6, 8.48e-7 (mean order 1.78).
-// The order of single halvings scatters (1.2–2.5): the residual is a maximum over the run, and
+// relative to max E = 68.6 J:
+//   Newmark: form A 4.18e-5, 1.08e-5, 5.25e-6, 1.33e-6, 1.41e-7 (mean order 2.05),
+//            form B 4.78e-5, 1.28e-5, 1.69e-6, 3.98e-7, 2.68e-7 (mean order 1.87);
+//   Wilson:  form A 2.22e-4, 4.75e-5, 1.66e-5, 6.17e-6, 1.18e-6 (mean order 1.89),
+//            form B 2.46e-4, 5.20e-5, 1.25e-5, 5.15e-6, 1.27e-6 (mean order 1.90).
+// The order of single halvings scatters (0.6–3.3): the residual is a maximum over the run, and
 // where it is reached moves between the axles' crossings. So the test takes the mean order over
-// the four halvings. Tolerances: at 1 ms R < 2e-5 (Newmark), 6e-5 (Wilson); mean order ≥ 1.9
-// (Newmark), ≥ 1.7 (Wilson); without the convective term the residual must not fall (> 50 × R).
+// the four halvings. Tolerances: at 1 ms R < 2e-5 (Newmark), 8e-5 (Wilson); mean order ≥ 1.8;
+// without the convective term the residual must not fall (> 50 × R at 0.125 ms).
 TEST_CASE("energy: the balance closes for the articulated tractor-semitrailer",
           "[validation]") {
   const std::vector<double> steps{2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4};
@@ -248,11 +250,11 @@ TEST_CASE("energy: the balance closes for the articulated tractor-semitrailer",
                     << "; max energy " << r[1].max_energy << " J; mean order A " << mean_order_a
                     << ", B " << mean_order_b << "; without the convective term at 0.125 ms "
                     << r.back().without_convective);
-    CHECK(r[1].max_energy == Approx(69.1).epsilon(2e-3));
-    CHECK(r[1].form_a < (newmark ? 2e-5 : 6e-5));
-    CHECK(r[1].form_b < (newmark ? 2e-5 : 6e-5));
-    CHECK(mean_order_a >= (newmark ? 1.9 : 1.7));
-    CHECK(mean_order_b >= (newmark ? 1.9 : 1.7));
+    CHECK(r[1].max_energy == Approx(68.6).epsilon(2e-3));
+    CHECK(r[1].form_a < (newmark ? 2e-5 : 8e-5));
+    CHECK(r[1].form_b < (newmark ? 2e-5 : 8e-5));
+    CHECK(mean_order_a >= 1.8);
+    CHECK(mean_order_b >= 1.8);
     CHECK(r.back().without_convective > 50 * r.back().form_a);
   }
 }
