@@ -181,9 +181,10 @@ void Vehicle::assemble(const MultibodySpec& spec) {
       if (is_axle) continue;
       if (std::abs(row[j]) > largest) largest = std::abs(row[j]), pivot = j;
     }
-    for (Index j = 0; j < row.size(); ++j)
-      if (kept[j] == c.bounce[kb] && std::abs(row[j]) >= 0.5 * largest) pivot = j;
-    if (pivot < 0 || largest < 1e-9 * std::max(1.0, row.cwiseAbs().maxCoeff()))
+    const double tiny = 1e-9 * std::max(1.0, row.cwiseAbs().maxCoeff());
+    for (Index j = 0; j < row.size(); ++j)  // the second body's bounce, while it is a DOF
+      if (kept[j] == c.bounce[kb] && std::abs(row[j]) > tiny) pivot = j;
+    if (pivot < 0 || largest <= tiny)
       throw SpecError(ParameterId::vehicle_file, spec.source + ": [hinge." + h.name + "]",
                       "this hinge repeats what the other hinges already impose (a redundant "
                       "constraint): remove it");

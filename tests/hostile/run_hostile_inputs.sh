@@ -23,6 +23,51 @@ printf '\x00\x01\x02binary' > binary.ini
 printf '[bridge]\nspans = 15\nspans = 16\n' > twice.ini
 printf '[bridge]\ncolour = red\n' > unknown.ini
 head -c 100000 /dev/zero | tr '\0' 'a' > long_value.txt
+# Multibody vehicle files (vehicle.model = file): a good one, and each fault in one copy.
+cat > good_vehicle.ini <<'VEHICLE'
+[body.tractor]
+mass = 5000
+pitch_inertia = 15000
+x = -1.5
+front = 1
+rear = -5
+[body.trailer]
+mass = 20000
+pitch_inertia = 300000
+x = -9
+front = -3
+rear = -15
+[hinge.fifth]
+bodies = tractor, trailer
+x = -3.5
+[axle.steer]
+body = tractor
+x = 0
+mass = 700
+suspension_stiffness = 4e5
+tyre_stiffness = 1.75e6
+[axle.drive]
+body = tractor
+x = -3.8
+mass = 1100
+suspension_stiffness = 1e6
+tyre_stiffness = 3.5e6
+[axle.rear]
+body = trailer
+x = -13
+mass = 800
+suspension_stiffness = 1e6
+tyre_stiffness = 3.5e6
+VEHICLE
+sed 's/^x = -3.5$/x = -20/' good_vehicle.ini > hinge_outside.ini
+sed 's/^body = trailer$/body = dolly/' good_vehicle.ini > wheel_unattached.ini
+sed 's/^mass = 20000$/mass = -20000/' good_vehicle.ini > negative_mass.ini
+sed 's/^suspension_stiffness = 4e5$/suspension_stiffness = -4e5/' good_vehicle.ini > negative_stiffness.ini
+sed '/^\[axle.rear\]/,$d' good_vehicle.ini > mechanism.ini
+sed 's/^x = -9$/x = -14.9/; s/^x = -13$/x = -4/' good_vehicle.ini | sed 's/^rear = -15$/rear = -15/' > lifting_axle.ini
+sed 's/^\[hinge.fifth\]$/[joint.fifth]/' good_vehicle.ini > unknown_section.ini
+sed 's/^tyre_stiffness = 1.75e6$/tyre_stifness = 1.75e6/' good_vehicle.ini > misspelt_key.ini
+sed 's/^mass = 700$/mass = heavy/' good_vehicle.ini > bad_number.ini
 mkdir -p bad_part empty_part && echo garbage > bad_part/keys.json
 cases=(
   "run --bridge.spans -15"
@@ -42,6 +87,21 @@ cases=(
   "run --bridge.damage 6:9:0"
   "run --bridge.damage 6:9:1e-300"
   "run --vehicle.model bicycle"
+  "run --vehicle.model file"
+  "run --vehicle.model file --vehicle.file no_such_vehicle.ini"
+  "run --vehicle.model file --vehicle.file hinge_outside.ini"
+  "run --vehicle.model file --vehicle.file wheel_unattached.ini"
+  "run --vehicle.model file --vehicle.file negative_mass.ini"
+  "run --vehicle.model file --vehicle.file negative_stiffness.ini"
+  "run --vehicle.model file --vehicle.file mechanism.ini"
+  "run --vehicle.model file --vehicle.file lifting_axle.ini"
+  "run --vehicle.model file --vehicle.file unknown_section.ini"
+  "run --vehicle.model file --vehicle.file misspelt_key.ini"
+  "run --vehicle.model file --vehicle.file bad_number.ini"
+  "run --vehicle.model file --vehicle.file binary.ini"
+  "run --vehicle.file good_vehicle.ini"
+  "run --vehicle.model tractor_semitrailer --vehicle.body_mass 5000"
+  "run --vehicle.model tandem_truck --vehicle.tyre_stiffness 1e6"
   "run --vehicle.speed 0"
   "run --vehicle.speed -20"
   "run --vehicle.start 25"
