@@ -202,6 +202,11 @@ if(VBI_BUILD_TESTS)
   # Its own Slurm daemons on fixed ports: never two at once.
   set_tests_properties(slurm_example PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
 
+  # Every single-crossing example of examples/ runs as written (README).
+  add_test(NAME examples_run
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/run_examples.sh $<TARGET_FILE:vbi>)
+  set_tests_properties(examples_run PROPERTIES LABELS unit TIMEOUT 300)
+
   # The study figures from a small study (scripts/plot_study.py, Debian's matplotlib).
   add_test(NAME plot_study
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/run_plot_study.sh $<TARGET_FILE:vbi>)

@@ -116,6 +116,19 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge,
                    {"entry_time_s", m.profile->travel_time(m.start, 0.0)},
                    {"exit_time_s", m.profile->travel_time(m.start, length)}};
   }
+  if (const VehicleSpec* spec = scenario != nullptr ? vehicle_of(*scenario) : nullptr) {
+    // The vehicle as assembled: its DOFs (after any hinge), rigid-ground frequencies, axles.
+    const Vehicle vehicle(*spec);
+    std::vector<std::string> dofs;
+    for (Index i = 0; i < vehicle.n_dofs(); ++i) dofs.push_back(vehicle.describe_dof(i));
+    std::vector<std::string> coordinates;
+    for (const VehicleCoordinate& c : vehicle.coordinates()) coordinates.push_back(c.name);
+    j["vehicle"] = {{"n_bodies", vehicle.n_bodies()},
+                    {"dofs", dofs},
+                    {"coordinates", coordinates},
+                    {"rigid_ground_frequencies_hz", vehicle.rigid_ground_frequencies_hz()},
+                    {"axle_distances_behind_front_m", axle_distances_behind_front(*spec)}};
+  }
   if (!result.static_axle_loads.empty()) j["static_axle_loads_n"] = result.static_axle_loads;
   j["n_steps"] = result.n_steps;
   j["end_time_s"] = result.end_time;
