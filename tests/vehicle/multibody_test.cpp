@@ -158,16 +158,16 @@ TEST_CASE("multibody: the columns of a hinged body are its coordinates in every 
   const Scenario s = read_scenario(config);
   const CrossingResult r = simulate_crossing(s);
   const HistoryTable& h = r.history;
-  // The hinge at x = -3.5: y2 = y1 + (x_h − x1) θ1 − (x_h − x2) θ2 for displacement, velocity
-  // and acceleration (tractor centre of mass at -1.6, semitrailer at -9.5).
+  // The hinge at x = -2.65: y2 = y1 + (x_h − x1) θ1 − (x_h − x2) θ2 for displacement, velocity
+  // and acceleration (tractor centre of mass at -0.5, semitrailer at -8.8).
   for (const std::string rate : {"_disp", "_vel", "_acc"}) {
     const std::string pitch = rate == "_disp" ? "_pitch_disp" : "_pitch" + rate;
     const auto y1 = h.column("body1" + rate), th1 = h.column("body1" + pitch),
                y2 = h.column("body2" + rate), th2 = h.column("body2" + pitch);
     double worst = 0.0, scale = 0.0;
     for (std::size_t k = 0; k < y1.size(); ++k) {
-      worst = std::max(worst, std::abs(y2[k] - (y1[k] + (-3.5 + 1.6) * th1[k] -
-                                                (-3.5 + 9.5) * th2[k])));
+      worst = std::max(worst, std::abs(y2[k] - (y1[k] + (-2.65 + 0.5) * th1[k] -
+                                                (-2.65 + 8.8) * th2[k])));
       scale = std::max(scale, std::abs(y2[k]));
     }
     INFO(rate << ": worst " << worst << " of " << scale);

@@ -14,12 +14,12 @@
 // solved by the QZ algorithm (Eigen::GeneralizedEigenSolver), keeping the finite eigenvalues.
 // The vehicle's data are written here as numbers and checked against the preset's file first.
 //
-// Compared: the 8 frequencies (1.49, 1.75, 2.06, 8.86, 10.2, 12.33, 12.33, 12.38 Hz) relative,
-// tolerance 1e-12 (both are direct solves in double precision of the same problem, the QZ one on
-// a 10 × 10 pencil; measured ≤ 4.7e-15), and the mode shapes over the nine coordinates (vbi's p
-// mapped by T) by the modal assurance criterion MAC = (φᵀψ)² / (φᵀφ ψᵀψ) ≥ 1 − 1e-12 per mode
-// (measured 1 − 2e-16; modes 6 and 7, the trailer axles' hop, are 1e-4 apart and still
-// separate); and the hinge: each vbi mode satisfies B q = 0 (relative 1e-11).
+// Compared: the 8 frequencies (1.411, 1.589, 5.235, 8.851, 10.54, 11.981, 11.982, 12.13 Hz)
+// relative, tolerance 1e-12 (both are direct solves in double precision of the same problem, the
+// QZ one on a 10 × 10 pencil; measured ≤ 1.3e-14), and the mode shapes over the nine coordinates
+// (vbi's p mapped by T) by the modal assurance criterion MAC = (φᵀψ)² / (φᵀφ ψᵀψ) ≥ 1 − 1e-12 per
+// mode (modes 6 and 7, the trailer axles' hop, are 1e-3 Hz apart and still separate); and the
+// hinge: each vbi mode satisfies B q = 0 (relative 1e-11).
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -38,12 +38,13 @@ struct Axle5 {
 };
 
 // data/vehicles/tractor_semitrailer.ini, written out.
-constexpr double m1 = 5500, i1 = 16000, x1 = -1.6;   // tractor
-constexpr double m2 = 22000, i2 = 400000, x2 = -9.5; // semitrailer
-constexpr double x_hinge = -3.5;                     // fifth wheel
-const std::vector<Axle5> axles{{0, 0.0, 700, 4e5, 1.75e6},  {0, -3.8, 1100, 1e6, 3.5e6},
-                               {1, -11.4, 750, 1e6, 3.5e6}, {1, -12.7, 750, 1e6, 3.5e6},
-                               {1, -14.0, 750, 1e6, 3.5e6}};
+// (VBI-2D's Vehicle_2A3, docs/theory.md §1.2.)
+constexpr double m1 = 4500, i1 = 4604, x1 = -0.5;    // tractor
+constexpr double m2 = 31450, i2 = 16302, x2 = -8.8;  // semitrailer
+constexpr double x_hinge = -2.65;                    // fifth wheel
+const std::vector<Axle5> axles{{0, 0.0, 700, 4e5, 1.75e6},    {0, -3.0, 1100, 1e6, 3.5e6},
+                               {1, -10.6, 750, 7.5e5, 3.5e6}, {1, -11.7, 750, 7.5e5, 3.5e6},
+                               {1, -12.8, 750, 7.5e5, 3.5e6}};
 
 }  // namespace
 

@@ -228,12 +228,12 @@ TEST_CASE("energy: balance of the undamped crossing closes at the integrator's o
 // hinge does no work, so the balance holds unchanged. Each axle's power jumps where it crosses a
 // support (w' ≠ 0 there), ten times in the run: the work is integrated from (until) the crossing
 // (EnergyRecorder), which keeps the residual O(Δt²). Measured (Δt = 2, 1, 0.5, 0.25, 0.125 ms),
-// relative to max E = 68.6 J:
-//   Newmark: form A 4.18e-5, 1.08e-5, 5.25e-6, 1.33e-6, 1.41e-7 (mean order 2.05),
-//            form B 4.78e-5, 1.28e-5, 1.69e-6, 3.98e-7, 2.68e-7 (mean order 1.87);
-//   Wilson:  form A 2.22e-4, 4.75e-5, 1.66e-5, 6.17e-6, 1.18e-6 (mean order 1.89),
-//            form B 2.46e-4, 5.20e-5, 1.25e-5, 5.15e-6, 1.27e-6 (mean order 1.90).
-// The order of single halvings scatters (0.6–3.3): the residual is a maximum over the run, and
+// relative to max E = 118.1 J:
+//   Newmark: form A 4.36e-5, 1.11e-5, 4.86e-6, 1.25e-6, 1.95e-7 (mean order 1.95),
+//            form B 4.57e-5, 9.46e-6, 1.47e-6, 3.63e-7, 1.48e-7 (mean order 2.07);
+//   Wilson:  form A 1.58e-4, 3.63e-5, 1.49e-5, 4.87e-6, 8.87e-7 (mean order 1.87),
+//            form B 1.61e-4, 3.22e-5, 9.12e-6, 3.67e-6, 7.21e-7 (mean order 1.95).
+// The order of single halvings scatters (1.2–2.7): the residual is a maximum over the run, and
 // where it is reached moves between the axles' crossings. So the test takes the mean order over
 // the four halvings. Tolerances: at 1 ms R < 2e-5 (Newmark), 8e-5 (Wilson); mean order ≥ 1.8;
 // without the convective term the residual must not fall (> 50 × R at 0.125 ms).
@@ -250,7 +250,7 @@ TEST_CASE("energy: the balance closes for the articulated tractor-semitrailer",
                     << "; max energy " << r[1].max_energy << " J; mean order A " << mean_order_a
                     << ", B " << mean_order_b << "; without the convective term at 0.125 ms "
                     << r.back().without_convective);
-    CHECK(r[1].max_energy == Approx(68.6).epsilon(2e-3));
+    CHECK(r[1].max_energy == Approx(118.1).epsilon(2e-3));
     CHECK(r[1].form_a < (newmark ? 2e-5 : 8e-5));
     CHECK(r[1].form_b < (newmark ? 2e-5 : 8e-5));
     CHECK(mean_order_a >= 1.8);
