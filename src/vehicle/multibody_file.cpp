@@ -104,7 +104,65 @@ class Reader {
 
 }  // namespace
 
-MultibodySpec parse_multibody(const std::string& text, const std::string& source) {
+namespace {
+
+/// A CSV file of rows of numbers (a matrix of a [matrices] section).
+Matrix read_matrix(const std::string& path, const std::string& where) {
+  std::ifstream in(path);
+  if (!in) throw SpecError(ParameterId::vehicle_file, where + " = " + path, "cannot be read");
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::vector<double> row;
+    std::istringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) {
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(cell, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || cell.find_first_not_of(" \t\r", used) != std::string::npos ||
+          !std::isfinite(v))
+        throw SpecError(ParameterId::vehicle_file,
+                        where + " = " + path + " line " + std::to_string(line_number),
+                        "'" + cell + "' is not a finite number (rows of comma-separated numbers)");
+      row.push_back(v);
+    }
+    if (!rows.empty() && row.size() != rows.front().size())
+      throw SpecError(ParameterId::vehicle_file,
+                      where + " = " + path + " line " + std::to_string(line_number),
+                      "has " + std::to_string(row.size()) + " numbers, the first row " +
+                          std::to_string(rows.front().size()));
+    rows.push_back(row);
+  }
+  Matrix m(static_cast<Index>(rows.size()), rows.empty() ? 0 : static_cast<Index>(rows[0].size()));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
+  return m;
+}
+
+std::vector<std::string> names_of(const std::string& text) {
+  std::vector<std::string> names;
+  std::istringstream in(text);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    const auto a = name.find_first_not_of(" \t");
+    const auto b = name.find_last_not_of(" \t");
+    names.push_back(a == std::string::npos ? std::string() : name.substr(a, b - a + 1));
+  }
+  return names;
+}
+
+}  // namespace
+
+MultibodySpec parse_multibody(const std::string& text, const std::string& source,
+                              const std::string& folder) {
   MultibodySpec spec;
   spec.source = source;
   std::vector<Section> sections;
@@ -112,17 +170,22 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
     if (full_key == "description") continue;
     const auto first = full_key.find('.');
     const auto last = full_key.rfind('.');
-    if (first == std::string::npos || first == last)
+    if (first == std::string::npos || (first == last && full_key.rfind("matrices.", 0) != 0))
       throw SpecError(ParameterId::vehicle_file, source + ": " + full_key,
                       "is not in a section: the sections are [body.NAME], [axle.NAME], "
-                      "[spring.NAME] and [hinge.NAME]");
+                      "[spring.NAME] and [hinge.NAME], or [matrices] and [wheel.NAME]");
     Section probe{full_key.substr(0, first), full_key.substr(first + 1, last - first - 1), {}};
-    const std::string key = full_key.substr(last + 1);
+    std::string key = full_key.substr(last + 1);
+    if (first == std::string::npos || first == last) {
+      // [matrices] has no name: "matrices.mass".
+      probe = Section{full_key.substr(0, first), "", {}};
+      key = full_key.substr(first + 1);
+    }
     if (probe.kind != "body" && probe.kind != "axle" && probe.kind != "spring" &&
-        probe.kind != "hinge")
+        probe.kind != "hinge" && probe.kind != "wheel" && probe.kind != "matrices")
       throw SpecError(ParameterId::vehicle_file, source + ": [" + probe.kind + "." + probe.name + "]",
-                      "is not a section of a vehicle: [body.NAME], [axle.NAME], [spring.NAME] "
-                      "or [hinge.NAME]");
+                      "is not a section of a vehicle: [body.NAME], [axle.NAME], [spring.NAME], "
+                      "[hinge.NAME], or [matrices] with [wheel.NAME]");
     auto it = std::find_if(sections.begin(), sections.end(), [&](const Section& s) {
       return s.kind == probe.kind && s.name == probe.name;
     });
@@ -132,6 +195,11 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
                       source + ": [" + probe.kind + "." + probe.name + "] " + key,
                       "is given twice");
   }
+  struct NamedWheel {
+    std::string name, dof;
+    double x, tyre_stiffness, tyre_damping;
+  };
+  std::vector<NamedWheel> wheels;
   for (const Section& s : sections) {
     const Reader r(spec, s);
     if (s.kind == "body") {
@@ -166,6 +234,23 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
       sp.stiffness = r.number("stiffness");
       sp.damping = r.number("damping", 0.0);
       spec.springs.push_back(sp);
+    } else if (s.kind == "matrices") {
+      r.allow({"mass", "damping", "stiffness", "dofs"});
+      MatrixModelSpec m;
+      const auto file = [&](const char* key) {
+        const std::string path = r.word(key);
+        return read_matrix(path.front() == '/' ? path : folder + "/" + path,
+                           source + ": [matrices] " + key);
+      };
+      m.mass = file("mass");
+      m.damping = file("damping");
+      m.stiffness = file("stiffness");
+      m.dof_names = names_of(r.word("dofs"));
+      spec.matrices = m;
+    } else if (s.kind == "wheel") {
+      r.allow({"dof", "x", "tyre_stiffness", "tyre_damping"});
+      wheels.push_back({s.name, r.word("dof"), r.number("x"), r.number("tyre_stiffness"),
+                        r.number("tyre_damping", 0.0)});
     } else {
       r.allow({"bodies", "x"});
       HingeSpec h;
@@ -173,6 +258,21 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
       std::tie(h.body_a, h.body_b) = r.two_bodies();
       h.x = r.number("x");
       spec.hinges.push_back(h);
+    }
+  }
+  if (!wheels.empty() && !spec.matrices)
+    throw SpecError(ParameterId::vehicle_file, source + ": [wheel." + wheels.front().name + "]",
+                    "a [wheel.NAME] belongs to a vehicle given as [matrices] (a body's tyres are "
+                    "[axle.NAME] sections)");
+  if (spec.matrices) {
+    const std::vector<std::string>& names = spec.matrices->dof_names;
+    for (const NamedWheel& w : wheels) {
+      const auto it = std::find(names.begin(), names.end(), w.dof);
+      if (it == names.end())
+        throw SpecError(ParameterId::vehicle_file, source + ": [wheel." + w.name + "] dof = " + w.dof,
+                        "is not one of the [matrices] dofs");
+      spec.matrices->wheels.push_back({w.name, static_cast<Index>(it - names.begin()), w.x,
+                                       w.tyre_stiffness, w.tyre_damping});
     }
   }
   validate(spec);
@@ -184,7 +284,8 @@ MultibodySpec read_multibody_file(const std::string& path) {
   if (!in) throw SpecError(ParameterId::vehicle_file, path, "cannot be read (no such file?)");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_multibody(text.str(), path);
+  const auto slash = path.rfind('/');
+  return parse_multibody(text.str(), path, slash == std::string::npos ? "." : path.substr(0, slash));
 }
 
 std::string multibody_description(const std::string& text) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include <Eigen/Cholesky>
+
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -56,9 +58,58 @@ void check_non_negative(const MultibodySpec& spec, const std::string& section, c
                 std::string("must be >= 0 [") + unit + "]");
 }
 
+/// A vehicle given as matrices: sizes, symmetry, M positive definite, its wheels.
+void validate_matrices(const MultibodySpec& spec, const MatrixModelSpec& m) {
+  if (!spec.bodies.empty() || !spec.axles.empty() || !spec.springs.empty() ||
+      !spec.hinges.empty())
+    throw fault(spec, "matrices", "",
+                "a vehicle given as matrices has no [body.*], [axle.*], [spring.*] or [hinge.*] "
+                "sections (its tyres are [wheel.NAME] sections)");
+  const Index n = static_cast<Index>(m.dof_names.size());
+  if (n == 0) throw fault(spec, "matrices", "dofs", "must name the DOFs, one per row");
+  const auto check = [&](const Matrix& a, const char* key) {
+    if (a.rows() != n || a.cols() != n)
+      throw fault(spec, "matrices", std::string(key) + " (" + std::to_string(a.rows()) + " x " +
+                                        std::to_string(a.cols()) + ")",
+                  "must be " + std::to_string(n) + " x " + std::to_string(n) +
+                      ", one row and column per DOF of `dofs`");
+    if (!a.allFinite())
+      throw fault(spec, "matrices", key, "must hold finite numbers");
+    const double scale = std::max(a.cwiseAbs().maxCoeff(), 1e-300);
+    if ((a - a.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
+      throw fault(spec, "matrices", key, "must be symmetric (to 1e-12 of its largest entry)");
+  };
+  check(m.mass, "mass");
+  check(m.damping, "damping");
+  check(m.stiffness, "stiffness");
+  if (Eigen::LLT<Matrix>(m.mass).info() != Eigen::Success)
+    throw fault(spec, "matrices", "mass", "must be positive definite (every DOF with inertia)");
+  std::set<std::string> names(m.dof_names.begin(), m.dof_names.end());
+  if (names.size() != m.dof_names.size())
+    throw fault(spec, "matrices", "dofs", "the DOF names must be unique");
+  if (m.wheels.empty())
+    throw fault(spec, "wheel.*", "", "the vehicle needs at least one [wheel.NAME] section");
+  for (const MatrixWheelSpec& w : m.wheels) {
+    const std::string section = "wheel." + w.name;
+    check_positive(spec, section, "tyre_stiffness", w.tyre_stiffness, "N/m");
+    check_non_negative(spec, section, "tyre_damping", w.tyre_damping, "N s/m");
+    for (const MatrixWheelSpec& other : m.wheels)
+      if (&other != &w && (other.x == w.x || other.dof == w.dof))
+        throw fault(spec, section, "",
+                    "two wheels at the same position or on the same DOF (" + other.name +
+                        "): each wheel has its own DOF and x");
+  }
+}
+
 }  // namespace
 
 void validate(const MultibodySpec& spec) {
+  if (spec.matrices) {
+    validate_matrices(spec, *spec.matrices);
+    if (!(spec.gravity > 0.0))
+      throw fault(spec, "gravity", format_number(spec.gravity), "must be > 0 [m/s^2]");
+    return;
+  }
   if (spec.bodies.empty())
     throw fault(spec, "body.*", "", "the vehicle needs at least one [body.NAME] section");
   if (spec.axles.empty())

@@ -63,7 +63,9 @@ MultibodySpec to_multibody(const VehicleSpec& spec) {
 
 std::vector<double> axle_distances_behind_front(const VehicleSpec& spec) {
   std::vector<double> x;
-  if (spec.multibody)
+  if (spec.multibody && spec.multibody->matrices)
+    for (const MatrixWheelSpec& w : spec.multibody->matrices->wheels) x.push_back(w.x);
+  else if (spec.multibody)
     for (const AxleSpec& a : spec.multibody->axles) x.push_back(a.x);
   else
     for (const Axle& a : spec.axles) x.push_back(a.offset);
@@ -74,13 +76,16 @@ std::vector<double> axle_distances_behind_front(const VehicleSpec& spec) {
 }
 
 Vehicle::Vehicle(const VehicleSpec& spec) {
-  validate(spec);
-  assemble(to_multibody(spec));
+  validate(spec);  // the rigid vehicle's own messages first (vehicle.axle_offsets)
+  *this = Vehicle(to_multibody(spec));
 }
 
 Vehicle::Vehicle(const MultibodySpec& spec) {
   validate(spec);
-  assemble(spec);
+  if (spec.matrices)
+    assemble_matrices(spec);
+  else
+    assemble(spec);
 }
 
 namespace {
@@ -220,36 +225,17 @@ void Vehicle::assemble(const MultibodySpec& spec) {
     return it == kept.end() ? Index{-1} : static_cast<Index>(it - kept.begin());
   };
 
-  // A mechanism (a body or a chain of bodies free to move without straining a spring) has a
-  // singular K_v: refuse it by its smallest eigenvalue relative to the largest.
-  {
-    const Eigen::SelfAdjointEigenSolver<Matrix> eig(stiffness_, Eigen::EigenvaluesOnly);
-    const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
-    if (!(eig.eigenvalues().minCoeff() > 1e-10 * largest))
-      throw SpecError(ParameterId::vehicle_file, spec.source,
-                      "the vehicle is a mechanism: a body or a chain of hinged bodies can move "
-                      "without straining a spring or a tyre (its stiffness matrix is singular); "
-                      "every body needs axles, springs or hinges that hold its bounce and pitch");
-  }
-  // Static equilibrium under gravity on a rigid road: K_v x = gravity loads; the tyre loads are
-  // then −k_t y_u (compression positive). Exact for any statically indeterminate layout.
-  const Vector sag = stiffness_.ldlt().solve(weight);
   const double x_front = spec.axles[c.axle_order.front()].x;
   wheels_.clear();
-  static_loads_.clear();
+  std::vector<std::string> axle_names;
   for (std::size_t i = 0; i < c.axle.size(); ++i) {
     const AxleSpec& a = spec.axles[c.axle_order[i]];
-    const Index dof = dof_of(c.axle[i]);
-    wheels_.push_back(Wheel{dof, x_front - a.x, a.mass, a.suspension_stiffness, a.tyre_stiffness,
-                            a.tyre_damping});
-    static_loads_.push_back(-a.tyre_stiffness * sag[dof]);
-    if (!(static_loads_.back() > 0.0))
-      throw SpecError(ParameterId::vehicle_file,
-                      spec.source + ": [axle." + a.name + "] static load " +
-                          format_number(static_loads_.back()) + " N",
-                      "every axle must carry a share of the weight at rest (this one would lift "
-                      "off: move the centres of mass or the axles)");
+    wheels_.push_back(Wheel{dof_of(c.axle[i]), x_front - a.x, a.mass, a.suspension_stiffness,
+                            a.tyre_stiffness, a.tyre_damping});
+    axle_names.push_back("axle." + a.name);
   }
+  check_stiffness(spec.source);
+  set_static_loads(weight, axle_names, spec.source);
 
   // The physical coordinates, named for the history columns.
   coordinates_.clear();
@@ -288,6 +274,98 @@ void Vehicle::assemble(const MultibodySpec& spec) {
     for (std::size_t i = 0; i < c.axle.size(); ++i)
       if (q == c.axle[i]) dof_descriptions_[j] = "axle " + std::to_string(i + 1);
   }
+}
+
+void Vehicle::check_stiffness(const std::string& source) const {
+  // A mechanism (a body or a chain of bodies free to move without straining a spring) has a
+  // singular K_v: refuse it by its smallest eigenvalue relative to the largest.
+  const Eigen::SelfAdjointEigenSolver<Matrix> eig(stiffness_, Eigen::EigenvaluesOnly);
+  const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
+  if (!(eig.eigenvalues().minCoeff() > 1e-10 * largest))
+    throw SpecError(ParameterId::vehicle_file, source,
+                    "the vehicle is a mechanism: a body or a chain of hinged bodies can move "
+                    "without straining a spring or a tyre (its stiffness matrix is singular); "
+                    "every body needs axles, springs or hinges that hold its bounce and pitch");
+}
+
+void Vehicle::set_static_loads(const Vector& weight, const std::vector<std::string>& axle_names,
+                               const std::string& source) {
+  // Static equilibrium under gravity on a rigid road: K_v x = gravity loads; the tyre loads are
+  // then −k_t y_u (compression positive). Exact for any statically indeterminate layout.
+  const Vector sag = stiffness_.ldlt().solve(weight);
+  static_loads_.clear();
+  for (std::size_t i = 0; i < wheels_.size(); ++i) {
+    static_loads_.push_back(-wheels_[i].tyre_stiffness * sag[wheels_[i].dof]);
+    if (!(static_loads_.back() > 0.0))
+      throw SpecError(ParameterId::vehicle_file,
+                      source + ": [" + axle_names[i] + "] static load " +
+                          format_number(static_loads_.back()) + " N",
+                      "every axle must carry a share of the weight at rest (this one would lift "
+                      "off: move the centres of mass or the axles)");
+  }
+}
+
+void Vehicle::assemble_matrices(const MultibodySpec& spec) {
+  // A vehicle given as matrices: its DOFs are the matrices' rows, the tyres act on some of them.
+  const MatrixModelSpec& m = *spec.matrices;
+  const Index n = m.mass.rows();
+  n_bodies_ = 0;
+  mass_ = m.mass;
+  suspension_damping_ = m.damping;
+  suspension_stiffness_ = m.stiffness;
+  stiffness_ = suspension_stiffness_;
+  damping_ = suspension_damping_;
+  coordinate_map_ = Matrix::Identity(n, n);
+  std::vector<int> order(m.wheels.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return m.wheels[a].x > m.wheels[b].x; });
+  const double x_front = m.wheels[order.front()].x;
+  wheels_.clear();
+  std::vector<std::string> wheel_names;
+  std::vector<int> wheel_of_dof(static_cast<std::size_t>(n), -1);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const MatrixWheelSpec& w = m.wheels[order[i]];
+    stiffness_(w.dof, w.dof) += w.tyre_stiffness;
+    damping_(w.dof, w.dof) += w.tyre_damping;
+    wheels_.push_back(Wheel{w.dof, x_front - w.x, m.mass(w.dof, w.dof),
+                            m.stiffness(w.dof, w.dof), w.tyre_stiffness, w.tyre_damping});
+    wheel_names.push_back("wheel." + w.name);
+    wheel_of_dof[w.dof] = static_cast<int>(i);
+  }
+  // Gravity −g M r, r = 1 on the displacements and 0 on the rotations (about the centres of mass).
+  Vector r = Vector::Ones(n);
+  const auto is_pitch = [](const std::string& name) {
+    return name.size() >= 6 && name.compare(name.size() - 6, 6, "_pitch") == 0;
+  };
+  for (Index j = 0; j < n; ++j)
+    if (is_pitch(m.dof_names[j])) r[j] = 0.0;
+  check_stiffness(spec.source);
+  set_static_loads(-spec.gravity * (m.mass * r), wheel_names, spec.source);
+  // Columns: a wheel's DOF is `axle<i>` (front first, as for every vehicle), the others keep
+  // their names.
+  coordinates_.clear();
+  dof_rotation_.assign(static_cast<std::size_t>(n), false);
+  dof_descriptions_.assign(static_cast<std::size_t>(n), std::string());
+  for (Index j = 0; j < n; ++j) {
+    VehicleCoordinate vc;
+    const int wheel = wheel_of_dof[j];
+    vc.name = wheel >= 0 ? "axle" + std::to_string(wheel + 1) : m.dof_names[j];
+    vc.rotation = is_pitch(m.dof_names[j]);
+    vc.axle = wheel;
+    vc.dof = j;
+    vc.row = Vector::Unit(n, j);
+    dof_rotation_[j] = vc.rotation;
+    dof_descriptions_[j] = "DOF " + m.dof_names[j] + (wheel >= 0 ? " (axle " + std::to_string(wheel + 1) + ")" : "");
+    coordinates_.push_back(std::move(vc));
+  }
+  // Non-wheel DOFs first, then the axles front first (the order of every vehicle's columns).
+  std::stable_partition(coordinates_.begin(), coordinates_.end(),
+                        [](const VehicleCoordinate& c) { return c.axle < 0; });
+  std::stable_sort(coordinates_.begin(), coordinates_.end(),
+                   [](const VehicleCoordinate& a, const VehicleCoordinate& b) {
+                     return (a.axle < 0 ? -1 : a.axle) < (b.axle < 0 ? -1 : b.axle);
+                   });
 }
 
 std::vector<double> Vehicle::rigid_ground_frequencies_hz() const {

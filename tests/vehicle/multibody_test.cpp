@@ -4,7 +4,10 @@
 // in equilibrium on a rough road; and every bad input with the section it names.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
+#include <unistd.h>
 #include <string>
 
 #include "vbi/analysis/crossing.hpp"
@@ -245,4 +248,79 @@ TEST_CASE("multibody: a file vehicle and the rigid keys", "[vehicle]") {
   gravity.set("vehicle.gravity", "9.80665");
   const Scenario s = read_scenario(gravity);
   CHECK(vehicle_of(s)->multibody->gravity == 9.80665);
+}
+
+namespace {
+
+/// `m` as a CSV of rows with 17 significant digits (exact round trip).
+void write_matrix(const std::string& path, const Matrix& m) {
+  std::ofstream out(path);
+  out.precision(17);
+  for (Index i = 0; i < m.rows(); ++i)
+    for (Index j = 0; j < m.cols(); ++j) out << m(i, j) << (j + 1 < m.cols() ? "," : "\n");
+}
+
+/// The half car's matrices (as vbi assembles them) in `folder`, and a vehicle file naming them.
+std::string half_car_as_matrices(const std::string& folder) {
+  const Vehicle half(find_vehicle_preset("half_car")->spec);
+  write_matrix(folder + "/m.csv", half.mass());
+  write_matrix(folder + "/c.csv", half.suspension_damping());
+  write_matrix(folder + "/k.csv", half.suspension_stiffness());
+  const std::string path = folder + "/half_car_matrices.ini";
+  std::ofstream(path) << "[matrices]\nmass = m.csv\ndamping = c.csv\nstiffness = k.csv\n"
+                         "dofs = body, body_pitch, front, rear\n"
+                         "[wheel.rear]\ndof = rear\nx = -2.75\ntyre_stiffness = 1.75e6\n"
+                         "[wheel.front]\ndof = front\nx = 2.75\ntyre_stiffness = 1.75e6\n";
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("multibody: a vehicle given as its matrices crosses as the same vehicle assembled",
+          "[vehicle]") {
+  const std::string folder = std::filesystem::temp_directory_path() /
+                             ("vbi_matrices_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string file = half_car_as_matrices(folder);
+  const auto run = [&](bool matrices) {
+    Config config;
+    config.set("road.profile", "iso8608");
+    config.set("vehicle.start", "-4");
+    if (matrices) {
+      config.set("vehicle.model", "file");
+      config.set("vehicle.file", file);
+    }
+    return simulate_crossing(read_scenario(config));
+  };
+  const CrossingResult assembled = run(false), given = run(true);
+  REQUIRE(given.history.columns() == assembled.history.columns());
+  CHECK(given.static_axle_loads == assembled.static_axle_loads);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < given.history.n_rows(); ++k)
+    for (std::size_t c = 0; c < given.history.n_columns(); ++c)
+      worst = std::max(worst, std::abs(given.history(k, c) - assembled.history(k, c)));
+  CHECK(worst == 0.0);  // the same matrices, the same arithmetic
+
+  // Faults of the matrices name the section and key.
+  const auto fault = [&](const std::string& text) {
+    try {
+      (void)Vehicle(parse_multibody(text, "m.ini", folder));
+    } catch (const SpecError& e) {
+      return e.value() + ": " + e.allowed();
+    }
+    return std::string("accepted");
+  };
+  const std::string head = "[matrices]\nmass = m.csv\ndamping = c.csv\nstiffness = k.csv\n";
+  CHECK_THAT(fault(head + "dofs = body, body_pitch, front, rear\n[wheel.a]\ndof = middle\nx = 0\n"
+                          "tyre_stiffness = 1e6\n"),
+             Catch::Contains("[wheel.a] dof = middle"));
+  CHECK_THAT(fault(head + "dofs = body, front, rear\n[wheel.a]\ndof = front\nx = 0\n"
+                          "tyre_stiffness = 1e6\n"),
+             Catch::Contains("must be 3 x 3"));
+  write_matrix(folder + "/lopsided.csv", Matrix{{1, 2}, {3, 4}});
+  CHECK_THAT(fault("[matrices]\nmass = lopsided.csv\ndamping = lopsided.csv\nstiffness = "
+                   "lopsided.csv\ndofs = a, b\n[wheel.a]\ndof = a\nx = 0\ntyre_stiffness = 1e6\n"),
+             Catch::Contains("symmetric"));
+  CHECK_THAT(fault(head + "dofs = body, body_pitch, front, rear\n"), Catch::Contains("[wheel.NAME]"));
+  std::filesystem::remove_all(folder);
 }

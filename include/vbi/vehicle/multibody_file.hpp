@@ -10,6 +10,11 @@
 ///   [spring.pivot]   bodies = a, b   x, stiffness, damping (default 0)
 ///   [hinge.fifth]    bodies = a, b   x
 ///
+/// or a vehicle as matrices (from a multibody tool), M, C, K without the tyres:
+///   [matrices]       mass, damping, stiffness (CSV files of n rows of n numbers, paths relative
+///                    to the vehicle file's folder), dofs = n names (`*_pitch`: a rotation)
+///   [wheel.front]    dof (one of dofs), x, tyre_stiffness, tyre_damping (default 0)
+///
 /// x [m] along the vehicle, forward positive, any origin; SI units throughout. Bodies are
 /// numbered in the order of their first line (body1, body2, ... in the history columns).
 
@@ -19,10 +24,11 @@
 
 namespace vbi {
 
-/// Parses the text; `source` names it in messages. Throws SpecError(vehicle_file) naming the
-/// section and key for an unknown section or key, a missing or malformed value; the result is
-/// validated (multibody_spec.hpp).
-MultibodySpec parse_multibody(const std::string& text, const std::string& source);
+/// Parses the text; `source` names it in messages, `folder` is where relative matrix files are
+/// found. Throws SpecError(vehicle_file) naming the section and key for an unknown section or
+/// key, a missing or malformed value; the result is validated (multibody_spec.hpp).
+MultibodySpec parse_multibody(const std::string& text, const std::string& source,
+                              const std::string& folder = ".");
 
 /// The same from a file (SpecError(vehicle_file) if it cannot be read).
 MultibodySpec read_multibody_file(const std::string& path);

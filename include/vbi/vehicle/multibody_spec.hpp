@@ -9,8 +9,11 @@
 /// Positions x are along the vehicle, forward positive [m], from any origin the file chooses
 /// (the presets put the front axle at 0). Every spring and hinge is vertical at its x.
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "vbi/linalg/sparse.hpp"
 
 namespace vbi {
 
@@ -52,8 +55,29 @@ struct HingeSpec {
   double x = 0.0;  ///< [m]
 };
 
+/// A tyre of a vehicle given as matrices: it acts on DOF `dof` of the matrices.
+struct MatrixWheelSpec {
+  std::string name;
+  Index dof = 0;               ///< 0-based row of the matrices
+  double x = 0.0;              ///< [m], distinct per wheel
+  double tyre_stiffness = 0.0; ///< k_t [N/m], > 0
+  double tyre_damping = 0.0;   ///< c_t [N s/m], >= 0
+};
+
+/// A vehicle as its matrices (from a multibody tool): M, C, K of the vehicle on its suspension,
+/// without the tyres, over named DOFs; the tyres act on DOFs of it. A DOF whose name ends in
+/// `_pitch` is a rotation [rad] about its body's centre of mass, any other a vertical
+/// displacement [m]: gravity is then −g M r with r = 1 on the displacements, 0 on the rotations.
+struct MatrixModelSpec {
+  Matrix mass, damping, stiffness;     ///< n × n, symmetric; M positive definite
+  std::vector<std::string> dof_names;  ///< n names, unique
+  std::vector<MatrixWheelSpec> wheels;
+};
+
 struct MultibodySpec {
   std::string source;  ///< the file or preset it came from (for messages)
+  /// When set, the vehicle is these matrices (and bodies, axles, springs, hinges are empty).
+  std::optional<MatrixModelSpec> matrices;
   std::vector<BodySpec> bodies;
   std::vector<AxleSpec> axles;  ///< any order; the assembled vehicle numbers them front first
   std::vector<SpringSpec> springs;

@@ -116,6 +116,12 @@ class Vehicle {
 
  private:
   void assemble(const MultibodySpec& spec);
+  void assemble_matrices(const MultibodySpec& spec);
+  /// What every vehicle shares once K_v and its wheels are known: the mechanism test and the
+  /// static tyre loads under `weight` (axle_names[i] names wheel i in messages).
+  void check_stiffness(const std::string& source) const;
+  void set_static_loads(const Vector& weight, const std::vector<std::string>& axle_names,
+                        const std::string& source);
 
   int n_bodies_ = 0;
   Matrix mass_, damping_, stiffness_, suspension_damping_, suspension_stiffness_;
