@@ -5,6 +5,7 @@
 # Reliability). Usage: tests/hostile/run_hostile_inputs.sh [path/to/vbi]
 set -uo pipefail
 vbi=${1:-build/release/vbi}
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -24,41 +25,7 @@ printf '[bridge]\nspans = 15\nspans = 16\n' > twice.ini
 printf '[bridge]\ncolour = red\n' > unknown.ini
 head -c 100000 /dev/zero | tr '\0' 'a' > long_value.txt
 # Multibody vehicle files (vehicle.model = file): a good one, and each fault in one copy.
-cat > good_vehicle.ini <<'VEHICLE'
-[body.tractor]
-mass = 5000
-pitch_inertia = 15000
-x = -1.5
-front = 1
-rear = -5
-[body.trailer]
-mass = 20000
-pitch_inertia = 300000
-x = -9
-front = -3
-rear = -15
-[hinge.fifth]
-bodies = tractor, trailer
-x = -3.5
-[axle.steer]
-body = tractor
-x = 0
-mass = 700
-suspension_stiffness = 4e5
-tyre_stiffness = 1.75e6
-[axle.drive]
-body = tractor
-x = -3.8
-mass = 1100
-suspension_stiffness = 1e6
-tyre_stiffness = 3.5e6
-[axle.rear]
-body = trailer
-x = -13
-mass = 800
-suspension_stiffness = 1e6
-tyre_stiffness = 3.5e6
-VEHICLE
+cp "$here/../support/two_body_vehicle.ini" good_vehicle.ini
 sed 's/^x = -3.5$/x = -20/' good_vehicle.ini > hinge_outside.ini
 sed 's/^body = trailer$/body = dolly/' good_vehicle.ini > wheel_unattached.ini
 sed 's/^mass = 20000$/mass = -20000/' good_vehicle.ini > negative_mass.ini

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <numeric>
 #include <unistd.h>
 #include <string>
@@ -35,42 +36,14 @@ double total_mass(const MultibodySpec& m) {
   return sum;
 }
 
-/// A tractor and a trailer hinged at x = -3.5, three axles: the hostile inputs' good file.
-const std::string good_text = R"(
-[body.tractor]
-mass = 5000
-pitch_inertia = 15000
-x = -1.5
-front = 1
-rear = -5
-[body.trailer]
-mass = 20000
-pitch_inertia = 300000
-x = -9
-front = -3
-rear = -15
-[hinge.fifth]
-bodies = tractor, trailer
-x = -3.5
-[axle.steer]
-body = tractor
-x = 0
-mass = 700
-suspension_stiffness = 4e5
-tyre_stiffness = 1.75e6
-[axle.drive]
-body = tractor
-x = -3.8
-mass = 1100
-suspension_stiffness = 1e6
-tyre_stiffness = 3.5e6
-[axle.rear]
-body = trailer
-x = -13
-mass = 800
-suspension_stiffness = 1e6
-tyre_stiffness = 3.5e6
-)";
+/// A tractor and a trailer hinged at x = -3.5, three axles (tests/support/two_body_vehicle.ini,
+/// the hostile inputs' good file).
+const std::string good_text = [] {
+  std::ifstream in(std::string(VBI_SOURCE_DIR) + "/tests/support/two_body_vehicle.ini");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}();
 
 /// good_text with `from` replaced by `to` (once).
 std::string with(const std::string& from, const std::string& to) {
