@@ -854,7 +854,7 @@ VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
                      "is read only with vehicle.model = file (vehicle.model is " + model + ")");
   const VehiclePreset* preset = find_vehicle_preset(model);
   if (preset == nullptr) throw InputError(key::model, model, "is not a vehicle preset");
-  if (preset->spec.multibody) return to_multibody_vehicle(p, model, *preset->spec.multibody);
+  if (const auto multibody = multibody_of(*preset)) return to_multibody_vehicle(p, model, *multibody);
   VehicleSpec spec = preset->spec;
   if (p.body_mass) spec.body_mass = *p.body_mass;
   if (p.body_pitch_inertia) spec.body_pitch_inertia = *p.body_pitch_inertia;
@@ -1001,6 +1001,11 @@ std::string parameter_table_markdown() {
       "|---|---|---|---|---|---|---|---|---|\n";
   for (const VehiclePreset& v : vehicle_presets()) {
     std::vector<double> offsets;
+    if (v.multibody_data != nullptr) {
+      out += "| `" + v.name + "` | multibody: data/vehicles/" + v.name +
+             ".ini (docs/interface.md, Vehicle files) | | | | | | | |\n";
+      continue;
+    }
     for (const Axle& a : v.spec.axles) offsets.push_back(a.offset);
     const Axle a = v.spec.axles.empty() ? find_vehicle_preset("quarter_car")->spec.axles.front()
                                         : v.spec.axles.front();

@@ -288,10 +288,5 @@ MultibodySpec read_multibody_file(const std::string& path) {
   return parse_multibody(text.str(), path, slash == std::string::npos ? "." : path.substr(0, slash));
 }
 
-std::string multibody_description(const std::string& text) {
-  for (const auto& [key, value] : entries_of(text, "description"))
-    if (key == "description") return value;
-  return {};
-}
 
 }  // namespace vbi

@@ -1,6 +1,9 @@
 #include "vbi/vehicle/vehicle_presets.hpp"
 
+#include <map>
 #include <memory>
+#include <mutex>
+#include <sstream>
 
 #include "vbi/vehicle/multibody_file.hpp"
 #include "vehicle_files_data.hpp"
@@ -21,6 +24,21 @@ VehicleSpec seed_body(bool pitch, std::vector<Axle> axles) {
   return spec;
 }
 
+/// The `description = ...` line of a vehicle file, read without parsing the file (the list of
+/// presets is built at every process start).
+std::string description_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("description", 0) != 0) continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const auto start = line.find_first_not_of(" \t", eq + 1);
+    return start == std::string::npos ? std::string() : line.substr(start);
+  }
+  return {};
+}
+
 }  // namespace
 
 const std::vector<VehiclePreset>& vehicle_presets() {
@@ -35,15 +53,36 @@ const std::vector<VehiclePreset>& vehicle_presets() {
     std::vector<VehiclePreset> all = presets;
     // The multibody presets are data (data/vehicles/<name>.ini, the format of vehicle.file).
     for (const auto& [name, text] : builtin_vehicle_files) {
-      VehicleSpec spec;
-      spec.multibody = std::make_shared<const MultibodySpec>(
-          parse_multibody(text, std::string("data/vehicles/") + name + ".ini"));
-      spec.gravity = spec.multibody->gravity;
-      all.push_back({name, multibody_description(text), spec});
+      VehiclePreset p;
+      p.name = name;
+      p.description = description_line(text);
+      p.multibody_data = text;
+      all.push_back(p);
     }
     return all;
   }();
   return with_files;
+}
+
+std::shared_ptr<const MultibodySpec> multibody_of(const VehiclePreset& preset) {
+  if (preset.multibody_data == nullptr) return nullptr;
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const MultibodySpec>> parsed;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& spec = parsed[preset.name];
+  if (!spec)
+    spec = std::make_shared<const MultibodySpec>(
+        parse_multibody(preset.multibody_data, "data/vehicles/" + preset.name + ".ini"));
+  return spec;
+}
+
+VehicleSpec preset_vehicle(const VehiclePreset& preset) {
+  VehicleSpec spec = preset.spec;
+  if (auto multibody = multibody_of(preset)) {
+    spec.gravity = multibody->gravity;
+    spec.multibody = std::move(multibody);
+  }
+  return spec;
 }
 
 const VehiclePreset* find_vehicle_preset(const std::string& name) {

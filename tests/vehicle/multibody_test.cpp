@@ -25,8 +25,9 @@ namespace {
 const MultibodySpec& preset(const std::string& name) {
   const VehiclePreset* p = find_vehicle_preset(name);
   REQUIRE(p != nullptr);
-  REQUIRE(p->spec.multibody);
-  return *p->spec.multibody;
+  const auto m = multibody_of(*p);
+  REQUIRE(m);
+  return *m;
 }
 
 double total_mass(const MultibodySpec& m) {

@@ -54,8 +54,9 @@ TEST_CASE("articulated vehicle: modes of the tractor-semitrailer against a Lagra
   // The preset still holds the values written above.
   const VehiclePreset* preset = find_vehicle_preset("tractor_semitrailer");
   REQUIRE(preset != nullptr);
-  REQUIRE(preset->spec.multibody);
-  const MultibodySpec& data = *preset->spec.multibody;
+  const auto multibody = multibody_of(*preset);
+  REQUIRE(multibody);
+  const MultibodySpec& data = *multibody;
   REQUIRE(data.bodies.size() == 2);
   CHECK(data.bodies[0].mass == m1);
   CHECK(data.bodies[0].pitch_inertia == i1);
@@ -124,7 +125,7 @@ TEST_CASE("articulated vehicle: modes of the tractor-semitrailer against a Lagra
             [](const Mode& p, const Mode& q) { return p.omega2 < q.omega2; });
 
   // vbi.
-  const Vehicle vehicle(preset->spec);
+  const Vehicle vehicle(preset_vehicle(*preset));
   REQUIRE(vehicle.n_dofs() == n - 1);
   Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> eig(vehicle.stiffness(), vehicle.mass());
   const std::vector<double> f_hz = vehicle.rigid_ground_frequencies_hz();

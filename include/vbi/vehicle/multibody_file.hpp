@@ -33,7 +33,4 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
 /// The same from a file (SpecError(vehicle_file) if it cannot be read).
 MultibodySpec read_multibody_file(const std::string& path);
 
-/// The `description` line of a vehicle's text ("" if none).
-std::string multibody_description(const std::string& text);
-
 }  // namespace vbi

@@ -10,6 +10,7 @@
 /// body 16 200 kg, axles 700 kg, k_s 400 kN/m, c_s 10 kN s/m, k_t 1750 kN/m; the half car adds
 /// pitch (I = 93 000 kg m²) and 5.5 m between the axles, centre of mass midway.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,10 @@ inline constexpr const char* default_vehicle_preset = "half_car";
 struct VehiclePreset {
   std::string name;         ///< the vehicle.model value
   std::string description;  ///< one line for --help
-  VehicleSpec spec;  ///< its data; axles empty = given by vehicle.axle_offsets; or multibody
+  VehicleSpec spec;  ///< a rigid preset's data; axles empty = given by vehicle.axle_offsets
+  /// A multibody preset's file text (data/vehicles/<name>.ini), else nullptr. It is parsed only
+  /// when the preset is used (multibody_of): every process start reads the list, few use it.
+  const char* multibody_data = nullptr;
 };
 
 /// Every preset, in help order.
@@ -31,5 +35,11 @@ const std::vector<VehiclePreset>& vehicle_presets();
 
 /// The preset called `name`, or nullptr.
 const VehiclePreset* find_vehicle_preset(const std::string& name);
+
+/// A multibody preset's vehicle, parsed on first use (thread-safe); nullptr for a rigid preset.
+std::shared_ptr<const MultibodySpec> multibody_of(const VehiclePreset& preset);
+
+/// The preset's vehicle: its spec, with the multibody data parsed for a multibody preset.
+VehicleSpec preset_vehicle(const VehiclePreset& preset);
 
 }  // namespace vbi
