@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "vbi/analysis/growth_guard.hpp"
 #include "vbi/analysis/static_start.hpp"
@@ -56,41 +57,79 @@ class ApproachRecorder final : public Observer {
   State full_;
 };
 
-double vehicle_length(const Scenario& s) {
-  const VehicleSpec* vehicle = vehicle_of(s);
-  if (vehicle == nullptr) return 0.0;
-  return vehicle->axles.front().offset - vehicle->axles.back().offset;
-}
+double vehicle_length(const Scenario& s) { return load_length(s.load); }
 
-/// The start position the crossing can begin from (SpecError(vehicle_start) otherwise).
+/// The start of every vehicle the crossing can begin from (SpecError naming vehicle.start, or
+/// traffic.* for a further vehicle, otherwise).
 void check_start(const Scenario& s) {
-  if (!std::isfinite(s.motion.start))
-    throw SpecError(ParameterId::vehicle_start, format_number(s.motion.start), "must be finite [m]");
-  if (vehicle_of(s) == nullptr && s.motion.start > 0.0)
-    throw SpecError(ParameterId::vehicle_start, format_number(s.motion.start),
-                    "a moving force starts off the bridge, at <= 0 [m] (it starts the bridge at "
-                    "rest, undeformed)");
-  if (!(s.motion.start < s.beam.total_length() + vehicle_length(s)))
-    throw SpecError(ParameterId::vehicle_start, format_number(s.motion.start),
-                    "the last axle must still be on or before the bridge at t = 0: < " +
-                        format_number(s.beam.total_length() + vehicle_length(s)) + " [m]");
+  const double L = s.beam.total_length();
+  for (int k = 0; k < n_vehicles(s); ++k) {
+    const VehicleMotion& m = motion_of(s, k);
+    const Load& load = load_of(s, k);
+    const double length = load_length(load);
+    const std::string label = member_label(k);
+    if (load.index() != s.load.index())
+      throw SpecError(ParameterId::traffic_models,
+                      label + (vehicle_of(s) ? "moving_force" : "a vehicle"),
+                      "all vehicles or all moving forces: not a mix (vehicle 1 is " +
+                          std::string(vehicle_of(s) ? "a vehicle" : "moving_force") + ")");
+    if (!std::isfinite(m.start))
+      throw SpecError(start_parameter(k), label + format_number(m.start), "must be finite [m]");
+    if (!(m.start_time >= 0.0) || !std::isfinite(m.start_time))
+      throw SpecError(ParameterId::traffic_start_times, label + format_number(m.start_time),
+                      "must be finite and >= 0 [s]");
+    const bool forward = m.direction == Direction::forward;
+    if (std::holds_alternative<MovingForceLoad>(load) && (forward ? m.start > 0.0 : m.start < L))
+      throw SpecError(start_parameter(k), label + format_number(m.start),
+                      forward ? "a moving force starts off the bridge, at <= 0 [m] (it starts the "
+                                "bridge at rest, undeformed)"
+                              : "a moving force driving backward starts off the bridge, at >= " +
+                                    format_number(L) +
+                                    " [m] (it starts the bridge at rest, undeformed)");
+    if (forward && !(m.start < L + length))
+      throw SpecError(start_parameter(k), label + format_number(m.start),
+                      "the last axle must still be on or before the bridge at t = 0: < " +
+                          format_number(L + length) + " [m]");
+    if (!forward && !(m.start > -length))
+      throw SpecError(start_parameter(k), label + format_number(m.start),
+                      "driving backward, the last axle must still be on or before the bridge "
+                      "(coming from the right) at t = 0: > " +
+                          format_number(-length) + " [m]");
+  }
 }
 
 }  // namespace
 
 double crossing_end_time(const Scenario& s) {
   check_start(s);
-  // The exit: the first time the front axle is a vehicle length past the deck's end.
-  const double exit = s.motion.time_at(s.beam.total_length() + vehicle_length(s));
-  if (!std::isfinite(exit))
-    throw SpecError(ParameterId::vehicle_acceleration, format_number(s.motion.acceleration),
-                    "the vehicle stops after " +
-                        format_number(s.motion.speed * s.motion.stop_time() / 2) +
-                        " m, before its last axle leaves the bridge (front axle at " +
-                        format_number(s.beam.total_length() + vehicle_length(s)) +
-                        " m): a braking vehicle must leave the bridge before it stops [m/s^2]");
+  // The exit: the first time the last axle of the last vehicle has left the deck (forward: the
+  // front axle a vehicle length past L; backward: a vehicle length before 0).
+  const double L = s.beam.total_length();
+  double exit = 0.0;
+  for (int k = 0; k < n_vehicles(s); ++k) {
+    const VehicleMotion& m = motion_of(s, k);
+    const double length = load_length(load_of(s, k));
+    const double exit_k = member_exit_time(m, length, L);
+    if (!std::isfinite(exit_k)) {
+      const double front_at = m.direction == Direction::forward ? L + length : -length;
+      throw SpecError(acceleration_parameter(k), member_label(k) + format_number(m.acceleration),
+                      "the vehicle stops after " + format_number(m.speed * (m.stop_time() - m.start_time) / 2) +
+                          " m, before its last axle leaves the bridge (front axle at " +
+                          format_number(front_at) +
+                          " m): a braking vehicle must leave the bridge before it stops [m/s^2]");
+    }
+    exit = std::max(exit, exit_k);
+  }
   if (s.solver.end_time) return *s.solver.end_time;
   return exit;
+}
+
+double first_entry_time(const Scenario& s) {
+  double t = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n_vehicles(s); ++k)
+    t = std::min(t, member_entry_time(motion_of(s, k), load_length(load_of(s, k)),
+                                      s.beam.total_length()));
+  return t;
 }
 
 std::pair<double, double> wheel_path(const Scenario& s, double end_time) {
@@ -99,12 +138,24 @@ std::pair<double, double> wheel_path(const Scenario& s, double end_time) {
   const long n_steps = step_count(end_time, s.solver.dt);
   const double lead = integrator_traits(s.solver.integrator).evaluation_lead;
   const double t_last = std::max(end_time, (static_cast<double>(n_steps - 1) + lead) * s.solver.dt);
-  if (!(t_last < s.motion.stop_time()))
-    throw SpecError(ParameterId::vehicle_acceleration, format_number(s.motion.acceleration),
-                    "the braking vehicle stops at t = " + format_number(s.motion.stop_time()) +
-                        " s, before the run's last step (t = " + format_number(t_last) +
-                        " s): the run must end while it still moves (solver.end) [m/s^2]");
-  return {s.motion.start - vehicle_length(s), s.motion.position(t_last)};
+  double first = 0.0, last = 0.0;
+  for (int k = 0; k < n_vehicles(s); ++k) {
+    const VehicleMotion& m = motion_of(s, k);
+    if (!(t_last < m.stop_time()))
+      throw SpecError(acceleration_parameter(k), member_label(k) + format_number(m.acceleration),
+                      "the braking vehicle stops at t = " + format_number(m.stop_time()) +
+                          " s, before the run's last step (t = " + format_number(t_last) +
+                          " s): the run must end while it still moves (solver.end) [m/s^2]");
+    const double length = load_length(load_of(s, k));
+    // Forward the last axle trails at smaller x, backward at larger x.
+    const std::pair<double, double> path =
+        m.direction == Direction::forward
+            ? std::pair<double, double>{m.start - length, m.position(t_last)}
+            : std::pair<double, double>{m.position(t_last), m.start + length};
+    first = k == 0 ? path.first : std::min(first, path.first);
+    last = k == 0 ? path.second : std::max(last, path.second);
+  }
+  return {first, last};
 }
 
 namespace {
@@ -130,26 +181,28 @@ std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const Crossing
 /// starts at rest in static equilibrium on the road under its wheels (and on the bridge, if it
 /// starts there): static_start.hpp. A moving force starts with the bridge at rest, undeflected.
 void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& integrator,
-                        const Vehicle* vehicle, const RoadProfile& road, Observer& recorder,
+                        const Traffic* traffic, const RoadProfile& road, Observer& recorder,
                         long n_steps, CrossingResult& result) {
   State state;
   state.u = Vector::Zero(system.n_dofs());
   state.v = Vector::Zero(system.n_dofs());
   state.a = Vector::Zero(system.n_dofs());
-  // The approach: while every axle is before the bridge at every time the integrator evaluates
-  // the system (t_n + lead Δt), integrate the vehicle alone — the coupled system's bridge rows are
-  // identically zero then. An integrator that cannot resume (IDA), or a vehicle too large for
-  // VehicleOnRoadSystem, keeps the coupled system (whose solve then skips the bridge as well).
+  // The approach: while every axle of every vehicle is off the bridge at every time the
+  // integrator evaluates the system (t_n + lead Δt), integrate the vehicles alone — the coupled
+  // system's bridge rows are identically zero then. An integrator that cannot resume (IDA), or
+  // vehicles too large for VehicleOnRoadSystem, keep the coupled system (whose solve then skips
+  // the bridge as well).
   const IntegratorTraits traits = integrator_traits(s.solver.integrator);
   long n_approach = 0;
-  if (vehicle != nullptr && traits.can_resume &&
-      vehicle->n_dofs() <= VehicleOnRoadSystem::max_dofs) {
-    const double t_enter = s.motion.time_at(0.0);  // front axle at x = 0
+  if (traffic != nullptr && traits.can_resume &&
+      traffic->n_dofs() <= VehicleOnRoadSystem::max_dofs) {
+    // The first wheel of any vehicle on the bridge (one vehicle: its front axle at x = 0).
+    const double t_enter = traffic->entry_time(s.beam.total_length());
     n_approach = std::clamp(
         static_cast<long>(std::floor(t_enter / s.solver.dt - traits.evaluation_lead)), 0L, n_steps);
   }
   if (n_approach > 0) {
-    VehicleOnRoadSystem approach(*vehicle, road, s.motion);
+    VehicleOnRoadSystem approach(*traffic, road);
     ApproachRecorder approach_recorder(system, recorder);
     State vehicle_state;
     vehicle_state.u = Vector::Zero(approach.n_dofs());
@@ -160,7 +213,7 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
     integrator.resume(system, state);
     integrate_steps(system, integrator, state, s.solver.dt, n_steps - n_approach, recorder);
   } else {
-    if (vehicle != nullptr) set_static_start(system, 0.0, state);
+    if (traffic != nullptr) set_static_start(system, 0.0, state);
     integrate(system, integrator, state, s.solver.dt, n_steps, recorder);
   }
   result.n_approach_steps = n_approach;
@@ -175,19 +228,26 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   check_start(s);
   CrossingResult result;
   std::unique_ptr<CrossingSystem> system;
-  std::unique_ptr<Vehicle> vehicle;
-  if (const VehicleSpec* spec = vehicle_of(s)) {
-    vehicle = std::make_unique<Vehicle>(*spec);
-    system =
-        std::make_unique<VehicleBridgeSystem>(bridge, *vehicle, road, s.motion, shared_operator,
-                                              s.sensors);
-    result.static_axle_loads = vehicle->static_axle_loads();
+  std::vector<std::unique_ptr<Vehicle>> vehicles;  // every vehicle, vehicle 1 first
+  std::unique_ptr<Traffic> traffic;
+  if (vehicle_of(s) != nullptr) {
+    std::vector<Traffic::Member> members;
+    for (int k = 0; k < n_vehicles(s); ++k) {
+      vehicles.push_back(std::make_unique<Vehicle>(std::get<VehicleSpec>(load_of(s, k))));
+      members.push_back({vehicles.back().get(), motion_of(s, k)});
+    }
+    traffic = std::make_unique<Traffic>(std::move(members));
+    system = std::make_unique<VehicleBridgeSystem>(bridge, *traffic, road, shared_operator,
+                                                   s.sensors);
+    result.static_axle_loads = traffic->static_wheel_loads();
   } else {
-    const double force = std::get<MovingForceLoad>(s.load).force;
-    system = std::make_unique<MovingForceSystem>(
-        bridge, MovingForce{force, s.motion.speed, s.motion.start, s.motion.acceleration,
-                            s.motion.profile},
-        s.sensors);
+    std::vector<MovingForce> forces;
+    for (int k = 0; k < n_vehicles(s); ++k) {
+      const VehicleMotion& m = motion_of(s, k);
+      forces.push_back({std::get<MovingForceLoad>(load_of(s, k)).force, m.speed, m.start,
+                        m.acceleration, m.profile, m.direction, m.start_time});
+    }
+    system = std::make_unique<MovingForceSystem>(bridge, forces, s.sensors);
   }
   result.end_time = crossing_end_time(s);
   wheel_path(s, result.end_time);  // refuses a run that outlasts a braking vehicle's stop
@@ -201,7 +261,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
       record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;
   HistoryRecorder recorder(*system, result.history, record_time);
   GrowthGuard guarded(*system, recorder);
-  integrate_crossing(s, *system, *integrator, vehicle.get(), road, guarded, n_steps, result);
+  integrate_crossing(s, *system, *integrator, traffic.get(), road, guarded, n_steps, result);
 
   result.n_steps = n_steps;
   result.counters = system->counters();

@@ -6,6 +6,45 @@ const VehicleSpec* vehicle_of(const Scenario& scenario) {
   return std::get_if<VehicleSpec>(&scenario.load);
 }
 
+std::vector<VehicleSpec> vehicle_specs(const Scenario& scenario) {
+  std::vector<VehicleSpec> specs;
+  for (int k = 0; k < n_vehicles(scenario); ++k)
+    if (const auto* v = std::get_if<VehicleSpec>(&load_of(scenario, k))) specs.push_back(*v);
+  return specs;
+}
+
+int n_vehicles(const Scenario& scenario) {
+  return 1 + static_cast<int>(scenario.traffic.size());
+}
+
+const Load& load_of(const Scenario& scenario, int k) {
+  return k == 0 ? scenario.load : scenario.traffic[k - 1].load;
+}
+
+const VehicleMotion& motion_of(const Scenario& scenario, int k) {
+  return k == 0 ? scenario.motion : scenario.traffic[k - 1].motion;
+}
+
+double load_length(const Load& load) {
+  const auto* vehicle = std::get_if<VehicleSpec>(&load);
+  if (vehicle == nullptr) return 0.0;
+  return vehicle->axles.front().offset - vehicle->axles.back().offset;
+}
+
+ParameterId start_parameter(int k) {
+  return k == 0 ? ParameterId::vehicle_start : ParameterId::traffic_starts;
+}
+ParameterId speed_parameter(int k) {
+  return k == 0 ? ParameterId::vehicle_speed : ParameterId::traffic_speeds;
+}
+ParameterId acceleration_parameter(int k) {
+  return k == 0 ? ParameterId::vehicle_acceleration : ParameterId::traffic_accelerations;
+}
+
+std::string member_label(int k) {
+  return k == 0 ? std::string() : "vehicle " + std::to_string(k + 1) + ": ";
+}
+
 std::vector<double> axle_distances_behind_front(const Load& load) {
   const auto* vehicle = std::get_if<VehicleSpec>(&load);
   if (vehicle == nullptr) return {0.0};

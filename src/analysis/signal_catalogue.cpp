@@ -15,6 +15,13 @@ CrossingGeometry crossing_geometry(const Scenario& s) {
   g.profile = s.motion.profile;
   g.bridge_length = s.beam.total_length();
   g.distance_behind_front = axle_distances_behind_front(s.load);
+  for (const TrafficMember& m : s.traffic) {
+    for (double d : axle_distances_behind_front(m.load)) {
+      g.traffic_wheel_vehicle.push_back(static_cast<int>(g.traffic_motions.size()));
+      g.traffic_wheel_behind.push_back(d);
+    }
+    g.traffic_motions.push_back(m.motion);
+  }
   return g;
 }
 
@@ -23,8 +30,8 @@ SignalCatalogue::SignalCatalogue(const std::vector<Probe>& probes, const Vehicle
   for (const Probe& p : probes) {
     if (p.quantity == ProbeQuantity::time) continue;
     signals_.push_back({p.name, p.unit, p.window, {p.name}});
-    if (p.quantity == ProbeQuantity::dof_acceleration && p.axle >= 0)
-      n_axles = std::max(n_axles, p.axle + 1);
+    if (p.quantity == ProbeQuantity::dof_acceleration && p.axle >= 0 && p.vehicle == 0)
+      n_axles = std::max(n_axles, p.axle + 1);  // vehicle 1's axles (the axle difference's)
   }
   if (n_axles >= 2) {
     const SignalWindow front_on_bridge{SignalWindow::Kind::axle_on_bridge, 0};
@@ -67,8 +74,16 @@ const SignalDefinition* SignalCatalogue::find(const std::string& name) const {
 
 namespace {
 
-/// Time at which axle i is at x [s].
+/// Time at which a further vehicle's wheel j (0-based over the traffic's wheels) is at x [s].
+double traffic_time_at(const CrossingGeometry& g, std::size_t j, double x) {
+  const VehicleMotion& m = g.traffic_motions[g.traffic_wheel_vehicle[j]];
+  return m.time_at(x + m.sign() * g.traffic_wheel_behind[j]);
+}
+
+/// Time at which axle i (global wheel index) is at x [s].
 double time_at(const CrossingGeometry& g, std::size_t i, double x) {
+  if (i >= g.distance_behind_front.size())
+    return traffic_time_at(g, i - g.distance_behind_front.size(), x);
   const double x_front = x + g.distance_behind_front[i];  // the front axle when axle i is at x
   if (g.profile) return g.profile->travel_time(g.start, x_front);  // (negative: before t = 0)
   if (g.acceleration == 0.0) return (x_front - g.start) / g.speed;
@@ -116,11 +131,22 @@ std::vector<double> contact_point_response(const HistoryTable& h, const SignalDe
 
 std::pair<double, double> window_times(const CrossingGeometry& g, const SignalWindow& window) {
   const double L = g.bridge_length;
+  const std::size_t n1 = g.distance_behind_front.size();
   if (window.kind == SignalWindow::Kind::axle_on_bridge) {
     const auto i = static_cast<std::size_t>(window.axle);
+    if (i >= n1) {  // a further vehicle's wheel: it enters at 0 forward, at L backward
+      const double t0 = time_at(g, i, 0.0), tL = time_at(g, i, L);
+      return {std::min(t0, tL), std::max(t0, tL)};
+    }
     return {time_at(g, i, 0.0), time_at(g, i, L)};
   }
-  return {time_at(g, 0, 0.0), time_at(g, g.distance_behind_front.size() - 1, L)};
+  double first = time_at(g, 0, 0.0), last = time_at(g, n1 - 1, L);
+  for (std::size_t j = 0; j < g.traffic_wheel_vehicle.size(); ++j) {
+    const double t0 = traffic_time_at(g, j, 0.0), tL = traffic_time_at(g, j, L);
+    first = std::min({first, t0, tL});
+    last = std::max({last, t0, tL});
+  }
+  return {first, last};
 }
 
 std::vector<double> extract_signal(const HistoryTable& history, const CrossingGeometry& g,

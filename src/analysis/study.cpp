@@ -136,7 +136,8 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
       throw PreconditionError("Study", "moving_force", "a study needs a vehicle in every cell");
     validate(*vehicle);
     catalogues_.emplace_back(
-        VehicleBridgeSystem::make_probes(bridges_[cell_bridge_[c]].beam(), *vehicle, s.sensors),
+        VehicleBridgeSystem::make_probes(bridges_[cell_bridge_[c]].beam(), vehicle_specs(s),
+                                         s.sensors),
         vehicle);
     std::vector<bool> applies;
     for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
@@ -196,6 +197,18 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
           : 0.0;
   path_end_ = beam_length + longest + pad + 1.0 +  // the front axle when the rear exits
               1.5 * fastest * tail_time_;
+  // Traffic: every vehicle's path at the cell's values, with half its length again on either
+  // side for draws (a drawn headway or speed moves the vehicles; a sample beyond fails, saying
+  // so). Cells of one vehicle keep the coverage above, and so their roads.
+  for (const Scenario& c : cells_) {
+    if (c.traffic.empty()) continue;
+    double end = crossing_end_time(c);
+    if (tail_time_ > 0) end += tail_time_;
+    const auto [first, last] = wheel_path(c, end);
+    const double margin = 0.5 * (last - first) + pad + 1.0;
+    path_begin_ = std::min(path_begin_, first - margin);
+    path_end_ = std::max(path_end_, last + margin);
+  }
 }
 
 Study::~Study() = default;
@@ -226,7 +239,10 @@ Scenario Study::sample_scenario(const SampleCoordinates& c, std::vector<double>&
     const StudyDraw& d = plan_.draws[k];
     std::mt19937_64 engine(stream_seed(plan_.seed, c.index, d.name()));
     const double x = d.distribution.draw(engine);
-    draws.push_back(d.additive ? nominal_(c.cell, k) + x : x);
+    const double value = d.additive ? nominal_(c.cell, k) + x : x;
+    // An integer key (traffic.count) takes the drawn number's integer part: uniform(0, 2) is 0 or
+    // 1 with equal probability.
+    draws.push_back(d.integer ? std::floor(value) : value);
   }
   return drawn_(c.cell, draws);
 }
@@ -297,7 +313,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
         std::max(1.0 / s.motion.speed,
                  plan_.sensors.anti_alias_hz > 0 ? 10.0 / plan_.sensors.anti_alias_hz : 0.0);
     const double record_from =
-        plan_.keep_histories ? 0.0 : std::max(0.0, s.motion.time_at(0.0) - lead);
+        plan_.keep_histories ? 0.0 : std::max(0.0, first_entry_time(s) - lead);
     std::unique_ptr<Bridge> own_bridge;
     const std::size_t b = cell_bridge_[c.cell];
     const Bridge* bridge = &bridges_[b];

@@ -1,42 +1,81 @@
 #include "vbi/coupling/moving_force_system.hpp"
 
+#include <algorithm>
+
+#include "vbi/core/error.hpp"
 #include "vbi/coupling/growth_bounds.hpp"
+#include "vbi/coupling/traffic.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 
 namespace vbi {
 
 namespace {
-std::vector<Probe> all_probes(const BeamStructure& beam, const SensorLayout& sensors) {
+std::vector<Probe> all_probes(const BeamStructure& beam, const SensorLayout& sensors,
+                              int n_forces) {
   std::vector<Probe> probes = bridge_probes(beam);
-  const std::vector<Probe> deck = sensor_probes(beam, sensors, 1);
+  for (int k = 1; k < n_forces; ++k) {
+    probes.push_back({"v" + std::to_string(k + 1) + "_x_front", "m", SignalWindow{},
+                      ProbeQuantity::front_position, -1, k, {}});
+    probes.back().vehicle = k;
+  }
+  const std::vector<Probe> deck = sensor_probes(beam, sensors, n_forces);
   probes.insert(probes.end(), deck.begin(), deck.end());
   return probes;
+}
+
+double total_force(const std::vector<MovingForce>& loads) {
+  double sum = 0.0;
+  for (const MovingForce& l : loads) sum += l.force;
+  return sum;
+}
+
+std::vector<VehicleMotion> motions_of(const std::vector<MovingForce>& loads) {
+  std::vector<VehicleMotion> m;
+  for (const MovingForce& l : loads) m.push_back(l.motion());
+  return m;
+}
+
+std::vector<double> forces_of(const std::vector<MovingForce>& loads) {
+  std::vector<double> f;
+  for (const MovingForce& l : loads) f.push_back(l.force);
+  return f;
 }
 }  // namespace
 
 MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& load,
                                      const SensorLayout& sensors)
+    : MovingForceSystem(bridge, std::vector<MovingForce>{load}, sensors) {}
+
+MovingForceSystem::MovingForceSystem(const Bridge& bridge, const std::vector<MovingForce>& loads,
+                                     const SensorLayout& sensors)
     : bridge_(bridge),
-      load_(load),
+      loads_(loads),
+      motions_(motions_of(loads)),
+      forces_(forces_of(loads)),
       bridge_op_(bridge),
-      probes_(all_probes(bridge.beam(), sensors)),
-      deck_(bridge.beam(), probes_, 1),
-      bounds_(
-          deck_displacement_bounds(bridge.beam(), deck_static_scale(bridge.beam(), load.force))) {}
+      probes_(all_probes(bridge.beam(), sensors, static_cast<int>(loads.size()))),
+      deck_(bridge.beam(), probes_, static_cast<int>(loads.size())),
+      row_positions_(loads.size()),
+      bounds_(deck_displacement_bounds(bridge.beam(),
+                                       deck_static_scale(bridge.beam(), total_force(loads)))) {
+  if (loads_.empty())
+    throw PreconditionError("MovingForceSystem", "0 forces", "needs at least one");
+}
 
 std::string MovingForceSystem::describe_dof(Index i) const {
   return describe_deck_dof(bridge_.beam(), i);
 }
 
 void MovingForceSystem::output_row(const State& state, double* row) const {
-  const double position = load_.position(state.t);
-  deck_.update(&position, &load_.force, &load_.force, 1);
+  for (std::size_t k = 0; k < loads_.size(); ++k) row_positions_[k] = motions_[k].position(state.t);
+  const int n = static_cast<int>(loads_.size());
+  deck_.update(row_positions_.data(), forces_.data(), forces_.data(), n);
   evaluate_probes(probes_, state, 0, row, [&](const Probe& p) {
     switch (p.quantity) {
-      case ProbeQuantity::front_position:
-        return position;
+      case ProbeQuantity::front_position:  // force 1's, or force p.axle's
+        return row_positions_[p.axle > 0 ? p.axle : 0];
       case ProbeQuantity::contact_force:
-        return load_.force;
+        return forces_[p.axle > 0 ? p.axle : 0];
       case ProbeQuantity::road_elevation:
         return 0.0;  // no road
       default:
@@ -46,7 +85,10 @@ void MovingForceSystem::output_row(const State& state, double* row) const {
 }
 
 double MovingForceSystem::exit_time() const {
-  return load_.motion().time_at(bridge_.beam().length());
+  double t = 0.0;
+  for (const VehicleMotion& m : motions_)
+    t = std::max(t, member_exit_time(m, 0.0, bridge_.beam().length()));
+  return t;
 }
 
 double MovingForceSystem::highest_circular_frequency() const {
@@ -56,7 +98,8 @@ double MovingForceSystem::highest_circular_frequency() const {
 void MovingForceSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                  VectorRef r) {
   r.setZero();
-  bridge_.beam().locate(load_.position(t)).scatter(-load_.force, r);
+  for (std::size_t k = 0; k < loads_.size(); ++k)
+    bridge_.beam().locate(motions_[k].position(t)).scatter(-forces_[k], r);
   bridge_op_.subtract_forces(u, v, a, r);
 }
 

@@ -11,77 +11,116 @@
 
 namespace vbi {
 
+namespace {
+
+std::vector<VehicleSpec> specs_of(const Traffic& traffic) {
+  std::vector<VehicleSpec> specs;
+  for (int k = 0; k < traffic.n_vehicles(); ++k) specs.push_back(traffic.vehicle(k).spec());
+  return specs;
+}
+
+/// What one vehicle's DOF is, for messages ("the body's bounce", "axle 2").
+std::string describe_vehicle_dof(const Vehicle& vehicle, Index v) {
+  if (v == 0) return "the body's bounce";
+  if (vehicle.has_pitch() && v == 1) return "the body's pitch";
+  return "axle " + std::to_string(v - (vehicle.has_pitch() ? 2 : 1) + 1);
+}
+
+/// The growth bounds of one vehicle's DOFs [m or rad] for the common scale [m].
+void vehicle_bounds(const Vehicle& vehicle, double scale, VectorRef bounds) {
+  double spacing = vehicle.length();
+  for (int i = 1; i < vehicle.n_axles(); ++i)
+    spacing =
+        std::min(spacing, vehicle.distance_behind_front(i) - vehicle.distance_behind_front(i - 1));
+  bounds.setConstant(growth_factor * scale);
+  if (vehicle.has_pitch()) bounds[1] = growth_factor * scale / spacing;
+}
+
+}  // namespace
+
 VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle,
                                          const RoadProfile& road, const VehicleMotion& motion,
                                          BridgeOperator* shared_operator,
                                          const SensorLayout& sensors)
+    : VehicleBridgeSystem(bridge, Traffic(vehicle, motion), road, shared_operator, sensors) {}
+
+VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& traffic,
+                                         const RoadProfile& road, BridgeOperator* shared_operator,
+                                         const SensorLayout& sensors)
     : bridge_(bridge),
-      vehicle_(vehicle),
+      traffic_(traffic),
       road_(road),
-      motion_(motion),
       n_bridge_(bridge.n_dofs()),
       own_operator_(shared_operator ? nullptr : std::make_unique<BridgeOperator>(bridge)),
       bridge_op_(shared_operator ? *shared_operator : *own_operator_),
       factorizations_before_(bridge_op_.n_factorizations()),
-      probes_(make_probes(bridge.beam(), vehicle.spec(), sensors)),
-      deck_(bridge.beam(), probes_, vehicle.n_axles()),
-      row_positions_(vehicle.n_axles()),
-      row_loads_(vehicle.n_axles()) {
+      probes_(make_probes(bridge.beam(), specs_of(traffic), sensors)),
+      deck_(bridge.beam(), probes_, traffic.n_wheels()),
+      row_positions_(traffic.n_wheels()),
+      row_loads_(traffic.n_wheels()) {
   if (bridge_op_.n_dofs() != n_bridge_)
     throw PreconditionError("VehicleBridgeSystem", std::to_string(bridge_op_.n_dofs()),
                             "the shared operator is not this bridge's (" +
                                 std::to_string(n_bridge_) + " DOFs)");
-  if (!(motion_.speed > 0.0))
-    throw SpecError(ParameterId::vehicle_speed, format_number(motion_.speed), "must be > 0 [m/s]");
-  if (vehicle_.n_dofs() + vehicle_.n_axles() <= small_capacity)
-    small_ = std::make_unique<SmallAlgebra>(vehicle_);
+  for (int k = 0; k < traffic_.n_vehicles(); ++k) {
+    const double speed = traffic_.motion(k).speed;
+    if (!(speed > 0.0))
+      throw SpecError(k == 0 ? ParameterId::vehicle_speed : ParameterId::traffic_speeds,
+                      k == 0 ? format_number(speed)
+                             : "vehicle " + std::to_string(k + 1) + ": " + format_number(speed),
+                      "must be > 0 [m/s]");
+  }
+  if (traffic_.n_dofs() + traffic_.n_wheels() <= small_capacity)
+    small_ = std::make_unique<SmallAlgebra>(traffic_);
   else
-    large_ = std::make_unique<LargeAlgebra>(vehicle_);
-  const int n_axles = vehicle_.n_axles();
-  rhs_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
-  solution_columns_ = Matrix::Zero(n_bridge_, 1 + n_axles);
-  wheel_locations_.resize(n_axles);
-  wheels_on_.reserve(n_axles);
+    large_ = std::make_unique<LargeAlgebra>(traffic_);
+  const int n_wheels = traffic_.n_wheels();
+  rhs_columns_ = Matrix::Zero(n_bridge_, 1 + n_wheels);
+  solution_columns_ = Matrix::Zero(n_bridge_, 1 + n_wheels);
+  wheel_locations_.resize(n_wheels);
+  wheels_on_.reserve(n_wheels);
+  wheel_speeds_.resize(n_wheels);
 
-  // Growth bounds: the deck under the whole weight, the vehicle's static compressions and the road.
-  double weight = 0.0, compression = 0.0, spacing = vehicle_.length();
-  for (int i = 0; i < n_axles; ++i) {
-    const double w = vehicle_.static_axle_loads()[i];
-    const Axle& a = vehicle_.axle(i);
+  // Growth bounds: the deck under the whole weight (every vehicle on it at once), the largest
+  // static compression of a wheel and the road.
+  double weight = 0.0, compression = 0.0;
+  for (int i = 0; i < n_wheels; ++i) {
+    const TrafficWheel& wheel = traffic_.wheel(i);
+    const double w = wheel.static_load;
+    const Axle& a = traffic_.vehicle(wheel.vehicle).axle(wheel.axle);
     weight += w;
     compression = std::max(compression, w / a.tyre_stiffness + w / a.suspension_stiffness);
-    if (i > 0)
-      spacing = std::min(spacing,
-                         vehicle_.distance_behind_front(i) - vehicle_.distance_behind_front(i - 1));
   }
   const double deck = deck_static_scale(bridge_.beam(), weight);
   const double scale = std::max({deck, compression, road_.amplitude()});
   bounds_.resize(n_dofs());
   bounds_.head(n_bridge_) =
       deck_displacement_bounds(bridge_.beam(), std::max(deck, road_.amplitude()));
-  bounds_.tail(vehicle_.n_dofs()).setConstant(growth_factor * scale);
-  if (vehicle_.has_pitch()) bounds_[n_bridge_ + 1] = growth_factor * scale / spacing;
+  for (int k = 0; k < traffic_.n_vehicles(); ++k)
+    vehicle_bounds(traffic_.vehicle(k), scale,
+                   bounds_.segment(n_bridge_ + traffic_.first_dof(k), traffic_.vehicle(k).n_dofs()));
 }
 
 std::string VehicleBridgeSystem::describe_dof(Index i) const {
   if (i < n_bridge_) return describe_deck_dof(bridge_.beam(), i);
   const Index v = i - n_bridge_;
-  if (v == 0) return "the body's bounce";
-  if (vehicle_.has_pitch() && v == 1) return "the body's pitch";
-  return "axle " + std::to_string(v - (vehicle_.has_pitch() ? 2 : 1) + 1);
+  int k = traffic_.n_vehicles() - 1;
+  while (k > 0 && traffic_.first_dof(k) > v) --k;
+  const std::string local = describe_vehicle_dof(traffic_.vehicle(k), v - traffic_.first_dof(k));
+  return traffic_.n_vehicles() == 1 ? local : "vehicle " + std::to_string(k + 1) + ": " + local;
 }
 
 template <class DenseMatrix, class DenseVector>
-VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::DenseAlgebra(const Vehicle& vehicle)
-    : mass(vehicle.mass()),
-      damping(vehicle.damping()),
-      stiffness(vehicle.stiffness()),
-      suspension_damping(vehicle.suspension_damping()),
-      suspension_stiffness(vehicle.suspension_stiffness()),
-      effective_matrix(DenseMatrix::Zero(vehicle.n_dofs(), vehicle.n_dofs())),
-      vehicle_force(DenseVector::Zero(vehicle.n_dofs())) {
-  for (int k = 0; k <= vehicle.n_axles(); ++k) {
-    const Index n = vehicle.n_dofs() + k;
+VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::DenseAlgebra(const Traffic& traffic)
+    : mass(traffic.mass()),
+      damping(traffic.damping()),
+      stiffness(traffic.stiffness()),
+      suspension_damping(traffic.suspension_damping()),
+      suspension_stiffness(traffic.suspension_stiffness()),
+      effective_matrix(DenseMatrix::Zero(traffic.n_dofs(), traffic.n_dofs())),
+      vehicle_force(DenseVector::Zero(traffic.n_dofs())) {
+  for (int k = 0; k <= traffic.n_wheels(); ++k) {
+    const Index n = traffic.n_dofs() + k;
     schur.push_back(DenseMatrix::Zero(n, n));
     lu.emplace_back(n);  // sized now: compute() on an n × n matrix then allocates nothing
     rhs.push_back(DenseVector::Zero(n));
@@ -101,11 +140,12 @@ const DenseMatrix& VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::
 
 double VehicleBridgeSystem::tyre_force(int i, double t, const BeamLocation& loc, ConstVectorRef u,
                                        ConstVectorRef v) const {
-  const Axle& axle = vehicle_.axle(i);
+  const TrafficWheel& axle = traffic_.wheel(i);
   const double x = axle_position(i, t);
-  const Index dof = n_bridge_ + vehicle_.axle_dof(i);
+  const Index dof = n_bridge_ + axle.dof;
   const double w = loc.interpolate(u);
-  const double speed = motion_.velocity(t);  // the convective terms use the current speed
+  // The convective terms use the current signed speed of the wheel's vehicle.
+  const double speed = traffic_.wheel_velocity(i, t);
   const double w_rate = loc.interpolate(v) + speed * loc.interpolate_slope(u);
   const double r = road_.elevation(x);
   const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
@@ -115,7 +155,7 @@ double VehicleBridgeSystem::tyre_force(int i, double t, const BeamLocation& loc,
 double VehicleBridgeSystem::contact_force(int i, double t, ConstVectorRef u,
                                           ConstVectorRef v) const {
   const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
-  return vehicle_.static_axle_loads()[i] - tyre_force(i, t, loc, u, v);
+  return traffic_.wheel(i).static_load - tyre_force(i, t, loc, u, v);
 }
 
 void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
@@ -129,7 +169,7 @@ void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
 template <class Algebra>
 void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorRef u,
                                         ConstVectorRef v, ConstVectorRef a, VectorRef r) {
-  const Index nv = vehicle_.n_dofs();
+  const Index nv = traffic_.n_dofs();
   auto r_b = r.head(n_bridge_);
   auto r_v = r.tail(nv);
   r_b.setZero();
@@ -142,11 +182,12 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
                           algebra.suspension_damping.lazyProduct(v.tail(nv)) +
                           algebra.suspension_stiffness.lazyProduct(u.tail(nv));
   r_v = -algebra.vehicle_force;
-  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+  for (int i = 0; i < traffic_.n_wheels(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     const double f = tyre_force(i, t, loc, u, v);
-    if (loc.on_beam) loc.scatter(f - vehicle_.static_axle_loads()[i], r_b);
-    r_v[vehicle_.axle_dof(i)] -= f;
+    const TrafficWheel& wheel = traffic_.wheel(i);
+    if (loc.on_beam) loc.scatter(f - wheel.static_load, r_b);
+    r_v[wheel.dof] -= f;
   }
 }
 
@@ -161,23 +202,23 @@ void VehicleBridgeSystem::apply(const EffectiveCoefficients& c, double t, ConstV
 template <class Algebra>
 void VehicleBridgeSystem::apply_with(Algebra& algebra, const EffectiveCoefficients& c, double t,
                                      ConstVectorRef x, VectorRef y) {
-  const Index nv = vehicle_.n_dofs();
+  const Index nv = traffic_.n_dofs();
   auto y_b = y.head(n_bridge_);
   auto y_v = y.tail(nv);
   bridge_op_.apply(c, x.head(n_bridge_), y_b);
   algebra.vehicle_force = algebra.effective(c).lazyProduct(x.tail(nv));
   y_v = algebra.vehicle_force;
-  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+  for (int i = 0; i < traffic_.n_wheels(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
-    const Axle& axle = vehicle_.axle(i);
+    const TrafficWheel& axle = traffic_.wheel(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
     const double g_dot_x = kappa * loc.interpolate(x) + c.stiffness * axle.tyre_damping *
-                                                            motion_.velocity(t) *
+                                                            traffic_.wheel_velocity(i, t) *
                                                             loc.interpolate_slope(x);
-    const double y_u = x[n_bridge_ + vehicle_.axle_dof(i)];
+    const double y_u = x[n_bridge_ + axle.dof];
     loc.scatter(g_dot_x - kappa * y_u, y_b);
-    y_v[vehicle_.axle_dof(i)] -= g_dot_x;
+    y_v[axle.dof] -= g_dot_x;
   }
 }
 
@@ -192,9 +233,9 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
 template <class Algebra>
 void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficients& c, double t,
                                      ConstVectorRef b, VectorRef x) {
-  const Index nv = vehicle_.n_dofs();
+  const Index nv = traffic_.n_dofs();
   wheels_on_.clear();
-  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+  for (int i = 0; i < traffic_.n_wheels(); ++i) {
     wheel_locations_[i] = bridge_.beam().locate(axle_position(i, t));
     if (wheel_locations_[i].on_beam) wheels_on_.push_back(i);
   }
@@ -227,25 +268,27 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
   bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1 + n_on);
   const auto x0 = solution_columns_.col(0);
 
-  // g_iᵀ z for wheel i (N_i and N_i' share the wheel's four DOFs).
-  const double speed = motion_.velocity(t);
-  const auto g_dot = [&](int i, const auto& z, double kappa) {
+  // g_iᵀ z for wheel i (N_i and N_i' share the wheel's four DOFs), with the signed speed of its
+  // vehicle (evaluated once per wheel and solve).
+  for (int j = 0; j < n_on; ++j) wheel_speeds_[j] = traffic_.wheel_velocity(wheels_on_[j], t);
+  const auto g_dot = [&](int j, const auto& z, double kappa) {
+    const int i = wheels_on_[j];
     const BeamLocation& loc = wheel_locations_[i];
-    return kappa * loc.interpolate(z) +
-           c.stiffness * vehicle_.axle(i).tyre_damping * speed * loc.interpolate_slope(z);
+    return kappa * loc.interpolate(z) + c.stiffness * traffic_.wheel(i).tyre_damping *
+                                            wheel_speeds_[j] * loc.interpolate_slope(z);
   };
   for (int j = 0; j < n_on; ++j) {
     const int i = wheels_on_[j];
-    const Axle& axle = vehicle_.axle(i);
+    const TrafficWheel& axle = traffic_.wheel(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
-    const Index u = vehicle_.axle_dof(i);
+    const Index u = axle.dof;
     s(u, u) -= kappa;
     s(u, nv + j) = -1.0;
     s(nv + j, u) = kappa;
     for (int k = 0; k < n_on; ++k)
-      s(nv + j, nv + k) = g_dot(i, solution_columns_.col(1 + k), kappa);
+      s(nv + j, nv + k) = g_dot(j, solution_columns_.col(1 + k), kappa);
     s(nv + j, nv + j) += 1.0;
-    rhs[nv + j] = g_dot(i, x0, kappa);
+    rhs[nv + j] = g_dot(j, x0, kappa);
   }
   lu.compute(s);
   z = lu.solve(rhs);
@@ -257,27 +300,27 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
 
 SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoefficients& c,
                                                             double t) const {
-  const Index nv = vehicle_.n_dofs();
+  const Index nv = traffic_.n_dofs();
   std::vector<Eigen::Triplet<double>> triplets;
   const SparseMatrix bridge_part =
       c.mass * bridge_.mass() + c.damping * bridge_.damping() + c.stiffness * bridge_.stiffness();
   for (int j = 0; j < bridge_part.outerSize(); ++j)
     for (SparseMatrix::InnerIterator it(bridge_part, j); it; ++it)
       triplets.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
-  const Matrix vehicle_part = c.mass * vehicle_.mass() + c.damping * vehicle_.damping() +
-                              c.stiffness * vehicle_.stiffness();
+  const Matrix vehicle_part = c.mass * traffic_.mass() + c.damping * traffic_.damping() +
+                              c.stiffness * traffic_.stiffness();
   for (Index r = 0; r < nv; ++r)
     for (Index q = 0; q < nv; ++q)
       if (vehicle_part(r, q) != 0.0)
         triplets.emplace_back(static_cast<int>(n_bridge_ + r), static_cast<int>(n_bridge_ + q),
                               vehicle_part(r, q));
-  for (int i = 0; i < vehicle_.n_axles(); ++i) {
+  for (int i = 0; i < traffic_.n_wheels(); ++i) {
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
-    const Axle& axle = vehicle_.axle(i);
+    const TrafficWheel& axle = traffic_.wheel(i);
     const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
-    const double convective = c.stiffness * axle.tyre_damping * motion_.velocity(t);
-    const int u = static_cast<int>(n_bridge_ + vehicle_.axle_dof(i));
+    const double convective = c.stiffness * axle.tyre_damping * traffic_.wheel_velocity(i, t);
+    const int u = static_cast<int>(n_bridge_ + axle.dof);
     for (int a = 0; a < 4; ++a) {
       if (loc.dofs[a] < 0) continue;
       const double g_a = kappa * loc.shape[a] + convective * loc.shape_slope[a];
@@ -293,55 +336,80 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
   return a;
 }
 
-std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
-                                                    const VehicleSpec& vehicle,
-                                                    const SensorLayout& sensors) {
-  std::vector<Probe> p = bridge_probes(beam);
+void append_vehicle_probes(std::vector<Probe>& p, const VehicleSpec& vehicle,
+                           const std::string& prefix, Index first_dof, int first_wheel) {
   const SignalWindow crossing{};
-  const auto on_bridge = [](int axle) {
-    return SignalWindow{SignalWindow::Kind::axle_on_bridge, axle};
+  const auto on_bridge = [first_wheel](int axle) {
+    return SignalWindow{SignalWindow::Kind::axle_on_bridge, first_wheel + axle};
   };
-  p.push_back({"body_disp", "m", crossing, ProbeQuantity::dof_displacement, 0, -1, {}});
-  p.push_back({"body_acc", "m/s^2", crossing, ProbeQuantity::dof_acceleration, 0, -1, {}});
+  p.push_back({prefix + "body_disp", "m", crossing, ProbeQuantity::dof_displacement, first_dof,
+               -1, {}});
+  p.push_back({prefix + "body_acc", "m/s^2", crossing, ProbeQuantity::dof_acceleration, first_dof,
+               -1, {}});
   if (vehicle.pitch)
-    p.push_back(
-        {"body_pitch_acc", "rad/s^2", crossing, ProbeQuantity::dof_acceleration, 1, -1, {}});
+    p.push_back({prefix + "body_pitch_acc", "rad/s^2", crossing, ProbeQuantity::dof_acceleration,
+                 first_dof + 1, -1, {}});
   const int n = static_cast<int>(vehicle.axles.size());
-  const Index first_axle_dof = vehicle.pitch ? 2 : 1;  // as Vehicle::axle_dof
+  const Index first_axle_dof = first_dof + (vehicle.pitch ? 2 : 1);  // as Vehicle::axle_dof
   for (int i = 0; i < n; ++i) {
-    const std::string axle = "axle" + std::to_string(i + 1);
+    const std::string axle = prefix + "axle" + std::to_string(i + 1);
     p.push_back({axle + "_disp",
                  "m",
                  on_bridge(i),
                  ProbeQuantity::dof_displacement,
                  first_axle_dof + i,
-                 i,
+                 first_wheel + i,
                  {}});
     p.push_back({axle + "_acc",
                  "m/s^2",
                  on_bridge(i),
                  ProbeQuantity::dof_acceleration,
                  first_axle_dof + i,
-                 i,
+                 first_wheel + i,
                  {}});
   }
   for (int i = 0; i < n; ++i)
-    p.push_back({"contact" + std::to_string(i + 1) + "_force",
+    p.push_back({prefix + "contact" + std::to_string(i + 1) + "_force",
                  "N",
                  on_bridge(i),
                  ProbeQuantity::contact_force,
                  -1,
-                 i,
+                 first_wheel + i,
                  {}});
   for (int i = 0; i < n; ++i)
-    p.push_back({"road" + std::to_string(i + 1),
+    p.push_back({prefix + "road" + std::to_string(i + 1),
                  "m",
                  on_bridge(i),
                  ProbeQuantity::road_elevation,
                  -1,
-                 i,
+                 first_wheel + i,
                  {}});
-  const std::vector<Probe> deck = sensor_probes(beam, sensors, n);
+}
+
+std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
+                                                    const VehicleSpec& vehicle,
+                                                    const SensorLayout& sensors) {
+  return make_probes(beam, std::vector<VehicleSpec>{vehicle}, sensors);
+}
+
+std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
+                                                    const std::vector<VehicleSpec>& vehicles,
+                                                    const SensorLayout& sensors) {
+  std::vector<Probe> p = bridge_probes(beam);
+  Index first_dof = 0;
+  int first_wheel = 0;
+  for (std::size_t k = 0; k < vehicles.size(); ++k) {
+    const std::size_t begin = p.size();
+    const std::string prefix = k == 0 ? "" : "v" + std::to_string(k + 1) + "_";
+    if (k > 0)  // where vehicle k is (vehicle 1's is the bridge probes' x_front)
+      p.push_back({prefix + "x_front", "m", SignalWindow{}, ProbeQuantity::front_position, -1,
+                   first_wheel, {}});
+    append_vehicle_probes(p, vehicles[k], prefix, first_dof, first_wheel);
+    for (std::size_t q = begin; q < p.size(); ++q) p[q].vehicle = static_cast<int>(k);
+    first_dof += Vehicle(vehicles[k]).n_dofs();
+    first_wheel += static_cast<int>(vehicles[k].axles.size());
+  }
+  const std::vector<Probe> deck = sensor_probes(beam, sensors, first_wheel);
   p.insert(p.end(), deck.begin(), deck.end());
   return p;
 }
@@ -349,17 +417,17 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
 void VehicleBridgeSystem::output_row(const State& s, double* row) const {
   // The workspace of one row (the system is const for its observers; nothing here is state).
   if (deck_.active()) {
-    for (int i = 0; i < vehicle_.n_axles(); ++i) {
+    for (int i = 0; i < traffic_.n_wheels(); ++i) {
       row_positions_[i] = axle_position(i, s.t);
       row_loads_[i] = deck_.needs_loads() ? contact_force(i, s.t, s.u, s.v) : 0.0;
     }
-    deck_.update(row_positions_.data(), vehicle_.static_axle_loads().data(), row_loads_.data(),
-                 vehicle_.n_axles());
+    deck_.update(row_positions_.data(), traffic_.static_wheel_loads().data(), row_loads_.data(),
+                 traffic_.n_wheels());
   }
   evaluate_probes(probes_, s, n_bridge_, row, [&](const Probe& p) {
     switch (p.quantity) {
-      case ProbeQuantity::front_position:
-        return motion_.position(s.t);
+      case ProbeQuantity::front_position:  // vehicle 1's, or vehicle k's front wheel p.axle
+        return p.axle > 0 ? axle_position(p.axle, s.t) : traffic_.motion(0).position(s.t);
       case ProbeQuantity::contact_force:
         return contact_force(p.axle, s.t, s.u, s.v);
       case ProbeQuantity::road_elevation:
@@ -371,16 +439,21 @@ void VehicleBridgeSystem::output_row(const State& s, double* row) const {
 }
 
 double VehicleBridgeSystem::exit_time() const {
-  return motion_.time_at(bridge_.beam().length() + vehicle_.length());
+  return traffic_.exit_time(bridge_.beam().length());
 }
 
 double VehicleBridgeSystem::highest_circular_frequency() const {
   const double bridge = vbi::highest_circular_frequency(bridge_.stiffness(), bridge_.mass());
-  const double vehicle = 2 * M_PI * vehicle_.rigid_ground_frequencies_hz().back();
+  double vehicle = 0.0;  // the stiffest vehicle on rigid ground
+  for (int k = 0; k < traffic_.n_vehicles(); ++k)
+    vehicle = std::max(vehicle, 2 * M_PI * traffic_.vehicle(k).rigid_ground_frequencies_hz().back());
   const double compliance = max_location_compliance(bridge_.beam());  // max Nᵀ M_b⁻¹ N [1/kg]
   double omega2 = std::max(bridge * bridge, vehicle * vehicle);
-  for (int i = 0; i < vehicle_.n_axles(); ++i)
-    omega2 += vehicle_.axle(i).tyre_stiffness * (1.0 / vehicle_.axle(i).unsprung_mass + compliance);
+  for (int i = 0; i < traffic_.n_wheels(); ++i) {
+    const TrafficWheel& w = traffic_.wheel(i);
+    const Axle& axle = traffic_.vehicle(w.vehicle).axle(w.axle);
+    omega2 += axle.tyre_stiffness * (1.0 / axle.unsprung_mass + compliance);
+  }
   return std::sqrt(omega2);
 }
 

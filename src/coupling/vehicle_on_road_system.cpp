@@ -6,15 +6,18 @@ namespace vbi {
 
 VehicleOnRoadSystem::VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfile& road,
                                          const VehicleMotion& motion)
-    : vehicle_(vehicle), road_(road), motion_(motion) {
-  if (vehicle_.n_dofs() > max_dofs)
-    throw SpecError(ParameterId::vehicle_axle_count, std::to_string(vehicle_.n_axles()) + " axles",
-                    "too many axles");
-  mass_ = vehicle_.mass();
-  damping_ = vehicle_.damping();
-  stiffness_ = vehicle_.stiffness();
-  suspension_damping_ = vehicle_.suspension_damping();
-  suspension_stiffness_ = vehicle_.suspension_stiffness();
+    : VehicleOnRoadSystem(Traffic(vehicle, motion), road) {}
+
+VehicleOnRoadSystem::VehicleOnRoadSystem(const Traffic& traffic, const RoadProfile& road)
+    : traffic_(traffic), road_(road) {
+  if (traffic_.n_dofs() > max_dofs)
+    throw SpecError(ParameterId::vehicle_axle_count,
+                    std::to_string(traffic_.n_wheels()) + " axles", "too many axles");
+  mass_ = traffic_.mass();
+  damping_ = traffic_.damping();
+  stiffness_ = traffic_.stiffness();
+  suspension_damping_ = traffic_.suspension_damping();
+  suspension_stiffness_ = traffic_.suspension_stiffness();
 }
 
 void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
@@ -24,12 +27,11 @@ void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
   const SmallVector force = mass_.lazyProduct(a) + suspension_damping_.lazyProduct(v) +
                             suspension_stiffness_.lazyProduct(u);
   r = -force;
-  const double x_front = motion_.position(t);
-  const double speed = motion_.velocity(t);
-  for (int i = 0; i < vehicle_.n_axles(); ++i) {
-    const Axle& axle = vehicle_.axle(i);
-    const double x = x_front - vehicle_.distance_behind_front(i);
-    const Index dof = vehicle_.axle_dof(i);
+  for (int i = 0; i < traffic_.n_wheels(); ++i) {
+    const TrafficWheel& axle = traffic_.wheel(i);
+    const double x = traffic_.wheel_position(i, t);
+    const double speed = traffic_.wheel_velocity(i, t);  // signed: the convective road rate
+    const Index dof = axle.dof;
     const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
     r[dof] -=
         axle.tyre_stiffness * (u[dof] - road_.elevation(x)) + axle.tyre_damping * (v[dof] - r_rate);

@@ -37,6 +37,16 @@ constexpr const char* suspension_damping = "vehicle.suspension_damping";
 constexpr const char* tyre_stiffness = "vehicle.tyre_stiffness";
 constexpr const char* tyre_damping = "vehicle.tyre_damping";
 constexpr const char* gravity = "vehicle.gravity";
+// traffic: the further vehicles (vehicle 1 is vehicle.*)
+constexpr const char* traffic_models = "traffic.models";
+constexpr const char* traffic_forces = "traffic.forces";
+constexpr const char* traffic_speeds = "traffic.speeds";
+constexpr const char* traffic_starts = "traffic.starts";
+constexpr const char* traffic_start_times = "traffic.start_times";
+constexpr const char* traffic_directions = "traffic.directions";
+constexpr const char* traffic_accelerations = "traffic.accelerations";
+constexpr const char* traffic_headway = "traffic.headway";
+constexpr const char* traffic_count = "traffic.count";
 // road
 constexpr const char* profile = "road.profile";
 constexpr const char* road_class = "road.class";

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <type_traits>
 
 #include "keys.hpp"
 #include "vbi/io/bridge_table.hpp"
@@ -383,6 +384,62 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
         Range::positive(), preset);
 }
 
+void declare_traffic(ParameterList& l, RunParameters& p) {
+  const std::string per_vehicle =
+      " (one value for every further vehicle, or one per vehicle; vehicle 1 is vehicle.*)";
+  l.add(key::traffic_models, p.traffic_models,
+        "further vehicles on the road at the same time, e.g. half_car,half_car: all vehicles or, "
+        "with vehicle.model = moving_force, all moving_force (default vehicle.model; a model "
+        "equal to vehicle.model is vehicle 1's vehicle with its vehicle.* changes, another is its "
+        "preset)" + per_vehicle,
+        vehicle_models());
+  l.add(key::traffic_forces, p.traffic_forces, "N",
+        "moving forces only: each further force, downward (default vehicle.force)" + per_vehicle);
+  l.add(key::traffic_speeds, p.traffic_speeds, "m/s",
+        "speed of each further vehicle at its start (default vehicle.speed)" + per_vehicle,
+        Range::positive());
+  l.add(key::traffic_starts, p.traffic_starts, "m",
+        "front-axle position of each further vehicle at t = 0 (default: a convoy at "
+        "traffic.headway; backward vehicles from L - vehicle.start on)" + per_vehicle);
+  l.add(key::traffic_start_times, p.traffic_start_times, "s",
+        "time each further vehicle starts from its start position, standing there until then "
+        "(default 0)" + per_vehicle,
+        Range::non_negative());
+  l.add(key::traffic_directions, p.traffic_directions,
+        "forward (left to right, as vehicle 1) or backward (right to left: its front axle "
+        "leads towards x = 0)" + per_vehicle,
+        {"forward", "backward"});
+  l.add(key::traffic_accelerations, p.traffic_accelerations, "m/s^2",
+        "constant acceleration of each further vehicle from its start (default 0; negative = "
+        "braking)" + per_vehicle);
+  l.add(key::traffic_headway, p.traffic_headway, "m",
+        "without traffic.starts: front-axle to front-axle distance of a convoy; forward vehicle "
+        "k + 1 starts k headways behind vehicle.start, the m-th backward one at "
+        "L - vehicle.start + (m - 1) headways",
+        Range::positive(), "");
+  l.declare({key::traffic_count, "", "all", "integer >= 0, at most the number listed",
+             "how many of the listed further vehicles are present (the first ones): 0 = vehicle 1 "
+             "alone; without any list, that many copies of the defaults"},
+            [&p](const std::string& text) {
+              const std::string t = trim(text);
+              if (t == "all") {
+                p.traffic_count.reset();
+                return;
+              }
+              long n = 0;
+              try {
+                n = parse_integer(key::traffic_count, t);
+              } catch (const InputError&) {
+                throw InputError(key::traffic_count, text, "must be all or an integer >= 0");
+              }
+              if (n < 0 || n > 1000)
+                throw InputError(key::traffic_count, text,
+                                 "must be all or an integer 0 .. 1000 (further vehicles)");
+              p.traffic_count = n;
+            },
+            [&p] { return p.traffic_count ? std::to_string(*p.traffic_count) : std::string("all"); });
+}
+
 void declare_road(ParameterList& l, RunParameters& p) {
   l.add_choice(key::profile, p.road_profile, "smooth, iso8608 or file",
                {"smooth", "iso8608", "file"});
@@ -616,6 +673,7 @@ bool is_open_study_key(const std::string& k) {
 void declare_parameters(ParameterList& list, RunParameters& p) {
   declare_bridge(list, p);
   declare_vehicle(list, p);
+  declare_traffic(list, p);
   declare_road(list, p);
   declare_solver(list, p);
   declare_output(list, p);
@@ -733,6 +791,24 @@ const char* key_of(ParameterId parameter) {
       return key::axle_offsets;
     case ParameterId::vehicle_axle_count:
       return key::axle_offsets;
+    case ParameterId::traffic_models:
+      return key::traffic_models;
+    case ParameterId::traffic_forces:
+      return key::traffic_forces;
+    case ParameterId::traffic_speeds:
+      return key::traffic_speeds;
+    case ParameterId::traffic_starts:
+      return key::traffic_starts;
+    case ParameterId::traffic_start_times:
+      return key::traffic_start_times;
+    case ParameterId::traffic_directions:
+      return key::traffic_directions;
+    case ParameterId::traffic_accelerations:
+      return key::traffic_accelerations;
+    case ParameterId::traffic_headway:
+      return key::traffic_headway;
+    case ParameterId::traffic_count:
+      return key::traffic_count;
     case ParameterId::road_psd_level:
       return key::psd_level;
     case ParameterId::road_n_min:
@@ -841,6 +917,128 @@ VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
   return spec;
 }
 
+std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicle1,
+                                      const VehicleMotion& motion1, double bridge_length) {
+  // How many vehicles are listed: the longest list; lists of one value (or none) with
+  // traffic.count give that many.
+  std::size_t n_list = 0;
+  const char* longest = key::traffic_count;
+  const auto consider = [&](const char* k, std::size_t n) {
+    if (n > n_list) {
+      n_list = n;
+      longest = k;
+    }
+  };
+  consider(key::traffic_models, p.traffic_models.size());
+  consider(key::traffic_forces, p.traffic_forces.size());
+  consider(key::traffic_speeds, p.traffic_speeds.size());
+  consider(key::traffic_starts, p.traffic_starts.size());
+  consider(key::traffic_start_times, p.traffic_start_times.size());
+  consider(key::traffic_directions, p.traffic_directions.size());
+  consider(key::traffic_accelerations, p.traffic_accelerations.size());
+  const std::size_t n =
+      n_list > 1 ? n_list : (p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n_list);
+  if (p.traffic_count && static_cast<std::size_t>(*p.traffic_count) > n)
+    throw InputError(key::traffic_count, std::to_string(*p.traffic_count),
+                     "at most the " + std::to_string(n) + " further vehicles listed (" +
+                         longest + ")");
+  const std::size_t present = p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
+  std::vector<TrafficMember> out;
+  if (present == 0) return out;
+
+  // Each list: one value for every vehicle or one per vehicle.
+  const auto check = [&](const char* k, std::size_t size, const std::string& text) {
+    if (size > 1 && size != n)
+      throw InputError(k, text,
+                       "give one value or one per further vehicle (" + std::to_string(n) +
+                           " listed: " + longest + ")");
+  };
+  const auto text_of = [](const auto& list) {
+    std::string t;
+    for (const auto& v : list) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
+        t += (t.empty() ? "" : ",") + format_number(v);
+      else
+        t += (t.empty() ? "" : ",") + v;
+    }
+    return t;
+  };
+  check(key::traffic_models, p.traffic_models.size(), text_of(p.traffic_models));
+  check(key::traffic_forces, p.traffic_forces.size(), text_of(p.traffic_forces));
+  check(key::traffic_speeds, p.traffic_speeds.size(), text_of(p.traffic_speeds));
+  check(key::traffic_starts, p.traffic_starts.size(), text_of(p.traffic_starts));
+  check(key::traffic_start_times, p.traffic_start_times.size(), text_of(p.traffic_start_times));
+  check(key::traffic_directions, p.traffic_directions.size(), text_of(p.traffic_directions));
+  check(key::traffic_accelerations, p.traffic_accelerations.size(),
+        text_of(p.traffic_accelerations));
+  const auto at = [](const auto& list, std::size_t j, auto fallback) {
+    return list.empty() ? fallback : list.size() == 1 ? list.front() : list[j];
+  };
+
+  const bool forces = std::holds_alternative<MovingForceLoad>(vehicle1);
+  if (!forces && !p.traffic_forces.empty())
+    throw InputError(key::traffic_forces, text_of(p.traffic_forces),
+                     "is for moving forces (vehicle.model = moving_force); vehicles weigh what "
+                     "their preset weighs");
+  double longest_vehicle = load_length(vehicle1);
+  for (std::size_t j = 0; j < present; ++j) {
+    TrafficMember m;
+    const std::string model = at(p.traffic_models, j, p.vehicle_model);
+    const std::string label = "vehicle " + std::to_string(j + 2) + ": ";
+    if ((model == "moving_force") != forces)
+      throw InputError(key::traffic_models, label + model,
+                       "all vehicles or all moving forces, not a mix (vehicle.model = " +
+                           p.vehicle_model + ")");
+    if (forces) {
+      m.load = MovingForceLoad{at(p.traffic_forces, j, p.force.force)};
+    } else if (model == p.vehicle_model) {
+      m.load = vehicle1;  // the same vehicle, with the vehicle.* changes
+    } else {
+      const VehiclePreset* preset = find_vehicle_preset(model);
+      if (preset->spec.axles.empty())
+        throw InputError(key::traffic_models, label + model,
+                         "needs its axle offsets, which only vehicle 1 has (vehicle.axle_offsets): "
+                         "give it as vehicle.model too, or another preset");
+      m.load = preset->spec;
+    }
+    longest_vehicle = std::max(longest_vehicle, load_length(m.load));
+    m.motion.speed = at(p.traffic_speeds, j, motion1.speed);
+    m.motion.acceleration = at(p.traffic_accelerations, j, 0.0);
+    m.motion.start_time = at(p.traffic_start_times, j, 0.0);
+    m.motion.direction = at(p.traffic_directions, j, std::string("forward")) == "backward"
+                             ? Direction::backward
+                             : Direction::forward;
+    out.push_back(std::move(m));
+  }
+  // The starts: given, or a convoy at the headway behind vehicle 1 (forward) and from the mirror
+  // of vehicle 1's start on (backward).
+  if (!p.traffic_starts.empty()) {
+    for (std::size_t j = 0; j < present; ++j) out[j].motion.start = at(p.traffic_starts, j, 0.0);
+  } else {
+    std::size_t n_forward = 0, n_backward = 0;
+    for (const TrafficMember& m : out)
+      (m.motion.direction == Direction::forward ? n_forward : n_backward) += 1;
+    if ((n_forward > 0 || n_backward > 1) && !p.traffic_headway)
+      throw InputError(key::traffic_headway, "",
+                       "give traffic.starts or traffic.headway (the front-to-front distance of a "
+                       "convoy) [m]");
+    if (p.traffic_headway && !(*p.traffic_headway > longest_vehicle))
+      throw InputError(key::traffic_headway, format_number(*p.traffic_headway),
+                       "must exceed the longest vehicle, " + format_number(longest_vehicle) +
+                           " m front to last axle (the vehicles of a convoy must not overlap) [m]");
+    const double headway = p.traffic_headway.value_or(0.0);
+    std::size_t forward = 0, backward = 0;
+    for (TrafficMember& m : out) {
+      if (m.motion.direction == Direction::forward)
+        m.motion.start = motion1.start - static_cast<double>(++forward) * headway;
+      else
+        m.motion.start =
+            bridge_length - motion1.start + static_cast<double>(backward++) * headway;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 IntegratorOptions integrator_options(const RunParameters& p) {
@@ -899,6 +1097,7 @@ Scenario to_scenario(const RunParameters& p) {
     s.load = to_vehicle(p, p.vehicle_model);
   s.motion = p.motion;
   apply_speed_profile(s.motion);
+  s.traffic = to_traffic(p, s.load, s.motion, s.beam.total_length());
   s.road = to_road(p);
   s.solver.integrator = integrator_options(p);
   s.solver.dt = p.dt;

@@ -393,7 +393,7 @@ StudyInput read_study(const Config& config) {
       known = known || name == kind;
     for (std::size_t c = 0; c < std::min<std::size_t>(in.cells.size(), 64) && !known; ++c) {
       const BeamStructure beam(in.cells[c].beam);
-      for (const Probe& probe : VehicleBridgeSystem::make_probes(beam, *vehicle_of(in.cells[c]),
+      for (const Probe& probe : VehicleBridgeSystem::make_probes(beam, vehicle_specs(in.cells[c]),
                                                                        in.cells[c].sensors))
         known = known || probe.name == name;
     }
@@ -417,7 +417,10 @@ StudyInput read_study(const Config& config) {
       throw InputError(entry, "", "'" + k + "' is the condition; it cannot also be drawn");
     for (const StudyDraw& other : plan.draws)
       if (other.key == k) throw InputError(entry, "", "'" + k + "' is drawn twice");
-    plan.draws.push_back({k, d, additive});
+    bool integer = false;  // an integer key takes the integer part of each draw
+    for (const ParameterInfo& i : parameter_infos())
+      if (i.key == k) integer = i.allowed.rfind("integer", 0) == 0;
+    plan.draws.push_back({k, d, additive, integer});
   };
   for (const auto& [entry, text] : config.given()) {
     const bool draw = entry.rfind(key::study_draw_prefix, 0) == 0;
@@ -457,7 +460,8 @@ StudyInput read_study(const Config& config) {
         ParameterList list;
         declare_parameters(list, trial);
         try {
-          list.set(d.key, exact_text((d.additive ? x : 0.0) + typical_value(d.distribution)));
+          const double typical = (d.additive ? x : 0.0) + typical_value(d.distribution);
+          list.set(d.key, exact_text(d.integer ? std::floor(typical) : typical));
         } catch (const InputError& e) {
           throw InputError(entry, "", e.what());
         }

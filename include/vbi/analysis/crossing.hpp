@@ -41,7 +41,11 @@ CrossingResult simulate_crossing(const Scenario& scenario);
 /// last time the integrator evaluates the system (the road profile must cover it).
 std::pair<double, double> wheel_path(const Scenario& scenario, double end_time);
 
-/// The end time of `scenario` [s]: solver.end, or when the last axle leaves the bridge.
+/// The end time of `scenario` [s]: solver.end, or when the last axle of the last vehicle leaves
+/// the bridge.
 double crossing_end_time(const Scenario& scenario);
+
+/// The first time a wheel of any vehicle is on the bridge [s] (0 if one is at t = 0).
+double first_entry_time(const Scenario& scenario);
 
 }  // namespace vbi

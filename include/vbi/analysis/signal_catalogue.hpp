@@ -11,7 +11,9 @@
 ///     its acceleration, recovered from the axle's response and its tyre force (theory §6.2):
 ///       k_t e + c_t ė = F − W,   e = u_c − y_axle,   u_c = y_axle + e,   ü_c = ÿ_axle + ë,
 ///     while axle i is on the bridge;
-///   everything else (bridge_*, body_*, x_front): from the front axle entering to the rear leaving.
+///   everything else (bridge_*, body_*, x_front): from the front axle entering to the rear leaving
+///     (with traffic: from the first wheel of any vehicle entering to the last one leaving);
+///   a further vehicle's `v<k>_axle<i>_*`, ...: while that wheel is on the bridge.
 
 #include <string>
 #include <utility>
@@ -32,6 +34,12 @@ struct CrossingGeometry {
   std::shared_ptr<const SpeedProfile> profile = nullptr;     ///< v(x), or none (vehicle_motion.hpp)
   double bridge_length = 15.0;                     ///< [m]
   std::vector<double> distance_behind_front{0.0};  ///< [m], one per axle (moving force: {0})
+  /// Further vehicles (traffic): their motions, and for each of their wheels in global order
+  /// (wheel distance_behind_front.size() + j) its vehicle (index into traffic_motions) and its
+  /// distance behind that vehicle's front axle [m].
+  std::vector<VehicleMotion> traffic_motions;
+  std::vector<int> traffic_wheel_vehicle;
+  std::vector<double> traffic_wheel_behind;
 };
 CrossingGeometry crossing_geometry(const Scenario& scenario);
 

@@ -48,6 +48,7 @@ struct StudyDraw {
   std::string key;
   Distribution distribution;
   bool additive = false;
+  bool integer = false;  ///< the key takes integers: each draw is rounded down (floor)
   std::string name() const { return (additive ? "scatter:" : "draw:") + key; }
 };
 

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
-/// A constant force P moving at constant speed over the bridge (no vehicle dynamics):
-///   M ü + C u̇ + K u = −P N(x(t)),  x(t) = x0 + v0 t + a t²/2  (upward-positive DOFs, force
-///   downward; constant acceleration a, or a speed profile v(x),
-///   vehicle_motion.hpp).
+/// Constant forces P_k moving over the bridge (no vehicle dynamics):
+///   M ü + C u̇ + K u = −Σ_k P_k N(x_k(t)),  x_k(t) = x0 + s (v0 τ + a τ²/2)  (upward-positive
+///   DOFs, forces downward; each with its own start, start time, speed, constant acceleration and
+///   direction s, or a speed profile v(x), vehicle_motion.hpp). One force is Frýba's case.
 /// The reference case of Frýba (1972), ch. 1; docs/theory.md §3.1.
 
 #include "vbi/coupling/bridge_operator.hpp"
@@ -19,9 +19,15 @@ struct MovingForce {
   double start = 0;           ///< x0: position at t = 0 [m] (`vehicle.start`)
   double acceleration = 0;    ///< a [m/s^2] (`vehicle.acceleration`)
   std::shared_ptr<const SpeedProfile> profile = nullptr;  ///< v(x) (`vehicle.speed_profile`), or none
-  VehicleMotion motion() const { return {speed, start, acceleration, profile}; }
+  Direction direction = Direction::forward;  ///< (`traffic.directions`)
+  double start_time = 0.0;                   ///< [s] (`traffic.start_times`)
+  VehicleMotion motion() const {
+    return {speed, start, acceleration, profile, direction, start_time};
+  }
   double position(double t) const {  ///< [m]
-    return profile ? profile->position(start, t) : VehicleMotion{speed, start, acceleration, nullptr}.position(t);
+    return profile ? profile->position(start, t)
+                   : VehicleMotion{speed, start, acceleration, nullptr, direction, start_time}
+                         .position(t);
   }
 };
 
@@ -30,6 +36,9 @@ class MovingForceSystem final : public CrossingSystem {
   /// `sensors`: the deck sensors recorded beside the fixed columns (copied, not kept).
   MovingForceSystem(const Bridge& bridge, const MovingForce& load,
                     const SensorLayout& sensors = SensorLayout{});
+  /// Several forces at once (at least one; the first is the one of x_front).
+  MovingForceSystem(const Bridge& bridge, const std::vector<MovingForce>& loads,
+                    const SensorLayout& sensors = SensorLayout{});
 
   Index n_dofs() const override { return bridge_op_.n_dofs(); }
   void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
@@ -37,13 +46,16 @@ class MovingForceSystem final : public CrossingSystem {
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
-  const MovingForce& load() const { return load_; }
+  const MovingForce& load() const { return loads_.front(); }
+  const std::vector<MovingForce>& loads() const { return loads_; }
   const Bridge& bridge() const { return bridge_; }
   SystemCounters counters() const override { return {bridge_op_.n_factorizations(), 0}; }
   /// bridge_probes(): t, x_front, bridge_mid_disp, bridge_mid_acc, bridge_quarter_disp/acc, then
-  /// the sensor_probes() of the layout (one load: deck_under1_*).
+  /// `v<k>_x_front` of each further force k, then the sensor_probes() of the layout (one per
+  /// force: deck_under<k>_*).
   const std::vector<Probe>& probes() const override { return probes_; }
   void output_row(const State& state, double* row) const override;
+  /// When the last force leaves the bridge [s].
   double exit_time() const override;
   double highest_circular_frequency() const override;
   const Vector& displacement_bounds() const override { return bounds_; }
@@ -51,10 +63,13 @@ class MovingForceSystem final : public CrossingSystem {
 
  private:
   const Bridge& bridge_;
-  MovingForce load_;
+  std::vector<MovingForce> loads_;
+  std::vector<VehicleMotion> motions_;  ///< of each force
+  std::vector<double> forces_;          ///< P_k [N]
   BridgeOperator bridge_op_;
   std::vector<Probe> probes_;
-  mutable DeckResponse deck_;  ///< sensor columns needing the load's position or the static state
+  mutable DeckResponse deck_;  ///< sensor columns needing the loads' positions or the static state
+  mutable std::vector<double> row_positions_;  ///< of the row being written [m]
   Vector bounds_;
 };
 

@@ -24,12 +24,13 @@ struct SignalWindow {
     axle_on_bridge,  ///< while axle `axle` is on the bridge, 0 <= x_axle(t) <= L
   };
   Kind kind = Kind::crossing;
-  int axle = 0;  ///< 0-based axle index (axle_on_bridge)
+  int axle = 0;  ///< 0-based global wheel index (axle_on_bridge; vehicle 1's axles first)
 };
 
 enum class ProbeQuantity {
   time,                 ///< t [s]
-  front_position,       ///< x of the front axle (or the force) [m]
+  front_position,       ///< x of the front axle (or the force) [m]: vehicle 1's, or, with
+                        ///< `axle` > 0, that of the vehicle whose front wheel is `axle`
   bridge_displacement,  ///< w at `location`, upward positive [m]
   bridge_acceleration,  ///< ẅ at `location` [m/s²]
   dof_displacement,     ///< state.u[dof] [m or rad]
@@ -52,7 +53,7 @@ struct Probe {
   SignalWindow window;
   ProbeQuantity quantity = ProbeQuantity::time;
   Index dof = -1;         ///< dof_*: index in the vehicle's DOFs (a coupled system) or the state
-  int axle = -1;          ///< contact_force, road_elevation: 0-based axle index
+  int axle = -1;          ///< contact_force, road_elevation: 0-based global wheel index
   BeamLocation location;  ///< bridge_*: where on the beam
   BeamFunctional section;  ///< bridge_section, section_force, static_section: what, where
   int rate = 0;            ///< bridge_section: 0 displacement, 1 velocity, 2 acceleration
@@ -62,6 +63,7 @@ struct Probe {
   SectionPoint point;
   double load_part_scale = 0.0;
   bool shear_like = false;
+  int vehicle = 0;  ///< the 0-based vehicle (or force) a vehicle column is of (bridge columns: 0)
 };
 
 /// The probes every crossing has: t, x_front, then the bridge's fixed sensors (the middle and the

@@ -1,11 +1,14 @@
 #pragma once
 /// \file
-/// The coupled vehicle–bridge system, x = [u_b (bridge free DOFs); q (vehicle DOFs)]:
+/// The coupled vehicle–bridge system, x = [u_b (bridge free DOFs); q (vehicle DOFs)], for one
+/// vehicle or several at once (traffic.hpp: q stacks the vehicles' DOFs, the sums run over every
+/// wheel of every vehicle, each at its own position and signed speed):
 ///
 ///   M_b ü + C_b u̇ + K_b u = Σ_i N_i (F_i − W_i)            (bridge, upward positive)
 ///   M_v q̈ + C_s q̇ + K_s q = −Σ_i e_i F_i                   (vehicle; C_s, K_s: suspension only)
 ///   F_i = k_ti (y_ui − w_i − r_i) + c_ti (ẏ_ui − ẇ_i − ṙ_i)  (tyre force, tension positive)
-///   w_i = N_i·u,  ẇ_i = N_i·u̇ + v N_i'·u  (convective term),  ṙ_i = v r'(x_i),  v = v(t)
+///   w_i = N_i·u,  ẇ_i = N_i·u̇ + v N_i'·u  (convective term),  ṙ_i = v r'(x_i),  v = v_k(t)
+///   (the signed velocity of wheel i's vehicle k: negative right to left)
 ///
 /// with N_i the Hermite location vector of axle i (zero off the bridge) and W_i its static load.
 /// Contact force (compression positive): P_i = W_i − F_i. docs/theory.md §1.1.
@@ -31,11 +34,21 @@
 #include "vbi/coupling/bridge_operator.hpp"
 #include "vbi/coupling/crossing_system.hpp"
 #include "vbi/coupling/deck_response.hpp"
+#include "vbi/coupling/traffic.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/vehicle/vehicle.hpp"
 #include "vbi/vehicle/vehicle_motion.hpp"
 
 namespace vbi {
+
+/// Appends the history columns of one vehicle whose DOFs start at `first_dof` of the stacked
+/// vehicle DOFs and whose front wheel is global wheel `first_wheel`, each column name prefixed
+/// with `prefix` (vehicle 1: "", vehicle k >= 2: "v<k>_"): body_disp, body_acc,
+/// [body_pitch_acc], `axle<i>_disp`, `axle<i>_acc` ..., `contact<i>_force` ..., `road<i>` ...
+/// (axles from 1 = the vehicle's front; windows and probe axles by global wheel index). Adding a
+/// vehicle column is one line here (src/coupling/vehicle_bridge_system.cpp).
+void append_vehicle_probes(std::vector<Probe>& probes, const VehicleSpec& vehicle,
+                           const std::string& prefix, Index first_dof, int first_wheel);
 
 class VehicleBridgeSystem final : public CrossingSystem {
  public:
@@ -48,8 +61,13 @@ class VehicleBridgeSystem final : public CrossingSystem {
   VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle, const RoadProfile& road,
                       const VehicleMotion& motion, BridgeOperator* shared_operator = nullptr,
                       const SensorLayout& sensors = SensorLayout{});
+  /// Several vehicles at once (the Traffic is copied; its vehicles must outlive the system), on
+  /// one road profile along x.
+  VehicleBridgeSystem(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
+                      BridgeOperator* shared_operator = nullptr,
+                      const SensorLayout& sensors = SensorLayout{});
 
-  Index n_dofs() const override { return n_bridge_ + vehicle_.n_dofs(); }
+  Index n_dofs() const override { return n_bridge_ + traffic_.n_dofs(); }
   Index n_bridge_dofs() const { return n_bridge_; }
   Index vehicle_offset() const { return n_bridge_; }  ///< index of the first vehicle DOF
 
@@ -58,15 +76,21 @@ class VehicleBridgeSystem final : public CrossingSystem {
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
-  /// bridge_probes(), then body_disp, body_acc, [body_pitch_acc], `axle<i>_disp`,
-  /// `axle<i>_acc` ..., `contact<i>_force` ..., `road<i>` ... (axles from 1 = front), then the
-  /// sensor_probes() of the layout.
+  /// bridge_probes(), then vehicle 1's append_vehicle_probes() (body_disp, body_acc,
+  /// [body_pitch_acc], `axle<i>_disp`, `axle<i>_acc` ..., `contact<i>_force` ..., `road<i>` ...,
+  /// axles from 1 = front), then for each further vehicle k `v<k>_x_front` and its own columns
+  /// prefixed `v<k>_`, then the sensor_probes() of the layout (under-wheel columns by global
+  /// wheel index).
   const std::vector<Probe>& probes() const override { return probes_; }
-  /// The same list for `vehicle` on `beam`, without building a system. Adding a vehicle column is
-  /// one line here (src/coupling/vehicle_bridge_system.cpp).
+  /// The same list for `vehicle` on `beam`, without building a system.
   static std::vector<Probe> make_probes(const BeamStructure& beam, const VehicleSpec& vehicle,
                                         const SensorLayout& sensors = SensorLayout{});
+  /// The same for several vehicles (vehicle 1 first).
+  static std::vector<Probe> make_probes(const BeamStructure& beam,
+                                        const std::vector<VehicleSpec>& vehicles,
+                                        const SensorLayout& sensors = SensorLayout{});
   void output_row(const State& state, double* row) const override;
+  /// When the last wheel of the last vehicle leaves the bridge [s].
   double exit_time() const override;
   /// n_vehicle_only_solves: steps whose solve skipped the bridge (no axle on it, bridge at rest).
   SystemCounters counters() const override {
@@ -78,18 +102,19 @@ class VehicleBridgeSystem final : public CrossingSystem {
   const Vector& displacement_bounds() const override { return bounds_; }
   std::string describe_dof(Index i) const override;
 
-  double axle_position(int i, double t) const {
-    return motion_.position(t) - vehicle_.distance_behind_front(i);
-  }
+  /// x of global wheel i at t [m] (vehicle 1's axles first).
+  double axle_position(int i, double t) const { return traffic_.wheel_position(i, t); }
   /// The full coupled effective matrix (cm M + cc C(t) + ck K(t)) as one sparse matrix — what
   /// the Schur-complement solve avoids forming. For cross-checks and the naive baseline of the
   /// benchmarks only; allocates.
   SparseMatrix assemble_effective_matrix(const EffectiveCoefficients& c, double t) const;
 
-  /// Contact force P_i = W_i − F_i [N] (compression positive) for state (u, v) at t.
+  /// Contact force P_i = W_i − F_i [N] (compression positive) of global wheel i for state
+  /// (u, v) at t.
   double contact_force(int i, double t, ConstVectorRef u, ConstVectorRef v) const;
   const Bridge& bridge() const { return bridge_; }
-  const Vehicle& vehicle() const { return vehicle_; }
+  const Vehicle& vehicle() const { return traffic_.vehicle(0); }  ///< vehicle 1
+  const Traffic& traffic() const { return traffic_; }
 
  private:
   /// Tyre force F_i (tension positive) and, for the solve, the wheel's location.
@@ -107,7 +132,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_capacity, 1>;
   template <class DenseMatrix, class DenseVector>
   struct DenseAlgebra {
-    explicit DenseAlgebra(const Vehicle& vehicle);
+    explicit DenseAlgebra(const Traffic& traffic);
     /// A_v = cm M_v + cc C_v + ck K_v, recomputed only when c changes.
     const DenseMatrix& effective(const EffectiveCoefficients& c);
     DenseMatrix mass, damping, stiffness, suspension_damping, suspension_stiffness;
@@ -131,9 +156,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
                   VectorRef x);
 
   const Bridge& bridge_;
-  const Vehicle& vehicle_;
+  Traffic traffic_;
   const RoadProfile& road_;
-  VehicleMotion motion_;
   Index n_bridge_;
   std::unique_ptr<BridgeOperator> own_operator_;  ///< when no shared operator is given
   BridgeOperator& bridge_op_;
@@ -151,7 +175,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   Matrix rhs_columns_;  ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
   Matrix solution_columns_;
   std::vector<BeamLocation> wheel_locations_;
-  std::vector<int> wheels_on_;  ///< indices of the axles on the bridge
+  std::vector<int> wheels_on_;  ///< indices of the wheels on the bridge
+  std::vector<double> wheel_speeds_;  ///< signed speed of each wheel on the bridge [m/s]
   long n_vehicle_only_solves_ = 0;
 };
 

@@ -3,6 +3,7 @@
 /// The vehicle alone on a rigid road: the coupled system's vehicle rows while no axle is on the
 /// bridge and the bridge is at rest (then the bridge rows are identically zero). Integrating it
 /// instead of the coupled system makes a long approach road cost a few vehicle DOFs per step.
+/// Several vehicles (traffic.hpp) are integrated together, uncoupled (block-diagonal matrices).
 
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 
@@ -14,8 +15,11 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   /// in the coupled system, whose vehicle-only solve does the same work.
   static constexpr Index max_dofs = 24;
   VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfile& road, const VehicleMotion& motion);
+  /// Every vehicle of `traffic` (copied; its vehicles must outlive the system), at most max_dofs
+  /// DOFs in all.
+  VehicleOnRoadSystem(const Traffic& traffic, const RoadProfile& road);
 
-  Index n_dofs() const override { return vehicle_.n_dofs(); }
+  Index n_dofs() const override { return traffic_.n_dofs(); }
   /// r = −M a − C_s v − K_s q − Σ e_i F_i,  F_i = k_t (y_ui − r_i) + c_t (ẏ_ui − v r'_i).
   void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                 VectorRef r) override;
@@ -29,9 +33,8 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   using SmallMatrix =
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_dofs, max_dofs>;
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_dofs, 1>;
-  const Vehicle& vehicle_;
+  Traffic traffic_;
   const RoadProfile& road_;
-  VehicleMotion motion_;
   SmallMatrix mass_, damping_, stiffness_, suspension_damping_, suspension_stiffness_;
   EffectiveCoefficients factorized_for_{-1, -1, -1};
   SmallMatrix

@@ -37,6 +37,15 @@ struct RunParameters {
   std::vector<double> axle_offsets, axle_mass, suspension_stiffness, suspension_damping,
       tyre_stiffness, tyre_damping;  ///< empty = the preset's; one value or one per axle
 
+  /// traffic.*: the further vehicles, one list entry per vehicle (one value = every vehicle);
+  /// all empty and traffic_count unset = vehicle 1 alone.
+  std::vector<std::string> traffic_models;  ///< empty = vehicle.model for each
+  std::vector<double> traffic_forces, traffic_speeds, traffic_starts, traffic_start_times,
+      traffic_accelerations;  ///< [N], [m/s], [m], [s], [m/s^2]; empty = the defaults
+  std::vector<std::string> traffic_directions;  ///< forward | backward; empty = forward
+  std::optional<double> traffic_headway;        ///< [m], front axle to front axle
+  std::optional<long> traffic_count;            ///< of the listed vehicles; unset = all
+
   std::string road_profile = road_source_name(RoadSpec{}.source);  ///< smooth, iso8608, file
   std::string road_class = "A";  ///< (its level is Iso8608Spec{}.psd_level, class A)
   std::optional<double> road_psd_level;
@@ -107,6 +116,11 @@ InputError with_key(const SpecError& error);
 Scenario to_scenario(const RunParameters& p);
 /// The `vehicle.*` keys applied to the preset `model` (a vehicle, not moving_force).
 VehicleSpec to_vehicle(const RunParameters& p, const std::string& model);
+/// The further vehicles of the traffic.* keys (empty: none), for a scenario whose vehicle 1 is
+/// `vehicle1` moving as `motion1` (its speed at t = 0 resolved) on a bridge of length
+/// `bridge_length` [m]. Throws InputError naming the key.
+std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicle1,
+                                      const VehicleMotion& motion1, double bridge_length);
 /// The signals of output.psd.
 std::vector<std::string> output_signals(const RunParameters& p);
 /// The same, reusing `reuse_road`'s road source when the road keys of `p` are those it was made
