@@ -19,9 +19,14 @@ RunEstimate estimate_run(const Scenario& s) {
                     format_number(s.solver.end_time ? *s.solver.end_time : s.solver.dt),
                     "the crossing to t = " + format_number(end) + " s would take " +
                         format_number(e.n_steps) + " steps; at most 1e12");
-  const VehicleSpec* vehicle = vehicle_of(s);
-  const double n_axles = vehicle ? static_cast<double>(vehicle->axles.size()) : 0.0;
-  e.n_columns = 6.0 + (vehicle ? 2.0 + (vehicle->pitch ? 1.0 : 0.0) + 4.0 * n_axles : 0.0);
+  // Each vehicle's columns (a further one's with its v<k>_x_front); a force has none of its own.
+  e.n_columns = 6.0;
+  for (int k = 0; k < n_vehicles(s); ++k) {
+    const auto* vehicle = std::get_if<VehicleSpec>(&load_of(s, k));
+    const double n_axles = vehicle ? static_cast<double>(vehicle->axles.size()) : 0.0;
+    e.n_columns += (k > 0 ? 1.0 : 0.0) +
+                   (vehicle ? 2.0 + (vehicle->pitch ? 1.0 : 0.0) + 4.0 * n_axles : 0.0);
+  }
   e.bridge_bytes = 700.0 * e.n_bridge_dofs;
   e.history_bytes = 8.0 * (e.n_steps + 1.0) * e.n_columns;
   e.seconds = e.n_steps * (1e-6 + 25e-9 * e.n_bridge_dofs);

@@ -116,6 +116,29 @@ std::string run_manifest_json(const Config& config, const Bridge& bridge,
                    {"entry_time_s", m.profile->travel_time(m.start, 0.0)},
                    {"exit_time_s", m.profile->travel_time(m.start, length)}};
   }
+  if (scenario != nullptr && !scenario->traffic.empty()) {
+    // Every vehicle (vehicle 1 first): where and when it starts, how it drives, when it is on
+    // the bridge (traffic.hpp).
+    nlohmann::ordered_json vehicles = nlohmann::ordered_json::array();
+    const double length = scenario->beam.total_length();
+    for (int k = 0; k < n_vehicles(*scenario); ++k) {
+      const VehicleMotion& m = motion_of(*scenario, k);
+      const double vehicle_length = load_length(load_of(*scenario, k));
+      nlohmann::ordered_json v;
+      v["vehicle"] = k + 1;
+      v["kind"] = vehicle_of(*scenario) ? "vehicle" : "moving_force";
+      v["n_axles"] = axle_distances_behind_front(load_of(*scenario, k)).size();
+      v["direction"] = m.direction == Direction::forward ? "forward" : "backward";
+      v["start_m"] = m.start;
+      v["start_time_s"] = m.start_time;
+      v["speed_m_s"] = m.speed;
+      v["acceleration_m_s2"] = m.acceleration;
+      v["entry_time_s"] = member_entry_time(m, vehicle_length, length);
+      v["exit_time_s"] = member_exit_time(m, vehicle_length, length);
+      vehicles.push_back(v);
+    }
+    j["traffic"] = vehicles;
+  }
   if (!result.static_axle_loads.empty()) j["static_axle_loads_n"] = result.static_axle_loads;
   j["n_steps"] = result.n_steps;
   j["end_time_s"] = result.end_time;
