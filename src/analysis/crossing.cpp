@@ -57,8 +57,6 @@ class ApproachRecorder final : public Observer {
   State full_;
 };
 
-double vehicle_length(const Scenario& s) { return load_length(s.load); }
-
 /// The start of every vehicle the crossing can begin from (SpecError naming vehicle.start, or
 /// traffic.* for a further vehicle, otherwise).
 void check_start(const Scenario& s) {

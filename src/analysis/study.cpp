@@ -305,7 +305,12 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     const auto [path_first, path_last] = wheel_path(s, crossing_end_time(s));
     if (path_first < path_begin_ || path_last > path_end_)
       throw NumericalError("the drawn vehicle travels beyond the study's road coverage [" +
-                           format_number(path_begin_) + ", " + format_number(path_end_) + "] m");
+                           format_number(path_begin_) + ", " + format_number(path_end_) + "] m" +
+                           (s.traffic.empty()
+                                ? std::string()
+                                : std::string(" (drawn traffic: give the cells the most "
+                                              "vehicles drawn, traffic.count, so that the road "
+                                              "covers them)")));
 
     // Every window starts when the front axle reaches the bridge: the approach rows are not kept
     // (unless histories are), less the anti-alias filter's settling time.

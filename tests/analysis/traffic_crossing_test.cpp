@@ -11,6 +11,7 @@
 #include "vbi/analysis/study.hpp"
 #include "vbi/io/parameters.hpp"
 #include "vbi/io/study_parameters.hpp"
+#include "vbi/time/integrator_registry.hpp"
 #include "vbi/time/time_loop.hpp"
 
 using namespace vbi;
@@ -62,7 +63,8 @@ TEST_CASE("convoy: every front axle at start + v t, the end when the last leaves
   CHECK(t.back() >= end - 1e-12);
   CHECK(t.back() - end < s.solver.dt);
   // The approach lasted until vehicle 1's front axle could reach the bridge.
-  CHECK(r.n_approach_steps == static_cast<long>(std::floor(0.25 / s.solver.dt)));
+  const double lead = integrator_traits(s.solver.integrator).evaluation_lead;
+  CHECK(r.n_approach_steps == static_cast<long>(std::floor(0.25 / s.solver.dt - lead)));
 }
 
 TEST_CASE("traffic keys: lists, defaults and the backward start", "[traffic]") {
@@ -138,7 +140,7 @@ TEST_CASE("traffic.count = 0 is vehicle 1 alone, bit for bit", "[traffic]") {
   const CrossingResult a = simulate_crossing(scenario_of(base));
   const CrossingResult b = simulate_crossing(scenario_of(none));
   REQUIRE(a.history.n_rows() == b.history.n_rows());
-  for (const std::string& name : a.history.column_names())
+  for (const std::string& name : a.history.columns())
     CHECK(a.history.column(name) == b.history.column(name));
 }
 
@@ -187,7 +189,8 @@ TEST_CASE("study: traffic.count as an axis, traffic.headway and traffic.count as
   // A second vehicle on the bridge changes the bridge's response (same road, same level).
   CHECK(one[0].indicators != one[4].indicators);
 
-  // traffic.count drawn: uniform(0, 2) is 0 or 1 (the integer part), recorded as drawn.
+  // traffic.count drawn: uniform(0, 2) is 0 or 1 (the integer part), recorded as drawn. The cells
+  // carry the largest count, so that the study's road covers every drawn vehicle.
   const Config d = config_of({{"road.profile", "iso8608"},
                               {"vehicle.start", "-5"},
                               {"vehicle.model", "quarter_car"},
@@ -195,6 +198,7 @@ TEST_CASE("study: traffic.count as an axis, traffic.headway and traffic.count as
                               {"study.levels", "0.01 | 0.03"},
                               {"study.replicates", "6"},
                               {"traffic.headway", "30"},
+                              {"traffic.count", "1"},
                               {"study.draw.traffic.count", "uniform(0, 2)"},
                               {"study.signals", "axle1_acc"}});
   const Study drawn = make_study(read_study(d));

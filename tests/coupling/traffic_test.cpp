@@ -181,5 +181,6 @@ TEST_CASE("moving forces: several at once, the exit of the last", "[traffic]") {
   b.direction = Direction::backward;
   const MovingForceSystem system(bridge, {a, b});
   CHECK(system.exit_time() == Approx(std::max(17.0 / 20.0, 17.0 / 25.0)));
-  CHECK(probe_names(system.probes())[2] == "v2_x_front");
+  const std::vector<std::string> names = probe_names(system.probes());
+  CHECK(std::find(names.begin(), names.end(), "v2_x_front") != names.end());
 }

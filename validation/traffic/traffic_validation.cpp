@@ -8,12 +8,15 @@
 //     at the same time (solver.end = the pair's exit). Compared: every bridge column (midspan and
 //     quarter-point deflection and acceleration) and a deck sensor's moment at 5 m, at every row.
 //     Reference: the sum of the two single-force runs, computed by the same code. Tolerance: the
-//     integrators are linear in the load, so only round-off separates them: 1e-10 of each column's
-//     peak (measured: validation/README.md).
+//     integrators are linear in the load, so only round-off separates them, amplified in the
+//     accelerations by the condition of the effective matrix (the mesh's highest modes): 1e-9 of
+//     each column's peak (measured ~1e-10 for the accelerations, ~1e-12 for the deflections:
+//     validation/README.md).
 // (b) A vehicle that enters only after the first has left. A half car (vehicle 1, forward, 20 m/s
 //     from 5 m before the bridge) and a three-axle truck standing 40 m before the bridge that starts
 //     at t0 = 1.5 s at 25 m/s, on a class A road. Until the truck's front axle reaches the bridge
-//     (t2 = 1.5 + 40/25 s) nothing couples it to the bridge: compared over t < t2 are every
+//     (t2 = 1.5 + 40/25 s) nothing couples it to the bridge: compared over the rows whose time
+//     step evaluated the system only before t2 (t + θΔt < t2 for Wilson-θ) are every
 //     column of vehicle 1 and of the bridge with the half car's run alone, and every v2_ column
 //     with the truck's run alone (the truck as vehicle 1 of its own scenario, same start time).
 //     Reference: those single runs (same code, same road, same Δt). Tolerance 1e-9 of each
@@ -30,6 +33,7 @@
 #include "../../tests/support/vehicles.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/road/iso8608.hpp"
+#include "vbi/time/integrator_registry.hpp"
 
 using namespace vbi;
 
@@ -89,10 +93,11 @@ TEST_CASE("traffic (a): two moving forces, one backward, are the sum of each alo
     for (std::size_t i = 0; i < x.size(); ++i) sum[i] = x[i] + y[i];
     const double e = relative_difference(ab.history.column(name), sum, sum.size());
     INFO(integrator << " " << name << ": " << e);
-    CHECK(e <= 1e-10);
+    std::printf("traffic (a) %s %s: %.2e\n", integrator.c_str(), name, e);
+    CHECK(e <= 1e-9);
     worst = std::max(worst, e);
   }
-  std::printf("traffic (a) %s: superposition error %.2e of the peak (tolerance 1e-10)\n",
+  std::printf("traffic (a) %s: superposition error %.2e of the peak (tolerance 1e-9)\n",
               integrator.c_str(), worst);
   // The second force's position column: x0 − v (t − t0) after t0.
   const auto t = ab.history.column("t");
@@ -120,6 +125,7 @@ TEST_CASE("traffic (b): a vehicle entering after the first left equals each run 
   Scenario both = first;
   both.traffic.push_back({truck.load, truck.motion});
   const double end = crossing_end_time(both);
+  const double first_exit = crossing_end_time(first);
   for (Scenario* s : {&first, &truck, &both}) s->solver.end_time = end;
   // One road for all three: the joint run's path covers both single runs'.
   const auto [x0, x1] = wheel_path(both, end);
@@ -130,16 +136,19 @@ TEST_CASE("traffic (b): a vehicle entering after the first left equals each run 
   const CrossingResult r12 = simulate_crossing(bridge, both, *profile);
   const double t2 = 1.5 + 40.0 / 25.0;  // the truck's front axle at x = 0
   // The half car has left before the truck enters: (15 + 5.5 + 5)/20 = 1.275 s < t2.
-  REQUIRE(crossing_end_time(first) < t2);
+  REQUIRE(first_exit < t2);
+  // Row i comes from a step that evaluates the system up to t_i + (lead − 1) Δt (Wilson-θ: θ − 1
+  // beyond t_i): compared are the rows whose step saw the truck's front axle before x = 0.
   const auto t = r12.history.column("t");
+  const double lead = integrator_traits(both.solver.integrator).evaluation_lead;
   std::size_t rows = 0;
-  while (rows < t.size() && t[rows] < t2) ++rows;
+  while (rows < t.size() && t[rows] + lead * both.solver.dt < t2) ++rows;
   REQUIRE(rows > 100);
   REQUIRE(rows < t.size());
 
   double worst = 0.0, after = 0.0;
   // Vehicle 1 and the bridge against the half car alone.
-  for (const std::string& name : r1.history.column_names()) {
+  for (const std::string& name : r1.history.columns()) {
     if (name == "t") continue;
     const double e = relative_difference(r12.history.column(name), r1.history.column(name), rows);
     INFO(name << ": " << e);
@@ -147,7 +156,7 @@ TEST_CASE("traffic (b): a vehicle entering after the first left equals each run 
     worst = std::max(worst, e);
   }
   // The truck's columns against the truck alone (its x_front is v2_x_front).
-  for (const std::string& name : r2.history.column_names()) {
+  for (const std::string& name : r2.history.columns()) {
     if (name == "t" || name.rfind("bridge_", 0) == 0) continue;
     const std::vector<double> joint = r12.history.column("v2_" + name);
     const std::vector<double> alone = r2.history.column(name);
