@@ -28,6 +28,20 @@ same() {  # same A B: every output byte for byte
 "$vbi" ensemble "${plan[@]}" --threads 2 --out two 2>/dev/null   # the old name
 same one two
 echo "ok: 1 thread = 2 threads (${#outputs[@]} files, $(($(wc -l < one/samples.csv) - 1)) samples)"
+# Traffic: a second vehicle present or not (an axis), its headway drawn; 1 thread = 2 threads =
+# two parts merged.
+traffic=(--road.profile iso8608 --vehicle.model quarter_car --vehicle.start -5
+         --ensemble.damping_ratios 0,0.05 --ensemble.profiles 10 --ensemble.noise 0.01
+         --study.bootstrap 20 --traffic.headway 30 --study.axis.traffic.count "0|1"
+         --study.draw.traffic.headway "uniform(20, 40)")
+"$vbi" study "${traffic[@]}" --threads 1 --out traffic_one 2>/dev/null
+"$vbi" study "${traffic[@]}" --threads 2 --out traffic_two 2>/dev/null
+same traffic_one traffic_two
+for k in 1 2; do "$vbi" study "${traffic[@]}" --threads 2 --part $k/2 --out traffic_part$k 2>/dev/null; done
+"$vbi" merge --out traffic_merged traffic_part1 traffic_part2 2>/dev/null
+same traffic_one traffic_merged
+grep -q '"n_failed": 0' traffic_one/manifest.json || fail "traffic study: $(grep n_failed traffic_one/manifest.json)"
+echo "ok: traffic (traffic.count axis, traffic.headway draw): 1 thread = 2 threads = parts merged"
 # The manifest names the commit vbi was built from (cmake/git_commit.cmake runs at every build).
 if head=$(git -C "$source_dir" rev-parse --short=12 HEAD 2>/dev/null); then
   grep -Eq "\"git_commit\": \"$head(-dirty)?\"" one/manifest.json ||
