@@ -27,14 +27,20 @@ void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
   const SmallVector force = mass_.lazyProduct(a) + suspension_damping_.lazyProduct(v) +
                             suspension_stiffness_.lazyProduct(u);
   r = -force;
-  for (int i = 0; i < traffic_.n_wheels(); ++i) {
-    const TrafficWheel& axle = traffic_.wheel(i);
-    const double x = traffic_.wheel_position(i, t);
-    const double speed = traffic_.wheel_velocity(i, t);  // signed: the convective road rate
-    const Index dof = axle.dof;
-    const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
-    r[dof] -=
-        axle.tyre_stiffness * (u[dof] - road_.elevation(x)) + axle.tyre_damping * (v[dof] - r_rate);
+  // Each vehicle's position and signed speed once, then its wheels (x_front − sign d: exactly
+  // x_front − d forward).
+  for (int k = 0; k < traffic_.n_vehicles(); ++k) {
+    const double x_front = traffic_.motion(k).position(t);
+    const double speed = traffic_.motion(k).velocity(t);  // signed: the convective road rate
+    const int last = k + 1 < traffic_.n_vehicles() ? traffic_.first_wheel(k + 1) : traffic_.n_wheels();
+    for (int i = traffic_.first_wheel(k); i < last; ++i) {
+      const TrafficWheel& axle = traffic_.wheel(i);
+      const double x = x_front - axle.sign * axle.behind_front;
+      const Index dof = axle.dof;
+      const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
+      r[dof] -= axle.tyre_stiffness * (u[dof] - road_.elevation(x)) +
+                axle.tyre_damping * (v[dof] - r_rate);
+    }
   }
 }
 
