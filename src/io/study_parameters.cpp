@@ -342,7 +342,11 @@ StudyInput read_study(const Config& config) {
                          " samples; at most 1e10 in one study");
 
   // Every cell: the given keys with the axis and condition values set.
-  const Scenario base = to_scenario(p);  // reads a road file once
+  // Reads a road file once. Without its traffic: a traffic key may get its value from an axis
+  // only (study.axis.traffic.headway), and each cell checks its own traffic.
+  RunParameters base_parameters = p;
+  base_parameters.traffic_count = 0;
+  const Scenario base = to_scenario(base_parameters);
   auto cell_parameters = std::make_shared<std::vector<RunParameters>>();
   for (std::size_t g = 0; g < plan.n_groups(); ++g) {
     const std::vector<std::size_t> levels = plan.axis_levels(g);

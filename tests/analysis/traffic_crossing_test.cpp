@@ -189,6 +189,24 @@ TEST_CASE("study: traffic.count as an axis, traffic.headway and traffic.count as
   // A second vehicle on the bridge changes the bridge's response (same road, same level).
   CHECK(one[0].indicators != one[4].indicators);
 
+  // traffic.headway as an axis, and a list key as one axis value per entry.
+  const StudyInput axes = read_study(config_of({{"vehicle.start", "-5"},
+                                                {"study.condition", "bridge.damping_ratio"},
+                                                {"study.levels", "0.01 | 0.03"},
+                                                {"traffic.count", "1"},
+                                                {"study.axis.traffic.headway", "20 | 40"},
+                                                {"study.axis.traffic.speeds", "20 | 25"}}));
+  REQUIRE(axes.cells.size() == 8);
+  std::vector<double> starts, speeds;
+  for (const Scenario& cell : axes.cells) {
+    REQUIRE(cell.traffic.size() == 1);
+    starts.push_back(cell.traffic[0].motion.start);
+    speeds.push_back(cell.traffic[0].motion.speed);
+  }
+  CHECK(std::count(starts.begin(), starts.end(), -25.0) == 4);
+  CHECK(std::count(starts.begin(), starts.end(), -45.0) == 4);
+  CHECK(std::count(speeds.begin(), speeds.end(), 25.0) == 4);
+
   // traffic.count drawn: uniform(0, 2) is 0 or 1 (the integer part), recorded as drawn. The cells
   // carry the largest count, so that the study's road covers every drawn vehicle.
   const Config d = config_of({{"road.profile", "iso8608"},
