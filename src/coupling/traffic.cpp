@@ -15,7 +15,7 @@ Traffic::Traffic(std::vector<Member> members) : members_(std::move(members)) {
     first_wheel_.push_back(static_cast<int>(wheels_.size()));
     const double sign = members_[k].motion.sign();
     for (int i = 0; i < v.n_axles(); ++i) {
-      const Axle& a = v.axle(i);
+      const auto& a = v.axle(i);
       wheels_.push_back({k, i, n_dofs_ + v.axle_dof(i), v.distance_behind_front(i), sign,
                          a.tyre_stiffness, a.tyre_damping, v.static_axle_loads()[i]});
       static_loads_.push_back(v.static_axle_loads()[i]);

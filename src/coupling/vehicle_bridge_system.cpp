@@ -87,7 +87,7 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
   for (int i = 0; i < n_wheels; ++i) {
     const TrafficWheel& wheel = traffic_.wheel(i);
     const double w = wheel.static_load;
-    const Axle& a = traffic_.vehicle(wheel.vehicle).axle(wheel.axle);
+    const auto& a = traffic_.vehicle(wheel.vehicle).axle(wheel.axle);
     weight += w;
     compression = std::max(compression, w / a.tyre_stiffness + w / a.suspension_stiffness);
   }
@@ -451,7 +451,7 @@ double VehicleBridgeSystem::highest_circular_frequency() const {
   double omega2 = std::max(bridge * bridge, vehicle * vehicle);
   for (int i = 0; i < traffic_.n_wheels(); ++i) {
     const TrafficWheel& w = traffic_.wheel(i);
-    const Axle& axle = traffic_.vehicle(w.vehicle).axle(w.axle);
+    const auto& axle = traffic_.vehicle(w.vehicle).axle(w.axle);
     omega2 += axle.tyre_stiffness * (1.0 / axle.unsprung_mass + compliance);
   }
   return std::sqrt(omega2);

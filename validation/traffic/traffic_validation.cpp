@@ -1,4 +1,4 @@
-// Several vehicles at once (docs/theory.md §1.3) against runs of one vehicle each:
+// Several vehicles at once (docs/theory.md §1.4) against runs of one vehicle each:
 //
 // (a) Superposition of moving forces. The bridge is linear and a moving force has no dynamics, so
 //     the response to two forces at once is the sum of the responses to each alone, whatever

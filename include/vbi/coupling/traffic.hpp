@@ -6,7 +6,7 @@
 /// wheels (global wheel w = vehicle k's axle i, numbered vehicle by vehicle, front axle first).
 /// The vehicles do not interact except through the deck (and not at all off it): the coupled
 /// system sees one vehicle system with Σ n_axles wheels. One vehicle is the plain crossing, with
-/// exactly its arithmetic. docs/theory.md §1.3.
+/// exactly its arithmetic. docs/theory.md §1.4.
 
 #include <vector>
 

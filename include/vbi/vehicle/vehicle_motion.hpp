@@ -5,7 +5,7 @@
 /// (constant acceleration a; a < 0 brakes; s = +1 left to right, −1 right to left; before the
 /// start time t0 the vehicle stands at x0 with v = 0), or, with a speed profile v(x)
 /// (`vehicle.speed_profile`, speed_profile.hpp; left to right from t0 = 0 only), dx/dt = v(x) from
-/// x(0) = x0. docs/theory.md §0 (Coordinates) and §1.3 (Traffic). The speed enters the equations
+/// x(0) = x0. docs/theory.md §0 (Coordinates) and §1.4 (Traffic). The speed enters the equations
 /// only through the convective terms (v ∂w/∂x, v r'), which use the current signed v(t); braking or
 /// traction forces on the deck are not modelled.
 
