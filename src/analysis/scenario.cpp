@@ -25,11 +25,7 @@ const VehicleMotion& motion_of(const Scenario& scenario, int k) {
   return k == 0 ? scenario.motion : scenario.traffic[k - 1].motion;
 }
 
-double load_length(const Load& load) {
-  const auto* vehicle = std::get_if<VehicleSpec>(&load);
-  if (vehicle == nullptr) return 0.0;
-  return vehicle->axles.front().offset - vehicle->axles.back().offset;
-}
+double load_length(const Load& load) { return axle_distances_behind_front(load).back(); }
 
 ParameterId start_parameter(int k) {
   return k == 0 ? ParameterId::vehicle_start : ParameterId::traffic_starts;

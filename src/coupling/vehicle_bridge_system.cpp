@@ -406,8 +406,9 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
                    first_wheel, {}});
     append_vehicle_probes(p, vehicles[k], prefix, first_dof, first_wheel);
     for (std::size_t q = begin; q < p.size(); ++q) p[q].vehicle = static_cast<int>(k);
-    first_dof += Vehicle(vehicles[k]).n_dofs();
-    first_wheel += static_cast<int>(vehicles[k].axles.size());
+    const Vehicle vehicle(vehicles[k]);
+    first_dof += vehicle.n_dofs();
+    first_wheel += vehicle.n_axles();
   }
   const std::vector<Probe> deck = sensor_probes(beam, sensors, first_wheel);
   p.insert(p.end(), deck.begin(), deck.end());
