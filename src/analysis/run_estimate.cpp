@@ -19,13 +19,13 @@ RunEstimate estimate_run(const Scenario& s) {
                     format_number(s.solver.end_time ? *s.solver.end_time : s.solver.dt),
                     "the crossing to t = " + format_number(end) + " s would take " +
                         format_number(e.n_steps) + " steps; at most 1e12");
-  const VehicleSpec* vehicle = vehicle_of(s);
-  const double n_columns =
-      vehicle ? static_cast<double>(VehicleBridgeSystem::make_probes(BeamStructure(s.beam), *vehicle,
-                                                                     s.sensors)
-                                        .size())
-              : 6.0;
-  e.n_columns = n_columns;
+  // Each vehicle's columns (a further one's with its v<k>_x_front); a force adds only that.
+  e.n_columns = vehicle_of(s) != nullptr
+                    ? static_cast<double>(VehicleBridgeSystem::make_probes(BeamStructure(s.beam),
+                                                                           vehicle_specs(s),
+                                                                           s.sensors)
+                                              .size())
+                    : 6.0 + (n_vehicles(s) - 1);
   e.bridge_bytes = 700.0 * e.n_bridge_dofs;
   e.history_bytes = 8.0 * (e.n_steps + 1.0) * e.n_columns;
   e.seconds = e.n_steps * (1e-6 + 25e-9 * e.n_bridge_dofs);

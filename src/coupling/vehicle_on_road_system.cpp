@@ -6,15 +6,18 @@ namespace vbi {
 
 VehicleOnRoadSystem::VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfile& road,
                                          const VehicleMotion& motion)
-    : vehicle_(vehicle), road_(road), motion_(motion) {
-  if (vehicle_.n_dofs() > max_dofs)
-    throw SpecError(ParameterId::vehicle_axle_count, std::to_string(vehicle_.n_axles()) + " axles",
-                    "too many axles");
-  mass_ = vehicle_.mass();
-  damping_ = vehicle_.damping();
-  stiffness_ = vehicle_.stiffness();
-  suspension_damping_ = vehicle_.suspension_damping();
-  suspension_stiffness_ = vehicle_.suspension_stiffness();
+    : VehicleOnRoadSystem(Traffic(vehicle, motion), road) {}
+
+VehicleOnRoadSystem::VehicleOnRoadSystem(const Traffic& traffic, const RoadProfile& road)
+    : traffic_(traffic), road_(road) {
+  if (traffic_.n_dofs() > max_dofs)
+    throw SpecError(ParameterId::vehicle_axle_count,
+                    std::to_string(traffic_.n_wheels()) + " axles", "too many axles");
+  mass_ = traffic_.mass();
+  damping_ = traffic_.damping();
+  stiffness_ = traffic_.stiffness();
+  suspension_damping_ = traffic_.suspension_damping();
+  suspension_stiffness_ = traffic_.suspension_stiffness();
 }
 
 void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
@@ -24,15 +27,20 @@ void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
   const SmallVector force = mass_.lazyProduct(a) + suspension_damping_.lazyProduct(v) +
                             suspension_stiffness_.lazyProduct(u);
   r = -force;
-  const double x_front = motion_.position(t);
-  const double speed = motion_.velocity(t);
-  for (int i = 0; i < vehicle_.n_axles(); ++i) {
-    const Wheel& axle = vehicle_.axle(i);
-    const double x = x_front - vehicle_.distance_behind_front(i);
-    const Index dof = vehicle_.axle_dof(i);
-    const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
-    r[dof] -=
-        axle.tyre_stiffness * (u[dof] - road_.elevation(x)) + axle.tyre_damping * (v[dof] - r_rate);
+  // Each vehicle's position and signed speed once, then its wheels (x_front − sign d: exactly
+  // x_front − d forward).
+  for (int k = 0; k < traffic_.n_vehicles(); ++k) {
+    const double x_front = traffic_.motion(k).position(t);
+    const double speed = traffic_.motion(k).velocity(t);  // signed: the convective road rate
+    const int last = k + 1 < traffic_.n_vehicles() ? traffic_.first_wheel(k + 1) : traffic_.n_wheels();
+    for (int i = traffic_.first_wheel(k); i < last; ++i) {
+      const TrafficWheel& axle = traffic_.wheel(i);
+      const double x = x_front - axle.sign * axle.behind_front;
+      const Index dof = axle.dof;
+      const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
+      r[dof] -= axle.tyre_stiffness * (u[dof] - road_.elevation(x)) +
+                axle.tyre_damping * (v[dof] - r_rate);
+    }
   }
 }
 

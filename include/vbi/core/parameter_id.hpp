@@ -26,6 +26,15 @@ enum class ParameterId {
   vehicle_axle_offsets,
   vehicle_axle_count,
   vehicle_file,  ///< a multibody vehicle's data (a file or a preset's)
+  traffic_models,       ///< the further vehicles of a traffic (traffic.hpp)
+  traffic_forces,
+  traffic_speeds,
+  traffic_starts,
+  traffic_start_times,
+  traffic_directions,
+  traffic_accelerations,
+  traffic_headway,
+  traffic_count,
   road_psd_level,
   road_n_min,
   road_n_max,
