@@ -36,14 +36,20 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-double parse_number(const std::string& key, const std::string& text) {
+std::optional<double> as_finite_number(const std::string& text) {
   const std::string t = trim(text);
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(t.c_str(), &end);
   if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(value))
-    throw InputError(key, text, "must be a finite number");
+    return std::nullopt;
   return value;
+}
+
+double parse_number(const std::string& key, const std::string& text) {
+  const std::optional<double> value = as_finite_number(text);
+  if (!value) throw InputError(key, text, "must be a finite number");
+  return *value;
 }
 
 std::optional<double> as_number(const std::string& text) {

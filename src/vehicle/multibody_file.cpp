@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "vbi/core/error.hpp"
+#include "vbi/io/parameter_list.hpp"
 
 namespace vbi {
 namespace {
@@ -48,17 +49,9 @@ class Reader {
       if (fallback) return *fallback;
       throw error(key, "", "is missing");
     }
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(it->second, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || it->second.find_first_not_of(" \t", used) != std::string::npos ||
-        !std::isfinite(v))
-      throw error(key, it->second, "must be a finite number");
-    return v;
+    const std::optional<double> v = as_finite_number(it->second);
+    if (!v) throw error(key, it->second, "must be a finite number");
+    return *v;
   }
   std::string word(const std::string& key) const {
     const auto it = s_.values.find(key);
@@ -86,11 +79,6 @@ class Reader {
   }
 
  private:
-  static std::string trim(const std::string& t) {
-    const auto a = t.find_first_not_of(" \t");
-    const auto b = t.find_last_not_of(" \t");
-    return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
-  }
   SpecError error(const std::string& key, const std::string& value,
                   const std::string& allowed) const {
     return SpecError(ParameterId::vehicle_file,
@@ -120,19 +108,12 @@ Matrix read_matrix(const std::string& path, const std::string& where) {
     std::istringstream cells(line);
     std::string cell;
     while (std::getline(cells, cell, ',')) {
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(cell, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || cell.find_first_not_of(" \t\r", used) != std::string::npos ||
-          !std::isfinite(v))
+      const std::optional<double> v = as_finite_number(cell);
+      if (!v)
         throw SpecError(ParameterId::vehicle_file,
                         where + " = " + path + " line " + std::to_string(line_number),
                         "'" + cell + "' is not a finite number (rows of comma-separated numbers)");
-      row.push_back(v);
+      row.push_back(*v);
     }
     if (!rows.empty() && row.size() != rows.front().size())
       throw SpecError(ParameterId::vehicle_file,
@@ -151,11 +132,7 @@ std::vector<std::string> names_of(const std::string& text) {
   std::vector<std::string> names;
   std::istringstream in(text);
   std::string name;
-  while (std::getline(in, name, ',')) {
-    const auto a = name.find_first_not_of(" \t");
-    const auto b = name.find_last_not_of(" \t");
-    names.push_back(a == std::string::npos ? std::string() : name.substr(a, b - a + 1));
-  }
+  while (std::getline(in, name, ',')) names.push_back(trim(name));
   return names;
 }
 

@@ -44,6 +44,16 @@ void check_on_body(const MultibodySpec& spec, const std::string& section, const 
                 "must lie on " + name + " (" + extent_text(*b) + ")");
 }
 
+/// A spring or hinge (`what`) joins two different bodies at a point x on both.
+void check_joint(const MultibodySpec& spec, const std::string& section, const std::string& what,
+                 const std::string& body_a, const std::string& body_b, double x) {
+  if (body_a == body_b)
+    throw fault(spec, section, "bodies = " + body_a + ", " + body_b,
+                what + " joins two different bodies");
+  check_on_body(spec, section, body_a, x, "bodies");
+  check_on_body(spec, section, body_b, x, "bodies");
+}
+
 void check_positive(const MultibodySpec& spec, const std::string& section, const char* key,
                     double value, const char* unit) {
   if (!(value > 0.0) || !std::isfinite(value))
@@ -142,22 +152,12 @@ void validate(const MultibodySpec& spec) {
   }
   for (const SpringSpec& s : spec.springs) {
     const std::string section = "spring." + s.name;
-    if (s.body_a == s.body_b)
-      throw fault(spec, section, "bodies = " + s.body_a + ", " + s.body_b,
-                  "a spring joins two different bodies");
-    check_on_body(spec, section, s.body_a, s.x, "bodies");
-    check_on_body(spec, section, s.body_b, s.x, "bodies");
+    check_joint(spec, section, "a spring", s.body_a, s.body_b, s.x);
     check_positive(spec, section, "stiffness", s.stiffness, "N/m");
     check_non_negative(spec, section, "damping", s.damping, "N s/m");
   }
-  for (const HingeSpec& h : spec.hinges) {
-    const std::string section = "hinge." + h.name;
-    if (h.body_a == h.body_b)
-      throw fault(spec, section, "bodies = " + h.body_a + ", " + h.body_b,
-                  "a hinge joins two different bodies");
-    check_on_body(spec, section, h.body_a, h.x, "bodies");
-    check_on_body(spec, section, h.body_b, h.x, "bodies");
-  }
+  for (const HingeSpec& h : spec.hinges)
+    check_joint(spec, "hinge." + h.name, "a hinge", h.body_a, h.body_b, h.x);
   if (!(spec.gravity > 0.0))
     throw fault(spec, "gravity", format_number(spec.gravity), "must be > 0 [m/s^2]");
 }

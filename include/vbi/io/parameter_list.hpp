@@ -85,6 +85,8 @@ class ParameterList {
 
 /// Parses the whole of `text` as a finite number / integer; throws InputError(key, text, ...).
 double parse_number(const std::string& key, const std::string& text);
+/// The same without a key: the trimmed `text` as a finite number (std::strtod), or nullopt.
+std::optional<double> as_finite_number(const std::string& text);
 long parse_integer(const std::string& key, const std::string& text);
 /// The whole of `text` as a number (std::from_chars), or nullopt: whether a value is a number,
 /// where both are allowed (a study level, an axis value).
