@@ -7,6 +7,7 @@
 #include "vbi/analysis/growth_guard.hpp"
 #include "vbi/analysis/static_start.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/coupling/approach_propagator.hpp"
 #include "vbi/coupling/vehicle_on_road_system.hpp"
 #include "vbi/time/integrator_registry.hpp"
 #include "vbi/time/time_loop.hpp"
@@ -178,9 +179,11 @@ std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const Crossing
 /// Integrates `system` over n_steps, the approach first where the integrator allows. A vehicle
 /// starts at rest in static equilibrium on the road under its wheels (and on the bridge, if it
 /// starts there): static_start.hpp. A moving force starts with the bridge at rest, undeflected.
+/// States before `observe_from` [s] need not reach `recorder` (which records none of them) unless
+/// the approach's own checks call for it.
 void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& integrator,
                         const Traffic* traffic, const RoadProfile& road, Observer& recorder,
-                        long n_steps, CrossingResult& result) {
+                        double observe_from, long n_steps, CrossingResult& result) {
   State state;
   state.u = Vector::Zero(system.n_dofs());
   state.v = Vector::Zero(system.n_dofs());
@@ -206,7 +209,21 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
     vehicle_state.u = Vector::Zero(approach.n_dofs());
     vehicle_state.v = Vector::Zero(approach.n_dofs());
     set_static_start(approach, 0.0, vehicle_state);
-    integrate(approach, integrator, vehicle_state, s.solver.dt, n_approach, approach_recorder);
+    integrator.initialize(approach, vehicle_state);
+    approach_recorder.observe(vehicle_state);
+    // An affine integrator's steps as one fixed recurrence (approach_propagator.hpp); the others
+    // step the vehicle-only system.
+    const std::unique_ptr<ApproachPropagator> propagator =
+        traits.affine_step ? ApproachPropagator::extract(approach, integrator, s.solver.dt)
+                           : nullptr;
+    if (propagator) {
+      const Vector bounds = system.displacement_bounds().tail(approach.n_dofs());
+      propagator->advance(vehicle_state, n_approach, observe_from, bounds, approach_recorder,
+                          integrator.name());
+    } else {
+      integrate_steps(approach, integrator, vehicle_state, s.solver.dt, n_approach,
+                      approach_recorder);
+    }
     ApproachRecorder::embed(vehicle_state, state);
     integrator.resume(system, state);
     integrate_steps(system, integrator, state, s.solver.dt, n_steps - n_approach, recorder);
@@ -259,7 +276,8 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
       record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;
   HistoryRecorder recorder(*system, result.history, record_time);
   GrowthGuard guarded(*system, recorder);
-  integrate_crossing(s, *system, *integrator, traffic.get(), road, guarded, n_steps, result);
+  integrate_crossing(s, *system, *integrator, traffic.get(), road, guarded, record_time, n_steps,
+                     result);
 
   result.n_steps = n_steps;
   result.counters = system->counters();

@@ -255,22 +255,45 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
   }
 
   bridge_op_.factorize(c);
-  rhs_columns_.col(0) = b_b;
-  for (int j = 0; j < n_on; ++j) {
-    rhs_columns_.col(1 + j).setZero();
-    wheel_locations_[wheels_on_[j]].scatter(1.0, rhs_columns_.col(1 + j));
-  }
-  bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1 + n_on);
-  const auto x0 = solution_columns_.col(0);
-
-  // g_iᵀ z for wheel i (N_i and N_i' share the wheel's four DOFs), with the signed speed of its
-  // vehicle (evaluated once per wheel and solve).
   for (int j = 0; j < n_on; ++j) wheel_speeds_[j] = traffic_.wheel_velocity(wheels_on_[j], t);
-  const auto g_dot = [&](int j, const auto& z, double kappa) {
-    const int i = wheels_on_[j];
-    const BeamLocation& loc = wheel_locations_[i];
-    return kappa * loc.interpolate(z) + c.stiffness * traffic_.wheel(i).tyre_damping *
-                                            wheel_speeds_[j] * loc.interpolate_slope(z);
+  // Row j of the wheel block: g_jᵀ z = κ_j N_j·z + ck c_j v_j N_j'·z for a bridge vector z (N_j
+  // and N_j' share the wheel's four DOFs), with the signed speed of its vehicle.
+  const auto g_weight = [&](int j) {
+    return c.stiffness * traffic_.wheel(wheels_on_[j]).tyre_damping * wheel_speeds_[j];
+  };
+  const Matrix* inverse = bridge_op_.dense_inverse();
+  rhs_columns_.col(0) = b_b;
+  if (inverse != nullptr) {
+    // A small bridge keeps A⁻¹: a wheel's column A⁻¹ N_k is four columns of A⁻¹, so the Schur
+    // block needs only the 4 × 4 entries of A⁻¹ under two wheels, and the bridge update four
+    // column updates a wheel — one dense product a step (x0) instead of 1 + wheels.
+    bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1);
+  } else {
+    for (int j = 0; j < n_on; ++j) {
+      rhs_columns_.col(1 + j).setZero();
+      wheel_locations_[wheels_on_[j]].scatter(1.0, rhs_columns_.col(1 + j));
+    }
+    bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1 + n_on);
+  }
+  const auto x0 = solution_columns_.col(0);
+  // g_jᵀ A⁻¹ N_k: from the columns solved for, or from A⁻¹'s entries.
+  const auto g_dot_column = [&](int j, int k, double kappa) {
+    const BeamLocation& row = wheel_locations_[wheels_on_[j]];
+    if (inverse == nullptr) {
+      const auto z = solution_columns_.col(1 + k);
+      return kappa * row.interpolate(z) + g_weight(j) * row.interpolate_slope(z);
+    }
+    const BeamLocation& col = wheel_locations_[wheels_on_[k]];
+    double w = 0.0, w_slope = 0.0;
+    for (int a = 0; a < 4; ++a) {
+      if (row.dofs[a] < 0) continue;
+      double z_a = 0.0;  // (A⁻¹ N_k) at the row wheel's DOF a
+      for (int b2 = 0; b2 < 4; ++b2)
+        if (col.dofs[b2] >= 0) z_a += (*inverse)(row.dofs[a], col.dofs[b2]) * col.shape[b2];
+      w += row.shape[a] * z_a;
+      w_slope += row.shape_slope[a] * z_a;
+    }
+    return kappa * w + g_weight(j) * w_slope;
   };
   for (int j = 0; j < n_on; ++j) {
     const int i = wheels_on_[j];
@@ -280,16 +303,24 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     s(u, u) -= kappa;
     s(u, nv + j) = -1.0;
     s(nv + j, u) = kappa;
-    for (int k = 0; k < n_on; ++k)
-      s(nv + j, nv + k) = g_dot(j, solution_columns_.col(1 + k), kappa);
+    for (int k = 0; k < n_on; ++k) s(nv + j, nv + k) = g_dot_column(j, k, kappa);
     s(nv + j, nv + j) += 1.0;
-    rhs[nv + j] = g_dot(j, x0, kappa);
+    const BeamLocation& loc = wheel_locations_[i];
+    rhs[nv + j] = kappa * loc.interpolate(x0) + g_weight(j) * loc.interpolate_slope(x0);
   }
   lu.compute(s);
   z = lu.solve(rhs);
   auto x_b = x.head(n_bridge_);
   x_b = x0;
-  for (int j = 0; j < n_on; ++j) x_b -= z[nv + j] * solution_columns_.col(1 + j);
+  for (int j = 0; j < n_on; ++j) {
+    if (inverse == nullptr) {
+      x_b -= z[nv + j] * solution_columns_.col(1 + j);
+      continue;
+    }
+    const BeamLocation& loc = wheel_locations_[wheels_on_[j]];
+    for (int b2 = 0; b2 < 4; ++b2)
+      if (loc.dofs[b2] >= 0) x_b -= (z[nv + j] * loc.shape[b2]) * inverse->col(loc.dofs[b2]);
+  }
   x.tail(nv) = z.head(nv);
 }
 

@@ -44,6 +44,20 @@ void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
   }
 }
 
+void VehicleOnRoadSystem::road_forces(double t, double* g) const {
+  for (int k = 0; k < traffic_.n_vehicles(); ++k) {
+    const double x_front = traffic_.motion(k).position(t);
+    const double speed = traffic_.motion(k).velocity(t);  // signed: the convective road rate
+    const int last = k + 1 < traffic_.n_vehicles() ? traffic_.first_wheel(k + 1) : traffic_.n_wheels();
+    for (int i = traffic_.first_wheel(k); i < last; ++i) {
+      const TrafficWheel& axle = traffic_.wheel(i);
+      const double x = x_front - axle.sign * axle.behind_front;
+      const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
+      g[i] = axle.tyre_stiffness * road_.elevation(x) + axle.tyre_damping * r_rate;
+    }
+  }
+}
+
 void VehicleOnRoadSystem::apply(const EffectiveCoefficients& c, double, ConstVectorRef x,
                                 VectorRef y) {
   const SmallMatrix effective = c.mass * mass_ + c.damping * damping_ + c.stiffness * stiffness_;

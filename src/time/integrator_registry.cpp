@@ -23,13 +23,13 @@ const std::string& integrator_name(const IntegratorOptions& options) {
 
 IntegratorTraits integrator_traits(const IntegratorOptions& options) {
   return std::visit(Overloaded{[](const WilsonOptions& o) {
-                                 return IntegratorTraits{true, o.theta, true};
+                                 return IntegratorTraits{true, o.theta, true, true};
                                },
                                [](const NewmarkOptions& o) {
-                                 return IntegratorTraits{true, 1.0, 2.0 * o.beta >= o.gamma};
+                                 return IntegratorTraits{true, 1.0, 2.0 * o.beta >= o.gamma, true};
                                },
                                [](const IdaOptions&) {
-                                 return IntegratorTraits{false, 1.0, true};
+                                 return IntegratorTraits{false, 1.0, true, false};
                                }},
                     options);
 }

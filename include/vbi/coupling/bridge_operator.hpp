@@ -42,6 +42,10 @@ class BridgeOperator {
   /// per-call overhead (callgrind), and the factorisation still happens once per run.
   static constexpr Index dense_inverse_limit = 96;
 
+  /// A⁻¹ (after factorize) when this bridge keeps it densely (n_dofs() <= dense_inverse_limit),
+  /// else nullptr: a point load's response A⁻¹ N(x) is then four of its columns, not a solve.
+  const Matrix* dense_inverse() const { return inverse_.size() != 0 ? &inverse_ : nullptr; }
+
   long n_factorizations() const { return factor_.n_numeric_factorizations(); }
 
  private:

@@ -24,6 +24,10 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                 VectorRef r) override;
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
+  /// The road's force on each wheel at t, g_i = k_t r_i + c_t v r'_i [N] (wheel order of the
+  /// traffic): the residual is −M a − C v − K u + Σ e_i g_i, C and K with the tyres.
+  void road_forces(double t, double* g) const;
+  const Traffic& traffic() const { return traffic_; }
   /// Dense LU of cm M + cc C + ck K, kept between calls with the same coefficients.
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 

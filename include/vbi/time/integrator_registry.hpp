@@ -33,6 +33,10 @@ struct IntegratorTraits {
   /// Stable for any step on a linear system (else the step is checked against
   /// max_stable_step for the system's highest mode).
   bool unconditionally_stable = true;
+  /// A step is an affine map of the state (u, v, a) alone and of the system's residual evaluated
+  /// once, at t_n + evaluation_lead Δt, with constant effective coefficients (Wilson-θ, Newmark):
+  /// on a linear time-invariant system it is then a fixed recurrence (ApproachPropagator).
+  bool affine_step = false;
 };
 
 struct IntegratorEntry {
