@@ -1,6 +1,6 @@
 #include "vbi/core/error.hpp"
 
-#include <charconv>
+#include "vbi/core/number_format.hpp"
 
 namespace vbi {
 
@@ -24,9 +24,8 @@ std::string printable(const std::string& text, std::size_t max_length) {
 }
 
 std::string format_number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  char buffer[max_shortest_length];
+  return std::string(buffer, write_shortest(buffer, value));
 }
 
 }  // namespace vbi

@@ -1,6 +1,5 @@
 #include "vbi/io/ensemble_output.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -8,6 +7,7 @@
 
 #include "vbi/analysis/study_summary.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/number_format.hpp"
 #include "vbi/core/version.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/parameters.hpp"
@@ -20,9 +20,8 @@ using json = nlohmann::ordered_json;
 
 std::string number(double x) {
   if (!std::isfinite(x)) return "";
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, r.ptr);
+  char buffer[max_shortest_length];
+  return std::string(buffer, write_shortest(buffer, x));
 }
 
 /// NaN-safe JSON number (JSON has no NaN).

@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "vbi/core/error.hpp"
+#include "vbi/core/number_format.hpp"
 
 namespace vbi {
 namespace {
@@ -101,12 +101,11 @@ void stream_csv(const HistoryTable& table, AtomicFile& file) {
     buffer += table.columns()[j];
   }
   buffer += '\n';
-  char number[32];
+  char number[max_shortest_length];
   for (std::size_t i = 0; i < table.n_rows(); ++i) {
     for (std::size_t j = 0; j < table.n_columns(); ++j) {
       if (j) buffer += ',';
-      const auto r = std::to_chars(number, number + sizeof number, table(i, j));
-      buffer.append(number, r.ptr);
+      buffer.append(number, write_shortest(number, table(i, j)));
     }
     buffer += '\n';
     if (buffer.size() >= flush_at) {

@@ -4,13 +4,13 @@
 #include "vbi/io/study_parameters.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <set>
 
 #include "keys.hpp"
+#include "vbi/core/number_format.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/structure/bridge.hpp"
 
@@ -42,9 +42,8 @@ std::string varied_key(const std::string& entry, const std::string& prefix) {
 
 /// The shortest text that reads back as exactly `x`.
 std::string exact_text(double x) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, r.ptr);
+  char buffer[max_shortest_length];
+  return std::string(buffer, write_shortest(buffer, x));
 }
 
 /// The value text of every key of `p` (as --help would print it).
