@@ -36,16 +36,23 @@ constexpr int floor_shift(int x, int n) {
   return x >= 0 ? x >> n : -((-x + (1 << n) - 1) >> n);
 }
 
-/// floor(x) | 1 if x is not an integer, x if it is, for x = cp * g / 2^128 with g the 128-bit
-/// table entry. Rounding to odd keeps every comparison of x with an even integer exact, and all
-/// the comparisons below are with even integers (multiples of 4 and 4s + 2). The low 64 bits of
-/// the product are dropped: g exceeds the true power by less than 1 in 2^127, so an integer x
-/// comes out with a middle word of 0 or 1 (hence `> 1`); that a non-integer x never comes that
-/// close to an integer is the lemma of Giulietti's paper.
+/// floor(x) | 1 if x is not an integer, x if it is, for x = cp g / 2^128 with g the table entry
+/// (cp < 2^59 + 2^6). Rounding to odd keeps every comparison of x with an even integer exact,
+/// and all the comparisons below are with even integers (multiples of 4 and 4s + 2).
+/// Why it is exact although g is rounded: g exceeds the true scaled power by at most 1, so the
+/// product exceeds x 2^128 by at most cp < 2^60, i.e. the computed fraction is x's plus less
+/// than 2^-68. An integer x therefore shows a fraction below 2^-68. A non-integer one never
+/// does: for every exponent of a double and every C < 2^55 + 3, the fraction of
+/// C 2^q 10^-k is 0 or between 2^-65.4 and 1 - 2^-63.4 (number_format_table.py proves it with
+/// the continued-fraction minimum of C N mod D, exactly), so it is neither mistaken for an
+/// integer nor carried over into the next one.
 inline std::uint64_t round_to_odd(const std::uint64_t g[2], std::uint64_t cp) {
   const uint128 low = static_cast<uint128>(cp) * g[1];
   const uint128 high = static_cast<uint128>(cp) * g[0] + (low >> 64);
-  return static_cast<std::uint64_t>(high >> 64) | (static_cast<std::uint64_t>(high) > 1);
+  // The fraction, in units of 2^-128: the middle word and the low one; >= 2^60 <=> >= 2^-68.
+  const bool fraction =
+      (static_cast<std::uint64_t>(high) | (static_cast<std::uint64_t>(low) >> 60)) != 0;
+  return static_cast<std::uint64_t>(high >> 64) | (fraction ? 1 : 0);
 }
 
 /// The shortest decimal in the rounding interval of v = c * 2^q, the closest to v of those
@@ -94,21 +101,20 @@ constexpr char kTwoDigits[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-/// Writes the decimal digits of d so that they end at `end`; returns their start.
-inline char* digits_ending_at(char* end, std::uint64_t d) {
-  while (d >= 100) {
-    const auto pair = static_cast<unsigned>(d % 100);
-    d /= 100;
-    end -= 2;
-    std::memcpy(end, kTwoDigits + 2 * pair, 2);
-  }
-  if (d >= 10) {
-    end -= 2;
-    std::memcpy(end, kTwoDigits + 2 * d, 2);
-  } else {
-    *--end = static_cast<char>('0' + d);
-  }
-  return end;
+/// Writes x < 10^8 as 8 digits (leading zeros) at p, two at a time without a division:
+/// f = ceil-ish(x 2^32 / 10^6) in 32.32 fixed point, 0 <= f/2^32 - x/10^6 < 97/2^32, so
+/// floor(f 100^j / 2^32) mod 100 is the j-th pair of x: the error times 10^6 is below 0.023,
+/// less than the distance of x / 10^(6 - 2j) to the next integer (also checked for every x
+/// once, when this was written).
+inline void write_8_digits(char* p, std::uint32_t x) {
+  std::uint64_t f = (static_cast<std::uint64_t>(x) * 4503599628u >> 20) + 1;  // 2^52 / 10^6
+  std::memcpy(p, kTwoDigits + 2 * (f >> 32), 2);
+  f = (f & 0xffffffffu) * 100;
+  std::memcpy(p + 2, kTwoDigits + 2 * (f >> 32), 2);
+  f = (f & 0xffffffffu) * 100;
+  std::memcpy(p + 4, kTwoDigits + 2 * (f >> 32), 2);
+  f = (f & 0xffffffffu) * 100;
+  std::memcpy(p + 6, kTwoDigits + 2 * (f >> 32), 2);
 }
 
 #endif  // VBI_SHORTEST_SCHUBFACH
@@ -122,9 +128,9 @@ char* write_shortest(char* first, double value) {
   const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
   const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
   if (biased_exponent == 0x7ff) return library_text(first, value);  // nan, inf: its spelling
-  char* out = first;
-  if (bits >> 63) *out++ = '-';
-  if (biased_exponent == 0 && fraction == 0) {
+  if (biased_exponent == 0 && fraction == 0) {  // 0 and -0
+    char* out = first;
+    if (bits >> 63) *out++ = '-';
     *out++ = '0';
     return out;
   }
@@ -132,67 +138,82 @@ char* write_shortest(char* first, double value) {
   const bool normal = biased_exponent != 0;
   const std::uint64_t c = normal ? (std::uint64_t{1} << 52) | fraction : fraction;
   const int q = (normal ? biased_exponent : 1) - 1075;
-  Decimal decimal = shortest_decimal(c, q, fraction == 0 && biased_exponent > 1);
-  while (decimal.d % 10 == 0) {
-    decimal.d /= 10;
-    ++decimal.e;
-  }
+  const Decimal decimal = shortest_decimal(c, q, fraction == 0 && biased_exponent > 1);
 
-  char digits[20];
-  char* const digits_end = digits + sizeof digits;
-  const char* const digits_begin = digits_ending_at(digits_end, decimal.d);
-  const int n = static_cast<int>(digits_end - digits_begin);
-  const int exponent10 = decimal.e + n - 1;  // of the first digit: d.ddd e exponent10
+  // The digits of d < 10^17: the 17th at 7, two groups of 8 at 8 and 16; the slack after them
+  // lets every copy below have a fixed size (a few moves, no call into the C library); what
+  // the copies take from it beyond the digits is never kept.
+  char digits[24 + 24];
+  const auto low = static_cast<std::uint32_t>(decimal.d % 100000000);
+  const std::uint64_t high = decimal.d / 100000000;
+  write_8_digits(digits + 16, low);
+  int begin = 16;
+  if (high != 0) {
+    write_8_digits(digits + 8, static_cast<std::uint32_t>(high % 100000000));
+    digits[7] = static_cast<char>('0' + high / 100000000);
+    begin = 7;
+  }
+  while (digits[begin] == '0') ++begin;
+  int end = low == 0 ? 16 : 24;  // trailing zeros belong to the exponent
+  while (digits[end - 1] == '0') --end;
+  const char* const d = digits + begin;
+  const int n = end - begin;
+  const int e = decimal.e + (24 - end);  // the number is d * 10^e, d without trailing zeros
+  const int exponent10 = e + n - 1;     // of the first digit: d.ddd e exponent10
 
   // std::to_chars's choice: the shorter of fixed and scientific, fixed on a tie.
   const int abs_exponent10 = exponent10 < 0 ? -exponent10 : exponent10;
   const int scientific_length = n + (n > 1 ? 1 : 0) + 2 + (abs_exponent10 >= 100 ? 3 : 2);
-  const int fixed_length = decimal.e >= 0      ? n + decimal.e
-                           : exponent10 >= 0 ? n + 1
-                                             : n + 1 - exponent10;
+  const int fixed_length = e >= 0 ? n + e : exponent10 >= 0 ? n + 1 : n + 1 - exponent10;
+
+  // The text is put together in `text` and copied out whole: max_shortest_length bytes, of
+  // which the caller keeps those up to the returned end.
+  char text[64];
+  char* t = text;
+  if (bits >> 63) *t++ = '-';
   if (fixed_length <= scientific_length) {
-    if (decimal.e >= 0) {
-      // An integer. Below 2^53 the digits and zeros are its exact value; above, they are only
-      // its shortest digits padded, and libstdc++ writes the exact value instead
-      // (1092421614902784425984, not 1092421614902784400000): left to it, they are rare.
-      if (decimal.e > 0 && biased_exponent >= 1075 + 1) return library_text(first, value);
-      std::memcpy(out, digits_begin, static_cast<std::size_t>(n));
-      out += n;
-      std::memset(out, '0', static_cast<std::size_t>(decimal.e));
-      return out + decimal.e;
+    if (e >= 0) {
+      // An integer, with at most 5 zeros after its digits (else scientific is shorter). Below
+      // 2^53 they are its exact value; above, only its shortest digits padded, and libstdc++
+      // writes the exact value instead (1092421614902784425984, not 1092421614902784400000):
+      // left to it, they are rare.
+      if (e > 0 && biased_exponent >= 1075 + 1) return library_text(first, value);
+      std::memcpy(t, d, 17);
+      std::memset(t + n, '0', 8);
+      t += n + e;
+    } else if (exponent10 >= 0) {  // ddd.ddd
+      std::memcpy(t, d, 17);
+      t += exponent10 + 1;
+      *t++ = '.';
+      std::memcpy(t, d + exponent10 + 1, 17);
+      t += n - (exponent10 + 1);
+    } else {  // 0.000ddd, at most 3 zeros after the point (else scientific is shorter)
+      *t++ = '0';
+      *t++ = '.';
+      std::memset(t, '0', 4);
+      t += -exponent10 - 1;
+      std::memcpy(t, d, 17);
+      t += n;
     }
-    if (exponent10 >= 0) {  // ddd.ddd
-      const auto integer_digits = static_cast<std::size_t>(exponent10 + 1);
-      std::memcpy(out, digits_begin, integer_digits);
-      out += integer_digits;
-      *out++ = '.';
-      const std::size_t rest = static_cast<std::size_t>(n) - integer_digits;
-      std::memcpy(out, digits_begin + integer_digits, rest);
-      return out + rest;
+  } else {  // d.ddde+XX
+    *t++ = d[0];
+    if (n > 1) {
+      *t++ = '.';
+      std::memcpy(t, d + 1, 16);
+      t += n - 1;
     }
-    *out++ = '0';  // 0.000ddd
-    *out++ = '.';
-    const auto zeros = static_cast<std::size_t>(-exponent10 - 1);
-    std::memset(out, '0', zeros);
-    out += zeros;
-    std::memcpy(out, digits_begin, static_cast<std::size_t>(n));
-    return out + n;
+    *t++ = 'e';
+    *t++ = exponent10 < 0 ? '-' : '+';
+    if (abs_exponent10 >= 100) {
+      *t++ = static_cast<char>('0' + abs_exponent10 / 100);
+      std::memcpy(t, kTwoDigits + 2 * (abs_exponent10 % 100), 2);
+    } else {
+      std::memcpy(t, kTwoDigits + 2 * abs_exponent10, 2);
+    }
+    t += 2;
   }
-  *out++ = digits_begin[0];  // d.ddde+XX
-  if (n > 1) {
-    *out++ = '.';
-    std::memcpy(out, digits_begin + 1, static_cast<std::size_t>(n - 1));
-    out += n - 1;
-  }
-  *out++ = 'e';
-  *out++ = exponent10 < 0 ? '-' : '+';
-  char exponent_text[4];
-  char* const exponent_end = exponent_text + sizeof exponent_text;
-  char* exponent_begin = digits_ending_at(exponent_end, static_cast<std::uint64_t>(abs_exponent10));
-  if (exponent_end - exponent_begin < 2) *--exponent_begin = '0';
-  const auto exponent_digits = static_cast<std::size_t>(exponent_end - exponent_begin);
-  std::memcpy(out, exponent_begin, exponent_digits);
-  return out + exponent_digits;
+  std::memcpy(first, text, max_shortest_length);
+  return first + (t - text);
 #else
   return library_text(first, value);
 #endif
