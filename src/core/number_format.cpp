@@ -101,11 +101,11 @@ constexpr char kTwoDigits[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-/// Writes x < 10^8 as 8 digits (leading zeros) at p, two at a time without a division:
-/// f = ceil-ish(x 2^32 / 10^6) in 32.32 fixed point, 0 <= f/2^32 - x/10^6 < 97/2^32, so
-/// floor(f 100^j / 2^32) mod 100 is the j-th pair of x: the error times 10^6 is below 0.023,
-/// less than the distance of x / 10^(6 - 2j) to the next integer (also checked for every x
-/// once, when this was written).
+/// Writes x < 10^8 as 8 digits (leading zeros) at p, two at a time without a division: f = floor(x
+/// M / 2^20) + 1 with M = ceil(2^52 / 10^6) is x / 10^6 in 32.32 fixed point with 0 < f/2^32 -
+/// x/10^6 < 97/2^32, so floor(f 100^j / 2^32) mod 100 is the j-th pair of x: the error times 10^6
+/// is below 0.023, less than the distance of x / 10^(6 - 2j) to the next integer (also checked for
+/// every x once, when this was written).
 inline void write_8_digits(char* p, std::uint32_t x) {
   std::uint64_t f = (static_cast<std::uint64_t>(x) * 4503599628u >> 20) + 1;  // 2^52 / 10^6
   std::memcpy(p, kTwoDigits + 2 * (f >> 32), 2);
