@@ -13,6 +13,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "vbi/core/error.hpp"
 #include "vbi/linalg/cholmod_factor.hpp"
@@ -20,6 +21,9 @@
 
 namespace vbi {
 namespace {
+
+/// Matrices with a half-bandwidth up to this take the band path (lowest_modes).
+constexpr Index max_band_path_bandwidth = 8;
 
 /// Spectra's shift-invert operator y = (K − σM)⁻¹ x through CHOLMOD's Cholesky factor. σ = 0
 /// unless the spectrum is clustered (see lanczos_modes); K is positive definite for any
@@ -140,6 +144,311 @@ class QrInverse {
   mutable Vector work_;  // perform_op is const for Spectra; the scratch vector is not shared
 };
 
+
+/// A symmetric band matrix (or an upper-triangular band factor) of half-bandwidth b, stored by
+/// column: at(d, j) = A(j − d, j) for d = 0..b. The beams number their DOFs along the axis, so
+/// K and M have b = 3; their band form makes every pass of the modal analysis a contiguous
+/// stream (no index arrays, no scattered access).
+class Band {
+ public:
+  Band(Index n, Index b) : n_(n), b_(b), a_(static_cast<std::size_t>((b + 1) * n), 0.0) {}
+  Index n() const { return n_; }
+  Index b() const { return b_; }
+  double& at(Index d, Index j) { return a_[static_cast<std::size_t>(j * (b_ + 1) + d)]; }
+  double at(Index d, Index j) const { return a_[static_cast<std::size_t>(j * (b_ + 1) + d)]; }
+  const double* column(Index j) const { return a_.data() + j * (b_ + 1); }
+
+ private:
+  Index n_, b_;
+  std::vector<double> a_;
+};
+
+/// The largest |i − j| over the stored entries of `matrix`.
+Index half_bandwidth(const SparseMatrix& matrix) {
+  Index b = 0;
+  for (Index j = 0; j < matrix.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it)
+      b = std::max<Index>(b, std::abs(it.row() - it.col()));
+  return b;
+}
+
+/// The upper triangle of a symmetric `matrix` in band form (half-bandwidth b ≥ its own).
+Band to_band(const SparseMatrix& matrix, Index b) {
+  Band band(matrix.rows(), b);
+  for (Index j = 0; j < matrix.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it)
+      if (it.row() <= j) band.at(j - it.row(), j) = it.value();
+  return band;
+}
+
+/// y = A x for a symmetric band A (Spectra's B operator: the mass matrix).
+class BandProduct {
+ public:
+  using Scalar = double;
+  explicit BandProduct(const Band& band) : band_(band) {}
+  Index rows() const { return band_.n(); }
+  Index cols() const { return band_.n(); }
+  void perform_op(const double* x, double* y) const {
+    // Row by row, y_i = Σ_d A(i, i ± d) x_(i ± d): no store feeds a later load.
+    const Index n = band_.n(), b = band_.b();
+    for (Index i = 0; i < n; ++i) {
+      const double* a = band_.column(i);
+      double sum = a[0] * x[i];
+      const Index below = std::min(b, i), above = std::min(b, n - 1 - i);
+      for (Index d = 1; d <= below; ++d) sum += a[d] * x[i - d];
+      for (Index d = 1; d <= above; ++d) sum += band_.at(d, i + d) * x[i + d];
+      y[i] = sum;
+    }
+  }
+  Vector operator*(const Vector& x) const {
+    Vector y(x.size());
+    perform_op(x.data(), y.data());
+    return y;
+  }
+
+ private:
+  const Band& band_;
+};
+
+/// y = A⁻¹ x for A = Uᵀ U, U upper triangular with half-bandwidth b (a band Cholesky factor,
+/// or the R of a QR of a stiffness root in the natural column order): two streaming passes.
+template <int B>
+void band_factor_solve_impl(const Band& u, const double* r, const double* x, double* y) {
+  const Index n = u.n(), b = B > 0 ? B : u.b();
+  // Uᵀ z = x (forward: column j of U holds row j of Uᵀ). The recurrence runs through y[j − 1]:
+  // that term comes last and the division is a product, to keep the dependency chain short.
+  for (Index j = 0; j < n; ++j) {
+    const double* a = u.column(j);
+    double sum = x[j];
+    if (j >= b) {
+      for (Index d = b; d >= 1; --d) sum -= a[d] * y[j - d];
+    } else {
+      for (Index d = j; d >= 1; --d) sum -= a[d] * y[j - d];
+    }
+    y[j] = sum * r[j];
+  }
+  // U y = z (backward), row by row: y_j = (z_j − Σ_d U(j, j + d) y_(j + d)) / U(j, j).
+  for (Index j = n - 1; j >= 0; --j) {
+    double sum = y[j];
+    if (j + b < n) {
+      for (Index d = b; d >= 1; --d) sum -= u.at(d, j + d) * y[j + d];
+    } else {
+      for (Index d = n - 1 - j; d >= 1; --d) sum -= u.at(d, j + d) * y[j + d];
+    }
+    y[j] = sum * r[j];
+  }
+}
+
+void band_factor_solve(const Band& u, const std::vector<double>& inverse_diagonal,
+                       const double* x, double* y) {
+  if (u.b() == 3)
+    band_factor_solve_impl<3>(u, inverse_diagonal.data(), x, y);
+  else
+    band_factor_solve_impl<0>(u, inverse_diagonal.data(), x, y);
+}
+
+std::vector<double> inverse_diagonal(const Band& u) {
+  std::vector<double> r(static_cast<std::size_t>(u.n()));
+  for (Index j = 0; j < u.n(); ++j) r[static_cast<std::size_t>(j)] = 1.0 / u.at(0, j);
+  return r;
+}
+
+/// The upper band U with Uᵀ U = A − σ B (B optional, of A's half-bandwidth). Throws
+/// NumericalError at a pivot ≤ 0 (not positive definite: for K − σM, σ above λ₁).
+Band band_cholesky(const Band& a, const Band* b_matrix, double sigma) {
+  const Index n = a.n(), b = a.b();
+  assert(b_matrix == nullptr || b_matrix->b() == b);
+  Band u(n, b);
+  for (Index j = 0; j < n; ++j) {
+    const Index first = std::max<Index>(0, j - b);
+    for (Index i = first; i <= j; ++i) {
+      double s = a.at(j - i, j) - (b_matrix ? sigma * b_matrix->at(j - i, j) : 0.0);
+      // Σ_k U(k, i) U(k, j) over k in [max(first, i − b), i)
+      for (Index k = std::max(first, i - b); k < i; ++k) s -= u.at(i - k, i) * u.at(j - k, j);
+      if (i < j) {
+        u.at(j - i, j) = s / u.at(0, i);
+      } else {
+        if (!(s > 0.0))
+          throw NumericalError("the matrix is not positive definite (column " +
+                               std::to_string(j) + ")");
+        u.at(0, j) = std::sqrt(s);
+      }
+    }
+  }
+  return u;
+}
+
+template <int B>
+void band_triangular_product_impl(const Band& u, bool transposed, const double* x, double* y) {
+  const Index n = u.n(), b = B > 0 ? B : u.b();
+  if (transposed) {
+    for (Index j = 0; j < n; ++j) {
+      const double* a = u.column(j);
+      double sum = a[0] * x[j];
+      if (j >= b) {
+        for (Index d = 1; d <= b; ++d) sum += a[d] * x[j - d];
+      } else {
+        for (Index d = 1; d <= j; ++d) sum += a[d] * x[j - d];
+      }
+      y[j] = sum;
+    }
+  } else {
+    for (Index i = 0; i < n; ++i) {
+      double sum = u.at(0, i) * x[i];
+      if (i + b < n) {
+        for (Index d = 1; d <= b; ++d) sum += u.at(d, i + d) * x[i + d];
+      } else {
+        for (Index d = 1; d < n - i; ++d) sum += u.at(d, i + d) * x[i + d];
+      }
+      y[i] = sum;
+    }
+  }
+}
+
+/// y = Uᵀ x (`transposed`) or y = U x for an upper band U.
+void band_triangular_product(const Band& u, bool transposed, const double* x, double* y) {
+  if (u.b() == 3)
+    band_triangular_product_impl<3>(u, transposed, x, y);
+  else
+    band_triangular_product_impl<0>(u, transposed, x, y);
+}
+
+/// The band path's standard form. With M = Uₘᵀ Uₘ (band Cholesky; M is well conditioned),
+/// K φ = λ M φ is Â y = λ y for Â = Uₘ⁻ᵀ K Uₘ⁻¹, y = Uₘ φ, and (Â − σ)⁻¹ = Uₘ (K − σM)⁻¹ Uₘᵀ.
+/// Lanczos on it needs Euclidean inner products only: Spectra's M-inner-product Lanczos spent
+/// five to seven M products a step on them. `Factor` applies (K − σM)⁻¹.
+template <class Factor>
+class StandardInverse {
+ public:
+  using Scalar = double;
+  StandardInverse(const Band& mass_factor, std::unique_ptr<Factor> factor)
+      : mass_factor_(mass_factor), factor_(std::move(factor)), t_(mass_factor.n()),
+        s_(mass_factor.n()) {}
+  Index rows() const { return mass_factor_.n(); }
+  Index cols() const { return mass_factor_.n(); }
+  void set_shift(const Scalar&) {}  // the shift is built into the factor
+  void perform_op(const Scalar* x_in, Scalar* y_out) const {
+    band_triangular_product(mass_factor_, true, x_in, t_.data());
+    factor_->perform_op(t_.data(), s_.data());
+    band_triangular_product(mass_factor_, false, s_.data(), y_out);
+  }
+
+ private:
+  const Band& mass_factor_;
+  std::unique_ptr<Factor> factor_;
+  mutable Vector t_, s_;
+};
+
+/// The identity as Spectra's B operator (the standard form's inner product).
+struct IdentityProduct {
+  using Scalar = double;
+  Index n;
+  Index rows() const { return n; }
+  Index cols() const { return n; }
+  void perform_op(const double* x, double* y) const { std::copy(x, x + n, y); }
+  const Vector& operator*(const Vector& x) const { return x; }
+};
+
+/// The band Cholesky factor U (A = Uᵀ U) of K − σM. Throws NumericalError at a pivot ≤ 0
+/// (K − σM not positive definite: σ above λ₁).
+class BandCholeskyInverse {
+ public:
+  using Scalar = double;
+  BandCholeskyInverse(const Band& stiffness, const Band& mass, double sigma)
+      : u_(band_cholesky(stiffness, &mass, sigma)), inverse_diagonal_(inverse_diagonal(u_)) {}
+  Index rows() const { return u_.n(); }
+  Index cols() const { return u_.n(); }
+  void set_shift(const Scalar&) {}  // the shift is built into the factor
+  void perform_op(const Scalar* x_in, Scalar* y_out) const { band_factor_solve(u_, inverse_diagonal_, x_in, y_out); }
+
+ private:
+  Band u_;
+  std::vector<double> inverse_diagonal_;
+};
+
+/// y = K⁻¹ x for K = Gᵀ G through the R of a sparse QR of G in the natural column order
+/// (SPQR_ORDERING_FIXED): for a band K, R is an upper band of K's half-bandwidth (R's pattern is
+/// that of K's Cholesky factor), so R is kept in band form and K⁻¹ is band_factor_solve.
+class BandQrInverse {
+ public:
+  using Scalar = double;
+  /// Nothing (`ok()` false) if R came out wider than `b`.
+  BandQrInverse(const SparseMatrix& root, Index b) : u_(root.cols(), b) {
+    cholmod_common common{};
+    cholmod_l_start(&common);
+    common.print = 0;
+    cholmod_sparse* r = nullptr;
+    SuiteSparse_long* permutation = nullptr;
+    Eigen::SparseMatrix<double, Eigen::ColMajor, SuiteSparse_long> g = root;
+    g.makeCompressed();
+    cholmod_sparse view{};
+    view.nrow = static_cast<size_t>(g.rows());
+    view.ncol = static_cast<size_t>(g.cols());
+    view.nzmax = static_cast<size_t>(g.nonZeros());
+    view.p = g.outerIndexPtr();
+    view.i = g.innerIndexPtr();
+    view.x = g.valuePtr();
+    view.stype = 0;
+    view.itype = CHOLMOD_LONG;
+    view.xtype = CHOLMOD_REAL;
+    view.dtype = CHOLMOD_DOUBLE;
+    view.sorted = 1;
+    view.packed = 1;
+    const Index n = root.cols();
+    const SuiteSparse_long rank =
+        SuiteSparseQR<double>(SPQR_ORDERING_FIXED, SPQR_NO_TOL, static_cast<SuiteSparse_long>(n),
+                              &view, &r, &permutation, &common);
+    g.resize(0, 0);
+    g.data().squeeze();
+    std::string failure;
+    if (r == nullptr || common.status != CHOLMOD_OK) {
+      failure = "sparse QR of the stiffness root failed (CHOLMOD status " +
+                std::to_string(common.status) + ")";
+    } else if (rank < static_cast<SuiteSparse_long>(n)) {
+      failure = "the stiffness matrix is singular (rank " + std::to_string(rank) + " of " +
+                std::to_string(n) + "): the structure is not supported against rigid-body motion";
+    } else {
+      ok_ = true;
+      const auto* outer = static_cast<const SuiteSparse_long*>(r->p);
+      const auto* inner = static_cast<const SuiteSparse_long*>(r->i);
+      const auto* values = static_cast<const double*>(r->x);
+      for (Index j = 0; j < n && ok_; ++j) {
+        if (permutation != nullptr && permutation[j] != j) ok_ = false;
+        const SuiteSparse_long last = outer[j + 1] - 1;
+        if (last < outer[j] || inner[last] != j || !(values[last] != 0.0)) {
+          failure = "the stiffness matrix is singular: R(" + std::to_string(j) + "," +
+                    std::to_string(j) + ") = 0";
+          ok_ = false;
+          break;
+        }
+        for (SuiteSparse_long p = outer[j]; p <= last; ++p) {
+          if (j - inner[p] > b) {
+            ok_ = false;
+            break;
+          }
+          u_.at(j - inner[p], j) = values[p];
+        }
+      }
+    }
+    cholmod_l_free_sparse(&r, &common);
+    if (permutation != nullptr)
+      cholmod_l_free(static_cast<size_t>(n), sizeof(SuiteSparse_long), permutation, &common);
+    cholmod_l_finish(&common);
+    if (!failure.empty()) throw NumericalError(failure);
+    if (ok_) inverse_diagonal_ = inverse_diagonal(u_);
+  }
+  bool ok() const { return ok_; }
+  Index rows() const { return u_.n(); }
+  Index cols() const { return u_.n(); }
+  void set_shift(const Scalar& sigma) { assert(sigma == 0.0), (void)sigma; }
+  void perform_op(const Scalar* x_in, Scalar* y_out) const { band_factor_solve(u_, inverse_diagonal_, x_in, y_out); }
+
+ private:
+  Band u_;
+  std::vector<double> inverse_diagonal_;
+  bool ok_ = false;
+};
+
 /// Fixes each column's sign: its largest-magnitude entry positive (a reproducible choice).
 void fix_signs(Matrix& shapes) {
   for (Index i = 0; i < shapes.cols(); ++i) {
@@ -179,12 +488,18 @@ struct LanczosResult {
   Matrix vectors;  ///< M-orthonormal, in the order of lambda
 };
 
-template <class Inverse>
-LanczosResult shift_invert_lanczos(Inverse& inverse, const SparseMatrix& mass, int count,
-                                   Index ncv, double sigma, int max_restarts) {
-  Spectra::SparseSymMatProd<double> mass_op(mass);
-  Spectra::SymGEigsShiftSolver<Inverse, Spectra::SparseSymMatProd<double>,
-                               Spectra::GEigsMode::ShiftInvert>
+/// Spectra's B operator for a sparse mass matrix.
+inline Spectra::SparseSymMatProd<double> mass_operator(const SparseMatrix& mass) {
+  return Spectra::SparseSymMatProd<double>(mass);
+}
+inline BandProduct mass_operator(const BandProduct& mass) { return mass; }
+inline IdentityProduct mass_operator(const IdentityProduct& mass) { return mass; }
+
+template <class Inverse, class Mass>
+LanczosResult shift_invert_lanczos(Inverse& inverse, const Mass& mass, int count, Index ncv,
+                                   double sigma, int max_restarts) {
+  auto mass_op = mass_operator(mass);
+  Spectra::SymGEigsShiftSolver<Inverse, decltype(mass_op), Spectra::GEigsMode::ShiftInvert>
       eigs(inverse, mass_op, count, ncv, sigma);
   eigs.init();
   // Relative tolerance on the Ritz residuals; the eigenvalues are accurate to about its square.
@@ -206,9 +521,8 @@ struct LowestEstimate {
   double ratio;    ///< λ̃₂/λ̃₁ (≥ 1): near 1 for a clustered spectrum
 };
 
-template <class Inverse>
-LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const SparseMatrix& mass,
-                                          int steps) {
+template <class Inverse, class Mass>
+LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const Mass& mass, int steps) {
   const Index n = mass.rows();
   Vector q = Vector::Ones(n), q_previous = Vector::Zero(n), w(n), mq(n);
   // A smooth-free start: alternate signs over a deterministic pattern (no RNG needed).
@@ -258,9 +572,12 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const SparseMa
 /// ω₁²: σ = λ̃₁ (1 − δ) from a Lanczos estimate λ̃₁ ≥ λ₁, so that 1/(λ − σ) spreads the cluster
 /// over a wide range. δ starts at 10⁻³ and grows ×4 while K − σM is not positive definite
 /// (σ above λ₁), which CHOLMOD's Cholesky detects.
-template <class Inverse>
-Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const SparseMatrix& mass,
-                    int count, bool with_shapes, const SparseMatrix* stiffness_root) {
+/// `recover` maps the Lanczos vectors (in place) to mode shapes, M-orthonormal; `true_mass`
+/// is M (the Rayleigh quotients). The general path: `mass` is M and `recover` nothing.
+template <class Inverse, class Mass, class MakeShifted, class Recover, class TrueMass>
+Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_shifted,
+                    int count, bool with_shapes, const SparseMatrix* stiffness_root,
+                    const Recover& recover, const TrueMass& true_mass) {
   const Index n = mass.rows();
   const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
   // 40 plain Lanczos steps tell a clustered spectrum (λ₂ < 1.5 λ₁: three or more nearly equal
@@ -276,9 +593,9 @@ Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const Spars
         throw NumericalError("Lanczos eigen-solver did not converge for " +
                              std::to_string(count) + " modes of " + std::to_string(n) + " DOFs");
       const double sigma = estimate.lambda1 * (1.0 - delta);
-      std::unique_ptr<CholeskyInverse> shifted;
+      decltype(make_shifted(sigma)) shifted;
       try {
-        shifted = std::make_unique<CholeskyInverse>(stiffness, mass, sigma);
+        shifted = make_shifted(sigma);
       } catch (const NumericalError&) {
         continue;  // σ above λ₁: K − σM indefinite; move it down
       }
@@ -295,13 +612,14 @@ Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const Spars
   Vector& lambda = result.lambda;
   Modes modes;
   if (with_shapes || stiffness_root != nullptr) {
-    modes.shapes = std::move(result.vectors);  // M-orthonormal, in the order of lambda
+    modes.shapes = std::move(result.vectors);
+    recover(modes.shapes);  // M-orthonormal, in the order of lambda
     fix_signs(modes.shapes);
   }
   if (stiffness_root != nullptr)
     for (int i = 0; i < count; ++i) {
-      const auto phi = modes.shapes.col(i);
-      lambda[i] = (*stiffness_root * phi).squaredNorm() / phi.dot(mass * phi);
+      const Vector phi = modes.shapes.col(i);
+      lambda[i] = (*stiffness_root * phi).squaredNorm() / phi.dot(true_mass * phi);
     }
   if (!with_shapes) modes.shapes.resize(0, 0);
   modes.omega.resize(count);
@@ -328,12 +646,56 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
                                 std::to_string(n) + "]");
   // Spectra needs count < n; the dense path covers the rest.
   if (n <= dense_modal_limit || count >= n) return dense_modes(stiffness, mass, count, with_shapes);
+  // A narrow band (the beams: b = 3) takes the band path: K, M and the factors in band form.
+  const Index b = std::max(half_bandwidth(stiffness), half_bandwidth(mass));
+  if (b <= max_band_path_bandwidth) {
+    const Band k_band = to_band(stiffness, b), m_band = to_band(mass, b);
+    const Band mass_factor = band_cholesky(m_band, nullptr, 0.0);
+    const BandProduct mass_op(m_band);
+    const IdentityProduct identity{n};
+    const auto make_shifted = [&](double sigma) {
+      return std::make_unique<StandardInverse<BandCholeskyInverse>>(
+          mass_factor, std::make_unique<BandCholeskyInverse>(k_band, m_band, sigma));
+    };
+    // y = Uₘ φ: the shapes are φ = Uₘ⁻¹ y (back substitution on each column).
+    const auto recover = [&](Matrix& vectors) {
+      const std::vector<double> r = inverse_diagonal(mass_factor);
+      for (Index c = 0; c < vectors.cols(); ++c) {
+        double* y = vectors.col(c).data();
+        for (Index j = n - 1; j >= 0; --j) {
+          double sum = y[j];
+          const Index top = std::min(b, n - 1 - j);
+          for (Index d = top; d >= 1; --d) sum -= mass_factor.at(d, j + d) * y[j + d];
+          y[j] = sum * r[static_cast<std::size_t>(j)];
+        }
+      }
+    };
+    if (stiffness_root != nullptr) {
+      auto qr = std::make_unique<BandQrInverse>(*stiffness_root, b);
+      if (qr->ok()) {
+        StandardInverse<BandQrInverse> inverse(mass_factor, std::move(qr));
+        return lanczos_modes(inverse, identity, make_shifted, count, with_shapes, stiffness_root,
+                             recover, mass_op);
+      }
+    } else {
+      StandardInverse<BandCholeskyInverse> inverse(
+          mass_factor, std::make_unique<BandCholeskyInverse>(k_band, m_band, 0.0));
+      return lanczos_modes(inverse, identity, make_shifted, count, with_shapes, nullptr, recover,
+                           mass_op);
+    }
+  }
+  const auto no_recovery = [](Matrix&) {};
+  const auto make_shifted = [&](double sigma) {
+    return std::make_unique<CholeskyInverse>(stiffness, mass, sigma);
+  };
   if (stiffness_root != nullptr) {
     QrInverse inverse(*stiffness_root);
-    return lanczos_modes(inverse, stiffness, mass, count, with_shapes, stiffness_root);
+    return lanczos_modes(inverse, mass, make_shifted, count, with_shapes, stiffness_root,
+                         no_recovery, mass);
   }
   CholeskyInverse inverse(stiffness, mass, 0.0);
-  return lanczos_modes(inverse, stiffness, mass, count, with_shapes, nullptr);
+  return lanczos_modes(inverse, mass, make_shifted, count, with_shapes, nullptr, no_recovery,
+                       mass);
 }
 
 Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes) {
