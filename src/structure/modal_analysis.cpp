@@ -366,76 +366,79 @@ class BandCholeskyInverse {
   std::vector<double> inverse_diagonal_;
 };
 
-/// y = K⁻¹ x for K = Gᵀ G through the R of a sparse QR of G in the natural column order
-/// (SPQR_ORDERING_FIXED): for a band K, R is an upper band of K's half-bandwidth (R's pattern is
-/// that of K's Cholesky factor), so R is kept in band form and K⁻¹ is band_factor_solve.
+/// y = K⁻¹ x for K = Gᵀ G through the R of a QR of G in the natural column order, by Givens
+/// rotations row by row into an upper band R (Eᵀ K E = Rᵀ R with E = I): for a band K, R is an
+/// upper band of K's half-bandwidth (R's pattern is that of K's Cholesky factor). The rows are
+/// taken in the order of their first column, so a row meets only the last few rows of R; the
+/// whole QR is O(n b²) — SuiteSparseQR's general multifrontal QR took ~0.9 s at 10⁶ DOFs.
+/// cond(R) = cond(G) = √cond(K), as for the sparse QR.
 class BandQrInverse {
  public:
   using Scalar = double;
-  /// Nothing (`ok()` false) if R came out wider than `b`.
+  /// Nothing (`ok()` false) if a row of G spans more than b + 1 columns.
   BandQrInverse(const SparseMatrix& root, Index b) : u_(root.cols(), b) {
-    cholmod_common common{};
-    cholmod_l_start(&common);
-    common.print = 0;
-    cholmod_sparse* r = nullptr;
-    SuiteSparse_long* permutation = nullptr;
-    Eigen::SparseMatrix<double, Eigen::ColMajor, SuiteSparse_long> g = root;
-    g.makeCompressed();
-    cholmod_sparse view{};
-    view.nrow = static_cast<size_t>(g.rows());
-    view.ncol = static_cast<size_t>(g.cols());
-    view.nzmax = static_cast<size_t>(g.nonZeros());
-    view.p = g.outerIndexPtr();
-    view.i = g.innerIndexPtr();
-    view.x = g.valuePtr();
-    view.stype = 0;
-    view.itype = CHOLMOD_LONG;
-    view.xtype = CHOLMOD_REAL;
-    view.dtype = CHOLMOD_DOUBLE;
-    view.sorted = 1;
-    view.packed = 1;
     const Index n = root.cols();
-    const SuiteSparse_long rank =
-        SuiteSparseQR<double>(SPQR_ORDERING_FIXED, SPQR_NO_TOL, static_cast<SuiteSparse_long>(n),
-                              &view, &r, &permutation, &common);
-    g.resize(0, 0);
-    g.data().squeeze();
-    std::string failure;
-    if (r == nullptr || common.status != CHOLMOD_OK) {
-      failure = "sparse QR of the stiffness root failed (CHOLMOD status " +
-                std::to_string(common.status) + ")";
-    } else if (rank < static_cast<SuiteSparse_long>(n)) {
-      failure = "the stiffness matrix is singular (rank " + std::to_string(rank) + " of " +
-                std::to_string(n) + "): the structure is not supported against rigid-body motion";
-    } else {
-      ok_ = true;
-      const auto* outer = static_cast<const SuiteSparse_long*>(r->p);
-      const auto* inner = static_cast<const SuiteSparse_long*>(r->i);
-      const auto* values = static_cast<const double*>(r->x);
-      for (Index j = 0; j < n && ok_; ++j) {
-        if (permutation != nullptr && permutation[j] != j) ok_ = false;
-        const SuiteSparse_long last = outer[j + 1] - 1;
-        if (last < outer[j] || inner[last] != j || !(values[last] != 0.0)) {
-          failure = "the stiffness matrix is singular: R(" + std::to_string(j) + "," +
-                    std::to_string(j) + ") = 0";
-          ok_ = false;
-          break;
-        }
-        for (SuiteSparse_long p = outer[j]; p <= last; ++p) {
-          if (j - inner[p] > b) {
-            ok_ = false;
-            break;
+    const Eigen::SparseMatrix<double, Eigen::RowMajor, Index> rows = root;
+    // The rows by their first column (a counting sort; empty rows are skipped).
+    std::vector<Index> first(static_cast<std::size_t>(rows.rows()), -1), start(n + 1, 0);
+    for (Index r = 0; r < rows.rows(); ++r) {
+      const Index begin = rows.outerIndexPtr()[r], end = rows.outerIndexPtr()[r + 1];
+      if (begin == end) continue;
+      const Index c = rows.innerIndexPtr()[begin];
+      if (rows.innerIndexPtr()[end - 1] - c > b) return;  // wider than the band: not ok
+      first[static_cast<std::size_t>(r)] = c;
+      ++start[c + 1];
+    }
+    for (Index c = 0; c < n; ++c) start[c + 1] += start[c];
+    std::vector<Index> order(static_cast<std::size_t>(start[n]));
+    {
+      std::vector<Index> next(start.begin(), start.end() - 1);
+      for (Index r = 0; r < rows.rows(); ++r)
+        if (first[static_cast<std::size_t>(r)] >= 0)
+          order[static_cast<std::size_t>(next[first[static_cast<std::size_t>(r)]]++)] = r;
+    }
+    // w: the row being rotated in, over columns k .. k + b for the current pivot k.
+    std::vector<double> w(static_cast<std::size_t>(b + 1));
+    for (const Index r : order) {
+      std::fill(w.begin(), w.end(), 0.0);
+      const Index k0 = first[static_cast<std::size_t>(r)];
+      for (Index p = rows.outerIndexPtr()[r]; p < rows.outerIndexPtr()[r + 1]; ++p)
+        w[static_cast<std::size_t>(rows.innerIndexPtr()[p] - k0)] = rows.valuePtr()[p];
+      for (Index k = k0; k < n; ++k) {
+        const Index width = std::min(b, n - 1 - k);  // row k of R: columns k .. k + width
+        if (w[0] != 0.0) {
+          const double rkk = u_.at(0, k);
+          if (rkk == 0.0) {  // swap: w becomes row k of R, the old row goes on
+            for (Index d = 0; d <= width; ++d) std::swap(u_.at(d, k + d), w[static_cast<std::size_t>(d)]);
+          } else {
+            const double rho = std::hypot(rkk, w[0]), c = rkk / rho, s = w[0] / rho;
+            for (Index d = 0; d <= width; ++d) {
+              double& rkj = u_.at(d, k + d);
+              const double x = w[static_cast<std::size_t>(d)];
+              const double rotated = c * rkj + s * x;
+              w[static_cast<std::size_t>(d)] = c * x - s * rkj;
+              rkj = rotated;
+            }
+            w[0] = 0.0;
           }
-          u_.at(j - inner[p], j) = values[p];
         }
+        // Move the window on by one column; stop when nothing is left to rotate in.
+        bool any = false;
+        for (Index d = 0; d < b; ++d) {
+          w[static_cast<std::size_t>(d)] = w[static_cast<std::size_t>(d + 1)];
+          any = any || w[static_cast<std::size_t>(d)] != 0.0;
+        }
+        w[static_cast<std::size_t>(b)] = 0.0;
+        if (!any) break;
       }
     }
-    cholmod_l_free_sparse(&r, &common);
-    if (permutation != nullptr)
-      cholmod_l_free(static_cast<size_t>(n), sizeof(SuiteSparse_long), permutation, &common);
-    cholmod_l_finish(&common);
-    if (!failure.empty()) throw NumericalError(failure);
-    if (ok_) inverse_diagonal_ = inverse_diagonal(u_);
+    for (Index j = 0; j < n; ++j)
+      if (!(u_.at(0, j) != 0.0))
+        throw NumericalError("the stiffness matrix is singular: R(" + std::to_string(j) + "," +
+                             std::to_string(j) +
+                             ") = 0: the structure is not supported against rigid-body motion");
+    inverse_diagonal_ = inverse_diagonal(u_);
+    ok_ = true;
   }
   bool ok() const { return ok_; }
   Index rows() const { return u_.n(); }
