@@ -591,6 +591,42 @@ Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_
     result = shift_invert_lanczos(inverse, mass, count, ncv, 0.0, 50);
   }
   if (!result.converged) {
+    // σ just below λ₁: a positive definite K − σM (its Cholesky succeeds) bounds λ₁ from below,
+    // an indefinite one (it fails) from above. From λ̃₁ (1 − 10⁻⁴) down in steps ×4 until one
+    // succeeds, then halving [σ, upper] while it is wider than 4·10⁻⁵ λ̃₁ (a few
+    // factorisations, cheap on the band path): once λ₁ − σ is below the cluster's width, the
+    // wanted 1/(λ − σ) are spread over a range ~ their own and Lanczos converges in a couple of
+    // restarts (28 operator applications for 1 000 spans, against 46 at δ = 10⁻³). The test is
+    // blurred by the factorisation's round-off within ~ε cond(K) λ₁ of λ₁ (10⁻⁵ for 500
+    // elements a span), below the 4·10⁻⁵ stop; a σ slightly above λ₁ would be harmless anyway
+    // (shift-invert finds the eigenvalues nearest σ on both sides).
+    double upper = estimate.lambda1, sigma = 0.0;
+    decltype(make_shifted(sigma)) shifted;
+    for (double delta = 1e-4; delta <= 0.5 && !shifted; delta *= 4.0) {
+      try {
+        shifted = make_shifted(estimate.lambda1 * (1.0 - delta));
+        sigma = estimate.lambda1 * (1.0 - delta);
+      } catch (const NumericalError&) {
+        upper = estimate.lambda1 * (1.0 - delta);
+      }
+    }
+    while (shifted && upper - sigma > 4e-5 * estimate.lambda1) {
+      const double middle = 0.5 * (sigma + upper);
+      try {
+        shifted = make_shifted(middle);
+        sigma = middle;
+      } catch (const NumericalError&) {
+        upper = middle;
+      }
+    }
+    if (shifted) {
+      result = shift_invert_lanczos(*shifted, mass, count, ncv, sigma, 300);
+      if (result.converged && !(result.lambda[0] <= estimate.lambda1 * (1.0 + 1e-6)))
+        result.converged = false;  // missed modes (see below): the ladder below decides
+    }
+    shifted.reset();
+  }
+  if (!result.converged) {
     for (double delta = 1e-3; !result.converged; delta *= 4.0) {
       if (delta > 0.5)
         throw NumericalError("Lanczos eigen-solver did not converge for " +

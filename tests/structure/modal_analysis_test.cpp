@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "vbi/core/error.hpp"
 #include "vbi/structure/beam_structure.hpp"
 
 using namespace vbi;
@@ -130,4 +131,53 @@ TEST_CASE("equal spans: a clustered spectrum converges", "[structure]") {
     const double exact = std::sqrt(dense.eigenvalues()[i]);
     CHECK(std::abs(modes.omega[i] - exact) / exact < 1e-8);
   }
+}
+
+TEST_CASE("band path and general sparse path agree, singular K throws on both", "[structure]") {
+  // The beams number their DOFs along the axis (half-bandwidth 3): lowest_modes takes the band
+  // path. The same problem with its DOFs permuted (i -> 37 i mod n, P K Pᵀ: a wide band) takes the
+  // general sparse path (CHOLMOD, SuiteSparseQR). Same eigenvalues exactly; the two paths agree
+  // to 1e-10 (measured ~1e-13) and with the dense solver to 1e-8 (its own error, see above).
+  BeamSpec spec;
+  spec.span_lengths = {10.0, 15.0, 12.0};
+  spec.elements_per_span = 60;
+  const BeamStructure beam(spec);
+  const Index n = beam.n_dofs();
+  REQUIRE(n > dense_modal_limit);
+  REQUIRE(n % 37 != 0);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p(static_cast<int>(n));
+  for (Index i = 0; i < n; ++i) p.indices()[i] = static_cast<int>((37 * i) % n);
+  const SparseMatrix k = beam.stiffness(), m = beam.mass(), root = beam.stiffness_root();
+  const SparseMatrix kp = p * k * p.transpose(), mp = p * m * p.transpose();
+  const SparseMatrix rootp = root * p.transpose();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> dense(Matrix(k), Matrix(m),
+                                                         Eigen::EigenvaluesOnly);
+  const Modes band = lowest_modes(k, m, 8, true, &root);
+  const Modes band_cholesky = lowest_modes(k, m, 8, false);
+  const Modes general = lowest_modes(kp, mp, 8, true, &rootp);
+  const Modes general_cholesky = lowest_modes(kp, mp, 8, false);
+  for (int i = 0; i < 8; ++i) {
+    INFO("mode " << i + 1);
+    const double exact = std::sqrt(dense.eigenvalues()[i]);
+    CHECK(std::abs(band.omega[i] - general.omega[i]) / general.omega[i] < 1e-10);
+    CHECK(std::abs(band_cholesky.omega[i] - general.omega[i]) / general.omega[i] < 1e-10);
+    CHECK(std::abs(general_cholesky.omega[i] - general.omega[i]) / general.omega[i] < 1e-10);
+    CHECK(std::abs(band.omega[i] - exact) / exact < 1e-8);
+    // The band path's shapes (recovered from the standard form) are the general path's ones.
+    const Vector phi = p.transpose() * general.shapes.col(i);
+    CHECK((band.shapes.col(i) - phi).cwiseAbs().maxCoeff() < 1e-6 * phi.cwiseAbs().maxCoeff());
+  }
+  const Matrix gram = band.shapes.transpose() * (m * band.shapes);
+  CHECK((gram - Matrix::Identity(8, 8)).cwiseAbs().maxCoeff() < 1e-10);
+
+  // A free first DOF (its column of G zeroed, its row and column of K too): K is singular.
+  SparseMatrix root0 = root;
+  for (SparseMatrix::InnerIterator it(root0, 0); it; ++it) it.valueRef() = 0.0;
+  SparseMatrix k0 = SparseMatrix(root0.transpose() * root0);
+  k0.makeCompressed();
+  CHECK_THROWS_AS(lowest_modes(k0, m, 4, false, &root0), NumericalError);
+  CHECK_THROWS_AS(lowest_modes(k0, m, 4, false), NumericalError);
+  SparseMatrix root0p = root0 * p.transpose();
+  const SparseMatrix k0p = p * k0 * p.transpose();
+  CHECK_THROWS_AS(lowest_modes(k0p, mp, 4, false, &root0p), NumericalError);
 }
