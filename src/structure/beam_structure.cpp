@@ -74,39 +74,41 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
   int next = 0;
   for (int& d : dof_map_) d = (d == 0) ? next++ : -1;
 
-  // Assembly by triplets (Eigen sums duplicates), then compression.
-  std::vector<Eigen::Triplet<double>> k_triplets, m_triplets;
-  k_triplets.reserve(16 * element_length_.size() + 2 * supports_.size());
-  m_triplets.reserve(16 * element_length_.size());
-  for (int e = 0; e < n_elements(); ++e) {
-    const Matrix4 ke = beam_element_stiffness(element_ej_[e], element_length_[e]);
-    const Matrix4 me = beam_element_mass(element_mu_[e], element_length_[e]);
-    int dofs[4];
-    for (int k = 0; k < 4; ++k) dofs[k] = dof_map_[2 * e + k];
-    for (int r = 0; r < 4; ++r) {
-      if (dofs[r] < 0) continue;
-      for (int c = 0; c < 4; ++c) {
-        if (dofs[c] < 0) continue;
-        k_triplets.emplace_back(dofs[r], dofs[c], ke(r, c));
-        m_triplets.emplace_back(dofs[r], dofs[c], me(r, c));
+  // Assembly by triplets (Eigen sums duplicates), then compression: one matrix at a time, so
+  // that only one triplet list (16 entries of 16 B an element) is alive at the peak of a large
+  // bridge's memory (issue 15: 128 MB at 10^6 DOFs).
+  const auto assemble = [&](bool mass, SparseMatrix& matrix) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(16 * element_length_.size() + (mass ? 0 : 2 * supports_.size()));
+    for (int e = 0; e < n_elements(); ++e) {
+      const Matrix4 ae = mass ? beam_element_mass(element_mu_[e], element_length_[e])
+                              : beam_element_stiffness(element_ej_[e], element_length_[e]);
+      int dofs[4];
+      for (int k = 0; k < 4; ++k) dofs[k] = dof_map_[2 * e + k];
+      for (int r = 0; r < 4; ++r) {
+        if (dofs[r] < 0) continue;
+        for (int c = 0; c < 4; ++c) {
+          if (dofs[c] < 0) continue;
+          triplets.emplace_back(dofs[r], dofs[c], ae(r, c));
+        }
       }
     }
-  }
-  // Elastic supports: a spring to the ground on the node's DOF.
-  for (std::size_t i = 0; i < supports_.size(); ++i)
-    for (int k = 0; k < 2; ++k) {
-      const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
-      if (c.kind == SupportCondition::Kind::spring) {
-        const int dof = dof_map_[2 * support_node[i] + k];
-        k_triplets.emplace_back(dof, dof, c.stiffness);
-      }
-    }
-  stiffness_.resize(next, next);
-  mass_.resize(next, next);
-  stiffness_.setFromTriplets(k_triplets.begin(), k_triplets.end());
-  mass_.setFromTriplets(m_triplets.begin(), m_triplets.end());
-  stiffness_.makeCompressed();
-  mass_.makeCompressed();
+    // Elastic supports: a spring to the ground on the node's DOF.
+    if (!mass)
+      for (std::size_t i = 0; i < supports_.size(); ++i)
+        for (int k = 0; k < 2; ++k) {
+          const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
+          if (c.kind == SupportCondition::Kind::spring) {
+            const int dof = dof_map_[2 * support_node[i] + k];
+            triplets.emplace_back(dof, dof, c.stiffness);
+          }
+        }
+    matrix.resize(next, next);
+    matrix.setFromTriplets(triplets.begin(), triplets.end());
+    matrix.makeCompressed();
+  };
+  assemble(false, stiffness_);
+  assemble(true, mass_);
 }
 
 std::vector<double> BeamStructure::support_positions() const {
