@@ -31,6 +31,11 @@ struct Modes {
 /// cond(G) = √cond(K), and cond(K) ~ (elements per span)⁴ exceeds 1/ε past ~10⁴ elements per
 /// span, where the Cholesky path loses the lowest eigenvalues to round-off.
 ///
+/// K and M with a half-bandwidth ≤ 8 (the beams: b = 3) take a band path: K, M and the factors
+/// stored as bands, the R of G by Givens rotations, and Lanczos on the standard form
+/// Uₘ (K − σM)⁻¹ Uₘᵀ (M = Uₘᵀ Uₘ) so that its inner products need no M products
+/// (benchmarks/README.md, "Issue 15").
+///
 /// Throws std::invalid_argument if count < 1 or count > n; NumericalError if the solver fails
 /// (K singular or not converged) — never returns a wrong frequency silently.
 Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count,
