@@ -33,22 +33,22 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
                         : std::max(1, static_cast<int>(std::lround(n_per_span * (b - a) / span)));
       for (int i = 1; i <= n; ++i) {
         // Exact end points of each piece; interior nodes equally spaced.
-        node_x_.push_back(i == n ? b : (breaks.size() == 2 ? x0 + span * i / n : a + (b - a) * i / n));
+        node_x_.push_back(i == n ? b
+                                 : (breaks.size() == 2 ? x0 + span * i / n : a + (b - a) * i / n));
         element_length_.push_back(node_x_.back() - node_x_[node_x_.size() - 2]);
       }
     }
     x0 += span;
   }
-  uniform_ = !split && std::all_of(spec_.span_lengths.begin(), spec_.span_lengths.end(), [&](double s) {
-    return s == spec_.span_lengths.front();
-  });
+  uniform_ = !split && std::all_of(spec_.span_lengths.begin(), spec_.span_lengths.end(),
+                                   [&](double s) { return s == spec_.span_lengths.front(); });
 
   // Bending stiffness and mass per length after damage (docs/theory.md §2.5).
   element_ej_.resize(element_length_.size());
   element_mu_.resize(element_length_.size());
   for (int e = 0; e < n_elements(); ++e) {
-    element_ej_[e] = ej * element_factor(spec_.damage, spec_.stiffness_profile, node_x_[e],
-                                         node_x_[e + 1]);
+    element_ej_[e] =
+        ej * element_factor(spec_.damage, spec_.stiffness_profile, node_x_[e], node_x_[e + 1]);
     element_mu_[e] = spec_.mass_per_length * element_factor(spec_.mass_damage, spec_.mass_profile,
                                                             node_x_[e], node_x_[e + 1]);
   }

@@ -1,12 +1,12 @@
 #include "vbi/structure/modal_analysis.hpp"
 
-#include <SuiteSparseQR.hpp>
 #include <Spectra/MatOp/SparseCholesky.h>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <Spectra/SymGEigsSolver.h>
 
 #include <Eigen/Eigenvalues>
+#include <SuiteSparseQR.hpp>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -77,9 +77,9 @@ class QrInverse {
       view.packed = 1;
       // No rank detection (SPQR_NO_TOL): a stable structure has full column rank, and a
       // dropped column would silently change the problem.
-      const SuiteSparse_long rank = SuiteSparseQR<double>(
-          SPQR_ORDERING_DEFAULT, SPQR_NO_TOL, static_cast<SuiteSparse_long>(n_), &view, &r_,
-          &permutation_, &common_);
+      const SuiteSparse_long rank = SuiteSparseQR<double>(SPQR_ORDERING_DEFAULT, SPQR_NO_TOL,
+                                                          static_cast<SuiteSparse_long>(n_), &view,
+                                                          &r_, &permutation_, &common_);
       if (r_ == nullptr || common_.status != CHOLMOD_OK)
         throw NumericalError("sparse QR of the stiffness root failed (CHOLMOD status " +
                              std::to_string(common_.status) + ")");
@@ -143,7 +143,6 @@ class QrInverse {
   const double* values_ = nullptr;
   mutable Vector work_;  // perform_op is const for Spectra; the scratch vector is not shared
 };
-
 
 /// A symmetric band matrix (or an upper-triangular band factor) of half-bandwidth b, stored by
 /// column: at(d, j) = A(j − d, j) for d = 0..b. The beams number their DOFs along the axis, so
@@ -239,8 +238,8 @@ void band_factor_solve_impl(const Band& u, const double* r, const double* x, dou
   }
 }
 
-void band_factor_solve(const Band& u, const std::vector<double>& inverse_diagonal,
-                       const double* x, double* y) {
+void band_factor_solve(const Band& u, const std::vector<double>& inverse_diagonal, const double* x,
+                       double* y) {
   if (u.b() == 3)
     band_factor_solve_impl<3>(u, inverse_diagonal.data(), x, y);
   else
@@ -269,8 +268,8 @@ Band band_cholesky(const Band& a, const Band* b_matrix, double sigma) {
         u.at(j - i, j) = s / u.at(0, i);
       } else {
         if (!(s > 0.0))
-          throw NumericalError("the matrix is not positive definite (column " +
-                               std::to_string(j) + ")");
+          throw NumericalError("the matrix is not positive definite (column " + std::to_string(j) +
+                               ")");
         u.at(0, j) = std::sqrt(s);
       }
     }
@@ -322,7 +321,9 @@ class StandardInverse {
  public:
   using Scalar = double;
   StandardInverse(const Band& mass_factor, std::unique_ptr<Factor> factor)
-      : mass_factor_(mass_factor), factor_(std::move(factor)), t_(mass_factor.n()),
+      : mass_factor_(mass_factor),
+        factor_(std::move(factor)),
+        t_(mass_factor.n()),
         s_(mass_factor.n()) {}
   Index rows() const { return mass_factor_.n(); }
   Index cols() const { return mass_factor_.n(); }
@@ -359,7 +360,9 @@ class BandCholeskyInverse {
   Index rows() const { return u_.n(); }
   Index cols() const { return u_.n(); }
   void set_shift(const Scalar&) {}  // the shift is built into the factor
-  void perform_op(const Scalar* x_in, Scalar* y_out) const { band_factor_solve(u_, inverse_diagonal_, x_in, y_out); }
+  void perform_op(const Scalar* x_in, Scalar* y_out) const {
+    band_factor_solve(u_, inverse_diagonal_, x_in, y_out);
+  }
 
  private:
   Band u_;
@@ -409,7 +412,8 @@ class BandQrInverse {
         if (w[0] != 0.0) {
           const double rkk = u_.at(0, k);
           if (rkk == 0.0) {  // swap: w becomes row k of R, the old row goes on
-            for (Index d = 0; d <= width; ++d) std::swap(u_.at(d, k + d), w[static_cast<std::size_t>(d)]);
+            for (Index d = 0; d <= width; ++d)
+              std::swap(u_.at(d, k + d), w[static_cast<std::size_t>(d)]);
           } else {
             const double rho = std::hypot(rkk, w[0]), c = rkk / rho, s = w[0] / rho;
             for (Index d = 0; d <= width; ++d) {
@@ -444,7 +448,9 @@ class BandQrInverse {
   Index rows() const { return u_.n(); }
   Index cols() const { return u_.n(); }
   void set_shift(const Scalar& sigma) { assert(sigma == 0.0), (void)sigma; }
-  void perform_op(const Scalar* x_in, Scalar* y_out) const { band_factor_solve(u_, inverse_diagonal_, x_in, y_out); }
+  void perform_op(const Scalar* x_in, Scalar* y_out) const {
+    band_factor_solve(u_, inverse_diagonal_, x_in, y_out);
+  }
 
  private:
   Band u_;
@@ -502,8 +508,8 @@ template <class Inverse, class Mass>
 LanczosResult shift_invert_lanczos(Inverse& inverse, const Mass& mass, int count, Index ncv,
                                    double sigma, int max_restarts) {
   auto mass_op = mass_operator(mass);
-  Spectra::SymGEigsShiftSolver<Inverse, decltype(mass_op), Spectra::GEigsMode::ShiftInvert>
-      eigs(inverse, mass_op, count, ncv, sigma);
+  Spectra::SymGEigsShiftSolver<Inverse, decltype(mass_op), Spectra::GEigsMode::ShiftInvert> eigs(
+      inverse, mass_op, count, ncv, sigma);
   eigs.init();
   // Relative tolerance on the Ritz residuals; the eigenvalues are accurate to about its square.
   eigs.compute(Spectra::SortRule::LargestMagn, max_restarts, 1e-10);
@@ -557,7 +563,8 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const Mass& ma
   if (!(nu[m - 1] > 0.0)) throw NumericalError("the stiffness matrix is not positive definite");
   // Plain Lanczos may repeat a converged Ritz value ("ghosts"); the next distinct one counts.
   double second = m > 1 ? nu[m - 2] : 0.0;
-  for (Index i = m - 2; i >= 0 && nu[m - 1] - nu[i] < 1e-6 * nu[m - 1]; --i) second = i ? nu[i - 1] : 0.0;
+  for (Index i = m - 2; i >= 0 && nu[m - 1] - nu[i] < 1e-6 * nu[m - 1]; --i)
+    second = i ? nu[i - 1] : 0.0;
   return {1.0 / nu[m - 1], second > 0.0 ? nu[m - 1] / second : 1e300};
 }
 
@@ -578,9 +585,9 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const Mass& ma
 /// `recover` maps the Lanczos vectors (in place) to mode shapes, M-orthonormal; `true_mass`
 /// is M (the Rayleigh quotients). The general path: `mass` is M and `recover` nothing.
 template <class Inverse, class Mass, class MakeShifted, class Recover, class TrueMass>
-Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_shifted,
-                    int count, bool with_shapes, const SparseMatrix* stiffness_root,
-                    const Recover& recover, const TrueMass& true_mass) {
+Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_shifted, int count,
+                    bool with_shapes, const SparseMatrix* stiffness_root, const Recover& recover,
+                    const TrueMass& true_mass) {
   const Index n = mass.rows();
   const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
   // 40 plain Lanczos steps tell a clustered spectrum (λ₂ < 1.5 λ₁: three or more nearly equal
@@ -629,8 +636,8 @@ Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_
   if (!result.converged) {
     for (double delta = 1e-3; !result.converged; delta *= 4.0) {
       if (delta > 0.5)
-        throw NumericalError("Lanczos eigen-solver did not converge for " +
-                             std::to_string(count) + " modes of " + std::to_string(n) + " DOFs");
+        throw NumericalError("Lanczos eigen-solver did not converge for " + std::to_string(count) +
+                             " modes of " + std::to_string(n) + " DOFs");
       const double sigma = estimate.lambda1 * (1.0 - delta);
       decltype(make_shifted(sigma)) shifted;
       try {
@@ -733,8 +740,7 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
                          no_recovery, mass);
   }
   CholeskyInverse inverse(stiffness, mass, 0.0);
-  return lanczos_modes(inverse, mass, make_shifted, count, with_shapes, nullptr, no_recovery,
-                       mass);
+  return lanczos_modes(inverse, mass, make_shifted, count, with_shapes, nullptr, no_recovery, mass);
 }
 
 Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes) {
