@@ -1,18 +1,19 @@
 #include "vbi/structure/modal_analysis.hpp"
 
-#include <SuiteSparseQR.hpp>
 #include <Spectra/MatOp/SparseCholesky.h>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <Spectra/SymGEigsSolver.h>
 
 #include <Eigen/Eigenvalues>
+#include <SuiteSparseQR.hpp>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "vbi/core/error.hpp"
 #include "vbi/linalg/cholmod_factor.hpp"
@@ -20,6 +21,9 @@
 
 namespace vbi {
 namespace {
+
+/// Matrices with a half-bandwidth up to this take the band path (lowest_modes).
+constexpr Index max_band_path_bandwidth = 8;
 
 /// Spectra's shift-invert operator y = (K − σM)⁻¹ x through CHOLMOD's Cholesky factor. σ = 0
 /// unless the spectrum is clustered (see lanczos_modes); K is positive definite for any
@@ -73,9 +77,9 @@ class QrInverse {
       view.packed = 1;
       // No rank detection (SPQR_NO_TOL): a stable structure has full column rank, and a
       // dropped column would silently change the problem.
-      const SuiteSparse_long rank = SuiteSparseQR<double>(
-          SPQR_ORDERING_DEFAULT, SPQR_NO_TOL, static_cast<SuiteSparse_long>(n_), &view, &r_,
-          &permutation_, &common_);
+      const SuiteSparse_long rank = SuiteSparseQR<double>(SPQR_ORDERING_DEFAULT, SPQR_NO_TOL,
+                                                          static_cast<SuiteSparse_long>(n_), &view,
+                                                          &r_, &permutation_, &common_);
       if (r_ == nullptr || common_.status != CHOLMOD_OK)
         throw NumericalError("sparse QR of the stiffness root failed (CHOLMOD status " +
                              std::to_string(common_.status) + ")");
@@ -140,6 +144,320 @@ class QrInverse {
   mutable Vector work_;  // perform_op is const for Spectra; the scratch vector is not shared
 };
 
+/// A symmetric band matrix (or an upper-triangular band factor) of half-bandwidth b, stored by
+/// column: at(d, j) = A(j − d, j) for d = 0..b. The beams number their DOFs along the axis, so
+/// K and M have b = 3; their band form makes every pass of the modal analysis a contiguous
+/// stream (no index arrays, no scattered access).
+class Band {
+ public:
+  Band(Index n, Index b) : n_(n), b_(b), a_(static_cast<std::size_t>((b + 1) * n), 0.0) {}
+  Index n() const { return n_; }
+  Index b() const { return b_; }
+  double& at(Index d, Index j) { return a_[static_cast<std::size_t>(j * (b_ + 1) + d)]; }
+  double at(Index d, Index j) const { return a_[static_cast<std::size_t>(j * (b_ + 1) + d)]; }
+  const double* column(Index j) const { return a_.data() + j * (b_ + 1); }
+
+ private:
+  Index n_, b_;
+  std::vector<double> a_;
+};
+
+/// The largest |i − j| over the stored entries of `matrix`.
+Index half_bandwidth(const SparseMatrix& matrix) {
+  Index b = 0;
+  for (Index j = 0; j < matrix.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it)
+      b = std::max<Index>(b, std::abs(it.row() - it.col()));
+  return b;
+}
+
+/// The upper triangle of a symmetric `matrix` in band form (half-bandwidth b ≥ its own).
+Band to_band(const SparseMatrix& matrix, Index b) {
+  Band band(matrix.rows(), b);
+  for (Index j = 0; j < matrix.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it)
+      if (it.row() <= j) band.at(j - it.row(), j) = it.value();
+  return band;
+}
+
+/// y = A x for a symmetric band A (Spectra's B operator: the mass matrix).
+class BandProduct {
+ public:
+  using Scalar = double;
+  explicit BandProduct(const Band& band) : band_(band) {}
+  Index rows() const { return band_.n(); }
+  Index cols() const { return band_.n(); }
+  void perform_op(const double* x, double* y) const {
+    // Row by row, y_i = Σ_d A(i, i ± d) x_(i ± d): no store feeds a later load.
+    const Index n = band_.n(), b = band_.b();
+    for (Index i = 0; i < n; ++i) {
+      const double* a = band_.column(i);
+      double sum = a[0] * x[i];
+      const Index below = std::min(b, i), above = std::min(b, n - 1 - i);
+      for (Index d = 1; d <= below; ++d) sum += a[d] * x[i - d];
+      for (Index d = 1; d <= above; ++d) sum += band_.at(d, i + d) * x[i + d];
+      y[i] = sum;
+    }
+  }
+  Vector operator*(const Vector& x) const {
+    Vector y(x.size());
+    perform_op(x.data(), y.data());
+    return y;
+  }
+
+ private:
+  const Band& band_;
+};
+
+/// y = A⁻¹ x for A = Uᵀ U, U upper triangular with half-bandwidth b (a band Cholesky factor,
+/// or the R of a QR of a stiffness root in the natural column order): two streaming passes.
+template <int B>
+void band_factor_solve_impl(const Band& u, const double* r, const double* x, double* y) {
+  const Index n = u.n(), b = B > 0 ? B : u.b();
+  // Uᵀ z = x (forward: column j of U holds row j of Uᵀ). The recurrence runs through y[j − 1]:
+  // that term comes last and the division is a product, to keep the dependency chain short.
+  for (Index j = 0; j < n; ++j) {
+    const double* a = u.column(j);
+    double sum = x[j];
+    if (j >= b) {
+      for (Index d = b; d >= 1; --d) sum -= a[d] * y[j - d];
+    } else {
+      for (Index d = j; d >= 1; --d) sum -= a[d] * y[j - d];
+    }
+    y[j] = sum * r[j];
+  }
+  // U y = z (backward), row by row: y_j = (z_j − Σ_d U(j, j + d) y_(j + d)) / U(j, j).
+  for (Index j = n - 1; j >= 0; --j) {
+    double sum = y[j];
+    if (j + b < n) {
+      for (Index d = b; d >= 1; --d) sum -= u.at(d, j + d) * y[j + d];
+    } else {
+      for (Index d = n - 1 - j; d >= 1; --d) sum -= u.at(d, j + d) * y[j + d];
+    }
+    y[j] = sum * r[j];
+  }
+}
+
+void band_factor_solve(const Band& u, const std::vector<double>& inverse_diagonal, const double* x,
+                       double* y) {
+  if (u.b() == 3)
+    band_factor_solve_impl<3>(u, inverse_diagonal.data(), x, y);
+  else
+    band_factor_solve_impl<0>(u, inverse_diagonal.data(), x, y);
+}
+
+std::vector<double> inverse_diagonal(const Band& u) {
+  std::vector<double> r(static_cast<std::size_t>(u.n()));
+  for (Index j = 0; j < u.n(); ++j) r[static_cast<std::size_t>(j)] = 1.0 / u.at(0, j);
+  return r;
+}
+
+/// The upper band U with Uᵀ U = A − σ B (B optional, of A's half-bandwidth). Throws
+/// NumericalError at a pivot ≤ 0 (not positive definite: for K − σM, σ above λ₁).
+Band band_cholesky(const Band& a, const Band* b_matrix, double sigma) {
+  const Index n = a.n(), b = a.b();
+  assert(b_matrix == nullptr || b_matrix->b() == b);
+  Band u(n, b);
+  for (Index j = 0; j < n; ++j) {
+    const Index first = std::max<Index>(0, j - b);
+    for (Index i = first; i <= j; ++i) {
+      double s = a.at(j - i, j) - (b_matrix ? sigma * b_matrix->at(j - i, j) : 0.0);
+      // Σ_k U(k, i) U(k, j) over k in [max(first, i − b), i)
+      for (Index k = std::max(first, i - b); k < i; ++k) s -= u.at(i - k, i) * u.at(j - k, j);
+      if (i < j) {
+        u.at(j - i, j) = s / u.at(0, i);
+      } else {
+        if (!(s > 0.0))
+          throw NumericalError("the matrix is not positive definite (column " + std::to_string(j) +
+                               ")");
+        u.at(0, j) = std::sqrt(s);
+      }
+    }
+  }
+  return u;
+}
+
+template <int B>
+void band_triangular_product_impl(const Band& u, bool transposed, const double* x, double* y) {
+  const Index n = u.n(), b = B > 0 ? B : u.b();
+  if (transposed) {
+    for (Index j = 0; j < n; ++j) {
+      const double* a = u.column(j);
+      double sum = a[0] * x[j];
+      if (j >= b) {
+        for (Index d = 1; d <= b; ++d) sum += a[d] * x[j - d];
+      } else {
+        for (Index d = 1; d <= j; ++d) sum += a[d] * x[j - d];
+      }
+      y[j] = sum;
+    }
+  } else {
+    for (Index i = 0; i < n; ++i) {
+      double sum = u.at(0, i) * x[i];
+      if (i + b < n) {
+        for (Index d = 1; d <= b; ++d) sum += u.at(d, i + d) * x[i + d];
+      } else {
+        for (Index d = 1; d < n - i; ++d) sum += u.at(d, i + d) * x[i + d];
+      }
+      y[i] = sum;
+    }
+  }
+}
+
+/// y = Uᵀ x (`transposed`) or y = U x for an upper band U.
+void band_triangular_product(const Band& u, bool transposed, const double* x, double* y) {
+  if (u.b() == 3)
+    band_triangular_product_impl<3>(u, transposed, x, y);
+  else
+    band_triangular_product_impl<0>(u, transposed, x, y);
+}
+
+/// The band path's standard form. With M = Uₘᵀ Uₘ (band Cholesky; M is well conditioned),
+/// K φ = λ M φ is Â y = λ y for Â = Uₘ⁻ᵀ K Uₘ⁻¹, y = Uₘ φ, and (Â − σ)⁻¹ = Uₘ (K − σM)⁻¹ Uₘᵀ.
+/// Lanczos on it needs Euclidean inner products only: Spectra's M-inner-product Lanczos spent
+/// five to seven M products a step on them. `Factor` applies (K − σM)⁻¹.
+template <class Factor>
+class StandardInverse {
+ public:
+  using Scalar = double;
+  StandardInverse(const Band& mass_factor, std::unique_ptr<Factor> factor)
+      : mass_factor_(mass_factor),
+        factor_(std::move(factor)),
+        t_(mass_factor.n()),
+        s_(mass_factor.n()) {}
+  Index rows() const { return mass_factor_.n(); }
+  Index cols() const { return mass_factor_.n(); }
+  void set_shift(const Scalar&) {}  // the shift is built into the factor
+  void perform_op(const Scalar* x_in, Scalar* y_out) const {
+    band_triangular_product(mass_factor_, true, x_in, t_.data());
+    factor_->perform_op(t_.data(), s_.data());
+    band_triangular_product(mass_factor_, false, s_.data(), y_out);
+  }
+
+ private:
+  const Band& mass_factor_;
+  std::unique_ptr<Factor> factor_;
+  mutable Vector t_, s_;
+};
+
+/// The identity as Spectra's B operator (the standard form's inner product).
+struct IdentityProduct {
+  using Scalar = double;
+  Index n;
+  Index rows() const { return n; }
+  Index cols() const { return n; }
+  void perform_op(const double* x, double* y) const { std::copy(x, x + n, y); }
+  const Vector& operator*(const Vector& x) const { return x; }
+};
+
+/// The band Cholesky factor U (A = Uᵀ U) of K − σM. Throws NumericalError at a pivot ≤ 0
+/// (K − σM not positive definite: σ above λ₁).
+class BandCholeskyInverse {
+ public:
+  using Scalar = double;
+  BandCholeskyInverse(const Band& stiffness, const Band& mass, double sigma)
+      : u_(band_cholesky(stiffness, &mass, sigma)), inverse_diagonal_(inverse_diagonal(u_)) {}
+  Index rows() const { return u_.n(); }
+  Index cols() const { return u_.n(); }
+  void set_shift(const Scalar&) {}  // the shift is built into the factor
+  void perform_op(const Scalar* x_in, Scalar* y_out) const {
+    band_factor_solve(u_, inverse_diagonal_, x_in, y_out);
+  }
+
+ private:
+  Band u_;
+  std::vector<double> inverse_diagonal_;
+};
+
+/// y = K⁻¹ x for K = Gᵀ G through the R of a QR of G in the natural column order, by Givens
+/// rotations row by row into an upper band R (Eᵀ K E = Rᵀ R with E = I): for a band K, R is an
+/// upper band of K's half-bandwidth (R's pattern is that of K's Cholesky factor). The rows are
+/// taken in the order of their first column, so a row meets only the last few rows of R; the
+/// whole QR is O(n b²) — SuiteSparseQR's general multifrontal QR took ~0.9 s at 10⁶ DOFs.
+/// cond(R) = cond(G) = √cond(K), as for the sparse QR.
+class BandQrInverse {
+ public:
+  using Scalar = double;
+  /// Nothing (`ok()` false) if a row of G spans more than b + 1 columns.
+  BandQrInverse(const SparseMatrix& root, Index b) : u_(root.cols(), b) {
+    const Index n = root.cols();
+    const Eigen::SparseMatrix<double, Eigen::RowMajor, Index> rows = root;
+    // The rows by their first column (a counting sort; empty rows are skipped).
+    std::vector<Index> first(static_cast<std::size_t>(rows.rows()), -1), start(n + 1, 0);
+    for (Index r = 0; r < rows.rows(); ++r) {
+      const Index begin = rows.outerIndexPtr()[r], end = rows.outerIndexPtr()[r + 1];
+      if (begin == end) continue;
+      const Index c = rows.innerIndexPtr()[begin];
+      if (rows.innerIndexPtr()[end - 1] - c > b) return;  // wider than the band: not ok
+      first[static_cast<std::size_t>(r)] = c;
+      ++start[c + 1];
+    }
+    for (Index c = 0; c < n; ++c) start[c + 1] += start[c];
+    std::vector<Index> order(static_cast<std::size_t>(start[n]));
+    {
+      std::vector<Index> next(start.begin(), start.end() - 1);
+      for (Index r = 0; r < rows.rows(); ++r)
+        if (first[static_cast<std::size_t>(r)] >= 0)
+          order[static_cast<std::size_t>(next[first[static_cast<std::size_t>(r)]]++)] = r;
+    }
+    // w: the row being rotated in, over columns k .. k + b for the current pivot k.
+    std::vector<double> w(static_cast<std::size_t>(b + 1));
+    for (const Index r : order) {
+      std::fill(w.begin(), w.end(), 0.0);
+      const Index k0 = first[static_cast<std::size_t>(r)];
+      for (Index p = rows.outerIndexPtr()[r]; p < rows.outerIndexPtr()[r + 1]; ++p)
+        w[static_cast<std::size_t>(rows.innerIndexPtr()[p] - k0)] = rows.valuePtr()[p];
+      for (Index k = k0; k < n; ++k) {
+        const Index width = std::min(b, n - 1 - k);  // row k of R: columns k .. k + width
+        if (w[0] != 0.0) {
+          const double rkk = u_.at(0, k);
+          if (rkk == 0.0) {  // swap: w becomes row k of R, the old row goes on
+            for (Index d = 0; d <= width; ++d)
+              std::swap(u_.at(d, k + d), w[static_cast<std::size_t>(d)]);
+          } else {
+            const double rho = std::hypot(rkk, w[0]), c = rkk / rho, s = w[0] / rho;
+            for (Index d = 0; d <= width; ++d) {
+              double& rkj = u_.at(d, k + d);
+              const double x = w[static_cast<std::size_t>(d)];
+              const double rotated = c * rkj + s * x;
+              w[static_cast<std::size_t>(d)] = c * x - s * rkj;
+              rkj = rotated;
+            }
+            w[0] = 0.0;
+          }
+        }
+        // Move the window on by one column; stop when nothing is left to rotate in.
+        bool any = false;
+        for (Index d = 0; d < b; ++d) {
+          w[static_cast<std::size_t>(d)] = w[static_cast<std::size_t>(d + 1)];
+          any = any || w[static_cast<std::size_t>(d)] != 0.0;
+        }
+        w[static_cast<std::size_t>(b)] = 0.0;
+        if (!any) break;
+      }
+    }
+    for (Index j = 0; j < n; ++j)
+      if (!(u_.at(0, j) != 0.0))
+        throw NumericalError("the stiffness matrix is singular: R(" + std::to_string(j) + "," +
+                             std::to_string(j) +
+                             ") = 0: the structure is not supported against rigid-body motion");
+    inverse_diagonal_ = inverse_diagonal(u_);
+    ok_ = true;
+  }
+  bool ok() const { return ok_; }
+  Index rows() const { return u_.n(); }
+  Index cols() const { return u_.n(); }
+  void set_shift(const Scalar& sigma) { assert(sigma == 0.0), (void)sigma; }
+  void perform_op(const Scalar* x_in, Scalar* y_out) const {
+    band_factor_solve(u_, inverse_diagonal_, x_in, y_out);
+  }
+
+ private:
+  Band u_;
+  std::vector<double> inverse_diagonal_;
+  bool ok_ = false;
+};
+
 /// Fixes each column's sign: its largest-magnitude entry positive (a reproducible choice).
 void fix_signs(Matrix& shapes) {
   for (Index i = 0; i < shapes.cols(); ++i) {
@@ -179,13 +497,19 @@ struct LanczosResult {
   Matrix vectors;  ///< M-orthonormal, in the order of lambda
 };
 
-template <class Inverse>
-LanczosResult shift_invert_lanczos(Inverse& inverse, const SparseMatrix& mass, int count,
-                                   Index ncv, double sigma, int max_restarts) {
-  Spectra::SparseSymMatProd<double> mass_op(mass);
-  Spectra::SymGEigsShiftSolver<Inverse, Spectra::SparseSymMatProd<double>,
-                               Spectra::GEigsMode::ShiftInvert>
-      eigs(inverse, mass_op, count, ncv, sigma);
+/// Spectra's B operator for a sparse mass matrix.
+inline Spectra::SparseSymMatProd<double> mass_operator(const SparseMatrix& mass) {
+  return Spectra::SparseSymMatProd<double>(mass);
+}
+inline BandProduct mass_operator(const BandProduct& mass) { return mass; }
+inline IdentityProduct mass_operator(const IdentityProduct& mass) { return mass; }
+
+template <class Inverse, class Mass>
+LanczosResult shift_invert_lanczos(Inverse& inverse, const Mass& mass, int count, Index ncv,
+                                   double sigma, int max_restarts) {
+  auto mass_op = mass_operator(mass);
+  Spectra::SymGEigsShiftSolver<Inverse, decltype(mass_op), Spectra::GEigsMode::ShiftInvert> eigs(
+      inverse, mass_op, count, ncv, sigma);
   eigs.init();
   // Relative tolerance on the Ritz residuals; the eigenvalues are accurate to about its square.
   eigs.compute(Spectra::SortRule::LargestMagn, max_restarts, 1e-10);
@@ -206,9 +530,8 @@ struct LowestEstimate {
   double ratio;    ///< λ̃₂/λ̃₁ (≥ 1): near 1 for a clustered spectrum
 };
 
-template <class Inverse>
-LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const SparseMatrix& mass,
-                                          int steps) {
+template <class Inverse, class Mass>
+LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const Mass& mass, int steps) {
   const Index n = mass.rows();
   Vector q = Vector::Ones(n), q_previous = Vector::Zero(n), w(n), mq(n);
   // A smooth-free start: alternate signs over a deterministic pattern (no RNG needed).
@@ -240,7 +563,8 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const SparseMa
   if (!(nu[m - 1] > 0.0)) throw NumericalError("the stiffness matrix is not positive definite");
   // Plain Lanczos may repeat a converged Ritz value ("ghosts"); the next distinct one counts.
   double second = m > 1 ? nu[m - 2] : 0.0;
-  for (Index i = m - 2; i >= 0 && nu[m - 1] - nu[i] < 1e-6 * nu[m - 1]; --i) second = i ? nu[i - 1] : 0.0;
+  for (Index i = m - 2; i >= 0 && nu[m - 1] - nu[i] < 1e-6 * nu[m - 1]; --i)
+    second = i ? nu[i - 1] : 0.0;
   return {1.0 / nu[m - 1], second > 0.0 ? nu[m - 1] / second : 1e300};
 }
 
@@ -258,9 +582,12 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const SparseMa
 /// ω₁²: σ = λ̃₁ (1 − δ) from a Lanczos estimate λ̃₁ ≥ λ₁, so that 1/(λ − σ) spreads the cluster
 /// over a wide range. δ starts at 10⁻³ and grows ×4 while K − σM is not positive definite
 /// (σ above λ₁), which CHOLMOD's Cholesky detects.
-template <class Inverse>
-Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const SparseMatrix& mass,
-                    int count, bool with_shapes, const SparseMatrix* stiffness_root) {
+/// `recover` maps the Lanczos vectors (in place) to mode shapes, M-orthonormal; `true_mass`
+/// is M (the Rayleigh quotients). The general path: `mass` is M and `recover` nothing.
+template <class Inverse, class Mass, class MakeShifted, class Recover, class TrueMass>
+Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_shifted, int count,
+                    bool with_shapes, const SparseMatrix* stiffness_root, const Recover& recover,
+                    const TrueMass& true_mass) {
   const Index n = mass.rows();
   const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
   // 40 plain Lanczos steps tell a clustered spectrum (λ₂ < 1.5 λ₁: three or more nearly equal
@@ -271,14 +598,50 @@ Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const Spars
     result = shift_invert_lanczos(inverse, mass, count, ncv, 0.0, 50);
   }
   if (!result.converged) {
+    // σ just below λ₁: a positive definite K − σM (its Cholesky succeeds) bounds λ₁ from below,
+    // an indefinite one (it fails) from above. From λ̃₁ (1 − 10⁻⁴) down in steps ×4 until one
+    // succeeds, then halving [σ, upper] while it is wider than 4·10⁻⁵ λ̃₁ (a few
+    // factorisations, cheap on the band path): once λ₁ − σ is below the cluster's width, the
+    // wanted 1/(λ − σ) are spread over a range ~ their own and Lanczos converges in a couple of
+    // restarts (28 operator applications for 1 000 spans, against 46 at δ = 10⁻³). The test is
+    // blurred by the factorisation's round-off within ~ε cond(K) λ₁ of λ₁ (10⁻⁵ for 500
+    // elements a span), below the 4·10⁻⁵ stop; a σ slightly above λ₁ would be harmless anyway
+    // (shift-invert finds the eigenvalues nearest σ on both sides).
+    double upper = estimate.lambda1, sigma = 0.0;
+    decltype(make_shifted(sigma)) shifted;
+    for (double delta = 1e-4; delta <= 0.5 && !shifted; delta *= 4.0) {
+      try {
+        shifted = make_shifted(estimate.lambda1 * (1.0 - delta));
+        sigma = estimate.lambda1 * (1.0 - delta);
+      } catch (const NumericalError&) {
+        upper = estimate.lambda1 * (1.0 - delta);
+      }
+    }
+    while (shifted && upper - sigma > 4e-5 * estimate.lambda1) {
+      const double middle = 0.5 * (sigma + upper);
+      try {
+        shifted = make_shifted(middle);
+        sigma = middle;
+      } catch (const NumericalError&) {
+        upper = middle;
+      }
+    }
+    if (shifted) {
+      result = shift_invert_lanczos(*shifted, mass, count, ncv, sigma, 300);
+      if (result.converged && !(result.lambda[0] <= estimate.lambda1 * (1.0 + 1e-6)))
+        result.converged = false;  // missed modes (see below): the ladder below decides
+    }
+    shifted.reset();
+  }
+  if (!result.converged) {
     for (double delta = 1e-3; !result.converged; delta *= 4.0) {
       if (delta > 0.5)
-        throw NumericalError("Lanczos eigen-solver did not converge for " +
-                             std::to_string(count) + " modes of " + std::to_string(n) + " DOFs");
+        throw NumericalError("Lanczos eigen-solver did not converge for " + std::to_string(count) +
+                             " modes of " + std::to_string(n) + " DOFs");
       const double sigma = estimate.lambda1 * (1.0 - delta);
-      std::unique_ptr<CholeskyInverse> shifted;
+      decltype(make_shifted(sigma)) shifted;
       try {
-        shifted = std::make_unique<CholeskyInverse>(stiffness, mass, sigma);
+        shifted = make_shifted(sigma);
       } catch (const NumericalError&) {
         continue;  // σ above λ₁: K − σM indefinite; move it down
       }
@@ -295,13 +658,14 @@ Modes lanczos_modes(Inverse& inverse, const SparseMatrix& stiffness, const Spars
   Vector& lambda = result.lambda;
   Modes modes;
   if (with_shapes || stiffness_root != nullptr) {
-    modes.shapes = std::move(result.vectors);  // M-orthonormal, in the order of lambda
+    modes.shapes = std::move(result.vectors);
+    recover(modes.shapes);  // M-orthonormal, in the order of lambda
     fix_signs(modes.shapes);
   }
   if (stiffness_root != nullptr)
     for (int i = 0; i < count; ++i) {
-      const auto phi = modes.shapes.col(i);
-      lambda[i] = (*stiffness_root * phi).squaredNorm() / phi.dot(mass * phi);
+      const Vector phi = modes.shapes.col(i);
+      lambda[i] = (*stiffness_root * phi).squaredNorm() / phi.dot(true_mass * phi);
     }
   if (!with_shapes) modes.shapes.resize(0, 0);
   modes.omega.resize(count);
@@ -328,12 +692,55 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
                                 std::to_string(n) + "]");
   // Spectra needs count < n; the dense path covers the rest.
   if (n <= dense_modal_limit || count >= n) return dense_modes(stiffness, mass, count, with_shapes);
+  // A narrow band (the beams: b = 3) takes the band path: K, M and the factors in band form.
+  const Index b = std::max(half_bandwidth(stiffness), half_bandwidth(mass));
+  if (b <= max_band_path_bandwidth) {
+    const Band k_band = to_band(stiffness, b), m_band = to_band(mass, b);
+    const Band mass_factor = band_cholesky(m_band, nullptr, 0.0);
+    const BandProduct mass_op(m_band);
+    const IdentityProduct identity{n};
+    const auto make_shifted = [&](double sigma) {
+      return std::make_unique<StandardInverse<BandCholeskyInverse>>(
+          mass_factor, std::make_unique<BandCholeskyInverse>(k_band, m_band, sigma));
+    };
+    // y = Uₘ φ: the shapes are φ = Uₘ⁻¹ y (back substitution on each column).
+    const auto recover = [&](Matrix& vectors) {
+      const std::vector<double> r = inverse_diagonal(mass_factor);
+      for (Index c = 0; c < vectors.cols(); ++c) {
+        double* y = vectors.col(c).data();
+        for (Index j = n - 1; j >= 0; --j) {
+          double sum = y[j];
+          const Index top = std::min(b, n - 1 - j);
+          for (Index d = top; d >= 1; --d) sum -= mass_factor.at(d, j + d) * y[j + d];
+          y[j] = sum * r[static_cast<std::size_t>(j)];
+        }
+      }
+    };
+    if (stiffness_root != nullptr) {
+      auto qr = std::make_unique<BandQrInverse>(*stiffness_root, b);
+      if (qr->ok()) {
+        StandardInverse<BandQrInverse> inverse(mass_factor, std::move(qr));
+        return lanczos_modes(inverse, identity, make_shifted, count, with_shapes, stiffness_root,
+                             recover, mass_op);
+      }
+    } else {
+      StandardInverse<BandCholeskyInverse> inverse(
+          mass_factor, std::make_unique<BandCholeskyInverse>(k_band, m_band, 0.0));
+      return lanczos_modes(inverse, identity, make_shifted, count, with_shapes, nullptr, recover,
+                           mass_op);
+    }
+  }
+  const auto no_recovery = [](Matrix&) {};
+  const auto make_shifted = [&](double sigma) {
+    return std::make_unique<CholeskyInverse>(stiffness, mass, sigma);
+  };
   if (stiffness_root != nullptr) {
     QrInverse inverse(*stiffness_root);
-    return lanczos_modes(inverse, stiffness, mass, count, with_shapes, stiffness_root);
+    return lanczos_modes(inverse, mass, make_shifted, count, with_shapes, stiffness_root,
+                         no_recovery, mass);
   }
   CholeskyInverse inverse(stiffness, mass, 0.0);
-  return lanczos_modes(inverse, stiffness, mass, count, with_shapes, nullptr);
+  return lanczos_modes(inverse, mass, make_shifted, count, with_shapes, nullptr, no_recovery, mass);
 }
 
 Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes) {
