@@ -20,13 +20,8 @@ VehicleOnRoadSystem::VehicleOnRoadSystem(const Traffic& traffic, const RoadProfi
   suspension_stiffness_ = traffic_.suspension_stiffness();
 }
 
-void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
-                                   VectorRef r) {
-  // lazyProduct: coefficient loops inlined for these few DOFs instead of a matrix-vector kernel
-  // call.
-  const SmallVector force = mass_.lazyProduct(a) + suspension_damping_.lazyProduct(v) +
-                            suspension_stiffness_.lazyProduct(u);
-  r = -force;
+template <class WheelFunction>
+void VehicleOnRoadSystem::for_each_wheel(double t, WheelFunction&& f) const {
   // Each vehicle's position and signed speed once, then its wheels (x_front − sign d: exactly
   // x_front − d forward).
   for (int k = 0; k < traffic_.n_vehicles(); ++k) {
@@ -36,26 +31,29 @@ void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
     for (int i = traffic_.first_wheel(k); i < last; ++i) {
       const TrafficWheel& axle = traffic_.wheel(i);
       const double x = x_front - axle.sign * axle.behind_front;
-      const Index dof = axle.dof;
       const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
-      r[dof] -= axle.tyre_stiffness * (u[dof] - road_.elevation(x)) +
-                axle.tyre_damping * (v[dof] - r_rate);
+      f(i, axle, road_.elevation(x), r_rate);
     }
   }
 }
 
+void VehicleOnRoadSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                                   VectorRef r) {
+  // lazyProduct: coefficient loops inlined for these few DOFs instead of a matrix-vector kernel
+  // call.
+  const SmallVector force = mass_.lazyProduct(a) + suspension_damping_.lazyProduct(v) +
+                            suspension_stiffness_.lazyProduct(u);
+  r = -force;
+  for_each_wheel(t, [&](int, const TrafficWheel& axle, double elevation, double r_rate) {
+    const Index dof = axle.dof;
+    r[dof] -= axle.tyre_stiffness * (u[dof] - elevation) + axle.tyre_damping * (v[dof] - r_rate);
+  });
+}
+
 void VehicleOnRoadSystem::road_forces(double t, double* g) const {
-  for (int k = 0; k < traffic_.n_vehicles(); ++k) {
-    const double x_front = traffic_.motion(k).position(t);
-    const double speed = traffic_.motion(k).velocity(t);  // signed: the convective road rate
-    const int last = k + 1 < traffic_.n_vehicles() ? traffic_.first_wheel(k + 1) : traffic_.n_wheels();
-    for (int i = traffic_.first_wheel(k); i < last; ++i) {
-      const TrafficWheel& axle = traffic_.wheel(i);
-      const double x = x_front - axle.sign * axle.behind_front;
-      const double r_rate = axle.tyre_damping != 0.0 ? speed * road_.slope(x) : 0.0;
-      g[i] = axle.tyre_stiffness * road_.elevation(x) + axle.tyre_damping * r_rate;
-    }
-  }
+  for_each_wheel(t, [&](int i, const TrafficWheel& axle, double elevation, double r_rate) {
+    g[i] = axle.tyre_stiffness * elevation + axle.tyre_damping * r_rate;
+  });
 }
 
 void VehicleOnRoadSystem::apply(const EffectiveCoefficients& c, double, ConstVectorRef x,

@@ -87,6 +87,18 @@ double propagated_against_stepped(const Vehicle& vehicle, Integrator& stepped,
   return worst;
 }
 
+/// A preset at 20 m/s from x = -100 m on the class B road, at rest.
+struct OnRoad {
+  explicit OnRoad(const char* preset)
+      : car(find_vehicle_preset(preset)->spec),
+        system(car, road, VehicleMotion{20.0, -100.0}),
+        state(at_rest(system.n_dofs())) {}
+  const SampledProfile road = class_b_road();
+  const Vehicle car;
+  VehicleOnRoadSystem system;
+  State state;
+};
+
 /// An integrator that evaluates the system twice a step (as a predictor–corrector would).
 class TwoEvaluations final : public Integrator {
  public:
@@ -125,36 +137,29 @@ TEST_CASE("approach propagator: Wilson-theta and Newmark to rounding, fixed and 
 }
 
 TEST_CASE("approach propagator: the evaluation time is the integrator's", "[approach]") {
-  const SampledProfile road = class_b_road();
-  const Vehicle car(find_vehicle_preset("half_car")->spec);
-  VehicleOnRoadSystem system(car, road, VehicleMotion{20.0, -100.0});
-  State s = at_rest(system.n_dofs());
+  OnRoad car("half_car");
   WilsonTheta wilson(1.5);
-  wilson.initialize(system, s);
-  CHECK(ApproachPropagator::extract(system, wilson, 2e-3)->evaluation_offset() ==
+  wilson.initialize(car.system, car.state);
+  CHECK(ApproachPropagator::extract(car.system, wilson, 2e-3)->evaluation_offset() ==
         Approx(3e-3).epsilon(1e-15));
   Newmark newmark(0.25, 0.5);
-  newmark.initialize(system, s);
-  CHECK(ApproachPropagator::extract(system, newmark, 2e-3)->evaluation_offset() == 2e-3);
+  newmark.initialize(car.system, car.state);
+  CHECK(ApproachPropagator::extract(car.system, newmark, 2e-3)->evaluation_offset() == 2e-3);
 }
 
 TEST_CASE("approach propagator: refused for a step that evaluates the system twice",
           "[approach]") {
-  const SampledProfile road = class_b_road();
-  const Vehicle car(find_vehicle_preset("half_car")->spec);
-  VehicleOnRoadSystem system(car, road, VehicleMotion{20.0, -100.0});
-  State s = at_rest(system.n_dofs());
+  OnRoad car("half_car");
   TwoEvaluations two;
-  two.resume(system, s);
-  CHECK(ApproachPropagator::extract(system, two, 1e-3) == nullptr);
+  two.resume(car.system, car.state);
+  CHECK(ApproachPropagator::extract(car.system, two, 1e-3) == nullptr);
 }
 
 TEST_CASE("approach propagator: observes from a time on, and any state past the bounds",
           "[approach]") {
-  const SampledProfile road = class_b_road();
-  const Vehicle car(find_vehicle_preset("quarter_car")->spec);
-  VehicleOnRoadSystem system(car, road, VehicleMotion{20.0, -100.0});
-  State s = at_rest(system.n_dofs());
+  OnRoad car("quarter_car");
+  VehicleOnRoadSystem& system = car.system;
+  State& s = car.state;
   WilsonTheta wilson(1.420815);
   wilson.initialize(system, s);
   const auto propagator = ApproachPropagator::extract(system, wilson, 1e-3);

@@ -32,6 +32,9 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
  private:
+  /// f(wheel index, wheel, road elevation r [m], convective rate v r' [m/s]) for each wheel at t.
+  template <class WheelFunction>
+  void for_each_wheel(double t, WheelFunction&& f) const;
   // Fixed-capacity types: the products of these few-DOF matrices are inlined loops, not BLAS-like
   // kernel calls, which matters at ~10^4 steps per crossing.
   using SmallMatrix =
