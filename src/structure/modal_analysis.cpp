@@ -58,6 +58,24 @@ class QrInverse {
   using Scalar = double;
   explicit QrInverse(const SparseMatrix& root) : n_(root.cols()), work_(root.cols()) {
     cholmod_l_start(&common_);
+    // A throw below skips the destructor: free what SuiteSparseQR allocated first.
+    try {
+      factorize(root);
+    } catch (...) {
+      release();
+      throw;
+    }
+  }
+  ~QrInverse() { release(); }
+  QrInverse(const QrInverse&) = delete;
+  QrInverse& operator=(const QrInverse&) = delete;
+
+  Index rows() const { return n_; }
+  Index cols() const { return n_; }
+  void set_shift(const Scalar& sigma) { assert(sigma == 0.0), (void)sigma; }
+
+ private:
+  void factorize(const SparseMatrix& root) {
     // SuiteSparseQR takes 64-bit indices: a one-off copy of G, freed before the iteration.
     {
       Eigen::SparseMatrix<double, Eigen::ColMajor, SuiteSparse_long> g = root;
@@ -99,18 +117,15 @@ class QrInverse {
                              std::to_string(j) + ") = 0");
     }
   }
-  ~QrInverse() {
+  void release() {
     cholmod_l_free_sparse(&r_, &common_);
     if (permutation_ != nullptr)
       cholmod_l_free(static_cast<size_t>(n_), sizeof(SuiteSparse_long), permutation_, &common_);
+    permutation_ = nullptr;
     cholmod_l_finish(&common_);
   }
-  QrInverse(const QrInverse&) = delete;
-  QrInverse& operator=(const QrInverse&) = delete;
 
-  Index rows() const { return n_; }
-  Index cols() const { return n_; }
-  void set_shift(const Scalar& sigma) { assert(sigma == 0.0), (void)sigma; }
+ public:
   void perform_op(const Scalar* x_in, Scalar* y_out) const {
     double* t = work_.data();
     for (Index k = 0; k < n_; ++k) t[k] = x_in[column(k)];
