@@ -1,5 +1,7 @@
 #include "vbi/coupling/bridge_operator.hpp"
 
+#include <algorithm>
+
 namespace vbi {
 namespace {
 
@@ -13,8 +15,63 @@ Vector values_on(const SparseMatrix& pattern, const SparseMatrix& m) {
 
 }  // namespace
 
-BridgeOperator::BridgeOperator(const Bridge& bridge)
-    : alpha_(bridge.rayleigh().alpha), beta_(bridge.rayleigh().beta) {
+namespace {
+
+/// r −= M w1 + K w2 for symmetric bands M, K of half-bandwidth b (B = b, or 0 for any b), with
+/// w1 = a + αv and w2 = u + βv. Rows go in blocks; a block's w (with b rows of margin on each
+/// side) is formed in a stack buffer that stays in L1, so at 10⁶ DOFs w is never written to
+/// memory: one stream of M, K, u, v, a and r. Row i reads column i of each band below the
+/// diagonal and, above it, entry (i, i + d) at offset d of column i + d: d (b + 2) past column
+/// i's start.
+template <int B>
+void subtract_band_forces(const Band& m, const Band& k, double alpha, double beta,
+                          const double* __restrict u, const double* __restrict v,
+                          const double* __restrict a, double* __restrict r) {
+  constexpr Index block = 512;
+  const Index n = m.n(), b = B > 0 ? B : m.b();
+  const double* __restrict mb = m.data();
+  const double* __restrict kb = k.data();
+  double w1_buffer[block + 2 * max_band_bandwidth], w2_buffer[block + 2 * max_band_bandwidth];
+  for (Index i0 = 0; i0 < n; i0 += block) {
+    const Index i1 = std::min(n, i0 + block);
+    const Index first = std::max<Index>(0, i0 - b), last = std::min(n, i1 + b);
+    // w[i] lives at buffer[i − i0 + b].
+    double* __restrict w1 = w1_buffer + b - i0;
+    double* __restrict w2 = w2_buffer + b - i0;
+    for (Index i = first; i < last; ++i) {
+      w1[i] = a[i] + alpha * v[i];
+      w2[i] = u[i] + beta * v[i];
+    }
+    for (Index i = i0; i < i1; ++i) {
+      const double* mc = mb + i * (b + 1);
+      const double* kc = kb + i * (b + 1);
+      double sum = mc[0] * w1[i] + kc[0] * w2[i];
+      if (i >= b && i + b < n) {
+        for (Index d = 1; d <= b; ++d)
+          sum += mc[d] * w1[i - d] + kc[d] * w2[i - d] + mc[d * (b + 2)] * w1[i + d] +
+                 kc[d * (b + 2)] * w2[i + d];
+      } else {
+        for (Index d = 1; d <= std::min(b, i); ++d) sum += mc[d] * w1[i - d] + kc[d] * w2[i - d];
+        for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
+          sum += mc[d * (b + 2)] * w1[i + d] + kc[d * (b + 2)] * w2[i + d];
+      }
+      r[i] -= sum;
+    }
+  }
+}
+
+}  // namespace
+
+BridgeOperator::BridgeOperator(const Bridge& bridge, Storage storage)
+    : n_(bridge.n_dofs()), alpha_(bridge.rayleigh().alpha), beta_(bridge.rayleigh().beta) {
+  const Index b = std::max(half_bandwidth(bridge.mass()), half_bandwidth(bridge.stiffness()));
+  banded_ = storage == Storage::automatic && b <= max_band_bandwidth;
+  if (banded_) {
+    mass_band_ = to_band(bridge.mass(), b);
+    stiffness_band_ = to_band(bridge.stiffness(), b);
+    factor_band_ = Band(n_, b);
+    return;
+  }
   pattern_ = SparseMatrix(bridge.mass() + bridge.stiffness()).triangularView<Eigen::Upper>();
   pattern_.makeCompressed();
   mass_ = values_on(pattern_, bridge.mass());
@@ -22,17 +79,31 @@ BridgeOperator::BridgeOperator(const Bridge& bridge)
   factor_.analyze(pattern_);
 }
 
-// The products below read the upper triangle once and apply each off-diagonal entry twice,
-// (i, j) and (j, i). They add the terms into y[i] (or r[i]) in the same order as a pass over
+// The general path's products below read the upper triangle once and apply each off-diagonal
+// entry twice, (i, j) and (j, i). They add the terms into y[i] (or r[i]) in the same order as a pass over
 // the full symmetric matrix, column by column, would — ascending j — so the results are
 // bit-for-bit those of full storage (M and K are assembled exactly symmetric): in column j, the
 // entries above the diagonal feed y[j] (rows i < j, ascending) before the diagonal, and the same
 // entries feed y[i] at the position of column j in i's sequence.
 
 void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, VectorRef y) const {
+  const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
+  if (banded_) {
+    // y = cm M x + ck K x, row by row over both bands.
+    const Index n = n_, b = mass_band_.b();
+    for (Index i = 0; i < n; ++i) {
+      const double* mc = mass_band_.column(i);
+      const double* kc = stiffness_band_.column(i);
+      double sum = (cm * mc[0] + ck * kc[0]) * x[i];
+      for (Index d = 1; d <= std::min(b, i); ++d) sum += (cm * mc[d] + ck * kc[d]) * x[i - d];
+      for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
+        sum += (cm * mass_band_.at(d, i + d) + ck * stiffness_band_.at(d, i + d)) * x[i + d];
+      y[i] = sum;
+    }
+    return;
+  }
   const int* outer = pattern_.outerIndexPtr();
   const int* inner = pattern_.innerIndexPtr();
-  const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
   y.setZero();
   for (Index j = 0; j < n_dofs(); ++j) {
     const double mx = cm * x[j], kx = ck * x[j];
@@ -52,6 +123,15 @@ void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, Vec
 
 void BridgeOperator::subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                      VectorRef r) const {
+  if (banded_) {
+    if (mass_band_.b() == 3)
+      subtract_band_forces<3>(mass_band_, stiffness_band_, alpha_, beta_, u.data(), v.data(),
+                              a.data(), r.data());
+    else
+      subtract_band_forces<0>(mass_band_, stiffness_band_, alpha_, beta_, u.data(), v.data(),
+                              a.data(), r.data());
+    return;
+  }
   const int* outer = pattern_.outerIndexPtr();
   const int* inner = pattern_.innerIndexPtr();
   for (Index j = 0; j < n_dofs(); ++j) {
@@ -71,28 +151,38 @@ void BridgeOperator::subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVe
 }
 
 void BridgeOperator::factorize(const EffectiveCoefficients& c) {
-  if (c == factorized_for_ && factor_.is_factorized()) return;
-  Eigen::Map<Vector>(pattern_.valuePtr(), pattern_.nonZeros()) =
-      (c.mass + c.damping * alpha_) * mass_ + (c.stiffness + c.damping * beta_) * stiffness_;
+  if (c == factorized_for_) return;
+  const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
+  factorized_for_ = {-1.0, -1.0, -1.0};  // until the factorisation below has succeeded
+  if (banded_) {
+    double* f = factor_band_.data();
+    const double* m = mass_band_.data();
+    const double* k = stiffness_band_.data();
+    for (std::size_t q = 0; q < factor_band_.size(); ++q) f[q] = cm * m[q] + ck * k[q];
+    band_ldlt_in_place(factor_band_);
+  } else {
+    Eigen::Map<Vector>(pattern_.valuePtr(), pattern_.nonZeros()) = cm * mass_ + ck * stiffness_;
+    factor_.factorize(pattern_);
+  }
   factorized_for_ = c;
-  factor_.factorize(pattern_);
-  if (n_dofs() <= dense_inverse_limit) {
-    inverse_ = Matrix::Identity(n_dofs(), n_dofs());
-    Matrix columns = inverse_;
-    factor_.solve(columns.data(), inverse_.data(), static_cast<int>(n_dofs()));
+  ++n_factorizations_;
+  if (n_ <= dense_inverse_limit) {
+    inverse_ = Matrix::Identity(n_, n_);
+    if (banded_) {
+      solve(inverse_.data(), inverse_.data(), static_cast<int>(n_));  // in place
+    } else {
+      const Matrix columns = inverse_;
+      solve(columns.data(), inverse_.data(), static_cast<int>(n_));
+    }
   }
 }
 
 void BridgeOperator::solve(const double* rhs, double* solution, int n_rhs) {
-  if (inverse_.size() == 0) {
-    factor_.solve(rhs, solution, n_rhs);
+  if (banded_) {
+    band_ldlt_solve(factor_band_, rhs, solution, n_rhs);
     return;
   }
-  const Index n = n_dofs();
-  Eigen::Map<const Matrix> b(rhs, n, n_rhs);
-  Eigen::Map<Matrix> x(solution, n, n_rhs);
-  // Column by column: matrix-vector products never allocate (a matrix-matrix product may).
-  for (int j = 0; j < n_rhs; ++j) x.col(j).noalias() = inverse_ * b.col(j);
+  factor_.solve(rhs, solution, n_rhs);
 }
 
 }  // namespace vbi

@@ -54,9 +54,9 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
       row_positions_(traffic.n_wheels()),
       row_loads_(traffic.n_wheels()) {
   if (bridge_op_.n_dofs() != n_bridge_)
-    throw PreconditionError("VehicleBridgeSystem", std::to_string(bridge_op_.n_dofs()),
-                            "the shared operator is not this bridge's (" +
-                                std::to_string(n_bridge_) + " DOFs)");
+    throw PreconditionError(
+        "VehicleBridgeSystem", std::to_string(bridge_op_.n_dofs()),
+        "the shared operator is not this bridge's (" + std::to_string(n_bridge_) + " DOFs)");
   for (int k = 0; k < traffic_.n_vehicles(); ++k) {
     const double speed = traffic_.motion(k).speed;
     if (!(speed > 0.0))
@@ -92,8 +92,9 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
   bounds_.head(n_bridge_) =
       deck_displacement_bounds(bridge_.beam(), std::max(deck, road_.amplitude()));
   for (int k = 0; k < traffic_.n_vehicles(); ++k)
-    vehicle_bounds(traffic_.vehicle(k), scale,
-                   bounds_.segment(n_bridge_ + traffic_.first_dof(k), traffic_.vehicle(k).n_dofs()));
+    vehicle_bounds(
+        traffic_.vehicle(k), scale,
+        bounds_.segment(n_bridge_ + traffic_.first_dof(k), traffic_.vehicle(k).n_dofs()));
 }
 
 std::string VehicleBridgeSystem::describe_dof(Index i) const {
@@ -120,7 +121,41 @@ VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::DenseAlgebra(const 
     lu.emplace_back(n);  // sized now: compute() on an n × n matrix then allocates nothing
     rhs.push_back(DenseVector::Zero(n));
     solution.push_back(DenseVector::Zero(n));
+    wheel_block.push_back(DenseMatrix::Zero(k, k));
+    wheel_lu.emplace_back(k);
+    wheel_rhs.push_back(DenseVector::Zero(k));
+    wheel_solution.push_back(DenseVector::Zero(k));
   }
+  const Index nv = traffic.n_dofs();
+  reduced_matrix = DenseMatrix::Zero(nv, nv);
+  reduced_inverse = DenseMatrix::Zero(nv, nv);
+  reduced_lu = Eigen::PartialPivLU<DenseMatrix>(nv);
+  reduced_solution = DenseVector::Zero(nv);
+  reduced_wheels.reserve(traffic.n_wheels());
+}
+
+template <class DenseMatrix, class DenseVector>
+bool VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::prepare_reduced(
+    const EffectiveCoefficients& c, const Traffic& traffic, const std::vector<int>& on) {
+  if (c == reduced_for && on == reduced_wheels) return reduced_usable;
+  reduced_for = c;
+  reduced_wheels.assign(on.begin(), on.end());  // capacity reserved: no allocation
+  reduced_matrix = effective(c);
+  for (int i : on) {
+    const TrafficWheel& wheel = traffic.wheel(i);
+    reduced_matrix(wheel.dof, wheel.dof) -=
+        c.damping * wheel.tyre_damping + c.stiffness * wheel.tyre_stiffness;
+  }
+  reduced_lu.compute(reduced_matrix);
+  reduced_inverse = reduced_lu.inverse();
+  // The 1-norm condition number from the matrix and its inverse (no estimator workspace). Below
+  // 1e8 the reduction loses at most ~1e-8 relative. Measured: 23 for the seed quarter car, 132
+  // for the half car and the multi-axle truck, with Wilson-θ, Newmark and IDA alike (A'_v is
+  // mass-dominated: the body-to-axle mass ratio); a static step's A'_v is singular.
+  const double norm = reduced_matrix.cwiseAbs().colwise().sum().maxCoeff();
+  const double inverse_norm = reduced_inverse.cwiseAbs().colwise().sum().maxCoeff();
+  reduced_usable = std::isfinite(inverse_norm) && norm * inverse_norm < reduced_condition_limit;
+  return reduced_usable;
 }
 
 template <class DenseMatrix, class DenseVector>
@@ -235,19 +270,26 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     if (wheel_locations_[i].on_beam) wheels_on_.push_back(i);
   }
   const int n_on = static_cast<int>(wheels_on_.size());
+  const bool reduced = algebra.prepare_reduced(c, traffic_, wheels_on_);
   auto& s = algebra.schur[n_on];
-  s.setZero();
-  s.topLeftCorner(nv, nv) = algebra.effective(c);
   auto& rhs = algebra.rhs[n_on];
-  rhs.head(nv) = b.tail(nv);
   auto& lu = algebra.lu[n_on];
   auto& z = algebra.solution[n_on];
+  if (!reduced) {
+    s.setZero();
+    s.topLeftCorner(nv, nv) = algebra.effective(c);
+    rhs.head(nv) = b.tail(nv);
+  }
 
   const auto b_b = b.head(n_bridge_);
   if (n_on == 0 && b_b.isZero(0.0)) {
     // Nothing acts on a bridge at rest: only the vehicle moves.
     ++n_vehicle_only_solves_;
     x.head(n_bridge_).setZero();
+    if (reduced) {
+      x.tail(nv).noalias() = algebra.reduced_inverse.lazyProduct(b.tail(nv));
+      return;
+    }
     lu.compute(s);
     z = lu.solve(rhs);
     x.tail(nv) = z;
@@ -269,11 +311,14 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     // column updates a wheel — one dense product a step (x0) instead of 1 + wheels.
     bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1);
   } else {
-    for (int j = 0; j < n_on; ++j) {
-      rhs_columns_.col(1 + j).setZero();
+    // The wheel columns are zero but for the four entries of their wheel, reset after the solve
+    // (a full setZero would be a pass over the bridge a wheel).
+    for (int j = 0; j < n_on; ++j)
       wheel_locations_[wheels_on_[j]].scatter(1.0, rhs_columns_.col(1 + j));
-    }
     bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1 + n_on);
+    for (int j = 0; j < n_on; ++j)
+      for (const Index dof : wheel_locations_[wheels_on_[j]].dofs)
+        if (dof >= 0) rhs_columns_(dof, 1 + j) = 0.0;
   }
   const auto x0 = solution_columns_.col(0);
   // g_jᵀ A⁻¹ N_k: from the columns solved for, or from A⁻¹'s entries.
@@ -295,33 +340,69 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     }
     return kappa * w + g_weight(j) * w_slope;
   };
-  for (int j = 0; j < n_on; ++j) {
-    const int i = wheels_on_[j];
-    const TrafficWheel& axle = traffic_.wheel(i);
-    const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
-    const Index u = axle.dof;
-    s(u, u) -= kappa;
-    s(u, nv + j) = -1.0;
-    s(nv + j, u) = kappa;
-    for (int k = 0; k < n_on; ++k) s(nv + j, nv + k) = g_dot_column(j, k, kappa);
-    s(nv + j, nv + j) += 1.0;
-    const BeamLocation& loc = wheel_locations_[i];
-    rhs[nv + j] = kappa * loc.interpolate(x0) + g_weight(j) * loc.interpolate_slope(x0);
-  }
-  lu.compute(s);
-  z = lu.solve(rhs);
+  // q, the wheel unknowns (one per wheel on the bridge), and x_v.
+  const auto solve_wheels_and_vehicle = [&](auto& q) {
+    if (reduced) {
+      // The k × k wheel block on A'_v⁻¹ (file comment): row j reads A'_v⁻¹ at wheel j's DOF.
+      const auto& inv = algebra.reduced_inverse;
+      auto& y = algebra.reduced_solution;
+      y.noalias() = inv.lazyProduct(b.tail(nv));
+      auto& w = algebra.wheel_block[n_on];
+      auto& r = algebra.wheel_rhs[n_on];
+      for (int j = 0; j < n_on; ++j) {
+        const int i = wheels_on_[j];
+        const TrafficWheel& axle = traffic_.wheel(i);
+        const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
+        for (int k = 0; k < n_on; ++k)
+          w(j, k) =
+              g_dot_column(j, k, kappa) + kappa * inv(axle.dof, traffic_.wheel(wheels_on_[k]).dof);
+        w(j, j) += 1.0;
+        const BeamLocation& loc = wheel_locations_[i];
+        r[j] = kappa * loc.interpolate(x0) + g_weight(j) * loc.interpolate_slope(x0) -
+               kappa * y[axle.dof];
+      }
+      if (n_on == 1) {
+        q[0] = r[0] / w(0, 0);
+      } else {
+        algebra.wheel_lu[n_on].compute(w);
+        q = algebra.wheel_lu[n_on].solve(r);
+      }
+      auto x_v = x.tail(nv);
+      x_v = y;
+      for (int k = 0; k < n_on; ++k) x_v += q[k] * inv.col(traffic_.wheel(wheels_on_[k]).dof);
+      return;
+    }
+    for (int j = 0; j < n_on; ++j) {
+      const int i = wheels_on_[j];
+      const TrafficWheel& axle = traffic_.wheel(i);
+      const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
+      const Index u = axle.dof;
+      s(u, u) -= kappa;
+      s(u, nv + j) = -1.0;
+      s(nv + j, u) = kappa;
+      for (int k = 0; k < n_on; ++k) s(nv + j, nv + k) = g_dot_column(j, k, kappa);
+      s(nv + j, nv + j) += 1.0;
+      const BeamLocation& loc = wheel_locations_[i];
+      rhs[nv + j] = kappa * loc.interpolate(x0) + g_weight(j) * loc.interpolate_slope(x0);
+    }
+    lu.compute(s);
+    z = lu.solve(rhs);
+    q = z.tail(n_on);
+    x.tail(nv) = z.head(nv);
+  };
+  auto& q = algebra.wheel_solution[n_on];
+  solve_wheels_and_vehicle(q);
   auto x_b = x.head(n_bridge_);
   x_b = x0;
   for (int j = 0; j < n_on; ++j) {
     if (inverse == nullptr) {
-      x_b -= z[nv + j] * solution_columns_.col(1 + j);
+      x_b -= q[j] * solution_columns_.col(1 + j);
       continue;
     }
     const BeamLocation& loc = wheel_locations_[wheels_on_[j]];
     for (int b2 = 0; b2 < 4; ++b2)
-      if (loc.dofs[b2] >= 0) x_b -= (z[nv + j] * loc.shape[b2]) * inverse->col(loc.dofs[b2]);
+      if (loc.dofs[b2] >= 0) x_b -= (q[j] * loc.shape[b2]) * inverse->col(loc.dofs[b2]);
   }
-  x.tail(nv) = z.head(nv);
 }
 
 SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoefficients& c,
@@ -388,8 +469,13 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
     const std::size_t begin = p.size();
     const std::string prefix = k == 0 ? "" : "v" + std::to_string(k + 1) + "_";
     if (k > 0)  // where vehicle k is (vehicle 1's is the bridge probes' x_front)
-      p.push_back({prefix + "x_front", "m", SignalWindow{}, ProbeQuantity::front_position, -1,
-                   first_wheel, {}});
+      p.push_back({prefix + "x_front",
+                   "m",
+                   SignalWindow{},
+                   ProbeQuantity::front_position,
+                   -1,
+                   first_wheel,
+                   {}});
     append_vehicle_probes(p, *vehicles[k], sensors.all_vehicle_dofs, prefix, first_dof,
                           first_wheel);
     for (std::size_t q = begin; q < p.size(); ++q) p[q].vehicle = static_cast<int>(k);
@@ -411,8 +497,9 @@ void append_vehicle_probes(std::vector<Probe>& p, const Vehicle& vehicle, bool a
   const auto add = [&](const VehicleCoordinate& c, const char* suffix, int rate) {
     Probe probe;
     probe.name = prefix + c.name + suffix;
-    probe.unit =
-        std::string(c.rotation ? "rad" : "m") + (rate == 0 ? "" : rate == 1 ? "/s" : "/s^2");
+    probe.unit = std::string(c.rotation ? "rad" : "m") + (rate == 0   ? ""
+                                                          : rate == 1 ? "/s"
+                                                                      : "/s^2");
     probe.window = c.axle >= 0 ? on_bridge(c.axle) : SignalWindow{};
     probe.axle = c.axle >= 0 ? first_wheel + c.axle : -1;
     probe.rate = rate;
@@ -490,7 +577,8 @@ double VehicleBridgeSystem::highest_circular_frequency() const {
   const double bridge = vbi::highest_circular_frequency(bridge_.stiffness(), bridge_.mass());
   double vehicle = 0.0;  // the stiffest vehicle on rigid ground
   for (int k = 0; k < traffic_.n_vehicles(); ++k)
-    vehicle = std::max(vehicle, 2 * M_PI * traffic_.vehicle(k).rigid_ground_frequencies_hz().back());
+    vehicle =
+        std::max(vehicle, 2 * M_PI * traffic_.vehicle(k).rigid_ground_frequencies_hz().back());
   const double compliance = max_location_compliance(bridge_.beam());  // max Nᵀ M_b⁻¹ N [1/kg]
   double omega2 = std::max(bridge * bridge, vehicle * vehicle);
   for (int i = 0; i < traffic_.n_wheels(); ++i) {

@@ -49,8 +49,8 @@ void SampledProfile::locate(double x, std::size_t& i, double& t) const {
                                 format_number(x_begin_) + ", " + format_number(x_end()) + "] m");
   }
   if (s < 0.0) s = 0.0;
-  const double cell = std::floor(s);
-  i = cell >= static_cast<double>(n_intervals) ? n_intervals - 1 : static_cast<std::size_t>(cell);
+  // s >= 0: truncation is the floor (and stays inline, unlike std::floor without SSE4.1).
+  i = std::min(static_cast<std::size_t>(s), n_intervals - 1);
   t = s - static_cast<double>(i);
   if (t > 1.0) t = 1.0;
 }

@@ -16,14 +16,12 @@
 #include <vector>
 
 #include "vbi/core/error.hpp"
+#include "vbi/linalg/band.hpp"
 #include "vbi/linalg/cholmod_factor.hpp"
 #include "vbi/structure/beam_structure.hpp"
 
 namespace vbi {
 namespace {
-
-/// Matrices with a half-bandwidth up to this take the band path (lowest_modes).
-constexpr Index max_band_path_bandwidth = 8;
 
 /// Spectra's shift-invert operator y = (K − σM)⁻¹ x through CHOLMOD's Cholesky factor. σ = 0
 /// unless the spectrum is clustered (see lanczos_modes); K is positive definite for any
@@ -159,42 +157,6 @@ class QrInverse {
   mutable Vector work_;  // perform_op is const for Spectra; the scratch vector is not shared
 };
 
-/// A symmetric band matrix (or an upper-triangular band factor) of half-bandwidth b, stored by
-/// column: at(d, j) = A(j − d, j) for d = 0..b. The beams number their DOFs along the axis, so
-/// K and M have b = 3; their band form makes every pass of the modal analysis a contiguous
-/// stream (no index arrays, no scattered access).
-class Band {
- public:
-  Band(Index n, Index b) : n_(n), b_(b), a_(static_cast<std::size_t>((b + 1) * n), 0.0) {}
-  Index n() const { return n_; }
-  Index b() const { return b_; }
-  double& at(Index d, Index j) { return a_[static_cast<std::size_t>(j * (b_ + 1) + d)]; }
-  double at(Index d, Index j) const { return a_[static_cast<std::size_t>(j * (b_ + 1) + d)]; }
-  const double* column(Index j) const { return a_.data() + j * (b_ + 1); }
-
- private:
-  Index n_, b_;
-  std::vector<double> a_;
-};
-
-/// The largest |i − j| over the stored entries of `matrix`.
-Index half_bandwidth(const SparseMatrix& matrix) {
-  Index b = 0;
-  for (Index j = 0; j < matrix.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it)
-      b = std::max<Index>(b, std::abs(it.row() - it.col()));
-  return b;
-}
-
-/// The upper triangle of a symmetric `matrix` in band form (half-bandwidth b ≥ its own).
-Band to_band(const SparseMatrix& matrix, Index b) {
-  Band band(matrix.rows(), b);
-  for (Index j = 0; j < matrix.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it)
-      if (it.row() <= j) band.at(j - it.row(), j) = it.value();
-  return band;
-}
-
 /// y = A x for a symmetric band A (Spectra's B operator: the mass matrix).
 class BandProduct {
  public:
@@ -202,18 +164,7 @@ class BandProduct {
   explicit BandProduct(const Band& band) : band_(band) {}
   Index rows() const { return band_.n(); }
   Index cols() const { return band_.n(); }
-  void perform_op(const double* x, double* y) const {
-    // Row by row, y_i = Σ_d A(i, i ± d) x_(i ± d): no store feeds a later load.
-    const Index n = band_.n(), b = band_.b();
-    for (Index i = 0; i < n; ++i) {
-      const double* a = band_.column(i);
-      double sum = a[0] * x[i];
-      const Index below = std::min(b, i), above = std::min(b, n - 1 - i);
-      for (Index d = 1; d <= below; ++d) sum += a[d] * x[i - d];
-      for (Index d = 1; d <= above; ++d) sum += band_.at(d, i + d) * x[i + d];
-      y[i] = sum;
-    }
-  }
+  void perform_op(const double* x, double* y) const { band_product(band_, x, y); }
   Vector operator*(const Vector& x) const {
     Vector y(x.size());
     perform_op(x.data(), y.data());
@@ -223,109 +174,6 @@ class BandProduct {
  private:
   const Band& band_;
 };
-
-/// y = A⁻¹ x for A = Uᵀ U, U upper triangular with half-bandwidth b (a band Cholesky factor,
-/// or the R of a QR of a stiffness root in the natural column order): two streaming passes.
-template <int B>
-void band_factor_solve_impl(const Band& u, const double* r, const double* x, double* y) {
-  const Index n = u.n(), b = B > 0 ? B : u.b();
-  // Uᵀ z = x (forward: column j of U holds row j of Uᵀ). The recurrence runs through y[j − 1]:
-  // that term comes last and the division is a product, to keep the dependency chain short.
-  for (Index j = 0; j < n; ++j) {
-    const double* a = u.column(j);
-    double sum = x[j];
-    if (j >= b) {
-      for (Index d = b; d >= 1; --d) sum -= a[d] * y[j - d];
-    } else {
-      for (Index d = j; d >= 1; --d) sum -= a[d] * y[j - d];
-    }
-    y[j] = sum * r[j];
-  }
-  // U y = z (backward), row by row: y_j = (z_j − Σ_d U(j, j + d) y_(j + d)) / U(j, j).
-  for (Index j = n - 1; j >= 0; --j) {
-    double sum = y[j];
-    if (j + b < n) {
-      for (Index d = b; d >= 1; --d) sum -= u.at(d, j + d) * y[j + d];
-    } else {
-      for (Index d = n - 1 - j; d >= 1; --d) sum -= u.at(d, j + d) * y[j + d];
-    }
-    y[j] = sum * r[j];
-  }
-}
-
-void band_factor_solve(const Band& u, const std::vector<double>& inverse_diagonal, const double* x,
-                       double* y) {
-  if (u.b() == 3)
-    band_factor_solve_impl<3>(u, inverse_diagonal.data(), x, y);
-  else
-    band_factor_solve_impl<0>(u, inverse_diagonal.data(), x, y);
-}
-
-std::vector<double> inverse_diagonal(const Band& u) {
-  std::vector<double> r(static_cast<std::size_t>(u.n()));
-  for (Index j = 0; j < u.n(); ++j) r[static_cast<std::size_t>(j)] = 1.0 / u.at(0, j);
-  return r;
-}
-
-/// The upper band U with Uᵀ U = A − σ B (B optional, of A's half-bandwidth). Throws
-/// NumericalError at a pivot ≤ 0 (not positive definite: for K − σM, σ above λ₁).
-Band band_cholesky(const Band& a, const Band* b_matrix, double sigma) {
-  const Index n = a.n(), b = a.b();
-  assert(b_matrix == nullptr || b_matrix->b() == b);
-  Band u(n, b);
-  for (Index j = 0; j < n; ++j) {
-    const Index first = std::max<Index>(0, j - b);
-    for (Index i = first; i <= j; ++i) {
-      double s = a.at(j - i, j) - (b_matrix ? sigma * b_matrix->at(j - i, j) : 0.0);
-      // Σ_k U(k, i) U(k, j) over k in [max(first, i − b), i)
-      for (Index k = std::max(first, i - b); k < i; ++k) s -= u.at(i - k, i) * u.at(j - k, j);
-      if (i < j) {
-        u.at(j - i, j) = s / u.at(0, i);
-      } else {
-        if (!(s > 0.0))
-          throw NumericalError("the matrix is not positive definite (column " + std::to_string(j) +
-                               ")");
-        u.at(0, j) = std::sqrt(s);
-      }
-    }
-  }
-  return u;
-}
-
-template <int B>
-void band_triangular_product_impl(const Band& u, bool transposed, const double* x, double* y) {
-  const Index n = u.n(), b = B > 0 ? B : u.b();
-  if (transposed) {
-    for (Index j = 0; j < n; ++j) {
-      const double* a = u.column(j);
-      double sum = a[0] * x[j];
-      if (j >= b) {
-        for (Index d = 1; d <= b; ++d) sum += a[d] * x[j - d];
-      } else {
-        for (Index d = 1; d <= j; ++d) sum += a[d] * x[j - d];
-      }
-      y[j] = sum;
-    }
-  } else {
-    for (Index i = 0; i < n; ++i) {
-      double sum = u.at(0, i) * x[i];
-      if (i + b < n) {
-        for (Index d = 1; d <= b; ++d) sum += u.at(d, i + d) * x[i + d];
-      } else {
-        for (Index d = 1; d < n - i; ++d) sum += u.at(d, i + d) * x[i + d];
-      }
-      y[i] = sum;
-    }
-  }
-}
-
-/// y = Uᵀ x (`transposed`) or y = U x for an upper band U.
-void band_triangular_product(const Band& u, bool transposed, const double* x, double* y) {
-  if (u.b() == 3)
-    band_triangular_product_impl<3>(u, transposed, x, y);
-  else
-    band_triangular_product_impl<0>(u, transposed, x, y);
-}
 
 /// The band path's standard form. With M = Uₘᵀ Uₘ (band Cholesky; M is well conditioned),
 /// K φ = λ M φ is Â y = λ y for Â = Uₘ⁻ᵀ K Uₘ⁻¹, y = Uₘ φ, and (Â − σ)⁻¹ = Uₘ (K − σM)⁻¹ Uₘᵀ.
@@ -709,7 +557,7 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
   if (n <= dense_modal_limit || count >= n) return dense_modes(stiffness, mass, count, with_shapes);
   // A narrow band (the beams: b = 3) takes the band path: K, M and the factors in band form.
   const Index b = std::max(half_bandwidth(stiffness), half_bandwidth(mass));
-  if (b <= max_band_path_bandwidth) {
+  if (b <= max_band_bandwidth) {
     const Band k_band = to_band(stiffness, b), m_band = to_band(mass, b);
     const Band mass_factor = band_cholesky(m_band, nullptr, 0.0);
     const BandProduct mass_op(m_band);

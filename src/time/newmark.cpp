@@ -31,12 +31,20 @@ void Newmark::resume(SecondOrderSystem& system, State& state) {
 
 void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
   const double t_next = state.t + dt;
-  u_predicted_ = state.u + dt * state.v + (dt * dt * (0.5 - beta_)) * state.a;
-  v_predicted_ = state.v + (dt * (1.0 - gamma_)) * state.a;
+  // Each update is one pass over its vectors (at 10⁶ DOFs the step streams them from memory).
+  const Index n = state.u.size();
+  const double cu = dt * dt * (0.5 - beta_), cv = dt * (1.0 - gamma_);
+  for (Index i = 0; i < n; ++i) {
+    u_predicted_[i] = state.u[i] + dt * state.v[i] + cu * state.a[i];
+    v_predicted_[i] = state.v[i] + cv * state.a[i];
+  }
   system.residual(t_next, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve({1.0, gamma_ * dt, beta_ * dt * dt}, t_next, rhs_, state.a);
-  state.u = u_predicted_ + (beta_ * dt * dt) * state.a;
-  state.v = v_predicted_ + (gamma_ * dt) * state.a;
+  const double bu = beta_ * dt * dt, bv = gamma_ * dt;
+  for (Index i = 0; i < n; ++i) {
+    state.u[i] = u_predicted_[i] + bu * state.a[i];
+    state.v[i] = v_predicted_[i] + bv * state.a[i];
+  }
   state.t = t_next;
   ++state.step;
 }

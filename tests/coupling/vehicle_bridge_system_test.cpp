@@ -25,11 +25,15 @@ using vbi::test::three_axle_truck;
 TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled matrix",
           "[coupling]") {
   // 20 elements: the bridge solve goes through the dense inverse (40 DOFs); 60 elements (120
-  // DOFs): through CHOLMOD's triangular solves.
+  // DOFs): through the band LDLᵀ solves, or with the general storage CHOLMOD's.
   const int elements = GENERATE(20, 60);
+  const auto storage =
+      GENERATE(BridgeOperator::Storage::automatic, BridgeOperator::Storage::general);
   BeamSpec spec;
   spec.elements_per_span = elements;
   const Bridge bridge(spec, RayleighSpec{});
+  BridgeOperator bridge_operator(bridge, storage);
+  REQUIRE(bridge_operator.banded() == (storage == BridgeOperator::Storage::automatic));
   const SmoothRoad road;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -39,7 +43,8 @@ TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled mat
   for (const double ct : {0.0, 5e3}) {
     const Vehicle vehicle(n_train_axles == 0 ? three_axle_truck(ct)
                                              : rigid_train(n_train_axles, ct));
-    VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -6.0});
+    VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -6.0},
+                               &bridge_operator);
     const Index n = system.n_dofs();
     // Positions: all off, partly on, all on, partly off the bridge; arbitrary coefficients.
     for (const double t : {0.0, 0.35, 0.5, 0.8, 1.05, 1.6, 2.5}) {

@@ -75,11 +75,21 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     CHECK(allocations_while_stepping(system, wilson, 450, 500, 1e-3) == 0);
     CHECK(system.counters().n_factorizations == 1);
   }
-  SECTION("Newmark, half car, a bridge solved by CHOLMOD's triangular solves (120 DOFs)") {
+  SECTION("Newmark, half car, a bridge solved by band LDLT solves (120 DOFs)") {
     BeamSpec spec;
     spec.elements_per_span = 60;
     const Bridge fine(spec, RayleighSpec{});
     VehicleBridgeSystem system(fine, vehicle, road, VehicleMotion{20.0, -2.0});
+    Newmark newmark;
+    CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
+    CHECK(system.counters().n_factorizations == 1);
+  }
+  SECTION("Newmark, half car, the same bridge on CHOLMOD's triangular solves (general storage)") {
+    BeamSpec spec;
+    spec.elements_per_span = 60;
+    const Bridge fine(spec, RayleighSpec{});
+    BridgeOperator general(fine, BridgeOperator::Storage::general);
+    VehicleBridgeSystem system(fine, vehicle, road, VehicleMotion{20.0, -2.0}, &general);
     Newmark newmark;
     CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
     CHECK(system.counters().n_factorizations == 1);

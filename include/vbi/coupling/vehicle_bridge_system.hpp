@@ -22,8 +22,14 @@
 /// on the bridge, q_i = g_iᵀ x_b − κ_i y_ui:
 ///   X0 = A_b⁻¹ b_b,  Y_i = A_b⁻¹ N_i              (one CHOLMOD solve with 1 + n_wheels columns)
 ///   [A_v − Σ κ_i e_i e_iᵀ   −E     ] [x_v]   [b_v    ]
-///   [diag(κ) Eᵀ             I + G  ] [q  ] = [gᵀ X0 ],   G_ij = g_iᵀ Y_j      (small dense LU)
+///   [diag(κ) Eᵀ             I + G  ] [q  ] = [gᵀ X0 ],   G_ij = g_iᵀ Y_j
 ///   x_b = X0 − Σ Y_j q_j.
+/// That system is reduced once more onto the wheels on the bridge: A'_v = A_v − Σ κ_i e_i e_iᵀ
+/// changes only when a wheel arrives or leaves (or c changes), so its inverse is kept, and each
+/// step solves only the k × k wheel block (I + G + diag(κ) Eᵀ A'_v⁻¹ E) q = gᵀX0 − diag(κ) Eᵀ A'_v⁻¹
+/// b_v, then x_v = A'_v⁻¹ (b_v + E q). A'_v is the vehicles' effective matrix without the tyres
+/// on the deck: mass-dominated in a dynamic step and well conditioned; where it is not (a static
+/// step, c_m = 0, leaves a vehicle floating), the (n_v + k)² system above is solved by LU.
 /// No refactorisation and no allocation in the time loop. While no axle is on the bridge and the
 /// bridge is at rest, the bridge solve is skipped: only the vehicle is integrated.
 
@@ -131,6 +137,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   // Up to small_capacity rows the storage is fixed-capacity (inline buffers, small products
   // inlined: the seed vehicles' speed); above, heap storage sized once.
   static constexpr int small_capacity = 24;
+  /// The largest 1-norm condition number of A'_v for the reduced solve (see the file comment).
+  static constexpr double reduced_condition_limit = 1e8;
   using SmallMatrix =
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, small_capacity, small_capacity>;
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_capacity, 1>;
@@ -142,10 +150,24 @@ class VehicleBridgeSystem final : public CrossingSystem {
     DenseMatrix mass, damping, stiffness, suspension_damping, suspension_stiffness;
     EffectiveCoefficients effective_for{-1, -1, -1};
     DenseMatrix effective_matrix;
-    std::vector<DenseMatrix> schur;                 ///< [k]: (n_v + k) × (n_v + k)
+    std::vector<DenseMatrix> schur;                    ///< [k]: (n_v + k) × (n_v + k)
     std::vector<Eigen::PartialPivLU<DenseMatrix>> lu;  ///< [k]
-    std::vector<DenseVector> rhs, solution;         ///< [k]: n_v + k
-    DenseVector vehicle_force;                      ///< n_v
+    std::vector<DenseVector> rhs, solution;            ///< [k]: n_v + k
+    DenseVector vehicle_force;                         ///< n_v
+
+    /// Makes reduced_inverse A'_v⁻¹ for the wheels `on` (global wheel indices) and c; false
+    /// when A'_v is too ill-conditioned for the reduced solve (then the full LU is used).
+    bool prepare_reduced(const EffectiveCoefficients& c, const Traffic& traffic,
+                         const std::vector<int>& on);
+    DenseMatrix reduced_matrix, reduced_inverse;    ///< A'_v and its inverse (n_v × n_v)
+    Eigen::PartialPivLU<DenseMatrix> reduced_lu;    ///< of A'_v, sized n_v
+    EffectiveCoefficients reduced_for{-1, -1, -1};  ///< c of reduced_inverse
+    std::vector<int> reduced_wheels;                ///< the wheels on of reduced_inverse
+    bool reduced_usable = false;
+    DenseVector reduced_solution;                            ///< A'_v⁻¹ b_v (n_v)
+    std::vector<DenseMatrix> wheel_block;                    ///< [k]: k × k
+    std::vector<Eigen::PartialPivLU<DenseMatrix>> wheel_lu;  ///< [k]
+    std::vector<DenseVector> wheel_rhs, wheel_solution;      ///< [k]: k
   };
   using SmallAlgebra = DenseAlgebra<SmallMatrix, SmallVector>;
   using LargeAlgebra = DenseAlgebra<Matrix, Vector>;
@@ -170,7 +192,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   mutable DeckResponse deck_;  ///< under-wheel and static columns (workspace updated per row)
   mutable std::vector<double> row_positions_;  ///< axle positions of the row being written [m]
   mutable std::vector<double> row_loads_;      ///< contact forces of that row [N]
-  Vector bounds_;  ///< per DOF [m or rad], coupling/growth_bounds.hpp
+  Vector bounds_;                              ///< per DOF [m or rad], coupling/growth_bounds.hpp
 
   std::unique_ptr<SmallAlgebra> small_;  ///< exactly one of small_ and large_ is set
   std::unique_ptr<LargeAlgebra> large_;
@@ -179,7 +201,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   Matrix rhs_columns_;  ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
   Matrix solution_columns_;
   std::vector<BeamLocation> wheel_locations_;
-  std::vector<int> wheels_on_;  ///< indices of the wheels on the bridge
+  std::vector<int> wheels_on_;        ///< indices of the wheels on the bridge
   std::vector<double> wheel_speeds_;  ///< signed speed of each wheel on the bridge [m/s]
   long n_vehicle_only_solves_ = 0;
 };
