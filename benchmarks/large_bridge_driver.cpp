@@ -1,8 +1,7 @@
 // Large bridges (issue 15): peak memory per DOF and CPU time per step of the seed quarter car on
 // continuous 15 m spans of 500 elements (1 000 spans = 10^6 DOFs), beside a fused-loop
-// estimate: the bytes one step must stream (the upper-triangle values and indices of M and K,
-// the factor twice per solve, the state and work vectors) over the bandwidth of a triad
-// measured in the same run.
+// estimate: the bytes one step must stream (the bands of M and K, the factor twice per solve,
+// the solve's columns and the state) over the bandwidth of a triad measured in the same run.
 //   build/release/large_bridge_driver [spans=1000] [steps=20]
 #include <sys/resource.h>
 
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/linalg/band.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/structure/bridge.hpp"
 #include "vbi/time/newmark.hpp"
@@ -92,12 +92,15 @@ int main(int argc, char** argv) {
   const double n = static_cast<double>(bridge.n_dofs());
   const double rss = peak_rss_bytes();
 
-  // Bytes a fused step must stream: M and K upper values (2 × 8 B) and indices (4 B) on
-  // nnz_upper entries; two solves (the seed quarter car: one wheel + 1) each reading the factor
-  // forward and backward (nnz(L) ≈ nnz_upper, 12 B an entry); 10 vectors of n doubles touched
-  // once (u, v, a read and written, the predictors, the residual).
-  const double nnz_upper = (static_cast<double>(bridge.mass().nonZeros()) + n) / 2.0;
-  const double bytes = nnz_upper * 20.0 + 2.0 * 2.0 * nnz_upper * 12.0 + 10.0 * 8.0 * n;
+  // Bytes a fused step must stream, for the band storage of the bridge operator
+  // (coupling/bridge_operator.hpp; half-bandwidth b = 3, b + 1 doubles a DOF a band): the upper
+  // bands of M and K once; the LDLᵀ factor once a sweep, forward and backward, with the two
+  // columns of the seed quarter car's solve (the load and its one wheel) side by side; those two
+  // columns written by the forward sweep and read back by the backward one (and the reverse); the
+  // state u, v, a read and written once. Predictors, residual and work vectors are taken to stay
+  // in cache — the ideal of one fused loop, which the step's separate passes do not reach.
+  const double band = static_cast<double>(vbi::half_bandwidth(bridge.mass()) + 1) * 8.0;
+  const double bytes = n * (2.0 * band + 2.0 * band + 2.0 * 2.0 * 2.0 * 8.0 + 6.0 * 8.0);
   const double bandwidth = triad_bandwidth(static_cast<long>(4 * n));
   std::printf("dofs %.0f\nbridge set-up (assembly, modes) %.3f s CPU\n", n, t_bridge - t0);
   std::printf("system set-up and factorisation %.3f s CPU\n", t_setup - t_bridge);

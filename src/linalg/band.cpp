@@ -189,35 +189,46 @@ void band_ldlt_in_place(Band& a) {
 
 namespace {
 
-/// Solves one column (K = 1) or two side by side (K = 2) with half-bandwidth B (0: any).
+/// Solves one column (K = 1) or two side by side (K = 2) with half-bandwidth B (0: any). The
+/// rows away from the ends take a loop of fixed length (unrolled for B > 0).
 template <int K, int B>
-void band_ldlt_solve_impl(const Band& f, const double* x[K], double* y[K]) {
+void band_ldlt_solve_impl(const Band& f, const double* const* x, double* const* y) {
   const Index n = f.n(), b = B > 0 ? B : f.b();
-  // U ᵀ w = x, forward: w_j = x_j − Σ_d U(j − d, j) w_(j − d), the w_(j − 1) term last.
+  const double* data = f.data();
+  const Index stride = b + 1;
+  // Uᵀ w = x, forward: w_j = x_j − Σ_d U(j − d, j) w_(j − d), the w_(j − 1) term last.
   for (Index j = 0; j < n; ++j) {
-    const double* column = f.column(j);
-    const Index top = std::min(b, j);
+    const double* column = data + j * stride;
     double sum[K];
     for (int c = 0; c < K; ++c) sum[c] = x[c][j];
-    for (Index d = top; d >= 1; --d)
-      for (int c = 0; c < K; ++c) sum[c] -= column[d] * y[c][j - d];
+    if (j >= b) {
+      for (Index d = b; d >= 1; --d)
+        for (int c = 0; c < K; ++c) sum[c] -= column[d] * y[c][j - d];
+    } else {
+      for (Index d = j; d >= 1; --d)
+        for (int c = 0; c < K; ++c) sum[c] -= column[d] * y[c][j - d];
+    }
     for (int c = 0; c < K; ++c) y[c][j] = sum[c];
   }
   // D z = w, then U y = z, backward: y_j = z_j − Σ_d U(j, j + d) y_(j + d), y_(j + 1) last.
+  // U(j, j + d) is entry d of column j + d: d (b + 2) past column j's start.
   for (Index j = n - 1; j >= 0; --j) {
-    const Index bottom = std::min(b, n - 1 - j);
+    const double* column = data + j * stride;
     double sum[K];
-    for (int c = 0; c < K; ++c) sum[c] = y[c][j] * f.at(0, j);
-    for (Index d = bottom; d >= 1; --d) {
-      const double u = f.at(d, j + d);
-      for (int c = 0; c < K; ++c) sum[c] -= u * y[c][j + d];
+    for (int c = 0; c < K; ++c) sum[c] = y[c][j] * column[0];
+    if (j + b < n) {
+      for (Index d = b; d >= 1; --d)
+        for (int c = 0; c < K; ++c) sum[c] -= column[d * (b + 2)] * y[c][j + d];
+    } else {
+      for (Index d = n - 1 - j; d >= 1; --d)
+        for (int c = 0; c < K; ++c) sum[c] -= column[d * (b + 2)] * y[c][j + d];
     }
     for (int c = 0; c < K; ++c) y[c][j] = sum[c];
   }
 }
 
 template <int K>
-void band_ldlt_solve_columns(const Band& f, const double* x[K], double* y[K]) {
+void band_ldlt_solve_columns(const Band& f, const double* const* x, double* const* y) {
   if (f.b() == 3)
     band_ldlt_solve_impl<K, 3>(f, x, y);
   else
