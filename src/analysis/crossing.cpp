@@ -209,8 +209,7 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
     vehicle_state.u = Vector::Zero(approach.n_dofs());
     vehicle_state.v = Vector::Zero(approach.n_dofs());
     set_static_start(approach, 0.0, vehicle_state);
-    integrator.initialize(approach, vehicle_state);
-    approach_recorder.observe(vehicle_state);
+    start_integration(approach, integrator, vehicle_state, approach_recorder);
     // An affine integrator's steps as one fixed recurrence (approach_propagator.hpp); the others
     // step the vehicle-only system.
     const std::unique_ptr<ApproachPropagator> propagator =

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vbi/core/error.hpp"
+#include "vbi/time/time_loop.hpp"
 
 namespace vbi {
 namespace {
@@ -131,8 +132,7 @@ void ApproachPropagator::advance_fixed(State& state, long n_steps, double observ
     // One pass: a NaN or an infinity anywhere makes the sum non-finite.
     if (!std::isfinite(x.sum())) {
       write_back();
-      throw NumericalError(integrator_name + ": the state is no longer finite", state.step,
-                           state.t);
+      throw_non_finite_state(integrator_name, state.step, state.t);
     }
     if (state.t >= observe_from || (x.head(n).array().abs() > bounds.array()).any()) {
       write_back();

@@ -6,10 +6,19 @@
 
 namespace vbi {
 
-void integrate(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
-               long n_steps, Observer& observer) {
+void start_integration(SecondOrderSystem& system, Integrator& integrator, State& state,
+                       Observer& observer) {
   integrator.initialize(system, state);
   observer.observe(state);
+}
+
+void throw_non_finite_state(const std::string& integrator_name, long step, double t) {
+  throw NumericalError(integrator_name + ": the state is no longer finite", step, t);
+}
+
+void integrate(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
+               long n_steps, Observer& observer) {
+  start_integration(system, integrator, state, observer);
   integrate_steps(system, integrator, state, dt, n_steps, observer);
 }
 
@@ -24,8 +33,7 @@ void integrate_steps(SecondOrderSystem& system, Integrator& integrator, State& s
     }
     // One pass: a NaN or an infinity anywhere makes the sum non-finite.
     if (!std::isfinite(state.u.sum() + state.v.sum() + state.a.sum()))
-      throw NumericalError(integrator.name() + ": the state is no longer finite", state.step,
-                           state.t);
+      throw_non_finite_state(integrator.name(), state.step, state.t);
     observer.observe(state);
   }
 }

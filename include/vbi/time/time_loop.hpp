@@ -2,6 +2,8 @@
 /// \file
 /// The time loop: steps an integrator, checks the state stays finite, calls an observer.
 
+#include <string>
+
 #include "vbi/time/integrator.hpp"
 
 namespace vbi {
@@ -18,6 +20,14 @@ class Observer {
 /// or the integrator failed.
 void integrate(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
                long n_steps, Observer& observer);
+
+/// integrate()'s start: initialises `integrator` on `system` and observes the initial state.
+void start_integration(SecondOrderSystem& system, Integrator& integrator, State& state,
+                       Observer& observer);
+
+/// The time loop's NumericalError for a state no longer finite after `step` at `t` [s] (shared
+/// with loops that step a state their own way, e.g. the approach recurrence).
+[[noreturn]] void throw_non_finite_state(const std::string& integrator_name, long step, double t);
 
 /// The loop alone: `n_steps` steps of an integrator already initialised (or resumed) on `system`,
 /// observing after each.
