@@ -381,7 +381,8 @@ LanczosResult shift_invert_lanczos(Inverse& inverse, const Mass& mass, int count
   result.converged = true;
   // Spectra sorts the back-transformed λ = σ + 1/ν largest first: reverse to ascending.
   result.lambda = eigs.eigenvalues().reverse();
-  result.vectors = eigs.eigenvectors().rowwise().reverse();
+  result.vectors = eigs.eigenvectors();  // a copy of Spectra's Ritz vectors, moved in
+  result.vectors.rowwise().reverseInPlace();  // no second copy at the modal phase's peak
   return result;
 }
 
