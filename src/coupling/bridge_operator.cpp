@@ -13,10 +13,6 @@ Vector values_on(const SparseMatrix& pattern, const SparseMatrix& m) {
   return Eigen::Map<const Vector>(aligned.valuePtr(), aligned.nonZeros());
 }
 
-}  // namespace
-
-namespace {
-
 /// r −= M w1 + K w2 for symmetric bands M, K of half-bandwidth b (B = b, or 0 for any b), with
 /// w1 = a + αv and w2 = u + βv. Rows go in blocks; a block's w (with b rows of margin on each
 /// side) is formed in a stack buffer that stays in L1, so at 10⁶ DOFs w is never written to
@@ -80,8 +76,8 @@ BridgeOperator::BridgeOperator(const Bridge& bridge, Storage storage)
 }
 
 // The general path's products below read the upper triangle once and apply each off-diagonal
-// entry twice, (i, j) and (j, i). They add the terms into y[i] (or r[i]) in the same order as a pass over
-// the full symmetric matrix, column by column, would — ascending j — so the results are
+// entry twice, (i, j) and (j, i). They add the terms into y[i] (or r[i]) in the same order as a
+// pass over the full symmetric matrix, column by column, would — ascending j — so the results are
 // bit-for-bit those of full storage (M and K are assembled exactly symmetric): in column j, the
 // entries above the diagonal feed y[j] (rows i < j, ascending) before the diagonal, and the same
 // entries feed y[i] at the position of column j in i's sequence.

@@ -31,6 +31,12 @@ void vehicle_bounds(const Vehicle& vehicle, double scale, VectorRef bounds) {
     if (vehicle.is_rotation(j)) bounds[j] = growth_factor * scale / spacing;
 }
 
+/// κ = cc c_t + ck k_t: the tyre's coefficient in the effective matrix (file comment of the
+/// header).
+double tyre_coefficient(const EffectiveCoefficients& c, const TrafficWheel& wheel) {
+  return c.damping * wheel.tyre_damping + c.stiffness * wheel.tyre_stiffness;
+}
+
 }  // namespace
 
 VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle,
@@ -143,8 +149,7 @@ bool VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::prepare_reduce
   reduced_matrix = effective(c);
   for (int i : on) {
     const TrafficWheel& wheel = traffic.wheel(i);
-    reduced_matrix(wheel.dof, wheel.dof) -=
-        c.damping * wheel.tyre_damping + c.stiffness * wheel.tyre_stiffness;
+    reduced_matrix(wheel.dof, wheel.dof) -= tyre_coefficient(c, wheel);
   }
   reduced_lu.compute(reduced_matrix);
   reduced_inverse = reduced_lu.inverse();
@@ -242,7 +247,7 @@ void VehicleBridgeSystem::apply_with(Algebra& algebra, const EffectiveCoefficien
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
     const TrafficWheel& axle = traffic_.wheel(i);
-    const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
+    const double kappa = tyre_coefficient(c, axle);
     const double g_dot_x = kappa * loc.interpolate(x) + c.stiffness * axle.tyre_damping *
                                                             traffic_.wheel_velocity(i, t) *
                                                             loc.interpolate_slope(x);
@@ -341,41 +346,40 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     return kappa * w + g_weight(j) * w_slope;
   };
   // q, the wheel unknowns (one per wheel on the bridge), and x_v.
-  const auto solve_wheels_and_vehicle = [&](auto& q) {
-    if (reduced) {
-      // The k × k wheel block on A'_v⁻¹ (file comment): row j reads A'_v⁻¹ at wheel j's DOF.
-      const auto& inv = algebra.reduced_inverse;
-      auto& y = algebra.reduced_solution;
-      y.noalias() = inv.lazyProduct(b.tail(nv));
-      auto& w = algebra.wheel_block[n_on];
-      auto& r = algebra.wheel_rhs[n_on];
-      for (int j = 0; j < n_on; ++j) {
-        const int i = wheels_on_[j];
-        const TrafficWheel& axle = traffic_.wheel(i);
-        const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
-        for (int k = 0; k < n_on; ++k)
-          w(j, k) =
-              g_dot_column(j, k, kappa) + kappa * inv(axle.dof, traffic_.wheel(wheels_on_[k]).dof);
-        w(j, j) += 1.0;
-        const BeamLocation& loc = wheel_locations_[i];
-        r[j] = kappa * loc.interpolate(x0) + g_weight(j) * loc.interpolate_slope(x0) -
-               kappa * y[axle.dof];
-      }
-      if (n_on == 1) {
-        q[0] = r[0] / w(0, 0);
-      } else {
-        algebra.wheel_lu[n_on].compute(w);
-        q = algebra.wheel_lu[n_on].solve(r);
-      }
-      auto x_v = x.tail(nv);
-      x_v = y;
-      for (int k = 0; k < n_on; ++k) x_v += q[k] * inv.col(traffic_.wheel(wheels_on_[k]).dof);
-      return;
-    }
+  auto& q = algebra.wheel_solution[n_on];
+  if (reduced) {
+    // The k × k wheel block on A'_v⁻¹ (file comment): row j reads A'_v⁻¹ at wheel j's DOF.
+    const auto& inv = algebra.reduced_inverse;
+    auto& y = algebra.reduced_solution;
+    y.noalias() = inv.lazyProduct(b.tail(nv));
+    auto& w = algebra.wheel_block[n_on];
+    auto& r = algebra.wheel_rhs[n_on];
     for (int j = 0; j < n_on; ++j) {
       const int i = wheels_on_[j];
       const TrafficWheel& axle = traffic_.wheel(i);
-      const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
+      const double kappa = tyre_coefficient(c, axle);
+      for (int k = 0; k < n_on; ++k)
+        w(j, k) =
+            g_dot_column(j, k, kappa) + kappa * inv(axle.dof, traffic_.wheel(wheels_on_[k]).dof);
+      w(j, j) += 1.0;
+      const BeamLocation& loc = wheel_locations_[i];
+      r[j] = kappa * loc.interpolate(x0) + g_weight(j) * loc.interpolate_slope(x0) -
+             kappa * y[axle.dof];
+    }
+    if (n_on == 1) {
+      q[0] = r[0] / w(0, 0);
+    } else {
+      algebra.wheel_lu[n_on].compute(w);
+      q = algebra.wheel_lu[n_on].solve(r);
+    }
+    auto x_v = x.tail(nv);
+    x_v = y;
+    for (int k = 0; k < n_on; ++k) x_v += q[k] * inv.col(traffic_.wheel(wheels_on_[k]).dof);
+  } else {
+    for (int j = 0; j < n_on; ++j) {
+      const int i = wheels_on_[j];
+      const TrafficWheel& axle = traffic_.wheel(i);
+      const double kappa = tyre_coefficient(c, axle);
       const Index u = axle.dof;
       s(u, u) -= kappa;
       s(u, nv + j) = -1.0;
@@ -389,9 +393,7 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     z = lu.solve(rhs);
     q = z.tail(n_on);
     x.tail(nv) = z.head(nv);
-  };
-  auto& q = algebra.wheel_solution[n_on];
-  solve_wheels_and_vehicle(q);
+  }
   auto x_b = x.head(n_bridge_);
   x_b = x0;
   for (int j = 0; j < n_on; ++j) {
@@ -425,7 +427,7 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
     const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
     if (!loc.on_beam) continue;
     const TrafficWheel& axle = traffic_.wheel(i);
-    const double kappa = c.damping * axle.tyre_damping + c.stiffness * axle.tyre_stiffness;
+    const double kappa = tyre_coefficient(c, axle);
     const double convective = c.stiffness * axle.tyre_damping * traffic_.wheel_velocity(i, t);
     const int u = static_cast<int>(n_bridge_ + axle.dof);
     for (int a = 0; a < 4; ++a) {

@@ -67,17 +67,21 @@ void band_factor_solve(const Band& u, const std::vector<double>& inverse_diagona
     band_factor_solve_impl<0>(u, inverse_diagonal.data(), x, y);
 }
 
-void inverse_diagonal(const Band& u, std::vector<double>& r) {
-  r.resize(static_cast<std::size_t>(u.n()));
-  for (Index j = 0; j < u.n(); ++j) r[static_cast<std::size_t>(j)] = 1.0 / u.at(0, j);
-}
-
 std::vector<double> inverse_diagonal(const Band& u) {
-  std::vector<double> r;
-  inverse_diagonal(u, r);
+  std::vector<double> r(static_cast<std::size_t>(u.n()));
+  for (Index j = 0; j < u.n(); ++j) r[static_cast<std::size_t>(j)] = 1.0 / u.at(0, j);
   return r;
 }
 
+namespace {
+
+/// Both factorisations' error for a pivot <= 0 at `column`.
+[[noreturn]] void throw_not_positive_definite(Index column) {
+  throw NumericalError("the matrix is not positive definite (column " + std::to_string(column) +
+                       ")");
+}
+
+/// Overwrites the upper band of A with U (Uᵀ U = A).
 void band_cholesky_in_place(Band& u) {
   const Index n = u.n(), b = u.b();
   for (Index j = 0; j < n; ++j) {
@@ -90,14 +94,14 @@ void band_cholesky_in_place(Band& u) {
       if (i < j) {
         u.at(j - i, j) = s / u.at(0, i);
       } else {
-        if (!(s > 0.0))
-          throw NumericalError("the matrix is not positive definite (column " + std::to_string(j) +
-                               ")");
+        if (!(s > 0.0)) throw_not_positive_definite(j);
         u.at(0, j) = std::sqrt(s);
       }
     }
   }
 }
+
+}  // namespace
 
 Band band_cholesky(const Band& a, const Band* b_matrix, double sigma) {
   assert(b_matrix == nullptr || b_matrix->b() == a.b());
@@ -162,11 +166,6 @@ void band_product(const Band& a, const double* x, double* y) {
 void band_ldlt_in_place(Band& a) {
   const Index n = a.n(), b = a.b();
   double scaled[max_band_bandwidth + 1];  // D(k) U(k, j) for the rows k above j in the band
-  const auto check = [&](Index j, double d) {
-    if (!(d > 0.0))
-      throw NumericalError("the matrix is not positive definite (column " + std::to_string(j) +
-                           ")");
-  };
   if (b > max_band_bandwidth)
     throw PreconditionError("band_ldlt_in_place", std::to_string(b),
                             "a half-bandwidth of at most " + std::to_string(max_band_bandwidth));
@@ -182,7 +181,7 @@ void band_ldlt_in_place(Band& a) {
       a.at(j - i, j) = u;
       diagonal -= u * s;
     }
-    check(j, diagonal);
+    if (!(diagonal > 0.0)) throw_not_positive_definite(j);
     a.at(0, j) = 1.0 / diagonal;
   }
 }

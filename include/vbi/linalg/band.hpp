@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Symmetric band matrices and their band Cholesky factors. The beams number their DOFs along the
+/// Symmetric band matrices and their band Cholesky and LDLᵀ factors. The beams number their DOFs along the
 /// axis, so their mass and stiffness matrices have half-bandwidth b = 3 at any size; in band form
 /// every product and triangular solve is one contiguous stream (no index arrays, no scattered
 /// access), which is what the modal analysis of 10⁶-DOF bridges and each time step of a small one
@@ -49,13 +49,8 @@ void band_product(const Band& a, const double* x, double* y);
 /// NumericalError naming the column at a pivot ≤ 0 (not positive definite).
 Band band_cholesky(const Band& a, const Band* b_matrix = nullptr, double sigma = 0.0);
 
-/// Overwrites the upper band of A with U (Uᵀ U = A); allocates nothing. Throws as band_cholesky.
-void band_cholesky_in_place(Band& a);
-
 /// 1 / U(j, j) for each j: the solves multiply instead of dividing.
 std::vector<double> inverse_diagonal(const Band& u);
-/// The same into `r` (resized; no allocation when it has the size already).
-void inverse_diagonal(const Band& u, std::vector<double>& r);
 
 /// y = A⁻¹ x for A = Uᵀ U (two streaming passes; y may be x).
 void band_factor_solve(const Band& u, const std::vector<double>& inverse_diagonal, const double* x,
