@@ -11,6 +11,7 @@
 #include <cassert>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "vbi/core/error.hpp"
 #include "vbi/linalg/band.hpp"
 #include "vbi/linalg/cholmod_factor.hpp"
+#include "vbi/linalg/thick_restart_lanczos.hpp"
 #include "vbi/structure/beam_structure.hpp"
 
 namespace vbi {
@@ -209,7 +211,6 @@ struct IdentityProduct {
   Index n;
   Index rows() const { return n; }
   Index cols() const { return n; }
-  void perform_op(const double* x, double* y) const { std::copy(x, x + n, y); }
   const Vector& operator*(const Vector& x) const { return x; }
 };
 
@@ -365,7 +366,6 @@ inline Spectra::SparseSymMatProd<double> mass_operator(const SparseMatrix& mass)
   return Spectra::SparseSymMatProd<double>(mass);
 }
 inline BandProduct mass_operator(const BandProduct& mass) { return mass; }
-inline IdentityProduct mass_operator(const IdentityProduct& mass) { return mass; }
 
 template <class Inverse, class Mass>
 LanczosResult shift_invert_lanczos(Inverse& inverse, const Mass& mass, int count, Index ncv,
@@ -381,8 +381,48 @@ LanczosResult shift_invert_lanczos(Inverse& inverse, const Mass& mass, int count
   result.converged = true;
   // Spectra sorts the back-transformed λ = σ + 1/ν largest first: reverse to ascending.
   result.lambda = eigs.eigenvalues().reverse();
-  result.vectors = eigs.eigenvectors();  // a copy of Spectra's Ritz vectors, moved in
+  result.vectors = eigs.eigenvectors();       // a copy of Spectra's Ritz vectors, moved in
   result.vectors.rowwise().reverseInPlace();  // no second copy at the modal phase's peak
+  return result;
+}
+
+/// The standard form (the band path: Euclidean inner product) takes the thick-restart Lanczos
+/// of linalg/thick_restart_lanczos.hpp, whose passes over the basis are what a 10⁶-DOF step
+/// costs; the generalised form's M inner product stays with Spectra.
+template <class Inverse>
+LanczosResult shift_invert_lanczos(Inverse& inverse, const IdentityProduct& identity, int count,
+                                   Index ncv, double sigma, int max_restarts) {
+  LanczosOptions options;
+  options.count = count;
+  options.basis_size = ncv;
+  options.max_restarts = max_restarts;
+  options.tolerance = 1e-10;  // as for Spectra above
+  LanczosEigenpairs pairs = largest_eigenpairs(
+      identity.n, [&](const double* x, double* y) { inverse.perform_op(x, y); }, options);
+  LanczosResult result;
+  if (!pairs.converged) return result;
+  // ν = 1/(λ − σ): λ = σ + 1/ν, ascending (the columns permuted in place, not copied).
+  std::vector<int> order(static_cast<std::size_t>(count));
+  std::iota(order.begin(), order.end(), 0);
+  const auto lambda_of = [&](int i) { return sigma + 1.0 / pairs.values[i]; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int p, int q) { return lambda_of(p) < lambda_of(q); });
+  result.lambda.resize(count);
+  for (int i = 0; i < count; ++i) result.lambda[i] = lambda_of(order[static_cast<std::size_t>(i)]);
+  result.vectors = std::move(pairs.vectors);
+  std::vector<bool> placed(static_cast<std::size_t>(count), false);
+  for (int start = 0; start < count; ++start) {  // follow each cycle of the permutation
+    if (placed[static_cast<std::size_t>(start)]) continue;
+    int i = start;
+    while (true) {
+      placed[static_cast<std::size_t>(i)] = true;
+      const int from = order[static_cast<std::size_t>(i)];
+      if (from == start) break;
+      result.vectors.col(i).swap(result.vectors.col(from));
+      i = from;
+    }
+  }
+  result.converged = true;
   return result;
 }
 

@@ -33,8 +33,9 @@ struct Modes {
 ///
 /// K and M with a half-bandwidth ≤ 8 (the beams: b = 3) take a band path: K, M and the factors
 /// stored as bands, the R of G by Givens rotations, and Lanczos on the standard form
-/// Uₘ (K − σM)⁻¹ Uₘᵀ (M = Uₘᵀ Uₘ) so that its inner products need no M products
-/// (benchmarks/README.md, "Issue 15").
+/// Uₘ (K − σM)⁻¹ Uₘᵀ (M = Uₘᵀ Uₘ) so that its inner products need no M products, by vbi's
+/// thick-restart Lanczos (linalg/thick_restart_lanczos.hpp) instead of Spectra's
+/// (benchmarks/README.md, "Issue 15", "Thick-restart Lanczos").
 ///
 /// Throws std::invalid_argument if count < 1 or count > n; NumericalError if the solver fails
 /// (K singular or not converged) — never returns a wrong frequency silently.
