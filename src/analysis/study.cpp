@@ -135,10 +135,9 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
     if (vehicle == nullptr)
       throw PreconditionError("Study", "moving_force", "a study needs a vehicle in every cell");
     validate(*vehicle);
-    catalogues_.emplace_back(
-        VehicleBridgeSystem::make_probes(bridges_[cell_bridge_[c]].beam(), vehicle_specs(s),
-                                         s.sensors),
-        vehicle);
+    catalogues_.emplace_back(VehicleBridgeSystem::make_probes(bridges_[cell_bridge_[c]].beam(),
+                                                              vehicle_specs(s), s.sensors),
+                             vehicle);
     std::vector<bool> applies;
     for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
       const SignalDefinition* d = catalogues_.back().find(plan_.signals[j]);
@@ -280,16 +279,18 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
       }
       const unsigned long seed = iso->iso.seed + c.replicate;
       auto& cache = workspace.roads;
-      const auto hit = std::find_if(cache.begin(), cache.end(), [&](const Workspace::CachedRoad& r) {
-        return r.generator == generator && r.seed == seed && r.footprint == s.road.footprint;
-      });
+      const auto hit =
+          std::find_if(cache.begin(), cache.end(), [&](const Workspace::CachedRoad& r) {
+            return r.generator == generator && r.seed == seed && r.footprint == s.road.footprint;
+          });
       if (hit != cache.end()) {
         road_used = hit->profile.get();
       } else {
         SampledProfile profile = generator->generate(seed);
-        auto made = s.road.footprint > 0
-                        ? std::make_unique<const SampledProfile>(moving_average(profile, s.road.footprint))
-                        : std::make_unique<const SampledProfile>(std::move(profile));
+        auto made =
+            s.road.footprint > 0
+                ? std::make_unique<const SampledProfile>(moving_average(profile, s.road.footprint))
+                : std::make_unique<const SampledProfile>(std::move(profile));
         if (cache.size() == Workspace::road_cache_size) cache.erase(cache.begin());
         cache.push_back({generator, seed, s.road.footprint, std::move(made)});
         road_used = cache.back().profile.get();
@@ -332,13 +333,10 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
         workspace.operators[b] = std::make_unique<BridgeOperator>(*bridge);
       shared_operator = workspace.operators[b].get();
     }
-    CrossingResult crossing =
-        simulate_crossing(*bridge, s, *road_used, record_from, shared_operator);
-    HistoryTable& h = crossing.history;
-    const SignalCatalogue& catalogue = catalogues_[c.cell];
-
     // The recorded columns the signals are formed from, in name order (the noise streams are
-    // named by column, so the order of the signals does not matter).
+    // named by column, so the order of the signals does not matter). Unless the history is
+    // kept, the crossing records only these.
+    const SignalCatalogue& catalogue = catalogues_[c.cell];
     std::vector<std::string> measured;
     for (std::size_t j = 0; j < n_signals; ++j) {
       if (!applies_[c.cell][j]) continue;
@@ -347,6 +345,11 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     }
     std::sort(measured.begin(), measured.end());
     measured.erase(std::unique(measured.begin(), measured.end()), measured.end());
+    if (history == nullptr) s.sensors.recorded = measured;
+
+    CrossingResult crossing =
+        simulate_crossing(*bridge, s, *road_used, record_from, shared_operator);
+    HistoryTable& h = crossing.history;
 
     // The sensors (signal/sensor_model): each recorded column anti-alias filtered, resampled to
     // the sensor rate and given its noise, from a stream named by the column.

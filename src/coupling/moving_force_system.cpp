@@ -20,7 +20,7 @@ std::vector<Probe> all_probes(const BeamStructure& beam, const SensorLayout& sen
   }
   const std::vector<Probe> deck = sensor_probes(beam, sensors, n_forces);
   probes.insert(probes.end(), deck.begin(), deck.end());
-  return probes;
+  return keep_recorded(std::move(probes), sensors);
 }
 
 double total_force(const std::vector<MovingForce>& loads) {

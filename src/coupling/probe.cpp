@@ -1,5 +1,7 @@
 #include "vbi/coupling/probe.hpp"
 
+#include <algorithm>
+
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -11,8 +13,8 @@ struct QuantityName {
   const char* unit;
 };
 constexpr QuantityName quantity_names[] = {
-    {"disp", "m"},    {"vel", "m/s"},   {"acc", "m/s^2"},    {"rot", "rad"},
-    {"curv", "1/m"},  {"strain", "1"},  {"moment", "N m"},   {"shear", "N"},
+    {"disp", "m"},   {"vel", "m/s"},  {"acc", "m/s^2"},  {"rot", "rad"},
+    {"curv", "1/m"}, {"strain", "1"}, {"moment", "N m"}, {"shear", "N"},
 };
 static_assert(sizeof(quantity_names) / sizeof(quantity_names[0]) ==
                   sizeof(all_sensor_quantities) / sizeof(all_sensor_quantities[0]),
@@ -78,15 +80,30 @@ BeamFunctional sensor_functional(const BeamStructure& beam, double x, SensorQuan
 
 }  // namespace
 
+std::vector<Probe> keep_recorded(std::vector<Probe> probes, const SensorLayout& layout) {
+  if (layout.recorded.empty()) return probes;
+  for (const std::string& name : layout.recorded)
+    if (std::none_of(probes.begin(), probes.end(), [&](const Probe& p) { return p.name == name; }))
+      throw PreconditionError("keep_recorded", name, "is not a column of this crossing");
+  probes.erase(std::remove_if(probes.begin(), probes.end(),
+                              [&](const Probe& p) {
+                                return p.quantity != ProbeQuantity::time &&
+                                       std::find(layout.recorded.begin(), layout.recorded.end(),
+                                                 p.name) == layout.recorded.end();
+                              }),
+               probes.end());
+  return probes;
+}
+
 std::vector<Probe> sensor_probes(const BeamStructure& beam, const SensorLayout& layout,
                                  int n_loads) {
   std::vector<Probe> probes;
   const SignalWindow crossing{};
   for (const BridgeSensor& sensor : layout.sensors) {
     if (!(sensor.x >= 0.0 && sensor.x <= beam.length()))
-      throw SpecError(ParameterId::output_sensors, sensor.name + ":" + format_number(sensor.x),
-                      "the sensor must lie on the deck, within [0, " +
-                          format_number(beam.length()) + "] m");
+      throw SpecError(
+          ParameterId::output_sensors, sensor.name + ":" + format_number(sensor.x),
+          "the sensor must lie on the deck, within [0, " + format_number(beam.length()) + "] m");
     const SectionPoint point = beam.section_point(sensor.x);
     const double ej = beam.element_bending_stiffness(point.element);
     // The load part of the section forces (beam_functional.hpp): per unit clamped-element moment.
@@ -125,13 +142,25 @@ std::vector<Probe> sensor_probes(const BeamStructure& beam, const SensorLayout& 
     for (int i = 0; i < n_loads; ++i) {
       const std::string name = "deck_under" + std::to_string(i + 1);
       const SignalWindow on_bridge{SignalWindow::Kind::axle_on_bridge, i};
-      probes.push_back({name + "_disp", "m", on_bridge, ProbeQuantity::wheel_deflection, -1, i, {}});
-      probes.push_back({name + "_moment", "N m", on_bridge, ProbeQuantity::wheel_moment, -1, i, {}});
+      probes.push_back(
+          {name + "_disp", "m", on_bridge, ProbeQuantity::wheel_deflection, -1, i, {}});
+      probes.push_back(
+          {name + "_moment", "N m", on_bridge, ProbeQuantity::wheel_moment, -1, i, {}});
       if (!layout.static_response) continue;
-      probes.push_back({name + "_disp_static", "m", on_bridge,
-                        ProbeQuantity::wheel_static_deflection, -1, i, {}});
-      probes.push_back({name + "_moment_static", "N m", on_bridge,
-                        ProbeQuantity::wheel_static_moment, -1, i, {}});
+      probes.push_back({name + "_disp_static",
+                        "m",
+                        on_bridge,
+                        ProbeQuantity::wheel_static_deflection,
+                        -1,
+                        i,
+                        {}});
+      probes.push_back({name + "_moment_static",
+                        "N m",
+                        on_bridge,
+                        ProbeQuantity::wheel_static_moment,
+                        -1,
+                        i,
+                        {}});
     }
   }
   return probes;

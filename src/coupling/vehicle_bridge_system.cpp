@@ -486,7 +486,7 @@ std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
   }
   const std::vector<Probe> deck = sensor_probes(beam, sensors, first_wheel);
   p.insert(p.end(), deck.begin(), deck.end());
-  return p;
+  return keep_recorded(std::move(p), sensors);
 }
 
 void append_vehicle_probes(std::vector<Probe>& p, const Vehicle& vehicle, bool all_dofs,

@@ -5,6 +5,7 @@
 
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/analysis/load_effects.hpp"
+#include "vbi/core/error.hpp"
 
 using namespace vbi;
 
@@ -23,10 +24,10 @@ Scenario moving_force_with_sensors() {
 TEST_CASE("sensor columns: names, units, and the same values as the fixed midspan probe",
           "[coupling][sensors]") {
   const CrossingResult r = simulate_crossing(moving_force_with_sensors());
-  for (const char* name : {"mid_disp", "mid_vel", "mid_acc", "mid_rot", "mid_curv", "mid_moment",
-                           "mid_shear", "mid_disp_static", "mid_moment_static", "off_node_shear",
-                           "deck_under1_disp", "deck_under1_moment", "deck_under1_disp_static",
-                           "deck_under1_moment_static"})
+  for (const char* name :
+       {"mid_disp", "mid_vel", "mid_acc", "mid_rot", "mid_curv", "mid_moment", "mid_shear",
+        "mid_disp_static", "mid_moment_static", "off_node_shear", "deck_under1_disp",
+        "deck_under1_moment", "deck_under1_disp_static", "deck_under1_moment_static"})
     CHECK(r.history.has_column(name));
   CHECK_FALSE(r.history.has_column("mid_acc_static"));  // no static part of an acceleration
   CHECK(r.history.column("mid_disp") == r.history.column("bridge_mid_disp"));
@@ -76,4 +77,22 @@ TEST_CASE("extremes: time and position of each column's max and min, and the DAF
                std::max(std::abs(quasi_static.max), std::abs(quasi_static.min))));
   CHECK(std::isnan(find("mid_acc").dynamic_amplification));
   CHECK(extremes_csv(e).rfind("column,unit,max,t_at_max_s", 0) == 0);
+}
+
+TEST_CASE("recorded columns: only those asked for (and t), each with the values of a full run",
+          "[coupling][sensors]") {
+  // A study that keeps no histories records just its signals' columns (coupling/sensor_layout).
+  Scenario s;  // the seed quarter car
+  s.sensors.sensors = {{"mid", 7.5}};
+  const CrossingResult full = simulate_crossing(s);
+  s.sensors.recorded = {"mid_moment", "axle1_acc", "contact1_force"};
+  const CrossingResult part = simulate_crossing(s);
+  REQUIRE(part.history.n_columns() == 4);
+  CHECK(part.history.column_index("t") == 0);
+  for (const char* name : {"t", "mid_moment", "axle1_acc", "contact1_force"})
+    CHECK(part.history.column(name) == full.history.column(name));
+  CHECK_FALSE(part.history.has_column("bridge_mid_disp"));
+
+  s.sensors.recorded = {"no_such_column"};
+  CHECK_THROWS_AS(simulate_crossing(s), PreconditionError);
 }

@@ -54,9 +54,9 @@ struct Probe {
   std::string unit;  ///< of the value, e.g. "m/s^2"
   SignalWindow window;
   ProbeQuantity quantity = ProbeQuantity::time;
-  Index dof = -1;         ///< dof_*: index in the vehicle's DOFs (a coupled system) or the state
-  int axle = -1;          ///< contact_force, road_elevation: 0-based global wheel index
-  BeamLocation location;  ///< bridge_*: where on the beam
+  Index dof = -1;          ///< dof_*: index in the vehicle's DOFs (a coupled system) or the state
+  int axle = -1;           ///< contact_force, road_elevation: 0-based global wheel index
+  BeamLocation location;   ///< bridge_*: where on the beam
   BeamFunctional section;  ///< bridge_section, section_force, static_section: what, where
   int rate = 0;  ///< bridge_section, vehicle_coordinate: 0 displacement, 1 velocity, 2 acceleration
   Vector combination;  ///< vehicle_coordinate: its row over the vehicle's DOFs (from `dof` on)
@@ -81,6 +81,10 @@ std::vector<Probe> bridge_probes(const BeamStructure& beam);
 /// sensor off the deck.
 std::vector<Probe> sensor_probes(const BeamStructure& beam, const SensorLayout& layout,
                                  int n_loads);
+
+/// `probes` restricted to layout.recorded (and `t`), in their order; all of them when it is
+/// empty. Throws PreconditionError for a recorded name that is not among them.
+std::vector<Probe> keep_recorded(std::vector<Probe> probes, const SensorLayout& layout);
 
 /// Whether any probe needs the static deck state (DeckResponse::update before a row).
 bool needs_static_state(const std::vector<Probe>& probes);

@@ -35,16 +35,20 @@ bool has_static_part(SensorQuantity q);
 struct SensorLayout {
   std::vector<BridgeSensor> sensors;
   /// Default: all but strain (which needs fibre_distance).
-  std::vector<SensorQuantity> quantities{SensorQuantity::disp, SensorQuantity::vel,
-                                         SensorQuantity::acc,  SensorQuantity::rot,
-                                         SensorQuantity::curv, SensorQuantity::moment,
-                                         SensorQuantity::shear};
-  double fibre_distance = 0.0;  ///< c [m] below the neutral axis (strain only)
-  bool under_wheels = false;    ///< deck deflection and moment under each wheel
+  std::vector<SensorQuantity> quantities{
+      SensorQuantity::disp, SensorQuantity::vel,    SensorQuantity::acc,  SensorQuantity::rot,
+      SensorQuantity::curv, SensorQuantity::moment, SensorQuantity::shear};
+  double fibre_distance = 0.0;   ///< c [m] below the neutral axis (strain only)
+  bool under_wheels = false;     ///< deck deflection and moment under each wheel
   bool static_response = false;  ///< `<column>_static` beside every quasi-static column
   /// Every vehicle coordinate's _disp, _vel and _acc (output.vehicle_dofs = all); otherwise the
   /// bodies' bounce disp and acc, their pitch acc and the axles' disp and acc.
   bool all_vehicle_dofs = false;
+  /// Only these columns (and `t`) are recorded, in their usual order; empty: every column. A
+  /// study that keeps no histories records just the columns its signals are formed from: the
+  /// others (contact forces, road, deck response) cost more a step than the bridge's force
+  /// product on a seed-plan crossing (benchmarks/README.md, "Columns a study records").
+  std::vector<std::string> recorded;
   bool empty() const { return sensors.empty() && !under_wheels; }
 };
 
