@@ -129,7 +129,12 @@ LanczosEigenpairs largest_eigenpairs(Index n, const SymmetricOperator& a,
         selected.col(i) = ritz.eigenvectors().col(p);
         result.values[i] = theta[p];
       }
-      result.vectors.noalias() = v * selected;
+      // The Ritz vectors overwrite the first columns of the basis, which then shrinks in place
+      // (a column-major conservativeResize is a realloc): no second n × count matrix beside the
+      // basis at the modal analysis's peak.
+      rotate_basis(v, selected);
+      v.conservativeResize(n, count);
+      result.vectors = std::move(v);
       result.converged = true;
       result.n_restarts = restart;
       return result;
