@@ -1,6 +1,7 @@
 #include "vbi/coupling/bridge_operator.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace vbi {
 namespace {
@@ -13,21 +14,36 @@ Vector values_on(const SparseMatrix& pattern, const SparseMatrix& m) {
   return Eigen::Map<const Vector>(aligned.valuePtr(), aligned.nonZeros());
 }
 
-/// r −= M w1 + K w2 for symmetric bands M, K of half-bandwidth b (B = b, or 0 for any b), with
-/// w1 = a + αv and w2 = u + βv. Rows go in blocks; a block's w (with b rows of margin on each
-/// side) is formed in a stack buffer that stays in L1, so at 10⁶ DOFs w is never written to
-/// memory: one stream of M, K, u, v, a and r. Row i reads column i of each band below the
-/// diagonal and, above it, entry (i, i + d) at offset d of column i + d: d (b + 2) past column
-/// i's start.
+/// Two doubles in one SSE2 register (GCC's and Clang's vector extension: portable, and the same
+/// IEEE operations lane by lane as the scalar code, so the same bits).
+using DoublePair = double __attribute__((vector_size(16)));
+inline DoublePair load_pair(const double* p) {
+  DoublePair x;
+  std::memcpy(&x, p, sizeof x);  // unaligned
+  return x;
+}
+inline void store_pair(double* p, DoublePair x) { std::memcpy(p, &x, sizeof x); }
+
+/// r −= M w1 + K w2 for symmetric band matrices held by diagonals (BandDiagonals), half-bandwidth
+/// b (B = b, or 0 for any b), with w1 = a + αv and w2 = u + βv. Row i is
+///   diagonal + Σ_{d=1..b} (M_d[i−d] w1[i−d] + K_d[i−d] w2[i−d] + M_d[i] w1[i+d] + K_d[i] w2[i+d]),
+/// added in that order; away from the ends every access is contiguous in i, so rows go in pairs
+/// (DoublePair), the first and last b rows one at a time with only their terms. Rows go in blocks;
+/// a block's w (with b rows of margin on each side) is formed in a stack buffer that stays in L1,
+/// so at 10⁶ DOFs w is never written to memory: one stream of M, K, u, v, a and r.
 template <int B>
-void subtract_band_forces(const Band& m, const Band& k, double alpha, double beta,
+void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double alpha, double beta,
                           const double* __restrict u, const double* __restrict v,
                           const double* __restrict a, double* __restrict r) {
   constexpr Index block = 512;
   const Index n = m.n(), b = B > 0 ? B : m.b();
-  const double* __restrict mb = m.data();
-  const double* __restrict kb = k.data();
   double w1_buffer[block + 2 * max_band_bandwidth], w2_buffer[block + 2 * max_band_bandwidth];
+  const double* md[max_band_bandwidth + 1] = {};
+  const double* kd[max_band_bandwidth + 1] = {};
+  for (Index d = 0; d <= b; ++d) {
+    md[d] = m.diagonal(d);
+    kd[d] = k.diagonal(d);
+  }
   for (Index i0 = 0; i0 < n; i0 += block) {
     const Index i1 = std::min(n, i0 + block);
     const Index first = std::max<Index>(0, i0 - b), last = std::min(n, i1 + b);
@@ -38,21 +54,35 @@ void subtract_band_forces(const Band& m, const Band& k, double alpha, double bet
       w1[i] = a[i] + alpha * v[i];
       w2[i] = u[i] + beta * v[i];
     }
-    for (Index i = i0; i < i1; ++i) {
-      const double* mc = mb + i * (b + 1);
-      const double* kc = kb + i * (b + 1);
-      double sum = mc[0] * w1[i] + kc[0] * w2[i];
+    const auto one_row = [&](Index i) {
+      double sum = md[0][i] * w1[i] + kd[0][i] * w2[i];
       if (i >= b && i + b < n) {
         for (Index d = 1; d <= b; ++d)
-          sum += mc[d] * w1[i - d] + kc[d] * w2[i - d] + mc[d * (b + 2)] * w1[i + d] +
-                 kc[d * (b + 2)] * w2[i + d];
+          sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d] + md[d][i] * w1[i + d] +
+                 kd[d][i] * w2[i + d];
       } else {
-        for (Index d = 1; d <= std::min(b, i); ++d) sum += mc[d] * w1[i - d] + kc[d] * w2[i - d];
+        for (Index d = 1; d <= std::min(b, i); ++d)
+          sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d];
         for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
-          sum += mc[d * (b + 2)] * w1[i + d] + kc[d * (b + 2)] * w2[i + d];
+          sum += md[d][i] * w1[i + d] + kd[d][i] * w2[i + d];
       }
       r[i] -= sum;
+    };
+    const Index interior_begin = std::max(i0, b),
+                interior_end = std::max(interior_begin, std::min(i1, n - b));
+    for (Index i = i0; i < std::min(i1, interior_begin); ++i) one_row(i);
+    Index i = interior_begin;
+    for (; i + 2 <= interior_end; i += 2) {
+      DoublePair sum =
+          load_pair(md[0] + i) * load_pair(w1 + i) + load_pair(kd[0] + i) * load_pair(w2 + i);
+      for (Index d = 1; d <= b; ++d)
+        sum += load_pair(md[d] + i - d) * load_pair(w1 + i - d) +
+               load_pair(kd[d] + i - d) * load_pair(w2 + i - d) +
+               load_pair(md[d] + i) * load_pair(w1 + i + d) +
+               load_pair(kd[d] + i) * load_pair(w2 + i + d);
+      store_pair(r + i, load_pair(r + i) - sum);
     }
+    for (; i < i1; ++i) one_row(i);
   }
 }
 
@@ -63,8 +93,8 @@ BridgeOperator::BridgeOperator(const Bridge& bridge, Storage storage)
   const Index b = std::max(half_bandwidth(bridge.mass()), half_bandwidth(bridge.stiffness()));
   banded_ = storage == Storage::automatic && b <= max_band_bandwidth;
   if (banded_) {
-    mass_band_ = to_band(bridge.mass(), b);
-    stiffness_band_ = to_band(bridge.stiffness(), b);
+    mass_diagonals_ = BandDiagonals(to_band(bridge.mass(), b));
+    stiffness_diagonals_ = BandDiagonals(to_band(bridge.stiffness(), b));
     factor_band_ = Band(n_, b);
     return;
   }
@@ -85,15 +115,16 @@ BridgeOperator::BridgeOperator(const Bridge& bridge, Storage storage)
 void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, VectorRef y) const {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
   if (banded_) {
-    // y = cm M x + ck K x, row by row over both bands.
-    const Index n = n_, b = mass_band_.b();
+    // y = cm M x + ck K x, row by row: the terms below the diagonal first, then those above.
+    const Index n = n_, b = mass_diagonals_.b();
+    const BandDiagonals& m = mass_diagonals_;
+    const BandDiagonals& k = stiffness_diagonals_;
     for (Index i = 0; i < n; ++i) {
-      const double* mc = mass_band_.column(i);
-      const double* kc = stiffness_band_.column(i);
-      double sum = (cm * mc[0] + ck * kc[0]) * x[i];
-      for (Index d = 1; d <= std::min(b, i); ++d) sum += (cm * mc[d] + ck * kc[d]) * x[i - d];
+      double sum = (cm * m.at(0, i) + ck * k.at(0, i)) * x[i];
+      for (Index d = 1; d <= std::min(b, i); ++d)
+        sum += (cm * m.at(d, i) + ck * k.at(d, i)) * x[i - d];
       for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
-        sum += (cm * mass_band_.at(d, i + d) + ck * stiffness_band_.at(d, i + d)) * x[i + d];
+        sum += (cm * m.at(d, i + d) + ck * k.at(d, i + d)) * x[i + d];
       y[i] = sum;
     }
     return;
@@ -120,12 +151,12 @@ void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, Vec
 void BridgeOperator::subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                      VectorRef r) const {
   if (banded_) {
-    if (mass_band_.b() == 3)
-      subtract_band_forces<3>(mass_band_, stiffness_band_, alpha_, beta_, u.data(), v.data(),
-                              a.data(), r.data());
+    if (mass_diagonals_.b() == 3)
+      subtract_band_forces<3>(mass_diagonals_, stiffness_diagonals_, alpha_, beta_, u.data(),
+                              v.data(), a.data(), r.data());
     else
-      subtract_band_forces<0>(mass_band_, stiffness_band_, alpha_, beta_, u.data(), v.data(),
-                              a.data(), r.data());
+      subtract_band_forces<0>(mass_diagonals_, stiffness_diagonals_, alpha_, beta_, u.data(),
+                              v.data(), a.data(), r.data());
     return;
   }
   const int* outer = pattern_.outerIndexPtr();
@@ -151,10 +182,11 @@ void BridgeOperator::factorize(const EffectiveCoefficients& c) {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
   factorized_for_ = {-1.0, -1.0, -1.0};  // until the factorisation below has succeeded
   if (banded_) {
-    double* f = factor_band_.data();
-    const double* m = mass_band_.data();
-    const double* k = stiffness_band_.data();
-    for (std::size_t q = 0; q < factor_band_.size(); ++q) f[q] = cm * m[q] + ck * k[q];
+    const Index b = factor_band_.b();
+    for (Index j = 0; j < n_; ++j)
+      for (Index d = 0; d <= b; ++d)
+        factor_band_.at(d, j) =
+            d <= j ? cm * mass_diagonals_.at(d, j) + ck * stiffness_diagonals_.at(d, j) : 0.0;
     band_ldlt_in_place(factor_band_);
   } else {
     Eigen::Map<Vector>(pattern_.valuePtr(), pattern_.nonZeros()) = cm * mass_ + ck * stiffness_;

@@ -10,6 +10,16 @@
 
 namespace vbi {
 
+BandDiagonals::BandDiagonals(const Band& band)
+    : n_(band.n()),
+      b_(band.b()),
+      stride_(band.n() + 2 * band.b()),
+      a_(static_cast<std::size_t>((band.b() + 1) * (band.n() + 2 * band.b())), 0.0) {
+  for (Index d = 0; d <= b_; ++d)
+    for (Index i = 0; i + d < n_; ++i)
+      a_[static_cast<std::size_t>(d * stride_ + b_ + i)] = band.at(d, i + d);
+}
+
 Index half_bandwidth(const SparseMatrix& matrix) {
   Index b = 0;
   for (Index j = 0; j < matrix.outerSize(); ++j)

@@ -23,9 +23,7 @@ Matrix random_band(Index n, Index b, double margin, unsigned seed) {
   return a;
 }
 
-Band band_of(const Matrix& a, Index b) {
-  return to_band(SparseMatrix(a.sparseView()), b);
-}
+Band band_of(const Matrix& a, Index b) { return to_band(SparseMatrix(a.sparseView()), b); }
 
 }  // namespace
 
@@ -76,4 +74,20 @@ TEST_CASE("band Cholesky, its solve and product agree with the dense ones", "[li
   CHECK((y - reference.solve(x)).norm() <= 1e-13 * y.norm());
   band_product(a_band, x.data(), product.data());
   CHECK((product - a * x).norm() <= 1e-14 * (a * x).norm());
+}
+
+TEST_CASE("band by diagonals: the entries of the band, zero padding on both ends", "[linalg]") {
+  const Index b = GENERATE(Index{1}, Index{3}, Index{5});
+  const Index n = GENERATE(Index{2}, Index{7}, Index{40});
+  const Matrix a = random_band(n, b, 0.5, 29);
+  const BandDiagonals diagonals(band_of(a, b));
+  REQUIRE(diagonals.n() == n);
+  REQUIRE(diagonals.b() == b);
+  for (Index d = 0; d <= b; ++d) {
+    for (Index i = -b; i < n + b; ++i) {
+      const bool inside = i >= 0 && i + d < n;
+      CHECK(diagonals.diagonal(d)[i] == (inside ? a(i, i + d) : 0.0));
+    }
+    for (Index j = d; j < n; ++j) CHECK(diagonals.at(d, j) == a(j - d, j));
+  }
 }

@@ -70,8 +70,8 @@ class BridgeOperator {
 
   // Band path.
   bool banded_ = false;
-  Band mass_band_, stiffness_band_;    ///< upper bands of M and K
-  Band factor_band_;                   ///< A = Uᵀ D U (band_ldlt_in_place; factorize)
+  BandDiagonals mass_diagonals_, stiffness_diagonals_;  ///< M and K by diagonals
+  Band factor_band_;  ///< A = Uᵀ D U (band_ldlt_in_place; factorize)
 
   // General path.
   SparseMatrix pattern_;     ///< upper triangle of the effective matrix; values: factorize()

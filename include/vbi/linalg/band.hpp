@@ -36,6 +36,28 @@ class Band {
 /// The widest band path the loops are meant for (every beam: 3).
 constexpr Index max_band_bandwidth = 8;
 
+/// The same symmetric band matrix held by diagonals: diagonal(d)[i] = A(i, i + d), d = 0..b,
+/// each diagonal padded with b zeros before row 0 and after row n − 1 (readable, and zero
+/// outside the matrix, for i in [−b, n + b)). A product row Σ_d A(i, i + d) x[i + d] +
+/// A(i − d, i) x[i − d] then reads every array contiguously in i, so two rows can go side by
+/// side in one vector register — the layout a vectorised product needs (Band's column layout is
+/// the one a factorisation needs).
+class BandDiagonals {
+ public:
+  BandDiagonals() = default;
+  explicit BandDiagonals(const Band& band);
+  Index n() const { return n_; }
+  Index b() const { return b_; }
+  /// Row i's entry A(i, i + d) at [i], for i in [−b, n + b).
+  const double* diagonal(Index d) const { return a_.data() + d * stride_ + b_; }
+  /// A(j − d, j) (Band::at's indexing), for 0 ≤ d ≤ min(b, j).
+  double at(Index d, Index j) const { return diagonal(d)[j - d]; }
+
+ private:
+  Index n_ = 0, b_ = 0, stride_ = 0;
+  std::vector<double> a_;
+};
+
 /// The largest |i − j| over the stored entries of `matrix`.
 Index half_bandwidth(const SparseMatrix& matrix);
 
