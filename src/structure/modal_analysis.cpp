@@ -205,7 +205,8 @@ class StandardInverse {
   mutable Vector t_, s_;
 };
 
-/// The identity as Spectra's B operator (the standard form's inner product).
+/// The identity: the standard form's inner product (the estimate's "M" products), and the type
+/// that sends the standard form to the thick-restart Lanczos (shift_invert_lanczos below).
 struct IdentityProduct {
   using Scalar = double;
   Index n;
