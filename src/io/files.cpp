@@ -23,6 +23,28 @@ namespace {
   throw InputError(path, "", what + ": " + std::strerror(error));
 }
 
+/// fsync of a file or folder opened with `flags`; the system's reason in an InputError.
+void sync_opened(const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int error = errno;
+    if (fd >= 0) ::close(fd);
+    io_failure(path, "cannot sync it", error);
+  }
+  ::close(fd);
+}
+
+}  // namespace
+
+void sync_file(const std::string& path) { sync_opened(path, O_RDONLY); }
+
+void sync_folder_of(const std::string& path) {
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  sync_opened(folder.empty() ? "." : folder, O_RDONLY | O_DIRECTORY);
+}
+
+namespace {
+
 /// A file written under a name no other process or thread uses, fsynced, then renamed into place
 /// and the folder fsynced, so a reader sees the old file or the whole new one, even after a crash.
 /// On any failure the temporary is removed and the old file is left as it was.
@@ -74,14 +96,7 @@ class AtomicFile {
     if (::rename(temporary_.c_str(), path_.c_str()) != 0)
       io_failure(path_, "cannot rename " + temporary_ + " into place", errno);
     committed_ = true;
-    // The rename itself is durable once the folder is synced.
-    std::string folder = std::filesystem::path(path_).parent_path().string();
-    if (folder.empty()) folder = ".";
-    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir >= 0) {
-      ::fsync(dir);
-      ::close(dir);
-    }
+    sync_folder_of(path_);  // the rename itself is durable once the folder is synced
   }
 
  private:

@@ -1,13 +1,10 @@
 #include "vbi/io/history_store.hpp"
 
-#include <fcntl.h>
 #include <omp.h>
 #include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 
 #include "hdf5_handle.hpp"
@@ -27,17 +24,6 @@ namespace {
 constexpr hsize_t rows_per_chunk = 1024;
 
 std::string dataset_name(std::size_t index) { return "sample_" + std::to_string(index); }
-
-/// fsync of a file or folder by path; the system's reason in an InputError on failure.
-void sync_path(const std::string& path, int flags) {
-  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    const int error = errno;
-    if (fd >= 0) ::close(fd);
-    throw InputError(path, "", std::string("cannot sync it: ") + std::strerror(error));
-  }
-  ::close(fd);
-}
 
 /// The stored chunks of one history: as HDF5's shuffle and deflate filters would store them, so
 /// that any reader decodes them; made on the run's threads (compression is most of the cost of
@@ -59,10 +45,12 @@ std::vector<unsigned char> encode_chunk(const HistoryTable& h, hsize_t c, int le
   const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
   std::vector<unsigned char> shuffled(n * sizeof(double));
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < sizeof(double); ++j) shuffled[j * n + i] = bytes[i * sizeof(double) + j];
+    for (std::size_t j = 0; j < sizeof(double); ++j)
+      shuffled[j * n + i] = bytes[i * sizeof(double) + j];
   uLongf size = compressBound(static_cast<uLong>(shuffled.size()));
   std::vector<unsigned char> out(size);
-  if (compress2(out.data(), &size, shuffled.data(), static_cast<uLong>(shuffled.size()), level) != Z_OK)
+  if (compress2(out.data(), &size, shuffled.data(), static_cast<uLong>(shuffled.size()), level) !=
+      Z_OK)
     throw std::runtime_error("zlib could not compress a history chunk");
   out.resize(size);
   return out;
@@ -87,9 +75,9 @@ void write_sample(hid_t file, const std::string& path, std::size_t index,
     }
   }
   const std::string name = dataset_name(index);
-  const Id dataset = check_id(H5Dcreate2(file, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT,
-                                         dcpl, H5P_DEFAULT),
-                              H5Dclose, path, "create a history dataset");
+  const Id dataset = check_id(
+      H5Dcreate2(file, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+      H5Dclose, path, "create a history dataset");
   if (has_values && !encoded.empty()) {
     for (hsize_t c = 0; c < encoded.size(); ++c) {
       const hsize_t offset[2] = {c * chunk_rows_of(history), 0};
@@ -97,8 +85,8 @@ void write_sample(hid_t file, const std::string& path, std::size_t index,
             path, "write a history chunk (disk full?)");
     }
   } else if (has_values) {
-    check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, history.data()),
-          path, "write a history (disk full?)");
+    check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, history.data()), path,
+          "write a history (disk full?)");
   }
 
   // Attributes: the column names (variable-length UTF-8 strings: h5py reads them as str) and
@@ -111,14 +99,14 @@ void write_sample(hid_t file, const std::string& path, std::size_t index,
   const hsize_t n_names[1] = {names.size()};
   const Id names_space =
       check_id(H5Screate_simple(1, n_names, nullptr), H5Sclose, path, "create a space");
-  const Id columns = check_id(H5Acreate2(dataset, "columns", text, names_space, H5P_DEFAULT,
-                                         H5P_DEFAULT),
-                              H5Aclose, path, "create the columns attribute");
+  const Id columns =
+      check_id(H5Acreate2(dataset, "columns", text, names_space, H5P_DEFAULT, H5P_DEFAULT),
+               H5Aclose, path, "create the columns attribute");
   check(H5Awrite(columns, text, names.data()), path, "write the columns attribute");
   const Id scalar = check_id(H5Screate(H5S_SCALAR), H5Sclose, path, "create a space");
-  const Id index_attribute = check_id(
-      H5Acreate2(dataset, "index", H5T_STD_U64LE, scalar, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-      path, "create the index attribute");
+  const Id index_attribute =
+      check_id(H5Acreate2(dataset, "index", H5T_STD_U64LE, scalar, H5P_DEFAULT, H5P_DEFAULT),
+               H5Aclose, path, "create the index attribute");
   const std::uint64_t value = index;
   check(H5Awrite(index_attribute, H5T_NATIVE_UINT64, &value), path, "write the index attribute");
 }
@@ -161,18 +149,20 @@ void write_history_file(const std::string& path, const std::vector<SampleResult>
   const std::string temporary = path + ".partial." + std::to_string(::getpid());
   try {
     {
-      const Id file = check_id(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                               H5Fclose, path, "create the file (can the folder be written?)");
+      const Id file =
+          check_id(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                   path, "create the file (can the folder be written?)");
       for (std::size_t k = 0; k < samples.size(); ++k)
         if (samples[k].history)
           write_sample(file, path, samples[k].index, *samples[k].history, compression, encoded[k]);
       check(H5Fflush(file, H5F_SCOPE_GLOBAL), path, "flush the file (disk full?)");
     }  // closed
-    sync_path(temporary, O_RDONLY);
+    sync_file(temporary);
     std::error_code ec;
     fs::rename(temporary, path, ec);
-    if (ec) throw InputError(path, "", "cannot rename " + temporary + " into place: " + ec.message());
-    sync_path(fs::path(path).parent_path().string(), O_RDONLY | O_DIRECTORY);
+    if (ec)
+      throw InputError(path, "", "cannot rename " + temporary + " into place: " + ec.message());
+    sync_folder_of(path);
   } catch (...) {
     std::error_code ec;
     fs::remove(temporary, ec);
@@ -203,15 +193,13 @@ std::vector<std::size_t> history_file_indices(const std::string& path) {
   return indices;
 }
 
-HistoryTable read_history_file(const std::string& path, std::size_t index) {
-  hdf5::quiet();
-  const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.valid()) fail(path, "is not a readable HDF5 history file");
+namespace {
+
+/// The history /sample_<index> of the open file (which holds it).
+HistoryTable read_sample(const Id& file, const std::string& path, std::size_t index) {
   const std::string name = dataset_name(index);
-  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
-    fail(path, "holds no history of sample " + std::to_string(index));
-  const Id dataset = check_id(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, path,
-                              "open a history");
+  const Id dataset =
+      check_id(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, path, "open a history");
   const Id space = check_id(H5Dget_space(dataset), H5Sclose, path, "read a shape");
   hsize_t dims[2] = {0, 0};
   if (H5Sget_simple_extent_ndims(space) != 2 || H5Sget_simple_extent_dims(space, dims, nullptr) < 0)
@@ -240,6 +228,17 @@ HistoryTable read_history_file(const std::string& path, std::size_t index) {
   return table;
 }
 
+}  // namespace
+
+HistoryTable read_history_file(const std::string& path, std::size_t index) {
+  hdf5::quiet();
+  const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) fail(path, "is not a readable HDF5 history file");
+  if (H5Lexists(file, dataset_name(index).c_str(), H5P_DEFAULT) <= 0)
+    fail(path, "holds no history of sample " + std::to_string(index));
+  return read_sample(file, path, index);
+}
+
 HistoryTable read_history(const std::string& folder, std::size_t index) {
   std::vector<std::string> files;
   std::error_code ec;
@@ -251,7 +250,7 @@ HistoryTable read_history(const std::string& folder, std::size_t index) {
   for (const std::string& path : files) {
     const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (file.valid() && H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0)
-      return read_history_file(path, index);
+      return read_sample(file, path, index);  // the file already open, not opened again
   }
   throw InputError(folder, std::to_string(index),
                    "no kept history of this sample in its histories/ (was "
@@ -267,7 +266,8 @@ std::size_t gather_histories(const std::vector<std::string>& folders, const std:
     for (const auto& entry : fs::directory_iterator(fs::path(folders[k]) / "histories", ec)) {
       const std::string name = entry.path().filename().string();
       const std::string extension = entry.path().extension().string();
-      if (name.find(".partial.") == std::string::npos && (extension == ".h5" || extension == ".csv"))
+      if (name.find(".partial.") == std::string::npos &&
+          (extension == ".h5" || extension == ".csv"))
         files.push_back(entry.path());
     }
     if (files.empty()) continue;
@@ -276,13 +276,12 @@ std::size_t gather_histories(const std::vector<std::string>& folders, const std:
     std::sort(files.begin(), files.end());
     for (const fs::path& file : files) {
       const std::string name = file.filename().string();
-      const fs::path to = target / (file.extension() == ".h5"
-                                        ? "part" + std::to_string(k + 1) + "." + name : name);
+      const fs::path to =
+          target / (file.extension() == ".h5" ? "part" + std::to_string(k + 1) + "." + name : name);
       if (fs::exists(to, ec)) continue;  // a CSV history of a sample found twice
       fs::create_hard_link(file, to, ec);
       if (ec) fs::copy_file(file, to, ec);
-      if (ec)
-        throw InputError("--out", out, "cannot copy " + file.string() + ": " + ec.message());
+      if (ec) throw InputError("--out", out, "cannot copy " + file.string() + ": " + ec.message());
       ++n_files;
     }
   }
@@ -298,8 +297,7 @@ HistoryStoreWriter::HistoryStoreWriter(const std::string& folder, const std::str
       n_threads_(options.n_threads > 0 ? options.n_threads : omp_get_max_threads()) {
   std::error_code ec;
   fs::create_directories(folder_, ec);
-  if (ec)
-    throw InputError("--out", folder, "cannot create its histories/ folder: " + ec.message());
+  if (ec) throw InputError("--out", folder, "cannot create its histories/ folder: " + ec.message());
   // What a killed writer of this name left half-written (this process holds the folder's lock).
   for (const auto& entry : fs::directory_iterator(folder_, ec)) {
     const std::string file = entry.path().filename().string();
@@ -318,9 +316,8 @@ void HistoryStoreWriter::append(const std::vector<SampleResult>& chunk) {
   }
   if (std::none_of(chunk.begin(), chunk.end(), [](const SampleResult& s) { return s.history; }))
     return;
-  write_history_file(
-      (fs::path(folder_) / (prefix_ + std::to_string(++n_files_) + ".h5")).string(), chunk,
-      compression_, n_threads_);
+  write_history_file((fs::path(folder_) / (prefix_ + std::to_string(++n_files_) + ".h5")).string(),
+                     chunk, compression_, n_threads_);
 }
 
 }  // namespace vbi

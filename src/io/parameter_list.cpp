@@ -1,7 +1,6 @@
 #include "vbi/io/parameter_list.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -29,34 +28,10 @@ std::string Range::describe() const {
   return "";
 }
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
-std::optional<double> as_finite_number(const std::string& text) {
-  const std::string t = trim(text);
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(t.c_str(), &end);
-  if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(value))
-    return std::nullopt;
-  return value;
-}
-
 double parse_number(const std::string& key, const std::string& text) {
   const std::optional<double> value = as_finite_number(text);
   if (!value) throw InputError(key, text, "must be a finite number");
   return *value;
-}
-
-std::optional<double> as_number(const std::string& text) {
-  double x = 0.0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), x);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) return std::nullopt;
-  return x;
 }
 
 long parse_integer(const std::string& key, const std::string& text) {
@@ -83,18 +58,6 @@ std::vector<std::string> split_list(const std::string& key, const std::string& t
 }
 
 namespace {
-
-std::string join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
-}
-
-std::string join_numbers(const std::vector<double>& values) {
-  std::vector<std::string> items;
-  for (double v : values) items.push_back(format_number(v));
-  return join(items, ",");
-}
 
 void check_range(const std::string& key, const std::string& text, double value, const Range& r,
                  const std::string& unit) {

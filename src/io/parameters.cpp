@@ -1,6 +1,6 @@
-// Every key of vbi, declared once: its spelling (the constants below, the only place a key is
-// written), unit, range, help and the field it is bound to; then the conversion of the parsed
-// fields into the library's typed specs, with the checks that need more than one key.
+// The reading of a configuration into the fields the keys are bound to (their declarations:
+// parameter_declarations.cpp), and the conversion of those fields into the library's typed
+// specs, with the checks that need more than one key.
 #include "vbi/io/parameters.hpp"
 
 #include <algorithm>
@@ -22,697 +22,16 @@ namespace vbi {
 
 namespace {
 
-const std::vector<std::string> road_classes{"A", "B", "C", "D", "E", "F", "G", "H"};
-
-std::vector<std::string> vehicle_models() {
-  std::vector<std::string> names{"moving_force"};
-  for (const VehiclePreset& p : vehicle_presets()) names.push_back(p.name);
-  names.push_back("file");
-  return names;
-}
-
-std::vector<std::string> preset_names() {
-  std::vector<std::string> names;
-  for (const VehiclePreset& p : vehicle_presets()) names.push_back(p.name);
-  return names;
-}
-
-std::vector<std::string> indicator_names() {
-  std::vector<std::string> names;
-  for (Indicator i : all_indicators) names.push_back(to_string(i));
-  return names;
-}
-
-std::vector<std::string> integrator_names() {
-  std::vector<std::string> names;
-  for (const IntegratorEntry& e : integrator_registry()) names.push_back(e.name);
-  return names;
-}
-
-std::string join(const std::vector<double>& values, const char* separator) {
-  std::string out;
-  for (std::size_t i = 0; i < values.size(); ++i)
-    out += (i ? separator : "") + format_number(values[i]);
-  return out;
-}
-
-std::string damage_text(const std::vector<DamageRange>& damage) {
-  std::string out;
-  for (std::size_t i = 0; i < damage.size(); ++i)
-    out += (i ? "," : "") +
-           join({damage[i].x_begin, damage[i].x_end, damage[i].stiffness_factor}, ":");
-  return out;
-}
-
-/// `x0:x1:factor,...` ranges of `key` (`none` = no range).
-std::vector<DamageRange> parse_ranges(const char* k, const std::string& text, const char* what) {
-  std::vector<DamageRange> ranges;
-  // `none` (a healthy level of a study's condition) is no range, as an empty value.
-  const std::string items = trim(text) == "none" ? std::string() : text;
-  for (const std::string& item : split_list(k, items)) {
-    std::stringstream stream(item);
-    std::string part;
-    std::vector<double> parts;
-    while (std::getline(stream, part, ':')) {
-      try {
-        parts.push_back(parse_number(k, part));
-      } catch (const InputError&) {
-        parts.clear();
-        break;
-      }
-    }
-    if (parts.size() != 3)
-      throw InputError(k, item, "each range must be x0:x1:factor (numbers, x in m)");
-    if (!(parts[0] < parts[1]))
-      throw InputError(k, item, "a range x0:x1:factor needs x0 < x1 [m]");
-    // A factor of 1e-300 is not a damaged beam but a mechanism: the modes lose all
-    // precision (1e-150 Hz from the dense path, a failure from Lanczos).
-    if (!(parts[2] > 0.0))
-      throw InputError(k, item, std::string("the factor must be > 0 (") + what + " times factor)");
-    if (!(parts[2] >= 1e-6 && parts[2] <= 1e6))
-      throw InputError(k, item, std::string("the factor must be in [1e-6, 1e6] (") + what +
-                                    " times factor)");
-    ranges.push_back({parts[0], parts[1], parts[2]});
-  }
-  return ranges;
-}
-
-/// A support condition: fixed, free or a spring stiffness > 0.
-std::optional<SupportCondition> parse_condition(const std::string& text) {
-  const std::string t = trim(text);
-  if (t == "fixed") return SupportCondition::fixed();
-  if (t == "free") return SupportCondition::free();
-  const std::optional<double> k = as_number(t);
-  if (k && *k > 0.0 && std::isfinite(*k)) return SupportCondition::spring(*k);
-  return std::nullopt;
-}
-
-std::vector<Support> parse_supports(const std::string& text) {
-  std::vector<Support> supports;
-  if (trim(text) == "default") return supports;
-  const char* allowed =
-      "each support is x:pinned, x:clamped or x:VERTICAL:ROTATIONAL with each fixed, free or a "
-      "spring stiffness > 0 (N/m, N m/rad), x in m";
-  for (const std::string& item : split_list(key::supports, text)) {
-    std::vector<std::string> parts;
-    std::stringstream stream(item);
-    std::string part;
-    while (std::getline(stream, part, ':')) parts.push_back(trim(part));
-    const std::optional<double> x = parts.empty() ? std::nullopt : as_number(parts[0]);
-    if (!x || parts.size() < 2 || parts.size() > 3) throw InputError(key::supports, item, allowed);
-    Support s;
-    s.x = *x;
-    if (parts.size() == 2) {
-      if (parts[1] == "pinned")
-        s.rotational = SupportCondition::free();
-      else if (parts[1] == "clamped")
-        s.rotational = SupportCondition::fixed();
-      else
-        throw InputError(key::supports, item, allowed);
-    } else {
-      const auto v = parse_condition(parts[1]), r = parse_condition(parts[2]);
-      if (!v || !r) throw InputError(key::supports, item, allowed);
-      s.vertical = *v;
-      s.rotational = *r;
-    }
-    supports.push_back(s);
-  }
-  return supports;
-}
-
-std::string supports_text(const std::vector<Support>& supports) {
-  if (supports.empty()) return "default";
-  std::string out;
-  for (const Support& s : supports)
-    out += (out.empty() ? "" : ",") + format_number(s.x) + ":" + to_string(s.vertical) + ":" +
-           to_string(s.rotational);
-  return out;
-}
-
-std::vector<SupportDamage> parse_support_damage(const std::string& text) {
-  std::vector<SupportDamage> out;
-  const std::string items = trim(text) == "none" ? std::string() : text;
-  for (const std::string& item : split_list(key::support_damage, items)) {
-    std::vector<std::string> parts;
-    std::stringstream stream(item);
-    std::string part;
-    while (std::getline(stream, part, ':')) parts.push_back(trim(part));
-    SupportDamage d;
-    const std::optional<double> n = parts.size() == 3 ? as_number(parts[0]) : std::nullopt;
-    const std::optional<double> f = parts.size() == 3 ? as_number(parts[2]) : std::nullopt;
-    if (!n || !f || *n != std::floor(*n) || *n < 1 ||
-        (parts[1] != "vertical" && parts[1] != "rotational"))
-      throw InputError(key::support_damage, item,
-                       "each entry is SUPPORT:vertical:FACTOR or SUPPORT:rotational:FACTOR, "
-                       "SUPPORT numbered 1.. from the left");
-    if (!(*f > 0.0)) throw InputError(key::support_damage, item, "the factor must be > 0");
-    d.support = static_cast<int>(*n);
-    d.rotational = parts[1] == "rotational";
-    d.factor = *f;
-    out.push_back(d);
-  }
-  return out;
-}
-
-std::string support_damage_text(const std::vector<SupportDamage>& list) {
-  std::string out;
-  for (const SupportDamage& d : list)
-    out += (out.empty() ? "" : ",") + std::to_string(d.support) + ":" +
-           (d.rotational ? "rotational" : "vertical") + ":" + format_number(d.factor);
-  return out;
-}
-
-FactorProfile read_profile(const char* k, const std::string& path) {
-  FactorProfile profile;
-  if (trim(path).empty() || trim(path) == "none") return profile;
-  try {
-    XyData data = read_xy_file(path, "x_m", "factor");
-    if (data.x.empty()) throw RoadFileError("the file has no data rows");
-    profile.source = path;
-    profile.x = std::move(data.x);
-    profile.factor = std::move(data.y);
-  } catch (const RoadFileError& e) {
-    throw InputError(k, path, e.what());
-  }
-  for (std::size_t i = 0; i < profile.factor.size(); ++i)
-    if (!(profile.factor[i] > 0.0))
-      throw InputError(k, path,
-                       "data row " + std::to_string(i + 1) + ": the factor " +
-                           format_number(profile.factor[i]) + " must be > 0");
-  return profile;
-}
-
-std::shared_ptr<const SpeedProfile> read_speed_profile(const std::string& path) {
-  if (trim(path).empty() || trim(path) == "none") return nullptr;
-  try {
-    XyData data = read_xy_file(path, "x_m", "speed_m_s");
-    return std::make_shared<const SpeedProfile>(data.x, data.y, path);
-  } catch (const RoadFileError& e) {
-    throw InputError(key::speed_profile, path, e.what());
-  } catch (const std::invalid_argument& e) {
-    throw InputError(key::speed_profile, path, e.what());
-  }
-}
-
-std::vector<std::string> preset_bridge_names(const std::vector<BridgePreset>& table) {
-  std::vector<std::string> names;
-  for (const BridgePreset& b : table) names.push_back(b.name);
-  return names;
-}
-
-void declare_bridge(ParameterList& l, RunParameters& p) {
-  l.declare({key::bridge_table, "", "", "a CSV file in the format of data/bridges.csv",
-             "your own table of bridge property sets for bridge.preset (searched before vbi's)"},
-            [&p](const std::string& text) {
-              p.bridge_table_file = trim(text);
-              p.bridge_table = p.bridge_table_file.empty()
-                                   ? std::vector<BridgePreset>{}
-                                   : read_bridge_table(key::bridge_table, p.bridge_table_file);
-            },
-            [&p] { return p.bridge_table_file; });
-  {
-    std::string names;
-    for (const std::string& n : preset_bridge_names(builtin_bridge_presets()))
-      names += (names.empty() ? "" : " | ") + n;
-    l.declare({key::bridge_preset, "", "", names + " (or a name of bridge.table)",
-               "a bridge property set: spans, E, J and mu from the table (the keys below, if "
-               "given, override it)"},
-              [&p](const std::string& text) {
-                const std::string name = trim(text);
-                const BridgePreset* found = nullptr;
-                const std::vector<BridgePreset>* tables[] = {&p.bridge_table,
-                                                             &builtin_bridge_presets()};
-                for (const auto* table : tables)
-                  for (const BridgePreset& b : *table)
-                    if (!found && b.name == name) found = &b;
-                if (found == nullptr) {
-                  std::string known;
-                  for (const auto* table : tables)
-                    for (const BridgePreset& b : *table) known += (known.empty() ? "" : ", ") + b.name;
-                  throw InputError(key::bridge_preset, text, "is not a bridge preset (" + known + ")");
-                }
-                p.bridge_preset = found->name;
-                p.beam.span_lengths = found->span_lengths;
-                p.beam.youngs_modulus = found->youngs_modulus;
-                p.beam.second_moment_of_area = found->second_moment_of_area;
-                p.beam.mass_per_length = found->mass_per_length;
-              },
-              [&p] { return p.bridge_preset; });
-  }
-  l.add(key::spans, p.beam.span_lengths, "m",
-        "span lengths, comma list for a continuous beam (the default supports are pinned at "
-        "every span end)",
-        Range::positive(), 1);
-  l.add(key::elements_per_span, p.beam.elements_per_span, "",
-        "Euler-Bernoulli elements per span (a span split by a support shares them by length)",
-        Range::at_least(1));
-  l.add(key::youngs_modulus, p.beam.youngs_modulus, "Pa", "Young's modulus E", Range::positive());
-  l.add(key::second_moment, p.beam.second_moment_of_area, "m^4", "second moment of area J",
-        Range::positive());
-  l.add(key::mass_per_length, p.beam.mass_per_length, "kg/m", "mass per unit length mu",
-        Range::positive());
-  l.add(key::damping_ratio, p.damping.damping_ratio, "",
-        "Rayleigh damping ratio zeta, equal on the two modes below", {0.0, 1.0, false, true});
-  l.declare(
-      {key::damping_modes, "", "", "two different integers >= 1", "the two modes that get zeta"},
-      [&p](const std::string& text) {
-        const auto items = split_list(key::damping_modes, text);
-        long modes[2] = {0, 0};
-        bool ok = items.size() == 2;
-        for (std::size_t i = 0; ok && i < 2; ++i) {
-          try {
-            modes[i] = parse_integer(key::damping_modes, items[i]);
-          } catch (const InputError&) {
-            ok = false;
-          }
-          ok = ok && modes[i] >= 1;
-        }
-        if (!ok || modes[0] == modes[1])
-          throw InputError(key::damping_modes, text,
-                           "must be two different mode numbers i,j (integers >= 1)");
-        p.damping.mode_i = static_cast<int>(modes[0]);
-        p.damping.mode_j = static_cast<int>(modes[1]);
-      },
-      [&p] { return std::to_string(p.damping.mode_i) + "," + std::to_string(p.damping.mode_j); });
-  l.declare({key::supports, "m, N/m, N m/rad", "",
-             "default, or x:pinned | x:clamped | x:V:R,... with V, R each fixed, free or a spring "
-             "stiffness > 0; 0 <= x <= L, distinct, not a mechanism",
-             "the supports (default: pinned at both ends and at every joint between spans); a "
-             "node is placed at each"},
-            [&p](const std::string& text) { p.beam.supports = parse_supports(text); },
-            [&p] { return supports_text(p.beam.supports); });
-  l.declare(
-      {key::damage, "m", "",
-       "none, or x0:x1:factor,... with 0 <= x0 < x1 <= L, 1e-6 <= factor <= 1e6",
-       "EJ times factor over [x0, x1] m; an element partly inside gets 1 + (factor-1) x the "
-       "fraction of its length inside"},
-      [&p](const std::string& text) { p.beam.damage = parse_ranges(key::damage, text, "EJ"); },
-      [&p] { return damage_text(p.beam.damage); });
-  l.declare({key::mass_damage, "m", "",
-             "none, or x0:x1:factor,... with 0 <= x0 < x1 <= L, 1e-6 <= factor <= 1e6",
-             "mass per length mu times factor over [x0, x1] m (overlap fractions as "
-             "bridge.damage)"},
-            [&p](const std::string& text) {
-              p.beam.mass_damage = parse_ranges(key::mass_damage, text, "mu");
-            },
-            [&p] { return damage_text(p.beam.mass_damage); });
-  l.declare({key::stiffness_profile, "", "",
-             "none, or a CSV x_m,factor covering [0, L], x increasing, factors > 0",
-             "EJ(x) factor, linear between the points; each element gets its mean"},
-            [&p](const std::string& text) {
-              p.beam.stiffness_profile = read_profile(key::stiffness_profile, text);
-            },
-            [&p] { return p.beam.stiffness_profile.source; });
-  l.declare({key::mass_profile, "", "",
-             "none, or a CSV x_m,factor covering [0, L], x increasing, factors > 0",
-             "mu(x) factor, linear between the points; each element gets its mean"},
-            [&p](const std::string& text) {
-              p.beam.mass_profile = read_profile(key::mass_profile, text);
-            },
-            [&p] { return p.beam.mass_profile.source; });
-  l.declare({key::support_damage, "", "",
-             "none, or N:vertical:factor | N:rotational:factor,... on a spring of bridge.supports "
-             "(N = 1.. from the left), factor > 0",
-             "a bearing's stiffness change: that spring times factor"},
-            [&p](const std::string& text) {
-              p.beam.support_damage = parse_support_damage(text);
-            },
-            [&p] { return support_damage_text(p.beam.support_damage); });
-}
-
-void declare_vehicle(ParameterList& l, RunParameters& p) {
-  std::string models = "moving_force (a constant force, no dynamics)";
-  for (const VehiclePreset& v : vehicle_presets()) models += "; " + v.name + ": " + v.description;
-  models += "; file: the multibody vehicle of vehicle.file";
-  l.add_choice(key::model, p.vehicle_model, models, vehicle_models());
-  l.add(key::vehicle_file, p.vehicle_file,
-        "vehicle.model = file: an INI file of [body.NAME], [axle.NAME], [spring.NAME] and "
-        "[hinge.NAME] sections (docs/interface.md, Vehicle files; data/vehicles/ has examples)");
-  l.add(key::speed, p.motion.speed, "m/s",
-        "speed at t = 0 (constant unless vehicle.acceleration is given)", Range::positive());
-  l.add(key::start, p.motion.start, "m",
-        "front-axle position at t = 0 (x = 0 is the left support, negative = on the approach "
-        "road); a vehicle with axles on the bridge starts in the coupled static equilibrium, a "
-        "moving force starts at <= 0");
-  l.add(key::acceleration, p.motion.acceleration, "m/s^2",
-        "constant acceleration from vehicle.speed at t = 0 (negative = braking; the vehicle must "
-        "leave the bridge before it stops); the convective terms use the current speed, braking "
-        "forces on the deck are not modelled");
-  l.declare({key::speed_profile, "", "",
-             "none, or a CSV x_m,speed_m_s: at least 2 rows, x increasing, speeds > 0; not with "
-             "vehicle.speed or vehicle.acceleration",
-             "the front axle's speed v(x) over its position x (as vehicle.start), linear between "
-             "the rows, the end values before the first and after the last; the speed at t = 0 is "
-             "v(vehicle.start)"},
-            [&p](const std::string& text) { p.motion.profile = read_speed_profile(text); },
-            [&p] { return p.motion.profile ? p.motion.profile->source() : std::string(); });
-  l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
-  const std::string preset = "preset";
-  l.add(key::body_mass, p.body_mass, "kg", "sprung mass", Range::positive(), preset);
-  l.add(key::body_pitch_inertia, p.body_pitch_inertia, "kg m^2", "pitch inertia of a pitching body",
-        Range::positive(), preset);
-  l.add(key::axle_spacing, p.axle_spacing, "m",
-        "half_car: front-to-rear axle distance, centre of mass midway unless vehicle.axle_offsets "
-        "is given",
-        Range::positive(), preset);
-  l.add(key::axle_offsets, p.axle_offsets, "m",
-        "signed distance of each axle ahead of the body's centre of mass, front first (overrides "
-        "vehicle.axle_spacing; not used by quarter_car)");
-  l.add(key::axle_mass, p.axle_mass, "kg",
-        "unsprung mass per axle, one value or a list front to rear", Range::positive());
-  l.add(key::suspension_stiffness, p.suspension_stiffness, "N/m", "one value or a list",
-        Range::positive());
-  l.add(key::suspension_damping, p.suspension_damping, "N s/m", "one value or a list",
-        Range::non_negative());
-  l.add(key::tyre_stiffness, p.tyre_stiffness, "N/m", "one value or a list", Range::positive());
-  l.add(key::tyre_damping, p.tyre_damping, "N s/m", "one value or a list", Range::non_negative());
-  l.add(key::gravity, p.gravity, "m/s^2", "acceleration of gravity (static axle loads)",
-        Range::positive(), preset);
-}
-
-void declare_traffic(ParameterList& l, RunParameters& p) {
-  const std::string per_vehicle =
-      " (one value for every further vehicle, or one per vehicle; vehicle 1 is vehicle.*)";
-  l.add(key::traffic_models, p.traffic_models,
-        "further vehicles on the road at the same time, e.g. half_car,half_car: all vehicles or, "
-        "with vehicle.model = moving_force, all moving_force (default vehicle.model; a model "
-        "equal to vehicle.model is vehicle 1's vehicle with its vehicle.* changes, another is its "
-        "preset)" + per_vehicle,
-        vehicle_models());
-  l.add(key::traffic_forces, p.traffic_forces, "N",
-        "moving forces only: each further force, downward (default vehicle.force)" + per_vehicle);
-  l.add(key::traffic_speeds, p.traffic_speeds, "m/s",
-        "speed of each further vehicle at its start (default vehicle.speed)" + per_vehicle,
-        Range::positive());
-  l.add(key::traffic_starts, p.traffic_starts, "m",
-        "front-axle position of each further vehicle at t = 0 (default: a convoy at "
-        "traffic.headway; backward vehicles from L - vehicle.start on)" + per_vehicle);
-  l.add(key::traffic_start_times, p.traffic_start_times, "s",
-        "time each further vehicle starts from its start position, standing there until then "
-        "(default 0)" + per_vehicle,
-        Range::non_negative());
-  l.add(key::traffic_directions, p.traffic_directions,
-        "forward (left to right, as vehicle 1) or backward (right to left: its front axle "
-        "leads towards x = 0)" + per_vehicle,
-        {"forward", "backward"});
-  l.add(key::traffic_accelerations, p.traffic_accelerations, "m/s^2",
-        "constant acceleration of each further vehicle from its start (default 0; negative = "
-        "braking)" + per_vehicle);
-  l.add(key::traffic_headway, p.traffic_headway, "m",
-        "without traffic.starts: front-axle to front-axle distance of a convoy; forward vehicle "
-        "k + 1 starts k headways behind vehicle.start, the m-th backward one at "
-        "L - vehicle.start + (m - 1) headways",
-        Range::positive(), "");
-  l.declare({key::traffic_count, "", "all", "integer >= 0, at most the number listed",
-             "how many of the listed further vehicles are present (the first ones): 0 = vehicle 1 "
-             "alone; without any list, that many copies of the defaults"},
-            [&p](const std::string& text) {
-              const std::string t = trim(text);
-              if (t == "all") {
-                p.traffic_count.reset();
-                return;
-              }
-              long n = 0;
-              try {
-                n = parse_integer(key::traffic_count, t);
-              } catch (const InputError&) {
-                throw InputError(key::traffic_count, text, "must be all or an integer >= 0");
-              }
-              if (n < 0 || n > 1000)
-                throw InputError(key::traffic_count, text,
-                                 "must be all or an integer 0 .. 1000 (further vehicles)");
-              p.traffic_count = n;
-            },
-            [&p] { return p.traffic_count ? std::to_string(*p.traffic_count) : std::string("all"); });
-}
-
-void declare_road(ParameterList& l, RunParameters& p) {
-  l.add_choice(key::profile, p.road_profile, "smooth, iso8608 or file",
-               {"smooth", "iso8608", "file"});
-  l.add_choice(key::road_class, p.road_class,
-               "ISO 8608 class (geometric-mean G_d(n0) of the class unless road.psd_level is set)",
-               road_classes);
-  l.add(key::psd_level, p.road_psd_level, "m^3", "G_d(n0 = 0.1 cycles/m), overrides the class",
-        Range::positive(), "");
-  l.add(key::seed, p.iso.seed, "", "random seed of the profile (std::mt19937_64)",
-        Range::non_negative());
-  l.add(key::n_min, p.iso.n_min, "cycles/m", "lowest spatial frequency of the ISO profile",
-        Range::positive());
-  l.add(key::n_max, p.iso.n_max, "cycles/m", "highest spatial frequency of the ISO profile",
-        Range::positive());
-  l.add(key::dx, p.iso.dx, "m", "sample spacing of the generated or resampled profile",
-        Range::positive());
-  l.add(key::file, p.road_file,
-        "CSV with header x_m,elevation_m, x in bridge coordinates, linear interpolation");
-  l.add(key::footprint, p.road_footprint, "m", "tyre-patch moving-average length (0.24 is usual)",
-        Range::non_negative());
-}
-
-void declare_solver(ParameterList& l, RunParameters& p) {
-  std::string help;
-  for (const IntegratorEntry& e : integrator_registry())
-    help += (help.empty() ? "" : "; ") + e.name + ": " + e.description;
-  l.add_choice(key::integrator, p.integrator, help, integrator_names());
-  l.add(key::dt, p.dt, "s", "time step (for ida: output interval)", Range::positive());
-  l.add(key::theta, p.wilson.theta, "",
-        "Wilson theta (>= (1+sqrt(3))/2 for unconditional stability; 1.420815 is optimal)",
-        Range::at_least(WilsonTheta::stability_limit()));
-  l.add(key::newmark_beta, p.newmark.beta, "", "Newmark beta", {0.0, 1.0});
-  l.add(key::newmark_gamma, p.newmark.gamma, "", "Newmark gamma (gamma < 1/2 is unstable)",
-        {0.5, 1.0});
-  l.add(key::rtol, p.ida.rtol, "", "IDA relative tolerance", Range::positive());
-  l.add(key::atol, p.ida.atol, "m, m/s", "IDA absolute tolerance", Range::positive());
-  l.add(key::max_order, p.ida.max_order, "", "IDA maximum BDF order", {1.0, 5.0});
-  l.declare(
-      {key::end, "s", "", "exit | a time > 0",
-       "exit = when the rear axle leaves the bridge, or an end time"},
-      [&p](const std::string& text) {
-        const std::string t = trim(text);
-        if (t != "exit") {
-          double v = 0.0;
-          try {
-            v = parse_number(key::end, t);
-          } catch (const InputError&) {
-            throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
-          }
-          if (!(v > 0.0)) throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
-        }
-        p.end = t;
-      },
-      [&p] { return p.end; });
-}
-
-void declare_output(ParameterList& l, RunParameters& p) {
-  l.add(key::output_psd, p.output_psd,
-        "signals whose PSD vbi run writes to psd.csv: history columns (e.g. axle1_acc, "
-        "bridge_mid_acc) or axle_difference");
-  l.declare(
-      {key::output_sensors, "m", "",
-       "x or name:x,... with 0 <= x <= L; a name is a letter then letters, digits or _",
-       "deck sensors anywhere: columns <name>_<quantity> (default names sensor1, sensor2, ...)"},
-      [&p](const std::string& text) {
-        std::vector<BridgeSensor> sensors;
-        const std::string items = trim(text) == "none" ? std::string() : text;
-        for (const std::string& item : split_list(key::output_sensors, items)) {
-          const std::size_t colon = item.rfind(':');
-          BridgeSensor sensor;
-          sensor.name = colon == std::string::npos ? "sensor" + std::to_string(sensors.size() + 1)
-                                                   : trim(item.substr(0, colon));
-          const std::optional<double> x =
-              as_number(trim(colon == std::string::npos ? item : item.substr(colon + 1)));
-          if (!x)
-            throw InputError(key::output_sensors, item,
-                             "each sensor is x or name:x with x a number [m]");
-          sensor.x = *x;
-          const bool name_ok =
-              !sensor.name.empty() && std::isalpha(static_cast<unsigned char>(sensor.name[0])) &&
-              std::all_of(sensor.name.begin(), sensor.name.end(), [](char c) {
-                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-              });
-          if (!name_ok)
-            throw InputError(key::output_sensors, item,
-                             "a sensor name is a letter followed by letters, digits or _");
-          for (const char* reserved : {"bridge_", "body", "axle", "contact", "road", "deck_under",
-                                       "x_front"})
-            if (sensor.name.rfind(reserved, 0) == 0)
-              throw InputError(key::output_sensors, item,
-                               std::string("a sensor name must not start with '") + reserved +
-                                   "' (the name of other history columns)");
-          for (const BridgeSensor& s : sensors)
-            if (s.name == sensor.name)
-              throw InputError(key::output_sensors, item,
-                               "two sensors are named '" + sensor.name + "'");
-          sensors.push_back(sensor);
-        }
-        p.sensors.sensors = std::move(sensors);
-      },
-      [&p] {
-        std::string out;
-        for (const BridgeSensor& s : p.sensors.sensors)
-          out += (out.empty() ? "" : ",") + s.name + ":" + format_number(s.x);
-        return out;
-      });
-  {
-    std::vector<std::string> names;
-    for (SensorQuantity q : all_sensor_quantities) names.push_back(suffix(q));
-    l.add(key::output_sensor_quantities, p.sensor_quantities,
-          "what each sensor records: disp, vel, acc, rot, curv, strain (needs "
-          "output.fibre_distance), moment, shear",
-          names);
-  }
-  l.add(key::output_fibre_distance, p.sensors.fibre_distance, "m",
-        "distance of the strain fibre below the neutral axis (bottom fibre: positive; strain = "
-        "distance x curvature, tension positive)");
-  l.add(key::output_under_wheels, p.sensors.under_wheels,
-        "true: also record the deck deflection and bending moment under each wheel "
-        "(deck_under<i>_disp, deck_under<i>_moment)");
-  l.add_choice(key::output_vehicle_dofs, p.vehicle_dofs,
-               "standard: each body's bounce _disp and _acc, its pitch _acc, each axle's _disp and "
-               "_acc; all: _disp, _vel and _acc of every body bounce and pitch and every axle",
-               {"standard", "all"});
-  l.add(key::output_static_response, p.sensors.static_response,
-        "true: beside every sensor and under-wheel column of a quasi-static quantity, its static "
-        "response to the same loads at the same positions (<column>_static); extremes.csv gives "
-        "the dynamic amplification");
-  l.declare(
-      {key::psd_window, "", "", "hann | rectangular", "data window of the periodograms"},
-      [&p](const std::string& text) {
-        const std::string t = trim(text);
-        if (t == "hann")
-          p.psd.window = Window::hann;
-        else if (t == "rectangular")
-          p.psd.window = Window::rectangular;
-        else
-          throw InputError(key::psd_window, text, "must be hann or rectangular");
-      },
-      [&p] { return std::string(p.psd.window == Window::hann ? "hann" : "rectangular"); });
-  l.add(key::psd_n_fft, p.psd.n_fft, "",
-        "zero-padded DFT length (a common frequency grid for every signal)", Range::at_least(2));
-  l.add(key::psd_max_frequency, p.psd.max_frequency_hz, "Hz", "psd.csv rows up to this frequency",
-        Range::positive());
-  l.add(key::psd_band_half_width, p.psd.band_half_width_hz, "Hz",
-        "band power = PSD integrated over f1 +- this", Range::positive());
-}
-
-void declare_ensemble(ParameterList& l, RunParameters& p) {
-  l.add(key::ensemble_damping_ratios, p.ensemble_damping_ratios, "",
-        "bridge damping levels, ascending; the first is the reference", {0.0, 1.0, false, true}, 2);
-  l.add(key::ensemble_profiles, p.ensemble_profiles, "",
-        "road realisations per damping level (seeds road.seed + i)", Range::at_least(1));
-  l.add(key::ensemble_speeds, p.ensemble_speeds, "m/s", "nominal speeds (default: vehicle.speed)",
-        Range::positive());
-  l.add(key::ensemble_vehicles, p.ensemble_vehicles,
-        "vehicle presets, e.g. quarter_car,half_car (default: vehicle.model)", preset_names());
-  l.add(key::ensemble_road_classes, p.ensemble_road_classes,
-        "ISO 8608 classes, e.g. A,B (default: road.class; needs road.profile = iso8608)",
-        road_classes);
-  l.add(key::ensemble_signals, p.ensemble_signals,
-        "signals analysed (default: axle1_acc, and axle_difference for vehicles with two or more "
-        "axles)");
-  l.add(key::ensemble_noise, p.ensemble_noise, "signal unit",
-        "RMS of white sensor noise added to each measured signal (m/s^2 for accelerations)",
-        Range::non_negative());
-  l.add(key::ensemble_speed_scatter, p.ensemble_speed_scatter, "m/s",
-        "RMS scatter of the speed about its nominal value, drawn per sample",
-        Range::non_negative());
-  l.add(key::ensemble_seed, p.ensemble_seed, "",
-        "base seed of the noise and speed draws (per sample from (seed, index))",
-        Range::non_negative());
-  l.add(key::ensemble_keep_histories, p.ensemble_keep_histories,
-        "true: also keep every sample's sensor history (histories/, ensemble.history_format)");
-  l.add_choice(key::ensemble_history_format, p.ensemble_history_format,
-               "the kept histories: hdf5 (histories/<writer>.<session>.<chunk>.h5, a dataset "
-               "sample_<index> each) or csv (histories/sample_<index>.csv)",
-               {"hdf5", "csv"});
-  l.add(key::ensemble_history_compression, p.ensemble_history_compression, "",
-        "deflate level of the kept HDF5 histories (after the shuffle filter; 0: none); the "
-        "chunks are compressed on the study's threads",
-        Range{0.0, 9.0});
-}
-
-void declare_study(ParameterList& l, RunParameters& p) {
-  l.add(key::study_condition, p.study_condition,
-        "the key whose levels the indicators must tell apart, e.g. bridge.damage (default: "
-        "bridge.damping_ratio with the levels ensemble.damping_ratios)");
-  l.add(key::study_levels, p.study_levels,
-        "the condition's values separated by |, the first the reference, e.g. none | "
-        "6.75:8.25:0.9");
-  l.add(key::study_labels, p.study_labels,
-        "a label per condition level, e.g. healthy,EJ-10% (default: the values)");
-  l.add(key::study_replicates, p.study_replicates, "",
-        "road realisations per cell, seeds road.seed + replicate, shared by the condition's "
-        "levels (paired)",
-        Range::at_least(1), "ensemble.profiles");
-  l.add(key::study_seed, p.study_seed, "",
-        "study seed: every draw and noise stream is a function of (seed, sample index, name)",
-        Range::non_negative(), "ensemble.seed");
-  l.add(key::study_signals, p.study_signals,
-        "signals analysed: history columns, axle_difference, contact<i>_disp, contact<i>_acc "
-        "(default: ensemble.signals)");
-  l.add(key::study_indicators, p.study_indicators, "indicators of every signal", indicator_names());
-  l.add(key::study_band, p.study_band,
-        "band power band low:high [Hz] (default: the reference condition's f1 +- "
-        "psd.band_half_width)");
-  l.add(key::study_search_band, p.study_search_band,
-        "peak_frequency search band low:high [Hz] (default: the reference f1 x [0.5, 1.5])");
-  l.add(key::study_sampling_rate, p.study_sampling_rate, "Hz",
-        "the sensors' sampling rate (0 = the solver's 1/solver.dt; else resampled)",
-        Range::non_negative());
-  l.add(key::study_anti_alias, p.study_anti_alias, "Hz",
-        "cutoff of the sensors' anti-alias low-pass, order-4 Butterworth, zero phase (0 = none)",
-        Range::non_negative());
-  l.add(key::study_crossings, p.study_crossings, "",
-        "numbers of crossings averaged in the power analysis", Range::at_least(1), 1);
-  l.add(key::study_target_auc, p.study_target_auc, "", "AUC at which a change counts as detected",
-        {0.5, 1.0, true, true});
-  l.add(key::study_false_alarm_rate, p.study_false_alarm_rate, "",
-        "false-alarm rate of the detection threshold", {0.0, 1.0, true, true});
-  l.add(key::study_bootstrap, p.study_bootstrap, "",
-        "bootstrap resamples of the confidence intervals", Range::at_least(10));
-}
-}  // namespace
-
-bool is_open_study_key(const std::string& k) {
-  for (const char* prefix : key::open_prefixes) {
-    const std::string pre(prefix);
-    if (k.size() > pre.size() && k.compare(0, pre.size(), pre) == 0) return true;
-  }
-  return false;
-}
-
-void declare_parameters(ParameterList& list, RunParameters& p) {
-  declare_bridge(list, p);
-  declare_vehicle(list, p);
-  declare_traffic(list, p);
-  declare_road(list, p);
-  declare_solver(list, p);
-  declare_output(list, p);
-  declare_ensemble(list, p);
-  declare_study(list, p);
-}
-
-const std::vector<ParameterInfo>& parameter_infos() {
-  static const std::vector<ParameterInfo> infos = [] {
-    RunParameters defaults;
-    ParameterList list;
-    declare_parameters(list, defaults);
-    return list.infos();
-  }();
-  return infos;
-}
-
-namespace {
-
 /// With a speed profile: refuses vehicle.acceleration beside it, and sets vehicle.speed to the
 /// speed at t = 0, v(vehicle.start).
 void apply_speed_profile(VehicleMotion& motion) {
   if (!motion.profile) return;
   if (motion.acceleration != 0.0)
-    throw InputError(key::speed_profile, motion.profile->source(),
-                     "not together with vehicle.acceleration = " +
-                         format_number(motion.acceleration) +
-                         " (the profile gives the speed everywhere): vehicle.acceleration = 0 or "
-                         "vehicle.speed_profile = none");
+    throw InputError(
+        key::speed_profile, motion.profile->source(),
+        "not together with vehicle.acceleration = " + format_number(motion.acceleration) +
+            " (the profile gives the speed everywhere): vehicle.acceleration = 0 or "
+            "vehicle.speed_profile = none");
   motion.speed = motion.profile->speed_at(motion.start);
 }
 
@@ -744,8 +63,8 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
   std::vector<std::pair<std::string, std::string>> used;
   if (!p.bridge_preset.empty()) used = list.values();
   const auto preset_value = [&](const std::string& k) -> const std::string* {
-    for (const char* set : {key::spans, key::youngs_modulus, key::second_moment,
-                            key::mass_per_length})
+    for (const char* set :
+         {key::spans, key::youngs_modulus, key::second_moment, key::mass_per_length})
       if (k == set)
         for (const auto& [name, text] : used)
           if (name == k) return &text;
@@ -876,7 +195,7 @@ std::vector<double> per_axle(const char* k, const std::vector<double>& values,
                              std::size_t n_axles) {
   if (values.size() == 1) return std::vector<double>(n_axles, values.front());
   if (values.size() != n_axles)
-    throw InputError(k, join(values, ","),
+    throw InputError(k, join_numbers(values, ","),
                      "give one value or one per axle (" + std::to_string(n_axles) + " axles)");
   return values;
 }
@@ -901,9 +220,10 @@ VehicleSpec to_multibody_vehicle(const RunParameters& p, const std::string& mode
       {key::tyre_damping, !p.tyre_damping.empty()}};
   for (const auto& [k, given] : rigid_keys)
     if (given)
-      throw InputError(k, "", "changes the rigid presets (quarter_car, half_car, multi_axle) only: " +
-                                  model + " is a multibody vehicle whose values are in its file (" +
-                                  spec.source + ")");
+      throw InputError(
+          k, "",
+          "changes the rigid presets (quarter_car, half_car, multi_axle) only: " + model +
+              " is a multibody vehicle whose values are in its file (" + spec.source + ")");
   if (p.gravity) spec.gravity = *p.gravity;
   VehicleSpec v;
   v.gravity = spec.gravity;
@@ -930,7 +250,8 @@ VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
                      "is read only with vehicle.model = file (vehicle.model is " + model + ")");
   const VehiclePreset* preset = find_vehicle_preset(model);
   if (preset == nullptr) throw InputError(key::model, model, "is not a vehicle preset");
-  if (const auto multibody = multibody_of(*preset)) return to_multibody_vehicle(p, model, *multibody);
+  if (const auto multibody = multibody_of(*preset))
+    return to_multibody_vehicle(p, model, *multibody);
   VehicleSpec spec = preset->spec;
   if (p.body_mass) spec.body_mass = *p.body_mass;
   if (p.body_pitch_inertia) spec.body_pitch_inertia = *p.body_pitch_inertia;
@@ -941,10 +262,10 @@ VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
   if (spec.pitch && !p.axle_offsets.empty()) {
     offsets = p.axle_offsets;
     if (spec.axles.size() == 2 && offsets.size() != 2)
-      throw InputError(key::axle_offsets, join(offsets, ","),
+      throw InputError(key::axle_offsets, join_numbers(offsets, ","),
                        model + " has two axles; use multi_axle for more");
     if (offsets.size() < 2)
-      throw InputError(key::axle_offsets, join(offsets, ","), "needs at least two axles");
+      throw InputError(key::axle_offsets, join_numbers(offsets, ","), "needs at least two axles");
   } else if (spec.pitch && spec.axles.size() == 2 && p.axle_spacing) {
     offsets = {*p.axle_spacing / 2, -*p.axle_spacing / 2};
   } else if (spec.axles.empty()) {
@@ -996,9 +317,9 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
   const std::size_t n =
       n_list > 1 ? n_list : (p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n_list);
   if (p.traffic_count && static_cast<std::size_t>(*p.traffic_count) > n)
-    throw InputError(key::traffic_count, std::to_string(*p.traffic_count),
-                     "at most the " + std::to_string(n) + " further vehicles listed (" +
-                         longest + ")");
+    throw InputError(
+        key::traffic_count, std::to_string(*p.traffic_count),
+        "at most the " + std::to_string(n) + " further vehicles listed (" + longest + ")");
   const std::size_t present = p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
   std::vector<TrafficMember> out;
   if (present == 0) return out;
@@ -1043,9 +364,9 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
     const std::string model = at(p.traffic_models, j, p.vehicle_model);
     const std::string label = "vehicle " + std::to_string(j + 2) + ": ";
     if ((model == "moving_force") != forces)
-      throw InputError(key::traffic_models, label + model,
-                       "all vehicles or all moving forces, not a mix (vehicle.model = " +
-                           p.vehicle_model + ")");
+      throw InputError(
+          key::traffic_models, label + model,
+          "all vehicles or all moving forces, not a mix (vehicle.model = " + p.vehicle_model + ")");
     if (forces) {
       m.load = MovingForceLoad{at(p.traffic_forces, j, p.force.force)};
     } else if (model == p.vehicle_model) {
@@ -1093,8 +414,7 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
       if (m.motion.direction == Direction::forward)
         m.motion.start = motion1.start - static_cast<double>(++forward) * headway;
       else
-        m.motion.start =
-            bridge_length - motion1.start + static_cast<double>(backward++) * headway;
+        m.motion.start = bridge_length - motion1.start + static_cast<double>(backward++) * headway;
     }
   }
   return out;
@@ -1168,9 +488,8 @@ Scenario to_scenario(const RunParameters& p) {
   s.sensors.quantities.clear();
   for (const std::string& name : p.sensor_quantities)
     for (SensorQuantity q : all_sensor_quantities)
-      if (name == suffix(q) &&
-          std::find(s.sensors.quantities.begin(), s.sensors.quantities.end(), q) ==
-              s.sensors.quantities.end())
+      if (name == suffix(q) && std::find(s.sensors.quantities.begin(), s.sensors.quantities.end(),
+                                         q) == s.sensors.quantities.end())
         s.sensors.quantities.push_back(q);
   const bool strain = std::find(s.sensors.quantities.begin(), s.sensors.quantities.end(),
                                 SensorQuantity::strain) != s.sensors.quantities.end();
@@ -1214,10 +533,10 @@ std::string parameter_table_markdown() {
                                         : v.spec.axles.front();
     out += "| `" + v.name + "` | " + format_number(v.spec.body_mass) + " | " +
            (v.spec.pitch ? format_number(v.spec.body_pitch_inertia) : std::string("-")) + " | " +
-           (offsets.empty() ? std::string("vehicle.axle_offsets") : join(offsets, ", ")) + " | " +
-           format_number(a.unsprung_mass) + " | " + format_number(a.suspension_stiffness) + " | " +
-           format_number(a.suspension_damping) + " | " + format_number(a.tyre_stiffness) + " | " +
-           format_number(a.tyre_damping) + " |\n";
+           (offsets.empty() ? std::string("vehicle.axle_offsets") : join_numbers(offsets, ", ")) +
+           " | " + format_number(a.unsprung_mass) + " | " + format_number(a.suspension_stiffness) +
+           " | " + format_number(a.suspension_damping) + " | " + format_number(a.tyre_stiffness) +
+           " | " + format_number(a.tyre_damping) + " |\n";
   }
   return out;
 }

@@ -5,10 +5,11 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "vbi/core/random.hpp"
 
 namespace vbi {
 namespace {
@@ -45,11 +46,11 @@ double orthogonalise(const Matrix& v, Index c, Vector& w, Vector& h, Vector& h2)
 
 /// Column c of v: a pseudo-random unit vector orthogonal to the columns before it (the start
 /// vector, and the continuation after an invariant subspace). The generator is seeded per
-/// column, so a run is reproducible bit for bit.
+/// column and mapped to [−1, 1) by core/random's uniform01 (specified to the bit, unlike
+/// std::uniform_real_distribution), so a run gives the same bits with any standard library.
 void random_orthonormal_column(Matrix& v, Index c, Vector& w, Vector& h, Vector& h2) {
-  std::mt19937_64 generator(20261217u + static_cast<std::uint64_t>(c));
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  for (Index i = 0; i < w.size(); ++i) w[i] = uniform(generator);
+  std::mt19937_64 generator(stream_seed(20261217u, static_cast<std::uint64_t>(c), "lanczos"));
+  for (Index i = 0; i < w.size(); ++i) w[i] = 2.0 * uniform01(generator) - 1.0;
   double norm = w.norm();
   if (c > 0) norm = orthogonalise(v, c, w, h, h2);
   v.col(c) = w / norm;

@@ -1,15 +1,15 @@
 #include "vbi/vehicle/multibody_file.hpp"
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <fstream>
-#include <algorithm>
 #include <map>
 #include <optional>
 #include <sstream>
 
 #include "vbi/core/error.hpp"
-#include "vbi/io/parameter_list.hpp"
+#include "vbi/core/text.hpp"
 
 namespace vbi {
 namespace {
@@ -25,7 +25,8 @@ std::vector<std::pair<std::string, std::string>> entries_of(const std::string& t
   try {
     parsed = po::parse_config_file(in, po::options_description(), true);
   } catch (const po::error& e) {
-    throw SpecError(ParameterId::vehicle_file, source, std::string("not a vehicle file: ") + e.what());
+    throw SpecError(ParameterId::vehicle_file, source,
+                    std::string("not a vehicle file: ") + e.what());
   }
   std::vector<std::pair<std::string, std::string>> out;
   for (const po::option& o : parsed.options)
@@ -74,7 +75,8 @@ class Reader {
         known = known || key == k;
         list += (list.empty() ? "" : ", ") + std::string(k);
       }
-      if (!known) throw error(key, value, "is not a key of a [" + s_.kind + ".*] section (" + list + ")");
+      if (!known)
+        throw error(key, value, "is not a key of a [" + s_.kind + ".*] section (" + list + ")");
     }
   }
 
@@ -160,7 +162,8 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
     }
     if (probe.kind != "body" && probe.kind != "axle" && probe.kind != "spring" &&
         probe.kind != "hinge" && probe.kind != "wheel" && probe.kind != "matrices")
-      throw SpecError(ParameterId::vehicle_file, source + ": [" + probe.kind + "." + probe.name + "]",
+      throw SpecError(ParameterId::vehicle_file,
+                      source + ": [" + probe.kind + "." + probe.name + "]",
                       "is not a section of a vehicle: [body.NAME], [axle.NAME], [spring.NAME], "
                       "[hinge.NAME], or [matrices] with [wheel.NAME]");
     auto it = std::find_if(sections.begin(), sections.end(), [&](const Section& s) {
@@ -190,8 +193,8 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
       b.rear = r.number("rear");
       spec.bodies.push_back(b);
     } else if (s.kind == "axle") {
-      r.allow({"body", "x", "mass", "suspension_stiffness", "suspension_damping",
-               "tyre_stiffness", "tyre_damping"});
+      r.allow({"body", "x", "mass", "suspension_stiffness", "suspension_damping", "tyre_stiffness",
+               "tyre_damping"});
       AxleSpec a;
       a.name = s.name;
       a.body = r.word("body");
@@ -246,10 +249,11 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
     for (const NamedWheel& w : wheels) {
       const auto it = std::find(names.begin(), names.end(), w.dof);
       if (it == names.end())
-        throw SpecError(ParameterId::vehicle_file, source + ": [wheel." + w.name + "] dof = " + w.dof,
+        throw SpecError(ParameterId::vehicle_file,
+                        source + ": [wheel." + w.name + "] dof = " + w.dof,
                         "is not one of the [matrices] dofs");
-      spec.matrices->wheels.push_back({w.name, static_cast<Index>(it - names.begin()), w.x,
-                                       w.tyre_stiffness, w.tyre_damping});
+      spec.matrices->wheels.push_back(
+          {w.name, static_cast<Index>(it - names.begin()), w.x, w.tyre_stiffness, w.tyre_damping});
     }
   }
   validate(spec);
@@ -262,8 +266,8 @@ MultibodySpec read_multibody_file(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   const auto slash = path.rfind('/');
-  return parse_multibody(text.str(), path, slash == std::string::npos ? "." : path.substr(0, slash));
+  return parse_multibody(text.str(), path,
+                         slash == std::string::npos ? "." : path.substr(0, slash));
 }
-
 
 }  // namespace vbi

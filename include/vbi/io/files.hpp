@@ -20,6 +20,11 @@ void write_csv(const HistoryTable& table, const std::string& path);
 /// InputError names the path and the system's reason (errno): exit 2, as for bad input.
 void write_file_atomically(const std::string& path, const std::string& text);
 
+/// fsync of the existing file `path`; of the folder that holds `path` (a rename into it is
+/// durable once the folder is synced). An InputError names the path and the system's reason.
+void sync_file(const std::string& path);
+void sync_folder_of(const std::string& path);
+
 /// Several outputs that appear together or not at all: each is written and synced under its
 /// temporary name as it is added; commit() renames them all into place (in the order added, so
 /// the last one, e.g. run.json, marks a complete set). Destroyed without commit(), it removes its
@@ -34,9 +39,9 @@ class OutputFiles {
   void add_csv(const std::string& path, const HistoryTable& table);
   /// A file too large to hold as one string (samples.csv of 10^6 samples): `produce(write)`
   /// calls write(text) with successive pieces, which go to the file through a 1 MiB buffer.
-  void add_streamed(const std::string& path,
-                    const std::function<void(const std::function<void(const std::string&)>&)>&
-                        produce);
+  void add_streamed(
+      const std::string& path,
+      const std::function<void(const std::function<void(const std::string&)>&)>& produce);
   void commit();
 
  private:

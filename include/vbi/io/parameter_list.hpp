@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "vbi/core/text.hpp"
+
 namespace vbi {
 
 /// What --help and the key tables show of a key.
@@ -84,15 +86,10 @@ class ParameterList {
 };
 
 /// Parses the whole of `text` as a finite number / integer; throws InputError(key, text, ...).
+/// (The key-free forms, trim, as_finite_number and as_number, are in core/text.hpp.)
 double parse_number(const std::string& key, const std::string& text);
-/// The same without a key: the trimmed `text` as a finite number (std::strtod), or nullopt.
-std::optional<double> as_finite_number(const std::string& text);
 long parse_integer(const std::string& key, const std::string& text);
-/// The whole of `text` as a number (std::from_chars), or nullopt: whether a value is a number,
-/// where both are allowed (a study level, an axis value).
-std::optional<double> as_number(const std::string& text);
 /// Splits a comma list into trimmed items; an empty item is an InputError.
 std::vector<std::string> split_list(const std::string& key, const std::string& text);
-std::string trim(const std::string& text);
 
 }  // namespace vbi

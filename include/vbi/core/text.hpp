@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// Reading numbers and items from text, without a parameter key: what the configuration keys
+/// (io/parameter_list.hpp) and the data files of other layers (vehicle/multibody_file.hpp, road
+/// files) share. The keyed forms that throw the one-line InputError live in io/parameter_list.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vbi {
+
+/// `text` without leading and trailing blanks (space, tab, CR, LF).
+std::string trim(const std::string& text);
+
+/// The trimmed `text` as a finite number (std::strtod), or nullopt.
+std::optional<double> as_finite_number(const std::string& text);
+
+/// The whole of `text` as a number (std::from_chars), or nullopt: whether a value is a number,
+/// where both are allowed (a study level, an axis value).
+std::optional<double> as_number(const std::string& text);
+
+/// The items with `separator` between them.
+std::string join(const std::vector<std::string>& items, const std::string& separator);
+
+/// The values as shortest round-trip numbers (format_number) with `separator` between them.
+std::string join_numbers(const std::vector<double>& values, const std::string& separator = ",");
+
+}  // namespace vbi
