@@ -8,29 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "cholmod_view.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
 namespace {
-
-/// A non-owning cholmod_sparse view of an Eigen column-major matrix (stype = 1: upper triangle).
-cholmod_sparse sparse_view(const SparseMatrix& matrix) {
-  assert(matrix.isCompressed());
-  cholmod_sparse view{};
-  view.nrow = static_cast<size_t>(matrix.rows());
-  view.ncol = static_cast<size_t>(matrix.cols());
-  view.nzmax = static_cast<size_t>(matrix.nonZeros());
-  view.p = const_cast<int*>(matrix.outerIndexPtr());
-  view.i = const_cast<int*>(matrix.innerIndexPtr());
-  view.x = const_cast<double*>(matrix.valuePtr());
-  view.stype = 1;
-  view.itype = CHOLMOD_INT;
-  view.xtype = CHOLMOD_REAL;
-  view.dtype = CHOLMOD_DOUBLE;
-  view.sorted = 1;
-  view.packed = 1;
-  return view;
-}
 
 /// Lends a unique_ptr's pointer to a C function that may free it and store another in its place
 /// (a `T**` in-out argument, like C++23 std::inout_ptr); the unique_ptr owns the result again
@@ -111,7 +93,7 @@ void CholmodFactor::analyze(const SparseMatrix& matrix) {
   if (matrix.rows() != matrix.cols() || matrix.rows() == 0)
     throw NumericalError("CHOLMOD: matrix to factorise must be square and non-empty");
   impl_->factor.reset();
-  cholmod_sparse view = sparse_view(matrix);
+  cholmod_sparse view = cholmod_view(matrix, 1);  // the upper triangle
   impl_->factor.reset(cholmod_analyze(&view, impl_->common.get()));
   if (impl_->factor == nullptr || impl_->common->status < CHOLMOD_OK)
     throw NumericalError("CHOLMOD symbolic analysis failed (status " +
@@ -124,7 +106,7 @@ void CholmodFactor::analyze(const SparseMatrix& matrix) {
 void CholmodFactor::factorize(const SparseMatrix& matrix) {
   if (impl_->factor == nullptr) analyze(matrix);
   assert(matrix.rows() == n_);
-  cholmod_sparse view = sparse_view(matrix);
+  cholmod_sparse view = cholmod_view(matrix, 1);  // the upper triangle
   const int ok = cholmod_factorize(&view, impl_->factor.get(), impl_->common.get());
   ++n_numeric_factorizations_;
   if (!ok || impl_->common->status == CHOLMOD_NOT_POSDEF || impl_->common->status < CHOLMOD_OK) {

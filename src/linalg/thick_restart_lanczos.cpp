@@ -97,8 +97,9 @@ LanczosEigenpairs largest_eigenpairs(Index n, const SymmetricOperator& a,
     for (Index j = first; j < m; ++j) {
       a(v.col(j).data(), w.data());
       ++result.n_operations;
-      const double norm_aw = w.norm();
       beta = orthogonalise(v, j + 1, w, h, h2);
+      // ‖A v_j‖² = ‖h‖² + ‖f‖² (V orthonormal): no pass over w for it.
+      const double norm_aw = std::sqrt(h.head(j + 1).squaredNorm() + beta * beta);
       t.col(j).head(j + 1) = h.head(j + 1);
       t.row(j).head(j + 1) = h.head(j + 1).transpose();
       if (j + 1 == m) break;

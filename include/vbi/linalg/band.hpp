@@ -1,11 +1,12 @@
 #pragma once
 /// \file
-/// Symmetric band matrices and their band Cholesky and LDLᵀ factors. The beams number their DOFs along the
-/// axis, so their mass and stiffness matrices have half-bandwidth b = 3 at any size; in band form
-/// every product and triangular solve is one contiguous stream (no index arrays, no scattered
-/// access), which is what the modal analysis of 10⁶-DOF bridges and each time step of a small one
-/// are limited by. LAPACK's band routines (dpbtrf/dpbtrs) do the same in a column-blocked layout
-/// whose calls cost more than a 40-DOF bridge's whole solve; these loops are written for b ≤ 8.
+/// Symmetric band matrices and their band Cholesky and LDLᵀ factors. The beams number their DOFs
+/// along the axis, so their mass and stiffness matrices have half-bandwidth b = 3 at any size; in
+/// band form every product and triangular solve is one contiguous stream (no index arrays, no
+/// scattered access), which is what the modal analysis of 10⁶-DOF bridges and each time step of a
+/// small one are limited by. LAPACK's band routines (dpbtrf/dpbtrs) do the same in a
+/// column-blocked layout whose calls cost more than a 40-DOF bridge's whole solve; these loops
+/// are written for b ≤ 8.
 
 #include <vector>
 
