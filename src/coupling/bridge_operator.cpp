@@ -90,18 +90,21 @@ void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double
 
 BridgeOperator::BridgeOperator(const Bridge& bridge, Storage storage)
     : n_(bridge.n_dofs()), alpha_(bridge.rayleigh().alpha), beta_(bridge.rayleigh().beta) {
-  const Index b = std::max(half_bandwidth(bridge.mass()), half_bandwidth(bridge.stiffness()));
+  // The beam's own bands (BeamStructure): M and K share its half-bandwidth.
+  const Band& mass_band = bridge.beam().mass_band();
+  const Index b = mass_band.b();
   banded_ = storage == Storage::automatic && b <= max_band_bandwidth;
   if (banded_) {
-    mass_diagonals_ = BandDiagonals(to_band(bridge.mass(), b));
-    stiffness_diagonals_ = BandDiagonals(to_band(bridge.stiffness(), b));
+    mass_diagonals_ = BandDiagonals(mass_band);
+    stiffness_diagonals_ = BandDiagonals(bridge.beam().stiffness_band());
     factor_band_ = Band(n_, b);
     return;
   }
-  pattern_ = SparseMatrix(bridge.mass() + bridge.stiffness()).triangularView<Eigen::Upper>();
+  const SparseMatrix mass = bridge.mass(), stiffness = bridge.stiffness();
+  pattern_ = SparseMatrix(mass + stiffness).triangularView<Eigen::Upper>();
   pattern_.makeCompressed();
-  mass_ = values_on(pattern_, bridge.mass());
-  stiffness_ = values_on(pattern_, bridge.stiffness());
+  mass_ = values_on(pattern_, mass);
+  stiffness_ = values_on(pattern_, stiffness);
   factor_.analyze(pattern_);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "vbi/core/error.hpp"
 
@@ -74,41 +75,63 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
   int next = 0;
   for (int& d : dof_map_) d = (d == 0) ? next++ : -1;
 
-  // Assembly by triplets (Eigen sums duplicates), then compression: one matrix at a time, so
-  // that only one triplet list (16 entries of 16 B an element) is alive at the peak of a large
-  // bridge's memory (issue 15: 128 MB at 10^6 DOFs).
-  const auto assemble = [&](bool mass, SparseMatrix& matrix) {
-    std::vector<Eigen::Triplet<double>> triplets;
+  // The half-bandwidth of the free-DOF numbering: 3 along the axis (fewer where fixed DOFs drop
+  // out), whatever the number of elements.
+  Index b = 0;
+  for (int e = 0; e < n_elements(); ++e)
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        if (dof_map_[2 * e + r] >= 0 && dof_map_[2 * e + c] >= 0)
+          b = std::max<Index>(b, std::abs(dof_map_[2 * e + r] - dof_map_[2 * e + c]));
+  stiffness_band_ = Band(next, b);
+  mass_band_ = Band(next, b);
+  assemble(false, &stiffness_band_);
+  assemble(true, &mass_band_);
+}
+
+SparseMatrix BeamStructure::assemble(bool mass, Band* band) const {
+  // Element by element, then the springs, in one fixed order: Eigen's setFromTriplets sums the
+  // duplicates of an entry in the order they were added, and the band path adds them to a zero
+  // in the same order, so both forms hold the same bits.
+  std::vector<Eigen::Triplet<double>> triplets;
+  if (band == nullptr)
     triplets.reserve(16 * element_length_.size() + (mass ? 0 : 2 * supports_.size()));
-    for (int e = 0; e < n_elements(); ++e) {
-      const Matrix4 ae = mass ? beam_element_mass(element_mu_[e], element_length_[e])
-                              : beam_element_stiffness(element_ej_[e], element_length_[e]);
-      int dofs[4];
-      for (int k = 0; k < 4; ++k) dofs[k] = dof_map_[2 * e + k];
-      for (int r = 0; r < 4; ++r) {
-        if (dofs[r] < 0) continue;
-        for (int c = 0; c < 4; ++c) {
-          if (dofs[c] < 0) continue;
-          triplets.emplace_back(dofs[r], dofs[c], ae(r, c));
-        }
+  const auto add = [&](int row, int col, double value) {
+    if (band == nullptr)
+      triplets.emplace_back(row, col, value);
+    else if (row <= col)
+      band->at(col - row, col) += value;
+  };
+  for (int e = 0; e < n_elements(); ++e) {
+    const Matrix4 ae = mass ? beam_element_mass(element_mu_[e], element_length_[e])
+                            : beam_element_stiffness(element_ej_[e], element_length_[e]);
+    int dofs[4];
+    for (int k = 0; k < 4; ++k) dofs[k] = dof_map_[2 * e + k];
+    for (int r = 0; r < 4; ++r) {
+      if (dofs[r] < 0) continue;
+      for (int c = 0; c < 4; ++c) {
+        if (dofs[c] < 0) continue;
+        add(dofs[r], dofs[c], ae(r, c));
       }
     }
-    // Elastic supports: a spring to the ground on the node's DOF.
-    if (!mass)
-      for (std::size_t i = 0; i < supports_.size(); ++i)
-        for (int k = 0; k < 2; ++k) {
-          const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
-          if (c.kind == SupportCondition::Kind::spring) {
-            const int dof = dof_map_[2 * support_node[i] + k];
-            triplets.emplace_back(dof, dof, c.stiffness);
-          }
+  }
+  // Elastic supports: a spring to the ground on the node's DOF.
+  if (!mass)
+    for (std::size_t i = 0; i < supports_.size(); ++i)
+      for (int k = 0; k < 2; ++k) {
+        const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
+        if (c.kind == SupportCondition::Kind::spring) {
+          const int dof = dof_map_[2 * support_node_[i] + k];
+          add(dof, dof, c.stiffness);
         }
-    matrix.resize(next, next);
-    matrix.setFromTriplets(triplets.begin(), triplets.end());
-    matrix.makeCompressed();
-  };
-  assemble(false, stiffness_);
-  assemble(true, mass_);
+      }
+  SparseMatrix matrix;
+  if (band != nullptr) return matrix;
+  const Index n = n_dofs();
+  matrix.resize(n, n);
+  matrix.setFromTriplets(triplets.begin(), triplets.end());
+  matrix.makeCompressed();
+  return matrix;
 }
 
 std::vector<double> BeamStructure::support_positions() const {

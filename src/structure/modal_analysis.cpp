@@ -8,8 +8,10 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -181,20 +183,27 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const Mass& ma
 /// (σ above λ₁), which CHOLMOD's Cholesky detects.
 /// `recover` maps the Lanczos vectors (in place) to mode shapes, M-orthonormal; `true_mass`
 /// is M (the Rayleigh quotients). The general path: `mass` is M and `recover` nothing.
-template <class Inverse, class Mass, class MakeShifted, class Recover, class TrueMass>
-Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_shifted, int count,
-                    bool with_shapes, const SparseMatrix* stiffness_root, const Recover& recover,
+///
+/// `unshifted` is the σ = 0 operator and `remake_unshifted` builds it again: it is released while
+/// a shifted factor takes its place, so that at 10⁶ DOFs only one factor of the stiffness is held
+/// beside the Lanczos basis. `make_root` assembles G for the Rayleigh quotients (empty: none).
+template <class Inverse, class RemakeUnshifted, class Mass, class MakeShifted, class Recover,
+          class TrueMass>
+Modes lanczos_modes(std::unique_ptr<Inverse> unshifted, const RemakeUnshifted& remake_unshifted,
+                    const Mass& mass, const MakeShifted& make_shifted, int count, bool with_shapes,
+                    const std::function<SparseMatrix()>& make_root, const Recover& recover,
                     const TrueMass& true_mass) {
   const Index n = mass.rows();
   const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
   // 40 plain Lanczos steps tell a clustered spectrum (λ₂ < 1.5 λ₁: three or more nearly equal
   // spans) from a separated one before any restarted run is spent on it.
-  const LowestEstimate estimate = lowest_eigenvalue_estimate(inverse, mass, 40);
+  const LowestEstimate estimate = lowest_eigenvalue_estimate(*unshifted, mass, 40);
   LanczosResult result;
   if (estimate.ratio > 1.5) {
-    result = shift_invert_lanczos(inverse, mass, count, ncv, 0.0, 50);
+    result = shift_invert_lanczos(*unshifted, mass, count, ncv, 0.0, 50);
   }
   if (!result.converged) {
+    unshifted.reset();  // the shifted factors below take its memory
     // σ just below λ₁: a positive definite K − σM (its Cholesky succeeds) bounds λ₁ from below,
     // an indefinite one (it fails) from above. From λ̃₁ (1 − 10⁻⁴) down in steps ×4 until one
     // succeeds, then halving [σ, upper] while it is wider than 4·10⁻⁵ λ̃₁ (a few
@@ -247,23 +256,28 @@ Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_
       // run can converge to wrong pairs. The estimate bounds λ₁ from above; a lowest λ far
       // above it means the shifted run missed modes, and the unshifted run decides.
       if (result.converged && !(result.lambda[0] <= estimate.lambda1 * (1.0 + 1e-6))) {
-        result = shift_invert_lanczos(inverse, mass, count, ncv, 0.0, 300);
+        shifted.reset();
+        if (!unshifted) unshifted = remake_unshifted();
+        result = shift_invert_lanczos(*unshifted, mass, count, ncv, 0.0, 300);
         if (!result.converged) continue;
       }
     }
   }
   Vector& lambda = result.lambda;
   Modes modes;
-  if (with_shapes || stiffness_root != nullptr) {
+  unshifted.reset();
+  if (with_shapes || make_root) {
     modes.shapes = std::move(result.vectors);
     recover(modes.shapes);  // M-orthonormal, in the order of lambda
     fix_signs(modes.shapes);
   }
-  if (stiffness_root != nullptr)
+  if (make_root) {
+    const SparseMatrix stiffness_root = make_root();
     for (int i = 0; i < count; ++i) {
       const Vector phi = modes.shapes.col(i);
-      lambda[i] = (*stiffness_root * phi).squaredNorm() / phi.dot(true_mass * phi);
+      lambda[i] = (stiffness_root * phi).squaredNorm() / phi.dot(true_mass * phi);
     }
+  }
   if (!with_shapes) modes.shapes.resize(0, 0);
   modes.omega.resize(count);
   for (int i = 0; i < count; ++i) {
@@ -279,6 +293,56 @@ Modes lanczos_modes(Inverse& inverse, const Mass& mass, const MakeShifted& make_
   return modes;
 }
 
+/// The band path (half-bandwidth ≤ max_band_bandwidth): M = Uₘᵀ Uₘ and the standard form
+/// (docs/theory.md §2.2.1), K⁻¹ through the band R of the stiffness root when `make_root` is
+/// given, K's band Cholesky otherwise. Nothing when G has a row wider than the band (the caller
+/// takes the general path).
+std::optional<Modes> band_modes(const Band& k_band, const Band& m_band, int count, bool with_shapes,
+                                const std::function<SparseMatrix()>& make_root) {
+  const Index n = m_band.n(), b = m_band.b();
+  const Band mass_factor = band_cholesky(m_band, nullptr, 0.0);
+  const BandProduct mass_op(m_band);
+  const IdentityProduct identity{n};
+  const auto make_shifted = [&](double sigma) {
+    return std::make_unique<StandardInverse<BandCholeskyInverse>>(
+        mass_factor, std::make_unique<BandCholeskyInverse>(k_band, m_band, sigma));
+  };
+  // y = Uₘ φ: the shapes are φ = Uₘ⁻¹ y (back substitution on each column).
+  const auto recover = [&](Matrix& vectors) {
+    const std::vector<double> r = inverse_diagonal(mass_factor);
+    for (Index c = 0; c < vectors.cols(); ++c) {
+      double* y = vectors.col(c).data();
+      for (Index j = n - 1; j >= 0; --j) {
+        double sum = y[j];
+        const Index top = std::min(b, n - 1 - j);
+        for (Index d = top; d >= 1; --d) sum -= mass_factor.at(d, j + d) * y[j + d];
+        y[j] = sum * r[static_cast<std::size_t>(j)];
+      }
+    }
+  };
+  if (make_root) {
+    // G lives only while its R is formed (and again for the Rayleigh quotients at the end).
+    const auto make_inverse = [&]() -> std::unique_ptr<StandardInverse<BandQrInverse>> {
+      auto qr = std::make_unique<BandQrInverse>(make_root(), b);
+      if (!qr->ok()) return nullptr;
+      return std::make_unique<StandardInverse<BandQrInverse>>(mass_factor, std::move(qr));
+    };
+    auto inverse = make_inverse();
+    if (!inverse) return std::nullopt;
+    return lanczos_modes(std::move(inverse), make_inverse, identity, make_shifted, count,
+                         with_shapes, make_root, recover, mass_op);
+  }
+  const auto make_inverse = [&] {
+    return std::make_unique<StandardInverse<BandCholeskyInverse>>(
+        mass_factor, std::make_unique<BandCholeskyInverse>(k_band, m_band, 0.0));
+  };
+  return lanczos_modes(make_inverse(), make_inverse, identity, make_shifted, count, with_shapes, {},
+                       recover, mass_op);
+}
+
+Modes general_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count,
+                    bool with_shapes, const SparseMatrix* stiffness_root);
+
 }  // namespace
 
 Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count,
@@ -292,59 +356,52 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
   // A narrow band (the beams: b = 3) takes the band path: K, M and the factors in band form.
   const Index b = std::max(half_bandwidth(stiffness), half_bandwidth(mass));
   if (b <= max_band_bandwidth) {
-    const Band k_band = to_band(stiffness, b), m_band = to_band(mass, b);
-    const Band mass_factor = band_cholesky(m_band, nullptr, 0.0);
-    const BandProduct mass_op(m_band);
-    const IdentityProduct identity{n};
-    const auto make_shifted = [&](double sigma) {
-      return std::make_unique<StandardInverse<BandCholeskyInverse>>(
-          mass_factor, std::make_unique<BandCholeskyInverse>(k_band, m_band, sigma));
-    };
-    // y = Uₘ φ: the shapes are φ = Uₘ⁻¹ y (back substitution on each column).
-    const auto recover = [&](Matrix& vectors) {
-      const std::vector<double> r = inverse_diagonal(mass_factor);
-      for (Index c = 0; c < vectors.cols(); ++c) {
-        double* y = vectors.col(c).data();
-        for (Index j = n - 1; j >= 0; --j) {
-          double sum = y[j];
-          const Index top = std::min(b, n - 1 - j);
-          for (Index d = top; d >= 1; --d) sum -= mass_factor.at(d, j + d) * y[j + d];
-          y[j] = sum * r[static_cast<std::size_t>(j)];
-        }
-      }
-    };
-    if (stiffness_root != nullptr) {
-      auto qr = std::make_unique<BandQrInverse>(*stiffness_root, b);
-      if (qr->ok()) {
-        StandardInverse<BandQrInverse> inverse(mass_factor, std::move(qr));
-        return lanczos_modes(inverse, identity, make_shifted, count, with_shapes, stiffness_root,
-                             recover, mass_op);
-      }
-    } else {
-      StandardInverse<BandCholeskyInverse> inverse(
-          mass_factor, std::make_unique<BandCholeskyInverse>(k_band, m_band, 0.0));
-      return lanczos_modes(inverse, identity, make_shifted, count, with_shapes, nullptr, recover,
-                           mass_op);
-    }
+    std::function<SparseMatrix()> make_root;
+    if (stiffness_root != nullptr) make_root = [stiffness_root] { return *stiffness_root; };
+    std::optional<Modes> modes =
+        band_modes(to_band(stiffness, b), to_band(mass, b), count, with_shapes, make_root);
+    if (modes) return std::move(*modes);
   }
+  return general_modes(stiffness, mass, count, with_shapes, stiffness_root);
+}
+
+namespace {
+
+Modes general_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count,
+                    bool with_shapes, const SparseMatrix* stiffness_root) {
   const auto no_recovery = [](Matrix&) {};
   const auto make_shifted = [&](double sigma) {
     return std::make_unique<CholeskyInverse>(stiffness, mass, sigma);
   };
   if (stiffness_root != nullptr) {
-    QrInverse inverse(*stiffness_root);
-    return lanczos_modes(inverse, mass, make_shifted, count, with_shapes, stiffness_root,
-                         no_recovery, mass);
+    const auto make_inverse = [&] { return std::make_unique<QrInverse>(*stiffness_root); };
+    return lanczos_modes(
+        make_inverse(), make_inverse, mass, make_shifted, count, with_shapes,
+        [stiffness_root] { return *stiffness_root; }, no_recovery, mass);
   }
-  CholeskyInverse inverse(stiffness, mass, 0.0);
-  return lanczos_modes(inverse, mass, make_shifted, count, with_shapes, nullptr, no_recovery, mass);
+  const auto make_inverse = [&] { return std::make_unique<CholeskyInverse>(stiffness, mass, 0.0); };
+  return lanczos_modes(make_inverse(), make_inverse, mass, make_shifted, count, with_shapes, {},
+                       no_recovery, mass);
 }
 
+}  // namespace
+
 Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes) {
-  if (beam.n_dofs() <= dense_modal_limit)
+  const Index n = beam.n_dofs();
+  if (n <= dense_modal_limit || count >= n)
     return lowest_modes(beam.stiffness(), beam.mass(), count, with_shapes);
+  if (count < 1)
+    throw std::invalid_argument("mode count " + std::to_string(count) + " outside [1, " +
+                                std::to_string(n) + "]");
+  // The beam's own bands, and G assembled only while the QR and the Rayleigh quotients need it:
+  // no sparse K or M beside the Lanczos basis (the peak memory of a 10⁶-DOF bridge).
+  if (beam.mass_band().b() <= max_band_bandwidth) {
+    std::optional<Modes> modes = band_modes(beam.stiffness_band(), beam.mass_band(), count,
+                                            with_shapes, [&beam] { return beam.stiffness_root(); });
+    if (modes) return std::move(*modes);
+  }
   const SparseMatrix root = beam.stiffness_root();
-  return lowest_modes(beam.stiffness(), beam.mass(), count, with_shapes, &root);
+  return general_modes(beam.stiffness(), beam.mass(), count, with_shapes, &root);
 }
 
 std::vector<double> lowest_circular_frequencies(const SparseMatrix& stiffness,

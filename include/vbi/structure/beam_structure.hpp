@@ -1,12 +1,18 @@
 #pragma once
 /// \file
-/// The bridge: a beam mesh assembled once into sparse mass and stiffness matrices over the free
-/// DOFs (fixed support directions eliminated, not penalised; elastic supports added as springs on
-/// the diagonal). Immutable after construction, so one object can be shared read-only by every
-/// thread of an ensemble.
+/// The bridge: a beam mesh assembled once into the mass and stiffness matrices over the free DOFs
+/// (fixed support directions eliminated, not penalised; elastic supports added as springs on the
+/// diagonal). Immutable after construction, so one object can be shared read-only by every thread
+/// of an ensemble.
+///
+/// The DOFs run along the axis, so M and K are held as bands (half-bandwidth 3, 32 B a DOF each)
+/// and nothing else: a sparse copy with its index arrays would cost 88 B a DOF each and is what a
+/// 10⁶-DOF bridge's memory could not afford (issue 15). Code that needs the sparse form (the
+/// general paths, CHOLMOD, the dense solvers of small meshes) assembles it on demand.
 
 #include <vector>
 
+#include "vbi/linalg/band.hpp"
 #include "vbi/linalg/sparse.hpp"
 #include "vbi/structure/beam_functional.hpp"
 #include "vbi/structure/beam_location.hpp"
@@ -19,9 +25,14 @@ class BeamStructure {
   /// Builds the mesh and assembles M and K. Throws SpecError for an invalid spec.
   explicit BeamStructure(const BeamSpec& spec);
 
-  Index n_dofs() const { return mass_.rows(); }                 ///< free DOFs
-  const SparseMatrix& mass() const { return mass_; }            ///< M [kg, kg m, kg m^2]
-  const SparseMatrix& stiffness() const { return stiffness_; }  ///< K [N/m, N, N m]
+  Index n_dofs() const { return mass_band_.n(); }  ///< free DOFs
+  /// Upper bands of M [kg, kg m, kg m^2] and K [N/m, N, N m] (Band::at(d, j) = A(j − d, j)).
+  const Band& mass_band() const { return mass_band_; }
+  const Band& stiffness_band() const { return stiffness_band_; }
+  /// M and K as sparse matrices (full symmetric storage, the elements' own pattern, the same
+  /// values as the bands to the bit), assembled on each call: O(n) time and memory.
+  SparseMatrix mass() const { return assemble(true); }
+  SparseMatrix stiffness() const { return assemble(false); }
   const BeamSpec& spec() const { return spec_; }
   /// G with Gᵀ G = K (one row per independent element deformation, and one per spring support
   /// when there are any), assembled on demand and not stored: the well-conditioned form of K that
@@ -59,6 +70,9 @@ class BeamStructure {
 
  private:
   int element_containing(double x) const;
+  /// The element matrices (and springs) summed in element order: by triplets into a sparse
+  /// matrix, or into `band` when it is given (the same sums in the same order, so the same bits).
+  SparseMatrix assemble(bool mass, Band* band = nullptr) const;
 
   BeamSpec spec_;
   std::vector<Support> supports_;
@@ -69,8 +83,8 @@ class BeamStructure {
   std::vector<double> element_mu_;      ///< [kg/m]
   std::vector<int> dof_map_;            ///< global DOF (2 per node) -> free DOF or -1
   bool uniform_ = false;
-  SparseMatrix mass_;
-  SparseMatrix stiffness_;
+  Band mass_band_;
+  Band stiffness_band_;
 };
 
 }  // namespace vbi

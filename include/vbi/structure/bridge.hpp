@@ -21,8 +21,10 @@ class Bridge {
 
   const BeamStructure& beam() const { return *beam_; }
   Index n_dofs() const { return beam_->n_dofs(); }
-  const SparseMatrix& mass() const { return beam_->mass(); }
-  const SparseMatrix& stiffness() const { return beam_->stiffness(); }
+  /// M and K assembled as sparse matrices on each call (BeamStructure::mass); the bands are
+  /// beam().mass_band() and beam().stiffness_band().
+  SparseMatrix mass() const { return beam_->mass(); }
+  SparseMatrix stiffness() const { return beam_->stiffness(); }
   /// C = αM + βK, formed on each call: nothing in the time loop needs C itself (BridgeOperator
   /// works with M and K and the two coefficients), so a bridge does not hold a third matrix.
   SparseMatrix damping() const;
