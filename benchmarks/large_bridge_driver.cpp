@@ -46,7 +46,6 @@ vbi::BeamSpec beam(int n_spans, int elements_per_span) {
   return spec;
 }
 
-
 /// Writes each output row into one reused buffer, as the history recorder does.
 class RowSink final : public vbi::Observer {
  public:
@@ -99,7 +98,7 @@ int main(int argc, char** argv) {
   // columns written by the forward sweep and read back by the backward one (and the reverse); the
   // state u, v, a read and written once. Predictors, residual and work vectors are taken to stay
   // in cache — the ideal of one fused loop, which the step's separate passes do not reach.
-  const double band = static_cast<double>(vbi::half_bandwidth(bridge.mass()) + 1) * 8.0;
+  const double band = static_cast<double>(bridge.beam().mass_band().b() + 1) * 8.0;
   const double bytes = n * (2.0 * band + 2.0 * band + 2.0 * 2.0 * 2.0 * 8.0 + 6.0 * 8.0);
   const double bandwidth = triad_bandwidth(static_cast<long>(4 * n));
   std::printf("dofs %.0f\nbridge set-up (assembly, modes) %.3f s CPU\n", n, t_bridge - t0);

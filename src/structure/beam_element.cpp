@@ -18,7 +18,8 @@ Matrix4 beam_element_stiffness(double bending_stiffness, double length) {
 
 Eigen::Matrix<double, 2, 4> beam_element_stiffness_root(double bending_stiffness, double length) {
   const double a = length;
-  const double d = std::sqrt(bending_stiffness / a), c = std::sqrt(12.0 * bending_stiffness / (a * a * a));
+  const double d = std::sqrt(bending_stiffness / a),
+               c = std::sqrt(12.0 * bending_stiffness / (a * a * a));
   Eigen::Matrix<double, 2, 4> g;
   g << 0.0, -d, 0.0, d,  //
       -c, -0.5 * a * c, c, -0.5 * a * c;

@@ -28,7 +28,8 @@ std::vector<Support> BeamSpec::effective_supports() const {
                    [](const Support& a, const Support& b) { return a.x < b.x; });
   for (const SupportDamage& d : support_damage) {
     if (d.support < 1 || d.support > static_cast<int>(out.size())) continue;  // validate() says
-    SupportCondition& c = d.rotational ? out[d.support - 1].rotational : out[d.support - 1].vertical;
+    SupportCondition& c =
+        d.rotational ? out[d.support - 1].rotational : out[d.support - 1].vertical;
     if (c.kind == SupportCondition::Kind::spring) c.stiffness *= d.factor;
   }
   return out;
@@ -107,8 +108,7 @@ double element_factor(const std::vector<DamageRange>& ranges, const FactorProfil
 
 namespace {
 
-void validate_ranges(ParameterId parameter, const std::vector<DamageRange>& ranges,
-                     double length) {
+void validate_ranges(ParameterId parameter, const std::vector<DamageRange>& ranges, double length) {
   for (const DamageRange& d : ranges) {
     const std::string text = format_number(d.x_begin) + ":" + format_number(d.x_end) + ":" +
                              format_number(d.stiffness_factor);
@@ -117,8 +117,9 @@ void validate_ranges(ParameterId parameter, const std::vector<DamageRange>& rang
                       "a range x0:x1:factor needs x0 < x1 [m] (a range of no length damages "
                       "nothing)");
     if (d.x_begin < 0.0 || d.x_end > length)
-      throw SpecError(parameter, text,
-                      "the range must lie on the deck, within [0, " + format_number(length) + "] m");
+      throw SpecError(
+          parameter, text,
+          "the range must lie on the deck, within [0, " + format_number(length) + "] m");
     if (!(d.stiffness_factor > 0.0) || !std::isfinite(d.stiffness_factor))
       throw SpecError(parameter, text, "the factor must be a finite number > 0");
   }
@@ -127,13 +128,13 @@ void validate_ranges(ParameterId parameter, const std::vector<DamageRange>& rang
 void validate_profile(ParameterId parameter, const FactorProfile& p, double length) {
   if (p.empty()) return;
   const std::string& name = p.source.empty() ? std::string("the profile") : p.source;
-  if (p.x.size() != p.factor.size())
-    throw SpecError(parameter, name, "needs one factor per point");
+  if (p.x.size() != p.factor.size()) throw SpecError(parameter, name, "needs one factor per point");
   for (std::size_t i = 0; i < p.x.size(); ++i) {
     if (!std::isfinite(p.x[i]) || !(p.factor[i] > 0.0) || !std::isfinite(p.factor[i]))
       throw SpecError(parameter, name,
-                      "point " + std::to_string(i + 1) + ": x must be finite and the factor a "
-                      "finite number > 0");
+                      "point " + std::to_string(i + 1) +
+                          ": x must be finite and the factor a "
+                          "finite number > 0");
     if (i > 0 && !(p.x[i] > p.x[i - 1]))
       throw SpecError(parameter, name,
                       "x must increase strictly (point " + std::to_string(i + 1) + " at " +
@@ -169,9 +170,9 @@ void validate(const BeamSpec& spec) {
   for (std::size_t i = 0; i < supports.size(); ++i) {
     const Support& s = supports[i];
     if (!(s.x >= 0.0 && s.x <= length))
-      throw SpecError(ParameterId::bridge_supports, support_text(s),
-                      "the support must lie on the deck, within [0, " + format_number(length) +
-                          "] m");
+      throw SpecError(
+          ParameterId::bridge_supports, support_text(s),
+          "the support must lie on the deck, within [0, " + format_number(length) + "] m");
     if (i > 0 && s.x - supports[i - 1].x <= coincident)
       throw SpecError(ParameterId::bridge_supports, support_text(s),
                       "two supports at one point (" + format_number(s.x) +

@@ -167,6 +167,33 @@ SparseMatrix BeamStructure::stiffness_root() const {
   return root;
 }
 
+Vector BeamStructure::stiffness_root_product(const Vector& phi) const {
+  int rows = 2 * n_elements();
+  for (const Support& s : supports_)
+    rows += (s.vertical.kind == SupportCondition::Kind::spring) +
+            (s.rotational.kind == SupportCondition::Kind::spring);
+  Vector g = Vector::Zero(rows);
+  for (int e = 0; e < n_elements(); ++e) {
+    const Eigen::Matrix<double, 2, 4> ge =
+        beam_element_stiffness_root(element_ej_[e], element_length_[e]);
+    // Ascending free DOFs, as a column-major sparse product visits them.
+    for (int k = 0; k < 4; ++k) {
+      const int dof = dof_map_[2 * e + k];
+      if (dof < 0) continue;
+      for (int r = 0; r < 2; ++r)
+        if (ge(r, k) != 0.0) g[2 * e + r] += ge(r, k) * phi[dof];
+    }
+  }
+  int row = 2 * n_elements();
+  for (std::size_t i = 0; i < supports_.size(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
+      if (c.kind == SupportCondition::Kind::spring)
+        g[row++] += std::sqrt(c.stiffness) * phi[dof_map_[2 * support_node_[i] + k]];
+    }
+  return g;
+}
+
 int BeamStructure::element_containing(double x) const {
   const int n = n_elements();
   if (uniform_) {

@@ -186,13 +186,13 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const Mass& ma
 ///
 /// `unshifted` is the σ = 0 operator and `remake_unshifted` builds it again: it is released while
 /// a shifted factor takes its place, so that at 10⁶ DOFs only one factor of the stiffness is held
-/// beside the Lanczos basis. `make_root` assembles G for the Rayleigh quotients (empty: none).
+/// beside the Lanczos basis. `root_product` gives G φ for the Rayleigh quotients (empty: none).
 template <class Inverse, class RemakeUnshifted, class Mass, class MakeShifted, class Recover,
           class TrueMass>
 Modes lanczos_modes(std::unique_ptr<Inverse> unshifted, const RemakeUnshifted& remake_unshifted,
                     const Mass& mass, const MakeShifted& make_shifted, int count, bool with_shapes,
-                    const std::function<SparseMatrix()>& make_root, const Recover& recover,
-                    const TrueMass& true_mass) {
+                    const std::function<Vector(const Vector&)>& root_product,
+                    const Recover& recover, const TrueMass& true_mass) {
   const Index n = mass.rows();
   const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
   // 40 plain Lanczos steps tell a clustered spectrum (λ₂ < 1.5 λ₁: three or more nearly equal
@@ -266,18 +266,16 @@ Modes lanczos_modes(std::unique_ptr<Inverse> unshifted, const RemakeUnshifted& r
   Vector& lambda = result.lambda;
   Modes modes;
   unshifted.reset();
-  if (with_shapes || make_root) {
+  if (with_shapes || root_product) {
     modes.shapes = std::move(result.vectors);
     recover(modes.shapes);  // M-orthonormal, in the order of lambda
     fix_signs(modes.shapes);
   }
-  if (make_root) {
-    const SparseMatrix stiffness_root = make_root();
+  if (root_product)
     for (int i = 0; i < count; ++i) {
       const Vector phi = modes.shapes.col(i);
-      lambda[i] = (stiffness_root * phi).squaredNorm() / phi.dot(true_mass * phi);
+      lambda[i] = root_product(phi).squaredNorm() / phi.dot(true_mass * phi);
     }
-  }
   if (!with_shapes) modes.shapes.resize(0, 0);
   modes.omega.resize(count);
   for (int i = 0; i < count; ++i) {
@@ -298,7 +296,8 @@ Modes lanczos_modes(std::unique_ptr<Inverse> unshifted, const RemakeUnshifted& r
 /// given, K's band Cholesky otherwise. Nothing when G has a row wider than the band (the caller
 /// takes the general path).
 std::optional<Modes> band_modes(const Band& k_band, const Band& m_band, int count, bool with_shapes,
-                                const std::function<SparseMatrix()>& make_root) {
+                                const std::function<SparseMatrix()>& make_root,
+                                const std::function<Vector(const Vector&)>& root_product) {
   const Index n = m_band.n(), b = m_band.b();
   const Band mass_factor = band_cholesky(m_band, nullptr, 0.0);
   const BandProduct mass_op(m_band);
@@ -321,7 +320,7 @@ std::optional<Modes> band_modes(const Band& k_band, const Band& m_band, int coun
     }
   };
   if (make_root) {
-    // G lives only while its R is formed (and again for the Rayleigh quotients at the end).
+    // G lives only while its R is formed.
     const auto make_inverse = [&]() -> std::unique_ptr<StandardInverse<BandQrInverse>> {
       auto qr = std::make_unique<BandQrInverse>(make_root(), b);
       if (!qr->ok()) return nullptr;
@@ -330,7 +329,7 @@ std::optional<Modes> band_modes(const Band& k_band, const Band& m_band, int coun
     auto inverse = make_inverse();
     if (!inverse) return std::nullopt;
     return lanczos_modes(std::move(inverse), make_inverse, identity, make_shifted, count,
-                         with_shapes, make_root, recover, mass_op);
+                         with_shapes, root_product, recover, mass_op);
   }
   const auto make_inverse = [&] {
     return std::make_unique<StandardInverse<BandCholeskyInverse>>(
@@ -357,9 +356,13 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
   const Index b = std::max(half_bandwidth(stiffness), half_bandwidth(mass));
   if (b <= max_band_bandwidth) {
     std::function<SparseMatrix()> make_root;
-    if (stiffness_root != nullptr) make_root = [stiffness_root] { return *stiffness_root; };
-    std::optional<Modes> modes =
-        band_modes(to_band(stiffness, b), to_band(mass, b), count, with_shapes, make_root);
+    std::function<Vector(const Vector&)> root_product;
+    if (stiffness_root != nullptr) {
+      make_root = [stiffness_root] { return *stiffness_root; };
+      root_product = [stiffness_root](const Vector& phi) { return Vector(*stiffness_root * phi); };
+    }
+    std::optional<Modes> modes = band_modes(to_band(stiffness, b), to_band(mass, b), count,
+                                            with_shapes, make_root, root_product);
     if (modes) return std::move(*modes);
   }
   return general_modes(stiffness, mass, count, with_shapes, stiffness_root);
@@ -377,7 +380,8 @@ Modes general_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int
     const auto make_inverse = [&] { return std::make_unique<QrInverse>(*stiffness_root); };
     return lanczos_modes(
         make_inverse(), make_inverse, mass, make_shifted, count, with_shapes,
-        [stiffness_root] { return *stiffness_root; }, no_recovery, mass);
+        [stiffness_root](const Vector& phi) { return Vector(*stiffness_root * phi); }, no_recovery,
+        mass);
   }
   const auto make_inverse = [&] { return std::make_unique<CholeskyInverse>(stiffness, mass, 0.0); };
   return lanczos_modes(make_inverse(), make_inverse, mass, make_shifted, count, with_shapes, {},
@@ -396,8 +400,10 @@ Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes) {
   // The beam's own bands, and G assembled only while the QR and the Rayleigh quotients need it:
   // no sparse K or M beside the Lanczos basis (the peak memory of a 10⁶-DOF bridge).
   if (beam.mass_band().b() <= max_band_bandwidth) {
-    std::optional<Modes> modes = band_modes(beam.stiffness_band(), beam.mass_band(), count,
-                                            with_shapes, [&beam] { return beam.stiffness_root(); });
+    std::optional<Modes> modes = band_modes(
+        beam.stiffness_band(), beam.mass_band(), count, with_shapes,
+        [&beam] { return beam.stiffness_root(); },
+        [&beam](const Vector& phi) { return beam.stiffness_root_product(phi); });
     if (modes) return std::move(*modes);
   }
   const SparseMatrix root = beam.stiffness_root();

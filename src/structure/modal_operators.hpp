@@ -171,23 +171,21 @@ class StandardInverse {
  public:
   using Scalar = double;
   StandardInverse(const Band& mass_factor, std::unique_ptr<Factor> factor)
-      : mass_factor_(mass_factor),
-        factor_(std::move(factor)),
-        t_(mass_factor.n()),
-        s_(mass_factor.n()) {}
+      : mass_factor_(mass_factor), factor_(std::move(factor)) {}
   Index rows() const { return mass_factor_.n(); }
   Index cols() const { return mass_factor_.n(); }
   void set_shift(const Scalar&) {}  // the shift is built into the factor
+  /// x_in and y_out must not overlap. Uᵀ x goes straight into y_out and the solve and the product
+  /// with U run in place there: no work vectors (16 B a DOF beside the Lanczos basis).
   void perform_op(const Scalar* x_in, Scalar* y_out) const {
-    band_triangular_product(mass_factor_, true, x_in, t_.data());
-    factor_->perform_op(t_.data(), s_.data());
-    band_triangular_product(mass_factor_, false, s_.data(), y_out);
+    band_triangular_product(mass_factor_, true, x_in, y_out);
+    factor_->perform_op(y_out, y_out);
+    band_triangular_product(mass_factor_, false, y_out, y_out);
   }
 
  private:
   const Band& mass_factor_;
   std::unique_ptr<Factor> factor_;
-  mutable Vector t_, s_;
 };
 
 /// The identity: the standard form's inner product (the estimate's "M" products), and the type

@@ -94,7 +94,8 @@ void band_ldlt_in_place(Band& a);
 /// other's latency.
 void band_ldlt_solve(const Band& ldlt, const double* x, double* y, int n_rhs);
 
-/// y = Uᵀ x (`transposed`) or y = U x for an upper band U.
+/// y = Uᵀ x (`transposed`) or y = U x for an upper band U. y may be x for U x (rows in ascending
+/// order, each reading only x at and after its own index), not for Uᵀ x.
 void band_triangular_product(const Band& u, bool transposed, const double* x, double* y);
 
 }  // namespace vbi

@@ -39,6 +39,10 @@ class BeamStructure {
   /// the modal analysis of fine meshes needs (beam_element_stiffness_root). Every term added to K
   /// must add its rows here too; tests/structure/beam_structure_test.cpp checks Gᵀ G = K.
   SparseMatrix stiffness_root() const;
+  /// G φ without forming G (element by element, then the springs): the same products summed in
+  /// the same order as stiffness_root() * phi, so the same bits. The Rayleigh quotients of the
+  /// modal analysis use it where G (~100 B a DOF while assembled) would set the memory peak.
+  Vector stiffness_root_product(const Vector& phi) const;
 
   double length() const { return node_x_.back(); }  ///< total length [m]
   int n_elements() const { return static_cast<int>(element_length_.size()); }
