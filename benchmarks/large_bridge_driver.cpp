@@ -11,6 +11,7 @@
 #include <ctime>
 #include <vector>
 
+#include "vbi/core/memory_policy.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/linalg/band.hpp"
 #include "vbi/road/road_profile.hpp"
@@ -73,9 +74,11 @@ double triad_bandwidth(long n) {
 int main(int argc, char** argv) {
   const int n_spans = argc > 1 ? std::atoi(argv[1]) : 1000;
   const long steps = argc > 2 ? std::atol(argv[2]) : 20;
+  vbi::keep_large_blocks_mapped();  // as the vbi program does (core/memory_policy.hpp)
   const double t0 = cpu_seconds();
   const vbi::Bridge bridge(beam(n_spans, 500), vbi::RayleighSpec{0.03, 1, 2});
   const double t_bridge = cpu_seconds();
+  const double rss_bridge = peak_rss_bytes();  // the peak of the assembly and modal phase
   const vbi::Vehicle vehicle(seed_quarter_car());
   const vbi::SmoothRoad road;
   vbi::VehicleBridgeSystem system(bridge, vehicle, road, vbi::VehicleMotion{speed, 0.0});
@@ -103,7 +106,9 @@ int main(int argc, char** argv) {
   const double bandwidth = triad_bandwidth(static_cast<long>(4 * n));
   std::printf("dofs %.0f\nbridge set-up (assembly, modes) %.3f s CPU\n", n, t_bridge - t0);
   std::printf("system set-up and factorisation %.3f s CPU\n", t_setup - t_bridge);
-  std::printf("peak RSS %.1f MiB = %.0f B per DOF\n", rss / 1048576.0, rss / n);
+  std::printf(
+      "peak RSS %.1f MiB = %.0f B per DOF (%.0f B per DOF by the end of the bridge set-up)\n",
+      rss / 1048576.0, rss / n, rss_bridge / n);
   std::printf("per step %.3f ms CPU\n", 1e3 * per_step);
   std::printf("triad bandwidth %.2f GB/s; fused-loop estimate %.0f B = %.3f ms; ratio %.2f\n",
               bandwidth / 1e9, bytes, 1e3 * bytes / bandwidth, per_step / (bytes / bandwidth));

@@ -194,7 +194,7 @@ Modes lanczos_modes(std::unique_ptr<Inverse> unshifted, const RemakeUnshifted& r
                     const std::function<Vector(const Vector&)>& root_product,
                     const Recover& recover, const TrueMass& true_mass) {
   const Index n = mass.rows();
-  const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 20));
+  const Index ncv = std::min<Index>(n, std::max<Index>(2 * count + 1, 14));
   // 40 plain Lanczos steps tell a clustered spectrum (λ₂ < 1.5 λ₁: three or more nearly equal
   // spans) from a separated one before any restarted run is spent on it.
   const LowestEstimate estimate = lowest_eigenvalue_estimate(*unshifted, mass, 40);

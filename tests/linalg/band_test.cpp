@@ -74,6 +74,12 @@ TEST_CASE("band Cholesky, its solve and product agree with the dense ones", "[li
   CHECK((y - reference.solve(x)).norm() <= 1e-13 * y.norm());
   band_product(a_band, x.data(), product.data());
   CHECK((product - a * x).norm() <= 1e-14 * (a * x).norm());
+  // U x in place (the modal operator's use) gives the same bits as into another vector.
+  Vector ux(50), in_place = x;
+  band_triangular_product(u, false, x.data(), ux.data());
+  band_triangular_product(u, false, in_place.data(), in_place.data());
+  CHECK(in_place == ux);
+  CHECK((ux - u_dense * x).norm() <= 1e-14 * ux.norm());
 }
 
 TEST_CASE("band by diagonals: the entries of the band, zero padding on both ends", "[linalg]") {

@@ -70,13 +70,15 @@ TEST_CASE("springs add their stiffness on the support's DOF", "[structure][suppo
   CHECK(c.supports().front().vertical.stiffness == 1e9);
 }
 
-TEST_CASE("mechanisms and bad supports are refused naming bridge.supports", "[structure][supports]") {
+TEST_CASE("mechanisms and bad supports are refused naming bridge.supports",
+          "[structure][supports]") {
   BeamSpec s;
   s.supports = {{7.5, fixed, free_}};  // one pin: rotates about it
   CHECK_THAT(refusal(s), Catch::StartsWith("bridge.supports") && Catch::Contains("mechanism"));
   s.supports = {{0, free_, SupportCondition::spring(1e9)}, {15, free_, fixed}};  // slides
   CHECK_THAT(refusal(s), Catch::Contains("mechanism"));
-  s.supports = {{0, SupportCondition::spring(1e6), free_}, {15, SupportCondition::spring(1e6), free_}};
+  s.supports = {{0, SupportCondition::spring(1e6), free_},
+                {15, SupportCondition::spring(1e6), free_}};
   CHECK(refusal(s) == "accepted");  // a beam on two springs is held
   s.supports = {{0, fixed, fixed}};
   CHECK(refusal(s) == "accepted");  // a cantilever
@@ -169,4 +171,32 @@ TEST_CASE("the stiffness root holds the supports: G^T G = K with springs and cla
   const Matrix gtg = Matrix(g).transpose() * Matrix(g);
   const Matrix k = Matrix(beam.stiffness());
   CHECK((gtg - k).norm() <= 1e-12 * k.norm());
+}
+
+TEST_CASE("the beam's bands and G φ are its sparse M, K and G times φ to the bit",
+          "[structure][supports]") {
+  // BeamStructure holds M and K as bands only and forms G φ element by element (issue 15's
+  // memory); the sparse forms assembled on demand must hold the same numbers, so that the band
+  // and the sparse paths (and outputs computed before the change) agree exactly.
+  BeamSpec spec;
+  spec.span_lengths = {10, 12};
+  spec.elements_per_span = 7;
+  spec.damage.push_back({3.0, 8.5, 0.6});
+  spec.supports = {{0, fixed, fixed},
+                   {10, SupportCondition::spring(3e9), SupportCondition::spring(2e8)},
+                   {22, SupportCondition::spring(1e9), free_}};
+  const BeamStructure beam(spec);
+  const SparseMatrix k = beam.stiffness(), m = beam.mass();
+  REQUIRE(beam.stiffness_band().n() == beam.n_dofs());
+  REQUIRE(beam.stiffness_band().b() == half_bandwidth(k));
+  const Band k_band = to_band(k, beam.stiffness_band().b()), m_band = to_band(m, 3);
+  for (Index j = 0; j < beam.n_dofs(); ++j)
+    for (Index d = 0; d <= std::min<Index>(3, j); ++d) {
+      CHECK(beam.stiffness_band().at(d, j) == k_band.at(d, j));
+      CHECK(beam.mass_band().at(d, j) == m_band.at(d, j));
+    }
+  const Vector phi = Vector::Random(beam.n_dofs());
+  const Vector expected = beam.stiffness_root() * phi, got = beam.stiffness_root_product(phi);
+  REQUIRE(got.size() == expected.size());
+  for (Index i = 0; i < got.size(); ++i) CHECK(got[i] == expected[i]);
 }
