@@ -91,12 +91,12 @@ void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double
 BridgeOperator::BridgeOperator(const Bridge& bridge, Storage storage)
     : n_(bridge.n_dofs()), alpha_(bridge.rayleigh().alpha), beta_(bridge.rayleigh().beta) {
   // The beam's own bands (BeamStructure): M and K share its half-bandwidth.
-  const Band& mass_band = bridge.beam().mass_band();
-  const Index b = mass_band.b();
+  const Index b = bridge.beam().mass_band().b();
   banded_ = storage == Storage::automatic && b <= max_band_bandwidth;
   if (banded_) {
-    mass_diagonals_ = BandDiagonals(mass_band);
-    stiffness_diagonals_ = BandDiagonals(bridge.beam().stiffness_band());
+    beam_ = bridge.shared_beam();
+    mass_diagonals_ = &beam_->mass_band();
+    stiffness_diagonals_ = &beam_->stiffness_band();
     factor_band_ = Band(n_, b);
     return;
   }
@@ -119,9 +119,9 @@ void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, Vec
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
   if (banded_) {
     // y = cm M x + ck K x, row by row: the terms below the diagonal first, then those above.
-    const Index n = n_, b = mass_diagonals_.b();
-    const BandDiagonals& m = mass_diagonals_;
-    const BandDiagonals& k = stiffness_diagonals_;
+    const Index n = n_, b = mass_diagonals_->b();
+    const BandDiagonals& m = *mass_diagonals_;
+    const BandDiagonals& k = *stiffness_diagonals_;
     for (Index i = 0; i < n; ++i) {
       double sum = (cm * m.at(0, i) + ck * k.at(0, i)) * x[i];
       for (Index d = 1; d <= std::min(b, i); ++d)
@@ -154,11 +154,11 @@ void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, Vec
 void BridgeOperator::subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                      VectorRef r) const {
   if (banded_) {
-    if (mass_diagonals_.b() == 3)
-      subtract_band_forces<3>(mass_diagonals_, stiffness_diagonals_, alpha_, beta_, u.data(),
+    if (mass_diagonals_->b() == 3)
+      subtract_band_forces<3>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_, u.data(),
                               v.data(), a.data(), r.data());
     else
-      subtract_band_forces<0>(mass_diagonals_, stiffness_diagonals_, alpha_, beta_, u.data(),
+      subtract_band_forces<0>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_, u.data(),
                               v.data(), a.data(), r.data());
     return;
   }
@@ -189,7 +189,7 @@ void BridgeOperator::factorize(const EffectiveCoefficients& c) {
     for (Index j = 0; j < n_; ++j)
       for (Index d = 0; d <= b; ++d)
         factor_band_.at(d, j) =
-            d <= j ? cm * mass_diagonals_.at(d, j) + ck * stiffness_diagonals_.at(d, j) : 0.0;
+            d <= j ? cm * mass_diagonals_->at(d, j) + ck * stiffness_diagonals_->at(d, j) : 0.0;
     band_ldlt_in_place(factor_band_);
   } else {
     Eigen::Map<Vector>(pattern_.valuePtr(), pattern_.nonZeros()) = cm * mass_ + ck * stiffness_;

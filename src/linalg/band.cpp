@@ -122,6 +122,16 @@ Band band_cholesky(const Band& a, const Band* b_matrix, double sigma) {
   return u;
 }
 
+Band band_cholesky(const BandDiagonals& a, const BandDiagonals* b_matrix, double sigma) {
+  assert(b_matrix == nullptr || b_matrix->b() == a.b());
+  Band u(a.n(), a.b());
+  for (Index j = 0; j < a.n(); ++j)
+    for (Index d = 0; d <= std::min(a.b(), j); ++d)
+      u.at(d, j) = b_matrix != nullptr ? a.at(d, j) - sigma * b_matrix->at(d, j) : a.at(d, j);
+  band_cholesky_in_place(u);
+  return u;
+}
+
 namespace {
 
 template <int B>
@@ -168,6 +178,17 @@ void band_product(const Band& a, const double* x, double* y) {
     double sum = column[0] * x[i];
     const Index below = std::min(b, i), above = std::min(b, n - 1 - i);
     for (Index d = 1; d <= below; ++d) sum += column[d] * x[i - d];
+    for (Index d = 1; d <= above; ++d) sum += a.at(d, i + d) * x[i + d];
+    y[i] = sum;
+  }
+}
+
+void band_product(const BandDiagonals& a, const double* x, double* y) {
+  const Index n = a.n(), b = a.b();
+  for (Index i = 0; i < n; ++i) {
+    double sum = a.at(0, i) * x[i];
+    const Index below = std::min(b, i), above = std::min(b, n - 1 - i);
+    for (Index d = 1; d <= below; ++d) sum += a.at(d, i) * x[i - d];
     for (Index d = 1; d <= above; ++d) sum += a.at(d, i + d) * x[i + d];
     y[i] = sum;
   }

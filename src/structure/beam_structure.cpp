@@ -83,10 +83,12 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
       for (int c = 0; c < 4; ++c)
         if (dof_map_[2 * e + r] >= 0 && dof_map_[2 * e + c] >= 0)
           b = std::max<Index>(b, std::abs(dof_map_[2 * e + r] - dof_map_[2 * e + c]));
-  stiffness_band_ = Band(next, b);
-  mass_band_ = Band(next, b);
-  assemble(false, &stiffness_band_);
-  assemble(true, &mass_band_);
+  // Each matrix into a column band, then by diagonals (one transient band at a time).
+  for (const bool mass : {false, true}) {
+    Band band(next, b);
+    assemble(mass, &band);
+    (mass ? mass_ : stiffness_) = BandDiagonals(band);
+  }
 }
 
 SparseMatrix BeamStructure::assemble(bool mass, Band* band) const {

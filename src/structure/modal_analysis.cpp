@@ -295,8 +295,8 @@ Modes lanczos_modes(std::unique_ptr<Inverse> unshifted, const RemakeUnshifted& r
 /// (docs/theory.md §2.2.1), K⁻¹ through the band R of the stiffness root when `make_root` is
 /// given, K's band Cholesky otherwise. Nothing when G has a row wider than the band (the caller
 /// takes the general path).
-std::optional<Modes> band_modes(const Band& k_band, const Band& m_band, int count, bool with_shapes,
-                                const std::function<SparseMatrix()>& make_root,
+std::optional<Modes> band_modes(const BandDiagonals& k_band, const BandDiagonals& m_band, int count,
+                                bool with_shapes, const std::function<SparseMatrix()>& make_root,
                                 const std::function<Vector(const Vector&)>& root_product) {
   const Index n = m_band.n(), b = m_band.b();
   const Band mass_factor = band_cholesky(m_band, nullptr, 0.0);
@@ -361,8 +361,9 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
       make_root = [stiffness_root] { return *stiffness_root; };
       root_product = [stiffness_root](const Vector& phi) { return Vector(*stiffness_root * phi); };
     }
-    std::optional<Modes> modes = band_modes(to_band(stiffness, b), to_band(mass, b), count,
-                                            with_shapes, make_root, root_product);
+    std::optional<Modes> modes =
+        band_modes(BandDiagonals(to_band(stiffness, b)), BandDiagonals(to_band(mass, b)), count,
+                   with_shapes, make_root, root_product);
     if (modes) return std::move(*modes);
   }
   return general_modes(stiffness, mass, count, with_shapes, stiffness_root);

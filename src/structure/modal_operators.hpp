@@ -148,7 +148,7 @@ class QrInverse {
 class BandProduct {
  public:
   using Scalar = double;
-  explicit BandProduct(const Band& band) : band_(band) {}
+  explicit BandProduct(const BandDiagonals& band) : band_(band) {}
   Index rows() const { return band_.n(); }
   Index cols() const { return band_.n(); }
   void perform_op(const double* x, double* y) const { band_product(band_, x, y); }
@@ -159,7 +159,7 @@ class BandProduct {
   }
 
  private:
-  const Band& band_;
+  const BandDiagonals& band_;
 };
 
 /// The band path's standard form. With M = Uₘᵀ Uₘ (band Cholesky; M is well conditioned),
@@ -203,7 +203,7 @@ struct IdentityProduct {
 class BandCholeskyInverse {
  public:
   using Scalar = double;
-  BandCholeskyInverse(const Band& stiffness, const Band& mass, double sigma)
+  BandCholeskyInverse(const BandDiagonals& stiffness, const BandDiagonals& mass, double sigma)
       : u_(band_cholesky(stiffness, &mass, sigma)), inverse_diagonal_(inverse_diagonal(u_)) {}
   Index rows() const { return u_.n(); }
   Index cols() const { return u_.n(); }

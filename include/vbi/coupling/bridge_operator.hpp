@@ -70,7 +70,11 @@ class BridgeOperator {
 
   // Band path.
   bool banded_ = false;
-  BandDiagonals mass_diagonals_, stiffness_diagonals_;  ///< M and K by diagonals
+  /// M and K by diagonals: the beam's own arrays (BeamStructure), not a copy — 64 B a DOF less
+  /// at 10⁶ DOFs; `beam_` keeps them alive.
+  std::shared_ptr<const BeamStructure> beam_;
+  const BandDiagonals* mass_diagonals_ = nullptr;
+  const BandDiagonals* stiffness_diagonals_ = nullptr;
   Band factor_band_;  ///< A = Uᵀ D U (band_ldlt_in_place; factorize)
 
   // General path.

@@ -5,10 +5,12 @@
 /// diagonal). Immutable after construction, so one object can be shared read-only by every thread
 /// of an ensemble.
 ///
-/// The DOFs run along the axis, so M and K are held as bands (half-bandwidth 3, 32 B a DOF each)
-/// and nothing else: a sparse copy with its index arrays would cost 88 B a DOF each and is what a
-/// 10⁶-DOF bridge's memory could not afford (issue 15). Code that needs the sparse form (the
-/// general paths, CHOLMOD, the dense solvers of small meshes) assembles it on demand.
+/// The DOFs run along the axis, so M and K are held as bands by diagonals (half-bandwidth 3,
+/// 32 B a DOF each) and nothing else: a sparse copy with its index arrays would cost 88 B a DOF
+/// each, which a 10⁶-DOF bridge's memory could not afford (issue 15). The time loop's force
+/// product (BridgeOperator) and the modal analysis read these same arrays; code that needs the
+/// sparse form (the general paths, CHOLMOD, the dense solvers of small meshes) assembles it on
+/// demand.
 
 #include <vector>
 
@@ -25,10 +27,10 @@ class BeamStructure {
   /// Builds the mesh and assembles M and K. Throws SpecError for an invalid spec.
   explicit BeamStructure(const BeamSpec& spec);
 
-  Index n_dofs() const { return mass_band_.n(); }  ///< free DOFs
-  /// Upper bands of M [kg, kg m, kg m^2] and K [N/m, N, N m] (Band::at(d, j) = A(j − d, j)).
-  const Band& mass_band() const { return mass_band_; }
-  const Band& stiffness_band() const { return stiffness_band_; }
+  Index n_dofs() const { return mass_.n(); }  ///< free DOFs
+  /// M [kg, kg m, kg m^2] and K [N/m, N, N m] by diagonals (at(d, j) = A(j − d, j)).
+  const BandDiagonals& mass_band() const { return mass_; }
+  const BandDiagonals& stiffness_band() const { return stiffness_; }
   /// M and K as sparse matrices (full symmetric storage, the elements' own pattern, the same
   /// values as the bands to the bit), assembled on each call: O(n) time and memory.
   SparseMatrix mass() const { return assemble(true); }
@@ -87,8 +89,8 @@ class BeamStructure {
   std::vector<double> element_mu_;      ///< [kg/m]
   std::vector<int> dof_map_;            ///< global DOF (2 per node) -> free DOF or -1
   bool uniform_ = false;
-  Band mass_band_;
-  Band stiffness_band_;
+  BandDiagonals mass_;
+  BandDiagonals stiffness_;
 };
 
 }  // namespace vbi

@@ -20,6 +20,8 @@ class Bridge {
   Bridge with_damping_ratio(double damping_ratio) const;
 
   const BeamStructure& beam() const { return *beam_; }
+  /// The beam, shared: what an object that reads its matrices after the bridge is gone holds.
+  const std::shared_ptr<const BeamStructure>& shared_beam() const { return beam_; }
   Index n_dofs() const { return beam_->n_dofs(); }
   /// M and K assembled as sparse matrices on each call (BeamStructure::mass); the bands are
   /// beam().mass_band() and beam().stiffness_band().
