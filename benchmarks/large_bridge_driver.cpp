@@ -11,7 +11,6 @@
 #include <ctime>
 #include <vector>
 
-#include "vbi/core/memory_policy.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/linalg/band.hpp"
 #include "vbi/road/road_profile.hpp"
@@ -74,7 +73,6 @@ double triad_bandwidth(long n) {
 int main(int argc, char** argv) {
   const int n_spans = argc > 1 ? std::atoi(argv[1]) : 1000;
   const long steps = argc > 2 ? std::atol(argv[2]) : 20;
-  vbi::keep_large_blocks_mapped();  // as the vbi program does (core/memory_policy.hpp)
   const double t0 = cpu_seconds();
   const vbi::Bridge bridge(beam(n_spans, 500), vbi::RayleighSpec{0.03, 1, 2});
   const double t_bridge = cpu_seconds();

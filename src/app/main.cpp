@@ -8,7 +8,6 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/core/memory_policy.hpp"
 #include "vbi/core/version.hpp"
 #include "vbi/io/parameters.hpp"
 
@@ -24,7 +23,6 @@ void flush_stdout() {
 }  // namespace
 
 int main(int argc, char* argv[]) {
-  vbi::keep_large_blocks_mapped();  // freed bridge-sized arrays go back to the system
   try {
     const vbi::app::CommandLine cl = vbi::app::parse_command_line(argc, argv);
     if (cl.version) {

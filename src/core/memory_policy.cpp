@@ -6,10 +6,9 @@
 
 namespace vbi {
 
-void keep_large_blocks_mapped() {
-#if defined(M_MMAP_THRESHOLD)  // glibc (and musl's stub); elsewhere nothing to do
-  // Setting M_MMAP_THRESHOLD explicitly is what switches glibc's dynamic adjustment off.
-  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+void release_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
 #endif
 }
 

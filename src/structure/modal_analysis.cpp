@@ -18,6 +18,7 @@
 
 #include "modal_operators.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/memory_policy.hpp"
 #include "vbi/linalg/band.hpp"
 #include "vbi/linalg/thick_restart_lanczos.hpp"
 #include "vbi/structure/beam_structure.hpp"
@@ -97,6 +98,9 @@ LanczosResult shift_invert_lanczos(Inverse& inverse, const Mass& mass, int count
 template <class Inverse>
 LanczosResult shift_invert_lanczos(Inverse& inverse, const IdentityProduct& identity, int count,
                                    Index ncv, double sigma, int max_restarts) {
+  // The basis is the run's largest block: the holes the factors and vectors freed before it
+  // left in the heap go back to the system first (core/memory_policy.hpp).
+  release_free_memory();
   LanczosOptions options;
   options.count = count;
   options.basis_size = ncv;

@@ -1,31 +1,43 @@
-// The allocator policy of vbi's programs (core/memory_policy.hpp).
+// Returning freed heap memory to the system (core/memory_policy.hpp).
 #include "vbi/core/memory_policy.hpp"
+
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <fstream>
+#include <vector>
 
-#if __has_include(<malloc.h>)
-#include <malloc.h>
-#endif
+namespace {
 
-TEST_CASE("a large block freed once is mapped again, not served from the heap", "[core]") {
-#if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD)
-  vbi::keep_large_blocks_mapped();
-  // glibc's default would raise its mmap threshold to 8 MiB at the first free below, and serve
-  // the second block from the heap, where freed bridge-sized arrays stay resident.
-  const std::size_t bytes = std::size_t{8} << 20;
-  // volatile pointers and a write: the compiler may not elide an unused malloc/free pair.
-  char* volatile first = static_cast<char*>(std::malloc(bytes));
-  REQUIRE(first != nullptr);
-  first[0] = 1;
-  std::free(first);
-  const int mapped_before = mallinfo2().hblks;
-  char* volatile second = static_cast<char*>(std::malloc(bytes));
-  REQUIRE(second != nullptr);
-  second[0] = 1;
-  CHECK(mallinfo2().hblks == mapped_before + 1);
-  std::free(second);
+/// Resident set size [bytes] from /proc/self/statm (its second field, in pages).
+long resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  long size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * sysconf(_SC_PAGESIZE);
+}
+
+}  // namespace
+
+TEST_CASE("freed heap memory below a live block goes back to the system", "[core]") {
+#if defined(__GLIBC__)
+  // 200 blocks of 64 KiB (below glibc's mmap threshold: from the heap), all freed but the last,
+  // which pins the top of the heap so that free() alone cannot give the 12.5 MiB back.
+  std::vector<char*> blocks;
+  for (int i = 0; i < 200; ++i) {
+    char* volatile block = static_cast<char*>(std::malloc(64 * 1024));
+    REQUIRE(block != nullptr);
+    for (int k = 0; k < 64 * 1024; k += 4096) block[k] = 1;  // resident
+    blocks.push_back(static_cast<char*>(block));             // stored: the malloc cannot be elided
+  }
+  for (int i = 0; i < 199; ++i) std::free(blocks[static_cast<std::size_t>(i)]);
+  const long before = resident_bytes();
+  vbi::release_free_memory();
+  const long after = resident_bytes();
+  CHECK(before - after >= 10L * 1024 * 1024);
+  std::free(blocks.back());
 #else
-  SUCCEED("no glibc allocator to configure");
+  SUCCEED("no glibc allocator");
 #endif
 }
