@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
+
+#include "vbi/core/error.hpp"
 
 namespace vbi {
 namespace {
@@ -190,7 +193,17 @@ void BridgeOperator::factorize(const EffectiveCoefficients& c) {
       for (Index d = 0; d <= b; ++d)
         factor_band_.at(d, j) =
             d <= j ? cm * mass_diagonals_->at(d, j) + ck * stiffness_diagonals_->at(d, j) : 0.0;
-    band_ldlt_in_place(factor_band_);
+    try {
+      band_ldlt_in_place(factor_band_);
+    } catch (const NumericalError& e) {
+      // cm M + ck K is positive definite in exact arithmetic; a failed pivot means round-off:
+      // K's entries grow as EJ/a³ and M's shrink as μa, so on elements short enough their ratio
+      // (≈ EJ Δt²/(μ a⁴) for Newmark) passes 1/ε (docs/theory.md §4.7).
+      throw NumericalError(std::string(e.what()) +
+                           ": the effective matrix cm M + ck K is indefinite to round-off; the "
+                           "elements are too short for this dt in double precision (use fewer "
+                           "elements or a larger dt)");
+    }
   } else {
     Eigen::Map<Vector>(pattern_.valuePtr(), pattern_.nonZeros()) = cm * mass_ + ck * stiffness_;
     factor_.factorize(pattern_);
