@@ -99,8 +99,10 @@ template <class Inverse>
 LanczosResult shift_invert_lanczos(Inverse& inverse, const IdentityProduct& identity, int count,
                                    Index ncv, double sigma, int max_restarts) {
   // The basis is the run's largest block: the holes the factors and vectors freed before it
-  // left in the heap go back to the system first (core/memory_policy.hpp).
-  release_free_memory();
+  // left in the heap go back to the system first (core/memory_policy.hpp). Only for large
+  // bases: the pages are faulted in again when reused, ~5 % of a repeated 10⁵-DOF analysis.
+  if (static_cast<double>(identity.n) * static_cast<double>(ncv) * sizeof(double) >= 32e6)
+    release_free_memory();
   LanczosOptions options;
   options.count = count;
   options.basis_size = ncv;
