@@ -93,6 +93,12 @@ def main():
         key = "modes_100_spans_s" if name.startswith("lowest") else "modes_single_span_1e5_s"
         current[key] = seconds
 
+    # Peak memory of a 10⁶-DOF bridge's set-up and time steps (not noisy: deterministic to ~0.1 %).
+    driver = subprocess.run([str(build / "large_bridge_driver"), "1000", "2"],
+                            capture_output=True, text=True, check=True).stdout
+    peak = re.search(r"peak RSS [0-9.]+ MiB = ([0-9.]+) B per DOF", driver)
+    current["large_bridge_bytes_per_dof"] = float(peak.group(1)) if peak else None
+
     print(f"{'figure':32} {'recorded':>12} {'current':>12} {'ratio':>7}")
     for name, value in current.items():
         if value is None:
@@ -103,7 +109,7 @@ def main():
             continue
         ref, unit = recorded[name]
         ratio = value / ref
-        limit = 1.25 if "instructions" in name else 1.5
+        limit = 1.25 if "instructions" in name else 1.1 if "bytes" in name else 1.5
         flag = "  <-- above the noise" if ratio > limit else ""
         print(f"{name:32} {ref:12.4g} {value:12.4g} {ratio:7.2f}{flag}   [{unit}]")
     return 0

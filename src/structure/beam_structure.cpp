@@ -142,17 +142,17 @@ std::vector<double> BeamStructure::support_positions() const {
   return x;
 }
 
-SparseMatrix BeamStructure::stiffness_root() const {
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(8 * element_length_.size() + 2 * supports_.size());
+template <class Visit>
+int BeamStructure::for_each_root_entry(const Visit& visit) const {
   for (int e = 0; e < n_elements(); ++e) {
     const Eigen::Matrix<double, 2, 4> ge =
         beam_element_stiffness_root(element_ej_[e], element_length_[e]);
+    // Ascending free DOFs: the order a column-major sparse product visits them in.
     for (int k = 0; k < 4; ++k) {
       const int dof = dof_map_[2 * e + k];
       if (dof < 0) continue;
       for (int r = 0; r < 2; ++r)
-        if (ge(r, k) != 0.0) triplets.emplace_back(2 * e + r, dof, ge(r, k));
+        if (ge(r, k) != 0.0) visit(2 * e + r, dof, ge(r, k));
     }
   }
   // A spring k on a DOF adds k to K's diagonal: one row √k on that DOF.
@@ -161,9 +161,17 @@ SparseMatrix BeamStructure::stiffness_root() const {
     for (int k = 0; k < 2; ++k) {
       const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
       if (c.kind == SupportCondition::Kind::spring)
-        triplets.emplace_back(row++, dof_map_[2 * support_node_[i] + k], std::sqrt(c.stiffness));
+        visit(row++, dof_map_[2 * support_node_[i] + k], std::sqrt(c.stiffness));
     }
-  SparseMatrix root(row, n_dofs());
+  return row;
+}
+
+SparseMatrix BeamStructure::stiffness_root() const {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(8 * element_length_.size() + 2 * supports_.size());
+  const int rows = for_each_root_entry(
+      [&](int row, int dof, double value) { triplets.emplace_back(row, dof, value); });
+  SparseMatrix root(rows, n_dofs());
   root.setFromTriplets(triplets.begin(), triplets.end());
   root.makeCompressed();
   return root;
@@ -175,24 +183,8 @@ Vector BeamStructure::stiffness_root_product(const Vector& phi) const {
     rows += (s.vertical.kind == SupportCondition::Kind::spring) +
             (s.rotational.kind == SupportCondition::Kind::spring);
   Vector g = Vector::Zero(rows);
-  for (int e = 0; e < n_elements(); ++e) {
-    const Eigen::Matrix<double, 2, 4> ge =
-        beam_element_stiffness_root(element_ej_[e], element_length_[e]);
-    // Ascending free DOFs, as a column-major sparse product visits them.
-    for (int k = 0; k < 4; ++k) {
-      const int dof = dof_map_[2 * e + k];
-      if (dof < 0) continue;
-      for (int r = 0; r < 2; ++r)
-        if (ge(r, k) != 0.0) g[2 * e + r] += ge(r, k) * phi[dof];
-    }
-  }
-  int row = 2 * n_elements();
-  for (std::size_t i = 0; i < supports_.size(); ++i)
-    for (int k = 0; k < 2; ++k) {
-      const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
-      if (c.kind == SupportCondition::Kind::spring)
-        g[row++] += std::sqrt(c.stiffness) * phi[dof_map_[2 * support_node_[i] + k]];
-    }
+  // Each row summed from zero in the sparse product's order: the same bits.
+  for_each_root_entry([&](int row, int dof, double value) { g[row] += value * phi[dof]; });
   return g;
 }
 

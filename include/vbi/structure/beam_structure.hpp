@@ -76,6 +76,10 @@ class BeamStructure {
 
  private:
   int element_containing(double x) const;
+  /// Calls visit(row, free DOF, value) for every nonzero of G (stiffness_root's order: elements,
+  /// then springs); returns the number of rows.
+  template <class Visit>
+  int for_each_root_entry(const Visit& visit) const;
   /// The element matrices (and springs) summed in element order: by triplets into a sparse
   /// matrix, or into `band` when it is given (the same sums in the same order, so the same bits).
   SparseMatrix assemble(bool mass, Band* band = nullptr) const;
