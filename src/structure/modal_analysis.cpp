@@ -179,7 +179,8 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const Mass& ma
 /// per span), whereas the quotient is quadratic in the error of φ and G φ has no cancellation of
 /// large terms, so it is accurate to ~1e-11 there (benchmarks/README.md, "Modal analysis").
 ///
-/// σ = 0 first, with a basis of 2·count + 1 vectors (at least 20): that converges in a few
+/// σ = 0 first, with a basis of 2·count + 1 vectors (at least 14: the basis is the largest block
+/// of a 10⁶-DOF analysis, docs/theory.md §2.2.1): that converges in a few
 /// restarts when the wanted frequencies are well separated. Many equal spans cluster them (N
 /// spans: N modes in one narrow band, the lowest ten within ~10⁻³ of each other for N = 1000),
 /// and a restarted Lanczos at σ = 0 then crawls (its speed depends on the gaps relative to the
@@ -404,8 +405,9 @@ Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes) {
   if (count < 1)
     throw std::invalid_argument("mode count " + std::to_string(count) + " outside [1, " +
                                 std::to_string(n) + "]");
-  // The beam's own bands, and G assembled only while the QR and the Rayleigh quotients need it:
-  // no sparse K or M beside the Lanczos basis (the peak memory of a 10⁶-DOF bridge).
+  // The beam's own bands, G assembled only while its R is formed and G φ element by element for
+  // the Rayleigh quotients: no sparse K, M or G beside the Lanczos basis (the peak memory of a
+  // 10⁶-DOF bridge).
   if (beam.mass_band().b() <= max_band_bandwidth) {
     std::optional<Modes> modes = band_modes(
         beam.stiffness_band(), beam.mass_band(), count, with_shapes,
