@@ -8,6 +8,21 @@
 #include <fstream>
 #include <vector>
 
+// AddressSanitizer replaces glibc's allocator (and holds freed blocks in quarantine): there is
+// nothing of glibc's heap to trim.
+#if defined(__SANITIZE_ADDRESS__)
+#define VBI_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VBI_TEST_ASAN 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && !defined(VBI_TEST_ASAN)
+#define VBI_TEST_GLIBC_HEAP 1
+#endif
+
+#if defined(VBI_TEST_GLIBC_HEAP)
 namespace {
 
 /// Resident set size [bytes] from /proc/self/statm (its second field, in pages).
@@ -19,9 +34,10 @@ long resident_bytes() {
 }
 
 }  // namespace
+#endif
 
 TEST_CASE("freed heap memory below a live block goes back to the system", "[core]") {
-#if defined(__GLIBC__)
+#if defined(VBI_TEST_GLIBC_HEAP)
   // 200 blocks of 64 KiB (below glibc's mmap threshold: from the heap), all freed but the last,
   // which pins the top of the heap so that free() alone cannot give the 12.5 MiB back.
   std::vector<char*> blocks;
@@ -38,6 +54,6 @@ TEST_CASE("freed heap memory below a live block goes back to the system", "[core
   CHECK(before - after >= 10L * 1024 * 1024);
   std::free(blocks.back());
 #else
-  SUCCEED("no glibc allocator");
+  SUCCEED("no glibc allocator (or the sanitizer's in its place)");
 #endif
 }
