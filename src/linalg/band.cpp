@@ -113,15 +113,6 @@ void band_cholesky_in_place(Band& u) {
 
 }  // namespace
 
-Band band_cholesky(const Band& a, const Band* b_matrix, double sigma) {
-  assert(b_matrix == nullptr || b_matrix->b() == a.b());
-  Band u = a;
-  if (b_matrix != nullptr)
-    for (std::size_t q = 0; q < u.size(); ++q) u.data()[q] -= sigma * b_matrix->data()[q];
-  band_cholesky_in_place(u);
-  return u;
-}
-
 Band band_cholesky(const BandDiagonals& a, const BandDiagonals* b_matrix, double sigma) {
   assert(b_matrix == nullptr || b_matrix->b() == a.b());
   Band u(a.n(), a.b());
@@ -170,20 +161,8 @@ void band_triangular_product(const Band& u, bool transposed, const double* x, do
     band_triangular_product_impl<0>(u, transposed, x, y);
 }
 
-void band_product(const Band& a, const double* x, double* y) {
-  // Row by row, y_i = Σ_d A(i, i ± d) x_(i ± d): no store feeds a later load.
-  const Index n = a.n(), b = a.b();
-  for (Index i = 0; i < n; ++i) {
-    const double* column = a.column(i);
-    double sum = column[0] * x[i];
-    const Index below = std::min(b, i), above = std::min(b, n - 1 - i);
-    for (Index d = 1; d <= below; ++d) sum += column[d] * x[i - d];
-    for (Index d = 1; d <= above; ++d) sum += a.at(d, i + d) * x[i + d];
-    y[i] = sum;
-  }
-}
-
 void band_product(const BandDiagonals& a, const double* x, double* y) {
+  // Row by row, y_i = Σ_d A(i, i ± d) x_(i ± d): no store feeds a later load.
   const Index n = a.n(), b = a.b();
   for (Index i = 0; i < n; ++i) {
     double sum = a.at(0, i) * x[i];

@@ -60,7 +60,7 @@ TEST_CASE("band LDLT refuses a matrix that is not positive definite, naming the 
 
 TEST_CASE("band Cholesky, its solve and product agree with the dense ones", "[linalg]") {
   const Matrix a = random_band(50, 3, 0.5, 3), m = random_band(50, 3, 1.0, 4);
-  const Band a_band = band_of(a, 3), m_band = band_of(m, 3);
+  const BandDiagonals a_band(band_of(a, 3)), m_band(band_of(m, 3));
   const double sigma = 0.1;
   const Band u = band_cholesky(a_band, &m_band, sigma);
   const Eigen::LLT<Matrix> reference(a - sigma * m);

@@ -65,15 +65,12 @@ Index half_bandwidth(const SparseMatrix& matrix);
 /// The upper triangle of a symmetric `matrix` in band form (half-bandwidth b ≥ its own).
 Band to_band(const SparseMatrix& matrix, Index b);
 
-/// y = A x for a symmetric band A (both layouts: the same terms in the same order).
-void band_product(const Band& a, const double* x, double* y);
+/// y = A x for a symmetric band A held by diagonals (the beam's M and K).
 void band_product(const BandDiagonals& a, const double* x, double* y);
 
-/// The upper band U with Uᵀ U = A − σ B (B optional, of A's half-bandwidth). Throws
+/// The upper band U with Uᵀ U = A − σ B (B optional, of A's half-bandwidth), A and B held by
+/// diagonals (the beam's K and M); U is a band by columns, the layout its solves need. Throws
 /// NumericalError naming the column at a pivot ≤ 0 (not positive definite).
-Band band_cholesky(const Band& a, const Band* b_matrix = nullptr, double sigma = 0.0);
-/// The same from matrices held by diagonals (the beam's M and K): the same entries A − σ B, the
-/// same factor to the bit.
 Band band_cholesky(const BandDiagonals& a, const BandDiagonals* b_matrix = nullptr,
                    double sigma = 0.0);
 
