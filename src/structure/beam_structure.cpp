@@ -83,27 +83,19 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
       for (int c = 0; c < 4; ++c)
         if (dof_map_[2 * e + r] >= 0 && dof_map_[2 * e + c] >= 0)
           b = std::max<Index>(b, std::abs(dof_map_[2 * e + r] - dof_map_[2 * e + c]));
-  // Each matrix into a column band, then by diagonals (one transient band at a time).
+  // Each matrix into a column band (its upper triangle, each entry summed from zero in the
+  // sparse form's order), then by diagonals: one transient band at a time.
   for (const bool mass : {false, true}) {
     Band band(next, b);
-    assemble(mass, &band);
+    for_each_matrix_entry(mass, [&](int row, int col, double value) {
+      if (row <= col) band.at(col - row, col) += value;
+    });
     (mass ? mass_ : stiffness_) = BandDiagonals(band);
   }
 }
 
-SparseMatrix BeamStructure::assemble(bool mass, Band* band) const {
-  // Element by element, then the springs, in one fixed order: Eigen's setFromTriplets sums the
-  // duplicates of an entry in the order they were added, and the band path adds them to a zero
-  // in the same order, so both forms hold the same bits.
-  std::vector<Eigen::Triplet<double>> triplets;
-  if (band == nullptr)
-    triplets.reserve(16 * element_length_.size() + (mass ? 0 : 2 * supports_.size()));
-  const auto add = [&](int row, int col, double value) {
-    if (band == nullptr)
-      triplets.emplace_back(row, col, value);
-    else if (row <= col)
-      band->at(col - row, col) += value;
-  };
+template <class Visit>
+void BeamStructure::for_each_matrix_entry(bool mass, const Visit& visit) const {
   for (int e = 0; e < n_elements(); ++e) {
     const Matrix4 ae = mass ? beam_element_mass(element_mu_[e], element_length_[e])
                             : beam_element_stiffness(element_ej_[e], element_length_[e]);
@@ -113,7 +105,7 @@ SparseMatrix BeamStructure::assemble(bool mass, Band* band) const {
       if (dofs[r] < 0) continue;
       for (int c = 0; c < 4; ++c) {
         if (dofs[c] < 0) continue;
-        add(dofs[r], dofs[c], ae(r, c));
+        visit(dofs[r], dofs[c], ae(r, c));
       }
     }
   }
@@ -124,13 +116,17 @@ SparseMatrix BeamStructure::assemble(bool mass, Band* band) const {
         const SupportCondition& c = k == 0 ? supports_[i].vertical : supports_[i].rotational;
         if (c.kind == SupportCondition::Kind::spring) {
           const int dof = dof_map_[2 * support_node_[i] + k];
-          add(dof, dof, c.stiffness);
+          visit(dof, dof, c.stiffness);
         }
       }
-  SparseMatrix matrix;
-  if (band != nullptr) return matrix;
-  const Index n = n_dofs();
-  matrix.resize(n, n);
+}
+
+SparseMatrix BeamStructure::assemble(bool mass) const {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(16 * element_length_.size() + (mass ? 0 : 2 * supports_.size()));
+  for_each_matrix_entry(
+      mass, [&](int row, int col, double value) { triplets.emplace_back(row, col, value); });
+  SparseMatrix matrix(n_dofs(), n_dofs());
   matrix.setFromTriplets(triplets.begin(), triplets.end());
   matrix.makeCompressed();
   return matrix;

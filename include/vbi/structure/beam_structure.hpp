@@ -80,9 +80,13 @@ class BeamStructure {
   /// then springs); returns the number of rows.
   template <class Visit>
   int for_each_root_entry(const Visit& visit) const;
-  /// The element matrices (and springs) summed in element order: by triplets into a sparse
-  /// matrix, or into `band` when it is given (the same sums in the same order, so the same bits).
-  SparseMatrix assemble(bool mass, Band* band = nullptr) const;
+  /// Calls visit(row, column, value) for every element matrix entry of M (`mass`) or K on free
+  /// DOFs, element by element, then K's springs: the one order both the bands and the sparse
+  /// forms are summed in, so that they hold the same bits.
+  template <class Visit>
+  void for_each_matrix_entry(bool mass, const Visit& visit) const;
+  /// M or K by triplets (Eigen sums an entry's duplicates in the order they were added).
+  SparseMatrix assemble(bool mass) const;
 
   BeamSpec spec_;
   std::vector<Support> supports_;
