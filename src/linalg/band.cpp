@@ -236,10 +236,81 @@ void band_ldlt_solve_impl(const Band& f, const double* const* x, double* const* 
   }
 }
 
+/// The same solve for half-bandwidth 3 (every beam), the same operations in the same order (the
+/// same bits), with the last three results of each sweep kept in registers. Each row's result
+/// feeds the next row; read back from memory it would add a store-to-load forwarding delay to
+/// that chain, which made the solve latency-bound at about twice this version's time a row
+/// (benchmarks/README.md, "The band solve's chain").
+template <int K>
+void band3_ldlt_solve(const Band& f, const double* const* x, double* const* y) {
+  constexpr Index b = 3, stride = b + 1, right = b + 2;  // U(j, j + d) is d · right past column j
+  const Index n = f.n();
+  if (n <= 2 * b) {  // too short for the steady rows: the general loop
+    band_ldlt_solve_impl<K, 3>(f, x, y);
+    return;
+  }
+  const double* data = f.data();
+  double previous1[K], previous2[K], previous3[K];  // the results one, two and three rows back
+  // Forward, Uᵀ w = x: the first b rows have fewer terms; the w_(j − 1) term is subtracted last.
+  for (Index j = 0; j < b; ++j) {
+    const double* column = data + j * stride;
+    for (int c = 0; c < K; ++c) {
+      double sum = x[c][j];
+      for (Index d = j; d >= 1; --d) sum -= column[d] * y[c][j - d];
+      y[c][j] = sum;
+    }
+  }
+  for (int c = 0; c < K; ++c) {
+    previous1[c] = y[c][2];
+    previous2[c] = y[c][1];
+    previous3[c] = y[c][0];
+  }
+  for (Index j = b; j < n; ++j) {
+    const double* column = data + j * stride;
+    for (int c = 0; c < K; ++c) {
+      double sum = x[c][j];
+      sum -= column[3] * previous3[c];
+      sum -= column[2] * previous2[c];
+      sum -= column[1] * previous1[c];
+      y[c][j] = sum;
+      previous3[c] = previous2[c];
+      previous2[c] = previous1[c];
+      previous1[c] = sum;
+    }
+  }
+  // Backward, D z = w and U y = z: the last b rows first, then the steady rows.
+  for (Index j = n - 1; j >= n - b; --j) {
+    const double* column = data + j * stride;
+    for (int c = 0; c < K; ++c) {
+      double sum = y[c][j] * column[0];
+      for (Index d = n - 1 - j; d >= 1; --d) sum -= column[d * right] * y[c][j + d];
+      y[c][j] = sum;
+    }
+  }
+  for (int c = 0; c < K; ++c) {
+    previous1[c] = y[c][n - 3];
+    previous2[c] = y[c][n - 2];
+    previous3[c] = y[c][n - 1];
+  }
+  for (Index j = n - 1 - b; j >= 0; --j) {
+    const double* column = data + j * stride;
+    for (int c = 0; c < K; ++c) {
+      double sum = y[c][j] * column[0];
+      sum -= column[3 * right] * previous3[c];
+      sum -= column[2 * right] * previous2[c];
+      sum -= column[1 * right] * previous1[c];
+      y[c][j] = sum;
+      previous3[c] = previous2[c];
+      previous2[c] = previous1[c];
+      previous1[c] = sum;
+    }
+  }
+}
+
 template <int K>
 void band_ldlt_solve_columns(const Band& f, const double* const* x, double* const* y) {
   if (f.b() == 3)
-    band_ldlt_solve_impl<K, 3>(f, x, y);
+    band3_ldlt_solve<K>(f, x, y);
   else
     band_ldlt_solve_impl<K, 0>(f, x, y);
 }
