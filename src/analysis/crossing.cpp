@@ -7,6 +7,7 @@
 #include "vbi/analysis/growth_guard.hpp"
 #include "vbi/analysis/static_start.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/coupling/approach_memo.hpp"
 #include "vbi/coupling/approach_propagator.hpp"
 #include "vbi/coupling/vehicle_on_road_system.hpp"
 #include "vbi/time/integrator_registry.hpp"
@@ -112,7 +113,8 @@ double crossing_end_time(const Scenario& s) {
     if (!std::isfinite(exit_k)) {
       const double front_at = m.direction == Direction::forward ? L + length : -length;
       throw SpecError(acceleration_parameter(k), member_label(k) + format_number(m.acceleration),
-                      "the vehicle stops after " + format_number(m.speed * (m.stop_time() - m.start_time) / 2) +
+                      "the vehicle stops after " +
+                          format_number(m.speed * (m.stop_time() - m.start_time) / 2) +
                           " m, before its last axle leaves the bridge (front axle at " +
                           format_number(front_at) +
                           " m): a braking vehicle must leave the bridge before it stops [m/s^2]");
@@ -126,8 +128,8 @@ double crossing_end_time(const Scenario& s) {
 double first_entry_time(const Scenario& s) {
   double t = std::numeric_limits<double>::infinity();
   for (int k = 0; k < n_vehicles(s); ++k)
-    t = std::min(t, member_entry_time(motion_of(s, k), load_length(load_of(s, k)),
-                                      s.beam.total_length()));
+    t = std::min(
+        t, member_entry_time(motion_of(s, k), load_length(load_of(s, k)), s.beam.total_length()));
   return t;
 }
 
@@ -180,10 +182,11 @@ std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const Crossing
 /// starts at rest in static equilibrium on the road under its wheels (and on the bridge, if it
 /// starts there): static_start.hpp. A moving force starts with the bridge at rest, undeflected.
 /// States before `observe_from` [s] need not reach `recorder` (which records none of them) unless
-/// the approach's own checks call for it.
+/// the approach's own checks call for it. `approaches` (may be null): the memo of `road`.
 void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& integrator,
                         const Traffic* traffic, const RoadProfile& road, Observer& recorder,
-                        double observe_from, long n_steps, CrossingResult& result) {
+                        double observe_from, long n_steps, ApproachMemo* approaches,
+                        CrossingResult& result) {
   State state;
   state.u = Vector::Zero(system.n_dofs());
   state.v = Vector::Zero(system.n_dofs());
@@ -217,8 +220,12 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
                            : nullptr;
     if (propagator) {
       const Vector bounds = system.displacement_bounds().tail(approach.n_dofs());
-      propagator->advance(vehicle_state, n_approach, observe_from, bounds, approach_recorder,
-                          integrator.name());
+      if (approaches != nullptr)
+        approaches->advance(*propagator, vehicle_state, n_approach, observe_from, bounds,
+                            approach_recorder, integrator.name());
+      else
+        propagator->advance(vehicle_state, n_approach, observe_from, bounds, approach_recorder,
+                            integrator.name());
     } else {
       integrate_steps(approach, integrator, vehicle_state, s.solver.dt, n_approach,
                       approach_recorder);
@@ -236,7 +243,8 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
 }  // namespace
 
 CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const RoadProfile& road,
-                                 double record_from, BridgeOperator* shared_operator) {
+                                 double record_from, BridgeOperator* shared_operator,
+                                 ApproachMemo* approaches) {
   if (!(s.solver.dt > 0.0) || !std::isfinite(s.solver.dt))
     throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt), "must be > 0 [s]");
   check_start(s);
@@ -251,8 +259,8 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
       members.push_back({vehicles.back().get(), motion_of(s, k)});
     }
     traffic = std::make_unique<Traffic>(std::move(members));
-    system = std::make_unique<VehicleBridgeSystem>(bridge, *traffic, road, shared_operator,
-                                                   s.sensors);
+    system =
+        std::make_unique<VehicleBridgeSystem>(bridge, *traffic, road, shared_operator, s.sensors);
     result.static_axle_loads = traffic->static_wheel_loads();
   } else {
     std::vector<MovingForce> forces;
@@ -276,7 +284,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   HistoryRecorder recorder(*system, result.history, record_time);
   GrowthGuard guarded(*system, recorder);
   integrate_crossing(s, *system, *integrator, traffic.get(), road, guarded, record_time, n_steps,
-                     result);
+                     approaches, result);
 
   result.n_steps = n_steps;
   result.counters = system->counters();

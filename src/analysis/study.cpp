@@ -12,6 +12,7 @@
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/random.hpp"
+#include "vbi/coupling/approach_memo.hpp"
 #include "vbi/road/iso8608.hpp"
 #include "vbi/signal/peak_frequency.hpp"
 #include "vbi/signal/sensor_model.hpp"
@@ -72,6 +73,8 @@ struct Study::Workspace {
     unsigned long seed;
     double footprint;
     std::unique_ptr<const SampledProfile> profile;
+    /// The approaches driven over it: the condition levels of a replicate share theirs.
+    std::unique_ptr<ApproachMemo> approaches;
   };
   static constexpr std::size_t road_cache_size = 16;
   std::vector<CachedRoad> roads;  ///< oldest first
@@ -266,6 +269,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     // The road: the replicate's realisation of the cell's source, over the study's coverage.
     std::unique_ptr<RoadProfile> road;  // a road of this sample alone (not ISO 8608)
     const RoadProfile* road_used = nullptr;
+    ApproachMemo* approaches = nullptr;  // the approaches over road_used, if it is cached
     if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) {
       Iso8608Generator* generator = nullptr;
       for (auto& [spec, g] : workspace.generators)
@@ -285,6 +289,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
           });
       if (hit != cache.end()) {
         road_used = hit->profile.get();
+        approaches = hit->approaches.get();
       } else {
         SampledProfile profile = generator->generate(seed);
         auto made =
@@ -292,8 +297,10 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
                 ? std::make_unique<const SampledProfile>(moving_average(profile, s.road.footprint))
                 : std::make_unique<const SampledProfile>(std::move(profile));
         if (cache.size() == Workspace::road_cache_size) cache.erase(cache.begin());
-        cache.push_back({generator, seed, s.road.footprint, std::move(made)});
+        auto memo = std::make_unique<ApproachMemo>(*made);
+        cache.push_back({generator, seed, s.road.footprint, std::move(made), std::move(memo)});
         road_used = cache.back().profile.get();
+        approaches = cache.back().approaches.get();
       }
     } else {
       road = make_road_profile(s.road, path_begin_, path_end_);
@@ -348,7 +355,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     if (history == nullptr) s.sensors.recorded = measured;
 
     CrossingResult crossing =
-        simulate_crossing(*bridge, s, *road_used, record_from, shared_operator);
+        simulate_crossing(*bridge, s, *road_used, record_from, shared_operator, approaches);
     HistoryTable& h = crossing.history;
 
     // The sensors (signal/sensor_model): each recorded column anti-alias filtered, resampled to

@@ -13,6 +13,8 @@
 
 namespace vbi {
 
+class ApproachMemo;
+
 struct CrossingResult {
   HistoryTable history{{}, 0};
   std::vector<Probe> probes;  ///< what each history column is (name, unit, window)
@@ -29,10 +31,13 @@ struct CrossingResult {
 /// time on the bridge only skips the approach rows). Throws SpecError for input the run refuses
 /// (a step above the stability limit), NumericalError with the step for failures.
 /// `shared_operator` (a vehicle crossing only): `bridge`'s operator kept by the caller across
-/// crossings, so its factorisation is reused (VehicleBridgeSystem).
+/// crossings, so its factorisation is reused (VehicleBridgeSystem). `approaches` (over `road`):
+/// the approaches of earlier crossings of that road, kept by the caller, so that a crossing that
+/// repeats one (another condition level of the same replicate) replays it (coupling/approach_memo).
 CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario,
                                  const RoadProfile& road, double record_from = 0.0,
-                                 BridgeOperator* shared_operator = nullptr);
+                                 BridgeOperator* shared_operator = nullptr,
+                                 ApproachMemo* approaches = nullptr);
 
 /// The same, building the bridge and the road from the scenario.
 CrossingResult simulate_crossing(const Scenario& scenario);

@@ -39,6 +39,9 @@ class ApproachPropagator {
   const Matrix& transition() const { return transition_; }  ///< Φ
   const Matrix& input() const { return input_; }            ///< Γ [per N]
   double evaluation_offset() const { return offset_; }      ///< τ [s]
+  double dt() const { return dt_; }                         ///< Δt [s]
+  /// The vehicles and the road whose forces drive the recurrence.
+  const VehicleOnRoadSystem& system() const { return system_; }
 
  private:
   ApproachPropagator(const VehicleOnRoadSystem& system, double dt) : system_(system), dt_(dt) {}
@@ -47,10 +50,10 @@ class ApproachPropagator {
                      Observer& observer, const std::string& integrator_name) const;
 
   const VehicleOnRoadSystem& system_;
-  double dt_;           ///< [s]
-  double offset_ = 0;   ///< τ [s]
-  Matrix transition_;   ///< Φ
-  Matrix input_;        ///< Γ
+  double dt_;          ///< [s]
+  double offset_ = 0;  ///< τ [s]
+  Matrix transition_;  ///< Φ
+  Matrix input_;       ///< Γ
 };
 
 }  // namespace vbi

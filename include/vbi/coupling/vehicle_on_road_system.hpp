@@ -28,6 +28,7 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   /// traffic): the residual is −M a − C v − K u + Σ e_i g_i, C and K with the tyres.
   void road_forces(double t, double* g) const;
   const Traffic& traffic() const { return traffic_; }
+  const RoadProfile& road() const { return road_; }
   /// Dense LU of cm M + cc C + ck K, kept between calls with the same coefficients.
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
 
@@ -37,8 +38,7 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   void for_each_wheel(double t, WheelFunction&& f) const;
   // Fixed-capacity types: the products of these few-DOF matrices are inlined loops, not BLAS-like
   // kernel calls, which matters at ~10^4 steps per crossing.
-  using SmallMatrix =
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_dofs, max_dofs>;
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_dofs, max_dofs>;
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_dofs, 1>;
   Traffic traffic_;
   const RoadProfile& road_;
