@@ -19,8 +19,8 @@
 
 #include "commands.hpp"
 #include "mpi_driver.hpp"
-#include "study_folder.hpp"
 #include "run_limits.hpp"
+#include "study_folder.hpp"
 #include "vbi/analysis/study.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/ensemble_output.hpp"
@@ -94,7 +94,8 @@ std::vector<std::size_t> selected_indices(const CommandLine& cl, std::size_t n_s
       long first = 0, last = 0;
       try {
         first = parse_integer("--indices", item.substr(0, dash));
-        last = dash == std::string::npos ? first : parse_integer("--indices", item.substr(dash + 1));
+        last =
+            dash == std::string::npos ? first : parse_integer("--indices", item.substr(dash + 1));
       } catch (const InputError&) {
         throw InputError("--indices", text, what);
       }
@@ -219,13 +220,13 @@ int study_command(const CommandLine& cl) {
   std::size_t n_run = 0;
   const auto run_start = std::chrono::steady_clock::now();
   on_every_rank([&] {
-    StudyStoreWriter store(cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study,
-                           Study::chunk_size(cl.threads),
-                           HistoryOptions{input.parameters.ensemble_history_format == "csv"
-                                              ? HistoryFormat::csv
-                                              : HistoryFormat::hdf5,
-                                          input.parameters.ensemble_history_compression,
-                                          cl.threads});
+    StudyStoreWriter store(
+        cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study,
+        Study::chunk_size(cl.threads),
+        HistoryOptions{input.parameters.ensemble_history_format == "csv" ? HistoryFormat::csv
+                                                                         : HistoryFormat::hdf5,
+                       input.parameters.ensemble_history_compression, cl.threads},
+        input.parameters.ensemble_spectra_compression);
     std::size_t finished = 0;  // since the last request (MPI)
     const auto on_chunk = [&](std::vector<SampleResult>& chunk) {
       store.append(chunk);  // spectra, kept histories, then the journal lines (the chunk, and
@@ -242,14 +243,18 @@ int study_command(const CommandLine& cl) {
     } else if (rank == 0) {
       mpi->coordinate(
           todo, chunk, interrupted,
-          [&](const Study::NextIndices& next) { study.run(next, cl.threads, on_chunk, interrupted); },
+          [&](const Study::NextIndices& next) {
+            study.run(next, cl.threads, on_chunk, interrupted);
+          },
           advance);
     } else {
-      study.run([&] {
-        const std::size_t n = finished;
-        finished = 0;
-        return mpi->request(todo, chunk, n);
-      }, cl.threads, on_chunk, interrupted);
+      study.run(
+          [&] {
+            const std::size_t n = finished;
+            finished = 0;
+            return mpi->request(todo, chunk, n);
+          },
+          cl.threads, on_chunk, interrupted);
       mpi->done(finished);
     }
   });
@@ -296,9 +301,9 @@ int study_command(const CommandLine& cl) {
     throw NumericalError("every sample failed (outputs written to " + cl.out_dir +
                          "); the first: " + samples.table.result(m.failed.front()).message);
   // The rate of the samples run (the summary and the files after them are in the total).
-  std::cerr << "vbi study: " << m.n_done << " samples (" << m.n_failed << " failed) in "
-            << run_wall << " s (" << (run_wall > 0 ? n_run_all / run_wall : 0.0)
-            << " samples/s), " << m.wall_time_s << " s with the outputs; wrote ";
+  std::cerr << "vbi study: " << m.n_done << " samples (" << m.n_failed << " failed) in " << run_wall
+            << " s (" << (run_wall > 0 ? n_run_all / run_wall : 0.0) << " samples/s), "
+            << m.wall_time_s << " s with the outputs; wrote ";
   if (whole)
     std::cerr << (out / "samples.csv").string()
               << ", samples.units.json, spectra.csv, power.csv, summary.json, manifest.json\n";

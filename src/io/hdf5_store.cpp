@@ -34,9 +34,13 @@ struct SpectraWriter::Handles {
 };
 
 SpectraWriter::SpectraWriter(const std::string& path, const std::vector<std::string>& signals,
-                             const std::vector<double>& frequency_hz, std::size_t rows_per_chunk)
+                             const std::vector<double>& frequency_hz, std::size_t rows_per_chunk,
+                             int compression)
     : h_(std::make_unique<Handles>()), path_(path), n_bins_(frequency_hz.size()) {
   if (rows_per_chunk == 0) rows_per_chunk = 64;
+  if (compression < 0 || compression > 9)
+    throw PreconditionError("SpectraWriter", std::to_string(compression),
+                            "the deflate level must be 0 to 9");
   hdf5::quiet();
   // The latest format: single-writer/multiple-reader mode needs it.
   const Id fapl = check_id(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "create a property list");
@@ -52,9 +56,9 @@ SpectraWriter::SpectraWriter(const std::string& path, const std::vector<std::str
     const Id dcpl = check_id(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, "create a property");
     check(H5Pset_chunk(dcpl, 1, chunk), path, "set the chunks");
     check(H5Pset_deflate(dcpl, 4), path, "set the compression");
-    h_->index = check_id(H5Dcreate2(h_->file, "index", H5T_STD_U64LE, space, H5P_DEFAULT, dcpl,
-                                    H5P_DEFAULT),
-                         H5Dclose, path, "create /index");
+    h_->index = check_id(
+        H5Dcreate2(h_->file, "index", H5T_STD_U64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+        H5Dclose, path, "create /index");
   }
   {
     const hsize_t dims[1] = {n_bins};
@@ -73,9 +77,14 @@ SpectraWriter::SpectraWriter(const std::string& path, const std::vector<std::str
     const Id space = check_id(H5Screate_simple(2, dims, max), H5Sclose, path, "create a space");
     const Id dcpl = check_id(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, "create a property");
     check(H5Pset_chunk(dcpl, 2, chunk), path, "set the chunks");
-    // Shuffle first: the bytes of doubles of similar magnitude then compress far better.
-    check(H5Pset_shuffle(dcpl), path, "set the shuffle filter");
-    check(H5Pset_deflate(dcpl, 4), path, "set the compression");
+    // Shuffle first: the bytes of doubles of similar magnitude then compress far better. Even so
+    // the spectra's full mantissas keep ~80 % of their size at level 4, for 3× the time of a
+    // plain write (benchmarks/README.md), and the write runs between the study's chunks while
+    // its threads wait: plain is the default.
+    if (compression > 0) {
+      check(H5Pset_shuffle(dcpl), path, "set the shuffle filter");
+      check(H5Pset_deflate(dcpl, static_cast<unsigned>(compression)), path, "set the compression");
+    }
     h_->psd.push_back(check_id(
         H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
         H5Dclose, path, "create a /psd dataset"));
@@ -95,7 +104,8 @@ std::uint64_t SpectraWriter::append(const std::vector<SampleResult>& results) {
   for (std::size_t j = 0; j < h_->psd.size(); ++j) {
     for (std::size_t r = 0; r < k; ++r) {
       const SampleResult& s = results[r];
-      const bool has = s.status == SampleStatus::ok && j < s.psd.size() && s.psd[j].size() == n_bins_;
+      const bool has =
+          s.status == SampleStatus::ok && j < s.psd.size() && s.psd[j].size() == n_bins_;
       for (std::size_t b = 0; b < n_bins_; ++b) block[r * n_bins_ + b] = has ? s.psd[j][b] : nan;
     }
     const hsize_t size[2] = {first + k, n_bins};
@@ -147,8 +157,8 @@ SpectraReader::SpectraReader(const std::string& path, const std::vector<std::str
       fail(path, "has no /psd/" + signal + ": spectra of another plan's signals");
     const Id space = check_id(H5Dget_space(h_->psd.back()), H5Sclose, path, "read a shape");
     hsize_t dims[2] = {0, 0};
-    if (H5Sget_simple_extent_ndims(space) != 2 || H5Sget_simple_extent_dims(space, dims, nullptr) < 0 ||
-        dims[1] != n_bins)
+    if (H5Sget_simple_extent_ndims(space) != 2 ||
+        H5Sget_simple_extent_dims(space, dims, nullptr) < 0 || dims[1] != n_bins)
       fail(path, "/psd/" + std::string(name) + " is not on the plan's " + std::to_string(n_bins) +
                      " frequency bins");
     n_rows_ = std::min<std::uint64_t>(n_rows_, dims[0]);

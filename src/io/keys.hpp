@@ -93,6 +93,7 @@ constexpr const char* ensemble_seed = "ensemble.seed";
 constexpr const char* ensemble_keep_histories = "ensemble.keep_histories";
 constexpr const char* ensemble_history_format = "ensemble.history_format";
 constexpr const char* ensemble_history_compression = "ensemble.history_compression";
+constexpr const char* ensemble_spectra_compression = "ensemble.spectra_compression";
 // study
 constexpr const char* study_condition = "study.condition";
 constexpr const char* study_levels = "study.levels";

@@ -625,6 +625,11 @@ void declare_ensemble(ParameterList& l, RunParameters& p) {
         "deflate level of the kept HDF5 histories (after the shuffle filter; 0: none); the "
         "chunks are compressed on the study's threads",
         Range{0.0, 9.0});
+  l.add(key::ensemble_spectra_compression, p.ensemble_spectra_compression, "",
+        "deflate level of the spectra store spectra/*.h5 (after the shuffle filter; 0: none, "
+        "the default: the spectra keep ~80 % of their size at 4 for 3x the time of the write, "
+        "which runs between the study's chunks)",
+        Range{0.0, 9.0});
 }
 
 void declare_study(ParameterList& l, RunParameters& p) {

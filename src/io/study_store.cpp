@@ -17,16 +17,15 @@ JournalShape journal_shape(const Study& study) {
 
 StudyStoreWriter::StudyStoreWriter(const std::string& folder, const std::string& writer,
                                    const Study& study, std::size_t rows_per_chunk,
-                                   const HistoryOptions& histories)
+                                   const HistoryOptions& histories, int spectra_compression)
     : rows_per_chunk_(rows_per_chunk),
-      journal_path_((fs::path(folder) /
-                     (writer == "main" ? std::string("journal.jsonl")
-                                       : "journal." + writer + ".jsonl"))
+      spectra_compression_(spectra_compression),
+      journal_path_((fs::path(folder) / (writer == "main" ? std::string("journal.jsonl")
+                                                          : "journal." + writer + ".jsonl"))
                         .string()) {
   std::error_code ec;
   fs::create_directories(fs::path(folder) / "spectra", ec);
-  if (ec)
-    throw InputError("--out", folder, "cannot create its spectra/ folder: " + ec.message());
+  if (ec) throw InputError("--out", folder, "cannot create its spectra/ folder: " + ec.message());
   // A new file for this session: the first unused number (created with the first chunk, so a
   // rank that gets no work leaves no file).
   int session = 1;
@@ -45,7 +44,7 @@ void StudyStoreWriter::append(const std::vector<SampleResult>& chunk) {
   if (chunk.empty()) return;
   if (!spectra_)
     spectra_ = std::make_unique<SpectraWriter>(spectra_path_, signals_, frequency_hz_,
-                                               rows_per_chunk_);
+                                               rows_per_chunk_, spectra_compression_);
   const std::uint64_t first = spectra_->append(chunk);
   if (histories_) histories_->append(chunk);
   append_journal_file(journal_path_, chunk, spectra_name_, first);
@@ -96,32 +95,31 @@ CollectedSamples collect_samples(const std::vector<std::string>& folders, const 
   };
   for (const std::string& folder : folders)
     for (const std::string& journal : journal_files(folder))
-      for_each_journal_record(
-          journal, shape, repair,
-          [&](SampleResult& r, const std::string& spectra, std::uint64_t row) {
-            ++c.n_records;
-            std::uint32_t file = CollectedSamples::none;
-            if (!spectra.empty()) {
-              file = spectra_file((fs::path(folder) / spectra).string());
-              const auto& index = file_index[file];
-              if (row >= index.size() || index[row] != r.index) {
-                ++c.n_unreadable;
-                return;
-              }
-            }
-            const bool was_done = c.table.done(r.index);
-            if (!c.table.add(r)) {
-              ++c.n_duplicates;
-              return;
-            }
-            if (was_done) ++c.n_duplicates;
-            c.file_of[r.index] = file;
-            c.row_of[r.index] = row;
-            if (file == CollectedSamples::none)
-              c.inline_psd[r.index] = std::move(r.psd);
-            else
-              c.inline_psd.erase(r.index);
-          });
+      for_each_journal_record(journal, shape, repair,
+                              [&](SampleResult& r, const std::string& spectra, std::uint64_t row) {
+                                ++c.n_records;
+                                std::uint32_t file = CollectedSamples::none;
+                                if (!spectra.empty()) {
+                                  file = spectra_file((fs::path(folder) / spectra).string());
+                                  const auto& index = file_index[file];
+                                  if (row >= index.size() || index[row] != r.index) {
+                                    ++c.n_unreadable;
+                                    return;
+                                  }
+                                }
+                                const bool was_done = c.table.done(r.index);
+                                if (!c.table.add(r)) {
+                                  ++c.n_duplicates;
+                                  return;
+                                }
+                                if (was_done) ++c.n_duplicates;
+                                c.file_of[r.index] = file;
+                                c.row_of[r.index] = row;
+                                if (file == CollectedSamples::none)
+                                  c.inline_psd[r.index] = std::move(r.psd);
+                                else
+                                  c.inline_psd.erase(r.index);
+                              });
   return c;
 }
 

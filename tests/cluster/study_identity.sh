@@ -111,7 +111,7 @@ import glob, h5py, numpy as np, pandas as pd
 frames = []
 for path in sorted(glob.glob("killed/spectra/*.h5")):
     with h5py.File(path, "r", swmr=True) as f:
-        assert f["psd/axle1_acc"].compression == "gzip" and f["psd/axle1_acc"].chunks[0] == 64
+        assert f["psd/axle1_acc"].compression is None and f["psd/axle1_acc"].chunks[0] == 64
         frames.append(pd.DataFrame(f["psd/axle1_acc"][:], index=f["index"][:],
                                    columns=f["frequency_hz"][:]))
 psd = pd.concat(frames)
@@ -119,6 +119,22 @@ psd = psd[~psd.index.duplicated()].sort_index()   # a killed session's rows run 
 samples = pd.read_csv("big_ref/samples.csv")
 assert len(psd) >= len(samples) and set(samples["index"]) <= set(psd.index)
 print(f"ok: h5py + pandas read {len(psd)} spectra rows of {psd.shape[1]} bins")
+PY
+
+# ensemble.spectra_compression: the store shuffled and deflated, the same values and outputs.
+"$vbi" study "${plan[@]}" --threads 2 --ensemble.spectra_compression 4 --out deflated 2>/dev/null
+same one deflated
+/usr/bin/python3 - <<'PY'
+import glob, h5py, numpy as np
+[plain] = glob.glob("one/spectra/*.h5")
+[deflated] = glob.glob("deflated/spectra/*.h5")
+with h5py.File(plain, "r") as p, h5py.File(deflated, "r") as d:
+    assert d["psd/axle1_acc"].compression == "gzip" and d["psd/axle1_acc"].shuffle
+    assert p["psd/axle1_acc"].compression is None
+    order_p, order_d = np.argsort(p["index"][:]), np.argsort(d["index"][:])
+    assert np.array_equal(p["psd/axle1_acc"][:][order_p], d["psd/axle1_acc"][:][order_d],
+                          equal_nan=True)
+print("ok: ensemble.spectra_compression 4: shuffle + gzip, the same spectra as the plain store")
 PY
 
 # Kept histories (ensemble.keep_histories): recorded by the parallel run, one HDF5 file a chunk;

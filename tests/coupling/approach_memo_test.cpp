@@ -81,7 +81,7 @@ TEST_CASE("approach memo: another damping level replays the approach, the same b
   }
 }
 
-TEST_CASE("approach memo: a call that throws is not kept; another road is refused", "[approach]") {
+TEST_CASE("approach memo: a call that throws is not kept, another road is refused", "[approach]") {
   Scenario s = approach_scenario();
   const auto [x0, x1] = wheel_path(s, crossing_end_time(s));
   const auto road = make_road_profile(s.road, x0 - 10.0, x1 + 10.0);

@@ -23,7 +23,8 @@ vbi::SampleResult sample(std::size_t index, std::size_t n_bins, bool ok = true) 
   r.status = ok ? vbi::SampleStatus::ok : vbi::SampleStatus::failed;
   r.psd.resize(2);
   // Signal 0 on every bin; signal 1 does not apply to odd indices (empty).
-  for (std::size_t b = 0; b < n_bins; ++b) r.psd[0].push_back(std::ldexp(1.0 + index, -static_cast<int>(b)) / 3.0);
+  for (std::size_t b = 0; b < n_bins; ++b)
+    r.psd[0].push_back(std::ldexp(1.0 + index, -static_cast<int>(b)) / 3.0);
   if (index % 2 == 0)
     for (std::size_t b = 0; b < n_bins; ++b) r.psd[1].push_back(std::sqrt(index + 0.1 * b));
   return r;
@@ -32,18 +33,22 @@ vbi::SampleResult sample(std::size_t index, std::size_t n_bins, bool ok = true) 
 }  // namespace
 
 TEST_CASE("spectra store: rows read back exactly, NaN where a sample has none", "[io]") {
+  // Plain (the default) and shuffle + deflate 4 (ensemble.spectra_compression) alike.
+  const int compression = GENERATE(0, 4);
   const fs::path dir = fs::temp_directory_path() / "vbi_hdf5_store_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "s.h5").string();
   const std::size_t n_bins = 7;
   const std::vector<double> f{0, 1, 2, 3, 4, 5, 6};
+  CHECK_THROWS_AS(vbi::SpectraWriter(path, {"a", "b"}, f, 64, 10), vbi::PreconditionError);
   {
-    vbi::SpectraWriter w(path, {"a", "b"}, f);
+    vbi::SpectraWriter w(path, {"a", "b"}, f, 64, compression);
     // 150 rows in chunks of 50 (the file's chunks are 64 rows), indices out of order.
     for (std::size_t c = 0; c < 3; ++c) {
       std::vector<vbi::SampleResult> chunk;
-      for (std::size_t k = 0; k < 50; ++k) chunk.push_back(sample(1000 - (50 * c + k), n_bins, k != 7));
+      for (std::size_t k = 0; k < 50; ++k)
+        chunk.push_back(sample(1000 - (50 * c + k), n_bins, k != 7));
       CHECK(w.append(chunk) == 50 * c);
     }
     CHECK(w.n_rows() == 150);
@@ -61,10 +66,14 @@ TEST_CASE("spectra store: rows read back exactly, NaN where a sample has none", 
     const std::vector<double> a = r.row(row, 0);
     const std::vector<double> b = r.row(row, 1);
     for (std::size_t k = 0; k < n_bins; ++k) {
-      if (ok) CHECK(a[k] == expected.psd[0][k]);  // bit for bit
-      else CHECK(std::isnan(a[k]));               // a failed sample has no spectra
-      if (ok && i % 2 == 0) CHECK(b[k] == expected.psd[1][k]);
-      else CHECK(std::isnan(b[k]));
+      if (ok)
+        CHECK(a[k] == expected.psd[0][k]);  // bit for bit
+      else
+        CHECK(std::isnan(a[k]));  // a failed sample has no spectra
+      if (ok && i % 2 == 0)
+        CHECK(b[k] == expected.psd[1][k]);
+      else
+        CHECK(std::isnan(b[k]));
     }
   }
   CHECK_THROWS_AS(r.row(150, 0), vbi::InputError);
@@ -72,6 +81,30 @@ TEST_CASE("spectra store: rows read back exactly, NaN where a sample has none", 
   CHECK_THROWS_WITH(vbi::SpectraReader(path, {"a", "b"}, 8), Catch::Contains("frequency bins"));
   CHECK_THROWS_WITH(vbi::SpectraReader((dir / "none.h5").string(), {"a"}, 1),
                     Catch::Contains("none.h5"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("spectra store: ensemble.spectra_compression compresses, 0 stores plain", "[io]") {
+  const fs::path dir = fs::temp_directory_path() / "vbi_hdf5_compression_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<double> f(200);
+  for (std::size_t b = 0; b < f.size(); ++b) f[b] = static_cast<double>(b);
+  std::vector<vbi::SampleResult> rows;
+  for (std::size_t i = 0; i < 256; i += 2) rows.push_back(sample(i, f.size()));
+  std::uintmax_t size[2] = {};
+  for (const int level : {0, 4}) {
+    const std::string path = (dir / ("level" + std::to_string(level) + ".h5")).string();
+    {
+      vbi::SpectraWriter w(path, {"a", "b"}, f, 64, level);
+      w.append(rows);
+    }
+    size[level > 0] = fs::file_size(path);
+  }
+  // Signal a's rows (1 + i)/3 · 2^-b share their mantissa along a row: shuffled, they deflate to
+  // a fraction. 128 rows × 2 signals × 200 bins are 410 kB plain.
+  CHECK(size[0] > 128 * 2 * 200 * 8);
+  CHECK(size[1] < size[0] / 2);
   fs::remove_all(dir);
 }
 

@@ -26,9 +26,12 @@ namespace vbi {
 class SpectraWriter {
  public:
   /// Creates `path` (refusing an existing one) for `signals` on the grid `frequency_hz`, in
-  /// chunks of `rows_per_chunk` rows (the rows append() is given at a time).
+  /// chunks of `rows_per_chunk` rows (the rows append() is given at a time). `compression`: the
+  /// deflate level of the /psd datasets after the shuffle filter, 1 to 9; 0 stores them plain
+  /// (`ensemble.spectra_compression`).
   SpectraWriter(const std::string& path, const std::vector<std::string>& signals,
-                const std::vector<double>& frequency_hz, std::size_t rows_per_chunk = 64);
+                const std::vector<double>& frequency_hz, std::size_t rows_per_chunk = 64,
+                int compression = 0);
   ~SpectraWriter();
   SpectraWriter(const SpectraWriter&) = delete;
   SpectraWriter& operator=(const SpectraWriter&) = delete;
@@ -72,9 +75,9 @@ class SpectraReader {
   std::string path_;
   std::size_t n_bins_;
   std::uint64_t n_rows_ = 0;
-  std::uint64_t rows_per_block_ = 64;          ///< the file's chunk rows
-  std::vector<std::uint64_t> block_start_;     ///< per signal: first row of the cached block
-  std::vector<std::vector<double>> block_;     ///< per signal: the cached block
+  std::uint64_t rows_per_block_ = 64;       ///< the file's chunk rows
+  std::vector<std::uint64_t> block_start_;  ///< per signal: first row of the cached block
+  std::vector<std::vector<double>> block_;  ///< per signal: the cached block
   std::vector<double> row_;
 };
 

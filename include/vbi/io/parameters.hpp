@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "vbi/analysis/study_plan.hpp"
 #include "vbi/analysis/scenario.hpp"
 #include "vbi/analysis/spectral_analyzer.hpp"
+#include "vbi/analysis/study_plan.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/bridge_table.hpp"
 #include "vbi/io/config.hpp"
@@ -24,9 +24,9 @@ namespace vbi {
 /// The user-facing view of every key, in SI units. Defaults come from the library's own specs
 /// (BeamSpec, RayleighSpec, WilsonOptions, ...) and the vehicle presets.
 struct RunParameters {
-  std::string bridge_table_file;          ///< bridge.table; empty = vbi's table only
+  std::string bridge_table_file;           ///< bridge.table; empty = vbi's table only
   std::vector<BridgePreset> bridge_table;  ///< its rows
-  std::string bridge_preset;              ///< the property set applied, empty = none
+  std::string bridge_preset;               ///< the property set applied, empty = none
   BeamSpec beam;
   RayleighSpec damping;
 
@@ -63,10 +63,10 @@ struct RunParameters {
   std::string end = "exit";
 
   std::vector<std::string> output_psd;
-  SensorLayout sensors;  ///< its quantities from sensor_quantities (to_scenario)
+  SensorLayout sensors;                   ///< its quantities from sensor_quantities (to_scenario)
   std::string vehicle_dofs = "standard";  ///< output.vehicle_dofs: standard or all
-  std::vector<std::string> sensor_quantities{"disp", "vel", "acc", "rot", "curv", "moment",
-                                             "shear"};
+  std::vector<std::string> sensor_quantities{"disp", "vel",    "acc",  "rot",
+                                             "curv", "moment", "shear"};
   PsdSettings psd;
 
   std::vector<double> ensemble_damping_ratios{0.0, 0.01, 0.02, 0.03, 0.04, 0.05};
@@ -81,10 +81,11 @@ struct RunParameters {
   bool ensemble_keep_histories = false;
   std::string ensemble_history_format = "hdf5";  ///< of the kept histories: hdf5 or csv
   int ensemble_history_compression = 1;  ///< deflate level of the kept HDF5 histories, 0 to 9
+  int ensemble_spectra_compression = 0;  ///< deflate level of the spectra store, 0 (plain) to 9
 
   /// study.*: the general plan (io/study_parameters.hpp); unset = the ensemble.* shorthand.
-  std::string study_condition;      ///< a key; empty = bridge.damping_ratio (ensemble.*)
-  std::string study_levels;         ///< `|`-separated values of the condition key
+  std::string study_condition;  ///< a key; empty = bridge.damping_ratio (ensemble.*)
+  std::string study_levels;     ///< `|`-separated values of the condition key
   std::vector<std::string> study_labels;
   std::optional<double> study_replicates, study_seed;  ///< unset = ensemble.profiles, .seed
   std::vector<std::string> study_signals;              ///< empty = ensemble.signals

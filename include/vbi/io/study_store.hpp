@@ -38,8 +38,10 @@ class StudyStoreWriter {
   /// `rows_per_chunk`: the samples a chunk of the run holds (Study::chunk_size), the spectra
   /// file's chunk rows.
   /// `histories`: how the kept histories are written (used when the plan keeps them).
+  /// `spectra_compression`: the spectra file's deflate level, 0 (plain) to 9 (SpectraWriter).
   StudyStoreWriter(const std::string& folder, const std::string& writer, const Study& study,
-                   std::size_t rows_per_chunk = 64, const HistoryOptions& histories = {});
+                   std::size_t rows_per_chunk = 64, const HistoryOptions& histories = {},
+                   int spectra_compression = 0);
   /// Appends finished samples: spectra written and flushed, the histories written and synced,
   /// then the journal lines fsynced.
   void append(const std::vector<SampleResult>& chunk);
@@ -48,6 +50,7 @@ class StudyStoreWriter {
 
  private:
   std::size_t rows_per_chunk_;
+  int spectra_compression_;
   std::string journal_path_, spectra_name_, spectra_path_;
   std::vector<std::string> signals_;
   std::vector<double> frequency_hz_;
@@ -66,9 +69,9 @@ struct CollectedSamples {
   std::vector<std::uint32_t> file_of;      ///< by index: into spectra_files, or none
   std::vector<std::uint64_t> row_of;       ///< by index: the row in that file
   std::map<std::size_t, std::vector<std::vector<double>>> inline_psd;  ///< records holding psd
-  std::size_t n_records = 0;      ///< valid journal records read
-  std::size_t n_duplicates = 0;   ///< records of a sample already collected
-  std::size_t n_unreadable = 0;   ///< records whose spectra could not be read
+  std::size_t n_records = 0;          ///< valid journal records read
+  std::size_t n_duplicates = 0;       ///< records of a sample already collected
+  std::size_t n_unreadable = 0;       ///< records whose spectra could not be read
   std::vector<std::string> problems;  ///< one line per unreadable spectra file
   static constexpr std::uint32_t none = 0xffffffffu;
 };
