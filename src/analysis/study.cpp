@@ -480,7 +480,11 @@ void Study::run(const NextIndices& next, int n_threads,
     const std::vector<std::size_t> indices = next();
     if (indices.empty()) break;
     std::vector<SampleResult> results(indices.size());
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
+    // Contiguous blocks, one a thread: the samples of one replicate (its condition levels and
+    // cells, adjacent in road order) then run on one thread, which generates their road once and
+    // replays their shared approach (Workspace::roads); a block of the same plan's samples costs
+    // about the same as the others.
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (long k = 0; k < static_cast<long>(indices.size()); ++k) {
       Workspace& w = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
       const std::size_t index = indices[static_cast<std::size_t>(k)];
