@@ -32,18 +32,34 @@ void Newmark::resume(SecondOrderSystem& system, State& state) {
 void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
   const double t_next = state.t + dt;
   // Each update is one pass over its vectors (at 10⁶ DOFs the step streams them from memory).
+  // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
+  // (the same operations on each entry: the same bits).
   const Index n = state.u.size();
   const double cu = dt * dt * (0.5 - beta_), cv = dt * (1.0 - gamma_);
-  for (Index i = 0; i < n; ++i) {
-    u_predicted_[i] = state.u[i] + dt * state.v[i] + cu * state.a[i];
-    v_predicted_[i] = state.v[i] + cv * state.a[i];
+  {
+    const double* __restrict u = state.u.data();
+    const double* __restrict v = state.v.data();
+    const double* __restrict a = state.a.data();
+    double* __restrict u_predicted = u_predicted_.data();
+    double* __restrict v_predicted = v_predicted_.data();
+    for (Index i = 0; i < n; ++i) {
+      u_predicted[i] = u[i] + dt * v[i] + cu * a[i];
+      v_predicted[i] = v[i] + cv * a[i];
+    }
   }
   system.residual(t_next, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve({1.0, gamma_ * dt, beta_ * dt * dt}, t_next, rhs_, state.a);
   const double bu = beta_ * dt * dt, bv = gamma_ * dt;
-  for (Index i = 0; i < n; ++i) {
-    state.u[i] = u_predicted_[i] + bu * state.a[i];
-    state.v[i] = v_predicted_[i] + bv * state.a[i];
+  {
+    double* __restrict u = state.u.data();
+    double* __restrict v = state.v.data();
+    const double* __restrict a = state.a.data();
+    const double* __restrict u_predicted = u_predicted_.data();
+    const double* __restrict v_predicted = v_predicted_.data();
+    for (Index i = 0; i < n; ++i) {
+      u[i] = u_predicted[i] + bu * a[i];
+      v[i] = v_predicted[i] + bv * a[i];
+    }
   }
   state.t = t_next;
   ++state.step;

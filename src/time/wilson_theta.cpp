@@ -30,23 +30,38 @@ void WilsonTheta::step(SecondOrderSystem& system, double dt, State& state) {
   const double tau = theta_ * dt;
   // Linear acceleration over τ: u(t+τ) = ũ + τ²/6 a(t+τ), v(t+τ) = ṽ + τ/2 a(t+τ).
   // Each update is one pass over its vectors (at 10⁶ DOFs the step streams them from memory).
+  // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
+  // (the same operations on each entry: the same bits).
   const Index n = state.u.size();
   const double cu = tau * tau / 3.0, cv = tau / 2.0;
-  for (Index i = 0; i < n; ++i) {
-    u_predicted_[i] = state.u[i] + tau * state.v[i] + cu * state.a[i];
-    v_predicted_[i] = state.v[i] + cv * state.a[i];
+  {
+    const double* __restrict u = state.u.data();
+    const double* __restrict v = state.v.data();
+    const double* __restrict a = state.a.data();
+    double* __restrict u_predicted = u_predicted_.data();
+    double* __restrict v_predicted = v_predicted_.data();
+    for (Index i = 0; i < n; ++i) {
+      u_predicted[i] = u[i] + tau * v[i] + cu * a[i];
+      v_predicted[i] = v[i] + cv * a[i];
+    }
   }
   system.residual(state.t + tau, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve({1.0, tau / 2.0, tau * tau / 6.0}, state.t + tau, rhs_, a_theta_);
   // Back to t + Δt: a is linear over τ; u, v by linear acceleration over Δt.
   // a_theta_ becomes a(t+Δt); u and v are updated in place, using the old a (still in state.a).
-  const double du = dt * dt / 6.0, dv = dt / 2.0;
-  for (Index i = 0; i < n; ++i) {
-    const double a_old = state.a[i];
-    const double a_new = a_old + (a_theta_[i] - a_old) / theta_;
-    a_theta_[i] = a_new;
-    state.u[i] += dt * state.v[i] + du * (a_new + 2.0 * a_old);
-    state.v[i] += dv * (a_new + a_old);
+  const double du = dt * dt / 6.0, dv = dt / 2.0, theta = theta_;
+  {
+    double* __restrict u = state.u.data();
+    double* __restrict v = state.v.data();
+    const double* __restrict a = state.a.data();
+    double* __restrict a_theta = a_theta_.data();
+    for (Index i = 0; i < n; ++i) {
+      const double a_old = a[i];
+      const double a_new = a_old + (a_theta[i] - a_old) / theta;
+      a_theta[i] = a_new;
+      u[i] += dt * v[i] + du * (a_new + 2.0 * a_old);
+      v[i] += dv * (a_new + a_old);
+    }
   }
   state.a.swap(a_theta_);
   state.t += dt;
