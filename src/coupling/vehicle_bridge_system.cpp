@@ -193,6 +193,13 @@ double VehicleBridgeSystem::contact_force(int i, double t, ConstVectorRef u,
   return traffic_.wheel(i).static_load - tyre_force(i, t, loc, u, v);
 }
 
+void VehicleBridgeSystem::locate_wheels(double t) {
+  if (t == located_at_) return;
+  for (int i = 0; i < traffic_.n_wheels(); ++i)
+    wheel_locations_[static_cast<std::size_t>(i)] = bridge_.beam().locate(axle_position(i, t));
+  located_at_ = t;
+}
+
 void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                    VectorRef r) {
   if (small_)
@@ -217,8 +224,9 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
                           algebra.suspension_damping.lazyProduct(v.tail(nv)) +
                           algebra.suspension_stiffness.lazyProduct(u.tail(nv));
   r_v = -algebra.vehicle_force;
+  locate_wheels(t);
   for (int i = 0; i < traffic_.n_wheels(); ++i) {
-    const BeamLocation loc = bridge_.beam().locate(axle_position(i, t));
+    const BeamLocation& loc = wheel_locations_[static_cast<std::size_t>(i)];
     const double f = tyre_force(i, t, loc, u, v);
     const TrafficWheel& wheel = traffic_.wheel(i);
     if (loc.on_beam) loc.scatter(f - wheel.static_load, r_b);
@@ -270,10 +278,9 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
                                      ConstVectorRef b, VectorRef x) {
   const Index nv = traffic_.n_dofs();
   wheels_on_.clear();
-  for (int i = 0; i < traffic_.n_wheels(); ++i) {
-    wheel_locations_[i] = bridge_.beam().locate(axle_position(i, t));
+  locate_wheels(t);
+  for (int i = 0; i < traffic_.n_wheels(); ++i)
     if (wheel_locations_[i].on_beam) wheels_on_.push_back(i);
-  }
   const int n_on = static_cast<int>(wheels_on_.size());
   const bool reduced = algebra.prepare_reduced(c, traffic_, wheels_on_);
   auto& s = algebra.schur[n_on];

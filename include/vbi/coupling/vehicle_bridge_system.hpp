@@ -34,6 +34,7 @@
 /// bridge is at rest, the bridge solve is skipped: only the vehicle is integrated.
 
 #include <Eigen/LU>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -114,6 +115,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
 
   /// x of global wheel i at t [m] (vehicle 1's axles first).
   double axle_position(int i, double t) const { return traffic_.wheel_position(i, t); }
+  /// Fills wheel_locations_ for time t [s], unless they are already for t.
+  void locate_wheels(double t);
   /// The full coupled effective matrix (cm M + cc C(t) + ck K(t)) as one sparse matrix — what
   /// the Schur-complement solve avoids forming. For cross-checks and the naive baseline of the
   /// benchmarks only; allocates.
@@ -200,7 +203,10 @@ class VehicleBridgeSystem final : public CrossingSystem {
   // Solve workspace, sized once.
   Matrix rhs_columns_;  ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
   Matrix solution_columns_;
+  /// Each wheel's place on the beam at located_at_ [s] (NaN: none yet). A step's residual and
+  /// solve evaluate the same time: the wheels are located once for both.
   std::vector<BeamLocation> wheel_locations_;
+  double located_at_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<int> wheels_on_;        ///< indices of the wheels on the bridge
   std::vector<double> wheel_speeds_;  ///< signed speed of each wheel on the bridge [m/s]
   long n_vehicle_only_solves_ = 0;
