@@ -33,8 +33,10 @@ inline void store_pair(double* p, DoublePair x) { std::memcpy(p, &x, sizeof x); 
 /// added in that order; away from the ends every access is contiguous in i, so rows go in pairs
 /// (DoublePair), the first and last b rows one at a time with only their terms. Rows go in blocks;
 /// a block's w (with b rows of margin on each side) is formed in a stack buffer that stays in L1,
-/// so at 10⁶ DOFs w is never written to memory: one stream of M, K, u, v, a and r.
-template <int B>
+/// so at 10⁶ DOFs w is never written to memory: one stream of M, K, u, v, a and r. `Overwrite`:
+/// r = 0 − (M w1 + K w2), r not read (the difference from 0, not a negation: the same bits as on
+/// a zeroed r, −0 included).
+template <int B, bool Overwrite>
 void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double alpha, double beta,
                           const double* __restrict u, const double* __restrict v,
                           const double* __restrict a, double* __restrict r) {
@@ -69,7 +71,7 @@ void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double
         for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
           sum += md[d][i] * w1[i + d] + kd[d][i] * w2[i + d];
       }
-      r[i] -= sum;
+      r[i] = (Overwrite ? 0.0 : r[i]) - sum;
     };
     const Index interior_begin = std::max(i0, b),
                 interior_end = std::max(interior_begin, std::min(i1, n - b));
@@ -83,7 +85,7 @@ void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double
                load_pair(kd[d] + i - d) * load_pair(w2 + i - d) +
                load_pair(md[d] + i) * load_pair(w1 + i + d) +
                load_pair(kd[d] + i) * load_pair(w2 + i + d);
-      store_pair(r + i, load_pair(r + i) - sum);
+      store_pair(r + i, (Overwrite ? DoublePair{0.0, 0.0} : load_pair(r + i)) - sum);
     }
     for (; i < i1; ++i) one_row(i);
   }
@@ -154,15 +156,30 @@ void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, Vec
   }
 }
 
+void BridgeOperator::negated_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                                    VectorRef r) const {
+  if (banded_) {
+    if (mass_diagonals_->b() == 3)
+      subtract_band_forces<3, true>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
+                                    u.data(), v.data(), a.data(), r.data());
+    else
+      subtract_band_forces<0, true>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
+                                    u.data(), v.data(), a.data(), r.data());
+    return;
+  }
+  r.setZero();
+  subtract_forces(u, v, a, r);
+}
+
 void BridgeOperator::subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                      VectorRef r) const {
   if (banded_) {
     if (mass_diagonals_->b() == 3)
-      subtract_band_forces<3>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_, u.data(),
-                              v.data(), a.data(), r.data());
+      subtract_band_forces<3, false>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
+                                     u.data(), v.data(), a.data(), r.data());
     else
-      subtract_band_forces<0>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_, u.data(),
-                              v.data(), a.data(), r.data());
+      subtract_band_forces<0, false>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
+                                     u.data(), v.data(), a.data(), r.data());
     return;
   }
   const int* outer = pattern_.outerIndexPtr();
@@ -219,6 +236,14 @@ void BridgeOperator::factorize(const EffectiveCoefficients& c) {
       solve(columns.data(), inverse_.data(), static_cast<int>(n_));
     }
   }
+}
+
+void BridgeOperator::solve(const double* const* rhs, double* const* solution, int n_rhs) {
+  if (banded_) {
+    band_ldlt_solve(factor_band_, rhs, solution, n_rhs);
+    return;
+  }
+  for (int c = 0; c < n_rhs; ++c) factor_.solve(rhs[c], solution[c], 1);
 }
 
 void BridgeOperator::solve(const double* rhs, double* solution, int n_rhs) {

@@ -81,6 +81,8 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
   wheel_locations_.resize(n_wheels);
   wheels_on_.reserve(n_wheels);
   wheel_speeds_.resize(n_wheels);
+  column_inputs_.resize(1 + n_wheels);
+  column_outputs_.resize(1 + n_wheels);
 
   // Growth bounds: the deck under the whole weight (every vehicle on it at once), the largest
   // static compression of a wheel and the road.
@@ -214,12 +216,14 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
   const Index nv = traffic_.n_dofs();
   auto r_b = r.head(n_bridge_);
   auto r_v = r.tail(nv);
-  r_b.setZero();
-  // The bridge's own forces; skipped while it is exactly at rest (a long approach costs nothing).
+  // The bridge's own forces, r_b = 0 − (M a + C v + K u) in one pass; skipped while the bridge
+  // is exactly at rest (a long approach costs nothing).
   const bool bridge_at_rest = u.head(n_bridge_).isZero(0.0) && v.head(n_bridge_).isZero(0.0) &&
                               a.head(n_bridge_).isZero(0.0);
-  if (!bridge_at_rest)
-    bridge_op_.subtract_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
+  if (bridge_at_rest)
+    r_b.setZero();
+  else
+    bridge_op_.negated_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
   algebra.vehicle_force = algebra.mass.lazyProduct(a.tail(nv)) +
                           algebra.suspension_damping.lazyProduct(v.tail(nv)) +
                           algebra.suspension_stiffness.lazyProduct(u.tail(nv));
@@ -316,23 +320,34 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     return c.stiffness * traffic_.wheel(wheels_on_[j]).tyre_damping * wheel_speeds_[j];
   };
   const Matrix* inverse = bridge_op_.dense_inverse();
-  rhs_columns_.col(0) = b_b;
-  if (inverse != nullptr) {
-    // A small bridge keeps A⁻¹: a wheel's column A⁻¹ N_k is four columns of A⁻¹, so the Schur
-    // block needs only the 4 × 4 entries of A⁻¹ under two wheels, and the bridge update four
-    // column updates a wheel — one dense product a step (x0) instead of 1 + wheels.
-    bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1);
+  auto x_b = x.head(n_bridge_);
+  // x0 = A⁻¹ b_b. The band path solves b_b straight into x_b, which holds x0 until the wheels'
+  // update at the end: no copy of b_b in and of x0 out (two passes over the bridge a step).
+  const bool into_x = bridge_op_.banded();
+  if (!into_x) rhs_columns_.col(0) = b_b;
+  // A small bridge keeps A⁻¹: a wheel's column A⁻¹ N_k is four columns of A⁻¹, so the Schur block
+  // needs only the 4 × 4 entries of A⁻¹ under two wheels, and the bridge update four column
+  // updates a wheel. Else the wheel columns are solved for beside b_b: zero but for the four
+  // entries of their wheel, reset after the solve (a full setZero would be a pass a wheel).
+  const int n_columns = inverse != nullptr ? 1 : 1 + n_on;
+  for (int j = 0; j + 1 < n_columns; ++j)
+    wheel_locations_[wheels_on_[j]].scatter(1.0, rhs_columns_.col(1 + j));
+  if (into_x) {
+    column_inputs_[0] = b_b.data();
+    column_outputs_[0] = x_b.data();
+    for (int j = 1; j < n_columns; ++j) {
+      column_inputs_[j] = rhs_columns_.col(j).data();
+      column_outputs_[j] = solution_columns_.col(j).data();
+    }
+    bridge_op_.solve(column_inputs_.data(), column_outputs_.data(), n_columns);
   } else {
-    // The wheel columns are zero but for the four entries of their wheel, reset after the solve
-    // (a full setZero would be a pass over the bridge a wheel).
-    for (int j = 0; j < n_on; ++j)
-      wheel_locations_[wheels_on_[j]].scatter(1.0, rhs_columns_.col(1 + j));
-    bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), 1 + n_on);
-    for (int j = 0; j < n_on; ++j)
-      for (const Index dof : wheel_locations_[wheels_on_[j]].dofs)
-        if (dof >= 0) rhs_columns_(dof, 1 + j) = 0.0;
+    bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), n_columns);
   }
-  const auto x0 = solution_columns_.col(0);
+  for (int j = 0; j + 1 < n_columns; ++j)
+    for (const Index dof : wheel_locations_[wheels_on_[j]].dofs)
+      if (dof >= 0) rhs_columns_(dof, 1 + j) = 0.0;
+  const Eigen::Map<const Vector> x0(into_x ? x_b.data() : solution_columns_.col(0).data(),
+                                    n_bridge_);
   // g_jᵀ A⁻¹ N_k: from the columns solved for, or from A⁻¹'s entries.
   const auto g_dot_column = [&](int j, int k, double kappa) {
     const BeamLocation& row = wheel_locations_[wheels_on_[j]];
@@ -401,8 +416,7 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     q = z.tail(n_on);
     x.tail(nv) = z.head(nv);
   }
-  auto x_b = x.head(n_bridge_);
-  x_b = x0;
+  if (!into_x) x_b = x0;
   for (int j = 0; j < n_on; ++j) {
     if (inverse == nullptr) {
       x_b -= q[j] * solution_columns_.col(1 + j);

@@ -317,18 +317,24 @@ void band_ldlt_solve_columns(const Band& f, const double* const* x, double* cons
 
 }  // namespace
 
+void band_ldlt_solve(const Band& ldlt, const double* const* x, double* const* y, int n_rhs) {
+  int c = 0;
+  for (; c + 1 < n_rhs; c += 2) band_ldlt_solve_columns<2>(ldlt, x + c, y + c);
+  if (c < n_rhs) band_ldlt_solve_columns<1>(ldlt, x + c, y + c);
+}
+
 void band_ldlt_solve(const Band& ldlt, const double* x, double* y, int n_rhs) {
   const Index n = ldlt.n();
   int c = 0;
   for (; c + 1 < n_rhs; c += 2) {
     const double* xs[2] = {x + c * n, x + (c + 1) * n};
     double* ys[2] = {y + c * n, y + (c + 1) * n};
-    band_ldlt_solve_columns<2>(ldlt, xs, ys);
+    band_ldlt_solve(ldlt, xs, ys, 2);
   }
   if (c < n_rhs) {
     const double* xs[1] = {x + c * n};
     double* ys[1] = {y + c * n};
-    band_ldlt_solve_columns<1>(ldlt, xs, ys);
+    band_ldlt_solve(ldlt, xs, ys, 1);
   }
 }
 

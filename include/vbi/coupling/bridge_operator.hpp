@@ -39,6 +39,9 @@ class BridgeOperator {
 
   /// r −= M a + C v + K u (one pass over the matrices).
   void subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) const;
+  /// r = 0 − (M a + C v + K u): subtract_forces on a zeroed r, without the zeroing pass (the
+  /// same bits).
+  void negated_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) const;
 
   /// Makes the factor hold cm M + cc C + ck K (numeric refactorisation only if c changed).
   /// Throws NumericalError if that matrix is not positive definite.
@@ -46,6 +49,8 @@ class BridgeOperator {
 
   /// X = A⁻¹ B for n_rhs column-major right-hand sides (after factorize; X may be B).
   void solve(const double* rhs, double* solution, int n_rhs);
+  /// The same for columns anywhere: solution[c] = A⁻¹ rhs[c] (solution[c] may be rhs[c]).
+  void solve(const double* const* rhs, double* const* solution, int n_rhs);
 
   /// Bridges up to this many DOFs also keep A⁻¹ densely (n solves per factorisation): a point
   /// load's response A⁻¹ N(x) is then four of its columns, and the Schur block of the coupled

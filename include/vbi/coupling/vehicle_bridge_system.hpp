@@ -203,6 +203,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   // Solve workspace, sized once.
   Matrix rhs_columns_;  ///< [b_b, N_1, .., N_k] (n_bridge × (1 + n_axles))
   Matrix solution_columns_;
+  std::vector<const double*> column_inputs_;  ///< the band path's solve: b_b, then N_1 .. N_k
+  std::vector<double*> column_outputs_;       ///< x_b, then A⁻¹ N_1 .. A⁻¹ N_k
   /// Each wheel's place on the beam at located_at_ [s] (NaN: none yet). A step's residual and
   /// solve evaluate the same time: the wheels are located once for both.
   std::vector<BeamLocation> wheel_locations_;

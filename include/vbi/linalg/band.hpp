@@ -96,6 +96,10 @@ void band_ldlt_in_place(Band& a);
 /// other's latency.
 void band_ldlt_solve(const Band& ldlt, const double* x, double* y, int n_rhs);
 
+/// The same for columns anywhere: y[c] = A⁻¹ x[c], c < n_rhs, each of length n (y[c] may be
+/// x[c]; the columns must not overlap otherwise). The same operations as the contiguous form.
+void band_ldlt_solve(const Band& ldlt, const double* const* x, double* const* y, int n_rhs);
+
 /// y = Uᵀ x (`transposed`) or y = U x for an upper band U. y may be x for U x (rows in ascending
 /// order, each reading only x at and after its own index), not for Uᵀ x.
 void band_triangular_product(const Band& u, bool transposed, const double* x, double* y);
