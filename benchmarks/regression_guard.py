@@ -22,6 +22,9 @@ import tempfile
 HERE = pathlib.Path(__file__).resolve().parent
 README = HERE / "README.md"
 SEED_RUN = ["run", "--vehicle.model", "quarter_car", "--solver.integrator", "newmark"]
+SEED_ENSEMBLE = ["ensemble", "--road.profile", "iso8608", "--vehicle.start", "-100",
+                 "--vehicle.model", "half_car", "--solver.integrator", "wilson",
+                 "--ensemble.profiles", "2", "--threads", "1", "--part", "1/1"]
 
 
 def recorded_figures():
@@ -82,6 +85,10 @@ def main():
         current["version_instructions"] = instructions([str(vbi), "--version"])
         shutil.rmtree(f"{tmp}/out", ignore_errors=True)
         current["seed_run_instructions"] = instructions(run)
+        # The seed study's 12 crossings on one thread (the whole process: start, crossings, the
+        # summary's power analysis).
+        current["seed_ensemble_instructions"] = instructions(
+            [str(vbi)] + SEED_ENSEMBLE + ["--out", f"{tmp}/ensemble"])
     current["version_cpu_ms"] = 1e3 * cpu_seconds([str(vbi), "--version"], 21)
     current["seed_run_cpu_ms"] = 1e3 * cpu_seconds(
         [str(vbi)] + SEED_RUN + ["--out", "out"], 11)
@@ -93,11 +100,14 @@ def main():
         key = "modes_100_spans_s" if name.startswith("lowest") else "modes_single_span_1e5_s"
         current[key] = seconds
 
-    # Peak memory of a 10⁶-DOF bridge's set-up and time steps (not noisy: deterministic to ~0.1 %).
-    driver = subprocess.run([str(build / "large_bridge_driver"), "1000", "2"],
+    # Peak memory of a 10⁶-DOF bridge's set-up and time steps (not noisy: deterministic to ~0.1 %),
+    # and its step against the fused-loop estimate (40 steps: the first ones fault pages in).
+    driver = subprocess.run([str(build / "large_bridge_driver"), "1000", "40"],
                             capture_output=True, text=True, check=True).stdout
     peak = re.search(r"peak RSS [0-9.]+ MiB = ([0-9.]+) B per DOF", driver)
     current["large_bridge_bytes_per_dof"] = float(peak.group(1)) if peak else None
+    ratio = re.search(r"fused-loop estimate .*; ratio ([0-9.]+)", driver)
+    current["large_bridge_step_ratio"] = float(ratio.group(1)) if ratio else None
 
     print(f"{'figure':32} {'recorded':>12} {'current':>12} {'ratio':>7}")
     for name, value in current.items():
