@@ -98,4 +98,17 @@ TEST_CASE("growth guard: passes physical states on, stops a grown one naming ste
     CHECK_THAT(e.what(), Catch::Contains("axle 2") && Catch::Contains("grew past"));
   }
   CHECK(next.n == 1);  // the grown state was not recorded
+
+  // Any one DOF past its bound stops the run, one exactly at it does not, and a NaN elsewhere
+  // (the finiteness check's to report) hides neither.
+  const Vector& bounds = system.displacement_bounds();
+  for (Index i = 0; i < system.n_dofs(); ++i) {
+    INFO("DOF " << i);
+    s.u = 0.5 * bounds;
+    s.u[i] = bounds[i];
+    CHECK_NOTHROW(guard.observe(s));
+    s.u[i] = -std::nextafter(bounds[i], 2.0 * bounds[i]);
+    s.u[(i + 1) % system.n_dofs()] = std::nan("");
+    CHECK_THROWS_AS(guard.observe(s), NumericalError);
+  }
 }
