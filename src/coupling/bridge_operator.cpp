@@ -156,15 +156,21 @@ void BridgeOperator::apply(const EffectiveCoefficients& c, ConstVectorRef x, Vec
   }
 }
 
+template <bool Overwrite>
+void BridgeOperator::band_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                                 VectorRef r) const {
+  if (mass_diagonals_->b() == 3)
+    subtract_band_forces<3, Overwrite>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
+                                       u.data(), v.data(), a.data(), r.data());
+  else
+    subtract_band_forces<0, Overwrite>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
+                                       u.data(), v.data(), a.data(), r.data());
+}
+
 void BridgeOperator::negated_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                     VectorRef r) const {
   if (banded_) {
-    if (mass_diagonals_->b() == 3)
-      subtract_band_forces<3, true>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
-                                    u.data(), v.data(), a.data(), r.data());
-    else
-      subtract_band_forces<0, true>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
-                                    u.data(), v.data(), a.data(), r.data());
+    band_forces<true>(u, v, a, r);
     return;
   }
   r.setZero();
@@ -174,12 +180,7 @@ void BridgeOperator::negated_forces(ConstVectorRef u, ConstVectorRef v, ConstVec
 void BridgeOperator::subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                                      VectorRef r) const {
   if (banded_) {
-    if (mass_diagonals_->b() == 3)
-      subtract_band_forces<3, false>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
-                                     u.data(), v.data(), a.data(), r.data());
-    else
-      subtract_band_forces<0, false>(*mass_diagonals_, *stiffness_diagonals_, alpha_, beta_,
-                                     u.data(), v.data(), a.data(), r.data());
+    band_forces<false>(u, v, a, r);
     return;
   }
   const int* outer = pattern_.outerIndexPtr();

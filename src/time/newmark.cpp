@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "linear_predictor.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -35,18 +36,8 @@ void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
   // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
   // (the same operations on each entry: the same bits).
   const Index n = state.u.size();
-  const double cu = dt * dt * (0.5 - beta_), cv = dt * (1.0 - gamma_);
-  {
-    const double* __restrict u = state.u.data();
-    const double* __restrict v = state.v.data();
-    const double* __restrict a = state.a.data();
-    double* __restrict u_predicted = u_predicted_.data();
-    double* __restrict v_predicted = v_predicted_.data();
-    for (Index i = 0; i < n; ++i) {
-      u_predicted[i] = u[i] + dt * v[i] + cu * a[i];
-      v_predicted[i] = v[i] + cv * a[i];
-    }
-  }
+  predict_linear(state, dt, dt * dt * (0.5 - beta_), dt * (1.0 - gamma_), u_predicted_,
+                 v_predicted_);
   system.residual(t_next, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve({1.0, gamma_ * dt, beta_ * dt * dt}, t_next, rhs_, state.a);
   const double bu = beta_ * dt * dt, bv = gamma_ * dt;

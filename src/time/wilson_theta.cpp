@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "linear_predictor.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -33,18 +34,7 @@ void WilsonTheta::step(SecondOrderSystem& system, double dt, State& state) {
   // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
   // (the same operations on each entry: the same bits).
   const Index n = state.u.size();
-  const double cu = tau * tau / 3.0, cv = tau / 2.0;
-  {
-    const double* __restrict u = state.u.data();
-    const double* __restrict v = state.v.data();
-    const double* __restrict a = state.a.data();
-    double* __restrict u_predicted = u_predicted_.data();
-    double* __restrict v_predicted = v_predicted_.data();
-    for (Index i = 0; i < n; ++i) {
-      u_predicted[i] = u[i] + tau * v[i] + cu * a[i];
-      v_predicted[i] = v[i] + cv * a[i];
-    }
-  }
+  predict_linear(state, tau, tau * tau / 3.0, tau / 2.0, u_predicted_, v_predicted_);
   system.residual(state.t + tau, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve({1.0, tau / 2.0, tau * tau / 6.0}, state.t + tau, rhs_, a_theta_);
   // Back to t + Δt: a is linear over τ; u, v by linear acceleration over Δt.

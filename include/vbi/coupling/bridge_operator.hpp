@@ -67,6 +67,10 @@ class BridgeOperator {
   long n_factorizations() const { return n_factorizations_; }
 
  private:
+  /// The band path's force product: r −= f, or r = 0 − f (`Overwrite`).
+  template <bool Overwrite>
+  void band_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) const;
+
   Index n_;
   double alpha_, beta_;  ///< Rayleigh coefficients [1/s], [s]
   long n_factorizations_ = 0;
