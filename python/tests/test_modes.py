@@ -52,7 +52,11 @@ def test_mode_shapes_equal_cli_file_and_sine_modes(tmp_path, vbi_exe):
         w = out["shapes"][f"mode{n}_disp"]
         assert np.array_equal(table[f"mode{n}_disp"], w)
         exact = np.sin(n * np.pi * x / 15.0)
-        exact /= exact[np.argmax(np.abs(exact))]
+        # Scaled as vbi's shape at vbi's own peak: mode 2 has two peaks of equal size, and which
+        # one a sine evaluation rounds larger depends on the machine's libm (numpy 1.24 with
+        # AVX-512 gives 0.9999999999999999 at x = 3.75 m and -1.0 at 11.25 m).
+        peak = np.argmax(np.abs(w))
+        exact *= w[peak] / exact[peak]
         # The nodal values of the Hermite modes: within 1e-5 of the exact shapes (20 elements).
         assert np.max(np.abs(w - exact)) < 1e-5
         # Consistent-mass FE modes: measured 1.4e-4 for mode 3 at 20 elements.
