@@ -1,15 +1,12 @@
 #include "vbi/analysis/growth_guard.hpp"
 
 #include <cmath>
-#include <cstring>
 
+#include "../linalg/double_pair.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
 namespace {
-
-using DoublePair = double __attribute__((vector_size(16)));
-using MaskPair = long long __attribute__((vector_size(16)));
 
 /// Whether |u_i| > bound_i for some i: the comparisons of (|u| > bounds).any(), two a step in one
 /// SSE2 register and without an exit per entry (a NaN compares false, as there; the finiteness
@@ -18,11 +15,9 @@ bool any_exceeds(const double* u, const double* bound, Index n) {
   MaskPair any = {0, 0};
   Index i = 0;
   for (; i + 2 <= n; i += 2) {
-    DoublePair x, b;
-    std::memcpy(&x, u + i, sizeof x);
-    std::memcpy(&b, bound + i, sizeof b);
+    const DoublePair x = load_pair(u + i);
     const DoublePair magnitude = {std::abs(x[0]), std::abs(x[1])};
-    any |= magnitude > b;
+    any |= magnitude > load_pair(bound + i);
   }
   bool exceeds = any[0] != 0 || any[1] != 0;
   for (; i < n; ++i) exceeds = exceeds || std::abs(u[i]) > bound[i];

@@ -1,9 +1,9 @@
 #include "vbi/coupling/bridge_operator.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <string>
 
+#include "../linalg/double_pair.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -16,16 +16,6 @@ Vector values_on(const SparseMatrix& pattern, const SparseMatrix& m) {
   aligned.makeCompressed();
   return Eigen::Map<const Vector>(aligned.valuePtr(), aligned.nonZeros());
 }
-
-/// Two doubles in one SSE2 register (GCC's and Clang's vector extension: portable, and the same
-/// IEEE operations lane by lane as the scalar code, so the same bits).
-using DoublePair = double __attribute__((vector_size(16)));
-inline DoublePair load_pair(const double* p) {
-  DoublePair x;
-  std::memcpy(&x, p, sizeof x);  // unaligned
-  return x;
-}
-inline void store_pair(double* p, DoublePair x) { std::memcpy(p, &x, sizeof x); }
 
 /// r −= M w1 + K w2 for symmetric band matrices held by diagonals (BandDiagonals), half-bandwidth
 /// b (B = b, or 0 for any b), with w1 = a + αv and w2 = u + βv. Row i is

@@ -205,6 +205,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   Matrix solution_columns_;
   std::vector<const double*> column_inputs_;  ///< the band path's solve: b_b, then N_1 .. N_k
   std::vector<double*> column_outputs_;       ///< x_b, then A⁻¹ N_1 .. A⁻¹ N_k
+  std::vector<double> term_scales_;           ///< a small bridge's update: q_j N_j,a
+  std::vector<const double*> term_columns_;   ///< and the columns of A⁻¹ they scale
   /// Each wheel's place on the beam at located_at_ [s] (NaN: none yet). A step's residual and
   /// solve evaluate the same time: the wheels are located once for both.
   std::vector<BeamLocation> wheel_locations_;
