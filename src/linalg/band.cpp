@@ -240,7 +240,7 @@ void band_ldlt_solve_impl(const Band& f, const double* const* x, double* const* 
 /// same bits), with the last three results of each sweep kept in registers. Each row's result
 /// feeds the next row; read back from memory it would add a store-to-load forwarding delay to
 /// that chain, which made the solve latency-bound at about twice this version's time a row
-/// (benchmarks/README.md, "The band solve's chain").
+/// (docs/theory.md §4.7; benchmarks/README.md, "Seed crossings at 1 ms; the step at 10⁶ DOFs").
 template <int K>
 void band3_ldlt_solve(const Band& f, const double* const* x, double* const* y) {
   constexpr Index b = 3, stride = b + 1, right = b + 2;  // U(j, j + d) is d · right past column j
