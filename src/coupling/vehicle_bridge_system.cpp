@@ -86,6 +86,9 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
   column_outputs_.resize(1 + n_wheels);
   term_scales_.resize(4 * n_wheels);
   term_columns_.resize(4 * n_wheels);
+  sweep_entries_.reserve(8 * n_wheels);  // a load and a column entry on each of a wheel's 4 DOFs
+  group_entries_.reserve(8 * n_wheels);
+  sweep_columns_.resize(1 + n_wheels);
 
   // Growth bounds: the deck under the whole weight (every vehicle on it at once), the largest
   // static compression of a wheel and the road.
@@ -216,9 +219,7 @@ void VehicleBridgeSystem::residual(double t, ConstVectorRef u, ConstVectorRef v,
 template <class Algebra>
 void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorRef u,
                                         ConstVectorRef v, ConstVectorRef a, VectorRef r) {
-  const Index nv = traffic_.n_dofs();
   auto r_b = r.head(n_bridge_);
-  auto r_v = r.tail(nv);
   // The bridge's own forces, r_b = 0 − (M a + C v + K u) in one pass; skipped while the bridge
   // is exactly at rest (a long approach costs nothing).
   const bool bridge_at_rest = u.head(n_bridge_).isZero(0.0) && v.head(n_bridge_).isZero(0.0) &&
@@ -227,6 +228,15 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
     r_b.setZero();
   else
     bridge_op_.negated_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
+  vehicle_residual(algebra, t, u, v, a, r.tail(traffic_.n_dofs()), r_b, nullptr);
+}
+
+template <class Algebra>
+void VehicleBridgeSystem::vehicle_residual(Algebra& algebra, double t, ConstVectorRef u,
+                                           ConstVectorRef v, ConstVectorRef a, VectorRef r_v,
+                                           VectorRef r_b,
+                                           std::vector<BridgeOperator::SweepEntry>* deck_loads) {
+  const Index nv = traffic_.n_dofs();
   algebra.vehicle_force = algebra.mass.lazyProduct(a.tail(nv)) +
                           algebra.suspension_damping.lazyProduct(v.tail(nv)) +
                           algebra.suspension_stiffness.lazyProduct(u.tail(nv));
@@ -236,7 +246,15 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
     const BeamLocation& loc = wheel_locations_[static_cast<std::size_t>(i)];
     const double f = tyre_force(i, t, loc, u, v);
     const TrafficWheel& wheel = traffic_.wheel(i);
-    if (loc.on_beam) loc.scatter(f - wheel.static_load, r_b);
+    if (loc.on_beam) {
+      const double load = f - wheel.static_load;
+      if (deck_loads == nullptr) {
+        loc.scatter(load, r_b);
+      } else {  // the terms of the scatter, for the fused step to add (same order, same bits)
+        for (int k = 0; k < 4; ++k)
+          if (loc.dofs[k] >= 0) deck_loads->push_back({loc.dofs[k], 0, load * loc.shape[k]});
+      }
+    }
     r_v[wheel.dof] -= f;
   }
 }
@@ -281,8 +299,8 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
 }
 
 template <class Algebra>
-void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficients& c, double t,
-                                     ConstVectorRef b, VectorRef x) {
+bool VehicleBridgeSystem::begin_solve(Algebra& algebra, const EffectiveCoefficients& c, double t,
+                                      ConstVectorRef b_v) {
   const Index nv = traffic_.n_dofs();
   wheels_on_.clear();
   locate_wheels(t);
@@ -290,15 +308,21 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     if (wheel_locations_[i].on_beam) wheels_on_.push_back(i);
   const int n_on = static_cast<int>(wheels_on_.size());
   const bool reduced = algebra.prepare_reduced(c, traffic_, wheels_on_);
-  auto& s = algebra.schur[n_on];
-  auto& rhs = algebra.rhs[n_on];
-  auto& lu = algebra.lu[n_on];
-  auto& z = algebra.solution[n_on];
   if (!reduced) {
+    auto& s = algebra.schur[n_on];
     s.setZero();
     s.topLeftCorner(nv, nv) = algebra.effective(c);
-    rhs.head(nv) = b.tail(nv);
+    algebra.rhs[n_on].head(nv) = b_v;
   }
+  return reduced;
+}
+
+template <class Algebra>
+void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficients& c, double t,
+                                     ConstVectorRef b, VectorRef x) {
+  const Index nv = traffic_.n_dofs();
+  const bool reduced = begin_solve(algebra, c, t, b.tail(nv));
+  const int n_on = static_cast<int>(wheels_on_.size());
 
   const auto b_b = b.head(n_bridge_);
   if (n_on == 0 && b_b.isZero(0.0)) {
@@ -309,19 +333,15 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
       x.tail(nv).noalias() = algebra.reduced_inverse.lazyProduct(b.tail(nv));
       return;
     }
-    lu.compute(s);
-    z = lu.solve(rhs);
+    auto& lu = algebra.lu[n_on];
+    auto& z = algebra.solution[n_on];
+    lu.compute(algebra.schur[n_on]);
+    z = lu.solve(algebra.rhs[n_on]);
     x.tail(nv) = z;
     return;
   }
 
   bridge_op_.factorize(c);
-  for (int j = 0; j < n_on; ++j) wheel_speeds_[j] = traffic_.wheel_velocity(wheels_on_[j], t);
-  // Row j of the wheel block: g_jᵀ z = κ_j N_j·z + ck c_j v_j N_j'·z for a bridge vector z (N_j
-  // and N_j' share the wheel's four DOFs), with the signed speed of its vehicle.
-  const auto g_weight = [&](int j) {
-    return c.stiffness * traffic_.wheel(wheels_on_[j]).tyre_damping * wheel_speeds_[j];
-  };
   const Matrix* inverse = bridge_op_.dense_inverse();
   auto x_b = x.head(n_bridge_);
   // x0 = A⁻¹ b_b. The band path solves b_b straight into x_b, which holds x0 until the wheels'
@@ -351,6 +371,40 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
       if (dof >= 0) rhs_columns_(dof, 1 + j) = 0.0;
   const Eigen::Map<const Vector> x0(into_x ? x_b.data() : solution_columns_.col(0).data(),
                                     n_bridge_);
+  const auto& q = solve_wheels(algebra, c, t, reduced, b.tail(nv), x0, x.tail(nv));
+  if (!into_x) x_b = x0;
+  if (inverse == nullptr) {
+    for (int j = 0; j < n_on; ++j) x_b -= q[j] * solution_columns_.col(1 + j);
+    return;
+  }
+  // Four columns of A⁻¹ a wheel (those of its element's DOFs), all in one pass over x_b.
+  int n_terms = 0;
+  for (int j = 0; j < n_on; ++j) {
+    const BeamLocation& loc = wheel_locations_[wheels_on_[j]];
+    for (int b2 = 0; b2 < 4; ++b2) {
+      if (loc.dofs[b2] < 0) continue;
+      term_scales_[n_terms] = q[j] * loc.shape[b2];
+      term_columns_[n_terms] = inverse->col(loc.dofs[b2]).data();
+      ++n_terms;
+    }
+  }
+  subtract_scaled_columns(x_b.data(), n_bridge_, term_scales_.data(), term_columns_.data(),
+                          n_terms);
+}
+
+template <class Algebra>
+const typename Algebra::Column& VehicleBridgeSystem::solve_wheels(
+    Algebra& algebra, const EffectiveCoefficients& c, double t, bool reduced, ConstVectorRef b_v,
+    ConstVectorRef x0, VectorRef x_v) {
+  const Index nv = traffic_.n_dofs();
+  const int n_on = static_cast<int>(wheels_on_.size());
+  for (int j = 0; j < n_on; ++j) wheel_speeds_[j] = traffic_.wheel_velocity(wheels_on_[j], t);
+  // Row j of the wheel block: g_jᵀ z = κ_j N_j·z + ck c_j v_j N_j'·z for a bridge vector z (N_j
+  // and N_j' share the wheel's four DOFs), with the signed speed of its vehicle.
+  const auto g_weight = [&](int j) {
+    return c.stiffness * traffic_.wheel(wheels_on_[j]).tyre_damping * wheel_speeds_[j];
+  };
+  const Matrix* inverse = bridge_op_.dense_inverse();
   // g_jᵀ A⁻¹ N_k: from the columns solved for, or from A⁻¹'s entries.
   const auto g_dot_column = [&](int j, int k, double kappa) {
     const BeamLocation& row = wheel_locations_[wheels_on_[j]];
@@ -376,7 +430,7 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     // The k × k wheel block on A'_v⁻¹ (file comment): row j reads A'_v⁻¹ at wheel j's DOF.
     const auto& inv = algebra.reduced_inverse;
     auto& y = algebra.reduced_solution;
-    y.noalias() = inv.lazyProduct(b.tail(nv));
+    y.noalias() = inv.lazyProduct(b_v);
     auto& w = algebra.wheel_block[n_on];
     auto& r = algebra.wheel_rhs[n_on];
     for (int j = 0; j < n_on; ++j) {
@@ -397,46 +451,31 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
       algebra.wheel_lu[n_on].compute(w);
       q = algebra.wheel_lu[n_on].solve(r);
     }
-    auto x_v = x.tail(nv);
     x_v = y;
     for (int k = 0; k < n_on; ++k) x_v += q[k] * inv.col(traffic_.wheel(wheels_on_[k]).dof);
-  } else {
-    for (int j = 0; j < n_on; ++j) {
-      const int i = wheels_on_[j];
-      const TrafficWheel& axle = traffic_.wheel(i);
-      const double kappa = tyre_coefficient(c, axle);
-      const Index u = axle.dof;
-      s(u, u) -= kappa;
-      s(u, nv + j) = -1.0;
-      s(nv + j, u) = kappa;
-      for (int k = 0; k < n_on; ++k) s(nv + j, nv + k) = g_dot_column(j, k, kappa);
-      s(nv + j, nv + j) += 1.0;
-      const BeamLocation& loc = wheel_locations_[i];
-      rhs[nv + j] = kappa * loc.interpolate(x0) + g_weight(j) * loc.interpolate_slope(x0);
-    }
-    lu.compute(s);
-    z = lu.solve(rhs);
-    q = z.tail(n_on);
-    x.tail(nv) = z.head(nv);
+    return q;
   }
-  if (!into_x) x_b = x0;
-  if (inverse == nullptr) {
-    for (int j = 0; j < n_on; ++j) x_b -= q[j] * solution_columns_.col(1 + j);
-    return;
-  }
-  // Four columns of A⁻¹ a wheel (those of its element's DOFs), all in one pass over x_b.
-  int n_terms = 0;
+  auto& s = algebra.schur[n_on];
+  auto& rhs = algebra.rhs[n_on];
+  auto& z = algebra.solution[n_on];
   for (int j = 0; j < n_on; ++j) {
-    const BeamLocation& loc = wheel_locations_[wheels_on_[j]];
-    for (int b2 = 0; b2 < 4; ++b2) {
-      if (loc.dofs[b2] < 0) continue;
-      term_scales_[n_terms] = q[j] * loc.shape[b2];
-      term_columns_[n_terms] = inverse->col(loc.dofs[b2]).data();
-      ++n_terms;
-    }
+    const int i = wheels_on_[j];
+    const TrafficWheel& axle = traffic_.wheel(i);
+    const double kappa = tyre_coefficient(c, axle);
+    const Index u = axle.dof;
+    s(u, u) -= kappa;
+    s(u, nv + j) = -1.0;
+    s(nv + j, u) = kappa;
+    for (int k = 0; k < n_on; ++k) s(nv + j, nv + k) = g_dot_column(j, k, kappa);
+    s(nv + j, nv + j) += 1.0;
+    const BeamLocation& loc = wheel_locations_[i];
+    rhs[nv + j] = kappa * loc.interpolate(x0) + g_weight(j) * loc.interpolate_slope(x0);
   }
-  subtract_scaled_columns(x_b.data(), n_bridge_, term_scales_.data(), term_columns_.data(),
-                          n_terms);
+  algebra.lu[n_on].compute(s);
+  z = algebra.lu[n_on].solve(rhs);
+  q = z.tail(n_on);
+  x_v = z.head(nv);
+  return q;
 }
 
 SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoefficients& c,
@@ -622,5 +661,27 @@ double VehicleBridgeSystem::highest_circular_frequency() const {
   }
   return std::sqrt(omega2);
 }
+
+// The fused step (vehicle_bridge_fused_step.cpp) shares the residual's and the solve's parts.
+template void VehicleBridgeSystem::vehicle_residual(VehicleBridgeSystem::SmallAlgebra&, double,
+                                                    ConstVectorRef, ConstVectorRef, ConstVectorRef,
+                                                    VectorRef, VectorRef,
+                                                    std::vector<BridgeOperator::SweepEntry>*);
+template void VehicleBridgeSystem::vehicle_residual(VehicleBridgeSystem::LargeAlgebra&, double,
+                                                    ConstVectorRef, ConstVectorRef, ConstVectorRef,
+                                                    VectorRef, VectorRef,
+                                                    std::vector<BridgeOperator::SweepEntry>*);
+template bool VehicleBridgeSystem::begin_solve(VehicleBridgeSystem::SmallAlgebra&,
+                                               const EffectiveCoefficients&, double,
+                                               ConstVectorRef);
+template bool VehicleBridgeSystem::begin_solve(VehicleBridgeSystem::LargeAlgebra&,
+                                               const EffectiveCoefficients&, double,
+                                               ConstVectorRef);
+template const VehicleBridgeSystem::SmallAlgebra::Column& VehicleBridgeSystem::solve_wheels(
+    VehicleBridgeSystem::SmallAlgebra&, const EffectiveCoefficients&, double, bool, ConstVectorRef,
+    ConstVectorRef, VectorRef);
+template const VehicleBridgeSystem::LargeAlgebra::Column& VehicleBridgeSystem::solve_wheels(
+    VehicleBridgeSystem::LargeAlgebra&, const EffectiveCoefficients&, double, bool, ConstVectorRef,
+    ConstVectorRef, VectorRef);
 
 }  // namespace vbi

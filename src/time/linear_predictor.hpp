@@ -4,13 +4,14 @@
 /// h (Newmark: h = Δt, c_u = Δt²(1/2 − β), c_v = Δt(1 − γ); Wilson-θ: h = τ = θΔt, c_u = τ²/3,
 /// c_v = τ/2).
 
-#include "vbi/time/integrator.hpp"
+#include "vbi/time/fused_step.hpp"
 
 namespace vbi {
 
 /// One pass through restrict pointers: the vectors are distinct, so the compiler may vectorise
-/// the loop (the same operations on each entry: the same bits as a loop over the entries).
-inline void predict_linear(const State& state, double h, double c_u, double c_v,
+/// the loop (the same operations on each entry: the same bits as LinearPredictor::predict, which
+/// a fused step recomputes them with).
+inline void predict_linear(const State& state, const LinearPredictor& predictor,
                            Vector& u_predicted, Vector& v_predicted) {
   const Index n = state.u.size();
   const double* __restrict u = state.u.data();
@@ -18,10 +19,7 @@ inline void predict_linear(const State& state, double h, double c_u, double c_v,
   const double* __restrict a = state.a.data();
   double* __restrict u_next = u_predicted.data();
   double* __restrict v_next = v_predicted.data();
-  for (Index i = 0; i < n; ++i) {
-    u_next[i] = u[i] + h * v[i] + c_u * a[i];
-    v_next[i] = v[i] + c_v * a[i];
-  }
+  for (Index i = 0; i < n; ++i) predictor.predict(u[i], v[i], a[i], u_next[i], v_next[i]);
 }
 
 }  // namespace vbi

@@ -36,11 +36,21 @@ void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
   // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
   // (the same operations on each entry: the same bits).
   const Index n = state.u.size();
-  predict_linear(state, dt, dt * dt * (0.5 - beta_), dt * (1.0 - gamma_), u_predicted_,
-                 v_predicted_);
-  system.residual(t_next, u_predicted_, v_predicted_, zero_, rhs_);
-  system.solve({1.0, gamma_ * dt, beta_ * dt * dt}, t_next, rhs_, state.a);
+  const LinearPredictor predictor{dt, dt * dt * (0.5 - beta_), dt * (1.0 - gamma_)};
+  const EffectiveCoefficients c{1.0, gamma_ * dt, beta_ * dt * dt};
   const double bu = beta_ * dt * dt, bv = gamma_ * dt;
+  // A system with its own fused passes takes the whole step (the same bits).
+  FusedStepWork work{u_predicted_, v_predicted_, zero_, rhs_};
+  fused_ = system.take_fused_step({t_next, c, predictor, NewmarkCorrector{predictor, bu, bv}}, work,
+                                  state);
+  if (fused_) {
+    state.t = t_next;
+    ++state.step;
+    return;
+  }
+  predict_linear(state, predictor, u_predicted_, v_predicted_);
+  system.residual(t_next, u_predicted_, v_predicted_, zero_, rhs_);
+  system.solve(c, t_next, rhs_, state.a);
   {
     double* __restrict u = state.u.data();
     double* __restrict v = state.v.data();

@@ -34,12 +34,23 @@ void WilsonTheta::step(SecondOrderSystem& system, double dt, State& state) {
   // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
   // (the same operations on each entry: the same bits).
   const Index n = state.u.size();
-  predict_linear(state, tau, tau * tau / 3.0, tau / 2.0, u_predicted_, v_predicted_);
+  const LinearPredictor predictor{tau, tau * tau / 3.0, tau / 2.0};
+  const EffectiveCoefficients c{1.0, tau / 2.0, tau * tau / 6.0};
+  const double du = dt * dt / 6.0, dv = dt / 2.0, theta = theta_;
+  // A system with its own fused passes takes the whole step (the same bits).
+  FusedStepWork work{u_predicted_, v_predicted_, zero_, rhs_};
+  fused_ = system.take_fused_step({state.t + tau, c, predictor, WilsonCorrector{dt, theta, du, dv}},
+                                  work, state);
+  if (fused_) {
+    state.t += dt;
+    ++state.step;
+    return;
+  }
+  predict_linear(state, predictor, u_predicted_, v_predicted_);
   system.residual(state.t + tau, u_predicted_, v_predicted_, zero_, rhs_);
-  system.solve({1.0, tau / 2.0, tau * tau / 6.0}, state.t + tau, rhs_, a_theta_);
+  system.solve(c, state.t + tau, rhs_, a_theta_);
   // Back to t + Δt: a is linear over τ; u, v by linear acceleration over Δt.
   // a_theta_ becomes a(t+Δt); u and v are updated in place, using the old a (still in state.a).
-  const double du = dt * dt / 6.0, dv = dt / 2.0, theta = theta_;
   {
     double* __restrict u = state.u.data();
     double* __restrict v = state.v.data();

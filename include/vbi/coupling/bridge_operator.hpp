@@ -21,6 +21,7 @@
 #include "vbi/linalg/band.hpp"
 #include "vbi/linalg/cholmod_factor.hpp"
 #include "vbi/structure/bridge.hpp"
+#include "vbi/time/fused_step.hpp"
 #include "vbi/time/second_order_system.hpp"
 
 namespace vbi {
@@ -63,6 +64,41 @@ class BridgeOperator {
 
   /// Whether the band path is taken (half-bandwidth <= max_band_bandwidth).
   bool banded() const { return banded_; }
+
+  // The sweeps of a fused time step (bridge_operator_sweeps.cpp): the band path with
+  // half-bandwidth 3 (every beam), after factorize(). A step's force product, predictor and
+  // forward sweep are one pass; its backward sweep another; the results are bit for bit those of
+  // negated_forces() and solve() on the same inputs.
+
+  /// Whether the fused sweeps below are available (the band path, half-bandwidth 3).
+  bool fused_sweeps() const { return banded_ && factor_band_.b() == 3; }
+
+  /// A column of a sweep: `y` holds n entries, the forward result, then the solution in place.
+  /// A point column (zero but for a few entries, the first at row `start`) is exactly +0 on the
+  /// forward sweep's rows below `start`: they are not written, and the backward sweep reads them
+  /// as +0 (the bits the full sweep gives).
+  struct SweepColumn {
+    double* y = nullptr;
+    Index start = 0;
+  };
+  /// An entry of a sweep's right-hand side at `row`: of a point column (`column` >= 1 in a
+  /// sweep with forces, any column without), its value; of the force column (0), a point load
+  /// added to r after the product. Given sorted by row; loads on one row are added in order.
+  struct SweepEntry {
+    Index row = 0;
+    int column = 0;
+    double value = 0.0;
+  };
+
+  /// The forward sweep Uᵀ w = rhs of 1–4 columns. With `forces`, column 0's right-hand side is
+  /// r = 0 − (M (0 + α ṽ) + K (ũ + β ṽ)) plus its point loads, ũ, ṽ predicted from the bridge's
+  /// u, v, a row by row as the product reaches them (no vector of them is stored); without, every
+  /// column is a point column.
+  void forward_sweep(const LinearPredictor* forces, const double* u, const double* v,
+                     const double* a, const SweepEntry* entries, int n_entries,
+                     const SweepColumn* columns, int n_columns) const;
+  /// The backward sweep D z = w, U y = z of 1–4 columns, in place.
+  void backward_sweep(const SweepColumn* columns, int n_columns) const;
 
   long n_factorizations() const { return n_factorizations_; }
 

@@ -43,6 +43,7 @@
 #include "vbi/coupling/deck_response.hpp"
 #include "vbi/coupling/traffic.hpp"
 #include "vbi/road/road_profile.hpp"
+#include "vbi/time/fused_step.hpp"
 #include "vbi/vehicle/vehicle.hpp"
 #include "vbi/vehicle/vehicle_motion.hpp"
 
@@ -84,6 +85,14 @@ class VehicleBridgeSystem final : public CrossingSystem {
                 VectorRef r) override;
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
+  /// The band path's fused step (vehicle_bridge_fused_step.cpp, docs/theory.md §4.8): a bridge
+  /// of half-bandwidth 3 past BridgeOperator::dense_inverse_limit DOFs, with a wheel on it or the
+  /// bridge moving. Three passes over the bridge: predictor, forces and forward sweep; backward
+  /// sweep; wheel update, corrector and finiteness check.
+  bool take_fused_step(const FusedStep& step, FusedStepWork& work, State& state) override;
+  /// Whether take_fused_step() takes its passes (true, the default); false: the integrators' own
+  /// passes, the reference the fused step is tested and measured against.
+  void set_fused_steps(bool enabled) { fused_steps_ = enabled; }
 
   /// bridge_probes(), then vehicle 1's append_vehicle_probes(), then for each further vehicle k
   /// `v<k>_x_front` and its own columns prefixed `v<k>_`, then the sensor_probes() of the layout
@@ -147,6 +156,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_capacity, 1>;
   template <class DenseMatrix, class DenseVector>
   struct DenseAlgebra {
+    using Column = DenseVector;
     explicit DenseAlgebra(const Traffic& traffic);
     /// A_v = cm M_v + cc C_v + ck K_v, recomputed only when c changes.
     const DenseMatrix& effective(const EffectiveCoefficients& c);
@@ -177,6 +187,25 @@ class VehicleBridgeSystem final : public CrossingSystem {
   template <class Algebra>
   void residual_with(Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v,
                      ConstVectorRef a, VectorRef r);
+  /// The vehicles' part of the residual: r_v, and each wheel's load on the deck scattered into
+  /// r_b or, with `deck_loads`, appended to it as point loads of the fused step's sweep.
+  template <class Algebra>
+  void vehicle_residual(Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v,
+                        ConstVectorRef a, VectorRef r_v, VectorRef r_b,
+                        std::vector<BridgeOperator::SweepEntry>* deck_loads);
+  /// The solve's start: the wheels on the bridge at t (wheels_on_), A'_v (or the full Schur
+  /// system with b_v) for them; returns whether the reduced solve is used.
+  template <class Algebra>
+  bool begin_solve(Algebra& algebra, const EffectiveCoefficients& c, double t, ConstVectorRef b_v);
+  /// The wheel block, given x0 = A_b⁻¹ b_b and the wheel columns A_b⁻¹ N_j (solution_columns_):
+  /// x_v, and q returned (file comment).
+  template <class Algebra>
+  const typename Algebra::Column& solve_wheels(Algebra& algebra, const EffectiveCoefficients& c,
+                                               double t, bool reduced, ConstVectorRef b_v,
+                                               ConstVectorRef x0, VectorRef x_v);
+  template <class Algebra, class Corrector>
+  void fused_step_with(Algebra& algebra, const FusedStep& step, const Corrector& corrector,
+                       FusedStepWork& work, State& state);
   template <class Algebra>
   void apply_with(Algebra& algebra, const EffectiveCoefficients& c, double t, ConstVectorRef x,
                   VectorRef y);
@@ -214,6 +243,10 @@ class VehicleBridgeSystem final : public CrossingSystem {
   std::vector<int> wheels_on_;        ///< indices of the wheels on the bridge
   std::vector<double> wheel_speeds_;  ///< signed speed of each wheel on the bridge [m/s]
   long n_vehicle_only_solves_ = 0;
+  bool fused_steps_ = true;
+  std::vector<BridgeOperator::SweepEntry> sweep_entries_;  ///< the fused step's, reserved once
+  std::vector<BridgeOperator::SweepEntry> group_entries_;  ///< those of one sweep's columns
+  std::vector<BridgeOperator::SweepColumn> sweep_columns_;
 };
 
 }  // namespace vbi

@@ -37,6 +37,9 @@ class Integrator {
   virtual void step(SecondOrderSystem& system, double dt, State& state) = 0;
   virtual std::string name() const = 0;
   virtual std::vector<IntegratorStatistic> statistics() const { return {}; }
+  /// Whether the last step() has already checked that every value of the state is finite (a
+  /// system's fused step does it in its own pass): the time loop then skips its own check.
+  virtual bool last_step_checked_finite() const { return false; }
 };
 
 /// Solves M a = f(t) − C v − K u for a (skips the solve when the right-hand side is exactly

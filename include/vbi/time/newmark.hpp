@@ -30,12 +30,14 @@ class Newmark final : public Integrator {
 
   void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
+  bool last_step_checked_finite() const override { return fused_; }
   std::string name() const override { return "newmark"; }
   double beta() const { return beta_; }
   double gamma() const { return gamma_; }
 
  private:
   double beta_, gamma_;
+  bool fused_ = false;  ///< whether the last step was the system's fused step
   Vector u_predicted_, v_predicted_, zero_, rhs_;
 };
 

@@ -25,11 +25,13 @@ class WilsonTheta final : public Integrator {
 
   void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
+  bool last_step_checked_finite() const override { return fused_; }
   std::string name() const override { return "wilson"; }
   double theta() const { return theta_; }
 
  private:
   double theta_;
+  bool fused_ = false;  ///< whether the last step was the system's fused step
   Vector u_predicted_, v_predicted_, zero_, rhs_, a_theta_;
 };
 

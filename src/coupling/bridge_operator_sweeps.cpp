@@ -1,0 +1,329 @@
+// The band path's sweeps of a fused time step (BridgeOperator::forward_sweep, backward_sweep).
+//
+// Why: at 10⁶ DOFs the solve's recurrences are latency-bound (each row's result feeds the next:
+// one product and one difference on the chain a row), while the predictor and the force product
+// are bandwidth-bound passes of their own. In one loop the processor overlaps them: the force
+// product of the next rows runs while the chain waits, and the predicted state and r never go to
+// memory (docs/theory.md §4.8; benchmarks/README.md, "One pass for the predictor, the forces and
+// the forward sweep").
+//
+// Every value is computed by the expressions of the separate passes, in their order: the
+// predictor of LinearPredictor::predict, the force product of subtract_band_forces<3, true>
+// (bridge_operator.cpp), the recurrences of band3_ldlt_solve (linalg/band.cpp). So the results
+// are bit for bit the same (tests/coupling/fused_step_test.cpp compares whole histories).
+
+#include <algorithm>
+#include <string>
+#include <type_traits>
+
+#include "../linalg/double_pair.hpp"
+#include "vbi/core/error.hpp"
+#include "vbi/coupling/bridge_operator.hpp"
+
+namespace vbi {
+namespace {
+
+constexpr Index b = 3;  // the half-bandwidth of every beam's M, K and factor
+
+/// The forward recurrence of band3_ldlt_solve for K columns, the last three results of each in
+/// registers; rows below a column's start are not written (they are +0).
+template <int K>
+struct ForwardChain {
+  const double* factor;
+  double* y[K];
+  Index start[K];
+  double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};  // +0: rows before 0
+
+  /// Row j with right-hand sides x.
+  void row(Index j, const double* x) {
+    const double* column = factor + j * (b + 1);
+    for (int c = 0; c < K; ++c) {
+      double sum = x[c];
+      if (j >= b) {
+        sum -= column[3] * previous3[c];
+        sum -= column[2] * previous2[c];
+        sum -= column[1] * previous1[c];
+      } else {  // the first rows: their terms only, in the order of the general loop
+        if (j == 2) sum -= column[2] * previous2[c];
+        if (j >= 1) sum -= column[1] * previous1[c];
+      }
+      previous3[c] = previous2[c];
+      previous2[c] = previous1[c];
+      previous1[c] = sum;
+      if (j >= start[c]) y[c][j] = sum;
+    }
+  }
+};
+
+/// Takes the entries of row j into x: a point column's value, or a load added to column 0 (of a
+/// sweep with forces).
+struct EntryCursor {
+  const BridgeOperator::SweepEntry* entries;
+  int n_entries;
+  int next = 0;
+  Index next_row() const { return next < n_entries ? entries[next].row : -1; }
+  template <bool Forces>
+  void take(Index j, double* x) {
+    for (; next < n_entries && entries[next].row == j; ++next) {
+      const auto& e = entries[next];
+      if (Forces && e.column == 0)
+        x[0] += e.value;
+      else
+        x[e.column] = e.value;
+    }
+  }
+};
+
+template <int K>
+void forward_point_columns(const Band& factor, const BridgeOperator::SweepEntry* entries,
+                           int n_entries, const BridgeOperator::SweepColumn* columns) {
+  ForwardChain<K> chain{factor.data(), {}, {}};
+  Index first = factor.n();
+  for (int c = 0; c < K; ++c) {
+    chain.y[c] = columns[c].y;
+    chain.start[c] = columns[c].start;
+    first = std::min(first, columns[c].start);
+  }
+  // Before the first entry every column is exactly +0: nothing to do (the chain's registers
+  // already hold +0).
+  EntryCursor cursor{entries, n_entries};
+  const Index n = factor.n();
+  for (Index j = first; j < n; ++j) {
+    double x[K] = {};
+    if (cursor.next_row() == j) cursor.take<false>(j, x);
+    chain.row(j, x);
+  }
+}
+
+/// Prefetches the cache lines of [p, p + count) doubles.
+inline void prefetch_doubles(const double* p, Index count) {
+  for (Index i = 0; i < count; i += 8) __builtin_prefetch(p + i);
+}
+
+/// The sweep with forces: column 0's right-hand side is the force product of the predicted state.
+///
+/// By blocks of rows, in three tight loops a block whose buffers stay in L1: the predictor (w),
+/// the force product (r), the chains. The chains are latency-bound (one product and one
+/// difference on each column's chain a row) and leave the memory system idle, so they prefetch
+/// the next block's M, K, u, v, a and factor: the other two loops then find their data in cache.
+/// The predicted state and r never go to memory.
+template <int K>
+void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double alpha, double beta,
+                         const LinearPredictor& predictor, const double* __restrict u,
+                         const double* __restrict v, const double* __restrict a, const Band& factor,
+                         const BridgeOperator::SweepEntry* entries, int n_entries,
+                         const BridgeOperator::SweepColumn* columns) {
+  constexpr Index block = 256;
+  const Index n = m.n();
+  const double* const data = factor.data();
+  double* y[K];
+  Index start[K];
+  for (int c = 0; c < K; ++c) {
+    y[c] = columns[c].y;
+    start[c] = c == 0 ? 0 : columns[c].start;
+  }
+  EntryCursor cursor{entries, n_entries};
+  const double* md[b + 1];
+  const double* kd[b + 1];
+  for (Index d = 0; d <= b; ++d) {
+    md[d] = m.diagonal(d);
+    kd[d] = k.diagonal(d);
+  }
+  double w1_buffer[block + 2 * b], w2_buffer[block + 2 * b], r_buffer[block];
+  // The chains' last three results, in registers: +0 before row 0.
+  double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};
+  for (Index i0 = 0; i0 < n; i0 += block) {
+    const Index i1 = std::min(n, i0 + block);
+    const Index first = std::max<Index>(0, i0 - b), last = std::min(n, i1 + b);
+    // w1 = 0 + α ṽ (the residual's acceleration argument is zero), w2 = ũ + β ṽ, for the block
+    // and b rows each side (recomputed by the next block: the same bits); w[i] lives at
+    // buffer[i − i0 + b].
+    double* __restrict w1 = w1_buffer + b - i0;
+    double* __restrict w2 = w2_buffer + b - i0;
+    for (Index i = first; i < last; ++i) {
+      double u_predicted, v_predicted;
+      predictor.predict(u[i], v[i], a[i], u_predicted, v_predicted);
+      w1[i] = 0.0 + alpha * v_predicted;
+      w2[i] = u_predicted + beta * v_predicted;
+    }
+    // r = 0 − (M w1 + K w2), the terms in subtract_band_forces' order; r[i] at r_buffer[i − i0].
+    double* __restrict r = r_buffer - i0;
+    const auto one_row = [&](Index i) {
+      double sum = md[0][i] * w1[i] + kd[0][i] * w2[i];
+      for (Index d = 1; d <= std::min(b, i); ++d)
+        sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d];
+      for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
+        sum += md[d][i] * w1[i + d] + kd[d][i] * w2[i + d];
+      r[i] = 0.0 - sum;
+    };
+    const Index interior_begin = std::max(i0, b),
+                interior_end = std::max(interior_begin, std::min(i1, n - b));
+    for (Index i = i0; i < std::min(i1, interior_begin); ++i) one_row(i);
+    Index i = interior_begin;
+    for (; i + 2 <= interior_end; i += 2) {
+      DoublePair sum =
+          load_pair(md[0] + i) * load_pair(w1 + i) + load_pair(kd[0] + i) * load_pair(w2 + i);
+      for (Index d = 1; d <= b; ++d)
+        sum += load_pair(md[d] + i - d) * load_pair(w1 + i - d) +
+               load_pair(kd[d] + i - d) * load_pair(w2 + i - d) +
+               load_pair(md[d] + i) * load_pair(w1 + i + d) +
+               load_pair(kd[d] + i) * load_pair(w2 + i + d);
+      store_pair(r + i, DoublePair{0.0, 0.0} - sum);
+    }
+    for (; i < i1; ++i) {
+      if (i >= b && i + b < n) {
+        double sum = md[0][i] * w1[i] + kd[0][i] * w2[i];
+        for (Index d = 1; d <= b; ++d)
+          sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d] + md[d][i] * w1[i + d] +
+                 kd[d][i] * w2[i + d];
+        r[i] = 0.0 - sum;
+      } else {
+        one_row(i);
+      }
+    }
+    // The chains through the block, prefetching the next block's data beside them.
+    const Index next_first = i1, next_last = std::min(n, i1 + block);
+    const Index prefetch_rows = next_last - next_first;
+    Index prefetched = 0;  // rows of the next block prefetched so far
+    for (Index j = i0; j < i1; ++j) {
+      if (prefetched < prefetch_rows && ((j - i0) & 7) == 0) {
+        // Eight rows of each stream (one cache line) per eight rows of the chain.
+        const Index p = next_first + prefetched;
+        const Index count = std::min<Index>(8, prefetch_rows - prefetched);
+        for (Index d = 0; d <= b; ++d) {
+          __builtin_prefetch(md[d] + p + b);
+          __builtin_prefetch(kd[d] + p + b);
+        }
+        __builtin_prefetch(u + p + b);
+        __builtin_prefetch(v + p + b);
+        __builtin_prefetch(a + p + b);
+        prefetch_doubles(data + (p) * (b + 1), count * (b + 1));
+        prefetched += count;
+      }
+      double x[K] = {};
+      x[0] = r[j];
+      if (cursor.next_row() == j) cursor.take<true>(j, x);
+      const double* column = data + j * (b + 1);
+      if (j >= b) {
+        for (int c = 0; c < K; ++c) {
+          double sum = x[c];
+          sum -= column[3] * previous3[c];
+          sum -= column[2] * previous2[c];
+          sum -= column[1] * previous1[c];
+          previous3[c] = previous2[c];
+          previous2[c] = previous1[c];
+          previous1[c] = sum;
+          if (j >= start[c]) y[c][j] = sum;
+        }
+      } else {  // the first rows: their terms only, in the order of the general loop
+        for (int c = 0; c < K; ++c) {
+          double sum = x[c];
+          if (j == 2) sum -= column[2] * previous2[c];
+          if (j >= 1) sum -= column[1] * previous1[c];
+          previous3[c] = previous2[c];
+          previous2[c] = previous1[c];
+          previous1[c] = sum;
+          if (j >= start[c]) y[c][j] = sum;
+        }
+      }
+    }
+  }
+}
+
+/// The backward recurrence of band3_ldlt_solve for K columns, in place.
+template <int K>
+void backward_columns(const Band& factor, const BridgeOperator::SweepColumn* columns) {
+  constexpr Index right = b + 2;  // U(j, j + d) is d · right past column j's start
+  const Index n = factor.n();
+  const double* data = factor.data();
+  double* y[K];
+  Index start[K];
+  for (int c = 0; c < K; ++c) {
+    y[c] = columns[c].y;
+    start[c] = columns[c].start;
+  }
+  double previous1[K], previous2[K], previous3[K];
+  // The last b rows have fewer terms.
+  for (Index j = n - 1; j >= n - b; --j) {
+    const double* column = data + j * (b + 1);
+    for (int c = 0; c < K; ++c) {
+      double sum = (j >= start[c] ? y[c][j] : 0.0) * column[0];
+      for (Index d = n - 1 - j; d >= 1; --d) sum -= column[d * right] * y[c][j + d];
+      y[c][j] = sum;
+    }
+  }
+  for (int c = 0; c < K; ++c) {
+    previous1[c] = y[c][n - 3];
+    previous2[c] = y[c][n - 2];
+    previous3[c] = y[c][n - 1];
+  }
+  for (Index j = n - 1 - b; j >= 0; --j) {
+    const double* column = data + j * (b + 1);
+    for (int c = 0; c < K; ++c) {
+      // A row below the start holds +0: +0 · (1/D) = +0, the general sweep's value.
+      double sum = (j >= start[c] ? y[c][j] : 0.0) * column[0];
+      sum -= column[3 * right] * previous3[c];
+      sum -= column[2 * right] * previous2[c];
+      sum -= column[1 * right] * previous1[c];
+      y[c][j] = sum;
+      previous3[c] = previous2[c];
+      previous2[c] = previous1[c];
+      previous1[c] = sum;
+    }
+  }
+}
+
+}  // namespace
+
+void BridgeOperator::forward_sweep(const LinearPredictor* forces, const double* u, const double* v,
+                                   const double* a, const SweepEntry* entries, int n_entries,
+                                   const SweepColumn* columns, int n_columns) const {
+  const BandDiagonals& m = *mass_diagonals_;
+  const BandDiagonals& k = *stiffness_diagonals_;
+  const auto with_forces = [&](auto n) {
+    forward_with_forces<decltype(n)::value>(m, k, alpha_, beta_, *forces, u, v, a, factor_band_,
+                                            entries, n_entries, columns);
+  };
+  const auto points = [&](auto n) {
+    forward_point_columns<decltype(n)::value>(factor_band_, entries, n_entries, columns);
+  };
+  switch (n_columns * (forces != nullptr ? 1 : -1)) {
+    case 1:
+      return with_forces(std::integral_constant<int, 1>{});
+    case 2:
+      return with_forces(std::integral_constant<int, 2>{});
+    case 3:
+      return with_forces(std::integral_constant<int, 3>{});
+    case 4:
+      return with_forces(std::integral_constant<int, 4>{});
+    case -1:
+      return points(std::integral_constant<int, 1>{});
+    case -2:
+      return points(std::integral_constant<int, 2>{});
+    case -3:
+      return points(std::integral_constant<int, 3>{});
+    case -4:
+      return points(std::integral_constant<int, 4>{});
+    default:
+      throw PreconditionError("BridgeOperator::forward_sweep", std::to_string(n_columns),
+                              "1 to 4 columns a sweep");
+  }
+}
+
+void BridgeOperator::backward_sweep(const SweepColumn* columns, int n_columns) const {
+  switch (n_columns) {
+    case 1:
+      return backward_columns<1>(factor_band_, columns);
+    case 2:
+      return backward_columns<2>(factor_band_, columns);
+    case 3:
+      return backward_columns<3>(factor_band_, columns);
+    case 4:
+      return backward_columns<4>(factor_band_, columns);
+    default:
+      throw PreconditionError("BridgeOperator::backward_sweep", std::to_string(n_columns),
+                              "1 to 4 columns a sweep");
+  }
+}
+
+}  // namespace vbi

@@ -1,0 +1,190 @@
+// VehicleBridgeSystem::take_fused_step: Newmark-β's or Wilson-θ's whole step on the band path in
+// three passes over the bridge instead of the seven of the integrator's passes (predictor,
+// forces, forward sweep, backward sweep, wheel update, corrector, finiteness check), with the
+// same operations on each value in the same order — the same bits (docs/theory.md §4.8).
+//
+//   1. ũ, ṽ only where the wheel terms of the residual read them (the vehicles' DOFs and each
+//      wheel's four bridge DOFs), the vehicles' residual and the wheels' loads on the deck;
+//   2. one pass: the predictor, r_b = 0 − (M (0 + αṽ) + K (ũ + βṽ)) + the loads, and the forward
+//      sweep of r_b beside those of the wheel columns N_j (BridgeOperator::forward_sweep);
+//   3. one pass: the backward sweeps, giving x0 = A⁻¹ r_b and Y_j = A⁻¹ N_j;
+//   4. the wheel block (q, x_v: solve_wheels, shared with solve());
+//   5. one pass: a* = x0 − Σ q_j Y_j, the corrector from the old u, v, a (ũ and ṽ recomputed), and
+//      the check that every new value is finite.
+
+#include <algorithm>
+#include <cmath>
+
+#include "vbi/core/error.hpp"
+#include "vbi/coupling/vehicle_bridge_system.hpp"
+
+namespace vbi {
+namespace {
+
+/// Whether x is a NaN or an infinity, without a branch (x − x is 0 for a finite x, else NaN).
+inline bool non_finite(double x) {
+  const double d = x - x;
+  return d != d;
+}
+
+/// The bridge's rows of step 5 with J wheel columns (J < 0: n_columns of them): a* = x0 − q_0 Y_0
+/// − q_1 Y_1 − ... (solve()'s order), then the corrector. Returns whether every value is finite.
+template <int J, class Corrector>
+bool correct_bridge(const Corrector& corrector, Index n, const double* __restrict x0,
+                    const double* const* columns, const double* q, int n_columns,
+                    double* __restrict u, double* __restrict v, double* __restrict a) {
+  const int nc = J >= 0 ? J : n_columns;
+  const double* y[J > 0 ? J : 1] = {};
+  double q_local[J > 0 ? J : 1] = {};
+  for (int c = 0; c < J; ++c) {
+    y[c] = columns[c];
+    q_local[c] = q[c];
+  }
+  bool bad = false;
+  for (Index i = 0; i < n; ++i) {
+    double solved = x0[i];
+    if (J >= 0) {
+      for (int c = 0; c < J; ++c) solved = solved - q_local[c] * y[c][i];
+    } else {
+      for (int c = 0; c < nc; ++c) solved = solved - q[c] * columns[c][i];
+    }
+    double ui = u[i], vi = v[i], ai = a[i];
+    corrector.correct(ui, vi, ai, solved);
+    u[i] = ui;
+    v[i] = vi;
+    a[i] = ai;
+    bad |= non_finite(ui) | non_finite(vi) | non_finite(ai);
+  }
+  return !bad;
+}
+
+template <class Corrector>
+bool correct_bridge_rows(const Corrector& corrector, Index n, const double* x0,
+                         const double* const* columns, const double* q, int n_columns, double* u,
+                         double* v, double* a) {
+  switch (n_columns) {
+    case 0:
+      return correct_bridge<0>(corrector, n, x0, columns, q, 0, u, v, a);
+    case 1:
+      return correct_bridge<1>(corrector, n, x0, columns, q, 1, u, v, a);
+    case 2:
+      return correct_bridge<2>(corrector, n, x0, columns, q, 2, u, v, a);
+    default:
+      return correct_bridge<-1>(corrector, n, x0, columns, q, n_columns, u, v, a);
+  }
+}
+
+/// Sorts by row, keeping the order of entries on one row (the loads' order of addition).
+void sort_by_row(std::vector<BridgeOperator::SweepEntry>& entries) {
+  // Insertion sort: a few entries a wheel, and std::stable_sort may allocate.
+  for (std::size_t i = 1; i < entries.size(); ++i) {
+    const BridgeOperator::SweepEntry e = entries[i];
+    std::size_t j = i;
+    for (; j > 0 && entries[j - 1].row > e.row; --j) entries[j] = entries[j - 1];
+    entries[j] = e;
+  }
+}
+
+}  // namespace
+
+bool VehicleBridgeSystem::take_fused_step(const FusedStep& step, FusedStepWork& work,
+                                          State& state) {
+  if (!fused_steps_ || !bridge_op_.fused_sweeps() ||
+      n_bridge_ <= BridgeOperator::dense_inverse_limit)
+    return false;  // a small bridge's solve goes through its dense A⁻¹
+  locate_wheels(step.t);
+  const bool any_on = std::any_of(wheel_locations_.begin(), wheel_locations_.end(),
+                                  [](const BeamLocation& loc) { return loc.on_beam; });
+  // A bridge at rest with no wheel on it: solve() moves only the vehicles, without a pass.
+  if (!any_on && state.u.head(n_bridge_).isZero(0.0) && state.v.head(n_bridge_).isZero(0.0) &&
+      state.a.head(n_bridge_).isZero(0.0))
+    return false;
+  std::visit(
+      [&](const auto& corrector) {
+        if (small_)
+          fused_step_with(*small_, step, corrector, work, state);
+        else
+          fused_step_with(*large_, step, corrector, work, state);
+      },
+      step.corrector);
+  return true;
+}
+
+template <class Algebra, class Corrector>
+void VehicleBridgeSystem::fused_step_with(Algebra& algebra, const FusedStep& step,
+                                          const Corrector& corrector, FusedStepWork& work,
+                                          State& state) {
+  const Index nb = n_bridge_, nv = traffic_.n_dofs();
+  const double t = step.t;
+  const EffectiveCoefficients& c = step.c;
+  Vector& u_predicted = work.u_predicted;
+  Vector& v_predicted = work.v_predicted;
+
+  // 1. ũ, ṽ where the wheel terms read them (the other entries of the work vectors are stale and
+  // not read), the vehicles' residual and the deck loads.
+  const auto predict_at = [&](Index i) {
+    step.predictor.predict(state.u[i], state.v[i], state.a[i], u_predicted[i], v_predicted[i]);
+  };
+  for (Index i = nb; i < nb + nv; ++i) predict_at(i);
+  for (const BeamLocation& loc : wheel_locations_)
+    for (const int dof : loc.dofs)
+      if (dof >= 0) predict_at(dof);
+  auto r_v = work.rhs.tail(nv);
+  sweep_entries_.clear();
+  vehicle_residual(algebra, t, u_predicted, v_predicted, work.zero, r_v, work.rhs.head(nb),
+                   &sweep_entries_);
+
+  // The solve's set-up; the wheel columns N_j (the values 0 + 1·N of solve()'s scatter).
+  const bool reduced = begin_solve(algebra, c, t, r_v);
+  bridge_op_.factorize(c);
+  const int n_on = static_cast<int>(wheels_on_.size());
+  sweep_columns_[0] = {work.rhs.data(), 0};
+  for (int j = 0; j < n_on; ++j) {
+    const BeamLocation& loc = wheel_locations_[wheels_on_[j]];
+    Index start = nb;
+    for (int k = 0; k < 4; ++k) {
+      if (loc.dofs[k] < 0) continue;
+      sweep_entries_.push_back({loc.dofs[k], 1 + j, 0.0 + 1.0 * loc.shape[k]});
+      start = std::min<Index>(start, loc.dofs[k]);
+    }
+    sweep_columns_[1 + j] = {solution_columns_.col(1 + j).data(), start};
+  }
+  sort_by_row(sweep_entries_);
+
+  // 2, 3. The sweeps, four columns at a time (each column's recurrence is its own: grouping
+  // does not change a bit); the first group carries the forces.
+  const int n_columns = 1 + n_on;
+  for (int first = 0; first < n_columns; first += 4) {
+    const int count = std::min(4, n_columns - first);
+    group_entries_.clear();
+    for (const auto& e : sweep_entries_)
+      if (e.column >= first && e.column < first + count)
+        group_entries_.push_back({e.row, e.column - first, e.value});
+    bridge_op_.forward_sweep(first == 0 ? &step.predictor : nullptr, state.u.data(), state.v.data(),
+                             state.a.data(), group_entries_.data(),
+                             static_cast<int>(group_entries_.size()), sweep_columns_.data() + first,
+                             count);
+  }
+  for (int first = 0; first < n_columns; first += 4)
+    bridge_op_.backward_sweep(sweep_columns_.data() + first, std::min(4, n_columns - first));
+
+  // 4. The wheel block; x_v goes into u_predicted's vehicle part, which is read no more.
+  const Eigen::Map<const Vector> x0(work.rhs.data(), nb);
+  auto x_v = u_predicted.tail(nv);
+  const auto& q = solve_wheels(algebra, c, t, reduced, r_v, x0, x_v);
+
+  // 5. a*, the corrector and the check: the bridge in one pass, then the vehicles.
+  for (int j = 0; j < n_on; ++j) term_columns_[j] = solution_columns_.col(1 + j).data();
+  bool finite = correct_bridge_rows(corrector, nb, x0.data(), term_columns_.data(), q.data(), n_on,
+                                    state.u.data(), state.v.data(), state.a.data());
+  for (Index i = 0; i < nv; ++i) {
+    double& u = state.u[nb + i];
+    double& v = state.v[nb + i];
+    double& a = state.a[nb + i];
+    corrector.correct(u, v, a, x_v[i]);
+    finite = finite && !non_finite(u) && !non_finite(v) && !non_finite(a);
+  }
+  if (!finite) throw NumericalError("the state is no longer finite");
+}
+
+}  // namespace vbi

@@ -1,0 +1,161 @@
+// The band path's fused step (VehicleBridgeSystem::take_fused_step, docs/theory.md §4.8) against
+// the integrators' own passes (residual, solve, corrector, the time loop's check): the same bits
+// at every step of whole crossings — a wheel arriving, two and five wheels on the deck at once
+// (more columns than one sweep takes), fourteen axles, interior supports, tyre damping, Newmark-β and Wilson-θ,
+// the free vibration after the exit — and the same error at the same step for a state that is
+// no longer finite.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "../support/vehicles.hpp"
+#include "vbi/core/error.hpp"
+#include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/road/iso8608.hpp"
+#include "vbi/time/newmark.hpp"
+#include "vbi/time/time_loop.hpp"
+#include "vbi/time/wilson_theta.hpp"
+#include "vbi/vehicle/vehicle_presets.hpp"
+
+using namespace vbi;
+
+namespace {
+
+bool same_bits(const Vector& a, const Vector& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+SampledProfile class_a_road(double x_begin, double x_end) {
+  Iso8608Spec spec;
+  spec.x_begin = x_begin;
+  spec.x_end = x_end;
+  spec.seed = 7;
+  return make_iso8608_profile(spec);
+}
+
+/// Steps the same crossing with the fused step and with the integrator's passes; REQUIREs equal
+/// bits after every step. Returns how many steps took the fused path.
+template <class Integrator>
+long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
+                      double dt, long n_steps) {
+  VehicleBridgeSystem fused(bridge, traffic, road);
+  VehicleBridgeSystem general(bridge, traffic, road);
+  general.set_fused_steps(false);
+  Integrator fused_integrator, general_integrator;
+  State a, b;
+  a.u = Vector::Zero(fused.n_dofs());
+  a.v = Vector::Zero(fused.n_dofs());
+  b = a;
+  fused_integrator.initialize(fused, a);
+  general_integrator.initialize(general, b);
+  long n_fused = 0;
+  for (long k = 0; k < n_steps; ++k) {
+    fused_integrator.step(fused, dt, a);
+    general_integrator.step(general, dt, b);
+    REQUIRE_FALSE(general_integrator.last_step_checked_finite());
+    if (fused_integrator.last_step_checked_finite()) ++n_fused;
+    INFO("step " << k + 1);
+    REQUIRE(a.t == b.t);
+    REQUIRE(same_bits(a.u, b.u));
+    REQUIRE(same_bits(a.v, b.v));
+    REQUIRE(same_bits(a.a, b.a));
+  }
+  return n_fused;
+}
+
+}  // namespace
+
+TEST_CASE("fused step: a quarter car across one span, the same bits as Newmark's passes",
+          "[fused_step]") {
+  BeamSpec spec;
+  spec.span_lengths = {20.0};
+  spec.elements_per_span = 60;  // 120 DOFs: past the dense inverse's 96
+  const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
+  const Vehicle car(find_vehicle_preset("quarter_car")->spec);
+  const SampledProfile road = class_a_road(-10.0, 40.0);
+  // Starts 2 m before the bridge (the bridge at rest: the general path's vehicle-only solve),
+  // crosses in 1.1 s and vibrates freely 0.4 s more (no wheel on, the bridge moving).
+  const long n_fused =
+      compare_crossing<Newmark>(bridge, Traffic(car, VehicleMotion{20.0, -2.0}), road, 1e-3, 1500);
+  CHECK(n_fused > 1300);
+  CHECK(n_fused < 1500);
+}
+
+TEST_CASE("fused step: a half car over three spans with Wilson-theta", "[fused_step]") {
+  BeamSpec spec;
+  spec.span_lengths = {10.0, 14.0, 10.0};  // interior supports: constrained DOFs inside the band
+  spec.elements_per_span = 25;
+  const Bridge bridge(spec, RayleighSpec{0.02, 1, 3});
+  const Vehicle car(find_vehicle_preset("half_car")->spec);
+  const SampledProfile road = class_a_road(-10.0, 60.0);
+  const long n_fused = compare_crossing<WilsonTheta>(bridge, Traffic(car, VehicleMotion{25.0, 0.0}),
+                                                     road, 1e-3, 1600);
+  CHECK(n_fused == 1600);
+}
+
+TEST_CASE("fused step: a truck and a half car meeting, five wheels on the deck", "[fused_step]") {
+  BeamSpec spec;
+  spec.span_lengths = {25.0, 25.0};
+  spec.elements_per_span = 40;
+  const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
+  const Vehicle truck(test::three_axle_truck(3e3));  // tyre damping: the convective terms
+  VehicleSpec car_spec = find_vehicle_preset("half_car")->spec;
+  for (Axle& axle : car_spec.axles) axle.tyre_damping = 2e3;
+  const Vehicle car(car_spec);
+  VehicleMotion back{22.0, 51.0};
+  back.direction = Direction::backward;
+  const SampledProfile road = class_a_road(-20.0, 80.0);
+  const Traffic traffic({{&truck, VehicleMotion{18.0, -1.0}}, {&car, back}});
+  const long n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 2500);
+  CHECK(n_fused > 2400);  // the first steps: the bridge at rest, no wheel on it yet
+}
+
+TEST_CASE("fused step: a fourteen-axle vehicle (the heap algebra, four sweeps of columns)",
+          "[fused_step]") {
+  BeamSpec spec;
+  spec.span_lengths = {30.0};
+  spec.elements_per_span = 90;
+  const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
+  const Vehicle train(test::rigid_train(14, 1e3));
+  const SampledProfile road = class_a_road(-30.0, 60.0);
+  const long n_fused = compare_crossing<WilsonTheta>(
+      bridge, Traffic(train, VehicleMotion{20.0, 18.0}), road, 1e-3, 800);
+  CHECK(n_fused == 800);
+}
+
+TEST_CASE("fused step: a state no longer finite stops at the same step with the same error",
+          "[fused_step]") {
+  BeamSpec spec;
+  spec.span_lengths = {20.0};
+  spec.elements_per_span = 60;
+  const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
+  const Vehicle car(find_vehicle_preset("quarter_car")->spec);
+  const SmoothRoad road;
+  class Nothing final : public Observer {
+   public:
+    void observe(const State&) override {}
+  } nothing;
+  std::string messages[2];
+  for (int path = 0; path < 2; ++path) {
+    VehicleBridgeSystem system(bridge, Traffic(car, VehicleMotion{20.0, 5.0}), road);
+    system.set_fused_steps(path == 0);
+    Newmark newmark;
+    State state;
+    state.u = Vector::Zero(system.n_dofs());
+    state.v = Vector::Zero(system.n_dofs());
+    newmark.initialize(system, state);
+    integrate_steps(system, newmark, state, 1e-3, 10, nothing);
+    state.v[17] = std::numeric_limits<double>::infinity();
+    try {
+      integrate_steps(system, newmark, state, 1e-3, 10, nothing);
+    } catch (const NumericalError& e) {
+      messages[path] = e.what();
+      CHECK(e.step() == 11);
+    }
+  }
+  CHECK(messages[0] == "newmark: the state is no longer finite (at step 11, t = 0.011000 s)");
+  CHECK(messages[0] == messages[1]);
+}
