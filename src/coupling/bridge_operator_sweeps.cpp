@@ -13,6 +13,7 @@
 // are bit for bit the same (tests/coupling/fused_step_test.cpp compares whole histories).
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <type_traits>
 
@@ -95,6 +96,38 @@ void forward_point_columns(const Band& factor, const BridgeOperator::SweepEntry*
   }
 }
 
+/// Four doubles in one AVX register (vector extension, as DoublePair): lane by lane the same IEEE
+/// products and sums as the scalar code. Used only inside functions compiled for AVX2, and only
+/// products and sums: no FMA is enabled there, so nothing is contracted (the same bits).
+using DoubleQuad = double __attribute__((vector_size(32)));
+
+/// Whether this processor runs AVX2 (checked once).
+const bool have_avx2 = __builtin_cpu_supports("avx2");
+
+/// Interior rows [i, end) of r = 0 − (M w1 + K w2), four at a time, the terms in
+/// subtract_band_forces' order (bridge_operator.cpp); returns the first row not done (fewer than
+/// four left). The force product is bound by its loads: four lanes halve them.
+__attribute__((target("avx2"))) Index force_rows_avx2(const double* const* md,
+                                                      const double* const* kd,
+                                                      const double* __restrict w1,
+                                                      const double* __restrict w2,
+                                                      double* __restrict r, Index i, Index end) {
+  const auto load = [](const double* p) {
+    DoubleQuad x;
+    std::memcpy(&x, p, sizeof x);  // unaligned
+    return x;
+  };
+  for (; i + 4 <= end; i += 4) {
+    DoubleQuad sum = load(md[0] + i) * load(w1 + i) + load(kd[0] + i) * load(w2 + i);
+    for (Index d = 1; d <= b; ++d)
+      sum += load(md[d] + i - d) * load(w1 + i - d) + load(kd[d] + i - d) * load(w2 + i - d) +
+             load(md[d] + i) * load(w1 + i + d) + load(kd[d] + i) * load(w2 + i + d);
+    const DoubleQuad result = DoubleQuad{0.0, 0.0, 0.0, 0.0} - sum;
+    std::memcpy(r + i, &result, sizeof result);
+  }
+  return i;
+}
+
 /// Prefetches the cache lines of [p, p + count) doubles.
 inline void prefetch_doubles(const double* p, Index count) {
   for (Index i = 0; i < count; i += 8) __builtin_prefetch(p + i);
@@ -160,6 +193,7 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
                 interior_end = std::max(interior_begin, std::min(i1, n - b));
     for (Index i = i0; i < std::min(i1, interior_begin); ++i) one_row(i);
     Index i = interior_begin;
+    if (have_avx2) i = force_rows_avx2(md, kd, w1, w2, r, i, interior_end);
     for (; i + 2 <= interior_end; i += 2) {
       DoublePair sum =
           load_pair(md[0] + i) * load_pair(w1 + i) + load_pair(kd[0] + i) * load_pair(w2 + i);
@@ -182,7 +216,7 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
       }
     }
     // The chains through the block, prefetching the next block's data beside them.
-    const Index next_first = i1, next_last = std::min(n, i1 + block);
+    const Index next_first = std::min(n, i1 + block), next_last = std::min(n, i1 + 2 * block);
     const Index prefetch_rows = next_last - next_first;
     Index prefetched = 0;  // rows of the next block prefetched so far
     for (Index j = i0; j < i1; ++j) {
@@ -230,6 +264,9 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
   }
 }
 
+/// How far ahead the backward sweep prefetches [rows].
+constexpr Index backward_prefetch_rows = 256;
+
 /// The backward recurrence of band3_ldlt_solve for K columns, in place.
 template <int K>
 void backward_columns(const Band& factor, const BridgeOperator::SweepColumn* columns) {
@@ -259,6 +296,15 @@ void backward_columns(const Band& factor, const BridgeOperator::SweepColumn* col
   }
   for (Index j = n - 1 - b; j >= 0; --j) {
     const double* column = data + j * (b + 1);
+    if ((j & 7) == 0 && j >= backward_prefetch_rows) {
+      // The rows ahead (below): the hardware prefetcher misses streams going down.
+      const Index p = j - backward_prefetch_rows;
+      __builtin_prefetch(data + p * (b + 1));
+      __builtin_prefetch(data + p * (b + 1) + 8);
+      __builtin_prefetch(data + p * (b + 1) + 16);
+      __builtin_prefetch(data + p * (b + 1) + 24);
+      for (int c = 0; c < K; ++c) __builtin_prefetch(y[c] + p);
+    }
     for (int c = 0; c < K; ++c) {
       // A row below the start holds +0: +0 · (1/D) = +0, the general sweep's value.
       double sum = (j >= start[c] ? y[c][j] : 0.0) * column[0];

@@ -12,9 +12,12 @@
 //   5. one pass: a* = x0 − Σ q_j Y_j, the corrector from the old u, v, a (ũ and ṽ recomputed), and
 //      the check that every new value is finite.
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 
+#include "../linalg/double_pair.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 
@@ -28,34 +31,47 @@ inline bool non_finite(double x) {
 }
 
 /// The bridge's rows of step 5 with J wheel columns (J < 0: n_columns of them): a* = x0 − q_0 Y_0
-/// − q_1 Y_1 − ... (solve()'s order), then the corrector. Returns whether every value is finite.
+/// − q_1 Y_1 − ... (solve()'s order), then the corrector, two rows at a time (the same operations
+/// in each lane). Returns whether every value is finite.
 template <int J, class Corrector>
 bool correct_bridge(const Corrector& corrector, Index n, const double* __restrict x0,
                     const double* const* columns, const double* q, int n_columns,
                     double* __restrict u, double* __restrict v, double* __restrict a) {
   const int nc = J >= 0 ? J : n_columns;
-  const double* y[J > 0 ? J : 1] = {};
-  double q_local[J > 0 ? J : 1] = {};
-  for (int c = 0; c < J; ++c) {
-    y[c] = columns[c];
-    q_local[c] = q[c];
-  }
-  bool bad = false;
-  for (Index i = 0; i < n; ++i) {
-    double solved = x0[i];
-    if (J >= 0) {
-      for (int c = 0; c < J; ++c) solved = solved - q_local[c] * y[c][i];
-    } else {
-      for (int c = 0; c < nc; ++c) solved = solved - q[c] * columns[c][i];
+  __m128d bad = _mm_setzero_pd();  // all ones in a lane once a value there was not finite
+  const auto flag = [&](DoublePair x) {
+    const DoublePair d = x - x;  // 0 for a finite x, else NaN
+    bad = _mm_or_pd(bad, _mm_cmpunord_pd(d, d));
+  };
+  Index i = 0;
+  for (; i + 2 <= n; i += 2) {
+    if ((i & 7) == 0) {  // seven streams: more than the hardware prefetcher keeps up with
+      constexpr Index ahead = 512;
+      __builtin_prefetch(x0 + i + ahead);
+      for (int c = 0; c < nc; ++c) __builtin_prefetch(columns[c] + i + ahead);
+      __builtin_prefetch(u + i + ahead, 1);
+      __builtin_prefetch(v + i + ahead, 1);
+      __builtin_prefetch(a + i + ahead, 1);
     }
-    double ui = u[i], vi = v[i], ai = a[i];
+    DoublePair solved = load_pair(x0 + i);
+    for (int c = 0; c < nc; ++c) solved = solved - q[c] * load_pair(columns[c] + i);
+    DoublePair ui = load_pair(u + i), vi = load_pair(v + i), ai = load_pair(a + i);
     corrector.correct(ui, vi, ai, solved);
-    u[i] = ui;
-    v[i] = vi;
-    a[i] = ai;
-    bad |= non_finite(ui) | non_finite(vi) | non_finite(ai);
+    store_pair(u + i, ui);
+    store_pair(v + i, vi);
+    store_pair(a + i, ai);
+    flag(ui);
+    flag(vi);
+    flag(ai);
   }
-  return !bad;
+  bool finite = _mm_movemask_pd(bad) == 0;
+  for (; i < n; ++i) {
+    double solved = x0[i];
+    for (int c = 0; c < nc; ++c) solved = solved - q[c] * columns[c][i];
+    corrector.correct(u[i], v[i], a[i], solved);
+    finite = finite && !non_finite(u[i]) && !non_finite(v[i]) && !non_finite(a[i]);
+  }
+  return finite;
 }
 
 template <class Corrector>

@@ -21,7 +21,9 @@ struct LinearPredictor {
   double h = 0.0;    ///< [s]
   double c_u = 0.0;  ///< [s²]
   double c_v = 0.0;  ///< [s]
-  void predict(double u, double v, double a, double& u_next, double& v_next) const {
+  /// T: double, or a vector-extension pair of doubles (the same operations in each lane).
+  template <class T>
+  void predict(T u, T v, T a, T& u_next, T& v_next) const {
     u_next = u + h * v + c_u * a;
     v_next = v + c_v * a;
   }
@@ -33,8 +35,9 @@ struct NewmarkCorrector {
   double b_u = 0.0;  ///< β Δt² [s²]
   double b_v = 0.0;  ///< γ Δt [s]
   /// u, v, a: the old values in, the new ones out; `solved` = a*.
-  void correct(double& u, double& v, double& a, double solved) const {
-    double u_predicted, v_predicted;
+  template <class T>
+  void correct(T& u, T& v, T& a, T solved) const {
+    T u_predicted, v_predicted;
     predictor.predict(u, v, a, u_predicted, v_predicted);
     a = solved;
     u = u_predicted + b_u * a;
@@ -49,9 +52,10 @@ struct WilsonCorrector {
   double theta = 0.0;  ///< θ [-]
   double du = 0.0;     ///< Δt²/6 [s²]
   double dv = 0.0;     ///< Δt/2 [s]
-  void correct(double& u, double& v, double& a, double solved) const {
-    const double a_old = a;
-    const double a_new = a_old + (solved - a_old) / theta;
+  template <class T>
+  void correct(T& u, T& v, T& a, T solved) const {
+    const T a_old = a;
+    const T a_new = a_old + (solved - a_old) / theta;
     a = a_new;
     u += dt * v + du * (a_new + 2.0 * a_old);
     v += dv * (a_new + a_old);
