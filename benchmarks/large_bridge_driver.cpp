@@ -2,13 +2,16 @@
 // continuous 15 m spans of 500 elements (1 000 spans = 10^6 DOFs), beside a fused-loop
 // estimate: the bytes one step must stream (the bands of M and K, the factor twice per solve,
 // the solve's columns and the state) over the bandwidth of a triad measured in the same run.
-//   build/release/large_bridge_driver [spans=1000] [steps=20]
+//   build/release/large_bridge_driver [spans=1000] [steps=20] [general]
+// (general: the integrator's own passes instead of the fused step, for a same-run baseline)
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 #include <vector>
 
 #include "vbi/coupling/vehicle_bridge_system.hpp"
@@ -73,6 +76,8 @@ double triad_bandwidth(long n) {
 int main(int argc, char** argv) {
   const int n_spans = argc > 1 ? std::atoi(argv[1]) : 1000;
   const long steps = argc > 2 ? std::atol(argv[2]) : 20;
+  // "general": the integrator's own passes instead of the system's fused step (the same bits).
+  const bool general = argc > 3 && std::string(argv[3]) == "general";
   const double t0 = cpu_seconds();
   const vbi::Bridge bridge(beam(n_spans, 500), vbi::RayleighSpec{0.03, 1, 2});
   const double t_bridge = cpu_seconds();
@@ -80,6 +85,7 @@ int main(int argc, char** argv) {
   const vbi::Vehicle vehicle(seed_quarter_car());
   const vbi::SmoothRoad road;
   vbi::VehicleBridgeSystem system(bridge, vehicle, road, vbi::VehicleMotion{speed, 0.0});
+  system.set_fused_steps(!general);
   vbi::Newmark newmark;
   RowSink sink(system);
   vbi::State state;
@@ -87,10 +93,7 @@ int main(int argc, char** argv) {
   state.v = vbi::Vector::Zero(system.n_dofs());
   vbi::integrate(system, newmark, state, dt, 1, sink);  // the factorisation
   const double t_setup = cpu_seconds();
-  vbi::integrate(system, newmark, state, dt, steps, sink);
-  const double per_step = (cpu_seconds() - t_setup) / static_cast<double>(steps);
   const double n = static_cast<double>(bridge.n_dofs());
-  const double rss = peak_rss_bytes();
 
   // Bytes a fused step must stream, for the band storage of the bridge operator
   // (coupling/bridge_operator.hpp; half-bandwidth b = 3, b + 1 doubles a DOF a band): the upper
@@ -98,17 +101,46 @@ int main(int argc, char** argv) {
   // columns of the seed quarter car's solve (the load and its one wheel) side by side; those two
   // columns written by the forward sweep and read back by the backward one (and the reverse); the
   // state u, v, a read and written once. Predictors, residual and work vectors are taken to stay
-  // in cache — the ideal of one fused loop, which the step's separate passes do not reach.
+  // in cache — the ideal of one fused loop. (The fused step reads the state twice: its corrector
+  // needs the finished solve. That floor is 264 B a DOF; the estimate does not allow for it.)
   const double band = static_cast<double>(bridge.beam().mass_band().b() + 1) * 8.0;
   const double bytes = n * (2.0 * band + 2.0 * band + 2.0 * 2.0 * 2.0 * 8.0 + 6.0 * 8.0);
-  const double bandwidth = triad_bandwidth(static_cast<long>(4 * n));
+
+  // The steps in five batches, each after a triad of its own: a neighbour's load on a shared
+  // machine then slows a batch and its triad alike, and the median of the batches' ratios is the
+  // figure (the mean step over all batches is printed beside it).
+  constexpr int batches = 5;
+  const long per_batch = std::max(1L, steps / batches);
+  std::vector<double> ratios, triads, step_times;
+  double loop_seconds = 0.0;
+  for (int k = 0; k < batches; ++k) {
+    const double bandwidth = triad_bandwidth(static_cast<long>(4 * n));
+    const double b0 = cpu_seconds();
+    vbi::integrate_steps(system, newmark, state, dt, per_batch, sink);
+    const double per_step = (cpu_seconds() - b0) / static_cast<double>(per_batch);
+    loop_seconds += cpu_seconds() - b0;
+    triads.push_back(bandwidth);
+    step_times.push_back(per_step);
+    ratios.push_back(per_step / (bytes / bandwidth));
+  }
+  const auto median = [](std::vector<double> x) {
+    std::sort(x.begin(), x.end());
+    return x[x.size() / 2];
+  };
+  const double rss = peak_rss_bytes();
   std::printf("dofs %.0f\nbridge set-up (assembly, modes) %.3f s CPU\n", n, t_bridge - t0);
   std::printf("system set-up and factorisation %.3f s CPU\n", t_setup - t_bridge);
   std::printf(
       "peak RSS %.1f MiB = %.0f B per DOF (%.0f B per DOF by the end of the bridge set-up)\n",
       rss / 1048576.0, rss / n, rss_bridge / n);
-  std::printf("per step %.3f ms CPU\n", 1e3 * per_step);
-  std::printf("triad bandwidth %.2f GB/s; fused-loop estimate %.0f B = %.3f ms; ratio %.2f\n",
-              bandwidth / 1e9, bytes, 1e3 * bytes / bandwidth, per_step / (bytes / bandwidth));
+  std::printf("%s step: per step %.3f ms CPU (mean of %ld; batches", general ? "general" : "fused",
+              1e3 * loop_seconds / static_cast<double>(batches * per_batch), batches * per_batch);
+  for (const double t : step_times) std::printf(" %.3f", 1e3 * t);
+  std::printf(" ms)\n");
+  const double triad = median(triads);
+  std::printf(
+      "triad bandwidth %.2f GB/s (median of %d); fused-loop estimate %.0f B = %.3f ms; ratio "
+      "%.2f (median of the batches' ratios)\n",
+      triad / 1e9, batches, bytes, 1e3 * bytes / triad, median(ratios));
   return 0;
 }

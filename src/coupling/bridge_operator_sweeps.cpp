@@ -63,13 +63,14 @@ struct EntryCursor {
   int n_entries;
   int next = 0;
   Index next_row() const { return next < n_entries ? entries[next].row : -1; }
-  template <bool Forces>
-  void take(Index j, double* x) {
+  /// x: the K right-hand sides of row j (the sweep's entries name columns below K).
+  template <bool Forces, int K>
+  void take(Index j, double (&x)[K]) {
     for (; next < n_entries && entries[next].row == j; ++next) {
       const auto& e = entries[next];
       if (Forces && e.column == 0)
         x[0] += e.value;
-      else
+      else if (static_cast<unsigned>(e.column) < static_cast<unsigned>(K))
         x[e.column] = e.value;
     }
   }
@@ -101,30 +102,45 @@ void forward_point_columns(const Band& factor, const BridgeOperator::SweepEntry*
 /// products and sums: no FMA is enabled there, so nothing is contracted (the same bits).
 using DoubleQuad = double __attribute__((vector_size(32)));
 
-/// Whether this processor runs AVX2 (checked once).
-const bool have_avx2 = __builtin_cpu_supports("avx2");
+/// Whether this processor runs AVX2 (checked once, after the CPU model is initialised: the
+/// check may run before the library's own constructors).
+bool has_avx2() {
+  static const bool yes = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") != 0);
+  return yes;
+}
 
-/// Interior rows [i, end) of r = 0 − (M w1 + K w2), four at a time, the terms in
-/// subtract_band_forces' order (bridge_operator.cpp); returns the first row not done (fewer than
-/// four left). The force product is bound by its loads: four lanes halve them.
+__attribute__((target("avx2"))) inline DoubleQuad load_quad(const double* p) {
+  DoubleQuad x;
+  std::memcpy(&x, p, sizeof x);  // unaligned
+  return x;
+}
+
+/// Interior rows i .. i + 3 of r = 0 − (M w1 + K w2), the terms in subtract_band_forces' order
+/// (bridge_operator.cpp) in each lane.
+__attribute__((target("avx2"))) inline void force_quad(const double* const* md,
+                                                       const double* const* kd,
+                                                       const double* __restrict w1,
+                                                       const double* __restrict w2, Index i,
+                                                       double* __restrict r) {
+  DoubleQuad sum =
+      load_quad(md[0] + i) * load_quad(w1 + i) + load_quad(kd[0] + i) * load_quad(w2 + i);
+  for (Index d = 1; d <= b; ++d)
+    sum += load_quad(md[d] + i - d) * load_quad(w1 + i - d) +
+           load_quad(kd[d] + i - d) * load_quad(w2 + i - d) +
+           load_quad(md[d] + i) * load_quad(w1 + i + d) +
+           load_quad(kd[d] + i) * load_quad(w2 + i + d);
+  const DoubleQuad result = DoubleQuad{0.0, 0.0, 0.0, 0.0} - sum;
+  std::memcpy(r + i, &result, sizeof result);
+}
+
+/// Interior rows [i, end) four at a time; returns the first row not done (fewer than four left).
+/// The force product is bound by its loads: four lanes halve them.
 __attribute__((target("avx2"))) Index force_rows_avx2(const double* const* md,
                                                       const double* const* kd,
                                                       const double* __restrict w1,
                                                       const double* __restrict w2,
                                                       double* __restrict r, Index i, Index end) {
-  const auto load = [](const double* p) {
-    DoubleQuad x;
-    std::memcpy(&x, p, sizeof x);  // unaligned
-    return x;
-  };
-  for (; i + 4 <= end; i += 4) {
-    DoubleQuad sum = load(md[0] + i) * load(w1 + i) + load(kd[0] + i) * load(w2 + i);
-    for (Index d = 1; d <= b; ++d)
-      sum += load(md[d] + i - d) * load(w1 + i - d) + load(kd[d] + i - d) * load(w2 + i - d) +
-             load(md[d] + i) * load(w1 + i + d) + load(kd[d] + i) * load(w2 + i + d);
-    const DoubleQuad result = DoubleQuad{0.0, 0.0, 0.0, 0.0} - sum;
-    std::memcpy(r + i, &result, sizeof result);
-  }
+  for (; i + 4 <= end; i += 4) force_quad(md, kd, w1, w2, i, r);
   return i;
 }
 
@@ -193,7 +209,8 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
                 interior_end = std::max(interior_begin, std::min(i1, n - b));
     for (Index i = i0; i < std::min(i1, interior_begin); ++i) one_row(i);
     Index i = interior_begin;
-    if (have_avx2) i = force_rows_avx2(md, kd, w1, w2, r, i, interior_end);
+    if (!detail::portable_fused_sweeps && has_avx2())
+      i = force_rows_avx2(md, kd, w1, w2, r, i, interior_end);
     for (; i + 2 <= interior_end; i += 2) {
       DoublePair sum =
           load_pair(md[0] + i) * load_pair(w1 + i) + load_pair(kd[0] + i) * load_pair(w2 + i);
@@ -264,6 +281,124 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
   }
 }
 
+/// forward_with_forces for processors with AVX2, software-pipelined: while the chains run
+/// through block k, the same loop predicts and forms the force product of block k + 1 (four rows
+/// of each a turn, the product four rows at a time), so the chains' latency and the product's
+/// loads overlap instead of following each other. The same expressions as forward_with_forces in
+/// every lane: the same bits.
+template <int K>
+__attribute__((target("avx2"))) void forward_with_forces_pipelined(
+    const BandDiagonals& m, const BandDiagonals& k, double alpha, double beta,
+    const LinearPredictor& predictor, const double* __restrict u, const double* __restrict v,
+    const double* __restrict a, const Band& factor, const BridgeOperator::SweepEntry* entries,
+    int n_entries, const BridgeOperator::SweepColumn* columns) {
+  constexpr Index block = 256;           // a multiple of 4
+  constexpr Index prefetch_ahead = 512;  // rows
+  const Index n = m.n();
+  const double* const data = factor.data();
+  double* y[K];
+  Index start[K];
+  for (int c = 0; c < K; ++c) {
+    y[c] = columns[c].y;
+    start[c] = c == 0 ? 0 : columns[c].start;
+  }
+  EntryCursor cursor{entries, n_entries};
+  const double* md[b + 1];
+  const double* kd[b + 1];
+  for (Index d = 0; d <= b; ++d) {
+    md[d] = m.diagonal(d);
+    kd[d] = k.diagonal(d);
+  }
+  // w of the block being formed, rows [base − b, base + block + b): w[i] at buffer[i − base + b].
+  double w1_buffer[block + 2 * b], w2_buffer[block + 2 * b];
+  double r_buffer[2][block];
+  const auto predict_row = [&](double* w1, double* w2, Index i) {
+    double u_predicted, v_predicted;
+    predictor.predict(u[i], v[i], a[i], u_predicted, v_predicted);
+    w1[i] = 0.0 + alpha * v_predicted;
+    w2[i] = u_predicted + beta * v_predicted;
+  };
+  // Row i of r = 0 − (M w1 + K w2) in subtract_band_forces' order (any row).
+  const auto force_row = [&](const double* w1, const double* w2, Index i) {
+    double sum = md[0][i] * w1[i] + kd[0][i] * w2[i];
+    if (i >= b && i + b < n) {
+      for (Index d = 1; d <= b; ++d)
+        sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d] + md[d][i] * w1[i + d] +
+               kd[d][i] * w2[i + d];
+    } else {
+      for (Index d = 1; d <= std::min(b, i); ++d)
+        sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d];
+      for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
+        sum += md[d][i] * w1[i + d] + kd[d][i] * w2[i + d];
+    }
+    return 0.0 - sum;
+  };
+  // Block 0's w and r before the loop.
+  {
+    double* w1 = w1_buffer + b;
+    double* w2 = w2_buffer + b;
+    for (Index i = 0; i < std::min(n, block + b); ++i) predict_row(w1, w2, i);
+    for (Index i = 0; i < std::min(n, block); ++i) r_buffer[0][i] = force_row(w1, w2, i);
+  }
+  // The chains' last three results, in registers: +0 before row 0.
+  double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};
+  int current = 0;
+  for (Index i0 = 0; i0 < n; i0 += block, current ^= 1) {
+    const Index i1 = std::min(n, i0 + block), i2 = std::min(n, i1 + block);
+    const double* r = r_buffer[current] - i0;
+    double* r_next = r_buffer[current ^ 1] - i1;
+    // The next block's w, rebased at i1 (block k's product, done, needs its w no more).
+    double* w1 = w1_buffer + b - i1;
+    double* w2 = w2_buffer + b - i1;
+    const Index predict_end = std::min(n, i2 + b), quad_end = std::min(i2, n - b);
+    Index predicted = std::max<Index>(0, i1 - b);  // the next row to predict
+    Index formed = i1;                             // the next row of the product
+    for (Index j = i0; j < i1; j += 4) {
+      if ((j & 7) == 0 && j + prefetch_ahead < n) {  // a line of each stream per eight rows
+        const Index p = j + prefetch_ahead;
+        for (Index d = 0; d <= b; ++d) {
+          __builtin_prefetch(md[d] + p);
+          __builtin_prefetch(kd[d] + p);
+        }
+        __builtin_prefetch(u + p);
+        __builtin_prefetch(v + p);
+        __builtin_prefetch(a + p);
+        prefetch_doubles(data + p * (b + 1), 8 * (b + 1));
+      }
+      for (int q = 0; q < 4 && predicted < predict_end; ++q) predict_row(w1, w2, predicted++);
+      if (formed + 4 <= quad_end && formed + 4 + b <= predicted) {
+        force_quad(md, kd, w1, w2, formed, r_next);
+        formed += 4;
+      }
+      for (Index row = j; row < std::min(j + 4, i1); ++row) {
+        double x[K] = {};
+        x[0] = r[row];
+        if (cursor.next_row() == row) cursor.take<true>(row, x);
+        const double* column = data + row * (b + 1);
+        for (int c = 0; c < K; ++c) {
+          double sum = x[c];
+          if (row >= b) {
+            sum -= column[3] * previous3[c];
+            sum -= column[2] * previous2[c];
+            sum -= column[1] * previous1[c];
+          } else {  // the first rows: their terms only, in the order of the general loop
+            if (row == 2) sum -= column[2] * previous2[c];
+            if (row >= 1) sum -= column[1] * previous1[c];
+          }
+          previous3[c] = previous2[c];
+          previous2[c] = previous1[c];
+          previous1[c] = sum;
+          if (row >= start[c]) y[c][row] = sum;
+        }
+      }
+    }
+    // The rest of the next block's w and r.
+    while (predicted < predict_end) predict_row(w1, w2, predicted++);
+    for (; formed + 4 <= quad_end; formed += 4) force_quad(md, kd, w1, w2, formed, r_next);
+    for (; formed < i2; ++formed) r_next[formed] = force_row(w1, w2, formed);
+  }
+}
+
 /// How far ahead the backward sweep prefetches [rows].
 constexpr Index backward_prefetch_rows = 256;
 
@@ -321,14 +456,22 @@ void backward_columns(const Band& factor, const BridgeOperator::SweepColumn* col
 
 }  // namespace
 
+namespace detail {
+bool portable_fused_sweeps = false;
+}
+
 void BridgeOperator::forward_sweep(const LinearPredictor* forces, const double* u, const double* v,
                                    const double* a, const SweepEntry* entries, int n_entries,
                                    const SweepColumn* columns, int n_columns) const {
   const BandDiagonals& m = *mass_diagonals_;
   const BandDiagonals& k = *stiffness_diagonals_;
   const auto with_forces = [&](auto n) {
-    forward_with_forces<decltype(n)::value>(m, k, alpha_, beta_, *forces, u, v, a, factor_band_,
-                                            entries, n_entries, columns);
+    if (!detail::portable_fused_sweeps && has_avx2())
+      forward_with_forces_pipelined<decltype(n)::value>(m, k, alpha_, beta_, *forces, u, v, a,
+                                                        factor_band_, entries, n_entries, columns);
+    else
+      forward_with_forces<decltype(n)::value>(m, k, alpha_, beta_, *forces, u, v, a, factor_band_,
+                                              entries, n_entries, columns);
   };
   const auto points = [&](auto n) {
     forward_point_columns<decltype(n)::value>(factor_band_, entries, n_entries, columns);

@@ -159,3 +159,28 @@ TEST_CASE("fused step: a state no longer finite stops at the same step with the 
   CHECK(messages[0] == "newmark: the state is no longer finite (at step 11, t = 0.011000 s)");
   CHECK(messages[0] == messages[1]);
 }
+
+TEST_CASE("fused step: the portable sweeps (processors without AVX2) give the same bits too",
+          "[fused_step]") {
+  // On a processor with AVX2 the cases above take the pipelined kernel; here the SSE2 one.
+  detail::portable_fused_sweeps = true;
+  BeamSpec spec;
+  spec.span_lengths = {25.0, 25.0};
+  spec.elements_per_span = 40;
+  const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
+  const Vehicle truck(test::three_axle_truck(3e3));
+  const Vehicle car(find_vehicle_preset("half_car")->spec);
+  VehicleMotion back{22.0, 51.0};
+  back.direction = Direction::backward;
+  const SampledProfile road = class_a_road(-20.0, 80.0);
+  const Traffic traffic({{&truck, VehicleMotion{18.0, 1.0}}, {&car, back}});
+  long n_fused = 0;
+  try {
+    n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500);
+  } catch (...) {
+    detail::portable_fused_sweeps = false;
+    throw;
+  }
+  detail::portable_fused_sweeps = false;
+  CHECK(n_fused == 1500);
+}

@@ -26,6 +26,12 @@
 
 namespace vbi {
 
+namespace detail {
+/// For the tests: true makes the fused sweeps take their portable (SSE2) kernels on a processor
+/// with AVX2 too, so both are checked on one machine. Not thread-safe; false by default.
+extern bool portable_fused_sweeps;
+}  // namespace detail
+
 class BridgeOperator {
  public:
   /// `automatic`: the band path when the half-bandwidth allows it; `general`: CHOLMOD whatever
