@@ -93,6 +93,8 @@ int main(int argc, char** argv) {
   state.v = vbi::Vector::Zero(system.n_dofs());
   vbi::integrate(system, newmark, state, dt, 1, sink);  // the factorisation
   const double t_setup = cpu_seconds();
+  // The peak after a whole step (the time loop allocates nothing), before the triads' vectors.
+  const double rss = peak_rss_bytes();
   const double n = static_cast<double>(bridge.n_dofs());
 
   // Bytes a fused step must stream, for the band storage of the bridge operator
@@ -127,7 +129,6 @@ int main(int argc, char** argv) {
     std::sort(x.begin(), x.end());
     return x[x.size() / 2];
   };
-  const double rss = peak_rss_bytes();
   std::printf("dofs %.0f\nbridge set-up (assembly, modes) %.3f s CPU\n", n, t_bridge - t0);
   std::printf("system set-up and factorisation %.3f s CPU\n", t_setup - t_bridge);
   std::printf(

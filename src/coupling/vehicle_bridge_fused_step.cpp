@@ -105,9 +105,7 @@ void sort_by_row(std::vector<BridgeOperator::SweepEntry>& entries) {
 
 bool VehicleBridgeSystem::take_fused_step(const FusedStep& step, FusedStepWork& work,
                                           State& state) {
-  if (!fused_steps_ || !bridge_op_.fused_sweeps() ||
-      n_bridge_ <= BridgeOperator::dense_inverse_limit)
-    return false;  // a small bridge's solve goes through its dense A⁻¹
+  if (!has_fused_step()) return false;  // e.g. a small bridge: its solve goes through A⁻¹
   locate_wheels(step.t);
   const bool any_on = std::any_of(wheel_locations_.begin(), wheel_locations_.end(),
                                   [](const BeamLocation& loc) { return loc.on_beam; });

@@ -232,10 +232,9 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
 }
 
 template <class Algebra>
-void VehicleBridgeSystem::vehicle_residual(Algebra& algebra, double t, ConstVectorRef u,
-                                           ConstVectorRef v, ConstVectorRef a, VectorRef r_v,
-                                           VectorRef r_b,
-                                           std::vector<BridgeOperator::SweepEntry>* deck_loads) {
+__attribute__((always_inline)) inline void VehicleBridgeSystem::vehicle_residual(
+    Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r_v,
+    VectorRef r_b, std::vector<BridgeOperator::SweepEntry>* deck_loads) {
   const Index nv = traffic_.n_dofs();
   algebra.vehicle_force = algebra.mass.lazyProduct(a.tail(nv)) +
                           algebra.suspension_damping.lazyProduct(v.tail(nv)) +
@@ -299,8 +298,8 @@ void VehicleBridgeSystem::solve(const EffectiveCoefficients& c, double t, ConstV
 }
 
 template <class Algebra>
-bool VehicleBridgeSystem::begin_solve(Algebra& algebra, const EffectiveCoefficients& c, double t,
-                                      ConstVectorRef b_v) {
+__attribute__((always_inline)) inline bool VehicleBridgeSystem::begin_solve(
+    Algebra& algebra, const EffectiveCoefficients& c, double t, ConstVectorRef b_v) {
   const Index nv = traffic_.n_dofs();
   wheels_on_.clear();
   locate_wheels(t);
@@ -393,9 +392,10 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
 }
 
 template <class Algebra>
-const typename Algebra::Column& VehicleBridgeSystem::solve_wheels(
-    Algebra& algebra, const EffectiveCoefficients& c, double t, bool reduced, ConstVectorRef b_v,
-    ConstVectorRef x0, VectorRef x_v) {
+__attribute__((always_inline)) inline const typename Algebra::Column&
+VehicleBridgeSystem::solve_wheels(Algebra& algebra, const EffectiveCoefficients& c, double t,
+                                  bool reduced, ConstVectorRef b_v, ConstVectorRef x0,
+                                  VectorRef x_v) {
   const Index nv = traffic_.n_dofs();
   const int n_on = static_cast<int>(wheels_on_.size());
   for (int j = 0; j < n_on; ++j) wheel_speeds_[j] = traffic_.wheel_velocity(wheels_on_[j], t);

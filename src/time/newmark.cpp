@@ -24,6 +24,7 @@ double Newmark::max_stable_step(double omega_max) const {
 void Newmark::resume(SecondOrderSystem& system, State& state) {
   (void)state;  // a is taken as given
   const Index n = system.n_dofs();
+  fused_capable_ = system.has_fused_step();
   u_predicted_.setZero(n);
   v_predicted_.setZero(n);
   zero_.setZero(n);
@@ -41,7 +42,8 @@ void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
   const double bu = beta_ * dt * dt, bv = gamma_ * dt;
   // A system with its own fused passes takes the whole step (the same bits).
   FusedStepWork work{u_predicted_, v_predicted_, zero_, rhs_};
-  fused_ = system.take_fused_step({t_next, c, predictor, NewmarkCorrector{predictor, bu, bv}}, work,
+  fused_ = fused_capable_ &&
+           system.take_fused_step({t_next, c, predictor, NewmarkCorrector{predictor, bu, bv}}, work,
                                   state);
   if (fused_) {
     state.t = t_next;

@@ -20,6 +20,7 @@ WilsonTheta::WilsonTheta(double theta) : theta_(theta) {
 void WilsonTheta::resume(SecondOrderSystem& system, State& state) {
   (void)state;  // a is taken as given
   const Index n = system.n_dofs();
+  fused_capable_ = system.has_fused_step();
   u_predicted_.setZero(n);
   v_predicted_.setZero(n);
   zero_.setZero(n);
@@ -39,7 +40,8 @@ void WilsonTheta::step(SecondOrderSystem& system, double dt, State& state) {
   const double du = dt * dt / 6.0, dv = dt / 2.0, theta = theta_;
   // A system with its own fused passes takes the whole step (the same bits).
   FusedStepWork work{u_predicted_, v_predicted_, zero_, rhs_};
-  fused_ = system.take_fused_step({state.t + tau, c, predictor, WilsonCorrector{dt, theta, du, dv}},
+  fused_ = fused_capable_ &&
+           system.take_fused_step({state.t + tau, c, predictor, WilsonCorrector{dt, theta, du, dv}},
                                   work, state);
   if (fused_) {
     state.t += dt;

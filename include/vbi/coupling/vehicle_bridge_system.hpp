@@ -90,8 +90,13 @@ class VehicleBridgeSystem final : public CrossingSystem {
   /// bridge moving. Three passes over the bridge: predictor, forces and forward sweep; backward
   /// sweep; wheel update, corrector and finiteness check.
   bool take_fused_step(const FusedStep& step, FusedStepWork& work, State& state) override;
+  bool has_fused_step() const override {
+    return fused_steps_ && bridge_op_.fused_sweeps() &&
+           n_bridge_ > BridgeOperator::dense_inverse_limit;
+  }
   /// Whether take_fused_step() takes its passes (true, the default); false: the integrators' own
-  /// passes, the reference the fused step is tested and measured against.
+  /// passes, the reference the fused step is tested and measured against. Set before the
+  /// integration starts (the integrators ask has_fused_step() then).
   void set_fused_steps(bool enabled) { fused_steps_ = enabled; }
 
   /// bridge_probes(), then vehicle 1's append_vehicle_probes(), then for each further vehicle k

@@ -37,7 +37,8 @@ class Newmark final : public Integrator {
 
  private:
   double beta_, gamma_;
-  bool fused_ = false;  ///< whether the last step was the system's fused step
+  bool fused_capable_ = false;  ///< the system's has_fused_step() at resume()
+  bool fused_ = false;          ///< whether the last step was the system's fused step
   Vector u_predicted_, v_predicted_, zero_, rhs_;
 };
 

@@ -52,6 +52,9 @@ class SecondOrderSystem {
     (void)step, (void)work, (void)state;
     return false;
   }
+  /// Whether take_fused_step() can take any step at all (false, the default): the integrators
+  /// ask once, when they start or resume, and skip the call otherwise.
+  virtual bool has_fused_step() const { return false; }
 };
 
 }  // namespace vbi

@@ -31,7 +31,8 @@ class WilsonTheta final : public Integrator {
 
  private:
   double theta_;
-  bool fused_ = false;  ///< whether the last step was the system's fused step
+  bool fused_capable_ = false;  ///< the system's has_fused_step() at resume()
+  bool fused_ = false;          ///< whether the last step was the system's fused step
   Vector u_predicted_, v_predicted_, zero_, rhs_, a_theta_;
 };
 
