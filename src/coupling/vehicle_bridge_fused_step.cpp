@@ -19,7 +19,7 @@
 
 #include "../linalg/double_pair.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vehicle_bridge_solve_parts.hpp"
 
 namespace vbi {
 namespace {
