@@ -134,6 +134,21 @@ __attribute__((target("avx2"))) inline void force_quad(const double* const* md,
   std::memcpy(r + i, &result, sizeof result);
 }
 
+/// Rows i .. i + 3 of w1 = 0 + α ṽ and w2 = ũ + β ṽ, with LinearPredictor::predict's expressions
+/// in each lane.
+__attribute__((target("avx2"))) inline void predict_quad(
+    const LinearPredictor& predictor, double alpha, double beta, const double* __restrict u,
+    const double* __restrict v, const double* __restrict a, double* __restrict w1,
+    double* __restrict w2, Index i) {
+  const DoubleQuad ui = load_quad(u + i), vi = load_quad(v + i), ai = load_quad(a + i);
+  const DoubleQuad u_predicted = ui + predictor.h * vi + predictor.c_u * ai;
+  const DoubleQuad v_predicted = vi + predictor.c_v * ai;
+  const DoubleQuad x1 = DoubleQuad{0.0, 0.0, 0.0, 0.0} + alpha * v_predicted;
+  const DoubleQuad x2 = u_predicted + beta * v_predicted;
+  std::memcpy(w1 + i, &x1, sizeof x1);
+  std::memcpy(w2 + i, &x2, sizeof x2);
+}
+
 /// Interior rows [i, end) four at a time; returns the first row not done (fewer than four left).
 /// The force product is bound by its loads: four lanes halve them.
 __attribute__((target("avx2"))) Index force_rows_avx2(const double* const* md,
@@ -341,8 +356,9 @@ __attribute__((target("avx2"))) void forward_with_forces_pipelined(
     for (Index i = 0; i < std::min(n, block + b); ++i) predict_row(w1, w2, i);
     for (Index i = 0; i < std::min(n, block); ++i) r_buffer[0][i] = force_row(w1, w2, i);
   }
-  // The chains' last three results, in registers: +0 before row 0.
+  // The chains' last three results, in registers: +0 before row 0 (two columns: in pairs).
   double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};
+  DoublePair pair1 = {0.0, 0.0}, pair2 = {0.0, 0.0}, pair3 = {0.0, 0.0};
   int current = 0;
   for (Index i0 = 0; i0 < n; i0 += block, current ^= 1) {
     const Index i1 = std::min(n, i0 + block), i2 = std::min(n, i1 + block);
@@ -366,7 +382,12 @@ __attribute__((target("avx2"))) void forward_with_forces_pipelined(
         __builtin_prefetch(a + p);
         prefetch_doubles(data + p * (b + 1), 8 * (b + 1));
       }
-      for (int q = 0; q < 4 && predicted < predict_end; ++q) predict_row(w1, w2, predicted++);
+      if (predicted + 4 <= predict_end) {
+        predict_quad(predictor, alpha, beta, u, v, a, w1, w2, predicted);
+        predicted += 4;
+      } else {
+        for (; predicted < predict_end; ++predicted) predict_row(w1, w2, predicted);
+      }
       if (formed + 4 <= quad_end && formed + 4 + b <= predicted) {
         force_quad(md, kd, w1, w2, formed, r_next);
         formed += 4;
@@ -376,20 +397,40 @@ __attribute__((target("avx2"))) void forward_with_forces_pipelined(
         x[0] = r[row];
         if (cursor.next_row() == row) cursor.take<true>(row, x);
         const double* column = data + row * (b + 1);
-        for (int c = 0; c < K; ++c) {
-          double sum = x[c];
+        if constexpr (K == 2) {
+          // The two chains in the lanes of one register (a coefficient times each column's
+          // result: the scalar products and differences).
+          DoublePair sum = {x[0], x[1]};
+          const auto coefficient = [&](Index d) { return DoublePair{column[d], column[d]}; };
           if (row >= b) {
-            sum -= column[3] * previous3[c];
-            sum -= column[2] * previous2[c];
-            sum -= column[1] * previous1[c];
-          } else {  // the first rows: their terms only, in the order of the general loop
-            if (row == 2) sum -= column[2] * previous2[c];
-            if (row >= 1) sum -= column[1] * previous1[c];
+            sum -= coefficient(3) * pair3;
+            sum -= coefficient(2) * pair2;
+            sum -= coefficient(1) * pair1;
+          } else {
+            if (row == 2) sum -= coefficient(2) * pair2;
+            if (row >= 1) sum -= coefficient(1) * pair1;
           }
-          previous3[c] = previous2[c];
-          previous2[c] = previous1[c];
-          previous1[c] = sum;
-          if (row >= start[c]) y[c][row] = sum;
+          pair3 = pair2;
+          pair2 = pair1;
+          pair1 = sum;
+          y[0][row] = sum[0];
+          if (row >= start[1]) y[1][row] = sum[1];
+        } else {
+          for (int c = 0; c < K; ++c) {
+            double sum = x[c];
+            if (row >= b) {
+              sum -= column[3] * previous3[c];
+              sum -= column[2] * previous2[c];
+              sum -= column[1] * previous1[c];
+            } else {  // the first rows: their terms only, in the order of the general loop
+              if (row == 2) sum -= column[2] * previous2[c];
+              if (row >= 1) sum -= column[1] * previous1[c];
+            }
+            previous3[c] = previous2[c];
+            previous2[c] = previous1[c];
+            previous1[c] = sum;
+            if (row >= start[c]) y[c][row] = sum;
+          }
         }
       }
     }
