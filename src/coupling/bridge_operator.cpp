@@ -4,6 +4,7 @@
 #include <string>
 
 #include "../linalg/double_pair.hpp"
+#include "band_force_rows.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -50,31 +51,14 @@ void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double
       w2[i] = u[i] + beta * v[i];
     }
     const auto one_row = [&](Index i) {
-      double sum = md[0][i] * w1[i] + kd[0][i] * w2[i];
-      if (i >= b && i + b < n) {
-        for (Index d = 1; d <= b; ++d)
-          sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d] + md[d][i] * w1[i + d] +
-                 kd[d][i] * w2[i + d];
-      } else {
-        for (Index d = 1; d <= std::min(b, i); ++d)
-          sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d];
-        for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
-          sum += md[d][i] * w1[i + d] + kd[d][i] * w2[i + d];
-      }
-      r[i] = (Overwrite ? 0.0 : r[i]) - sum;
+      r[i] = (Overwrite ? 0.0 : r[i]) - band_force_row(md, kd, w1, w2, i, n, b);
     };
     const Index interior_begin = std::max(i0, b),
                 interior_end = std::max(interior_begin, std::min(i1, n - b));
     for (Index i = i0; i < std::min(i1, interior_begin); ++i) one_row(i);
     Index i = interior_begin;
     for (; i + 2 <= interior_end; i += 2) {
-      DoublePair sum =
-          load_pair(md[0] + i) * load_pair(w1 + i) + load_pair(kd[0] + i) * load_pair(w2 + i);
-      for (Index d = 1; d <= b; ++d)
-        sum += load_pair(md[d] + i - d) * load_pair(w1 + i - d) +
-               load_pair(kd[d] + i - d) * load_pair(w2 + i - d) +
-               load_pair(md[d] + i) * load_pair(w1 + i + d) +
-               load_pair(kd[d] + i) * load_pair(w2 + i + d);
+      const DoublePair sum = band_force_pair(md, kd, w1, w2, i, b);
       store_pair(r + i, (Overwrite ? DoublePair{0.0, 0.0} : load_pair(r + i)) - sum);
     }
     for (; i < i1; ++i) one_row(i);

@@ -19,6 +19,7 @@
 #include <type_traits>
 
 #include "../linalg/double_pair.hpp"
+#include "band_force_rows.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/coupling/bridge_operator.hpp"
 
@@ -27,35 +28,31 @@ namespace {
 
 constexpr Index b = 3;  // the half-bandwidth of every beam's M, K and factor
 
-/// The forward recurrence of band3_ldlt_solve for K columns, the last three results of each in
-/// registers; rows below a column's start are not written (they are +0).
+/// Row j of the forward recurrence of band3_ldlt_solve for K columns with right-hand sides x,
+/// the last three results of each column in `previous` (registers, once inlined); a column's rows
+/// below its start are not written (they are +0).
 template <int K>
-struct ForwardChain {
-  const double* factor;
-  double* y[K];
-  Index start[K];
-  double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};  // +0: rows before 0
-
-  /// Row j with right-hand sides x.
-  void row(Index j, const double* x) {
-    const double* column = factor + j * (b + 1);
-    for (int c = 0; c < K; ++c) {
-      double sum = x[c];
-      if (j >= b) {
-        sum -= column[3] * previous3[c];
-        sum -= column[2] * previous2[c];
-        sum -= column[1] * previous1[c];
-      } else {  // the first rows: their terms only, in the order of the general loop
-        if (j == 2) sum -= column[2] * previous2[c];
-        if (j >= 1) sum -= column[1] * previous1[c];
-      }
-      previous3[c] = previous2[c];
-      previous2[c] = previous1[c];
-      previous1[c] = sum;
-      if (j >= start[c]) y[c][j] = sum;
+inline void forward_chain_row(const double* factor, Index j, const double (&x)[K],
+                              double (&previous1)[K], double (&previous2)[K],
+                              double (&previous3)[K], double* const (&y)[K],
+                              const Index (&start)[K]) {
+  const double* column = factor + j * (b + 1);
+  for (int c = 0; c < K; ++c) {
+    double sum = x[c];
+    if (j >= b) {
+      sum -= column[3] * previous3[c];
+      sum -= column[2] * previous2[c];
+      sum -= column[1] * previous1[c];
+    } else {  // the first rows: their terms only, in the order of the general loop
+      if (j == 2) sum -= column[2] * previous2[c];
+      if (j >= 1) sum -= column[1] * previous1[c];
     }
+    previous3[c] = previous2[c];
+    previous2[c] = previous1[c];
+    previous1[c] = sum;
+    if (j >= start[c]) y[c][j] = sum;
   }
-};
+}
 
 /// Takes the entries of row j into x: a point column's value, or a load added to column 0 (of a
 /// sweep with forces).
@@ -80,21 +77,39 @@ struct EntryCursor {
 template <int K>
 void forward_point_columns(const Band& factor, const BridgeOperator::SweepEntry* entries,
                            int n_entries, const BridgeOperator::SweepColumn* columns) {
-  ForwardChain<K> chain{factor.data(), {}, {}};
+  double* y[K];
+  Index start[K];
   Index first = factor.n();
   for (int c = 0; c < K; ++c) {
-    chain.y[c] = columns[c].y;
-    chain.start[c] = columns[c].start;
+    y[c] = columns[c].y;
+    start[c] = columns[c].start;
     first = std::min(first, columns[c].start);
   }
   // Before the first entry every column is exactly +0: nothing to do (the chain's registers
   // already hold +0).
+  double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};
   EntryCursor cursor{entries, n_entries};
   const Index n = factor.n();
   for (Index j = first; j < n; ++j) {
     double x[K] = {};
     if (cursor.next_row() == j) cursor.take<false>(j, x);
-    chain.row(j, x);
+    forward_chain_row(factor.data(), j, x, previous1, previous2, previous3, y, start);
+  }
+}
+
+/// The pointers a sweep with forces works through: each column's storage and start (column 0,
+/// the forces', from row 0), and the diagonals of M and K.
+template <int K>
+void sweep_pointers(const BandDiagonals& m, const BandDiagonals& k,
+                    const BridgeOperator::SweepColumn* columns, double* (&y)[K], Index (&start)[K],
+                    const double* (&md)[b + 1], const double* (&kd)[b + 1]) {
+  for (int c = 0; c < K; ++c) {
+    y[c] = columns[c].y;
+    start[c] = c == 0 ? 0 : columns[c].start;
+  }
+  for (Index d = 0; d <= b; ++d) {
+    md[d] = m.diagonal(d);
+    kd[d] = k.diagonal(d);
   }
 }
 
@@ -183,17 +198,10 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
   const double* const data = factor.data();
   double* y[K];
   Index start[K];
-  for (int c = 0; c < K; ++c) {
-    y[c] = columns[c].y;
-    start[c] = c == 0 ? 0 : columns[c].start;
-  }
-  EntryCursor cursor{entries, n_entries};
   const double* md[b + 1];
   const double* kd[b + 1];
-  for (Index d = 0; d <= b; ++d) {
-    md[d] = m.diagonal(d);
-    kd[d] = k.diagonal(d);
-  }
+  sweep_pointers(m, k, columns, y, start, md, kd);
+  EntryCursor cursor{entries, n_entries};
   double w1_buffer[block + 2 * b], w2_buffer[block + 2 * b], r_buffer[block];
   // The chains' last three results, in registers: +0 before row 0.
   double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};
@@ -213,41 +221,16 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
     }
     // r = 0 − (M w1 + K w2), the terms in subtract_band_forces' order; r[i] at r_buffer[i − i0].
     double* __restrict r = r_buffer - i0;
-    const auto one_row = [&](Index i) {
-      double sum = md[0][i] * w1[i] + kd[0][i] * w2[i];
-      for (Index d = 1; d <= std::min(b, i); ++d)
-        sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d];
-      for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
-        sum += md[d][i] * w1[i + d] + kd[d][i] * w2[i + d];
-      r[i] = 0.0 - sum;
-    };
+    const auto one_row = [&](Index i) { r[i] = 0.0 - band_force_row(md, kd, w1, w2, i, n, b); };
     const Index interior_begin = std::max(i0, b),
                 interior_end = std::max(interior_begin, std::min(i1, n - b));
     for (Index i = i0; i < std::min(i1, interior_begin); ++i) one_row(i);
     Index i = interior_begin;
     if (!detail::portable_fused_sweeps && has_avx2())
       i = force_rows_avx2(md, kd, w1, w2, r, i, interior_end);
-    for (; i + 2 <= interior_end; i += 2) {
-      DoublePair sum =
-          load_pair(md[0] + i) * load_pair(w1 + i) + load_pair(kd[0] + i) * load_pair(w2 + i);
-      for (Index d = 1; d <= b; ++d)
-        sum += load_pair(md[d] + i - d) * load_pair(w1 + i - d) +
-               load_pair(kd[d] + i - d) * load_pair(w2 + i - d) +
-               load_pair(md[d] + i) * load_pair(w1 + i + d) +
-               load_pair(kd[d] + i) * load_pair(w2 + i + d);
-      store_pair(r + i, DoublePair{0.0, 0.0} - sum);
-    }
-    for (; i < i1; ++i) {
-      if (i >= b && i + b < n) {
-        double sum = md[0][i] * w1[i] + kd[0][i] * w2[i];
-        for (Index d = 1; d <= b; ++d)
-          sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d] + md[d][i] * w1[i + d] +
-                 kd[d][i] * w2[i + d];
-        r[i] = 0.0 - sum;
-      } else {
-        one_row(i);
-      }
-    }
+    for (; i + 2 <= interior_end; i += 2)
+      store_pair(r + i, DoublePair{0.0, 0.0} - band_force_pair(md, kd, w1, w2, i, b));
+    for (; i < i1; ++i) one_row(i);
     // The chains through the block, prefetching the next block's data beside them.
     const Index next_first = std::min(n, i1 + block), next_last = std::min(n, i1 + 2 * block);
     const Index prefetch_rows = next_last - next_first;
@@ -270,29 +253,7 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
       double x[K] = {};
       x[0] = r[j];
       if (cursor.next_row() == j) cursor.take<true>(j, x);
-      const double* column = data + j * (b + 1);
-      if (j >= b) {
-        for (int c = 0; c < K; ++c) {
-          double sum = x[c];
-          sum -= column[3] * previous3[c];
-          sum -= column[2] * previous2[c];
-          sum -= column[1] * previous1[c];
-          previous3[c] = previous2[c];
-          previous2[c] = previous1[c];
-          previous1[c] = sum;
-          if (j >= start[c]) y[c][j] = sum;
-        }
-      } else {  // the first rows: their terms only, in the order of the general loop
-        for (int c = 0; c < K; ++c) {
-          double sum = x[c];
-          if (j == 2) sum -= column[2] * previous2[c];
-          if (j >= 1) sum -= column[1] * previous1[c];
-          previous3[c] = previous2[c];
-          previous2[c] = previous1[c];
-          previous1[c] = sum;
-          if (j >= start[c]) y[c][j] = sum;
-        }
-      }
+      forward_chain_row(data, j, x, previous1, previous2, previous3, y, start);
     }
   }
 }
@@ -314,17 +275,10 @@ __attribute__((target("avx2"))) void forward_with_forces_pipelined(
   const double* const data = factor.data();
   double* y[K];
   Index start[K];
-  for (int c = 0; c < K; ++c) {
-    y[c] = columns[c].y;
-    start[c] = c == 0 ? 0 : columns[c].start;
-  }
-  EntryCursor cursor{entries, n_entries};
   const double* md[b + 1];
   const double* kd[b + 1];
-  for (Index d = 0; d <= b; ++d) {
-    md[d] = m.diagonal(d);
-    kd[d] = k.diagonal(d);
-  }
+  sweep_pointers(m, k, columns, y, start, md, kd);
+  EntryCursor cursor{entries, n_entries};
   // w of the block being formed, rows [base − b, base + block + b): w[i] at buffer[i − base + b].
   double w1_buffer[block + 2 * b], w2_buffer[block + 2 * b];
   double r_buffer[2][block];
@@ -336,19 +290,9 @@ __attribute__((target("avx2"))) void forward_with_forces_pipelined(
   };
   // Row i of r = 0 − (M w1 + K w2) in subtract_band_forces' order (any row).
   const auto force_row = [&](const double* w1, const double* w2, Index i) {
-    double sum = md[0][i] * w1[i] + kd[0][i] * w2[i];
-    if (i >= b && i + b < n) {
-      for (Index d = 1; d <= b; ++d)
-        sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d] + md[d][i] * w1[i + d] +
-               kd[d][i] * w2[i + d];
-    } else {
-      for (Index d = 1; d <= std::min(b, i); ++d)
-        sum += md[d][i - d] * w1[i - d] + kd[d][i - d] * w2[i - d];
-      for (Index d = 1; d <= std::min(b, n - 1 - i); ++d)
-        sum += md[d][i] * w1[i + d] + kd[d][i] * w2[i + d];
-    }
-    return 0.0 - sum;
+    return 0.0 - band_force_row(md, kd, w1, w2, i, n, b);
   };
+
   // Block 0's w and r before the loop.
   {
     double* w1 = w1_buffer + b;
@@ -416,21 +360,7 @@ __attribute__((target("avx2"))) void forward_with_forces_pipelined(
           y[0][row] = sum[0];
           if (row >= start[1]) y[1][row] = sum[1];
         } else {
-          for (int c = 0; c < K; ++c) {
-            double sum = x[c];
-            if (row >= b) {
-              sum -= column[3] * previous3[c];
-              sum -= column[2] * previous2[c];
-              sum -= column[1] * previous1[c];
-            } else {  // the first rows: their terms only, in the order of the general loop
-              if (row == 2) sum -= column[2] * previous2[c];
-              if (row >= 1) sum -= column[1] * previous1[c];
-            }
-            previous3[c] = previous2[c];
-            previous2[c] = previous1[c];
-            previous1[c] = sum;
-            if (row >= start[c]) y[c][row] = sum;
-          }
+          forward_chain_row(data, row, x, previous1, previous2, previous3, y, start);
         }
       }
     }
