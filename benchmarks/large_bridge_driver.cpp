@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   const vbi::Vehicle vehicle(seed_quarter_car());
   const vbi::SmoothRoad road;
   vbi::VehicleBridgeSystem system(bridge, vehicle, road, vbi::VehicleMotion{speed, 0.0});
-  system.set_fused_steps(!general);
+  if (general) system.set_fused_steps(vbi::VehicleBridgeSystem::FusedSteps::never);
   vbi::Newmark newmark;
   RowSink sink(system);
   vbi::State state;

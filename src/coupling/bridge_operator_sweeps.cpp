@@ -298,7 +298,12 @@ __attribute__((target("avx2"))) void forward_with_forces_pipelined(
     double* w1 = w1_buffer + b;
     double* w2 = w2_buffer + b;
     for (Index i = 0; i < std::min(n, block + b); ++i) predict_row(w1, w2, i);
-    for (Index i = 0; i < std::min(n, block); ++i) r_buffer[0][i] = force_row(w1, w2, i);
+    // Four rows at a time where they are interior (a row at a time costs several times more).
+    const Index first_end = std::min(n, block), quad_end = std::min(first_end, n - b);
+    Index i = 0;
+    for (; i < std::min(b, first_end); ++i) r_buffer[0][i] = force_row(w1, w2, i);
+    for (; i + 4 <= quad_end; i += 4) force_quad(md, kd, w1, w2, i, r_buffer[0]);
+    for (; i < first_end; ++i) r_buffer[0][i] = force_row(w1, w2, i);
   }
   // The chains' last three results, in registers: +0 before row 0 (two columns: in pairs).
   double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};

@@ -43,7 +43,8 @@ long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadPr
                       double dt, long n_steps) {
   VehicleBridgeSystem fused(bridge, traffic, road);
   VehicleBridgeSystem general(bridge, traffic, road);
-  general.set_fused_steps(false);
+  fused.set_fused_steps(VehicleBridgeSystem::FusedSteps::always);  // small bridges: not automatic
+  general.set_fused_steps(VehicleBridgeSystem::FusedSteps::never);
   Integrator fused_integrator, general_integrator;
   State a, b;
   a.u = Vector::Zero(fused.n_dofs());
@@ -141,7 +142,8 @@ TEST_CASE("fused step: a state no longer finite stops at the same step with the 
   std::string messages[2];
   for (int path = 0; path < 2; ++path) {
     VehicleBridgeSystem system(bridge, Traffic(car, VehicleMotion{20.0, 5.0}), road);
-    system.set_fused_steps(path == 0);
+    system.set_fused_steps(path == 0 ? VehicleBridgeSystem::FusedSteps::always
+                                     : VehicleBridgeSystem::FusedSteps::never);
     Newmark newmark;
     State state;
     state.u = Vector::Zero(system.n_dofs());
@@ -183,4 +185,21 @@ TEST_CASE("fused step: the portable sweeps (processors without AVX2) give the sa
   }
   detail::portable_fused_sweeps = false;
   CHECK(n_fused == 1500);
+}
+
+TEST_CASE("fused step: automatic only from fused_step_min_dofs bridge DOFs on", "[fused_step]") {
+  const Vehicle car(find_vehicle_preset("quarter_car")->spec);
+  const SmoothRoad road;
+  for (const int elements : {60, 50000}) {  // 120 and 100 000 DOFs
+    BeamSpec spec;
+    spec.span_lengths = {20.0};
+    spec.elements_per_span = elements;
+    const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
+    VehicleBridgeSystem system(bridge, Traffic(car, VehicleMotion{20.0, 5.0}), road);
+    CHECK(system.has_fused_step() == (bridge.n_dofs() >= VehicleBridgeSystem::fused_step_min_dofs));
+    system.set_fused_steps(VehicleBridgeSystem::FusedSteps::always);
+    CHECK(system.has_fused_step());
+    system.set_fused_steps(VehicleBridgeSystem::FusedSteps::never);
+    CHECK_FALSE(system.has_fused_step());
+  }
 }

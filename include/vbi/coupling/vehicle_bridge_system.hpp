@@ -86,18 +86,27 @@ class VehicleBridgeSystem final : public CrossingSystem {
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
   /// The band path's fused step (vehicle_bridge_fused_step.cpp, docs/theory.md §4.8): a bridge
-  /// of half-bandwidth 3 past BridgeOperator::dense_inverse_limit DOFs, with a wheel on it or the
-  /// bridge moving. Three passes over the bridge: predictor, forces and forward sweep; backward
-  /// sweep; wheel update, corrector and finiteness check.
+  /// of half-bandwidth 3 of at least fused_step_min_dofs DOFs, with a wheel on it or the bridge
+  /// moving. Three passes over the bridge: predictor, forces and forward sweep; backward sweep;
+  /// wheel update, corrector and finiteness check.
   bool take_fused_step(const FusedStep& step, FusedStepWork& work, State& state) override;
+  /// Below this many bridge DOFs the integrators' separate passes are as fast or faster: their
+  /// ~35 MB a step at 10⁵ DOFs stay in a 32 MB last-level cache, where the fused step's extra
+  /// instructions cost more than the bytes it saves (measured on the project VM: 0.93–1.10
+  /// against 0.97–1.21 ms a step at 10⁵ DOFs, 1.48–1.56 against 1.39–1.46 at 1.5·10⁵, 12.6–12.9
+  /// against 9.0–9.2 at 10⁶; benchmarks/README.md, "The fused step").
+  static constexpr Index fused_step_min_dofs = 100000;
+  /// automatic: the fused step from fused_step_min_dofs bridge DOFs on; always: on any bridge past
+  /// the dense inverse (the tests, on small bridges); never: the integrators' own passes (the
+  /// reference the fused step is tested and measured against).
+  enum class FusedSteps { automatic, always, never };
   bool has_fused_step() const override {
-    return fused_steps_ && bridge_op_.fused_sweeps() &&
-           n_bridge_ > BridgeOperator::dense_inverse_limit;
+    return fused_steps_ != FusedSteps::never && bridge_op_.fused_sweeps() &&
+           n_bridge_ > BridgeOperator::dense_inverse_limit &&
+           (fused_steps_ == FusedSteps::always || n_bridge_ >= fused_step_min_dofs);
   }
-  /// Whether take_fused_step() takes its passes (true, the default); false: the integrators' own
-  /// passes, the reference the fused step is tested and measured against. Set before the
-  /// integration starts (the integrators ask has_fused_step() then).
-  void set_fused_steps(bool enabled) { fused_steps_ = enabled; }
+  /// Set before the integration starts (the integrators ask has_fused_step() then).
+  void set_fused_steps(FusedSteps mode) { fused_steps_ = mode; }
 
   /// bridge_probes(), then vehicle 1's append_vehicle_probes(), then for each further vehicle k
   /// `v<k>_x_front` and its own columns prefixed `v<k>_`, then the sensor_probes() of the layout
@@ -248,7 +257,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   std::vector<int> wheels_on_;        ///< indices of the wheels on the bridge
   std::vector<double> wheel_speeds_;  ///< signed speed of each wheel on the bridge [m/s]
   long n_vehicle_only_solves_ = 0;
-  bool fused_steps_ = true;
+  FusedSteps fused_steps_ = FusedSteps::automatic;
   std::vector<BridgeOperator::SweepEntry> sweep_entries_;  ///< the fused step's, reserved once
   std::vector<BridgeOperator::SweepEntry> group_entries_;  ///< those of one sweep's columns
   std::vector<BridgeOperator::SweepColumn> sweep_columns_;
