@@ -149,6 +149,17 @@ __attribute__((target("avx2"))) inline void force_quad(const double* const* md,
   std::memcpy(r + i, &result, sizeof result);
 }
 
+/// Row i of the force product's inputs w1 = 0 + α ṽ (the residual's acceleration argument is
+/// zero) and w2 = ũ + β ṽ, with ũ, ṽ from LinearPredictor::predict.
+inline void predict_row(const LinearPredictor& predictor, double alpha, double beta,
+                        const double* u, const double* v, const double* a, double* w1, double* w2,
+                        Index i) {
+  double u_predicted, v_predicted;
+  predictor.predict(u[i], v[i], a[i], u_predicted, v_predicted);
+  w1[i] = 0.0 + alpha * v_predicted;
+  w2[i] = u_predicted + beta * v_predicted;
+}
+
 /// Rows i .. i + 3 of w1 = 0 + α ṽ and w2 = ũ + β ṽ, with LinearPredictor::predict's expressions
 /// in each lane.
 __attribute__((target("avx2"))) inline void predict_quad(
@@ -162,17 +173,6 @@ __attribute__((target("avx2"))) inline void predict_quad(
   const DoubleQuad x2 = u_predicted + beta * v_predicted;
   std::memcpy(w1 + i, &x1, sizeof x1);
   std::memcpy(w2 + i, &x2, sizeof x2);
-}
-
-/// Interior rows [i, end) four at a time; returns the first row not done (fewer than four left).
-/// The force product is bound by its loads: four lanes halve them.
-__attribute__((target("avx2"))) Index force_rows_avx2(const double* const* md,
-                                                      const double* const* kd,
-                                                      const double* __restrict w1,
-                                                      const double* __restrict w2,
-                                                      double* __restrict r, Index i, Index end) {
-  for (; i + 4 <= end; i += 4) force_quad(md, kd, w1, w2, i, r);
-  return i;
 }
 
 /// Prefetches the cache lines of [p, p + count) doubles.
@@ -213,12 +213,7 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
     // buffer[i − i0 + b].
     double* __restrict w1 = w1_buffer + b - i0;
     double* __restrict w2 = w2_buffer + b - i0;
-    for (Index i = first; i < last; ++i) {
-      double u_predicted, v_predicted;
-      predictor.predict(u[i], v[i], a[i], u_predicted, v_predicted);
-      w1[i] = 0.0 + alpha * v_predicted;
-      w2[i] = u_predicted + beta * v_predicted;
-    }
+    for (Index i = first; i < last; ++i) predict_row(predictor, alpha, beta, u, v, a, w1, w2, i);
     // r = 0 − (M w1 + K w2), the terms in subtract_band_forces' order; r[i] at r_buffer[i − i0].
     double* __restrict r = r_buffer - i0;
     const auto one_row = [&](Index i) { r[i] = 0.0 - band_force_row(md, kd, w1, w2, i, n, b); };
@@ -226,8 +221,6 @@ void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double 
                 interior_end = std::max(interior_begin, std::min(i1, n - b));
     for (Index i = i0; i < std::min(i1, interior_begin); ++i) one_row(i);
     Index i = interior_begin;
-    if (!detail::portable_fused_sweeps && has_avx2())
-      i = force_rows_avx2(md, kd, w1, w2, r, i, interior_end);
     for (; i + 2 <= interior_end; i += 2)
       store_pair(r + i, DoublePair{0.0, 0.0} - band_force_pair(md, kd, w1, w2, i, b));
     for (; i < i1; ++i) one_row(i);
@@ -283,10 +276,7 @@ __attribute__((target("avx2"))) void forward_with_forces_pipelined(
   double w1_buffer[block + 2 * b], w2_buffer[block + 2 * b];
   double r_buffer[2][block];
   const auto predict_row = [&](double* w1, double* w2, Index i) {
-    double u_predicted, v_predicted;
-    predictor.predict(u[i], v[i], a[i], u_predicted, v_predicted);
-    w1[i] = 0.0 + alpha * v_predicted;
-    w2[i] = u_predicted + beta * v_predicted;
+    vbi::predict_row(predictor, alpha, beta, u, v, a, w1, w2, i);
   };
   // Row i of r = 0 − (M w1 + K w2) in subtract_band_forces' order (any row).
   const auto force_row = [&](const double* w1, const double* w2, Index i) {
