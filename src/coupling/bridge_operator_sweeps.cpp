@@ -113,64 +113,64 @@ void sweep_pointers(const BandDiagonals& m, const BandDiagonals& k,
   }
 }
 
-/// Four doubles in one AVX register (vector extension, as DoublePair): lane by lane the same IEEE
-/// products and sums as the scalar code. Used only inside functions compiled for AVX2, and only
-/// products and sums: no FMA is enabled there, so nothing is contracted (the same bits).
-using DoubleQuad = double __attribute__((vector_size(32)));
+// The kernels below are written once, on eight-lane vectors, and compiled three times through
+// thin wrappers with their own target (forward_with_forces_sse2, _avx2, _avx512): every helper is
+// always inlined into the wrapper, so its vectors become one AVX-512 register, two AVX ones or
+// four SSE2 ones. Lane by lane they are the scalar code's IEEE products and sums: this file is
+// compiled with -ffp-contract=off (CMakeLists.txt), so no product and sum is fused into an FMA.
+// The helpers are always inlined: no vector crosses a call, so the ABI note does not apply.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
 
-/// Whether this processor runs AVX2 (checked once, after the CPU model is initialised: the
-/// check may run before the library's own constructors).
-bool has_avx2() {
-  static const bool yes = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") != 0);
-  return yes;
-}
+/// Eight doubles (vector extension, as DoublePair).
+using DoubleOctet = double __attribute__((vector_size(64)));
+constexpr Index lanes = 8;
 
-__attribute__((target("avx2"))) inline DoubleQuad load_quad(const double* p) {
-  DoubleQuad x;
+[[gnu::always_inline]] inline DoubleOctet load_octet(const double* p) {
+  DoubleOctet x;
   std::memcpy(&x, p, sizeof x);  // unaligned
   return x;
 }
 
-/// Interior rows i .. i + 3 of r = 0 − (M w1 + K w2), the terms in subtract_band_forces' order
+/// Interior rows i .. i + 7 of r = 0 − (M w1 + K w2), the terms in subtract_band_forces' order
 /// (bridge_operator.cpp) in each lane.
-__attribute__((target("avx2"))) inline void force_quad(const double* const* md,
-                                                       const double* const* kd,
-                                                       const double* __restrict w1,
-                                                       const double* __restrict w2, Index i,
-                                                       double* __restrict r) {
-  DoubleQuad sum =
-      load_quad(md[0] + i) * load_quad(w1 + i) + load_quad(kd[0] + i) * load_quad(w2 + i);
+[[gnu::always_inline]] inline void force_octet(const double* const* md, const double* const* kd,
+                                               const double* __restrict w1,
+                                               const double* __restrict w2, Index i,
+                                               double* __restrict r) {
+  DoubleOctet sum =
+      load_octet(md[0] + i) * load_octet(w1 + i) + load_octet(kd[0] + i) * load_octet(w2 + i);
   for (Index d = 1; d <= b; ++d)
-    sum += load_quad(md[d] + i - d) * load_quad(w1 + i - d) +
-           load_quad(kd[d] + i - d) * load_quad(w2 + i - d) +
-           load_quad(md[d] + i) * load_quad(w1 + i + d) +
-           load_quad(kd[d] + i) * load_quad(w2 + i + d);
-  const DoubleQuad result = DoubleQuad{0.0, 0.0, 0.0, 0.0} - sum;
+    sum += load_octet(md[d] + i - d) * load_octet(w1 + i - d) +
+           load_octet(kd[d] + i - d) * load_octet(w2 + i - d) +
+           load_octet(md[d] + i) * load_octet(w1 + i + d) +
+           load_octet(kd[d] + i) * load_octet(w2 + i + d);
+  const DoubleOctet result = DoubleOctet{} - sum;  // 0 − sum, as the scalar row
   std::memcpy(r + i, &result, sizeof result);
 }
 
 /// Row i of the force product's inputs w1 = 0 + α ṽ (the residual's acceleration argument is
 /// zero) and w2 = ũ + β ṽ, with ũ, ṽ from LinearPredictor::predict.
-inline void predict_row(const LinearPredictor& predictor, double alpha, double beta,
-                        const double* u, const double* v, const double* a, double* w1, double* w2,
-                        Index i) {
+[[gnu::always_inline]] inline void predict_row(const LinearPredictor& predictor, double alpha,
+                                               double beta, const double* u, const double* v,
+                                               const double* a, double* w1, double* w2, Index i) {
   double u_predicted, v_predicted;
   predictor.predict(u[i], v[i], a[i], u_predicted, v_predicted);
   w1[i] = 0.0 + alpha * v_predicted;
   w2[i] = u_predicted + beta * v_predicted;
 }
 
-/// Rows i .. i + 3 of w1 = 0 + α ṽ and w2 = ũ + β ṽ, with LinearPredictor::predict's expressions
-/// in each lane.
-__attribute__((target("avx2"))) inline void predict_quad(
-    const LinearPredictor& predictor, double alpha, double beta, const double* __restrict u,
-    const double* __restrict v, const double* __restrict a, double* __restrict w1,
-    double* __restrict w2, Index i) {
-  const DoubleQuad ui = load_quad(u + i), vi = load_quad(v + i), ai = load_quad(a + i);
-  const DoubleQuad u_predicted = ui + predictor.h * vi + predictor.c_u * ai;
-  const DoubleQuad v_predicted = vi + predictor.c_v * ai;
-  const DoubleQuad x1 = DoubleQuad{0.0, 0.0, 0.0, 0.0} + alpha * v_predicted;
-  const DoubleQuad x2 = u_predicted + beta * v_predicted;
+/// Rows i .. i + 7 of w1 and w2, with LinearPredictor::predict's expressions in each lane.
+[[gnu::always_inline]] inline void predict_octet(const LinearPredictor& predictor, double alpha,
+                                                 double beta, const double* __restrict u,
+                                                 const double* __restrict v,
+                                                 const double* __restrict a, double* __restrict w1,
+                                                 double* __restrict w2, Index i) {
+  const DoubleOctet ui = load_octet(u + i), vi = load_octet(v + i), ai = load_octet(a + i);
+  const DoubleOctet u_predicted = ui + predictor.h * vi + predictor.c_u * ai;
+  const DoubleOctet v_predicted = vi + predictor.c_v * ai;
+  const DoubleOctet x1 = DoubleOctet{} + alpha * v_predicted;
+  const DoubleOctet x2 = u_predicted + beta * v_predicted;
   std::memcpy(w1 + i, &x1, sizeof x1);
   std::memcpy(w2 + i, &x2, sizeof x2);
 }
@@ -180,191 +180,223 @@ inline void prefetch_doubles(const double* p, Index count) {
   for (Index i = 0; i < count; i += 8) __builtin_prefetch(p + i);
 }
 
-/// The sweep with forces: column 0's right-hand side is the force product of the predicted state.
-///
-/// By blocks of rows, in three tight loops a block whose buffers stay in L1: the predictor (w),
-/// the force product (r), the chains. The chains are latency-bound (one product and one
-/// difference on each column's chain a row) and leave the memory system idle, so they prefetch
-/// the next block's M, K, u, v, a and factor: the other two loops then find their data in cache.
-/// The predicted state and r never go to memory.
-template <int K>
-void forward_with_forces(const BandDiagonals& m, const BandDiagonals& k, double alpha, double beta,
-                         const LinearPredictor& predictor, const double* __restrict u,
-                         const double* __restrict v, const double* __restrict a, const Band& factor,
-                         const BridgeOperator::SweepEntry* entries, int n_entries,
-                         const BridgeOperator::SweepColumn* columns) {
-  constexpr Index block = 256;
-  const Index n = m.n();
-  const double* const data = factor.data();
-  double* y[K];
-  Index start[K];
-  const double* md[b + 1];
-  const double* kd[b + 1];
-  sweep_pointers(m, k, columns, y, start, md, kd);
-  EntryCursor cursor{entries, n_entries};
-  double w1_buffer[block + 2 * b], w2_buffer[block + 2 * b], r_buffer[block];
-  // The chains' last three results, in registers: +0 before row 0.
-  double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};
-  for (Index i0 = 0; i0 < n; i0 += block) {
-    const Index i1 = std::min(n, i0 + block);
-    const Index first = std::max<Index>(0, i0 - b), last = std::min(n, i1 + b);
-    // w1 = 0 + α ṽ (the residual's acceleration argument is zero), w2 = ũ + β ṽ, for the block
-    // and b rows each side (recomputed by the next block: the same bits); w[i] lives at
-    // buffer[i − i0 + b].
-    double* __restrict w1 = w1_buffer + b - i0;
-    double* __restrict w2 = w2_buffer + b - i0;
-    for (Index i = first; i < last; ++i) predict_row(predictor, alpha, beta, u, v, a, w1, w2, i);
-    // r = 0 − (M w1 + K w2), the terms in subtract_band_forces' order; r[i] at r_buffer[i − i0].
-    double* __restrict r = r_buffer - i0;
-    const auto one_row = [&](Index i) { r[i] = 0.0 - band_force_row(md, kd, w1, w2, i, n, b); };
-    const Index interior_begin = std::max(i0, b),
-                interior_end = std::max(interior_begin, std::min(i1, n - b));
-    for (Index i = i0; i < std::min(i1, interior_begin); ++i) one_row(i);
-    Index i = interior_begin;
-    for (; i + 2 <= interior_end; i += 2)
-      store_pair(r + i, DoublePair{0.0, 0.0} - band_force_pair(md, kd, w1, w2, i, b));
-    for (; i < i1; ++i) one_row(i);
-    // The chains through the block, prefetching the next block's data beside them.
-    const Index next_first = std::min(n, i1 + block), next_last = std::min(n, i1 + 2 * block);
-    const Index prefetch_rows = next_last - next_first;
-    Index prefetched = 0;  // rows of the next block prefetched so far
-    for (Index j = i0; j < i1; ++j) {
-      if (prefetched < prefetch_rows && ((j - i0) & 7) == 0) {
-        // Eight rows of each stream (one cache line) per eight rows of the chain.
-        const Index p = next_first + prefetched;
-        const Index count = std::min<Index>(8, prefetch_rows - prefetched);
-        for (Index d = 0; d <= b; ++d) {
-          __builtin_prefetch(md[d] + p + b);
-          __builtin_prefetch(kd[d] + p + b);
-        }
-        __builtin_prefetch(u + p + b);
-        __builtin_prefetch(v + p + b);
-        __builtin_prefetch(a + p + b);
-        prefetch_doubles(data + (p) * (b + 1), count * (b + 1));
-        prefetched += count;
-      }
-      double x[K] = {};
-      x[0] = r[j];
-      if (cursor.next_row() == j) cursor.take<true>(j, x);
-      forward_chain_row(data, j, x, previous1, previous2, previous3, y, start);
-    }
-  }
-}
+/// What the sweep with forces reads.
+struct ForcesSweep {
+  const BandDiagonals& m;
+  const BandDiagonals& k;
+  double alpha, beta;  // Rayleigh's C = α M + β K
+  const LinearPredictor& predictor;
+  const double* u;
+  const double* v;
+  const double* a;
+  const Band& factor;
+  const BridgeOperator::SweepEntry* entries;
+  int n_entries;
+  const BridgeOperator::SweepColumn* columns;
+};
 
-/// forward_with_forces for processors with AVX2, software-pipelined: while the chains run
-/// through block k, the same loop predicts and forms the force product of block k + 1 (four rows
-/// of each a turn, the product four rows at a time), so the chains' latency and the product's
-/// loads overlap instead of following each other. The same expressions as forward_with_forces in
-/// every lane: the same bits.
+/// The sweep with forces: column 0's right-hand side is the force product of the predicted
+/// state. Software-pipelined by blocks of rows: while the chains run through block k, the same
+/// loop forms the force product of block k + 1 and predicts block k + 2, eight rows of each a
+/// turn, so the chains' latency (one product and one difference on each column's chain a row)
+/// and the product's loads overlap instead of following each other. The predicted state and r
+/// live in buffers that stay in L1 and never go to memory. The loop prefetches its streams in
+/// software: it reads more of them than the hardware prefetcher follows.
+///
+/// Why the predictor runs a whole block ahead of the product: the product reads w at offsets of
+/// −3 .. +3 rows, across the predictor's vector stores, which the processor cannot forward from
+/// its store queue; such a load waits until the stores are written to L1, and stores are written
+/// only after everything older retires — the chains, which finish last. With the predictor a few
+/// rows ahead (the first version) the product waited on the chains and the loop cost the sum of
+/// its parts; a block ahead, the stores are long written when the product reads them
+/// (benchmarks/README.md, "The fused step's first pass").
 template <int K>
-__attribute__((target("avx2"))) void forward_with_forces_pipelined(
-    const BandDiagonals& m, const BandDiagonals& k, double alpha, double beta,
-    const LinearPredictor& predictor, const double* __restrict u, const double* __restrict v,
-    const double* __restrict a, const Band& factor, const BridgeOperator::SweepEntry* entries,
-    int n_entries, const BridgeOperator::SweepColumn* columns) {
-  constexpr Index block = 256;           // a multiple of 4
-  constexpr Index prefetch_ahead = 512;  // rows
+[[gnu::always_inline]] inline void forward_with_forces(const ForcesSweep& sweep) {
+  constexpr Index block = 256;           // a multiple of the lanes
+  constexpr Index prefetch_ahead = 768;  // rows: the farthest prefetch (u, v, a)
+  const BandDiagonals& m = sweep.m;
+  const LinearPredictor& predictor = sweep.predictor;
+  const double alpha = sweep.alpha, beta = sweep.beta;
+  const double* __restrict u = sweep.u;
+  const double* __restrict v = sweep.v;
+  const double* __restrict a = sweep.a;
   const Index n = m.n();
-  const double* const data = factor.data();
+  const double* const data = sweep.factor.data();
   double* y[K];
   Index start[K];
   const double* md[b + 1];
   const double* kd[b + 1];
-  sweep_pointers(m, k, columns, y, start, md, kd);
-  EntryCursor cursor{entries, n_entries};
-  // w of the block being formed, rows [base − b, base + block + b): w[i] at buffer[i − base + b].
-  double w1_buffer[block + 2 * b], w2_buffer[block + 2 * b];
+  sweep_pointers(m, sweep.k, sweep.columns, y, start, md, kd);
+  EntryCursor cursor{sweep.entries, sweep.n_entries};
+  // The w of two blocks, alternately: block k's rows [s − b, s + block + b) (s = k · block) in
+  // buffer k mod 2, w[i] at buffer[i − s + b].
+  double w1_buffer[2][block + 2 * b], w2_buffer[2][block + 2 * b];
   double r_buffer[2][block];
-  const auto predict_row = [&](double* w1, double* w2, Index i) {
-    vbi::predict_row(predictor, alpha, beta, u, v, a, w1, w2, i);
+  const auto predict_one = [&](double* w1, double* w2, Index i) {
+    predict_row(predictor, alpha, beta, u, v, a, w1, w2, i);
   };
   // Row i of r = 0 − (M w1 + K w2) in subtract_band_forces' order (any row).
-  const auto force_row = [&](const double* w1, const double* w2, Index i) {
+  const auto force_one = [&](const double* w1, const double* w2, Index i) {
     return 0.0 - band_force_row(md, kd, w1, w2, i, n, b);
   };
-
-  // Block 0's w and r before the loop.
+  // Block 0's w and r, and block 1's w, before the loop.
   {
-    double* w1 = w1_buffer + b;
-    double* w2 = w2_buffer + b;
-    for (Index i = 0; i < std::min(n, block + b); ++i) predict_row(w1, w2, i);
-    // Four rows at a time where they are interior (a row at a time costs several times more).
-    const Index first_end = std::min(n, block), quad_end = std::min(first_end, n - b);
+    double* w1 = w1_buffer[0] + b;
+    double* w2 = w2_buffer[0] + b;
+    for (Index i = 0; i < std::min(n, block + b); ++i) predict_one(w1, w2, i);
+    const Index first_end = std::min(n, block), interior_end = std::min(first_end, n - b);
     Index i = 0;
-    for (; i < std::min(b, first_end); ++i) r_buffer[0][i] = force_row(w1, w2, i);
-    for (; i + 4 <= quad_end; i += 4) force_quad(md, kd, w1, w2, i, r_buffer[0]);
-    for (; i < first_end; ++i) r_buffer[0][i] = force_row(w1, w2, i);
+    for (; i < std::min(b, first_end); ++i) r_buffer[0][i] = force_one(w1, w2, i);
+    for (; i + lanes <= interior_end; i += lanes) force_octet(md, kd, w1, w2, i, r_buffer[0]);
+    for (; i < first_end; ++i) r_buffer[0][i] = force_one(w1, w2, i);
+    if (block < n) {
+      double* next1 = w1_buffer[1] + b - block;
+      double* next2 = w2_buffer[1] + b - block;
+      for (Index i = block - b; i < std::min(n, 2 * block + b); ++i) predict_one(next1, next2, i);
+    }
   }
   // The chains' last three results, in registers: +0 before row 0 (two columns: in pairs).
   double previous1[K] = {}, previous2[K] = {}, previous3[K] = {};
   DoublePair pair1 = {0.0, 0.0}, pair2 = {0.0, 0.0}, pair3 = {0.0, 0.0};
-  int current = 0;
+
+  // Four rows of the chains. Most groups are plain: past the first b rows, no entry among them,
+  // and column 1 (K = 2) written in all four rows or in none; they go without the per-row
+  // checks, which had cost as many instructions as the rows' arithmetic.
+  const auto chain_rows = [&](const double* r, Index j, Index i1) {
+    const Index entry_offset = cursor.next_row() - j;  // negative: no entry left
+    const bool plain = K <= 2 && j >= b && j + 4 <= i1 && (entry_offset < 0 || entry_offset >= 4) &&
+                       (K != 2 || j >= start[K - 1] || j + 4 <= start[K - 1]);
+    if (plain) {
+      if constexpr (K == 2) {
+        const auto rows = [&](auto write_column1) {
+          for (Index row = j; row < j + 4; ++row) {
+            // The two chains in the lanes of one register (a coefficient times each column's
+            // result: the scalar products and differences).
+            const double* column = data + row * (b + 1);
+            const auto coefficient = [&](Index d) { return DoublePair{column[d], column[d]}; };
+            DoublePair sum = {r[row], 0.0};
+            sum -= coefficient(3) * pair3;
+            sum -= coefficient(2) * pair2;
+            sum -= coefficient(1) * pair1;
+            pair3 = pair2;
+            pair2 = pair1;
+            pair1 = sum;
+            y[0][row] = sum[0];
+            if (decltype(write_column1)::value) y[1][row] = sum[1];
+          }
+        };
+        if (j >= start[1])
+          rows(std::true_type{});
+        else
+          rows(std::false_type{});
+      } else if constexpr (K == 1) {
+        for (Index row = j; row < j + 4; ++row) {
+          const double* column = data + row * (b + 1);
+          double sum = r[row];
+          sum -= column[3] * previous3[0];
+          sum -= column[2] * previous2[0];
+          sum -= column[1] * previous1[0];
+          previous3[0] = previous2[0];
+          previous2[0] = previous1[0];
+          previous1[0] = sum;
+          y[0][row] = sum;
+        }
+      }
+      return;
+    }
+    for (Index row = j; row < std::min(j + 4, i1); ++row) {
+      double x[K] = {};
+      x[0] = r[row];
+      if (cursor.next_row() == row) cursor.take<true>(row, x);
+      const double* column = data + row * (b + 1);
+      if constexpr (K == 2) {
+        DoublePair sum = {x[0], x[1]};
+        const auto coefficient = [&](Index d) { return DoublePair{column[d], column[d]}; };
+        if (row >= b) {
+          sum -= coefficient(3) * pair3;
+          sum -= coefficient(2) * pair2;
+          sum -= coefficient(1) * pair1;
+        } else {
+          if (row == 2) sum -= coefficient(2) * pair2;
+          if (row >= 1) sum -= coefficient(1) * pair1;
+        }
+        pair3 = pair2;
+        pair2 = pair1;
+        pair1 = sum;
+        y[0][row] = sum[0];
+        if (row >= start[1]) y[1][row] = sum[1];
+      } else {
+        forward_chain_row(data, row, x, previous1, previous2, previous3, y, start);
+      }
+    }
+  };
+
+  int current = 0;  // block k mod 2
   for (Index i0 = 0; i0 < n; i0 += block, current ^= 1) {
-    const Index i1 = std::min(n, i0 + block), i2 = std::min(n, i1 + block);
+    const Index i1 = std::min(n, i0 + block), i2 = std::min(n, i1 + block),
+                i3 = std::min(n, i2 + block);
     const double* r = r_buffer[current] - i0;
     double* r_next = r_buffer[current ^ 1] - i1;
-    // The next block's w, rebased at i1 (block k's product, done, needs its w no more).
-    double* w1 = w1_buffer + b - i1;
-    double* w2 = w2_buffer + b - i1;
-    const Index predict_end = std::min(n, i2 + b), quad_end = std::min(i2, n - b);
-    Index predicted = std::max<Index>(0, i1 - b);  // the next row to predict
-    Index formed = i1;                             // the next row of the product
-    for (Index j = i0; j < i1; j += 4) {
-      if ((j & 7) == 0 && j + prefetch_ahead < n) {  // a line of each stream per eight rows
-        const Index p = j + prefetch_ahead;
+    // Block k + 1's w, for its product; block k + 2's, predicted into the buffer block k's
+    // product needs no more.
+    const double* formed_w1 = w1_buffer[current ^ 1] + b - i1;
+    const double* formed_w2 = w2_buffer[current ^ 1] + b - i1;
+    double* predicted_w1 = w1_buffer[current] + b - i2;
+    double* predicted_w2 = w2_buffer[current] + b - i2;
+    const Index interior_end = std::min(i2, n - b);
+    const Index predict_end = i2 < n ? std::min(n, i3 + b) : 0;
+    Index predicted = i2 < n ? i2 - b : 0;  // the next row to predict
+    Index formed = i1;                      // the next row of the product
+    for (Index j = i0; j < i1; j += lanes) {
+      if (j + prefetch_ahead < n) {  // a line of each stream per eight rows
+        // 512 rows ahead of their use: M, K for the product (a block ahead of the chains), the
+        // factor for the chains; u, v, a for the predictor (two blocks ahead).
+        const Index p = j + 512, q = j + prefetch_ahead;
         for (Index d = 0; d <= b; ++d) {
           __builtin_prefetch(md[d] + p);
           __builtin_prefetch(kd[d] + p);
         }
-        __builtin_prefetch(u + p);
-        __builtin_prefetch(v + p);
-        __builtin_prefetch(a + p);
+        __builtin_prefetch(u + q);
+        __builtin_prefetch(v + q);
+        __builtin_prefetch(a + q);
         prefetch_doubles(data + p * (b + 1), 8 * (b + 1));
       }
-      if (predicted + 4 <= predict_end) {
-        predict_quad(predictor, alpha, beta, u, v, a, w1, w2, predicted);
-        predicted += 4;
+      if (predicted + lanes <= predict_end) {
+        predict_octet(predictor, alpha, beta, u, v, a, predicted_w1, predicted_w2, predicted);
+        predicted += lanes;
       } else {
-        for (; predicted < predict_end; ++predicted) predict_row(w1, w2, predicted);
+        for (; predicted < predict_end; ++predicted)
+          predict_one(predicted_w1, predicted_w2, predicted);
       }
-      if (formed + 4 <= quad_end && formed + 4 + b <= predicted) {
-        force_quad(md, kd, w1, w2, formed, r_next);
-        formed += 4;
+      if (formed + lanes <= interior_end) {
+        force_octet(md, kd, formed_w1, formed_w2, formed, r_next);
+        formed += lanes;
       }
-      for (Index row = j; row < std::min(j + 4, i1); ++row) {
-        double x[K] = {};
-        x[0] = r[row];
-        if (cursor.next_row() == row) cursor.take<true>(row, x);
-        const double* column = data + row * (b + 1);
-        if constexpr (K == 2) {
-          // The two chains in the lanes of one register (a coefficient times each column's
-          // result: the scalar products and differences).
-          DoublePair sum = {x[0], x[1]};
-          const auto coefficient = [&](Index d) { return DoublePair{column[d], column[d]}; };
-          if (row >= b) {
-            sum -= coefficient(3) * pair3;
-            sum -= coefficient(2) * pair2;
-            sum -= coefficient(1) * pair1;
-          } else {
-            if (row == 2) sum -= coefficient(2) * pair2;
-            if (row >= 1) sum -= coefficient(1) * pair1;
-          }
-          pair3 = pair2;
-          pair2 = pair1;
-          pair1 = sum;
-          y[0][row] = sum[0];
-          if (row >= start[1]) y[1][row] = sum[1];
-        } else {
-          forward_chain_row(data, row, x, previous1, previous2, previous3, y, start);
-        }
-      }
+      chain_rows(r, j, i1);
+      if (j + 4 < i1) chain_rows(r, j + 4, i1);
     }
-    // The rest of the next block's w and r.
-    while (predicted < predict_end) predict_row(w1, w2, predicted++);
-    for (; formed + 4 <= quad_end; formed += 4) force_quad(md, kd, w1, w2, formed, r_next);
-    for (; formed < i2; ++formed) r_next[formed] = force_row(w1, w2, formed);
+    // The rest of block k + 2's w and block k + 1's r.
+    while (predicted < predict_end) predict_one(predicted_w1, predicted_w2, predicted++);
+    for (; formed + lanes <= interior_end; formed += lanes)
+      force_octet(md, kd, formed_w1, formed_w2, formed, r_next);
+    for (; formed < i2; ++formed) r_next[formed] = force_one(formed_w1, formed_w2, formed);
   }
 }
+
+/// forward_with_forces for the baseline x86-64 processor (SSE2), for AVX2 and for AVX-512.
+template <int K>
+void forward_with_forces_sse2(const ForcesSweep& sweep) {
+  forward_with_forces<K>(sweep);
+}
+template <int K>
+__attribute__((target("avx2"))) void forward_with_forces_avx2(const ForcesSweep& sweep) {
+  forward_with_forces<K>(sweep);
+}
+template <int K>
+__attribute__((target("avx2,avx512f"))) void forward_with_forces_avx512(const ForcesSweep& sweep) {
+  forward_with_forces<K>(sweep);
+}
+#pragma GCC diagnostic pop
 
 /// How far ahead the backward sweep prefetches [rows].
 constexpr Index backward_prefetch_rows = 256;
@@ -424,21 +456,57 @@ void backward_columns(const Band& factor, const BridgeOperator::SweepColumn* col
 }  // namespace
 
 namespace detail {
-bool portable_fused_sweeps = false;
+
+SweepKernel fused_sweep_kernel = SweepKernel::automatic;
+
+bool runs_sweep_kernel(SweepKernel kernel) {
+  // The CPU model is initialised here: this may run before the library's own constructors.
+  // __builtin_cpu_supports also checks that the operating system saves the wide registers.
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") != 0);
+  static const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") != 0;
+  switch (kernel) {
+    case SweepKernel::avx512:
+      return avx512;
+    case SweepKernel::avx2:
+      return avx2;
+    default:
+      return true;
+  }
 }
+
+}  // namespace detail
 
 void BridgeOperator::forward_sweep(const LinearPredictor* forces, const double* u, const double* v,
                                    const double* a, const SweepEntry* entries, int n_entries,
                                    const SweepColumn* columns, int n_columns) const {
-  const BandDiagonals& m = *mass_diagonals_;
-  const BandDiagonals& k = *stiffness_diagonals_;
+  using detail::SweepKernel;
+  SweepKernel kernel = detail::fused_sweep_kernel;
+  if (kernel == SweepKernel::automatic)
+    kernel = detail::runs_sweep_kernel(SweepKernel::avx512) ? SweepKernel::avx512
+             : detail::runs_sweep_kernel(SweepKernel::avx2) ? SweepKernel::avx2
+                                                            : SweepKernel::sse2;
   const auto with_forces = [&](auto n) {
-    if (!detail::portable_fused_sweeps && has_avx2())
-      forward_with_forces_pipelined<decltype(n)::value>(m, k, alpha_, beta_, *forces, u, v, a,
-                                                        factor_band_, entries, n_entries, columns);
-    else
-      forward_with_forces<decltype(n)::value>(m, k, alpha_, beta_, *forces, u, v, a, factor_band_,
-                                              entries, n_entries, columns);
+    constexpr int K = decltype(n)::value;
+    const ForcesSweep sweep{*mass_diagonals_,
+                            *stiffness_diagonals_,
+                            alpha_,
+                            beta_,
+                            *forces,
+                            u,
+                            v,
+                            a,
+                            factor_band_,
+                            entries,
+                            n_entries,
+                            columns};
+    switch (kernel) {
+      case SweepKernel::avx512:
+        return forward_with_forces_avx512<K>(sweep);
+      case SweepKernel::avx2:
+        return forward_with_forces_avx2<K>(sweep);
+      default:
+        return forward_with_forces_sse2<K>(sweep);
+    }
   };
   const auto points = [&](auto n) {
     forward_point_columns<decltype(n)::value>(factor_band_, entries, n_entries, columns);

@@ -162,10 +162,10 @@ TEST_CASE("fused step: a state no longer finite stops at the same step with the 
   CHECK(messages[0] == messages[1]);
 }
 
-TEST_CASE("fused step: the portable sweeps (processors without AVX2) give the same bits too",
+TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives the same bits",
           "[fused_step]") {
-  // On a processor with AVX2 the cases above take the pipelined kernel; here the SSE2 one.
-  detail::portable_fused_sweeps = true;
+  // The cases above take the widest kernel this processor runs; here each one it runs.
+  using detail::SweepKernel;
   BeamSpec spec;
   spec.span_lengths = {25.0, 25.0};
   spec.elements_per_span = 40;
@@ -176,15 +176,20 @@ TEST_CASE("fused step: the portable sweeps (processors without AVX2) give the sa
   back.direction = Direction::backward;
   const SampledProfile road = class_a_road(-20.0, 80.0);
   const Traffic traffic({{&truck, VehicleMotion{18.0, 1.0}}, {&car, back}});
-  long n_fused = 0;
-  try {
-    n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500);
-  } catch (...) {
-    detail::portable_fused_sweeps = false;
-    throw;
+  for (const SweepKernel kernel : {SweepKernel::sse2, SweepKernel::avx2, SweepKernel::avx512}) {
+    if (!detail::runs_sweep_kernel(kernel)) continue;
+    INFO("kernel " << static_cast<int>(kernel));
+    detail::fused_sweep_kernel = kernel;
+    long n_fused = 0;
+    try {
+      n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500);
+    } catch (...) {
+      detail::fused_sweep_kernel = SweepKernel::automatic;
+      throw;
+    }
+    detail::fused_sweep_kernel = SweepKernel::automatic;
+    CHECK(n_fused == 1500);
   }
-  detail::portable_fused_sweeps = false;
-  CHECK(n_fused == 1500);
 }
 
 TEST_CASE("fused step: automatic only from fused_step_min_dofs bridge DOFs on", "[fused_step]") {

@@ -27,9 +27,14 @@
 namespace vbi {
 
 namespace detail {
-/// For the tests: true makes the fused sweeps take their portable (SSE2) kernels on a processor
-/// with AVX2 too, so both are checked on one machine. Not thread-safe; false by default.
-extern bool portable_fused_sweeps;
+/// The builds of the fused step's first sweep (BridgeOperator::forward_sweep with forces): one
+/// kernel compiled for the baseline x86-64 processor (SSE2), for AVX2 and for AVX-512, all giving
+/// the same bits. `automatic` (the default) takes the widest this processor runs; the tests set
+/// each one the machine runs in turn. Not thread-safe.
+enum class SweepKernel { automatic, sse2, avx2, avx512 };
+extern SweepKernel fused_sweep_kernel;
+/// Whether this processor (and its operating system) runs the kernel; `automatic` always.
+bool runs_sweep_kernel(SweepKernel kernel);
 }  // namespace detail
 
 class BridgeOperator {
