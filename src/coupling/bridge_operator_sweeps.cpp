@@ -212,7 +212,14 @@ struct ForcesSweep {
 /// (benchmarks/README.md, "The fused step's first pass").
 template <int K>
 [[gnu::always_inline]] inline void forward_with_forces(const ForcesSweep& sweep) {
-  constexpr Index block = 256;           // a multiple of the lanes
+  // Rows a block, a multiple of the lanes. Not 256: the predictor reads u, v, a 2 · block − b
+  // rows ahead of the chains' stores to column 0, and at 256 rows that is 4 072 bytes. The
+  // processor first matches a load against older stores by the low 12 bits of the address, and
+  // u, v, a and the columns are allocations of their own, each at the same offset in its pages:
+  // so every predictor load looked like one of the chains' pending stores and waited for it (a
+  // step at 10⁶ DOFs 10–20 % slower than with 128, 160, 192, 224 or 320 rows, which all time
+  // alike; benchmarks/README.md, "The fused step's first pass").
+  constexpr Index block = 192;
   constexpr Index prefetch_ahead = 768;  // rows: the farthest prefetch (u, v, a)
   const BandDiagonals& m = sweep.m;
   const LinearPredictor& predictor = sweep.predictor;
@@ -349,8 +356,9 @@ template <int K>
     Index formed = i1;                      // the next row of the product
     for (Index j = i0; j < i1; j += lanes) {
       if (j + prefetch_ahead < n) {  // a line of each stream per eight rows
-        // 512 rows ahead of their use: M, K for the product (a block ahead of the chains), the
-        // factor for the chains; u, v, a for the predictor (two blocks ahead).
+        // 512 rows ahead of the chains: M, K (the product reads them a block ahead of the
+        // chains) and the factor; 768 rows: u, v, a (the predictor reads them two blocks ahead).
+        // The distances matter little (384 to 576 rows timed alike).
         const Index p = j + 512, q = j + prefetch_ahead;
         for (Index d = 0; d <= b; ++d) {
           __builtin_prefetch(md[d] + p);
