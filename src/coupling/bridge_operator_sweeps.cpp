@@ -3,10 +3,11 @@
 // Why: at 10⁶ DOFs the solve's recurrences are latency-bound (each row's result feeds the next:
 // one product and one difference on the chain a row), while the predictor and the force product
 // are bound by their loads and the memory. The forward sweep takes them in its own pass, block by
-// block through buffers that stay in L1, so the predicted state and r never go to memory; on AVX2
-// processors the next block's predictor and product run in the chains' loop and overlap with
-// them. Every pass prefetches in software: it reads more streams than the hardware prefetcher
-// follows (docs/theory.md §4.8; benchmarks/README.md, "The fused step").
+// block through buffers that stay in L1, so the predicted state and r never go to memory; the
+// next blocks' product and predictor run in the chains' loop and overlap with them. Every pass
+// prefetches in software: it reads more streams than the hardware prefetcher follows
+// (docs/theory.md §4.8; benchmarks/README.md, "The fused step" and "The fused step's first
+// pass").
 //
 // Every value is computed by the expressions of the separate passes, in their order: the
 // predictor of LinearPredictor::predict, the force product of subtract_band_forces<3, true>
