@@ -31,16 +31,17 @@ constexpr Index b = 3;  // the half-bandwidth of every beam's M, K and factor
 
 /// Row j of the forward recurrence of band3_ldlt_solve for K columns with right-hand sides x,
 /// the last three results of each column in `previous` (registers, once inlined); a column's rows
-/// below its start are not written (they are +0).
-template <int K>
-inline void forward_chain_row(const double* factor, Index j, const double (&x)[K],
-                              double (&previous1)[K], double (&previous2)[K],
-                              double (&previous3)[K], double* const (&y)[K],
-                              const Index (&start)[K]) {
+/// below its start are not written (they are +0). Interior: the caller knows j >= b.
+template <int K, bool Interior = false>
+[[gnu::always_inline]] inline void forward_chain_row(const double* factor, Index j,
+                                                     const double (&x)[K], double (&previous1)[K],
+                                                     double (&previous2)[K], double (&previous3)[K],
+                                                     double* const (&y)[K],
+                                                     const Index (&start)[K]) {
   const double* column = factor + j * (b + 1);
   for (int c = 0; c < K; ++c) {
     double sum = x[c];
-    if (j >= b) {
+    if (Interior || j >= b) {
       sum -= column[3] * previous3[c];
       sum -= column[2] * previous2[c];
       sum -= column[1] * previous1[c];
@@ -53,6 +54,31 @@ inline void forward_chain_row(const double* factor, Index j, const double (&x)[K
     previous1[c] = sum;
     if (j >= start[c]) y[c][j] = sum;
   }
+}
+
+/// Row j of the forward recurrence for two columns in the lanes of one register: sum holds their
+/// right-hand sides; a coefficient times each column's result, the scalar products and
+/// differences of forward_chain_row in its order. Returns the row's results and moves the last
+/// three on. Interior: the caller knows j >= b.
+template <bool Interior>
+[[gnu::always_inline]] inline DoublePair forward_pair_row(const double* factor, Index j,
+                                                          DoublePair sum, DoublePair& previous1,
+                                                          DoublePair& previous2,
+                                                          DoublePair& previous3) {
+  const double* column = factor + j * (b + 1);
+  const auto coefficient = [&](Index d) { return DoublePair{column[d], column[d]}; };
+  if (Interior || j >= b) {
+    sum -= coefficient(3) * previous3;
+    sum -= coefficient(2) * previous2;
+    sum -= coefficient(1) * previous1;
+  } else {  // the first rows: their terms only
+    if (j == 2) sum -= coefficient(2) * previous2;
+    if (j >= 1) sum -= coefficient(1) * previous1;
+  }
+  previous3 = previous2;
+  previous2 = previous1;
+  previous1 = sum;
+  return sum;
 }
 
 /// Takes the entries of row j into x: a point column's value, or a load added to column 0 (of a
@@ -278,17 +304,8 @@ template <int K>
       if constexpr (K == 2) {
         const auto rows = [&](auto write_column1) {
           for (Index row = j; row < j + 4; ++row) {
-            // The two chains in the lanes of one register (a coefficient times each column's
-            // result: the scalar products and differences).
-            const double* column = data + row * (b + 1);
-            const auto coefficient = [&](Index d) { return DoublePair{column[d], column[d]}; };
-            DoublePair sum = {r[row], 0.0};
-            sum -= coefficient(3) * pair3;
-            sum -= coefficient(2) * pair2;
-            sum -= coefficient(1) * pair1;
-            pair3 = pair2;
-            pair2 = pair1;
-            pair1 = sum;
+            const DoublePair sum =
+                forward_pair_row<true>(data, row, DoublePair{r[row], 0.0}, pair1, pair2, pair3);
             y[0][row] = sum[0];
             if (decltype(write_column1)::value) y[1][row] = sum[1];
           }
@@ -299,15 +316,8 @@ template <int K>
           rows(std::false_type{});
       } else if constexpr (K == 1) {
         for (Index row = j; row < j + 4; ++row) {
-          const double* column = data + row * (b + 1);
-          double sum = r[row];
-          sum -= column[3] * previous3[0];
-          sum -= column[2] * previous2[0];
-          sum -= column[1] * previous1[0];
-          previous3[0] = previous2[0];
-          previous2[0] = previous1[0];
-          previous1[0] = sum;
-          y[0][row] = sum;
+          const double x[1] = {r[row]};
+          forward_chain_row<1, true>(data, row, x, previous1, previous2, previous3, y, start);
         }
       }
       return;
@@ -316,21 +326,9 @@ template <int K>
       double x[K] = {};
       x[0] = r[row];
       if (cursor.next_row() == row) cursor.take<true>(row, x);
-      const double* column = data + row * (b + 1);
       if constexpr (K == 2) {
-        DoublePair sum = {x[0], x[1]};
-        const auto coefficient = [&](Index d) { return DoublePair{column[d], column[d]}; };
-        if (row >= b) {
-          sum -= coefficient(3) * pair3;
-          sum -= coefficient(2) * pair2;
-          sum -= coefficient(1) * pair1;
-        } else {
-          if (row == 2) sum -= coefficient(2) * pair2;
-          if (row >= 1) sum -= coefficient(1) * pair1;
-        }
-        pair3 = pair2;
-        pair2 = pair1;
-        pair1 = sum;
+        const DoublePair sum =
+            forward_pair_row<false>(data, row, DoublePair{x[0], x[1]}, pair1, pair2, pair3);
         y[0][row] = sum[0];
         if (row >= start[1]) y[1][row] = sum[1];
       } else {
