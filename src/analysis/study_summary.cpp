@@ -7,7 +7,6 @@
 
 #include "vbi/analysis/detectability.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/core/random.hpp"
 
 namespace vbi {
 namespace {
@@ -34,7 +33,6 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
   const StudyPlan& p = study.plan();
   const std::size_t n_signals = p.signals.size();
   const std::size_t n_ind = p.indicators.size();
-  const std::size_t n_columns = n_signals * n_ind;
   const std::size_t n_levels = p.n_levels();
   StudySummary summary;
   summary.n_planned = p.n_samples();
@@ -50,7 +48,6 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
     std::size_t group_slot, indicator_slot, level_slot;
     const std::vector<double>* reference;
     const std::vector<double>* changed;
-    std::uint64_t seed;
   };
   std::vector<Task> tasks;
   for (std::size_t g = 0; g < p.n_groups(); ++g) {
@@ -88,7 +85,7 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
           if (l > 0) {
             level.paired_fraction_increase = 1.0 - paired_fraction_decrease(reference, v);
             tasks.push_back({summary.groups.size(), group.indicators.size(), ind.levels.size(),
-                             &reference, &v, stream_seed(p.seed, cell * n_columns + q, "power")});
+                             &reference, &v});
           }
           ind.levels.push_back(std::move(level));
         }
@@ -105,9 +102,9 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
     PowerAnalysisOptions options;
     options.crossings = p.power.crossings;
     options.target_auc = p.power.target_auc;
+    options.false_detection = p.power.false_detection;
     options.false_alarm_rate = p.power.false_alarm_rate;
-    options.bootstrap_resamples = p.power.bootstrap_resamples;
-    options.seed = task.seed;
+    options.paired = true;  // value r of every level is replicate r: the same road
     powers[static_cast<std::size_t>(t)] = analyse_power(*task.reference, *task.changed, options);
   }
   for (std::size_t t = 0; t < tasks.size(); ++t) {
@@ -118,8 +115,7 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
   for (GroupSummary& g : summary.groups)
     for (IndicatorSummary& ind : g.indicators)
       for (const LevelSummary& l : ind.levels)
-        if (!l.is_reference && !ind.first_detected_level && std::isfinite(l.power.auc_two_sided) &&
-            l.power.auc_two_sided >= p.power.target_auc)
+        if (!l.is_reference && !ind.first_detected_level && l.power.crossings_needed)
           ind.first_detected_level = l.level;
 
   // PSD quantiles per group, level and signal over the replicates, streamed one cell and signal

@@ -93,7 +93,7 @@ int merge_command(const CommandLine& cl) {
             << cl.folders.size() << " folders";
   if (samples.n_duplicates > 0) std::cerr << ", " << samples.n_duplicates << " found twice";
   std::cerr << "; wrote " << (fs::path(cl.out_dir) / "samples.csv").string()
-            << ", samples.units.json, spectra.csv, power.csv, summary.json, manifest.json";
+            << ", samples.units.json, spectra.csv, power.csv, summary.json, answer.md, answer.csv, manifest.json";
   if (n_history_files > 0) std::cerr << " and " << n_history_files << " history files";
   std::cerr << "\n";
   if (!m.failed.empty())

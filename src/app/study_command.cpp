@@ -306,7 +306,7 @@ int study_command(const CommandLine& cl) {
             << m.wall_time_s << " s with the outputs; wrote ";
   if (whole)
     std::cerr << (out / "samples.csv").string()
-              << ", samples.units.json, spectra.csv, power.csv, summary.json, manifest.json\n";
+              << ", samples.units.json, spectra.csv, power.csv, summary.json, answer.md, answer.csv, manifest.json\n";
   else
     std::cerr << (out / "manifest.json").string() << " and the part's stores (" << m.selection
               << "); join the parts with vbi merge --out DIR FOLDER...\n";

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -28,6 +29,7 @@ void remove_study_files(const std::string& folder) {
     const bool output =
         name == "journal.jsonl" || name == "samples.csv" || name == "samples.units.json" ||
         name == "spectra.csv" || name == "power.csv" || name == "summary.json" ||
+        name == "answer.md" || name == "answer.csv" ||
         name == "histories" || name == "spectra" || name == "manifest.json" ||
         name == "keys.json" || name == "missing_indices.txt" ||
         (name.rfind("journal.rank", 0) == 0 && entry.path().extension() == ".jsonl") ||
@@ -86,9 +88,11 @@ void count_samples(const CollectedSamples& samples, const std::vector<std::size_
 void write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
                    const CollectedSamples& samples, int n_threads) {
   CollectedSpectra spectra(samples, study);
-  write_study_outputs(
+  const StudyOutputTexts texts = write_study_outputs(
       folder, study, input, samples.table,
       [&](std::size_t index, std::size_t signal) { return spectra(index, signal); }, n_threads);
+  // The answer the study exists to give, on stdout (the progress and the file list: stderr).
+  std::cout << texts.answer_markdown << std::flush;
 }
 
 std::string host_name() {

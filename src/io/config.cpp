@@ -71,6 +71,12 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
 }
 
 void Config::set(const std::string& key, const std::string& value) {
+  // Keys that were removed, with what replaced them: one line that says so, not "unknown".
+  if (key == "study.bootstrap")
+    throw InputError(key, value,
+                     "was removed: the intervals of a study's statistics are analytic now (no "
+                     "resampling, docs/theory.md §6); remove the key (study.false_detection sets "
+                     "their level)");
   if (!is_key(key)) throw InputError(key, value, "unknown key (see vbi --help for the keys)");
   // An empty value is kept: the key's declaration decides what it means (an empty list is refused
   // where levels are needed, an optional number is unset), never a silent default.

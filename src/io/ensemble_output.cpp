@@ -5,6 +5,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "vbi/analysis/study_answer.hpp"
 #include "vbi/analysis/study_summary.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/number_format.hpp"
@@ -147,12 +148,17 @@ std::string summary_json(const Study& study, const StudySummary& summary) {
   for (const StudyAxis& a : p.axes) out["axes"].push_back({{"key", a.key}, {"values", a.values}});
   out["replicates"] = p.replicates;
   out["target_auc"] = p.power.target_auc;
+  out["false_detection"] = p.power.false_detection;
   out["false_alarm_rate"] = p.power.false_alarm_rate;
   out["crossings"] = p.power.crossings;
   out["auc"] =
-      "auc: P(indicator at the level > at the reference) + ties/2; auc_two_sided: max(auc, 1 - "
-      "auc), the direction taken from the data; power[n]: the two-sided AUC of the mean over n "
-      "crossings";
+      "auc: P(indicator at the level > at the reference) + ties/2 over all pairs (Mann-Whitney, "
+      "one crossing, directional) with DeLong's interval; effect_size: (mean change) / sqrt(var "
+      "reference + var level), paired over the replicates, with its interval; power[n].auc: "
+      "Phi(sqrt(n) |effect_size|), the two-sided AUC of the mean over n crossings (in [0.5, 1]), "
+      "null where n is more than the replicates support; crossings_needed: the smallest "
+      "supported n whose lower bound reaches target_auc, a statement wrong with probability <= "
+      "false_detection (docs/theory.md section 6); verdict says why there is none";
   json groups = json::array();
   for (const GroupSummary& g : summary.groups) {
     json group;
@@ -174,17 +180,28 @@ std::string summary_json(const Study& study, const StudySummary& summary) {
         level["p95"] = value(l.p95);
         if (!l.is_reference) {
           const PowerAnalysis& pa = l.power;
-          level["auc"] = value(pa.auc);
-          level["auc_two_sided"] = value(pa.auc_two_sided);
-          level["auc_ci"] = {value(pa.auc_low), value(pa.auc_high)};
+          level["n_pairs"] = pa.n_reference;
+          level["auc"] = value(pa.auc_rank);
+          level["auc_ci"] = {value(pa.auc_rank_low), value(pa.auc_rank_high)};
+          level["mean_change"] = value(pa.mean_change);
+          level["mean_change_ci"] = {value(pa.mean_change_low), value(pa.mean_change_high)};
+          level["effect_size"] = value(pa.effect);
+          level["effect_size_ci"] = {value(pa.effect_low), value(pa.effect_high)};
           level["direction"] = pa.direction;
           level["paired_fraction_increase"] = value(l.paired_fraction_increase);
+          level["supported_crossings"] =
+              std::isinf(pa.supported_crossings) ? json("any") : value(pa.supported_crossings);
           level["crossings_needed"] =
-              pa.crossings_needed ? json(*pa.crossings_needed) : json("not within the plan");
+              pa.crossings_needed ? json(*pa.crossings_needed) : json(nullptr);
+          level["verdict"] = to_string(pa.verdict);
+          level["answer"] = verdict_text(pa, power_options(p.power));
+          level["replicates_needed"] =
+              pa.replicates_needed ? json(*pa.replicates_needed) : json(nullptr);
           json points = json::array();
           for (const PowerPoint& pt : pa.points)
             points.push_back(
                 {{"n_crossings", pt.n_crossings},
+                 {"supported", pt.supported},
                  {"auc", value(pt.auc)},
                  {"auc_ci", {value(pt.auc_low), value(pt.auc_high)}},
                  {"detection_rate", value(pt.detection_rate)},
@@ -234,7 +251,7 @@ void append_csv_rows(const std::vector<SampleColumn>& columns, std::size_t n_row
 
 }  // namespace
 
-std::string write_study_outputs(const std::string& folder, const Study& study,
+StudyOutputTexts write_study_outputs(const std::string& folder, const Study& study,
                                 const StudyInput& input, const StudyTable& table,
                                 const SpectrumFetch& fetch, int n_threads) {
   const StudyPlan& p = study.plan();
@@ -286,7 +303,7 @@ std::string write_study_outputs(const std::string& folder, const Study& study,
   // power.csv, long form.
   std::string power =
       "group,signal,indicator,condition,change,n_crossings,auc,auc_low,auc_high,detection_rate,"
-      "detection_low,detection_high\n";
+      "detection_low,detection_high,supported\n";
   for (const GroupSummary& g : summary.groups)
     for (const IndicatorSummary& ind : g.indicators)
       for (const LevelSummary& l : ind.levels) {
@@ -298,13 +315,18 @@ std::string write_study_outputs(const std::string& folder, const Study& study,
                    std::to_string(pt.n_crossings) + "," + number(pt.auc) + "," +
                    number(pt.auc_low) + "," + number(pt.auc_high) + "," +
                    number(pt.detection_rate) + "," + number(pt.detection_low) + "," +
-                   number(pt.detection_high) + "\n";
+                   number(pt.detection_high) + "," + (pt.supported ? "1" : "0") + "\n";
       }
   files.add_text((dir / "power.csv").string(), power);
-  const std::string text = summary_json(study, summary);
-  files.add_text((dir / "summary.json").string(), text);
+  StudyOutputTexts texts;
+  texts.summary_json = summary_json(study, summary);
+  files.add_text((dir / "summary.json").string(), texts.summary_json);
+  const StudyAnswer answer = study_answer(p, summary);
+  texts.answer_markdown = answer_markdown(p, answer);
+  files.add_text((dir / "answer.md").string(), texts.answer_markdown);
+  files.add_text((dir / "answer.csv").string(), answer_csv(answer));
   files.commit();
-  return text;
+  return texts;
 }
 
 }  // namespace vbi

@@ -109,7 +109,7 @@ constexpr const char* study_anti_alias = "study.anti_alias";
 constexpr const char* study_crossings = "study.crossings";
 constexpr const char* study_target_auc = "study.target_auc";
 constexpr const char* study_false_alarm_rate = "study.false_alarm_rate";
-constexpr const char* study_bootstrap = "study.bootstrap";
+constexpr const char* study_false_detection = "study.false_detection";
 // study: open sections, `<prefix><key or signal>` (keys the user names)
 constexpr const char* study_axis_prefix = "study.axis.";
 constexpr const char* study_draw_prefix = "study.draw.";

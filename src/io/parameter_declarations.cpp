@@ -402,8 +402,10 @@ void declare_study(ParameterList& l, RunParameters& p) {
         {0.5, 1.0, true, true});
   l.add(key::study_false_alarm_rate, p.study_false_alarm_rate, "",
         "false-alarm rate of the detection threshold", {0.0, 1.0, true, true});
-  l.add(key::study_bootstrap, p.study_bootstrap, "",
-        "bootstrap resamples of the confidence intervals", Range::at_least(10));
+  l.add(key::study_false_detection, p.study_false_detection, "",
+        "error rate of a stated number of crossings (the intervals are at 1 - it): in a study "
+        "of no change, the fraction of cells that may state one",
+        {0.0, 0.5, true, false});
 }
 
 bool is_open_study_key(const std::string& k) {

@@ -326,7 +326,7 @@ StudyInput read_study(const Config& config) {
     plan.power.crossings.push_back(static_cast<std::size_t>(integer(key::study_crossings, n)));
   plan.power.target_auc = p.study_target_auc;
   plan.power.false_alarm_rate = p.study_false_alarm_rate;
-  plan.power.bootstrap_resamples = p.study_bootstrap;
+  plan.power.false_detection = p.study_false_detection;
 
   // The plan's size, in floating point so that a product that would wrap cannot pass.
   double n_cells = static_cast<double>(plan.n_levels());

@@ -1,58 +1,53 @@
 #pragma once
 /// \file
-/// How many crossings it takes to detect a damage: from one sample of a damage indicator on the
-/// healthy bridge (`reference`, one value a crossing) and one at a damage level (`changed`), the
-/// separability of the two when the indicator is averaged over n crossings, with bootstrap
-/// confidence intervals, and the smallest n of a plan that reaches a target.
+/// How many crossings it takes to detect a damage, as a statement with a controlled error rate
+/// (docs/theory.md §6). Input: one value of a damage indicator a crossing, on the reference
+/// (healthy) bridge and at a changed condition; in a study the two are paired, value i of both on
+/// replicate i (the same road).
 ///
-/// Definitions (A is an area under the ROC curve [-], 0.5 = indistinguishable, 1 = separated):
-/// - Directional AUC: A = P(C > R) + ½ P(C = R) for one value C of `changed` and one value R of
-///   `reference`, the exact Mann–Whitney statistic of the two samples.
-/// - AUC of the mean of n crossings: A_n = P(mean of n values drawn with replacement from
-///   `changed` > mean of n drawn from `reference`) + ½ P(tie). A_1 = A (exact). For n > 1 it is
-///   estimated from `mean_draws` (M) such means a side (the rank AUC of the two sets of means),
-///   with a Monte Carlo standard error of up to 0.02 at M = 400 (less as A_n nears 1).
-/// - Direction: for n = 1, +1 if A >= 0.5 (the indicator rises with the change), −1 otherwise;
-///   for n > 1, the sign of the difference of the two sample means, the quantity the mean of n
-///   crossings converges on (it can differ from the ranks' for a skewed or two-humped indicator,
-///   e.g. an identified frequency that sometimes locks onto another peak). Both are chosen from
-///   the data, because which way a damage moves an indicator is not known in advance; two-sided
-///   AUC = A_n in its direction. The price of not knowing the sign: for two samples of the same
-///   distribution the two-sided AUC is biased above 0.5, by O(1/sqrt(sample size)) at n = 1
-///   (0.8 sqrt((m + k + 1) / (12 m k)) = 0.023 for 200 a side), and more as n grows (below).
-/// - Detection rate at false-alarm rate α for n crossings: the threshold is the (1 − α) quantile
-///   of the reference n-means (direction −1: the α quantile); the rate is the fraction of changed
-///   n-means beyond it (above; direction −1: below) [-]. n = 1 uses the samples themselves.
-///   Quantiles interpolate linearly between order statistics (as vbi::percentile). For two samples
-///   of the same distribution the rate exceeds α a little, from the sample quantile and the
-///   direction chosen from the data: 0.062 on average for α = 0.05, n = 1, 200 a side (4000
-///   simulated data sets).
-/// - Confidence intervals: percentile bootstrap. Each of B replicates resamples both samples with
-///   replacement (same sizes), recomputes the quantity (n-means drawn from the resamples) and the
-///   interval is the (1 − c)/2 and (1 + c)/2 percentiles of the B values. The direction is held at
-///   the one of the full data, so a lower bound below 0.5 says that even the sign of the change
-///   is not established.
+/// Model. The mean of an indicator over n independent crossings is, by the central limit
+/// theorem, close to normal with the indicator's mean μ and variance σ²/n. The separability of the
+/// n-crossing means of the changed and the reference bridge is then
+///   AUC_n = P(changed n-mean beyond the reference n-mean, in the direction of the change)
+///         = Φ(√n δ),   δ = |μ_C − μ_R| / √(σ_R² + σ_C²)   (the standardised change [-]).
+/// For two normal populations of one σ and separation d = Δμ/σ: AUC_n = Φ(d √n / √2). AUC_n is
+/// two-sided by construction: in [0.5, 1] whichever way the indicator moves.
 ///
-/// Reading the result: everything is a plug-in estimate that takes the two samples for the two
-/// populations. For n large against the sample sizes, A_n is dominated by the difference of the
-/// two sample means, which is partly chance: A_n -> 1 as n grows for any non-zero difference,
-/// including one between two samples of the same population. The confidence interval shows this
-/// (it widens with n); `crossings_needed` is from the point estimates and does not: for two
-/// samples of 200 of one normal distribution and the default plan it named an n (50 or 100) in
-/// 11 of 300 simulated data sets, while the 95 % interval at n = 100 reached down to 0.5 in 289.
+/// Estimate. Δ̂ = mean of the paired differences C_i − R_i (unpaired: difference of the means),
+/// S² = s_R² + s_C², δ̂ = Δ̂ / S; its standard error from the delta method over the pairs'
+/// influence values (Δ̂ and S² together, so that the uncertainty of the spread counts too), and a
+/// two-sided (1 − α) interval δ̂ ± t SE with Student's t on p − 1 degrees of freedom (Welch's
+/// degrees of freedom unpaired). Under "no change" it is the paired (Welch) t-test of Δ = 0.
 ///
-/// Cost: about 2 M (sum of the n > 1 of the plan) (B + 1) random indices, 3e7 for the defaults,
-/// whatever the sample sizes; the (n, replicate) pairs run on `threads` OpenMP threads.
+/// Decision, at level α = `false_detection`:
+/// - the direction of the change is established when the interval of δ excludes 0;
+/// - n crossings are *supported* by the data when n ≤ n_sup = (Φ⁻¹(target) / (t SE))²: beyond,
+///   the interval of the probit of AUC_n is wider than the distance from chance to the target, so
+///   an AUC_n at the target could not be told from chance. For two independent samples of p
+///   values and one σ, SE ≈ 1/√p and n_sup ≈ p (Φ⁻¹(target)/t)²: 0.43 p for target 0.9 and
+///   α = 0.05 — a statement at n crossings needs about 2.3 n replicates (fewer when the pairs are
+///   correlated through their shared road);
+/// - a number is stated only for a change resolved that well: (Φ⁻¹(target)/δ_low)² <= n_sup,
+///   i.e. δ_low >= t SE, so that the stated n is at most 4 times the point estimate's
+///   (Φ⁻¹(target)/δ̂)²; δ_low is the bound of |δ| nearest zero;
+/// - crossings needed = the smallest n of the plan whose lower confidence bound Φ(√n δ_low)
+///   reaches the target.
+/// P(stating an n that is not enough) ≤ α/2 for any true change (the interval misses δ from
+/// above), and in a null study (δ = 0) P(stating any n) ≤ α. validation/statistics measures both.
 ///
-/// Determinism: the result is a pure function of the finite input values (in their order) and the
-/// options; the random numbers are std::mt19937_64 (its output is fixed by the standard) seeded
-/// through SplitMix64 from (seed, n, replicate), with indices drawn from the raw output by a
-/// bias-free method implemented here, so the numbers are the same on every standard library and
-/// do not depend on the order in which n and the replicates are evaluated.
+/// One crossing without the model: `auc_rank` = P(C > R) + ½ P(C = R), the exact Mann–Whitney
+/// statistic over all pairs (directional: < 0.5 when the indicator falls), with DeLong's interval
+/// (paired: with the covariance of the two placement values of a replicate).
+///
+/// Detection rate at false-alarm rate a for n crossings, in the model: the threshold is the
+/// (1 − a) quantile of the reference n-mean, μ_R + z_{1−a} σ_R/√n on the side of the change; the
+/// rate is Φ((√n |Δ| − z_{1−a} σ_R) / σ_C), its interval from that of Δ (σ held).
+///
+/// Cost: O(p log p) (the ranks), no random numbers: the result is a function of the values.
 
 #include <cstddef>
-#include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace vbi {
@@ -61,51 +56,83 @@ namespace vbi {
 struct PowerAnalysisOptions {
   /// Numbers of crossings n to evaluate (each >= 1), in the order the points are returned.
   std::vector<std::size_t> crossings{1, 2, 5, 10, 20, 50, 100};
-  /// Two-sided AUC a plan must reach to count as detecting the change, in (0.5, 1) [-].
+  /// AUC_n a number of crossings must reach (its lower confidence bound must), in (0.5, 1) [-].
   double target_auc = 0.9;
-  /// False-alarm rate α of the detection rates, in (0, 1) [-].
+  /// α: the error rate of a statement, in (0, 0.5]; the intervals are at confidence 1 − α [-].
+  double false_detection = 0.05;
+  /// False-alarm rate a of the detection rates, in (0, 1) [-].
   double false_alarm_rate = 0.05;
-  /// Bootstrap replicates B of the confidence intervals (>= 1).
-  std::size_t bootstrap_resamples = 200;
-  /// Means of n crossings M drawn a side to estimate A_n for n > 1 (>= 1).
-  std::size_t mean_draws = 400;
-  /// Confidence level c of the intervals, in (0, 1) [-].
-  double confidence = 0.95;
-  /// Seed of every random number of the analysis.
-  std::uint64_t seed = 1;
-  /// OpenMP threads (0: the OpenMP default). The result does not depend on it.
-  int threads = 0;
+  /// Value i of both samples is of replicate i (the same road): the samples must be of one size,
+  /// and the pairs with a non-finite value on either side are dropped. Else two independent
+  /// samples, their non-finite values dropped.
+  bool paired = false;
 };
 
-/// The separability of reference and changed when the indicator is averaged over n crossings.
+/// What the data say about a change.
+enum class PowerVerdict {
+  detected,       ///< crossings_needed holds the answer
+  no_change,      ///< the interval of δ includes 0: not even the direction is established
+  not_supported,  ///< a change, but the n it needs is more than the replicates can speak for
+  beyond_plan,    ///< a resolved change that needs more crossings than the plan's largest n
+  no_spread,      ///< neither sample varies (identical replicates): nothing can be said
+  too_few,        ///< fewer than 2 values (pairs) a side
+};
+
+/// "detected", "no_change", "not_supported", "beyond_plan", "no_spread", "too_few".
+const char* to_string(PowerVerdict verdict);
+
+/// The separability of reference and changed for a mean over n crossings.
 struct PowerPoint {
   std::size_t n_crossings = 0;  ///< n
-  double auc = 0;               ///< two-sided AUC of the mean of n crossings [-]
-  double auc_low = 0;           ///< its confidence interval [-]
+  /// n <= supported_crossings; else the point values and upper bounds are NaN (the lower bounds
+  /// hold at any n)
+  bool supported = false;
+  double auc = 0;             ///< AUC_n = Φ(√n |δ̂|), in [0.5, 1] [-]
+  double auc_low = 0;         ///< its (1 − α) interval, in [0.5, 1] [-]
   double auc_high = 0;
-  double detection_rate = 0;  ///< detection rate at options.false_alarm_rate [-]
-  double detection_low = 0;   ///< its confidence interval [-]
+  double detection_rate = 0;  ///< at options.false_alarm_rate [-]
+  double detection_low = 0;   ///< its interval [-]
   double detection_high = 0;
 };
 
-/// The answer of analyse_power. With fewer than 2 finite values on a side every statistic is NaN,
-/// direction is 0 and crossings_needed is empty.
+/// The answer of analyse_power. Statistics that cannot be formed are NaN.
 struct PowerAnalysis {
   std::size_t n_reference = 0;  ///< finite reference values used
   std::size_t n_changed = 0;    ///< finite changed values used
-  double auc = 0;               ///< directional AUC A = P(C > R) + ½ P(C = R), n = 1, exact [-]
-  double auc_two_sided = 0;     ///< max(A, 1 − A) [-]
-  double auc_low = 0;           ///< bootstrap confidence interval of auc_two_sided [-]
-  double auc_high = 0;
-  int direction = 0;  ///< n = 1: +1 if A >= 0.5 (the indicator rises with the change), else −1
+  bool paired = false;          ///< analysed as pairs (n_reference = n_changed = the pairs)
+  double auc_rank = 0;          ///< P(C > R) + ½ P(C = R), one crossing, no model [-]
+  double auc_rank_low = 0;      ///< DeLong's (1 − α) interval, clipped to [0, 1] [-]
+  double auc_rank_high = 0;
+  double mean_change = 0;       ///< Δ̂ = mean C − mean R [indicator unit]
+  double mean_change_low = 0;   ///< its (1 − α) t interval [indicator unit]
+  double mean_change_high = 0;
+  double effect = 0;            ///< δ̂ = Δ̂ / √(s_R² + s_C²), signed [-]
+  double effect_low = 0;        ///< its (1 − α) interval [-]
+  double effect_high = 0;
+  double effect_se = 0;         ///< standard error of δ̂ [-]
+  int direction = 0;            ///< +1 / −1 when established (the interval excludes 0), else 0
+  /// n_sup: the most crossings the data support (+inf when the effect is known exactly).
+  double supported_crossings = 0;
+  /// The crossings the lower bound needs, (Φ⁻¹(target)/δ_low)², continuous; NaN unless a
+  /// direction is established.
+  double crossings_required = 0;
   std::vector<PowerPoint> points;  ///< one per options.crossings, in that order
-  /// The smallest n of options.crossings whose point AUC reaches options.target_auc; empty if
-  /// none does ("not within the plan").
+  PowerVerdict verdict = PowerVerdict::too_few;
+  /// The smallest n of the plan whose lower bound reaches the target, for a resolved change
+  /// (verdict detected).
   std::optional<std::size_t> crossings_needed;
+  /// For not_supported: about how many replicates (pairs) would resolve the change, if it is as
+  /// large as estimated (the interval's half-width halved against |δ̂|).
+  std::optional<std::size_t> replicates_needed;
 };
 
+/// One sentence for a verdict, as printed in answer.md (e.g. "not supported by 30 replicates:
+/// about 140 needed").
+std::string verdict_text(const PowerAnalysis& analysis, const PowerAnalysisOptions& options);
+
 /// The power analysis of `changed` against `reference` (one value a crossing; non-finite values
-/// are failed crossings and ignored). Throws PreconditionError for options outside their ranges.
+/// are failed crossings and dropped). Throws PreconditionError for options outside their ranges
+/// or paired samples of different sizes.
 PowerAnalysis analyse_power(const std::vector<double>& reference,
                             const std::vector<double>& changed,
                             const PowerAnalysisOptions& options = {});
@@ -114,5 +141,9 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
 /// `reference` value R [-], exact, in O((m + k) log(m + k)). NaN if either side has no finite
 /// value. roc_auc_decrease (detectability.hpp) is the same statistic for a fall.
 double roc_auc(const std::vector<double>& reference, const std::vector<double>& changed);
+
+/// The inverse of the standard normal distribution function Φ (Boost.Math; Φ itself:
+/// distribution.hpp).
+double standard_normal_quantile(double p);
 
 }  // namespace vbi

@@ -91,8 +91,8 @@ std::string indicator_unit(Indicator indicator, const std::string& signal_unit);
 struct PowerSettings {
   std::vector<std::size_t> crossings{1, 2, 5, 10, 20, 50, 100};
   double target_auc = 0.9;
+  double false_detection = 0.05;  ///< α of every statement (power_analysis.hpp)
   double false_alarm_rate = 0.05;
-  std::size_t bootstrap_resamples = 200;
 };
 
 /// A sample's place in the plan.

@@ -2,10 +2,10 @@
 /// \file
 /// What a study's results say, computed from the results alone (io/ only writes it): per group,
 /// signal and indicator, each condition level's quantiles and, against the reference level, the
-/// power analysis (analysis/power_analysis.hpp: AUC with its bootstrap CI, AUC of the mean over n
-/// crossings, the crossings needed to reach the target AUC, the detection rate at the false-alarm
-/// rate) and the paired fraction; per group, level and signal the PSD's quantiles over the
-/// replicates.
+/// paired power analysis (analysis/power_analysis.hpp: the rank AUC of one crossing with its
+/// interval, the standardised change, AUC of the mean over n crossings, the crossings needed as a
+/// statement at error rate study.false_detection, or why none is made) and the paired fraction;
+/// per group, level and signal the PSD's quantiles over the replicates.
 
 #include <optional>
 #include <string>
@@ -36,7 +36,7 @@ struct IndicatorSummary {
   std::string name;  ///< `<signal>_<indicator>`
   std::string unit;
   std::vector<LevelSummary> levels;
-  /// The first level (in plan order) whose two-sided AUC for one crossing reaches the target.
+  /// The first level (in plan order) for which a number of crossings is stated.
   std::optional<std::size_t> first_detected_level;
 };
 

@@ -56,11 +56,17 @@ std::vector<SampleColumn> sample_columns(const Study& study, const StudyInput& i
 /// gives the same bytes.
 std::string summary_json(const Study& study, const StudySummary& summary);
 
-/// Writes samples.csv, samples.units.json, spectra.csv, power.csv and summary.json from the
-/// done samples of `table` (any subset of the plan: an interrupted run writes what is done) and
-/// their spectra through `fetch` (called in index order); the statistics are analysis/'s
-/// summarize(). samples.csv is streamed: memory does not grow with it. Returns the summary text.
-std::string write_study_outputs(const std::string& folder, const Study& study,
+/// What write_study_outputs wrote that a caller shows: summary.json's text and answer.md's.
+struct StudyOutputTexts {
+  std::string summary_json;
+  std::string answer_markdown;
+};
+
+/// Writes samples.csv, samples.units.json, spectra.csv, power.csv, summary.json, answer.md and
+/// answer.csv from the done samples of `table` (any subset of the plan: an interrupted run writes
+/// what is done) and their spectra through `fetch` (called in index order); the statistics are
+/// analysis/'s summarize(). samples.csv is streamed: memory does not grow with it.
+StudyOutputTexts write_study_outputs(const std::string& folder, const Study& study,
                                 const StudyInput& input, const StudyTable& table,
                                 const SpectrumFetch& fetch, int n_threads = 0);
 

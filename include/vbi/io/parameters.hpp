@@ -96,7 +96,7 @@ struct RunParameters {
   std::vector<double> study_crossings{1, 2, 5, 10, 20, 50, 100};
   double study_target_auc = 0.9;
   double study_false_alarm_rate = 0.05;
-  std::size_t study_bootstrap = 200;
+  double study_false_detection = 0.05;
 };
 
 /// Binds every key to its field of `p` (declaration order = help order).

@@ -1,0 +1,145 @@
+#include "vbi/analysis/study_answer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "vbi/core/error.hpp"
+
+namespace vbi {
+namespace {
+
+std::string whole(double x) { return std::to_string(static_cast<long long>(std::ceil(x))); }
+
+// What answer.md shows in a cell: short; the sentence above the table says what they mean.
+std::string cell_text(const PowerAnalysis& a, const PowerSettings& settings) {
+  switch (a.verdict) {
+    case PowerVerdict::detected:
+      return std::to_string(*a.crossings_needed);
+    case PowerVerdict::no_change:
+      return "no change";
+    case PowerVerdict::not_supported:
+      return a.replicates_needed ? "more replicates (~" + std::to_string(*a.replicates_needed) + ")"
+                                 : "more replicates";
+    case PowerVerdict::beyond_plan: {
+      const std::size_t largest =
+          *std::max_element(settings.crossings.begin(), settings.crossings.end());
+      return "> " + std::to_string(largest) + " (~" + whole(a.crossings_required) + ")";
+    }
+    case PowerVerdict::no_spread:
+      return "no spread";
+    case PowerVerdict::too_few:
+      return "too few";
+  }
+  return "";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+std::string markdown_field(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
+PowerAnalysisOptions power_options(const PowerSettings& settings) {
+  PowerAnalysisOptions options;
+  options.crossings = settings.crossings;
+  options.target_auc = settings.target_auc;
+  options.false_detection = settings.false_detection;
+  options.false_alarm_rate = settings.false_alarm_rate;
+  options.paired = true;  // value r of every level is replicate r: the same road
+  return options;
+}
+
+StudyAnswer study_answer(const StudyPlan& plan, const StudySummary& summary) {
+  StudyAnswer answer;
+  for (const std::string& signal : plan.signals)
+    for (Indicator indicator : plan.indicators)
+      answer.rows.push_back(signal + "_" + to_string(indicator));
+  std::map<std::string, std::size_t> row_of;
+  for (std::size_t r = 0; r < answer.rows.size(); ++r) row_of[answer.rows[r]] = r;
+  // One column per group and changed level, the groups in plan order.
+  std::vector<std::vector<std::size_t>> column_of(summary.groups.size(),
+                                                  std::vector<std::size_t>(plan.n_levels(), 0));
+  for (std::size_t g = 0; g < summary.groups.size(); ++g)
+    for (std::size_t l = 1; l < plan.n_levels(); ++l) {
+      column_of[g][l] = answer.columns.size();
+      answer.columns.push_back(
+          {summary.groups[g].group, summary.groups[g].label, plan.condition.labels[l]});
+    }
+  answer.cells.assign(answer.rows.size(), std::vector<AnswerCell>(answer.columns.size()));
+  for (std::size_t g = 0; g < summary.groups.size(); ++g)
+    for (const IndicatorSummary& ind : summary.groups[g].indicators)
+      for (const LevelSummary& level : ind.levels) {
+        if (level.is_reference) continue;
+        AnswerCell& cell = answer.cells[row_of.at(ind.name)][column_of[g][level.level]];
+        cell.present = true;
+        cell.verdict = level.power.verdict;
+        cell.crossings_needed = level.power.crossings_needed.value_or(0);
+        cell.text = cell_text(level.power, plan.power);
+      }
+  return answer;
+}
+
+std::string answer_markdown(const StudyPlan& plan, const StudyAnswer& answer) {
+  std::ostringstream out;
+  const PowerSettings& s = plan.power;
+  out << "Crossings needed so that the mean indicator over that many crossings tells the level "
+         "from the reference with AUC >= "
+      << format_number(s.target_auc) << ", stated from the lower bound of its "
+      << format_number(100 * (1 - s.false_detection))
+      << " % interval (a stated number is too small with probability <= "
+      << format_number(s.false_detection) << "), " << plan.replicates
+      << " replicates a level. \"no change\": the data do not establish a change; \"more "
+         "replicates (~N)\": a change, but its size is not resolved well enough to state a "
+         "number (about N replicates would); \"> n\": more than the plan's largest n.\n\n";
+  // Without axes the groups' one label says nothing: the columns are the levels alone.
+  const bool one_group =
+      answer.columns.empty() || std::all_of(answer.columns.begin(), answer.columns.end(),
+                                            [&](const StudyAnswer::Column& c) {
+                                              return c.group == answer.columns.front().group;
+                                            });
+  out << "| indicator |";
+  for (const StudyAnswer::Column& c : answer.columns)
+    out << " " << markdown_field(one_group ? c.level_label : c.group_label + " " + c.level_label)
+        << " |";
+  out << "\n|---|";
+  for (std::size_t i = 0; i < answer.columns.size(); ++i) out << "---|";
+  out << "\n";
+  for (std::size_t r = 0; r < answer.rows.size(); ++r) {
+    out << "| " << answer.rows[r] << " |";
+    for (const AnswerCell& cell : answer.cells[r])
+      out << " " << (cell.present ? markdown_field(cell.text) : std::string()) << " |";
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string answer_csv(const StudyAnswer& answer) {
+  std::string out = "indicator";
+  for (const StudyAnswer::Column& c : answer.columns)
+    out += "," + csv_field(c.group_label + " | " + c.level_label);
+  out += "\n";
+  for (std::size_t r = 0; r < answer.rows.size(); ++r) {
+    out += answer.rows[r];
+    for (const AnswerCell& cell : answer.cells[r]) {
+      out += ",";
+      if (!cell.present) continue;
+      out += cell.verdict == PowerVerdict::detected ? std::to_string(cell.crossings_needed)
+                                                    : std::string(to_string(cell.verdict));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace vbi
