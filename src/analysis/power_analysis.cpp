@@ -33,13 +33,6 @@ double variance_of(const std::vector<double>& x) {
   return sum / static_cast<double>(x.size() - 1);
 }
 
-double covariance_of(const std::vector<double>& x, const std::vector<double>& y) {
-  const double mx = mean_of(x), my = mean_of(y);
-  double sum = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) sum += (x[i] - mx) * (y[i] - my);
-  return sum / static_cast<double>(x.size() - 1);
-}
-
 // Student's t quantile q on `df` degrees of freedom (df = +inf: the normal one).
 double t_quantile(double q, double df) {
   if (!(df < infinity)) return standard_normal_quantile(q);
@@ -309,13 +302,21 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
   a.effect_se = e.effect_se;
   a.effect_low = e.effect - t * e.effect_se;
   a.effect_high = e.effect + t * e.effect_se;
-  a.direction = a.effect_low > 0 ? 1 : (a.effect_high < 0 ? -1 : 0);
+  // The direction from the t interval of Δ alone: the paired (Welch) t-test of "no change". The
+  // delta-method interval of δ also perturbs S, whose skewness terms can narrow it by chance in a
+  // small skewed sample (measured: 9.5 % of null cells of 20 log-normal values a side).
+  a.direction = a.mean_change_low > 0 ? 1 : (a.mean_change_high < 0 ? -1 : 0);
   const double target_probit = standard_normal_quantile(options.target_auc);
   a.supported_crossings = e.effect_se > 0 ? std::pow(target_probit / (t * e.effect_se), 2)
                                           : infinity;
-  const Folded effect = fold(a.effect_low, a.effect_high);
+  Folded effect = fold(a.effect_low, a.effect_high);
+  // Without an established direction there is no lower bound above chance; and a bound of |δ| on
+  // the other side of zero than the change is none either.
+  if (a.direction == 0 || (a.direction > 0 ? a.effect_low <= 0 : a.effect_high >= 0))
+    effect.low = 0.0;
   const Folded change = fold(a.mean_change_low, a.mean_change_high);
-  a.crossings_required = a.direction != 0 ? std::pow(target_probit / effect.low, 2) : nan;
+  a.crossings_required =
+      a.direction != 0 ? (effect.low > 0 ? std::pow(target_probit / effect.low, 2) : infinity) : nan;
 
   // The model's detection rate for n crossings at a change of magnitude |Δ|.
   const double z_alarm = standard_normal_quantile(1.0 - options.false_alarm_rate);

@@ -126,8 +126,7 @@ TEST_CASE("study: identical condition levels cannot be told apart (AUC 0.5 +- 0.
                  {"study.signals", "axle1_acc,axle_difference,contact1_acc,bridge_mid_acc"},
                  {"study.indicators", "band_power,rms,peak_frequency"},
                  {"study.noise_density.acc", "1e-3"},
-                 {"study.scatter.vehicle.speed", "normal(0, 0.5)"},
-                 {"study.bootstrap", "20"}});
+                 {"study.scatter.vehicle.speed", "normal(0, 0.5)"}});
   const StudyInput in = read_study(c);
   const Study study = make_study(in);
   REQUIRE(study.n_structures() == 1);  // identical levels share one bridge
@@ -139,7 +138,7 @@ TEST_CASE("study: identical condition levels cannot be told apart (AUC 0.5 +- 0.
       for (const LevelSummary& l : ind.levels) {
         if (l.is_reference) continue;
         INFO(ind.name);
-        CHECK(l.power.auc == Approx(0.5).margin(0.1));
+        CHECK(l.power.auc_rank == Approx(0.5).margin(0.1));
         ++checked;
       }
   CHECK(checked == 12);
@@ -318,8 +317,7 @@ TEST_CASE("study summary: quantiles, AUC, paired fraction and crossings needed b
                               {"study.levels", "0 | 0.02 | 0.05"},
                               {"study.replicates", "4"},
                               {"study.signals", "axle1_acc"},
-                              {"study.indicators", "band_power"},
-                              {"study.bootstrap", "20"}});
+                              {"study.indicators", "band_power"}});
   const StudyInput in = read_study(c);
   const Study study = make_study(in);
   REQUIRE(study.plan().n_samples() == 12);
@@ -357,15 +355,22 @@ TEST_CASE("study summary: quantiles, AUC, paired fraction and crossings needed b
   CHECK(ind.levels[0].n_ok == 4);
   CHECK(*ind.levels[1].change == Approx(0.02));
   // Level 1 is {1.5, 2.5, 3.5, 3.5} against {1, 2, 3, 4}: 1 + 2 + 3 + 3 = 9 of 16 pairs up.
-  CHECK(ind.levels[1].power.auc == Approx(9.0 / 16));
+  CHECK(ind.levels[1].power.auc_rank == Approx(9.0 / 16));
   CHECK(ind.levels[1].paired_fraction_increase == Approx(0.75));
+  // Paired differences 0.5, 0.5, 0.5, -0.5: the t interval of the change holds 0.
+  CHECK(ind.levels[1].power.verdict == PowerVerdict::no_change);
+  // Level 2 {10, -, 12, 13} against {1, -, 3, 4} on the three complete pairs: separated (AUC 1),
+  // the same +9 on every pair (the t interval of the change is [9, 9]), but three replicates
+  // cannot size the standardised change: the spread's own uncertainty (t(2) = 4.30) leaves
+  // δ in [1.18, 7.15] around 4.17, more than the factor two a statement needs.
   CHECK(ind.levels[2].n_ok == 3);
-  CHECK(ind.levels[2].power.auc == 1.0);
-  CHECK(ind.levels[2].power.auc_two_sided == 1.0);
-  REQUIRE(ind.levels[2].power.crossings_needed);
-  CHECK(*ind.levels[2].power.crossings_needed == 1);
-  REQUIRE(ind.first_detected_level);
-  CHECK(*ind.first_detected_level == 2);
+  CHECK(ind.levels[2].power.n_reference == 3);
+  CHECK(ind.levels[2].power.auc_rank == 1.0);
+  CHECK(ind.levels[2].power.direction == 1);
+  CHECK(ind.levels[2].power.effect == Approx(9.0 / std::sqrt(14.0 / 3.0)));
+  CHECK(ind.levels[2].power.verdict == PowerVerdict::not_supported);
+  CHECK_FALSE(ind.levels[2].power.crossings_needed);
+  CHECK_FALSE(ind.first_detected_level);
   // PSD quantiles over the replicates: the mean of a constant spectrum per sample.
   bool found = false;
   for (const PsdQuantiles& q : summary.psd)

@@ -10,7 +10,7 @@ trap 'rm -rf "$work"' EXIT
 "$vbi" ensemble --road.profile iso8608 --vehicle.start -10 --study.condition bridge.damage \
   --study.levels 'none|6.75:8.25:0.7' --study.replicates 8 --study.axis.vehicle.speed '15|20' \
   --study.signals axle1_acc,axle_difference,bridge_mid_acc --study.indicators band_power,rms \
-  --study.noise.acc 0.01 --study.bootstrap 20 --out "$work/study" 2> "$work/log.txt"
+  --study.noise.acc 0.01 --out "$work/study" 2> "$work/log.txt"
 /usr/bin/python3 "$here/scripts/plot_study.py" "$work/study" > "$work/table.md" 2>> "$work/log.txt"
 grep -q '| group | indicator | level |' "$work/table.md"
 for f in auc_vs_change auc_vs_crossings indicator_distributions spectra_axle1_acc; do

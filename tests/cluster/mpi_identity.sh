@@ -18,7 +18,7 @@ export OMPI_MCA_btl=self,vader OMPI_MCA_hwloc_base_binding_policy=none OMPI_MCA_
 mpi=("$mpiexec" --oversubscribe)
 base=(--road.profile iso8608 --vehicle.model quarter_car --vehicle.start -5
       --ensemble.damping_ratios 0,0.05 --ensemble.speeds 15,20
-      --ensemble.noise 0.01 --ensemble.speed_scatter 0.5 --study.bootstrap 20)
+      --ensemble.noise 0.01 --ensemble.speed_scatter 0.5)
 plan=("${base[@]}" --ensemble.profiles 60)
 outputs=(samples.csv spectra.csv power.csv summary.json)
 same() {

@@ -17,7 +17,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # 240 quarter-car crossings with sensor noise and a speed scatter (every random stream in play).
 base=(--road.profile iso8608 --vehicle.model quarter_car --vehicle.start -5
       --ensemble.damping_ratios 0,0.05 --ensemble.speeds 15,20
-      --ensemble.noise 0.01 --ensemble.speed_scatter 0.5 --study.bootstrap 20)
+      --ensemble.noise 0.01 --ensemble.speed_scatter 0.5)
 plan=("${base[@]}" --ensemble.profiles 60)
 outputs=(samples.csv spectra.csv power.csv summary.json)
 same() {  # same A B: every output byte for byte
@@ -32,7 +32,7 @@ echo "ok: 1 thread = 2 threads (${#outputs[@]} files, $(($(wc -l < one/samples.c
 # two parts merged.
 traffic=(--road.profile iso8608 --vehicle.model quarter_car --vehicle.start -5
          --ensemble.damping_ratios 0,0.05 --ensemble.profiles 10 --ensemble.noise 0.01
-         --study.bootstrap 20 --traffic.headway 30 --study.axis.traffic.count "0|1"
+         --traffic.headway 30 --study.axis.traffic.count "0|1"
          --study.draw.traffic.headway "uniform(20, 40)")
 "$vbi" study "${traffic[@]}" --threads 1 --out traffic_one 2>/dev/null
 "$vbi" study "${traffic[@]}" --threads 2 --out traffic_two 2>/dev/null

@@ -20,7 +20,8 @@
 /// degrees of freedom unpaired). Under "no change" it is the paired (Welch) t-test of Δ = 0.
 ///
 /// Decision, at level α = `false_detection`:
-/// - the direction of the change is established when the interval of δ excludes 0;
+/// - the direction of the change is established when the t interval of Δ excludes 0 (the paired
+///   or Welch t-test of "no change" at level α);
 /// - n crossings are *supported* by the data when n ≤ n_sup = (Φ⁻¹(target) / (t SE))²: beyond,
 ///   the interval of the probit of AUC_n is wider than the distance from chance to the target, so
 ///   an AUC_n at the target could not be told from chance. For two independent samples of p
@@ -110,7 +111,7 @@ struct PowerAnalysis {
   double effect_low = 0;        ///< its (1 − α) interval [-]
   double effect_high = 0;
   double effect_se = 0;         ///< standard error of δ̂ [-]
-  int direction = 0;            ///< +1 / −1 when established (the interval excludes 0), else 0
+  int direction = 0;  ///< +1 / −1 when established (the interval of Δ excludes 0), else 0
   /// n_sup: the most crossings the data support (+inf when the effect is known exactly).
   double supported_crossings = 0;
   /// The crossings the lower bound needs, (Φ⁻¹(target)/δ_low)², continuous; NaN unless a
