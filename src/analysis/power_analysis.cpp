@@ -172,6 +172,8 @@ void check_options(const PowerAnalysisOptions& o) {
     refuse("false_detection " + format_number(o.false_detection), "must be in (0, 0.5]");
   if (!(o.false_alarm_rate > 0.0 && o.false_alarm_rate < 1.0))
     refuse("false_alarm_rate " + format_number(o.false_alarm_rate), "must be in (0, 1)");
+  if (o.minimum_replicates < 2)
+    refuse("minimum_replicates " + std::to_string(o.minimum_replicates), "must be >= 2");
 }
 
 }  // namespace
@@ -219,7 +221,8 @@ std::string verdict_text(const PowerAnalysis& a, const PowerAnalysisOptions& o) 
     case PowerVerdict::no_spread:
       return "no spread: every replicate is the same";
     case PowerVerdict::too_few:
-      return "too few crossings";
+      return "too few replicates for a statement (" + std::to_string(replicates) +
+             ", at least " + std::to_string(o.minimum_replicates) + " needed)";
   }
   return "";
 }
@@ -362,6 +365,12 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
     a.replicates_needed = static_cast<std::size_t>(std::ceil(pairs * ratio * ratio));
   } else {
     a.verdict = PowerVerdict::beyond_plan;
+  }
+  // Too few replicates to state a number (or to ask for more of them): the statistics stay.
+  if (std::min(r.size(), c.size()) < options.minimum_replicates && a.direction != 0) {
+    a.verdict = PowerVerdict::too_few;
+    a.crossings_needed.reset();
+    a.replicates_needed.reset();
   }
   return a;
 }

@@ -110,7 +110,7 @@ std::string answer_markdown(const StudyPlan& plan, const StudyAnswer& answer) {
                                             });
   out << "| indicator |";
   for (const StudyAnswer::Column& c : answer.columns)
-    out << " " << markdown_field(one_group ? c.level_label : c.group_label + " " + c.level_label)
+    out << " " << markdown_field(one_group ? c.level_label : c.group_label + ", " + c.level_label)
         << " |";
   out << "\n|---|";
   for (std::size_t i = 0; i < answer.columns.size(); ++i) out << "---|";

@@ -75,7 +75,7 @@ void Config::set(const std::string& key, const std::string& value) {
   if (key == "study.bootstrap")
     throw InputError(key, value,
                      "was removed: the intervals of a study's statistics are analytic now (no "
-                     "resampling, docs/theory.md §6); remove the key (study.false_detection sets "
+                     "resampling, docs/theory.md §9); remove the key (study.false_detection sets "
                      "their level)");
   if (!is_key(key)) throw InputError(key, value, "unknown key (see vbi --help for the keys)");
   // An empty value is kept: the key's declaration decides what it means (an empty list is refused

@@ -158,7 +158,7 @@ std::string summary_json(const Study& study, const StudySummary& summary) {
       "Phi(sqrt(n) |effect_size|), the two-sided AUC of the mean over n crossings (in [0.5, 1]), "
       "null where n is more than the replicates support; crossings_needed: the smallest "
       "supported n whose lower bound reaches target_auc, a statement wrong with probability <= "
-      "false_detection (docs/theory.md section 6); verdict says why there is none";
+      "false_detection (docs/theory.md section 9); verdict says why there is none";
   json groups = json::array();
   for (const GroupSummary& g : summary.groups) {
     json group;

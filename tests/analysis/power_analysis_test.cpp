@@ -31,9 +31,12 @@ double brute_force_auc(const std::vector<double>& reference, const std::vector<d
 const std::vector<double> six_reference{1, 2, 3, 4, 5, 6};
 const std::vector<double> six_changed{1.9, 3.1, 3.8, 5.3, 6.0, 7.2};
 
+// Paired, and a statement from 2 pairs on (a study's default needs 10): the decision's logic on
+// samples small enough to check by hand.
 PowerAnalysisOptions paired_options() {
   PowerAnalysisOptions o;
   o.paired = true;
+  o.minimum_replicates = 2;
   return o;
 }
 
@@ -109,6 +112,15 @@ TEST_CASE("power analysis: six pairs by hand (the delta-method interval, the sup
   CHECK(std::isnan(a.points[6].auc_high));
   CHECK(a.points[6].auc_low > a.points[5].auc_low);  // the lower bound holds at any n
   CHECK(verdict_text(a, paired_options()) == "50");
+  // With the default minimum of 10 replicates the same six pairs state nothing.
+  PowerAnalysisOptions study_default;
+  study_default.paired = true;
+  const PowerAnalysis few = analyse_power(six_reference, six_changed, study_default);
+  CHECK(few.verdict == PowerVerdict::too_few);
+  CHECK_FALSE(few.crossings_needed);
+  CHECK(few.effect == a.effect);
+  CHECK(verdict_text(few, study_default) ==
+        "too few replicates for a statement (6, at least 10 needed)");
 }
 
 TEST_CASE("power analysis: AUC_n is two-sided, a fall gives the mirrored answer", "[power]") {
@@ -262,6 +274,9 @@ TEST_CASE("power analysis: options outside their ranges are refused", "[power]")
     o.false_alarm_rate = fa;
     refused(o);
   }
+  o = {};
+  o.minimum_replicates = 1;
+  refused(o);
   o = {};
   o.paired = true;
   CHECK_THROWS_AS(analyse_power({1, 2, 3}, {2, 3}, o), PreconditionError);

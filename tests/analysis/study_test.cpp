@@ -361,14 +361,14 @@ TEST_CASE("study summary: quantiles, AUC, paired fraction and crossings needed b
   CHECK(ind.levels[1].power.verdict == PowerVerdict::no_change);
   // Level 2 {10, -, 12, 13} against {1, -, 3, 4} on the three complete pairs: separated (AUC 1),
   // the same +9 on every pair (the t interval of the change is [9, 9]), but three replicates
-  // cannot size the standardised change: the spread's own uncertainty (t(2) = 4.30) leaves
-  // δ in [1.18, 7.15] around 4.17, more than the factor two a statement needs.
+  // are fewer than a statement needs (and could not size the standardised change: the spread's
+  // own uncertainty, t(2) = 4.30, leaves δ in [1.18, 7.15] around 4.17).
   CHECK(ind.levels[2].n_ok == 3);
   CHECK(ind.levels[2].power.n_reference == 3);
   CHECK(ind.levels[2].power.auc_rank == 1.0);
   CHECK(ind.levels[2].power.direction == 1);
   CHECK(ind.levels[2].power.effect == Approx(9.0 / std::sqrt(14.0 / 3.0)));
-  CHECK(ind.levels[2].power.verdict == PowerVerdict::not_supported);
+  CHECK(ind.levels[2].power.verdict == PowerVerdict::too_few);  // 3 of the 10 a statement needs
   CHECK_FALSE(ind.levels[2].power.crossings_needed);
   CHECK_FALSE(ind.first_detected_level);
   // PSD quantiles over the replicates: the mean of a constant spectrum per sample.

@@ -41,9 +41,14 @@ TEST_CASE("ensemble: identical samples.csv for any --threads", "[app][ensemble]"
   CHECK(one == slurp("ens_t2/samples.csv"));
   CHECK(slurp("ens_t1/spectra.csv") == slurp("ens_t2/spectra.csv"));
   CHECK(slurp("ens_t1/power.csv") == slurp("ens_t2/power.csv"));
-  CHECK_THAT(slurp("ens_t1/summary.json"), Catch::Contains("\"auc_two_sided\"") &&
+  CHECK(slurp("ens_t1/answer.md") == slurp("ens_t2/answer.md"));
+  CHECK(slurp("ens_t1/answer.csv") == slurp("ens_t2/answer.csv"));
+  CHECK_THAT(slurp("ens_t1/summary.json"), Catch::Contains("\"effect_size_ci\"") &&
                                                Catch::Contains("\"paired_fraction_increase\"") &&
-                                               Catch::Contains("\"crossings_needed\""));
+                                               Catch::Contains("\"crossings_needed\"") &&
+                                               Catch::Contains("\"verdict\"") &&
+                                               Catch::Contains("\"false_detection\": 0.05"));
+  CHECK_THAT(slurp("ens_t1/answer.csv"), Catch::StartsWith("indicator,"));
   CHECK_THAT(one, Catch::StartsWith("index,group,condition,condition_value,replicate,"
                                     "vehicle.model,road.class,vehicle.speed,vehicle,road_class,"
                                     "road_seed,speed_nominal,speed_driven,study_seed,"

@@ -1,4 +1,4 @@
-// The statistics a study prints as its answer, verified like the physics (docs/theory.md §6,
+// The statistics a study prints as its answer, verified like the physics (docs/theory.md §9,
 // analysis/power_analysis.hpp). Every case draws synthetic indicators of known distribution, so
 // the truth is known in closed form; the data come from std::mt19937_64 through Box–Muller (the
 // engine's output is fixed by the standard), so every run draws the same numbers.
@@ -16,6 +16,10 @@
 //     (δ = d/√2), 30 and 200 replicates, independent and paired (correlation 0.8), 1 000 data
 //     sets each: the (1 − α) interval of δ must hold the true δ in 0.95 ± 0.025 of the sets, and
 //     miss it from above (the case in which a stated n is too small) in at most α/2 + 0.015.
+// (b2) Few, strongly correlated pairs (10 and 20; correlation 0.9 and 0.99: the road dominates),
+//     d ∈ {0.5, 1, 1.5} near the plan's small n, 4 000 data sets each: the interval of δ is too
+//     short there (the spread's own uncertainty; coverage 0.88–0.91), yet a stated number of
+//     crossings must be too small, Φ(√n δ) < 0.9, in at most α/2 + 0.01 of the sets.
 // (c) Power against the closed form. Two normal populations of one σ and separation d have
 //     AUC_n = Φ(d √n / √2) for the mean of n crossings. For d ∈ {0.3, 0.5, 1, 2}, 40 data sets
 //     of 5 000 independent values a side: the mean point AUC_n within 0.005 of it at every n of
@@ -194,6 +198,7 @@ TEST_CASE("statistics (b): the interval of the standardised change covers it at 
           "[statistics]") {
   PowerAnalysisOptions options;
   Normals g(7);
+  int fewest_covered = 1000, most_covered = 0, most_above = 0;
   for (double d : {0.25, 0.5, 1.0, 2.0})
     for (std::size_t p : {30, 200})
       for (double rho : {0.0, 0.8}) {
@@ -212,7 +217,42 @@ TEST_CASE("statistics (b): the interval of the standardised change covers it at 
         CHECK(covered >= 925);
         CHECK(covered <= 975);
         CHECK(above <= 40);  // α/2 = 25 of 1 000, +0.015
+        fewest_covered = std::min(fewest_covered, covered);
+        most_covered = std::max(most_covered, covered);
+        most_above = std::max(most_above, above);
       }
+  std::printf("statistics (b): coverage %d-%d of 1000 in 16 configurations, missed from above at "
+              "most %d\n",
+              fewest_covered, most_covered, most_above);
+}
+
+TEST_CASE("statistics (b2): with few strongly correlated pairs a stated n is still rarely short",
+          "[statistics]") {
+  PowerAnalysisOptions options;
+  options.paired = true;
+  Normals g(13);
+  double worst = 0;
+  for (double d : {0.5, 1.0, 1.5})
+    for (std::size_t p : {10, 20})
+      for (double rho : {0.9, 0.99}) {
+        const double delta = d / std::sqrt(2.0);
+        const int sets = 4000;
+        int short_statements = 0, stated = 0;
+        for (int k = 0; k < sets; ++k) {
+          const Pair s = sample(Shape::normal, p, d, rho, g);
+          const PowerAnalysis a = analyse_power(s.reference, s.changed, options);
+          if (!a.crossings_needed) continue;
+          ++stated;
+          const double n = static_cast<double>(*a.crossings_needed);
+          short_statements += phi(std::sqrt(n) * delta) < options.target_auc ? 1 : 0;
+        }
+        const double rate = static_cast<double>(short_statements) / sets;
+        worst = std::max(worst, rate);
+        INFO("d " << d << ", " << p << " pairs, rho " << rho << ": " << short_statements
+                  << " short of " << stated << " stated in " << sets);
+        CHECK(rate <= 0.035);  // α/2 + 0.01
+      }
+  std::printf("statistics (b2): a stated n too small in at most %.4f of the data sets\n", worst);
 }
 
 TEST_CASE("statistics (c): AUC_n and the crossings needed against Phi(d sqrt(n/2))",
@@ -313,7 +353,7 @@ TEST_CASE("statistics (d): the rank AUC and its interval against an independent 
   }
 }
 
-TEST_CASE("statistics (e): a real null study states no number; the EJ -30 % change is found",
+TEST_CASE("statistics (e): a real null study states no number, the EJ -30 % change is found",
           "[statistics][study]") {
   const std::string vbi = VBI_EXECUTABLE;
   const std::string folder = "statistics_validation_null";

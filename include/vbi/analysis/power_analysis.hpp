@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// How many crossings it takes to detect a damage, as a statement with a controlled error rate
-/// (docs/theory.md §6). Input: one value of a damage indicator a crossing, on the reference
+/// (docs/theory.md §9). Input: one value of a damage indicator a crossing, on the reference
 /// (healthy) bridge and at a changed condition; in a study the two are paired, value i of both on
 /// replicate i (the same road).
 ///
@@ -67,6 +67,10 @@ struct PowerAnalysisOptions {
   /// and the pairs with a non-finite value on either side are dropped. Else two independent
   /// samples, their non-finite values dropped.
   bool paired = false;
+  /// Fewest complete pairs (values a side) for a stated number (>= 2): below, the spread's own
+  /// uncertainty makes the interval of δ too short when the pairs are strongly correlated
+  /// (coverage 0.83–0.85 at 3–5 pairs; docs/theory.md §9), and the verdict is too_few.
+  std::size_t minimum_replicates = 10;
 };
 
 /// What the data say about a change.
@@ -76,7 +80,7 @@ enum class PowerVerdict {
   not_supported,  ///< a change, but the n it needs is more than the replicates can speak for
   beyond_plan,    ///< a resolved change that needs more crossings than the plan's largest n
   no_spread,      ///< neither sample varies (identical replicates): nothing can be said
-  too_few,        ///< fewer than 2 values (pairs) a side
+  too_few,        ///< fewer than options.minimum_replicates pairs (values a side) for a number
 };
 
 /// "detected", "no_change", "not_supported", "beyond_plan", "no_spread", "too_few".
