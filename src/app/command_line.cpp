@@ -30,7 +30,12 @@ po::options_description command_options(const std::string& command) {
         "refuse a crossing estimated to take longer [s] (default 86400)");
   const bool study = command == "study" || command == "ensemble";
   if (command == "run" || study || command == "merge")
-    desc.add_options()("out", po::value<std::string>(), "output folder (default out/)");
+    desc.add_options()("out", po::value<std::string>(),
+                       ("output folder (default " + default_out_dir(command) + "/)").c_str());
+  if (study || command == "merge")
+    desc.add_options()("overwrite",
+                       "replace the study already in --out (its files are removed first); "
+                       "without it such a folder is refused");
   if (command == "modes")
     desc.add_options()("count", po::value<std::string>(), "number of modes to print (default 10)")(
         "shapes", po::value<std::string>(),
@@ -58,6 +63,13 @@ po::options_description key_options() {
 }
 
 }  // namespace
+
+std::string default_out_dir(const std::string& command) {
+  if (command == "run") return "out/run";
+  if (command == "study" || command == "ensemble") return "out/study";
+  if (command == "merge") return "out/merge";
+  return "out";
+}
 
 std::string help_text(const std::string& command) {
   std::ostringstream out;
@@ -104,7 +116,8 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
   if (cl.command == "merge")
     for (std::size_t i = 0; i < args.size();) {
       if (args[i].rfind("--", 0) == 0) {
-        i += args[i].find('=') == std::string::npos && args[i] != "--help" ? 2 : 1;
+        const bool flag = args[i] == "--help" || args[i] == "--overwrite";
+        i += args[i].find('=') == std::string::npos && !flag ? 2 : 1;
         continue;
       }
       cl.folders.push_back(args[i]);
@@ -153,7 +166,8 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     for (std::size_t i = 0; i < args.size(); ++i) {
       if (args[i].rfind("--", 0) == 0) {
         // An option's value follows it unless it is given as --key=value or is a flag.
-        const bool flag = args[i] == "--help" || args[i] == "--resume" || args[i] == "--version";
+        const bool flag = args[i] == "--help" || args[i] == "--resume" ||
+                          args[i] == "--overwrite" || args[i] == "--version";
         if (!flag && args[i].find('=') == std::string::npos) ++i;
         continue;
       }
@@ -176,7 +190,7 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
       throw InputError("--help-keys", cl.help_keys, "must be text or markdown");
   }
   if (vm.count("config")) cl.config_file = vm["config"].as<std::string>();
-  if (vm.count("out")) cl.out_dir = vm["out"].as<std::string>();
+  cl.out_dir = vm.count("out") ? vm["out"].as<std::string>() : default_out_dir(cl.command);
   if (vm.count("max-memory")) {
     const double gib = parse_number("--max-memory", vm["max-memory"].as<std::string>());
     if (!(gib > 0.0) || gib > 1e6)
@@ -204,6 +218,9 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     cl.threads = static_cast<int>(n);
   }
   cl.resume = vm.count("resume") > 0;
+  cl.overwrite = vm.count("overwrite") > 0;
+  if (cl.resume && cl.overwrite)
+    throw InputError("--overwrite", "", "cannot be combined with --resume (continue or replace)");
   if (vm.count("part")) {
     const std::string text = vm["part"].as<std::string>();
     const std::size_t slash = text.find('/');

@@ -16,11 +16,14 @@ struct CommandLine {
   std::string help_keys;  ///< --help-keys=markdown|text: print the key table
   std::optional<std::string> config_file;
   std::map<std::string, std::string> overrides;  ///< section.key -> value
-  std::string out_dir = "out";
+  /// --out; without it the command's own folder (default_out_dir), so that a run and a study
+  /// never share one by default.
+  std::string out_dir;
   int count = 10;                              ///< modes: how many
   std::string shapes_file;                     ///< modes: where to write the shapes ("" = not)
   int threads = 0;                             ///< ensemble: 0 = all cores
   bool resume = false;                         ///< study
+  bool overwrite = false;  ///< study, merge: replace a study already in --out
   /// study --part k/N: the part k (1-based) of N of the global sample indices (i mod N = k - 1).
   int part = 0, n_parts = 0;
   std::string indices;                 ///< study --indices LIST: "0-4,7" (as given)
@@ -28,6 +31,10 @@ struct CommandLine {
   double max_memory_bytes = 8.0 * (1u << 30);  ///< --max-memory GiB: refuse runs estimated above
   double max_seconds = 86400.0;  ///< --max-time s: refuse a crossing estimated to take longer
 };
+
+/// The output folder of `command` without --out: out/run, out/study (and its old name ensemble),
+/// out/merge; "out" for any other.
+std::string default_out_dir(const std::string& command);
 
 /// Parses argv. Throws vbi::InputError for unknown options or bad values.
 CommandLine parse_command_line(int argc, const char* const argv[]);

@@ -69,8 +69,11 @@ int merge_command(const CommandLine& cl) {
   m.merged_from = cl.folders;
   count_samples(samples, all, m);
 
+  // An older study (a merge's outputs too) in --out is replaced only with --overwrite.
+  check_new_study_folder(cl.out_dir, "vbi merge", cl.overwrite);
   create_folder(cl.out_dir);
   const FolderLock lock(cl.out_dir);
+  check_new_study_folder(cl.out_dir, "vbi merge", cl.overwrite);  // under the lock
   remove_study_files(cl.out_dir);
   if (!m.missing.empty()) {
     // No outputs: they would not be the study's. The list, for the rerun.

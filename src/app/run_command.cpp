@@ -1,11 +1,13 @@
-// `vbi run`: one crossing -> out/history.csv, extremes.csv and out/run.json (written atomically, run.json last,
-// so a failed run leaves no half-written file). The crossing itself is io/run_outputs (shared with
+// `vbi run`: one crossing -> history.csv, extremes.csv and run.json in --out (default out/run),
+// written atomically, run.json last, so a failed run leaves no half-written file; a study's folder
+// is refused. The crossing itself is io/run_outputs (shared with
 // the Python module).
 #include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "run_limits.hpp"
+#include "study_folder.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/run_outputs.hpp"
@@ -19,6 +21,12 @@ int run_crossing_command(const CommandLine& cl) {
   const RunOutputs run =
       run_outputs(config, [&cl](const Scenario& scenario) { check_run_fits(cl, scenario); });
 
+  // A study's folder is not a run's: its journal and outputs stay as they are.
+  const FolderContents held = folder_contents(cl.out_dir);
+  if (held.study)
+    throw InputError("--out", cl.out_dir,
+                     study_description(held) +
+                         "; vbi run does not write into a study's folder: choose another --out");
   std::error_code ec;
   std::filesystem::create_directories(cl.out_dir, ec);
   if (ec) throw InputError("--out", cl.out_dir, "cannot create the output folder: " + ec.message());

@@ -170,6 +170,9 @@ int study_command(const CommandLine& cl) {
       if (cl.resume) {
         if (!std::filesystem::is_directory(out))
           throw InputError("--resume", cl.out_dir, "holds no plan.json: nothing to resume");
+        // Checked before the lock is taken (a refused folder gets no .vbi.lock), and again under
+        // it (another vbi may have replaced the study meanwhile).
+        check_plan_file(cl.out_dir, plan_json, "--resume");
         lock = std::make_unique<FolderLock>(cl.out_dir);
         check_plan_file(cl.out_dir, plan_json, "--resume");
         const CollectedSamples done = collect_samples({cl.out_dir}, study, true);
@@ -181,8 +184,12 @@ int study_command(const CommandLine& cl) {
           else
             todo.push_back(i);
       } else {
+        // Finished work is never lost: a folder holding a study (or a run) is refused, before
+        // anything is created in it, unless --overwrite replaces the study.
+        check_new_study_folder(cl.out_dir, "vbi study", cl.overwrite);
         create_folder(cl.out_dir);
         lock = std::make_unique<FolderLock>(cl.out_dir);
+        check_new_study_folder(cl.out_dir, "vbi study", cl.overwrite);  // under the lock
         // A new study: nothing of an older one stays to be mixed with it (every input has been
         // checked by now, so a refused plan leaves the folder as it was).
         remove_study_files(cl.out_dir);

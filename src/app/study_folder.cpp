@@ -3,7 +3,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -14,6 +16,59 @@
 
 namespace vbi::app {
 namespace fs = std::filesystem;
+
+FolderContents folder_contents(const std::string& folder) {
+  FolderContents c;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return c;
+  const auto add = [](std::string& list, const std::string& name) {
+    list += (list.empty() ? "" : ", ") + name;
+  };
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    const bool journal = name == "journal.jsonl" ||
+                         (name.rfind("journal.rank", 0) == 0 && fs::path(name).extension() == ".jsonl");
+    if (name == "plan.json" || name == "keys.json" || journal) {
+      c.study = true;
+      add(c.study_files, name);
+    }
+    if (journal) {
+      // One line a finished sample; a cheap count (no parsing).
+      std::ifstream in(fs::path(folder) / name, std::ios::binary);
+      c.n_journal_lines += static_cast<std::size_t>(
+          std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+    }
+    if (name == "run.json" || name == "history.csv") {
+      c.run = true;
+      add(c.run_files, name);
+    }
+  }
+  return c;
+}
+
+std::string study_description(const FolderContents& c) {
+  return "holds a study (" + c.study_files + "; " + std::to_string(c.n_journal_lines) +
+         " samples done)";
+}
+
+void check_new_study_folder(const std::string& folder, const std::string& command,
+                            bool overwrite) {
+  const FolderContents c = folder_contents(folder);
+  if (c.run)
+    throw InputError("--out", folder,
+                     "holds the outputs of vbi run (" + c.run_files + "); " + command +
+                         " does not write beside them: choose another --out");
+  if (c.study && !overwrite)
+    throw InputError("--out", folder,
+                     study_description(c) +
+                         (command == "vbi study" ? "; continue it with --resume, replace it with "
+                                                   "--overwrite, or choose another --out"
+                                                 : "; replace it with --overwrite, or choose "
+                                                   "another --out"));
+}
 
 void create_folder(const std::string& folder) {
   std::error_code ec;

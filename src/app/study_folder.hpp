@@ -13,6 +13,22 @@
 
 namespace vbi::app {
 
+/// What an output folder already holds (nothing is created or changed to find out).
+struct FolderContents {
+  bool study = false;       ///< plan.json, keys.json or a journal: a study's (or a merge's)
+  bool run = false;         ///< run.json or history.csv: the outputs of `vbi run`
+  std::size_t n_journal_lines = 0;  ///< the samples its journals hold (finished or failed)
+  std::string study_files;  ///< the study files found, e.g. "plan.json, keys.json, journal.jsonl"
+  std::string run_files;    ///< the run files found, e.g. "run.json, history.csv"
+};
+FolderContents folder_contents(const std::string& folder);
+/// "holds a study (plan.json, journal.jsonl: 8 samples done)", for a refusal.
+std::string study_description(const FolderContents& c);
+/// Refuses (InputError naming --out and the folder) an output folder of `command` ("vbi study",
+/// "vbi merge") that holds a study, unless `overwrite`, or a run's outputs; before anything is
+/// created in it, so that a refusal leaves every byte as it was.
+void check_new_study_folder(const std::string& folder, const std::string& command, bool overwrite);
+
 /// Creates `folder` (InputError naming --out if it cannot be).
 void create_folder(const std::string& folder);
 /// Removes every study output and store of `folder` (a new study starts there).

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 
 #include "keys.hpp"
@@ -404,6 +405,123 @@ void declare_study(ParameterList& l, RunParameters& p) {
         "false-alarm rate of the detection threshold", {0.0, 1.0, true, true});
   l.add(key::study_bootstrap, p.study_bootstrap, "",
         "bootstrap resamples of the confidence intervals", Range::at_least(10));
+}
+
+namespace {
+
+/// How the road of `p` reads in a message: "a smooth road (road.profile = smooth)".
+std::string road_text(const RunParameters& p) {
+  const std::string kind = p.road_profile == "smooth" ? "a smooth road"
+                           : p.road_profile == "file" ? "a measured road"
+                                                      : "an ISO 8608 road";
+  return kind + " (" + key::profile + " = " + p.road_profile + ")";
+}
+
+/// The further vehicles present (to_traffic's count, without its checks).
+std::size_t n_further_vehicles(const RunParameters& p) {
+  std::size_t n = 0;
+  for (std::size_t size :
+       {p.traffic_models.size(), p.traffic_forces.size(), p.traffic_speeds.size(),
+        p.traffic_starts.size(), p.traffic_start_times.size(), p.traffic_directions.size(),
+        p.traffic_accelerations.size()})
+    n = std::max(n, size);
+  return p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
+}
+
+/// Where a key has an effect: the keys it is about, the keys that decide it, and why it has
+/// none in a configuration (empty: it has one). Only what is provably a no-op is listed: the
+/// generator's keys on a road that is not generated, the file's on a road that is not read,
+/// the further vehicles' without further vehicles, a moving force's load on a vehicle.
+struct KeyScope {
+  std::vector<const char*> keys;
+  std::vector<const char*> decided_by;
+  std::function<std::string(const RunParameters&)> without_effect;
+};
+
+const std::vector<KeyScope>& key_scopes() {
+  static const std::vector<KeyScope> scopes{
+      {{key::psd_level, key::seed, key::n_min, key::n_max},
+       {key::profile},
+       [](const RunParameters& p) {
+         return p.road_profile == "iso8608"
+                    ? std::string()
+                    : "has no effect on " + road_text(p) + "; set " + key::profile + " = iso8608";
+       }},
+      {{key::road_class},
+       {key::profile, key::psd_level},
+       [](const RunParameters& p) {
+         if (p.road_profile != "iso8608")
+           return "has no effect on " + road_text(p) + "; set " + key::profile + " = iso8608";
+         if (p.road_psd_level)
+           return std::string("has no effect: road.psd_level = ") +
+                  format_number(*p.road_psd_level) + " fixes the level; remove road.psd_level";
+         return std::string();
+       }},
+      {{key::dx, key::footprint},
+       {key::profile},
+       [](const RunParameters& p) {
+         return p.road_profile != "smooth"
+                    ? std::string()
+                    : "has no effect on " + road_text(p) + "; set " + key::profile +
+                          " = iso8608 or file";
+       }},
+      {{key::file},
+       {key::profile},
+       [](const RunParameters& p) {
+         return p.road_profile == "file"
+                    ? std::string()
+                    : "has no effect on " + road_text(p) + "; set " + key::profile + " = file";
+       }},
+      {{key::traffic_models, key::traffic_forces, key::traffic_speeds, key::traffic_starts,
+        key::traffic_start_times, key::traffic_directions, key::traffic_accelerations,
+        key::traffic_headway},
+       {key::traffic_count, key::traffic_models, key::traffic_forces, key::traffic_speeds,
+        key::traffic_starts, key::traffic_start_times, key::traffic_directions,
+        key::traffic_accelerations},
+       [](const RunParameters& p) {
+         if (n_further_vehicles(p) == 0)
+           return std::string("has no effect without further vehicles (") + key::traffic_count +
+                  " = 0); set " + key::traffic_count + " >= 1";
+         return std::string();
+       }},
+      {{key::force},
+       {key::model},
+       [](const RunParameters& p) {
+         return p.vehicle_model == "moving_force"
+                    ? std::string()
+                    : std::string("has no effect on a vehicle (") + key::model + " = " +
+                          p.vehicle_model + "): it is the load of " + key::model +
+                          " = moving_force";
+       }},
+  };
+  return scopes;
+}
+
+const KeyScope* scope_of(const std::string& k) {
+  for (const KeyScope& s : key_scopes())
+    for (const char* covered : s.keys)
+      if (k == covered) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+std::string key_without_effect(const std::string& k, const RunParameters& p) {
+  const KeyScope* s = scope_of(k);
+  if (s == nullptr) return {};
+  std::string why = s->without_effect(p);
+  // traffic.headway: a convoy's spacing, unused where the starts are given.
+  if (why.empty() && k == key::traffic_headway && !p.traffic_starts.empty())
+    why = std::string("has no effect where ") + key::traffic_starts +
+          " places the further vehicles; remove " + key::traffic_starts;
+  return why;
+}
+
+std::vector<std::string> keys_deciding_effect(const std::string& k) {
+  std::vector<std::string> out;
+  if (const KeyScope* s = scope_of(k)) out.assign(s->decided_by.begin(), s->decided_by.end());
+  if (k == key::traffic_headway) out.push_back(key::traffic_starts);
+  return out;
 }
 
 bool is_open_study_key(const std::string& k) {

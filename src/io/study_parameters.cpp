@@ -285,6 +285,58 @@ namespace {
                    "constant speed or acceleration (vehicle.speed_profile = none)");
 }
 
+/// Refuses an axis, condition or draw over a key that has no effect in any cell (a road class on
+/// a smooth road, a traffic key without traffic): its levels would be copies of one another. A key
+/// whose effect a draw decides (traffic.count drawn) is left alone: only a provable no-op is
+/// refused. One line naming the entry, its value, and what to set.
+void check_varied_keys_have_effect(const Config& config, const RunParameters& p,
+                                   const std::vector<RunParameters>& cells, const StudyPlan& plan) {
+  std::set<std::string> drawn;
+  for (const StudyDraw& d : plan.draws) drawn.insert(d.key);
+  const auto check = [&](const std::string& entry, const std::string& value, const std::string& k,
+                         const std::string& way_out) {
+    for (const std::string& decider : keys_deciding_effect(k))
+      if (drawn.count(decider)) return;
+    std::string why;
+    for (const RunParameters& cp : cells) {
+      why = key_without_effect(k, cp);
+      if (why.empty()) return;  // it has an effect in this cell
+    }
+    if (cells.empty()) return;
+    throw InputError(entry, value, k + " " + why + " or " + way_out);
+  };
+  if (!p.study_condition.empty())
+    check(key::study_condition, p.study_condition, p.study_condition,
+          "choose another condition");
+  for (const auto& [entry, text] : config.given()) {
+    for (const auto& [prefix, way_out] :
+         {std::pair<const char*, const char*>{key::study_axis_prefix, "remove the axis"},
+          {key::study_draw_prefix, "remove the draw"},
+          {key::study_scatter_prefix, "remove the scatter"}})
+      if (entry.rfind(prefix, 0) == 0)
+        check(entry, text, entry.substr(std::string(prefix).size()), way_out);
+  }
+}
+
+/// Refuses replicates that would be copies of one another: only the ISO 8608 road (seed +
+/// replicate), the draws and the sensor noise (seeded by the sample index) differ between the
+/// replicates of a cell (analysis/study.cpp).
+void check_replicates_differ(const RunParameters& p, const std::vector<Scenario>& cells,
+                             const StudyPlan& plan) {
+  if (plan.replicates <= 1 || !plan.draws.empty()) return;
+  for (const auto& [name, n] : plan.sensors.noise)
+    if (n.rms > 0 || n.density > 0) return;
+  for (const Scenario& s : cells)
+    if (std::holds_alternative<Iso8608RoadSource>(s.road.source)) return;
+  const std::string k = p.study_replicates ? key::study_replicates : key::ensemble_profiles;
+  const std::string road = p.road_profile == "file" ? "a measured road" : "a smooth road";
+  throw InputError(k, std::to_string(plan.replicates),
+                   "every replicate would be identical: nothing random varies between them (" +
+                       road + ", no draws, no noise); set " + k +
+                       " = 1 for a deterministic grid, or give a random road (road.profile = "
+                       "iso8608), a draw (study.draw.KEY) or sensor noise (study.noise.KIND)");
+}
+
 }  // namespace
 
 StudyInput read_study(const Config& config) {
@@ -438,6 +490,9 @@ StudyInput read_study(const Config& config) {
              Distribution{Distribution::Kind::normal, 0.0, p.ensemble_speed_scatter}, true);
   std::sort(plan.draws.begin(), plan.draws.end(),
             [](const StudyDraw& a, const StudyDraw& b) { return a.name() < b.name(); });
+
+  check_varied_keys_have_effect(config, p, *cell_parameters, plan);
+  check_replicates_differ(p, in.cells, plan);
 
   if (!plan.draws.empty()) {
     // The nominal value of each draw's key in each cell (a scatter needs a number there), and

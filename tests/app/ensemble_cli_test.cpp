@@ -269,8 +269,9 @@ TEST_CASE("ensemble: one writer per folder, and a new plan leaves nothing of the
               " --out ens_lock")
               .status == 0);
   CHECK_THAT(slurp("ens_lock/spectra.csv"), Catch::Contains(",body_acc,"));
-  // A second plan into the same folder: nothing of the old one (its body_acc rows) stays.
-  REQUIRE(run("ensemble" + plan + " --out ens_lock").status == 0);
+  // A second plan into the same folder (--overwrite): nothing of the old one (its body_acc rows)
+  // stays.
+  REQUIRE(run("ensemble" + plan + " --overwrite --out ens_lock").status == 0);
   CHECK_THAT(slurp("ens_lock/spectra.csv"), !Catch::Contains(",body_acc,"));
   // While a process holds the folder, another is refused.
   const pid_t pid = fork();
@@ -278,12 +279,12 @@ TEST_CASE("ensemble: one writer per folder, and a new plan leaves nothing of the
   if (pid == 0) {
     freopen("/dev/null", "w", stderr);
     execl(VBI_EXECUTABLE, VBI_EXECUTABLE, "ensemble", "--road.profile", "iso8608",
-          "--vehicle.start", "-100", "--ensemble.profiles", "400", "--threads", "1", "--out",
-          "ens_lock", static_cast<char*>(nullptr));
+          "--vehicle.start", "-100", "--ensemble.profiles", "400", "--threads", "1",
+          "--overwrite", "--out", "ens_lock", static_cast<char*>(nullptr));
     _exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
-  const Result second = run("ensemble" + plan + " --out ens_lock");
+  const Result second = run("ensemble" + plan + " --overwrite --out ens_lock");
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);

@@ -133,6 +133,15 @@ Scenario to_scenario(const RunParameters& p, const RoadSpec& reuse_road);
 /// Whether `key` is an open study key (`study.axis.<key>`, `study.draw.<key>`, ...).
 bool is_open_study_key(const std::string& key);
 
+/// Why `key` has no effect on the crossing of `p`, and what to set so that it has one ("road.class
+/// has no effect on a smooth road (road.profile = smooth); set road.profile = iso8608" without the
+/// key); empty if it has one (or may have). Declared once beside the keys
+/// (parameter_declarations.cpp), for the study's axes, condition and draws.
+std::string key_without_effect(const std::string& key, const RunParameters& p);
+/// The keys whose values decide whether `key` has an effect (a draw over one of them can give it
+/// one).
+std::vector<std::string> keys_deciding_effect(const std::string& key);
+
 /// read_parameters + to_scenario.
 Scenario read_scenario(const Config& config);
 
