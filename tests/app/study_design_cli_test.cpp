@@ -29,9 +29,10 @@ std::map<std::string, std::string> snapshot(const std::string& folder) {
 }
 
 /// A small study: 2 damping levels x 2 replicates on an ISO 8608 road (4 samples).
-const std::string small =
+const std::string iso =
     " --road.profile iso8608 --vehicle.start -20 --ensemble.damping_ratios 0,0.05"
-    " --ensemble.profiles 2 --ensemble.signals axle1_acc --study.bootstrap 20";
+    " --ensemble.signals axle1_acc --study.bootstrap 20";
+const std::string small = iso + " --ensemble.profiles 2";
 /// The same on a smooth road, one replicate (a deterministic grid).
 const std::string smooth =
     " --road.profile smooth --vehicle.start -20 --ensemble.damping_ratios 0,0.05"
@@ -70,20 +71,20 @@ TEST_CASE("study design: an axis, condition or draw over a key without effect is
                 {"study.condition = 'road.class': road.class has no effect on a smooth road",
                  "or choose another condition"});
   // On an ISO 8608 road: the file's key, and the class where road.psd_level fixes the level.
-  check_refused("study" + small + " --study.axis.road.file 'a.csv | b.csv'" + out,
+  check_refused("study" + iso + " --study.axis.road.file 'a.csv | b.csv'" + out,
                 {"study.axis.road.file", "road.file has no effect on an ISO 8608 road "
                                          "(road.profile = iso8608); set road.profile = file"});
-  check_refused("study" + small + " --road.psd_level 1e-6 --study.axis.road.class 'A | B'" + out,
+  check_refused("study" + iso + " --road.psd_level 1e-6 --study.axis.road.class 'A | B'" + out,
                 {"study.axis.road.class", "road.psd_level = 1e-06 fixes the level"});
   // Traffic keys without further vehicles.
-  check_refused("study" + small + " --traffic.count 0 --study.axis.traffic.speeds '15 | 20'" + out,
+  check_refused("study" + iso + " --traffic.count 0 --study.axis.traffic.speeds '15 | 20'" + out,
                 {"study.axis.traffic.speeds", "has no effect without further vehicles "
                                               "(traffic.count = 0); set traffic.count >= 1"});
-  check_refused("study" + small +
+  check_refused("study" + iso +
                     " --traffic.count 0 --study.draw.traffic.headway 'uniform(30, 40)'" + out,
                 {"study.draw.traffic.headway", "without further vehicles"});
   // A moving force's load on a vehicle.
-  check_refused("study" + small + " --study.axis.vehicle.force '1e4 | 2e4'" + out,
+  check_refused("study" + iso + " --study.axis.vehicle.force '1e4 | 2e4'" + out,
                 {"study.axis.vehicle.force", "has no effect on a vehicle (vehicle.model = "});
   CHECK_FALSE(fs::exists("design_refused"));
 }
@@ -93,18 +94,18 @@ TEST_CASE("study design: the valid neighbours of the refused designs run",
   std::system("rm -rf design_ok");
   // The class axis on an ISO 8608 road.
   const Result classes =
-      run("study" + small + " --ensemble.profiles 1 --study.axis.road.class 'A | B' --out "
+      run("study" + iso + " --ensemble.profiles 1 --study.axis.road.class 'A | B' --out "
                             "design_ok");
   INFO(classes.out);
   CHECK(classes.status == 0);
   // A traffic key whose axis brings the further vehicle (no traffic.count = 0).
-  const Result traffic = run("study" + small +
+  const Result traffic = run("study" + iso +
                              " --ensemble.profiles 1 --traffic.headway 40"
                              " --study.axis.traffic.speeds '15 | 20' --overwrite --out design_ok");
   INFO(traffic.out);
   CHECK(traffic.status == 0);
   // A draw of traffic.count decides whether the drawn headway has an effect: not refused.
-  const Result drawn = run("study" + small +
+  const Result drawn = run("study" + iso +
                            " --ensemble.profiles 1 --traffic.count 0 --study.draw.traffic.count "
                            "'uniform(0, 2)' --study.draw.traffic.headway 'uniform(30, 40)' "
                            "--overwrite --out design_ok");
