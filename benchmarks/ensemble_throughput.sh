@@ -17,7 +17,7 @@ best_rate() {
   for _ in 1 2 3; do
     local start end rate
     start=$(date +%s.%N)
-    "$vbi" ensemble "${plan[@]}" --ensemble.profiles "$profiles" --threads "$threads" --out "$out/ens_tmp" 2>/dev/null
+    "$vbi" ensemble "${plan[@]}" --ensemble.profiles "$profiles" --threads "$threads" --overwrite --out "$out/ens_tmp" 2>/dev/null
     end=$(date +%s.%N)
     rate=$(echo "6 * $profiles / ($end - $start)" | bc -l)
     best=$(echo "if ($rate > $best) $rate else $best" | bc -l)
@@ -30,7 +30,7 @@ peak_rss_mib() {  # peak resident memory of one run [MiB]
   /usr/bin/python3 - "$vbi" "$threads" "$profiles" "$out/ens_tmp" "${plan[@]}" <<'PY'
 import resource, subprocess, sys
 vbi, threads, profiles, folder, *plan = sys.argv[1:]
-subprocess.run([vbi, "ensemble", *plan, "--ensemble.profiles", profiles, "--threads", threads, "--out", folder],
+subprocess.run([vbi, "ensemble", *plan, "--ensemble.profiles", profiles, "--threads", threads, "--overwrite", "--out", folder],
                check=True, stderr=subprocess.DEVNULL)
 print(f"{resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024:.1f}")
 PY

@@ -91,7 +91,7 @@ def main():
             [str(vbi)] + SEED_ENSEMBLE + ["--out", f"{tmp}/ensemble"])
     current["version_cpu_ms"] = 1e3 * cpu_seconds([str(vbi), "--version"], 21)
     current["seed_run_cpu_ms"] = 1e3 * cpu_seconds(
-        [str(vbi)] + SEED_RUN + ["--out", "out"], 11)
+        [str(vbi)] + SEED_RUN + ["--out", "out/run"], 11)
     crossing = google_benchmark_cpu(build / "crossing_benchmark", "seed_crossing_fast")
     current["seed_crossing_ms"] = 1e3 * next(iter(crossing.values()))
     modal = google_benchmark_cpu(build / "modal_benchmark",

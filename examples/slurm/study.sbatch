@@ -30,7 +30,9 @@ fi
 if [[ ${VBI_STEP:-part} == merge ]]; then
   # Every part's folder; vbi merge refuses a folder of another plan or version, and names the
   # samples no folder holds (rerun them with --indices into a new folder and merge again).
-  exec "$vbi" merge --out "$out/merged" "$out"/part[0-9]*
+  # A rerun of this step replaces an earlier merge (--overwrite): the parts beside it hold the
+  # samples.
+  exec "$vbi" merge --overwrite --out "$out/merged" "$out"/part[0-9]*
 fi
 
 k=${SLURM_ARRAY_TASK_ID:?not an array task}

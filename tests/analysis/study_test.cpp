@@ -312,8 +312,10 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
 
 TEST_CASE("study summary: quantiles, AUC, paired fraction and crossings needed by hand",
           "[analysis][study]") {
+  // (An ISO 8608 road: replicates on a smooth road would be copies, and are refused.)
   const Config c = config_of({{"vehicle.model", "quarter_car"},
                               {"vehicle.start", "-5"},
+                              {"road.profile", "iso8608"},
                               {"study.condition", "bridge.damping_ratio"},
                               {"study.levels", "0 | 0.02 | 0.05"},
                               {"study.replicates", "4"},

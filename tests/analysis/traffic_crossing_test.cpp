@@ -194,6 +194,7 @@ TEST_CASE("study: traffic.count as an axis, traffic.headway and traffic.count as
                                                 {"study.condition", "bridge.damping_ratio"},
                                                 {"study.levels", "0.01 | 0.03"},
                                                 {"traffic.count", "1"},
+                                                {"study.replicates", "1"},  // a smooth road
                                                 {"study.axis.traffic.headway", "20 | 40"},
                                                 {"study.axis.traffic.speeds", "20 | 25"}}));
   REQUIRE(axes.cells.size() == 8);

@@ -203,7 +203,8 @@ TEST_CASE("vbi ensemble: every sample failed is a numerical failure, with the sa
   std::system("rm -rf ens_all_failed");
   // IDA cannot meet a relative tolerance of 1e-300: every sample fails the same way.
   const vbi::test::CommandResult r = run_vbi(
-      "ensemble --vehicle.start -1 --ensemble.damping_ratios 0,0.05 --ensemble.profiles 2 "
+      "ensemble --road.profile iso8608 --vehicle.start -1 --ensemble.damping_ratios 0,0.05 "
+      "--ensemble.profiles 2 "
       "--solver.integrator ida --solver.rtol 1e-300 --solver.atol 1e-300 --out ens_all_failed");
   CHECK(r.status == 3);
   CHECK_THAT(r.out, Catch::Contains("every sample failed"));

@@ -126,7 +126,8 @@ TEST_CASE("ensemble: bad plans are one clear line naming the key or the folder",
   };
   for (const auto& c : cases) {
     INFO(c[0]);
-    const Result r = run(std::string("ensemble ") + c[0]);
+    // (On an ISO 8608 road: the default 20 replicates of a smooth road are refused first.)
+    const Result r = run(std::string("ensemble --road.profile iso8608 ") + c[0]);
     CHECK(r.status == 2);
     CHECK_THAT(r.out, Catch::Contains(c[1]));
     CHECK(count_lines(r.out) == 1);
