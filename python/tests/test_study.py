@@ -78,8 +78,9 @@ def test_results_do_not_depend_on_threads():
 
 
 def test_progress_is_called_with_increasing_counts():
-    keys = {"vehicle.model": "quarter_car", "study.condition": "bridge.damping_ratio",
-            "study.levels": [0, 0.05], "study.replicates": 20, "study.crossings": [1]}
+    keys = {"vehicle.model": "quarter_car", "road.profile": "iso8608",
+            "study.condition": "bridge.damping_ratio", "study.levels": [0, 0.05],
+            "study.replicates": 20, "study.crossings": [1]}
     calls = []
     out = vbi.study(keys, threads=1, progress=lambda done, total: calls.append((done, total)))
     # chunks of 32 samples per thread: 40 samples report after 32 and after 40
@@ -88,8 +89,8 @@ def test_progress_is_called_with_increasing_counts():
 
 
 def test_an_exception_in_progress_stops_the_study():
-    keys = {"vehicle.model": "quarter_car", "study.levels": [0, 0.05], "study.replicates": 40,
-            "study.condition": "bridge.damping_ratio"}
+    keys = {"vehicle.model": "quarter_car", "road.profile": "iso8608", "study.levels": [0, 0.05],
+            "study.replicates": 40, "study.condition": "bridge.damping_ratio"}
     calls = []
 
     def progress(done, total):
@@ -107,6 +108,8 @@ def test_study_errors_name_the_key(vbi_exe, tmp_path):
         ({"study.condition": "bridge.damping_ratio", "study.levels": "0"}, "study.levels"),
         ({"study.replicates": "0"}, "study.replicates"),
         ({"ensemble.signals": "wheel_spin"}, "ensemble.signals"),
+        ({"study.replicates": "3"}, "study.replicates"),  # a smooth road: copies
+        ({"study.axis.road.class": "A | B"}, "study.axis.road.class"),  # a smooth road
     ]:
         r = run_cli(vbi_exe, "ensemble", "--out", tmp_path / "never", *cli_args(keys),
                     check=False)

@@ -492,7 +492,6 @@ StudyInput read_study(const Config& config) {
             [](const StudyDraw& a, const StudyDraw& b) { return a.name() < b.name(); });
 
   check_varied_keys_have_effect(config, p, *cell_parameters, plan);
-  check_replicates_differ(p, in.cells, plan);
 
   if (!plan.draws.empty()) {
     // The nominal value of each draw's key in each cell (a scatter needs a number there), and
@@ -547,7 +546,10 @@ StudyInput read_study(const Config& config) {
 
 Study make_study(const StudyInput& input) {
   try {
-    return Study(input.plan, input.cells, input.parameters.psd, input.drawn, input.nominal);
+    Study study(input.plan, input.cells, input.parameters.psd, input.drawn, input.nominal);
+    // After the Study's own checks (signals, bands), so that a wrong name is named first.
+    check_replicates_differ(input.parameters, input.cells, input.plan);
+    return study;
   } catch (const SpecError& e) {
     // The signals may have come from the ensemble.* shorthand: name the key the user wrote.
     if (e.parameter() == ParameterId::study_signals && input.parameters.study_signals.empty())
