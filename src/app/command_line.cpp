@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "vbi/core/error.hpp"
+#include "vbi/io/config.hpp"
 #include "vbi/io/parameters.hpp"
 
 namespace po = boost::program_options;
@@ -181,7 +182,9 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
                      "unexpected word: options and keys start with -- (a config file is --config "
                      "FILE)");
   } catch (const po::unknown_option& e) {
-    throw InputError(e.get_option_name(), "", "unknown option or key (see vbi --help)");
+    const std::string name = e.get_option_name();
+    const std::string reason = removed_key_reason(name.rfind("--", 0) == 0 ? name.substr(2) : name);
+    throw InputError(name, "", reason.empty() ? "unknown option or key (see vbi --help)" : reason);
   } catch (const po::error& e) {
     throw InputError("command line", "", e.what());
   }

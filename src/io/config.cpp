@@ -57,6 +57,8 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
     }
     std::map<std::string, bool> seen;
     for (const po::option& o : parsed.options) {
+      if (const std::string reason = removed_key_reason(o.string_key); !reason.empty())
+        throw InputError(o.string_key, *config_file, reason);
       if (o.unregistered && !is_key(o.string_key))
         throw InputError(o.string_key, *config_file,
                          "unknown key in the config file (see vbi --help for the keys)");
@@ -70,13 +72,17 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
   return config;
 }
 
+std::string removed_key_reason(const std::string& key) {
+  if (key == "study.bootstrap")
+    return "was removed: the intervals of a study's statistics are analytic now (no resampling, "
+           "docs/theory.md §9); remove the key (study.false_detection sets their level)";
+  return "";
+}
+
 void Config::set(const std::string& key, const std::string& value) {
   // Keys that were removed, with what replaced them: one line that says so, not "unknown".
-  if (key == "study.bootstrap")
-    throw InputError(key, value,
-                     "was removed: the intervals of a study's statistics are analytic now (no "
-                     "resampling, docs/theory.md §9); remove the key (study.false_detection sets "
-                     "their level)");
+  if (const std::string reason = removed_key_reason(key); !reason.empty())
+    throw InputError(key, value, reason);
   if (!is_key(key)) throw InputError(key, value, "unknown key (see vbi --help for the keys)");
   // An empty value is kept: the key's declaration decides what it means (an empty list is refused
   // where levels are needed, an optional number is unset), never a silent default.

@@ -31,12 +31,12 @@ std::map<std::string, std::string> snapshot(const std::string& folder) {
 /// A small study: 2 damping levels x 2 replicates on an ISO 8608 road (4 samples).
 const std::string iso =
     " --road.profile iso8608 --vehicle.start -20 --ensemble.damping_ratios 0,0.05"
-    " --ensemble.signals axle1_acc --study.bootstrap 20";
+    " --ensemble.signals axle1_acc";
 const std::string small = iso + " --ensemble.profiles 2";
 /// The same on a smooth road, one replicate (a deterministic grid).
 const std::string smooth =
     " --road.profile smooth --vehicle.start -20 --ensemble.damping_ratios 0,0.05"
-    " --ensemble.signals axle1_acc --study.bootstrap 20";
+    " --ensemble.signals axle1_acc";
 
 void check_refused(const std::string& args, const std::vector<std::string>& parts) {
   INFO("vbi " << args);

@@ -88,3 +88,18 @@ TEST_CASE("parameters: every key declared once, with its default taken from the 
   CHECK(std::holds_alternative<WilsonOptions>(s.solver.integrator));
   CHECK(std::holds_alternative<SmoothRoadSource>(s.road.source));
 }
+
+TEST_CASE("config: a removed key says why, from the command line and from a file", "[io]") {
+  CHECK_THROWS_WITH(Config::from_sources(std::nullopt, {{"study.bootstrap", "200"}}),
+                    Catch::StartsWith("study.bootstrap") &&
+                        Catch::Contains("was removed") && Catch::Contains("study.false_detection"));
+  const std::string path = "config_test_removed_key.ini";
+  {
+    std::ofstream out(path);
+    out << "[study]\nbootstrap = 200\n";
+  }
+  CHECK_THROWS_WITH(Config::from_sources(path, {}),
+                    Catch::StartsWith("study.bootstrap") && Catch::Contains("was removed"));
+  std::remove(path.c_str());
+  CHECK(removed_key_reason("study.target_auc").empty());
+}

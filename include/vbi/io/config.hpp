@@ -12,6 +12,10 @@
 
 namespace vbi {
 
+/// Why a key that vbi once had is no longer accepted (what replaced it), or empty for any other
+/// key: the one line a user sees instead of "unknown key".
+std::string removed_key_reason(const std::string& key);
+
 class Config {
  public:
   Config() = default;
