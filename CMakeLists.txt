@@ -207,6 +207,12 @@ if(VBI_BUILD_TESTS)
   # Its own Slurm daemons on fixed ports: never two at once.
   set_tests_properties(slurm_example PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
 
+  # The whole process of the damage study and the seed plan, CPU a crossing (issue 30's targets;
+  # fails only at twice a target: benchmarks/study_process_cpu.sh). Alone: it measures time.
+  add_test(NAME study_process_cpu
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/study_process_cpu.sh $<TARGET_FILE:vbi>)
+  set_tests_properties(study_process_cpu PROPERTIES LABELS benchmark TIMEOUT 300 RUN_SERIAL TRUE)
+
   # Every single-crossing example of examples/ runs as written (README).
   add_test(NAME examples_run
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/run_examples.sh $<TARGET_FILE:vbi>)

@@ -12,12 +12,14 @@ Every figure is written into FOLDER twice, as PNG (dpi 150) and as PDF:
 auc_vs_change.{png,pdf}
     One panel per group. x = condition level (the numeric `change` when the
     study has one, else the level labels in plan order), y = two-sided AUC
-    for ONE crossing with its bootstrap CI, one line per indicator.
+    for ONE crossing with its interval (power.csv, n = 1), one line per
+    indicator.
     Dashed lines at the target AUC and at 0.5 (no information).
 auc_vs_crossings.{png,pdf}
     Grid rows = indicators, columns = groups. x = number of crossings
     averaged (log), y = two-sided AUC of the mean over n crossings with its
-    CI band, one line per non-reference level (viridis: levels are ordered).
+    interval, one line per non-reference level (viridis: levels are
+    ordered); the curves stop at the largest n the replicates support.
     Rows: --indicators, or by default every indicator whose best AUC at the
     largest n exceeds 0.6 (at most 6, best first).
 indicator_distributions.{png,pdf}
@@ -28,8 +30,9 @@ spectra_<signal>.{png,pdf}
     reference and for the level most different from it, the group's
     reference f1 (dashed) and the indicator band band_hz (shaded).
 
-A Markdown table (group x indicator x non-reference level: one-crossing AUC
-with CI, crossings needed to reach the target AUC) is printed to stdout;
+A Markdown table (group x indicator x non-reference level: the rank AUC of
+one crossing with DeLong's interval, and the study's answer: the crossings
+needed, or why no number is stated) is printed to stdout;
 the list of files written goes to stderr so stdout stays pure Markdown.
 
 Only the Debian python3 with matplotlib and numpy is needed.
@@ -283,14 +286,22 @@ class Study:
             if hit.size and not math.isnan(p["auc"][hit[0]]):
                 i = hit[0]
                 return p["auc"][i], p["low"][i], p["high"][i]
-        if n == 1:  # fall back to summary.json's one-crossing numbers
-            for lv in self._summary_levels(gid, name):
-                if lv["condition"] == level and lv.get("auc_two_sided") \
-                        is not None:
-                    ci = lv.get("auc_ci") or [None, None]
-                    return (float(lv["auc_two_sided"]),
-                            fnum(ci[0]), fnum(ci[1]))
         return math.nan, math.nan, math.nan
+
+    def rank_auc(self, gid, name, level):
+        """(auc, low, high): summary.json's one-crossing rank AUC."""
+        for lv in self._summary_levels(gid, name):
+            if lv["condition"] == level and lv.get("auc") is not None:
+                ci = lv.get("auc_ci") or [None, None]
+                return float(lv["auc"]), fnum(ci[0]), fnum(ci[1])
+        return math.nan, math.nan, math.nan
+
+    def answer(self, gid, name, level):
+        """The study's answer for a cell: a number, or why none."""
+        for lv in self._summary_levels(gid, name):
+            if lv["condition"] == level:
+                return lv.get("answer")
+        return None
 
     def _summary_levels(self, gid, name):
         for g in self.groups:
@@ -307,10 +318,10 @@ class Study:
     def best_auc_at_largest_n(self, name):
         best = -math.inf
         for (gid, nm, lv), p in self.power.items():
-            if nm == name and p["n"].size:
-                i = int(np.nanargmax(p["n"]))
-                if not math.isnan(p["auc"][i]):
-                    best = max(best, p["auc"][i])
+            # the largest n the replicates support (beyond, power.csv
+            # leaves the AUC empty)
+            if nm == name and np.any(~np.isnan(p["auc"])):
+                best = max(best, float(np.nanmax(p["auc"])))
         return best
 
     # -- group labels: drop key=value pairs that every group shares -------
@@ -750,34 +761,25 @@ def fmt(x, digits=3):
 def markdown_table(study):
     crossings = sorted({int(n) for p in study.power.values()
                         for n in p["n"] if not math.isnan(n)})
-    largest = crossings[-1] if crossings else None
-    lines = ["| group | indicator | level | AUC (1 crossing) [CI] | "
+    lines = ["| group | indicator | level | rank AUC (1 crossing) [CI] | "
              "crossings needed for AUC >= target |",
              "|---|---|---|---|---|"]
     for g in study.groups:
         gid = g["group"]
         for name in sorted(study.present[gid]):
             for lv in study.others:
-                a, lo, hi = study.auc_at(gid, name, lv, 1)
-                need = study.crossings_needed(gid, name, lv)
-                if need is None:
-                    need_s = "n/a"
-                elif isinstance(need, (int, float)):
-                    need_s = "%d" % need
-                elif largest is not None:
-                    need_s = "%s (> %d)" % (need, largest)
-                else:
-                    need_s = str(need)
+                a, lo, hi = study.rank_auc(gid, name, lv)
+                need_s = study.answer(gid, name, lv) or "n/a"
                 lines.append("| %s | %s | %s | %s [%s, %s] | %s |" % (
                     md_safe(g.get("label", gid)), md_safe(name), md_safe(lv),
                     fmt(a), fmt(lo), fmt(hi), md_safe(need_s)))
-    far = study.false_alarm_rate
-    caption = ("Target AUC = %g (two-sided, mean over n crossings); "
-               "false alarm rate = %s; reference level: %s; crossings "
-               "planned: %s." % (study.target_auc,
-                                 "n/a" if far is None else "%g" % far,
-                                 study.reference,
-                                 ", ".join(map(str, crossings))))
+    fd = study.summary.get("false_detection")
+    caption = ("Target AUC = %g (two-sided, mean over n crossings), stated "
+               "from the lower bound of its interval: a stated number is too "
+               "small with probability <= %s (docs/theory.md section 9); "
+               "reference level: %s; crossings planned: %s." % (
+                   study.target_auc, "n/a" if fd is None else "%g" % fd,
+                   study.reference, ", ".join(map(str, crossings))))
     return "\n".join(lines) + "\n\n" + caption
 
 
@@ -786,24 +788,14 @@ def markdown_table(study):
 # --------------------------------------------------------------------------
 def data_notes(study):
     notes = []
-    below = [(k, p) for k, p in study.power.items()
-             if np.any(p["auc"] < 0.5)]
-    if below:
-        n = sum(int(np.sum(p["auc"] < 0.5)) for _, p in below)
-        worst = min(below, key=lambda kp: np.nanmin(kp[1]["auc"]))
+    unsupported = sum(int(np.sum(np.isnan(p["auc"])))
+                      for p in study.power.values())
+    if unsupported:
         notes.append(
-            "%d power.csv rows have a 'two-sided' AUC < 0.5 (lowest %.3f: "
-            "group %s %s %s); the direction is apparently fixed from one "
-            "crossing, so 'crossings needed' can miss an effect in the "
-            "other direction." % (n, np.nanmin(worst[1]["auc"]),
-                                  worst[0][0], worst[0][1], worst[0][2]))
-    reps = study.summary.get("replicates")
-    ns = [n for p in study.power.values() for n in p["n"]]
-    if isinstance(reps, (int, float)) and ns and max(ns) > reps / 4:
-        notes.append(
-            "crossings go up to %d with %d replicates per level: means "
-            "over that many crossings re-use the same roads, so AUCs and "
-            "CIs at large n are weakly supported." % (max(ns), reps))
+            "%d power.csv rows are beyond the crossings the replicates "
+            "support (their AUC is left empty; a statement at n crossings "
+            "needs about 2.3 n replicates, docs/theory.md section 9)."
+            % unsupported)
     # peak frequencies stuck at the search band edges are a windowing
     # artefact, not a resonance
     spec_f = sorted({fnum(r["frequency_hz"]) for r in study.spectra_rows})

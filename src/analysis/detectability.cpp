@@ -66,6 +66,11 @@ double percentile(std::vector<double> values, double p) {
   values = finite(values);
   if (values.empty()) return nan;
   std::sort(values.begin(), values.end());
+  return percentile_of_sorted(values, p);
+}
+
+double percentile_of_sorted(const std::vector<double>& values, double p) {
+  if (values.empty()) return nan;
   const double position = p / 100.0 * static_cast<double>(values.size() - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(position));
   const std::size_t hi = std::min(lo + 1, values.size() - 1);

@@ -203,15 +203,20 @@ const char* to_string(PowerVerdict verdict) {
 std::string verdict_text(const PowerAnalysis& a, const PowerAnalysisOptions& o) {
   const std::size_t replicates = std::min(a.n_reference, a.n_changed);
   const std::string r = std::to_string(replicates) + (a.paired ? " replicates" : " values a side");
-  const auto whole = [](double x) { return std::to_string(static_cast<long long>(std::ceil(x))); };
+  const auto whole = [](double x) {  // rounded up; past 10^12 in exponent form (no overflow)
+    if (!(x < 1e12)) return format_number(x);
+    return std::to_string(static_cast<long long>(std::ceil(x)));
+  };
   switch (a.verdict) {
     case PowerVerdict::detected:
       return std::to_string(*a.crossings_needed);
     case PowerVerdict::no_change:
       return "no change established";
     case PowerVerdict::not_supported:
-      return "not supported by " + r +
-             (a.replicates_needed ? ": about " + std::to_string(*a.replicates_needed) + " needed"
+      return "not supported by " + r + ": about " + whole(a.crossings_estimate) +
+             " crossings if the change is as estimated" +
+             (a.replicates_needed ? "; about " + std::to_string(*a.replicates_needed) +
+                                        " replicates would resolve it"
                                   : std::string());
     case PowerVerdict::beyond_plan: {
       const std::size_t largest = *std::max_element(o.crossings.begin(), o.crossings.end());
@@ -279,7 +284,7 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
     a.verdict = verdict;
     a.auc_rank_low = a.auc_rank_high = a.mean_change_low = a.mean_change_high = nan;
     a.effect = a.effect_low = a.effect_high = a.effect_se = nan;
-    a.supported_crossings = a.crossings_required = nan;
+    a.supported_crossings = a.crossings_required = a.crossings_estimate = nan;
     for (std::size_t n : options.crossings)
       a.points.push_back({n, false, nan, nan, nan, nan, nan, nan});
     return a;
@@ -318,6 +323,8 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
   if (a.direction == 0 || (a.direction > 0 ? a.effect_low <= 0 : a.effect_high >= 0))
     effect.low = 0.0;
   const Folded change = fold(a.mean_change_low, a.mean_change_high);
+  a.crossings_estimate =
+      e.effect != 0 ? std::pow(target_probit / std::abs(e.effect), 2) : infinity;
   a.crossings_required =
       a.direction != 0 ? (effect.low > 0 ? std::pow(target_probit / effect.low, 2) : infinity) : nan;
 
@@ -362,7 +369,8 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
     // falls as 1/√p.
     const double pairs = static_cast<double>(std::min(r.size(), c.size()));
     const double ratio = 2.0 * t * e.effect_se / std::abs(e.effect);
-    a.replicates_needed = static_cast<std::size_t>(std::ceil(pairs * ratio * ratio));
+    const double needed = std::ceil(pairs * ratio * ratio);
+    if (needed < 1e15) a.replicates_needed = static_cast<std::size_t>(needed);
   } else {
     a.verdict = PowerVerdict::beyond_plan;
   }

@@ -10,7 +10,11 @@
 namespace vbi {
 namespace {
 
-std::string whole(double x) { return std::to_string(static_cast<long long>(std::ceil(x))); }
+// A count of crossings or replicates, rounded up; past 10^12 in exponent form (no overflow).
+std::string whole(double x) {
+  if (!(x < 1e12)) return format_number(x);
+  return std::to_string(static_cast<long long>(std::ceil(x)));
+}
 
 // What answer.md shows in a cell: short; the sentence above the table says what they mean.
 std::string cell_text(const PowerAnalysis& a, const PowerSettings& settings) {
@@ -20,8 +24,9 @@ std::string cell_text(const PowerAnalysis& a, const PowerSettings& settings) {
     case PowerVerdict::no_change:
       return "no change";
     case PowerVerdict::not_supported:
-      return a.replicates_needed ? "more replicates (~" + std::to_string(*a.replicates_needed) + ")"
-                                 : "more replicates";
+      return "unresolved: ~" + whole(a.crossings_estimate) +
+             (a.replicates_needed ? ", ~" + std::to_string(*a.replicates_needed) + " replicates"
+                                  : std::string());
     case PowerVerdict::beyond_plan: {
       const std::size_t largest =
           *std::max_element(settings.crossings.begin(), settings.crossings.end());
@@ -99,9 +104,10 @@ std::string answer_markdown(const StudyPlan& plan, const StudyAnswer& answer) {
       << format_number(100 * (1 - s.false_detection))
       << " % interval (a stated number is too small with probability <= "
       << format_number(s.false_detection) << "), " << plan.replicates
-      << " replicates a level. \"no change\": the data do not establish a change; \"more "
-         "replicates (~N)\": a change, but its size is not resolved well enough to state a "
-         "number (about N replicates would); \"> n\": more than the plan's largest n.\n\n";
+      << " replicates a level. \"no change\": the data do not establish a change; "
+         "\"unresolved: ~n, ~N replicates\": a change, but its size is not resolved well enough "
+         "to state a number (about n crossings if it is as estimated; about N replicates would "
+         "resolve it); \"> n_max (~n)\": resolved, but more than the plan's largest n.\n\n";
   // Without axes the groups' one label says nothing: the columns are the levels alone.
   const bool one_group =
       answer.columns.empty() || std::all_of(answer.columns.begin(), answer.columns.end(),

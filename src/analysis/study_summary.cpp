@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -150,13 +151,21 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
       q.p05.resize(n_bins);
       q.p50.resize(n_bins);
       q.p95.resize(n_bins);
-      std::vector<double> column(kept);
+      std::vector<double> column;
+      column.reserve(kept);
       for (std::size_t b = 0; b < n_bins; ++b) {
-        for (std::size_t i = 0; i < kept; ++i) column[i] = reservoir[i * n_bins + b];
+        // One sort for the three quantiles (percentile() copies and sorts for each); a
+        // non-finite PSD value is left out, as percentile() leaves it out.
+        column.clear();
+        for (std::size_t i = 0; i < kept; ++i) {
+          const double v = reservoir[i * n_bins + b];
+          if (std::isfinite(v)) column.push_back(v);
+        }
+        std::sort(column.begin(), column.end());
         q.mean[b] = sum[b] / static_cast<double>(count);
-        q.p05[b] = percentile(column, 5);
-        q.p50[b] = percentile(column, 50);
-        q.p95[b] = percentile(column, 95);
+        q.p05[b] = percentile_of_sorted(column, 5);
+        q.p50[b] = percentile_of_sorted(column, 50);
+        q.p95[b] = percentile_of_sorted(column, 95);
       }
       summary.psd.push_back(std::move(q));
     }

@@ -195,6 +195,9 @@ std::string summary_json(const Study& study, const StudySummary& summary) {
               pa.crossings_needed ? json(*pa.crossings_needed) : json(nullptr);
           level["verdict"] = to_string(pa.verdict);
           level["answer"] = verdict_text(pa, power_options(p.power));
+          level["crossings_estimate"] = std::isinf(pa.crossings_estimate)
+                                            ? json("inf")
+                                            : value(pa.crossings_estimate);
           level["replicates_needed"] =
               pa.replicates_needed ? json(*pa.replicates_needed) : json(nullptr);
           json points = json::array();

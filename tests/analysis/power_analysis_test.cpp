@@ -171,9 +171,13 @@ TEST_CASE("power analysis: a change too uncertain to size asks for more replicat
   const double t4 = 2.7764451051977987;  // t(4, 0.975)
   const double ratio = 2 * t4 * a.effect_se / a.effect;
   CHECK(*a.replicates_needed == static_cast<std::size_t>(std::ceil(5 * ratio * ratio)));
+  const double estimate = std::pow(1.2815515655446004 / a.effect, 2);  // (Φ⁻¹(0.9) / δ̂)²
+  CHECK(a.crossings_estimate == Approx(estimate).epsilon(1e-12));
   CHECK(verdict_text(a, paired_options()) ==
-        "not supported by 5 replicates: about " + std::to_string(*a.replicates_needed) +
-            " needed");
+        "not supported by 5 replicates: about " +
+            std::to_string(static_cast<long long>(std::ceil(estimate))) +
+            " crossings if the change is as estimated; about " +
+            std::to_string(*a.replicates_needed) + " replicates would resolve it");
 }
 
 TEST_CASE("power analysis: a resolved change beyond the plan says so", "[power]") {

@@ -25,4 +25,8 @@ double effect_size_log(const std::vector<double>& reference, const std::vector<d
 /// Percentile p ∈ [0, 100] by linear interpolation between order statistics (NaNs skipped).
 double percentile(std::vector<double> values, double p);
 
+/// The same of values already finite and ascending, without the copy and the sort (several
+/// percentiles of one sample).
+double percentile_of_sorted(const std::vector<double>& values, double p);
+
 }  // namespace vbi

@@ -121,6 +121,9 @@ struct PowerAnalysis {
   /// The crossings the lower bound needs, (Φ⁻¹(target)/δ_low)², continuous; NaN unless a
   /// direction is established.
   double crossings_required = 0;
+  /// The point estimate (Φ⁻¹(target)/|δ̂|)², continuous: what the change needs if it is as large
+  /// as estimated; NaN without spread, +inf when δ̂ = 0.
+  double crossings_estimate = 0;
   std::vector<PowerPoint> points;  ///< one per options.crossings, in that order
   PowerVerdict verdict = PowerVerdict::too_few;
   /// The smallest n of the plan whose lower bound reaches the target, for a resolved change
