@@ -69,6 +69,28 @@ double percentile(std::vector<double> values, double p) {
   return percentile_of_sorted(values, p);
 }
 
+void percentiles_by_selection(std::vector<double>& values, const std::vector<double>& ps,
+                              double* out) {
+  std::size_t start = 0;  // values[0, start) are <= values[start, size) after each selection
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    if (values.empty()) {
+      out[k] = nan;
+      continue;
+    }
+    // The order statistics lo and lo + 1 of the definition in percentile_of_sorted.
+    const double position = ps[k] / 100.0 * static_cast<double>(values.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(position));
+    const std::size_t hi = std::min(lo + 1, values.size() - 1);
+    const auto first = values.begin() + static_cast<long>(start);
+    std::nth_element(first, values.begin() + static_cast<long>(lo), values.end());
+    const double low = values[lo];
+    const double high =
+        hi > lo ? *std::min_element(values.begin() + static_cast<long>(hi), values.end()) : low;
+    out[k] = low + (position - static_cast<double>(lo)) * (high - low);
+    start = lo;
+  }
+}
+
 double percentile_of_sorted(const std::vector<double>& values, double p) {
   if (values.empty()) return nan;
   const double position = p / 100.0 * static_cast<double>(values.size() - 1);

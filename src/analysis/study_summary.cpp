@@ -30,7 +30,7 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
 }
 
 StudySummary summarize(const Study& study, const StudyTable& table, const SpectrumFetch& fetch,
-                       int n_threads) {
+                       int n_threads, const ProgressCallback& progress) {
   const StudyPlan& p = study.plan();
   const std::size_t n_signals = p.signals.size();
   const std::size_t n_ind = p.indicators.size();
@@ -121,15 +121,19 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
 
   // PSD quantiles per group, level and signal over the replicates, streamed one cell and signal
   // at a time: the sum over every ok replicate (in index order, as a single pass over a list
-  // would add them), the quantiles over the reservoir of the first ones.
+  // would add them), the quantiles over the reservoir of the first ones. The reservoir is kept
+  // bin-major, so that a bin's values are contiguous; the bins' quantiles are selections, in
+  // parallel (the spectra are fetched serially, in index order).
   const std::size_t n_bins = study.frequency_grid().size();
-  std::vector<double> reservoir;  // reservoir × n_bins, sample-major
+  const std::size_t capacity = std::min(p.replicates, psd_quantile_reservoir);
+  std::vector<double> reservoir(n_bins * capacity);  // [bin][kept replicate]
+  const std::vector<double> quantile_levels{5, 50, 95};
   for (std::size_t cell = 0; cell < p.n_cells(); ++cell) {
+    if (progress) progress("spectra quantiles", cell, p.n_cells());
     if (!table.cell_seen(cell)) continue;
     for (std::size_t j = 0; j < n_signals; ++j) {
       std::vector<double> sum(n_bins, 0.0);
       std::size_t count = 0, kept = 0;
-      reservoir.clear();
       for (std::size_t r = 0; r < p.replicates; ++r) {
         const std::size_t index = cell * p.replicates + r;
         if (table.status(index) != SampleStatus::ok) continue;
@@ -137,8 +141,8 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
         if (psd == nullptr || psd->empty()) continue;
         for (std::size_t b = 0; b < n_bins; ++b) sum[b] += (*psd)[b];
         ++count;
-        if (kept < psd_quantile_reservoir) {
-          reservoir.insert(reservoir.end(), psd->begin(), psd->begin() + static_cast<long>(n_bins));
+        if (kept < capacity) {
+          for (std::size_t b = 0; b < n_bins; ++b) reservoir[b * capacity + kept] = (*psd)[b];
           ++kept;
         }
       }
@@ -151,25 +155,30 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
       q.p05.resize(n_bins);
       q.p50.resize(n_bins);
       q.p95.resize(n_bins);
-      std::vector<double> column;
-      column.reserve(kept);
-      for (std::size_t b = 0; b < n_bins; ++b) {
-        // One sort for the three quantiles (percentile() copies and sorts for each); a
-        // non-finite PSD value is left out, as percentile() leaves it out.
-        column.clear();
-        for (std::size_t i = 0; i < kept; ++i) {
-          const double v = reservoir[i * n_bins + b];
-          if (std::isfinite(v)) column.push_back(v);
+      for (std::size_t b = 0; b < n_bins; ++b) q.mean[b] = sum[b] / static_cast<double>(count);
+      const bool parallel = threads > 1 && kept * n_bins > 100000;
+#pragma omp parallel num_threads(threads) if (parallel)
+      {
+        std::vector<double> column;
+        column.reserve(kept);
+        double quantiles[3];
+#pragma omp for schedule(static)
+        for (long b = 0; b < static_cast<long>(n_bins); ++b) {
+          // A non-finite PSD value is left out, as percentile() leaves it out.
+          column.clear();
+          const double* values = &reservoir[static_cast<std::size_t>(b) * capacity];
+          for (std::size_t i = 0; i < kept; ++i)
+            if (std::isfinite(values[i])) column.push_back(values[i]);
+          percentiles_by_selection(column, quantile_levels, quantiles);
+          q.p05[static_cast<std::size_t>(b)] = quantiles[0];
+          q.p50[static_cast<std::size_t>(b)] = quantiles[1];
+          q.p95[static_cast<std::size_t>(b)] = quantiles[2];
         }
-        std::sort(column.begin(), column.end());
-        q.mean[b] = sum[b] / static_cast<double>(count);
-        q.p05[b] = percentile_of_sorted(column, 5);
-        q.p50[b] = percentile_of_sorted(column, 50);
-        q.p95[b] = percentile_of_sorted(column, 95);
       }
       summary.psd.push_back(std::move(q));
     }
   }
+  if (progress) progress("spectra quantiles", p.n_cells(), p.n_cells());
   return summary;
 }
 

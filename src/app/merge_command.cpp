@@ -5,9 +5,11 @@
 // reports the samples no folder holds, so that only those need to run again.
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "commands.hpp"
+#include "phase_progress.hpp"
 #include "run_limits.hpp"
 #include "study_folder.hpp"
 #include "vbi/core/error.hpp"
@@ -55,7 +57,8 @@ int merge_command(const CommandLine& cl) {
       throw InputError("--out", cl.out_dir, "is one of the folders to merge: choose another");
   }
 
-  const CollectedSamples samples = collect_samples(cl.folders, study, false);
+  PhaseProgress phases("merge");
+  const CollectedSamples samples = collect_samples(cl.folders, study, false, std::ref(phases));
   for (const std::string& problem : samples.problems) std::cerr << "vbi merge: " << problem << "\n";
   std::vector<std::size_t> all(study.plan().n_samples());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
@@ -87,7 +90,7 @@ int merge_command(const CommandLine& cl) {
         "/missing_indices.txt)" : ranges) + " --out NEW_FOLDER, then merge NEW_FOLDER too");
   }
   write_plan_files(cl.out_dir, plan_json, config);
-  write_outputs(cl.out_dir, study, input, samples, cl.threads);
+  write_outputs(cl.out_dir, study, input, samples, cl.threads, std::ref(phases));
   const std::size_t n_history_files = gather_histories(cl.folders, cl.out_dir);
   m.cpu_time_s = process_cpu_seconds() - cpu_start;
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

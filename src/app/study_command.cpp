@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -19,6 +20,7 @@
 
 #include "commands.hpp"
 #include "mpi_driver.hpp"
+#include "phase_progress.hpp"
 #include "run_limits.hpp"
 #include "study_folder.hpp"
 #include "vbi/analysis/study.hpp"
@@ -277,8 +279,9 @@ int study_command(const CommandLine& cl) {
   if (rank != 0) return interrupted.load() ? 130 : 0;
 
   const double cpu_outputs = process_cpu_seconds();
-  const CollectedSamples samples = collect_samples({cl.out_dir}, study, false);
-  if (whole) write_outputs(cl.out_dir, study, input, samples, cl.threads);
+  PhaseProgress phases("study");
+  const CollectedSamples samples = collect_samples({cl.out_dir}, study, false, std::ref(phases));
+  if (whole) write_outputs(cl.out_dir, study, input, samples, cl.threads, std::ref(phases));
   StudyManifest m;
   m.plan_hash = plan_hash(plan_json);
   m.selection = selection_text(cl);

@@ -141,11 +141,13 @@ void count_samples(const CollectedSamples& samples, const std::vector<std::size_
 }
 
 void write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
-                   const CollectedSamples& samples, int n_threads) {
+                   const CollectedSamples& samples, int n_threads,
+                   const ProgressCallback& progress) {
   CollectedSpectra spectra(samples, study);
   const StudyOutputTexts texts = write_study_outputs(
       folder, study, input, samples.table,
-      [&](std::size_t index, std::size_t signal) { return spectra(index, signal); }, n_threads);
+      [&](std::size_t index, std::size_t signal) { return spectra(index, signal); }, n_threads,
+      progress);
   // The answer the study exists to give, on stdout (the progress and the file list: stderr).
   std::cout << texts.answer_markdown << std::flush;
 }

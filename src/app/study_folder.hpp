@@ -43,10 +43,12 @@ Config read_keys_file(const std::string& folder);
 void count_samples(const CollectedSamples& samples, const std::vector<std::size_t>& selected,
                    StudyManifest& m);
 
-/// Writes the outputs (samples.csv, samples.units.json, spectra.csv, power.csv, summary.json)
-/// of the collected samples into `folder`.
+/// Writes the outputs (samples.csv, samples.units.json, spectra.csv, power.csv, summary.json,
+/// answer.md, answer.csv) of the collected samples into `folder` and prints the answer on stdout;
+/// `progress` hears of the phases that take long (PhaseProgress).
 void write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
-                   const CollectedSamples& samples, int n_threads);
+                   const CollectedSamples& samples, int n_threads,
+                   const ProgressCallback& progress = {});
 
 /// The host name, and this process's CPU time so far [s] (every thread).
 std::string host_name();

@@ -256,7 +256,8 @@ void append_csv_rows(const std::vector<SampleColumn>& columns, std::size_t n_row
 
 StudyOutputTexts write_study_outputs(const std::string& folder, const Study& study,
                                 const StudyInput& input, const StudyTable& table,
-                                const SpectrumFetch& fetch, int n_threads) {
+                                const SpectrumFetch& fetch, int n_threads,
+                                const ProgressCallback& progress) {
   const StudyPlan& p = study.plan();
   const std::filesystem::path dir(folder);
   OutputFiles files;
@@ -285,13 +286,18 @@ StudyOutputTexts write_study_outputs(const std::string& folder, const Study& stu
                        for (std::size_t i = 0; i < table.n_samples(); ++i) {
                          if (!table.done(i)) continue;
                          batch.push_back(table.result(i));
-                         if (batch.size() == 4096) flush();
+                         if (batch.size() == 4096) {
+                           flush();
+                           if (progress) progress("samples.csv", i, table.n_samples());
+                         }
                        }
                        flush();
+                       if (progress)
+                         progress("samples.csv", table.n_samples(), table.n_samples());
                      });
   files.add_text((dir / "samples.units.json").string(), units.dump(2) + "\n");
 
-  const StudySummary summary = summarize(study, table, fetch, n_threads);
+  const StudySummary summary = summarize(study, table, fetch, n_threads, progress);
 
   // spectra.csv, long form.
   const std::vector<double>& f = study.frequency_grid();

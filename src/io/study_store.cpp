@@ -69,7 +69,7 @@ std::vector<std::string> journal_files(const std::string& folder) {
 }
 
 CollectedSamples collect_samples(const std::vector<std::string>& folders, const Study& study,
-                                 bool repair) {
+                                 bool repair, const ProgressCallback& progress) {
   const StudyPlan& plan = study.plan();
   const JournalShape shape = journal_shape(study);
   CollectedSamples c(plan);
@@ -98,6 +98,8 @@ CollectedSamples collect_samples(const std::vector<std::string>& folders, const 
       for_each_journal_record(journal, shape, repair,
                               [&](SampleResult& r, const std::string& spectra, std::uint64_t row) {
                                 ++c.n_records;
+                                if (progress && c.n_records % 4096 == 0)
+                                  progress("reading the records", c.n_records, plan.n_samples());
                                 std::uint32_t file = CollectedSamples::none;
                                 if (!spectra.empty()) {
                                   file = spectra_file((fs::path(folder) / spectra).string());
@@ -120,6 +122,7 @@ CollectedSamples collect_samples(const std::vector<std::string>& folders, const 
                                 else
                                   c.inline_psd.erase(r.index);
                               });
+  if (progress) progress("reading the records", plan.n_samples(), plan.n_samples());
   return c;
 }
 

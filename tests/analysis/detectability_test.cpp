@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
+#include <vector>
 
 using namespace vbi;
 
@@ -20,4 +22,29 @@ TEST_CASE("AUC, paired fraction, effect size, percentiles", "[analysis]") {
   CHECK(percentile({4, 1, 3, 2}, 0) == 1);
   CHECK(percentile({4, 1, 3, 2}, 100) == 4);
   CHECK(std::isnan(roc_auc_decrease({}, {1})));
+}
+
+TEST_CASE("percentiles by selection: the bits of percentile(), ties and small sizes included",
+          "[analysis]") {
+  std::mt19937_64 engine(17);
+  const std::vector<double> levels{0, 5, 50, 95, 100};
+  for (std::size_t size : {1, 2, 3, 7, 20, 199, 2048}) {
+    for (bool ties : {false, true}) {
+      std::vector<double> values(size);
+      for (double& v : values)
+        v = ties ? static_cast<double>(engine() % 5)
+                 : static_cast<double>(engine() >> 11) * 0x1.0p-53;
+      std::vector<double> work = values;
+      double out[5];
+      percentiles_by_selection(work, levels, out);
+      for (std::size_t k = 0; k < levels.size(); ++k) {
+        CAPTURE(size, ties, levels[k]);
+        CHECK(out[k] == percentile(values, levels[k]));
+      }
+    }
+  }
+  std::vector<double> none;
+  double out[1];
+  percentiles_by_selection(none, {50}, out);
+  CHECK(std::isnan(out[0]));
 }

@@ -29,4 +29,10 @@ double percentile(std::vector<double> values, double p);
 /// percentiles of one sample).
 double percentile_of_sorted(const std::vector<double>& values, double p);
 
+/// Percentiles `ps` (ascending, each in [0, 100]) of the finite `values` by selection
+/// (std::nth_element) instead of a sort: the same numbers, bit for bit, as percentile_of_sorted of
+/// the sorted values, in O(size) for a few of them. Reorders `values`; writes out[0, ps.size()).
+void percentiles_by_selection(std::vector<double>& values, const std::vector<double>& ps,
+                              double* out);
+
 }  // namespace vbi

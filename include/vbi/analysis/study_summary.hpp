@@ -14,6 +14,7 @@
 #include "vbi/analysis/power_analysis.hpp"
 #include "vbi/analysis/study.hpp"
 #include "vbi/analysis/study_table.hpp"
+#include "vbi/core/progress.hpp"
 
 namespace vbi {
 
@@ -74,8 +75,9 @@ StudySummary summarize(const Study& study, const std::vector<SampleResult>& resu
 constexpr std::size_t psd_quantile_reservoir = 2048;
 
 /// The same from the compact table: the indicator values from `table`, each ok sample's spectra
-/// through `fetch`, called in index order, one cell and signal at a time.
+/// through `fetch`, called in index order, one cell and signal at a time. `progress`: "spectra
+/// quantiles", the cells done.
 StudySummary summarize(const Study& study, const StudyTable& table, const SpectrumFetch& fetch,
-                       int n_threads = 0);
+                       int n_threads = 0, const ProgressCallback& progress = {});
 
 }  // namespace vbi

@@ -68,6 +68,7 @@ struct StudyOutputTexts {
 /// analysis/'s summarize(). samples.csv is streamed: memory does not grow with it.
 StudyOutputTexts write_study_outputs(const std::string& folder, const Study& study,
                                 const StudyInput& input, const StudyTable& table,
-                                const SpectrumFetch& fetch, int n_threads = 0);
+                                const SpectrumFetch& fetch, int n_threads = 0,
+                                const ProgressCallback& progress = {});
 
 }  // namespace vbi

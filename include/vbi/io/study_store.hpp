@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "vbi/analysis/study_table.hpp"
+#include "vbi/core/progress.hpp"
 #include "vbi/io/hdf5_store.hpp"
 #include "vbi/io/history_store.hpp"
 #include "vbi/io/journal.hpp"
@@ -76,8 +77,9 @@ struct CollectedSamples {
   static constexpr std::uint32_t none = 0xffffffffu;
 };
 /// `repair`: cut back a last journal line cut by a kill (a folder this process will append to).
+/// `progress`: "reading the records", the records read of the plan's samples.
 CollectedSamples collect_samples(const std::vector<std::string>& folders, const Study& study,
-                                 bool repair);
+                                 bool repair, const ProgressCallback& progress = {});
 
 /// The spectra of collected samples, read on demand (one open reader a file): the
 /// SpectrumFetch the summary reads them through.
