@@ -537,21 +537,9 @@ def fig_auc_vs_crossings(study, folder, names, written):
                               fontsize=9)
             if i == nr - 1:
                 ax.set_xlabel("crossings averaged, n")
-    # A two-sided AUC should never be below 0.5, but vbi's power[n] keeps
-    # the direction found for one crossing: when the mean over n crossings
-    # moves the other way (skewed/bimodal indicators) the curve drops below
-    # 0.5. Show those points instead of clipping them, and shade the region.
-    # The CI bands may still leave the plot: at large n they are very wide.
-    low = min([0.4] + [float(np.nanmin(study.power[(g["group"], n, lv)]
-                                       ["auc"]))
-                       for n in names for g in study.groups
-                       for lv in study.others
-                       if (g["group"], n, lv) in study.power])
-    ylo = min(0.4, math.floor((low - 0.02) * 10) / 10)
-    axes[0, 0].set_ylim(max(ylo, 0.0), 1.0)
-    if ylo < 0.4:
-        for ax in axes.flat:
-            ax.axhspan(0.0, 0.5, color="0.5", alpha=0.08, linewidth=0)
+    # The two-sided AUC and its interval are in [0.5, 1] (docs/theory.md
+    # section 9); the curves stop at the largest n the replicates support.
+    axes[0, 0].set_ylim(0.45, 1.0)
     if crossings:
         axes[0, 0].set_xticks(crossings)
         axes[0, 0].xaxis.set_major_formatter(ScalarFormatter())
@@ -561,13 +549,10 @@ def fig_auc_vs_crossings(study, folder, names, written):
     handles = [Line2D([], [], color=study.level_colour[lv], marker="o",
                       markersize=3, label=tex_safe(lv))
                for lv in study.others]
-    handles += [Patch(color="0.6", alpha=0.4, label="CI"),
+    handles += [Patch(color="0.6", alpha=0.4,
+                      label="95 % interval (its lower\nedge gives the answer)"),
                 Line2D([], [], color="tab:red", linestyle="--",
                        label="target AUC = %g" % study.target_auc)]
-    if ylo < 0.4:
-        handles.append(Patch(color="0.5", alpha=0.15,
-                             label="AUC < 0.5: direction\nreversed vs. "
-                                   "1 crossing"))
     fig.suptitle(study.suptitle("two-sided AUC of the mean over n crossings"
                                 " (reference: %s)" % study.reference),
                  fontsize=10)

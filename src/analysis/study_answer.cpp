@@ -53,6 +53,35 @@ std::string markdown_field(const std::string& s) {
   return out;
 }
 
+// The columns' headings for answer.md: the group's `key=value` pairs that not every group shares
+// (none without axes), then the level: its label, or `key=value` where the labels are the values.
+std::vector<std::string> short_headings(const StudyPlan& plan, const StudyAnswer& answer) {
+  const auto tokens = [](const std::string& label) {
+    std::vector<std::string> out;
+    std::istringstream in(label);
+    for (std::string t; in >> t;) out.push_back(t);
+    return out;
+  };
+  std::vector<std::vector<std::string>> groups;
+  for (const StudyAnswer::Column& c : answer.columns) groups.push_back(tokens(c.group_label));
+  const auto shared = [&](const std::string& token) {
+    return std::all_of(groups.begin(), groups.end(), [&](const std::vector<std::string>& g) {
+      return std::find(g.begin(), g.end(), token) != g.end();
+    });
+  };
+  const bool labelled = plan.condition.labels != plan.condition.values;
+  std::vector<std::string> headings;
+  for (std::size_t i = 0; i < answer.columns.size(); ++i) {
+    std::string heading;
+    for (const std::string& t : groups[i])
+      if (!shared(t)) heading += (heading.empty() ? "" : " ") + t;
+    const std::string& level = answer.columns[i].level_label;
+    heading += (heading.empty() ? "" : ", ") + (labelled ? level : plan.condition.key + "=" + level);
+    headings.push_back(heading);
+  }
+  return headings;
+}
+
 }  // namespace
 
 PowerAnalysisOptions power_options(const PowerSettings& settings) {
@@ -108,16 +137,9 @@ std::string answer_markdown(const StudyPlan& plan, const StudyAnswer& answer) {
          "\"unresolved: ~n, ~N replicates\": a change, but its size is not resolved well enough "
          "to state a number (about n crossings if it is as estimated; about N replicates would "
          "resolve it); \"> n_max (~n)\": resolved, but more than the plan's largest n.\n\n";
-  // Without axes the groups' one label says nothing: the columns are the levels alone.
-  const bool one_group =
-      answer.columns.empty() || std::all_of(answer.columns.begin(), answer.columns.end(),
-                                            [&](const StudyAnswer::Column& c) {
-                                              return c.group == answer.columns.front().group;
-                                            });
   out << "| indicator |";
-  for (const StudyAnswer::Column& c : answer.columns)
-    out << " " << markdown_field(one_group ? c.level_label : c.group_label + ", " + c.level_label)
-        << " |";
+  for (const std::string& heading : short_headings(plan, answer))
+    out << " " << markdown_field(heading) << " |";
   out << "\n|---|";
   for (std::size_t i = 0; i < answer.columns.size(); ++i) out << "---|";
   out << "\n";
