@@ -440,26 +440,38 @@ StudyInput read_study(const Config& config) {
         break;
       }
   }
-  // A noise entry names a kind or a recorded column of some cell.
+  // A noise entry names a recorded column of some cell, or a kind that some recorded column is
+  // of: noise on a sensor that no cell has would do nothing.
   for (const auto& [name, spec] : plan.sensors.noise) {
+    static const std::set<std::string> sensor_kinds{"acc",  "disp", "force",  "rot",   "rot_acc",
+                                                    "vel",  "curv", "strain", "moment"};
+    const bool is_kind = sensor_kinds.count(name) > 0;
     bool known = false;
-    for (const char* kind : {"acc", "disp", "force", "rot", "rot_acc", "vel", "curv", "strain",
-                             "moment"})
-      known = known || name == kind;
+    std::set<std::string> kinds;  // of the recorded columns, for the message
     for (std::size_t c = 0; c < std::min<std::size_t>(in.cells.size(), 64) && !known; ++c) {
       const BeamStructure beam(in.cells[c].beam);
       for (const Probe& probe : VehicleBridgeSystem::make_probes(beam, vehicle_specs(in.cells[c]),
-                                                                       in.cells[c].sensors))
-        known = known || probe.name == name;
+                                                                       in.cells[c].sensors)) {
+        if (sensor_kinds.count(signal_kind(probe.unit))) kinds.insert(signal_kind(probe.unit));
+        known = known || probe.name == name || (is_kind && signal_kind(probe.unit) == name);
+      }
+    }
+    const std::string entry =
+        std::string(spec.rms > 0 ? key::study_noise_prefix : key::study_noise_density_prefix) +
+        name;
+    if (!known && is_kind) {
+      std::string recorded;
+      for (const std::string& k : kinds) recorded += (recorded.empty() ? "" : ", ") + k;
+      throw InputError(entry, "",
+                       "no recorded column is of kind '" + name +
+                           "', so the noise would do nothing (the recorded kinds: " + recorded +
+                           "); add such a sensor or remove the entry");
     }
     if (!known)
-      throw InputError(
-          std::string(spec.rms > 0 ? key::study_noise_prefix : key::study_noise_density_prefix) +
-              name,
-          "",
-          "'" + name +
-              "' is neither a recorded column nor a kind (acc, disp, force, "
-              "rot, rot_acc, vel, curv, strain, moment)");
+      throw InputError(entry, "",
+                       "'" + name +
+                           "' is neither a recorded column nor a kind (acc, disp, force, "
+                           "rot, rot_acc, vel, curv, strain, moment)");
   }
 
   // Draws: absolute ([study.draw]) or about the cell's value ([study.scatter]), in name order.

@@ -54,6 +54,10 @@ TEST_CASE("study design: an axis, condition or draw over a key without effect is
           "[app][study][design]") {
   std::system("rm -rf design_refused");
   const std::string out = " --ensemble.profiles 1 --out design_refused";
+  // Noise on a kind of sensor that no cell records would do nothing.
+  check_refused("study" + smooth + " --study.noise.strain 1e-6" + out,
+                {"study.noise.strain: no recorded column is of kind 'strain'",
+                 "the recorded kinds: acc, disp, force", "add such a sensor or remove the entry"});
   check_refused("study" + smooth + " --study.axis.road.class 'A | B'" + out,
                 {"study.axis.road.class = 'A | B': road.class has no effect on a smooth road "
                  "(road.profile = smooth); set road.profile = iso8608 or remove the axis"});
