@@ -254,56 +254,37 @@ double roc_auc(const std::vector<double>& reference, const std::vector<double>& 
          (2.0 * static_cast<double>(r.size()) * static_cast<double>(c.size()));
 }
 
-PowerAnalysis analyse_power(const std::vector<double>& reference,
-                            const std::vector<double>& changed,
-                            const PowerAnalysisOptions& options) {
-  check_options(options);
-  if (options.paired && reference.size() != changed.size())
-    throw PreconditionError("analyse_power",
-                            std::to_string(reference.size()) + " and " +
-                                std::to_string(changed.size()) + " values",
-                            "paired samples must be of one size");
-  std::vector<double> r, c;
-  if (options.paired) {
+namespace {
+
+// The values analysed: the complete pairs (paired) or each side's finite values.
+void usable_values(const std::vector<double>& reference, const std::vector<double>& changed,
+                   bool paired, std::vector<double>& r, std::vector<double>& c) {
+  if (paired) {
     for (std::size_t i = 0; i < reference.size(); ++i)
       if (std::isfinite(reference[i]) && std::isfinite(changed[i])) {
         r.push_back(reference[i]);
         c.push_back(changed[i]);
       }
-  } else {
-    for (double v : reference)
-      if (std::isfinite(v)) r.push_back(v);
-    for (double v : changed)
-      if (std::isfinite(v)) c.push_back(v);
+    return;
   }
-  PowerAnalysis a;
-  a.paired = options.paired;
-  a.n_reference = r.size();
-  a.n_changed = c.size();
-  const auto no_statement = [&](PowerVerdict verdict) {
-    a.verdict = verdict;
-    a.auc_rank_low = a.auc_rank_high = a.mean_change_low = a.mean_change_high = nan;
-    a.effect = a.effect_low = a.effect_high = a.effect_se = nan;
-    a.supported_crossings = a.crossings_required = a.crossings_estimate = nan;
-    for (std::size_t n : options.crossings)
-      a.points.push_back({n, false, nan, nan, nan, nan, nan, nan});
-    return a;
-  };
-  if (r.size() < 2 || c.size() < 2) {
-    a.auc_rank = a.mean_change = nan;
-    return no_statement(PowerVerdict::too_few);
-  }
-  const double alpha = options.false_detection;
-  const double z = standard_normal_quantile(1.0 - alpha / 2);
-  a.auc_rank = roc_auc(r, c);
-  const EffectEstimate e = estimate_effect(r, c, options.paired);
-  a.mean_change = e.change;
-  if (!(e.spread > 0)) return no_statement(PowerVerdict::no_spread);
+  for (double v : reference)
+    if (std::isfinite(v)) r.push_back(v);
+  for (double v : changed)
+    if (std::isfinite(v)) c.push_back(v);
+}
 
-  const double auc_se = rank_auc_se(r, c, options.paired);
-  a.auc_rank_low = std::max(0.0, a.auc_rank - z * auc_se);
-  a.auc_rank_high = std::min(1.0, a.auc_rank + z * auc_se);
-  const double t = t_quantile(1.0 - alpha / 2, e.df);
+// Every statistic NaN, no point supported: what is left when nothing can be said.
+void no_statement(PowerAnalysis& a, PowerVerdict verdict, const PowerAnalysisOptions& options) {
+  a.verdict = verdict;
+  a.auc_rank_low = a.auc_rank_high = a.mean_change_low = a.mean_change_high = nan;
+  a.effect = a.effect_low = a.effect_high = a.effect_se = nan;
+  a.supported_crossings = a.crossings_required = a.crossings_estimate = nan;
+  for (std::size_t n : options.crossings)
+    a.points.push_back({n, false, nan, nan, nan, nan, nan, nan});
+}
+
+// The intervals, the direction and the crossings the data support, require and estimate.
+void set_intervals(PowerAnalysis& a, const EffectEstimate& e, double t, double target_probit) {
   a.mean_change_low = e.change - t * e.change_se;
   a.mean_change_high = e.change + t * e.change_se;
   a.effect = e.effect;
@@ -314,28 +295,31 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
   // delta-method interval of δ also perturbs S, whose skewness terms can narrow it by chance in a
   // small skewed sample (measured: 9.5 % of null cells of 20 log-normal values a side).
   a.direction = a.mean_change_low > 0 ? 1 : (a.mean_change_high < 0 ? -1 : 0);
-  const double target_probit = standard_normal_quantile(options.target_auc);
-  a.supported_crossings = e.effect_se > 0 ? std::pow(target_probit / (t * e.effect_se), 2)
-                                          : infinity;
-  Folded effect = fold(a.effect_low, a.effect_high);
-  // Without an established direction there is no lower bound above chance; and a bound of |δ| on
-  // the other side of zero than the change is none either.
-  if (a.direction == 0 || (a.direction > 0 ? a.effect_low <= 0 : a.effect_high >= 0))
-    effect.low = 0.0;
-  const Folded change = fold(a.mean_change_low, a.mean_change_high);
+  a.supported_crossings =
+      e.effect_se > 0 ? std::pow(target_probit / (t * e.effect_se), 2) : infinity;
   a.crossings_estimate =
       e.effect != 0 ? std::pow(target_probit / std::abs(e.effect), 2) : infinity;
-  a.crossings_required =
-      a.direction != 0 ? (effect.low > 0 ? std::pow(target_probit / effect.low, 2) : infinity) : nan;
+}
 
+// The bounds of |δ| on the side of the change: low 0 without an established direction, or when
+// the interval of δ reaches across zero against it.
+Folded effect_magnitude(const PowerAnalysis& a) {
+  Folded effect = fold(a.effect_low, a.effect_high);
+  if (a.direction == 0 || (a.direction > 0 ? a.effect_low <= 0 : a.effect_high >= 0))
+    effect.low = 0.0;
+  return effect;
+}
+
+// The points of the plan and, for a resolved change, the smallest n whose lower bound reaches
+// the target.
+void power_points(PowerAnalysis& a, const EffectEstimate& e, const Folded& effect, bool resolved,
+                  const PowerAnalysisOptions& options) {
+  const Folded change = fold(a.mean_change_low, a.mean_change_high);
   // The model's detection rate for n crossings at a change of magnitude |Δ|.
   const double z_alarm = standard_normal_quantile(1.0 - options.false_alarm_rate);
   const auto detection = [&](double root_n, double magnitude) {
     return standard_normal_cdf((root_n * magnitude - z_alarm * e.sigma_r) / e.sigma_c);
   };
-  // A statement needs the change resolved: crossings_required <= n_sup, i.e. δ_low >= t SE, so
-  // that the stated n is at most 4 times the point estimate's (δ̂ = δ_low + t SE <= 2 δ_low).
-  const bool resolved = a.direction != 0 && a.crossings_required <= a.supported_crossings;
   for (std::size_t n : options.crossings) {
     PowerPoint pt;
     pt.n_crossings = n;
@@ -358,28 +342,79 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
       a.crossings_needed = n;
     a.points.push_back(pt);
   }
+}
 
+// The verdict, and for a change not resolved the replicates that would resolve it if it is as
+// large as estimated: |δ̂| >= 2 t SE' with SE' = SE √(p / p').
+void decide(PowerAnalysis& a, const EffectEstimate& e, double t, bool resolved, std::size_t pairs,
+            const PowerAnalysisOptions& options) {
   if (a.direction == 0) {
     a.verdict = PowerVerdict::no_change;
   } else if (a.crossings_needed) {
     a.verdict = PowerVerdict::detected;
   } else if (!resolved) {
     a.verdict = PowerVerdict::not_supported;
-    // Resolved when |δ̂| >= 2 t SE (then δ_low >= t SE, i.e. crossings_required <= n_sup); SE
-    // falls as 1/√p.
-    const double pairs = static_cast<double>(std::min(r.size(), c.size()));
     const double ratio = 2.0 * t * e.effect_se / std::abs(e.effect);
-    const double needed = std::ceil(pairs * ratio * ratio);
+    const double needed = std::ceil(static_cast<double>(pairs) * ratio * ratio);
     if (needed < 1e15) a.replicates_needed = static_cast<std::size_t>(needed);
   } else {
     a.verdict = PowerVerdict::beyond_plan;
   }
   // Too few replicates to state a number (or to ask for more of them): the statistics stay.
-  if (std::min(r.size(), c.size()) < options.minimum_replicates && a.direction != 0) {
+  if (pairs < options.minimum_replicates && a.direction != 0) {
     a.verdict = PowerVerdict::too_few;
     a.crossings_needed.reset();
     a.replicates_needed.reset();
   }
+}
+
+}  // namespace
+
+PowerAnalysis analyse_power(const std::vector<double>& reference,
+                            const std::vector<double>& changed,
+                            const PowerAnalysisOptions& options) {
+  check_options(options);
+  if (options.paired && reference.size() != changed.size())
+    throw PreconditionError("analyse_power",
+                            std::to_string(reference.size()) + " and " +
+                                std::to_string(changed.size()) + " values",
+                            "paired samples must be of one size");
+  std::vector<double> r, c;
+  usable_values(reference, changed, options.paired, r, c);
+  PowerAnalysis a;
+  a.paired = options.paired;
+  a.n_reference = r.size();
+  a.n_changed = c.size();
+  if (r.size() < 2 || c.size() < 2) {
+    a.auc_rank = a.mean_change = nan;
+    no_statement(a, PowerVerdict::too_few, options);
+    return a;
+  }
+  a.auc_rank = roc_auc(r, c);
+  const EffectEstimate e = estimate_effect(r, c, options.paired);
+  a.mean_change = e.change;
+  if (!(e.spread > 0)) {
+    no_statement(a, PowerVerdict::no_spread, options);
+    return a;
+  }
+  const double alpha = options.false_detection;
+  const double z = standard_normal_quantile(1.0 - alpha / 2);
+  const double auc_se = rank_auc_se(r, c, options.paired);
+  a.auc_rank_low = std::max(0.0, a.auc_rank - z * auc_se);
+  a.auc_rank_high = std::min(1.0, a.auc_rank + z * auc_se);
+
+  const double t = t_quantile(1.0 - alpha / 2, e.df);
+  const double target_probit = standard_normal_quantile(options.target_auc);
+  set_intervals(a, e, t, target_probit);
+  const Folded effect = effect_magnitude(a);
+  a.crossings_required =
+      a.direction != 0 ? (effect.low > 0 ? std::pow(target_probit / effect.low, 2) : infinity)
+                       : nan;
+  // A statement needs the change resolved: crossings_required <= n_sup, i.e. δ_low >= t SE, so
+  // that the stated n is at most 4 times the point estimate's (δ̂ = δ_low + t SE <= 2 δ_low).
+  const bool resolved = a.direction != 0 && a.crossings_required <= a.supported_crossings;
+  power_points(a, e, effect, resolved, options);
+  decide(a, e, t, resolved, std::min(r.size(), c.size()), options);
   return a;
 }
 
