@@ -20,11 +20,13 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "run_limits.hpp"  // src/app: the command line's --max-memory / --max-time checks
 #include "vbi/analysis/study.hpp"
+#include "vbi/analysis/study_answer.hpp"
 #include "vbi/analysis/study_summary.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/version.hpp"
@@ -34,6 +36,7 @@
 #include "vbi/io/parameters.hpp"
 #include "vbi/io/run_outputs.hpp"
 #include "vbi/io/study_parameters.hpp"
+#include "vbi/io/study_runner.hpp"
 #include "vbi/structure/beam_structure.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 #include "vbi/structure/mode_shapes.hpp"
@@ -200,11 +203,12 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
                double max_time_s) {
   struct Outcome {
     std::vector<vbi::SampleColumn> columns;
-    std::string summary;
+    std::string summary, answer;
     double wall_time_s = 0.0;
     std::vector<double> frequencies;
     std::vector<vbi::PsdQuantiles> psd;
     std::vector<std::string> signals, labels;
+    std::vector<std::string> indicators;  ///< the plan's, by name
     /// ensemble.keep_histories: each ok sample's history, by index.
     std::vector<std::pair<std::size_t, std::shared_ptr<const vbi::HistoryTable>>> histories;
   };
@@ -253,11 +257,13 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
     const vbi::StudySummary summary = vbi::summarize(study, results, threads);
     o.columns = vbi::sample_columns(study, input, results);
     o.summary = vbi::summary_json(study, summary);
+    o.answer = vbi::answer_markdown(study.plan(), vbi::study_answer(study.plan(), summary));
     o.wall_time_s = wall;
     o.frequencies = study.frequency_grid();
     o.psd = summary.psd;
     o.signals = study.plan().signals;
     o.labels = study.plan().condition.labels;
+    for (vbi::Indicator k : study.plan().indicators) o.indicators.push_back(vbi::to_string(k));
     for (const auto& r : results)
       if (r.history) o.histories.emplace_back(r.index, r.history);
     return o;
@@ -318,13 +324,99 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
   out["samples"] = samples;
   out["spectra"] = spectra;
   out["summary"] = outcome.summary;
+  out["answer"] = outcome.answer;
   out["wall_time_s"] = outcome.wall_time_s;
+  py::list indicators;
+  for (const std::string& s : outcome.signals)
+    for (const std::string& k : outcome.indicators) indicators.append(py::make_tuple(s + "_" + k, s, k));
+  out["indicators"] = indicators;
   if (!outcome.histories.empty()) {
     py::dict histories;
     for (const auto& [index, table] : outcome.histories) histories[py::int_(index)] = columns_of(*table);
     out["histories"] = histories;
   }
   return out;
+}
+
+/// `vbi study --out DIR [--resume | --overwrite]` in-process, through the same driver
+/// (io/study_runner): the folder's files are the command line's. Returns {"interrupted",
+/// "n_done", "n_ok", "n_failed", "n_run", "wall_time_s", "notes", "indicators"}; the package
+/// reads the outputs from the folder. An exception of `progress`, or Ctrl-C, stops the study after
+/// the chunk: what is done is stored and written (manifest.json says interrupted), then the
+/// exception is raised.
+py::dict study_folder(const Keys& keys, const std::string& out, bool resume, bool overwrite,
+                      int threads, const py::object& progress,
+                      const std::optional<std::string>& config_file, double max_memory_gib,
+                      double max_time_s) {
+  struct Outcome {
+    vbi::StudyFolderReport report;
+    std::vector<std::string> notes;
+    std::vector<std::tuple<std::string, std::string, std::string>> indicators;
+  };
+  std::optional<py::error_already_set> callback_error;  // set (GIL held) by chunk_stored
+  std::atomic<bool> stop{false};
+  Outcome outcome = without_gil([&] {
+    const auto start = std::chrono::steady_clock::now();
+    vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s, threads);
+    if (resume && overwrite)
+      throw vbi::InputError("overwrite", "True",
+                            "cannot be combined with resume=True (continue or replace)");
+    const vbi::Config config = vbi::Config::from_sources(config_file, keys);
+    const vbi::StudyInput input = vbi::read_study(config);
+    vbi::app::check_study_fits(cl, input);
+    const vbi::Study study = vbi::make_study(input);
+    vbi::app::check_study_results_fit(cl, study, input);
+
+    Outcome o;
+    for (const std::string& s : study.plan().signals)
+      for (vbi::Indicator k : study.plan().indicators)
+        o.indicators.emplace_back(s + "_" + vbi::to_string(k), s, vbi::to_string(k));
+    vbi::StudyFolderOptions options;
+    options.folder = out;
+    options.resume = resume;
+    options.overwrite = overwrite;
+    options.threads = threads;
+    options.start = start;
+    std::size_t done = 0, total = 0;
+    vbi::StudyFolderHooks hooks;
+    hooks.note = [&](const std::string& line) { o.notes.push_back(line); };
+    hooks.started = [&](std::size_t, std::size_t selected, std::size_t already_done) {
+      total = selected;
+      done = already_done;
+    };
+    hooks.chunk_stored = [&](std::size_t n) {
+      done += n;
+      py::gil_scoped_acquire gil;
+      try {
+        // Ctrl-C stops the study after this chunk (stored: a resume continues after it).
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+        if (!progress.is_none()) progress(done, total);
+      } catch (py::error_already_set& e) {
+        callback_error.emplace(std::move(e));
+        stop.store(true);
+      }
+    };
+    o.report = vbi::run_study_folder(options, config, input, study, stop, hooks);
+    if (!stop.load()) vbi::check_some_sample_ok(o.report, out);
+    return o;
+  });
+  if (callback_error) {
+    callback_error->restore();
+    throw py::error_already_set();
+  }
+  const vbi::StudyManifest& m = outcome.report.manifest;
+  py::dict result;
+  result["interrupted"] = m.interrupted;
+  result["n_done"] = m.n_done;
+  result["n_ok"] = m.n_ok;
+  result["n_failed"] = m.n_failed;
+  result["n_run"] = outcome.report.n_run;
+  result["wall_time_s"] = outcome.report.run_wall_s;
+  result["notes"] = py::cast(outcome.notes);
+  py::list indicators;
+  for (const auto& [name, s, k] : outcome.indicators) indicators.append(py::make_tuple(name, s, k));
+  result["indicators"] = indicators;
+  return result;
 }
 
 /// A kept history of a `vbi study` folder (io/history_store), as columns.
@@ -364,6 +456,11 @@ PYBIND11_MODULE(_vbi, m) {
   m.def("study", &study, py::arg("keys"), py::arg("threads") = 0, py::arg("progress") = py::none(),
         py::arg("config") = py::none(), py::arg("max_memory") = 8.0, py::arg("max_time") = 86400.0,
         "A study of `keys`, as `vbi ensemble`, in memory.");
+  m.def("study_folder", &study_folder, py::arg("keys"), py::arg("out"), py::arg("resume") = false,
+        py::arg("overwrite") = false, py::arg("threads") = 0, py::arg("progress") = py::none(),
+        py::arg("config") = py::none(), py::arg("max_memory") = 8.0,
+        py::arg("max_time") = 86400.0,
+        "A study of `keys` into the folder `out`, as `vbi study --out`.");
   m.def("read_history", &read_history, py::arg("folder"), py::arg("index"),
         "The kept history of sample `index` of a `vbi study` folder (histories/*.h5).");
 }

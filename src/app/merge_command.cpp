@@ -9,13 +9,13 @@
 
 #include "commands.hpp"
 #include "run_limits.hpp"
-#include "study_folder.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/version.hpp"
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/folder_lock.hpp"
 #include "vbi/io/history_store.hpp"
+#include "vbi/io/study_folder.hpp"
 #include "vbi/io/journal.hpp"
 
 namespace vbi::app {
@@ -87,7 +87,9 @@ int merge_command(const CommandLine& cl) {
         "/missing_indices.txt)" : ranges) + " --out NEW_FOLDER, then merge NEW_FOLDER too");
   }
   write_plan_files(cl.out_dir, plan_json, config);
-  write_outputs(cl.out_dir, study, input, samples, cl.threads);
+  // The answer the study exists to give, on stdout (the progress and the file list: stderr).
+  std::cout << write_outputs(cl.out_dir, study, input, samples, cl.threads).answer_markdown
+            << std::flush;
   const std::size_t n_history_files = gather_histories(cl.folders, cl.out_dir);
   m.cpu_time_s = process_cpu_seconds() - cpu_start;
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

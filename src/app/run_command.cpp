@@ -7,10 +7,10 @@
 
 #include "commands.hpp"
 #include "run_limits.hpp"
-#include "study_folder.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/run_outputs.hpp"
+#include "vbi/io/study_folder.hpp"
 
 namespace vbi::app {
 

@@ -15,12 +15,12 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include "commands.hpp"
 #include "mpi_driver.hpp"
 #include "run_limits.hpp"
-#include "study_folder.hpp"
 #include "vbi/analysis/study.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/ensemble_output.hpp"
@@ -28,6 +28,8 @@
 #include "vbi/io/folder_lock.hpp"
 #include "vbi/io/parameters.hpp"
 #include "vbi/io/study_parameters.hpp"
+#include "vbi/io/study_folder.hpp"
+#include "vbi/io/study_runner.hpp"
 #include "vbi/io/study_store.hpp"
 
 namespace vbi::app {
@@ -130,23 +132,6 @@ int study_command(const CommandLine& cl) {
   if (MpiDriver::launched_size() > 1 || (MpiDriver::launched_size() == 1 && MpiDriver::available()))
     mpi = std::make_unique<MpiDriver>();
   const int rank = mpi ? mpi->rank() : 0, n_ranks = mpi ? mpi->size() : 1;
-  const auto on_every_rank = [&](auto&& step) {
-    // A failure on one rank ends all of them (the others would wait for it forever); rank 0 says
-    // why, the others are quiet.
-    if (!mpi || n_ranks == 1) return step();
-    try {
-      return step();
-    } catch (const SpecError& e) {
-      std::cerr << "vbi: error (rank " << rank << "): " << with_key(e).what() << "\n";
-      mpi->abort(2);
-    } catch (const InputError& e) {
-      std::cerr << "vbi: error (rank " << rank << "): " << e.what() << "\n";
-      mpi->abort(2);
-    } catch (const std::exception& e) {
-      std::cerr << "vbi: error (rank " << rank << "): " << e.what() << "\n";
-      mpi->abort(1);
-    }
-  };
 
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   const StudyInput input = read_study(config);
@@ -154,164 +139,171 @@ int study_command(const CommandLine& cl) {
   check_study_fits(cl, input);
   const Study study = make_study(input);
   check_study_results_fit(cl, study, input);
-  const std::string plan_json = ensemble_plan_json(config);
   const std::filesystem::path out(cl.out_dir);
-  const std::vector<std::size_t> selected = selected_indices(cl, plan.n_samples());
-  const bool whole = cl.indices.empty() && cl.n_parts == 0;
+  StudyFolderOptions options;
+  options.folder = cl.out_dir;
+  options.resume = cl.resume;
+  options.overwrite = cl.overwrite;
+  options.threads = cl.threads;
+  options.selected = selected_indices(cl, plan.n_samples());
+  options.selection = selection_text(cl);
+  options.start = start;
+  const std::size_t n_selected = options.selected.size();
 
-  // Rank 0: the folder (locked for the whole run), what is done already, what is left to run.
-  std::unique_ptr<FolderLock> lock;
-  std::vector<std::size_t> todo;
-  std::size_t already_done = 0;
-  bool ready = true;
-  std::string failure;
-  if (rank == 0) {
-    try {
-      if (cl.resume) {
-        if (!std::filesystem::is_directory(out))
-          throw InputError("--resume", cl.out_dir, "holds no plan.json: nothing to resume");
-        // Checked before the lock is taken (a refused folder gets no .vbi.lock), and again under
-        // it (another vbi may have replaced the study meanwhile).
-        check_plan_file(cl.out_dir, plan_json, "--resume");
-        lock = std::make_unique<FolderLock>(cl.out_dir);
-        check_plan_file(cl.out_dir, plan_json, "--resume");
-        const CollectedSamples done = collect_samples({cl.out_dir}, study, true);
-        for (const std::string& problem : done.problems)
-          std::cerr << "vbi study: " << problem << "; its samples run again\n";
-        for (std::size_t i : selected)
-          if (done.table.done(i))
-            ++already_done;
-          else
-            todo.push_back(i);
-      } else {
-        // Finished work is never lost: a folder holding a study (or a run) is refused, before
-        // anything is created in it, unless --overwrite replaces the study.
-        check_new_study_folder(cl.out_dir, "vbi study", cl.overwrite);
-        create_folder(cl.out_dir);
-        lock = std::make_unique<FolderLock>(cl.out_dir);
-        check_new_study_folder(cl.out_dir, "vbi study", cl.overwrite);  // under the lock
-        // A new study: nothing of an older one stays to be mixed with it (every input has been
-        // checked by now, so a refused plan leaves the folder as it was).
-        remove_study_files(cl.out_dir);
-        write_plan_files(cl.out_dir, plan_json, config);
-        todo = selected;
-      }
-      todo = study.road_order(std::move(todo));  // the samples of one road close together
-    } catch (const std::exception& e) {
-      if (!mpi || n_ranks == 1) throw;
-      ready = false;
-      failure = e.what();
+  std::mutex progress_mutex;
+  std::optional<Progress> progress;
+  const auto advance = [&](std::size_t n) {
+    std::lock_guard<std::mutex> guard(progress_mutex);
+    progress->advance(n);
+  };
+  const auto announce = [&](std::size_t to_run, std::size_t already_done) {
+    progress.emplace(n_selected, already_done);
+    if (rank == 0 && to_run > 0)
+      std::cerr << "vbi study: " << to_run << " of " << n_selected << " samples to run"
+                << (cl.resume ? " (resumed)" : "")
+                << (n_ranks > 1 ? " on " + std::to_string(n_ranks) + " ranks" : "") << "\n";
+  };
+  // Ctrl-C (and SIGTERM) while the samples run: the chunk being run is finished and stored, the
+  // outputs of what is done are written, and the exit status is 130.
+  struct Handlers {
+    void install() {
+      std::signal(SIGINT, on_interrupt);
+      std::signal(SIGTERM, on_interrupt);
     }
-  }
-  if (mpi && n_ranks > 1) {
+    ~Handlers() {
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+    }
+  } handlers;
+
+  StudyFolderReport report;
+  double n_run_all = 0.0;  // every rank's samples of this session
+  if (!mpi || n_ranks == 1) {
+    // One process: the library's driver (io/study_runner), the same as vbi.study(out=...).
+    StudyFolderHooks hooks;
+    hooks.note = [](const std::string& line) { std::cerr << "vbi study: " << line << "\n"; };
+    hooks.started = [&](std::size_t to_run, std::size_t, std::size_t already_done) {
+      announce(to_run, already_done);
+      handlers.install();
+    };
+    hooks.chunk_stored = advance;
+    hooks.finished_running = [] {
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+    };
+    report = run_study_folder(options, config, input, study, interrupted, hooks);
+    n_run_all = static_cast<double>(report.n_run);
+  } else {
+    const auto on_every_rank = [&](auto&& step) {
+      // A failure on one rank ends all of them (the others would wait for it forever); rank 0
+      // says why, the others are quiet.
+      try {
+        return step();
+      } catch (const SpecError& e) {
+        std::cerr << "vbi: error (rank " << rank << "): " << with_key(e).what() << "\n";
+        mpi->abort(2);
+      } catch (const InputError& e) {
+        std::cerr << "vbi: error (rank " << rank << "): " << e.what() << "\n";
+        mpi->abort(2);
+      } catch (const std::exception& e) {
+        std::cerr << "vbi: error (rank " << rank << "): " << e.what() << "\n";
+        mpi->abort(1);
+      }
+    };
+    const std::string plan_json = ensemble_plan_json(config);
+    // Rank 0: the folder (locked for the whole run), what is done already, what is left to run.
+    PreparedStudyFolder prepared;
+    bool ready = true;
+    std::string failure;
+    if (rank == 0) {
+      try {
+        prepared = prepare_study_folder(options, config, plan_json, study, [](const std::string& l) {
+          std::cerr << "vbi study: " << l << "\n";
+        });
+      } catch (const std::exception& e) {
+        ready = false;
+        failure = e.what();
+      }
+    }
     mpi->broadcast(ready, failure);
     if (!ready) {
       if (rank == 0) std::cerr << "vbi: error: " << failure << "\n";
       return 2;
     }
-    mpi->broadcast(todo);
-  }
+    mpi->broadcast(prepared.todo);
+    announce(prepared.todo.size(), prepared.already_done);
+    handlers.install();
+    std::size_t n_run = 0;
+    const auto run_start = std::chrono::steady_clock::now();
+    on_every_rank([&] {
+      const std::unique_ptr<StudyStoreWriter> store = make_study_store(
+          cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study, input,
+          cl.threads);
+      std::size_t finished = 0;  // since the last request
+      const auto on_chunk = [&](std::vector<SampleResult>& chunk) {
+        store->append(chunk);  // spectra, kept histories, then the journal lines
+        n_run += chunk.size();
+        if (rank == 0)
+          advance(chunk.size());
+        else
+          finished += chunk.size();
+      };
+      const std::size_t chunk = Study::chunk_size(cl.threads);
+      const std::vector<std::size_t>& todo = prepared.todo;
+      if (rank == 0) {
+        mpi->coordinate(
+            todo, chunk, interrupted,
+            [&](const Study::NextIndices& next) {
+              study.run(next, cl.threads, on_chunk, interrupted);
+            },
+            advance);
+      } else {
+        study.run(
+            [&] {
+              const std::size_t n = finished;
+              finished = 0;
+              return mpi->request(todo, chunk, n);
+            },
+            cl.threads, on_chunk, interrupted);
+        mpi->done(finished);
+      }
+    });
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    const double run_wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
 
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-  std::mutex progress_mutex;
-  Progress progress(selected.size(), already_done);
-  const auto advance = [&](std::size_t n) {
-    std::lock_guard<std::mutex> guard(progress_mutex);
-    progress.advance(n);
-  };
-  if (rank == 0 && !todo.empty())
-    std::cerr << "vbi study: " << todo.size() << " of " << selected.size() << " samples to run"
-              << (cl.resume ? " (resumed)" : "")
-              << (n_ranks > 1 ? " on " + std::to_string(n_ranks) + " ranks" : "") << "\n";
-  std::size_t n_run = 0;
-  const auto run_start = std::chrono::steady_clock::now();
-  on_every_rank([&] {
-    StudyStoreWriter store(
-        cl.out_dir, rank == 0 ? "main" : "rank" + std::to_string(rank), study,
-        Study::chunk_size(cl.threads),
-        HistoryOptions{input.parameters.ensemble_history_format == "csv" ? HistoryFormat::csv
-                                                                         : HistoryFormat::hdf5,
-                       input.parameters.ensemble_history_compression, cl.threads},
-        input.parameters.ensemble_spectra_compression);
-    std::size_t finished = 0;  // since the last request (MPI)
-    const auto on_chunk = [&](std::vector<SampleResult>& chunk) {
-      store.append(chunk);  // spectra, kept histories, then the journal lines (the chunk, and
-                            // its histories, are dropped when Study::run takes the next one)
-      n_run += chunk.size();
-      if (!mpi || n_ranks == 1 || rank == 0)
-        advance(chunk.size());
-      else
-        finished += chunk.size();
-    };
-    const std::size_t chunk = Study::chunk_size(cl.threads);
-    if (!mpi || n_ranks == 1) {
-      study.run(todo, cl.threads, on_chunk, interrupted);
-    } else if (rank == 0) {
-      mpi->coordinate(
-          todo, chunk, interrupted,
-          [&](const Study::NextIndices& next) {
-            study.run(next, cl.threads, on_chunk, interrupted);
-          },
-          advance);
-    } else {
-      study.run(
-          [&] {
-            const std::size_t n = finished;
-            finished = 0;
-            return mpi->request(todo, chunk, n);
-          },
-          cl.threads, on_chunk, interrupted);
-      mpi->done(finished);
+    // Every rank's report; then rank 0 alone writes the outputs from every store in the folder.
+    const RankReport mine{host_name(), process_cpu_seconds() - cpu_start,
+                          static_cast<double>(n_run)};
+    const std::vector<RankReport> reports = mpi->gather(mine);
+    if (rank != 0) return interrupted.load() ? 130 : 0;
+    StudyFolderWriters writers;
+    writers.n_ranks = n_ranks;
+    for (const RankReport& r : reports) {
+      n_run_all += r.n_samples;
+      writers.hosts.push_back(r.host);
+      writers.cpu_time_s += r.cpu_time_s;
     }
-  });
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  const double run_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-
-  // Every rank's report; then rank 0 alone writes the outputs from every store in the folder.
-  RankReport mine{host_name(), process_cpu_seconds() - cpu_start, static_cast<double>(n_run)};
-  std::vector<RankReport> reports{mine};
-  if (mpi && n_ranks > 1) reports = mpi->gather(mine);
-  if (rank != 0) return interrupted.load() ? 130 : 0;
-
-  const double cpu_outputs = process_cpu_seconds();
-  const CollectedSamples samples = collect_samples({cl.out_dir}, study, false);
-  if (whole) write_outputs(cl.out_dir, study, input, samples, cl.threads);
-  StudyManifest m;
-  m.plan_hash = plan_hash(plan_json);
-  m.selection = selection_text(cl);
-  m.study_seed = plan.seed;
-  m.road_seed = input.parameters.iso.seed;
-  m.n_samples_planned = plan.n_samples();
-  count_samples(samples, selected, m);
-  m.n_ranks = n_ranks;
-  m.n_threads = cl.threads;
-  double n_run_all = 0.0;  // every rank's samples of this session
-  for (const RankReport& r : reports) {
-    n_run_all += r.n_samples;
-    m.hosts.push_back(r.host);
-    m.cpu_time_s += r.cpu_time_s;
+    report = finish_study_folder(options, study, input, plan_json, writers, interrupted.load());
+    report.run_wall_s = run_wall;
   }
-  m.cpu_time_s += process_cpu_seconds() - cpu_outputs;  // rank 0's summary
-  m.interrupted = interrupted.load();
-  m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_file_atomically((out / "manifest.json").string(), manifest_json(m));
+  const StudyManifest& m = report.manifest;
+  // The answer the study exists to give, on stdout (the progress and the file list: stderr).
+  if (report.wrote_outputs) std::cout << report.texts.answer_markdown << std::flush;
 
   if (interrupted.load()) {
-    std::cerr << "\nvbi study: interrupted; " << m.n_done << " of " << selected.size()
+    std::cerr << "\nvbi study: interrupted; " << m.n_done << " of " << n_selected
               << " samples done and written to " << cl.out_dir << "; continue with --resume\n";
     return 130;
   }
-  if (m.n_done > 0 && m.n_failed == m.n_done)
-    throw NumericalError("every sample failed (outputs written to " + cl.out_dir +
-                         "); the first: " + samples.table.result(m.failed.front()).message);
+  check_some_sample_ok(report, cl.out_dir);
   // The rate of the samples run (the summary and the files after them are in the total).
+  const double run_wall = report.run_wall_s;
   std::cerr << "vbi study: " << m.n_done << " samples (" << m.n_failed << " failed) in " << run_wall
             << " s (" << (run_wall > 0 ? n_run_all / run_wall : 0.0) << " samples/s), "
             << m.wall_time_s << " s with the outputs; wrote ";
-  if (whole)
+  if (report.wrote_outputs)
     std::cerr << (out / "samples.csv").string()
               << ", samples.units.json, spectra.csv, power.csv, summary.json, answer.md, answer.csv, manifest.json\n";
   else

@@ -1,4 +1,4 @@
-#include "study_folder.hpp"
+#include "vbi/io/study_folder.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iterator>
 #include <fstream>
-#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -15,7 +14,7 @@
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/files.hpp"
 
-namespace vbi::app {
+namespace vbi {
 namespace fs = std::filesystem;
 
 FolderContents folder_contents(const std::string& folder) {
@@ -140,14 +139,13 @@ void count_samples(const CollectedSamples& samples, const std::vector<std::size_
   }
 }
 
-void write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
-                   const CollectedSamples& samples, int n_threads) {
+StudyOutputTexts write_outputs(const std::string& folder, const Study& study,
+                               const StudyInput& input, const CollectedSamples& samples,
+                               int n_threads) {
   CollectedSpectra spectra(samples, study);
-  const StudyOutputTexts texts = write_study_outputs(
+  return write_study_outputs(
       folder, study, input, samples.table,
       [&](std::size_t index, std::size_t signal) { return spectra(index, signal); }, n_threads);
-  // The answer the study exists to give, on stdout (the progress and the file list: stderr).
-  std::cout << texts.answer_markdown << std::flush;
 }
 
 std::string host_name() {
@@ -163,4 +161,4 @@ double process_cpu_seconds() {
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
-}  // namespace vbi::app
+}  // namespace vbi

@@ -1,17 +1,20 @@
 #pragma once
-// What `vbi study` and `vbi merge` share: preparing an output folder (the old outputs of another
-// plan removed first), the plan's files in it, and writing the outputs and manifest.json from the
-// stores of one or more folders.
+/// \file
+/// What `vbi study`, `vbi merge` and the Python module's vbi.study(out=...) share: what an output
+/// folder holds, preparing it (the old outputs of another plan removed first), the plan's files in
+/// it, and writing the outputs from the stores of one or more folders (docs/interface.md, "Files").
+/// io/study_runner.hpp runs a study into a folder with these.
 #include <string>
 #include <vector>
 
 #include "vbi/analysis/study.hpp"
+#include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/study_manifest.hpp"
 #include "vbi/io/study_parameters.hpp"
 #include "vbi/io/study_store.hpp"
 
-namespace vbi::app {
+namespace vbi {
 
 /// What an output folder already holds (nothing is created or changed to find out).
 struct FolderContents {
@@ -43,13 +46,14 @@ Config read_keys_file(const std::string& folder);
 void count_samples(const CollectedSamples& samples, const std::vector<std::size_t>& selected,
                    StudyManifest& m);
 
-/// Writes the outputs (samples.csv, samples.units.json, spectra.csv, power.csv, summary.json)
-/// of the collected samples into `folder`.
-void write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
+/// Writes the outputs (samples.csv, samples.units.json, spectra.csv, power.csv, summary.json,
+/// answer.md, answer.csv) of the collected samples into `folder`; returns summary.json's and
+/// answer.md's text (the commands print the answer on stdout).
+StudyOutputTexts write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
                    const CollectedSamples& samples, int n_threads);
 
 /// The host name, and this process's CPU time so far [s] (every thread).
 std::string host_name();
 double process_cpu_seconds();
 
-}  // namespace vbi::app
+}  // namespace vbi

@@ -1,0 +1,155 @@
+#include "vbi/io/study_runner.hpp"
+
+#include <filesystem>
+
+#include "vbi/core/error.hpp"
+#include "vbi/io/files.hpp"
+#include "vbi/io/journal.hpp"
+#include "vbi/io/study_folder.hpp"
+
+namespace vbi {
+namespace {
+
+std::vector<std::size_t> selection_of(const StudyFolderOptions& options, const Study& study) {
+  if (!options.selected.empty()) return options.selected;
+  std::vector<std::size_t> all(study.plan().n_samples());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return all;
+}
+
+bool whole(const StudyFolderOptions& options) { return options.selection == "all"; }
+
+}  // namespace
+
+PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, const Config& config,
+                                         const std::string& plan_json, const Study& study,
+                                         const std::function<void(const std::string&)>& note) {
+  const std::string& folder = options.folder;
+  const std::vector<std::size_t> selected = selection_of(options, study);
+  PreparedStudyFolder p;
+  if (options.resume) {
+    if (!std::filesystem::is_directory(folder))
+      throw InputError("--resume", folder, "holds no plan.json: nothing to resume");
+    // Checked before the lock is taken (a refused folder gets no .vbi.lock), and again under it
+    // (another vbi may have replaced the study meanwhile).
+    check_plan_file(folder, plan_json, "--resume");
+    p.lock = std::make_unique<FolderLock>(folder);
+    check_plan_file(folder, plan_json, "--resume");
+    const CollectedSamples done = collect_samples({folder}, study, true);
+    for (const std::string& problem : done.problems)
+      if (note) note(problem + "; its samples run again");
+    for (std::size_t i : selected)
+      if (done.table.done(i))
+        ++p.already_done;
+      else
+        p.todo.push_back(i);
+  } else {
+    // Finished work is never lost: a folder holding a study (or a run) is refused, before
+    // anything is created in it, unless overwrite replaces the study.
+    check_new_study_folder(folder, "vbi study", options.overwrite);
+    create_folder(folder);
+    p.lock = std::make_unique<FolderLock>(folder);
+    check_new_study_folder(folder, "vbi study", options.overwrite);  // under the lock
+    // A new study: nothing of an older one stays to be mixed with it (every input has been
+    // checked by now, so a refused plan leaves the folder as it was).
+    remove_study_files(folder);
+    write_plan_files(folder, plan_json, config);
+    p.todo = selected;
+  }
+  p.todo = study.road_order(std::move(p.todo));  // the samples of one road close together
+  return p;
+}
+
+std::unique_ptr<StudyStoreWriter> make_study_store(const std::string& folder,
+                                                   const std::string& writer, const Study& study,
+                                                   const StudyInput& input, int threads) {
+  const RunParameters& sp = input.parameters;
+  return std::make_unique<StudyStoreWriter>(
+      folder, writer, study, Study::chunk_size(threads),
+      HistoryOptions{sp.ensemble_history_format == "csv" ? HistoryFormat::csv : HistoryFormat::hdf5,
+                     sp.ensemble_history_compression, threads},
+      sp.ensemble_spectra_compression);
+}
+
+StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const Study& study,
+                                      const StudyInput& input, const std::string& plan_json,
+                                      const StudyFolderWriters& writers, bool interrupted) {
+  const double cpu_outputs = process_cpu_seconds();
+  const std::vector<std::size_t> selected = selection_of(options, study);
+  const StudyPlan& plan = study.plan();
+  StudyFolderReport report;
+  const CollectedSamples samples = collect_samples({options.folder}, study, false);
+  if (whole(options)) {
+    report.texts = write_outputs(options.folder, study, input, samples, options.threads);
+    report.wrote_outputs = true;
+  }
+  StudyManifest& m = report.manifest;
+  m.plan_hash = plan_hash(plan_json);
+  m.selection = options.selection;
+  m.study_seed = plan.seed;
+  m.road_seed = input.parameters.iso.seed;
+  m.n_samples_planned = plan.n_samples();
+  count_samples(samples, selected, m);
+  m.n_ranks = writers.n_ranks;
+  m.n_threads = options.threads;
+  m.hosts = writers.hosts;
+  m.cpu_time_s = writers.cpu_time_s + (process_cpu_seconds() - cpu_outputs);  // + the summary
+  m.interrupted = interrupted;
+  m.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - options.start).count();
+  if (!m.failed.empty()) report.first_failure = samples.table.result(m.failed.front()).message;
+  write_file_atomically((std::filesystem::path(options.folder) / "manifest.json").string(),
+                        manifest_json(m));
+  return report;
+}
+
+void check_some_sample_ok(const StudyFolderReport& report, const std::string& folder) {
+  const StudyManifest& m = report.manifest;
+  if (m.n_done > 0 && m.n_failed == m.n_done)
+    throw NumericalError("every sample failed (outputs written to " + folder +
+                         "); the first: " + report.first_failure);
+}
+
+StudyFolderReport run_study_folder(const StudyFolderOptions& options, const Config& config,
+                                   const StudyInput& input, const Study& study,
+                                   const std::atomic<bool>& stop, const StudyFolderHooks& hooks) {
+  const double cpu_start = process_cpu_seconds();
+  const std::string plan_json = ensemble_plan_json(config);
+  const PreparedStudyFolder prepared =
+      prepare_study_folder(options, config, plan_json, study, hooks.note);
+  const std::size_t n_selected =
+      options.selected.empty() ? study.plan().n_samples() : options.selected.size();
+  if (hooks.started) hooks.started(prepared.todo.size(), n_selected, prepared.already_done);
+
+  std::size_t n_run = 0;
+  const auto run_start = std::chrono::steady_clock::now();
+  {
+    const std::unique_ptr<StudyStoreWriter> store =
+        make_study_store(options.folder, "main", study, input, options.threads);
+    study.run(
+        prepared.todo, options.threads,
+        [&](std::vector<SampleResult>& chunk) {
+          store->append(chunk);  // spectra, kept histories, then the journal lines (the chunk,
+                                 // and its histories, are dropped when Study::run takes the next)
+          n_run += chunk.size();
+          if (hooks.chunk_stored) hooks.chunk_stored(chunk.size());
+        },
+        stop);
+  }
+  const double run_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+  if (hooks.finished_running) hooks.finished_running();
+
+  StudyFolderWriters writers;
+  writers.hosts = {host_name()};
+  writers.cpu_time_s = process_cpu_seconds() - cpu_start;
+  const bool interrupted = stop.load();
+  StudyFolderReport report =
+      finish_study_folder(options, study, input, plan_json, writers, interrupted);
+  report.n_to_run = prepared.todo.size();
+  report.n_run = n_run;
+  report.run_wall_s = run_wall;
+  return report;
+}
+
+}  // namespace vbi
