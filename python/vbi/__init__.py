@@ -1,4 +1,5 @@
-"""vbi from Python: `vbi run`, `vbi modes` and `vbi study` in-process.
+"""vbi from Python: `vbi run`, `vbi modes` and `vbi study` in-process (a study in memory, or into
+the folder of `vbi study --out DIR`, resumable: see :func:`study`).
 
 The keys are those of the command line (`vbi --help`), given as a dict ``{"section.key": value}``;
 every value is turned into the text the command line would read:
