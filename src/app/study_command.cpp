@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -20,6 +21,7 @@
 
 #include "commands.hpp"
 #include "mpi_driver.hpp"
+#include "phase_progress.hpp"
 #include "run_limits.hpp"
 #include "vbi/analysis/study.hpp"
 #include "vbi/core/error.hpp"
@@ -176,6 +178,7 @@ int study_command(const CommandLine& cl) {
     }
   } handlers;
 
+  PhaseProgress phases("study");  // the phases after the crossings, when they take long
   StudyFolderReport report;
   double n_run_all = 0.0;  // every rank's samples of this session
   if (!mpi || n_ranks == 1) {
@@ -187,6 +190,7 @@ int study_command(const CommandLine& cl) {
       handlers.install();
     };
     hooks.chunk_stored = advance;
+    hooks.output_phases = std::ref(phases);
     hooks.finished_running = [] {
       std::signal(SIGINT, SIG_DFL);
       std::signal(SIGTERM, SIG_DFL);
@@ -285,7 +289,8 @@ int study_command(const CommandLine& cl) {
       writers.hosts.push_back(r.host);
       writers.cpu_time_s += r.cpu_time_s;
     }
-    report = finish_study_folder(options, study, input, plan_json, writers, interrupted.load());
+    report = finish_study_folder(options, study, input, plan_json, writers, interrupted.load(),
+                                 std::ref(phases));
     report.run_wall_s = run_wall;
   }
   const StudyManifest& m = report.manifest;

@@ -141,11 +141,12 @@ void count_samples(const CollectedSamples& samples, const std::vector<std::size_
 
 StudyOutputTexts write_outputs(const std::string& folder, const Study& study,
                                const StudyInput& input, const CollectedSamples& samples,
-                               int n_threads) {
+                               int n_threads, const ProgressCallback& progress) {
   CollectedSpectra spectra(samples, study);
   return write_study_outputs(
       folder, study, input, samples.table,
-      [&](std::size_t index, std::size_t signal) { return spectra(index, signal); }, n_threads);
+      [&](std::size_t index, std::size_t signal) { return spectra(index, signal); }, n_threads,
+      progress);
 }
 
 std::string host_name() {

@@ -73,14 +73,15 @@ std::unique_ptr<StudyStoreWriter> make_study_store(const std::string& folder,
 
 StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const Study& study,
                                       const StudyInput& input, const std::string& plan_json,
-                                      const StudyFolderWriters& writers, bool interrupted) {
+                                      const StudyFolderWriters& writers, bool interrupted,
+                                      const ProgressCallback& phases) {
   const double cpu_outputs = process_cpu_seconds();
   const std::vector<std::size_t> selected = selection_of(options, study);
   const StudyPlan& plan = study.plan();
   StudyFolderReport report;
-  const CollectedSamples samples = collect_samples({options.folder}, study, false);
+  const CollectedSamples samples = collect_samples({options.folder}, study, false, phases);
   if (whole(options)) {
-    report.texts = write_outputs(options.folder, study, input, samples, options.threads);
+    report.texts = write_outputs(options.folder, study, input, samples, options.threads, phases);
     report.wrote_outputs = true;
   }
   StudyManifest& m = report.manifest;
@@ -145,7 +146,8 @@ StudyFolderReport run_study_folder(const StudyFolderOptions& options, const Conf
   writers.cpu_time_s = process_cpu_seconds() - cpu_start;
   const bool interrupted = stop.load();
   StudyFolderReport report =
-      finish_study_folder(options, study, input, plan_json, writers, interrupted);
+      finish_study_folder(options, study, input, plan_json, writers, interrupted,
+                          hooks.output_phases);
   report.n_to_run = prepared.todo.size();
   report.n_run = n_run;
   report.run_wall_s = run_wall;

@@ -25,4 +25,14 @@ double effect_size_log(const std::vector<double>& reference, const std::vector<d
 /// Percentile p ∈ [0, 100] by linear interpolation between order statistics (NaNs skipped).
 double percentile(std::vector<double> values, double p);
 
+/// The same of values already finite and ascending, without the copy and the sort (several
+/// percentiles of one sample).
+double percentile_of_sorted(const std::vector<double>& values, double p);
+
+/// Percentiles `ps` (ascending, each in [0, 100]) of the finite `values` by selection
+/// (std::nth_element) instead of a sort: the same numbers, bit for bit, as percentile_of_sorted of
+/// the sorted values, in O(size) for a few of them. Reorders `values`; writes out[0, ps.size()).
+void percentiles_by_selection(std::vector<double>& values, const std::vector<double>& ps,
+                              double* out);
+
 }  // namespace vbi

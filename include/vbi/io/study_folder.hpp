@@ -48,9 +48,11 @@ void count_samples(const CollectedSamples& samples, const std::vector<std::size_
 
 /// Writes the outputs (samples.csv, samples.units.json, spectra.csv, power.csv, summary.json,
 /// answer.md, answer.csv) of the collected samples into `folder`; returns summary.json's and
-/// answer.md's text (the commands print the answer on stdout).
-StudyOutputTexts write_outputs(const std::string& folder, const Study& study, const StudyInput& input,
-                   const CollectedSamples& samples, int n_threads);
+/// answer.md's text (the commands print the answer on stdout). `progress` hears of the phases
+/// that take long (app/phase_progress.hpp on the command line).
+StudyOutputTexts write_outputs(const std::string& folder, const Study& study,
+                               const StudyInput& input, const CollectedSamples& samples,
+                               int n_threads, const ProgressCallback& progress = {});
 
 /// The host name, and this process's CPU time so far [s] (every thread).
 std::string host_name();

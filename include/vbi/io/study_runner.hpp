@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "vbi/analysis/study.hpp"
+#include "vbi/core/progress.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/folder_lock.hpp"
@@ -55,6 +56,8 @@ struct StudyFolderHooks {
   std::function<void(std::size_t n)> chunk_stored;
   /// After the last chunk (or the interruption), before the outputs are written.
   std::function<void()> finished_running;
+  /// The phases of the outputs (reading the records, samples.csv, spectra quantiles, ...).
+  ProgressCallback output_phases;
 };
 
 /// A prepared folder: locked (for this object's life), what is done, what is left.
@@ -101,7 +104,8 @@ struct StudyFolderReport {
 /// and manifest.json (written last, `interrupted` in it).
 StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const Study& study,
                                       const StudyInput& input, const std::string& plan_json,
-                                      const StudyFolderWriters& writers, bool interrupted);
+                                      const StudyFolderWriters& writers, bool interrupted,
+                                      const ProgressCallback& phases = {});
 
 /// Throws NumericalError when every done sample failed (after the folder is written).
 void check_some_sample_ok(const StudyFolderReport& report, const std::string& folder);
