@@ -198,7 +198,8 @@ def test_tables_are_power_csv_and_answer_csv(tmp_path):
         "detection_high", "supported"]
     assert list(crossings) == [
         "group", "label", "vehicle.speed", "signal", "indicator", "condition", "change",
-        "n_pairs", "crossings_needed", "verdict", "answer", "effect_size", "effect_size_low",
+        "n_pairs", "crossings_needed", "verdict", "answer", "crossings_estimate", "effect_size",
+        "effect_size_low",
         "effect_size_high", "auc", "auc_low", "auc_high", "mean_change", "mean_change_low",
         "mean_change_high", "direction", "supported_crossings", "replicates_needed"]
     assert str(crossings["crossings_needed"].dtype) == "Int64"

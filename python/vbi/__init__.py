@@ -179,8 +179,8 @@ def _tables(summary, units, indicators, as_frame):
                              "detection_rate", "detection_low", "detection_high", "supported"]}
     crossings = {k: [] for k in ["group", "label", *axis_keys, "signal", "indicator", "condition",
                                  "change", "n_pairs", "crossings_needed", "verdict", "answer",
-                                 "effect_size", "effect_size_low", "effect_size_high", "auc",
-                                 "auc_low", "auc_high", "mean_change", "mean_change_low",
+                                 "crossings_estimate", "effect_size", "effect_size_low",
+                                 "effect_size_high", "auc", "auc_low", "auc_high", "mean_change", "mean_change_low",
                                  "mean_change_high", "direction", "supported_crossings",
                                  "replicates_needed"]}
     for g in summary["groups"]:
@@ -210,6 +210,8 @@ def _tables(summary, units, indicators, as_frame):
                 crossings["crossings_needed"].append(lv["crossings_needed"])
                 crossings["verdict"].append(lv["verdict"])
                 crossings["answer"].append(lv["answer"])
+                est = lv.get("crossings_estimate")  # summary.json since 83833e1
+                crossings["crossings_estimate"].append(_np.inf if est == "inf" else _number(est))
                 for k in ("effect_size", "auc", "mean_change"):
                     crossings[k].append(_number(lv[k]))
                     crossings[k + "_low"].append(_number(lv[k + "_ci"][0]))
@@ -321,7 +323,8 @@ def study(keys=None, threads=0, progress=None, *, out=None, resume=False, overwr
       cells of answer.csv): ``group, label``, the axes, ``signal, indicator, condition, change,
       n_pairs, crossings_needed`` (an integer, or None / pandas NA where no number is stated),
       ``verdict`` (``detected``, ``no_change``, ``not_supported``, ``beyond_plan``,
-      ``no_spread``, ``too_few``), ``answer`` (the sentence), ``effect_size`` with
+      ``no_spread``, ``too_few``), ``answer`` (the sentence), ``crossings_estimate`` (the point
+      estimate of the crossings; NaN where there is none, inf), ``effect_size`` with
       ``effect_size_low/high``, ``auc`` (rank AUC of one crossing) with ``auc_low/high``,
       ``mean_change`` with ``mean_change_low/high``, ``direction``, ``supported_crossings``
       (inf for "any"), ``replicates_needed`` (integer or None / NA);
