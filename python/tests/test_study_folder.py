@@ -155,6 +155,32 @@ def test_sigint_keeps_what_is_done_and_resume_continues(vbi_exe, tmp_path):
             assert (folder / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
 
 
+def test_kill_9_keeps_the_journal_and_resume_gives_the_cli_bytes(vbi_exe, tmp_path):
+    """A Python process killed with SIGKILL during vbi.study(out=...) (no handler runs): the
+    chunks already in the journal stay; resume=True finishes the folder to the CLI's bytes."""
+    keys = dict(KEYS, **{"study.replicates": "200"})  # 400 samples: 13 chunks on one thread
+    folder = tmp_path / "py"
+    script = textwrap.dedent(f"""
+        import os, signal, vbi
+        def progress(done, total):
+            if done >= 64:
+                os.kill(os.getpid(), signal.SIGKILL)
+        vbi.study({keys!r}, threads=1, out={str(folder)!r}, progress=progress)
+    """)
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                       env=dict(os.environ), timeout=600)
+    assert r.returncode == -signal.SIGKILL, r.stderr
+    lines = (folder / "journal.jsonl").read_bytes().count(b"\n")
+    assert 64 <= lines < 400, lines
+    assert not (folder / "summary.json").exists()  # killed before any output was written
+
+    vbi.study(keys, threads=1, out=folder, resume=True)
+    run_cli(vbi_exe, "study", "--out", tmp_path / "cli", "--threads", "1", *cli_args(keys))
+    for name in OUTPUTS:
+        if name != "journal.jsonl":
+            assert (folder / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+
+
 def test_a_folder_holding_another_study_is_refused(vbi_exe, tmp_path):
     folder = tmp_path / "study"
     vbi.study(KEYS, threads=2, out=folder)
