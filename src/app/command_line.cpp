@@ -243,7 +243,14 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     cl.part = static_cast<int>(k);
     cl.n_parts = static_cast<int>(n);
   }
-  if (vm.count("indices")) cl.indices = vm["indices"].as<std::string>();
+  if (vm.count("indices")) {
+    cl.indices = vm["indices"].as<std::string>();
+    // An empty selection would read as no selection: the whole study.
+    if (trim(cl.indices).empty())
+      throw InputError("--indices", cl.indices,
+                       "selects no sample: give global sample indices as a comma list of i or "
+                       "i-j (e.g. 0-99,250), or leave --indices out to run the whole study");
+  }
   if (cl.n_parts > 0 && !cl.indices.empty())
     throw InputError("--indices", cl.indices, "cannot be combined with --part");
   if (cl.command == "merge" && !cl.help && cl.folders.empty())

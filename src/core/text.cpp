@@ -16,8 +16,16 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+bool is_hexadecimal(const std::string& text) {
+  const std::string t = trim(text);
+  const std::size_t digits = !t.empty() && (t[0] == '+' || t[0] == '-') ? 1 : 0;
+  return t.size() >= digits + 2 && t[digits] == '0' && (t[digits + 1] == 'x' || t[digits + 1] == 'X');
+}
+
 std::optional<double> as_finite_number(const std::string& text) {
   const std::string t = trim(text);
+  // strtod reads hexadecimal ("0xF" as 15, "0x1p3" as 8): a config's numbers are decimal.
+  if (is_hexadecimal(t)) return std::nullopt;
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(t.c_str(), &end);

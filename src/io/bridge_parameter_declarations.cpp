@@ -2,6 +2,7 @@
 // parameter_declarations.cpp, with the parsers of their list values (damage ranges, support
 // conditions, support damage, stiffness profiles).
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "keys.hpp"
@@ -234,7 +235,7 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
           } catch (const InputError&) {
             ok = false;
           }
-          ok = ok && modes[i] >= 1;
+          ok = ok && modes[i] >= 1 && modes[i] <= std::numeric_limits<int>::max();
         }
         if (!ok || modes[0] == modes[1])
           throw InputError(key::damping_modes, text,

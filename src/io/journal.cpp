@@ -133,6 +133,11 @@ void for_each_journal_record(
     const std::function<void(SampleResult&, const std::string&, std::uint64_t)>& record) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return;
+  // A directory (or a device, a FIFO) in its place would read as an endless or empty stream.
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(repair ? "--resume" : "journal", path,
+                     "is not a regular file: not a journal vbi wrote (move it away, or start anew "
+                     "with --overwrite)");
   if (repair) {
     // A last line cut by a kill is cut back, so that the next append starts a line of its own:
     // look back from the end for the last newline.

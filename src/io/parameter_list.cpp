@@ -30,7 +30,11 @@ std::string Range::describe() const {
 
 double parse_number(const std::string& key, const std::string& text) {
   const std::optional<double> value = as_finite_number(text);
-  if (!value) throw InputError(key, text, "must be a finite number");
+  if (!value)
+    throw InputError(key, text,
+                     is_hexadecimal(text)
+                         ? "must be a finite decimal number (hexadecimal is not read)"
+                         : "must be a finite number");
   return *value;
 }
 
@@ -46,7 +50,10 @@ long parse_integer(const std::string& key, const std::string& text) {
 
 std::vector<std::string> split_list(const std::string& key, const std::string& text) {
   std::vector<std::string> items;
-  if (trim(text).empty()) return items;
+  const std::string t = trim(text);
+  if (t.empty()) return items;
+  // getline drops a last empty item: "15," must be refused as "15,,15" is.
+  if (t.back() == ',') throw InputError(key, text, "empty item in the comma list");
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {

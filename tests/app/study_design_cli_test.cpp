@@ -213,3 +213,23 @@ TEST_CASE("study folders: each command has a default folder of its own",
   CHECK(std::system((vbi + " run --vehicle.start -20 2>/dev/null").c_str()) == 0);
   std::system("rm -rf default_cwd");
 }
+
+TEST_CASE("study folders: a journal that is a directory is refused, not read forever",
+          "[app][study][folder]") {
+  std::system("rm -rf journal_dir");
+  REQUIRE(run("study" + small + " --out journal_dir").status == 0);
+  fs::remove("journal_dir/journal.jsonl");
+  fs::create_directory("journal_dir/journal.jsonl");
+  const Result r = run("study" + small + " --resume --out journal_dir");
+  CHECK(r.status == 2);
+  CHECK(count_lines(r.out) == 1);
+  CHECK_THAT(r.out, Catch::Contains("journal.jsonl") &&
+                        Catch::Contains("is not a regular file: not a journal vbi wrote"));
+}
+
+TEST_CASE("study: an empty --indices selects nothing and is refused", "[app][study]") {
+  const Result r = vbi::test::run_vbi("study" + small + " --indices '' --out empty_indices");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.out, Catch::Contains("--indices") && Catch::Contains("selects no sample"));
+  CHECK_FALSE(fs::exists("empty_indices"));
+}

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "vbi/core/error.hpp"
+#include "vbi/core/text.hpp"
 #include "vbi/io/parameters.hpp"
 
 using namespace vbi;
@@ -102,4 +103,28 @@ TEST_CASE("config: a removed key says why, from the command line and from a file
                     Catch::StartsWith("study.bootstrap") && Catch::Contains("was removed"));
   std::remove(path.c_str());
   CHECK(removed_key_reason("study.target_auc").empty());
+}
+
+TEST_CASE("config: hexadecimal, trailing separators and wrapping integers are refused", "[io]") {
+  const auto error_of = [](const std::string& key, const std::string& value) {
+    Config c;
+    c.set(key, value);
+    try {
+      read_scenario(c);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(error_of("bridge.youngs_modulus", "0x1p35"),
+             Catch::Contains("hexadecimal is not read"));
+  CHECK_THAT(error_of("bridge.youngs_modulus", "-0X10"), Catch::Contains("hexadecimal"));
+  CHECK_THAT(error_of("bridge.elements_per_span", "0xF"), Catch::Contains("integer"));
+  CHECK_THAT(error_of("bridge.spans", "15,"), Catch::Contains("empty item"));
+  CHECK_THAT(error_of("bridge.damping_modes", "1,4294967298"),
+             Catch::Contains("two different mode numbers"));
+  CHECK(error_of("bridge.youngs_modulus", "3.5e10").empty());
+  CHECK(is_hexadecimal(" 0xF "));
+  CHECK_FALSE(is_hexadecimal("3.5e10x"));
+  CHECK_FALSE(as_finite_number("0x10"));
 }

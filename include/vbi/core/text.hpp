@@ -13,8 +13,11 @@ namespace vbi {
 /// `text` without leading and trailing blanks (space, tab, CR, LF).
 std::string trim(const std::string& text);
 
-/// The trimmed `text` as a finite number (std::strtod), or nullopt.
+/// The trimmed `text` as a finite decimal number (std::strtod, hexadecimal refused), or nullopt.
 std::optional<double> as_finite_number(const std::string& text);
+
+/// Whether the trimmed `text` is written in hexadecimal ([+-]0x...), which strtod would read.
+bool is_hexadecimal(const std::string& text);
 
 /// The whole of `text` as a number (std::from_chars), or nullopt: whether a value is a number,
 /// where both are allowed (a study level, an axis value).
