@@ -140,8 +140,8 @@ EffectEstimate estimate_effect(const std::vector<double>& r, const std::vector<d
   const double a = vr / static_cast<double>(r.size()), b = vc / static_cast<double>(c.size());
   e.change_se = std::sqrt(a + b);
   // Welch–Satterthwaite; +inf (the normal quantile) when neither side varies.
-  const double denominator = a * a / static_cast<double>(r.size() - 1) +
-                             b * b / static_cast<double>(c.size() - 1);
+  const double denominator =
+      a * a / static_cast<double>(r.size() - 1) + b * b / static_cast<double>(c.size() - 1);
   e.df = denominator > 0 ? (a + b) * (a + b) / denominator : infinity;
   return e;
 }
@@ -226,8 +226,8 @@ std::string verdict_text(const PowerAnalysis& a, const PowerAnalysisOptions& o) 
     case PowerVerdict::no_spread:
       return "no spread: every replicate is the same";
     case PowerVerdict::too_few:
-      return "too few replicates for a statement (" + std::to_string(replicates) +
-             ", at least " + std::to_string(o.minimum_replicates) + " needed)";
+      return "too few replicates for a statement (" + std::to_string(replicates) + ", at least " +
+             std::to_string(o.minimum_replicates) + " needed)";
   }
   return "";
 }
@@ -297,8 +297,7 @@ void set_intervals(PowerAnalysis& a, const EffectEstimate& e, double t, double t
   a.direction = a.mean_change_low > 0 ? 1 : (a.mean_change_high < 0 ? -1 : 0);
   a.supported_crossings =
       e.effect_se > 0 ? std::pow(target_probit / (t * e.effect_se), 2) : infinity;
-  a.crossings_estimate =
-      e.effect != 0 ? std::pow(target_probit / std::abs(e.effect), 2) : infinity;
+  a.crossings_estimate = e.effect != 0 ? std::pow(target_probit / std::abs(e.effect), 2) : infinity;
 }
 
 // The bounds of |δ| on the side of the change: low 0 without an established direction, or when
@@ -375,10 +374,10 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
                             const PowerAnalysisOptions& options) {
   check_options(options);
   if (options.paired && reference.size() != changed.size())
-    throw PreconditionError("analyse_power",
-                            std::to_string(reference.size()) + " and " +
-                                std::to_string(changed.size()) + " values",
-                            "paired samples must be of one size");
+    throw PreconditionError(
+        "analyse_power",
+        std::to_string(reference.size()) + " and " + std::to_string(changed.size()) + " values",
+        "paired samples must be of one size");
   std::vector<double> r, c;
   usable_values(reference, changed, options.paired, r, c);
   PowerAnalysis a;
@@ -407,9 +406,9 @@ PowerAnalysis analyse_power(const std::vector<double>& reference,
   const double target_probit = standard_normal_quantile(options.target_auc);
   set_intervals(a, e, t, target_probit);
   const Folded effect = effect_magnitude(a);
-  a.crossings_required =
-      a.direction != 0 ? (effect.low > 0 ? std::pow(target_probit / effect.low, 2) : infinity)
-                       : nan;
+  a.crossings_required = a.direction != 0
+                             ? (effect.low > 0 ? std::pow(target_probit / effect.low, 2) : infinity)
+                             : nan;
   // A statement needs the change resolved: crossings_required <= n_sup, i.e. δ_low >= t SE, so
   // that the stated n is at most 4 times the point estimate's (δ̂ = δ_low + t SE <= 2 δ_low).
   const bool resolved = a.direction != 0 && a.crossings_required <= a.supported_crossings;

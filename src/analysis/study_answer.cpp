@@ -76,7 +76,8 @@ std::vector<std::string> short_headings(const StudyPlan& plan, const StudyAnswer
     for (const std::string& t : groups[i])
       if (!shared(t)) heading += (heading.empty() ? "" : " ") + t;
     const std::string& level = answer.columns[i].level_label;
-    heading += (heading.empty() ? "" : ", ") + (labelled ? level : plan.condition.key + "=" + level);
+    heading +=
+        (heading.empty() ? "" : ", ") + (labelled ? level : plan.condition.key + "=" + level);
     headings.push_back(heading);
   }
   return headings;

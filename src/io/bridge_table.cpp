@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "bridge_table_data.hpp"
+#include "vbi/core/data_file.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/parameter_list.hpp"
 
@@ -76,6 +77,9 @@ const std::vector<BridgePreset>& builtin_bridge_presets() {
 }
 
 std::vector<BridgePreset> read_bridge_table(const std::string& key, const std::string& path) {
+  if (const std::string problem = data_file_problem(path, std::uintmax_t{16} << 20);
+      !problem.empty())
+    throw InputError(key, path, problem);
   std::ifstream in(path);
   if (!in) throw InputError(key, path, "cannot open the file (missing or unreadable)");
   std::stringstream text;

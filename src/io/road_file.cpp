@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vbi/core/data_file.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -42,9 +43,9 @@ bool parse_double(std::string_view field, double& value) {
 
 XyData read_xy_file(const std::string& path, const std::string& x_name, const std::string& y_name) {
   const std::string expected = x_name + "," + y_name;
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw RoadFileError("is not a regular file");
+  if (const std::string problem = data_file_problem(path, std::uintmax_t{1} << 30);
+      !problem.empty())
+    throw RoadFileError(problem);
 
   std::ifstream in(path);
   if (!in) throw RoadFileError("cannot open the file (missing or unreadable)");

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "vbi/core/data_file.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/text.hpp"
 
@@ -98,6 +99,9 @@ namespace {
 
 /// A CSV file of rows of numbers (a matrix of a [matrices] section).
 Matrix read_matrix(const std::string& path, const std::string& where) {
+  if (const std::string problem = data_file_problem(path, std::uintmax_t{256} << 20);
+      !problem.empty())
+    throw SpecError(ParameterId::vehicle_file, where + " = " + path, problem);
   std::ifstream in(path);
   if (!in) throw SpecError(ParameterId::vehicle_file, where + " = " + path, "cannot be read");
   std::vector<std::vector<double>> rows;
@@ -261,6 +265,9 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
 }
 
 MultibodySpec read_multibody_file(const std::string& path) {
+  if (const std::string problem = data_file_problem(path, std::uintmax_t{16} << 20);
+      !problem.empty())
+    throw SpecError(ParameterId::vehicle_file, path, problem);
   std::ifstream in(path);
   if (!in) throw SpecError(ParameterId::vehicle_file, path, "cannot be read (no such file?)");
   std::ostringstream text;

@@ -36,12 +36,17 @@ sed 's/^\[hinge.fifth\]$/[joint.fifth]/' good_vehicle.ini > unknown_section.ini
 sed 's/^tyre_stiffness = 1.75e6$/tyre_stifness = 1.75e6/' good_vehicle.ini > misspelt_key.ini
 sed 's/^mass = 700$/mass = heavy/' good_vehicle.ini > bad_number.ini
 mkdir -p bad_part empty_part && echo garbage > bad_part/keys.json
+mkfifo fifo  # a FIFO as a vehicle file would block a reader forever
 cases=(
   "run --bridge.spans -15"
   "run --bridge.spans 0"
   "run --bridge.spans abc"
   "run --bridge.spans 15,,15"
   "run --bridge.spans 15,"
+  "run --vehicle.model file --vehicle.file /dev/zero"
+  "run --vehicle.model file --vehicle.file fifo"
+  "run --bridge.table /dev/zero"
+  "run --road.profile file --road.file /dev/zero"
   "run --bridge.youngs_modulus 0x1p35"
   "run --bridge.elements_per_span 0xF"
   "run --bridge.damping_modes 1,4294967298"

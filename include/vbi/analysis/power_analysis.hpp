@@ -92,8 +92,8 @@ struct PowerPoint {
   /// n <= supported_crossings; else the point values and upper bounds are NaN (the lower bounds
   /// hold at any n)
   bool supported = false;
-  double auc = 0;             ///< AUC_n = Φ(√n |δ̂|), in [0.5, 1] [-]
-  double auc_low = 0;         ///< its (1 − α) interval, in [0.5, 1] [-]
+  double auc = 0;      ///< AUC_n = Φ(√n |δ̂|), in [0.5, 1] [-]
+  double auc_low = 0;  ///< its (1 − α) interval, in [0.5, 1] [-]
   double auc_high = 0;
   double detection_rate = 0;  ///< at options.false_alarm_rate [-]
   double detection_low = 0;   ///< its interval [-]
@@ -108,14 +108,14 @@ struct PowerAnalysis {
   double auc_rank = 0;          ///< P(C > R) + ½ P(C = R), one crossing, no model [-]
   double auc_rank_low = 0;      ///< DeLong's (1 − α) interval, clipped to [0, 1] [-]
   double auc_rank_high = 0;
-  double mean_change = 0;       ///< Δ̂ = mean C − mean R [indicator unit]
-  double mean_change_low = 0;   ///< its (1 − α) t interval [indicator unit]
+  double mean_change = 0;      ///< Δ̂ = mean C − mean R [indicator unit]
+  double mean_change_low = 0;  ///< its (1 − α) t interval [indicator unit]
   double mean_change_high = 0;
-  double effect = 0;            ///< δ̂ = Δ̂ / √(s_R² + s_C²), signed [-]
-  double effect_low = 0;        ///< its (1 − α) interval [-]
+  double effect = 0;      ///< δ̂ = Δ̂ / √(s_R² + s_C²), signed [-]
+  double effect_low = 0;  ///< its (1 − α) interval [-]
   double effect_high = 0;
-  double effect_se = 0;         ///< standard error of δ̂ [-]
-  int direction = 0;  ///< +1 / −1 when established (the interval of Δ excludes 0), else 0
+  double effect_se = 0;  ///< standard error of δ̂ [-]
+  int direction = 0;     ///< +1 / −1 when established (the interval of Δ excludes 0), else 0
   /// n_sup: the most crossings the data support (+inf when the effect is known exactly).
   double supported_crossings = 0;
   /// The crossings the lower bound needs, (Φ⁻¹(target)/δ_low)², continuous; NaN unless a

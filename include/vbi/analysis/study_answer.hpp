@@ -27,7 +27,7 @@ struct StudyAnswer {
     std::string group_label;  ///< "all" without axes
     std::string level_label;
   };
-  std::vector<Column> columns;           ///< groups in plan order, each its changed levels
+  std::vector<Column> columns;                 ///< groups in plan order, each its changed levels
   std::vector<std::vector<AnswerCell>> cells;  ///< [row][column]
 };
 
