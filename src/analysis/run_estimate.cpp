@@ -13,6 +13,18 @@ RunEstimate estimate_run(const Scenario& s) {
   const double n_elements = n_spans * static_cast<double>(s.beam.elements_per_span);
   e.n_bridge_dofs = 2.0 * (n_elements + 1.0) - (n_spans + 1.0);  // pinned at every support
   const double end = crossing_end_time(s);
+  // A step longer than the whole run would take one step past its end (solver.dt = 1e3 went to
+  // t = 1000 s while the run was to end at 1.025 s) or none at all (an end of 1e-12 s, a speed
+  // of 1e308 m/s).
+  if (!(s.solver.dt <= end)) {
+    if (s.solver.end_time)
+      throw SpecError(ParameterId::solver_end, format_number(*s.solver.end_time),
+                      "ends the run before its first step of solver.dt = " +
+                          format_number(s.solver.dt) + " s: give a later end or a shorter step");
+    throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt),
+                    "is longer than the run, which ends at t = " + format_number(end) +
+                        " s (the vehicle's exit): give a step <= that, or a slower vehicle");
+  }
   e.n_steps = std::ceil(end / s.solver.dt);
   if (!(e.n_steps <= 1e12))
     throw SpecError(s.solver.end_time ? ParameterId::solver_end : ParameterId::solver_dt,

@@ -317,8 +317,12 @@ void declare_output(ParameterList& l, RunParameters& p) {
           throw InputError(key::psd_window, text, "must be hann or rectangular");
       },
       [&p] { return std::string(p.psd.window == Window::hann ? "hann" : "rectangular"); });
+  // At most 2^24 points: the DFT's complex buffer is then 256 MiB (16 B a point; a thread each in
+  // a study), and a record of 2^24 samples is 4.7 h at 1 kHz, past any crossing. Above, it was
+  // allocated until bad_alloc.
   l.add(key::psd_n_fft, p.psd.n_fft, "",
-        "zero-padded DFT length (a common frequency grid for every signal)", Range::at_least(2));
+        "zero-padded DFT length (a common frequency grid for every signal)",
+        {2.0, 16777216.0});
   l.add(key::psd_max_frequency, p.psd.max_frequency_hz, "Hz", "psd.csv rows up to this frequency",
         Range::positive());
   l.add(key::psd_band_half_width, p.psd.band_half_width_hz, "Hz",

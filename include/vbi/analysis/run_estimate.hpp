@@ -25,7 +25,8 @@ struct RunEstimate {
 
 /// The estimate of one crossing of `scenario`. Throws SpecError(solver_end, or solver_dt when the
 /// crossing ends at the exit) when the step count
-/// passes 1e12 (it would not even be representable for solver.end = 1e308).
+/// passes 1e12 (it would not even be representable for solver.end = 1e308), and
+/// SpecError(solver_dt) when one step is longer than the whole run.
 RunEstimate estimate_run(const Scenario& scenario);
 
 }  // namespace vbi
