@@ -9,6 +9,7 @@
 #include "run_limits.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/files.hpp"
+#include "vbi/io/folder_lock.hpp"
 #include "vbi/io/run_outputs.hpp"
 #include "vbi/io/study_folder.hpp"
 
@@ -30,6 +31,14 @@ int run_crossing_command(const CommandLine& cl) {
   std::error_code ec;
   std::filesystem::create_directories(cl.out_dir, ec);
   if (ec) throw InputError("--out", cl.out_dir, "cannot create the output folder: " + ec.message());
+  // One writer a folder, as a study's: two runs into one --out cannot leave one's run.json beside
+  // the other's history, and a folder a study is writing refuses the run. Checked again under the
+  // lock: a study may have started in it since.
+  const FolderLock lock(cl.out_dir);
+  if (folder_contents(cl.out_dir).study)
+    throw InputError("--out", cl.out_dir,
+                     study_description(folder_contents(cl.out_dir)) +
+                         "; vbi run does not write into a study's folder: choose another --out");
   const std::filesystem::path out(cl.out_dir);
   // All or nothing: the files appear together (run.json last), and a psd.csv of an older
   // run is not left beside this run's history.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../support/run_vbi.hpp"
+#include "vbi/io/folder_lock.hpp"
 
 namespace {
 
@@ -191,8 +192,10 @@ TEST_CASE("study folders: a study is never replaced without --overwrite, every b
   check_refused("merge --out keep_merge keep_p1 keep_p2",
                 {"--out = 'keep_merge': holds a study", "replace it with --overwrite"});
   CHECK(snapshot("keep_merge") == merged);
+  // (The run took the folder's lock, so keep_run holds a .vbi.lock of its own.)
+  const auto run_folder = snapshot("keep_run");
   check_refused("merge --out keep_run keep_p1 keep_p2", {"holds the outputs of vbi run"});
-  CHECK(snapshot("keep_run").count(".vbi.lock") == 0);
+  CHECK(snapshot("keep_run") == run_folder);
   const Result again = run("merge --overwrite --out keep_merge keep_p1 keep_p2");
   CHECK(again.status == 0);
   CHECK(vbi::test::read_file("keep_merge/samples.csv") == merged.at("samples.csv"));
@@ -232,4 +235,37 @@ TEST_CASE("study: an empty --indices selects nothing and is refused", "[app][stu
   CHECK(r.status == 2);
   CHECK_THAT(r.out, Catch::Contains("--indices") && Catch::Contains("selects no sample"));
   CHECK_FALSE(fs::exists("empty_indices"));
+}
+
+TEST_CASE("folders: the next writer removes a killed writer temporaries, vbi run takes the lock",
+          "[app][folder]") {
+  // A run folder with the temporaries of a run killed while writing.
+  std::system("rm -rf leftovers_run && mkdir -p leftovers_run");
+  for (const char* name : {"history.csv.partial.4242.0", "run.json.partial.4242.3"})
+    std::system(("touch leftovers_run/" + std::string(name)).c_str());
+  std::system("touch leftovers_run/notes.partial.txt");  // not a temporary of vbi's: kept
+  REQUIRE(run("run --vehicle.start -20 --out leftovers_run").status == 0);
+  CHECK_FALSE(fs::exists("leftovers_run/history.csv.partial.4242.0"));
+  CHECK_FALSE(fs::exists("leftovers_run/run.json.partial.4242.3"));
+  CHECK(fs::exists("leftovers_run/notes.partial.txt"));
+  CHECK(fs::exists("leftovers_run/history.csv"));
+
+  // A study's folder, its spectra/ subfolder included, on --resume.
+  std::system("rm -rf leftovers_study");
+  REQUIRE(run("study" + small + " --out leftovers_study").status == 0);
+  std::system("touch leftovers_study/summary.json.partial.77.1 "
+              "leftovers_study/spectra/main.0.h5.partial.77.2");
+  REQUIRE(run("study" + small + " --resume --out leftovers_study").status == 0);
+  CHECK_FALSE(fs::exists("leftovers_study/summary.json.partial.77.1"));
+  CHECK_FALSE(fs::exists("leftovers_study/spectra/main.0.h5.partial.77.2"));
+
+  // A folder another vbi is writing (it holds the lock) refuses a run, leaving it as it was.
+  std::system("rm -rf locked_run && mkdir -p locked_run");
+  {
+    const vbi::FolderLock held("locked_run");
+    const Result r = run("run --vehicle.start -20 --out locked_run");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.out, Catch::Contains("another vbi is writing to this folder"));
+    CHECK_FALSE(fs::exists("locked_run/history.csv"));
+  }
 }
