@@ -34,7 +34,6 @@ COMMON = {
     "solver.integrator": "wilson",
     "solver.theta": "1.420815",
     "solver.dt": "0.001",
-    "road.seed": "1",
     "psd.n_fft": "4096",
     "psd.max_frequency": "30",
 }
@@ -44,9 +43,11 @@ FIGURES = [
     ("fig2b", "Quarter-car axle acceleration, smooth road", "axle1_acc",
      {"vehicle.model": "quarter_car", "road.profile": "smooth"}, "(m/s$^2$)$^2$/Hz"),
     ("fig3", "Quarter-car axle acceleration, ISO 8608 class A road", "axle1_acc",
-     {"vehicle.model": "quarter_car", "road.profile": "iso8608", "road.class": "A"}, "(m/s$^2$)$^2$/Hz"),
+     {"vehicle.model": "quarter_car", "road.profile": "iso8608", "road.class": "A",
+      "road.seed": "1"}, "(m/s$^2$)$^2$/Hz"),
     ("fig5", "Half car, time-shifted axle difference, class A road", "axle_difference",
-     {"vehicle.model": "half_car", "road.profile": "iso8608", "road.class": "A"}, "(m/s$^2$)$^2$/Hz"),
+     {"vehicle.model": "half_car", "road.profile": "iso8608", "road.class": "A",
+      "road.seed": "1"}, "(m/s$^2$)$^2$/Hz"),
 ]
 
 

@@ -13,6 +13,11 @@ namespace vbi {
 RunOutputs run_outputs(const Config& config,
                        const std::function<void(const Scenario&)>& before_build) {
   const RunParameters parameters = read_parameters(config);
+  // A key given that does nothing in this configuration (road.file on a smooth road, road.class
+  // on a measured one, traffic keys without traffic) is a mistake, not a silent no-op.
+  for (const auto& [key, value] : config.given())
+    if (const std::string why = key_without_effect(key, parameters); !why.empty())
+      throw InputError(key, value, why + ", or remove the key");
   const Scenario scenario = to_scenario(parameters);
   const std::vector<std::string> psd_signals = output_signals(parameters);
   if (before_build) before_build(scenario);
