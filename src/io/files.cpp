@@ -45,12 +45,36 @@ void sync_folder_of(const std::string& path) {
 
 namespace {
 
+/// The path a write to `path` should reach: through every symbolic link to its target, so that a
+/// link is written through and never replaced by a file of its own.
+std::string through_links(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path p(path);
+  std::error_code ec;
+  for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+    const fs::path target = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = target.is_absolute() ? target : p.parent_path() / target;
+  }
+  return p.string();
+}
+
 /// A file written under a name no other process or thread uses, fsynced, then renamed into place
 /// and the folder fsynced, so a reader sees the old file or the whole new one, even after a crash.
-/// On any failure the temporary is removed and the old file is left as it was.
+/// On any failure the temporary is removed and the old file is left as it was. A symbolic link is
+/// written through (its target is the file replaced); a device or a FIFO (/dev/stdout, a pipe)
+/// is written directly, never renamed over: only a regular file the program writes is replaced.
 class AtomicFile {
  public:
   explicit AtomicFile(const std::string& path) : path_(path) {
+    // What the path is, links followed by the kernel (/dev/stdout -> /proc/self/fd/1 -> a pipe).
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(path, ec);
+    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+      open_directly(path, status);
+      return;
+    }
+    path_ = through_links(path);  // a regular file (or none yet): replaced where it lives
     static std::atomic<unsigned long> counter{0};
     temporary_ = path + ".partial." + std::to_string(::getpid()) + "." +
                  std::to_string(counter.fetch_add(1));
@@ -61,7 +85,7 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile() {
     if (fd_ >= 0) ::close(fd_);
-    if (!committed_) ::unlink(temporary_.c_str());
+    if (!committed_ && !direct_) ::unlink(temporary_.c_str());
   }
 
   void write(const char* data, std::size_t n) {
@@ -83,6 +107,14 @@ class AtomicFile {
 
   /// Everything on disk under the temporary name.
   void finish() {
+    if (direct_) {  // a device or a pipe: nothing to sync (fsync fails with EINVAL there)
+      if (::close(fd_) != 0) {
+        fd_ = -1;
+        io_failure(path_, "cannot close it", errno);
+      }
+      fd_ = -1;
+      return;
+    }
     if (::fsync(fd_) != 0) io_failure(path_, "cannot write " + temporary_ + " to disk", errno);
     if (::close(fd_) != 0) {
       fd_ = -1;
@@ -93,6 +125,10 @@ class AtomicFile {
 
   /// The temporary renamed into place, and the folder synced.
   void rename() {
+    if (direct_) {
+      committed_ = true;
+      return;
+    }
     if (::rename(temporary_.c_str(), path_.c_str()) != 0)
       io_failure(path_, "cannot rename " + temporary_ + " into place", errno);
     committed_ = true;
@@ -100,9 +136,24 @@ class AtomicFile {
   }
 
  private:
+  // A path that exists and is not a regular file: written in place, or refused.
+  void open_directly(const std::string& given, const std::filesystem::file_status& status) {
+    namespace fs = std::filesystem;
+    if (fs::is_directory(status)) io_failure(given, "is a folder, not a file to write", EISDIR);
+    direct_ = true;
+    temporary_ = path_;  // the messages name the path itself
+    // A FIFO without a reader would block the open forever: refuse it instead.
+    const bool fifo = fs::is_fifo(status);
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC | (fifo ? O_NONBLOCK : 0));
+    if (fd_ < 0)
+      io_failure(given, errno == ENXIO ? "is a FIFO no process reads" : "cannot open it", errno);
+    if (fifo) ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
+  }
+
   std::string path_, temporary_;
   int fd_ = -1;
   bool committed_ = false;
+  bool direct_ = false;  ///< a device or FIFO, written in place
 };
 
 /// CSV text of `table`, streamed into `file` through a fixed buffer: a long history is never

@@ -2,6 +2,8 @@
 // and the system's reason.
 #include "vbi/io/files.hpp"
 
+#include <sys/stat.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -59,4 +61,41 @@ TEST_CASE("files: a write that cannot happen names the path and the reason", "[i
     CHECK(e.key() == missing.string());
     CHECK_THAT(e.what(), Catch::Contains("No such file or directory"));
   }
+}
+
+TEST_CASE("atomic files: a link is written through, a device or FIFO in place, never replaced",
+          "[io]") {
+  const fs::path dir = fs::temp_directory_path() / "vbi_files_links_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A link to a regular file: the target gets the new text, the link stays a link.
+  {
+    std::ofstream(dir / "real.csv") << "old\n";
+  }
+  fs::create_symlink("real.csv", dir / "link.csv");
+  vbi::write_file_atomically((dir / "link.csv").string(), "new\n");
+  CHECK(fs::is_symlink(fs::symlink_status(dir / "link.csv")));
+  CHECK(slurp(dir / "real.csv") == "new\n");
+  // A dangling link: its target is created.
+  fs::create_symlink("made.csv", dir / "dangling.csv");
+  vbi::write_file_atomically((dir / "dangling.csv").string(), "made\n");
+  CHECK(fs::is_symlink(fs::symlink_status(dir / "dangling.csv")));
+  CHECK(slurp(dir / "made.csv") == "made\n");
+  // A character device: written in place, still a device (as root this was replaced by a file).
+  vbi::write_file_atomically("/dev/null", "nothing\n");
+  CHECK(fs::is_character_file(fs::status("/dev/null")));
+  // A FIFO no process reads: refused at once (an open would block), left as it was.
+  REQUIRE(::mkfifo((dir / "pipe").c_str(), 0644) == 0);
+  CHECK_THROWS_WITH(vbi::write_file_atomically((dir / "pipe").string(), "x"),
+                    Catch::Contains("is a FIFO no process reads"));
+  CHECK(fs::is_fifo(fs::status(dir / "pipe")));
+  // A folder: refused.
+  fs::create_directories(dir / "folder");
+  CHECK_THROWS_WITH(vbi::write_file_atomically((dir / "folder").string(), "x"),
+                    Catch::Contains("is a folder, not a file to write"));
+  CHECK(fs::is_directory(dir / "folder"));
+  // No temporary is left anywhere.
+  for (const auto& e : fs::directory_iterator(dir))
+    CHECK(e.path().filename().string().find(".partial.") == std::string::npos);
+  fs::remove_all(dir);
 }
