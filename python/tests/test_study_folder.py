@@ -63,6 +63,16 @@ def assert_same_folders(a, b):
             assert fa[name] == fb[name], name
 
 
+def assert_resume_gives_the_cli_bytes(vbi_exe, tmp_path, keys, folder):
+    """resume=True finishes an interrupted folder to the CLI's bytes (the journal aside: its lines
+    are in the order the samples finished)."""
+    vbi.study(keys, threads=1, out=folder, resume=True)
+    run_cli(vbi_exe, "study", "--out", tmp_path / "cli", "--threads", "1", *cli_args(keys))
+    for name in OUTPUTS:
+        if name != "journal.jsonl":
+            assert (folder / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+
+
 def test_folder_is_the_cli_folder(vbi_exe, tmp_path):
     run_cli(vbi_exe, "study", "--out", tmp_path / "cli", "--threads", "2", *cli_args(KEYS))
     out = vbi.study(KEYS, threads=2, out=tmp_path / "py")
@@ -148,11 +158,7 @@ def test_sigint_keeps_what_is_done_and_resume_continues(vbi_exe, tmp_path):
     # callback of chunk 1 and is seen after chunk 2 at the latest).
     assert 32 <= manifest["n_done"] <= 64, manifest["n_done"]
 
-    vbi.study(keys, threads=1, out=folder, resume=True)
-    run_cli(vbi_exe, "study", "--out", tmp_path / "cli", "--threads", "1", *cli_args(keys))
-    for name in OUTPUTS:
-        if name != "journal.jsonl":
-            assert (folder / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    assert_resume_gives_the_cli_bytes(vbi_exe, tmp_path, keys, folder)
 
 
 def test_kill_9_keeps_the_journal_and_resume_gives_the_cli_bytes(vbi_exe, tmp_path):
@@ -174,11 +180,7 @@ def test_kill_9_keeps_the_journal_and_resume_gives_the_cli_bytes(vbi_exe, tmp_pa
     assert 64 <= lines < 400, lines
     assert not (folder / "summary.json").exists()  # killed before any output was written
 
-    vbi.study(keys, threads=1, out=folder, resume=True)
-    run_cli(vbi_exe, "study", "--out", tmp_path / "cli", "--threads", "1", *cli_args(keys))
-    for name in OUTPUTS:
-        if name != "journal.jsonl":
-            assert (folder / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    assert_resume_gives_the_cli_bytes(vbi_exe, tmp_path, keys, folder)
 
 
 def test_a_folder_holding_another_study_is_refused(vbi_exe, tmp_path):

@@ -279,6 +279,21 @@ def _read_folder(folder):
     return samples, units, spectra, summary, (folder / "answer.md").read_text()
 
 
+def _study_result(samples, units, spectra, summary, answer, raw, as_frame):
+    """What vbi.study returns, from a folder's files or from memory alike."""
+    power, crossings = _tables(summary, units, raw["indicators"], as_frame)
+    return {
+        "samples": _frame(samples, as_frame),
+        "units": units,
+        "spectra": _frame(spectra, as_frame),
+        "summary": summary,
+        "power": power,
+        "crossings": crossings,
+        "answer": answer,
+        "wall_time_s": raw["wall_time_s"],
+    }
+
+
 def study(keys=None, threads=0, progress=None, *, out=None, resume=False, overwrite=False,
           config=None, as_frame=False, max_memory=8.0, max_time=86400.0):
     """A study, as ``vbi study`` (docs/interface.md, "Studies").
@@ -349,20 +364,11 @@ def study(keys=None, threads=0, progress=None, *, out=None, resume=False, overwr
             import sys
             print(f"vbi study: {note}", file=sys.stderr)
         samples, units, spectra, summary, answer = _read_folder(folder)
-        power, crossings = _tables(summary, units, raw["indicators"], as_frame)
-        return {
-            "samples": _frame(samples, as_frame),
-            "units": units,
-            "spectra": _frame(spectra, as_frame),
-            "summary": summary,
-            "power": power,
-            "crossings": crossings,
-            "answer": answer,
-            "wall_time_s": raw["wall_time_s"],
-            "folder": folder,
-            "manifest": _json.loads((folder / "manifest.json").read_text()),
-            "interrupted": raw["interrupted"],
-        }
+        result = _study_result(samples, units, spectra, summary, answer, raw, as_frame)
+        result["folder"] = folder
+        result["manifest"] = _json.loads((folder / "manifest.json").read_text())
+        result["interrupted"] = raw["interrupted"]
+        return result
     if resume or overwrite:
         raise ValueError("resume and overwrite need out=DIR (a study folder)")
     raw = _vbi.study(_keys(keys), int(threads), progress, config, max_memory, max_time)
@@ -374,21 +380,11 @@ def study(keys=None, threads=0, progress=None, *, out=None, resume=False, overwr
     spectra["group"] = _np.asarray(spectra["group"]).astype(_np.int64)
     for k in ("condition", "signal"):
         spectra[k] = _np.array(spectra[k], dtype=object)
-    summary = _json.loads(raw["summary"])
-    power, crossings = _tables(summary, units, raw["indicators"], as_frame)
-    out = {
-        "samples": _frame(samples, as_frame),
-        "units": units,
-        "spectra": _frame(spectra, as_frame),
-        "summary": summary,
-        "power": power,
-        "crossings": crossings,
-        "answer": raw["answer"],
-        "wall_time_s": raw["wall_time_s"],
-    }
+    result = _study_result(samples, units, spectra, _json.loads(raw["summary"]), raw["answer"], raw,
+                        as_frame)
     if "histories" in raw:
-        out["histories"] = {int(i): _frame(dict(h), as_frame) for i, h in raw["histories"].items()}
-    return out
+        result["histories"] = {int(i): _frame(dict(h), as_frame) for i, h in raw["histories"].items()}
+    return result
 
 
 def read_history(folder, index, *, as_frame=False):

@@ -158,6 +158,23 @@ Folded fold(double low, double high) {
   return {0.0, std::max(-low, high)};
 }
 
+// The values analysed: the complete pairs (paired) or each side's finite values.
+void usable_values(const std::vector<double>& reference, const std::vector<double>& changed,
+                   bool paired, std::vector<double>& r, std::vector<double>& c) {
+  if (paired) {
+    for (std::size_t i = 0; i < reference.size(); ++i)
+      if (std::isfinite(reference[i]) && std::isfinite(changed[i])) {
+        r.push_back(reference[i]);
+        c.push_back(changed[i]);
+      }
+    return;
+  }
+  for (double v : reference)
+    if (std::isfinite(v)) r.push_back(v);
+  for (double v : changed)
+    if (std::isfinite(v)) c.push_back(v);
+}
+
 void check_options(const PowerAnalysisOptions& o) {
   const auto refuse = [](const std::string& value, const std::string& allowed) {
     throw PreconditionError("analyse_power", value, allowed);
@@ -200,20 +217,21 @@ const char* to_string(PowerVerdict verdict) {
   return "unknown";
 }
 
+std::string rounded_up_count(double x) {
+  if (!(x < 1e12)) return format_number(x);
+  return std::to_string(static_cast<long long>(std::ceil(x)));
+}
+
 std::string verdict_text(const PowerAnalysis& a, const PowerAnalysisOptions& o) {
   const std::size_t replicates = std::min(a.n_reference, a.n_changed);
   const std::string r = std::to_string(replicates) + (a.paired ? " replicates" : " values a side");
-  const auto whole = [](double x) {  // rounded up; past 10^12 in exponent form (no overflow)
-    if (!(x < 1e12)) return format_number(x);
-    return std::to_string(static_cast<long long>(std::ceil(x)));
-  };
   switch (a.verdict) {
     case PowerVerdict::detected:
       return std::to_string(*a.crossings_needed);
     case PowerVerdict::no_change:
       return "no change established";
     case PowerVerdict::not_supported:
-      return "not supported by " + r + ": about " + whole(a.crossings_estimate) +
+      return "not supported by " + r + ": about " + rounded_up_count(a.crossings_estimate) +
              " crossings if the change is as estimated" +
              (a.replicates_needed ? "; about " + std::to_string(*a.replicates_needed) +
                                         " replicates would resolve it"
@@ -221,7 +239,7 @@ std::string verdict_text(const PowerAnalysis& a, const PowerAnalysisOptions& o) 
     case PowerVerdict::beyond_plan: {
       const std::size_t largest = *std::max_element(o.crossings.begin(), o.crossings.end());
       return "not within the plan (> " + std::to_string(largest) + "; about " +
-             whole(a.crossings_required) + ")";
+             rounded_up_count(a.crossings_required) + ")";
     }
     case PowerVerdict::no_spread:
       return "no spread: every replicate is the same";
@@ -234,10 +252,7 @@ std::string verdict_text(const PowerAnalysis& a, const PowerAnalysisOptions& o) 
 
 double roc_auc(const std::vector<double>& reference, const std::vector<double>& changed) {
   std::vector<double> r, c;
-  for (double v : reference)
-    if (std::isfinite(v)) r.push_back(v);
-  for (double v : changed)
-    if (std::isfinite(v)) c.push_back(v);
+  usable_values(reference, changed, false, r, c);
   if (r.empty() || c.empty()) return nan;
   std::sort(r.begin(), r.end());
   std::sort(c.begin(), c.end());
@@ -255,23 +270,6 @@ double roc_auc(const std::vector<double>& reference, const std::vector<double>& 
 }
 
 namespace {
-
-// The values analysed: the complete pairs (paired) or each side's finite values.
-void usable_values(const std::vector<double>& reference, const std::vector<double>& changed,
-                   bool paired, std::vector<double>& r, std::vector<double>& c) {
-  if (paired) {
-    for (std::size_t i = 0; i < reference.size(); ++i)
-      if (std::isfinite(reference[i]) && std::isfinite(changed[i])) {
-        r.push_back(reference[i]);
-        c.push_back(changed[i]);
-      }
-    return;
-  }
-  for (double v : reference)
-    if (std::isfinite(v)) r.push_back(v);
-  for (double v : changed)
-    if (std::isfinite(v)) c.push_back(v);
-}
 
 // Every statistic NaN, no point supported: what is left when nothing can be said.
 void no_statement(PowerAnalysis& a, PowerVerdict verdict, const PowerAnalysisOptions& options) {

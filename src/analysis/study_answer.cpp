@@ -10,11 +10,6 @@
 namespace vbi {
 namespace {
 
-// A count of crossings or replicates, rounded up; past 10^12 in exponent form (no overflow).
-std::string whole(double x) {
-  if (!(x < 1e12)) return format_number(x);
-  return std::to_string(static_cast<long long>(std::ceil(x)));
-}
 
 // What answer.md shows in a cell: short; the sentence above the table says what they mean.
 std::string cell_text(const PowerAnalysis& a, const PowerSettings& settings) {
@@ -24,13 +19,13 @@ std::string cell_text(const PowerAnalysis& a, const PowerSettings& settings) {
     case PowerVerdict::no_change:
       return "no change";
     case PowerVerdict::not_supported:
-      return "unresolved: ~" + whole(a.crossings_estimate) +
+      return "unresolved: ~" + rounded_up_count(a.crossings_estimate) +
              (a.replicates_needed ? ", ~" + std::to_string(*a.replicates_needed) + " replicates"
                                   : std::string());
     case PowerVerdict::beyond_plan: {
       const std::size_t largest =
           *std::max_element(settings.crossings.begin(), settings.crossings.end());
-      return "> " + std::to_string(largest) + " (~" + whole(a.crossings_required) + ")";
+      return "> " + std::to_string(largest) + " (~" + rounded_up_count(a.crossings_required) + ")";
     }
     case PowerVerdict::no_spread:
       return "no spread";
@@ -38,13 +33,6 @@ std::string cell_text(const PowerAnalysis& a, const PowerSettings& settings) {
       return "too few";
   }
   return "";
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
-  return out + "\"";
 }
 
 std::string markdown_field(const std::string& s) {
@@ -84,16 +72,6 @@ std::vector<std::string> short_headings(const StudyPlan& plan, const StudyAnswer
 }
 
 }  // namespace
-
-PowerAnalysisOptions power_options(const PowerSettings& settings) {
-  PowerAnalysisOptions options;
-  options.crossings = settings.crossings;
-  options.target_auc = settings.target_auc;
-  options.false_detection = settings.false_detection;
-  options.false_alarm_rate = settings.false_alarm_rate;
-  options.paired = true;  // value r of every level is replicate r: the same road
-  return options;
-}
 
 StudyAnswer study_answer(const StudyPlan& plan, const StudySummary& summary) {
   StudyAnswer answer;
@@ -151,24 +129,6 @@ std::string answer_markdown(const StudyPlan& plan, const StudyAnswer& answer) {
     out << "\n";
   }
   return out.str();
-}
-
-std::string answer_csv(const StudyAnswer& answer) {
-  std::string out = "indicator";
-  for (const StudyAnswer::Column& c : answer.columns)
-    out += "," + csv_field(c.group_label + " | " + c.level_label);
-  out += "\n";
-  for (std::size_t r = 0; r < answer.rows.size(); ++r) {
-    out += answer.rows[r];
-    for (const AnswerCell& cell : answer.cells[r]) {
-      out += ",";
-      if (!cell.present) continue;
-      out += cell.verdict == PowerVerdict::detected ? std::to_string(cell.crossings_needed)
-                                                    : std::string(to_string(cell.verdict));
-    }
-    out += "\n";
-  }
-  return out;
 }
 
 }  // namespace vbi

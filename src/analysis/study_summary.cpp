@@ -14,6 +14,16 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
+PowerAnalysisOptions power_options(const PowerSettings& settings) {
+  PowerAnalysisOptions options;
+  options.crossings = settings.crossings;
+  options.target_auc = settings.target_auc;
+  options.false_detection = settings.false_detection;
+  options.false_alarm_rate = settings.false_alarm_rate;
+  options.paired = true;
+  return options;
+}
+
 StudySummary summarize(const Study& study, const std::vector<SampleResult>& results,
                        int n_threads) {
   StudyTable table(study.plan());
@@ -97,15 +107,10 @@ StudySummary summarize(const Study& study, const StudyTable& table, const Spectr
   }
   std::vector<PowerAnalysis> powers(tasks.size());
   const int threads = n_threads > 0 ? n_threads : omp_get_max_threads();
+  const PowerAnalysisOptions options = power_options(p.power);
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
   for (long t = 0; t < static_cast<long>(tasks.size()); ++t) {
     const Task& task = tasks[static_cast<std::size_t>(t)];
-    PowerAnalysisOptions options;
-    options.crossings = p.power.crossings;
-    options.target_auc = p.power.target_auc;
-    options.false_detection = p.power.false_detection;
-    options.false_alarm_rate = p.power.false_alarm_rate;
-    options.paired = true;  // value r of every level is replicate r: the same road
     powers[static_cast<std::size_t>(t)] = analyse_power(*task.reference, *task.changed, options);
   }
   for (std::size_t t = 0; t < tasks.size(); ++t) {

@@ -35,6 +35,27 @@ std::string csv_text(const std::string& s) {
   return out + "\"";
 }
 
+/// answer.csv: answer.md's pivot; a cell is the number of crossings or the verdict's name
+/// (no_change, not_supported, beyond_plan, no_spread, too_few), empty where the indicator does
+/// not apply.
+std::string answer_csv(const StudyAnswer& answer) {
+  std::string out = "indicator";
+  for (const StudyAnswer::Column& c : answer.columns)
+    out += "," + csv_text(c.group_label + " | " + c.level_label);
+  out += "\n";
+  for (std::size_t r = 0; r < answer.rows.size(); ++r) {
+    out += answer.rows[r];
+    for (const AnswerCell& cell : answer.cells[r]) {
+      out += ",";
+      if (!cell.present) continue;
+      out += cell.verdict == PowerVerdict::detected ? std::to_string(cell.crossings_needed)
+                                                    : std::string(to_string(cell.verdict));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 /// The road's label in a cell: its ISO class, or its profile kind.
 std::string road_label(const RunParameters& p) {
   return p.road_profile == "iso8608" ? p.road_class : p.road_profile;

@@ -12,6 +12,22 @@
 
 using namespace vbi;
 
+namespace {
+
+/// The error a run's keys with `key` = `value` give (empty: none).
+std::string error_of(const std::string& key, const std::string& value) {
+  Config c;
+  c.set(key, value);
+  try {
+    read_scenario(c);
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+
+}  // namespace
+
 TEST_CASE("config: defaults, file, command line wins", "[io]") {
   const std::string path = "config_test_tmp.ini";
   {
@@ -33,16 +49,6 @@ TEST_CASE("config: bad input names the key", "[io]") {
                     Catch::StartsWith("--config"));
   CHECK_THROWS_WITH(Config::from_sources(std::nullopt, {{"bridge.colour", "red"}}),
                     Catch::StartsWith("bridge.colour"));
-  const auto error_of = [](const std::string& key, const std::string& value) {
-    Config c;
-    c.set(key, value);
-    try {
-      read_scenario(c);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   CHECK_THAT(error_of("bridge.youngs_modulus", "3.5e10x"),
              Catch::StartsWith("bridge.youngs_modulus") && Catch::Contains("finite number"));
   CHECK_THAT(error_of("bridge.youngs_modulus", "-1"), Catch::Contains("must be > 0 [Pa]"));
@@ -106,16 +112,6 @@ TEST_CASE("config: a removed key says why, from the command line and from a file
 }
 
 TEST_CASE("config: hexadecimal, trailing separators and wrapping integers are refused", "[io]") {
-  const auto error_of = [](const std::string& key, const std::string& value) {
-    Config c;
-    c.set(key, value);
-    try {
-      read_scenario(c);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   CHECK_THAT(error_of("bridge.youngs_modulus", "0x1p35"),
              Catch::Contains("hexadecimal is not read"));
   CHECK_THAT(error_of("bridge.youngs_modulus", "-0X10"), Catch::Contains("hexadecimal"));

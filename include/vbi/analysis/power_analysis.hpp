@@ -134,6 +134,10 @@ struct PowerAnalysis {
   std::optional<std::size_t> replicates_needed;
 };
 
+/// A count of crossings or replicates estimated as a real number, rounded up ("1046"); past 10^12
+/// in exponent form, so that no estimate overflows an integer.
+std::string rounded_up_count(double x);
+
 /// One sentence for a verdict, as printed in answer.md (e.g. "not supported by 30 replicates:
 /// about 140 needed").
 std::string verdict_text(const PowerAnalysis& analysis, const PowerAnalysisOptions& options);

@@ -31,9 +31,6 @@ struct StudyAnswer {
   std::vector<std::vector<AnswerCell>> cells;  ///< [row][column]
 };
 
-/// The power options a plan's settings give (one place for the summary and the answer).
-PowerAnalysisOptions power_options(const PowerSettings& settings);
-
 /// The answer of `summary`.
 StudyAnswer study_answer(const StudyPlan& plan, const StudySummary& summary);
 
@@ -41,9 +38,5 @@ StudyAnswer study_answer(const StudyPlan& plan, const StudySummary& summary);
 /// table in Markdown.
 std::string answer_markdown(const StudyPlan& plan, const StudyAnswer& answer);
 
-/// answer.csv: the same pivot; a cell is the number of crossings or the verdict's name
-/// (no_change, not_supported, beyond_plan, no_spread, too_few), empty where the indicator does
-/// not apply.
-std::string answer_csv(const StudyAnswer& answer);
 
 }  // namespace vbi

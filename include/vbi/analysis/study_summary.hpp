@@ -61,6 +61,10 @@ struct StudySummary {
   std::vector<PsdQuantiles> psd;
 };
 
+/// The options of a study's power analyses: its settings, paired (value r of every level is
+/// replicate r, on the same road). One place for the summary and the answer's texts.
+PowerAnalysisOptions power_options(const PowerSettings& settings);
+
 /// Summarises `results` (index order, any subset of the plan: an interrupted run summarises
 /// what is done). The power analyses run in parallel on `n_threads` (0 = OpenMP default); the
 /// numbers do not depend on it.
