@@ -285,3 +285,20 @@ TEST_CASE("power analysis: options outside their ranges are refused", "[power]")
   o.paired = true;
   CHECK_THROWS_AS(analyse_power({1, 2, 3}, {2, 3}, o), PreconditionError);
 }
+
+TEST_CASE("power analysis: an input moved by 1e-9 states no number of crossings", "[power]") {
+  // 200 replicates of a spread of about 1, the changed level the same values + 1e-9 on every
+  // replicate: the paired test sees an exact shift, but AUC_100 stays at chance.
+  std::mt19937_64 engine(23);
+  std::vector<double> r, c;
+  for (int i = 0; i < 200; ++i) {
+    r.push_back(static_cast<double>(engine() >> 11) * 0x1.0p-53 * 3.5);
+    c.push_back(r.back() + 1e-9);
+  }
+  PowerAnalysisOptions o;
+  o.paired = true;
+  const PowerAnalysis a = analyse_power(r, c, o);
+  CHECK_FALSE(a.crossings_needed);
+  CHECK(a.verdict != PowerVerdict::detected);
+  for (const PowerPoint& pt : a.points) CHECK(pt.auc_low < 0.51);
+}
