@@ -127,8 +127,11 @@ py::dict run(const Keys& keys, const std::optional<std::string>& config_file, do
   vbi::RunOutputs outputs = without_gil([&] {
     const vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s);
     const vbi::Config config = vbi::Config::from_sources(config_file, keys);
-    return vbi::run_outputs(
-        config, [&cl](const vbi::Scenario& scenario) { vbi::app::check_run_fits(cl, scenario); });
+    return vbi::with_key_locations(config, [&] {
+      return vbi::run_outputs(config, [&cl](const vbi::Scenario& scenario) {
+        vbi::app::check_run_fits(cl, scenario);
+      });
+    });
   });
   py::dict units;
   for (const vbi::Probe& p : outputs.result.probes) units[py::str(p.name)] = p.unit;
@@ -150,7 +153,8 @@ vbi::BeamStructure modes_bridge(const Keys& keys, int count,
     throw vbi::InputError("count", std::to_string(count), "must be 1 .. 1000000");
   const vbi::Config config = vbi::Config::from_sources(config_file, keys);
   // Every key is read and checked like for a run, though the modes are undamped.
-  const vbi::Scenario scenario = vbi::read_scenario(config);
+  const vbi::Scenario scenario =
+      vbi::with_key_locations(config, [&] { return vbi::read_scenario(config); });
   vbi::app::check_run_fits(cl, scenario, 1.0, 0.0);  // the mesh alone
   vbi::BeamStructure beam(scenario.beam);
   if (count > beam.n_dofs())
@@ -217,9 +221,11 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
   Outcome outcome = without_gil([&] {
     const vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s, threads);
     const vbi::Config config = vbi::Config::from_sources(config_file, keys);
-    const vbi::StudyInput input = vbi::read_study(config);
+    const vbi::StudyInput input =
+        vbi::with_key_locations(config, [&] { return vbi::read_study(config); });
     vbi::app::check_study_fits(cl, input);
-    const vbi::Study study = vbi::make_study(input);
+    const vbi::Study study =
+        vbi::with_key_locations(config, [&] { return vbi::make_study(input); });
     vbi::app::check_study_results_fit(cl, study, input);
 
     const std::size_t total = study.plan().n_samples();
@@ -362,9 +368,11 @@ py::dict study_folder(const Keys& keys, const std::string& out, bool resume, boo
       throw vbi::InputError("overwrite", "True",
                             "cannot be combined with resume=True (continue or replace)");
     const vbi::Config config = vbi::Config::from_sources(config_file, keys);
-    const vbi::StudyInput input = vbi::read_study(config);
+    const vbi::StudyInput input =
+        vbi::with_key_locations(config, [&] { return vbi::read_study(config); });
     vbi::app::check_study_fits(cl, input);
-    const vbi::Study study = vbi::make_study(input);
+    const vbi::Study study =
+        vbi::with_key_locations(config, [&] { return vbi::make_study(input); });
     vbi::app::check_study_results_fit(cl, study, input);
 
     Outcome o;

@@ -12,6 +12,7 @@
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/random.hpp"
+#include "vbi/core/text.hpp"
 #include "vbi/coupling/approach_memo.hpp"
 #include "vbi/road/iso8608.hpp"
 #include "vbi/signal/peak_frequency.hpp"
@@ -150,9 +151,14 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
     applies_.push_back(applies);
   }
   for (std::size_t j = 0; j < plan_.signals.size(); ++j)
-    if (signal_units_[j].empty())
+    if (signal_units_[j].empty()) {
+      std::vector<std::string> names;
+      for (const SignalDefinition& d : catalogues_.front().signals()) names.push_back(d.name);
       throw SpecError(ParameterId::study_signals, plan_.signals[j],
-                      "is a signal of none of the study's cells");
+                      "is a signal of none of the study's cells" +
+                          did_you_mean(plan_.signals[j], names) +
+                          " The first cell's signals: " + join(names, ", "));
+    }
 
   const SpectralAnalyzer analyzer(psd_, sensor_dt_);
   frequency_grid_ = analyzer.output_frequencies();

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "vbi/core/error.hpp"
+#include "vbi/core/text.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/parameters.hpp"
 
@@ -184,7 +185,11 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
   } catch (const po::unknown_option& e) {
     const std::string name = e.get_option_name();
     const std::string reason = removed_key_reason(name.rfind("--", 0) == 0 ? name.substr(2) : name);
-    throw InputError(name, "", reason.empty() ? "unknown option or key (see vbi --help)" : reason);
+    if (!reason.empty()) throw InputError(name, "", reason);
+    std::vector<std::string> known;
+    for (const auto& option : all.options()) known.push_back("--" + option->long_name());
+    throw InputError(name, "",
+                     "unknown option or key" + did_you_mean(name, known) + " (see vbi --help)");
   } catch (const po::error& e) {
     throw InputError("command line", "", e.what());
   }

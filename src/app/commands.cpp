@@ -25,7 +25,7 @@ int run_command(const CommandLine& cl) {
 int modes_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   // Every key is read and checked like for a run, though the modes are undamped.
-  const Scenario scenario = read_scenario(config);
+  const Scenario scenario = with_key_locations(config, [&] { return read_scenario(config); });
   check_run_fits(cl, scenario, 1.0, 0.0);  // the mesh alone
   const BeamStructure beam(scenario.beam);
   if (cl.count > beam.n_dofs())

@@ -10,6 +10,7 @@
 #include "vbi/core/error.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/folder_lock.hpp"
+#include "vbi/io/parameters.hpp"
 #include "vbi/io/run_outputs.hpp"
 #include "vbi/io/study_folder.hpp"
 
@@ -19,8 +20,9 @@ int run_crossing_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   // Everything is computed before anything is written (a bad signal name must not leave a
   // history.csv behind).
-  const RunOutputs run =
-      run_outputs(config, [&cl](const Scenario& scenario) { check_run_fits(cl, scenario); });
+  const RunOutputs run = with_key_locations(config, [&] {
+    return run_outputs(config, [&cl](const Scenario& scenario) { check_run_fits(cl, scenario); });
+  });
 
   // A study's folder is not a run's: its journal and outputs stay as they are.
   const FolderContents held = folder_contents(cl.out_dir);

@@ -1,5 +1,7 @@
 #include "vbi/core/text.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -19,7 +21,8 @@ std::string trim(const std::string& s) {
 bool is_hexadecimal(const std::string& text) {
   const std::string t = trim(text);
   const std::size_t digits = !t.empty() && (t[0] == '+' || t[0] == '-') ? 1 : 0;
-  return t.size() >= digits + 2 && t[digits] == '0' && (t[digits + 1] == 'x' || t[digits + 1] == 'X');
+  return t.size() >= digits + 2 && t[digits] == '0' &&
+         (t[digits + 1] == 'x' || t[digits + 1] == 'X');
 }
 
 std::optional<double> as_finite_number(const std::string& text) {
@@ -52,6 +55,65 @@ std::string join_numbers(const std::vector<double>& values, const std::string& s
   for (std::size_t i = 0; i < values.size(); ++i)
     out += (i ? separator : "") + format_number(values[i]);
   return out;
+}
+
+namespace {
+
+/// The optimal string alignment distance (Damerau-Levenshtein with adjacent swaps, each
+/// substring edited once), case ignored: a swap ("brdige") is one typing slip, not two.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  const auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+}  // namespace
+
+std::vector<std::string> nearest_words(const std::string& word,
+                                       const std::vector<std::string>& candidates,
+                                       std::size_t max_count) {
+  // A third of the length: "bridg" (5) -> 1 edit, "bridge.spnas" (12) -> 3; further off, a
+  // suggestion is more likely a different word than the one meant.
+  const std::size_t limit = std::clamp<std::size_t>(word.size() / 3, 1, 3);
+  std::vector<std::pair<std::size_t, std::string>> near;
+  for (const std::string& c : candidates) {
+    if (c == word) continue;
+    // A long candidate cannot be within the limit of a much shorter word: skip the table.
+    const std::size_t length_gap =
+        c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
+    if (length_gap > limit) continue;
+    if (const std::size_t d = edit_distance(word, c); d <= limit) near.emplace_back(d, c);
+  }
+  std::stable_sort(near.begin(), near.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::string> out;
+  for (const auto& [d, c] : near) {
+    if (out.size() == max_count) break;
+    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  return out;
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::vector<std::string> near = nearest_words(word, candidates);
+  if (near.empty()) return "";
+  std::string out = "; did you mean ";
+  for (std::size_t i = 0; i < near.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == near.size() ? " or " : ", ") + near[i];
+  return out + "?";
 }
 
 }  // namespace vbi

@@ -170,9 +170,12 @@ std::vector<std::string> preset_bridge_names(const std::vector<BridgePreset>& ta
 }  // namespace
 
 void declare_bridge(ParameterList& l, RunParameters& p) {
+  ParameterInfo table{key::bridge_table, "", "", "a CSV file in the format of data/bridges.csv",
+                      "your own table of bridge property sets for bridge.preset (searched "
+                      "before vbi's)"};
+  table.is_file_path = true;
   l.declare(
-      {key::bridge_table, "", "", "a CSV file in the format of data/bridges.csv",
-       "your own table of bridge property sets for bridge.preset (searched before vbi's)"},
+      std::move(table),
       [&p](const std::string& text) {
         p.bridge_table_file = trim(text);
         p.bridge_table = p.bridge_table_file.empty()

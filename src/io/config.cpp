@@ -1,10 +1,13 @@
 #include "vbi/io/config.hpp"
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "vbi/core/error.hpp"
+#include "vbi/core/text.hpp"
 #include "vbi/io/parameter_list.hpp"
 #include "vbi/io/parameters.hpp"
 
@@ -26,6 +29,89 @@ bool is_key(const std::string& key) {
   return is_open_study_key(key);  // study.axis.<key>, ...: checked when the study is read
 }
 
+const ParameterInfo* info_of(const std::string& key) {
+  for (const ParameterInfo& k : parameter_infos())
+    if (k.key == key) return &k;
+  return nullptr;
+}
+
+/// One `name = value` line of a config file: its full key and its line.
+struct ConfigLine {
+  std::string key;
+  int line = 0;
+};
+
+/// The keys of a config file with their lines, in file order, read by the rules of Boost's
+/// parse_config_file (which reads the values but keeps no line numbers): `#` starts a comment,
+/// `[section]` prefixes the names below it, `name = value` splits at the first `=`. A line that
+/// is none of these is refused here, with its number.
+std::vector<ConfigLine> config_lines(std::istream& in, const std::string& file) {
+  std::vector<ConfigLine> lines;
+  std::string prefix, text;
+  for (int number = 1; std::getline(in, text); ++number) {
+    if (const std::size_t hash = text.find('#'); hash != std::string::npos) text.resize(hash);
+    text = trim(text);
+    if (text.empty()) continue;
+    if (text.front() == '[' && text.back() == ']') {
+      prefix = text.substr(1, text.size() - 2);  // as Boost: not trimmed
+      if (prefix.empty() || prefix.back() != '.') prefix += '.';
+      continue;
+    }
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || trim(text.substr(0, eq)).empty())
+      throw InputError("--config", file,
+                       "line " + std::to_string(number) + ", '" + printable(text, 80) +
+                           "': expected name = value, [section] or a # comment");
+    lines.push_back({prefix + trim(text.substr(0, eq)), number});
+  }
+  return lines;
+}
+
+/// What is wrong with the unknown key `key`, with the nearest keys (or section) it may have meant.
+std::string unknown_key_reason(const std::string& key) {
+  std::vector<std::string> keys, sections;
+  for (const ParameterInfo& k : parameter_infos()) {
+    keys.push_back(k.key);
+    const std::string section = k.key.substr(0, k.key.find('.'));
+    if (std::find(sections.begin(), sections.end(), section) == sections.end())
+      sections.push_back(section);
+  }
+  const std::size_t dot = key.find('.');
+  const std::string section = key.substr(0, dot);
+  if (dot != std::string::npos &&
+      std::find(sections.begin(), sections.end(), section) == sections.end()) {
+    std::string hint = did_you_mean("[" + section + "]", [&] {
+      std::vector<std::string> bracketed;
+      for (const std::string& s : sections) bracketed.push_back("[" + s + "]");
+      return bracketed;
+    }());
+    return "unknown key: vbi has no section [" + section + "]" + hint +
+           " (vbi --help lists the keys)";
+  }
+  return "unknown key" + did_you_mean(key, keys) + " (vbi --help lists the keys)";
+}
+
+/// `value` of the file key `key`, given in the config file `file`, as a path from the working
+/// directory: a relative path is taken from the config file's folder.
+std::string path_from_config_folder(const std::string& key, const std::string& value,
+                                    const std::string& file, const std::string& location) {
+  const std::filesystem::path given(value);
+  if (value.empty() || value == "none" || given.is_absolute()) return value;
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  if (folder.empty()) return value;
+  const std::string resolved = (folder / given).lexically_normal().string();
+  // A path written from the working directory, as vbi read them before: say what to write.
+  std::error_code ec;
+  if (!std::filesystem::exists(resolved, ec) && std::filesystem::exists(given, ec))
+    throw InputError(key, value,
+                     "no such file beside the config file (" + resolved +
+                         "): a path in a config file is taken from that file's folder; write "
+                         "it from there, e.g. " +
+                         std::filesystem::relative(given, folder, ec).string())
+        .at(location);
+  return resolved;
+}
+
 }  // namespace
 
 Config Config::from_sources(const std::optional<std::string>& config_file,
@@ -43,33 +129,75 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
       throw InputError("--config", *config_file, "is larger than 16 MiB: not a config file");
     std::ifstream in(*config_file);
     if (!in) throw InputError("--config", *config_file, "cannot open the file");
+    const std::vector<ConfigLine> lines = config_lines(in, *config_file);
+    in.clear();
+    in.seekg(0);
     const po::options_description desc = key_description();
     po::parsed_options parsed(&desc);
     try {
       // Unregistered options are the open study sections ([study.axis] ...); every one is
       // checked below.
       parsed = po::parse_config_file(in, desc, /*allow_unregistered=*/true);
-    } catch (const po::unknown_option& e) {
-      throw InputError(e.get_option_name(), *config_file,
-                       "unknown key in the config file (see vbi --help for the keys)");
     } catch (const po::error& e) {
       throw InputError("--config", *config_file, e.what());
     }
-    std::map<std::string, bool> seen;
-    for (const po::option& o : parsed.options) {
-      if (const std::string reason = removed_key_reason(o.string_key); !reason.empty())
-        throw InputError(o.string_key, *config_file, reason);
-      if (o.unregistered && !is_key(o.string_key))
-        throw InputError(o.string_key, *config_file,
-                         "unknown key in the config file (see vbi --help for the keys)");
-      if (seen[o.string_key])
-        throw InputError(o.string_key, *config_file, "key given twice in the config file");
-      seen[o.string_key] = true;
-      config.set(o.string_key, o.value.empty() ? std::string() : o.value.front());
+    // Boost gives the options in file order, one a `name = value` line.
+    if (parsed.options.size() != lines.size())
+      throw std::logic_error("config file lines and Boost's options disagree");
+    std::map<std::string, int> first_line;
+    for (std::size_t i = 0; i < parsed.options.size(); ++i) {
+      const po::option& o = parsed.options[i];
+      const std::string& key = o.string_key;
+      const std::string location = *config_file + ":" + std::to_string(lines[i].line);
+      if (const std::string reason = removed_key_reason(key); !reason.empty())
+        throw InputError(key, "", reason).at(location);
+      if (o.unregistered && !is_key(key))
+        throw InputError(key, "", unknown_key_reason(key)).at(location);
+      if (const auto seen = first_line.find(key); seen != first_line.end())
+        throw InputError(
+            key, "",
+            "given twice in the config file (first at line " + std::to_string(seen->second) + ")")
+            .at(location);
+      first_line[key] = lines[i].line;
+      std::string value = o.value.empty() ? std::string() : trim(o.value.front());
+      if (const ParameterInfo* info = info_of(key); info && info->is_file_path)
+        value = path_from_config_folder(key, value, *config_file, location);
+      config.set(key, value);
+      config.origins_[key] = {*config_file, lines[i].line};
     }
   }
-  for (const auto& [key, value] : overrides) config.set(key, value);
+  for (const auto& [key, value] : overrides) {
+    config.set(key, value);
+    config.origins_.erase(key);  // the command line wins, and names it itself
+  }
+  // The levels of a study axis or condition over a file key are file names too.
+  for (const auto& [key, origin] : config.origins_) {
+    std::string varied;
+    if (key.rfind("study.axis.", 0) == 0) varied = key.substr(std::string("study.axis.").size());
+    if (key == "study.levels" && config.has("study.condition"))
+      varied = config.text("study.condition");
+    const ParameterInfo* info = info_of(varied);
+    if (!info || !info->is_file_path) continue;
+    std::string levels;
+    std::stringstream stream(config.values_[key]);
+    for (std::string level; std::getline(stream, level, '|');)
+      levels += (levels.empty() ? "" : " | ") +
+                path_from_config_folder(key, trim(level), origin.file,
+                                        origin.file + ":" + std::to_string(origin.line));
+    config.values_[key] = levels;
+  }
   return config;
+}
+
+std::string Config::location(const std::string& key) const {
+  const auto it = origins_.find(key);
+  return it == origins_.end() ? std::string()
+                              : it->second.file + ":" + std::to_string(it->second.line);
+}
+
+InputError Config::located(const InputError& error) const {
+  const std::string where = location(error.key());
+  return where.empty() ? error : error.at(where);
 }
 
 std::string removed_key_reason(const std::string& key) {

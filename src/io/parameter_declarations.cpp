@@ -69,7 +69,7 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
   for (const VehiclePreset& v : vehicle_presets()) models += "; " + v.name + ": " + v.description;
   models += "; file: the multibody vehicle of vehicle.file";
   l.add_choice(key::model, p.vehicle_model, models, vehicle_models());
-  l.add(key::vehicle_file, p.vehicle_file,
+  l.add_file(key::vehicle_file, p.vehicle_file,
         "vehicle.model = file: an INI file of [body.NAME], [axle.NAME], [spring.NAME] and "
         "[hinge.NAME] sections (docs/interface.md, Vehicle files; data/vehicles/ has examples)");
   l.add(key::speed, p.motion.speed, "m/s",
@@ -82,13 +82,16 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
         "constant acceleration from vehicle.speed at t = 0 (negative = braking; the vehicle must "
         "leave the bridge before it stops); the convective terms use the current speed, braking "
         "forces on the deck are not modelled");
+  ParameterInfo speed_profile{
+      key::speed_profile, "", "",
+      "none, or a CSV x_m,speed_m_s: at least 2 rows, x increasing, speeds > 0; not with "
+      "vehicle.speed or vehicle.acceleration",
+      "the front axle's speed v(x) over its position x (as vehicle.start), linear between "
+      "the rows, the end values before the first and after the last; the speed at t = 0 is "
+      "v(vehicle.start)"};
+  speed_profile.is_file_path = true;
   l.declare(
-      {key::speed_profile, "", "",
-       "none, or a CSV x_m,speed_m_s: at least 2 rows, x increasing, speeds > 0; not with "
-       "vehicle.speed or vehicle.acceleration",
-       "the front axle's speed v(x) over its position x (as vehicle.start), linear between "
-       "the rows, the end values before the first and after the last; the speed at t = 0 is "
-       "v(vehicle.start)"},
+      std::move(speed_profile),
       [&p](const std::string& text) { p.motion.profile = read_speed_profile(text); },
       [&p] { return p.motion.profile ? p.motion.profile->source() : std::string(); });
   l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
@@ -193,7 +196,7 @@ void declare_road(ParameterList& l, RunParameters& p) {
         Range::positive());
   l.add(key::dx, p.iso.dx, "m", "sample spacing of the generated or resampled profile",
         Range::positive());
-  l.add(key::file, p.road_file,
+  l.add_file(key::file, p.road_file,
         "CSV with header x_m,elevation_m, x in bridge coordinates, linear interpolation");
   l.add(key::footprint, p.road_footprint, "m", "tyre-patch moving-average length (0.24 is usual)",
         Range::non_negative());

@@ -30,11 +30,15 @@ std::string Range::describe() const {
 
 double parse_number(const std::string& key, const std::string& text) {
   const std::optional<double> value = as_finite_number(text);
-  if (!value)
+  if (!value) {
+    // "10,15" or "10 | 15" where one number is read: a list written to a one-value key.
+    const bool looks_like_list =
+        trim(text).find_first_of(",|;") != std::string::npos && !is_hexadecimal(text);
     throw InputError(key, text,
-                     is_hexadecimal(text)
-                         ? "must be a finite decimal number (hexadecimal is not read)"
-                         : "must be a finite number");
+                     is_hexadecimal(text) ? "must be a finite decimal number (hexadecimal is not read)"
+                     : looks_like_list    ? "must be a finite number (one value, not a list)"
+                                          : "must be a finite number");
+  }
   return *value;
 }
 
@@ -145,6 +149,15 @@ void ParameterList::add(const std::string& key, std::string& field, const std::s
       [&field] { return field; });
 }
 
+void ParameterList::add_file(const std::string& key, std::string& field,
+                             const std::string& help) {
+  ParameterInfo info{key, "", "", "a file name", help};
+  info.is_file_path = true;
+  declare(
+      std::move(info), [&field](const std::string& text) { field = trim(text); },
+      [&field] { return field; });
+}
+
 void ParameterList::add(const std::string& key, std::optional<double>& field,
                         const std::string& unit, const std::string& help, Range range,
                         const std::string& default_text) {
@@ -176,7 +189,11 @@ void ParameterList::add(const std::string& key, std::vector<double>& field, cons
           try {
             v = parse_number(key, item);
           } catch (const InputError&) {
-            throw InputError(key, text, "must be a comma list of finite numbers");
+            throw InputError(key, text,
+                             item.find_first_of("|; \t") != std::string::npos
+                                 ? "must be a comma list of finite numbers: separate the "
+                                   "values with ',' (e.g. 15, 15)"
+                                 : "must be a comma list of finite numbers");
           }
           if (!each.contains(v))
             throw InputError(

@@ -31,10 +31,29 @@ bool is_declared(const std::string& k) {
 }
 
 /// The key an open entry `<prefix><key>` varies: declared, and a parameter of the crossing.
+/// For a refused value of a study axis or condition over the one-value key `k`: that a value with
+/// a comma in it is one level, and how levels are written.
+std::string level_list_hint(const std::string& entry, const std::string& k,
+                            const std::string& value) {
+  if (value.find(',') == std::string::npos) return "";
+  const ParameterInfo* info = nullptr;
+  for (const ParameterInfo& i : parameter_infos())
+    if (i.key == k) info = &i;
+  if (!info || info->allowed.find("comma list") != std::string::npos) return "";
+  return "; the levels of " + entry + " are separated by '|' (e.g. 10 | 15), not ','";
+}
+
+/// "; did you mean bridge.spans? (see vbi --help for the keys)" for a word that is not a key.
+std::string nearest_keys_hint(const std::string& word) {
+  std::vector<std::string> keys;
+  for (const ParameterInfo& info : parameter_infos()) keys.push_back(info.key);
+  return did_you_mean(word, keys) + " (see vbi --help for the keys)";
+}
+
 std::string varied_key(const std::string& entry, const std::string& prefix) {
   const std::string k = entry.substr(prefix.size());
   if (!is_declared(k))
-    throw InputError(entry, "", "'" + k + "' is not a key (see vbi --help for the keys)");
+    throw InputError(entry, "", "'" + k + "' is not a key" + nearest_keys_hint(k));
   if (is_study_setting(k))
     throw InputError(entry, "", "'" + k + "' sets up the study; it cannot vary within it");
   return k;
@@ -157,7 +176,7 @@ StudyCondition read_condition(const Config& config, const RunParameters& p) {
   } else {
     c.key = p.study_condition;
     if (!is_declared(c.key))
-      throw InputError(key::study_condition, c.key, "is not a key (see vbi --help for the keys)");
+      throw InputError(key::study_condition, c.key, "is not a key" + nearest_keys_hint(c.key));
     if (is_study_setting(c.key))
       throw InputError(key::study_condition, c.key,
                        "sets up the study; the condition must be a parameter of the crossing");
@@ -403,14 +422,18 @@ StudyInput read_study(const Config& config) {
     const std::vector<std::size_t> levels = plan.axis_levels(g);
     for (std::size_t l = 0; l < plan.n_levels(); ++l) {
       Config cell = config;
-      std::vector<std::pair<std::string, std::string>> set;  // (entry, key)
+      struct SetBy {
+        std::string entry, key, value;
+      };
+      std::vector<SetBy> set;
       for (std::size_t a = 0; a < plan.axes.size(); ++a) {
         cell.set(plan.axes[a].key, plan.axes[a].values[levels[a]]);
-        set.push_back({key::study_axis_prefix + plan.axes[a].key, plan.axes[a].key});
+        set.push_back({key::study_axis_prefix + plan.axes[a].key, plan.axes[a].key,
+                       plan.axes[a].values[levels[a]]});
       }
       cell.set(plan.condition.key, plan.condition.values[l]);
       set.push_back({p.study_condition.empty() ? key::ensemble_damping_ratios : key::study_levels,
-                     plan.condition.key});
+                     plan.condition.key, plan.condition.values[l]});
       try {
         RunParameters cp = read_parameters(cell);
         if (cp.motion.profile) throw_speed_profile_in_study(cp.motion);
@@ -422,8 +445,9 @@ StudyInput read_study(const Config& config) {
         cell_parameters->push_back(std::move(cp));
       } catch (const InputError& e) {
         // Name the study entry that set the refused value, if one did.
-        for (const auto& [entry, k] : set)
-          if (e.key() == k) throw InputError(entry, "", e.what());
+        for (const SetBy& by : set)
+          if (e.key() == by.key)
+            throw InputError(by.entry, "", e.what() + level_list_hint(by.entry, by.key, by.value));
         throw;
       }
     }

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "vbi/core/error.hpp"
@@ -70,7 +71,8 @@ TEST_CASE("config: bad input names the key", "[io]") {
     std::ofstream out(path);
     out << "[bridge]\nspanz = 10\n";
   }
-  CHECK_THROWS_WITH(Config::from_sources(path, {}), Catch::StartsWith("bridge.spanz"));
+  // The key named after the file and line it is on.
+  CHECK_THROWS_WITH(Config::from_sources(path, {}), Catch::StartsWith(path + ":2: bridge.spanz"));
   std::remove(path.c_str());
 }
 
@@ -106,7 +108,8 @@ TEST_CASE("config: a removed key says why, from the command line and from a file
     out << "[study]\nbootstrap = 200\n";
   }
   CHECK_THROWS_WITH(Config::from_sources(path, {}),
-                    Catch::StartsWith("study.bootstrap") && Catch::Contains("was removed"));
+                    Catch::StartsWith(path + ":2: study.bootstrap") &&
+                        Catch::Contains("was removed"));
   std::remove(path.c_str());
   CHECK(removed_key_reason("study.target_auc").empty());
 }
@@ -123,4 +126,101 @@ TEST_CASE("config: hexadecimal, trailing separators and wrapping integers are re
   CHECK(is_hexadecimal(" 0xF "));
   CHECK_FALSE(is_hexadecimal("3.5e10x"));
   CHECK_FALSE(as_finite_number("0x10"));
+}
+
+namespace {
+
+/// A config file at `path` with `text` (its folder made).
+void write_file(const std::string& path, const std::string& text) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path) << text;
+}
+
+/// The message of the InputError `f` throws (empty: none).
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("config file errors give the file and line, and the nearest key", "[io][config]") {
+  const std::string dir = "config_test_lines";
+  std::filesystem::remove_all(dir);
+  const std::string file = dir + "/a.ini";
+  const auto error_of_file = [&](const std::string& text) {
+    write_file(file, text);
+    return message_of([&] { Config::from_sources(file, {}); });
+  };
+  // A section typo: the section named, not the file as the value.
+  CHECK(error_of_file("# bridge\n[bridg]\nspans = 15\n") ==
+        file + ":3: bridg.spans: unknown key: vbi has no section [bridg]; did you mean [bridge]? "
+               "(vbi --help lists the keys)");
+  CHECK(error_of_file("[bridge]\nspans = 15\n\nspnas = 15\n") ==
+        file + ":4: bridge.spnas: unknown key; did you mean bridge.spans? (vbi --help lists the "
+               "keys)");
+  CHECK(error_of_file("[bridge]\nspans = 15\nspans = 16\n") ==
+        file + ":3: bridge.spans: given twice in the config file (first at line 2)");
+  CHECK(error_of_file("[bridge]\nspans 15\n") ==
+        "--config = '" + file +
+            "': line 2, 'spans 15': expected name = value, [section] or a # comment");
+  CHECK_THAT(error_of_file("[study]\nbootstrap = 100\n"),
+             Catch::StartsWith(file + ":2: study.bootstrap: was removed"));
+
+  // A value refused later, when the keys are read or the library checks them: the same location.
+  write_file(file, "[bridge]\nspans = 15\n# the deck\nyoungs_modulus = -1\ndamage = 10:20:0.5\n");
+  const Config config = Config::from_sources(file, {});
+  CHECK(config.location("bridge.youngs_modulus") == file + ":4");
+  CHECK(message_of([&] { with_key_locations(config, [&] { return read_scenario(config); }); }) ==
+        file + ":4: bridge.youngs_modulus = '-1': must be > 0 [Pa]");
+  // A SpecError of the library (damage beyond the bridge), named by its key and located.
+  const Config damage_beyond = Config::from_sources(file, {{"bridge.youngs_modulus", "3.5e10"}});
+  CHECK_THAT(
+      message_of([&] { with_key_locations(damage_beyond, [&] { return read_scenario(damage_beyond); }); }),
+      Catch::StartsWith(file + ":5: bridge.damage") && Catch::Contains("within [0, 15] m"));
+  // The command line wins and is not given a line.
+  CHECK(damage_beyond.location("bridge.youngs_modulus").empty());
+  CHECK(message_of([&] {
+          const Config c = Config::from_sources(file, {{"bridge.youngs_modulus", "-2"}});
+          with_key_locations(c, [&] { return read_scenario(c); });
+        }) == "bridge.youngs_modulus = '-2': must be > 0 [Pa]");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a file named in a config file is taken from that file's folder", "[io][config]") {
+  const std::string dir = "config_test_paths";
+  std::filesystem::remove_all(dir);
+  write_file(dir + "/roads/measured.csv", "x_m,elevation_m\n-100,0\n100,0.001\n");
+  write_file(dir + "/study.ini",
+             "[road]\nprofile = file\nfile = roads/measured.csv\n[study.axis]\n"
+             "vehicle.file = v1.ini | /abs/v2.ini\n");
+  const Config c = Config::from_sources(dir + "/study.ini", {});
+  CHECK(c.text("road.file") == dir + "/roads/measured.csv");
+  CHECK(c.text("study.axis.vehicle.file") == dir + "/v1.ini | /abs/v2.ini");
+  // On the command line a path is the working directory's.
+  CHECK(Config::from_sources(dir + "/study.ini", {{"road.file", "roads/measured.csv"}})
+            .text("road.file") == "roads/measured.csv");
+  // A path written from the working directory, as before: refused with what to write instead.
+  write_file(dir + "/old.ini", "[road]\nprofile = file\nfile = " + dir + "/roads/measured.csv\n");
+  CHECK(message_of([&] { Config::from_sources(dir + "/old.ini", {}); }) ==
+        dir + "/old.ini:3: road.file = '" + dir +
+            "/roads/measured.csv': no such file beside the config file (" + dir + "/" + dir +
+            "/roads/measured.csv): a path in a config file is taken from that file's folder; "
+            "write it from there, e.g. roads/measured.csv");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("list syntax: a hint where a list is written wrongly", "[io][config]") {
+  CHECK(error_of("bridge.youngs_modulus", "3e10, 4e10") ==
+        "bridge.youngs_modulus = '3e10, 4e10': must be a finite number (one value, not a list)");
+  CHECK(error_of("bridge.spans", "15 | 15") ==
+        "bridge.spans = '15 | 15': must be a comma list of finite numbers: separate the values "
+        "with ',' (e.g. 15, 15)");
+  CHECK(error_of("bridge.spans", "15x, 15") ==
+        "bridge.spans = '15x, 15': must be a comma list of finite numbers");
 }

@@ -28,8 +28,15 @@ class InputError : public std::runtime_error {
         key_(key) {}
   /// The config key (`section.name`) or the file/folder the problem is about.
   const std::string& key() const { return key_; }
+  /// The same error with where its key was given in front: "examples/a.ini:12: " + what().
+  InputError at(const std::string& location) const {
+    return InputError(location + ": " + what(), key_, Prefixed{});
+  }
 
  private:
+  struct Prefixed {};
+  InputError(const std::string& message, const std::string& key, Prefixed)
+      : std::runtime_error(message), key_(key) {}
   std::string key_;
 };
 

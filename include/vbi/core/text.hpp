@@ -26,6 +26,16 @@ std::optional<double> as_number(const std::string& text);
 /// The items with `separator` between them.
 std::string join(const std::vector<std::string>& items, const std::string& separator);
 
+/// The candidates closest to `word` in edit distance (insertions, deletions, substitutions and
+/// swaps of neighbours, case ignored), nearest first, for a "did you mean" hint: only those within
+/// a third of the word's length (at least 1, at most 3 edits), at most `max_count` of them.
+std::vector<std::string> nearest_words(const std::string& word,
+                                       const std::vector<std::string>& candidates,
+                                       std::size_t max_count = 3);
+
+/// "; did you mean X?" / "; did you mean X or Y?" for nearest_words, or empty when none is near.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+
 /// The values as shortest round-trip numbers (format_number) with `separator` between them.
 std::string join_numbers(const std::vector<double>& values, const std::string& separator = ",");
 

@@ -25,6 +25,9 @@ struct ParameterInfo {
   std::string default_text;  ///< the default as text; empty = none
   std::string allowed;       ///< the range or the choices, e.g. "> 0", "wilson | newmark | ida"
   std::string help;
+  /// The value names a file: a relative path in a config file is taken from that file's folder
+  /// (io/config), one on the command line from the working directory.
+  bool is_file_path = false;
 };
 
 /// A closed or open interval for numbers.
@@ -56,8 +59,10 @@ class ParameterList {
   void add(const std::string& key, std::size_t& field, const std::string& unit,
            const std::string& help, Range range = {});
   void add(const std::string& key, bool& field, const std::string& help);
-  /// Free text (a file name); empty text = unset.
+  /// Free text; empty text = unset.
   void add(const std::string& key, std::string& field, const std::string& help);
+  /// A file name (ParameterInfo::is_file_path); empty text = unset.
+  void add_file(const std::string& key, std::string& field, const std::string& help);
   /// A number that may be left unset (then `default_text` describes what applies).
   void add(const std::string& key, std::optional<double>& field, const std::string& unit,
            const std::string& help, Range range, const std::string& default_text);

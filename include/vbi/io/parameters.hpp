@@ -116,6 +116,20 @@ const char* key_of(ParameterId parameter);
 /// The InputError a user sees for `error`.
 InputError with_key(const SpecError& error);
 
+/// `body()`, with the config file and line of its key put in front of an InputError or SpecError it
+/// throws ("examples/a.ini:12: bridge.spans = '-3': ..."; Config::located). For the commands that
+/// read a configuration and then build from it.
+template <class Body>
+auto with_key_locations(const Config& config, Body&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const SpecError& error) {
+    throw config.located(with_key(error));
+  } catch (const InputError& error) {
+    throw config.located(error);
+  }
+}
+
 /// The typed scenario of one crossing (reads a road file). Throws InputError naming the key.
 Scenario to_scenario(const RunParameters& p);
 /// The `vehicle.*` keys applied to the preset `model` (a vehicle, not moving_force).
