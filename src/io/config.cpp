@@ -141,14 +141,15 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
     } catch (const po::error& e) {
       throw InputError("--config", *config_file, e.what());
     }
-    // Boost gives the options in file order, one a `name = value` line.
-    if (parsed.options.size() != lines.size())
-      throw std::logic_error("config file lines and Boost's options disagree");
+    // Boost gives the options in file order, one a `name = value` line. Should a line ever be
+    // read otherwise, the keys are still right; their lines are then left out (line 0).
+    const bool lines_known = parsed.options.size() == lines.size();
     std::map<std::string, int> first_line;
     for (std::size_t i = 0; i < parsed.options.size(); ++i) {
       const po::option& o = parsed.options[i];
       const std::string& key = o.string_key;
-      const std::string location = *config_file + ":" + std::to_string(lines[i].line);
+      const int line = lines_known ? lines[i].line : 0;
+      const std::string location = *config_file + (line > 0 ? ":" + std::to_string(line) : "");
       if (const std::string reason = removed_key_reason(key); !reason.empty())
         throw InputError(key, "", reason).at(location);
       if (o.unregistered && !is_key(key))
@@ -158,12 +159,12 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
             key, "",
             "given twice in the config file (first at line " + std::to_string(seen->second) + ")")
             .at(location);
-      first_line[key] = lines[i].line;
+      first_line[key] = line;
       std::string value = o.value.empty() ? std::string() : trim(o.value.front());
       if (const ParameterInfo* info = info_of(key); info && info->is_file_path)
         value = path_from_config_folder(key, value, *config_file, location);
       config.set(key, value);
-      config.origins_[key] = {*config_file, lines[i].line};
+      config.origins_[key] = {*config_file, line};
     }
   }
   for (const auto& [key, value] : overrides) {
@@ -182,8 +183,7 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
     std::stringstream stream(config.values_[key]);
     for (std::string level; std::getline(stream, level, '|');)
       levels += (levels.empty() ? "" : " | ") +
-                path_from_config_folder(key, trim(level), origin.file,
-                                        origin.file + ":" + std::to_string(origin.line));
+                path_from_config_folder(key, trim(level), origin.file, config.location(key));
     config.values_[key] = levels;
   }
   return config;
@@ -191,8 +191,9 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
 
 std::string Config::location(const std::string& key) const {
   const auto it = origins_.find(key);
-  return it == origins_.end() ? std::string()
-                              : it->second.file + ":" + std::to_string(it->second.line);
+  if (it == origins_.end()) return "";
+  return it->second.line > 0 ? it->second.file + ":" + std::to_string(it->second.line)
+                             : it->second.file;
 }
 
 InputError Config::located(const InputError& error) const {
