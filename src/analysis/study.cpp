@@ -10,6 +10,8 @@
 #include <random>
 
 #include "vbi/analysis/crossing.hpp"
+#include "vbi/analysis/road_bank.hpp"
+#include "vbi/analysis/sensor_chain.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/random.hpp"
 #include "vbi/core/text.hpp"
@@ -24,12 +26,6 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 bool same_beam(const BeamSpec& a, const BeamSpec& b) { return a == b; }
-
-/// Two ISO 8608 sources that generate the same profile for the same seed.
-bool same_generator(const Iso8608Spec& a, const Iso8608Spec& b) {
-  return a.psd_level == b.psd_level && a.waviness == b.waviness && a.n_min == b.n_min &&
-         a.n_max == b.n_max && a.dx == b.dx;
-}
 
 }  // namespace
 
@@ -62,23 +58,10 @@ const char* to_string(SampleStatus status) {
 }
 
 struct Study::Workspace {
-  Workspace(const PsdSettings& psd, double dt) : analyzer(psd, dt) {}
-  /// Generators of the ISO 8608 sources met so far (a few: one per road class of the plan).
-  std::vector<std::pair<Iso8608Spec, std::unique_ptr<Iso8608Generator>>> generators;
+  Workspace(const PsdSettings& psd, double dt, double x_begin, double x_end)
+      : analyzer(psd, dt), roads(x_begin, x_end) {}
   SpectralAnalyzer analyzer;
-  /// The last few road realisations generated (an ISO 8608 road is shared by every condition
-  /// level and axis cell of its replicate; Study::run orders the samples so that those run close
-  /// together): generating one costs an inverse FFT of the whole coverage.
-  struct CachedRoad {
-    const Iso8608Generator* generator;
-    unsigned long seed;
-    double footprint;
-    std::unique_ptr<const SampledProfile> profile;
-    /// The approaches driven over it: the condition levels of a replicate share theirs.
-    std::unique_ptr<ApproachMemo> approaches;
-  };
-  static constexpr std::size_t road_cache_size = 16;
-  std::vector<CachedRoad> roads;  ///< oldest first
+  RoadBank roads;
   /// The operator (and so the factorisation) of each shared bridge, built on the thread's first
   /// crossing of it and kept: a bridge is factorised once per thread, not once per crossing.
   std::vector<std::unique_ptr<BridgeOperator>> operators;
@@ -99,6 +82,14 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
         "needs one scenario per cell (" + std::to_string(plan_.n_cells()) + ")");
   if (!plan_.draws.empty() && !(drawn_ && nominal_))
     throw PreconditionError("Study", "", "a plan with draws needs the drawn-scenario functions");
+  set_sensor_rate();
+  build_bridges();
+  build_catalogues();
+  check_bands_and_windows();
+  set_road_coverage();
+}
+
+void Study::set_sensor_rate() {
   // The sensors' rate: one for the whole study, so that every spectrum is on one grid.
   const double dt0 = cells_.front().solver.dt;
   for (const Scenario& c : cells_) {
@@ -111,6 +102,7 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
   }
   const double fs = plan_.sensors.sampling_rate_hz > 0 ? plan_.sensors.sampling_rate_hz : 1 / dt0;
   sensor_dt_ = 1.0 / fs;
+  frequency_grid_ = SpectralAnalyzer(psd_, sensor_dt_).output_frequencies();
   for (const Scenario& c : cells_) {
     if (fs > 1.0 / c.solver.dt * (1 + 1e-12))
       throw SpecError(ParameterId::study_sampling_rate, format_number(fs),
@@ -121,8 +113,10 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
                       "must lie below the solver's Nyquist frequency " +
                           format_number(0.5 / c.solver.dt) + " Hz");
   }
+}
 
-  // Bridges: one per distinct structure, built by its first cell.
+void Study::build_bridges() {
+  // One per distinct structure, built by its first cell.
   cell_bridge_ = structure_indices(cells_);
   for (std::size_t c = 0; c < cells_.size(); ++c)
     if (cell_bridge_[c] == bridges_.size())
@@ -130,8 +124,10 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
   for (std::size_t g = 0; g < plan_.n_groups(); ++g)
     reference_f1_.push_back(
         bridges_[cell_bridge_[g * plan_.n_levels()]].fundamental_frequency_hz());
+}
 
-  // Signals: each cell's catalogue; every plan signal must exist somewhere.
+void Study::build_catalogues() {
+  // Each cell's catalogue; every plan signal must exist somewhere.
   signal_units_.assign(plan_.signals.size(), "");
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const Scenario& s = cells_[c];
@@ -159,23 +155,18 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
                           did_you_mean(plan_.signals[j], names) +
                           " The first cell's signals: " + join(names, ", "));
     }
+}
 
+void Study::check_bands_and_windows() const {
   const SpectralAnalyzer analyzer(psd_, sensor_dt_);
-  frequency_grid_ = analyzer.output_frequencies();
   for (std::size_t g = 0; g < plan_.n_groups(); ++g) {
     analyzer.check_band_resolved(band(g));
     analyzer.check_band_resolved(search_band(g));
   }
   // Every signal's window must fit the DFT in every cell (a speed drawn lower can still make one
   // sample's window too long: that sample fails, naming psd.n_fft).
-  double longest = 0.0, earliest = 0.0, beam_length = 0.0, dx = 0.01;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const Scenario& s = cells_[c];
-    const VehicleSpec& v = *vehicle_of(s);
-    longest = std::max(longest, axle_distances_behind_front(v).back());
-    earliest = std::min(earliest, s.motion.start);
-    beam_length = std::max(beam_length, s.beam.total_length());
-    if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) dx = iso->iso.dx;
     const CrossingGeometry g = crossing_geometry(s);
     for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
       if (!applies_[c][j]) continue;
@@ -189,8 +180,18 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
                             " samples)");
     }
   }
+}
+
+void Study::set_road_coverage() {
   // One road coverage for every cell: the same seed gives the same road whatever the vehicle,
   // speed or bridge, so the condition levels of a group meet the same road.
+  double longest = 0.0, earliest = 0.0, beam_length = 0.0, dx = 0.01;
+  for (const Scenario& s : cells_) {
+    longest = std::max(longest, axle_distances_behind_front(*vehicle_of(s)).back());
+    earliest = std::min(earliest, s.motion.start);
+    beam_length = std::max(beam_length, s.beam.total_length());
+    if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) dx = iso->iso.dx;
+  }
   double footprint = 0.0;
   for (const Scenario& c : cells_) footprint = std::max(footprint, c.road.footprint);
   const double pad = 0.5 * footprint + 2 * dx;
@@ -224,7 +225,7 @@ Study::~Study() = default;
 void Study::WorkspaceDeleter::operator()(Workspace* w) const { delete w; }
 
 Study::WorkspacePtr Study::make_workspace() const {
-  return WorkspacePtr(new Workspace(psd_, sensor_dt_));
+  return WorkspacePtr(new Workspace(psd_, sensor_dt_, path_begin_, path_end_));
 }
 
 FrequencyBand Study::band(std::size_t group) const {
@@ -255,77 +256,112 @@ Scenario Study::sample_scenario(const SampleCoordinates& c, std::vector<double>&
   return drawn_(c.cell, draws);
 }
 
+Study::SampleRoad Study::sample_road(const Scenario& s, std::size_t replicate,
+                                     Workspace& workspace) const {
+  SampleRoad road;
+  if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) {
+    // The replicate's realisation of the cell's source, shared by its levels and cells.
+    const RoadBank::Road kept =
+        workspace.roads.road(iso->iso, iso->iso.seed + replicate, s.road.footprint);
+    road.profile = kept.profile;
+    road.approaches = kept.approaches;
+  } else {
+    road.own = make_road_profile(s.road, path_begin_, path_end_);
+    road.profile = road.own.get();
+  }
+  return road;
+}
+
+void Study::check_coverage(const Scenario& s) const {
+  const auto [path_first, path_last] = wheel_path(s, crossing_end_time(s));
+  if (path_first < path_begin_ || path_last > path_end_)
+    throw NumericalError("the drawn vehicle travels beyond the study's road coverage [" +
+                         format_number(path_begin_) + ", " + format_number(path_end_) + "] m" +
+                         (s.traffic.empty()
+                              ? std::string()
+                              : std::string(" (drawn traffic: give the cells the most "
+                                            "vehicles drawn, traffic.count, so that the road "
+                                            "covers them)")));
+}
+
+Study::SampleBridge Study::sample_bridge(const Scenario& s, std::size_t cell,
+                                         Workspace& workspace) const {
+  SampleBridge out;
+  const std::size_t b = cell_bridge_[cell];
+  if (!same_structure(s, cells_[cell])) {  // the draws changed the structure: a bridge of its own
+    out.own = std::make_unique<Bridge>(s.beam, s.damping);
+    out.bridge = out.own.get();
+    return out;
+  }
+  if (workspace.operators.size() < bridges_.size()) workspace.operators.resize(bridges_.size());
+  if (!workspace.operators[b])
+    workspace.operators[b] = std::make_unique<BridgeOperator>(bridges_[b]);
+  out.bridge = &bridges_[b];
+  out.shared_operator = workspace.operators[b].get();
+  return out;
+}
+
+std::vector<std::string> Study::measured_columns(std::size_t cell) const {
+  // In name order: the noise streams are named by column, so the order of the signals does not
+  // matter.
+  std::vector<std::string> measured;
+  for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
+    if (!applies_[cell][j]) continue;
+    const auto& sources = catalogues_[cell].find(plan_.signals[j])->sources;
+    measured.insert(measured.end(), sources.begin(), sources.end());
+  }
+  std::sort(measured.begin(), measured.end());
+  measured.erase(std::unique(measured.begin(), measured.end()), measured.end());
+  return measured;
+}
+
+void Study::add_indicators(const HistoryTable& record, const Scenario& s,
+                           const SampleCoordinates& c, Workspace& workspace,
+                           SampleResult& result) const {
+  const std::size_t n_indicators = plan_.indicators.size();
+  const CrossingGeometry geometry = crossing_geometry(s);
+  const std::size_t n_bins = frequency_grid_.size();
+  for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
+    if (!applies_[c.cell][j]) continue;
+    const std::vector<double> x =
+        extract_signal(record, geometry, *catalogues_[c.cell].find(plan_.signals[j]), sensor_dt_);
+    const Spectrum& spectrum = workspace.analyzer.periodogram(x);
+    const IndicatorInput input{x, spectrum, band(c.group), search_band(c.group)};
+    for (std::size_t k = 0; k < n_indicators; ++k) {
+      const IndicatorDefinition& indicator = indicator_definition(plan_.indicators[k]);
+      const double value = indicator.value(input);
+      // An indicator that identifies nothing (no peak in the search band) is NaN and the sample
+      // stays ok (the summary counts the values it has, n_ok); any other NaN is a failure.
+      if (!std::isfinite(value) && !indicator.may_be_unidentified)
+        throw NumericalError(std::string("the ") + indicator.name + " of " + plan_.signals[j] +
+                             " is not finite");
+      result.indicators[j * n_indicators + k] = value;
+    }
+    result.psd[j].assign(
+        spectrum.density.begin(),
+        spectrum.density.begin() + static_cast<long>(std::min(n_bins, spectrum.density.size())));
+  }
+}
+
 SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
                                HistoryTable* history) const {
   const SampleCoordinates c = sample(index);
   SampleResult result;
   result.index = index;
-  const std::size_t n_signals = plan_.signals.size();
-  const std::size_t n_indicators = plan_.indicators.size();
-  result.indicators.assign(n_signals * n_indicators, nan);
-  result.psd.assign(n_signals, {});
+  result.indicators.assign(plan_.signals.size() * plan_.indicators.size(), nan);
+  result.psd.assign(plan_.signals.size(), {});
   result.driven_speed = nan;  // until the scenario is drawn
   try {
     Scenario s = sample_scenario(c, result.draws);
     if (!(s.motion.speed > 0.0))
       throw NumericalError("the drawn speed " + format_number(s.motion.speed) + " m/s is not > 0");
     result.driven_speed = s.motion.speed;
-    const Scenario& cell = cells_[c.cell];
-
-    // The road: the replicate's realisation of the cell's source, over the study's coverage.
-    std::unique_ptr<RoadProfile> road;  // a road of this sample alone (not ISO 8608)
-    const RoadProfile* road_used = nullptr;
-    ApproachMemo* approaches = nullptr;  // the approaches over road_used, if it is cached
-    if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) {
-      Iso8608Generator* generator = nullptr;
-      for (auto& [spec, g] : workspace.generators)
-        if (same_generator(spec, iso->iso)) generator = g.get();
-      if (generator == nullptr) {
-        Iso8608Spec range = iso->iso;
-        range.x_begin = path_begin_;
-        range.x_end = path_end_;
-        workspace.generators.emplace_back(range, std::make_unique<Iso8608Generator>(range));
-        generator = workspace.generators.back().second.get();
-      }
-      const unsigned long seed = iso->iso.seed + c.replicate;
-      auto& cache = workspace.roads;
-      const auto hit =
-          std::find_if(cache.begin(), cache.end(), [&](const Workspace::CachedRoad& r) {
-            return r.generator == generator && r.seed == seed && r.footprint == s.road.footprint;
-          });
-      if (hit != cache.end()) {
-        road_used = hit->profile.get();
-        approaches = hit->approaches.get();
-      } else {
-        SampledProfile profile = generator->generate(seed);
-        auto made =
-            s.road.footprint > 0
-                ? std::make_unique<const SampledProfile>(moving_average(profile, s.road.footprint))
-                : std::make_unique<const SampledProfile>(std::move(profile));
-        if (cache.size() == Workspace::road_cache_size) cache.erase(cache.begin());
-        auto memo = std::make_unique<ApproachMemo>(*made);
-        cache.push_back({generator, seed, s.road.footprint, std::move(made), std::move(memo)});
-        road_used = cache.back().profile.get();
-        approaches = cache.back().approaches.get();
-      }
-    } else {
-      road = make_road_profile(s.road, path_begin_, path_end_);
-      road_used = road.get();
-    }
+    const SampleRoad road = sample_road(s, c.replicate, workspace);
     // Resampled records end at the last sensor sample at or before the last solver step: run two
     // sensor steps past the exit so that every window (the axle difference's rear record reaches
     // the exit itself) lies inside the sensor's record, and the filter's end transient outside.
     if (tail_time_ > 0) s.solver.end_time = crossing_end_time(s) + tail_time_;
-    const auto [path_first, path_last] = wheel_path(s, crossing_end_time(s));
-    if (path_first < path_begin_ || path_last > path_end_)
-      throw NumericalError("the drawn vehicle travels beyond the study's road coverage [" +
-                           format_number(path_begin_) + ", " + format_number(path_end_) + "] m" +
-                           (s.traffic.empty()
-                                ? std::string()
-                                : std::string(" (drawn traffic: give the cells the most "
-                                              "vehicles drawn, traffic.count, so that the road "
-                                              "covers them)")));
-
+    check_coverage(s);
     // Every window starts when the front axle reaches the bridge: the approach rows are not kept
     // (unless histories are), less the anti-alias filter's settling time.
     const double lead =
@@ -333,109 +369,17 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
                  plan_.sensors.anti_alias_hz > 0 ? 10.0 / plan_.sensors.anti_alias_hz : 0.0);
     const double record_from =
         plan_.keep_histories ? 0.0 : std::max(0.0, first_entry_time(s) - lead);
-    std::unique_ptr<Bridge> own_bridge;
-    const std::size_t b = cell_bridge_[c.cell];
-    const Bridge* bridge = &bridges_[b];
-    BridgeOperator* shared_operator = nullptr;
-    if (!same_structure(s, cell)) {  // the draws changed the structure: a bridge of its own
-      own_bridge = std::make_unique<Bridge>(s.beam, s.damping);
-      bridge = own_bridge.get();
-    } else {
-      if (workspace.operators.size() < bridges_.size()) workspace.operators.resize(bridges_.size());
-      if (!workspace.operators[b])
-        workspace.operators[b] = std::make_unique<BridgeOperator>(*bridge);
-      shared_operator = workspace.operators[b].get();
-    }
-    // The recorded columns the signals are formed from, in name order (the noise streams are
-    // named by column, so the order of the signals does not matter). Unless the history is
-    // kept, the crossing records only these.
-    const SignalCatalogue& catalogue = catalogues_[c.cell];
-    std::vector<std::string> measured;
-    for (std::size_t j = 0; j < n_signals; ++j) {
-      if (!applies_[c.cell][j]) continue;
-      const auto& sources = catalogue.find(plan_.signals[j])->sources;
-      measured.insert(measured.end(), sources.begin(), sources.end());
-    }
-    std::sort(measured.begin(), measured.end());
-    measured.erase(std::unique(measured.begin(), measured.end()), measured.end());
+    const SampleBridge bridge = sample_bridge(s, c.cell, workspace);
+    // Unless the history is kept, the crossing records only the columns the signals are formed
+    // from.
+    const std::vector<std::string> measured = measured_columns(c.cell);
     if (history == nullptr) s.sensors.recorded = measured;
 
-    CrossingResult crossing =
-        simulate_crossing(*bridge, s, *road_used, record_from, shared_operator, approaches);
-    HistoryTable& h = crossing.history;
-
-    // The sensors (signal/sensor_model): each recorded column anti-alias filtered, resampled to
-    // the sensor rate and given its noise, from a stream named by the column.
-    const SensorSettings& sensors = plan_.sensors;
-    std::vector<std::vector<double>> columns;
-    for (const std::string& name : measured) {
-      const SensorSpec sensor = sensors.sensor_for(name, catalogue.find(name)->unit);
-      const bool noisy = sensor.noise_rms > 0 || sensor.noise_density > 0;
-      if (!sensors.resamples() && !noisy) {  // the column as recorded: nothing to do
-        columns.emplace_back();
-        continue;
-      }
-      NormalSource normal(stream_seed(plan_.seed, index, "noise:" + name));
-      columns.push_back(apply_sensor(sensor, h.column(name), s.solver.dt, normal));
-    }
-    HistoryTable sensed({}, 0);
-    if (sensors.resamples()) {  // a record of its own, on the sensor's time grid
-      std::vector<std::string> names{"t"};
-      names.insert(names.end(), measured.begin(), measured.end());
-      const std::size_t n_rows = columns.empty() ? 0 : columns.front().size();
-      sensed = HistoryTable(names, n_rows);
-      const double t0 = h.n_rows() > 0 ? h(0, h.column_index("t")) : 0.0;
-      for (std::size_t i = 0; i < n_rows; ++i) {
-        double* row = sensed.append_row();
-        row[0] = t0 + static_cast<double>(i) * sensor_dt_;
-        for (std::size_t k = 0; k < columns.size(); ++k) row[1 + k] = columns[k][i];
-      }
-    } else {  // the solver's grid: the noisy columns go back in place
-      for (std::size_t k = 0; k < measured.size(); ++k) {
-        if (columns[k].empty()) continue;
-        const std::size_t col = h.column_index(measured[k]);
-        for (std::size_t i = 0; i < h.n_rows(); ++i) h(i, col) = columns[k][i];
-      }
-    }
-    HistoryTable& record = sensors.resamples() ? sensed : h;
-
-    const CrossingGeometry geometry = crossing_geometry(s);
-    const std::size_t n_bins = frequency_grid_.size();
-    const FrequencyBand power_band = band(c.group), peak_band = search_band(c.group);
-    for (std::size_t j = 0; j < n_signals; ++j) {
-      if (!applies_[c.cell][j]) continue;
-      const std::vector<double> x =
-          extract_signal(record, geometry, *catalogue.find(plan_.signals[j]), sensor_dt_);
-      const Spectrum& spectrum = workspace.analyzer.periodogram(x);
-      for (std::size_t k = 0; k < n_indicators; ++k) {
-        double value = nan;
-        switch (plan_.indicators[k]) {
-          case Indicator::band_power:
-            value = SpectralAnalyzer::band_power(spectrum, power_band);
-            break;
-          case Indicator::rms: {
-            double ss = 0;
-            for (double v : x) ss += v * v;
-            value = std::sqrt(ss / static_cast<double>(x.size()));
-            break;
-          }
-          case Indicator::peak_frequency:
-            if (const auto peak = find_interior_peak(spectrum, peak_band.low_hz, peak_band.high_hz))
-              value = peak->frequency_hz;
-            break;
-        }
-        // A spectrum without a peak in the search band identifies nothing: NaN, the sample stays
-        // ok (the summary counts the values it has, n_ok).
-        const bool unidentified = plan_.indicators[k] == Indicator::peak_frequency;
-        if (!std::isfinite(value) && !unidentified)
-          throw NumericalError(std::string("the ") + to_string(plan_.indicators[k]) + " of " +
-                               plan_.signals[j] + " is not finite");
-        result.indicators[j * n_indicators + k] = value;
-      }
-      result.psd[j].assign(
-          spectrum.density.begin(),
-          spectrum.density.begin() + static_cast<long>(std::min(n_bins, spectrum.density.size())));
-    }
+    CrossingResult crossing = simulate_crossing(*bridge.bridge, s, *road.profile, record_from,
+                                                bridge.shared_operator, road.approaches);
+    HistoryTable record = sensed_record(std::move(crossing.history), measured, catalogues_[c.cell],
+                                        plan_.sensors, s.solver.dt, sensor_dt_, plan_.seed, index);
+    add_indicators(record, s, c, workspace, result);
     result.status = SampleStatus::ok;
     if (history) *history = std::move(record);
   } catch (const std::exception& e) {

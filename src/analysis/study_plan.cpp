@@ -35,30 +35,6 @@ SensorSpec SensorSettings::sensor_for(const std::string& column, const std::stri
   return spec;
 }
 
-const char* to_string(Indicator indicator) {
-  switch (indicator) {
-    case Indicator::band_power:
-      return "band_power";
-    case Indicator::rms:
-      return "rms";
-    case Indicator::peak_frequency:
-      return "peak_frequency";
-  }
-  return "band_power";
-}
-
-std::string indicator_unit(Indicator indicator, const std::string& signal_unit) {
-  switch (indicator) {
-    case Indicator::band_power:
-      return "(" + signal_unit + ")^2";
-    case Indicator::rms:
-      return signal_unit;
-    case Indicator::peak_frequency:
-      return "Hz";
-  }
-  return "";
-}
-
 std::size_t StudyPlan::n_groups() const {
   std::size_t n = 1;
   for (const StudyAxis& a : axes) n *= a.values.size();

@@ -29,6 +29,12 @@
 #include "vbi/structure/bridge.hpp"
 
 namespace vbi {
+class ApproachMemo;
+class BridgeOperator;
+class RoadProfile;
+}  // namespace vbi
+
+namespace vbi {
 
 enum class SampleStatus { pending, ok, failed };
 const char* to_string(SampleStatus status);  ///< pending, ok, failed
@@ -127,7 +133,34 @@ class Study {
   SampleResult run_sample(std::size_t index, HistoryTable* history = nullptr) const;
 
  private:
+  // The constructor's steps, in order.
+  void set_sensor_rate();   ///< sensor_dt_ and the frequency grid; checks the cells' solver steps
+  void build_bridges();     ///< one a distinct structure, and each group's reference f1
+  void build_catalogues();  ///< each cell's signals; every plan signal must exist somewhere
+  void check_bands_and_windows() const;  ///< resolved bands; every window fits psd.n_fft
+  void set_road_coverage();  ///< path_begin_, path_end_, tail_time_: one road for every cell
+
+  // The stages of a sample, in the order run_sample takes them.
   Scenario sample_scenario(const SampleCoordinates& s, std::vector<double>& draws) const;
+  struct SampleRoad {
+    const RoadProfile* profile = nullptr;
+    ApproachMemo* approaches = nullptr;  ///< the approaches over it, if it is kept
+    std::unique_ptr<RoadProfile> own;    ///< a road of this sample alone (not ISO 8608)
+  };
+  SampleRoad sample_road(const Scenario& s, std::size_t replicate, Workspace& workspace) const;
+  /// Throws NumericalError if the (drawn) vehicles leave the study's road coverage.
+  void check_coverage(const Scenario& s) const;
+  struct SampleBridge {
+    const Bridge* bridge = nullptr;
+    BridgeOperator* shared_operator = nullptr;  ///< the thread's, for a bridge of the cells
+    std::unique_ptr<Bridge> own;                ///< a drawn structure of this sample alone
+  };
+  SampleBridge sample_bridge(const Scenario& s, std::size_t cell, Workspace& workspace) const;
+  /// The recorded columns the cell's signals are formed from, in name order.
+  std::vector<std::string> measured_columns(std::size_t cell) const;
+  /// Every signal's indicators and spectrum from the sensed `record`, into `result`.
+  void add_indicators(const HistoryTable& record, const Scenario& s, const SampleCoordinates& c,
+                      Workspace& workspace, SampleResult& result) const;
 
   StudyPlan plan_;
   std::vector<Scenario> cells_;

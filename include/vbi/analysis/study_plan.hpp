@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "vbi/analysis/distribution.hpp"
+#include "vbi/analysis/indicator.hpp"
 #include "vbi/analysis/spectral_analyzer.hpp"
 #include "vbi/signal/sensor_model.hpp"
 
@@ -78,14 +79,6 @@ struct SensorSettings {
 /// rad/s^2 -> rot_acc, m/s -> vel, 1/m -> curv, 1 -> strain, N m -> moment, anything else -> the
 /// unit itself.
 std::string signal_kind(const std::string& unit);
-
-/// The indicators of a signal (analysis/indicators.hpp gives their units and meanings).
-enum class Indicator { band_power, rms, peak_frequency };
-inline constexpr Indicator all_indicators[] = {Indicator::band_power, Indicator::rms,
-                                               Indicator::peak_frequency};
-const char* to_string(Indicator indicator);
-/// "unit^2" for band_power, "unit" for rms, "Hz" for peak_frequency.
-std::string indicator_unit(Indicator indicator, const std::string& signal_unit);
 
 /// What the power analysis asks (analysis/power_analysis.hpp).
 struct PowerSettings {

@@ -1,0 +1,42 @@
+#include "vbi/analysis/road_bank.hpp"
+
+#include <algorithm>
+
+namespace vbi {
+namespace {
+
+/// The spectrum a generator draws from: everything but the seed and the coverage.
+bool same_spectrum(const Iso8608Spec& a, const Iso8608Spec& b) {
+  return a.psd_level == b.psd_level && a.waviness == b.waviness && a.n_min == b.n_min &&
+         a.n_max == b.n_max && a.dx == b.dx;
+}
+
+}  // namespace
+
+Iso8608Generator& RoadBank::generator(const Iso8608Spec& source) {
+  for (const auto& g : generators_)
+    if (same_spectrum(g->spec(), source)) return *g;
+  Iso8608Spec over_coverage = source;
+  over_coverage.x_begin = x_begin_;
+  over_coverage.x_end = x_end_;
+  generators_.push_back(std::make_unique<Iso8608Generator>(over_coverage));
+  return *generators_.back();
+}
+
+RoadBank::Road RoadBank::road(const Iso8608Spec& source, unsigned long seed, double footprint) {
+  Iso8608Generator& g = generator(source);
+  const auto hit = std::find_if(kept_.begin(), kept_.end(), [&](const Kept& k) {
+    return k.generator == &g && k.seed == seed && k.footprint == footprint;
+  });
+  if (hit != kept_.end()) return {hit->profile.get(), hit->approaches.get()};
+  SampledProfile profile = g.generate(seed);
+  auto made = footprint > 0
+                  ? std::make_unique<const SampledProfile>(moving_average(profile, footprint))
+                  : std::make_unique<const SampledProfile>(std::move(profile));
+  if (kept_.size() == capacity) kept_.erase(kept_.begin());
+  auto approaches = std::make_unique<ApproachMemo>(*made);
+  kept_.push_back({&g, seed, footprint, std::move(made), std::move(approaches)});
+  return {kept_.back().profile.get(), kept_.back().approaches.get()};
+}
+
+}  // namespace vbi
