@@ -186,13 +186,13 @@ if(VBI_BUILD_TESTS)
   add_dependencies(vbi_tests vbi)
   catch_discover_tests(vbi_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS unit)
 
-  # Hostile inputs against the binary (README.md, Reliability): every case a clear one-line error.
+  # Hostile inputs against the binary (docs/guide/reliability.md): every case a clear one-line error.
   add_test(NAME hostile_inputs
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/hostile/run_hostile_inputs.sh $<TARGET_FILE:vbi>)
   set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 900)
 
   # Studies split across processes, parts and machines give the same bytes as one process
-  # (tests/cluster/, README.md "Studies across machines"); Slurm: scripts/slurm_test.
+  # (tests/cluster/, docs/guide/scale_out.md); Slurm: scripts/slurm_test.
   add_test(NAME study_split_identity
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster/study_identity.sh $<TARGET_FILE:vbi>)
   set_tests_properties(study_split_identity PROPERTIES LABELS cluster TIMEOUT 600)
@@ -207,16 +207,26 @@ if(VBI_BUILD_TESTS)
   # Its own Slurm daemons on fixed ports: never two at once.
   set_tests_properties(slurm_example PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
 
-  # The whole process of the damage study and the seed plan, CPU a crossing (issue 30's targets;
-  # fails only at twice a target: benchmarks/study_process_cpu.sh). Alone: it measures time.
+  # The whole process of the damage study and the seed plan, CPU a crossing (the study targets of
+  # benchmarks/README.md; fails only at twice a target: benchmarks/study_process_cpu.sh). Alone:
+  # it measures time.
   add_test(NAME study_process_cpu
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/study_process_cpu.sh $<TARGET_FILE:vbi>)
   set_tests_properties(study_process_cpu PROPERTIES LABELS benchmark TIMEOUT 300 RUN_SERIAL TRUE)
 
-  # Every single-crossing example of examples/ runs as written (README).
+  # Every single-crossing example of examples/ runs as written (docs/guide).
   add_test(NAME examples_run
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/run_examples.sh $<TARGET_FILE:vbi>)
   set_tests_properties(examples_run PROPERTIES LABELS unit TIMEOUT 300)
+
+  # The docs cannot drift: the numbers README.md and docs/guide quote are what the examples
+  # produce (scripts/doc_numbers, between `numbers` markers), and every relative link and anchor
+  # of the documents resolves (scripts/check_links).
+  add_test(NAME doc_numbers
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/doc_numbers --check $<TARGET_FILE:vbi>)
+  set_tests_properties(doc_numbers PROPERTIES LABELS docs TIMEOUT 300)
+  add_test(NAME doc_links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_links)
+  set_tests_properties(doc_links PROPERTIES LABELS docs TIMEOUT 60)
 
   # The study figures from a small study (scripts/plot_study.py, Debian's matplotlib).
   add_test(NAME plot_study

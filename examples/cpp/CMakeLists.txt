@@ -1,4 +1,4 @@
-# A program using the installed vbi package (README.md, "Use it from C++"):
+# A program using the installed vbi package (docs/guide/cpp.md):
 #   cmake --install build/release --prefix /opt/vbi
 #   cmake -S examples/cpp -B build/example -DCMAKE_PREFIX_PATH=/opt/vbi
 #   cmake --build build/example && build/example/crossing_example

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A vbi study as a Slurm job array and a dependent merge job (README.md, "Studies across
-# machines"). One file, three roles:
+# A vbi study as a Slurm job array and a dependent merge job (docs/guide/scale_out.md). One
+# file, three roles:
 #   bash examples/slurm/study.sbatch        submits the array (PARTS tasks) and the merge job
 #   (Slurm, an array task)                  runs part SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT
 #   (Slurm, VBI_STEP=merge)                 merges the parts into $OUT/merged (after all of them,

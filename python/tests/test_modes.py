@@ -24,7 +24,7 @@ def test_modes_equal_cli(cli_keys, py_keys, count, vbi_exe):
 def test_modes_default_count_and_seed_f1():
     f = vbi.modes({})
     assert len(f) == 6 and np.all(np.diff(f) > 0)
-    assert abs(f[0] - 5.655) < 1e-3  # the seed bridge's f1 (README)
+    assert abs(f[0] - 5.655) < 1e-3  # the seed bridge's f1 (docs/theory.md §2.2)
 
 
 def test_modes_errors(vbi_exe):

@@ -1,4 +1,4 @@
-// The traffic examples (examples/meeting_trucks.ini, examples/convoy.ini) run as the README shows
+// The traffic examples (examples/meeting_trucks.ini, examples/convoy.ini) run as the user guide shows
 // them, and do what their comments say.
 #include <catch2/catch.hpp>
 #include <cmath>

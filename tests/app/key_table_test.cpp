@@ -1,5 +1,6 @@
-// The key tables of README.md and docs/interface.md are generated from the parameter declarations
-// (`vbi --help-keys=markdown`); this test fails when either document and the declarations differ.
+// The key table of docs/interface.md, the one reference of the keys, is generated from the
+// parameter declarations (`vbi --help-keys=markdown`); this test fails when the document and the
+// declarations differ.
 #include <catch2/catch.hpp>
 #include <string>
 
@@ -20,15 +21,14 @@ std::string generated_block(const std::string& document) {
 
 }  // namespace
 
-TEST_CASE("README.md and docs/interface.md list exactly the declared keys", "[app][docs]") {
+TEST_CASE("docs/interface.md lists exactly the declared keys", "[app][docs]") {
   const std::string table = vbi::parameter_table_markdown();
   const auto r = vbi::test::run_vbi("--help-keys=markdown");
   REQUIRE(r.status == 0);
   CHECK(r.out == table);
-  for (const char* doc : {"/README.md", "/docs/interface.md"}) {
-    INFO(doc << ": regenerate the block with `build/release/vbi --help-keys=markdown`");
-    CHECK(generated_block(vbi::test::read_file(std::string(VBI_SOURCE_DIR) + doc)) == table);
-  }
+  INFO("docs/interface.md: regenerate the block with `build/release/vbi --help-keys=markdown`");
+  CHECK(generated_block(vbi::test::read_file(std::string(VBI_SOURCE_DIR) + "/docs/interface.md")) ==
+        table);
   // Every declared key appears in the table with its default.
   for (const vbi::ParameterInfo& info : vbi::parameter_infos())
     CHECK(table.find("| `" + info.key + "` |") != std::string::npos);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# `mpirun -n N vbi study` writes the same bytes as one process (README.md, "Studies across
-# machines"; CTest `study_mpi_identity`, label `mpi`): 3 ranks × 1 thread and 2 ranks × 2 threads,
+# `mpirun -n N vbi study` writes the same bytes as one process (docs/guide/scale_out.md;
+# CTest `study_mpi_identity`, label `mpi`): 3 ranks × 1 thread and 2 ranks × 2 threads,
 # oversubscribed on the machine's cores, against 1 process × 1 thread; then a 3-rank study
 # killed (SIGKILL to mpirun, which kills its ranks) and resumed on 2 ranks.
 #   tests/cluster/mpi_identity.sh VBI MPIEXEC

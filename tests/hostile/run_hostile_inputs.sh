@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Hostile inputs against the vbi binary: every case must end in a clear one-line error (exit 2 or
 # 3), never a crash (a signal), a hang (over the time limit), a success on nonsense, or a partial
-# file left behind. Prints one row per case and the totals as a markdown table (README.md,
-# Reliability). Usage: tests/hostile/run_hostile_inputs.sh [path/to/vbi]
+# file left behind. Prints one row per case and the totals as a markdown table (docs/guide/reliability.md). Usage: tests/hostile/run_hostile_inputs.sh [path/to/vbi]
 set -uo pipefail
 vbi=${1:-build/release/vbi}
 here=$(cd "$(dirname "$0")" && pwd)

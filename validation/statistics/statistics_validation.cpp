@@ -34,7 +34,8 @@
 //     (half car, class A, speeds 15 | 20 | 25 with 0.5 m/s scatter, 30 replicates, two conditions
 //     that are the same bridge, 6 indicators, 5 study seeds: 90 cells) states a number in <= 5 %
 //     of its cells; and examples/damage_study.ini states a number for the EJ −30 % level of
-//     bridge_mid_acc_peak_frequency at 15 and 25 m/s, and its answer.md is the README's table.
+//     bridge_mid_acc_peak_frequency at 15 and 25 m/s, and its answer.md is the table the user
+//     guide quotes (docs/guide/studies.md).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -406,8 +407,8 @@ TEST_CASE("statistics (e): a real null study states no number, the EJ -30 % chan
       CHECK(is_number(row[at25]));
     }
   CHECK(found);
-  // The README's damage-study table is this study's answer.md (its table part).
-  const std::string readme = slurp(VBI_SOURCE_DIR "/README.md");
+  // The damage-study table of the user guide is this study's answer.md (its table part).
+  const std::string readme = slurp(VBI_SOURCE_DIR "/docs/guide/studies.md");
   const std::string begin = "<!-- damage-answer:begin", end = "<!-- damage-answer:end -->";
   const auto b = readme.find(begin), e = readme.find(end);
   REQUIRE(b != std::string::npos);
