@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A study split every way a cluster splits it gives the same bytes as one process
-# (README.md, "Studies across machines"; CTest `study_split_identity`, label `cluster`):
+# (docs/guide/scale_out.md; CTest `study_split_identity`, label `cluster`):
 #   1 thread = 2 threads; parts 1/3 + 2/3 + 3/3 merged; a merge that lacks a part names the missing
 #   indices and a rerun of just those (--indices) completes it; a part of another plan is refused;
 #   kill -9 at three moments, then --resume: no finished sample is lost or run again; the spectra
