@@ -1,7 +1,7 @@
 /* The MPI calls of `mpirun -n N vbi study`, behind a table of plain C functions.
  *
- * vbi does not link MPI: Open MPI's libraries would cost every process start (~10 ms, most of a
- * `vbi --version`), and only a study launched by mpirun needs them. app/mpi_driver.cpp loads the
+ * vbi does not link MPI: every process start would load Open MPI's libraries (most of the start-up
+ * of a `vbi --version`), and only a study launched by mpirun needs them. app/mpi_driver.cpp loads the
  * module libvbi_mpi.so (app/mpi_module.c, linked against MPI) with dlopen when an MPI launcher
  * started the process and calls MPI through this table. The table holds only C types, so the
  * module and vbi share no C++ runtime (vbi links libstdc++ statically). Every function returns

@@ -78,9 +78,9 @@ SpectraWriter::SpectraWriter(const std::string& path, const std::vector<std::str
     const Id dcpl = check_id(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, "create a property");
     check(H5Pset_chunk(dcpl, 2, chunk), path, "set the chunks");
     // Shuffle first: the bytes of doubles of similar magnitude then compress far better. Even so
-    // the spectra's full mantissas keep ~80 % of their size at level 4, for 3× the time of a
-    // plain write (benchmarks/README.md), and the write runs between the study's chunks while
-    // its threads wait: plain is the default.
+    // the spectra's full mantissas keep most of their size, for several times the time of a
+    // plain write, and the write runs between the study's chunks while its threads wait: plain
+    // is the default.
     if (compression > 0) {
       check(H5Pset_shuffle(dcpl), path, "set the shuffle filter");
       check(H5Pset_deflate(dcpl, static_cast<unsigned>(compression)), path, "set the compression");

@@ -177,7 +177,8 @@ LowestEstimate lowest_eigenvalue_estimate(const Inverse& inverse, const Mass& ma
 /// then taken as the Rayleigh quotient λ = |G φ|² / (φᵀ M φ) of its Lanczos vector: the Ritz
 /// values inherit the O(ε cond(G)) error of the triangular solves (1e-5 on ω₁ at 5·10⁴ elements
 /// per span), whereas the quotient is quadratic in the error of φ and G φ has no cancellation of
-/// large terms, so it is accurate to ~1e-11 there (benchmarks/README.md, "Modal analysis").
+/// large terms, so it is accurate to ~1e-11 there (the modal tests compare it with the exact
+/// single-span frequencies).
 ///
 /// σ = 0 first, with a basis of 2·count + 1 vectors (at least 14: the basis is the largest block
 /// of a 10⁶-DOF analysis, docs/theory.md §2.2.1): that converges in a few

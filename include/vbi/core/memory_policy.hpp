@@ -4,10 +4,9 @@
 /// least its "mmap threshold" by mmap and returns it to the system on free, but after the first
 /// such free it raises the threshold to that block's size (up to 32 MiB). From then on the
 /// vectors and factors of a 10⁶-DOF bridge (8–32 MB each) come from the heap, and the ones an
-/// earlier phase freed stay resident in holes between live blocks: measured, 306 instead of
-/// 283 B a DOF of peak RSS at 10⁶ DOFs (benchmarks/README.md). Fixing the threshold instead
-/// (mallopt) cost 0.3–0.8 s of page faults a 10⁶-DOF modal analysis (Eigen's product buffers,
-/// then mapped anew at every call).
+/// earlier phase freed stay resident in holes between live blocks, raising the peak RSS of a
+/// 10⁶-DOF bridge by about a tenth. Fixing the threshold instead (mallopt) costs page faults in
+/// every 10⁶-DOF modal analysis (Eigen's product buffers, then mapped anew at every call).
 
 namespace vbi {
 

@@ -6,8 +6,8 @@
 /// the fewest significant digits that read back (strtod, std::from_chars) as exactly `value`,
 /// the closest of them to `value` (ties to an even last digit), in fixed notation or
 /// scientific (`1e-05`, `1.5e+300`), whichever is shorter, fixed on a tie; `nan`, `-nan`,
-/// `inf`, `-inf` for the others. It is only cheaper (280 instructions a history number against
-/// 510; benchmarks/README.md, "Number formatter"): the digits come from Giulietti's Schubfach
+/// `inf`, `-inf` for the others. It is only cheaper (benchmarks/README.md, "Process start and
+/// the number formatter"): the digits come from Giulietti's Schubfach
 /// algorithm with a 128-bit table of powers of ten (src/core/number_format.cpp) instead of
 /// libstdc++'s general code, and nan, inf and the integers past 2^53 written in fixed notation
 /// are left to std::to_chars. The output is a file format (golden files, the study store), so

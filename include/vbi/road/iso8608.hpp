@@ -49,9 +49,9 @@ double iso8608_variance(const Iso8608Spec& spec);
 /// n_max = 1/(2 dx), the Nyquist frequency, whose samples a cos θ (-1)^i have mean square
 /// a² cos²θ, a²/2 only on average). The sum is
 /// evaluated at x_i = x_begin + i dx by one real inverse FFT of length N (Eigen FFT module),
-/// O(N log N). For 130 m at dx = 0.01 m (N = 16384) that is ~0.2 ms with Iso8608Generator; this
-/// one-off call also builds the FFT tables, 0.3 ms, or ~3 ms where freshly allocated memory is
-/// slow to page in (measured on the 2-core VM), so Monte-Carlo loops should use the generator.
+/// O(N log N). This one-off call also builds the FFT tables and allocates its buffers, which cost
+/// more than the transform itself, so Monte-Carlo loops should use Iso8608Generator, which keeps
+/// them.
 ///
 /// Phases: φ_k = 2π (e() >> 11) 2^-53 with e = std::mt19937_64(seed), one draw per k in increasing
 /// k. Both the engine and this mapping are fully specified by the standard (unlike

@@ -34,8 +34,8 @@ struct Modes {
 /// K and M with a half-bandwidth ≤ 8 (the beams: b = 3) take a band path: K, M and the factors
 /// stored as bands, the R of G by Givens rotations, and Lanczos on the standard form
 /// Uₘ (K − σM)⁻¹ Uₘᵀ (M = Uₘᵀ Uₘ) so that its inner products need no M products, by vbi's
-/// thick-restart Lanczos (linalg/thick_restart_lanczos.hpp) instead of Spectra's
-/// (benchmarks/README.md, "Issue 15", "Thick-restart Lanczos").
+/// thick-restart Lanczos (linalg/thick_restart_lanczos.hpp) instead of Spectra's, which repeats
+/// its re-orthogonalisation rounds over the whole basis and reallocates its work vectors.
 ///
 /// Throws std::invalid_argument if count < 1 or count > n; NumericalError if the solver fails
 /// (K singular or not converged) — never returns a wrong frequency silently.
@@ -45,8 +45,8 @@ Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int 
 /// The same for a beam, always through its stiffness root (accurate on any mesh).
 Modes lowest_modes(const BeamStructure& beam, int count, bool with_shapes);
 
-/// Systems up to this many DOFs are solved densely: at 100 DOFs the dense solver and Lanczos
-/// cost about the same (benchmarks/README.md, "Modal analysis").
+/// Systems up to this many DOFs are solved densely: around 100 DOFs the dense solver and Lanczos
+/// cost about the same, and the dense one needs no shift and no convergence test.
 constexpr Index dense_modal_limit = 100;
 
 /// The lowest `count` circular frequencies ω [rad/s], ascending (lowest_modes without shapes).
