@@ -7,7 +7,7 @@
 #   benchmarks/study_process_cpu.sh VBI [BASELINE_VBI]
 #
 # With BASELINE_VBI (another build, e.g. of an older commit) both are measured in the same run,
-# interleaved. Targets (issue 30): <= 1.5 ms a crossing for the damage study, <= 1.0 ms for the
+# interleaved. Targets: <= 1.5 ms a crossing for the damage study, <= 1.0 ms for the
 # seed plan. CTest runs it as `study_process_cpu` (label benchmark): it prints the figures and
 # fails only at more than twice a target, a regression no load of the shared machine explains
 # (the statistics' former 5.2 ms would fail); the figures themselves are recorded in
