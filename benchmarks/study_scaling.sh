@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # A study past one workstation (benchmarks/README.md, "Studies across machines"): peak memory
 # and output size against the number of samples, and crossings per second for 1 and 2 MPI
-# ranks × 1 and 2 OpenMP threads. The seed plan: half car, ISO 8608 class A, 100 m approach, dt = 1 ms, the six
-# damping levels of ensemble.damping_ratios (each sample one 6 025-step crossing).
+# ranks × 1 and 2 OpenMP threads. The seed plan: half car, ISO 8608 class A, 100 m approach,
+# dt = 1 ms, the six damping levels of ensemble.damping_ratios (each sample one 6 025-step
+# crossing).
 # Usage:
 #   benchmarks/study_scaling.sh memory N [build/release/vbi] [out/benchmarks]   # one size: N samples
 #   benchmarks/study_scaling.sh throughput [build/release/vbi] [out/benchmarks] [baseline-vbi]
