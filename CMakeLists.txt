@@ -227,6 +227,11 @@ if(VBI_BUILD_TESTS)
   set_tests_properties(doc_numbers PROPERTIES LABELS docs TIMEOUT 300)
   add_test(NAME doc_links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_links)
   set_tests_properties(doc_links PROPERTIES LABELS docs TIMEOUT 60)
+  # The front doors stay front doors: README.md at most 250 lines, benchmarks/README.md 400.
+  add_test(NAME doc_lengths
+           COMMAND sh -c "test $(wc -l < README.md) -le 250 && test $(wc -l < benchmarks/README.md) -le 400"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(doc_lengths PROPERTIES LABELS docs TIMEOUT 60)
 
   # The study figures from a small study (scripts/plot_study.py, Debian's matplotlib).
   add_test(NAME plot_study
