@@ -1,14 +1,17 @@
-// Golden outputs: the cases of tests/golden/cases.txt re-run with this build must write the same
-// bytes as vbi 0.1.0 wrote before the parameters refactor (issue 9): every output of the seed
-// study's commands (history, PSDs, ensemble samples, PSD quantiles, summary without its wall
-// time) is unchanged by the restructuring. history.csv is compared column by column (columns
-// added since, bridge_quarter_*, are allowed); every other file byte for byte.
+// Golden outputs: the cases of tests/golden/cases.txt re-run with this build must write the
+// reference files of tests/golden/<case>/ within the tolerance each case states
+// (tests/golden/README.md): text fields and integers exactly, a real number within the stated
+// fraction of its column's largest |value|. The references were written by one build; another
+// compiler, `-march` or a regrouped sum moves the numbers at rounding level, which is no change of
+// the results, while any change of a result at the scale of its signal fails. history.csv may
+// have columns the reference lacks (probes added since).
 #include <catch2/catch.hpp>
-#include <fstream>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "../support/output_comparison.hpp"
 #include "../support/run_vbi.hpp"
 
 namespace {
@@ -19,42 +22,17 @@ std::string trim(const std::string& s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-/// The columns of a CSV as text, by header name.
-std::vector<std::pair<std::string, std::vector<std::string>>> csv_columns(const std::string& text) {
-  std::vector<std::pair<std::string, std::vector<std::string>>> columns;
-  std::istringstream in(text);
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::string field;
-    std::size_t j = 0;
-    while (std::getline(fields, field, ',')) {
-      if (header)
-        columns.push_back({field, {}});
-      else if (j < columns.size())
-        columns[j].second.push_back(field);
-      ++j;
-    }
-    header = false;
-  }
-  return columns;
-}
-
-std::string without_wall_time(const std::string& text) {
-  std::istringstream in(text);
-  std::string line, out;
-  while (std::getline(in, line))
-    if (line.find("\"wall_time_s\"") == std::string::npos) out += line + "\n";
-  return out;
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 }  // namespace
 
-TEST_CASE("golden: outputs are byte-identical to the pre-refactor reference", "[app][golden]") {
+TEST_CASE("golden: outputs match the references within their stated tolerances", "[app][golden]") {
   const std::string dir = std::string(VBI_SOURCE_DIR) + "/tests/golden/";
-  std::ifstream cases(dir + "cases.txt");
-  REQUIRE(cases);
+  const std::string cases_text = vbi::test::read_file(dir + "cases.txt");
+  REQUIRE(!cases_text.empty());
+  std::istringstream cases(cases_text);
   std::string line;
   int n_cases = 0;
   while (std::getline(cases, line)) {
@@ -63,40 +41,36 @@ TEST_CASE("golden: outputs are byte-identical to the pre-refactor reference", "[
     std::istringstream fields(line);
     std::string part;
     while (std::getline(fields, part, '|')) parts.push_back(trim(part));
-    REQUIRE(parts.size() == 3);
+    REQUIRE(parts.size() == 4);
     const std::string& name = parts[0];
+    const auto tolerances = vbi::test::ColumnTolerances::parse(parts[3]);
+    REQUIRE(tolerances.largest() < 0.05);  // beyond a few percent a golden would compare nothing
     const std::string out = "golden_" + name;
-    std::system(("rm -rf " + out).c_str());
+    REQUIRE(std::system(("rm -rf " + out).c_str()) == 0);
     INFO(name << ": vbi " << parts[1]);
     const auto r = vbi::test::run_vbi(parts[1] + " --out " + out);
     REQUIRE(r.status == 0);
     std::istringstream files(parts[2]);
     std::string file;
     while (files >> file) {
-      INFO(file);
-      std::string expected = vbi::test::read_file(dir + name + "/" + file);
-      std::string actual = vbi::test::read_file(out + "/" + file);
-      if (file == "summary.json") actual = without_wall_time(actual);
-      CHECK(!expected.empty());
-      if (file == "history.csv") {
-        // Columns added since the reference (the quarter-span probes) are allowed; every
-        // reference column must be there with the same bytes.
-        const auto now = csv_columns(actual);
-        for (const auto& [name, values] : csv_columns(expected)) {
-          INFO("column " << name);
-          bool found = false;
-          for (const auto& [now_name, now_values] : now)
-            if (now_name == name) {
-              found = true;
-              CHECK(now_values == values);
-            }
-          CHECK(found);
-        }
+      INFO(file << " (tolerances " << parts[3] << ")");
+      const std::string expected = vbi::test::read_file(dir + name + "/" + file);
+      const std::string actual = vbi::test::read_file(out + "/" + file);
+      REQUIRE(!expected.empty());
+      if (ends_with(file, ".csv")) {
+        const auto result =
+            vbi::test::compare_csv(expected, actual, tolerances, file == "history.csv");
+        INFO(result.report());
+        CHECK(result.same());
+      } else if (ends_with(file, ".json")) {
+        const auto result = vbi::test::compare_json(expected, actual, tolerances);
+        INFO(result.report());
+        CHECK(result.same());
       } else {
-        CHECK(actual == expected);
+        CHECK(actual == expected);  // prose (answer.md): every word and number as written
       }
     }
-    std::system(("rm -rf " + out).c_str());
+    REQUIRE(std::system(("rm -rf " + out).c_str()) == 0);
     ++n_cases;
   }
   CHECK(n_cases == 5);
