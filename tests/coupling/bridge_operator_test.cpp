@@ -1,7 +1,9 @@
 // BridgeOperator's band path against its general (CHOLMOD) path and the assembled matrices.
 #include "vbi/coupling/bridge_operator.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
+#include <limits>
 
 using namespace vbi;
 
@@ -49,8 +51,21 @@ TEST_CASE("bridge operator: band and general storage give the same products and 
     band.solve(rhs.data(), x_band.data(), 3);
     general.solve(rhs.data(), x_general.data(), 3);
     // Backward error: the residual against ‖A‖ ‖x‖ (‖A‖ up to 1e10 here, ‖A⁻¹‖ small).
-    CHECK((Matrix(effective * x_band) - rhs).norm() <= 1e-14 * effective.norm() * x_band.norm());
-    CHECK((x_band - x_general).norm() <= 1e-11 * x_general.norm());
+    const double residual_band = (Matrix(effective * x_band) - rhs).norm();
+    const double residual_general = (Matrix(effective * x_general) - rhs).norm();
+    CHECK(residual_band <= 1e-14 * effective.norm() * x_band.norm());
+    CHECK(residual_general <= 1e-14 * effective.norm() * x_general.norm());
+    // Two factorisations order their sums differently, so the solutions differ by what the
+    // conditioning makes of each one's residual: x_band − x_general = A⁻¹ (r_band − r_general),
+    // ‖·‖ ≤ ‖A⁻¹‖₂ (‖r_band‖ + ‖r_general‖), plus ε ‖A‖₂ ‖x‖ a solve for the rounding of the
+    // residuals' own evaluation (A symmetric positive definite: ‖A⁻¹‖₂ = 1 / λ_min).
+    const Eigen::VectorXd lambda =
+        Eigen::SelfAdjointEigenSolver<Matrix>(Matrix(effective), Eigen::EigenvaluesOnly)
+            .eigenvalues();
+    const double eps = std::numeric_limits<double>::epsilon();
+    CHECK((x_band - x_general).norm() <=
+          (residual_band + residual_general + 2.0 * eps * lambda.maxCoeff() * x_general.norm()) /
+              lambda.minCoeff());
     CHECK((band.dense_inverse() != nullptr) == !large);
     if (!large) {
       CHECK((*band.dense_inverse() - *general.dense_inverse()).norm() <=

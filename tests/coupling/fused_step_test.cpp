@@ -1,14 +1,17 @@
 // The band path's fused step (VehicleBridgeSystem::take_fused_step, docs/theory.md §4.8) against
-// the integrators' own passes (residual, solve, corrector, the time loop's check): the same bits
-// at every step of whole crossings — a wheel arriving, two and five wheels on the deck at once
-// (more columns than one sweep takes), fourteen axles, interior supports, tyre damping, Newmark-β and Wilson-θ,
-// the free vibration after the exit — and the same error at the same step for a state that is
-// no longer finite.
+// the integrators' own passes (residual, solve, corrector, the time loop's check): the same states
+// to rounding (a stated tolerance) at every step of whole crossings — a wheel arriving, two and
+// five wheels on the deck at once (more columns than one sweep takes), fourteen axles, interior
+// supports, tyre damping, Newmark-β and Wilson-θ, the free vibration after the exit — and the same
+// error at the same step for a state that is no longer finite. The sweep's SIMD kernels give the
+// same bits as each other.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "../support/vehicles.hpp"
 #include "vbi/core/error.hpp"
@@ -28,6 +31,33 @@ bool same_bits(const Vector& a, const Vector& b) {
          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
+/// The fused step groups its products and sums differently from the integrator's passes (and a
+/// compiler may contract either into FMAs differently), so the two paths agree to rounding, not to
+/// the bit: each step, every component within `fused_tolerance` of the largest |component| the
+/// integrator's own path has reached so far (the response's scale, growing from rest). Measured
+/// over these crossings built with -march=native: at most 7.5e-11 (the fourteen-axle train's
+/// velocities); without FMA contraction the two paths give the same bits. 1e-9 is the goldens'
+/// tolerance of fixed-step histories (tests/golden/README.md).
+constexpr double fused_tolerance = 1e-9;
+
+/// Tracks the largest |component| of one state vector of the integrator's path.
+class Scale {
+ public:
+  /// Adds the step's values to the scale; returns whether `fused` is within the tolerance of
+  /// `general` at that scale.
+  bool within(const Vector& fused, const Vector& general) {
+    scale_ = std::max(scale_, general.lpNorm<Eigen::Infinity>());
+    const double difference = (fused - general).lpNorm<Eigen::Infinity>();
+    if (scale_ > 0.0) largest_ = std::max(largest_, difference / scale_);
+    return fused.size() == general.size() && difference <= fused_tolerance * scale_;
+  }
+  double largest_relative() const { return largest_; }
+
+ private:
+  double scale_ = 0.0;
+  double largest_ = 0.0;
+};
+
 SampledProfile class_a_road(double x_begin, double x_end) {
   Iso8608Spec spec;
   spec.x_begin = x_begin;
@@ -36,11 +66,12 @@ SampledProfile class_a_road(double x_begin, double x_end) {
   return make_iso8608_profile(spec);
 }
 
-/// Steps the same crossing with the fused step and with the integrator's passes; REQUIREs equal
-/// bits after every step. Returns how many steps took the fused path.
+/// Steps the same crossing with the fused step and with the integrator's passes; REQUIREs the
+/// states within the tolerance after every step and keeps the fused path's states in `trajectory`
+/// if given. Returns how many steps took the fused path.
 template <class Integrator>
 long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
-                      double dt, long n_steps) {
+                      double dt, long n_steps, std::vector<State>* trajectory = nullptr) {
   VehicleBridgeSystem fused(bridge, traffic, road);
   VehicleBridgeSystem general(bridge, traffic, road);
   fused.set_fused_steps(VehicleBridgeSystem::FusedSteps::always);  // small bridges: not automatic
@@ -53,23 +84,25 @@ long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadPr
   fused_integrator.initialize(fused, a);
   general_integrator.initialize(general, b);
   long n_fused = 0;
+  Scale u, v, acc;
   for (long k = 0; k < n_steps; ++k) {
     fused_integrator.step(fused, dt, a);
     general_integrator.step(general, dt, b);
     REQUIRE_FALSE(general_integrator.last_step_checked_finite());
     if (fused_integrator.last_step_checked_finite()) ++n_fused;
     INFO("step " << k + 1);
-    REQUIRE(a.t == b.t);
-    REQUIRE(same_bits(a.u, b.u));
-    REQUIRE(same_bits(a.v, b.v));
-    REQUIRE(same_bits(a.a, b.a));
+    REQUIRE(a.t == b.t);  // the same time arithmetic on both paths
+    REQUIRE(u.within(a.u, b.u));
+    REQUIRE(v.within(a.v, b.v));
+    REQUIRE(acc.within(a.a, b.a));
+    if (trajectory) trajectory->push_back(a);
   }
   return n_fused;
 }
 
 }  // namespace
 
-TEST_CASE("fused step: a quarter car across one span, the same bits as Newmark's passes",
+TEST_CASE("fused step: a quarter car across one span, Newmark's passes to rounding",
           "[fused_step]") {
   BeamSpec spec;
   spec.span_lengths = {20.0};
@@ -164,7 +197,10 @@ TEST_CASE("fused step: a state no longer finite stops at the same step with the 
 
 TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives the same bits",
           "[fused_step]") {
-  // The cases above take the widest kernel this processor runs; here each one it runs.
+  // The cases above take the widest kernel this processor runs; here each one it runs. The
+  // kernel is chosen at run time by the processor, so one binary on two machines of a cluster
+  // runs two kernels: for the parts of a study to merge to the bytes of one process, the kernels
+  // must give the same bits (their file is compiled without FMA contraction for that).
   using detail::SweepKernel;
   BeamSpec spec;
   spec.span_lengths = {25.0, 25.0};
@@ -176,19 +212,32 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
   back.direction = Direction::backward;
   const SampledProfile road = class_a_road(-20.0, 80.0);
   const Traffic traffic({{&truck, VehicleMotion{18.0, 1.0}}, {&car, back}});
+  std::vector<State> first;
   for (const SweepKernel kernel : {SweepKernel::sse2, SweepKernel::avx2, SweepKernel::avx512}) {
     if (!detail::runs_sweep_kernel(kernel)) continue;
     INFO("kernel " << static_cast<int>(kernel));
     detail::fused_sweep_kernel = kernel;
     long n_fused = 0;
+    std::vector<State> trajectory;
     try {
-      n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500);
+      n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500, &trajectory);
     } catch (...) {
       detail::fused_sweep_kernel = SweepKernel::automatic;
       throw;
     }
     detail::fused_sweep_kernel = SweepKernel::automatic;
     CHECK(n_fused == 1500);
+    if (first.empty()) {
+      first = std::move(trajectory);
+      continue;
+    }
+    REQUIRE(trajectory.size() == first.size());
+    long differing = 0;
+    for (std::size_t k = 0; k < first.size(); ++k)
+      if (!same_bits(trajectory[k].u, first[k].u) || !same_bits(trajectory[k].v, first[k].v) ||
+          !same_bits(trajectory[k].a, first[k].a))
+        ++differing;
+    CHECK(differing == 0);
   }
 }
 

@@ -1,11 +1,13 @@
 // A speed profile v(x) (vehicle.speed_profile, docs/theory.md §0): the closed-form motion against
 // a numerical integration of dx/dt = v(x); arrival times and positions inverse to each other; a
-// table of one speed is the constant speed bit for bit (motion and whole crossings); the coupled
+// table of one speed is the constant speed to rounding (motion and whole crossings); the coupled
 // system at t equals the constant-speed system at the same place and speed; bad tables refused.
 #include "vbi/vehicle/speed_profile.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -57,8 +59,8 @@ TEST_CASE("speed profile: the closed form against RK4 of dx/dt = v(x)", "[vehicl
   for (long i = 0; i <= n; i += 1000) {
     const double t = static_cast<double>(i) * h, xi = x[static_cast<std::size_t>(i)];
     worst = std::max(worst, std::abs(profile.position(x0, t) - xi) / (xi - x0 + 1.0));
-    worst_speed =
-        std::max(worst_speed, std::abs(profile.velocity(x0, t) - table_speed(xi)) / table_speed(xi));
+    worst_speed = std::max(worst_speed,
+                           std::abs(profile.velocity(x0, t) - table_speed(xi)) / table_speed(xi));
   }
   INFO("max |x − x_RK4| / (distance + 1 m) " << worst << ", speed " << worst_speed);
   CHECK(x.back() > rows_x.back() + 5.0);
@@ -109,20 +111,28 @@ TEST_CASE("speed profile: arrival times and positions are inverse to each other"
   CHECK(creeping.travel_time(0.0, 10.0) == Approx(0.5 * (1.0 - 0.5e-12)).epsilon(1e-15));
 }
 
-TEST_CASE("speed profile: a table of one speed is the constant speed exactly", "[vehicle]") {
+TEST_CASE("speed profile: a table of one speed is the constant speed to rounding", "[vehicle]") {
+  // The table's motion is its own code path (segment, base, advance), the constant speed is
+  // x0 + v t: they agree to a few roundings of the larger term (a compiler may contract either
+  // into an FMA), and a crossing's histories to rounding (the goldens' 1e-9 of each column's
+  // largest |value|, tests/golden/README.md). The speed and acceleration are read, not computed.
   const auto two = std::make_shared<const SpeedProfile>(std::vector<double>{0.0, 10.0},
                                                         std::vector<double>{20.0, 20.0});
   const auto three = std::make_shared<const SpeedProfile>(std::vector<double>{-4.0, 2.0, 30.0},
                                                           std::vector<double>{17.5, 17.5, 17.5});
+  const double eps = std::numeric_limits<double>::epsilon();
+  const auto few_roundings = [&](double x0, double vt) {
+    return 4.0 * eps * (std::abs(x0) + std::abs(vt));
+  };
   for (const double t : {-0.3, 0.0, 0.01, 0.77, 1.9, 12.0}) {
-    CHECK(two->position(-3.0, t) == -3.0 + 20.0 * t);
+    CHECK(std::abs(two->position(-3.0, t) - (-3.0 + 20.0 * t)) <= few_roundings(-3.0, 20.0 * t));
     CHECK(two->velocity(-3.0, t) == 20.0);
     CHECK(two->acceleration(-3.0, t) == 0.0);
-    CHECK(three->position(5.0, t) == 5.0 + 17.5 * t);
+    CHECK(std::abs(three->position(5.0, t) - (5.0 + 17.5 * t)) <= few_roundings(5.0, 17.5 * t));
   }
-  CHECK(three->travel_time(-10.0, 40.0) == 50.0 / 17.5);
+  CHECK(std::abs(three->travel_time(-10.0, 40.0) - 50.0 / 17.5) <= 4.0 * eps * (50.0 / 17.5));
 
-  // Whole crossings, the half car on the default road and a moving force: identical histories.
+  // Whole crossings, the half car on the default road and a moving force: the same histories.
   for (const bool force : {false, true}) {
     Scenario constant;
     if (force) constant.load = MovingForceLoad{1e5};
@@ -134,11 +144,15 @@ TEST_CASE("speed profile: a table of one speed is the constant speed exactly", "
     REQUIRE(a.history.n_rows() == b.history.n_rows());
     REQUIRE(a.history.n_columns() == b.history.n_columns());
     CHECK(a.n_approach_steps == b.n_approach_steps);
-    long differing = 0;
-    for (std::size_t i = 0; i < a.history.n_rows(); ++i)
-      for (std::size_t j = 0; j < a.history.n_columns(); ++j)
-        if (!(a.history(i, j) == b.history(i, j))) ++differing;
-    CHECK(differing == 0);
+    for (std::size_t j = 0; j < a.history.n_columns(); ++j) {
+      double scale = 0.0, difference = 0.0;
+      for (std::size_t i = 0; i < a.history.n_rows(); ++i) {
+        scale = std::max(scale, std::abs(a.history(i, j)));
+        difference = std::max(difference, std::abs(a.history(i, j) - b.history(i, j)));
+      }
+      INFO("column " << j << ": largest difference " << difference << ", scale " << scale);
+      CHECK(difference <= 1e-9 * scale);
+    }
   }
 }
 
