@@ -67,8 +67,14 @@ void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double
 
 }  // namespace
 
-BridgeOperator::BridgeOperator(const Bridge& bridge, Storage storage)
-    : n_(bridge.n_dofs()), alpha_(bridge.rayleigh().alpha), beta_(bridge.rayleigh().beta) {
+BridgeOperator::BridgeOperator(const Bridge& bridge, Storage storage, SweepKernel kernel)
+    : n_(bridge.n_dofs()),
+      alpha_(bridge.rayleigh().alpha),
+      beta_(bridge.rayleigh().beta),
+      sweep_kernel_(kernel == SweepKernel::automatic ? widest_sweep_kernel() : kernel) {
+  if (!runs_sweep_kernel(kernel))
+    throw PreconditionError("BridgeOperator", kernel == SweepKernel::avx512 ? "avx512" : "avx2",
+                            "this processor does not run that build of the sweep");
   // The beam's own bands (BeamStructure): M and K share its half-bandwidth.
   const Index b = bridge.beam().mass_band().b();
   banded_ = storage == Storage::automatic && b <= max_band_bandwidth;

@@ -462,13 +462,10 @@ void backward_columns(const Band& factor, const BridgeOperator::SweepColumn* col
 
 }  // namespace
 
-namespace detail {
-
-SweepKernel fused_sweep_kernel = SweepKernel::automatic;
-
 bool runs_sweep_kernel(SweepKernel kernel) {
   // The CPU model is initialised here: this may run before the library's own constructors.
   // __builtin_cpu_supports also checks that the operating system saves the wide registers.
+  // (Function-local statics: initialised once, thread-safe.)
   static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") != 0);
   static const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") != 0;
   switch (kernel) {
@@ -481,17 +478,16 @@ bool runs_sweep_kernel(SweepKernel kernel) {
   }
 }
 
-}  // namespace detail
+SweepKernel widest_sweep_kernel() {
+  return runs_sweep_kernel(SweepKernel::avx512) ? SweepKernel::avx512
+         : runs_sweep_kernel(SweepKernel::avx2) ? SweepKernel::avx2
+                                                 : SweepKernel::sse2;
+}
 
 void BridgeOperator::forward_sweep(const LinearPredictor* forces, const double* u, const double* v,
                                    const double* a, const SweepEntry* entries, int n_entries,
                                    const SweepColumn* columns, int n_columns) const {
-  using detail::SweepKernel;
-  SweepKernel kernel = detail::fused_sweep_kernel;
-  if (kernel == SweepKernel::automatic)
-    kernel = detail::runs_sweep_kernel(SweepKernel::avx512) ? SweepKernel::avx512
-             : detail::runs_sweep_kernel(SweepKernel::avx2) ? SweepKernel::avx2
-                                                            : SweepKernel::sse2;
+  const SweepKernel kernel = sweep_kernel_;
   const auto with_forces = [&](auto n) {
     constexpr int K = decltype(n)::value;
     const ForcesSweep sweep{*mass_diagonals_,

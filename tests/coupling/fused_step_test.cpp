@@ -37,11 +37,13 @@ SampledProfile class_a_road(double x_begin, double x_end) {
 }
 
 /// Steps the same crossing with the fused step and with the integrator's passes; REQUIREs equal
-/// bits after every step. Returns how many steps took the fused path.
+/// bits after every step. Returns how many steps took the fused path. `kernel`: the fused
+/// system's build of the first sweep.
 template <class Integrator>
 long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
-                      double dt, long n_steps) {
-  VehicleBridgeSystem fused(bridge, traffic, road);
+                      double dt, long n_steps, SweepKernel kernel = SweepKernel::automatic) {
+  BridgeOperator fused_operator(bridge, BridgeOperator::Storage::automatic, kernel);
+  VehicleBridgeSystem fused(bridge, traffic, road, &fused_operator);
   VehicleBridgeSystem general(bridge, traffic, road);
   fused.set_fused_steps(VehicleBridgeSystem::FusedSteps::always);  // small bridges: not automatic
   general.set_fused_steps(VehicleBridgeSystem::FusedSteps::never);
@@ -165,7 +167,6 @@ TEST_CASE("fused step: a state no longer finite stops at the same step with the 
 TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives the same bits",
           "[fused_step]") {
   // The cases above take the widest kernel this processor runs; here each one it runs.
-  using detail::SweepKernel;
   BeamSpec spec;
   spec.span_lengths = {25.0, 25.0};
   spec.elements_per_span = 40;
@@ -177,19 +178,18 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
   const SampledProfile road = class_a_road(-20.0, 80.0);
   const Traffic traffic({{&truck, VehicleMotion{18.0, 1.0}}, {&car, back}});
   for (const SweepKernel kernel : {SweepKernel::sse2, SweepKernel::avx2, SweepKernel::avx512}) {
-    if (!detail::runs_sweep_kernel(kernel)) continue;
-    INFO("kernel " << static_cast<int>(kernel));
-    detail::fused_sweep_kernel = kernel;
-    long n_fused = 0;
-    try {
-      n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500);
-    } catch (...) {
-      detail::fused_sweep_kernel = SweepKernel::automatic;
-      throw;
+    if (!runs_sweep_kernel(kernel)) {
+      // A build this processor does not run is refused, not taken.
+      CHECK_THROWS_AS(BridgeOperator(bridge, BridgeOperator::Storage::automatic, kernel),
+                      PreconditionError);
+      continue;
     }
-    detail::fused_sweep_kernel = SweepKernel::automatic;
-    CHECK(n_fused == 1500);
+    INFO("kernel " << static_cast<int>(kernel));
+    CHECK(BridgeOperator(bridge, BridgeOperator::Storage::automatic, kernel).sweep_kernel() ==
+          kernel);
+    CHECK(compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500, kernel) == 1500);
   }
+  CHECK(BridgeOperator(bridge).sweep_kernel() == widest_sweep_kernel());
 }
 
 TEST_CASE("fused step: automatic only from fused_step_min_dofs bridge DOFs on", "[fused_step]") {

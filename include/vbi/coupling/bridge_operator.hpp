@@ -26,23 +26,25 @@
 
 namespace vbi {
 
-namespace detail {
 /// The builds of the fused step's first sweep (BridgeOperator::forward_sweep with forces): one
 /// kernel compiled for the baseline x86-64 processor (SSE2), for AVX2 and for AVX-512, all giving
-/// the same bits. `automatic` (the default) takes the widest this processor runs; the tests set
-/// each one the machine runs in turn. Not thread-safe.
+/// the same bits. `automatic` takes the widest this processor runs. Each operator holds its own
+/// choice (a value fixed at construction), so operators on different threads never share one.
 enum class SweepKernel { automatic, sse2, avx2, avx512 };
-extern SweepKernel fused_sweep_kernel;
 /// Whether this processor (and its operating system) runs the kernel; `automatic` always.
 bool runs_sweep_kernel(SweepKernel kernel);
-}  // namespace detail
+/// The widest kernel this processor runs (never `automatic`).
+SweepKernel widest_sweep_kernel();
 
 class BridgeOperator {
  public:
   /// `automatic`: the band path when the half-bandwidth allows it; `general`: CHOLMOD whatever
   /// the pattern (the reference the band path is tested and measured against).
   enum class Storage { automatic, general };
-  explicit BridgeOperator(const Bridge& bridge, Storage storage = Storage::automatic);
+  /// `kernel`: the build of the fused step's first sweep (`automatic`: the widest this processor
+  /// runs). Precondition (PreconditionError): this processor runs it.
+  explicit BridgeOperator(const Bridge& bridge, Storage storage = Storage::automatic,
+                          SweepKernel kernel = SweepKernel::automatic);
 
   Index n_dofs() const { return n_; }
 
@@ -112,6 +114,8 @@ class BridgeOperator {
   void backward_sweep(const SweepColumn* columns, int n_columns) const;
 
   long n_factorizations() const { return n_factorizations_; }
+  /// The build forward_sweep() runs (never `automatic`).
+  SweepKernel sweep_kernel() const { return sweep_kernel_; }
 
  private:
   /// The band path's force product: r −= f, or r = 0 − f (`Overwrite`).
@@ -121,6 +125,7 @@ class BridgeOperator {
   Index n_;
   double alpha_, beta_;  ///< Rayleigh coefficients [1/s], [s]
   long n_factorizations_ = 0;
+  SweepKernel sweep_kernel_;
   EffectiveCoefficients factorized_for_{-1.0, -1.0, -1.0};
   Matrix inverse_;  ///< A⁻¹ when n_dofs() <= dense_inverse_limit (else empty)
 
