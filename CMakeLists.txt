@@ -139,7 +139,7 @@ target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
 # The fused step's sweeps run AVX2 and AVX-512 kernels chosen at run time; they must give the bits
 # of the portable passes, so no product and sum may be contracted into an FMA there (GCC would
 # contract by default once AVX-512 makes FMA available).
-set_source_files_properties(src/coupling/bridge_operator_sweeps.cpp PROPERTIES
+set_source_files_properties(src/coupling/band_bridge_solver_sweeps.cpp PROPERTIES
   COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(vbi_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated_private)
 

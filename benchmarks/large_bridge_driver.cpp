@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   const double n = static_cast<double>(bridge.n_dofs());
 
   // Bytes a fused step must stream, for the band storage of the bridge operator
-  // (coupling/bridge_operator.hpp; half-bandwidth b = 3, b + 1 doubles a DOF a band): the upper
+  // (coupling/band_bridge_solver.hpp; half-bandwidth b = 3, b + 1 doubles a DOF a band): the upper
   // bands of M and K once; the LDLᵀ factor once a sweep, forward and backward, with the two
   // columns of the seed quarter car's solve (the load and its one wheel) side by side; those two
   // columns written by the forward sweep and read back by the backward one (and the reverse); the

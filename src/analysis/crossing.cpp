@@ -243,7 +243,7 @@ void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& i
 }  // namespace
 
 CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const RoadProfile& road,
-                                 double record_from, BridgeOperator* shared_operator,
+                                 double record_from, BridgeSolver* shared_solver,
                                  ApproachMemo* approaches) {
   if (!(s.solver.dt > 0.0) || !std::isfinite(s.solver.dt))
     throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt), "must be > 0 [s]");
@@ -260,7 +260,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
     }
     traffic = std::make_unique<Traffic>(std::move(members));
     system =
-        std::make_unique<VehicleBridgeSystem>(bridge, *traffic, road, shared_operator, s.sensors);
+        std::make_unique<VehicleBridgeSystem>(bridge, *traffic, road, shared_solver, s.sensors);
     result.static_axle_loads = traffic->static_wheel_loads();
   } else {
     std::vector<MovingForce> forces;

@@ -78,9 +78,9 @@ struct Study::Workspace {
   };
   static constexpr std::size_t road_cache_size = 16;
   std::vector<CachedRoad> roads;  ///< oldest first
-  /// The operator (and so the factorisation) of each shared bridge, built on the thread's first
+  /// The solver (and so the factorisation) of each shared bridge, built on the thread's first
   /// crossing of it and kept: a bridge is factorised once per thread, not once per crossing.
-  std::vector<std::unique_ptr<BridgeOperator>> operators;
+  std::vector<std::unique_ptr<BridgeSolver>> solvers;
 };
 
 Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd,
@@ -330,15 +330,14 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     std::unique_ptr<Bridge> own_bridge;
     const std::size_t b = cell_bridge_[c.cell];
     const Bridge* bridge = &bridges_[b];
-    BridgeOperator* shared_operator = nullptr;
+    BridgeSolver* shared_solver = nullptr;
     if (!same_structure(s, cell)) {  // the draws changed the structure: a bridge of its own
       own_bridge = std::make_unique<Bridge>(s.beam, s.damping);
       bridge = own_bridge.get();
     } else {
-      if (workspace.operators.size() < bridges_.size()) workspace.operators.resize(bridges_.size());
-      if (!workspace.operators[b])
-        workspace.operators[b] = std::make_unique<BridgeOperator>(*bridge);
-      shared_operator = workspace.operators[b].get();
+      if (workspace.solvers.size() < bridges_.size()) workspace.solvers.resize(bridges_.size());
+      if (!workspace.solvers[b]) workspace.solvers[b] = make_bridge_solver(*bridge);
+      shared_solver = workspace.solvers[b].get();
     }
     // The recorded columns the signals are formed from, in name order (the noise streams are
     // named by column, so the order of the signals does not matter). Unless the history is
@@ -355,7 +354,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     if (history == nullptr) s.sensors.recorded = measured;
 
     CrossingResult crossing =
-        simulate_crossing(*bridge, s, *road_used, record_from, shared_operator, approaches);
+        simulate_crossing(*bridge, s, *road_used, record_from, shared_solver, approaches);
     HistoryTable& h = crossing.history;
 
     // The sensors (signal/sensor_model): each recorded column anti-alias filtered, resampled to

@@ -1,6 +1,6 @@
 #pragma once
 // The rows of the band path's force product M w1 + K w2 (symmetric bands held by diagonals,
-// BandDiagonals: md[d][i] = M(i, i + d)), shared by BridgeOperator's product and the fused
+// BandDiagonals: md[d][i] = M(i, i + d)), shared by BandBridgeSolver's product and the fused
 // step's sweeps, which must add the same terms in the same order (the same bits). Row i is
 //   diagonal + Σ_{d=1..b} (M_d[i−d] w1[i−d] + K_d[i−d] w2[i−d] + M_d[i] w1[i+d] + K_d[i] w2[i+d]),
 // added in that order; the first and last b rows take only their terms.

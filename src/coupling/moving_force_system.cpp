@@ -52,7 +52,8 @@ MovingForceSystem::MovingForceSystem(const Bridge& bridge, const std::vector<Mov
       loads_(loads),
       motions_(motions_of(loads)),
       forces_(forces_of(loads)),
-      bridge_op_(bridge),
+      // No dense inverse: the solve is one right-hand side a step, through the factor.
+      bridge_solver_(make_bridge_solver(bridge, BridgeSolverOptions{{}, 0, {}})),
       probes_(all_probes(bridge.beam(), sensors, static_cast<int>(loads.size()))),
       deck_(bridge.beam(), probes_, static_cast<int>(loads.size())),
       row_positions_(loads.size()),
@@ -100,20 +101,20 @@ void MovingForceSystem::residual(double t, ConstVectorRef u, ConstVectorRef v, C
   r.setZero();
   for (std::size_t k = 0; k < loads_.size(); ++k)
     bridge_.beam().locate(motions_[k].position(t)).scatter(-forces_[k], r);
-  bridge_op_.subtract_forces(u, v, a, r);
+  bridge_solver_->subtract_forces(u, v, a, r);
 }
 
 void MovingForceSystem::apply(const EffectiveCoefficients& c, double, ConstVectorRef x,
                               VectorRef y) {
-  bridge_op_.apply(c, x, y);
+  bridge_solver_->apply(c, x, y);
 }
 
 void MovingForceSystem::solve(const EffectiveCoefficients& c, double, ConstVectorRef b,
                               VectorRef x) {
-  bridge_op_.factorize(c);
+  bridge_solver_->factorize(c);
   // b and x may be views into other storage; CHOLMOD wants contiguous columns, which Ref<> of a
   // vector guarantees (inner stride 1).
-  bridge_op_.solve(b.data(), x.data(), 1);
+  bridge_solver_->solve(b.data(), x.data(), 1);
 }
 
 }  // namespace vbi

@@ -6,7 +6,7 @@
 //   1. ũ, ṽ only where the wheel terms of the residual read them (the vehicles' DOFs and each
 //      wheel's four bridge DOFs), the vehicles' residual and the wheels' loads on the deck;
 //   2. one pass: the predictor, r_b = 0 − (M (0 + αṽ) + K (ũ + βṽ)) + the loads, and the forward
-//      sweep of r_b beside those of the wheel columns N_j (BridgeOperator::forward_sweep);
+//      sweep of r_b beside those of the wheel columns N_j (BandBridgeSolver::forward_sweep);
 //   3. one pass: the backward sweeps, giving x0 = A⁻¹ r_b and Y_j = A⁻¹ N_j;
 //   4. the wheel block (q, x_v: solve_wheels, shared with solve());
 //   5. one pass: a* = x0 − Σ q_j Y_j, the corrector from the old u, v, a (ũ and ṽ recomputed), and
@@ -91,10 +91,10 @@ bool correct_bridge_rows(const Corrector& corrector, Index n, const double* x0,
 }
 
 /// Sorts by row, keeping the order of entries on one row (the loads' order of addition).
-void sort_by_row(std::vector<BridgeOperator::SweepEntry>& entries) {
+void sort_by_row(std::vector<BandBridgeSolver::SweepEntry>& entries) {
   // Insertion sort: a few entries a wheel, and std::stable_sort may allocate.
   for (std::size_t i = 1; i < entries.size(); ++i) {
-    const BridgeOperator::SweepEntry e = entries[i];
+    const BandBridgeSolver::SweepEntry e = entries[i];
     std::size_t j = i;
     for (; j > 0 && entries[j - 1].row > e.row; --j) entries[j] = entries[j - 1];
     entries[j] = e;
@@ -150,7 +150,7 @@ void VehicleBridgeSystem::fused_step_with(Algebra& algebra, const FusedStep& ste
 
   // The solve's set-up; the wheel columns N_j (the values 0 + 1·N of solve()'s scatter).
   const bool reduced = begin_solve(algebra, c, t, r_v);
-  bridge_op_.factorize(c);
+  bridge_solver_.factorize(c);
   const int n_on = static_cast<int>(wheels_on_.size());
   sweep_columns_[0] = {work.rhs.data(), 0};
   for (int j = 0; j < n_on; ++j) {
@@ -174,13 +174,13 @@ void VehicleBridgeSystem::fused_step_with(Algebra& algebra, const FusedStep& ste
     for (const auto& e : sweep_entries_)
       if (e.column >= first && e.column < first + count)
         group_entries_.push_back({e.row, e.column - first, e.value});
-    bridge_op_.forward_sweep(first == 0 ? &step.predictor : nullptr, state.u.data(), state.v.data(),
+    band_solver_->forward_sweep(first == 0 ? &step.predictor : nullptr, state.u.data(), state.v.data(),
                              state.a.data(), group_entries_.data(),
                              static_cast<int>(group_entries_.size()), sweep_columns_.data() + first,
                              count);
   }
   for (int first = 0; first < n_columns; first += 4)
-    bridge_op_.backward_sweep(sweep_columns_.data() + first, std::min(4, n_columns - first));
+    band_solver_->backward_sweep(sweep_columns_.data() + first, std::min(4, n_columns - first));
 
   // 4. The wheel block; x_v goes into u_predicted's vehicle part, which is read no more.
   const Eigen::Map<const Vector> x0(work.rhs.data(), nb);

@@ -24,7 +24,7 @@ inline double tyre_coefficient(const EffectiveCoefficients& c, const TrafficWhee
 template <class Algebra>
 inline void VehicleBridgeSystem::vehicle_residual(
     Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r_v,
-    VectorRef r_b, std::vector<BridgeOperator::SweepEntry>* deck_loads) {
+    VectorRef r_b, std::vector<BandBridgeSolver::SweepEntry>* deck_loads) {
   const Index nv = traffic_.n_dofs();
   algebra.vehicle_force = algebra.mass.lazyProduct(a.tail(nv)) +
                           algebra.suspension_damping.lazyProduct(v.tail(nv)) +
@@ -79,7 +79,7 @@ inline const typename Algebra::Column& VehicleBridgeSystem::solve_wheels(
   const auto g_weight = [&](int j) {
     return c.stiffness * traffic_.wheel(wheels_on_[j]).tyre_damping * wheel_speeds_[j];
   };
-  const Matrix* inverse = bridge_op_.dense_inverse();
+  const Matrix* inverse = bridge_solver_.dense_inverse();
   // g_jᵀ A⁻¹ N_k: from the columns solved for, or from A⁻¹'s entries.
   const auto g_dot_column = [&](int j, int k, double kappa) {
     const BeamLocation& row = wheel_locations_[wheels_on_[j]];

@@ -37,28 +37,29 @@ void vehicle_bounds(const Vehicle& vehicle, double scale, VectorRef bounds) {
 
 VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle,
                                          const RoadProfile& road, const VehicleMotion& motion,
-                                         BridgeOperator* shared_operator,
+                                         BridgeSolver* shared_solver,
                                          const SensorLayout& sensors)
-    : VehicleBridgeSystem(bridge, Traffic(vehicle, motion), road, shared_operator, sensors) {}
+    : VehicleBridgeSystem(bridge, Traffic(vehicle, motion), road, shared_solver, sensors) {}
 
 VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& traffic,
-                                         const RoadProfile& road, BridgeOperator* shared_operator,
+                                         const RoadProfile& road, BridgeSolver* shared_solver,
                                          const SensorLayout& sensors)
     : bridge_(bridge),
       traffic_(traffic),
       road_(road),
       n_bridge_(bridge.n_dofs()),
-      own_operator_(shared_operator ? nullptr : std::make_unique<BridgeOperator>(bridge)),
-      bridge_op_(shared_operator ? *shared_operator : *own_operator_),
-      factorizations_before_(bridge_op_.n_factorizations()),
+      own_solver_(shared_solver ? nullptr : make_bridge_solver(bridge)),
+      bridge_solver_(shared_solver ? *shared_solver : *own_solver_),
+      band_solver_(bridge_solver_.band()),
+      factorizations_before_(bridge_solver_.n_factorizations()),
       probes_(make_probes(bridge.beam(), members_of(traffic), sensors)),
       deck_(bridge.beam(), probes_, traffic.n_wheels()),
       row_positions_(traffic.n_wheels()),
       row_loads_(traffic.n_wheels()) {
-  if (bridge_op_.n_dofs() != n_bridge_)
+  if (bridge_solver_.n_dofs() != n_bridge_)
     throw PreconditionError(
-        "VehicleBridgeSystem", std::to_string(bridge_op_.n_dofs()),
-        "the shared operator is not this bridge's (" + std::to_string(n_bridge_) + " DOFs)");
+        "VehicleBridgeSystem", std::to_string(bridge_solver_.n_dofs()),
+        "the shared solver is not this bridge's (" + std::to_string(n_bridge_) + " DOFs)");
   for (int k = 0; k < traffic_.n_vehicles(); ++k) {
     const double speed = traffic_.motion(k).speed;
     if (!(speed > 0.0))
@@ -222,7 +223,7 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
   if (bridge_at_rest)
     r_b.setZero();
   else
-    bridge_op_.negated_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
+    bridge_solver_.negated_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
   vehicle_residual(algebra, t, u, v, a, r.tail(traffic_.n_dofs()), r_b, nullptr);
 }
 
@@ -240,7 +241,7 @@ void VehicleBridgeSystem::apply_with(Algebra& algebra, const EffectiveCoefficien
   const Index nv = traffic_.n_dofs();
   auto y_b = y.head(n_bridge_);
   auto y_v = y.tail(nv);
-  bridge_op_.apply(c, x.head(n_bridge_), y_b);
+  bridge_solver_.apply(c, x.head(n_bridge_), y_b);
   algebra.vehicle_force = algebra.effective(c).lazyProduct(x.tail(nv));
   y_v = algebra.vehicle_force;
   for (int i = 0; i < traffic_.n_wheels(); ++i) {
@@ -289,12 +290,13 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     return;
   }
 
-  bridge_op_.factorize(c);
-  const Matrix* inverse = bridge_op_.dense_inverse();
+  bridge_solver_.factorize(c);
+  const Matrix* inverse = bridge_solver_.dense_inverse();
   auto x_b = x.head(n_bridge_);
-  // x0 = A⁻¹ b_b. The band path solves b_b straight into x_b, which holds x0 until the wheels'
-  // update at the end: no copy of b_b in and of x0 out (two passes over the bridge a step).
-  const bool into_x = bridge_op_.banded();
+  // x0 = A⁻¹ b_b. A solver that solves in place (the band one) solves b_b straight into x_b,
+  // which holds x0 until the wheels' update at the end: no copy of b_b in and of x0 out (two
+  // passes over the bridge a step).
+  const bool into_x = bridge_solver_.solves_in_place();
   if (!into_x) rhs_columns_.col(0) = b_b;
   // A small bridge keeps A⁻¹: a wheel's column A⁻¹ N_k is four columns of A⁻¹, so the Schur block
   // needs only the 4 × 4 entries of A⁻¹ under two wheels, and the bridge update four column
@@ -310,9 +312,9 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
       column_inputs_[j] = rhs_columns_.col(j).data();
       column_outputs_[j] = solution_columns_.col(j).data();
     }
-    bridge_op_.solve(column_inputs_.data(), column_outputs_.data(), n_columns);
+    bridge_solver_.solve(column_inputs_.data(), column_outputs_.data(), n_columns);
   } else {
-    bridge_op_.solve(rhs_columns_.data(), solution_columns_.data(), n_columns);
+    bridge_solver_.solve(rhs_columns_.data(), solution_columns_.data(), n_columns);
   }
   for (int j = 0; j + 1 < n_columns; ++j)
     for (const Index dof : wheel_locations_[wheels_on_[j]].dofs)

@@ -42,8 +42,10 @@ SampledProfile class_a_road(double x_begin, double x_end) {
 template <class Integrator>
 long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
                       double dt, long n_steps, SweepKernel kernel = SweepKernel::automatic) {
-  BridgeOperator fused_operator(bridge, BridgeOperator::Storage::automatic, kernel);
-  VehicleBridgeSystem fused(bridge, traffic, road, &fused_operator);
+  BridgeSolverOptions options;
+  options.sweep_kernel = kernel;
+  const auto fused_solver = make_bridge_solver(bridge, options);
+  VehicleBridgeSystem fused(bridge, traffic, road, fused_solver.get());
   VehicleBridgeSystem general(bridge, traffic, road);
   fused.set_fused_steps(VehicleBridgeSystem::FusedSteps::always);  // small bridges: not automatic
   general.set_fused_steps(VehicleBridgeSystem::FusedSteps::never);
@@ -180,16 +182,14 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
   for (const SweepKernel kernel : {SweepKernel::sse2, SweepKernel::avx2, SweepKernel::avx512}) {
     if (!runs_sweep_kernel(kernel)) {
       // A build this processor does not run is refused, not taken.
-      CHECK_THROWS_AS(BridgeOperator(bridge, BridgeOperator::Storage::automatic, kernel),
-                      PreconditionError);
+      CHECK_THROWS_AS(BandBridgeSolver(bridge, kernel), PreconditionError);
       continue;
     }
     INFO("kernel " << static_cast<int>(kernel));
-    CHECK(BridgeOperator(bridge, BridgeOperator::Storage::automatic, kernel).sweep_kernel() ==
-          kernel);
+    CHECK(BandBridgeSolver(bridge, kernel).sweep_kernel() == kernel);
     CHECK(compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500, kernel) == 1500);
   }
-  CHECK(BridgeOperator(bridge).sweep_kernel() == widest_sweep_kernel());
+  CHECK(BandBridgeSolver(bridge).sweep_kernel() == widest_sweep_kernel());
 }
 
 TEST_CASE("fused step: automatic only from fused_step_min_dofs bridge DOFs on", "[fused_step]") {

@@ -27,13 +27,15 @@ TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled mat
   // 20 elements: the bridge solve goes through the dense inverse (40 DOFs); 60 elements (120
   // DOFs): through the band LDLᵀ solves, or with the general storage CHOLMOD's.
   const int elements = GENERATE(20, 60);
-  const auto storage =
-      GENERATE(BridgeOperator::Storage::automatic, BridgeOperator::Storage::general);
+  const auto factor =
+      GENERATE(BridgeSolverOptions::Factor::automatic, BridgeSolverOptions::Factor::cholmod);
   BeamSpec spec;
   spec.elements_per_span = elements;
   const Bridge bridge(spec, RayleighSpec{});
-  BridgeOperator bridge_operator(bridge, storage);
-  REQUIRE(bridge_operator.banded() == (storage == BridgeOperator::Storage::automatic));
+  BridgeSolverOptions options;
+  options.factor = factor;
+  const auto bridge_solver = make_bridge_solver(bridge, options);
+  REQUIRE(bridge_solver->solves_in_place() == (factor == BridgeSolverOptions::Factor::automatic));
   const SmoothRoad road;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -44,7 +46,7 @@ TEST_CASE("condensed solve equals a monolithic SparseLU solve of the coupled mat
     const Vehicle vehicle(n_train_axles == 0 ? three_axle_truck(ct)
                                              : rigid_train(n_train_axles, ct));
     VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -6.0},
-                               &bridge_operator);
+                               bridge_solver.get());
     const Index n = system.n_dofs();
     // Positions: all off, partly on, all on, partly off the bridge; arbitrary coefficients.
     for (const double t : {0.0, 0.35, 0.5, 0.8, 1.05, 1.6, 2.5}) {

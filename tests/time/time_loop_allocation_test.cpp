@@ -88,8 +88,10 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     BeamSpec spec;
     spec.elements_per_span = 60;
     const Bridge fine(spec, RayleighSpec{});
-    BridgeOperator general(fine, BridgeOperator::Storage::general);
-    VehicleBridgeSystem system(fine, vehicle, road, VehicleMotion{20.0, -2.0}, &general);
+    BridgeSolverOptions cholmod;
+    cholmod.factor = BridgeSolverOptions::Factor::cholmod;
+    const auto general = make_bridge_solver(fine, cholmod);
+    VehicleBridgeSystem system(fine, vehicle, road, VehicleMotion{20.0, -2.0}, general.get());
     Newmark newmark;
     CHECK(allocations_while_stepping(system, newmark, 450, 500, 1e-3) == 0);
     CHECK(system.counters().n_factorizations == 1);

@@ -30,13 +30,13 @@ struct CrossingResult {
 /// History rows are kept from `record_from` [s] on (0: every step; an ensemble that analyses the
 /// time on the bridge only skips the approach rows). Throws SpecError for input the run refuses
 /// (a step above the stability limit), NumericalError with the step for failures.
-/// `shared_operator` (a vehicle crossing only): `bridge`'s operator kept by the caller across
+/// `shared_solver` (a vehicle crossing only): `bridge`'s solver kept by the caller across
 /// crossings, so its factorisation is reused (VehicleBridgeSystem). `approaches` (over `road`):
 /// the approaches of earlier crossings of that road, kept by the caller, so that a crossing that
 /// repeats one (another condition level of the same replicate) replays it (coupling/approach_memo).
 CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& scenario,
                                  const RoadProfile& road, double record_from = 0.0,
-                                 BridgeOperator* shared_operator = nullptr,
+                                 BridgeSolver* shared_solver = nullptr,
                                  ApproachMemo* approaches = nullptr);
 
 /// The same, building the bridge and the road from the scenario.

@@ -6,7 +6,7 @@
 ///   direction s, or a speed profile v(x), vehicle_motion.hpp). One force is Frýba's case.
 /// The reference case of Frýba (1972), ch. 1; docs/theory.md §3.1.
 
-#include "vbi/coupling/bridge_operator.hpp"
+#include "vbi/coupling/bridge_solver.hpp"
 #include "vbi/coupling/crossing_system.hpp"
 #include "vbi/coupling/deck_response.hpp"
 #include "vbi/vehicle/vehicle_motion.hpp"
@@ -40,7 +40,7 @@ class MovingForceSystem final : public CrossingSystem {
   MovingForceSystem(const Bridge& bridge, const std::vector<MovingForce>& loads,
                     const SensorLayout& sensors = SensorLayout{});
 
-  Index n_dofs() const override { return bridge_op_.n_dofs(); }
+  Index n_dofs() const override { return bridge_solver_->n_dofs(); }
   void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                 VectorRef r) override;
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
@@ -49,7 +49,7 @@ class MovingForceSystem final : public CrossingSystem {
   const MovingForce& load() const { return loads_.front(); }
   const std::vector<MovingForce>& loads() const { return loads_; }
   const Bridge& bridge() const { return bridge_; }
-  SystemCounters counters() const override { return {bridge_op_.n_factorizations(), 0}; }
+  SystemCounters counters() const override { return {bridge_solver_->n_factorizations(), 0}; }
   /// bridge_probes(): t, x_front, bridge_mid_disp, bridge_mid_acc, bridge_quarter_disp/acc, then
   /// `v<k>_x_front` of each further force k, then the sensor_probes() of the layout (one per
   /// force: deck_under<k>_*).
@@ -66,7 +66,7 @@ class MovingForceSystem final : public CrossingSystem {
   std::vector<MovingForce> loads_;
   std::vector<VehicleMotion> motions_;  ///< of each force
   std::vector<double> forces_;          ///< P_k [N]
-  BridgeOperator bridge_op_;
+  std::unique_ptr<BridgeSolver> bridge_solver_;
   std::vector<Probe> probes_;
   mutable DeckResponse deck_;  ///< sensor columns needing the loads' positions or the static state
   mutable std::vector<double> row_positions_;  ///< of the row being written [m]

@@ -38,7 +38,8 @@
 #include <memory>
 #include <vector>
 
-#include "vbi/coupling/bridge_operator.hpp"
+#include "vbi/coupling/band_bridge_solver.hpp"
+#include "vbi/coupling/bridge_solver.hpp"
 #include "vbi/coupling/crossing_system.hpp"
 #include "vbi/coupling/deck_response.hpp"
 #include "vbi/coupling/traffic.hpp"
@@ -62,19 +63,19 @@ void append_vehicle_probes(std::vector<Probe>& probes, const Vehicle& vehicle, b
 
 class VehicleBridgeSystem final : public CrossingSystem {
  public:
-  /// `bridge`, `vehicle` and `road` must outlive the system. `shared_operator`, if given, is the
-  /// bridge's operator kept from earlier crossings of the same bridge (and the same thread): its
+  /// `bridge`, `vehicle` and `road` must outlive the system. `shared_solver`, if given, is the
+  /// bridge's solver kept from earlier crossings of the same bridge (and the same thread): its
   /// factorisation is reused when the step's coefficients are the same, so a study factorises
-  /// each bridge once per thread, not once per crossing. It must be an operator of `bridge` and
-  /// outlive the system; otherwise the system builds its own.
+  /// each bridge once per thread, not once per crossing. It must be a solver of `bridge` and
+  /// outlive the system; otherwise the system builds its own (make_bridge_solver's default).
   /// `sensors`: the deck sensors recorded beside the fixed columns (copied, not kept).
   VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle, const RoadProfile& road,
-                      const VehicleMotion& motion, BridgeOperator* shared_operator = nullptr,
+                      const VehicleMotion& motion, BridgeSolver* shared_solver = nullptr,
                       const SensorLayout& sensors = SensorLayout{});
   /// Several vehicles at once (the Traffic is copied; its vehicles must outlive the system), on
   /// one road profile along x.
   VehicleBridgeSystem(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
-                      BridgeOperator* shared_operator = nullptr,
+                      BridgeSolver* shared_solver = nullptr,
                       const SensorLayout& sensors = SensorLayout{});
 
   Index n_dofs() const override { return n_bridge_ + traffic_.n_dofs(); }
@@ -85,7 +86,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
                 VectorRef r) override;
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
-  /// The band path's fused step (vehicle_bridge_fused_step.cpp, docs/theory.md §4.8): a bridge
+  /// The band solver's fused step (vehicle_bridge_fused_step.cpp, docs/theory.md §4.8): a bridge
   /// of half-bandwidth 3 of at least fused_step_min_dofs DOFs, with a wheel on it or the bridge
   /// moving. Three passes over the bridge: predictor, forces and forward sweep; backward sweep;
   /// wheel update, corrector and finiteness check.
@@ -96,13 +97,14 @@ class VehicleBridgeSystem final : public CrossingSystem {
   /// against 0.97–1.21 ms a step at 10⁵ DOFs, 1.48–1.56 against 1.39–1.46 at 1.5·10⁵, 12.6–12.9
   /// against 9.0–9.2 at 10⁶; benchmarks/README.md, "The fused step").
   static constexpr Index fused_step_min_dofs = 100000;
-  /// automatic: the fused step from fused_step_min_dofs bridge DOFs on; always: on any bridge past
-  /// the dense inverse (the tests, on small bridges); never: the integrators' own passes (the
-  /// reference the fused step is tested and measured against).
+  /// automatic: the fused step from fused_step_min_dofs bridge DOFs on; always: on any bridge
+  /// whose solver is a band one (not one keeping the dense inverse: the tests, on small bridges);
+  /// never: the integrators' own passes (the reference the fused step is tested and measured
+  /// against).
   enum class FusedSteps { automatic, always, never };
   bool has_fused_step() const override {
-    return fused_steps_ != FusedSteps::never && bridge_op_.fused_sweeps() &&
-           n_bridge_ > BridgeOperator::dense_inverse_limit &&
+    return fused_steps_ != FusedSteps::never && band_solver_ != nullptr &&
+           band_solver_->fused_sweeps() &&
            (fused_steps_ == FusedSteps::always || n_bridge_ >= fused_step_min_dofs);
   }
   /// Set before the integration starts (the integrators ask has_fused_step() then).
@@ -128,7 +130,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   double exit_time() const override;
   /// n_vehicle_only_solves: steps whose solve skipped the bridge (no axle on it, bridge at rest).
   SystemCounters counters() const override {
-    return {bridge_op_.n_factorizations() - factorizations_before_, n_vehicle_only_solves_};
+    return {bridge_solver_.n_factorizations() - factorizations_before_, n_vehicle_only_solves_};
   }
   /// The bound of coupling/growth_bounds.hpp: bridge, vehicle on rigid ground, and each tyre
   /// between its axle and the deck.
@@ -206,7 +208,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   template <class Algebra>
   void vehicle_residual(Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v,
                         ConstVectorRef a, VectorRef r_v, VectorRef r_b,
-                        std::vector<BridgeOperator::SweepEntry>* deck_loads);
+                        std::vector<BandBridgeSolver::SweepEntry>* deck_loads);
   /// The solve's start: the wheels on the bridge at t (wheels_on_), A'_v (or the full Schur
   /// system with b_v) for them; returns whether the reduced solve is used.
   template <class Algebra>
@@ -231,9 +233,10 @@ class VehicleBridgeSystem final : public CrossingSystem {
   Traffic traffic_;
   const RoadProfile& road_;
   Index n_bridge_;
-  std::unique_ptr<BridgeOperator> own_operator_;  ///< when no shared operator is given
-  BridgeOperator& bridge_op_;
-  long factorizations_before_;  ///< the shared operator's count at construction
+  std::unique_ptr<BridgeSolver> own_solver_;  ///< when no shared solver is given
+  BridgeSolver& bridge_solver_;
+  const BandBridgeSolver* band_solver_;  ///< bridge_solver_.band(): the fused step's sweeps
+  long factorizations_before_;           ///< the shared solver's count at construction
   std::vector<Probe> probes_;
   mutable DeckResponse deck_;  ///< under-wheel and static columns (workspace updated per row)
   mutable std::vector<double> row_positions_;  ///< axle positions of the row being written [m]
@@ -258,9 +261,9 @@ class VehicleBridgeSystem final : public CrossingSystem {
   std::vector<double> wheel_speeds_;  ///< signed speed of each wheel on the bridge [m/s]
   long n_vehicle_only_solves_ = 0;
   FusedSteps fused_steps_ = FusedSteps::automatic;
-  std::vector<BridgeOperator::SweepEntry> sweep_entries_;  ///< the fused step's, reserved once
-  std::vector<BridgeOperator::SweepEntry> group_entries_;  ///< those of one sweep's columns
-  std::vector<BridgeOperator::SweepColumn> sweep_columns_;
+  std::vector<BandBridgeSolver::SweepEntry> sweep_entries_;  ///< the fused step's, reserved once
+  std::vector<BandBridgeSolver::SweepEntry> group_entries_;  ///< those of one sweep's columns
+  std::vector<BandBridgeSolver::SweepColumn> sweep_columns_;
 };
 
 }  // namespace vbi

@@ -8,7 +8,7 @@
 /// The DOFs run along the axis, so M and K are held as bands by diagonals (half-bandwidth 3,
 /// 32 B a DOF each) and nothing else: a sparse copy with its index arrays would cost 88 B a DOF
 /// each, which a 10⁶-DOF bridge's memory could not afford (issue 15). The time loop's force
-/// product (BridgeOperator) and the modal analysis read these same arrays; code that needs the
+/// product (BandBridgeSolver) and the modal analysis read these same arrays; code that needs the
 /// sparse form (the general paths, CHOLMOD, the dense solvers of small meshes) assembles it on
 /// demand.
 

@@ -27,7 +27,7 @@ class Bridge {
   /// beam().mass_band() and beam().stiffness_band().
   SparseMatrix mass() const { return beam_->mass(); }
   SparseMatrix stiffness() const { return beam_->stiffness(); }
-  /// C = αM + βK, formed on each call: nothing in the time loop needs C itself (BridgeOperator
+  /// C = αM + βK, formed on each call: nothing in the time loop needs C itself (BridgeSolver
   /// works with M and K and the two coefficients), so a bridge does not hold a third matrix.
   SparseMatrix damping() const;
   const RayleighSpec& damping_spec() const { return damping_spec_; }

@@ -1,4 +1,4 @@
-// The band path's sweeps of a fused time step (BridgeOperator::forward_sweep, backward_sweep).
+// The band solver's sweeps of a fused time step (BandBridgeSolver::forward_sweep, backward_sweep).
 //
 // Why: at 10⁶ DOFs the solve's recurrences are latency-bound (each row's result feeds the next:
 // one product and one difference on the chain a row), while the predictor and the force product
@@ -11,7 +11,7 @@
 //
 // Every value is computed by the expressions of the separate passes, in their order: the
 // predictor of LinearPredictor::predict, the force product of subtract_band_forces<3, true>
-// (bridge_operator.cpp), the recurrences of band3_ldlt_solve (linalg/band.cpp). So the results
+// (band_bridge_solver.cpp), the recurrences of band3_ldlt_solve (linalg/band.cpp). So the results
 // are bit for bit the same (tests/coupling/fused_step_test.cpp compares whole histories).
 
 #include <algorithm>
@@ -22,7 +22,7 @@
 #include "../linalg/double_pair.hpp"
 #include "band_force_rows.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/coupling/bridge_operator.hpp"
+#include "vbi/coupling/band_bridge_solver.hpp"
 
 namespace vbi {
 namespace {
@@ -84,7 +84,7 @@ template <bool Interior>
 /// Takes the entries of row j into x: a point column's value, or a load added to column 0 (of a
 /// sweep with forces).
 struct EntryCursor {
-  const BridgeOperator::SweepEntry* entries;
+  const BandBridgeSolver::SweepEntry* entries;
   int n_entries;
   int next = 0;
   Index next_row() const { return next < n_entries ? entries[next].row : -1; }
@@ -102,8 +102,8 @@ struct EntryCursor {
 };
 
 template <int K>
-void forward_point_columns(const Band& factor, const BridgeOperator::SweepEntry* entries,
-                           int n_entries, const BridgeOperator::SweepColumn* columns) {
+void forward_point_columns(const Band& factor, const BandBridgeSolver::SweepEntry* entries,
+                           int n_entries, const BandBridgeSolver::SweepColumn* columns) {
   double* y[K];
   Index start[K];
   Index first = factor.n();
@@ -128,7 +128,7 @@ void forward_point_columns(const Band& factor, const BridgeOperator::SweepEntry*
 /// the forces', from row 0), and the diagonals of M and K.
 template <int K>
 void sweep_pointers(const BandDiagonals& m, const BandDiagonals& k,
-                    const BridgeOperator::SweepColumn* columns, double* (&y)[K], Index (&start)[K],
+                    const BandBridgeSolver::SweepColumn* columns, double* (&y)[K], Index (&start)[K],
                     const double* (&md)[b + 1], const double* (&kd)[b + 1]) {
   for (int c = 0; c < K; ++c) {
     y[c] = columns[c].y;
@@ -160,7 +160,7 @@ constexpr Index lanes = 8;
 }
 
 /// Interior rows i .. i + 7 of r = 0 − (M w1 + K w2), the terms in subtract_band_forces' order
-/// (bridge_operator.cpp) in each lane.
+/// (band_bridge_solver.cpp) in each lane.
 [[gnu::always_inline]] inline void force_octet(const double* const* md, const double* const* kd,
                                                const double* __restrict w1,
                                                const double* __restrict w2, Index i,
@@ -217,9 +217,9 @@ struct ForcesSweep {
   const double* v;
   const double* a;
   const Band& factor;
-  const BridgeOperator::SweepEntry* entries;
+  const BandBridgeSolver::SweepEntry* entries;
   int n_entries;
-  const BridgeOperator::SweepColumn* columns;
+  const BandBridgeSolver::SweepColumn* columns;
 };
 
 /// The sweep with forces: column 0's right-hand side is the force product of the predicted
@@ -410,7 +410,7 @@ constexpr Index backward_prefetch_rows = 256;
 
 /// The backward recurrence of band3_ldlt_solve for K columns, in place.
 template <int K>
-void backward_columns(const Band& factor, const BridgeOperator::SweepColumn* columns) {
+void backward_columns(const Band& factor, const BandBridgeSolver::SweepColumn* columns) {
   constexpr Index right = b + 2;  // U(j, j + d) is d · right past column j's start
   const Index n = factor.n();
   const double* data = factor.data();
@@ -484,7 +484,7 @@ SweepKernel widest_sweep_kernel() {
                                                  : SweepKernel::sse2;
 }
 
-void BridgeOperator::forward_sweep(const LinearPredictor* forces, const double* u, const double* v,
+void BandBridgeSolver::forward_sweep(const LinearPredictor* forces, const double* u, const double* v,
                                    const double* a, const SweepEntry* entries, int n_entries,
                                    const SweepColumn* columns, int n_columns) const {
   const SweepKernel kernel = sweep_kernel_;
@@ -532,12 +532,12 @@ void BridgeOperator::forward_sweep(const LinearPredictor* forces, const double* 
     case -4:
       return points(std::integral_constant<int, 4>{});
     default:
-      throw PreconditionError("BridgeOperator::forward_sweep", std::to_string(n_columns),
+      throw PreconditionError("BandBridgeSolver::forward_sweep", std::to_string(n_columns),
                               "1 to 4 columns a sweep");
   }
 }
 
-void BridgeOperator::backward_sweep(const SweepColumn* columns, int n_columns) const {
+void BandBridgeSolver::backward_sweep(const SweepColumn* columns, int n_columns) const {
   switch (n_columns) {
     case 1:
       return backward_columns<1>(factor_band_, columns);
@@ -548,7 +548,7 @@ void BridgeOperator::backward_sweep(const SweepColumn* columns, int n_columns) c
     case 4:
       return backward_columns<4>(factor_band_, columns);
     default:
-      throw PreconditionError("BridgeOperator::backward_sweep", std::to_string(n_columns),
+      throw PreconditionError("BandBridgeSolver::backward_sweep", std::to_string(n_columns),
                               "1 to 4 columns a sweep");
   }
 }

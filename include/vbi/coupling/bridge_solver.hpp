@@ -1,0 +1,102 @@
+#pragma once
+/// \file
+/// The constant bridge part of every coupled system, behind one interface: M and K with Rayleigh
+/// damping C = αM + βK, the products (cm M + cc C + ck K) x and M a + C v + K u, and solves with
+/// the effective matrix A = cm M + cc C + ck K. C is never stored: A = (cm + cc α) M + (ck + cc β)
+/// K, and M a + C v + K u = M (a + α v) + K (u + β v), so a step reads two value arrays, not three.
+///
+/// A is symmetric positive definite and constant for a fixed step, so it is factorised once per
+/// run (once per coefficient set: IDA changes cj now and then) — never in the time loop of
+/// Wilson-θ or Newmark. A refactorisation allocates nothing.
+///
+/// Three implementations, one file each, chosen by make_bridge_solver():
+/// - BandBridgeSolver (band_bridge_solver.hpp): M, K and the factor A = Uᵀ D U in band form, for
+///   matrices of half-bandwidth up to max_band_bandwidth — every beam (b = 3 at any size);
+/// - CholmodBridgeSolver (cholmod_bridge_solver.hpp): the upper triangles on one shared sparsity
+///   pattern and CHOLMOD's factor, for any pattern (and the reference the band path is tested
+///   against);
+/// - DenseInverseBridgeSolver (dense_inverse_bridge_solver.hpp): a small bridge's A⁻¹ kept densely
+///   beside the factor of one of the two above, so that a point load's response is four of its
+///   columns instead of a solve.
+
+#include <memory>
+
+#include "vbi/structure/bridge.hpp"
+#include "vbi/time/second_order_system.hpp"
+
+namespace vbi {
+
+class BandBridgeSolver;
+
+class BridgeSolver {
+ public:
+  virtual ~BridgeSolver() = default;
+  BridgeSolver(const BridgeSolver&) = delete;
+  BridgeSolver& operator=(const BridgeSolver&) = delete;
+
+  Index n_dofs() const { return n_; }
+
+  /// y = (cm M + cc C + ck K) x.
+  virtual void apply(const EffectiveCoefficients& c, ConstVectorRef x, VectorRef y) const = 0;
+  /// r −= M a + C v + K u (one pass over the matrices).
+  virtual void subtract_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                               VectorRef r) const = 0;
+  /// r = 0 − (M a + C v + K u): subtract_forces on a zeroed r (the same bits), where an
+  /// implementation can, without the zeroing pass.
+  virtual void negated_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                              VectorRef r) const = 0;
+
+  /// Makes the factor hold cm M + cc C + ck K (numeric refactorisation only if c changed).
+  /// Throws NumericalError if that matrix is not positive definite.
+  virtual void factorize(const EffectiveCoefficients& c) = 0;
+  /// X = A⁻¹ B for n_rhs column-major right-hand sides (after factorize; X may be B only where
+  /// solves_in_place()).
+  virtual void solve(const double* rhs, double* solution, int n_rhs) = 0;
+  /// The same for columns anywhere: solution[c] = A⁻¹ rhs[c] (solution[c] may be rhs[c] only
+  /// where solves_in_place()).
+  virtual void solve(const double* const* rhs, double* const* solution, int n_rhs) = 0;
+  /// Whether a solve may write over its right-hand side and takes columns anywhere at the cost of
+  /// one block: a caller may then solve straight into its destination (no copy in or out).
+  virtual bool solves_in_place() const = 0;
+
+  /// A⁻¹ (after factorize) where the solver keeps it densely, else nullptr.
+  virtual const Matrix* dense_inverse() const { return nullptr; }
+  /// The band implementation, whose sweeps a fused time step drives, or nullptr.
+  virtual const BandBridgeSolver* band() const { return nullptr; }
+
+  /// Numeric factorisations made so far.
+  virtual long n_factorizations() const = 0;
+
+ protected:
+  explicit BridgeSolver(Index n_dofs) : n_(n_dofs) {}
+
+ private:
+  Index n_;
+};
+
+/// The build of the fused step's first sweep (BandBridgeSolver::forward_sweep with forces): one
+/// kernel compiled for the baseline x86-64 processor (SSE2), for AVX2 and for AVX-512, all giving
+/// the same bits. `automatic` takes the widest this processor runs. Each solver holds its own
+/// choice (a value fixed at construction), so solvers on different threads never share one.
+enum class SweepKernel { automatic, sse2, avx2, avx512 };
+/// Whether this processor (and its operating system) runs the kernel; `automatic` always.
+bool runs_sweep_kernel(SweepKernel kernel);
+/// The widest kernel this processor runs (never `automatic`).
+SweepKernel widest_sweep_kernel();
+
+struct BridgeSolverOptions {
+  /// `automatic`: the band solver when the matrices' half-bandwidth is at most
+  /// max_band_bandwidth, else CHOLMOD; `band` (PreconditionError for a wider band) or `cholmod`
+  /// whatever the pattern (the reference the band path is tested and measured against).
+  enum class Factor { automatic, band, cholmod };
+  Factor factor = Factor::automatic;
+  /// Bridges up to this many DOFs keep A⁻¹ densely (DenseInverseBridgeSolver; 0: none).
+  Index dense_inverse_limit = 96;
+  SweepKernel sweep_kernel = SweepKernel::automatic;  ///< of a band solver
+};
+
+/// The solver for `bridge` with these options (it keeps what it reads of the bridge).
+std::unique_ptr<BridgeSolver> make_bridge_solver(const Bridge& bridge,
+                                                 const BridgeSolverOptions& options = {});
+
+}  // namespace vbi
