@@ -62,9 +62,9 @@ struct Study::Workspace {
       : analyzer(psd, dt), roads(x_begin, x_end) {}
   SpectralAnalyzer analyzer;
   RoadBank roads;
-  /// The operator (and so the factorisation) of each shared bridge, built on the thread's first
+  /// The solver (and so the factorisation) of each shared bridge, built on the thread's first
   /// crossing of it and kept: a bridge is factorised once per thread, not once per crossing.
-  std::vector<std::unique_ptr<BridgeOperator>> operators;
+  std::vector<std::unique_ptr<BridgeSolver>> solvers;
 };
 
 Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd,
@@ -293,11 +293,10 @@ Study::SampleBridge Study::sample_bridge(const Scenario& s, std::size_t cell,
     out.bridge = out.own.get();
     return out;
   }
-  if (workspace.operators.size() < bridges_.size()) workspace.operators.resize(bridges_.size());
-  if (!workspace.operators[b])
-    workspace.operators[b] = std::make_unique<BridgeOperator>(bridges_[b]);
+  if (workspace.solvers.size() < bridges_.size()) workspace.solvers.resize(bridges_.size());
+  if (!workspace.solvers[b]) workspace.solvers[b] = make_bridge_solver(bridges_[b]);
   out.bridge = &bridges_[b];
-  out.shared_operator = workspace.operators[b].get();
+  out.shared_solver = workspace.solvers[b].get();
   return out;
 }
 
@@ -376,7 +375,7 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     if (history == nullptr) s.sensors.recorded = measured;
 
     CrossingResult crossing = simulate_crossing(*bridge.bridge, s, *road.profile, record_from,
-                                                bridge.shared_operator, road.approaches);
+                                                bridge.shared_solver, road.approaches);
     HistoryTable record = sensed_record(std::move(crossing.history), measured, catalogues_[c.cell],
                                         plan_.sensors, s.solver.dt, sensor_dt_, plan_.seed, index);
     add_indicators(record, s, c, workspace, result);

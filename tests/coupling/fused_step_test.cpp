@@ -68,11 +68,16 @@ SampledProfile class_a_road(double x_begin, double x_end) {
 
 /// Steps the same crossing with the fused step and with the integrator's passes; REQUIREs the
 /// states within the tolerance after every step and keeps the fused path's states in `trajectory`
-/// if given. Returns how many steps took the fused path.
+/// if given. Returns how many steps took the fused path. `kernel`: the fused system's build of the
+/// first sweep.
 template <class Integrator>
 long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
-                      double dt, long n_steps, std::vector<State>* trajectory = nullptr) {
-  VehicleBridgeSystem fused(bridge, traffic, road);
+                      double dt, long n_steps, SweepKernel kernel = SweepKernel::automatic,
+                      std::vector<State>* trajectory = nullptr) {
+  BridgeSolverOptions options;
+  options.sweep_kernel = kernel;
+  const auto fused_solver = make_bridge_solver(bridge, options);
+  VehicleBridgeSystem fused(bridge, traffic, road, fused_solver.get());
   VehicleBridgeSystem general(bridge, traffic, road);
   fused.set_fused_steps(VehicleBridgeSystem::FusedSteps::always);  // small bridges: not automatic
   general.set_fused_steps(VehicleBridgeSystem::FusedSteps::never);
@@ -201,7 +206,6 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
   // kernel is chosen at run time by the processor, so one binary on two machines of a cluster
   // runs two kernels: for the parts of a study to merge to the bytes of one process, the kernels
   // must give the same bits (their file is compiled without FMA contraction for that).
-  using detail::SweepKernel;
   BeamSpec spec;
   spec.span_lengths = {25.0, 25.0};
   spec.elements_per_span = 40;
@@ -214,19 +218,16 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
   const Traffic traffic({{&truck, VehicleMotion{18.0, 1.0}}, {&car, back}});
   std::vector<State> first;
   for (const SweepKernel kernel : {SweepKernel::sse2, SweepKernel::avx2, SweepKernel::avx512}) {
-    if (!detail::runs_sweep_kernel(kernel)) continue;
-    INFO("kernel " << static_cast<int>(kernel));
-    detail::fused_sweep_kernel = kernel;
-    long n_fused = 0;
-    std::vector<State> trajectory;
-    try {
-      n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500, &trajectory);
-    } catch (...) {
-      detail::fused_sweep_kernel = SweepKernel::automatic;
-      throw;
+    if (!runs_sweep_kernel(kernel)) {
+      // A build this processor does not run is refused, not taken.
+      CHECK_THROWS_AS(BandBridgeSolver(bridge, kernel), PreconditionError);
+      continue;
     }
-    detail::fused_sweep_kernel = SweepKernel::automatic;
-    CHECK(n_fused == 1500);
+    INFO("kernel " << static_cast<int>(kernel));
+    CHECK(BandBridgeSolver(bridge, kernel).sweep_kernel() == kernel);
+    std::vector<State> trajectory;
+    CHECK(compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500, kernel, &trajectory) ==
+          1500);
     if (first.empty()) {
       first = std::move(trajectory);
       continue;
@@ -239,6 +240,7 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
         ++differing;
     CHECK(differing == 0);
   }
+  CHECK(BandBridgeSolver(bridge).sweep_kernel() == widest_sweep_kernel());
 }
 
 TEST_CASE("fused step: automatic only from fused_step_min_dofs bridge DOFs on", "[fused_step]") {

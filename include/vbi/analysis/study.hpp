@@ -30,7 +30,7 @@
 
 namespace vbi {
 class ApproachMemo;
-class BridgeOperator;
+class BridgeSolver;
 class RoadProfile;
 }  // namespace vbi
 
@@ -152,7 +152,7 @@ class Study {
   void check_coverage(const Scenario& s) const;
   struct SampleBridge {
     const Bridge* bridge = nullptr;
-    BridgeOperator* shared_operator = nullptr;  ///< the thread's, for a bridge of the cells
+    BridgeSolver* shared_solver = nullptr;  ///< the thread's, for a bridge of the cells
     std::unique_ptr<Bridge> own;                ///< a drawn structure of this sample alone
   };
   SampleBridge sample_bridge(const Scenario& s, std::size_t cell, Workspace& workspace) const;
