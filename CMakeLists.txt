@@ -52,7 +52,14 @@ add_custom_target(vbi_git_commit
   BYPRODUCTS ${VBI_GIT_COMMIT_SOURCE}
   COMMENT "vbi: the git commit of the source" VERBATIM)
 
+# The warnings of vbi's own code (the modules, the command line, tests, benchmarks, the Python
+# module); third-party include directories are searched as system headers. A clean build prints
+# none: VBI_WERROR (scripts/test turns it on) makes a new one fail the build.
 set(VBI_WARNINGS -Wall -Wextra -Wpedantic)
+option(VBI_WERROR "Treat warnings in vbi's own code as errors" OFF)
+if(VBI_WERROR)
+  list(APPEND VBI_WARNINGS -Werror)
+endif()
 
 # ---- how executables link the solver libraries (process start; benchmarks/README.md) -----------
 # Half the instructions of a `vbi --version` went to the dynamic loader's symbol lookups in
@@ -102,7 +109,7 @@ configure_file(include/vbi/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/gener
 file(READ data/bridges.csv VBI_BRIDGE_TABLE_CSV)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/bridges.csv)
 configure_file(src/io/bridge_table_data.hpp.in
-  ${CMAKE_CURRENT_BINARY_DIR}/generated_private/bridge_table_data.hpp @ONLY)
+  ${CMAKE_CURRENT_BINARY_DIR}/generated_private/io/bridge_table_data.hpp @ONLY)
 
 # The multibody vehicle presets (data/vehicles/<name>.ini, the format of vehicle.file), compiled in
 # (a private header of src/vehicle).
@@ -116,32 +123,60 @@ foreach(vehicle_file IN LISTS VBI_VEHICLE_FILES)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${vehicle_file})
 endforeach()
 configure_file(src/vehicle/vehicle_files_data.hpp.in
-  ${CMAKE_CURRENT_BINARY_DIR}/generated_private/vehicle_files_data.hpp @ONLY)
+  ${CMAKE_CURRENT_BINARY_DIR}/generated_private/vehicle/vehicle_files_data.hpp @ONLY)
 
-# ---- the library: everything but the command line ------------------------------------------------
-file(GLOB_RECURSE VBI_LIBRARY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER VBI_LIBRARY_SOURCES EXCLUDE REGEX "/src/app/")
-add_library(vbi_lib STATIC ${VBI_LIBRARY_SOURCES} ${VBI_GIT_COMMIT_SOURCE})
-add_dependencies(vbi_lib vbi_git_commit)
-target_include_directories(vbi_lib PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# Only Eigen appears in the public headers (include/vbi/**.hpp); everything else is an
-# implementation detail of src/ (a static library still passes it on to the link). A target that
-# includes one of these itself links it itself.
-target_link_libraries(vbi_lib
-  PUBLIC Eigen3::Eigen
-  PRIVATE vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json ZLIB::ZLIB)
-# The headers of the solver libraries (the link items may be archives without usage requirements).
-target_include_directories(vbi_lib PRIVATE ${CHOLMOD_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS}
-  $<TARGET_PROPERTY:SUNDIALS::ida,INTERFACE_INCLUDE_DIRECTORIES>
-  $<TARGET_PROPERTY:Boost::program_options,INTERFACE_INCLUDE_DIRECTORIES>)
-target_compile_options(vbi_lib PRIVATE ${VBI_WARNINGS})
+# ---- the library: one static library a module, dependencies declared (docs/layers.md) ------------
+# Bottom-up; a module sees only its own headers and those of the modules it links, so an include
+# against the layering is a compile error (cmake/vbi_module.cmake). vbi_lib links them all.
+include(cmake/vbi_module.cmake)
+# The headers of the solver libraries (the link items of vbi_solvers may be archives without
+# usage requirements).
+set(VBI_CHOLMOD_INCLUDE_DIRS ${CHOLMOD_INCLUDE_DIR})
+set(VBI_SUNDIALS_INCLUDE_DIRS $<TARGET_PROPERTY:SUNDIALS::ida,INTERFACE_INCLUDE_DIRECTORIES>)
+set(VBI_IO_INCLUDE_DIRS ${HDF5_C_INCLUDE_DIRS}
+    $<TARGET_PROPERTY:Boost::program_options,INTERFACE_INCLUDE_DIRECTORIES>)
+
+vbi_add_module(NAME core SOURCES ${VBI_GIT_COMMIT_SOURCE})
+add_dependencies(vbi_core vbi_git_commit)
+# vbi/core/version.hpp, configured above.
+target_include_directories(vbi_core PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>")
+vbi_add_module(NAME linalg DEPENDS core
+               PRIVATE_LIBRARIES vbi_solvers  # CHOLMOD
+               THIRD_PARTY_INCLUDE_DIRECTORIES ${VBI_CHOLMOD_INCLUDE_DIRS})
+vbi_add_module(NAME signal DEPENDS core)
+vbi_add_module(NAME road DEPENDS core)
+vbi_add_module(NAME structure DEPENDS core linalg
+               PRIVATE_LIBRARIES vbi_solvers  # CHOLMOD, SuiteSparseQR (modal operators)
+               THIRD_PARTY_INCLUDE_DIRECTORIES ${VBI_CHOLMOD_INCLUDE_DIRS})
+# vehicle.file's parser reads INI text with Boost.Program_options (docs/layers.md: the one module
+# below io that does).
+vbi_add_module(NAME vehicle DEPENDS core linalg
+               PRIVATE_LIBRARIES vbi_solvers
+               THIRD_PARTY_INCLUDE_DIRECTORIES ${VBI_IO_INCLUDE_DIRS}
+               PRIVATE_INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated_private/vehicle)
+vbi_add_module(NAME time DEPENDS core linalg
+               PRIVATE_LIBRARIES vbi_solvers  # SUNDIALS IDA
+               THIRD_PARTY_INCLUDE_DIRECTORIES ${VBI_SUNDIALS_INCLUDE_DIRS})
+vbi_add_module(NAME coupling DEPENDS core linalg structure vehicle road time)
 # The fused step's sweeps run AVX2 and AVX-512 kernels chosen at run time; they must give the bits
 # of the portable passes, so no product and sum may be contracted into an FMA there (GCC would
 # contract by default once AVX-512 makes FMA available).
 set_source_files_properties(src/coupling/bridge_operator_sweeps.cpp PROPERTIES
   COMPILE_OPTIONS -ffp-contract=off)
-target_include_directories(vbi_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated_private)
+vbi_add_module(NAME analysis DEPENDS core linalg signal road structure vehicle time coupling
+               PRIVATE_LIBRARIES OpenMP::OpenMP_CXX)
+vbi_add_module(NAME io DEPENDS core signal road structure vehicle time analysis
+               PRIVATE_LIBRARIES vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+                                 ZLIB::ZLIB  # HDF5, Boost.Program_options, nlohmann_json, zlib
+               THIRD_PARTY_INCLUDE_DIRECTORIES ${VBI_IO_INCLUDE_DIRS}
+               PRIVATE_INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated_private/io)
+
+# Everything below the command line, for the executables, the tests and find_package(vbi).
+add_library(vbi_lib INTERFACE)
+get_property(VBI_MODULES GLOBAL PROPERTY VBI_MODULES)
+list(TRANSFORM VBI_MODULES PREPEND vbi_ OUTPUT_VARIABLE VBI_MODULE_TARGETS)
+target_link_libraries(vbi_lib INTERFACE ${VBI_MODULE_TARGETS})
+vbi_write_module_graph(${CMAKE_CURRENT_BINARY_DIR}/layering.txt)
 
 # ---- the command line -----------------------------------------------------------------------------
 file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
@@ -185,6 +220,39 @@ if(VBI_BUILD_TESTS)
     VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(vbi_tests vbi)
   catch_discover_tests(vbi_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS unit)
+
+  # The layering (docs/layers.md): every #include names the module itself or a declared
+  # dependency; an include against the graph does not compile (a source compiled as part of
+  # structure or time that includes a header above it fails with "No such file"; the control,
+  # structure including linalg, compiles). The probes are built on demand by the tests only.
+  add_test(NAME layering_includes
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                   -DGRAPH=${CMAKE_CURRENT_BINARY_DIR}/layering.txt
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+  set_tests_properties(layering_includes PROPERTIES LABELS unit)
+  foreach(probe IN ITEMS structure:analysis:history_table time:coupling:probe
+                         structure:linalg:band)
+    string(REPLACE ":" ";" probe "${probe}")
+    list(GET probe 0 module)
+    list(GET probe 1 included)
+    list(GET probe 2 header)
+    set(probe_target layering_${module}_includes_${included})
+    add_library(${probe_target} OBJECT EXCLUDE_FROM_ALL
+                tests/layering/${module}_includes_${included}.cpp)
+    target_link_libraries(${probe_target} PRIVATE vbi_${module})
+    target_compile_options(${probe_target} PRIVATE ${VBI_WARNINGS})
+    add_test(NAME layering_enforced:${module}_includes_${included}
+             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR} --target ${probe_target})
+    get_target_property(allowed vbi_${module} VBI_MODULE_DEPENDS)
+    if(included IN_LIST allowed)
+      set_tests_properties(layering_enforced:${module}_includes_${included} PROPERTIES
+        LABELS unit RESOURCE_LOCK vbi_build_tree)
+    else()
+      set_tests_properties(layering_enforced:${module}_includes_${included} PROPERTIES
+        LABELS unit RESOURCE_LOCK vbi_build_tree
+        PASS_REGULAR_EXPRESSION "vbi/${included}/${header}\\.hpp: No such file or directory")
+    endif()
+  endforeach()
 
   # Hostile inputs against the binary (README.md, Reliability): every case a clear one-line error.
   add_test(NAME hostile_inputs
@@ -272,7 +340,9 @@ if(VBI_BUILD_FUZZERS)
     message(FATAL_ERROR "VBI_BUILD_FUZZERS needs clang (CXX=clang++)")
   endif()
   # The library with coverage instrumentation for libFuzzer, and AddressSanitizer.
-  target_compile_options(vbi_lib PRIVATE -fsanitize=fuzzer-no-link,address)
+  foreach(module_target IN LISTS VBI_MODULE_TARGETS)
+    target_compile_options(${module_target} PRIVATE -fsanitize=fuzzer-no-link,address)
+  endforeach()
   file(GLOB VBI_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/fuzz_*.cpp)
   foreach(source ${VBI_FUZZ_SOURCES})
     get_filename_component(name ${source} NAME_WE)

@@ -1,10 +1,11 @@
 # The installed CMake package (find_package(vbi), target vbi::vbi) and the `doc` target
 # (README.md, "Use it from C++"). Included once from the top-level CMakeLists.txt, after the
-# targets vbi_lib and vbi are defined.
+# modules, vbi_lib and vbi are defined.
 #
 #   cmake --install <build> --prefix P   installs
 #     P/include/vbi/**                   the public headers, with the generated vbi/core/version.hpp
-#     P/lib/libvbi.a                     the library, imported as vbi::vbi
+#     P/lib/libvbi_<module>.a            the library, a static archive a module (docs/layers.md),
+#                                        imported as vbi::<module>; vbi::vbi links them all
 #     P/bin/vbi                          the command line
 #     P/lib/vbi/libvbi_mpi.so            the MPI module it loads under mpirun (when MPI was found)
 #     P/lib/cmake/vbi/                   vbiConfig.cmake, vbiConfigVersion.cmake, vbiTargets.cmake
@@ -20,14 +21,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 add_library(vbi::vbi ALIAS vbi_lib)
-set_target_properties(vbi_lib PROPERTIES EXPORT_NAME vbi OUTPUT_NAME vbi)
-target_compile_features(vbi_lib PUBLIC cxx_std_17)
-# The top-level file gives vbi_lib the source and generated include directories; a consumer of the
-# installed package sees the installed headers instead.
-set_property(TARGET vbi_lib PROPERTY INTERFACE_INCLUDE_DIRECTORIES
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>"
-  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+set_target_properties(vbi_lib PROPERTIES EXPORT_NAME vbi)
+# Each module's usage requirements name its include root in the build tree (cmake/vbi_module.cmake)
+# and the installed headers in the package.
 
 set(VBI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/vbi)
 
@@ -36,7 +32,7 @@ set(_vbi_solver_targets vbi_solvers vbi_solvers_shared)
 if(TARGET vbi_solvers_static)
   list(APPEND _vbi_solver_targets vbi_solvers_static)
 endif()
-install(TARGETS vbi_lib ${_vbi_solver_targets} EXPORT vbiTargets
+install(TARGETS vbi_lib ${VBI_MODULE_TARGETS} ${_vbi_solver_targets} EXPORT vbiTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS vbi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The MPI module vbi loads under mpirun (app/mpi_module.h); CMakeLists.txt compiles its path

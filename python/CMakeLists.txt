@@ -33,18 +33,25 @@ message(STATUS "vbi: Python module for ${Python_EXECUTABLE} (${Python_VERSION})"
 
 # A static library linked into a shared module must be position-independent. So that PIC does not
 # cost the command line its inlining (GCC would otherwise treat every exported function as
-# interposable), vbi_lib also promises no interposition: nothing replaces its functions.
-set_target_properties(vbi_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# interposable), the modules of vbi_lib also promise no interposition: nothing replaces their
+# functions.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-fno-semantic-interposition VBI_HAS_NO_SEMANTIC_INTERPOSITION)
-if(VBI_HAS_NO_SEMANTIC_INTERPOSITION)
-  target_compile_options(vbi_lib PRIVATE -fno-semantic-interposition)
-endif()
+get_property(vbi_modules GLOBAL PROPERTY VBI_MODULES)
+foreach(module IN LISTS vbi_modules)
+  set_target_properties(vbi_${module} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(VBI_HAS_NO_SEMANTIC_INTERPOSITION)
+    target_compile_options(vbi_${module} PRIVATE -fno-semantic-interposition)
+  endif()
+endforeach()
 
 set(VBI_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/vbi)
-# src/app/run_limits.cpp: the command line's --max-memory / --max-time checks, the same code.
-pybind11_add_module(vbi_python MODULE vbi_module.cpp ${PROJECT_SOURCE_DIR}/src/app/run_limits.cpp)
-target_include_directories(vbi_python PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
+pybind11_add_module(vbi_python MODULE vbi_module.cpp)
+# pybind11 links the module with -flto; GCC's link-time step then warns that it runs its partitions
+# one after another. -flto=auto lets it run them on the make jobserver or all cores instead.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(vbi_python PRIVATE -flto=auto)
+endif()
 target_link_libraries(vbi_python PRIVATE vbi_lib)
 target_compile_options(vbi_python PRIVATE ${VBI_WARNINGS})
 set_target_properties(vbi_python PROPERTIES OUTPUT_NAME _vbi

@@ -24,7 +24,7 @@
 #include <utility>
 #include <vector>
 
-#include "run_limits.hpp"  // src/app: the command line's --max-memory / --max-time checks
+#include "vbi/analysis/mode_shapes.hpp"
 #include "vbi/analysis/study.hpp"
 #include "vbi/analysis/study_answer.hpp"
 #include "vbi/analysis/study_summary.hpp"
@@ -34,12 +34,12 @@
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/history_store.hpp"
 #include "vbi/io/parameters.hpp"
+#include "vbi/io/run_limits.hpp"
 #include "vbi/io/run_outputs.hpp"
 #include "vbi/io/study_parameters.hpp"
 #include "vbi/io/study_runner.hpp"
 #include "vbi/structure/beam_structure.hpp"
 #include "vbi/structure/modal_analysis.hpp"
-#include "vbi/structure/mode_shapes.hpp"
 
 namespace py = pybind11;
 
@@ -85,8 +85,8 @@ auto without_gil(Work&& work) -> decltype(work()) {
 
 /// The command line's limits (--max-memory GiB, --max-time s, --threads), checked as it checks
 /// them; the errors name the Python arguments.
-vbi::app::CommandLine limits(double max_memory_gib, double max_time_s, int threads = 0) {
-  vbi::app::CommandLine cl;
+vbi::RunLimits limits(double max_memory_gib, double max_time_s, int threads = 0) {
+  vbi::RunLimits out;
   if (!(max_memory_gib > 0.0) || max_memory_gib > 1e6)
     throw vbi::InputError("max_memory", vbi::format_number(max_memory_gib),
                           "must be > 0 and at most 1e6 [GiB]");
@@ -94,10 +94,9 @@ vbi::app::CommandLine limits(double max_memory_gib, double max_time_s, int threa
     throw vbi::InputError("max_time", vbi::format_number(max_time_s), "must be > 0 [s]");
   if (threads < 0 || threads > 4096)
     throw vbi::InputError("threads", std::to_string(threads), "must be 0 (all cores) .. 4096");
-  cl.max_memory_bytes = max_memory_gib * static_cast<double>(1u << 30);
-  cl.max_seconds = max_time_s;
-  cl.threads = threads;
-  return cl;
+  out.max_memory_bytes = max_memory_gib * static_cast<double>(1u << 30);
+  out.max_seconds = max_time_s;
+  return out;
 }
 
 /// The columns of `table` as contiguous 1-D arrays, in column order.
@@ -125,10 +124,11 @@ py::array_t<T> array_of(const std::vector<T>& values) {
 py::dict run(const Keys& keys, const std::optional<std::string>& config_file, double max_memory_gib,
              double max_time_s) {
   vbi::RunOutputs outputs = without_gil([&] {
-    const vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s);
+    const vbi::RunLimits run_limits = limits(max_memory_gib, max_time_s);
     const vbi::Config config = vbi::Config::from_sources(config_file, keys);
-    return vbi::run_outputs(
-        config, [&cl](const vbi::Scenario& scenario) { vbi::app::check_run_fits(cl, scenario); });
+    return vbi::run_outputs(config, [&run_limits](const vbi::Scenario& scenario) {
+      vbi::check_run_fits(run_limits, scenario);
+    });
   });
   py::dict units;
   for (const vbi::Probe& p : outputs.result.probes) units[py::str(p.name)] = p.unit;
@@ -145,13 +145,13 @@ py::dict run(const Keys& keys, const std::optional<std::string>& config_file, do
 vbi::BeamStructure modes_bridge(const Keys& keys, int count,
                                 const std::optional<std::string>& config_file,
                                 double max_memory_gib, double max_time_s) {
-  vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s);
+  const vbi::RunLimits run_limits = limits(max_memory_gib, max_time_s);
   if (count < 1 || count > 1000000)
     throw vbi::InputError("count", std::to_string(count), "must be 1 .. 1000000");
   const vbi::Config config = vbi::Config::from_sources(config_file, keys);
   // Every key is read and checked like for a run, though the modes are undamped.
   const vbi::Scenario scenario = vbi::read_scenario(config);
-  vbi::app::check_run_fits(cl, scenario, 1.0, 0.0);  // the mesh alone
+  vbi::check_run_fits(run_limits, scenario, 1.0, 0.0);  // the mesh alone
   vbi::BeamStructure beam(scenario.beam);
   if (count > beam.n_dofs())
     throw vbi::InputError("count", std::to_string(count),
@@ -215,12 +215,12 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
   std::optional<py::error_already_set> callback_error;  // set (GIL held) by on_chunk
   std::atomic<bool> stop{false};
   Outcome outcome = without_gil([&] {
-    const vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s, threads);
+    const vbi::RunLimits run_limits = limits(max_memory_gib, max_time_s, threads);
     const vbi::Config config = vbi::Config::from_sources(config_file, keys);
     const vbi::StudyInput input = vbi::read_study(config);
-    vbi::app::check_study_fits(cl, input);
+    vbi::check_study_fits(run_limits, input, threads);
     const vbi::Study study = vbi::make_study(input);
-    vbi::app::check_study_results_fit(cl, study, input);
+    vbi::check_study_results_fit(run_limits, study, input);
 
     const std::size_t total = study.plan().n_samples();
     std::vector<std::size_t> indices(total);
@@ -357,15 +357,15 @@ py::dict study_folder(const Keys& keys, const std::string& out, bool resume, boo
   std::atomic<bool> stop{false};
   Outcome outcome = without_gil([&] {
     const auto start = std::chrono::steady_clock::now();
-    vbi::app::CommandLine cl = limits(max_memory_gib, max_time_s, threads);
+    const vbi::RunLimits run_limits = limits(max_memory_gib, max_time_s, threads);
     if (resume && overwrite)
       throw vbi::InputError("overwrite", "True",
                             "cannot be combined with resume=True (continue or replace)");
     const vbi::Config config = vbi::Config::from_sources(config_file, keys);
     const vbi::StudyInput input = vbi::read_study(config);
-    vbi::app::check_study_fits(cl, input);
+    vbi::check_study_fits(run_limits, input, threads);
     const vbi::Study study = vbi::make_study(input);
-    vbi::app::check_study_results_fit(cl, study, input);
+    vbi::check_study_results_fit(run_limits, study, input);
 
     Outcome o;
     for (const std::string& s : study.plan().signals)

@@ -202,13 +202,13 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
     if (!(gib > 0.0) || gib > 1e6)
       throw InputError("--max-memory", vm["max-memory"].as<std::string>(),
                        "must be > 0 and at most 1e6 [GiB]");
-    cl.max_memory_bytes = gib * static_cast<double>(1u << 30);
+    cl.limits.max_memory_bytes = gib * static_cast<double>(1u << 30);
   }
   if (vm.count("max-time")) {
     const double s = parse_number("--max-time", vm["max-time"].as<std::string>());
     if (!(s > 0.0))
       throw InputError("--max-time", vm["max-time"].as<std::string>(), "must be > 0 [s]");
-    cl.max_seconds = s;
+    cl.limits.max_seconds = s;
   }
   if (vm.count("shapes")) cl.shapes_file = vm["shapes"].as<std::string>();
   if (vm.count("count")) {

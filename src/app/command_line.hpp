@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "vbi/io/run_limits.hpp"
+
 namespace vbi::app {
 
 struct CommandLine {
@@ -28,8 +30,7 @@ struct CommandLine {
   int part = 0, n_parts = 0;
   std::string indices;                 ///< study --indices LIST: "0-4,7" (as given)
   std::vector<std::string> folders;    ///< merge: the study folders to merge
-  double max_memory_bytes = 8.0 * (1u << 30);  ///< --max-memory GiB: refuse runs estimated above
-  double max_seconds = 86400.0;  ///< --max-time s: refuse a crossing estimated to take longer
+  RunLimits limits;  ///< --max-memory GiB, --max-time s: refuse runs estimated above them
 };
 
 /// The output folder of `command` without --out: out/run, out/study (and its old name ensemble),

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <iostream>
 
-#include "run_limits.hpp"
+#include "vbi/analysis/mode_shapes.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/config.hpp"
 #include "vbi/io/files.hpp"
-#include "vbi/structure/mode_shapes.hpp"
 #include "vbi/io/parameters.hpp"
+#include "vbi/io/run_limits.hpp"
 #include "vbi/structure/beam_structure.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 
@@ -26,7 +26,7 @@ int modes_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   // Every key is read and checked like for a run, though the modes are undamped.
   const Scenario scenario = read_scenario(config);
-  check_run_fits(cl, scenario, 1.0, 0.0);  // the mesh alone
+  check_run_fits(cl.limits, scenario, 1.0, 0.0);  // the mesh alone
   const BeamStructure beam(scenario.beam);
   if (cl.count > beam.n_dofs())
     throw InputError(

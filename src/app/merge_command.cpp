@@ -10,13 +10,13 @@
 
 #include "commands.hpp"
 #include "phase_progress.hpp"
-#include "run_limits.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/version.hpp"
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/folder_lock.hpp"
 #include "vbi/io/history_store.hpp"
+#include "vbi/io/run_limits.hpp"
 #include "vbi/io/study_folder.hpp"
 #include "vbi/io/journal.hpp"
 
@@ -32,9 +32,9 @@ int merge_command(const CommandLine& cl) {
   // The plan, from the first folder's keys; every folder must hold the same plan and version.
   const Config config = read_keys_file(cl.folders.front());
   const StudyInput input = read_study(config);
-  check_study_fits(cl, input);
+  check_study_fits(cl.limits, input, cl.threads);
   const Study study = make_study(input);
-  check_study_results_fit(cl, study, input);
+  check_study_results_fit(cl.limits, study, input);
   const std::string plan_json = ensemble_plan_json(config);
   const std::string hash = plan_hash(plan_json);
   std::error_code ec;

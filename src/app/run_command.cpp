@@ -6,10 +6,10 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "run_limits.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/folder_lock.hpp"
+#include "vbi/io/run_limits.hpp"
 #include "vbi/io/run_outputs.hpp"
 #include "vbi/io/study_folder.hpp"
 
@@ -20,7 +20,7 @@ int run_crossing_command(const CommandLine& cl) {
   // Everything is computed before anything is written (a bad signal name must not leave a
   // history.csv behind).
   const RunOutputs run =
-      run_outputs(config, [&cl](const Scenario& scenario) { check_run_fits(cl, scenario); });
+      run_outputs(config, [&cl](const Scenario& scenario) { check_run_fits(cl.limits, scenario); });
 
   // A study's folder is not a run's: its journal and outputs stay as they are.
   const FolderContents held = folder_contents(cl.out_dir);

@@ -22,13 +22,13 @@
 #include "commands.hpp"
 #include "mpi_driver.hpp"
 #include "phase_progress.hpp"
-#include "run_limits.hpp"
 #include "vbi/analysis/study.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/ensemble_output.hpp"
 #include "vbi/io/files.hpp"
 #include "vbi/io/folder_lock.hpp"
 #include "vbi/io/parameters.hpp"
+#include "vbi/io/run_limits.hpp"
 #include "vbi/io/study_parameters.hpp"
 #include "vbi/io/study_folder.hpp"
 #include "vbi/io/study_runner.hpp"
@@ -138,9 +138,9 @@ int study_command(const CommandLine& cl) {
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
   const StudyInput input = read_study(config);
   const StudyPlan& plan = input.plan;
-  check_study_fits(cl, input);
+  check_study_fits(cl.limits, input, cl.threads);
   const Study study = make_study(input);
-  check_study_results_fit(cl, study, input);
+  check_study_results_fit(cl.limits, study, input);
   const std::filesystem::path out(cl.out_dir);
   StudyFolderOptions options;
   options.folder = cl.out_dir;

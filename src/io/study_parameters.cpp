@@ -10,9 +10,8 @@
 #include <set>
 
 #include "keys.hpp"
+#include "vbi/analysis/recorded_columns.hpp"
 #include "vbi/core/number_format.hpp"
-#include "vbi/coupling/vehicle_bridge_system.hpp"
-#include "vbi/structure/bridge.hpp"
 
 namespace vbi {
 namespace {
@@ -449,9 +448,7 @@ StudyInput read_study(const Config& config) {
     bool known = false;
     std::set<std::string> kinds;  // of the recorded columns, for the message
     for (std::size_t c = 0; c < std::min<std::size_t>(in.cells.size(), 64) && !known; ++c) {
-      const BeamStructure beam(in.cells[c].beam);
-      for (const Probe& probe : VehicleBridgeSystem::make_probes(beam, vehicle_specs(in.cells[c]),
-                                                                       in.cells[c].sensors)) {
+      for (const Probe& probe : recorded_columns(in.cells[c])) {
         if (sensor_kinds.count(signal_kind(probe.unit))) kinds.insert(signal_kind(probe.unit));
         known = known || probe.name == name || (is_kind && signal_kind(probe.unit) == name);
       }

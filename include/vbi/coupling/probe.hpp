@@ -49,21 +49,23 @@ enum class ProbeQuantity {
   wheel_static_moment,
 };
 
+/// The probe lists (src/coupling) give the leading members in braces; the members they leave out
+/// have default member initializers, so that leaving them out is stated, not an oversight.
 struct Probe {
   std::string name;  ///< the history.csv column
   std::string unit;  ///< of the value, e.g. "m/s^2"
   SignalWindow window;
   ProbeQuantity quantity = ProbeQuantity::time;
-  Index dof = -1;          ///< dof_*: index in the vehicle's DOFs (a coupled system) or the state
-  int axle = -1;           ///< contact_force, road_elevation: 0-based global wheel index
-  BeamLocation location;   ///< bridge_*: where on the beam
-  BeamFunctional section;  ///< bridge_section, section_force, static_section: what, where
+  Index dof = -1;            ///< dof_*: index in the vehicle's DOFs (a coupled system) or the state
+  int axle = -1;             ///< contact_force, road_elevation: 0-based global wheel index
+  BeamLocation location{};   ///< bridge_*: where on the beam
+  BeamFunctional section{};  ///< bridge_section, section_force, static_section: what, where
   int rate = 0;  ///< bridge_section, vehicle_coordinate: 0 displacement, 1 velocity, 2 acceleration
-  Vector combination;  ///< vehicle_coordinate: its row over the vehicle's DOFs (from `dof` on)
+  Vector combination{};  ///< vehicle_coordinate: its row over the vehicle's DOFs (from `dof` on)
   /// section_force, static_section: where the point lies, and the factor on the clamped-element
   /// moment (or shear, if `shear_like`) of a load in its element (0: no load part; 1 for a
   /// moment, 1/EJ for a curvature, c/EJ for a strain). beam_functional.hpp.
-  SectionPoint point;
+  SectionPoint point{};
   double load_part_scale = 0.0;
   bool shear_like = false;
   int vehicle = 0;  ///< the 0-based vehicle (or force) a vehicle column is of (bridge columns: 0)

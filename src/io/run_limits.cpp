@@ -1,4 +1,4 @@
-#include "run_limits.hpp"
+#include "vbi/io/run_limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,14 +6,14 @@
 #include "vbi/core/error.hpp"
 #include "vbi/io/parameters.hpp"
 
-namespace vbi::app {
+namespace vbi {
 namespace {
 
 std::string gib(double bytes) { return format_number(std::round(bytes / (1u << 30) * 100) / 100); }
 
 }  // namespace
 
-void check_run_fits(const CommandLine& cl, const Scenario& scenario, double bridge_copies,
+void check_run_fits(const RunLimits& limits, const Scenario& scenario, double bridge_copies,
                     double history_copies) {
   RunEstimate e;
   try {
@@ -22,14 +22,14 @@ void check_run_fits(const CommandLine& cl, const Scenario& scenario, double brid
     throw with_key(error);
   }
   const double bridge = e.bridge_bytes * bridge_copies, history = e.history_bytes * history_copies;
-  if (bridge + history <= cl.max_memory_bytes && e.seconds <= cl.max_seconds) return;
+  if (bridge + history <= limits.max_memory_bytes && e.seconds <= limits.max_seconds) return;
   const std::string what =
       "the run would need about " + gib(bridge + history) + " GiB (" +
       format_number(e.n_bridge_dofs) + " bridge DOFs: " + gib(bridge) + " GiB; " +
       format_number(e.n_steps) + " steps x " + format_number(e.n_columns) +
       " history columns: " + gib(history) + " GiB) and about " +
-      format_number(std::round(e.seconds)) + " s; the limits are " + gib(cl.max_memory_bytes) +
-      " GiB (--max-memory) and " + format_number(cl.max_seconds) + " s (--max-time)";
+      format_number(std::round(e.seconds)) + " s; the limits are " + gib(limits.max_memory_bytes) +
+      " GiB (--max-memory) and " + format_number(limits.max_seconds) + " s (--max-time)";
   // Blame what dominates: the mesh or the number of steps.
   if (bridge >= history)
     throw with_key(SpecError(ParameterId::bridge_elements_per_span,
@@ -37,17 +37,17 @@ void check_run_fits(const CommandLine& cl, const Scenario& scenario, double brid
   throw with_key(SpecError(ParameterId::solver_dt, format_number(scenario.solver.dt), what));
 }
 
-void check_study_fits(const CommandLine& cl, const StudyInput& input) {
+void check_study_fits(const RunLimits& limits, const StudyInput& input, int threads) {
   Scenario slowest = input.cells.front();
   for (const Scenario& c : input.cells)
     if (c.motion.speed < slowest.motion.speed) slowest = c;
   const std::vector<std::size_t> structure = structure_indices(input.cells);
   const std::size_t structures = *std::max_element(structure.begin(), structure.end()) + 1;
-  check_run_fits(cl, slowest, static_cast<double>(structures),
-                 static_cast<double>(cl.threads > 0 ? cl.threads : 2));
+  check_run_fits(limits, slowest, static_cast<double>(structures),
+                 static_cast<double>(threads > 0 ? threads : 2));
 }
 
-void check_study_results_fit(const CommandLine& cl, const Study& study, const StudyInput& input) {
+void check_study_results_fit(const RunLimits& limits, const Study& study, const StudyInput& input) {
   // The spectra are streamed (io/hdf5_store); what the summary holds per sample is its scalars
   // (analysis/study_table): indicators, draws, driven speed, status, and where its spectra are.
   const StudyPlan& plan = study.plan();
@@ -56,7 +56,7 @@ void check_study_results_fit(const CommandLine& cl, const Study& study, const St
                                    static_cast<double>(plan.draws.size()) + 1.0) +
                             8.0 + 4.0 + 1.0;  // spectra row, spectra file, status
   const double bytes = per_sample * static_cast<double>(plan.n_samples());
-  if (bytes > cl.max_memory_bytes)
+  if (bytes > limits.max_memory_bytes)
     throw InputError(
         input.parameters.study_replicates ? "study.replicates" : "ensemble.profiles",
         std::to_string(plan.replicates),
@@ -66,4 +66,4 @@ void check_study_results_fit(const CommandLine& cl, const Study& study, const St
             " B a sample); lower the signals, indicators or samples, or raise --max-memory");
 }
 
-}  // namespace vbi::app
+}  // namespace vbi

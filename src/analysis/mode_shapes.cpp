@@ -1,4 +1,4 @@
-#include "vbi/structure/mode_shapes.hpp"
+#include "vbi/analysis/mode_shapes.hpp"
 
 #include <cmath>
 #include <string>
