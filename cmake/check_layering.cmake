@@ -7,6 +7,11 @@
 #
 #   cmake -DSOURCE_DIR=<repository> -DGRAPH=<build>/layering.txt -P cmake/check_layering.cmake
 #
+# It also checks the rule that only io/ (and the command line, not a module) touches files,
+# Boost.Program_options or the terminal: <fstream>, <iostream>, <filesystem> and
+# boost/program_options appear in no other module, but for the exceptions listed below
+# (docs/layers.md).
+#
 # Prints every offending line; fails if there is one.
 cmake_minimum_required(VERSION 3.25)
 if(NOT SOURCE_DIR OR NOT GRAPH)
@@ -27,6 +32,14 @@ endforeach()
 if(NOT modules)
   message(FATAL_ERROR "check_layering: ${GRAPH} lists no module")
 endif()
+
+set(file_modules io)
+set(file_exceptions
+    src/core/data_file.cpp          # whether a data file is a regular file of sane size, for the
+                                    # readers of io and vehicle
+    src/vehicle/multibody_file.cpp  # vehicle.file's INI reader (docs/layers.md)
+)
+set(file_headers_regex "[<\"](fstream|iostream|filesystem|boost/program_options[^>\"]*)[>\"]")
 
 set(problems 0)
 set(checked 0)
@@ -51,6 +64,12 @@ foreach(module IN LISTS modules)
       elseif(include MATCHES "\"\\.\\./([a-z_0-9]+)/")
         set(named ${CMAKE_MATCH_1})
       endif()
+      if(include MATCHES "${file_headers_regex}" AND NOT module IN_LIST file_modules AND
+         NOT shown IN_LIST file_exceptions)
+        message("${shown}: ${include}: only io touches files, Boost.Program_options or the "
+                "terminal (docs/layers.md)")
+        math(EXPR problems "${problems} + 1")
+      endif()
       if(named AND NOT named STREQUAL module AND NOT named IN_LIST dependencies_of_${module})
         list(JOIN dependencies_of_${module} " " declared)
         message("${shown}: ${include}: module ${module} does not depend on ${named} "
@@ -62,6 +81,6 @@ foreach(module IN LISTS modules)
 endforeach()
 list(LENGTH modules n_modules)
 if(problems GREATER 0)
-  message(FATAL_ERROR "check_layering: ${problems} include(s) against the module graph")
+  message(FATAL_ERROR "check_layering: ${problems} include(s) against the layering (docs/layers.md)")
 endif()
 message("check_layering: ${checked} files of ${n_modules} modules include only what they declare")
