@@ -139,7 +139,8 @@ set(VBI_IO_INCLUDE_DIRS ${HDF5_C_INCLUDE_DIRS}
 vbi_add_module(NAME core SOURCES ${VBI_GIT_COMMIT_SOURCE})
 add_dependencies(vbi_core vbi_git_commit)
 # vbi/core/version.hpp, configured above.
-target_include_directories(vbi_core PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>")
+target_include_directories(vbi_core PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>")
 vbi_add_module(NAME linalg DEPENDS core
                PRIVATE_LIBRARIES vbi_solvers  # CHOLMOD
                THIRD_PARTY_INCLUDE_DIRECTORIES ${VBI_CHOLMOD_INCLUDE_DIRS})
@@ -248,8 +249,9 @@ if(VBI_BUILD_TESTS)
       set_tests_properties(layering_enforced:${module}_includes_${included} PROPERTIES
         LABELS unit RESOURCE_LOCK vbi_build_tree)
     else()
+      # The compiler's message in English whatever the user's locale.
       set_tests_properties(layering_enforced:${module}_includes_${included} PROPERTIES
-        LABELS unit RESOURCE_LOCK vbi_build_tree
+        LABELS unit RESOURCE_LOCK vbi_build_tree ENVIRONMENT LC_ALL=C
         PASS_REGULAR_EXPRESSION "vbi/${included}/${header}\\.hpp: No such file or directory")
     endif()
   endforeach()

@@ -83,4 +83,5 @@ list(LENGTH modules n_modules)
 if(problems GREATER 0)
   message(FATAL_ERROR "check_layering: ${problems} include(s) against the layering (docs/layers.md)")
 endif()
-message("check_layering: ${checked} files of ${n_modules} modules include only what they declare")
+message("check_layering: ${checked} files of ${n_modules} modules include only what they "
+        "declare")

@@ -24,8 +24,9 @@ include(GNUInstallDirs)
 set(VBI_MODULE_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/module_include)
 
 function(vbi_add_module)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME"
-                        "DEPENDS;PRIVATE_LIBRARIES;PRIVATE_INCLUDE_DIRECTORIES;THIRD_PARTY_INCLUDE_DIRECTORIES;SOURCES")
+  set(lists DEPENDS PRIVATE_LIBRARIES PRIVATE_INCLUDE_DIRECTORIES THIRD_PARTY_INCLUDE_DIRECTORIES
+      SOURCES)
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME" "${lists}")
   if(NOT arg_NAME)
     message(FATAL_ERROR "vbi_add_module: NAME is required")
   endif()
