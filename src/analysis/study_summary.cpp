@@ -4,15 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "vbi/analysis/detectability.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
-namespace {
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
 
 PowerAnalysisOptions power_options(const PowerSettings& settings) {
   PowerAnalysisOptions options;

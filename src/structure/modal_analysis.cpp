@@ -71,7 +71,6 @@ struct LanczosResult {
 inline Spectra::SparseSymMatProd<double> mass_operator(const SparseMatrix& mass) {
   return Spectra::SparseSymMatProd<double>(mass);
 }
-inline BandProduct mass_operator(const BandProduct& mass) { return mass; }
 
 template <class Inverse, class Mass>
 LanczosResult shift_invert_lanczos(Inverse& inverse, const Mass& mass, int count, Index ncv,
