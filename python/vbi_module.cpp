@@ -220,12 +220,9 @@ py::dict study(const Keys& keys, int threads, const py::object& progress,
   Outcome outcome = without_gil([&] {
     const vbi::RunLimits run_limits = limits(max_memory_gib, max_time_s, threads);
     const vbi::Config config = vbi::Config::from_sources(config_file, keys);
-    const vbi::StudyInput input =
-        vbi::with_key_locations(config, [&] { return vbi::read_study(config); });
-    vbi::check_study_fits(run_limits, input, threads);
-    const vbi::Study study =
-        vbi::with_key_locations(config, [&] { return vbi::make_study(input); });
-    vbi::check_study_results_fit(run_limits, study, input);
+    const vbi::CheckedStudy checked(config, run_limits, threads);
+    const vbi::StudyInput& input = checked.input;
+    const vbi::Study& study = checked.study;
 
     const std::size_t total = study.plan().n_samples();
     std::vector<std::size_t> indices(total);
@@ -367,12 +364,9 @@ py::dict study_folder(const Keys& keys, const std::string& out, bool resume, boo
       throw vbi::InputError("overwrite", "True",
                             "cannot be combined with resume=True (continue or replace)");
     const vbi::Config config = vbi::Config::from_sources(config_file, keys);
-    const vbi::StudyInput input =
-        vbi::with_key_locations(config, [&] { return vbi::read_study(config); });
-    vbi::check_study_fits(run_limits, input, threads);
-    const vbi::Study study =
-        vbi::with_key_locations(config, [&] { return vbi::make_study(input); });
-    vbi::check_study_results_fit(run_limits, study, input);
+    const vbi::CheckedStudy checked(config, run_limits, threads);
+    const vbi::StudyInput& input = checked.input;
+    const vbi::Study& study = checked.study;
 
     Outcome o;
     for (const std::string& s : study.plan().signals)

@@ -136,11 +136,10 @@ int study_command(const CommandLine& cl) {
   const int rank = mpi ? mpi->rank() : 0, n_ranks = mpi ? mpi->size() : 1;
 
   const Config config = Config::from_sources(cl.config_file, cl.overrides);
-  const StudyInput input = with_key_locations(config, [&] { return read_study(config); });
+  const CheckedStudy checked(config, cl.limits, cl.threads);
+  const StudyInput& input = checked.input;
+  const Study& study = checked.study;
   const StudyPlan& plan = input.plan;
-  check_study_fits(cl.limits, input, cl.threads);
-  const Study study = with_key_locations(config, [&] { return make_study(input); });
-  check_study_results_fit(cl.limits, study, input);
   const std::filesystem::path out(cl.out_dir);
   StudyFolderOptions options;
   options.folder = cl.out_dir;

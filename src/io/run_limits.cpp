@@ -66,4 +66,20 @@ void check_study_results_fit(const RunLimits& limits, const Study& study, const 
             " B a sample); lower the signals, indicators or samples, or raise --max-memory");
 }
 
+namespace {
+
+StudyInput read_fitting_study(const Config& config, const RunLimits& limits, int threads) {
+  StudyInput input = with_key_locations(config, [&] { return read_study(config); });
+  check_study_fits(limits, input, threads);
+  return input;
+}
+
+}  // namespace
+
+CheckedStudy::CheckedStudy(const Config& config, const RunLimits& limits, int threads)
+    : input(read_fitting_study(config, limits, threads)),
+      study(with_key_locations(config, [&] { return make_study(input); })) {
+  check_study_results_fit(limits, study, input);
+}
+
 }  // namespace vbi

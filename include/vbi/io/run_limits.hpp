@@ -30,4 +30,14 @@ void check_study_fits(const RunLimits& limits, const StudyInput& input, int thre
 /// would exceed limits.max_memory_bytes.
 void check_study_results_fit(const RunLimits& limits, const Study& study, const StudyInput& input);
 
+/// The study of `config`, as `vbi study` and the Python module build it: read (read_study),
+/// checked against `limits` before it is built (check_study_fits, one history a thread of
+/// `threads`), built (make_study) and checked again (check_study_results_fit). An InputError or
+/// SpecError of its keys carries the config file and line of the key (with_key_locations).
+struct CheckedStudy {
+  CheckedStudy(const Config& config, const RunLimits& limits, int threads);
+  const StudyInput input;
+  const Study study;
+};
+
 }  // namespace vbi
