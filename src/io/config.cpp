@@ -24,15 +24,8 @@ po::options_description key_description() {
 }
 
 bool is_key(const std::string& key) {
-  for (const ParameterInfo& k : parameter_infos())
-    if (k.key == key) return true;
-  return is_open_study_key(key);  // study.axis.<key>, ...: checked when the study is read
-}
-
-const ParameterInfo* info_of(const std::string& key) {
-  for (const ParameterInfo& k : parameter_infos())
-    if (k.key == key) return &k;
-  return nullptr;
+  // study.axis.<key>, ...: checked when the study is read.
+  return parameter_info(key) != nullptr || is_open_study_key(key);
 }
 
 /// One `name = value` line of a config file: its full key and its line.
@@ -69,25 +62,19 @@ std::vector<ConfigLine> config_lines(std::istream& in, const std::string& file) 
 
 /// What is wrong with the unknown key `key`, with the nearest keys (or section) it may have meant.
 std::string unknown_key_reason(const std::string& key) {
-  std::vector<std::string> keys, sections;
-  for (const ParameterInfo& k : parameter_infos()) {
-    keys.push_back(k.key);
-    const std::string section = k.key.substr(0, k.key.find('.'));
+  const std::vector<std::string> keys = declared_keys();
+  std::vector<std::string> sections;  // "[bridge]", ...
+  for (const std::string& k : keys) {
+    const std::string section = "[" + k.substr(0, k.find('.')) + "]";
     if (std::find(sections.begin(), sections.end(), section) == sections.end())
       sections.push_back(section);
   }
   const std::size_t dot = key.find('.');
-  const std::string section = key.substr(0, dot);
+  const std::string section = "[" + key.substr(0, dot) + "]";
   if (dot != std::string::npos &&
-      std::find(sections.begin(), sections.end(), section) == sections.end()) {
-    std::string hint = did_you_mean("[" + section + "]", [&] {
-      std::vector<std::string> bracketed;
-      for (const std::string& s : sections) bracketed.push_back("[" + s + "]");
-      return bracketed;
-    }());
-    return "unknown key: vbi has no section [" + section + "]" + hint +
+      std::find(sections.begin(), sections.end(), section) == sections.end())
+    return "unknown key: vbi has no section " + section + did_you_mean(section, sections) +
            " (vbi --help lists the keys)";
-  }
   return "unknown key" + did_you_mean(key, keys) + " (vbi --help lists the keys)";
 }
 
@@ -161,7 +148,7 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
             .at(location);
       first_line[key] = line;
       std::string value = o.value.empty() ? std::string() : trim(o.value.front());
-      if (const ParameterInfo* info = info_of(key); info && info->is_file_path)
+      if (const ParameterInfo* info = parameter_info(key); info && info->is_file_path)
         value = path_from_config_folder(key, value, *config_file, location);
       config.set(key, value);
       config.origins_[key] = {*config_file, line};
@@ -177,7 +164,7 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
     if (key.rfind("study.axis.", 0) == 0) varied = key.substr(std::string("study.axis.").size());
     if (key == "study.levels" && config.has("study.condition"))
       varied = config.text("study.condition");
-    const ParameterInfo* info = info_of(varied);
+    const ParameterInfo* info = parameter_info(varied);
     if (!info || !info->is_file_path) continue;
     std::string levels;
     std::stringstream stream(config.values_[key]);

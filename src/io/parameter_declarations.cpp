@@ -562,4 +562,16 @@ const std::vector<ParameterInfo>& parameter_infos() {
   return infos;
 }
 
+const ParameterInfo* parameter_info(const std::string& key) {
+  for (const ParameterInfo& info : parameter_infos())
+    if (info.key == key) return &info;
+  return nullptr;
+}
+
+std::vector<std::string> declared_keys() {
+  std::vector<std::string> keys;
+  for (const ParameterInfo& info : parameter_infos()) keys.push_back(info.key);
+  return keys;
+}
+
 }  // namespace vbi

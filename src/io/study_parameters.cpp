@@ -23,11 +23,7 @@ bool is_study_setting(const std::string& k) {
   return false;
 }
 
-bool is_declared(const std::string& k) {
-  for (const ParameterInfo& i : parameter_infos())
-    if (i.key == k) return true;
-  return false;
-}
+bool is_declared(const std::string& k) { return parameter_info(k) != nullptr; }
 
 /// The key an open entry `<prefix><key>` varies: declared, and a parameter of the crossing.
 /// For a refused value of a study axis or condition over the one-value key `k`: that a value with
@@ -35,18 +31,14 @@ bool is_declared(const std::string& k) {
 std::string level_list_hint(const std::string& entry, const std::string& k,
                             const std::string& value) {
   if (value.find(',') == std::string::npos) return "";
-  const ParameterInfo* info = nullptr;
-  for (const ParameterInfo& i : parameter_infos())
-    if (i.key == k) info = &i;
+  const ParameterInfo* info = parameter_info(k);
   if (!info || info->allowed.find("comma list") != std::string::npos) return "";
   return "; the levels of " + entry + " are separated by '|' (e.g. 10 | 15), not ','";
 }
 
 /// "; did you mean bridge.spans? (see vbi --help for the keys)" for a word that is not a key.
 std::string nearest_keys_hint(const std::string& word) {
-  std::vector<std::string> keys;
-  for (const ParameterInfo& info : parameter_infos()) keys.push_back(info.key);
-  return did_you_mean(word, keys) + " (see vbi --help for the keys)";
+  return did_you_mean(word, declared_keys()) + " (see vbi --help for the keys)";
 }
 
 std::string varied_key(const std::string& entry, const std::string& prefix) {
@@ -505,9 +497,8 @@ StudyInput read_study(const Config& config) {
       throw InputError(entry, "", "'" + k + "' is the condition; it cannot also be drawn");
     for (const StudyDraw& other : plan.draws)
       if (other.key == k) throw InputError(entry, "", "'" + k + "' is drawn twice");
-    bool integer = false;  // an integer key takes the integer part of each draw
-    for (const ParameterInfo& i : parameter_infos())
-      if (i.key == k) integer = i.allowed.rfind("integer", 0) == 0;
+    // An integer key takes the integer part of each draw.
+    const bool integer = parameter_info(k)->allowed.rfind("integer", 0) == 0;
     plan.draws.push_back({k, d, additive, integer});
   };
   for (const auto& [entry, text] : config.given()) {

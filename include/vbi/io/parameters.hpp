@@ -104,6 +104,10 @@ void declare_parameters(ParameterList& list, RunParameters& p);
 
 /// The declarations of the default parameters (for --help and the key tables).
 const std::vector<ParameterInfo>& parameter_infos();
+/// The declaration of `key`, or nullptr for a key vbi does not declare.
+const ParameterInfo* parameter_info(const std::string& key);
+/// Every declared key, in declaration order (the candidates of a "did you mean" hint).
+std::vector<std::string> declared_keys();
 
 /// The keys of `config` parsed into typed fields (every range checked). Throws InputError.
 RunParameters read_parameters(const Config& config);
