@@ -4,12 +4,13 @@
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "keys.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/text.hpp"
 #include "vbi/io/parameter_list.hpp"
 #include "vbi/io/parameters.hpp"
+#include "vbi/io/study_parameters.hpp"
 
 namespace po = boost::program_options;
 
@@ -160,18 +161,17 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
   }
   // The levels of a study axis or condition over a file key are file names too.
   for (const auto& [key, origin] : config.origins_) {
+    const std::string axis_prefix = key::study_axis_prefix;
     std::string varied;
-    if (key.rfind("study.axis.", 0) == 0) varied = key.substr(std::string("study.axis.").size());
-    if (key == "study.levels" && config.has("study.condition"))
-      varied = config.text("study.condition");
+    if (key.rfind(axis_prefix, 0) == 0) varied = key.substr(axis_prefix.size());
+    if (key == key::study_levels && config.has(key::study_condition))
+      varied = config.text(key::study_condition);
     const ParameterInfo* info = parameter_info(varied);
     if (!info || !info->is_file_path) continue;
-    std::string levels;
-    std::stringstream stream(config.values_[key]);
-    for (std::string level; std::getline(stream, level, '|');)
-      levels += (levels.empty() ? "" : " | ") +
-                path_from_config_folder(key, trim(level), origin.file, config.location(key));
-    config.values_[key] = levels;
+    std::vector<std::string> levels = split_levels(key, config.values_[key]);
+    for (std::string& level : levels)
+      level = path_from_config_folder(key, level, origin.file, config.location(key));
+    config.values_[key] = join(levels, " | ");
   }
   return config;
 }
