@@ -174,6 +174,7 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
                       "your own table of bridge property sets for bridge.preset (searched "
                       "before vbi's)"};
   table.is_file_path = true;
+  table.sets_other_keys = true;
   l.declare(
       std::move(table),
       [&p](const std::string& text) {
@@ -187,10 +188,12 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
     std::string names;
     for (const std::string& n : preset_bridge_names(builtin_bridge_presets()))
       names += (names.empty() ? "" : " | ") + n;
+    ParameterInfo preset{key::bridge_preset, "", "", names + " (or a name of bridge.table)",
+                         "a bridge property set: spans, E, J and mu from the table (the keys "
+                         "below, if given, override it)"};
+    preset.sets_other_keys = true;
     l.declare(
-        {key::bridge_preset, "", "", names + " (or a name of bridge.table)",
-         "a bridge property set: spans, E, J and mu from the table (the keys below, if "
-         "given, override it)"},
+        std::move(preset),
         [&p](const std::string& text) {
           const std::string name = trim(text);
           const BridgePreset* found = nullptr;

@@ -177,7 +177,17 @@ void declare_traffic(ParameterList& l, RunParameters& p) {
                            "must be all or an integer 0 .. 1000 (further vehicles)");
         p.traffic_count = n;
       },
-      [&p] { return p.traffic_count ? std::to_string(*p.traffic_count) : std::string("all"); });
+      [&p] { return p.traffic_count ? std::to_string(*p.traffic_count) : std::string("all"); },
+      {[&p](double n) {
+         if (n != std::floor(n) || n < 0 || n > 1000)
+           throw InputError(key::traffic_count, format_number(n),
+                            "must be all or an integer 0 .. 1000 (further vehicles)");
+         p.traffic_count = static_cast<long>(n);
+       },
+       [&p]() -> std::optional<double> {
+         if (!p.traffic_count) return std::nullopt;
+         return static_cast<double>(*p.traffic_count);
+       }});
 }
 
 void declare_road(ParameterList& l, RunParameters& p) {
@@ -222,18 +232,26 @@ void declare_solver(ParameterList& l, RunParameters& p) {
        "exit = when the rear axle leaves the bridge, or an end time"},
       [&p](const std::string& text) {
         const std::string t = trim(text);
-        if (t != "exit") {
-          double v = 0.0;
-          try {
-            v = parse_number(key::end, t);
-          } catch (const InputError&) {
-            throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
-          }
-          if (!(v > 0.0)) throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+        if (t == "exit") {
+          p.end_time.reset();
+          return;
         }
-        p.end = t;
+        double v = 0.0;
+        try {
+          v = parse_number(key::end, t);
+        } catch (const InputError&) {
+          throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+        }
+        if (!(v > 0.0)) throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+        p.end_time = v;
       },
-      [&p] { return p.end; });
+      [&p] { return p.end_time ? format_number(*p.end_time) : std::string("exit"); },
+      {[&p](double t) {
+         if (!(t > 0.0))
+           throw InputError(key::end, format_number(t), "must be 'exit' or a time > 0 [s]");
+         p.end_time = t;
+       },
+       [&p] { return p.end_time; }});
 }
 
 void declare_output(ParameterList& l, RunParameters& p) {

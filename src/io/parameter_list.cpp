@@ -77,12 +77,25 @@ void check_range(const std::string& key, const std::string& text, double value, 
                      "must be " + r.describe() + (unit.empty() ? "" : " [" + unit + "]"));
 }
 
+/// The check of a value for the integer field `Int` in `range`, from the text `text`.
+template <class Int>
+Int checked_integer(const std::string& key, const std::string& text, double value, Range range) {
+  if (value != std::floor(value)) throw InputError(key, text, "must be an integer");
+  if (!range.contains(value))
+    throw InputError(key, text, "must be an integer " + range.describe());
+  if (value < static_cast<double>(std::numeric_limits<Int>::min()) ||
+      value > static_cast<double>(std::numeric_limits<Int>::max()))
+    throw InputError(key, text,
+                     "must be at most " + std::to_string(std::numeric_limits<Int>::max()));
+  return static_cast<Int>(value);
+}
+
 template <class Int>
 void add_integer(ParameterList& list, const std::string& key, Int& field, const std::string& unit,
                  const std::string& help, Range range) {
   list.declare(
       {key, unit, "", range.describe().empty() ? "integer" : "integer " + range.describe(), help},
-      [&field, key, range, unit](const std::string& text) {
+      [&field, key, range](const std::string& text) {
         const long value = parse_integer(key, text);
         if (!range.contains(static_cast<double>(value)))
           throw InputError(key, text, "must be an integer " + range.describe());
@@ -97,18 +110,28 @@ void add_integer(ParameterList& list, const std::string& key, Int& field, const 
                            "must be at most " + std::to_string(std::numeric_limits<Int>::max()));
         field = static_cast<Int>(value);
       },
-      [&field] { return std::to_string(field); });
+      [&field] { return std::to_string(field); },
+      {[&field, key, range](double value) {
+         field = checked_integer<Int>(key, format_number(value), value, range);
+       },
+       [&field]() -> std::optional<double> { return static_cast<double>(field); }});
 }
 
 }  // namespace
 
 void ParameterList::declare(ParameterInfo info, Parser parse, const Printer& print) {
+  declare(std::move(info), std::move(parse), print, NumberAccess{});
+}
+
+void ParameterList::declare(ParameterInfo info, Parser parse, const Printer& print,
+                            NumberAccess number) {
   if (is_declared(info.key))
     throw std::logic_error("ParameterList: key " + info.key + " declared twice");
   info.default_text = print();
   infos_.push_back(std::move(info));
   parsers_.push_back(std::move(parse));
   printers_.push_back(print);
+  numbers_.push_back(std::move(number));
 }
 
 void ParameterList::add(const std::string& key, double& field, const std::string& unit,
@@ -120,7 +143,12 @@ void ParameterList::add(const std::string& key, double& field, const std::string
         check_range(key, text, value, range, unit);
         field = value;
       },
-      [&field] { return format_number(field); });
+      [&field] { return format_number(field); },
+      {[&field, key, range, unit](double value) {
+         check_range(key, format_number(value), value, range, unit);
+         field = value;
+       },
+       [&field]() -> std::optional<double> { return field; }});
 }
 
 void ParameterList::add(const std::string& key, int& field, const std::string& unit,
@@ -172,7 +200,12 @@ void ParameterList::add(const std::string& key, std::optional<double>& field,
         check_range(key, text, value, range, unit);
         field = value;
       },
-      [&field] { return field ? format_number(*field) : std::string(); });
+      [&field] { return field ? format_number(*field) : std::string(); },
+      {[&field, key, range, unit](double value) {
+         check_range(key, format_number(value), value, range, unit);
+         field = value;
+       },
+       [&field] { return field; }});
   infos_.back().default_text = default_text;
 }
 
@@ -205,7 +238,21 @@ void ParameterList::add(const std::string& key, std::vector<double>& field, cons
           throw InputError(key, text, "give at least " + std::to_string(min_count) + " values");
         field = std::move(values);
       },
-      [&field] { return join_numbers(field); });
+      [&field] { return join_numbers(field); },
+      {[&field, key, each, unit, min_count](double value) {
+         const std::string text = format_number(value);
+         if (!each.contains(value))
+           throw InputError(
+               key, text,
+               "every value must be " + each.describe() + (unit.empty() ? "" : " [" + unit + "]"));
+         if (min_count > 1)
+           throw InputError(key, text, "give at least " + std::to_string(min_count) + " values");
+         field = {value};
+       },
+       [&field]() -> std::optional<double> {
+         if (field.size() != 1) return std::nullopt;
+         return field.front();
+       }});
 }
 
 void ParameterList::add(const std::string& key, std::vector<std::string>& field,
@@ -240,19 +287,42 @@ void ParameterList::add_choice(const std::string& key, std::string& field, const
       [&field] { return field; });
 }
 
+std::size_t ParameterList::index_of(const std::string& key) const {
+  for (std::size_t i = 0; i < infos_.size(); ++i)
+    if (infos_[i].key == key) return i;
+  return infos_.size();
+}
+
 bool ParameterList::is_declared(const std::string& key) const {
-  for (const ParameterInfo& i : infos_)
-    if (i.key == key) return true;
-  return false;
+  return index_of(key) < infos_.size();
 }
 
 void ParameterList::set(const std::string& key, const std::string& text) {
-  for (std::size_t i = 0; i < infos_.size(); ++i)
-    if (infos_[i].key == key) {
-      parsers_[i](text);
-      return;
-    }
-  throw InputError(key, text, "unknown key (see vbi --help for the keys)");
+  const std::size_t i = index_of(key);
+  if (i == infos_.size()) throw InputError(key, text, "unknown key (see vbi --help for the keys)");
+  parsers_[i](text);
+}
+
+void ParameterList::set_number(const std::string& key, double value) {
+  const std::size_t i = index_of(key);
+  if (i == infos_.size())
+    throw InputError(key, format_number(value), "unknown key (see vbi --help for the keys)");
+  if (!numbers_[i].set)
+    throw InputError(key, format_number(value),
+                     "takes no number (it is " + infos_[i].allowed + ")");
+  if (!std::isfinite(value)) throw InputError(key, format_number(value), "must be a finite number");
+  numbers_[i].set(value);
+}
+
+std::optional<double> ParameterList::number(const std::string& key) const {
+  const std::size_t i = index_of(key);
+  if (i == infos_.size() || !numbers_[i].get) return std::nullopt;
+  return numbers_[i].get();
+}
+
+bool ParameterList::takes_number(const std::string& key) const {
+  const std::size_t i = index_of(key);
+  return i < infos_.size() && static_cast<bool>(numbers_[i].set);
 }
 
 std::vector<std::pair<std::string, std::string>> ParameterList::values() const {

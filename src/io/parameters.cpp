@@ -482,7 +482,7 @@ Scenario to_scenario(const RunParameters& p) {
   s.road = to_road(p);
   s.solver.integrator = integrator_options(p);
   s.solver.dt = p.dt;
-  if (p.end != "exit") s.solver.end_time = parse_number(key::end, p.end);
+  if (p.end_time) s.solver.end_time = *p.end_time;
   s.sensors = p.sensors;
   s.sensors.all_vehicle_dofs = p.vehicle_dofs == "all";
   s.sensors.quantities.clear();

@@ -50,21 +50,6 @@ std::string varied_key(const std::string& entry, const std::string& prefix) {
   return k;
 }
 
-/// The shortest text that reads back as exactly `x`.
-std::string exact_text(double x) {
-  char buffer[max_shortest_length];
-  return std::string(buffer, write_shortest(buffer, x));
-}
-
-/// The value text of every key of `p` (as --help would print it).
-std::map<std::string, std::string> value_texts(RunParameters p) {
-  ParameterList list;
-  declare_parameters(list, p);
-  std::map<std::string, std::string> out;
-  for (auto& [k, v] : list.values()) out[k] = v;
-  return out;
-}
-
 FrequencyBand parse_band(const std::string& k, const std::string& text) {
   const auto colon = text.find(':');
   if (colon == std::string::npos)
@@ -147,7 +132,19 @@ double typical_value(const Distribution& d) {
   return d.a;
 }
 
-StudyCondition read_condition(const Config& config, const RunParameters& p) {
+/// The exact numbers of levels made from numbers (the ensemble.* shorthand's lists), by key and
+/// level; a level not listed is read from its text.
+using ExactLevels = std::map<std::string, std::map<std::size_t, double>>;
+
+std::optional<double> exact_level(const ExactLevels& exact, const std::string& k, std::size_t i) {
+  const auto found = exact.find(k);
+  if (found == exact.end()) return std::nullopt;
+  const auto level = found->second.find(i);
+  if (level == found->second.end()) return std::nullopt;
+  return level->second;
+}
+
+StudyCondition read_condition(const Config& config, const RunParameters& p, ExactLevels& exact) {
   StudyCondition c;
   if (p.study_condition.empty()) {
     if (config.has(key::study_levels) || config.has(key::study_labels))
@@ -163,7 +160,10 @@ StudyCondition read_condition(const Config& config, const RunParameters& p) {
         throw InputError(key::ensemble_damping_ratios, text,
                          "must increase strictly (the first is the reference level)");
       }
-    for (double v : z) c.values.push_back(format_number(v));
+    for (double v : z) {
+      exact[c.key][c.values.size()] = v;
+      c.values.push_back(format_number(v));
+    }
   } else {
     c.key = p.study_condition;
     if (!is_declared(c.key))
@@ -202,7 +202,7 @@ StudyCondition read_condition(const Config& config, const RunParameters& p) {
 }
 
 std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
-                                 const StudyCondition& condition) {
+                                 const StudyCondition& condition, ExactLevels& exact) {
   std::vector<StudyAxis> axes;
   std::set<std::string> taken{condition.key};
   const auto add = [&](const std::string& entry, const std::string& k,
@@ -247,10 +247,12 @@ std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
     add(key::ensemble_road_classes, key::road_class,
         p.ensemble_road_classes.empty() ? std::vector<std::string>{p.road_class}
                                         : p.ensemble_road_classes);
-  if (!p.ensemble_speeds.empty() || by_default(key::speed))
-    add(key::ensemble_speeds, key::speed,
-        p.ensemble_speeds.empty() ? std::vector<std::string>{format_number(p.motion.speed)}
-                                  : texts(p.ensemble_speeds));
+  if (!p.ensemble_speeds.empty() || by_default(key::speed)) {
+    const std::vector<double> speeds =
+        p.ensemble_speeds.empty() ? std::vector<double>{p.motion.speed} : p.ensemble_speeds;
+    for (std::size_t i = 0; i < speeds.size(); ++i) exact[key::speed][i] = speeds[i];
+    add(key::ensemble_speeds, key::speed, texts(speeds));
+  }
   for (const auto& [entry, text] : config.given()) {
     if (entry.rfind(key::study_axis_prefix, 0) != 0) continue;
     add(entry, varied_key(entry, key::study_axis_prefix), split_levels(entry, text));
@@ -349,14 +351,69 @@ void check_replicates_differ(const RunParameters& p, const std::vector<Scenario>
 
 }  // namespace
 
+namespace {
+
+/// One key a cell sets: the study entry that sets it, the key, its value as written (the level's
+/// label), and the exact number where the level was made as one (ensemble.speeds).
+struct CellValue {
+  std::string entry, key, text;
+  std::optional<double> exact;
+};
+
+/// The keys of one cell: `base` (the configuration read once) with `values` set, a number key
+/// by its number (no text round trip), any other by the level's text. A key that sets others as
+/// it is read (bridge.table, bridge.preset: ParameterInfo::sets_other_keys) is read in the order a
+/// configuration is: the given keys declared after it are set again, so that they still win.
+RunParameters cell_with(const RunParameters& base, const Config& config,
+                        const std::vector<CellValue>& values) {
+  RunParameters cp = base;
+  ParameterList list;
+  declare_parameters(list, cp);
+  const auto value_of = [&](const std::string& k) -> const CellValue* {
+    for (const CellValue& v : values)
+      if (v.key == k) return &v;
+    return nullptr;
+  };
+  const auto set = [&](const CellValue& v) {
+    const std::optional<double> number =
+        !list.takes_number(v.key) ? std::nullopt : v.exact ? v.exact : as_finite_number(v.text);
+    if (number)
+      list.set_number(v.key, *number);
+    else
+      list.set(v.key, v.text);
+  };
+  bool reread = false;  // after a key that sets others: the given keys in declaration order
+  for (const ParameterInfo& info : list.infos()) {
+    if (const CellValue* v = value_of(info.key)) {
+      set(*v);
+      reread = reread || info.sets_other_keys;
+    } else if (reread && config.has(info.key)) {
+      list.set(info.key, config.text(info.key));
+    }
+  }
+  if (cp.motion.profile) throw_speed_profile_in_study(cp.motion);
+  return cp;
+}
+
+/// `error` naming the study entry that set the refused value, if one of `values` did.
+InputError naming_entry(const InputError& error, const std::vector<CellValue>& values) {
+  for (const CellValue& v : values)
+    if (error.key() == v.key)
+      return InputError(v.entry, "", error.what() + level_list_hint(v.entry, v.key, v.text));
+  return error;
+}
+
+}  // namespace
+
 StudyInput read_study(const Config& config) {
   StudyInput in;
   in.parameters = read_parameters(config);
   const RunParameters& p = in.parameters;
   if (p.motion.profile) throw_speed_profile_in_study(p.motion);
   StudyPlan& plan = in.plan;
-  plan.condition = read_condition(config, p);
-  plan.axes = read_axes(config, p, plan.condition);
+  ExactLevels exact;
+  plan.condition = read_condition(config, p, exact);
+  plan.axes = read_axes(config, p, plan.condition, exact);
 
   const auto integer = [](const char* k, double x) {
     if (x != std::floor(x) || x > 9e15) throw InputError(k, format_number(x), "must be an integer");
@@ -402,9 +459,9 @@ StudyInput read_study(const Config& config) {
                      "the plan would have " + format_number(n_cells * plan.replicates) +
                          " samples; at most 1e10 in one study");
 
-  // Every cell: the given keys with the axis and condition values set.
-  // Reads a road file once. Without its traffic: a traffic key may get its value from an axis
-  // only (study.axis.traffic.headway), and each cell checks its own traffic.
+  // Every cell: the given keys with the axis and condition values set, typed where the key
+  // takes a number. Reads a road file once. Without its traffic: a traffic key may get its value
+  // from an axis only (study.axis.traffic.headway), and each cell checks its own traffic.
   RunParameters base_parameters = p;
   base_parameters.traffic_count = 0;
   const Scenario base = to_scenario(base_parameters);
@@ -412,22 +469,16 @@ StudyInput read_study(const Config& config) {
   for (std::size_t g = 0; g < plan.n_groups(); ++g) {
     const std::vector<std::size_t> levels = plan.axis_levels(g);
     for (std::size_t l = 0; l < plan.n_levels(); ++l) {
-      Config cell = config;
-      struct SetBy {
-        std::string entry, key, value;
-      };
-      std::vector<SetBy> set;
-      for (std::size_t a = 0; a < plan.axes.size(); ++a) {
-        cell.set(plan.axes[a].key, plan.axes[a].values[levels[a]]);
-        set.push_back({key::study_axis_prefix + plan.axes[a].key, plan.axes[a].key,
-                       plan.axes[a].values[levels[a]]});
-      }
-      cell.set(plan.condition.key, plan.condition.values[l]);
-      set.push_back({p.study_condition.empty() ? key::ensemble_damping_ratios : key::study_levels,
-                     plan.condition.key, plan.condition.values[l]});
+      std::vector<CellValue> values;
+      for (std::size_t a = 0; a < plan.axes.size(); ++a)
+        values.push_back({key::study_axis_prefix + plan.axes[a].key, plan.axes[a].key,
+                          plan.axes[a].values[levels[a]],
+                          exact_level(exact, plan.axes[a].key, levels[a])});
+      values.push_back({p.study_condition.empty() ? key::ensemble_damping_ratios : key::study_levels,
+                        plan.condition.key, plan.condition.values[l],
+                        exact_level(exact, plan.condition.key, l)});
       try {
-        RunParameters cp = read_parameters(cell);
-        if (cp.motion.profile) throw_speed_profile_in_study(cp.motion);
+        RunParameters cp = cell_with(p, config, values);
         Scenario s = same_road_keys(cp, p) ? to_scenario(cp, base.road) : to_scenario(cp);
         if (vehicle_of(s) == nullptr)
           throw InputError(key::model, cp.vehicle_model,
@@ -435,11 +486,7 @@ StudyInput read_study(const Config& config) {
         in.cells.push_back(std::move(s));
         cell_parameters->push_back(std::move(cp));
       } catch (const InputError& e) {
-        // Name the study entry that set the refused value, if one did.
-        for (const SetBy& by : set)
-          if (e.key() == by.key)
-            throw InputError(by.entry, "", e.what() + level_list_hint(by.entry, by.key, by.value));
-        throw;
+        throw naming_entry(e, values);
       }
     }
   }
@@ -522,27 +569,27 @@ StudyInput read_study(const Config& config) {
     // a check that every key takes a typical drawn value.
     auto nominal = std::make_shared<std::vector<std::vector<double>>>();
     for (const RunParameters& cp : *cell_parameters) {
-      const auto texts = value_texts(cp);
       std::vector<double> row;
       for (const StudyDraw& d : plan.draws) {
         const std::string entry =
             (d.additive ? key::study_scatter_prefix : key::study_draw_prefix) + d.key;
-        const auto found = texts.find(d.key);
-        const std::string t = found == texts.end() ? std::string() : found->second;
-        const std::optional<double> value = as_number(t);
-        const bool number = value.has_value();
-        const double x = value.value_or(0.0);
-        if (d.additive && !number)
-          throw InputError(entry, t,
-                           "a scatter needs a number to scatter about; give the key a value, or "
-                           "use study.draw");
-        row.push_back(x);
         RunParameters trial = cp;
         ParameterList list;
         declare_parameters(list, trial);
+        if (!list.takes_number(d.key))
+          throw InputError(entry, "",
+                           "'" + d.key + "' takes no number (it is " +
+                               parameter_info(d.key)->allowed + "); draw a number key");
+        const std::optional<double> value = list.number(d.key);
+        if (d.additive && !value)
+          throw InputError(entry, "",
+                           "a scatter needs a number to scatter about; give the key a value, or "
+                           "use study.draw");
+        const double x = value.value_or(0.0);
+        row.push_back(x);
         try {
           const double typical = (d.additive ? x : 0.0) + typical_value(d.distribution);
-          list.set(d.key, exact_text(d.integer ? std::floor(typical) : typical));
+          list.set_number(d.key, d.integer ? std::floor(typical) : typical);
         } catch (const InputError& e) {
           throw InputError(entry, "", e.what());
         }
@@ -558,8 +605,7 @@ StudyInput read_study(const Config& config) {
       {
         ParameterList list;
         declare_parameters(list, cp);
-        for (std::size_t k = 0; k < draws.size(); ++k)
-          list.set(draws[k].key, exact_text(values[k]));
+        for (std::size_t k = 0; k < draws.size(); ++k) list.set_number(draws[k].key, values[k]);
       }
       return same_road_keys(cp, (*cell_parameters)[cell]) ? to_scenario(cp, cells[cell].road)
                                                           : to_scenario(cp);

@@ -383,3 +383,48 @@ TEST_CASE("study summary: quantiles, AUC, paired fraction and crossings needed b
     }
   CHECK(found);
 }
+
+TEST_CASE("study: a cell sets its axis and draw values as numbers, and given keys still win "
+          "over a bridge preset axis",
+          "[analysis][study]") {
+  SECTION("a speed axis reaches the cells bit for bit") {
+    const double speed = 0.1 + 0.2 + 15.0;  // not a short decimal
+    Config c = config_of({{"study.replicates", "1"}, {"ensemble.damping_ratios", "0,0.02"}});
+    c.set("ensemble.speeds", "10, 20");
+    StudyInput in = read_study(c);
+    REQUIRE(in.cells.size() == 4);
+    CHECK(in.cells[0].motion.speed == 10.0);
+    CHECK(in.cells[3].motion.speed == 20.0);
+    // The drawn scenario takes the drawn value itself.
+    Config d = config_of({{"study.replicates", "2"},
+                          {"ensemble.damping_ratios", "0,0.02"},
+                          {"study.draw.vehicle.body_mass", "uniform(14000, 16000)"}});
+    StudyInput drawn = read_study(d);
+    REQUIRE(drawn.drawn);
+    const double mass = 1000.0 * speed;
+    const Scenario s = drawn.drawn(1, {mass});
+    REQUIRE(vehicle_of(s) != nullptr);
+    CHECK(vehicle_of(s)->body_mass == mass);
+  }
+  SECTION("bridge.spans given beside a bridge.preset axis is every cell's span") {
+    StudyInput in = read_study(config_of({{"study.replicates", "1"},
+                                          {"ensemble.damping_ratios", "0,0.02"},
+                                          {"bridge.spans", "14"},
+                                          {"study.axis.bridge.preset", "tbeam_9m | tbeam_13m"}}));
+    REQUIRE(in.cells.size() == 4);
+    for (const Scenario& s : in.cells) CHECK(s.beam.total_length() == 14.0);
+    CHECK(in.cells[0].beam.second_moment_of_area == 0.1139);  // the preset's J
+    CHECK(in.cells[3].beam.second_moment_of_area == 0.3433);
+  }
+  SECTION("a draw over a key that takes no number is refused, saying what the key takes") {
+    try {
+      (void)read_study(config_of({{"study.replicates", "2"},
+                                  {"ensemble.damping_ratios", "0,0.02"},
+                                  {"study.draw.solver.integrator", "uniform(1, 2)"}}));
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK_THAT(e.what(), Catch::StartsWith("study.draw.solver.integrator") &&
+                               Catch::Contains("takes no number"));
+    }
+  }
+}

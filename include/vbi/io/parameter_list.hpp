@@ -28,6 +28,10 @@ struct ParameterInfo {
   /// The value names a file: a relative path in a config file is taken from that file's folder
   /// (io/config), one on the command line from the working directory.
   bool is_file_path = false;
+  /// Reading the key sets other keys' values (bridge.preset sets the beam's): the keys declared
+  /// after it that are given must be read after it, so that they win (a study cell re-reads
+  /// them).
+  bool sets_other_keys = false;
 };
 
 /// A closed or open interval for numbers.
@@ -47,10 +51,20 @@ class ParameterList {
  public:
   using Parser = std::function<void(const std::string& text)>;  ///< throws InputError
   using Printer = std::function<std::string()>;                 ///< the current value as text
+  /// Typed access to a number key (a study's axes and draws set numbers without a text round
+  /// trip): `set` checks the value as the text parser does and stores it, throwing InputError;
+  /// `get` gives the current value, or nothing where the key is unset (an optional, an empty or
+  /// longer list).
+  struct NumberAccess {
+    std::function<void(double value)> set;
+    std::function<std::optional<double>()> get;
+  };
 
   /// The general form: `parse` reads the text into the bound field, `print` gives its current
   /// value (the default text is taken from it now; an empty text means "no default").
   void declare(ParameterInfo info, Parser parse, const Printer& print);
+  /// The same, for a key that also takes a number directly.
+  void declare(ParameterInfo info, Parser parse, const Printer& print, NumberAccess number);
 
   void add(const std::string& key, double& field, const std::string& unit, const std::string& help,
            Range range = {});
@@ -79,6 +93,14 @@ class ParameterList {
   /// Parses `text` into the field bound to `key`. Throws InputError for an unknown key or a
   /// value the declaration refuses.
   void set(const std::string& key, const std::string& text);
+  /// Sets the number key `key` to `value`, checked as its text would be (InputError otherwise):
+  /// a real key takes it as it is, an integer key only an integer, a list key a list of one.
+  /// Throws InputError naming the key if `key` is unknown or takes no number.
+  void set_number(const std::string& key, double value);
+  /// The current value of the number key `key`; nothing where it is unset or takes no number.
+  std::optional<double> number(const std::string& key) const;
+  /// Whether `key` takes a number directly (set_number).
+  bool takes_number(const std::string& key) const;
   bool is_declared(const std::string& key) const;
   const std::vector<ParameterInfo>& infos() const { return infos_; }
   /// Every key with a value (given or default), as text, in declaration order.
@@ -88,6 +110,8 @@ class ParameterList {
   std::vector<ParameterInfo> infos_;
   std::vector<Parser> parsers_;
   std::vector<Printer> printers_;
+  std::vector<NumberAccess> numbers_;  ///< empty functions for a key that takes no number
+  std::size_t index_of(const std::string& key) const;  ///< infos_.size() for an unknown key
 };
 
 /// Parses the whole of `text` as a finite number / integer; throws InputError(key, text, ...).

@@ -60,7 +60,7 @@ struct RunParameters {
   NewmarkOptions newmark;
   IdaOptions ida;
   double dt = SolverSpec{}.dt;
-  std::string end = "exit";
+  std::optional<double> end_time;  ///< solver.end [s]; unset = exit (the last axle leaves)
 
   std::vector<std::string> output_psd;
   SensorLayout sensors;                   ///< its quantities from sensor_quantities (to_scenario)
