@@ -129,14 +129,15 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
       args.erase(args.begin() + static_cast<long>(i));
     }
 
-  // The open study sections (--study.axis.KEY VALUE, ...) name keys of the user's choosing: they
-  // are taken out here, checked when the study is read (io/study_parameters).
+  // The open study sections (--study.axis.KEY VALUE, ...) name keys of the user's choosing, and a
+  // further vehicle's keys (--vehicle.2.speed VALUE) carry its number: they are taken out here,
+  // checked when the configuration is read (io/config, io/study_parameters).
   for (std::size_t i = 0; i < args.size();) {
     const std::string& a = args[i];
     const std::size_t eq = a.find('=');
     const std::string name =
         a.rfind("--", 0) == 0 ? a.substr(2, eq == std::string::npos ? eq : eq - 2) : std::string();
-    if (name.empty() || !is_open_study_key(name)) {
+    if (name.empty() || (!is_open_study_key(name) && numbered_vehicle_key(name) == name)) {
       ++i;
       continue;
     }

@@ -76,6 +76,14 @@ std::string unknown_key_reason(const std::string& key) {
       std::find(sections.begin(), sections.end(), section) == sections.end())
     return "unknown key: vbi has no section " + section + did_you_mean(section, sections) +
            " (vbi --help lists the keys)";
+  // vehicle.3.sped: the nearest of the vehicle.<n>.* keys, with its number.
+  if (const std::string numbered = numbered_vehicle_key(key); numbered != key) {
+    const std::string number = key.substr(8, key.find('.', 8) - 8);
+    std::vector<std::string> further;
+    for (const std::string& k : keys)
+      if (k.rfind("vehicle.<n>.", 0) == 0) further.push_back("vehicle." + number + k.substr(11));
+    return "unknown key" + did_you_mean(key, further) + " (vbi --help lists the keys)";
+  }
   return "unknown key" + did_you_mean(key, keys) + " (vbi --help lists the keys)";
 }
 
@@ -199,7 +207,7 @@ void Config::set(const std::string& key, const std::string& value) {
   // Keys that were removed, with what replaced them: one line that says so, not "unknown".
   if (const std::string reason = removed_key_reason(key); !reason.empty())
     throw InputError(key, value, reason);
-  if (!is_key(key)) throw InputError(key, value, "unknown key (see vbi --help for the keys)");
+  if (!is_key(key)) throw InputError(key, value, unknown_key_reason(key));
   // An empty value is kept: the key's declaration decides what it means (an empty list is refused
   // where levels are needed, an optional number is unset), never a silent default.
   values_[key] = trim(value);

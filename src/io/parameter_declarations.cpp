@@ -6,6 +6,7 @@
 #include "parameter_declarations.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -95,27 +96,72 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
       [&p](const std::string& text) { p.motion.profile = read_speed_profile(text); },
       [&p] { return p.motion.profile ? p.motion.profile->source() : std::string(); });
   l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
+  declare_vehicle_changes(l, p.vehicle_changes, "vehicle.", "");
+}
+
+void declare_vehicle_changes(ParameterList& l, VehicleChanges& c, const std::string& prefix,
+                             const std::string& of_vehicle) {
+  // of_vehicle: "" for vehicle 1, "vehicle N: " in front of a further vehicle's help.
+  const std::string& lead = of_vehicle;
   const std::string preset = "preset";
-  l.add(key::body_mass, p.body_mass, "kg", "sprung mass", Range::positive(), preset);
-  l.add(key::body_pitch_inertia, p.body_pitch_inertia, "kg m^2", "pitch inertia of a pitching body",
+  const auto k = [&](const char* name) { return prefix + name; };
+  l.add(k("body_mass"), c.body_mass, "kg", lead + "sprung mass", Range::positive(), preset);
+  l.add(k("body_pitch_inertia"), c.body_pitch_inertia, "kg m^2",
+        lead + "pitch inertia of a pitching body", Range::positive(), preset);
+  l.add(k("axle_spacing"), c.axle_spacing, "m",
+        lead + "half_car: front-to-rear axle distance, centre of mass midway unless " + prefix +
+            "axle_offsets is given",
         Range::positive(), preset);
-  l.add(key::axle_spacing, p.axle_spacing, "m",
-        "half_car: front-to-rear axle distance, centre of mass midway unless vehicle.axle_offsets "
-        "is given",
-        Range::positive(), preset);
-  l.add(key::axle_offsets, p.axle_offsets, "m",
-        "signed distance of each axle ahead of the body's centre of mass, front first (overrides "
-        "vehicle.axle_spacing; not used by quarter_car)");
-  l.add(key::axle_mass, p.axle_mass, "kg",
-        "unsprung mass per axle, one value or a list front to rear", Range::positive());
-  l.add(key::suspension_stiffness, p.suspension_stiffness, "N/m", "one value or a list",
+  l.add(k("axle_offsets"), c.axle_offsets, "m",
+        lead + "signed distance of each axle ahead of the body's centre of mass, front first " +
+            "(overrides " + prefix + "axle_spacing; not used by quarter_car)");
+  l.add(k("axle_mass"), c.axle_mass, "kg",
+        lead + "unsprung mass per axle, one value or a list front to rear",
         Range::positive());
-  l.add(key::suspension_damping, p.suspension_damping, "N s/m", "one value or a list",
+  l.add(k("suspension_stiffness"), c.suspension_stiffness, "N/m",
+        lead + "one value or a list", Range::positive());
+  l.add(k("suspension_damping"), c.suspension_damping, "N s/m", lead + "one value or a list",
         Range::non_negative());
-  l.add(key::tyre_stiffness, p.tyre_stiffness, "N/m", "one value or a list", Range::positive());
-  l.add(key::tyre_damping, p.tyre_damping, "N s/m", "one value or a list", Range::non_negative());
-  l.add(key::gravity, p.gravity, "m/s^2", "acceleration of gravity (static axle loads)",
+  l.add(k("tyre_stiffness"), c.tyre_stiffness, "N/m", lead + "one value or a list",
+        Range::positive());
+  l.add(k("tyre_damping"), c.tyre_damping, "N s/m", lead + "one value or a list",
+        Range::non_negative());
+  l.add(k("gravity"), c.gravity, "m/s^2",
+        lead + "acceleration of gravity (static axle loads)" +
+            (lead.empty() ? "; also the further vehicles' unless their own is given"
+                          : " (default vehicle.gravity, else the preset's)"),
         Range::positive(), preset);
+}
+
+void declare_further_vehicle(ParameterList& l, FurtherVehicleKeys& v, const std::string& number) {
+  const std::string prefix = "vehicle." + number + ".";
+  const std::string lead = "vehicle " + number + ": ";
+  const auto k = [&](const char* name) { return prefix + name; };
+  l.add_choice(k("model"), v.model,
+               lead + "a further vehicle, section [vehicle." + number +
+                   "] (numbered 2, 3, ... in order; instead of the traffic.* lists): a "
+                   "vehicle.model choice (default vehicle.model; the same model is vehicle 1's "
+                   "vehicle with its vehicle.* changes, another its preset with its own)",
+               vehicle_models());
+  l.add_file(k("file"), v.file, lead + "model = file: its vehicle file (default vehicle.file)");
+  l.add(k("force"), v.force, "N", lead + "moving_force: its force, downward", Range{},
+        "vehicle.force");
+  l.add(k("speed"), v.speed, "m/s", lead + "speed at its start", Range::positive(),
+        "vehicle.speed");
+  l.add(k("start"), v.start, "m",
+        lead + "front-axle position at t = 0 (default: its place in a convoy of the vehicles "
+               "without a start, at traffic.headway)",
+        Range{}, "convoy");
+  l.add(k("start_time"), v.start_time, "s",
+        lead + "time it starts from its start position, standing there until then",
+        Range::non_negative(), "0");
+  l.add(k("acceleration"), v.acceleration, "m/s^2",
+        lead + "constant acceleration from its start (negative = braking)", Range{}, "0");
+  l.add_choice(k("direction"), v.direction,
+               lead + "forward (left to right, the default) or backward (right to left: its "
+                      "front axle leads towards x = 0)",
+               {"forward", "backward"});
+  declare_vehicle_changes(l, v.changes, prefix, lead);
 }
 
 void declare_traffic(ParameterList& l, RunParameters& p) {
@@ -446,6 +492,9 @@ std::string road_text(const RunParameters& p) {
 
 /// The further vehicles present (to_traffic's count, without its checks).
 std::size_t n_further_vehicles(const RunParameters& p) {
+  if (!p.further_vehicles.empty())
+    return p.traffic_count ? static_cast<std::size_t>(*p.traffic_count)
+                           : p.further_vehicles.size();
   std::size_t n = 0;
   for (std::size_t size :
        {p.traffic_models.size(), p.traffic_forces.size(), p.traffic_speeds.size(),
@@ -563,6 +612,8 @@ void declare_parameters(ParameterList& list, RunParameters& p) {
   declare_bridge(list, p);
   declare_vehicle(list, p);
   declare_traffic(list, p);
+  for (std::size_t j = 0; j < p.further_vehicles.size(); ++j)
+    declare_further_vehicle(list, p.further_vehicles[j], std::to_string(j + 2));
   declare_road(list, p);
   declare_solver(list, p);
   declare_output(list, p);
@@ -575,14 +626,36 @@ const std::vector<ParameterInfo>& parameter_infos() {
     RunParameters defaults;
     ParameterList list;
     declare_parameters(list, defaults);
-    return list.infos();
+    // The keys of every further vehicle, once, as vehicle.<n>.* (numbered_vehicle_key).
+    FurtherVehicleKeys further;
+    const std::size_t first = list.infos().size();
+    declare_further_vehicle(list, further, "<n>");
+    std::vector<ParameterInfo> out = list.infos();
+    // Declared after traffic.*, shown after the vehicle.* keys.
+    std::vector<ParameterInfo> numbered(out.begin() + static_cast<long>(first), out.end());
+    out.resize(first);
+    auto after_vehicle = std::find_if(out.begin(), out.end(), [](const ParameterInfo& i) {
+      return i.key.rfind("traffic.", 0) == 0;
+    });
+    out.insert(after_vehicle, numbered.begin(), numbered.end());
+    return out;
   }();
   return infos;
 }
 
+std::string numbered_vehicle_key(const std::string& key) {
+  const std::string prefix = "vehicle.";
+  if (key.rfind(prefix, 0) != 0) return key;
+  std::size_t end = prefix.size();
+  while (end < key.size() && std::isdigit(static_cast<unsigned char>(key[end]))) ++end;
+  if (end == prefix.size() || end >= key.size() || key[end] != '.') return key;
+  return prefix + "<n>" + key.substr(end);
+}
+
 const ParameterInfo* parameter_info(const std::string& key) {
+  const std::string declared = numbered_vehicle_key(key);
   for (const ParameterInfo& info : parameter_infos())
-    if (info.key == key) return &info;
+    if (info.key == declared) return &info;
   return nullptr;
 }
 

@@ -9,6 +9,11 @@ namespace vbi {
 void declare_bridge(ParameterList& l, RunParameters& p);
 void declare_vehicle(ParameterList& l, RunParameters& p);
 void declare_traffic(ParameterList& l, RunParameters& p);
+/// The changes to a preset, as `prefix` + body_mass, ... (`of_vehicle` ends each help text).
+void declare_vehicle_changes(ParameterList& l, VehicleChanges& c, const std::string& prefix,
+                             const std::string& of_vehicle);
+/// The keys vehicle.<number>.* of a further vehicle.
+void declare_further_vehicle(ParameterList& l, FurtherVehicleKeys& v, const std::string& number);
 void declare_road(ParameterList& l, RunParameters& p);
 void declare_solver(ParameterList& l, RunParameters& p);
 void declare_output(ParameterList& l, RunParameters& p);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <type_traits>
 
@@ -37,8 +38,34 @@ void apply_speed_profile(VehicleMotion& motion) {
 
 }  // namespace
 
+std::size_t vehicle_section_count(const Config& config) {
+  std::set<long> numbers;
+  for (const auto& [k, text] : config.given()) {
+    const std::string declared = numbered_vehicle_key(k);
+    if (declared == k) continue;
+    const long n = std::stol(k.substr(8, k.find('.', 8) - 8));
+    if (n < 2)
+      throw InputError(k, text,
+                       "vehicle 1 is the [vehicle] section (vehicle.*); the further vehicles are "
+                       "[vehicle.2], [vehicle.3], ...");
+    if (n > 1001)
+      throw InputError(k, text, "at most 1000 further vehicles ([vehicle.2] .. [vehicle.1001])");
+    numbers.insert(n);
+  }
+  long expected = 2;
+  for (long n : numbers) {
+    if (n != expected)
+      throw InputError("vehicle." + std::to_string(n), "",
+                       "there is no [vehicle." + std::to_string(expected) +
+                           "]: number the further vehicles 2, 3, ... without a gap");
+    ++expected;
+  }
+  return numbers.size();
+}
+
 RunParameters read_parameters(const Config& config) {
   RunParameters p;
+  p.further_vehicles.resize(vehicle_section_count(config));
   ParameterList list;
   declare_parameters(list, p);
   // In declaration order, so that the first bad key reported is the same whatever the source.
@@ -55,6 +82,7 @@ RunParameters read_parameters(const Config& config) {
 
 std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& config) {
   RunParameters p;
+  p.further_vehicles.resize(vehicle_section_count(config));
   ParameterList list;
   declare_parameters(list, p);
   for (const ParameterInfo& info : list.infos())
@@ -202,29 +230,35 @@ std::vector<double> per_axle(const char* k, const std::vector<double>& values,
 
 }  // namespace
 
+bool VehicleChanges::changes_rigid_preset() const {
+  return body_mass || body_pitch_inertia || axle_spacing || !axle_offsets.empty() ||
+         !axle_mass.empty() || !suspension_stiffness.empty() || !suspension_damping.empty() ||
+         !tyre_stiffness.empty() || !tyre_damping.empty();
+}
+
 namespace {
 
-/// A multibody vehicle (a preset's data or vehicle.file): only vehicle.gravity changes it; the
-/// rigid presets' keys are refused (its values are in its file).
-VehicleSpec to_multibody_vehicle(const RunParameters& p, const std::string& model,
-                                 MultibodySpec spec) {
+/// A multibody vehicle (a preset's data or a vehicle file): only gravity changes it; the rigid
+/// presets' keys are refused (its values are in its file). `prefix`: vehicle. or vehicle.N.
+VehicleSpec to_multibody_vehicle(const VehicleChanges& c, const std::string& prefix,
+                                 const std::string& model, MultibodySpec spec) {
   const std::vector<std::pair<const char*, bool>> rigid_keys = {
-      {key::body_mass, p.body_mass.has_value()},
-      {key::body_pitch_inertia, p.body_pitch_inertia.has_value()},
-      {key::axle_spacing, p.axle_spacing.has_value()},
-      {key::axle_offsets, !p.axle_offsets.empty()},
-      {key::axle_mass, !p.axle_mass.empty()},
-      {key::suspension_stiffness, !p.suspension_stiffness.empty()},
-      {key::suspension_damping, !p.suspension_damping.empty()},
-      {key::tyre_stiffness, !p.tyre_stiffness.empty()},
-      {key::tyre_damping, !p.tyre_damping.empty()}};
+      {"body_mass", c.body_mass.has_value()},
+      {"body_pitch_inertia", c.body_pitch_inertia.has_value()},
+      {"axle_spacing", c.axle_spacing.has_value()},
+      {"axle_offsets", !c.axle_offsets.empty()},
+      {"axle_mass", !c.axle_mass.empty()},
+      {"suspension_stiffness", !c.suspension_stiffness.empty()},
+      {"suspension_damping", !c.suspension_damping.empty()},
+      {"tyre_stiffness", !c.tyre_stiffness.empty()},
+      {"tyre_damping", !c.tyre_damping.empty()}};
   for (const auto& [k, given] : rigid_keys)
     if (given)
       throw InputError(
-          k, "",
+          prefix + k, "",
           "changes the rigid presets (quarter_car, half_car, multi_axle) only: " + model +
               " is a multibody vehicle whose values are in its file (" + spec.source + ")");
-  if (p.gravity) spec.gravity = *p.gravity;
+  if (c.gravity) spec.gravity = *c.gravity;
   VehicleSpec v;
   v.gravity = spec.gravity;
   v.multibody = std::make_shared<const MultibodySpec>(std::move(spec));
@@ -235,41 +269,43 @@ VehicleSpec to_multibody_vehicle(const RunParameters& p, const std::string& mode
   return v;
 }
 
-}  // namespace
-
-VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
+/// The preset or file `model` with the changes `c` (keys `prefix` + name).
+VehicleSpec vehicle_with(const VehicleChanges& c, const std::string& prefix,
+                         const std::string& model, const std::string& file) {
   if (model == "file") {
-    if (p.vehicle_file.empty())
-      throw InputError(key::vehicle_file, "",
-                       "vehicle.model = file needs vehicle.file (an INI file of the vehicle)");
-    return to_multibody_vehicle(p, model,
-                                keyed([&] { return read_multibody_file(p.vehicle_file); }));
+    if (file.empty())
+      throw InputError(prefix + "file", "",
+                       prefix + "model = file needs " + prefix +
+                           "file (an INI file of the vehicle)");
+    return to_multibody_vehicle(c, prefix, model, keyed([&] { return read_multibody_file(file); }));
   }
-  if (!p.vehicle_file.empty())
-    throw InputError(key::vehicle_file, p.vehicle_file,
-                     "is read only with vehicle.model = file (vehicle.model is " + model + ")");
+  if (!file.empty())
+    throw InputError(prefix + "file", file,
+                     "is read only with " + prefix + "model = file (" + prefix + "model is " +
+                         model + ")");
   const VehiclePreset* preset = find_vehicle_preset(model);
-  if (preset == nullptr) throw InputError(key::model, model, "is not a vehicle preset");
+  if (preset == nullptr) throw InputError(prefix + "model", model, "is not a vehicle preset");
   if (const auto multibody = multibody_of(*preset))
-    return to_multibody_vehicle(p, model, *multibody);
+    return to_multibody_vehicle(c, prefix, model, *multibody);
   VehicleSpec spec = preset->spec;
-  if (p.body_mass) spec.body_mass = *p.body_mass;
-  if (p.body_pitch_inertia) spec.body_pitch_inertia = *p.body_pitch_inertia;
-  if (p.gravity) spec.gravity = *p.gravity;
+  if (c.body_mass) spec.body_mass = *c.body_mass;
+  if (c.body_pitch_inertia) spec.body_pitch_inertia = *c.body_pitch_inertia;
+  if (c.gravity) spec.gravity = *c.gravity;
   // The axle positions: the offsets if given (not for a vehicle without pitch, whose one axle is
   // under the centre of mass), else a two-axle preset's spacing, else the preset's own.
+  const std::string offsets_key = prefix + "axle_offsets";
   std::vector<double> offsets;
-  if (spec.pitch && !p.axle_offsets.empty()) {
-    offsets = p.axle_offsets;
+  if (spec.pitch && !c.axle_offsets.empty()) {
+    offsets = c.axle_offsets;
     if (spec.axles.size() == 2 && offsets.size() != 2)
-      throw InputError(key::axle_offsets, join_numbers(offsets, ","),
+      throw InputError(offsets_key, join_numbers(offsets, ","),
                        model + " has two axles; use multi_axle for more");
     if (offsets.size() < 2)
-      throw InputError(key::axle_offsets, join_numbers(offsets, ","), "needs at least two axles");
-  } else if (spec.pitch && spec.axles.size() == 2 && p.axle_spacing) {
-    offsets = {*p.axle_spacing / 2, -*p.axle_spacing / 2};
+      throw InputError(offsets_key, join_numbers(offsets, ","), "needs at least two axles");
+  } else if (spec.pitch && spec.axles.size() == 2 && c.axle_spacing) {
+    offsets = {*c.axle_spacing / 2, -*c.axle_spacing / 2};
   } else if (spec.axles.empty()) {
-    throw InputError(key::axle_offsets, "", model + " needs the list of axle offsets [m]");
+    throw InputError(offsets_key, "", model + " needs the list of axle offsets [m]");
   }
   if (!offsets.empty()) {
     const Axle like = spec.axles.empty() ? find_vehicle_preset("quarter_car")->spec.axles.front()
@@ -280,14 +316,14 @@ VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
   const std::size_t n = spec.axles.size();
   const auto apply = [&](const char* k, const std::vector<double>& values, double Axle::*field) {
     if (values.empty()) return;
-    const std::vector<double> v = per_axle(k, values, n);
+    const std::vector<double> v = per_axle((prefix + k).c_str(), values, n);
     for (std::size_t i = 0; i < n; ++i) spec.axles[i].*field = v[i];
   };
-  apply(key::axle_mass, p.axle_mass, &Axle::unsprung_mass);
-  apply(key::suspension_stiffness, p.suspension_stiffness, &Axle::suspension_stiffness);
-  apply(key::suspension_damping, p.suspension_damping, &Axle::suspension_damping);
-  apply(key::tyre_stiffness, p.tyre_stiffness, &Axle::tyre_stiffness);
-  apply(key::tyre_damping, p.tyre_damping, &Axle::tyre_damping);
+  apply("axle_mass", c.axle_mass, &Axle::unsprung_mass);
+  apply("suspension_stiffness", c.suspension_stiffness, &Axle::suspension_stiffness);
+  apply("suspension_damping", c.suspension_damping, &Axle::suspension_damping);
+  apply("tyre_stiffness", c.tyre_stiffness, &Axle::tyre_stiffness);
+  apply("tyre_damping", c.tyre_damping, &Axle::tyre_damping);
   keyed([&] {
     validate(spec);
     return 0;
@@ -295,8 +331,16 @@ VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
   return spec;
 }
 
-std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicle1,
-                                      const VehicleMotion& motion1, double bridge_length) {
+}  // namespace
+
+VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
+  return vehicle_with(p.vehicle_changes, "vehicle.", model, p.vehicle_file);
+}
+
+namespace {
+
+/// The further vehicles of the traffic.* lists, one entry each (the shorthand of the sections).
+std::vector<FurtherVehicleKeys> listed_vehicles(const RunParameters& p) {
   // How many vehicles are listed: the longest list; lists of one value (or none) with
   // traffic.count give that many.
   std::size_t n_list = 0;
@@ -321,101 +365,173 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
         key::traffic_count, std::to_string(*p.traffic_count),
         "at most the " + std::to_string(n) + " further vehicles listed (" + longest + ")");
   const std::size_t present = p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
-  std::vector<TrafficMember> out;
-  if (present == 0) return out;
 
   // Each list: one value for every vehicle or one per vehicle.
-  const auto check = [&](const char* k, std::size_t size, const std::string& text) {
-    if (size > 1 && size != n)
+  const auto check = [&](const char* k, const auto& list) {
+    if (list.size() > 1 && list.size() != n) {
+      std::string text;
+      for (const auto& v : list) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
+          text += (text.empty() ? "" : ",") + format_number(v);
+        else
+          text += (text.empty() ? "" : ",") + v;
+      }
       throw InputError(k, text,
                        "give one value or one per further vehicle (" + std::to_string(n) +
                            " listed: " + longest + ")");
-  };
-  const auto text_of = [](const auto& list) {
-    std::string t;
-    for (const auto& v : list) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
-        t += (t.empty() ? "" : ",") + format_number(v);
-      else
-        t += (t.empty() ? "" : ",") + v;
     }
-    return t;
   };
-  check(key::traffic_models, p.traffic_models.size(), text_of(p.traffic_models));
-  check(key::traffic_forces, p.traffic_forces.size(), text_of(p.traffic_forces));
-  check(key::traffic_speeds, p.traffic_speeds.size(), text_of(p.traffic_speeds));
-  check(key::traffic_starts, p.traffic_starts.size(), text_of(p.traffic_starts));
-  check(key::traffic_start_times, p.traffic_start_times.size(), text_of(p.traffic_start_times));
-  check(key::traffic_directions, p.traffic_directions.size(), text_of(p.traffic_directions));
-  check(key::traffic_accelerations, p.traffic_accelerations.size(),
-        text_of(p.traffic_accelerations));
-  const auto at = [](const auto& list, std::size_t j, auto fallback) {
-    return list.empty() ? fallback : list.size() == 1 ? list.front() : list[j];
+  check(key::traffic_models, p.traffic_models);
+  check(key::traffic_forces, p.traffic_forces);
+  check(key::traffic_speeds, p.traffic_speeds);
+  check(key::traffic_starts, p.traffic_starts);
+  check(key::traffic_start_times, p.traffic_start_times);
+  check(key::traffic_directions, p.traffic_directions);
+  check(key::traffic_accelerations, p.traffic_accelerations);
+  const auto at = [](const auto& list, std::size_t j) -> std::optional<double> {
+    if (list.empty()) return std::nullopt;
+    return list.size() == 1 ? list.front() : list[j];
   };
-
-  const bool forces = std::holds_alternative<MovingForceLoad>(vehicle1);
-  if (!forces && !p.traffic_forces.empty())
-    throw InputError(key::traffic_forces, text_of(p.traffic_forces),
-                     "is for moving forces (vehicle.model = moving_force); vehicles weigh what "
-                     "their preset weighs");
-  double longest_vehicle = load_length(vehicle1);
+  const auto word_at = [](const std::vector<std::string>& list, std::size_t j) {
+    return list.empty() ? std::string() : list.size() == 1 ? list.front() : list[j];
+  };
+  std::vector<FurtherVehicleKeys> out(present);
   for (std::size_t j = 0; j < present; ++j) {
-    TrafficMember m;
-    const std::string model = at(p.traffic_models, j, p.vehicle_model);
-    const std::string label = "vehicle " + std::to_string(j + 2) + ": ";
+    FurtherVehicleKeys& v = out[j];
+    v.model = word_at(p.traffic_models, j);
+    v.force = at(p.traffic_forces, j);
+    v.speed = at(p.traffic_speeds, j);
+    v.start = at(p.traffic_starts, j);
+    v.start_time = at(p.traffic_start_times, j);
+    v.acceleration = at(p.traffic_accelerations, j);
+    v.direction = word_at(p.traffic_directions, j);
+  }
+  return out;
+}
+
+/// Each change of `own` where given, else that of `base`.
+VehicleChanges over(const VehicleChanges& base, const VehicleChanges& own) {
+  VehicleChanges c = base;
+  const auto take = [](auto& to, const auto& from, bool given) {
+    if (given) to = from;
+  };
+  take(c.body_mass, own.body_mass, own.body_mass.has_value());
+  take(c.body_pitch_inertia, own.body_pitch_inertia, own.body_pitch_inertia.has_value());
+  take(c.axle_spacing, own.axle_spacing, own.axle_spacing.has_value());
+  take(c.gravity, own.gravity, own.gravity.has_value());
+  take(c.axle_offsets, own.axle_offsets, !own.axle_offsets.empty());
+  take(c.axle_mass, own.axle_mass, !own.axle_mass.empty());
+  take(c.suspension_stiffness, own.suspension_stiffness, !own.suspension_stiffness.empty());
+  take(c.suspension_damping, own.suspension_damping, !own.suspension_damping.empty());
+  take(c.tyre_stiffness, own.tyre_stiffness, !own.tyre_stiffness.empty());
+  take(c.tyre_damping, own.tyre_damping, !own.tyre_damping.empty());
+  return c;
+}
+
+bool any_traffic_list(const RunParameters& p) {
+  return !p.traffic_models.empty() || !p.traffic_forces.empty() || !p.traffic_speeds.empty() ||
+         !p.traffic_starts.empty() || !p.traffic_start_times.empty() ||
+         !p.traffic_directions.empty() || !p.traffic_accelerations.empty();
+}
+
+}  // namespace
+
+std::vector<FurtherVehicleKeys> further_vehicles(const RunParameters& p) {
+  if (p.further_vehicles.empty()) return listed_vehicles(p);
+  if (any_traffic_list(p))
+    throw InputError("traffic.models", "",
+                     "the further vehicles are [vehicle.N] sections here: give each one's "
+                     "values there (vehicle.N.model, vehicle.N.speed, ...), not also as the "
+                     "traffic.* lists");
+  const std::size_t n = p.further_vehicles.size();
+  if (p.traffic_count && static_cast<std::size_t>(*p.traffic_count) > n)
+    throw InputError(key::traffic_count, std::to_string(*p.traffic_count),
+                     "at most the " + std::to_string(n) + " further vehicles given ([vehicle.2] .. " +
+                         "[vehicle." + std::to_string(n + 1) + "])");
+  const std::size_t present = p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
+  return {p.further_vehicles.begin(), p.further_vehicles.begin() + static_cast<long>(present)};
+}
+
+std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicle1,
+                                      const VehicleMotion& motion1, double bridge_length) {
+  const std::vector<FurtherVehicleKeys> further = further_vehicles(p);
+  // An error names the key the user wrote: vehicle.N.<field>, or its list (the value labelled).
+  const bool sections = !p.further_vehicles.empty();
+  const auto key_for = [&](std::size_t j, const char* field, const char* list) {
+    return sections ? "vehicle." + std::to_string(j + 2) + "." + field : std::string(list);
+  };
+  const auto value_for = [&](std::size_t j, const std::string& value) {
+    return sections ? value : "vehicle " + std::to_string(j + 2) + ": " + value;
+  };
+  const bool forces = std::holds_alternative<MovingForceLoad>(vehicle1);
+  std::vector<TrafficMember> out;
+  double longest_vehicle = load_length(vehicle1);
+  for (std::size_t j = 0; j < further.size(); ++j) {
+    const FurtherVehicleKeys& v = further[j];
+    const std::string model = v.model.empty() ? p.vehicle_model : v.model;
+    if (!forces && v.force)
+      throw InputError(key_for(j, "force", key::traffic_forces),
+                       value_for(j, format_number(*v.force)),
+                       "is for moving forces (vehicle.model = moving_force); vehicles weigh what "
+                       "their preset weighs");
     if ((model == "moving_force") != forces)
       throw InputError(
-          key::traffic_models, label + model,
+          key_for(j, "model", key::traffic_models), value_for(j, model),
           "all vehicles or all moving forces, not a mix (vehicle.model = " + p.vehicle_model + ")");
+    TrafficMember m;
+    const bool as_vehicle1 = model == p.vehicle_model && (v.file.empty() || v.file == p.vehicle_file);
     if (forces) {
-      m.load = MovingForceLoad{at(p.traffic_forces, j, p.force.force)};
-    } else if (model == p.vehicle_model) {
+      m.load = MovingForceLoad{v.force.value_or(p.force.force)};
+    } else if (as_vehicle1 && !v.changes.changes_rigid_preset() && !v.changes.gravity) {
       m.load = vehicle1;  // the same vehicle, with the vehicle.* changes
-    } else if (model == "file") {
-      m.load = to_vehicle(p, model);  // the vehicle of vehicle.file
     } else {
-      const VehiclePreset* preset = find_vehicle_preset(model);
-      if (preset == nullptr)
-        throw InputError(key::traffic_models, label + model, "is not a vehicle preset");
-      if (preset->multibody_data == nullptr && preset->spec.axles.empty())
-        throw InputError(key::traffic_models, label + model,
+      // Its preset or file with its own changes (vehicle 1's too where it is vehicle 1's model);
+      // gravity is vehicle 1's unless its own is given.
+      VehicleChanges c = as_vehicle1 ? over(p.vehicle_changes, v.changes) : v.changes;
+      if (!c.gravity) c.gravity = p.vehicle_changes.gravity;
+      const std::string file = !v.file.empty() ? v.file : model == "file" ? p.vehicle_file : "";
+      const VehiclePreset* preset = model == "file" ? nullptr : find_vehicle_preset(model);
+      if (!sections && preset != nullptr && preset->multibody_data == nullptr &&
+          preset->spec.axles.empty())
+        throw InputError(key::traffic_models, value_for(j, model),
                          "needs its axle offsets, which only vehicle 1 has (vehicle.axle_offsets): "
-                         "give it as vehicle.model too, or another preset");
-      m.load = preset_vehicle(*preset);
+                         "give it as vehicle.model too, a [vehicle.N] section, or another preset");
+      m.load = vehicle_with(c, sections ? "vehicle." + std::to_string(j + 2) + "." : "vehicle.",
+                            model, file);
     }
     longest_vehicle = std::max(longest_vehicle, load_length(m.load));
-    m.motion.speed = at(p.traffic_speeds, j, motion1.speed);
-    m.motion.acceleration = at(p.traffic_accelerations, j, 0.0);
-    m.motion.start_time = at(p.traffic_start_times, j, 0.0);
-    m.motion.direction = at(p.traffic_directions, j, std::string("forward")) == "backward"
-                             ? Direction::backward
-                             : Direction::forward;
+    m.motion.speed = v.speed.value_or(motion1.speed);
+    m.motion.acceleration = v.acceleration.value_or(0.0);
+    m.motion.start_time = v.start_time.value_or(0.0);
+    m.motion.direction = v.direction == "backward" ? Direction::backward : Direction::forward;
     out.push_back(std::move(m));
   }
   // The starts: given, or a convoy at the headway behind vehicle 1 (forward) and from the mirror
-  // of vehicle 1's start on (backward).
-  if (!p.traffic_starts.empty()) {
-    for (std::size_t j = 0; j < present; ++j) out[j].motion.start = at(p.traffic_starts, j, 0.0);
-  } else {
-    std::size_t n_forward = 0, n_backward = 0;
-    for (const TrafficMember& m : out)
-      (m.motion.direction == Direction::forward ? n_forward : n_backward) += 1;
-    if ((n_forward > 0 || n_backward > 1) && !p.traffic_headway)
-      throw InputError(key::traffic_headway, "",
-                       "give traffic.starts or traffic.headway (the front-to-front distance of a "
-                       "convoy) [m]");
-    if (p.traffic_headway && !(*p.traffic_headway > longest_vehicle))
-      throw InputError(key::traffic_headway, format_number(*p.traffic_headway),
-                       "must exceed the longest vehicle, " + format_number(longest_vehicle) +
-                           " m front to last axle (the vehicles of a convoy must not overlap) [m]");
-    const double headway = p.traffic_headway.value_or(0.0);
-    std::size_t forward = 0, backward = 0;
-    for (TrafficMember& m : out) {
-      if (m.motion.direction == Direction::forward)
-        m.motion.start = motion1.start - static_cast<double>(++forward) * headway;
-      else
-        m.motion.start = bridge_length - motion1.start + static_cast<double>(backward++) * headway;
-    }
+  // of vehicle 1's start on (backward), of the vehicles whose start is not given.
+  std::size_t n_forward = 0, n_backward = 0;
+  for (std::size_t j = 0; j < out.size(); ++j)
+    if (!further[j].start)
+      (out[j].motion.direction == Direction::forward ? n_forward : n_backward) += 1;
+  if ((n_forward > 0 || n_backward > 1) && !p.traffic_headway)
+    throw InputError(key::traffic_headway, "",
+                     sections ? "give each further vehicle's vehicle.N.start, or traffic.headway "
+                                "(the front-to-front distance of a convoy) [m]"
+                              : "give traffic.starts or traffic.headway (the front-to-front "
+                                "distance of a convoy) [m]");
+  if (n_forward + n_backward > 0 && p.traffic_headway && !(*p.traffic_headway > longest_vehicle))
+    throw InputError(key::traffic_headway, format_number(*p.traffic_headway),
+                     "must exceed the longest vehicle, " + format_number(longest_vehicle) +
+                         " m front to last axle (the vehicles of a convoy must not overlap) [m]");
+  const double headway = p.traffic_headway.value_or(0.0);
+  std::size_t forward = 0, backward = 0;
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    VehicleMotion& motion = out[j].motion;
+    if (further[j].start)
+      motion.start = *further[j].start;
+    else if (motion.direction == Direction::forward)
+      motion.start = motion1.start - static_cast<double>(++forward) * headway;
+    else
+      motion.start = bridge_length - motion1.start + static_cast<double>(backward++) * headway;
   }
   return out;
 }
@@ -511,10 +627,16 @@ Scenario read_scenario(const Config& config) { return to_scenario(read_parameter
 
 std::string parameter_table_markdown() {
   std::string out = "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  // A `|` inside a cell (the choices a | b) would end it: markdown reads `\|` as the character.
+  const auto cell = [](std::string text) {
+    for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2))
+      text.replace(at, 1, "\\|");
+    return text;
+  };
   for (const ParameterInfo& i : parameter_infos()) {
     out += "| `" + i.key + "` | " + i.unit + " | " +
-           (i.default_text.empty() ? "" : "`" + i.default_text + "`") + " | " + i.allowed + " | " +
-           i.help + " |\n";
+           (i.default_text.empty() ? "" : "`" + cell(i.default_text) + "`") + " | " +
+           cell(i.allowed) + " | " + cell(i.help) + " |\n";
   }
   out +=
       "\nVehicle presets (`vehicle.model`; the `vehicle.*` keys marked `preset` change their "

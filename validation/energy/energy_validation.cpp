@@ -60,12 +60,10 @@ Scenario make_scenario(const std::string& integrator, double dt, bool articulate
   RunParameters p = read_parameters(config);
   p.vehicle_model = "file";
   p.vehicle_file = std::string(VBI_SOURCE_DIR) + "/validation/energy/tractor_semitrailer_undamped.ini";
-  p.body_mass.reset();
-  p.axle_mass.clear();
-  p.suspension_stiffness.clear();
-  p.suspension_damping.clear();
-  p.tyre_stiffness.clear();
-  p.tyre_damping.clear();
+  // The file's values, not the quarter car's changes; the same gravity.
+  const std::optional<double> gravity = p.vehicle_changes.gravity;
+  p.vehicle_changes = VehicleChanges{};
+  p.vehicle_changes.gravity = gravity;
   return to_scenario(p);
 }
 

@@ -21,6 +21,30 @@
 
 namespace vbi {
 
+/// Changes to a vehicle preset's values (vehicle.* for vehicle 1, vehicle.N.* for vehicle N);
+/// unset or empty = the preset's.
+struct VehicleChanges {
+  std::optional<double> body_mass, body_pitch_inertia, axle_spacing, gravity;
+  std::vector<double> axle_offsets, axle_mass, suspension_stiffness, suspension_damping,
+      tyre_stiffness, tyre_damping;  ///< one value or one per axle
+  /// Whether any value other than gravity is given (a multibody vehicle takes gravity only).
+  bool changes_rigid_preset() const;
+};
+
+/// A further vehicle N >= 2 (section [vehicle.N], keys vehicle.N.*; or one entry of the
+/// traffic.* lists, their shorthand). Unset = as vehicle 1, or the default named.
+struct FurtherVehicleKeys {
+  std::string model;  ///< empty = vehicle.model
+  std::string file;   ///< model = file: empty = vehicle.file
+  VehicleChanges changes;  ///< of its preset; where its model is vehicle 1's, vehicle 1's apply
+  std::optional<double> force;         ///< [N]; unset = vehicle.force
+  std::optional<double> speed;         ///< [m/s]; unset = vehicle 1's at t = 0
+  std::optional<double> start;         ///< [m]; unset = its place in a convoy (traffic.headway)
+  std::optional<double> start_time;    ///< [s]; unset = 0
+  std::optional<double> acceleration;  ///< [m/s^2]; unset = 0
+  std::string direction;               ///< forward | backward; empty = forward
+};
+
 /// The user-facing view of every key, in SI units. Defaults come from the library's own specs
 /// (BeamSpec, RayleighSpec, WilsonOptions, ...) and the vehicle presets.
 struct RunParameters {
@@ -34,13 +58,13 @@ struct RunParameters {
   MovingForceLoad force;
   std::string vehicle_file;  ///< vehicle.file: a multibody vehicle (vehicle.model = file)
   VehicleMotion motion;
-  /// Changes to the preset's values; unset = the preset's.
-  std::optional<double> body_mass, body_pitch_inertia, axle_spacing, gravity;
-  std::vector<double> axle_offsets, axle_mass, suspension_stiffness, suspension_damping,
-      tyre_stiffness, tyre_damping;  ///< empty = the preset's; one value or one per axle
+  VehicleChanges vehicle_changes;  ///< vehicle.body_mass, ...
 
-  /// traffic.*: the further vehicles, one list entry per vehicle (one value = every vehicle);
-  /// all empty and traffic_count unset = vehicle 1 alone.
+  /// [vehicle.N] sections, N = 2, 3, ... in order (FurtherVehicleKeys); not with the lists.
+  std::vector<FurtherVehicleKeys> further_vehicles;
+  /// traffic.*: the further vehicles as lists, one entry per vehicle (one value = every vehicle),
+  /// the shorthand of the sections; all empty, no section and traffic_count unset = vehicle 1
+  /// alone.
   std::vector<std::string> traffic_models;  ///< empty = vehicle.model for each
   std::vector<double> traffic_forces, traffic_speeds, traffic_starts, traffic_start_times,
       traffic_accelerations;  ///< [N], [m/s], [m], [s], [m/s^2]; empty = the defaults
@@ -104,7 +128,11 @@ void declare_parameters(ParameterList& list, RunParameters& p);
 
 /// The declarations of the default parameters (for --help and the key tables).
 const std::vector<ParameterInfo>& parameter_infos();
-/// The declaration of `key`, or nullptr for a key vbi does not declare.
+/// `key` with the number of a further vehicle as <n> (vehicle.3.speed -> vehicle.<n>.speed, the
+/// spelling of its declaration); any other key as it is.
+std::string numbered_vehicle_key(const std::string& key);
+/// The declaration of `key` (vehicle.3.speed: that of vehicle.<n>.speed), or nullptr for a key
+/// vbi does not declare.
 const ParameterInfo* parameter_info(const std::string& key);
 /// Every declared key, in declaration order (the candidates of a "did you mean" hint).
 std::vector<std::string> declared_keys();
@@ -138,6 +166,13 @@ auto with_key_locations(const Config& config, Body&& body) -> decltype(body()) {
 Scenario to_scenario(const RunParameters& p);
 /// The `vehicle.*` keys applied to the preset `model` (a vehicle, not moving_force).
 VehicleSpec to_vehicle(const RunParameters& p, const std::string& model);
+/// The further vehicles of `p` as sections: its [vehicle.N] sections, or the entries of the
+/// traffic.* lists (their shorthand), the first traffic.count of them. Throws InputError naming
+/// the key (a list of another length, the lists beside a section).
+std::vector<FurtherVehicleKeys> further_vehicles(const RunParameters& p);
+/// How many [vehicle.N] sections `config` has (N = 2, 3, ... without a gap). Throws InputError
+/// naming the key for vehicle.1.* or a gap.
+std::size_t vehicle_section_count(const Config& config);
 /// The further vehicles of the traffic.* keys (empty: none), for a scenario whose vehicle 1 is
 /// `vehicle1` moving as `motion1` (its speed at t = 0 resolved) on a bridge of length
 /// `bridge_length` [m]. Throws InputError naming the key.
