@@ -9,6 +9,7 @@
 #include <memory>
 #include <set>
 
+#include "ensemble_shorthand.hpp"
 #include "keys.hpp"
 #include "vbi/analysis/recorded_columns.hpp"
 #include "vbi/core/number_format.hpp"
@@ -146,24 +147,16 @@ std::optional<double> exact_level(const ExactLevels& exact, const std::string& k
 
 StudyCondition read_condition(const Config& config, const RunParameters& p, ExactLevels& exact) {
   StudyCondition c;
-  if (p.study_condition.empty()) {
+  std::string levels_key = key::study_levels;  // the key the levels were written as
+  if (const std::optional<ShorthandLevels> shorthand = shorthand_condition(p)) {
     if (config.has(key::study_levels) || config.has(key::study_labels))
       throw InputError(config.has(key::study_levels) ? key::study_levels : key::study_labels, "",
                        "needs study.condition (the key whose levels these are)");
-    // The ensemble.* shorthand: damping levels, ascending.
-    c.key = key::damping_ratio;
-    const std::vector<double>& z = p.ensemble_damping_ratios;
-    for (std::size_t i = 1; i < z.size(); ++i)
-      if (!(z[i] > z[i - 1])) {
-        std::string text;
-        for (double v : z) text += (text.empty() ? "" : ",") + format_number(v);
-        throw InputError(key::ensemble_damping_ratios, text,
-                         "must increase strictly (the first is the reference level)");
-      }
-    for (double v : z) {
-      exact[c.key][c.values.size()] = v;
-      c.values.push_back(format_number(v));
-    }
+    c.key = shorthand->key;
+    c.values = shorthand->values;
+    for (std::size_t i = 0; i < shorthand->exact.size(); ++i)
+      if (shorthand->exact[i]) exact[c.key][i] = *shorthand->exact[i];
+    levels_key = shorthand->written_as;
   } else {
     c.key = p.study_condition;
     if (!is_declared(c.key))
@@ -178,8 +171,7 @@ StudyCondition read_condition(const Config& config, const RunParameters& p, Exac
     c.values = split_levels(key::study_levels, p.study_levels);
   }
   if (c.values.size() < 2)
-    throw InputError(c.key == p.study_condition ? key::study_levels : key::ensemble_damping_ratios,
-                     c.values.front(),
+    throw InputError(levels_key, c.values.front(),
                      "a condition needs at least two levels: the reference first, then the "
                      "changes to tell from it");
   c.labels = p.study_labels.empty() ? c.values : p.study_labels;
@@ -212,46 +204,14 @@ std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
     taken.insert(k);
     axes.push_back({k, std::move(values)});
   };
-  const auto texts = [](const auto& list) {
-    std::vector<std::string> out;
-    for (const auto& v : list) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
-        out.push_back(format_number(v));
-      else
-        out.push_back(v);
-    }
-    return out;
-  };
-  const bool shorthand = p.study_condition.empty();
   std::set<std::string> user_axes;  // a study.axis entry replaces the shorthand's default axis
   for (const auto& [entry, text] : config.given())
     if (entry.rfind(key::study_axis_prefix, 0) == 0)
       user_axes.insert(entry.substr(std::string(key::study_axis_prefix).size()));
-  const auto by_default = [&](const std::string& k) { return shorthand && !user_axes.count(k); };
-  // The ensemble.* axes, in the seed study's order (vehicle, road class, speed); without
-  // study.condition they are always there, so that every group is labelled by them.
-  if (!p.ensemble_vehicles.empty() || by_default(key::model))
-    add(key::ensemble_vehicles, key::model,
-        p.ensemble_vehicles.empty() ? std::vector<std::string>{p.vehicle_model}
-                                    : p.ensemble_vehicles);
-  if (!p.ensemble_road_classes.empty()) {
-    if (p.road_profile != "iso8608")
-      throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front(),
-                       "needs road.profile = iso8608");
-    if (p.road_psd_level && p.ensemble_road_classes.size() > 1)
-      throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front() + ",...",
-                       "road.psd_level fixes one level; give either it or several classes");
-  }
-  if (!p.ensemble_road_classes.empty() ||
-      (by_default(key::road_class) && p.road_profile == "iso8608"))
-    add(key::ensemble_road_classes, key::road_class,
-        p.ensemble_road_classes.empty() ? std::vector<std::string>{p.road_class}
-                                        : p.ensemble_road_classes);
-  if (!p.ensemble_speeds.empty() || by_default(key::speed)) {
-    const std::vector<double> speeds =
-        p.ensemble_speeds.empty() ? std::vector<double>{p.motion.speed} : p.ensemble_speeds;
-    for (std::size_t i = 0; i < speeds.size(); ++i) exact[key::speed][i] = speeds[i];
-    add(key::ensemble_speeds, key::speed, texts(speeds));
+  for (const ShorthandLevels& axis : shorthand_axes(p, user_axes)) {
+    for (std::size_t i = 0; i < axis.exact.size(); ++i)
+      if (axis.exact[i]) exact[axis.key][i] = *axis.exact[i];
+    add(axis.written_as, axis.key, axis.values);
   }
   for (const auto& [entry, text] : config.given()) {
     if (entry.rfind(key::study_axis_prefix, 0) != 0) continue;
@@ -278,11 +238,11 @@ std::map<std::string, NoiseSpec> read_noise(const Config& config, const RunParam
       throw InputError(entry, text, "give an RMS or a density for '" + name + "', not both");
     (rms ? n.rms : n.density) = value;
   }
-  if (p.ensemble_noise > 0) {
+  if (const Spelled<double> acc = acceleration_noise_of(p); acc.value > 0) {
     if (noise.count("acc"))
-      throw InputError(key::ensemble_noise, format_number(p.ensemble_noise),
+      throw InputError(acc.written_as, format_number(acc.value),
                        "is the shorthand of study.noise.acc; give one of them");
-    noise["acc"].rms = p.ensemble_noise;
+    noise["acc"].rms = acc.value;
   }
   return noise;
 }
@@ -340,7 +300,7 @@ void check_replicates_differ(const RunParameters& p, const std::vector<Scenario>
     if (n.rms > 0 || n.density > 0) return;
   for (const Scenario& s : cells)
     if (std::holds_alternative<Iso8608RoadSource>(s.road.source)) return;
-  const std::string k = p.study_replicates ? key::study_replicates : key::ensemble_profiles;
+  const std::string k = replicates_of(p).written_as;
   const std::string road = p.road_profile == "file" ? "a measured road" : "a smooth road";
   throw InputError(k, std::to_string(plan.replicates),
                    "every replicate would be identical: nothing random varies between them (" +
@@ -415,13 +375,8 @@ StudyInput read_study(const Config& config) {
   plan.condition = read_condition(config, p, exact);
   plan.axes = read_axes(config, p, plan.condition, exact);
 
-  const auto integer = [](const char* k, double x) {
-    if (x != std::floor(x) || x > 9e15) throw InputError(k, format_number(x), "must be an integer");
-    return static_cast<unsigned long>(x);
-  };
-  plan.replicates = p.study_replicates ? integer(key::study_replicates, *p.study_replicates)
-                                       : p.ensemble_profiles;
-  plan.seed = p.study_seed ? integer(key::study_seed, *p.study_seed) : p.ensemble_seed;
+  plan.replicates = replicates_of(p).value;
+  plan.seed = seed_of(p).value;
   plan.keep_histories = p.ensemble_keep_histories;
   plan.indicators.clear();
   for (const std::string& name : p.study_indicators)  // names checked by the declaration
@@ -441,8 +396,11 @@ StudyInput read_study(const Config& config) {
                          format_number(0.5 * p.study_sampling_rate) + " Hz");
   plan.sensors.noise = read_noise(config, p);
   plan.power.crossings.clear();
-  for (double n : p.study_crossings)
-    plan.power.crossings.push_back(static_cast<std::size_t>(integer(key::study_crossings, n)));
+  for (double n : p.study_crossings) {
+    if (n != std::floor(n) || n > 9e15)
+      throw InputError(key::study_crossings, format_number(n), "must be an integer");
+    plan.power.crossings.push_back(static_cast<std::size_t>(n));
+  }
   plan.power.target_auc = p.study_target_auc;
   plan.power.false_alarm_rate = p.study_false_alarm_rate;
   plan.power.false_detection = p.study_false_detection;
@@ -454,7 +412,7 @@ StudyInput read_study(const Config& config) {
     throw InputError("study.axis", format_number(n_cells) + " cells",
                      "at most 1e5 cells (levels x axis values) in one study");
   if (n_cells * static_cast<double>(plan.replicates) > 1e10)
-    throw InputError(p.study_replicates ? key::study_replicates : key::ensemble_profiles,
+    throw InputError(replicates_of(p).written_as,
                      std::to_string(plan.replicates),
                      "the plan would have " + format_number(n_cells * plan.replicates) +
                          " samples; at most 1e10 in one study");
@@ -493,7 +451,7 @@ StudyInput read_study(const Config& config) {
 
   in.cell_parameters = *cell_parameters;
   // Signals: the given ones, or the seed study's.
-  plan.signals = !p.study_signals.empty() ? p.study_signals : p.ensemble_signals;
+  plan.signals = signals_of(p).value;
   if (plan.signals.empty()) {
     plan.signals = {"axle1_acc"};
     for (const Scenario& s : in.cells)
@@ -556,9 +514,8 @@ StudyInput read_study(const Config& config) {
         varied_key(entry, draw ? key::study_draw_prefix : key::study_scatter_prefix);
     add_draw(entry, k, parse_distribution(entry, text), scatter);
   }
-  if (p.ensemble_speed_scatter > 0)
-    add_draw(key::ensemble_speed_scatter, key::speed,
-             Distribution{Distribution::Kind::normal, 0.0, p.ensemble_speed_scatter}, true);
+  if (const auto scatter = speed_scatter_of(p))
+    add_draw(scatter->written_as, key::speed, scatter->value, true);
   std::sort(plan.draws.begin(), plan.draws.end(),
             [](const StudyDraw& a, const StudyDraw& b) { return a.name() < b.name(); });
 
@@ -622,8 +579,8 @@ Study make_study(const StudyInput& input) {
     return study;
   } catch (const SpecError& e) {
     // The signals may have come from the ensemble.* shorthand: name the key the user wrote.
-    if (e.parameter() == ParameterId::study_signals && input.parameters.study_signals.empty())
-      throw InputError("ensemble.signals", e.value(), e.allowed());
+    if (e.parameter() == ParameterId::study_signals)
+      throw InputError(signals_of(input.parameters).written_as, e.value(), e.allowed());
     throw with_key(e);
   }
 }
