@@ -1,17 +1,12 @@
-// The number formatter of the output files (issue 15, process start: std::to_chars was 4.7 M of
-// the seed run's 22.5 M instructions), against std::to_chars in the same run.
-//
-//   std_to_chars:    std::to_chars(first, last, x), libstdc++'s shortest round-trip text.
-//   write_shortest:  vbi::write_shortest (core/number_format), the same bytes.
-//
-// Both format the same mix, shaped like the seed history (751 rows of 12 columns): times
-// 0.001 k, front-axle positions 0.02 k, displacements ~1e-4 m, accelerations ~0.1 m/s^2,
+// The number formatter of the output files, vbi::write_shortest (core/number_format: the shortest
+// round-trip text, std::to_chars), on a mix shaped like the seed history (751 rows of 12 columns):
+// times 0.001 k, front-axle positions 0.02 k, displacements ~1e-4 m, accelerations ~0.1 m/s^2,
 // contact forces ~86 kN, road heights ~1e-3 m, with every digit of a computed double (sines of
-// irrational arguments) and a few exact zeros, as a history holds. Counter time_per_number
-// (CPU time of one number, shown as e.g. 44.4ns).
+// irrational arguments) and a few exact zeros, as a history holds. Counter time_per_number (CPU
+// time of one number, shown as e.g. 44.4ns). The same benchmark built from another commit
+// measures that commit's formatter (benchmarks/README.md, "The number formatter").
 #include <benchmark/benchmark.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -41,22 +36,6 @@ std::vector<double> history_like_numbers() {
   }
   return x;
 }
-
-void std_to_chars(benchmark::State& state) {
-  const std::vector<double> numbers = history_like_numbers();
-  char buffer[64];
-  for (auto _ : state) {
-    for (const double x : numbers) {
-      const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
-      benchmark::DoNotOptimize(r.ptr);
-      benchmark::ClobberMemory();
-    }
-  }
-  state.counters["time_per_number"] = benchmark::Counter(
-      static_cast<double>(numbers.size()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
-BENCHMARK(std_to_chars);
 
 void write_shortest(benchmark::State& state) {
   const std::vector<double> numbers = history_like_numbers();

@@ -91,8 +91,8 @@ class NumericalError : public std::runtime_error {
   double time_;
 };
 
-/// Formats a double so that it round-trips: the shortest representation, the bytes of std::to_chars
-/// (written by write_shortest, core/number_format.hpp).
+/// Formats a double so that it round-trips: the shortest representation, std::to_chars's text
+/// (write_shortest, core/number_format.hpp).
 std::string format_number(double value);
 
 }  // namespace vbi
