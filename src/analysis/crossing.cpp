@@ -69,14 +69,14 @@ void check_start(const Scenario& s) {
     const double length = load_length(load);
     const std::string label = member_label(k);
     if (load.index() != s.load.index())
-      throw SpecError(ParameterId::traffic_models,
+      throw SpecError("traffic.models",
                       label + (vehicle_of(s) ? "moving_force" : "a vehicle"),
                       "all vehicles or all moving forces: not a mix (vehicle 1 is " +
                           std::string(vehicle_of(s) ? "a vehicle" : "moving_force") + ")");
     if (!std::isfinite(m.start))
       throw SpecError(start_parameter(k), label + format_number(m.start), "must be finite [m]");
     if (!(m.start_time >= 0.0) || !std::isfinite(m.start_time))
-      throw SpecError(ParameterId::traffic_start_times, label + format_number(m.start_time),
+      throw SpecError("traffic.start_times", label + format_number(m.start_time),
                       "must be finite and >= 0 [s]");
     const bool forward = m.direction == Direction::forward;
     if (std::holds_alternative<MovingForceLoad>(load) && (forward ? m.start > 0.0 : m.start < L))
@@ -168,7 +168,7 @@ std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const Crossing
     const double omega_max = system.highest_circular_frequency();
     const double limit = max_stable_step(options, omega_max);
     if (s.solver.dt > limit)
-      throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt),
+      throw SpecError("solver.dt", format_number(s.solver.dt),
                       integrator_name(options) +
                           " with these parameters is only conditionally stable: for the highest "
                           "mode (" +
@@ -246,7 +246,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
                                  double record_from, BridgeSolver* shared_solver,
                                  ApproachMemo* approaches) {
   if (!(s.solver.dt > 0.0) || !std::isfinite(s.solver.dt))
-    throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt), "must be > 0 [s]");
+    throw SpecError("solver.dt", format_number(s.solver.dt), "must be > 0 [s]");
   check_start(s);
   CrossingResult result;
   std::unique_ptr<CrossingSystem> system;

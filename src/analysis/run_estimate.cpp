@@ -18,16 +18,16 @@ RunEstimate estimate_run(const Scenario& s) {
   // of 1e308 m/s).
   if (!(s.solver.dt <= end)) {
     if (s.solver.end_time)
-      throw SpecError(ParameterId::solver_end, format_number(*s.solver.end_time),
+      throw SpecError("solver.end", format_number(*s.solver.end_time),
                       "ends the run before its first step of solver.dt = " +
                           format_number(s.solver.dt) + " s: give a later end or a shorter step");
-    throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt),
+    throw SpecError("solver.dt", format_number(s.solver.dt),
                     "is longer than the run, which ends at t = " + format_number(end) +
                         " s (the vehicle's exit): give a step <= that, or a slower vehicle");
   }
   e.n_steps = std::ceil(end / s.solver.dt);
   if (!(e.n_steps <= 1e12))
-    throw SpecError(s.solver.end_time ? ParameterId::solver_end : ParameterId::solver_dt,
+    throw SpecError(s.solver.end_time ? "solver.end" : "solver.dt",
                     format_number(s.solver.end_time ? *s.solver.end_time : s.solver.dt),
                     "the crossing to t = " + format_number(end) + " s would take " +
                         format_number(e.n_steps) + " steps; at most 1e12");

@@ -27,14 +27,14 @@ const VehicleMotion& motion_of(const Scenario& scenario, int k) {
 
 double load_length(const Load& load) { return axle_distances_behind_front(load).back(); }
 
-ParameterId start_parameter(int k) {
-  return k == 0 ? ParameterId::vehicle_start : ParameterId::traffic_starts;
+const char* start_parameter(int k) {
+  return k == 0 ? "vehicle.start" : "traffic.starts";
 }
-ParameterId speed_parameter(int k) {
-  return k == 0 ? ParameterId::vehicle_speed : ParameterId::traffic_speeds;
+const char* speed_parameter(int k) {
+  return k == 0 ? "vehicle.speed" : "traffic.speeds";
 }
-ParameterId acceleration_parameter(int k) {
-  return k == 0 ? ParameterId::vehicle_acceleration : ParameterId::traffic_accelerations;
+const char* acceleration_parameter(int k) {
+  return k == 0 ? "vehicle.acceleration" : "traffic.accelerations";
 }
 
 std::string member_label(int k) {

@@ -162,11 +162,11 @@ std::vector<double> extract_signal(const HistoryTable& history, const CrossingGe
                             "fewer than 2 samples in the signal's window");
   if (signal.kind == SignalDefinition::Kind::axle_difference) {
     if (g.acceleration != 0.0)
-      throw SpecError(ParameterId::vehicle_acceleration, format_number(g.acceleration),
+      throw SpecError("vehicle.acceleration", format_number(g.acceleration),
                       "the signal axle_difference needs a constant speed (its delay is the axle "
                       "spacing over the speed): 0 [m/s^2]");
     if (g.profile)
-      throw SpecError(ParameterId::vehicle_speed_profile, g.profile->source(),
+      throw SpecError("vehicle.speed_profile", g.profile->source(),
                       "the signal axle_difference needs a constant speed (its delay is the axle "
                       "spacing over the speed): none");
     const double delay = g.distance_behind_front.back() / g.speed;

@@ -24,7 +24,7 @@ SpectralAnalyzer::SpectralAnalyzer(const PsdSettings& settings, double dt)
 
 const Spectrum& SpectralAnalyzer::periodogram(const std::vector<double>& x) {
   if (x.size() > settings_.n_fft)
-    throw SpecError(ParameterId::psd_n_fft, std::to_string(settings_.n_fft),
+    throw SpecError("psd.n_fft", std::to_string(settings_.n_fft),
                     "must be at least the signal length (" + std::to_string(x.size()) +
                         " samples in its window)");
   auto it = estimators_.find(x.size());
@@ -46,7 +46,7 @@ void SpectralAnalyzer::check_band_resolved(const FrequencyBand& band) const {
   const double nyquist = 0.5 / dt_;
   if (!(nyquist > band.high_hz))
     throw SpecError(
-        ParameterId::solver_dt, format_number(dt_),
+        "solver.dt", format_number(dt_),
         "the PSD band [" + format_number(band.low_hz) + ", " + format_number(band.high_hz) +
             "] Hz reaches above the Nyquist frequency 1/(2 dt) = " + format_number(nyquist) +
             " Hz");

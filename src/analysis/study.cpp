@@ -94,10 +94,10 @@ void Study::set_sensor_rate() {
   const double dt0 = cells_.front().solver.dt;
   for (const Scenario& c : cells_) {
     if (c.solver.end_time)
-      throw SpecError(ParameterId::solver_end, format_number(*c.solver.end_time),
+      throw SpecError("solver.end", format_number(*c.solver.end_time),
                       "a study runs every crossing to its exit (solver.end = exit)");
     if (c.solver.dt != dt0 && !(plan_.sensors.sampling_rate_hz > 0))
-      throw SpecError(ParameterId::study_sampling_rate, "",
+      throw SpecError("study.sampling_rate", "",
                       "set the sensors' sampling rate when solver.dt differs between cells");
   }
   const double fs = plan_.sensors.sampling_rate_hz > 0 ? plan_.sensors.sampling_rate_hz : 1 / dt0;
@@ -105,11 +105,11 @@ void Study::set_sensor_rate() {
   frequency_grid_ = SpectralAnalyzer(psd_, sensor_dt_).output_frequencies();
   for (const Scenario& c : cells_) {
     if (fs > 1.0 / c.solver.dt * (1 + 1e-12))
-      throw SpecError(ParameterId::study_sampling_rate, format_number(fs),
+      throw SpecError("study.sampling_rate", format_number(fs),
                       "must not exceed the solver's rate 1/solver.dt = " +
                           format_number(1.0 / c.solver.dt) + " Hz");
     if (plan_.sensors.anti_alias_hz > 0 && !(plan_.sensors.anti_alias_hz < 0.5 / c.solver.dt))
-      throw SpecError(ParameterId::study_anti_alias, format_number(plan_.sensors.anti_alias_hz),
+      throw SpecError("study.anti_alias", format_number(plan_.sensors.anti_alias_hz),
                       "must lie below the solver's Nyquist frequency " +
                           format_number(0.5 / c.solver.dt) + " Hz");
   }
@@ -150,7 +150,7 @@ void Study::build_catalogues() {
     if (signal_units_[j].empty()) {
       std::vector<std::string> names;
       for (const SignalDefinition& d : catalogues_.front().signals()) names.push_back(d.name);
-      throw SpecError(ParameterId::study_signals, plan_.signals[j],
+      throw SpecError("study.signals", plan_.signals[j],
                       "is a signal of none of the study's cells" +
                           did_you_mean(plan_.signals[j], names) +
                           " The first cell's signals: " + join(names, ", "));
@@ -173,7 +173,7 @@ void Study::check_bands_and_windows() const {
       const auto [t0, t1] = window_times(g, catalogues_[c].find(plan_.signals[j])->window);
       const double n = std::floor((t1 - t0) / sensor_dt_ + 1e-9) + 1;
       if (n > static_cast<double>(psd_.n_fft))
-        throw SpecError(ParameterId::psd_n_fft, std::to_string(psd_.n_fft),
+        throw SpecError("psd.n_fft", std::to_string(psd_.n_fft),
                         "must be at least the longest signal window (" + plan_.signals[j] +
                             " in cell " + std::to_string(c) + " at " +
                             format_number(s.motion.speed) + " m/s: " + format_number(n) +

@@ -102,7 +102,7 @@ std::vector<Probe> sensor_probes(const BeamStructure& beam, const SensorLayout& 
   for (const BridgeSensor& sensor : layout.sensors) {
     if (!(sensor.x >= 0.0 && sensor.x <= beam.length()))
       throw SpecError(
-          ParameterId::output_sensors, sensor.name + ":" + format_number(sensor.x),
+          "output.sensors", sensor.name + ":" + format_number(sensor.x),
           "the sensor must lie on the deck, within [0, " + format_number(beam.length()) + "] m");
     const SectionPoint point = beam.section_point(sensor.x);
     const double ej = beam.element_bending_stiffness(point.element);

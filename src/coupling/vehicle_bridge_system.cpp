@@ -63,7 +63,7 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
   for (int k = 0; k < traffic_.n_vehicles(); ++k) {
     const double speed = traffic_.motion(k).speed;
     if (!(speed > 0.0))
-      throw SpecError(k == 0 ? ParameterId::vehicle_speed : ParameterId::traffic_speeds,
+      throw SpecError(k == 0 ? "vehicle.speed" : "traffic.speeds",
                       k == 0 ? format_number(speed)
                              : "vehicle " + std::to_string(k + 1) + ": " + format_number(speed),
                       "must be > 0 [m/s]");

@@ -11,7 +11,7 @@ VehicleOnRoadSystem::VehicleOnRoadSystem(const Vehicle& vehicle, const RoadProfi
 VehicleOnRoadSystem::VehicleOnRoadSystem(const Traffic& traffic, const RoadProfile& road)
     : traffic_(traffic), road_(road) {
   if (traffic_.n_dofs() > max_dofs)
-    throw SpecError(ParameterId::vehicle_axle_count,
+    throw SpecError("vehicle.axle_offsets",
                     std::to_string(traffic_.n_wheels()) + " axles", "too many axles");
   mass_ = traffic_.mass();
   damping_ = traffic_.damping();

@@ -112,98 +112,28 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
   return out;
 }
 
-const char* key_of(ParameterId parameter) {
-  switch (parameter) {
-    case ParameterId::bridge_spans:
-      return key::spans;
-    case ParameterId::bridge_elements_per_span:
-      return key::elements_per_span;
-    case ParameterId::bridge_damage:
-      return key::damage;
-    case ParameterId::bridge_mass_damage:
-      return key::mass_damage;
-    case ParameterId::bridge_stiffness_profile:
-      return key::stiffness_profile;
-    case ParameterId::bridge_mass_profile:
-      return key::mass_profile;
-    case ParameterId::bridge_supports:
-      return key::supports;
-    case ParameterId::bridge_support_damage:
-      return key::support_damage;
-    case ParameterId::output_sensors:
-      return key::output_sensors;
-    case ParameterId::bridge_damping_ratio:
-      return key::damping_ratio;
-    case ParameterId::bridge_damping_modes:
-      return key::damping_modes;
-    case ParameterId::vehicle_speed:
-      return key::speed;
-    case ParameterId::vehicle_start:
-      return key::start;
-    case ParameterId::vehicle_acceleration:
-      return key::acceleration;
-    case ParameterId::vehicle_speed_profile:
-      return key::speed_profile;
-    case ParameterId::vehicle_axle_offsets:
-      return key::axle_offsets;
-    case ParameterId::vehicle_axle_count:
-      return key::axle_offsets;
-    case ParameterId::vehicle_file:
-      return key::vehicle_file;
-    case ParameterId::traffic_models:
-      return key::traffic_models;
-    case ParameterId::traffic_forces:
-      return key::traffic_forces;
-    case ParameterId::traffic_speeds:
-      return key::traffic_speeds;
-    case ParameterId::traffic_starts:
-      return key::traffic_starts;
-    case ParameterId::traffic_start_times:
-      return key::traffic_start_times;
-    case ParameterId::traffic_directions:
-      return key::traffic_directions;
-    case ParameterId::traffic_accelerations:
-      return key::traffic_accelerations;
-    case ParameterId::traffic_headway:
-      return key::traffic_headway;
-    case ParameterId::traffic_count:
-      return key::traffic_count;
-    case ParameterId::road_psd_level:
-      return key::psd_level;
-    case ParameterId::road_n_min:
-      return key::n_min;
-    case ParameterId::road_n_max:
-      return key::n_max;
-    case ParameterId::road_dx:
-      return key::dx;
-    case ParameterId::road_file:
-      return key::file;
-    case ParameterId::road_footprint:
-      return key::footprint;
-    case ParameterId::solver_dt:
-      return key::dt;
-    case ParameterId::solver_end:
-      return key::end;
-    case ParameterId::solver_newmark_beta:
-      return key::newmark_beta;
-    case ParameterId::psd_n_fft:
-      return key::psd_n_fft;
-    case ParameterId::output_psd:
-      return key::output_psd;
-    case ParameterId::ensemble_signals:
-      return key::ensemble_signals;
-    case ParameterId::study_signals:
-      return key::study_signals;
-    case ParameterId::study_sampling_rate:
-      return key::study_sampling_rate;
-    case ParameterId::study_anti_alias:
-      return key::study_anti_alias;
-  }
-  return "";
+InputError with_key(const SpecError& error) {
+  return InputError(error.key(), error.value(), error.allowed());
 }
 
-InputError with_key(const SpecError& error) {
-  return InputError(key_of(error.parameter()), error.value(), error.allowed());
+SpecError as_written(const SpecError& error, const Config& config) {
+  static const std::pair<const char*, const char*> list_fields[] = {
+      {key::traffic_models, "model"},        {key::traffic_forces, "force"},
+      {key::traffic_speeds, "speed"},        {key::traffic_starts, "start"},
+      {key::traffic_start_times, "start_time"}, {key::traffic_directions, "direction"},
+      {key::traffic_accelerations, "acceleration"}};
+  const std::string label = "vehicle ";
+  const std::string& value = error.value();
+  const std::size_t colon = value.find(": ");
+  if (value.rfind(label, 0) != 0 || colon == std::string::npos) return error;
+  const std::string number = value.substr(label.size(), colon - label.size());
+  const std::string section = "vehicle." + number + ".";
+  bool given_as_section = false;
+  for (const auto& [k, text] : config.given()) given_as_section |= k.rfind(section, 0) == 0;
+  if (!given_as_section) return error;
+  for (const auto& [list, field] : list_fields)
+    if (error.key() == list) return SpecError(section + field, value.substr(colon + 2), error.allowed());
+  return error;
 }
 
 namespace {
@@ -215,6 +145,19 @@ auto keyed(F&& f) {
     return f();
   } catch (const SpecError& e) {
     throw with_key(e);
+  }
+}
+
+/// `keyed` for a vehicle whose keys start with `prefix` (vehicle. or vehicle.N.): a SpecError
+/// about a vehicle.* key names that vehicle's own key.
+template <class F>
+auto keyed_for(const std::string& prefix, F&& f) {
+  try {
+    return f();
+  } catch (const SpecError& e) {
+    const std::string vehicle = "vehicle.";
+    if (prefix == vehicle || e.key().rfind(vehicle, 0) != 0) throw with_key(e);
+    throw InputError(prefix + e.key().substr(vehicle.size()), e.value(), e.allowed());
   }
 }
 
@@ -262,7 +205,7 @@ VehicleSpec to_multibody_vehicle(const VehicleChanges& c, const std::string& pre
   VehicleSpec v;
   v.gravity = spec.gravity;
   v.multibody = std::make_shared<const MultibodySpec>(std::move(spec));
-  keyed([&] {
+  keyed_for(prefix, [&] {
     (void)Vehicle(v);  // the assembly's checks: a mechanism, an axle without load
     return 0;
   });
@@ -277,7 +220,7 @@ VehicleSpec vehicle_with(const VehicleChanges& c, const std::string& prefix,
       throw InputError(prefix + "file", "",
                        prefix + "model = file needs " + prefix +
                            "file (an INI file of the vehicle)");
-    return to_multibody_vehicle(c, prefix, model, keyed([&] { return read_multibody_file(file); }));
+    return to_multibody_vehicle(c, prefix, model, keyed_for(prefix, [&] { return read_multibody_file(file); }));
   }
   if (!file.empty())
     throw InputError(prefix + "file", file,
@@ -324,7 +267,7 @@ VehicleSpec vehicle_with(const VehicleChanges& c, const std::string& prefix,
   apply("suspension_damping", c.suspension_damping, &Axle::suspension_damping);
   apply("tyre_stiffness", c.tyre_stiffness, &Axle::tyre_stiffness);
   apply("tyre_damping", c.tyre_damping, &Axle::tyre_damping);
-  keyed([&] {
+  keyed_for(prefix, [&] {
     validate(spec);
     return 0;
   });

@@ -15,12 +15,9 @@ std::string gib(double bytes) { return format_number(std::round(bytes / (1u << 3
 
 void check_run_fits(const RunLimits& limits, const Scenario& scenario, double bridge_copies,
                     double history_copies) {
-  RunEstimate e;
-  try {
-    e = estimate_run(scenario);
-  } catch (const SpecError& error) {
-    throw with_key(error);
-  }
+  // A SpecError of the estimate (a step too large) reaches the caller as it is, to be named as
+  // the configuration gave its key (with_key_locations).
+  const RunEstimate e = estimate_run(scenario);
   const double bridge = e.bridge_bytes * bridge_copies, history = e.history_bytes * history_copies;
   if (bridge + history <= limits.max_memory_bytes && e.seconds <= limits.max_seconds) return;
   const std::string what =
@@ -32,9 +29,9 @@ void check_run_fits(const RunLimits& limits, const Scenario& scenario, double br
       " GiB (--max-memory) and " + format_number(limits.max_seconds) + " s (--max-time)";
   // Blame what dominates: the mesh or the number of steps.
   if (bridge >= history)
-    throw with_key(SpecError(ParameterId::bridge_elements_per_span,
+    throw with_key(SpecError("bridge.elements_per_span",
                              std::to_string(scenario.beam.elements_per_span), what));
-  throw with_key(SpecError(ParameterId::solver_dt, format_number(scenario.solver.dt), what));
+  throw with_key(SpecError("solver.dt", format_number(scenario.solver.dt), what));
 }
 
 void check_study_fits(const RunLimits& limits, const StudyInput& input, int threads) {

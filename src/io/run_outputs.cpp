@@ -48,7 +48,7 @@ RunOutputs run_outputs(const Config& config,
     for (const std::string& name : psd_signals) {
       const SignalDefinition* signal = catalogue.find(name);
       if (signal == nullptr)
-        throw SpecError(ParameterId::output_psd, name,
+        throw SpecError("output.psd", name,
                         "not a signal of this crossing (a history.csv column, or axle_difference "
                         "with two or more axles)");
       const Spectrum& spectrum = analyzer.periodogram(

@@ -579,7 +579,7 @@ Study make_study(const StudyInput& input) {
     return study;
   } catch (const SpecError& e) {
     // The signals may have come from the ensemble.* shorthand: name the key the user wrote.
-    if (e.parameter() == ParameterId::study_signals)
+    if (e.key() == "study.signals")
       throw InputError(signals_of(input.parameters).written_as, e.value(), e.allowed());
     throw with_key(e);
   }

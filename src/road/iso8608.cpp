@@ -45,13 +45,13 @@ void check_range(double x_begin, double x_end) {
 
 void check_dx(double dx) {
   if (!std::isfinite(dx) || !(dx > 0.0)) {
-    throw SpecError(ParameterId::road_dx, format_number(dx), "the sample spacing must be > 0 [m]");
+    throw SpecError("road.dx", format_number(dx), "the sample spacing must be > 0 [m]");
   }
 }
 
 void validate(const Iso8608Spec& spec) {
   if (!std::isfinite(spec.psd_level) || !(spec.psd_level > 0.0)) {
-    throw SpecError(ParameterId::road_psd_level, format_number(spec.psd_level),
+    throw SpecError("road.psd_level", format_number(spec.psd_level),
                     "G_d(n0) must be > 0 [m^3]");
   }
   if (!std::isfinite(spec.waviness) || !(spec.waviness > 0.0)) {
@@ -60,13 +60,13 @@ void validate(const Iso8608Spec& spec) {
   }
   check_dx(spec.dx);
   if (!std::isfinite(spec.n_min) || !(spec.n_min > 0.0)) {
-    throw SpecError(ParameterId::road_n_min, format_number(spec.n_min),
+    throw SpecError("road.n_min", format_number(spec.n_min),
                     "the lowest spatial frequency must be > 0 [cycles/m]");
   }
   const double nyquist = 0.5 / spec.dx;
   if (!std::isfinite(spec.n_max) || !(spec.n_max > spec.n_min) ||
       spec.n_max > nyquist * (1.0 + 1e-12)) {
-    throw SpecError(ParameterId::road_n_max, format_number(spec.n_max),
+    throw SpecError("road.n_max", format_number(spec.n_max),
                     "the highest spatial frequency must be > n_min = " + format_number(spec.n_min) +
                         " and <= 1/(2 dx) = " + format_number(nyquist) + " [cycles/m]");
   }
@@ -96,7 +96,7 @@ Band band_of(const Iso8608Spec& spec, std::size_t n_period) {
   const double k_high =
       std::min(static_cast<double>(n_period / 2), std::floor(spec.n_max * period + 1e-9));
   if (k_low > k_high) {
-    throw SpecError(ParameterId::road_n_max, format_number(spec.n_max),
+    throw SpecError("road.n_max", format_number(spec.n_max),
                     "the band [n_min, n_max] holds no frequency of the grid k / L_p (L_p = " +
                         format_number(period) + " m): widen the band [cycles/m]");
   }
@@ -129,7 +129,7 @@ std::size_t iso8608_period_samples(const Iso8608Spec& spec) {
   const std::size_t n = power_of_two_at_least(needed);
   if (n == 0) {
     const bool band_limits = n_for_band >= static_cast<double>(n_cover);
-    throw SpecError(band_limits ? ParameterId::road_n_min : ParameterId::road_dx,
+    throw SpecError(band_limits ? "road.n_min" : "road.dx",
                     format_number(band_limits ? spec.n_min : spec.dx),
                     "the profile would need more than " + std::to_string(max_period_samples) +
                         " samples at dx = " + format_number(spec.dx) + " m");
@@ -228,7 +228,7 @@ SampledProfile make_iso8608_profile(const Iso8608Spec& spec) {
 
 SampledProfile moving_average(const SampledProfile& profile, double footprint) {
   if (!std::isfinite(footprint) || footprint < 0.0) {
-    throw SpecError(ParameterId::road_footprint, format_number(footprint),
+    throw SpecError("road.footprint", format_number(footprint),
                     "the tyre footprint must be >= 0 [m]");
   }
   if (footprint == 0.0) return profile;

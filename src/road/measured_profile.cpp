@@ -22,7 +22,7 @@ SampledProfile resample(const MeasuredProfile& profile, double x_begin, double x
     const std::string covered =
         xs.empty() ? std::string("no data")
                    : "[" + format_number(xs.front()) + ", " + format_number(xs.back()) + "] m";
-    throw SpecError(ParameterId::road_file, profile.source,
+    throw SpecError("road.file", profile.source,
                     "the profile covers " + covered + ", but the run needs [" +
                         format_number(x_begin) + ", " + format_number(x_end) + "] m");
   }

@@ -108,7 +108,7 @@ double element_factor(const std::vector<DamageRange>& ranges, const FactorProfil
 
 namespace {
 
-void validate_ranges(ParameterId parameter, const std::vector<DamageRange>& ranges, double length) {
+void validate_ranges(const char* parameter, const std::vector<DamageRange>& ranges, double length) {
   for (const DamageRange& d : ranges) {
     const std::string text = format_number(d.x_begin) + ":" + format_number(d.x_end) + ":" +
                              format_number(d.stiffness_factor);
@@ -125,7 +125,7 @@ void validate_ranges(ParameterId parameter, const std::vector<DamageRange>& rang
   }
 }
 
-void validate_profile(ParameterId parameter, const FactorProfile& p, double length) {
+void validate_profile(const char* parameter, const FactorProfile& p, double length) {
   if (p.empty()) return;
   const std::string& name = p.source.empty() ? std::string("the profile") : p.source;
   if (p.x.size() != p.factor.size()) throw SpecError(parameter, name, "needs one factor per point");
@@ -159,7 +159,7 @@ void validate(const BeamSpec& spec) {
   // Single values (spans > 0, E, J, mu > 0) are checked where the keys are read; here the
   // invariants between them.
   if (spec.span_lengths.empty())
-    throw SpecError(ParameterId::bridge_spans, "", "give at least one span length [m]");
+    throw SpecError("bridge.spans", "", "give at least one span length [m]");
   const double length = spec.total_length();
 
   // Supports: on the deck, distinct, each restraining something, together no mechanism.
@@ -171,19 +171,19 @@ void validate(const BeamSpec& spec) {
     const Support& s = supports[i];
     if (!(s.x >= 0.0 && s.x <= length))
       throw SpecError(
-          ParameterId::bridge_supports, support_text(s),
+          "bridge.supports", support_text(s),
           "the support must lie on the deck, within [0, " + format_number(length) + "] m");
     if (i > 0 && s.x - supports[i - 1].x <= coincident)
-      throw SpecError(ParameterId::bridge_supports, support_text(s),
+      throw SpecError("bridge.supports", support_text(s),
                       "two supports at one point (" + format_number(s.x) +
                           " m); give each point one support with both its conditions");
     if (!restrains(s.vertical) && !restrains(s.rotational))
-      throw SpecError(ParameterId::bridge_supports, support_text(s),
+      throw SpecError("bridge.supports", support_text(s),
                       "the support restrains nothing (free:free); remove it");
     for (const SupportCondition* c : {&s.vertical, &s.rotational})
       if (c->kind == SupportCondition::Kind::spring &&
           !(c->stiffness > 0.0 && std::isfinite(c->stiffness)))
-        throw SpecError(ParameterId::bridge_supports, support_text(s),
+        throw SpecError("bridge.supports", support_text(s),
                         "a spring stiffness must be a finite number > 0 [N/m or N m/rad]");
   }
   const std::vector<Support> effective = spec.effective_supports();
@@ -197,7 +197,7 @@ void validate(const BeamSpec& spec) {
   if (!(vertical >= 2 || (vertical >= 1 && rotational >= 1))) {
     std::string listed;
     for (const Support& s : effective) listed += (listed.empty() ? "" : ",") + support_text(s);
-    throw SpecError(ParameterId::bridge_supports, listed,
+    throw SpecError("bridge.supports", listed,
                     "the beam is a mechanism (it can move as a rigid body): it needs two vertical "
                     "restraints (fixed or spring) at different points, or one vertical and one "
                     "rotational");
@@ -209,26 +209,26 @@ void validate(const BeamSpec& spec) {
                              (d.rotational ? "rotational" : "vertical") + ":" +
                              format_number(d.factor);
     if (d.support < 1 || d.support > static_cast<int>(effective.size()))
-      throw SpecError(ParameterId::bridge_support_damage, text,
+      throw SpecError("bridge.support_damage", text,
                       "there are " + std::to_string(effective.size()) +
                           " supports (numbered 1.. from the left)");
     if (!(d.factor > 0.0) || !std::isfinite(d.factor))
-      throw SpecError(ParameterId::bridge_support_damage, text,
+      throw SpecError("bridge.support_damage", text,
                       "the factor must be a finite number > 0");
     const SupportCondition& c =
         d.rotational ? effective[d.support - 1].rotational : effective[d.support - 1].vertical;
     if (c.kind != SupportCondition::Kind::spring)
-      throw SpecError(ParameterId::bridge_support_damage, text,
+      throw SpecError("bridge.support_damage", text,
                       "support " + std::to_string(d.support) + " is " + to_string(c) + " in " +
                           (d.rotational ? "rotation" : "the vertical") +
                           "; only a spring's stiffness can change (give it one in "
                           "bridge.supports)");
   }
 
-  validate_ranges(ParameterId::bridge_damage, spec.damage, length);
-  validate_ranges(ParameterId::bridge_mass_damage, spec.mass_damage, length);
-  validate_profile(ParameterId::bridge_stiffness_profile, spec.stiffness_profile, length);
-  validate_profile(ParameterId::bridge_mass_profile, spec.mass_profile, length);
+  validate_ranges("bridge.damage", spec.damage, length);
+  validate_ranges("bridge.mass_damage", spec.mass_damage, length);
+  validate_profile("bridge.stiffness_profile", spec.stiffness_profile, length);
+  validate_profile("bridge.mass_profile", spec.mass_profile, length);
 }
 
 }  // namespace vbi

@@ -14,7 +14,7 @@ std::vector<double> frequencies_for(const BeamStructure& beam, const RayleighSpe
   const int needed = std::max({damping.mode_i, damping.mode_j, 6});
   const int count = static_cast<int>(std::min<Index>(needed, beam.n_dofs()));
   if (std::max(damping.mode_i, damping.mode_j) > count)
-    throw SpecError(ParameterId::bridge_damping_modes,
+    throw SpecError("bridge.damping_modes",
                     std::to_string(damping.mode_i) + "," + std::to_string(damping.mode_j),
                     "the mesh has only " + std::to_string(beam.n_dofs()) + " modes");
   return lowest_modes(beam, count, false).omega;
@@ -33,7 +33,7 @@ Bridge::Bridge(std::shared_ptr<const BeamStructure> beam, const RayleighSpec& da
   const double wi = omega_[damping_spec_.mode_i - 1], wj = omega_[damping_spec_.mode_j - 1];
   if (!(std::abs(wj - wi) > 1e-9 * wj))
     throw SpecError(
-        ParameterId::bridge_damping_modes,
+        "bridge.damping_modes",
         std::to_string(damping_spec_.mode_i) + "," + std::to_string(damping_spec_.mode_j),
         "the two modes have equal frequencies; choose modes with distinct frequencies");
   const double zeta = damping_spec_.damping_ratio;

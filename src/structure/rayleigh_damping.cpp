@@ -12,9 +12,9 @@ void validate(const RayleighSpec& spec) {
   // invariant between them (and the precondition the fit needs).
   const std::string modes = std::to_string(spec.mode_i) + "," + std::to_string(spec.mode_j);
   if (spec.mode_i < 1 || spec.mode_j < 1)
-    throw SpecError(ParameterId::bridge_damping_modes, modes, "mode numbers start at 1");
+    throw SpecError("bridge.damping_modes", modes, "mode numbers start at 1");
   if (spec.mode_i == spec.mode_j)
-    throw SpecError(ParameterId::bridge_damping_modes, modes, "needs two different modes");
+    throw SpecError("bridge.damping_modes", modes, "needs two different modes");
 }
 
 RayleighCoefficients rayleigh_coefficients(double omega_i, double omega_j, double zeta_i,

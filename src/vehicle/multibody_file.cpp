@@ -26,7 +26,7 @@ std::vector<std::pair<std::string, std::string>> entries_of(const std::string& t
   try {
     parsed = po::parse_config_file(in, po::options_description(), true);
   } catch (const po::error& e) {
-    throw SpecError(ParameterId::vehicle_file, source,
+    throw SpecError("vehicle.file", source,
                     std::string("not a vehicle file: ") + e.what());
   }
   std::vector<std::pair<std::string, std::string>> out;
@@ -84,7 +84,7 @@ class Reader {
  private:
   SpecError error(const std::string& key, const std::string& value,
                   const std::string& allowed) const {
-    return SpecError(ParameterId::vehicle_file,
+    return SpecError("vehicle.file",
                      spec_.source + ": [" + s_.kind + "." + s_.name + "] " + key +
                          (value.empty() ? "" : " = " + value),
                      allowed);
@@ -101,9 +101,9 @@ namespace {
 Matrix read_matrix(const std::string& path, const std::string& where) {
   if (const std::string problem = data_file_problem(path, std::uintmax_t{256} << 20);
       !problem.empty())
-    throw SpecError(ParameterId::vehicle_file, where + " = " + path, problem);
+    throw SpecError("vehicle.file", where + " = " + path, problem);
   std::ifstream in(path);
-  if (!in) throw SpecError(ParameterId::vehicle_file, where + " = " + path, "cannot be read");
+  if (!in) throw SpecError("vehicle.file", where + " = " + path, "cannot be read");
   std::vector<std::vector<double>> rows;
   std::string line;
   int line_number = 0;
@@ -116,13 +116,13 @@ Matrix read_matrix(const std::string& path, const std::string& where) {
     while (std::getline(cells, cell, ',')) {
       const std::optional<double> v = as_finite_number(cell);
       if (!v)
-        throw SpecError(ParameterId::vehicle_file,
+        throw SpecError("vehicle.file",
                         where + " = " + path + " line " + std::to_string(line_number),
                         "'" + cell + "' is not a finite number (rows of comma-separated numbers)");
       row.push_back(*v);
     }
     if (!rows.empty() && row.size() != rows.front().size())
-      throw SpecError(ParameterId::vehicle_file,
+      throw SpecError("vehicle.file",
                       where + " = " + path + " line " + std::to_string(line_number),
                       "has " + std::to_string(row.size()) + " numbers, the first row " +
                           std::to_string(rows.front().size()));
@@ -154,7 +154,7 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
     const auto first = full_key.find('.');
     const auto last = full_key.rfind('.');
     if (first == std::string::npos || (first == last && full_key.rfind("matrices.", 0) != 0))
-      throw SpecError(ParameterId::vehicle_file, source + ": " + full_key,
+      throw SpecError("vehicle.file", source + ": " + full_key,
                       "is not in a section: the sections are [body.NAME], [axle.NAME], "
                       "[spring.NAME] and [hinge.NAME], or [matrices] and [wheel.NAME]");
     Section probe{full_key.substr(0, first), full_key.substr(first + 1, last - first - 1), {}};
@@ -166,7 +166,7 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
     }
     if (probe.kind != "body" && probe.kind != "axle" && probe.kind != "spring" &&
         probe.kind != "hinge" && probe.kind != "wheel" && probe.kind != "matrices")
-      throw SpecError(ParameterId::vehicle_file,
+      throw SpecError("vehicle.file",
                       source + ": [" + probe.kind + "." + probe.name + "]",
                       "is not a section of a vehicle: [body.NAME], [axle.NAME], [spring.NAME], "
                       "[hinge.NAME], or [matrices] with [wheel.NAME]");
@@ -175,7 +175,7 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
     });
     if (it == sections.end()) it = sections.insert(sections.end(), probe);
     if (!it->values.emplace(key, value).second)
-      throw SpecError(ParameterId::vehicle_file,
+      throw SpecError("vehicle.file",
                       source + ": [" + probe.kind + "." + probe.name + "] " + key,
                       "is given twice");
   }
@@ -245,7 +245,7 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
     }
   }
   if (!wheels.empty() && !spec.matrices)
-    throw SpecError(ParameterId::vehicle_file, source + ": [wheel." + wheels.front().name + "]",
+    throw SpecError("vehicle.file", source + ": [wheel." + wheels.front().name + "]",
                     "a [wheel.NAME] belongs to a vehicle given as [matrices] (a body's tyres are "
                     "[axle.NAME] sections)");
   if (spec.matrices) {
@@ -253,7 +253,7 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
     for (const NamedWheel& w : wheels) {
       const auto it = std::find(names.begin(), names.end(), w.dof);
       if (it == names.end())
-        throw SpecError(ParameterId::vehicle_file,
+        throw SpecError("vehicle.file",
                         source + ": [wheel." + w.name + "] dof = " + w.dof,
                         "is not one of the [matrices] dofs");
       spec.matrices->wheels.push_back(
@@ -267,9 +267,9 @@ MultibodySpec parse_multibody(const std::string& text, const std::string& source
 MultibodySpec read_multibody_file(const std::string& path) {
   if (const std::string problem = data_file_problem(path, std::uintmax_t{16} << 20);
       !problem.empty())
-    throw SpecError(ParameterId::vehicle_file, path, problem);
+    throw SpecError("vehicle.file", path, problem);
   std::ifstream in(path);
-  if (!in) throw SpecError(ParameterId::vehicle_file, path, "cannot be read (no such file?)");
+  if (!in) throw SpecError("vehicle.file", path, "cannot be read (no such file?)");
   std::ostringstream text;
   text << in.rdbuf();
   const auto slash = path.rfind('/');

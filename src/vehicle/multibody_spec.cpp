@@ -14,7 +14,7 @@ namespace {
 /// A fault of one section of the vehicle's data: "<source>: [kind.name] what".
 SpecError fault(const MultibodySpec& spec, const std::string& section, const std::string& what,
                 const std::string& allowed) {
-  return SpecError(ParameterId::vehicle_file,
+  return SpecError("vehicle.file",
                    spec.source + ": [" + section + "]" + (what.empty() ? "" : " " + what), allowed);
 }
 

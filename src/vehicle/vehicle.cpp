@@ -18,7 +18,7 @@ void validate(const VehicleSpec& spec) {
   // Single values (masses, stiffnesses > 0, dampings >= 0) are checked where the keys are read;
   // these are the invariants between them.
   const auto offsets_error = [](const std::string& value, const std::string& allowed) {
-    return SpecError(ParameterId::vehicle_axle_offsets, value, allowed);
+    return SpecError("vehicle.axle_offsets", value, allowed);
   };
   if (spec.axles.empty()) throw offsets_error("", "the vehicle needs at least one axle");
   if (!spec.pitch && spec.axles.size() != 1)
@@ -190,7 +190,7 @@ void Vehicle::assemble(const MultibodySpec& spec) {
     for (Index j = 0; j < row.size(); ++j)  // the second body's bounce, while it is a DOF
       if (kept[j] == c.bounce[kb] && std::abs(row[j]) > tiny) pivot = j;
     if (pivot < 0 || largest <= tiny)
-      throw SpecError(ParameterId::vehicle_file, spec.source + ": [hinge." + h.name + "]",
+      throw SpecError("vehicle.file", spec.source + ": [hinge." + h.name + "]",
                       "this hinge repeats what the other hinges already impose (a redundant "
                       "constraint): remove it");
     // p_pivot = −Σ_{j≠pivot} row_j / row_pivot p_j.
@@ -282,7 +282,7 @@ void Vehicle::check_stiffness(const std::string& source) const {
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(stiffness_, Eigen::EigenvaluesOnly);
   const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
   if (!(eig.eigenvalues().minCoeff() > 1e-10 * largest))
-    throw SpecError(ParameterId::vehicle_file, source,
+    throw SpecError("vehicle.file", source,
                     "the vehicle is a mechanism: a body or a chain of hinged bodies can move "
                     "without straining a spring or a tyre (its stiffness matrix is singular); "
                     "every body needs axles, springs or hinges that hold its bounce and pitch");
@@ -297,7 +297,7 @@ void Vehicle::set_static_loads(const Vector& weight, const std::vector<std::stri
   for (std::size_t i = 0; i < wheels_.size(); ++i) {
     static_loads_.push_back(-wheels_[i].tyre_stiffness * sag[wheels_[i].dof]);
     if (!(static_loads_.back() > 0.0))
-      throw SpecError(ParameterId::vehicle_file,
+      throw SpecError("vehicle.file",
                       source + ": [" + axle_names[i] + "] static load " +
                           format_number(static_loads_.back()) + " N",
                       "every axle must carry a share of the weight at rest (this one would lift "

@@ -49,6 +49,6 @@ TEST_CASE("crossing: a conditionally stable step above its limit names solver.dt
     simulate_crossing(s);
     FAIL("no exception");
   } catch (const SpecError& e) {
-    CHECK(e.parameter() == ParameterId::solver_dt);
+    CHECK(e.key() == "solver.dt");
   }
 }

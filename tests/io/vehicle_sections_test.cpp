@@ -159,6 +159,30 @@ TEST_CASE("vehicle sections: bad sections are one line naming the key", "[io][tr
              Catch::StartsWith("traffic.headway") && Catch::Contains("vehicle.N.start"));
   CHECK_THAT(refusal({{"vehicle.2.model", "moving_force"}, {"vehicle.2.start", "-20"}}),
              Catch::StartsWith("vehicle.2.model") && Catch::Contains("not a mix"));
+  // The library's checks of a further vehicle name its list entry; a section's own key is named.
+  {
+    Config c;
+    c.set("vehicle.model", "moving_force");
+    c.set("vehicle.2.model", "moving_force");
+    c.set("vehicle.2.start", "5");
+    try {
+      (void)with_key_locations(c, [&] { return simulate_crossing(read_scenario(c)); });
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK_THAT(e.what(), Catch::StartsWith("vehicle.2.start = '5'") &&
+                               Catch::Contains("starts off the bridge"));
+    }
+    Config lists;
+    lists.set("vehicle.model", "moving_force");
+    lists.set("traffic.models", "moving_force");
+    lists.set("traffic.starts", "5");
+    try {
+      (void)with_key_locations(lists, [&] { return simulate_crossing(read_scenario(lists)); });
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK_THAT(e.what(), Catch::StartsWith("traffic.starts = 'vehicle 2: 5'"));
+    }
+  }
   try {
     Config c;
     c.set("vehicle.2.sped", "10");

@@ -16,7 +16,7 @@ std::string input_error_key(F&& f) {
   } catch (const vbi::InputError& e) {
     return e.key();
   } catch (const vbi::SpecError& e) {
-    return vbi::key_of(e.parameter());
+    return e.key();
   }
   return "";
 }

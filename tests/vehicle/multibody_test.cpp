@@ -59,7 +59,7 @@ std::string fault_of(const std::string& text) {
   try {
     (void)Vehicle(parse_multibody(text, "test.ini"));
   } catch (const SpecError& e) {
-    CHECK(e.parameter() == ParameterId::vehicle_file);
+    CHECK(e.key() == "vehicle.file");
     return e.value() + ": " + e.allowed();
   }
   FAIL("no SpecError for the text");

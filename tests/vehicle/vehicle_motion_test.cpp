@@ -43,7 +43,7 @@ TEST_CASE("vehicle motion: a braking vehicle that stops before leaving is refuse
     crossing_end_time(s);
     FAIL("no exception");
   } catch (const SpecError& e) {
-    CHECK(e.parameter() == ParameterId::vehicle_acceleration);
+    CHECK(e.key() == "vehicle.acceleration");
   }
   s.motion.acceleration = -9.0;
   s.solver.end_time = 3.0;  // beyond the stop at 2.22 s

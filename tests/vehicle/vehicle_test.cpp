@@ -81,7 +81,7 @@ TEST_CASE("vehicle: static loads, frequencies, bad input", "[vehicle]") {
     validate(bad);
     FAIL("no exception");
   } catch (const SpecError& e) {
-    CHECK(e.parameter() == ParameterId::vehicle_axle_offsets);
+    CHECK(e.key() == "vehicle.axle_offsets");
   }
   bad = half;
   bad.axles.back().offset = 1.0;  // centre of mass behind both axles

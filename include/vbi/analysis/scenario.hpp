@@ -8,7 +8,6 @@
 #include <variant>
 #include <vector>
 
-#include "vbi/core/parameter_id.hpp"
 #include "vbi/coupling/moving_force_system.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/road/road_spec.hpp"
@@ -57,10 +56,11 @@ const Load& load_of(const Scenario& scenario, int k);
 const VehicleMotion& motion_of(const Scenario& scenario, int k);
 /// Distance from the front axle to the last [m] (0 for a moving force).
 double load_length(const Load& load);
-/// The ParameterId a vehicle k's motion value is refused as (k = 0: vehicle.*; else traffic.*).
-ParameterId start_parameter(int k);
-ParameterId speed_parameter(int k);
-ParameterId acceleration_parameter(int k);
+/// The key a vehicle k's motion value is refused as (k = 0: vehicle.*; else the traffic.* list,
+/// the value labelled "vehicle N: "; io names a [vehicle.N] section's own key instead).
+const char* start_parameter(int k);
+const char* speed_parameter(int k);
+const char* acceleration_parameter(int k);
 /// "" for k = 0, else "vehicle <k+1>: " (to put before the value of a refused traffic entry).
 std::string member_label(int k);
 

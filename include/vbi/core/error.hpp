@@ -9,7 +9,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "vbi/core/parameter_id.hpp"
 
 namespace vbi {
 
@@ -41,23 +40,25 @@ class InputError : public std::runtime_error {
 };
 
 /// A spec value the library refuses, found on typed input (a cross-field invariant, or a run-time
-/// limit such as the stable step). It names the parameter by its identity; io/ rethrows it as an
-/// InputError naming the key (vbi::rethrow_with_key), so a user sees the same one line.
+/// limit such as the stable step). It names the parameter by its key, as the key reference spells
+/// it (docs/interface.md; each spec documents the keys of its members); io/ rethrows it as an
+/// InputError with the config file's line (io::with_key_locations), so a user sees one line.
 class SpecError : public std::invalid_argument {
  public:
-  SpecError(ParameterId parameter, const std::string& value, const std::string& allowed)
+  SpecError(const std::string& key, const std::string& value, const std::string& allowed)
       : std::invalid_argument(value.empty()
                                   ? printable(allowed, 600)
                                   : "'" + printable(value) + "': " + printable(allowed, 600)),
-        parameter_(parameter),
+        key_(key),
         value_(value),
         allowed_(allowed) {}
-  ParameterId parameter() const { return parameter_; }
+  /// The key of the refused parameter, as the key reference spells it (docs/interface.md).
+  const std::string& key() const { return key_; }
   const std::string& value() const { return value_; }      ///< the offending value, as text
   const std::string& allowed() const { return allowed_; }  ///< what is allowed
 
  private:
-  ParameterId parameter_;
+  std::string key_;
   std::string value_;
   std::string allowed_;
 };

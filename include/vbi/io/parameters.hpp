@@ -143,10 +143,12 @@ RunParameters read_parameters(const Config& config);
 /// Every key with its value (given or default) as text, in declaration order (run.json).
 std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& config);
 
-/// The key a library-side SpecError is about.
-const char* key_of(ParameterId parameter);
 /// The InputError a user sees for `error`.
 InputError with_key(const SpecError& error);
+/// `error` about a further vehicle's traffic.* list entry ("traffic.starts = 'vehicle 3: -5'")
+/// as the key `config` gave it in, vehicle.3.start, where vehicle 3 is a [vehicle.3] section;
+/// any other error as it is.
+SpecError as_written(const SpecError& error, const Config& config);
 
 /// `body()`, with the config file and line of its key put in front of an InputError or SpecError it
 /// throws ("examples/a.ini:12: bridge.spans = '-3': ..."; Config::located). For the commands that
@@ -156,7 +158,7 @@ auto with_key_locations(const Config& config, Body&& body) -> decltype(body()) {
   try {
     return body();
   } catch (const SpecError& error) {
-    throw config.located(with_key(error));
+    throw config.located(with_key(as_written(error, config)));
   } catch (const InputError& error) {
     throw config.located(error);
   }
