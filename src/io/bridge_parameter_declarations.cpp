@@ -5,7 +5,6 @@
 #include <limits>
 #include <sstream>
 
-#include "keys.hpp"
 #include "parameter_declarations.hpp"
 #include "vbi/io/bridge_table.hpp"
 #include "vbi/io/parameters.hpp"
@@ -72,13 +71,13 @@ std::vector<Support> parse_supports(const std::string& text) {
   const char* allowed =
       "each support is x:pinned, x:clamped or x:VERTICAL:ROTATIONAL with each fixed, free or a "
       "spring stiffness > 0 (N/m, N m/rad), x in m";
-  for (const std::string& item : split_list(key::supports, text)) {
+  for (const std::string& item : split_list("bridge.supports", text)) {
     std::vector<std::string> parts;
     std::stringstream stream(item);
     std::string part;
     while (std::getline(stream, part, ':')) parts.push_back(trim(part));
     const std::optional<double> x = parts.empty() ? std::nullopt : as_number(parts[0]);
-    if (!x || parts.size() < 2 || parts.size() > 3) throw InputError(key::supports, item, allowed);
+    if (!x || parts.size() < 2 || parts.size() > 3) throw InputError("bridge.supports", item, allowed);
     Support s;
     s.x = *x;
     if (parts.size() == 2) {
@@ -87,10 +86,10 @@ std::vector<Support> parse_supports(const std::string& text) {
       else if (parts[1] == "clamped")
         s.rotational = SupportCondition::fixed();
       else
-        throw InputError(key::supports, item, allowed);
+        throw InputError("bridge.supports", item, allowed);
     } else {
       const auto v = parse_condition(parts[1]), r = parse_condition(parts[2]);
-      if (!v || !r) throw InputError(key::supports, item, allowed);
+      if (!v || !r) throw InputError("bridge.supports", item, allowed);
       s.vertical = *v;
       s.rotational = *r;
     }
@@ -111,7 +110,7 @@ std::string supports_text(const std::vector<Support>& supports) {
 std::vector<SupportDamage> parse_support_damage(const std::string& text) {
   std::vector<SupportDamage> out;
   const std::string items = trim(text) == "none" ? std::string() : text;
-  for (const std::string& item : split_list(key::support_damage, items)) {
+  for (const std::string& item : split_list("bridge.support_damage", items)) {
     std::vector<std::string> parts;
     std::stringstream stream(item);
     std::string part;
@@ -121,10 +120,10 @@ std::vector<SupportDamage> parse_support_damage(const std::string& text) {
     const std::optional<double> f = parts.size() == 3 ? as_number(parts[2]) : std::nullopt;
     if (!n || !f || *n != std::floor(*n) || *n < 1 ||
         (parts[1] != "vertical" && parts[1] != "rotational"))
-      throw InputError(key::support_damage, item,
+      throw InputError("bridge.support_damage", item,
                        "each entry is SUPPORT:vertical:FACTOR or SUPPORT:rotational:FACTOR, "
                        "SUPPORT numbered 1.. from the left");
-    if (!(*f > 0.0)) throw InputError(key::support_damage, item, "the factor must be > 0");
+    if (!(*f > 0.0)) throw InputError("bridge.support_damage", item, "the factor must be > 0");
     d.support = static_cast<int>(*n);
     d.rotational = parts[1] == "rotational";
     d.factor = *f;
@@ -170,7 +169,7 @@ std::vector<std::string> preset_bridge_names(const std::vector<BridgePreset>& ta
 }  // namespace
 
 void declare_bridge(ParameterList& l, RunParameters& p) {
-  ParameterInfo table{key::bridge_table, "", "", "a CSV file in the format of data/bridges.csv",
+  ParameterInfo table{"bridge.table", "", "", "a CSV file in the format of data/bridges.csv",
                       "your own table of bridge property sets for bridge.preset (searched "
                       "before vbi's)"};
   table.is_file_path = true;
@@ -181,14 +180,14 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
         p.bridge_table_file = trim(text);
         p.bridge_table = p.bridge_table_file.empty()
                              ? std::vector<BridgePreset>{}
-                             : read_bridge_table(key::bridge_table, p.bridge_table_file);
+                             : read_bridge_table("bridge.table", p.bridge_table_file);
       },
       [&p] { return p.bridge_table_file; });
   {
     std::string names;
     for (const std::string& n : preset_bridge_names(builtin_bridge_presets()))
       names += (names.empty() ? "" : " | ") + n;
-    ParameterInfo preset{key::bridge_preset, "", "", names + " (or a name of bridge.table)",
+    ParameterInfo preset{"bridge.preset", "", "", names + " (or a name of bridge.table)",
                          "a bridge property set: spans, E, J and mu from the table (the keys "
                          "below, if given, override it)"};
     preset.sets_other_keys = true;
@@ -205,7 +204,7 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
             std::string known;
             for (const auto* table : tables)
               for (const BridgePreset& b : *table) known += (known.empty() ? "" : ", ") + b.name;
-            throw InputError(key::bridge_preset, text, "is not a bridge preset (" + known + ")");
+            throw InputError("bridge.preset", text, "is not a bridge preset (" + known + ")");
           }
           p.bridge_preset = found->name;
           p.beam.span_lengths = found->span_lengths;
@@ -215,43 +214,43 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
         },
         [&p] { return p.bridge_preset; });
   }
-  l.add(key::spans, p.beam.span_lengths, "m",
+  l.add("bridge.spans", p.beam.span_lengths, "m",
         "span lengths, comma list for a continuous beam (the default supports are pinned at "
         "every span end)",
         Range::positive(), 1);
-  l.add(key::elements_per_span, p.beam.elements_per_span, "",
+  l.add("bridge.elements_per_span", p.beam.elements_per_span, "",
         "Euler-Bernoulli elements per span (a span split by a support shares them by length)",
         Range::at_least(1));
-  l.add(key::youngs_modulus, p.beam.youngs_modulus, "Pa", "Young's modulus E", Range::positive());
-  l.add(key::second_moment, p.beam.second_moment_of_area, "m^4", "second moment of area J",
+  l.add("bridge.youngs_modulus", p.beam.youngs_modulus, "Pa", "Young's modulus E", Range::positive());
+  l.add("bridge.second_moment_of_area", p.beam.second_moment_of_area, "m^4", "second moment of area J",
         Range::positive());
-  l.add(key::mass_per_length, p.beam.mass_per_length, "kg/m", "mass per unit length mu",
+  l.add("bridge.mass_per_length", p.beam.mass_per_length, "kg/m", "mass per unit length mu",
         Range::positive());
-  l.add(key::damping_ratio, p.damping.damping_ratio, "",
+  l.add("bridge.damping_ratio", p.damping.damping_ratio, "",
         "Rayleigh damping ratio zeta, equal on the two modes below", {0.0, 1.0, false, true});
   l.declare(
-      {key::damping_modes, "", "", "two different integers >= 1", "the two modes that get zeta"},
+      {"bridge.damping_modes", "", "", "two different integers >= 1", "the two modes that get zeta"},
       [&p](const std::string& text) {
-        const auto items = split_list(key::damping_modes, text);
+        const auto items = split_list("bridge.damping_modes", text);
         long modes[2] = {0, 0};
         bool ok = items.size() == 2;
         for (std::size_t i = 0; ok && i < 2; ++i) {
           try {
-            modes[i] = parse_integer(key::damping_modes, items[i]);
+            modes[i] = parse_integer("bridge.damping_modes", items[i]);
           } catch (const InputError&) {
             ok = false;
           }
           ok = ok && modes[i] >= 1 && modes[i] <= std::numeric_limits<int>::max();
         }
         if (!ok || modes[0] == modes[1])
-          throw InputError(key::damping_modes, text,
+          throw InputError("bridge.damping_modes", text,
                            "must be two different mode numbers i,j (integers >= 1)");
         p.damping.mode_i = static_cast<int>(modes[0]);
         p.damping.mode_j = static_cast<int>(modes[1]);
       },
       [&p] { return std::to_string(p.damping.mode_i) + "," + std::to_string(p.damping.mode_j); });
   l.declare(
-      {key::supports, "m, N/m, N m/rad", "",
+      {"bridge.supports", "m, N/m, N m/rad", "",
        "default, or x:pinned | x:clamped | x:V:R,... with V, R each fixed, free or a spring "
        "stiffness > 0; 0 <= x <= L, distinct, not a mechanism",
        "the supports (default: pinned at both ends and at every joint between spans); a "
@@ -259,19 +258,19 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
       [&p](const std::string& text) { p.beam.supports = parse_supports(text); },
       [&p] { return supports_text(p.beam.supports); });
   l.declare(
-      {key::damage, "m", "",
+      {"bridge.damage", "m", "",
        "none, or x0:x1:factor,... with 0 <= x0 < x1 <= L, 1e-6 <= factor <= 1e6",
        "EJ times factor over [x0, x1] m; an element partly inside gets 1 + (factor-1) x the "
        "fraction of its length inside"},
-      [&p](const std::string& text) { p.beam.damage = parse_ranges(key::damage, text, "EJ"); },
+      [&p](const std::string& text) { p.beam.damage = parse_ranges("bridge.damage", text, "EJ"); },
       [&p] { return damage_text(p.beam.damage); });
   l.declare(
-      {key::mass_damage, "m", "",
+      {"bridge.mass_damage", "m", "",
        "none, or x0:x1:factor,... with 0 <= x0 < x1 <= L, 1e-6 <= factor <= 1e6",
        "mass per length mu times factor over [x0, x1] m (overlap fractions as "
        "bridge.damage)"},
       [&p](const std::string& text) {
-        p.beam.mass_damage = parse_ranges(key::mass_damage, text, "mu");
+        p.beam.mass_damage = parse_ranges("bridge.mass_damage", text, "mu");
       },
       [&p] { return damage_text(p.beam.mass_damage); });
   // A factor profile along the deck (a CSV file), for EJ or for mu.
@@ -283,10 +282,10 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
         [k, &field](const std::string& text) { field = read_profile(k, text); },
         [&field] { return field.source; });
   };
-  declare_profile(key::stiffness_profile, p.beam.stiffness_profile, "EJ");
-  declare_profile(key::mass_profile, p.beam.mass_profile, "mu");
+  declare_profile("bridge.stiffness_profile", p.beam.stiffness_profile, "EJ");
+  declare_profile("bridge.mass_profile", p.beam.mass_profile, "mu");
   l.declare(
-      {key::support_damage, "", "",
+      {"bridge.support_damage", "", "",
        "none, or N:vertical:factor | N:rotational:factor,... on a spring of bridge.supports "
        "(N = 1.. from the left), factor > 0",
        "a bearing's stiffness change: that spring times factor"},

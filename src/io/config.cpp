@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "keys.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/text.hpp"
 #include "vbi/io/parameter_list.hpp"
@@ -169,11 +168,11 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
   }
   // The levels of a study axis or condition over a file key are file names too.
   for (const auto& [key, origin] : config.origins_) {
-    const std::string axis_prefix = key::study_axis_prefix;
+    const std::string axis_prefix = "study.axis.";
     std::string varied;
     if (key.rfind(axis_prefix, 0) == 0) varied = key.substr(axis_prefix.size());
-    if (key == key::study_levels && config.has(key::study_condition))
-      varied = config.text(key::study_condition);
+    if (key == "study.levels" && config.has("study.condition"))
+      varied = config.text("study.condition");
     const ParameterInfo* info = parameter_info(varied);
     if (!info || !info->is_file_path) continue;
     std::vector<std::string> levels = split_levels(key, config.values_[key]);

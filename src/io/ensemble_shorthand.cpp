@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "keys.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/number_format.hpp"
 
@@ -39,9 +38,9 @@ std::optional<ShorthandLevels> shorthand_condition(const RunParameters& p) {
   const std::vector<double>& z = p.ensemble_damping_ratios;
   for (std::size_t i = 1; i < z.size(); ++i)
     if (!(z[i] > z[i - 1]))
-      throw InputError(key::ensemble_damping_ratios, join_numbers(z, ","),
+      throw InputError("ensemble.damping_ratios", join_numbers(z, ","),
                        "must increase strictly (the first is the reference level)");
-  return numbers_as_levels(key::ensemble_damping_ratios, key::damping_ratio, z);
+  return numbers_as_levels("ensemble.damping_ratios", "bridge.damping_ratio", z);
 }
 
 std::vector<ShorthandLevels> shorthand_axes(const RunParameters& p,
@@ -49,56 +48,56 @@ std::vector<ShorthandLevels> shorthand_axes(const RunParameters& p,
   const bool shorthand = p.study_condition.empty();
   const auto by_default = [&](const std::string& k) { return shorthand && !user_axes.count(k); };
   std::vector<ShorthandLevels> axes;
-  if (!p.ensemble_vehicles.empty() || by_default(key::model))
-    axes.push_back(words_as_levels(key::ensemble_vehicles, key::model,
+  if (!p.ensemble_vehicles.empty() || by_default("vehicle.model"))
+    axes.push_back(words_as_levels("ensemble.vehicles", "vehicle.model",
                                    p.ensemble_vehicles.empty()
                                        ? std::vector<std::string>{p.vehicle_model}
                                        : p.ensemble_vehicles));
   if (!p.ensemble_road_classes.empty()) {
     if (p.road_profile != "iso8608")
-      throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front(),
+      throw InputError("ensemble.road_classes", p.ensemble_road_classes.front(),
                        "needs road.profile = iso8608");
     if (p.road_psd_level && p.ensemble_road_classes.size() > 1)
-      throw InputError(key::ensemble_road_classes, p.ensemble_road_classes.front() + ",...",
+      throw InputError("ensemble.road_classes", p.ensemble_road_classes.front() + ",...",
                        "road.psd_level fixes one level; give either it or several classes");
   }
   if (!p.ensemble_road_classes.empty() ||
-      (by_default(key::road_class) && p.road_profile == "iso8608"))
-    axes.push_back(words_as_levels(key::ensemble_road_classes, key::road_class,
+      (by_default("road.class") && p.road_profile == "iso8608"))
+    axes.push_back(words_as_levels("ensemble.road_classes", "road.class",
                                    p.ensemble_road_classes.empty()
                                        ? std::vector<std::string>{p.road_class}
                                        : p.ensemble_road_classes));
-  if (!p.ensemble_speeds.empty() || by_default(key::speed))
+  if (!p.ensemble_speeds.empty() || by_default("vehicle.speed"))
     axes.push_back(numbers_as_levels(
-        key::ensemble_speeds, key::speed,
+        "ensemble.speeds", "vehicle.speed",
         p.ensemble_speeds.empty() ? std::vector<double>{p.motion.speed} : p.ensemble_speeds));
   return axes;
 }
 
 Spelled<unsigned long> replicates_of(const RunParameters& p) {
-  if (p.study_replicates) return {integer(key::study_replicates, *p.study_replicates), key::study_replicates};
-  return {p.ensemble_profiles, key::ensemble_profiles};
+  if (p.study_replicates) return {integer("study.replicates", *p.study_replicates), "study.replicates"};
+  return {p.ensemble_profiles, "ensemble.profiles"};
 }
 
 Spelled<unsigned long> seed_of(const RunParameters& p) {
-  if (p.study_seed) return {integer(key::study_seed, *p.study_seed), key::study_seed};
-  return {p.ensemble_seed, key::ensemble_seed};
+  if (p.study_seed) return {integer("study.seed", *p.study_seed), "study.seed"};
+  return {p.ensemble_seed, "ensemble.seed"};
 }
 
 Spelled<std::vector<std::string>> signals_of(const RunParameters& p) {
-  if (!p.study_signals.empty()) return {p.study_signals, key::study_signals};
-  return {p.ensemble_signals, key::ensemble_signals};
+  if (!p.study_signals.empty()) return {p.study_signals, "study.signals"};
+  return {p.ensemble_signals, "ensemble.signals"};
 }
 
 Spelled<double> acceleration_noise_of(const RunParameters& p) {
-  return {p.ensemble_noise, key::ensemble_noise};
+  return {p.ensemble_noise, "ensemble.noise"};
 }
 
 std::optional<Spelled<Distribution>> speed_scatter_of(const RunParameters& p) {
   if (!(p.ensemble_speed_scatter > 0)) return std::nullopt;
   return Spelled<Distribution>{
       Distribution{Distribution::Kind::normal, 0.0, p.ensemble_speed_scatter},
-      key::ensemble_speed_scatter};
+      "ensemble.speed_scatter"};
 }
 
 }  // namespace vbi

@@ -1,4 +1,5 @@
-// Every key of vbi, declared once: its spelling (keys.hpp, the only place a key is written),
+// Every key of vbi, declared once: its spelling (where else a key is spelt, in an error or a
+// check, tests/io/key_literals_test.cpp checks that it is declared),
 // unit, range, help and the field it is bound to — the vehicle, traffic, road, solver, output,
 // ensemble and study keys here, the bridge's in bridge_parameter_declarations.cpp. The reading of
 // a configuration into these fields and their conversion into the library's typed specs are in
@@ -11,7 +12,6 @@
 #include <functional>
 #include <memory>
 
-#include "keys.hpp"
 #include "vbi/io/parameters.hpp"
 #include "vbi/io/road_file.hpp"
 #include "vbi/road/iso8608.hpp"
@@ -57,9 +57,9 @@ std::shared_ptr<const SpeedProfile> read_speed_profile(const std::string& path) 
     XyData data = read_xy_file(path, "x_m", "speed_m_s");
     return std::make_shared<const SpeedProfile>(data.x, data.y, path);
   } catch (const RoadFileError& e) {
-    throw InputError(key::speed_profile, path, e.what());
+    throw InputError("vehicle.speed_profile", path, e.what());
   } catch (const std::invalid_argument& e) {
-    throw InputError(key::speed_profile, path, e.what());
+    throw InputError("vehicle.speed_profile", path, e.what());
   }
 }
 
@@ -69,22 +69,22 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
   std::string models = "moving_force (a constant force, no dynamics)";
   for (const VehiclePreset& v : vehicle_presets()) models += "; " + v.name + ": " + v.description;
   models += "; file: the multibody vehicle of vehicle.file";
-  l.add_choice(key::model, p.vehicle_model, models, vehicle_models());
-  l.add_file(key::vehicle_file, p.vehicle_file,
+  l.add_choice("vehicle.model", p.vehicle_model, models, vehicle_models());
+  l.add_file("vehicle.file", p.vehicle_file,
         "vehicle.model = file: an INI file of [body.NAME], [axle.NAME], [spring.NAME] and "
         "[hinge.NAME] sections (docs/interface.md, Vehicle files; data/vehicles/ has examples)");
-  l.add(key::speed, p.motion.speed, "m/s",
+  l.add("vehicle.speed", p.motion.speed, "m/s",
         "speed at t = 0 (constant unless vehicle.acceleration is given)", Range::positive());
-  l.add(key::start, p.motion.start, "m",
+  l.add("vehicle.start", p.motion.start, "m",
         "front-axle position at t = 0 (x = 0 is the left support, negative = on the approach "
         "road); a vehicle with axles on the bridge starts in the coupled static equilibrium, a "
         "moving force starts at <= 0");
-  l.add(key::acceleration, p.motion.acceleration, "m/s^2",
+  l.add("vehicle.acceleration", p.motion.acceleration, "m/s^2",
         "constant acceleration from vehicle.speed at t = 0 (negative = braking; the vehicle must "
         "leave the bridge before it stops); the convective terms use the current speed, braking "
         "forces on the deck are not modelled");
   ParameterInfo speed_profile{
-      key::speed_profile, "", "",
+      "vehicle.speed_profile", "", "",
       "none, or a CSV x_m,speed_m_s: at least 2 rows, x increasing, speeds > 0; not with "
       "vehicle.speed or vehicle.acceleration",
       "the front axle's speed v(x) over its position x (as vehicle.start), linear between "
@@ -95,7 +95,7 @@ void declare_vehicle(ParameterList& l, RunParameters& p) {
       std::move(speed_profile),
       [&p](const std::string& text) { p.motion.profile = read_speed_profile(text); },
       [&p] { return p.motion.profile ? p.motion.profile->source() : std::string(); });
-  l.add(key::force, p.force.force, "N", "moving_force only: the force, downward");
+  l.add("vehicle.force", p.force.force, "N", "moving_force only: the force, downward");
   declare_vehicle_changes(l, p.vehicle_changes, "vehicle.", "");
 }
 
@@ -167,43 +167,43 @@ void declare_further_vehicle(ParameterList& l, FurtherVehicleKeys& v, const std:
 void declare_traffic(ParameterList& l, RunParameters& p) {
   const std::string per_vehicle =
       " (one value for every further vehicle, or one per vehicle; vehicle 1 is vehicle.*)";
-  l.add(key::traffic_models, p.traffic_models,
+  l.add("traffic.models", p.traffic_models,
         "further vehicles on the road at the same time, e.g. half_car,half_car: all vehicles or, "
         "with vehicle.model = moving_force, all moving_force (default vehicle.model; a model "
         "equal to vehicle.model is vehicle 1's vehicle with its vehicle.* changes, another is its "
         "preset)" +
             per_vehicle,
         vehicle_models());
-  l.add(key::traffic_forces, p.traffic_forces, "N",
+  l.add("traffic.forces", p.traffic_forces, "N",
         "moving forces only: each further force, downward (default vehicle.force)" + per_vehicle);
-  l.add(key::traffic_speeds, p.traffic_speeds, "m/s",
+  l.add("traffic.speeds", p.traffic_speeds, "m/s",
         "speed of each further vehicle at its start (default vehicle.speed)" + per_vehicle,
         Range::positive());
-  l.add(key::traffic_starts, p.traffic_starts, "m",
+  l.add("traffic.starts", p.traffic_starts, "m",
         "front-axle position of each further vehicle at t = 0 (default: a convoy at "
         "traffic.headway; backward vehicles from L - vehicle.start on)" +
             per_vehicle);
-  l.add(key::traffic_start_times, p.traffic_start_times, "s",
+  l.add("traffic.start_times", p.traffic_start_times, "s",
         "time each further vehicle starts from its start position, standing there until then "
         "(default 0)" +
             per_vehicle,
         Range::non_negative());
-  l.add(key::traffic_directions, p.traffic_directions,
+  l.add("traffic.directions", p.traffic_directions,
         "forward (left to right, as vehicle 1) or backward (right to left: its front axle "
         "leads towards x = 0)" +
             per_vehicle,
         {"forward", "backward"});
-  l.add(key::traffic_accelerations, p.traffic_accelerations, "m/s^2",
+  l.add("traffic.accelerations", p.traffic_accelerations, "m/s^2",
         "constant acceleration of each further vehicle from its start (default 0; negative = "
         "braking)" +
             per_vehicle);
-  l.add(key::traffic_headway, p.traffic_headway, "m",
+  l.add("traffic.headway", p.traffic_headway, "m",
         "without traffic.starts: front-axle to front-axle distance of a convoy; forward vehicle "
         "k + 1 starts k headways behind vehicle.start, the m-th backward one at "
         "L - vehicle.start + (m - 1) headways",
         Range::positive(), "");
   l.declare(
-      {key::traffic_count, "", "all", "integer >= 0, at most the number listed",
+      {"traffic.count", "", "all", "integer >= 0, at most the number listed",
        "how many of the listed further vehicles are present (the first ones): 0 = vehicle 1 "
        "alone; without any list, that many copies of the defaults"},
       [&p](const std::string& text) {
@@ -214,19 +214,19 @@ void declare_traffic(ParameterList& l, RunParameters& p) {
         }
         long n = 0;
         try {
-          n = parse_integer(key::traffic_count, t);
+          n = parse_integer("traffic.count", t);
         } catch (const InputError&) {
-          throw InputError(key::traffic_count, text, "must be all or an integer >= 0");
+          throw InputError("traffic.count", text, "must be all or an integer >= 0");
         }
         if (n < 0 || n > 1000)
-          throw InputError(key::traffic_count, text,
+          throw InputError("traffic.count", text,
                            "must be all or an integer 0 .. 1000 (further vehicles)");
         p.traffic_count = n;
       },
       [&p] { return p.traffic_count ? std::to_string(*p.traffic_count) : std::string("all"); },
       {[&p](double n) {
          if (n != std::floor(n) || n < 0 || n > 1000)
-           throw InputError(key::traffic_count, format_number(n),
+           throw InputError("traffic.count", format_number(n),
                             "must be all or an integer 0 .. 1000 (further vehicles)");
          p.traffic_count = static_cast<long>(n);
        },
@@ -237,24 +237,24 @@ void declare_traffic(ParameterList& l, RunParameters& p) {
 }
 
 void declare_road(ParameterList& l, RunParameters& p) {
-  l.add_choice(key::profile, p.road_profile, "smooth, iso8608 or file",
+  l.add_choice("road.profile", p.road_profile, "smooth, iso8608 or file",
                {"smooth", "iso8608", "file"});
-  l.add_choice(key::road_class, p.road_class,
+  l.add_choice("road.class", p.road_class,
                "ISO 8608 class (geometric-mean G_d(n0) of the class unless road.psd_level is set)",
                road_classes);
-  l.add(key::psd_level, p.road_psd_level, "m^3", "G_d(n0 = 0.1 cycles/m), overrides the class",
+  l.add("road.psd_level", p.road_psd_level, "m^3", "G_d(n0 = 0.1 cycles/m), overrides the class",
         Range::positive(), "");
-  l.add(key::seed, p.iso.seed, "", "random seed of the profile (std::mt19937_64)",
+  l.add("road.seed", p.iso.seed, "", "random seed of the profile (std::mt19937_64)",
         Range::non_negative());
-  l.add(key::n_min, p.iso.n_min, "cycles/m", "lowest spatial frequency of the ISO profile",
+  l.add("road.n_min", p.iso.n_min, "cycles/m", "lowest spatial frequency of the ISO profile",
         Range::positive());
-  l.add(key::n_max, p.iso.n_max, "cycles/m", "highest spatial frequency of the ISO profile",
+  l.add("road.n_max", p.iso.n_max, "cycles/m", "highest spatial frequency of the ISO profile",
         Range::positive());
-  l.add(key::dx, p.iso.dx, "m", "sample spacing of the generated or resampled profile",
+  l.add("road.dx", p.iso.dx, "m", "sample spacing of the generated or resampled profile",
         Range::positive());
-  l.add_file(key::file, p.road_file,
+  l.add_file("road.file", p.road_file,
         "CSV with header x_m,elevation_m, x in bridge coordinates, linear interpolation");
-  l.add(key::footprint, p.road_footprint, "m", "tyre-patch moving-average length (0.24 is usual)",
+  l.add("road.footprint", p.road_footprint, "m", "tyre-patch moving-average length (0.24 is usual)",
         Range::non_negative());
 }
 
@@ -262,19 +262,19 @@ void declare_solver(ParameterList& l, RunParameters& p) {
   std::string help;
   for (const IntegratorEntry& e : integrator_registry())
     help += (help.empty() ? "" : "; ") + e.name + ": " + e.description;
-  l.add_choice(key::integrator, p.integrator, help, integrator_names());
-  l.add(key::dt, p.dt, "s", "time step (for ida: output interval)", Range::positive());
-  l.add(key::theta, p.wilson.theta, "",
+  l.add_choice("solver.integrator", p.integrator, help, integrator_names());
+  l.add("solver.dt", p.dt, "s", "time step (for ida: output interval)", Range::positive());
+  l.add("solver.theta", p.wilson.theta, "",
         "Wilson theta (>= (1+sqrt(3))/2 for unconditional stability; 1.420815 is optimal)",
         Range::at_least(WilsonTheta::stability_limit()));
-  l.add(key::newmark_beta, p.newmark.beta, "", "Newmark beta", {0.0, 1.0});
-  l.add(key::newmark_gamma, p.newmark.gamma, "", "Newmark gamma (gamma < 1/2 is unstable)",
+  l.add("solver.newmark_beta", p.newmark.beta, "", "Newmark beta", {0.0, 1.0});
+  l.add("solver.newmark_gamma", p.newmark.gamma, "", "Newmark gamma (gamma < 1/2 is unstable)",
         {0.5, 1.0});
-  l.add(key::rtol, p.ida.rtol, "", "IDA relative tolerance", Range::positive());
-  l.add(key::atol, p.ida.atol, "m, m/s", "IDA absolute tolerance", Range::positive());
-  l.add(key::max_order, p.ida.max_order, "", "IDA maximum BDF order", {1.0, 5.0});
+  l.add("solver.rtol", p.ida.rtol, "", "IDA relative tolerance", Range::positive());
+  l.add("solver.atol", p.ida.atol, "m, m/s", "IDA absolute tolerance", Range::positive());
+  l.add("solver.max_order", p.ida.max_order, "", "IDA maximum BDF order", {1.0, 5.0});
   l.declare(
-      {key::end, "s", "", "exit | a time > 0",
+      {"solver.end", "s", "", "exit | a time > 0",
        "exit = when the rear axle leaves the bridge, or an end time"},
       [&p](const std::string& text) {
         const std::string t = trim(text);
@@ -284,34 +284,34 @@ void declare_solver(ParameterList& l, RunParameters& p) {
         }
         double v = 0.0;
         try {
-          v = parse_number(key::end, t);
+          v = parse_number("solver.end", t);
         } catch (const InputError&) {
-          throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+          throw InputError("solver.end", text, "must be 'exit' or a time > 0 [s]");
         }
-        if (!(v > 0.0)) throw InputError(key::end, text, "must be 'exit' or a time > 0 [s]");
+        if (!(v > 0.0)) throw InputError("solver.end", text, "must be 'exit' or a time > 0 [s]");
         p.end_time = v;
       },
       [&p] { return p.end_time ? format_number(*p.end_time) : std::string("exit"); },
       {[&p](double t) {
          if (!(t > 0.0))
-           throw InputError(key::end, format_number(t), "must be 'exit' or a time > 0 [s]");
+           throw InputError("solver.end", format_number(t), "must be 'exit' or a time > 0 [s]");
          p.end_time = t;
        },
        [&p] { return p.end_time; }});
 }
 
 void declare_output(ParameterList& l, RunParameters& p) {
-  l.add(key::output_psd, p.output_psd,
+  l.add("output.psd", p.output_psd,
         "signals whose PSD vbi run writes to psd.csv: history columns (e.g. axle1_acc, "
         "bridge_mid_acc) or axle_difference");
   l.declare(
-      {key::output_sensors, "m", "",
+      {"output.sensors", "m", "",
        "x or name:x,... with 0 <= x <= L; a name is a letter then letters, digits or _",
        "deck sensors anywhere: columns <name>_<quantity> (default names sensor1, sensor2, ...)"},
       [&p](const std::string& text) {
         std::vector<BridgeSensor> sensors;
         const std::string items = trim(text) == "none" ? std::string() : text;
-        for (const std::string& item : split_list(key::output_sensors, items)) {
+        for (const std::string& item : split_list("output.sensors", items)) {
           const std::size_t colon = item.rfind(':');
           BridgeSensor sensor;
           sensor.name = colon == std::string::npos ? "sensor" + std::to_string(sensors.size() + 1)
@@ -319,7 +319,7 @@ void declare_output(ParameterList& l, RunParameters& p) {
           const std::optional<double> x =
               as_number(trim(colon == std::string::npos ? item : item.substr(colon + 1)));
           if (!x)
-            throw InputError(key::output_sensors, item,
+            throw InputError("output.sensors", item,
                              "each sensor is x or name:x with x a number [m]");
           sensor.x = *x;
           const bool name_ok = !sensor.name.empty() &&
@@ -328,17 +328,17 @@ void declare_output(ParameterList& l, RunParameters& p) {
                                  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
                                });
           if (!name_ok)
-            throw InputError(key::output_sensors, item,
+            throw InputError("output.sensors", item,
                              "a sensor name is a letter followed by letters, digits or _");
           for (const char* reserved :
                {"bridge_", "body", "axle", "contact", "road", "deck_under", "x_front"})
             if (sensor.name.rfind(reserved, 0) == 0)
-              throw InputError(key::output_sensors, item,
+              throw InputError("output.sensors", item,
                                std::string("a sensor name must not start with '") + reserved +
                                    "' (the name of other history columns)");
           for (const BridgeSensor& s : sensors)
             if (s.name == sensor.name)
-              throw InputError(key::output_sensors, item,
+              throw InputError("output.sensors", item,
                                "two sensors are named '" + sensor.name + "'");
           sensors.push_back(sensor);
         }
@@ -353,27 +353,27 @@ void declare_output(ParameterList& l, RunParameters& p) {
   {
     std::vector<std::string> names;
     for (SensorQuantity q : all_sensor_quantities) names.push_back(suffix(q));
-    l.add(key::output_sensor_quantities, p.sensor_quantities,
+    l.add("output.sensor_quantities", p.sensor_quantities,
           "what each sensor records: disp, vel, acc, rot, curv, strain (needs "
           "output.fibre_distance), moment, shear",
           names);
   }
-  l.add(key::output_fibre_distance, p.sensors.fibre_distance, "m",
+  l.add("output.fibre_distance", p.sensors.fibre_distance, "m",
         "distance of the strain fibre below the neutral axis (bottom fibre: positive; strain = "
         "distance x curvature, tension positive)");
-  l.add(key::output_under_wheels, p.sensors.under_wheels,
+  l.add("output.under_wheels", p.sensors.under_wheels,
         "true: also record the deck deflection and bending moment under each wheel "
         "(deck_under<i>_disp, deck_under<i>_moment)");
-  l.add_choice(key::output_vehicle_dofs, p.vehicle_dofs,
+  l.add_choice("output.vehicle_dofs", p.vehicle_dofs,
                "standard: each body's bounce _disp and _acc, its pitch _acc, each axle's _disp and "
                "_acc; all: _disp, _vel and _acc of every body bounce and pitch and every axle",
                {"standard", "all"});
-  l.add(key::output_static_response, p.sensors.static_response,
+  l.add("output.static_response", p.sensors.static_response,
         "true: beside every sensor and under-wheel column of a quasi-static quantity, its static "
         "response to the same loads at the same positions (<column>_static); extremes.csv gives "
         "the dynamic amplification");
   l.declare(
-      {key::psd_window, "", "", "hann | rectangular", "data window of the periodograms"},
+      {"psd.window", "", "", "hann | rectangular", "data window of the periodograms"},
       [&p](const std::string& text) {
         const std::string t = trim(text);
         if (t == "hann")
@@ -381,56 +381,56 @@ void declare_output(ParameterList& l, RunParameters& p) {
         else if (t == "rectangular")
           p.psd.window = Window::rectangular;
         else
-          throw InputError(key::psd_window, text, "must be hann or rectangular");
+          throw InputError("psd.window", text, "must be hann or rectangular");
       },
       [&p] { return std::string(p.psd.window == Window::hann ? "hann" : "rectangular"); });
   // At most 2^24 points: the DFT's complex buffer is then 256 MiB (16 B a point; a thread each in
   // a study), and a record of 2^24 samples is 4.7 h at 1 kHz, past any crossing. Above, it was
   // allocated until bad_alloc.
-  l.add(key::psd_n_fft, p.psd.n_fft, "",
+  l.add("psd.n_fft", p.psd.n_fft, "",
         "zero-padded DFT length (a common frequency grid for every signal)",
         {2.0, 16777216.0});
-  l.add(key::psd_max_frequency, p.psd.max_frequency_hz, "Hz", "psd.csv rows up to this frequency",
+  l.add("psd.max_frequency", p.psd.max_frequency_hz, "Hz", "psd.csv rows up to this frequency",
         Range::positive());
-  l.add(key::psd_band_half_width, p.psd.band_half_width_hz, "Hz",
+  l.add("psd.band_half_width", p.psd.band_half_width_hz, "Hz",
         "band power = PSD integrated over f1 +- this", Range::positive());
 }
 
 void declare_ensemble(ParameterList& l, RunParameters& p) {
-  l.add(key::ensemble_damping_ratios, p.ensemble_damping_ratios, "",
+  l.add("ensemble.damping_ratios", p.ensemble_damping_ratios, "",
         "bridge damping levels, ascending; the first is the reference", {0.0, 1.0, false, true}, 2);
-  l.add(key::ensemble_profiles, p.ensemble_profiles, "",
+  l.add("ensemble.profiles", p.ensemble_profiles, "",
         "road realisations per damping level (seeds road.seed + i)", Range::at_least(1));
-  l.add(key::ensemble_speeds, p.ensemble_speeds, "m/s", "nominal speeds (default: vehicle.speed)",
+  l.add("ensemble.speeds", p.ensemble_speeds, "m/s", "nominal speeds (default: vehicle.speed)",
         Range::positive());
-  l.add(key::ensemble_vehicles, p.ensemble_vehicles,
+  l.add("ensemble.vehicles", p.ensemble_vehicles,
         "vehicle presets, e.g. quarter_car,half_car (default: vehicle.model)", preset_names());
-  l.add(key::ensemble_road_classes, p.ensemble_road_classes,
+  l.add("ensemble.road_classes", p.ensemble_road_classes,
         "ISO 8608 classes, e.g. A,B (default: road.class; needs road.profile = iso8608)",
         road_classes);
-  l.add(key::ensemble_signals, p.ensemble_signals,
+  l.add("ensemble.signals", p.ensemble_signals,
         "signals analysed (default: axle1_acc, and axle_difference for vehicles with two or more "
         "axles)");
-  l.add(key::ensemble_noise, p.ensemble_noise, "signal unit",
+  l.add("ensemble.noise", p.ensemble_noise, "signal unit",
         "RMS of white sensor noise added to each measured signal (m/s^2 for accelerations)",
         Range::non_negative());
-  l.add(key::ensemble_speed_scatter, p.ensemble_speed_scatter, "m/s",
+  l.add("ensemble.speed_scatter", p.ensemble_speed_scatter, "m/s",
         "RMS scatter of the speed about its nominal value, drawn per sample",
         Range::non_negative());
-  l.add(key::ensemble_seed, p.ensemble_seed, "",
+  l.add("ensemble.seed", p.ensemble_seed, "",
         "base seed of the noise and speed draws (per sample from (seed, index))",
         Range::non_negative());
-  l.add(key::ensemble_keep_histories, p.ensemble_keep_histories,
+  l.add("ensemble.keep_histories", p.ensemble_keep_histories,
         "true: also keep every sample's sensor history (histories/, ensemble.history_format)");
-  l.add_choice(key::ensemble_history_format, p.ensemble_history_format,
+  l.add_choice("ensemble.history_format", p.ensemble_history_format,
                "the kept histories: hdf5 (histories/<writer>.<session>.<chunk>.h5, a dataset "
                "sample_<index> each) or csv (histories/sample_<index>.csv)",
                {"hdf5", "csv"});
-  l.add(key::ensemble_history_compression, p.ensemble_history_compression, "",
+  l.add("ensemble.history_compression", p.ensemble_history_compression, "",
         "deflate level of the kept HDF5 histories (after the shuffle filter; 0: none); the "
         "chunks are compressed on the study's threads",
         Range{0.0, 9.0});
-  l.add(key::ensemble_spectra_compression, p.ensemble_spectra_compression, "",
+  l.add("ensemble.spectra_compression", p.ensemble_spectra_compression, "",
         "deflate level of the spectra store spectra/*.h5 (after the shuffle filter; 0: none, "
         "the default: the spectra keep ~80 % of their size at 4 for 3x the time of the write, "
         "which runs between the study's chunks)",
@@ -438,43 +438,43 @@ void declare_ensemble(ParameterList& l, RunParameters& p) {
 }
 
 void declare_study(ParameterList& l, RunParameters& p) {
-  l.add(key::study_condition, p.study_condition,
+  l.add("study.condition", p.study_condition,
         "the key whose levels the indicators must tell apart, e.g. bridge.damage (default: "
         "bridge.damping_ratio with the levels ensemble.damping_ratios)");
-  l.add(key::study_levels, p.study_levels,
+  l.add("study.levels", p.study_levels,
         "the condition's values separated by |, the first the reference, e.g. none | "
         "6.75:8.25:0.9");
-  l.add(key::study_labels, p.study_labels,
+  l.add("study.labels", p.study_labels,
         "a label per condition level, e.g. healthy,EJ-10% (default: the values)");
-  l.add(key::study_replicates, p.study_replicates, "",
+  l.add("study.replicates", p.study_replicates, "",
         "road realisations per cell, seeds road.seed + replicate, shared by the condition's "
         "levels (paired)",
         Range::at_least(1), "ensemble.profiles");
-  l.add(key::study_seed, p.study_seed, "",
+  l.add("study.seed", p.study_seed, "",
         "study seed: every draw and noise stream is a function of (seed, sample index, name)",
         Range::non_negative(), "ensemble.seed");
-  l.add(key::study_signals, p.study_signals,
+  l.add("study.signals", p.study_signals,
         "signals analysed: history columns, axle_difference, contact<i>_disp, contact<i>_acc "
         "(default: ensemble.signals)");
-  l.add(key::study_indicators, p.study_indicators, "indicators of every signal", indicator_names());
-  l.add(key::study_band, p.study_band,
+  l.add("study.indicators", p.study_indicators, "indicators of every signal", indicator_names());
+  l.add("study.band", p.study_band,
         "band power band low:high [Hz] (default: the reference condition's f1 +- "
         "psd.band_half_width)");
-  l.add(key::study_search_band, p.study_search_band,
+  l.add("study.search_band", p.study_search_band,
         "peak_frequency search band low:high [Hz] (default: the reference f1 x [0.5, 1.5])");
-  l.add(key::study_sampling_rate, p.study_sampling_rate, "Hz",
+  l.add("study.sampling_rate", p.study_sampling_rate, "Hz",
         "the sensors' sampling rate (0 = the solver's 1/solver.dt; else resampled)",
         Range::non_negative());
-  l.add(key::study_anti_alias, p.study_anti_alias, "Hz",
+  l.add("study.anti_alias", p.study_anti_alias, "Hz",
         "cutoff of the sensors' anti-alias low-pass, order-4 Butterworth, zero phase (0 = none)",
         Range::non_negative());
-  l.add(key::study_crossings, p.study_crossings, "",
+  l.add("study.crossings", p.study_crossings, "",
         "numbers of crossings averaged in the power analysis", Range::at_least(1), 1);
-  l.add(key::study_target_auc, p.study_target_auc, "", "AUC at which a change counts as detected",
+  l.add("study.target_auc", p.study_target_auc, "", "AUC at which a change counts as detected",
         {0.5, 1.0, true, true});
-  l.add(key::study_false_alarm_rate, p.study_false_alarm_rate, "",
+  l.add("study.false_alarm_rate", p.study_false_alarm_rate, "",
         "false-alarm rate of the detection threshold", {0.0, 1.0, true, true});
-  l.add(key::study_false_detection, p.study_false_detection, "",
+  l.add("study.false_detection", p.study_false_detection, "",
         "error rate of a stated number of crossings (the intervals are at 1 - it): in a study "
         "of no change, the fraction of cells that may state one",
         {0.0, 0.5, true, false});
@@ -487,7 +487,7 @@ std::string road_text(const RunParameters& p) {
   const std::string kind = p.road_profile == "smooth" ? "a smooth road"
                            : p.road_profile == "file" ? "a measured road"
                                                       : "an ISO 8608 road";
-  return kind + " (" + key::profile + " = " + p.road_profile + ")";
+  return kind + " (" + "road.profile" + " = " + p.road_profile + ")";
 }
 
 /// The further vehicles present (to_traffic's count, without its checks).
@@ -516,57 +516,57 @@ struct KeyScope {
 
 const std::vector<KeyScope>& key_scopes() {
   static const std::vector<KeyScope> scopes{
-      {{key::psd_level, key::seed, key::n_min, key::n_max},
-       {key::profile},
+      {{"road.psd_level", "road.seed", "road.n_min", "road.n_max"},
+       {"road.profile"},
        [](const RunParameters& p) {
          return p.road_profile == "iso8608"
                     ? std::string()
-                    : "has no effect on " + road_text(p) + "; set " + key::profile + " = iso8608";
+                    : "has no effect on " + road_text(p) + "; set " + "road.profile" + " = iso8608";
        }},
-      {{key::road_class},
-       {key::profile, key::psd_level},
+      {{"road.class"},
+       {"road.profile", "road.psd_level"},
        [](const RunParameters& p) {
          if (p.road_profile != "iso8608")
-           return "has no effect on " + road_text(p) + "; set " + key::profile + " = iso8608";
+           return "has no effect on " + road_text(p) + "; set " + "road.profile" + " = iso8608";
          if (p.road_psd_level)
            return std::string("has no effect: road.psd_level = ") +
                   format_number(*p.road_psd_level) + " fixes the level; remove road.psd_level";
          return std::string();
        }},
-      {{key::dx, key::footprint},
-       {key::profile},
+      {{"road.dx", "road.footprint"},
+       {"road.profile"},
        [](const RunParameters& p) {
          return p.road_profile != "smooth"
                     ? std::string()
-                    : "has no effect on " + road_text(p) + "; set " + key::profile +
+                    : "has no effect on " + road_text(p) + "; set " + "road.profile" +
                           " = iso8608 or file";
        }},
-      {{key::file},
-       {key::profile},
+      {{"road.file"},
+       {"road.profile"},
        [](const RunParameters& p) {
          return p.road_profile == "file"
                     ? std::string()
-                    : "has no effect on " + road_text(p) + "; set " + key::profile + " = file";
+                    : "has no effect on " + road_text(p) + "; set " + "road.profile" + " = file";
        }},
-      {{key::traffic_models, key::traffic_forces, key::traffic_speeds, key::traffic_starts,
-        key::traffic_start_times, key::traffic_directions, key::traffic_accelerations,
-        key::traffic_headway},
-       {key::traffic_count, key::traffic_models, key::traffic_forces, key::traffic_speeds,
-        key::traffic_starts, key::traffic_start_times, key::traffic_directions,
-        key::traffic_accelerations},
+      {{"traffic.models", "traffic.forces", "traffic.speeds", "traffic.starts",
+        "traffic.start_times", "traffic.directions", "traffic.accelerations",
+        "traffic.headway"},
+       {"traffic.count", "traffic.models", "traffic.forces", "traffic.speeds",
+        "traffic.starts", "traffic.start_times", "traffic.directions",
+        "traffic.accelerations"},
        [](const RunParameters& p) {
          if (n_further_vehicles(p) == 0)
-           return std::string("has no effect without further vehicles (") + key::traffic_count +
-                  " = 0); set " + key::traffic_count + " >= 1";
+           return std::string("has no effect without further vehicles (") + "traffic.count" +
+                  " = 0); set " + "traffic.count" + " >= 1";
          return std::string();
        }},
-      {{key::force},
-       {key::model},
+      {{"vehicle.force"},
+       {"vehicle.model"},
        [](const RunParameters& p) {
          return p.vehicle_model == "moving_force"
                     ? std::string()
-                    : std::string("has no effect on a vehicle (") + key::model + " = " +
-                          p.vehicle_model + "): it is the load of " + key::model +
+                    : std::string("has no effect on a vehicle (") + "vehicle.model" + " = " +
+                          p.vehicle_model + "): it is the load of " + "vehicle.model" +
                           " = moving_force";
        }},
   };
@@ -587,21 +587,23 @@ std::string key_without_effect(const std::string& k, const RunParameters& p) {
   if (s == nullptr) return {};
   std::string why = s->without_effect(p);
   // traffic.headway: a convoy's spacing, unused where the starts are given.
-  if (why.empty() && k == key::traffic_headway && !p.traffic_starts.empty())
-    why = std::string("has no effect where ") + key::traffic_starts +
-          " places the further vehicles; remove " + key::traffic_starts;
+  if (why.empty() && k == "traffic.headway" && !p.traffic_starts.empty())
+    why = std::string("has no effect where ") + "traffic.starts" +
+          " places the further vehicles; remove " + "traffic.starts";
   return why;
 }
 
 std::vector<std::string> keys_deciding_effect(const std::string& k) {
   std::vector<std::string> out;
   if (const KeyScope* s = scope_of(k)) out.assign(s->decided_by.begin(), s->decided_by.end());
-  if (k == key::traffic_headway) out.push_back(key::traffic_starts);
+  if (k == "traffic.headway") out.push_back("traffic.starts");
   return out;
 }
 
 bool is_open_study_key(const std::string& k) {
-  for (const char* prefix : key::open_prefixes) {
+  // The open study sections: `<prefix><key or signal>`, the key or signal of the user's choosing.
+  for (const char* prefix :
+       {"study.axis.", "study.draw.", "study.scatter.", "study.noise.", "study.noise_density."}) {
     const std::string pre(prefix);
     if (k.size() > pre.size() && k.compare(0, pre.size(), pre) == 0) return true;
   }

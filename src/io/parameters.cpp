@@ -10,7 +10,6 @@
 #include <sstream>
 #include <type_traits>
 
-#include "keys.hpp"
 #include "vbi/io/bridge_table.hpp"
 #include "vbi/io/road_file.hpp"
 #include "vbi/road/iso8608.hpp"
@@ -29,7 +28,7 @@ void apply_speed_profile(VehicleMotion& motion) {
   if (!motion.profile) return;
   if (motion.acceleration != 0.0)
     throw InputError(
-        key::speed_profile, motion.profile->source(),
+        "vehicle.speed_profile", motion.profile->source(),
         "not together with vehicle.acceleration = " + format_number(motion.acceleration) +
             " (the profile gives the speed everywhere): vehicle.acceleration = 0 or "
             "vehicle.speed_profile = none");
@@ -71,9 +70,9 @@ RunParameters read_parameters(const Config& config) {
   // In declaration order, so that the first bad key reported is the same whatever the source.
   for (const ParameterInfo& info : list.infos())
     if (config.has(info.key)) list.set(info.key, config.text(info.key));
-  if (p.motion.profile && config.has(key::speed))
-    throw InputError(key::speed_profile, p.motion.profile->source(),
-                     "not together with vehicle.speed = '" + config.text(key::speed) +
+  if (p.motion.profile && config.has("vehicle.speed"))
+    throw InputError("vehicle.speed_profile", p.motion.profile->source(),
+                     "not together with vehicle.speed = '" + config.text("vehicle.speed") +
                          "' (the speed at t = 0 is the profile's at vehicle.start): remove "
                          "vehicle.speed or set vehicle.speed_profile = none");
   apply_speed_profile(p.motion);
@@ -92,7 +91,7 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
   if (!p.bridge_preset.empty()) used = list.values();
   const auto preset_value = [&](const std::string& k) -> const std::string* {
     for (const char* set :
-         {key::spans, key::youngs_modulus, key::second_moment, key::mass_per_length})
+         {"bridge.spans", "bridge.youngs_modulus", "bridge.second_moment_of_area", "bridge.mass_per_length"})
       if (k == set)
         for (const auto& [name, text] : used)
           if (name == k) return &text;
@@ -100,7 +99,7 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
   };
   std::vector<std::pair<std::string, std::string>> out;
   for (const ParameterInfo& info : list.infos()) {
-    if (info.key == key::speed && p.motion.profile && !config.has(info.key))
+    if (info.key == "vehicle.speed" && p.motion.profile && !config.has(info.key))
       out.emplace_back(info.key, format_number(p.motion.profile->speed_at(p.motion.start)));
     else if (config.has(info.key))
       out.emplace_back(info.key, config.text(info.key));  // as the user wrote it
@@ -118,10 +117,10 @@ InputError with_key(const SpecError& error) {
 
 SpecError as_written(const SpecError& error, const Config& config) {
   static const std::pair<const char*, const char*> list_fields[] = {
-      {key::traffic_models, "model"},        {key::traffic_forces, "force"},
-      {key::traffic_speeds, "speed"},        {key::traffic_starts, "start"},
-      {key::traffic_start_times, "start_time"}, {key::traffic_directions, "direction"},
-      {key::traffic_accelerations, "acceleration"}};
+      {"traffic.models", "model"},        {"traffic.forces", "force"},
+      {"traffic.speeds", "speed"},        {"traffic.starts", "start"},
+      {"traffic.start_times", "start_time"}, {"traffic.directions", "direction"},
+      {"traffic.accelerations", "acceleration"}};
   const std::string label = "vehicle ";
   const std::string& value = error.value();
   const std::size_t colon = value.find(": ");
@@ -287,25 +286,25 @@ std::vector<FurtherVehicleKeys> listed_vehicles(const RunParameters& p) {
   // How many vehicles are listed: the longest list; lists of one value (or none) with
   // traffic.count give that many.
   std::size_t n_list = 0;
-  const char* longest = key::traffic_count;
+  const char* longest = "traffic.count";
   const auto consider = [&](const char* k, std::size_t n) {
     if (n > n_list) {
       n_list = n;
       longest = k;
     }
   };
-  consider(key::traffic_models, p.traffic_models.size());
-  consider(key::traffic_forces, p.traffic_forces.size());
-  consider(key::traffic_speeds, p.traffic_speeds.size());
-  consider(key::traffic_starts, p.traffic_starts.size());
-  consider(key::traffic_start_times, p.traffic_start_times.size());
-  consider(key::traffic_directions, p.traffic_directions.size());
-  consider(key::traffic_accelerations, p.traffic_accelerations.size());
+  consider("traffic.models", p.traffic_models.size());
+  consider("traffic.forces", p.traffic_forces.size());
+  consider("traffic.speeds", p.traffic_speeds.size());
+  consider("traffic.starts", p.traffic_starts.size());
+  consider("traffic.start_times", p.traffic_start_times.size());
+  consider("traffic.directions", p.traffic_directions.size());
+  consider("traffic.accelerations", p.traffic_accelerations.size());
   const std::size_t n =
       n_list > 1 ? n_list : (p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n_list);
   if (p.traffic_count && static_cast<std::size_t>(*p.traffic_count) > n)
     throw InputError(
-        key::traffic_count, std::to_string(*p.traffic_count),
+        "traffic.count", std::to_string(*p.traffic_count),
         "at most the " + std::to_string(n) + " further vehicles listed (" + longest + ")");
   const std::size_t present = p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
 
@@ -324,13 +323,13 @@ std::vector<FurtherVehicleKeys> listed_vehicles(const RunParameters& p) {
                            " listed: " + longest + ")");
     }
   };
-  check(key::traffic_models, p.traffic_models);
-  check(key::traffic_forces, p.traffic_forces);
-  check(key::traffic_speeds, p.traffic_speeds);
-  check(key::traffic_starts, p.traffic_starts);
-  check(key::traffic_start_times, p.traffic_start_times);
-  check(key::traffic_directions, p.traffic_directions);
-  check(key::traffic_accelerations, p.traffic_accelerations);
+  check("traffic.models", p.traffic_models);
+  check("traffic.forces", p.traffic_forces);
+  check("traffic.speeds", p.traffic_speeds);
+  check("traffic.starts", p.traffic_starts);
+  check("traffic.start_times", p.traffic_start_times);
+  check("traffic.directions", p.traffic_directions);
+  check("traffic.accelerations", p.traffic_accelerations);
   const auto at = [](const auto& list, std::size_t j) -> std::optional<double> {
     if (list.empty()) return std::nullopt;
     return list.size() == 1 ? list.front() : list[j];
@@ -388,7 +387,7 @@ std::vector<FurtherVehicleKeys> further_vehicles(const RunParameters& p) {
                      "traffic.* lists");
   const std::size_t n = p.further_vehicles.size();
   if (p.traffic_count && static_cast<std::size_t>(*p.traffic_count) > n)
-    throw InputError(key::traffic_count, std::to_string(*p.traffic_count),
+    throw InputError("traffic.count", std::to_string(*p.traffic_count),
                      "at most the " + std::to_string(n) + " further vehicles given ([vehicle.2] .. " +
                          "[vehicle." + std::to_string(n + 1) + "])");
   const std::size_t present = p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
@@ -413,13 +412,13 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
     const FurtherVehicleKeys& v = further[j];
     const std::string model = v.model.empty() ? p.vehicle_model : v.model;
     if (!forces && v.force)
-      throw InputError(key_for(j, "force", key::traffic_forces),
+      throw InputError(key_for(j, "force", "traffic.forces"),
                        value_for(j, format_number(*v.force)),
                        "is for moving forces (vehicle.model = moving_force); vehicles weigh what "
                        "their preset weighs");
     if ((model == "moving_force") != forces)
       throw InputError(
-          key_for(j, "model", key::traffic_models), value_for(j, model),
+          key_for(j, "model", "traffic.models"), value_for(j, model),
           "all vehicles or all moving forces, not a mix (vehicle.model = " + p.vehicle_model + ")");
     TrafficMember m;
     const bool as_vehicle1 = model == p.vehicle_model && (v.file.empty() || v.file == p.vehicle_file);
@@ -436,7 +435,7 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
       const VehiclePreset* preset = model == "file" ? nullptr : find_vehicle_preset(model);
       if (!sections && preset != nullptr && preset->multibody_data == nullptr &&
           preset->spec.axles.empty())
-        throw InputError(key::traffic_models, value_for(j, model),
+        throw InputError("traffic.models", value_for(j, model),
                          "needs its axle offsets, which only vehicle 1 has (vehicle.axle_offsets): "
                          "give it as vehicle.model too, a [vehicle.N] section, or another preset");
       m.load = vehicle_with(c, sections ? "vehicle." + std::to_string(j + 2) + "." : "vehicle.",
@@ -456,13 +455,13 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
     if (!further[j].start)
       (out[j].motion.direction == Direction::forward ? n_forward : n_backward) += 1;
   if ((n_forward > 0 || n_backward > 1) && !p.traffic_headway)
-    throw InputError(key::traffic_headway, "",
+    throw InputError("traffic.headway", "",
                      sections ? "give each further vehicle's vehicle.N.start, or traffic.headway "
                                 "(the front-to-front distance of a convoy) [m]"
                               : "give traffic.starts or traffic.headway (the front-to-front "
                                 "distance of a convoy) [m]");
   if (n_forward + n_backward > 0 && p.traffic_headway && !(*p.traffic_headway > longest_vehicle))
-    throw InputError(key::traffic_headway, format_number(*p.traffic_headway),
+    throw InputError("traffic.headway", format_number(*p.traffic_headway),
                      "must exceed the longest vehicle, " + format_number(longest_vehicle) +
                          " m front to last axle (the vehicles of a convoy must not overlap) [m]");
   const double headway = p.traffic_headway.value_or(0.0);
@@ -491,7 +490,7 @@ RoadSpec to_road(const RunParameters& p) {
   RoadSpec road;
   road.footprint = p.road_footprint;
   if (!(p.iso.n_min < p.iso.n_max))
-    throw InputError(key::n_min, format_number(p.iso.n_min),
+    throw InputError("road.n_min", format_number(p.iso.n_min),
                      "needs 0 < road.n_min < road.n_max [cycles/m]");
   if (p.road_profile == "iso8608") {
     Iso8608RoadSource iso{p.iso};
@@ -500,12 +499,12 @@ RoadSpec to_road(const RunParameters& p) {
     road.source = iso;
   } else if (p.road_profile == "file") {
     if (p.road_file.empty())
-      throw InputError(key::file, "", "road.profile = file needs road.file (CSV x_m,elevation_m)");
+      throw InputError("road.file", "", "road.profile = file needs road.file (CSV x_m,elevation_m)");
     try {
       road.source = MeasuredRoadSource{
           std::make_shared<const MeasuredProfile>(read_road_file(p.road_file)), p.iso.dx};
     } catch (const RoadFileError& e) {
-      throw InputError(key::file, p.road_file, e.what());
+      throw InputError("road.file", p.road_file, e.what());
     }
   }
   return road;
@@ -553,12 +552,12 @@ Scenario to_scenario(const RunParameters& p) {
   const bool strain = std::find(s.sensors.quantities.begin(), s.sensors.quantities.end(),
                                 SensorQuantity::strain) != s.sensors.quantities.end();
   if (strain && !p.sensors.sensors.empty() && !(p.sensors.fibre_distance != 0.0))
-    throw InputError(key::output_sensor_quantities, "strain",
+    throw InputError("output.sensor_quantities", "strain",
                      "strain needs output.fibre_distance (the fibre's distance below the neutral "
                      "axis [m], not 0)");
   for (const BridgeSensor& sensor : s.sensors.sensors)
     if (!(sensor.x >= 0.0 && sensor.x <= s.beam.total_length()))
-      throw InputError(key::output_sensors, sensor.name + ":" + format_number(sensor.x),
+      throw InputError("output.sensors", sensor.name + ":" + format_number(sensor.x),
                        "the sensor must lie on the deck, within [0, " +
                            format_number(s.beam.total_length()) + "] m");
   return s;

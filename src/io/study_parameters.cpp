@@ -10,7 +10,6 @@
 #include <set>
 
 #include "ensemble_shorthand.hpp"
-#include "keys.hpp"
 #include "vbi/analysis/recorded_columns.hpp"
 #include "vbi/core/number_format.hpp"
 
@@ -147,10 +146,10 @@ std::optional<double> exact_level(const ExactLevels& exact, const std::string& k
 
 StudyCondition read_condition(const Config& config, const RunParameters& p, ExactLevels& exact) {
   StudyCondition c;
-  std::string levels_key = key::study_levels;  // the key the levels were written as
+  std::string levels_key = "study.levels";  // the key the levels were written as
   if (const std::optional<ShorthandLevels> shorthand = shorthand_condition(p)) {
-    if (config.has(key::study_levels) || config.has(key::study_labels))
-      throw InputError(config.has(key::study_levels) ? key::study_levels : key::study_labels, "",
+    if (config.has("study.levels") || config.has("study.labels"))
+      throw InputError(config.has("study.levels") ? "study.levels" : "study.labels", "",
                        "needs study.condition (the key whose levels these are)");
     c.key = shorthand->key;
     c.values = shorthand->values;
@@ -160,15 +159,15 @@ StudyCondition read_condition(const Config& config, const RunParameters& p, Exac
   } else {
     c.key = p.study_condition;
     if (!is_declared(c.key))
-      throw InputError(key::study_condition, c.key, "is not a key" + nearest_keys_hint(c.key));
+      throw InputError("study.condition", c.key, "is not a key" + nearest_keys_hint(c.key));
     if (is_study_setting(c.key))
-      throw InputError(key::study_condition, c.key,
+      throw InputError("study.condition", c.key,
                        "sets up the study; the condition must be a parameter of the crossing");
-    if (!config.has(key::study_levels))
-      throw InputError(key::study_levels, "",
+    if (!config.has("study.levels"))
+      throw InputError("study.levels", "",
                        "give the condition's levels, the reference first, e.g. none | "
                        "6.75:8.25:0.8");
-    c.values = split_levels(key::study_levels, p.study_levels);
+    c.values = split_levels("study.levels", p.study_levels);
   }
   if (c.values.size() < 2)
     throw InputError(levels_key, c.values.front(),
@@ -176,10 +175,10 @@ StudyCondition read_condition(const Config& config, const RunParameters& p, Exac
                      "changes to tell from it");
   c.labels = p.study_labels.empty() ? c.values : p.study_labels;
   if (c.labels.size() != c.values.size())
-    throw InputError(key::study_labels, std::to_string(c.labels.size()) + " labels",
+    throw InputError("study.labels", std::to_string(c.labels.size()) + " labels",
                      "give one label per level (" + std::to_string(c.values.size()) + ")");
   if (std::set<std::string>(c.labels.begin(), c.labels.end()).size() != c.labels.size())
-    throw InputError(p.study_labels.empty() ? key::study_levels : key::study_labels, "",
+    throw InputError(p.study_labels.empty() ? "study.levels" : "study.labels", "",
                      "two levels have the same label; give study.labels to tell them apart");
   // A numeric condition (a damping ratio, a modulus) is measured from the reference.
   std::vector<double> numbers;
@@ -206,16 +205,16 @@ std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
   };
   std::set<std::string> user_axes;  // a study.axis entry replaces the shorthand's default axis
   for (const auto& [entry, text] : config.given())
-    if (entry.rfind(key::study_axis_prefix, 0) == 0)
-      user_axes.insert(entry.substr(std::string(key::study_axis_prefix).size()));
+    if (entry.rfind("study.axis.", 0) == 0)
+      user_axes.insert(entry.substr(std::string("study.axis.").size()));
   for (const ShorthandLevels& axis : shorthand_axes(p, user_axes)) {
     for (std::size_t i = 0; i < axis.exact.size(); ++i)
       if (axis.exact[i]) exact[axis.key][i] = *axis.exact[i];
     add(axis.written_as, axis.key, axis.values);
   }
   for (const auto& [entry, text] : config.given()) {
-    if (entry.rfind(key::study_axis_prefix, 0) != 0) continue;
-    add(entry, varied_key(entry, key::study_axis_prefix), split_levels(entry, text));
+    if (entry.rfind("study.axis.", 0) != 0) continue;
+    add(entry, varied_key(entry, "study.axis."), split_levels(entry, text));
   }
   return axes;
 }
@@ -223,11 +222,11 @@ std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
 std::map<std::string, NoiseSpec> read_noise(const Config& config, const RunParameters& p) {
   std::map<std::string, NoiseSpec> noise;
   for (const auto& [entry, text] : config.given()) {
-    const bool rms = entry.rfind(key::study_noise_prefix, 0) == 0;
-    const bool density = entry.rfind(key::study_noise_density_prefix, 0) == 0;
+    const bool rms = entry.rfind("study.noise.", 0) == 0;
+    const bool density = entry.rfind("study.noise_density.", 0) == 0;
     if (!rms && !density) continue;
     const std::string name = entry.substr(
-        std::string(rms ? key::study_noise_prefix : key::study_noise_density_prefix).size());
+        std::string(rms ? "study.noise." : "study.noise_density.").size());
     const double value = parse_number(entry, text);
     if (!(value >= 0))
       throw InputError(entry, text,
@@ -252,7 +251,7 @@ std::map<std::string, NoiseSpec> read_noise(const Config& config, const RunParam
 namespace {
 
 [[noreturn]] void throw_speed_profile_in_study(const VehicleMotion& motion) {
-  throw InputError(key::speed_profile, motion.profile->source(),
+  throw InputError("vehicle.speed_profile", motion.profile->source(),
                    "a study or ensemble sets and draws vehicle.speed: its crossings run at "
                    "constant speed or acceleration (vehicle.speed_profile = none)");
 }
@@ -278,13 +277,13 @@ void check_varied_keys_have_effect(const Config& config, const RunParameters& p,
     throw InputError(entry, value, k + " " + why + " or " + way_out);
   };
   if (!p.study_condition.empty())
-    check(key::study_condition, p.study_condition, p.study_condition,
+    check("study.condition", p.study_condition, p.study_condition,
           "choose another condition");
   for (const auto& [entry, text] : config.given()) {
     for (const auto& [prefix, way_out] :
-         {std::pair<const char*, const char*>{key::study_axis_prefix, "remove the axis"},
-          {key::study_draw_prefix, "remove the draw"},
-          {key::study_scatter_prefix, "remove the scatter"}})
+         {std::pair<const char*, const char*>{"study.axis.", "remove the axis"},
+          {"study.draw.", "remove the draw"},
+          {"study.scatter.", "remove the scatter"}})
       if (entry.rfind(prefix, 0) == 0)
         check(entry, text, entry.substr(std::string(prefix).size()), way_out);
   }
@@ -383,22 +382,22 @@ StudyInput read_study(const Config& config) {
     for (Indicator i : all_indicators)
       if (name == to_string(i)) plan.indicators.push_back(i);
   if (plan.indicators.empty())
-    throw InputError(key::study_indicators, "", "give at least one indicator");
-  if (!p.study_band.empty()) plan.band = parse_band(key::study_band, p.study_band);
+    throw InputError("study.indicators", "", "give at least one indicator");
+  if (!p.study_band.empty()) plan.band = parse_band("study.band", p.study_band);
   if (!p.study_search_band.empty())
-    plan.search_band = parse_band(key::study_search_band, p.study_search_band);
+    plan.search_band = parse_band("study.search_band", p.study_search_band);
   plan.sensors.sampling_rate_hz = p.study_sampling_rate;
   plan.sensors.anti_alias_hz = p.study_anti_alias;
   if (p.study_anti_alias > 0 && p.study_sampling_rate > 0 &&
       !(p.study_anti_alias < 0.5 * p.study_sampling_rate))
-    throw InputError(key::study_anti_alias, format_number(p.study_anti_alias),
+    throw InputError("study.anti_alias", format_number(p.study_anti_alias),
                      "must lie below the sensors' Nyquist frequency study.sampling_rate / 2 = " +
                          format_number(0.5 * p.study_sampling_rate) + " Hz");
   plan.sensors.noise = read_noise(config, p);
   plan.power.crossings.clear();
   for (double n : p.study_crossings) {
     if (n != std::floor(n) || n > 9e15)
-      throw InputError(key::study_crossings, format_number(n), "must be an integer");
+      throw InputError("study.crossings", format_number(n), "must be an integer");
     plan.power.crossings.push_back(static_cast<std::size_t>(n));
   }
   plan.power.target_auc = p.study_target_auc;
@@ -429,17 +428,17 @@ StudyInput read_study(const Config& config) {
     for (std::size_t l = 0; l < plan.n_levels(); ++l) {
       std::vector<CellValue> values;
       for (std::size_t a = 0; a < plan.axes.size(); ++a)
-        values.push_back({key::study_axis_prefix + plan.axes[a].key, plan.axes[a].key,
+        values.push_back({"study.axis." + plan.axes[a].key, plan.axes[a].key,
                           plan.axes[a].values[levels[a]],
                           exact_level(exact, plan.axes[a].key, levels[a])});
-      values.push_back({p.study_condition.empty() ? key::ensemble_damping_ratios : key::study_levels,
+      values.push_back({p.study_condition.empty() ? "ensemble.damping_ratios" : "study.levels",
                         plan.condition.key, plan.condition.values[l],
                         exact_level(exact, plan.condition.key, l)});
       try {
         RunParameters cp = cell_with(p, config, values);
         Scenario s = same_road_keys(cp, p) ? to_scenario(cp, base.road) : to_scenario(cp);
         if (vehicle_of(s) == nullptr)
-          throw InputError(key::model, cp.vehicle_model,
+          throw InputError("vehicle.model", cp.vehicle_model,
                            "a study needs a vehicle preset, not a moving force");
         in.cells.push_back(std::move(s));
         cell_parameters->push_back(std::move(cp));
@@ -475,7 +474,7 @@ StudyInput read_study(const Config& config) {
       }
     }
     const std::string entry =
-        std::string(spec.rms > 0 ? key::study_noise_prefix : key::study_noise_density_prefix) +
+        std::string(spec.rms > 0 ? "study.noise." : "study.noise_density.") +
         name;
     if (!known && is_kind) {
       std::string recorded;
@@ -507,15 +506,15 @@ StudyInput read_study(const Config& config) {
     plan.draws.push_back({k, d, additive, integer});
   };
   for (const auto& [entry, text] : config.given()) {
-    const bool draw = entry.rfind(key::study_draw_prefix, 0) == 0;
-    const bool scatter = entry.rfind(key::study_scatter_prefix, 0) == 0;
+    const bool draw = entry.rfind("study.draw.", 0) == 0;
+    const bool scatter = entry.rfind("study.scatter.", 0) == 0;
     if (!draw && !scatter) continue;
     const std::string k =
-        varied_key(entry, draw ? key::study_draw_prefix : key::study_scatter_prefix);
+        varied_key(entry, draw ? "study.draw." : "study.scatter.");
     add_draw(entry, k, parse_distribution(entry, text), scatter);
   }
   if (const auto scatter = speed_scatter_of(p))
-    add_draw(scatter->written_as, key::speed, scatter->value, true);
+    add_draw(scatter->written_as, "vehicle.speed", scatter->value, true);
   std::sort(plan.draws.begin(), plan.draws.end(),
             [](const StudyDraw& a, const StudyDraw& b) { return a.name() < b.name(); });
 
@@ -529,7 +528,7 @@ StudyInput read_study(const Config& config) {
       std::vector<double> row;
       for (const StudyDraw& d : plan.draws) {
         const std::string entry =
-            (d.additive ? key::study_scatter_prefix : key::study_draw_prefix) + d.key;
+            (d.additive ? "study.scatter." : "study.draw.") + d.key;
         RunParameters trial = cp;
         ParameterList list;
         declare_parameters(list, trial);
