@@ -164,7 +164,10 @@ vbi_add_module(NAME coupling DEPENDS core linalg structure vehicle road time)
 # contract by default once AVX-512 makes FMA available).
 set_source_files_properties(src/coupling/band_bridge_solver_sweeps.cpp PROPERTIES
   COMPILE_OPTIONS -ffp-contract=off)
+# What a crossing records (probes, rows, the deck response), read from the coupled systems.
+vbi_add_module(NAME recording DEPENDS core linalg structure vehicle road time coupling)
 vbi_add_module(NAME analysis DEPENDS core linalg signal road structure vehicle time coupling
+                                     recording
                PRIVATE_LIBRARIES OpenMP::OpenMP_CXX)
 vbi_add_module(NAME io DEPENDS core signal road structure vehicle time analysis
                PRIVATE_LIBRARIES vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
@@ -231,7 +234,7 @@ if(VBI_BUILD_TESTS)
                    -DGRAPH=${CMAKE_CURRENT_BINARY_DIR}/layering.txt
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
   set_tests_properties(layering_includes PROPERTIES LABELS unit)
-  foreach(probe IN ITEMS structure:analysis:history_table time:coupling:probe
+  foreach(probe IN ITEMS structure:analysis:history_table time:coupling:traffic
                          structure:linalg:band)
     string(REPLACE ":" ";" probe "${probe}")
     list(GET probe 0 module)

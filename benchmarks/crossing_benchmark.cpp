@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/recording/vehicle_crossing_recorder.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/structure/bridge.hpp"
 #include "vbi/time/newmark.hpp"
@@ -88,14 +89,14 @@ class NaiveSystem final : public vbi::SecondOrderSystem {
 class RowSink final : public vbi::Observer {
  public:
   explicit RowSink(const vbi::VehicleBridgeSystem& system)
-      : system_(system), row_(system.probes().size()) {}
+      : rows_(system), row_(rows_.probes().size()) {}
   void observe(const vbi::State& state) override {
-    system_.output_row(state, row_.data());
+    rows_.write_row(state, row_.data());
     benchmark::DoNotOptimize(row_.data());
   }
 
  private:
-  const vbi::VehicleBridgeSystem& system_;
+  vbi::VehicleCrossingRecorder rows_;
   std::vector<double> row_;
 };
 

@@ -16,6 +16,7 @@
 
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/linalg/band.hpp"
+#include "vbi/recording/vehicle_crossing_recorder.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/structure/bridge.hpp"
 #include "vbi/time/newmark.hpp"
@@ -53,12 +54,12 @@ vbi::BeamSpec beam(int n_spans, int elements_per_span) {
 class RowSink final : public vbi::Observer {
  public:
   explicit RowSink(const vbi::VehicleBridgeSystem& system)
-      : system_(system), row_(system.probes().size()) {}
-  void observe(const vbi::State& state) override { system_.output_row(state, row_.data()); }
+      : rows_(system), row_(rows_.probes().size()) {}
+  void observe(const vbi::State& state) override { rows_.write_row(state, row_.data()); }
   double first() const { return row_.front(); }
 
  private:
-  const vbi::VehicleBridgeSystem& system_;
+  vbi::VehicleCrossingRecorder rows_;
   std::vector<double> row_;
 };
 

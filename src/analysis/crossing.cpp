@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
+#include "vbi/analysis/approach.hpp"
 #include "vbi/analysis/growth_guard.hpp"
 #include "vbi/analysis/static_start.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/coupling/approach_memo.hpp"
-#include "vbi/coupling/approach_propagator.hpp"
-#include "vbi/coupling/vehicle_on_road_system.hpp"
+#include "vbi/recording/moving_force_recorder.hpp"
+#include "vbi/recording/vehicle_crossing_recorder.hpp"
 #include "vbi/time/integrator_registry.hpp"
 #include "vbi/time/time_loop.hpp"
 
@@ -19,14 +20,14 @@ namespace {
 /// Records every output row from `record_from` on into a preallocated table.
 class HistoryRecorder final : public Observer {
  public:
-  HistoryRecorder(const CrossingSystem& system, HistoryTable& table, double record_from)
-      : system_(system), table_(table), record_from_(record_from) {}
+  HistoryRecorder(CrossingRecorder& rows, HistoryTable& table, double record_from)
+      : rows_(rows), table_(table), record_from_(record_from) {}
   void observe(const State& state) override {
-    if (state.t >= record_from_) system_.output_row(state, table_.append_row());
+    if (state.t >= record_from_) rows_.write_row(state, table_.append_row());
   }
 
  private:
-  const CrossingSystem& system_;
+  CrossingRecorder& rows_;
   HistoryTable& table_;
   double record_from_;
 };
@@ -125,6 +126,10 @@ double crossing_end_time(const Scenario& s) {
   return exit;
 }
 
+double record_start_time(double record_from, double dt) {
+  return record_from > 0 ? (std::ceil(record_from / dt - 1e-9) - 0.5) * dt : -1.0;
+}
+
 double first_entry_time(const Scenario& s) {
   double t = std::numeric_limits<double>::infinity();
   for (int k = 0; k < n_vehicles(s); ++k)
@@ -178,89 +183,77 @@ std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const Crossing
   return make_integrator(options);
 }
 
+/// A caller's approach must be this crossing's: its steps, its vehicle DOFs, and the states from
+/// the first recorded time `observe_from` [s] on.
+void check_given_approach(const Approach& approach, long n_steps, Index n_dofs,
+                          double observe_from) {
+  if (approach.n_steps() != n_steps || approach.n_dofs() != n_dofs ||
+      approach.kept_from() > observe_from)
+    throw PreconditionError(
+        "simulate_crossing",
+        std::to_string(approach.n_steps()) + " steps of " + std::to_string(approach.n_dofs()) +
+            " DOFs kept from t = " + format_number(approach.kept_from()) + " s",
+        "the given approach must be this crossing's: " + std::to_string(n_steps) + " steps of " +
+            std::to_string(n_dofs) + " DOFs kept from t <= " + format_number(observe_from) + " s");
+}
+
 /// Integrates `system` over n_steps, the approach first where the integrator allows. A vehicle
 /// starts at rest in static equilibrium on the road under its wheels (and on the bridge, if it
 /// starts there): static_start.hpp. A moving force starts with the bridge at rest, undeflected.
 /// States before `observe_from` [s] need not reach `recorder` (which records none of them) unless
-/// the approach's own checks call for it. `approaches` (may be null): the memo of `road`.
+/// the approach's own checks call for it. `given` (may be null): the caller's approach.
 void integrate_crossing(const Scenario& s, CrossingSystem& system, Integrator& integrator,
                         const Traffic* traffic, const RoadProfile& road, Observer& recorder,
-                        double observe_from, long n_steps, ApproachMemo* approaches,
+                        double observe_from, long n_steps, const Approach* given,
                         CrossingResult& result) {
   State state;
   state.u = Vector::Zero(system.n_dofs());
   state.v = Vector::Zero(system.n_dofs());
   state.a = Vector::Zero(system.n_dofs());
-  // The approach: while every axle of every vehicle is off the bridge at every time the
-  // integrator evaluates the system (t_n + lead Δt), integrate the vehicles alone — the coupled
-  // system's bridge rows are identically zero then. An integrator that cannot resume (IDA), or
-  // vehicles too large for VehicleOnRoadSystem, keep the coupled system (whose solve then skips
-  // the bridge as well).
-  const IntegratorTraits traits = integrator_traits(s.solver.integrator);
-  long n_approach = 0;
-  if (traffic != nullptr && traits.can_resume &&
-      traffic->n_dofs() <= VehicleOnRoadSystem::max_dofs) {
-    // The first wheel of any vehicle on the bridge (one vehicle: its front axle at x = 0).
-    const double t_enter = traffic->entry_time(s.beam.total_length());
-    n_approach = std::clamp(
-        static_cast<long>(std::floor(t_enter / s.solver.dt - traits.evaluation_lead)), 0L, n_steps);
-  }
-  if (n_approach > 0) {
-    VehicleOnRoadSystem approach(*traffic, road);
-    ApproachRecorder approach_recorder(system, recorder);
-    State vehicle_state;
-    vehicle_state.u = Vector::Zero(approach.n_dofs());
-    vehicle_state.v = Vector::Zero(approach.n_dofs());
-    set_static_start(approach, 0.0, vehicle_state);
-    start_integration(approach, integrator, vehicle_state, approach_recorder);
-    // An affine integrator's steps as one fixed recurrence (approach_propagator.hpp); the others
-    // step the vehicle-only system.
-    const std::unique_ptr<ApproachPropagator> propagator =
-        traits.affine_step ? ApproachPropagator::extract(approach, integrator, s.solver.dt)
-                           : nullptr;
-    if (propagator) {
-      const Vector bounds = system.displacement_bounds().tail(approach.n_dofs());
-      if (approaches != nullptr)
-        approaches->advance(*propagator, vehicle_state, n_approach, observe_from, bounds,
-                            approach_recorder, integrator.name());
-      else
-        propagator->advance(vehicle_state, n_approach, observe_from, bounds, approach_recorder,
-                            integrator.name());
-    } else {
-      integrate_steps(approach, integrator, vehicle_state, s.solver.dt, n_approach,
-                      approach_recorder);
-    }
-    ApproachRecorder::embed(vehicle_state, state);
-    integrator.resume(system, state);
-    integrate_steps(system, integrator, state, s.solver.dt, n_steps - n_approach, recorder);
-  } else {
+  // The approach (analysis/approach.hpp): while every axle of every vehicle is off the bridge at
+  // every time the integrator evaluates the system, the vehicles alone — the coupled system's
+  // bridge rows are identically zero then. Without one (IDA, vehicles too large for
+  // VehicleOnRoadSystem) the coupled system runs from t = 0 (its solve skips the bridge as well).
+  const long n_approach = traffic != nullptr ? approach_steps(s, *traffic, n_steps) : 0;
+  result.n_approach_steps = n_approach;
+  if (n_approach == 0) {
     if (traffic != nullptr) set_static_start(system, 0.0, state);
     integrate(system, integrator, state, s.solver.dt, n_steps, recorder);
+    return;
   }
-  result.n_approach_steps = n_approach;
+  std::optional<Approach> own;
+  if (given != nullptr)
+    check_given_approach(*given, n_approach, traffic->n_dofs(), observe_from);
+  else
+    own.emplace(*traffic, road, s.solver, n_approach, observe_from);
+  const Approach& approach = given != nullptr ? *given : *own;
+  ApproachRecorder approach_recorder(system, recorder);
+  approach.replay(approach_recorder);
+  // Resuming takes the state as it is (Wilson-θ and Newmark carry nothing else from a step to
+  // the next), so the crossing goes on as if its integrator had driven the approach itself.
+  ApproachRecorder::embed(approach.end(), state);
+  integrator.resume(system, state);
+  integrate_steps(system, integrator, state, s.solver.dt, n_steps - n_approach, recorder);
 }
 
 }  // namespace
 
 CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const RoadProfile& road,
                                  double record_from, BridgeSolver* shared_solver,
-                                 ApproachMemo* approaches) {
+                                 const Approach* approach) {
   if (!(s.solver.dt > 0.0) || !std::isfinite(s.solver.dt))
     throw SpecError(ParameterId::solver_dt, format_number(s.solver.dt), "must be > 0 [s]");
   check_start(s);
   CrossingResult result;
+  // The system does the physics; the recorder writes its rows (recording/).
   std::unique_ptr<CrossingSystem> system;
-  std::vector<std::unique_ptr<Vehicle>> vehicles;  // every vehicle, vehicle 1 first
-  std::unique_ptr<Traffic> traffic;
-  if (vehicle_of(s) != nullptr) {
-    std::vector<Traffic::Member> members;
-    for (int k = 0; k < n_vehicles(s); ++k) {
-      vehicles.push_back(std::make_unique<Vehicle>(std::get<VehicleSpec>(load_of(s, k))));
-      members.push_back({vehicles.back().get(), motion_of(s, k)});
-    }
-    traffic = std::make_unique<Traffic>(std::move(members));
-    system =
-        std::make_unique<VehicleBridgeSystem>(bridge, *traffic, road, shared_solver, s.sensors);
+  std::unique_ptr<CrossingRecorder> rows;
+  const ScenarioTraffic vehicles = scenario_traffic(s);
+  const Traffic* traffic = vehicles.traffic.get();
+  if (traffic != nullptr) {
+    auto coupled = std::make_unique<VehicleBridgeSystem>(bridge, *traffic, road, shared_solver);
+    rows = std::make_unique<VehicleCrossingRecorder>(*coupled, s.sensors);
+    system = std::move(coupled);
     result.static_axle_loads = traffic->static_wheel_loads();
   } else {
     std::vector<MovingForce> forces;
@@ -269,22 +262,22 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
       forces.push_back({std::get<MovingForceLoad>(load_of(s, k)).force, m.speed, m.start,
                         m.acceleration, m.profile, m.direction, m.start_time});
     }
-    system = std::make_unique<MovingForceSystem>(bridge, forces, s.sensors);
+    auto loaded = std::make_unique<MovingForceSystem>(bridge, forces);
+    rows = std::make_unique<MovingForceRecorder>(*loaded, s.sensors);
+    system = std::move(loaded);
   }
   result.end_time = crossing_end_time(s);
   wheel_path(s, result.end_time);  // refuses a run that outlasts a braking vehicle's stop
   const long n_steps = step_count(result.end_time, s.solver.dt);
   std::unique_ptr<Integrator> integrator = checked_integrator(s, *system);
 
-  result.probes = system->probes();
+  result.probes = rows->probes();
   result.history = HistoryTable(probe_names(result.probes), static_cast<std::size_t>(n_steps + 1));
-  // Rows from the first step at or after record_from (half a step of slack for round-off).
-  const double record_time =
-      record_from > 0 ? (std::ceil(record_from / s.solver.dt - 1e-9) - 0.5) * s.solver.dt : -1.0;
-  HistoryRecorder recorder(*system, result.history, record_time);
+  const double record_time = record_start_time(record_from, s.solver.dt);
+  HistoryRecorder recorder(*rows, result.history, record_time);
   GrowthGuard guarded(*system, recorder);
-  integrate_crossing(s, *system, *integrator, traffic.get(), road, guarded, record_time, n_steps,
-                     approaches, result);
+  integrate_crossing(s, *system, *integrator, traffic, road, guarded, record_time, n_steps,
+                     approach, result);
 
   result.n_steps = n_steps;
   result.counters = system->counters();

@@ -23,20 +23,20 @@ Iso8608Generator& RoadBank::generator(const Iso8608Spec& source) {
   return *generators_.back();
 }
 
-RoadBank::Road RoadBank::road(const Iso8608Spec& source, unsigned long seed, double footprint) {
+const SampledProfile& RoadBank::road(const Iso8608Spec& source, unsigned long seed,
+                                     double footprint) {
   Iso8608Generator& g = generator(source);
   const auto hit = std::find_if(kept_.begin(), kept_.end(), [&](const Kept& k) {
     return k.generator == &g && k.seed == seed && k.footprint == footprint;
   });
-  if (hit != kept_.end()) return {hit->profile.get(), hit->approaches.get()};
+  if (hit != kept_.end()) return *hit->profile;
   SampledProfile profile = g.generate(seed);
   auto made = footprint > 0
                   ? std::make_unique<const SampledProfile>(moving_average(profile, footprint))
                   : std::make_unique<const SampledProfile>(std::move(profile));
   if (kept_.size() == capacity) kept_.erase(kept_.begin());
-  auto approaches = std::make_unique<ApproachMemo>(*made);
-  kept_.push_back({&g, seed, footprint, std::move(made), std::move(approaches)});
-  return {kept_.back().profile.get(), kept_.back().approaches.get()};
+  kept_.push_back({&g, seed, footprint, std::move(made)});
+  return *kept_.back().profile;
 }
 
 }  // namespace vbi

@@ -4,6 +4,7 @@
 
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/recording/crossing_probes.hpp"
 
 namespace vbi {
 
@@ -32,12 +33,11 @@ RunEstimate estimate_run(const Scenario& s) {
                     "the crossing to t = " + format_number(end) + " s would take " +
                         format_number(e.n_steps) + " steps; at most 1e12");
   // Each vehicle's columns (a further one's with its v<k>_x_front); a force adds only that.
-  e.n_columns = vehicle_of(s) != nullptr
-                    ? static_cast<double>(VehicleBridgeSystem::make_probes(BeamStructure(s.beam),
-                                                                           vehicle_specs(s),
-                                                                           s.sensors)
-                                              .size())
-                    : 6.0 + (n_vehicles(s) - 1);
+  e.n_columns =
+      vehicle_of(s) != nullptr
+          ? static_cast<double>(
+                vehicle_crossing_probes(BeamStructure(s.beam), vehicle_specs(s), s.sensors).size())
+          : 6.0 + (n_vehicles(s) - 1);
   e.bridge_bytes = 700.0 * e.n_bridge_dofs;
   e.history_bytes = 8.0 * (e.n_steps + 1.0) * e.n_columns;
   e.seconds = e.n_steps * (1e-6 + 25e-9 * e.n_bridge_dofs);

@@ -13,6 +13,18 @@ std::vector<VehicleSpec> vehicle_specs(const Scenario& scenario) {
   return specs;
 }
 
+ScenarioTraffic scenario_traffic(const Scenario& scenario) {
+  ScenarioTraffic out;
+  if (vehicle_of(scenario) == nullptr) return out;
+  std::vector<Traffic::Member> members;
+  for (int k = 0; k < n_vehicles(scenario); ++k) {
+    out.vehicles.push_back(std::make_unique<Vehicle>(std::get<VehicleSpec>(load_of(scenario, k))));
+    members.push_back({out.vehicles.back().get(), motion_of(scenario, k)});
+  }
+  out.traffic = std::make_unique<Traffic>(std::move(members));
+  return out;
+}
+
 int n_vehicles(const Scenario& scenario) {
   return 1 + static_cast<int>(scenario.traffic.size());
 }

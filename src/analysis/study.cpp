@@ -9,13 +9,14 @@
 #include <memory>
 #include <random>
 
+#include "vbi/analysis/approach.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/analysis/road_bank.hpp"
 #include "vbi/analysis/sensor_chain.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/random.hpp"
 #include "vbi/core/text.hpp"
-#include "vbi/coupling/approach_memo.hpp"
+#include "vbi/recording/crossing_probes.hpp"
 #include "vbi/road/iso8608.hpp"
 #include "vbi/signal/peak_frequency.hpp"
 #include "vbi/signal/sensor_model.hpp"
@@ -87,6 +88,7 @@ Study::Study(StudyPlan plan, std::vector<Scenario> cells, const PsdSettings& psd
   build_catalogues();
   check_bands_and_windows();
   set_road_coverage();
+  set_approach_classes();
 }
 
 void Study::set_sensor_rate() {
@@ -135,9 +137,9 @@ void Study::build_catalogues() {
     if (vehicle == nullptr)
       throw PreconditionError("Study", "moving_force", "a study needs a vehicle in every cell");
     validate(*vehicle);
-    catalogues_.emplace_back(VehicleBridgeSystem::make_probes(bridges_[cell_bridge_[c]].beam(),
-                                                              vehicle_specs(s), s.sensors),
-                             vehicle);
+    catalogues_.emplace_back(
+        vehicle_crossing_probes(bridges_[cell_bridge_[c]].beam(), vehicle_specs(s), s.sensors),
+        vehicle);
     std::vector<bool> applies;
     for (std::size_t j = 0; j < plan_.signals.size(); ++j) {
       const SignalDefinition* d = catalogues_.back().find(plan_.signals[j]);
@@ -220,6 +222,26 @@ void Study::set_road_coverage() {
   }
 }
 
+void Study::set_approach_classes() {
+  // Cells whose keys differ only in the bridge's, over bridges of one length, drive the same
+  // vehicles at the same speeds over the same roads: one class, told by the levels of the other
+  // axes and of the condition unless it is the bridge's. A draw of another key gives every sample
+  // vehicles or motions of its own: then nothing is shared.
+  shares_approaches_ = std::all_of(plan_.draws.begin(), plan_.draws.end(),
+                                   [](const StudyDraw& d) { return d.bridge_only; });
+  std::map<std::pair<std::vector<std::size_t>, double>, std::size_t> classes;
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    const SampleCoordinates first = plan_.sample(c * plan_.replicates);
+    std::vector<std::size_t> levels;
+    for (std::size_t a = 0; a < plan_.axes.size(); ++a)
+      if (!plan_.axes[a].bridge_only) levels.push_back(first.axis_levels[a]);
+    levels.push_back(plan_.condition.bridge_only ? 0 : first.level);
+    const auto found =
+        classes.emplace(std::make_pair(levels, cells_[c].beam.total_length()), classes.size());
+    cell_approach_.push_back(found.first->second);
+  }
+}
+
 Study::~Study() = default;
 
 void Study::WorkspaceDeleter::operator()(Workspace* w) const { delete w; }
@@ -261,10 +283,7 @@ Study::SampleRoad Study::sample_road(const Scenario& s, std::size_t replicate,
   SampleRoad road;
   if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) {
     // The replicate's realisation of the cell's source, shared by its levels and cells.
-    const RoadBank::Road kept =
-        workspace.roads.road(iso->iso, iso->iso.seed + replicate, s.road.footprint);
-    road.profile = kept.profile;
-    road.approaches = kept.approaches;
+    road.profile = &workspace.roads.road(iso->iso, iso->iso.seed + replicate, s.road.footprint);
   } else {
     road.own = make_road_profile(s.road, path_begin_, path_end_);
     road.profile = road.own.get();
@@ -342,8 +361,41 @@ void Study::add_indicators(const HistoryTable& record, const Scenario& s,
   }
 }
 
+Study::PreparedSample Study::prepare_sample(const SampleCoordinates& c, Workspace& workspace,
+                                            SampleResult& result) const {
+  PreparedSample p;
+  Scenario& s = p.scenario;
+  s = sample_scenario(c, result.draws);
+  if (!(s.motion.speed > 0.0))
+    throw NumericalError("the drawn speed " + format_number(s.motion.speed) + " m/s is not > 0");
+  result.driven_speed = s.motion.speed;
+  p.road = sample_road(s, c.replicate, workspace);
+  // Resampled records end at the last sensor sample at or before the last solver step: run two
+  // sensor steps past the exit so that every window (the axle difference's rear record reaches
+  // the exit itself) lies inside the sensor's record, and the filter's end transient outside.
+  if (tail_time_ > 0) s.solver.end_time = crossing_end_time(s) + tail_time_;
+  check_coverage(s);
+  // Every window starts when the front axle reaches the bridge: the approach rows are not kept
+  // (unless histories are), less the anti-alias filter's settling time.
+  const double lead =
+      std::max(1.0 / s.motion.speed,
+               plan_.sensors.anti_alias_hz > 0 ? 10.0 / plan_.sensors.anti_alias_hz : 0.0);
+  p.record_from = plan_.keep_histories ? 0.0 : std::max(0.0, first_entry_time(s) - lead);
+  return p;
+}
+
+struct Study::SharedApproach {
+  Approach approach;
+  double bridge_length;  ///< [m] the drawn bridge's, when bridge keys are drawn
+};
+
 SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
                                HistoryTable* history) const {
+  return run_sample_with(index, workspace, history, nullptr);
+}
+
+SampleResult Study::run_sample_with(std::size_t index, Workspace& workspace, HistoryTable* history,
+                                    const SharedApproach* shared) const {
   const SampleCoordinates c = sample(index);
   SampleResult result;
   result.index = index;
@@ -351,31 +403,19 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
   result.psd.assign(plan_.signals.size(), {});
   result.driven_speed = nan;  // until the scenario is drawn
   try {
-    Scenario s = sample_scenario(c, result.draws);
-    if (!(s.motion.speed > 0.0))
-      throw NumericalError("the drawn speed " + format_number(s.motion.speed) + " m/s is not > 0");
-    result.driven_speed = s.motion.speed;
-    const SampleRoad road = sample_road(s, c.replicate, workspace);
-    // Resampled records end at the last sensor sample at or before the last solver step: run two
-    // sensor steps past the exit so that every window (the axle difference's rear record reaches
-    // the exit itself) lies inside the sensor's record, and the filter's end transient outside.
-    if (tail_time_ > 0) s.solver.end_time = crossing_end_time(s) + tail_time_;
-    check_coverage(s);
-    // Every window starts when the front axle reaches the bridge: the approach rows are not kept
-    // (unless histories are), less the anti-alias filter's settling time.
-    const double lead =
-        std::max(1.0 / s.motion.speed,
-                 plan_.sensors.anti_alias_hz > 0 ? 10.0 / plan_.sensors.anti_alias_hz : 0.0);
-    const double record_from =
-        plan_.keep_histories ? 0.0 : std::max(0.0, first_entry_time(s) - lead);
+    PreparedSample p = prepare_sample(c, workspace, result);
+    Scenario& s = p.scenario;
     const SampleBridge bridge = sample_bridge(s, c.cell, workspace);
     // Unless the history is kept, the crossing records only the columns the signals are formed
     // from.
     const std::vector<std::string> measured = measured_columns(c.cell);
     if (history == nullptr) s.sensors.recorded = measured;
-
-    CrossingResult crossing = simulate_crossing(*bridge.bridge, s, *road.profile, record_from,
-                                                bridge.shared_solver, road.approaches);
+    // A drawn bridge of another length meets its vehicles at another time: its own approach.
+    const Approach* approach = shared != nullptr && shared->bridge_length == s.beam.total_length()
+                                   ? &shared->approach
+                                   : nullptr;
+    CrossingResult crossing = simulate_crossing(*bridge.bridge, s, *p.road.profile, p.record_from,
+                                                bridge.shared_solver, approach);
     HistoryTable record = sensed_record(std::move(crossing.history), measured, catalogues_[c.cell],
                                         plan_.sensors, s.solver.dt, sensor_dt_, plan_.seed, index);
     add_indicators(record, s, c, workspace, result);
@@ -386,6 +426,56 @@ SampleResult Study::run_sample(std::size_t index, Workspace& workspace,
     result.message = e.what();
   }
   return result;
+}
+
+std::vector<std::vector<std::size_t>> Study::approach_groups(
+    const std::vector<std::size_t>& indices) const {
+  std::vector<std::vector<std::size_t>> groups;
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> group_of;  // (replicate, class)
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    if (!shares_approaches_) {
+      groups.push_back({k});
+      continue;
+    }
+    const SampleCoordinates c = sample(indices[k]);
+    const auto found =
+        group_of.emplace(std::make_pair(c.replicate, cell_approach_[c.cell]), groups.size());
+    if (found.second) groups.emplace_back();
+    groups[found.first->second].push_back(k);
+  }
+  return groups;
+}
+
+std::unique_ptr<Study::SharedApproach> Study::shared_approach(std::size_t index,
+                                                              Workspace& workspace) const {
+  try {
+    SampleResult scratch;
+    const PreparedSample p = prepare_sample(sample(index), workspace, scratch);
+    return std::make_unique<SharedApproach>(
+        SharedApproach{drive_approach(p.scenario, *p.road.profile, p.record_from),
+                       p.scenario.beam.total_length()});
+  } catch (const std::exception&) {
+    // Each sample drives its own approach and fails at its own point, with its own message.
+    return nullptr;
+  }
+}
+
+void Study::run_group(const std::vector<std::size_t>& group,
+                      const std::vector<std::size_t>& indices, Workspace& workspace,
+                      std::vector<SampleResult>& results) const {
+  const std::unique_ptr<SharedApproach> approach =
+      group.size() > 1 ? shared_approach(indices[group.front()], workspace) : nullptr;
+  for (const std::size_t k : group) {
+    const std::size_t index = indices[k];
+    SampleResult& result = results[k];
+    if (plan_.keep_histories) {
+      auto history = std::make_shared<HistoryTable>(std::vector<std::string>{}, 0);
+      result = run_sample_with(index, workspace, history.get(), approach.get());
+      if (result.status == SampleStatus::ok) result.history = std::move(history);
+    } else {
+      result = run_sample_with(index, workspace, nullptr, approach.get());
+    }
+  }
 }
 
 std::size_t Study::chunk_size(int n_threads) {
@@ -429,23 +519,15 @@ void Study::run(const NextIndices& next, int n_threads,
     const std::vector<std::size_t> indices = next();
     if (indices.empty()) break;
     std::vector<SampleResult> results(indices.size());
-    // Contiguous blocks, one a thread: the samples of one replicate (its condition levels and
-    // cells, adjacent in road order) then run on one thread, which generates their road once and
-    // replays their shared approach (Workspace::roads); a block of the same plan's samples costs
-    // about the same as the others.
+    // The groups of samples that share an approach, in contiguous blocks, one a thread: the
+    // samples of one replicate (adjacent in road order) then run on one thread, which generates
+    // their road once (Workspace::roads) and drives each approach once; a block of the same
+    // plan's samples costs about the same as the others.
+    const std::vector<std::vector<std::size_t>> groups = approach_groups(indices);
 #pragma omp parallel for schedule(static) num_threads(threads)
-    for (long k = 0; k < static_cast<long>(indices.size()); ++k) {
-      Workspace& w = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
-      const std::size_t index = indices[static_cast<std::size_t>(k)];
-      SampleResult& result = results[static_cast<std::size_t>(k)];
-      if (plan_.keep_histories) {
-        auto history = std::make_shared<HistoryTable>(std::vector<std::string>{}, 0);
-        result = run_sample(index, w, history.get());
-        if (result.status == SampleStatus::ok) result.history = std::move(history);
-      } else {
-        result = run_sample(index, w);
-      }
-    }
+    for (long g = 0; g < static_cast<long>(groups.size()); ++g)
+      run_group(groups[static_cast<std::size_t>(g)], indices,
+                *workspaces[static_cast<std::size_t>(omp_get_thread_num())], results);
     on_chunk(results);
   }
 }

@@ -78,4 +78,31 @@ std::string describe_deck_dof(const BeamStructure& beam, Index dof) {
   return "bridge DOF " + std::to_string(dof);
 }
 
+double wheel_compression_scale(const Traffic& traffic) {
+  double compression = 0.0;
+  for (int i = 0; i < traffic.n_wheels(); ++i) {
+    const TrafficWheel& wheel = traffic.wheel(i);
+    const double w = wheel.static_load;
+    const auto& axle = traffic.vehicle(wheel.vehicle).axle(wheel.axle);
+    compression = std::max(compression, w / axle.tyre_stiffness + w / axle.suspension_stiffness);
+  }
+  return compression;
+}
+
+Vector vehicle_displacement_bounds(const Traffic& traffic, double scale) {
+  Vector bounds(traffic.n_dofs());
+  for (int k = 0; k < traffic.n_vehicles(); ++k) {
+    const Vehicle& vehicle = traffic.vehicle(k);
+    double spacing = vehicle.length();
+    for (int i = 1; i < vehicle.n_axles(); ++i)
+      spacing = std::min(spacing,
+                         vehicle.distance_behind_front(i) - vehicle.distance_behind_front(i - 1));
+    auto own = bounds.segment(traffic.first_dof(k), vehicle.n_dofs());
+    own.setConstant(growth_factor * scale);
+    for (Index j = 0; j < vehicle.n_dofs(); ++j)
+      if (vehicle.is_rotation(j)) own[j] = growth_factor * scale / spacing;
+  }
+  return bounds;
+}
+
 }  // namespace vbi

@@ -10,19 +10,6 @@
 namespace vbi {
 
 namespace {
-std::vector<Probe> all_probes(const BeamStructure& beam, const SensorLayout& sensors,
-                              int n_forces) {
-  std::vector<Probe> probes = bridge_probes(beam);
-  for (int k = 1; k < n_forces; ++k) {
-    probes.push_back({"v" + std::to_string(k + 1) + "_x_front", "m", SignalWindow{},
-                      ProbeQuantity::front_position, -1, k, {}});
-    probes.back().vehicle = k;
-  }
-  const std::vector<Probe> deck = sensor_probes(beam, sensors, n_forces);
-  probes.insert(probes.end(), deck.begin(), deck.end());
-  return keep_recorded(std::move(probes), sensors);
-}
-
 double total_force(const std::vector<MovingForce>& loads) {
   double sum = 0.0;
   for (const MovingForce& l : loads) sum += l.force;
@@ -42,21 +29,16 @@ std::vector<double> forces_of(const std::vector<MovingForce>& loads) {
 }
 }  // namespace
 
-MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& load,
-                                     const SensorLayout& sensors)
-    : MovingForceSystem(bridge, std::vector<MovingForce>{load}, sensors) {}
+MovingForceSystem::MovingForceSystem(const Bridge& bridge, const MovingForce& load)
+    : MovingForceSystem(bridge, std::vector<MovingForce>{load}) {}
 
-MovingForceSystem::MovingForceSystem(const Bridge& bridge, const std::vector<MovingForce>& loads,
-                                     const SensorLayout& sensors)
+MovingForceSystem::MovingForceSystem(const Bridge& bridge, const std::vector<MovingForce>& loads)
     : bridge_(bridge),
       loads_(loads),
       motions_(motions_of(loads)),
       forces_(forces_of(loads)),
       // No dense inverse: the solve is one right-hand side a step, through the factor.
       bridge_solver_(make_bridge_solver(bridge, BridgeSolverOptions{{}, 0, {}})),
-      probes_(all_probes(bridge.beam(), sensors, static_cast<int>(loads.size()))),
-      deck_(bridge.beam(), probes_, static_cast<int>(loads.size())),
-      row_positions_(loads.size()),
       bounds_(deck_displacement_bounds(bridge.beam(),
                                        deck_static_scale(bridge.beam(), total_force(loads)))) {
   if (loads_.empty())
@@ -65,24 +47,6 @@ MovingForceSystem::MovingForceSystem(const Bridge& bridge, const std::vector<Mov
 
 std::string MovingForceSystem::describe_dof(Index i) const {
   return describe_deck_dof(bridge_.beam(), i);
-}
-
-void MovingForceSystem::output_row(const State& state, double* row) const {
-  for (std::size_t k = 0; k < loads_.size(); ++k) row_positions_[k] = motions_[k].position(state.t);
-  const int n = static_cast<int>(loads_.size());
-  deck_.update(row_positions_.data(), forces_.data(), forces_.data(), n);
-  evaluate_probes(probes_, state, 0, row, [&](const Probe& p) {
-    switch (p.quantity) {
-      case ProbeQuantity::front_position:  // force 1's, or force p.axle's
-        return row_positions_[p.axle > 0 ? p.axle : 0];
-      case ProbeQuantity::contact_force:
-        return forces_[p.axle > 0 ? p.axle : 0];
-      case ProbeQuantity::road_elevation:
-        return 0.0;  // no road
-      default:
-        return deck_.value(p, state.u);
-    }
-  });
 }
 
 double MovingForceSystem::exit_time() const {

@@ -13,37 +13,13 @@
 
 namespace vbi {
 
-namespace {
-
-std::vector<const Vehicle*> members_of(const Traffic& traffic) {
-  std::vector<const Vehicle*> vehicles;
-  for (int k = 0; k < traffic.n_vehicles(); ++k) vehicles.push_back(&traffic.vehicle(k));
-  return vehicles;
-}
-
-/// The growth bounds of one vehicle's DOFs [m or rad] for the common scale [m]: a pitch's is the
-/// scale over the closest axle spacing.
-void vehicle_bounds(const Vehicle& vehicle, double scale, VectorRef bounds) {
-  double spacing = vehicle.length();
-  for (int i = 1; i < vehicle.n_axles(); ++i)
-    spacing =
-        std::min(spacing, vehicle.distance_behind_front(i) - vehicle.distance_behind_front(i - 1));
-  bounds.setConstant(growth_factor * scale);
-  for (Index j = 0; j < vehicle.n_dofs(); ++j)
-    if (vehicle.is_rotation(j)) bounds[j] = growth_factor * scale / spacing;
-}
-
-}  // namespace
-
 VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle,
                                          const RoadProfile& road, const VehicleMotion& motion,
-                                         BridgeSolver* shared_solver,
-                                         const SensorLayout& sensors)
-    : VehicleBridgeSystem(bridge, Traffic(vehicle, motion), road, shared_solver, sensors) {}
+                                         BridgeSolver* shared_solver)
+    : VehicleBridgeSystem(bridge, Traffic(vehicle, motion), road, shared_solver) {}
 
 VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& traffic,
-                                         const RoadProfile& road, BridgeSolver* shared_solver,
-                                         const SensorLayout& sensors)
+                                         const RoadProfile& road, BridgeSolver* shared_solver)
     : bridge_(bridge),
       traffic_(traffic),
       road_(road),
@@ -51,11 +27,7 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
       own_solver_(shared_solver ? nullptr : make_bridge_solver(bridge)),
       bridge_solver_(shared_solver ? *shared_solver : *own_solver_),
       band_solver_(bridge_solver_.band()),
-      factorizations_before_(bridge_solver_.n_factorizations()),
-      probes_(make_probes(bridge.beam(), members_of(traffic), sensors)),
-      deck_(bridge.beam(), probes_, traffic.n_wheels()),
-      row_positions_(traffic.n_wheels()),
-      row_loads_(traffic.n_wheels()) {
+      factorizations_before_(bridge_solver_.n_factorizations()) {
   if (bridge_solver_.n_dofs() != n_bridge_)
     throw PreconditionError(
         "VehicleBridgeSystem", std::to_string(bridge_solver_.n_dofs()),
@@ -88,23 +60,14 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
 
   // Growth bounds: the deck under the whole weight (every vehicle on it at once), the largest
   // static compression of a wheel and the road.
-  double weight = 0.0, compression = 0.0;
-  for (int i = 0; i < n_wheels; ++i) {
-    const TrafficWheel& wheel = traffic_.wheel(i);
-    const double w = wheel.static_load;
-    const auto& a = traffic_.vehicle(wheel.vehicle).axle(wheel.axle);
-    weight += w;
-    compression = std::max(compression, w / a.tyre_stiffness + w / a.suspension_stiffness);
-  }
+  double weight = 0.0;
+  for (int i = 0; i < n_wheels; ++i) weight += traffic_.wheel(i).static_load;
   const double deck = deck_static_scale(bridge_.beam(), weight);
-  const double scale = std::max({deck, compression, road_.amplitude()});
+  const double scale = std::max({deck, wheel_compression_scale(traffic_), road_.amplitude()});
   bounds_.resize(n_dofs());
   bounds_.head(n_bridge_) =
       deck_displacement_bounds(bridge_.beam(), std::max(deck, road_.amplitude()));
-  for (int k = 0; k < traffic_.n_vehicles(); ++k)
-    vehicle_bounds(
-        traffic_.vehicle(k), scale,
-        bounds_.segment(n_bridge_ + traffic_.first_dof(k), traffic_.vehicle(k).n_dofs()));
+  bounds_.tail(traffic_.n_dofs()) = vehicle_displacement_bounds(traffic_, scale);
 }
 
 std::string VehicleBridgeSystem::describe_dof(Index i) const {
@@ -378,132 +341,6 @@ SparseMatrix VehicleBridgeSystem::assemble_effective_matrix(const EffectiveCoeff
   a.setFromTriplets(triplets.begin(), triplets.end());
   a.makeCompressed();
   return a;
-}
-
-std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
-                                                    const VehicleSpec& vehicle,
-                                                    const SensorLayout& sensors) {
-  return make_probes(beam, std::vector<VehicleSpec>{vehicle}, sensors);
-}
-
-std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
-                                                    const std::vector<VehicleSpec>& vehicles,
-                                                    const SensorLayout& sensors) {
-  std::vector<Vehicle> assembled;
-  for (const VehicleSpec& spec : vehicles) assembled.emplace_back(spec);
-  std::vector<const Vehicle*> pointers;
-  for (const Vehicle& v : assembled) pointers.push_back(&v);
-  return make_probes(beam, pointers, sensors);
-}
-
-std::vector<Probe> VehicleBridgeSystem::make_probes(const BeamStructure& beam,
-                                                    const std::vector<const Vehicle*>& vehicles,
-                                                    const SensorLayout& sensors) {
-  std::vector<Probe> p = bridge_probes(beam);
-  Index first_dof = 0;
-  int first_wheel = 0;
-  for (std::size_t k = 0; k < vehicles.size(); ++k) {
-    const std::size_t begin = p.size();
-    const std::string prefix = k == 0 ? "" : "v" + std::to_string(k + 1) + "_";
-    if (k > 0)  // where vehicle k is (vehicle 1's is the bridge probes' x_front)
-      p.push_back({prefix + "x_front",
-                   "m",
-                   SignalWindow{},
-                   ProbeQuantity::front_position,
-                   -1,
-                   first_wheel,
-                   {}});
-    append_vehicle_probes(p, *vehicles[k], sensors.all_vehicle_dofs, prefix, first_dof,
-                          first_wheel);
-    for (std::size_t q = begin; q < p.size(); ++q) p[q].vehicle = static_cast<int>(k);
-    first_dof += vehicles[k]->n_dofs();
-    first_wheel += vehicles[k]->n_axles();
-  }
-  const std::vector<Probe> deck = sensor_probes(beam, sensors, first_wheel);
-  p.insert(p.end(), deck.begin(), deck.end());
-  return keep_recorded(std::move(p), sensors);
-}
-
-void append_vehicle_probes(std::vector<Probe>& p, const Vehicle& vehicle, bool all_dofs,
-                           const std::string& prefix, Index first_dof, int first_wheel) {
-  const auto on_bridge = [first_wheel](int axle) {
-    return SignalWindow{SignalWindow::Kind::axle_on_bridge, first_wheel + axle};
-  };
-  // Each coordinate's columns: a unit row is the DOF itself, otherwise (a coordinate a hinge
-  // eliminated) its combination of the vehicle's DOFs, which start at first_dof.
-  const auto add = [&](const VehicleCoordinate& c, const char* suffix, int rate) {
-    Probe probe;
-    probe.name = prefix + c.name + suffix;
-    probe.unit = std::string(c.rotation ? "rad" : "m") + (rate == 0   ? ""
-                                                          : rate == 1 ? "/s"
-                                                                      : "/s^2");
-    probe.window = c.axle >= 0 ? on_bridge(c.axle) : SignalWindow{};
-    probe.axle = c.axle >= 0 ? first_wheel + c.axle : -1;
-    probe.rate = rate;
-    if (c.dof >= 0) {
-      probe.quantity = rate == 0   ? ProbeQuantity::dof_displacement
-                       : rate == 1 ? ProbeQuantity::dof_velocity
-                                   : ProbeQuantity::dof_acceleration;
-      probe.dof = first_dof + c.dof;
-    } else {
-      probe.quantity = ProbeQuantity::vehicle_coordinate;
-      probe.dof = first_dof;
-      probe.combination = c.row;
-    }
-    p.push_back(std::move(probe));
-  };
-  for (const VehicleCoordinate& c : vehicle.coordinates()) {
-    if (all_dofs) {
-      add(c, "_disp", 0);
-      add(c, "_vel", 1);
-      add(c, "_acc", 2);
-    } else {
-      // The standard columns: bounce and axle displacement and acceleration, pitch acceleration.
-      if (!c.rotation) add(c, "_disp", 0);
-      add(c, "_acc", 2);
-    }
-  }
-  const int n = vehicle.n_axles();
-  for (int i = 0; i < n; ++i)
-    p.push_back({prefix + "contact" + std::to_string(i + 1) + "_force",
-                 "N",
-                 on_bridge(i),
-                 ProbeQuantity::contact_force,
-                 -1,
-                 first_wheel + i,
-                 {}});
-  for (int i = 0; i < n; ++i)
-    p.push_back({prefix + "road" + std::to_string(i + 1),
-                 "m",
-                 on_bridge(i),
-                 ProbeQuantity::road_elevation,
-                 -1,
-                 first_wheel + i,
-                 {}});
-}
-
-void VehicleBridgeSystem::output_row(const State& s, double* row) const {
-  // The workspace of one row (the system is const for its observers; nothing here is state).
-  if (deck_.active()) {
-    for (int i = 0; i < traffic_.n_wheels(); ++i) {
-      row_positions_[i] = axle_position(i, s.t);
-      row_loads_[i] = deck_.needs_loads() ? contact_force(i, s.t, s.u, s.v) : 0.0;
-    }
-    deck_.update(row_positions_.data(), traffic_.static_wheel_loads().data(), row_loads_.data(),
-                 traffic_.n_wheels());
-  }
-  evaluate_probes(probes_, s, n_bridge_, row, [&](const Probe& p) {
-    switch (p.quantity) {
-      case ProbeQuantity::front_position:  // vehicle 1's, or vehicle k's front wheel p.axle
-        return p.axle > 0 ? axle_position(p.axle, s.t) : traffic_.motion(0).position(s.t);
-      case ProbeQuantity::contact_force:
-        return contact_force(p.axle, s.t, s.u, s.v);
-      case ProbeQuantity::road_elevation:
-        return road_.elevation(axle_position(p.axle, s.t));
-      default:
-        return deck_.value(p, s.u.head(n_bridge_));
-    }
-  });
 }
 
 double VehicleBridgeSystem::exit_time() const {

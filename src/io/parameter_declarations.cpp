@@ -568,6 +568,20 @@ const ParameterInfo* parameter_info(const std::string& key) {
   return nullptr;
 }
 
+std::vector<std::string> bridge_keys() {
+  RunParameters defaults;
+  ParameterList list;
+  declare_bridge(list, defaults);
+  std::vector<std::string> keys;
+  for (const ParameterInfo& info : list.infos()) keys.push_back(info.key);
+  return keys;
+}
+
+bool is_bridge_key(const std::string& key) {
+  static const std::vector<std::string> keys = bridge_keys();
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
 std::vector<std::string> declared_keys() {
   std::vector<std::string> keys;
   for (const ParameterInfo& info : parameter_infos()) keys.push_back(info.key);

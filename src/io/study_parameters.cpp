@@ -357,6 +357,8 @@ StudyInput read_study(const Config& config) {
   StudyPlan& plan = in.plan;
   plan.condition = read_condition(config, p);
   plan.axes = read_axes(config, p, plan.condition);
+  plan.condition.bridge_only = is_bridge_key(plan.condition.key);
+  for (StudyAxis& a : plan.axes) a.bridge_only = is_bridge_key(a.key);
 
   const auto integer = [](const char* k, double x) {
     if (x != std::floor(x) || x > 9e15) throw InputError(k, format_number(x), "must be an integer");
@@ -499,7 +501,7 @@ StudyInput read_study(const Config& config) {
       if (other.key == k) throw InputError(entry, "", "'" + k + "' is drawn twice");
     // An integer key takes the integer part of each draw.
     const bool integer = parameter_info(k)->allowed.rfind("integer", 0) == 0;
-    plan.draws.push_back({k, d, additive, integer});
+    plan.draws.push_back({k, d, additive, integer, is_bridge_key(k)});
   };
   for (const auto& [entry, text] : config.given()) {
     const bool draw = entry.rfind(key::study_draw_prefix, 0) == 0;

@@ -8,6 +8,7 @@
 #include "vbi/analysis/scenario.hpp"
 #include "vbi/analysis/signal_catalogue.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/recording/vehicle_crossing_recorder.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/structure/bridge.hpp"
 #include "vbi/time/integrator_registry.hpp"
@@ -20,11 +21,11 @@ namespace {
 /// Records the history rows and, independently, u_c(t) = w(x_1(t), t) + r(x_1(t)).
 class Recorder final : public Observer {
  public:
-  Recorder(const VehicleBridgeSystem& system, const Bridge& bridge, const RoadProfile& road,
+  Recorder(VehicleCrossingRecorder& rows, const Bridge& bridge, const RoadProfile& road,
            const VehicleMotion& motion, HistoryTable& table)
-      : system_(system), bridge_(bridge), road_(road), motion_(motion), table_(table) {}
+      : rows_(rows), bridge_(bridge), road_(road), motion_(motion), table_(table) {}
   void observe(const State& s) override {
-    system_.output_row(s, table_.append_row());
+    rows_.write_row(s, table_.append_row());
     const double x = motion_.start + motion_.speed * s.t;  // the front (first) axle
     const BeamLocation loc = bridge_.beam().locate(x);
     contact.push_back((loc.on_beam ? loc.interpolate(s.u) : 0.0) + road_.elevation(x));
@@ -32,7 +33,7 @@ class Recorder final : public Observer {
   std::vector<double> contact;
 
  private:
-  const VehicleBridgeSystem& system_;
+  VehicleCrossingRecorder& rows_;
   const Bridge& bridge_;
   const RoadProfile& road_;
   VehicleMotion motion_;
@@ -58,11 +59,12 @@ Run run(double tyre_damping) {
   const Vehicle vehicle(std::get<VehicleSpec>(s.load));
   const auto road = make_road_profile(s.road, -10.0, 40.0);
   VehicleBridgeSystem system(bridge, vehicle, *road, s.motion);
-  out.probes = system.probes();
+  VehicleCrossingRecorder rows(system);
+  out.probes = rows.probes();
   const double end = (16.0 - s.motion.start) / s.motion.speed;  // 1 m past the exit
   const long n = step_count(end, s.solver.dt);
   out.history = HistoryTable(probe_names(out.probes), static_cast<std::size_t>(n + 1));
-  Recorder recorder(system, bridge, *road, s.motion, out.history);
+  Recorder recorder(rows, bridge, *road, s.motion, out.history);
   auto integrator = make_integrator(s.solver.integrator);
   State state;
   state.u = Vector::Zero(system.n_dofs());

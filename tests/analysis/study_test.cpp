@@ -309,6 +309,104 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
   CHECK(one[0].draws != one[5].draws);
 }
 
+TEST_CASE("study: the cells that differ only in the bridge share their approaches",
+          "[analysis][study]") {
+  const auto study_of = [](const Keys& keys) { return make_study(read_study(config_of(keys))); };
+  const Keys base{{"road.profile", "iso8608"}, {"vehicle.start", "-5"}, {"study.replicates", "2"}};
+  // A damage condition and a speed axis: the levels of a group share, the groups do not.
+  Keys damage = base;
+  damage.insert(damage.end(), {{"study.condition", "bridge.damage"},
+                               {"study.levels", "none | 6.75:8.25:0.7 | 0:15:0.8"},
+                               {"study.axis.vehicle.speed", "15 | 25"}});
+  const Study by_damage = study_of(damage);
+  CHECK(by_damage.shares_approaches());
+  CHECK(by_damage.approach_class(0) == by_damage.approach_class(1));
+  CHECK(by_damage.approach_class(0) == by_damage.approach_class(2));
+  CHECK(by_damage.approach_class(3) == by_damage.approach_class(5));
+  CHECK(by_damage.approach_class(0) != by_damage.approach_class(3));
+  // A vehicle condition over a damping axis: the groups share, the levels do not.
+  Keys vehicles = base;
+  vehicles.insert(vehicles.end(), {{"study.condition", "vehicle.body_mass"},
+                                   {"study.levels", "16200 | 18000"},
+                                   {"study.axis.bridge.damping_ratio", "0.01 | 0.03"}});
+  const Study by_vehicle = study_of(vehicles);
+  CHECK(by_vehicle.approach_class(0) != by_vehicle.approach_class(1));
+  CHECK(by_vehicle.approach_class(0) == by_vehicle.approach_class(2));
+  CHECK(by_vehicle.approach_class(1) == by_vehicle.approach_class(3));
+  // Spans of another length: the vehicles meet the bridge at the same time, but every length is
+  // a class of its own.
+  Keys spans = base;
+  spans.insert(spans.end(), {{"study.condition", "bridge.spans"}, {"study.levels", "15 | 20"}});
+  const Study by_span = study_of(spans);
+  CHECK(by_span.approach_class(0) != by_span.approach_class(1));
+  // A drawn vehicle key gives every sample its own vehicle; a drawn bridge key keeps sharing.
+  Keys drawn_mass = damage;
+  drawn_mass.push_back({"study.draw.vehicle.body_mass", "normal(16200, 100)"});
+  CHECK_FALSE(study_of(drawn_mass).shares_approaches());
+  Keys drawn_damping = damage;
+  drawn_damping.push_back({"study.draw.bridge.damping_ratio", "uniform(0.01, 0.03)"});
+  CHECK(study_of(drawn_damping).shares_approaches());
+}
+
+TEST_CASE("study: shared approaches give the bits of approaches of their own on any threads",
+          "[analysis][study]") {
+  // A damage condition (the levels of a replicate share one approach), a speed axis, a drawn
+  // damping ratio (still shared), noise and resampled sensors; the same plan with nothing marked
+  // as the bridge's drives every approach on its own.
+  const Config c =
+      config_of({{"road.profile", "iso8608"},
+                 {"vehicle.start", "-10"},
+                 {"study.condition", "bridge.damage"},
+                 {"study.levels", "none | 6.75:8.25:0.7 | 0:15:0.8"},
+                 {"study.replicates", "3"},
+                 {"study.axis.vehicle.speed", "15 | 25"},
+                 {"study.draw.bridge.damping_ratio", "uniform(0.01, 0.03)"},
+                 {"study.signals", "axle1_acc,axle_difference,bridge_mid_acc"},
+                 {"study.indicators", "band_power,rms"},
+                 {"study.noise.acc", "0.02"},
+                 {"study.sampling_rate", "200"},
+                 {"study.anti_alias", "60"}});
+  const StudyInput in = read_study(c);
+  const Study shared = make_study(in);
+  REQUIRE(shared.shares_approaches());
+  StudyInput alone_input = in;
+  alone_input.plan.condition.bridge_only = false;
+  for (StudyAxis& a : alone_input.plan.axes) a.bridge_only = false;
+  const Study alone = make_study(alone_input);
+  for (std::size_t cell = 1; cell < alone.plan().n_cells(); ++cell)
+    CHECK(alone.approach_class(cell) != alone.approach_class(0));
+  const std::size_t n = shared.plan().n_samples();
+  REQUIRE(n == 18);
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  const auto run_on = [&](const Study& study, int threads) {
+    std::vector<SampleResult> out;
+    const std::atomic<bool> stop{false};
+    study.run(
+        all, threads,
+        [&](std::vector<SampleResult>& chunk) {
+          for (auto& r : chunk) out.push_back(std::move(r));
+        },
+        stop);
+    std::sort(out.begin(), out.end(),
+              [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
+    return out;
+  };
+  const std::vector<SampleResult> reference = run_on(alone, 1);
+  for (const auto& [study, threads] :
+       {std::pair<const Study*, int>{&shared, 1}, {&shared, 2}, {&alone, 2}}) {
+    const std::vector<SampleResult> results = run_on(*study, threads);
+    REQUIRE(results.size() == n);
+    for (std::size_t i = 0; i < n; ++i) {
+      INFO("sample " << i << " on " << threads << " threads: " << results[i].message);
+      CHECK(results[i].status == SampleStatus::ok);
+      CHECK(results[i].indicators == reference[i].indicators);
+      CHECK(results[i].psd == reference[i].psd);
+      CHECK(results[i].draws == reference[i].draws);
+    }
+  }
+}
+
 TEST_CASE("study summary: quantiles, AUC, paired fraction and crossings needed by hand",
           "[analysis][study]") {
   // (An ISO 8608 road: replicates on a smooth road would be copies, and are refused.)

@@ -125,32 +125,6 @@ TEST_CASE("two vehicles, one backward: condensed solve equals a monolithic Spars
   }
 }
 
-TEST_CASE("traffic columns: vehicle 1's names unchanged, v<k>_ for the others", "[traffic]") {
-  const BeamStructure beam(BeamSpec{});
-  const VehicleSpec half = find_vehicle_preset("half_car")->spec;
-  const VehicleSpec quarter = find_vehicle_preset("quarter_car")->spec;
-  SensorLayout layout;
-  layout.under_wheels = true;
-  const std::vector<Probe> one = VehicleBridgeSystem::make_probes(beam, half, layout);
-  const std::vector<Probe> two = VehicleBridgeSystem::make_probes(beam, {half, quarter}, layout);
-  const std::vector<std::string> names = probe_names(two);
-  const auto index = [&](const std::string& name) {
-    return std::find(names.begin(), names.end(), name) - names.begin();
-  };
-  // Vehicle 1's columns, in the same order, then vehicle 2's, then the deck under every wheel.
-  for (std::size_t i = 0; i < one.size(); ++i)
-    if (one[i].name.rfind("deck_under", 0) != 0) CHECK(names[i] == one[i].name);
-  for (const char* name : {"v2_x_front", "v2_body_disp", "v2_body_acc", "v2_axle1_disp",
-                           "v2_axle1_acc", "v2_contact1_force", "v2_road1", "deck_under3_disp"})
-    CHECK(index(name) < static_cast<long>(names.size()));
-  CHECK(index("v2_body_pitch_acc") == static_cast<long>(names.size()));  // a quarter car
-  const Probe& axle = two[static_cast<std::size_t>(index("v2_axle1_acc"))];
-  CHECK(axle.vehicle == 1);
-  CHECK(axle.axle == 2);  // global wheel 3
-  CHECK(axle.dof == Vehicle(half).n_dofs() + 1);
-  CHECK(axle.window.axle == 2);
-}
-
 TEST_CASE("vehicles alone on the road: two at once equal each alone", "[traffic]") {
   // VehicleOnRoadSystem of two vehicles is block-diagonal: its residual is each vehicle's.
   Iso8608Spec iso;
@@ -181,6 +155,4 @@ TEST_CASE("moving forces: several at once, the exit of the last", "[traffic]") {
   b.direction = Direction::backward;
   const MovingForceSystem system(bridge, {a, b});
   CHECK(system.exit_time() == Approx(std::max(17.0 / 20.0, 17.0 / 25.0)));
-  const std::vector<std::string> names = probe_names(system.probes());
-  CHECK(std::find(names.begin(), names.end(), "v2_x_front") != names.end());
 }

@@ -1,5 +1,6 @@
 // "The time loop allocates nothing" and "the bridge is factorised once per run", checked: global
-// operator new is counted while an integrator steps a coupled half-car / bridge system.
+// operator new is counted while an integrator steps a coupled half-car / bridge system, and while
+// a recorder writes its rows.
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -8,6 +9,8 @@
 #include "../support/vehicles.hpp"
 #include "vbi/coupling/moving_force_system.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/recording/moving_force_recorder.hpp"
+#include "vbi/recording/vehicle_crossing_recorder.hpp"
 #include "vbi/time/ida.hpp"
 #include "vbi/time/newmark.hpp"
 #include "vbi/time/wilson_theta.hpp"
@@ -53,6 +56,26 @@ long allocations_while_stepping(SecondOrderSystem& system, Integrator& integrato
   for (int i = 0; i < warm_up; ++i) integrator.step(system, dt, s);
   const long before = allocations.load();
   for (int i = 0; i < n; ++i) integrator.step(system, dt, s);
+  return allocations.load() - before;
+}
+
+/// The same, with `rows` writing one row after each step.
+long allocations_while_recording(SecondOrderSystem& system, Integrator& integrator,
+                                 CrossingRecorder& rows, int warm_up, int n, double dt) {
+  State s;
+  s.u = Vector::Zero(system.n_dofs());
+  s.v = Vector::Zero(system.n_dofs());
+  std::vector<double> row(rows.probes().size());
+  integrator.initialize(system, s);
+  for (int i = 0; i < warm_up; ++i) {
+    integrator.step(system, dt, s);
+    rows.write_row(s, row.data());
+  }
+  const long before = allocations.load();
+  for (int i = 0; i < n; ++i) {
+    integrator.step(system, dt, s);
+    rows.write_row(s, row.data());
+  }
   return allocations.load() - before;
 }
 
@@ -129,5 +152,29 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
       if (s.name == "ida_cj_changes") cj_changes = s.value;
     CHECK(system.counters().n_factorizations <= cj_changes);
     CHECK(system.counters().n_factorizations >= 1);
+  }
+}
+
+TEST_CASE("writing the rows allocates nothing, deck sensors and static response included",
+          "[time][recording]") {
+  const Bridge bridge(BeamSpec{}, RayleighSpec{});
+  const Vehicle vehicle(half_car());
+  const SmoothRoad road;
+  SensorLayout sensors;
+  sensors.sensors = {{"mid", 7.5}, {"off_node", 4.1}};
+  sensors.under_wheels = true;
+  sensors.static_response = true;
+  SECTION("a half car: every vehicle, bridge and deck column") {
+    VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -2.0});
+    VehicleCrossingRecorder rows(system, sensors);
+    REQUIRE(rows.probes().size() > 40);
+    Newmark newmark;
+    CHECK(allocations_while_recording(system, newmark, rows, 450, 500, 1e-3) == 0);
+  }
+  SECTION("two moving forces") {
+    MovingForceSystem system(bridge, {MovingForce{1e5, 20.0, 0.0}, MovingForce{6e4, 25.0, -3.0}});
+    MovingForceRecorder rows(system, sensors);
+    Newmark newmark;
+    CHECK(allocations_while_recording(system, newmark, rows, 50, 500, 1e-3) == 0);
   }
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "vbi/analysis/history_table.hpp"
-#include "vbi/coupling/probe.hpp"
+#include "vbi/recording/probe.hpp"
 
 namespace vbi {
 

@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "vbi/analysis/scenario.hpp"
-#include "vbi/coupling/probe.hpp"
+#include "vbi/recording/probe.hpp"
 
 namespace vbi {
 
 /// The probes of a crossing of `scenario` in history.csv order (t first): the bridge's, each
-/// vehicle's, then the sensor layout's (VehicleBridgeSystem::make_probes on the scenario's beam).
+/// vehicle's, then the sensor layout's (recording/crossing_probes.hpp on the scenario's beam).
 /// Throws PreconditionError if the scenario has no vehicle (a moving force).
 std::vector<Probe> recorded_columns(const Scenario& scenario);
 

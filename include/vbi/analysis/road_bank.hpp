@@ -4,13 +4,11 @@
 /// (class, spatial band, spacing), the seed and the tyre footprint. An ISO 8608 road is shared by
 /// every condition level and axis cell of its replicate, and Study::run orders the samples so
 /// that those run close together, so a few roads kept are enough for each to be generated (an
-/// inverse FFT of the whole coverage) once per thread. Each road keeps the approaches driven
-/// over it (coupling/approach_memo), which the condition levels of a replicate share.
+/// inverse FFT of the whole coverage) once per thread.
 
 #include <memory>
 #include <vector>
 
-#include "vbi/coupling/approach_memo.hpp"
 #include "vbi/road/iso8608.hpp"
 
 namespace vbi {
@@ -20,13 +18,10 @@ class RoadBank {
   /// Roads over the study's coverage [x_begin, x_end] [m] (every cell's wheel path).
   RoadBank(double x_begin, double x_end) : x_begin_(x_begin), x_end_(x_end) {}
 
-  struct Road {
-    const SampledProfile* profile;  ///< valid while the bank keeps it (until `capacity` newer)
-    ApproachMemo* approaches;       ///< the approaches driven over it
-  };
   /// The realisation `seed` of the spectrum of `source` (its seed and coverage not used), moving-
-  /// averaged over `footprint` [m] (0 = none): kept, or generated now.
-  Road road(const Iso8608Spec& source, unsigned long seed, double footprint);
+  /// averaged over `footprint` [m] (0 = none): kept, or generated now. Valid while the bank keeps
+  /// it (until `capacity` newer roads).
+  const SampledProfile& road(const Iso8608Spec& source, unsigned long seed, double footprint);
 
   /// Roads kept at most (the oldest goes first).
   static constexpr std::size_t capacity = 16;
@@ -39,7 +34,6 @@ class RoadBank {
     unsigned long seed;
     double footprint;  ///< [m]
     std::unique_ptr<const SampledProfile> profile;
-    std::unique_ptr<ApproachMemo> approaches;
   };
   double x_begin_, x_end_;  ///< [m]
   /// One a spectrum met so far (a few: one a road class of the plan), each with its FFT plan.

@@ -4,6 +4,7 @@
 /// motion, road, solver, and any further vehicles on the road at the same time (traffic). Built from the keys by io/ (read_scenario) or directly in code
 /// (validation, benchmarks, ensembles). The library never sees a key.
 
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "vbi/core/parameter_id.hpp"
 #include "vbi/coupling/moving_force_system.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/recording/sensor_layout.hpp"
 #include "vbi/road/road_spec.hpp"
 #include "vbi/structure/beam_spec.hpp"
 #include "vbi/structure/rayleigh_damping.hpp"
@@ -66,6 +68,13 @@ std::string member_label(int k);
 
 /// Every vehicle's spec, vehicle 1 first (empty for moving forces).
 std::vector<VehicleSpec> vehicle_specs(const Scenario& scenario);
+
+/// The vehicles of a scenario, assembled, and their traffic.
+struct ScenarioTraffic {
+  std::vector<std::unique_ptr<Vehicle>> vehicles;  ///< every vehicle, vehicle 1 first
+  std::unique_ptr<Traffic> traffic;                ///< over `vehicles`; null for moving forces
+};
+ScenarioTraffic scenario_traffic(const Scenario& scenario);
 
 /// Distance from the front axle back to each axle [m] ({0} for a moving force).
 std::vector<double> axle_distances_behind_front(const Load& load);

@@ -21,7 +21,7 @@
 
 #include "vbi/analysis/history_table.hpp"
 #include "vbi/analysis/scenario.hpp"
-#include "vbi/coupling/probe.hpp"
+#include "vbi/recording/probe.hpp"
 #include "vbi/vehicle/vehicle.hpp"
 
 namespace vbi {

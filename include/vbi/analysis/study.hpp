@@ -12,8 +12,13 @@
 ///
 /// Shared structure: the bridges (one per distinct structure among the cells: beam and damping)
 /// are built once and shared read-only; a sample whose draws change the structure builds its own.
-/// Threads: OpenMP `parallel for schedule(dynamic)`; each thread owns its road generators and
-/// spectral analyzer; every crossing its solver state.
+/// Shared approaches: the samples of one replicate in cells that differ only in the bridge (the
+/// plan's bridge_only axes and condition, over bridges of one length; draws, if any, of the bridge
+/// only) drive the same vehicles at the same speeds over the same road before the bridge: run()
+/// drives that approach once for them and hands it to each crossing (analysis/approach.hpp), the
+/// same bits as each driving its own.
+/// Threads: OpenMP `parallel for schedule(static)` over those groups of samples; each thread owns
+/// its road generators and spectral analyzer; every crossing its solver state.
 
 #include <atomic>
 #include <functional>
@@ -29,7 +34,7 @@
 #include "vbi/structure/bridge.hpp"
 
 namespace vbi {
-class ApproachMemo;
+class Approach;
 class BridgeSolver;
 class RoadProfile;
 }  // namespace vbi
@@ -93,6 +98,12 @@ class Study {
   const std::string& signal_unit(std::size_t signal) const { return signal_units_[signal]; }
   /// Structures built: distinct bridges among the cells.
   std::size_t n_structures() const { return bridges_.size(); }
+  /// The approach class of cell `cell`: the samples of one replicate in cells of one class drive
+  /// the same approach, once (cells that differ only in bridge_only keys, over bridges of one
+  /// length), when shares_approaches().
+  std::size_t approach_class(std::size_t cell) const { return cell_approach_[cell]; }
+  /// Whether samples share approaches at all: not when a key other than the bridge's is drawn.
+  bool shares_approaches() const { return shares_approaches_; }
 
   /// Runs the samples `indices` on `n_threads` threads (0 = OpenMP default), in chunks; after each
   /// chunk, outside the parallel region, `on_chunk(results of the chunk)` is called on the calling
@@ -138,22 +149,32 @@ class Study {
   void build_bridges();     ///< one a distinct structure, and each group's reference f1
   void build_catalogues();  ///< each cell's signals; every plan signal must exist somewhere
   void check_bands_and_windows() const;  ///< resolved bands; every window fits psd.n_fft
-  void set_road_coverage();  ///< path_begin_, path_end_, tail_time_: one road for every cell
+  void set_road_coverage();     ///< path_begin_, path_end_, tail_time_: one road for every cell
+  void set_approach_classes();  ///< cell_approach_, shares_approaches_
 
   // The stages of a sample, in the order run_sample takes them.
   Scenario sample_scenario(const SampleCoordinates& s, std::vector<double>& draws) const;
   struct SampleRoad {
     const RoadProfile* profile = nullptr;
-    ApproachMemo* approaches = nullptr;  ///< the approaches over it, if it is kept
-    std::unique_ptr<RoadProfile> own;    ///< a road of this sample alone (not ISO 8608)
+    std::unique_ptr<RoadProfile> own;  ///< a road of this sample alone (not ISO 8608)
   };
   SampleRoad sample_road(const Scenario& s, std::size_t replicate, Workspace& workspace) const;
+  /// A sample's scenario (drawn, run on past the exit for resampled sensors, its coverage
+  /// checked), its road and the time its rows are recorded from [s]; sets result.draws and
+  /// result.driven_speed.
+  struct PreparedSample {
+    Scenario scenario;
+    SampleRoad road;
+    double record_from = 0.0;  ///< [s]
+  };
+  PreparedSample prepare_sample(const SampleCoordinates& c, Workspace& workspace,
+                                SampleResult& result) const;
   /// Throws NumericalError if the (drawn) vehicles leave the study's road coverage.
   void check_coverage(const Scenario& s) const;
   struct SampleBridge {
     const Bridge* bridge = nullptr;
     BridgeSolver* shared_solver = nullptr;  ///< the thread's, for a bridge of the cells
-    std::unique_ptr<Bridge> own;                ///< a drawn structure of this sample alone
+    std::unique_ptr<Bridge> own;            ///< a drawn structure of this sample alone
   };
   SampleBridge sample_bridge(const Scenario& s, std::size_t cell, Workspace& workspace) const;
   /// The recorded columns the cell's signals are formed from, in name order.
@@ -161,6 +182,24 @@ class Study {
   /// Every signal's indicators and spectrum from the sensed `record`, into `result`.
   void add_indicators(const HistoryTable& record, const Scenario& s, const SampleCoordinates& c,
                       Workspace& workspace, SampleResult& result) const;
+
+  // The scheduler: the samples of a chunk that share an approach, run together.
+  /// The approach one group of samples shares, and the length of the bridge it was driven to.
+  struct SharedApproach;
+  /// The positions in `indices` of the samples that share an approach (one replicate, one
+  /// approach class: cell_approach_), a group each, in the order of their first sample; every
+  /// sample alone when the plan shares none.
+  std::vector<std::vector<std::size_t>> approach_groups(
+      const std::vector<std::size_t>& indices) const;
+  /// The approach of sample `index`'s crossing, driven for the samples it shares it with; none if
+  /// that sample fails before or in it (then each meets its failure in its own run).
+  std::unique_ptr<SharedApproach> shared_approach(std::size_t index, Workspace& workspace) const;
+  /// The samples `group` (positions in `indices`) into `results`, one approach for them all.
+  void run_group(const std::vector<std::size_t>& group, const std::vector<std::size_t>& indices,
+                 Workspace& workspace, std::vector<SampleResult>& results) const;
+  /// run_sample with the approach `shared` (may be null) where it is this sample's.
+  SampleResult run_sample_with(std::size_t index, Workspace& workspace, HistoryTable* history,
+                               const SharedApproach* shared) const;
 
   StudyPlan plan_;
   std::vector<Scenario> cells_;
@@ -177,6 +216,10 @@ class Study {
   std::vector<double> frequency_grid_;
   double path_begin_ = 0.0, path_end_ = 0.0;  ///< road coverage [m], every cell
   double tail_time_ = 0.0;  ///< resampled sensors: the crossing runs this long past the exit [s]
+  /// Cell -> its approach class: cells that differ only in bridge_only keys, over bridges of one
+  /// length, share one (their samples of one replicate share the approach).
+  std::vector<std::size_t> cell_approach_;
+  bool shares_approaches_ = false;  ///< every draw is of the bridge only
 };
 
 /// Whether two scenarios have the same structure (beam and damping): then they share a bridge.

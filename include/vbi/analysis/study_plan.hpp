@@ -31,6 +31,11 @@ namespace vbi {
 struct StudyAxis {
   std::string key;
   std::vector<std::string> values;
+  /// The key sets only the bridge (its beam and damping: a bridge.* key). Cells that differ
+  /// only in such keys, over bridges of one length, drive the same vehicles over the same roads,
+  /// and a study drives their approach once a replicate (Study::run). Set by io from the key's
+  /// declaration; false shares nothing.
+  bool bridge_only = false;
 };
 
 /// The condition: the axis the indicators must tell apart. values[0] is the reference.
@@ -41,6 +46,8 @@ struct StudyCondition {
   /// The change of each level from the reference when the values are numbers (level − reference,
   /// e.g. Δζ); empty when they are not (a damage pattern is labelled, not measured).
   std::vector<double> change;
+  /// The key sets only the bridge (StudyAxis::bridge_only).
+  bool bridge_only = false;
 };
 
 /// A random draw per sample: `key` takes a value from `distribution` (additive: the draw is
@@ -50,6 +57,9 @@ struct StudyDraw {
   Distribution distribution;
   bool additive = false;
   bool integer = false;  ///< the key takes integers: each draw is rounded down (floor)
+  /// The key sets only the bridge (StudyAxis::bridge_only): the samples of a replicate still
+  /// share their approach when the drawn bridges have one length.
+  bool bridge_only = false;
   std::string name() const { return (additive ? "scatter:" : "draw:") + key; }
 };
 

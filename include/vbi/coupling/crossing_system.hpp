@@ -1,12 +1,12 @@
 #pragma once
 /// \file
-/// A second-order system that is a load or vehicle crossing the bridge: it also knows what it
-/// records (its probes, the history.csv columns of docs/interface.md), how long the crossing
-/// takes, and what it counted.
+/// A second-order system that is a load or vehicle crossing the bridge: it also knows how long
+/// the crossing takes, what it counted, and the bounds that tell an unstable step from a
+/// response. What it records is a recorder's (recording/crossing_recorder.hpp), which reads the
+/// system's state through its const accessors.
 
-#include <vector>
+#include <string>
 
-#include "vbi/coupling/probe.hpp"
 #include "vbi/time/integrator.hpp"
 
 namespace vbi {
@@ -19,10 +19,6 @@ struct SystemCounters {
 
 class CrossingSystem : public SecondOrderSystem {
  public:
-  /// What one history row holds, in column order (the first probe is t).
-  virtual const std::vector<Probe>& probes() const = 0;
-  /// Fills one row (probes().size() values) for `state`. Must not allocate.
-  virtual void output_row(const State& state, double* row) const = 0;
   /// Time at which the last axle leaves the bridge [s] (`solver.end = exit`).
   virtual double exit_time() const = 0;
   virtual SystemCounters counters() const = 0;

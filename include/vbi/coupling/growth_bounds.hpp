@@ -19,6 +19,7 @@
 
 #include <string>
 
+#include "vbi/coupling/traffic.hpp"
 #include "vbi/linalg/sparse.hpp"
 #include "vbi/structure/beam_structure.hpp"
 
@@ -37,6 +38,16 @@ double deck_static_scale(const BeamStructure& beam, double total_weight);
 /// Bounds for the deck's free DOFs: translations 1000 × scale, rotations 1000 × 3 scale / shortest
 /// span (the slope at a support under a central load is 3 w_mid / L).
 Vector deck_displacement_bounds(const BeamStructure& beam, double scale);
+
+/// The vehicles' static scale: the largest static compression of a wheel of `traffic`, its
+/// tyre's and its suspension's under its static load [m].
+double wheel_compression_scale(const Traffic& traffic);
+
+/// Bounds for the stacked vehicle DOFs of `traffic` for the common `scale` [m]: translations
+/// 1000 × scale, a pitch that over its vehicle's closest axle spacing. A coupled system's scale is
+/// the largest of the deck's, wheel_compression_scale() and the road's amplitude; with the deck's
+/// left out (the vehicles alone on the road) every bound is at most the coupled system's.
+Vector vehicle_displacement_bounds(const Traffic& traffic, double scale);
 
 /// "bridge DOF 7 (deflection at x = 5.25 m)".
 std::string describe_deck_dof(const BeamStructure& beam, Index dof);

@@ -8,7 +8,6 @@
 
 #include "vbi/coupling/bridge_solver.hpp"
 #include "vbi/coupling/crossing_system.hpp"
-#include "vbi/coupling/deck_response.hpp"
 #include "vbi/vehicle/vehicle_motion.hpp"
 
 namespace vbi {
@@ -33,12 +32,11 @@ struct MovingForce {
 
 class MovingForceSystem final : public CrossingSystem {
  public:
-  /// `sensors`: the deck sensors recorded beside the fixed columns (copied, not kept).
-  MovingForceSystem(const Bridge& bridge, const MovingForce& load,
-                    const SensorLayout& sensors = SensorLayout{});
+  /// What a crossing records is a recorder's (recording/moving_force_recorder.hpp): it reads the
+  /// system through bridge(), motions() and forces().
+  MovingForceSystem(const Bridge& bridge, const MovingForce& load);
   /// Several forces at once (at least one; the first is the one of x_front).
-  MovingForceSystem(const Bridge& bridge, const std::vector<MovingForce>& loads,
-                    const SensorLayout& sensors = SensorLayout{});
+  MovingForceSystem(const Bridge& bridge, const std::vector<MovingForce>& loads);
 
   Index n_dofs() const override { return bridge_solver_->n_dofs(); }
   void residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
@@ -50,11 +48,8 @@ class MovingForceSystem final : public CrossingSystem {
   const std::vector<MovingForce>& loads() const { return loads_; }
   const Bridge& bridge() const { return bridge_; }
   SystemCounters counters() const override { return {bridge_solver_->n_factorizations(), 0}; }
-  /// bridge_probes(): t, x_front, bridge_mid_disp, bridge_mid_acc, bridge_quarter_disp/acc, then
-  /// `v<k>_x_front` of each further force k, then the sensor_probes() of the layout (one per
-  /// force: deck_under<k>_*).
-  const std::vector<Probe>& probes() const override { return probes_; }
-  void output_row(const State& state, double* row) const override;
+  const std::vector<VehicleMotion>& motions() const { return motions_; }  ///< of each force
+  const std::vector<double>& forces() const { return forces_; }           ///< P_k [N]
   /// When the last force leaves the bridge [s].
   double exit_time() const override;
   double highest_circular_frequency() const override;
@@ -67,9 +62,6 @@ class MovingForceSystem final : public CrossingSystem {
   std::vector<VehicleMotion> motions_;  ///< of each force
   std::vector<double> forces_;          ///< P_k [N]
   std::unique_ptr<BridgeSolver> bridge_solver_;
-  std::vector<Probe> probes_;
-  mutable DeckResponse deck_;  ///< sensor columns needing the loads' positions or the static state
-  mutable std::vector<double> row_positions_;  ///< of the row being written [m]
   Vector bounds_;
 };
 

@@ -41,7 +41,6 @@
 #include "vbi/coupling/band_bridge_solver.hpp"
 #include "vbi/coupling/bridge_solver.hpp"
 #include "vbi/coupling/crossing_system.hpp"
-#include "vbi/coupling/deck_response.hpp"
 #include "vbi/coupling/traffic.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/time/fused_step.hpp"
@@ -50,17 +49,6 @@
 
 namespace vbi {
 
-/// Appends the history columns of one vehicle whose DOFs start at `first_dof` of the stacked
-/// vehicle DOFs and whose front wheel is global wheel `first_wheel`, each column name prefixed
-/// with `prefix` (vehicle 1: "", vehicle k >= 2: "v<k>_"): for each coordinate
-/// (Vehicle::coordinates(): `body` or `body<k>`, `..._pitch`, `axle<i>`, axles from 1 = the
-/// vehicle's front) `_disp` and `_acc` (a pitch: `_acc` only), or with `all_dofs` `_disp`, `_vel`,
-/// `_acc` of every one; then `contact<i>_force` ... and `road<i>` ... (windows and probe axles by
-/// global wheel index). Adding a vehicle column is one line here
-/// (src/coupling/vehicle_bridge_system.cpp).
-void append_vehicle_probes(std::vector<Probe>& probes, const Vehicle& vehicle, bool all_dofs,
-                           const std::string& prefix, Index first_dof, int first_wheel);
-
 class VehicleBridgeSystem final : public CrossingSystem {
  public:
   /// `bridge`, `vehicle` and `road` must outlive the system. `shared_solver`, if given, is the
@@ -68,15 +56,15 @@ class VehicleBridgeSystem final : public CrossingSystem {
   /// factorisation is reused when the step's coefficients are the same, so a study factorises
   /// each bridge once per thread, not once per crossing. It must be a solver of `bridge` and
   /// outlive the system; otherwise the system builds its own (make_bridge_solver's default).
-  /// `sensors`: the deck sensors recorded beside the fixed columns (copied, not kept).
+  /// What a crossing records is a recorder's (recording/vehicle_crossing_recorder.hpp): it reads
+  /// the system through bridge(), traffic(), road(), n_bridge_dofs(), axle_position() and
+  /// contact_force().
   VehicleBridgeSystem(const Bridge& bridge, const Vehicle& vehicle, const RoadProfile& road,
-                      const VehicleMotion& motion, BridgeSolver* shared_solver = nullptr,
-                      const SensorLayout& sensors = SensorLayout{});
+                      const VehicleMotion& motion, BridgeSolver* shared_solver = nullptr);
   /// Several vehicles at once (the Traffic is copied; its vehicles must outlive the system), on
   /// one road profile along x.
   VehicleBridgeSystem(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
-                      BridgeSolver* shared_solver = nullptr,
-                      const SensorLayout& sensors = SensorLayout{});
+                      BridgeSolver* shared_solver = nullptr);
 
   Index n_dofs() const override { return n_bridge_ + traffic_.n_dofs(); }
   Index n_bridge_dofs() const { return n_bridge_; }
@@ -110,22 +98,6 @@ class VehicleBridgeSystem final : public CrossingSystem {
   /// Set before the integration starts (the integrators ask has_fused_step() then).
   void set_fused_steps(FusedSteps mode) { fused_steps_ = mode; }
 
-  /// bridge_probes(), then vehicle 1's append_vehicle_probes(), then for each further vehicle k
-  /// `v<k>_x_front` and its own columns prefixed `v<k>_`, then the sensor_probes() of the layout
-  /// (under-wheel columns by global wheel index).
-  const std::vector<Probe>& probes() const override { return probes_; }
-  /// The same list for `vehicle` on `beam`, without building a system. Adding a vehicle column is
-  /// one line in append_vehicle_probes (src/coupling/vehicle_bridge_system.cpp).
-  static std::vector<Probe> make_probes(const BeamStructure& beam, const VehicleSpec& vehicle,
-                                        const SensorLayout& sensors = SensorLayout{});
-  /// The same for several vehicles (vehicle 1 first).
-  static std::vector<Probe> make_probes(const BeamStructure& beam,
-                                        const std::vector<VehicleSpec>& vehicles,
-                                        const SensorLayout& sensors = SensorLayout{});
-  static std::vector<Probe> make_probes(const BeamStructure& beam,
-                                        const std::vector<const Vehicle*>& vehicles,
-                                        const SensorLayout& sensors = SensorLayout{});
-  void output_row(const State& state, double* row) const override;
   /// When the last wheel of the last vehicle leaves the bridge [s].
   double exit_time() const override;
   /// n_vehicle_only_solves: steps whose solve skipped the bridge (no axle on it, bridge at rest).
@@ -153,6 +125,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   const Bridge& bridge() const { return bridge_; }
   const Vehicle& vehicle() const { return traffic_.vehicle(0); }  ///< vehicle 1
   const Traffic& traffic() const { return traffic_; }
+  const RoadProfile& road() const { return road_; }
 
  private:
   /// Tyre force F_i (tension positive) and, for the solve, the wheel's location.
@@ -237,11 +210,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   BridgeSolver& bridge_solver_;
   const BandBridgeSolver* band_solver_;  ///< bridge_solver_.band(): the fused step's sweeps
   long factorizations_before_;           ///< the shared solver's count at construction
-  std::vector<Probe> probes_;
-  mutable DeckResponse deck_;  ///< under-wheel and static columns (workspace updated per row)
-  mutable std::vector<double> row_positions_;  ///< axle positions of the row being written [m]
-  mutable std::vector<double> row_loads_;      ///< contact forces of that row [N]
-  Vector bounds_;                              ///< per DOF [m or rad], coupling/growth_bounds.hpp
+  Vector bounds_;                        ///< per DOF [m or rad], coupling/growth_bounds.hpp
 
   std::unique_ptr<SmallAlgebra> small_;  ///< exactly one of small_ and large_ is set
   std::unique_ptr<LargeAlgebra> large_;

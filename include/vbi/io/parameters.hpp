@@ -108,6 +108,12 @@ const std::vector<ParameterInfo>& parameter_infos();
 const ParameterInfo* parameter_info(const std::string& key);
 /// Every declared key, in declaration order (the candidates of a "did you mean" hint).
 std::vector<std::string> declared_keys();
+/// The bridge's keys (bridge.*), in declaration order. Each sets only the bridge: the beam and
+/// its damping (RunParameters::beam, damping, and the preset and table they come from), so that
+/// cells differing only in them drive the same vehicles over the same road (StudyAxis::bridge_only).
+std::vector<std::string> bridge_keys();
+/// Whether `key` is one of bridge_keys().
+bool is_bridge_key(const std::string& key);
 
 /// The keys of `config` parsed into typed fields (every range checked). Throws InputError.
 RunParameters read_parameters(const Config& config);

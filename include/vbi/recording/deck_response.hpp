@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include "vbi/coupling/probe.hpp"
 #include "vbi/linalg/cholmod_factor.hpp"
+#include "vbi/recording/probe.hpp"
 #include "vbi/structure/beam_structure.hpp"
 
 namespace vbi {

@@ -1,11 +1,10 @@
-#include "vbi/coupling/deck_response.hpp"
+#include "vbi/recording/deck_response.hpp"
 
 #include <algorithm>
 
 namespace vbi {
 
-DeckResponse::DeckResponse(const BeamStructure& beam, const std::vector<Probe>& probes,
-                           int n_loads)
+DeckResponse::DeckResponse(const BeamStructure& beam, const std::vector<Probe>& probes, int n_loads)
     : beam_(beam), static_needed_(needs_static_state(probes)) {
   for (const Probe& p : probes) {
     needs_loads_ = needs_loads_ || p.quantity == ProbeQuantity::section_force ||
@@ -31,8 +30,8 @@ DeckResponse::DeckResponse(const BeamStructure& beam, const std::vector<Probe>& 
   static_state_ = Vector::Zero(beam_.n_dofs());
 }
 
-void DeckResponse::update(const double* positions, const double* static_loads,
-                          const double* loads, int n_loads) {
+void DeckResponse::update(const double* positions, const double* static_loads, const double* loads,
+                          int n_loads) {
   if (!active_) return;
   n_loads = std::min<int>(n_loads, static_cast<int>(positions_.size()));
   for (int i = 0; i < n_loads; ++i) {
@@ -80,7 +79,8 @@ double DeckResponse::value(const Probe& p, ConstVectorRef u) const {
   };
   switch (p.quantity) {
     case ProbeQuantity::section_force:
-      return p.section.apply(u) + p.load_part_scale * load_part(p.point, p.shear_like, loads_.data());
+      return p.section.apply(u) +
+             p.load_part_scale * load_part(p.point, p.shear_like, loads_.data());
     case ProbeQuantity::static_section:
       return p.section.apply(static_state_) +
              p.load_part_scale * load_part(p.point, p.shear_like, static_loads_.data());

@@ -1,5 +1,5 @@
 // Deck sensors anywhere, the response under the wheels and the static response
-// (coupling/probe.hpp, coupling/deck_response.hpp; docs/theory.md §2.6).
+// (recording/probe.hpp, recording/deck_response.hpp; docs/theory.md §2.6).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -22,7 +22,7 @@ Scenario moving_force_with_sensors() {
 }  // namespace
 
 TEST_CASE("sensor columns: names, units, and the same values as the fixed midspan probe",
-          "[coupling][sensors]") {
+          "[recording][sensors]") {
   const CrossingResult r = simulate_crossing(moving_force_with_sensors());
   for (const char* name :
        {"mid_disp", "mid_vel", "mid_acc", "mid_rot", "mid_curv", "mid_moment", "mid_shear",
@@ -37,7 +37,7 @@ TEST_CASE("sensor columns: names, units, and the same values as the fixed midspa
 }
 
 TEST_CASE("static deflection under the load is the exact influence line at nodes",
-          "[coupling][sensors]") {
+          "[recording][sensors]") {
   // Simply supported: w(a; a) = −P a² (L − a)² / (3 EJ L) under the load (downward), exact at the
   // nodes of the Hermite mesh.
   const CrossingResult r = simulate_crossing(moving_force_with_sensors());
@@ -56,7 +56,7 @@ TEST_CASE("static deflection under the load is the exact influence line at nodes
 }
 
 TEST_CASE("extremes: time and position of each column's max and min, and the DAF",
-          "[coupling][sensors]") {
+          "[recording][sensors]") {
   const CrossingResult r = simulate_crossing(moving_force_with_sensors());
   const std::vector<ColumnExtremes> e = column_extremes(r.history, r.probes);
   const auto find = [&](const std::string& name) {
@@ -80,8 +80,8 @@ TEST_CASE("extremes: time and position of each column's max and min, and the DAF
 }
 
 TEST_CASE("recorded columns: only those asked for (and t), each with the values of a full run",
-          "[coupling][sensors]") {
-  // A study that keeps no histories records just its signals' columns (coupling/sensor_layout).
+          "[recording][sensors]") {
+  // A study that keeps no histories records just its signals' columns (recording/sensor_layout).
   Scenario s;  // the seed quarter car
   s.sensors.sensors = {{"mid", 7.5}};
   const CrossingResult full = simulate_crossing(s);

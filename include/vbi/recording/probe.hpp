@@ -1,15 +1,16 @@
 #pragma once
 /// \file
-/// Output probes: what a crossing records every step. One list per system gives both the
-/// history.csv column names and the row values (the system evaluates each probe by its
-/// quantity), so a column can never be out of step with its value; each probe also carries its
-/// unit and the window over which it is analysed as a signal (docs/theory.md, conventions).
+/// Output probes: what a crossing records every step. One list per crossing gives both the
+/// history.csv column names and the row values (its recorder evaluates each probe by its
+/// quantity: recording/crossing_recorder.hpp), so a column can never be out of step with its
+/// value; each probe also carries its unit and the window over which it is analysed as a signal
+/// (docs/theory.md, conventions).
 
 #include <string>
 #include <vector>
 
-#include "vbi/coupling/sensor_layout.hpp"
 #include "vbi/linalg/sparse.hpp"
+#include "vbi/recording/sensor_layout.hpp"
 #include "vbi/structure/beam_functional.hpp"
 #include "vbi/structure/beam_location.hpp"
 #include "vbi/structure/beam_structure.hpp"
@@ -49,7 +50,7 @@ enum class ProbeQuantity {
   wheel_static_moment,
 };
 
-/// The probe lists (src/coupling) give the leading members in braces; the members they leave out
+/// The probe lists (src/recording) give the leading members in braces; the members they leave out
 /// have default member initializers, so that leaving them out is stated, not an oversight.
 struct Probe {
   std::string name;  ///< the history.csv column
@@ -73,7 +74,7 @@ struct Probe {
 
 /// The probes every crossing has: t, x_front, then the bridge's fixed sensors (the middle and the
 /// quarter point of the first span). Adding a bridge column is one line there
-/// (src/coupling/probe.cpp).
+/// (src/recording/probe.cpp).
 std::vector<Probe> bridge_probes(const BeamStructure& beam);
 
 /// The probes of `layout` (appended after the vehicle's, if any): `<sensor>_<quantity>` for every
@@ -92,8 +93,9 @@ std::vector<Probe> keep_recorded(std::vector<Probe> probes, const SensorLayout& 
 bool needs_static_state(const std::vector<Probe>& probes);
 
 /// Fills one history row: the quantities every system shares are read from the state (DOFs from
-/// `dof_offset` on: the vehicle's first DOF in a coupled system); front_position, contact_force
-/// and road_elevation are asked of the system through `specific(probe)`. Allocates nothing.
+/// `dof_offset` on: the vehicle's first DOF in a coupled system); front_position, contact_force,
+/// road_elevation and the deck response are asked of the recorder through `specific(probe)`.
+/// Allocates nothing.
 template <class Specific>
 void evaluate_probes(const std::vector<Probe>& probes, const State& state, Index dof_offset,
                      double* row, Specific&& specific) {
