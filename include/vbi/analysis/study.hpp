@@ -126,8 +126,9 @@ class Study {
   /// The samples a chunk of run() holds on `n_threads` threads (0 = OpenMP default).
   static std::size_t chunk_size(int n_threads);
   /// `indices` in the order run() takes them: by replicate, then by index, so that the samples
-  /// that share a road (every level and cell of a replicate) run close together and each
-  /// thread's road cache generates it once. The results do not depend on the order.
+  /// that share a road (every level and cell of a replicate) run close together, each thread's
+  /// road cache generates it once, and those that share an approach meet in one chunk. The
+  /// results do not depend on the order.
   std::vector<std::size_t> road_order(std::vector<std::size_t> indices) const;
 
   /// Per-thread scratch: ISO 8608 generators (FFT plans), the spectral analyzer.
