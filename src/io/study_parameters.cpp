@@ -370,9 +370,11 @@ StudyInput read_study(const Config& config) {
   const RunParameters& p = in.parameters;
   if (p.motion.profile) throw_speed_profile_in_study(p.motion);
   StudyPlan& plan = in.plan;
-  ExactLevels exact;
+ExactLevels exact;
   plan.condition = read_condition(config, p, exact);
   plan.axes = read_axes(config, p, plan.condition, exact);
+  plan.condition.bridge_only = is_bridge_key(plan.condition.key);
+  for (StudyAxis& a : plan.axes) a.bridge_only = is_bridge_key(a.key);
 
   plan.replicates = replicates_of(p).value;
   plan.seed = seed_of(p).value;
@@ -503,7 +505,7 @@ StudyInput read_study(const Config& config) {
       if (other.key == k) throw InputError(entry, "", "'" + k + "' is drawn twice");
     // An integer key takes the integer part of each draw.
     const bool integer = parameter_info(k)->allowed.rfind("integer", 0) == 0;
-    plan.draws.push_back({k, d, additive, integer});
+    plan.draws.push_back({k, d, additive, integer, is_bridge_key(k)});
   };
   for (const auto& [entry, text] : config.given()) {
     const bool draw = entry.rfind("study.draw.", 0) == 0;
