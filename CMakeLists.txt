@@ -164,8 +164,20 @@ vbi_add_module(NAME coupling DEPENDS core linalg structure vehicle road time)
 # contract by default once AVX-512 makes FMA available).
 set_source_files_properties(src/coupling/band_bridge_solver_sweeps.cpp PROPERTIES
   COMPILE_OPTIONS -ffp-contract=off)
-vbi_add_module(NAME analysis DEPENDS core linalg signal road structure vehicle time coupling
+# The fused step of large bridges (src/large_bridge/): an integrator of its own over the coupled
+# system's solve in parts. Optional: without it a crossing takes the integrators' own passes at any
+# size (the same results to rounding, ~30 % slower a step at 10^6 DOFs).
+option(VBI_LARGE_BRIDGE "Build the fused step of large bridges (module large_bridge)" ON)
+set(VBI_ANALYSIS_DEPENDS core linalg signal road structure vehicle time coupling)
+if(VBI_LARGE_BRIDGE)
+  vbi_add_module(NAME large_bridge DEPENDS core linalg structure time coupling)
+  list(APPEND VBI_ANALYSIS_DEPENDS large_bridge)
+endif()
+vbi_add_module(NAME analysis DEPENDS ${VBI_ANALYSIS_DEPENDS}
                PRIVATE_LIBRARIES OpenMP::OpenMP_CXX)
+if(VBI_LARGE_BRIDGE)
+  target_compile_definitions(vbi_analysis PRIVATE VBI_LARGE_BRIDGE=1)
+endif()
 vbi_add_module(NAME io DEPENDS core signal road structure vehicle time analysis
                PRIVATE_LIBRARIES vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
                                  ZLIB::ZLIB  # HDF5, Boost.Program_options, nlohmann_json, zlib
@@ -214,6 +226,9 @@ if(VBI_BUILD_TESTS)
   target_link_libraries(vbi_catch_main PUBLIC Catch2::Catch2)
 
   file(GLOB_RECURSE VBI_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+  if(NOT VBI_LARGE_BRIDGE)
+    list(FILTER VBI_TEST_SOURCES EXCLUDE REGEX "/tests/large_bridge/")
+  endif()
   add_executable(vbi_tests ${VBI_TEST_SOURCES} $<TARGET_OBJECTS:vbi_catch_main>)
   target_link_libraries(vbi_tests PRIVATE vbi_lib Catch2::Catch2)
   target_compile_options(vbi_tests PRIVATE ${VBI_WARNINGS})
@@ -341,6 +356,9 @@ if(VBI_BUILD_BENCHMARKS)
     target_compile_options(${name} PRIVATE ${VBI_WARNINGS})
   endforeach()
   file(GLOB VBI_DRIVER_SOURCES CONFIGURE_DEPENDS benchmarks/*_driver.cpp)
+  if(NOT VBI_LARGE_BRIDGE)
+    list(FILTER VBI_DRIVER_SOURCES EXCLUDE REGEX "/large_bridge_driver\\.cpp$")
+  endif()
   foreach(source ${VBI_DRIVER_SOURCES})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})

@@ -3,7 +3,8 @@
 // estimate: the bytes one step must stream (the bands of M and K, the factor twice per solve,
 // the solve's columns and the state) over the bandwidth of a triad measured in the same run.
 //   build/release/large_bridge_driver [spans=1000] [steps=20] [general]
-// (general: the integrator's own passes instead of the fused step, for a same-run baseline)
+// (Newmark as the crossing chooses it, make_large_bridge_integrator: the fused step from 10^5
+// bridge DOFs on; general: Newmark's own passes at any size, for a same-run baseline)
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -11,10 +12,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/large_bridge/large_bridge_integrator.hpp"
 #include "vbi/linalg/band.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/structure/bridge.hpp"
@@ -76,7 +79,8 @@ double triad_bandwidth(long n) {
 int main(int argc, char** argv) {
   const int n_spans = argc > 1 ? std::atoi(argv[1]) : 1000;
   const long steps = argc > 2 ? std::atol(argv[2]) : 20;
-  // "general": the integrator's own passes instead of the system's fused step (the same bits).
+  // "general": the integrator's own passes instead of the fused step (the same states to
+  // rounding).
   const bool general = argc > 3 && std::string(argv[3]) == "general";
   const double t0 = cpu_seconds();
   const vbi::Bridge bridge(beam(n_spans, 500), vbi::RayleighSpec{0.03, 1, 2});
@@ -85,8 +89,11 @@ int main(int argc, char** argv) {
   const vbi::Vehicle vehicle(seed_quarter_car());
   const vbi::SmoothRoad road;
   vbi::VehicleBridgeSystem system(bridge, vehicle, road, vbi::VehicleMotion{speed, 0.0});
-  if (general) system.set_fused_steps(vbi::VehicleBridgeSystem::FusedSteps::never);
-  vbi::Newmark newmark;
+  std::unique_ptr<vbi::Integrator> chosen =
+      general ? nullptr : vbi::make_large_bridge_integrator(vbi::NewmarkOptions{}, system);
+  const bool fused = chosen != nullptr;
+  if (!chosen) chosen = std::make_unique<vbi::Newmark>();
+  vbi::Integrator& newmark = *chosen;
   RowSink sink(system);
   vbi::State state;
   state.u = vbi::Vector::Zero(system.n_dofs());
@@ -134,7 +141,7 @@ int main(int argc, char** argv) {
   std::printf(
       "peak RSS %.1f MiB = %.0f B per DOF (%.0f B per DOF by the end of the bridge set-up)\n",
       rss / 1048576.0, rss / n, rss_bridge / n);
-  std::printf("%s step: per step %.3f ms CPU (mean of %ld; batches", general ? "general" : "fused",
+  std::printf("%s step: per step %.3f ms CPU (mean of %ld; batches", fused ? "fused" : "general",
               1e3 * loop_seconds / static_cast<double>(batches * per_batch), batches * per_batch);
   for (const double t : step_times) std::printf(" %.3f", 1e3 * t);
   std::printf(" ms)\n");

@@ -70,6 +70,11 @@ foreach(module IN LISTS modules)
                 "terminal (docs/layers.md)")
         math(EXPR problems "${problems} + 1")
       endif()
+      # A module this build leaves out (an option, e.g. large_bridge): the includes of it stand
+      # behind its #ifdef, and the builds that have it check them.
+      if(named AND NOT named IN_LIST modules AND IS_DIRECTORY ${SOURCE_DIR}/include/vbi/${named})
+        continue()
+      endif()
       if(named AND NOT named STREQUAL module AND NOT named IN_LIST dependencies_of_${module})
         list(JOIN dependencies_of_${module} " " declared)
         message("${shown}: ${include}: module ${module} does not depend on ${named} "

@@ -11,6 +11,9 @@
 #include "vbi/coupling/approach_propagator.hpp"
 #include "vbi/coupling/vehicle_on_road_system.hpp"
 #include "vbi/time/integrator_registry.hpp"
+#ifdef VBI_LARGE_BRIDGE
+#include "vbi/large_bridge/large_bridge_integrator.hpp"
+#endif
 #include "vbi/time/time_loop.hpp"
 
 namespace vbi {
@@ -161,7 +164,8 @@ std::pair<double, double> wheel_path(const Scenario& s, double end_time) {
 
 namespace {
 
-/// The integrator for `s`, its step checked against the stability limit of `system`.
+/// The integrator for `s`, its step checked against the stability limit of `system`: on a large
+/// bridge the fused step's (large_bridge/, where the build has it), else the registry's.
 std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const CrossingSystem& system) {
   const IntegratorOptions& options = s.solver.integrator;
   if (!integrator_traits(options).unconditionally_stable) {
@@ -175,6 +179,9 @@ std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const Crossing
                           format_number(omega_max / (2 * M_PI)) +
                           " Hz) dt must be <= " + format_number(limit) + " s");
   }
+#ifdef VBI_LARGE_BRIDGE
+  if (auto fused = make_large_bridge_integrator(options, system)) return fused;
+#endif
   return make_integrator(options);
 }
 

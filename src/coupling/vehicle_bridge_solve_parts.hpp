@@ -1,6 +1,6 @@
 #pragma once
-// The parts of the coupled residual and solve that VehicleBridgeSystem's general path
-// (vehicle_bridge_system.cpp) and its fused step (vehicle_bridge_fused_step.cpp) share: the
+// The parts of the coupled residual and solve that VehicleBridgeSystem's residual() and solve()
+// (vehicle_bridge_system.cpp) and its solve in parts (vehicle_bridge_split_solve.cpp) share: the
 // vehicles' residual with the wheels' loads on the deck, the solve's set-up, and the wheel block
 // (the file comment of vehicle_bridge_system.hpp). Defined here, not in one .cpp, so that each
 // path inlines them (a call a step cost the seed crossings ~3 % of their time).
@@ -39,7 +39,7 @@ inline void VehicleBridgeSystem::vehicle_residual(
       const double load = f - wheel.static_load;
       if (deck_loads == nullptr) {
         loc.scatter(load, r_b);
-      } else {  // the terms of the scatter, for the fused step to add (same order, same bits)
+      } else {  // the terms of the scatter, for a sweep to add (same order, same bits)
         for (int k = 0; k < 4; ++k)
           if (loc.dofs[k] >= 0) deck_loads->push_back({loc.dofs[k], 0, load * loc.shape[k]});
       }

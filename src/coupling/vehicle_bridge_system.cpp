@@ -50,7 +50,6 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
       n_bridge_(bridge.n_dofs()),
       own_solver_(shared_solver ? nullptr : make_bridge_solver(bridge)),
       bridge_solver_(shared_solver ? *shared_solver : *own_solver_),
-      band_solver_(bridge_solver_.band()),
       factorizations_before_(bridge_solver_.n_factorizations()),
       probes_(make_probes(bridge.beam(), members_of(traffic), sensors)),
       deck_(bridge.beam(), probes_, traffic.n_wheels()),
@@ -82,9 +81,6 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
   column_outputs_.resize(1 + n_wheels);
   term_scales_.resize(4 * n_wheels);
   term_columns_.resize(4 * n_wheels);
-  sweep_entries_.reserve(8 * n_wheels);  // a load and a column entry on each of a wheel's 4 DOFs
-  group_entries_.reserve(8 * n_wheels);
-  sweep_columns_.resize(1 + n_wheels);
 
   // Growth bounds: the deck under the whole weight (every vehicle on it at once), the largest
   // static compression of a wheel and the road.

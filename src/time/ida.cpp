@@ -228,6 +228,7 @@ void Ida::step(SecondOrderSystem& system, double dt, State& state) {
   state.u = ConstMap(N_VGetArrayPointer(h.y.get()), m.n);
   state.v = ConstMap(N_VGetArrayPointer(h.y.get()) + m.n, m.n);
   state.a = ConstMap(N_VGetArrayPointer(h.yp.get()) + m.n, m.n);
+  check_finite(state);
   state.t = t_reached;
   ++state.step;
 }

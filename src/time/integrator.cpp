@@ -1,5 +1,9 @@
 #include "vbi/time/integrator.hpp"
 
+#include <cmath>
+
+#include "vbi/core/error.hpp"
+
 namespace vbi {
 
 void consistent_acceleration(SecondOrderSystem& system, State& state, Vector& work) {
@@ -19,6 +23,11 @@ void Integrator::initialize(SecondOrderSystem& system, State& state) {
   Vector work;
   consistent_acceleration(system, state, work);
   resume(system, state);
+}
+
+void check_finite(const State& state) {
+  if (!std::isfinite(state.u.sum() + state.v.sum() + state.a.sum()))
+    throw NumericalError("the state is no longer finite");
 }
 
 }  // namespace vbi

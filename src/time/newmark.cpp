@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "linear_predictor.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -24,7 +23,6 @@ double Newmark::max_stable_step(double omega_max) const {
 void Newmark::resume(SecondOrderSystem& system, State& state) {
   (void)state;  // a is taken as given
   const Index n = system.n_dofs();
-  fused_capable_ = system.has_fused_step();
   u_predicted_.setZero(n);
   v_predicted_.setZero(n);
   zero_.setZero(n);
@@ -37,19 +35,9 @@ void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
   // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
   // (the same operations on each entry: the same bits).
   const Index n = state.u.size();
-  const LinearPredictor predictor{dt, dt * dt * (0.5 - beta_), dt * (1.0 - gamma_)};
-  const EffectiveCoefficients c{1.0, gamma_ * dt, beta_ * dt * dt};
-  const double bu = beta_ * dt * dt, bv = gamma_ * dt;
-  // A system with its own fused passes takes the whole step (the same bits).
-  FusedStepWork work{u_predicted_, v_predicted_, zero_, rhs_};
-  fused_ = fused_capable_ &&
-           system.take_fused_step({t_next, c, predictor, NewmarkCorrector{predictor, bu, bv}}, work,
-                                  state);
-  if (fused_) {
-    state.t = t_next;
-    ++state.step;
-    return;
-  }
+  const LinearPredictor predictor = this->predictor(dt);
+  const EffectiveCoefficients c = coefficients(dt);
+  const double bu = c.stiffness, bv = c.damping;
   predict_linear(state, predictor, u_predicted_, v_predicted_);
   system.residual(t_next, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve(c, t_next, rhs_, state.a);
@@ -64,6 +52,7 @@ void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
       v[i] = v_predicted[i] + bv * a[i];
     }
   }
+  check_finite(state);
   state.t = t_next;
   ++state.step;
 }

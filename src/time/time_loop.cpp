@@ -1,7 +1,5 @@
 #include "vbi/time/time_loop.hpp"
 
-#include <cmath>
-
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -31,11 +29,6 @@ void integrate_steps(SecondOrderSystem& system, Integrator& integrator, State& s
       throw NumericalError(std::string(integrator.name()) + ": " + e.what(), state.step + 1,
                            state.t + dt);
     }
-    // One pass: a NaN or an infinity anywhere makes the sum non-finite (skipped when the step
-    // has checked it in its own pass).
-    if (!integrator.last_step_checked_finite() &&
-        !std::isfinite(state.u.sum() + state.v.sum() + state.a.sum()))
-      throw_non_finite_state(integrator.name(), state.step, state.t);
     observer.observe(state);
   }
 }

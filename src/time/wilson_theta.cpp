@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "linear_predictor.hpp"
 #include "vbi/core/error.hpp"
 
 namespace vbi {
@@ -20,7 +19,6 @@ WilsonTheta::WilsonTheta(double theta) : theta_(theta) {
 void WilsonTheta::resume(SecondOrderSystem& system, State& state) {
   (void)state;  // a is taken as given
   const Index n = system.n_dofs();
-  fused_capable_ = system.has_fused_step();
   u_predicted_.setZero(n);
   v_predicted_.setZero(n);
   zero_.setZero(n);
@@ -35,19 +33,9 @@ void WilsonTheta::step(SecondOrderSystem& system, double dt, State& state) {
   // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
   // (the same operations on each entry: the same bits).
   const Index n = state.u.size();
-  const LinearPredictor predictor{tau, tau * tau / 3.0, tau / 2.0};
-  const EffectiveCoefficients c{1.0, tau / 2.0, tau * tau / 6.0};
+  const LinearPredictor predictor = this->predictor(dt);
+  const EffectiveCoefficients c = coefficients(dt);
   const double du = dt * dt / 6.0, dv = dt / 2.0, theta = theta_;
-  // A system with its own fused passes takes the whole step (the same bits).
-  FusedStepWork work{u_predicted_, v_predicted_, zero_, rhs_};
-  fused_ = fused_capable_ &&
-           system.take_fused_step({state.t + tau, c, predictor, WilsonCorrector{dt, theta, du, dv}},
-                                  work, state);
-  if (fused_) {
-    state.t += dt;
-    ++state.step;
-    return;
-  }
   predict_linear(state, predictor, u_predicted_, v_predicted_);
   system.residual(state.t + tau, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve(c, state.t + tau, rhs_, a_theta_);
@@ -67,6 +55,7 @@ void WilsonTheta::step(SecondOrderSystem& system, double dt, State& state) {
     }
   }
   state.a.swap(a_theta_);
+  check_finite(state);
   state.t += dt;
   ++state.step;
 }

@@ -12,7 +12,7 @@
 
 #include "vbi/coupling/bridge_solver.hpp"
 #include "vbi/linalg/band.hpp"
-#include "vbi/time/fused_step.hpp"
+#include "vbi/time/linear_predictor.hpp"
 
 namespace vbi {
 

@@ -44,7 +44,6 @@
 #include "vbi/coupling/deck_response.hpp"
 #include "vbi/coupling/traffic.hpp"
 #include "vbi/road/road_profile.hpp"
-#include "vbi/time/fused_step.hpp"
 #include "vbi/vehicle/vehicle.hpp"
 #include "vbi/vehicle/vehicle_motion.hpp"
 
@@ -86,29 +85,31 @@ class VehicleBridgeSystem final : public CrossingSystem {
                 VectorRef r) override;
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
-  /// The band solver's fused step (vehicle_bridge_fused_step.cpp, docs/theory.md §4.8): a bridge
-  /// of half-bandwidth 3 of at least fused_step_min_dofs DOFs, with a wheel on it or the bridge
-  /// moving. Three passes over the bridge: predictor, forces and forward sweep; backward sweep;
-  /// wheel update, corrector and finiteness check.
-  bool take_fused_step(const FusedStep& step, FusedStepWork& work, State& state) override;
-  /// Below this many bridge DOFs the integrators' separate passes are as fast or faster: their
-  /// ~35 MB a step at 10⁵ DOFs stay in a 32 MB last-level cache, where the fused step's extra
-  /// instructions cost more than the bytes it saves (measured on the project VM: 0.93–1.10
-  /// against 0.97–1.21 ms a step at 10⁵ DOFs, 1.48–1.56 against 1.39–1.46 at 1.5·10⁵, 12.6–12.9
-  /// against 9.0–9.2 at 10⁶; benchmarks/README.md, "The fused step").
-  static constexpr Index fused_step_min_dofs = 100000;
-  /// automatic: the fused step from fused_step_min_dofs bridge DOFs on; always: on any bridge
-  /// whose solver is a band one (not one keeping the dense inverse: the tests, on small bridges);
-  /// never: the integrators' own passes (the reference the fused step is tested and measured
-  /// against).
-  enum class FusedSteps { automatic, always, never };
-  bool has_fused_step() const override {
-    return fused_steps_ != FusedSteps::never && band_solver_ != nullptr &&
-           band_solver_->fused_sweeps() &&
-           (fused_steps_ == FusedSteps::always || n_bridge_ >= fused_step_min_dofs);
-  }
-  /// Set before the integration starts (the integrators ask has_fused_step() then).
-  void set_fused_steps(FusedSteps mode) { fused_steps_ = mode; }
+  /// The coupled solve in parts, for a caller that takes the bridge's solves with A_b into passes
+  /// of its own (the fused step of large_bridge/, docs/theory.md §4.8): the operations of
+  /// residual() and solve() in their order, so the same bits.
+  /// 1. The vehicles' part of the residual at t, r_v (n_dofs() − n_bridge_dofs() entries), each
+  ///    wheel's load on the deck appended to `deck_loads` as point loads of a sweep's force column
+  ///    (column 0) instead of scattered into r_b. Allocates nothing once `deck_loads` has room for
+  ///    four entries a wheel.
+  void vehicle_residual(double t, ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
+                        VectorRef r_v, std::vector<BandBridgeSolver::SweepEntry>& deck_loads);
+  /// 2. The solve's set-up for (c, t) and the vehicles' right-hand side b_v: the wheels on the
+  ///    bridge (wheels_on()), the vehicles' reduced system, and the bridge's factor for c.
+  void begin_split_solve(const EffectiveCoefficients& c, double t, ConstVectorRef b_v);
+  /// 3. Its end, from x0 = A_b⁻¹ b_b and the wheel columns A_b⁻¹ N_j (wheel_column(j)): writes
+  ///    x_v and returns the wheel unknowns q, one a wheel on (valid until the next solve); the
+  ///    bridge's part is x0 − Σ_j q_j A_b⁻¹ N_j.
+  const double* finish_split_solve(const EffectiveCoefficients& c, double t, ConstVectorRef b_v,
+                                   ConstVectorRef x0, VectorRef x_v);
+  /// The wheels on the bridge at the last solve's time (global wheel indices, ascending).
+  const std::vector<int>& wheels_on() const { return wheels_on_; }
+  /// Where the split solve's caller puts A_b⁻¹ N_j of the j-th wheel on (n_bridge_dofs() values).
+  double* wheel_column(int j) { return solution_columns_.col(1 + j).data(); }
+  /// Each wheel's place on the deck at the time of the last locate_wheels() (global wheel index).
+  const std::vector<BeamLocation>& wheel_locations() const { return wheel_locations_; }
+  /// The bridge's solver (shared or the system's own).
+  const BridgeSolver& bridge_solver() const { return bridge_solver_; }
 
   /// bridge_probes(), then vehicle 1's append_vehicle_probes(), then for each further vehicle k
   /// `v<k>_x_front` and its own columns prefixed `v<k>_`, then the sensor_probes() of the layout
@@ -204,7 +205,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   void residual_with(Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v,
                      ConstVectorRef a, VectorRef r);
   /// The vehicles' part of the residual: r_v, and each wheel's load on the deck scattered into
-  /// r_b or, with `deck_loads`, appended to it as point loads of the fused step's sweep.
+  /// r_b or, with `deck_loads`, appended to it as point loads of a sweep's force column.
   template <class Algebra>
   void vehicle_residual(Algebra& algebra, double t, ConstVectorRef u, ConstVectorRef v,
                         ConstVectorRef a, VectorRef r_v, VectorRef r_b,
@@ -219,9 +220,6 @@ class VehicleBridgeSystem final : public CrossingSystem {
   const typename Algebra::Column& solve_wheels(Algebra& algebra, const EffectiveCoefficients& c,
                                                double t, bool reduced, ConstVectorRef b_v,
                                                ConstVectorRef x0, VectorRef x_v);
-  template <class Algebra, class Corrector>
-  void fused_step_with(Algebra& algebra, const FusedStep& step, const Corrector& corrector,
-                       FusedStepWork& work, State& state);
   template <class Algebra>
   void apply_with(Algebra& algebra, const EffectiveCoefficients& c, double t, ConstVectorRef x,
                   VectorRef y);
@@ -235,7 +233,6 @@ class VehicleBridgeSystem final : public CrossingSystem {
   Index n_bridge_;
   std::unique_ptr<BridgeSolver> own_solver_;  ///< when no shared solver is given
   BridgeSolver& bridge_solver_;
-  const BandBridgeSolver* band_solver_;  ///< bridge_solver_.band(): the fused step's sweeps
   long factorizations_before_;           ///< the shared solver's count at construction
   std::vector<Probe> probes_;
   mutable DeckResponse deck_;  ///< under-wheel and static columns (workspace updated per row)
@@ -260,10 +257,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   std::vector<int> wheels_on_;        ///< indices of the wheels on the bridge
   std::vector<double> wheel_speeds_;  ///< signed speed of each wheel on the bridge [m/s]
   long n_vehicle_only_solves_ = 0;
-  FusedSteps fused_steps_ = FusedSteps::automatic;
-  std::vector<BandBridgeSolver::SweepEntry> sweep_entries_;  ///< the fused step's, reserved once
-  std::vector<BandBridgeSolver::SweepEntry> group_entries_;  ///< those of one sweep's columns
-  std::vector<BandBridgeSolver::SweepColumn> sweep_columns_;
+  bool split_reduced_ = false;  ///< begin_split_solve()'s choice of the reduced wheel block
 };
 
 }  // namespace vbi

@@ -33,14 +33,18 @@ class Integrator {
   /// from a system of which `system` is an extension (the vehicle alone on the approach road, then
   /// the vehicle on the bridge), so that no mass factorisation is needed.
   virtual void resume(SecondOrderSystem& system, State& state) = 0;
-  /// Advances `state` from t to t + dt. Throws NumericalError on failure.
+  /// Advances `state` from t to t + dt. Throws NumericalError on failure, and when a value of
+  /// the new state is not finite (each integrator checks in its own passes where it can, so the
+  /// time loop needs no pass of its own).
   virtual void step(SecondOrderSystem& system, double dt, State& state) = 0;
   virtual std::string name() const = 0;
   virtual std::vector<IntegratorStatistic> statistics() const { return {}; }
-  /// Whether the last step() has already checked that every value of the state is finite (a
-  /// system's fused step does it in its own pass): the time loop then skips its own check.
-  virtual bool last_step_checked_finite() const { return false; }
 };
+
+/// Throws NumericalError("the state is no longer finite") unless every value of u, v and a is
+/// finite: one pass (a NaN or an infinity anywhere makes the sum non-finite). For an integrator's
+/// step(); the time loop names the integrator, the step and the time.
+void check_finite(const State& state);
 
 /// Solves M a = f(t) − C v − K u for a (skips the solve when the right-hand side is exactly
 /// zero, as for a system at rest under no load, so no mass factorisation is made then).

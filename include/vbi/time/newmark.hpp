@@ -9,7 +9,7 @@
 
 #include <limits>
 
-#include "vbi/time/integrator.hpp"
+#include "vbi/time/linear_predictor.hpp"
 
 namespace vbi {
 
@@ -30,15 +30,22 @@ class Newmark final : public Integrator {
 
   void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
-  bool last_step_checked_finite() const override { return fused_; }
   std::string name() const override { return "newmark"; }
   double beta() const { return beta_; }
   double gamma() const { return gamma_; }
 
+  /// A step of dt [s]: ũ = u + Δt v + Δt²(1/2 − β) a, ṽ = v + Δt(1 − γ) a.
+  LinearPredictor predictor(double dt) const {
+    return {dt, dt * dt * (0.5 - beta_), dt * (1.0 - gamma_)};
+  }
+  /// Its effective matrix M + γΔt C + βΔt² K, solved at t + Δt for a' = f − C ṽ − K ũ; the
+  /// corrector u' = ũ + βΔt² a', v' = ṽ + γΔt a' takes the same weights.
+  EffectiveCoefficients coefficients(double dt) const {
+    return {1.0, gamma_ * dt, beta_ * dt * dt};
+  }
+
  private:
   double beta_, gamma_;
-  bool fused_capable_ = false;  ///< the system's has_fused_step() at resume()
-  bool fused_ = false;          ///< whether the last step was the system's fused step
   Vector u_predicted_, v_predicted_, zero_, rhs_;
 };
 

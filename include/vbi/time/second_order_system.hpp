@@ -10,10 +10,6 @@
 
 namespace vbi {
 
-struct State;
-struct FusedStep;
-struct FusedStepWork;
-
 /// The weights of the effective matrix cm M + cc C + ck K.
 struct EffectiveCoefficients {
   double mass = 0.0;
@@ -41,20 +37,6 @@ class SecondOrderSystem {
   /// Solves (cm M + cc C(t) + ck K(t)) x = b. A system factorises its constant part once per
   /// coefficient set and keeps it; with the same coefficients it must not allocate.
   virtual void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) = 0;
-
-  /// Takes one whole step of Newmark-β or Wilson-θ (time/fused_step.hpp) in the system's own
-  /// fused passes: u, v, a of `state` become those of the next step (t and step are left to the
-  /// integrator), bit for bit what residual(), solve() and the integrator's corrector give, and
-  /// every new value is checked finite (NumericalError otherwise). Returns false, with nothing
-  /// changed, where the system has no such path for this step (the default): the integrator then
-  /// takes its own passes. May use `work`; must not allocate.
-  virtual bool take_fused_step(const FusedStep& step, FusedStepWork& work, State& state) {
-    (void)step, (void)work, (void)state;
-    return false;
-  }
-  /// Whether take_fused_step() can take any step at all (false, the default): the integrators
-  /// ask once, when they start or resume, and skip the call otherwise.
-  virtual bool has_fused_step() const { return false; }
 };
 
 }  // namespace vbi

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The time loop: steps an integrator, checks the state stays finite, calls an observer.
+/// The time loop: steps an integrator (which checks that the state stays finite), calls an
+/// observer.
 
 #include <string>
 

@@ -6,7 +6,7 @@
 /// acceleration is interpolated back to t + Δt. Unconditionally stable for θ ≥ (1+√3)/2; second
 /// order. θ = 1.420815 minimises the spectral radius at Ω → ∞ (0.521). docs/theory.md §4.1.
 
-#include "vbi/time/integrator.hpp"
+#include "vbi/time/linear_predictor.hpp"
 
 namespace vbi {
 
@@ -25,14 +25,22 @@ class WilsonTheta final : public Integrator {
 
   void resume(SecondOrderSystem& system, State& state) override;
   void step(SecondOrderSystem& system, double dt, State& state) override;
-  bool last_step_checked_finite() const override { return fused_; }
   std::string name() const override { return "wilson"; }
   double theta() const { return theta_; }
 
+  /// A step of dt [s] over τ = θΔt: ũ = u + τ v + τ²/3 a, ṽ = v + τ/2 a.
+  LinearPredictor predictor(double dt) const {
+    const double tau = theta_ * dt;
+    return {tau, tau * tau / 3.0, tau / 2.0};
+  }
+  /// Its effective matrix M + τ/2 C + τ²/6 K, solved at t + τ.
+  EffectiveCoefficients coefficients(double dt) const {
+    const double tau = theta_ * dt;
+    return {1.0, tau / 2.0, tau * tau / 6.0};
+  }
+
  private:
   double theta_;
-  bool fused_capable_ = false;  ///< the system's has_fused_step() at resume()
-  bool fused_ = false;          ///< whether the last step was the system's fused step
   Vector u_predicted_, v_predicted_, zero_, rhs_, a_theta_;
 };
 

@@ -1,10 +1,10 @@
-// The band path's fused step (VehicleBridgeSystem::take_fused_step, docs/theory.md §4.8) against
-// the integrators' own passes (residual, solve, corrector, the time loop's check): the same states
-// to rounding (a stated tolerance) at every step of whole crossings — a wheel arriving, two and
-// five wheels on the deck at once (more columns than one sweep takes), fourteen axles, interior
+// The fused step of large bridges (FusedStepIntegrator, docs/theory.md §4.8) against the
+// integrators' own passes (residual, solve, corrector, the finiteness check): the same states to
+// rounding (a stated tolerance) at every step of whole crossings — a wheel arriving, two and five
+// wheels on the deck at once (more columns than one sweep takes), fourteen axles, interior
 // supports, tyre damping, Newmark-β and Wilson-θ, the free vibration after the exit — and the same
 // error at the same step for a state that is no longer finite. The sweep's SIMD kernels give the
-// same bits as each other.
+// same bits as each other. Where the crossing takes it: make_large_bridge_integrator.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -13,13 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "vbi/large_bridge/fused_step_integrator.hpp"
+
 #include "../support/vehicles.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/coupling/moving_force_system.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
+#include "vbi/coupling/vehicle_on_road_system.hpp"
+#include "vbi/large_bridge/large_bridge_integrator.hpp"
 #include "vbi/road/iso8608.hpp"
-#include "vbi/time/newmark.hpp"
 #include "vbi/time/time_loop.hpp"
-#include "vbi/time/wilson_theta.hpp"
 #include "vbi/vehicle/vehicle_presets.hpp"
 
 using namespace vbi;
@@ -66,11 +69,12 @@ SampledProfile class_a_road(double x_begin, double x_end) {
   return make_iso8608_profile(spec);
 }
 
-/// Steps the same crossing with the fused step and with the integrator's passes; REQUIREs the
-/// states within the tolerance after every step and keeps the fused path's states in `trajectory`
-/// if given. Returns how many steps took the fused path. `kernel`: the fused system's build of the
-/// first sweep.
-template <class Integrator>
+/// Steps the same crossing with the fused step (FusedStepIntegrator) and with the integrator's
+/// own passes (the registry's integrator for the same `Options`); REQUIREs the states within the
+/// tolerance after every step and keeps the fused path's states in `trajectory` if given.
+/// Returns how many steps took the fused passes. `kernel`: the fused system's build of the first
+/// sweep.
+template <class Options>
 long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadProfile& road,
                       double dt, long n_steps, SweepKernel kernel = SweepKernel::automatic,
                       std::vector<State>* trajectory = nullptr) {
@@ -79,30 +83,29 @@ long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadPr
   const auto fused_solver = make_bridge_solver(bridge, options);
   VehicleBridgeSystem fused(bridge, traffic, road, fused_solver.get());
   VehicleBridgeSystem general(bridge, traffic, road);
-  fused.set_fused_steps(VehicleBridgeSystem::FusedSteps::always);  // small bridges: not automatic
-  general.set_fused_steps(VehicleBridgeSystem::FusedSteps::never);
-  Integrator fused_integrator, general_integrator;
+  REQUIRE(FusedStepIntegrator::takes_fused_steps(fused));
+  FusedStepIntegrator fused_integrator{Options{}};  // on any bridge past the dense inverse
+  const std::unique_ptr<Integrator> general_integrator = make_integrator(Options{});
+  REQUIRE(fused_integrator.name() == general_integrator->name());
   State a, b;
   a.u = Vector::Zero(fused.n_dofs());
   a.v = Vector::Zero(fused.n_dofs());
   b = a;
   fused_integrator.initialize(fused, a);
-  general_integrator.initialize(general, b);
-  long n_fused = 0;
+  general_integrator->initialize(general, b);
   Scale u, v, acc;
   for (long k = 0; k < n_steps; ++k) {
     fused_integrator.step(fused, dt, a);
-    general_integrator.step(general, dt, b);
-    REQUIRE_FALSE(general_integrator.last_step_checked_finite());
-    if (fused_integrator.last_step_checked_finite()) ++n_fused;
+    general_integrator->step(general, dt, b);
     INFO("step " << k + 1);
     REQUIRE(a.t == b.t);  // the same time arithmetic on both paths
+    REQUIRE(a.step == b.step);
     REQUIRE(u.within(a.u, b.u));
     REQUIRE(v.within(a.v, b.v));
     REQUIRE(acc.within(a.a, b.a));
     if (trajectory) trajectory->push_back(a);
   }
-  return n_fused;
+  return fused_integrator.n_fused_steps();
 }
 
 }  // namespace
@@ -118,7 +121,7 @@ TEST_CASE("fused step: a quarter car across one span, Newmark's passes to roundi
   // Starts 2 m before the bridge (the bridge at rest: the general path's vehicle-only solve),
   // crosses in 1.1 s and vibrates freely 0.4 s more (no wheel on, the bridge moving).
   const long n_fused =
-      compare_crossing<Newmark>(bridge, Traffic(car, VehicleMotion{20.0, -2.0}), road, 1e-3, 1500);
+      compare_crossing<NewmarkOptions>(bridge, Traffic(car, VehicleMotion{20.0, -2.0}), road, 1e-3, 1500);
   CHECK(n_fused > 1300);
   CHECK(n_fused < 1500);
 }
@@ -130,7 +133,7 @@ TEST_CASE("fused step: a half car over three spans with Wilson-theta", "[fused_s
   const Bridge bridge(spec, RayleighSpec{0.02, 1, 3});
   const Vehicle car(find_vehicle_preset("half_car")->spec);
   const SampledProfile road = class_a_road(-10.0, 60.0);
-  const long n_fused = compare_crossing<WilsonTheta>(bridge, Traffic(car, VehicleMotion{25.0, 0.0}),
+  const long n_fused = compare_crossing<WilsonOptions>(bridge, Traffic(car, VehicleMotion{25.0, 0.0}),
                                                      road, 1e-3, 1600);
   CHECK(n_fused == 1600);
 }
@@ -148,7 +151,7 @@ TEST_CASE("fused step: a truck and a half car meeting, five wheels on the deck",
   back.direction = Direction::backward;
   const SampledProfile road = class_a_road(-20.0, 80.0);
   const Traffic traffic({{&truck, VehicleMotion{18.0, -1.0}}, {&car, back}});
-  const long n_fused = compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 2500);
+  const long n_fused = compare_crossing<NewmarkOptions>(bridge, traffic, road, 1e-3, 2500);
   CHECK(n_fused > 2400);  // the first steps: the bridge at rest, no wheel on it yet
 }
 
@@ -160,7 +163,7 @@ TEST_CASE("fused step: a fourteen-axle vehicle (the heap algebra, four sweeps of
   const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
   const Vehicle train(test::rigid_train(14, 1e3));
   const SampledProfile road = class_a_road(-30.0, 60.0);
-  const long n_fused = compare_crossing<WilsonTheta>(
+  const long n_fused = compare_crossing<WilsonOptions>(
       bridge, Traffic(train, VehicleMotion{20.0, 18.0}), road, 1e-3, 800);
   CHECK(n_fused == 800);
 }
@@ -180,21 +183,22 @@ TEST_CASE("fused step: a state no longer finite stops at the same step with the 
   std::string messages[2];
   for (int path = 0; path < 2; ++path) {
     VehicleBridgeSystem system(bridge, Traffic(car, VehicleMotion{20.0, 5.0}), road);
-    system.set_fused_steps(path == 0 ? VehicleBridgeSystem::FusedSteps::always
-                                     : VehicleBridgeSystem::FusedSteps::never);
-    Newmark newmark;
+    const std::unique_ptr<Integrator> newmark =
+        path == 0 ? std::make_unique<FusedStepIntegrator>(NewmarkOptions{})
+                  : make_integrator(NewmarkOptions{});
     State state;
     state.u = Vector::Zero(system.n_dofs());
     state.v = Vector::Zero(system.n_dofs());
-    newmark.initialize(system, state);
-    integrate_steps(system, newmark, state, 1e-3, 10, nothing);
+    newmark->initialize(system, state);
+    integrate_steps(system, *newmark, state, 1e-3, 10, nothing);
     state.v[17] = std::numeric_limits<double>::infinity();
     try {
-      integrate_steps(system, newmark, state, 1e-3, 10, nothing);
+      integrate_steps(system, *newmark, state, 1e-3, 10, nothing);
     } catch (const NumericalError& e) {
       messages[path] = e.what();
       CHECK(e.step() == 11);
     }
+    if (path == 0) CHECK(static_cast<FusedStepIntegrator&>(*newmark).n_fused_steps() == 10);
   }
   CHECK(messages[0] == "newmark: the state is no longer finite (at step 11, t = 0.011000 s)");
   CHECK(messages[0] == messages[1]);
@@ -226,7 +230,7 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
     INFO("kernel " << static_cast<int>(kernel));
     CHECK(BandBridgeSolver(bridge, kernel).sweep_kernel() == kernel);
     std::vector<State> trajectory;
-    CHECK(compare_crossing<Newmark>(bridge, traffic, road, 1e-3, 1500, kernel, &trajectory) ==
+    CHECK(compare_crossing<NewmarkOptions>(bridge, traffic, road, 1e-3, 1500, kernel, &trajectory) ==
           1500);
     if (first.empty()) {
       first = std::move(trajectory);
@@ -243,7 +247,8 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
   CHECK(BandBridgeSolver(bridge).sweep_kernel() == widest_sweep_kernel());
 }
 
-TEST_CASE("fused step: automatic only from fused_step_min_dofs bridge DOFs on", "[fused_step]") {
+TEST_CASE("fused step: taken from fused_step_min_dofs bridge DOFs on, by Newmark and Wilson",
+          "[fused_step]") {
   const Vehicle car(find_vehicle_preset("quarter_car")->spec);
   const SmoothRoad road;
   for (const int elements : {60, 50000}) {  // 120 and 100 000 DOFs
@@ -252,10 +257,61 @@ TEST_CASE("fused step: automatic only from fused_step_min_dofs bridge DOFs on", 
     spec.elements_per_span = elements;
     const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
     VehicleBridgeSystem system(bridge, Traffic(car, VehicleMotion{20.0, 5.0}), road);
-    CHECK(system.has_fused_step() == (bridge.n_dofs() >= VehicleBridgeSystem::fused_step_min_dofs));
-    system.set_fused_steps(VehicleBridgeSystem::FusedSteps::always);
-    CHECK(system.has_fused_step());
-    system.set_fused_steps(VehicleBridgeSystem::FusedSteps::never);
-    CHECK_FALSE(system.has_fused_step());
+    INFO(bridge.n_dofs() << " bridge DOFs");
+    CHECK(FusedStepIntegrator::takes_fused_steps(system));
+    const bool large = bridge.n_dofs() >= fused_step_min_dofs;
+    for (const IntegratorOptions& options :
+         {IntegratorOptions{NewmarkOptions{}}, IntegratorOptions{WilsonOptions{}}}) {
+      const std::unique_ptr<Integrator> chosen = make_large_bridge_integrator(options, system);
+      CHECK((chosen != nullptr) == large);
+      if (chosen) CHECK(chosen->name() == integrator_name(options));
+    }
+    CHECK(make_large_bridge_integrator(IdaOptions{}, system) == nullptr);
+  }
+}
+
+TEST_CASE("fused step: not for a dense inverse, CHOLMOD or another system, which take the "
+          "plain steps",
+          "[fused_step]") {
+  const Vehicle car(find_vehicle_preset("quarter_car")->spec);
+  const SmoothRoad road;
+  BeamSpec spec;
+  spec.span_lengths = {20.0};
+  spec.elements_per_span = 60;
+  const Bridge bridge(spec, RayleighSpec{0.03, 1, 2});
+  const Traffic traffic(car, VehicleMotion{20.0, 5.0});
+  BridgeSolverOptions dense;
+  dense.dense_inverse_limit = bridge.n_dofs();
+  BridgeSolverOptions cholmod;
+  cholmod.factor = BridgeSolverOptions::Factor::cholmod;
+  const auto dense_solver = make_bridge_solver(bridge, dense);
+  const auto cholmod_solver = make_bridge_solver(bridge, cholmod);
+  VehicleBridgeSystem with_inverse(bridge, traffic, road, dense_solver.get());
+  VehicleBridgeSystem with_cholmod(bridge, traffic, road, cholmod_solver.get());
+  VehicleOnRoadSystem approach(traffic, road);
+  MovingForceSystem force(bridge, {MovingForce{1e5, 20.0}});
+  for (SecondOrderSystem* system :
+       std::vector<SecondOrderSystem*>{&with_inverse, &with_cholmod, &approach, &force}) {
+    CHECK_FALSE(FusedStepIntegrator::takes_fused_steps(*system));
+    CHECK(make_large_bridge_integrator(NewmarkOptions{}, *system) == nullptr);
+    // Stepped anyway: the plain integrator's steps, to the bit.
+    FusedStepIntegrator fused{WilsonOptions{}};
+    const std::unique_ptr<Integrator> plain = make_integrator(WilsonOptions{});
+    State a;
+    a.u = Vector::Zero(system->n_dofs());
+    a.v = Vector::Zero(system->n_dofs());
+    if (system == &approach) a.u.setConstant(1e-3);
+    State b = a;
+    fused.initialize(*system, a);
+    plain->initialize(*system, b);
+    for (int k = 0; k < 300; ++k) {
+      fused.step(*system, 1e-3, a);
+      plain->step(*system, 1e-3, b);
+    }
+    CHECK(fused.n_fused_steps() == 0);
+    CHECK(same_bits(a.u, b.u));
+    CHECK(same_bits(a.v, b.v));
+    CHECK(same_bits(a.a, b.a));
+    CHECK(a.u.lpNorm<Eigen::Infinity>() > 0.0);
   }
 }

@@ -1,16 +1,19 @@
-// VehicleBridgeSystem::take_fused_step: Newmark-β's or Wilson-θ's whole step on the band path in
-// three passes over the bridge instead of the seven of the integrator's passes (predictor,
-// forces, forward sweep, backward sweep, wheel update, corrector, finiteness check), with the
-// same operations on each value in the same order — the same bits (docs/theory.md §4.8).
+// The fused step (docs/theory.md §4.8): Newmark-β's or Wilson-θ's whole step on a
+// VehicleBridgeSystem with a band bridge solver in three passes over the bridge instead of the
+// seven of the integrator's passes (predictor, forces, forward sweep, backward sweep, wheel update,
+// corrector, finiteness check), with the same operations on each value in the same order:
 //
 //   1. ũ, ṽ only where the wheel terms of the residual read them (the vehicles' DOFs and each
-//      wheel's four bridge DOFs), the vehicles' residual and the wheels' loads on the deck;
+//      wheel's four bridge DOFs), the vehicles' residual and the wheels' loads on the deck
+//      (VehicleBridgeSystem::vehicle_residual);
 //   2. one pass: the predictor, r_b = 0 − (M (0 + αṽ) + K (ũ + βṽ)) + the loads, and the forward
 //      sweep of r_b beside those of the wheel columns N_j (BandBridgeSolver::forward_sweep);
 //   3. one pass: the backward sweeps, giving x0 = A⁻¹ r_b and Y_j = A⁻¹ N_j;
-//   4. the wheel block (q, x_v: solve_wheels, shared with solve());
+//   4. the wheel block (q, x_v: VehicleBridgeSystem::finish_split_solve, the same as solve()'s);
 //   5. one pass: a* = x0 − Σ q_j Y_j, the corrector from the old u, v, a (ũ and ṽ recomputed), and
 //      the check that every new value is finite.
+
+#include "fused_step.hpp"
 
 #include <emmintrin.h>
 
@@ -19,7 +22,6 @@
 
 #include "../linalg/double_pair.hpp"
 #include "vbi/core/error.hpp"
-#include "vehicle_bridge_solve_parts.hpp"
 
 namespace vbi {
 namespace {
@@ -103,93 +105,90 @@ void sort_by_row(std::vector<BandBridgeSolver::SweepEntry>& entries) {
 
 }  // namespace
 
-bool VehicleBridgeSystem::take_fused_step(const FusedStep& step, FusedStepWork& work,
-                                          State& state) {
-  if (!has_fused_step()) return false;  // e.g. a small bridge: its solve goes through A⁻¹
-  locate_wheels(step.t);
-  const bool any_on = std::any_of(wheel_locations_.begin(), wheel_locations_.end(),
-                                  [](const BeamLocation& loc) { return loc.on_beam; });
-  // A bridge at rest with no wheel on it: solve() moves only the vehicles, without a pass.
-  if (!any_on && state.u.head(n_bridge_).isZero(0.0) && state.v.head(n_bridge_).isZero(0.0) &&
-      state.a.head(n_bridge_).isZero(0.0))
-    return false;
-  std::visit(
-      [&](const auto& corrector) {
-        if (small_)
-          fused_step_with(*small_, step, corrector, work, state);
-        else
-          fused_step_with(*large_, step, corrector, work, state);
-      },
-      step.corrector);
-  return true;
+FusedStepWorkspace::FusedStepWorkspace(const VehicleBridgeSystem& system)
+    : u_predicted(Vector::Zero(system.n_dofs())),
+      v_predicted(Vector::Zero(system.n_dofs())),
+      zero(Vector::Zero(system.n_dofs())),
+      rhs(Vector::Zero(system.n_dofs())) {
+  const int n_wheels = system.traffic().n_wheels();
+  sweep_entries.reserve(8 * n_wheels);  // a load and a column entry on each of a wheel's 4 DOFs
+  group_entries.reserve(8 * n_wheels);
+  sweep_columns.resize(1 + n_wheels);
+  wheel_columns.resize(n_wheels);
 }
 
-template <class Algebra, class Corrector>
-void VehicleBridgeSystem::fused_step_with(Algebra& algebra, const FusedStep& step,
-                                          const Corrector& corrector, FusedStepWork& work,
-                                          State& state) {
-  const Index nb = n_bridge_, nv = traffic_.n_dofs();
-  const double t = step.t;
-  const EffectiveCoefficients& c = step.c;
+template <class Corrector>
+bool take_fused_step(VehicleBridgeSystem& system, double t, const EffectiveCoefficients& c,
+                     const LinearPredictor& predictor, const Corrector& corrector,
+                     FusedStepWorkspace& work, State& state) {
+  const Index nb = system.n_bridge_dofs(), nv = system.n_dofs() - nb;
+  system.locate_wheels(t);
+  const std::vector<BeamLocation>& wheels = system.wheel_locations();
+  const bool any_on = std::any_of(wheels.begin(), wheels.end(),
+                                  [](const BeamLocation& loc) { return loc.on_beam; });
+  // A bridge at rest with no wheel on it: solve() moves only the vehicles, without a pass.
+  if (!any_on && state.u.head(nb).isZero(0.0) && state.v.head(nb).isZero(0.0) &&
+      state.a.head(nb).isZero(0.0))
+    return false;
   Vector& u_predicted = work.u_predicted;
   Vector& v_predicted = work.v_predicted;
 
   // 1. ũ, ṽ where the wheel terms read them (the other entries of the work vectors are stale and
   // not read), the vehicles' residual and the deck loads.
   const auto predict_at = [&](Index i) {
-    step.predictor.predict(state.u[i], state.v[i], state.a[i], u_predicted[i], v_predicted[i]);
+    predictor.predict(state.u[i], state.v[i], state.a[i], u_predicted[i], v_predicted[i]);
   };
   for (Index i = nb; i < nb + nv; ++i) predict_at(i);
-  for (const BeamLocation& loc : wheel_locations_)
+  for (const BeamLocation& loc : wheels)
     for (const int dof : loc.dofs)
       if (dof >= 0) predict_at(dof);
   auto r_v = work.rhs.tail(nv);
-  sweep_entries_.clear();
-  vehicle_residual(algebra, t, u_predicted, v_predicted, work.zero, r_v, work.rhs.head(nb),
-                   &sweep_entries_);
+  work.sweep_entries.clear();
+  system.vehicle_residual(t, u_predicted, v_predicted, work.zero, r_v, work.sweep_entries);
 
   // The solve's set-up; the wheel columns N_j (the values 0 + 1·N of solve()'s scatter).
-  const bool reduced = begin_solve(algebra, c, t, r_v);
-  bridge_solver_.factorize(c);
-  const int n_on = static_cast<int>(wheels_on_.size());
-  sweep_columns_[0] = {work.rhs.data(), 0};
+  system.begin_split_solve(c, t, r_v);
+  const std::vector<int>& on = system.wheels_on();
+  const int n_on = static_cast<int>(on.size());
+  work.sweep_columns[0] = {work.rhs.data(), 0};
   for (int j = 0; j < n_on; ++j) {
-    const BeamLocation& loc = wheel_locations_[wheels_on_[j]];
+    const BeamLocation& loc = wheels[on[j]];
     Index start = nb;
     for (int k = 0; k < 4; ++k) {
       if (loc.dofs[k] < 0) continue;
-      sweep_entries_.push_back({loc.dofs[k], 1 + j, 0.0 + 1.0 * loc.shape[k]});
+      work.sweep_entries.push_back({loc.dofs[k], 1 + j, 0.0 + 1.0 * loc.shape[k]});
       start = std::min<Index>(start, loc.dofs[k]);
     }
-    sweep_columns_[1 + j] = {solution_columns_.col(1 + j).data(), start};
+    work.sweep_columns[1 + j] = {system.wheel_column(j), start};
   }
-  sort_by_row(sweep_entries_);
+  sort_by_row(work.sweep_entries);
 
   // 2, 3. The sweeps, four columns at a time (each column's recurrence is its own: grouping
   // does not change a bit); the first group carries the forces.
+  const BandBridgeSolver& band = *system.bridge_solver().band();
   const int n_columns = 1 + n_on;
   for (int first = 0; first < n_columns; first += 4) {
     const int count = std::min(4, n_columns - first);
-    group_entries_.clear();
-    for (const auto& e : sweep_entries_)
+    work.group_entries.clear();
+    for (const auto& e : work.sweep_entries)
       if (e.column >= first && e.column < first + count)
-        group_entries_.push_back({e.row, e.column - first, e.value});
-    band_solver_->forward_sweep(first == 0 ? &step.predictor : nullptr, state.u.data(), state.v.data(),
-                             state.a.data(), group_entries_.data(),
-                             static_cast<int>(group_entries_.size()), sweep_columns_.data() + first,
-                             count);
+        work.group_entries.push_back({e.row, e.column - first, e.value});
+    band.forward_sweep(first == 0 ? &predictor : nullptr, state.u.data(), state.v.data(),
+                       state.a.data(), work.group_entries.data(),
+                       static_cast<int>(work.group_entries.size()),
+                       work.sweep_columns.data() + first, count);
   }
   for (int first = 0; first < n_columns; first += 4)
-    band_solver_->backward_sweep(sweep_columns_.data() + first, std::min(4, n_columns - first));
+    band.backward_sweep(work.sweep_columns.data() + first, std::min(4, n_columns - first));
 
   // 4. The wheel block; x_v goes into u_predicted's vehicle part, which is read no more.
   const Eigen::Map<const Vector> x0(work.rhs.data(), nb);
   auto x_v = u_predicted.tail(nv);
-  const auto& q = solve_wheels(algebra, c, t, reduced, r_v, x0, x_v);
+  const double* q = system.finish_split_solve(c, t, r_v, x0, x_v);
 
   // 5. a*, the corrector and the check: the bridge in one pass, then the vehicles.
-  for (int j = 0; j < n_on; ++j) term_columns_[j] = solution_columns_.col(1 + j).data();
-  bool finite = correct_bridge_rows(corrector, nb, x0.data(), term_columns_.data(), q.data(), n_on,
+  for (int j = 0; j < n_on; ++j) work.wheel_columns[j] = system.wheel_column(j);
+  bool finite = correct_bridge_rows(corrector, nb, x0.data(), work.wheel_columns.data(), q, n_on,
                                     state.u.data(), state.v.data(), state.a.data());
   for (Index i = 0; i < nv; ++i) {
     double& u = state.u[nb + i];
@@ -199,6 +198,16 @@ void VehicleBridgeSystem::fused_step_with(Algebra& algebra, const FusedStep& ste
     finite = finite && !non_finite(u) && !non_finite(v) && !non_finite(a);
   }
   if (!finite) throw NumericalError("the state is no longer finite");
+  return true;
 }
+
+template bool take_fused_step<NewmarkCorrector>(VehicleBridgeSystem&, double,
+                                                const EffectiveCoefficients&,
+                                                const LinearPredictor&, const NewmarkCorrector&,
+                                                FusedStepWorkspace&, State&);
+template bool take_fused_step<WilsonCorrector>(VehicleBridgeSystem&, double,
+                                               const EffectiveCoefficients&,
+                                               const LinearPredictor&, const WilsonCorrector&,
+                                               FusedStepWorkspace&, State&);
 
 }  // namespace vbi
