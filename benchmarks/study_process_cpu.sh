@@ -4,9 +4,9 @@
 # examples/seed_ensemble.ini (600), from process start to the last output written (the crossings,
 # reading the stores back, the statistics, the files).
 #
-#   benchmarks/study_process_cpu.sh VBI [BASELINE_VBI]
+#   benchmarks/study_process_cpu.sh VBI [BASELINE_VBI ...]
 #
-# With BASELINE_VBI (another build, e.g. of an older commit) both are measured in the same run,
+# With BASELINE_VBIs (other builds, e.g. of older commits) all are measured in the same run,
 # interleaved. Targets: <= 1.5 ms a crossing for the damage study, <= 1.0 ms for the
 # seed plan. CTest runs it as `study_process_cpu` (label benchmark): it prints the figures and
 # fails only at more than twice a target, a regression no load of the shared machine explains
@@ -15,7 +15,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 vbi=$1
-baseline=${2:-}
+shift
+baselines=("$@")
 work=$(mktemp -d /tmp/vbi-study-cpu.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
@@ -37,9 +38,9 @@ for plan in damage_study:1.5 seed_ensemble:1.0; do
   config="$root/examples/$name.ini"
   line="$name: $(measure "$vbi" "$config") ms CPU a crossing (target <= $target)"
   current=$(echo "$line" | awk '{print $2}')
-  if [[ -n "$baseline" ]]; then
+  for baseline in "${baselines[@]}"; do
     line="$line; baseline $(measure "$baseline" "$config") ms"
-  fi
+  done
   echo "$line"
   if awk -v c="$current" -v t="$target" 'BEGIN { exit !(c > 2 * t) }'; then
     echo "study_process_cpu: $name takes more than twice its target" >&2

@@ -60,7 +60,7 @@ void subtract_band_forces(const BandDiagonals& m, const BandDiagonals& k, double
 }  // namespace
 
 BandBridgeSolver::BandBridgeSolver(const Bridge& bridge, SweepKernel kernel)
-    : BridgeSolver(bridge.n_dofs()),
+    : BridgeSolver(bridge.n_dofs(), true, this),
       alpha_(bridge.rayleigh().alpha),
       beta_(bridge.rayleigh().beta),
       sweep_kernel_(kernel == SweepKernel::automatic ? widest_sweep_kernel() : kernel),
@@ -115,10 +115,8 @@ void BandBridgeSolver::subtract_forces(ConstVectorRef u, ConstVectorRef v, Const
   band_forces<false>(u, v, a, r);
 }
 
-void BandBridgeSolver::factorize(const EffectiveCoefficients& c) {
-  if (c == factorized_for_) return;
+void BandBridgeSolver::refactorize(const EffectiveCoefficients& c) {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
-  factorized_for_ = {-1.0, -1.0, -1.0};  // until the factorisation below has succeeded
   const Index n = n_dofs(), b = factor_band_.b();
   for (Index j = 0; j < n; ++j)
     for (Index d = 0; d <= b; ++d)
@@ -135,8 +133,6 @@ void BandBridgeSolver::factorize(const EffectiveCoefficients& c) {
                          "elements are too short for this dt in double precision (use fewer "
                          "elements or a larger dt)");
   }
-  factorized_for_ = c;
-  ++n_factorizations_;
 }
 
 void BandBridgeSolver::solve(const double* const* rhs, double* const* solution, int n_rhs) {

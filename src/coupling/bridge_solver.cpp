@@ -7,6 +7,13 @@
 
 namespace vbi {
 
+void BridgeSolver::refactorize_for(const EffectiveCoefficients& c) {
+  factorized_for_ = {-1.0, -1.0, -1.0};  // until the factorisation has succeeded
+  refactorize(c);
+  factorized_for_ = c;
+  ++n_factorizations_;
+}
+
 std::unique_ptr<BridgeSolver> make_bridge_solver(const Bridge& bridge,
                                                  const BridgeSolverOptions& options) {
   using Factor = BridgeSolverOptions::Factor;

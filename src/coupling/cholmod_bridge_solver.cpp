@@ -16,7 +16,9 @@ Vector values_on(const SparseMatrix& pattern, const SparseMatrix& m) {
 }  // namespace
 
 CholmodBridgeSolver::CholmodBridgeSolver(const Bridge& bridge)
-    : BridgeSolver(bridge.n_dofs()),
+    // Not in place: CHOLMOD solves a column-major block at once and reads its input while it
+    // writes.
+    : BridgeSolver(bridge.n_dofs(), false, nullptr),
       alpha_(bridge.rayleigh().alpha),
       beta_(bridge.rayleigh().beta) {
   const SparseMatrix mass = bridge.mass(), stiffness = bridge.stiffness();
@@ -82,14 +84,10 @@ void CholmodBridgeSolver::subtract_forces(ConstVectorRef u, ConstVectorRef v, Co
   }
 }
 
-void CholmodBridgeSolver::factorize(const EffectiveCoefficients& c) {
-  if (c == factorized_for_) return;
+void CholmodBridgeSolver::refactorize(const EffectiveCoefficients& c) {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
-  factorized_for_ = {-1.0, -1.0, -1.0};  // until the factorisation below has succeeded
   Eigen::Map<Vector>(pattern_.valuePtr(), pattern_.nonZeros()) = cm * mass_ + ck * stiffness_;
   factor_.factorize(pattern_);
-  factorized_for_ = c;
-  ++n_factorizations_;
 }
 
 void CholmodBridgeSolver::solve(const double* const* rhs, double* const* solution, int n_rhs) {

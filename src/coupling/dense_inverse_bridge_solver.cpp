@@ -4,15 +4,25 @@
 
 namespace vbi {
 
-DenseInverseBridgeSolver::DenseInverseBridgeSolver(std::unique_ptr<BridgeSolver> factor)
-    : BridgeSolver(factor ? factor->n_dofs() : 0), factor_(std::move(factor)) {
-  if (!factor_)
+namespace {
+
+BridgeSolver& checked(const std::unique_ptr<BridgeSolver>& factor) {
+  if (!factor)
     throw PreconditionError("DenseInverseBridgeSolver", "null", "needs a solver to wrap");
+  return *factor;
 }
 
-void DenseInverseBridgeSolver::factorize(const EffectiveCoefficients& c) {
+}  // namespace
+
+DenseInverseBridgeSolver::DenseInverseBridgeSolver(std::unique_ptr<BridgeSolver> factor)
+    : BridgeSolver(checked(factor).n_dofs(), checked(factor).solves_in_place(),
+                   checked(factor).band()),
+      factor_(std::move(factor)) {}
+
+void DenseInverseBridgeSolver::refactorize(const EffectiveCoefficients& c) {
+  // This solver is the wrapped one's only caller: its factor holds the last coefficients too,
+  // and refactorises now.
   factor_->factorize(c);
-  if (factor_->n_factorizations() == inverse_of_) return;  // c unchanged: A⁻¹ is current
   const Index n = n_dofs();
   inverse_ = Matrix::Identity(n, n);
   if (factor_->solves_in_place()) {
@@ -21,7 +31,7 @@ void DenseInverseBridgeSolver::factorize(const EffectiveCoefficients& c) {
     const Matrix columns = inverse_;
     factor_->solve(columns.data(), inverse_.data(), static_cast<int>(n));
   }
-  inverse_of_ = factor_->n_factorizations();
+  set_dense_inverse(&inverse_);
 }
 
 }  // namespace vbi

@@ -50,6 +50,7 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
       n_bridge_(bridge.n_dofs()),
       own_solver_(shared_solver ? nullptr : make_bridge_solver(bridge)),
       bridge_solver_(shared_solver ? *shared_solver : *own_solver_),
+      band_solver_(bridge_solver_.band()),
       factorizations_before_(bridge_solver_.n_factorizations()),
       probes_(make_probes(bridge.beam(), members_of(traffic), sensors)),
       deck_(bridge.beam(), probes_, traffic.n_wheels()),
@@ -218,6 +219,8 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
                               a.head(n_bridge_).isZero(0.0);
   if (bridge_at_rest)
     r_b.setZero();
+  else if (band_solver_ != nullptr)
+    band_solver_->negated_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
   else
     bridge_solver_.negated_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
   vehicle_residual(algebra, t, u, v, a, r.tail(traffic_.n_dofs()), r_b, nullptr);
@@ -308,7 +311,10 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
       column_inputs_[j] = rhs_columns_.col(j).data();
       column_outputs_[j] = solution_columns_.col(j).data();
     }
-    bridge_solver_.solve(column_inputs_.data(), column_outputs_.data(), n_columns);
+    if (band_solver_ != nullptr)
+      band_solver_->solve(column_inputs_.data(), column_outputs_.data(), n_columns);
+    else
+      bridge_solver_.solve(column_inputs_.data(), column_outputs_.data(), n_columns);
   } else {
     bridge_solver_.solve(rhs_columns_.data(), solution_columns_.data(), n_columns);
   }

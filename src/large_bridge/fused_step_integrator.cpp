@@ -15,8 +15,9 @@ FusedStepIntegrator::~FusedStepIntegrator() = default;
 bool FusedStepIntegrator::takes_fused_steps(const SecondOrderSystem& system) {
   const auto* coupled = dynamic_cast<const VehicleBridgeSystem*>(&system);
   if (coupled == nullptr) return false;
-  const BandBridgeSolver* band = coupled->bridge_solver().band();
-  return band != nullptr && band->fused_sweeps();
+  const BridgeSolver& solver = coupled->bridge_solver();
+  return solver.band() != nullptr && solver.band()->fused_sweeps() &&
+         !solver.keeps_dense_inverse();
 }
 
 void FusedStepIntegrator::resume(SecondOrderSystem& system, State& state) {

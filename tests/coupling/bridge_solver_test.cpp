@@ -26,9 +26,11 @@ TEST_CASE("bridge solver: band and CHOLMOD give the same products and solves", "
   const auto band = make_bridge_solver(bridge), general = make_bridge_solver(bridge, cholmod);
   REQUIRE(band->solves_in_place());
   REQUIRE_FALSE(general->solves_in_place());
-  // The fused sweeps are offered only where no dense inverse is kept.
-  CHECK((band->band() != nullptr) == large);
+  // The band implementation, also behind a dense inverse (its products and solves).
+  CHECK(band->band() != nullptr);
+  CHECK(band->keeps_dense_inverse() == !large);
   CHECK(general->band() == nullptr);
+  CHECK(general->keeps_dense_inverse() == !large);
   const Index n = bridge.n_dofs();
   const SparseMatrix m = bridge.mass(), c = bridge.damping(), k = bridge.stiffness();
   const Vector u = Vector::Random(n) * 1e-3, v = Vector::Random(n) * 1e-2,
@@ -119,7 +121,10 @@ TEST_CASE("bridge solver: the factory's choices and refusals", "[coupling]") {
   const auto wrapped = make_bridge_solver(bridge, options);
   wrapped->factorize({1.0, 1e-3, 1e-6});
   CHECK(wrapped->dense_inverse() != nullptr);
-  CHECK(wrapped->band() == nullptr);
+  CHECK(wrapped->keeps_dense_inverse());
+  REQUIRE(wrapped->band() != nullptr);  // the wrapped band solver's
+  CHECK(wrapped->band()->n_dofs() == bridge.n_dofs());
+  CHECK(wrapped->band() != band->band());
   spec.elements_per_span = 20;
   const Bridge seed(spec, RayleighSpec{});
   options.dense_inverse_limit = 0;

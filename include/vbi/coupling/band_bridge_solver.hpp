@@ -28,12 +28,8 @@ class BandBridgeSolver final : public BridgeSolver {
                        VectorRef r) const override;
   void negated_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                       VectorRef r) const override;
-  void factorize(const EffectiveCoefficients& c) override;
   void solve(const double* rhs, double* solution, int n_rhs) override;
   void solve(const double* const* rhs, double* const* solution, int n_rhs) override;
-  bool solves_in_place() const override { return true; }
-  const BandBridgeSolver* band() const override { return this; }
-  long n_factorizations() const override { return n_factorizations_; }
 
   /// Whether the fused sweeps below are available (half-bandwidth 3).
   bool fused_sweeps() const { return factor_band_.b() == 3; }
@@ -71,10 +67,9 @@ class BandBridgeSolver final : public BridgeSolver {
   /// The force product: r −= f, or r = 0 − f (`Overwrite`).
   template <bool Overwrite>
   void band_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) const;
+  void refactorize(const EffectiveCoefficients& c) override;
 
   double alpha_, beta_;  ///< Rayleigh coefficients [1/s], [s]
-  long n_factorizations_ = 0;
-  EffectiveCoefficients factorized_for_{-1.0, -1.0, -1.0};
   SweepKernel sweep_kernel_;
   /// M and K by diagonals: the beam's own arrays (BeamStructure), not a copy — 64 B a DOF less
   /// at 10⁶ DOFs; `beam_` keeps them alive.

@@ -46,9 +46,13 @@ class BridgeSolver {
   virtual void negated_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                               VectorRef r) const = 0;
 
-  /// Makes the factor hold cm M + cc C + ck K (numeric refactorisation only if c changed).
-  /// Throws NumericalError if that matrix is not positive definite.
-  virtual void factorize(const EffectiveCoefficients& c) = 0;
+  /// Makes the factor hold cm M + cc C + ck K, with a numeric refactorisation only if c differs
+  /// from the last one. The comparison is here, inline: a step with the coefficients of the step
+  /// before (every step of Wilson-θ and Newmark) costs no call. Throws NumericalError if that
+  /// matrix is not positive definite (and refactorises again at the next call).
+  void factorize(const EffectiveCoefficients& c) {
+    if (c != factorized_for_) refactorize_for(c);
+  }
   /// X = A⁻¹ B for n_rhs column-major right-hand sides (after factorize; X may be B only where
   /// solves_in_place()).
   virtual void solve(const double* rhs, double* solution, int n_rhs) = 0;
@@ -57,21 +61,39 @@ class BridgeSolver {
   virtual void solve(const double* const* rhs, double* const* solution, int n_rhs) = 0;
   /// Whether a solve may write over its right-hand side and takes columns anywhere at the cost of
   /// one block: a caller may then solve straight into its destination (no copy in or out).
-  virtual bool solves_in_place() const = 0;
+  bool solves_in_place() const { return solves_in_place_; }
 
   /// A⁻¹ (after factorize) where the solver keeps it densely, else nullptr.
-  virtual const Matrix* dense_inverse() const { return nullptr; }
-  /// The band implementation, whose sweeps a fused time step drives, or nullptr.
-  virtual const BandBridgeSolver* band() const { return nullptr; }
+  const Matrix* dense_inverse() const { return dense_inverse_; }
+  /// Whether it keeps A⁻¹ densely (from the first factorize on).
+  virtual bool keeps_dense_inverse() const { return false; }
+  /// The band implementation whose products and solves these are (this solver, or the one a
+  /// dense inverse is formed from), or nullptr. Its class is final: a caller that holds it calls
+  /// its operations without a virtual call; its sweeps are the fused time step's.
+  BandBridgeSolver* band() { return band_; }
+  const BandBridgeSolver* band() const { return band_; }
 
   /// Numeric factorisations made so far.
-  virtual long n_factorizations() const = 0;
+  long n_factorizations() const { return n_factorizations_; }
 
  protected:
-  explicit BridgeSolver(Index n_dofs) : n_(n_dofs) {}
+  /// `band`: the band implementation of the products and solves, if there is one (band()).
+  BridgeSolver(Index n_dofs, bool solves_in_place, BandBridgeSolver* band)
+      : n_(n_dofs), solves_in_place_(solves_in_place), band_(band) {}
+  /// Makes the factor hold cm M + cc C + ck K for coefficients other than the last ones.
+  virtual void refactorize(const EffectiveCoefficients& c) = 0;
+  /// What dense_inverse() returns (an implementation that keeps A⁻¹).
+  void set_dense_inverse(const Matrix* inverse) { dense_inverse_ = inverse; }
 
  private:
+  void refactorize_for(const EffectiveCoefficients& c);
+
   Index n_;
+  bool solves_in_place_;
+  BandBridgeSolver* band_;
+  const Matrix* dense_inverse_ = nullptr;
+  EffectiveCoefficients factorized_for_{-1.0, -1.0, -1.0};  ///< none yet
+  long n_factorizations_ = 0;
 };
 
 /// The build of the fused step's first sweep (BandBridgeSolver::forward_sweep with forces): one

@@ -20,17 +20,13 @@ class CholmodBridgeSolver final : public BridgeSolver {
                        VectorRef r) const override;
   void negated_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a,
                       VectorRef r) const override;
-  void factorize(const EffectiveCoefficients& c) override;
   void solve(const double* rhs, double* solution, int n_rhs) override;
   void solve(const double* const* rhs, double* const* solution, int n_rhs) override;
-  /// CHOLMOD solves a column-major block at once and reads its input while it writes.
-  bool solves_in_place() const override { return false; }
-  long n_factorizations() const override { return n_factorizations_; }
 
  private:
+  void refactorize(const EffectiveCoefficients& c) override;
+
   double alpha_, beta_;  ///< Rayleigh coefficients [1/s], [s]
-  long n_factorizations_ = 0;
-  EffectiveCoefficients factorized_for_{-1.0, -1.0, -1.0};
   SparseMatrix pattern_;     ///< upper triangle of the effective matrix; values: factorize()
   Vector mass_, stiffness_;  ///< upper-triangle values on pattern_'s nonzeros
   CholmodFactor factor_;

@@ -26,24 +26,20 @@ class DenseInverseBridgeSolver final : public BridgeSolver {
                       VectorRef r) const override {
     factor_->negated_forces(u, v, a, r);
   }
-  /// The wrapped factorisation, then A⁻¹ from n solves when it was refactorised.
-  void factorize(const EffectiveCoefficients& c) override;
   void solve(const double* rhs, double* solution, int n_rhs) override {
     factor_->solve(rhs, solution, n_rhs);
   }
   void solve(const double* const* rhs, double* const* solution, int n_rhs) override {
     factor_->solve(rhs, solution, n_rhs);
   }
-  bool solves_in_place() const override { return factor_->solves_in_place(); }
-  const Matrix* dense_inverse() const override {
-    return inverse_.size() != 0 ? &inverse_ : nullptr;
-  }
-  long n_factorizations() const override { return factor_->n_factorizations(); }
+  bool keeps_dense_inverse() const override { return true; }
 
  private:
+  /// The wrapped factorisation, then A⁻¹ from n solves.
+  void refactorize(const EffectiveCoefficients& c) override;
+
   std::unique_ptr<BridgeSolver> factor_;
-  Matrix inverse_;          ///< A⁻¹ after the first factorize()
-  long inverse_of_ = -1;    ///< the factorisation count inverse_ was formed at
+  Matrix inverse_;  ///< A⁻¹ after the first factorize()
 };
 
 }  // namespace vbi

@@ -233,6 +233,9 @@ class VehicleBridgeSystem final : public CrossingSystem {
   Index n_bridge_;
   std::unique_ptr<BridgeSolver> own_solver_;  ///< when no shared solver is given
   BridgeSolver& bridge_solver_;
+  /// bridge_solver_.band() (every beam's), whose products and solves the hot path calls
+  /// directly: no virtual call a step.
+  BandBridgeSolver* band_solver_;
   long factorizations_before_;           ///< the shared solver's count at construction
   std::vector<Probe> probes_;
   mutable DeckResponse deck_;  ///< under-wheel and static columns (workspace updated per row)

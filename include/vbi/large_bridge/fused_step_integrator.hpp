@@ -34,7 +34,8 @@ class FusedStepIntegrator final : public Integrator {
   ~FusedStepIntegrator() override;
 
   /// Whether `system` takes fused steps: a VehicleBridgeSystem whose bridge solver is a band one
-  /// of half-bandwidth 3 that keeps no dense inverse (BridgeSolver::band()).
+  /// of half-bandwidth 3 (BridgeSolver::band()) that keeps no dense inverse (a small bridge's
+  /// wheel block reads A⁻¹ instead of solving for the wheel columns).
   static bool takes_fused_steps(const SecondOrderSystem& system);
 
   void resume(SecondOrderSystem& system, State& state) override;
