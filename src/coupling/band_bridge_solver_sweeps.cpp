@@ -12,7 +12,7 @@
 // Every value is computed by the expressions of the separate passes, in their order: the
 // predictor of LinearPredictor::predict, the force product of subtract_band_forces<3, true>
 // (band_bridge_solver.cpp), the recurrences of band3_ldlt_solve (linalg/band.cpp). So the results
-// are bit for bit the same (tests/coupling/fused_step_test.cpp compares whole histories).
+// are bit for bit the same (tests/large_bridge/fused_step_test.cpp compares whole histories).
 
 #include <algorithm>
 #include <cstring>

@@ -30,4 +30,8 @@ void check_finite(const State& state) {
     throw NumericalError("the state is no longer finite");
 }
 
+void FiniteCheck::require_finite() const {
+  if (!all_finite()) throw NumericalError("the state is no longer finite");
+}
+
 }  // namespace vbi

@@ -47,12 +47,17 @@ void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
     const double* __restrict a = state.a.data();
     const double* __restrict u_predicted = u_predicted_.data();
     const double* __restrict v_predicted = v_predicted_.data();
+    FiniteCheck check;  // in this pass: the new values are in registers
     for (Index i = 0; i < n; ++i) {
-      u[i] = u_predicted[i] + bu * a[i];
-      v[i] = v_predicted[i] + bv * a[i];
+      const double u_next = u_predicted[i] + bu * a[i], v_next = v_predicted[i] + bv * a[i];
+      u[i] = u_next;
+      v[i] = v_next;
+      check.add(u_next);
+      check.add(v_next);
+      check.add(a[i]);
     }
+    check.require_finite();
   }
-  check_finite(state);
   state.t = t_next;
   ++state.step;
 }

@@ -46,16 +46,22 @@ void WilsonTheta::step(SecondOrderSystem& system, double dt, State& state) {
     double* __restrict v = state.v.data();
     const double* __restrict a = state.a.data();
     double* __restrict a_theta = a_theta_.data();
+    FiniteCheck check;  // in this pass: the new values are in registers
     for (Index i = 0; i < n; ++i) {
       const double a_old = a[i];
       const double a_new = a_old + (a_theta[i] - a_old) / theta;
       a_theta[i] = a_new;
-      u[i] += dt * v[i] + du * (a_new + 2.0 * a_old);
-      v[i] += dv * (a_new + a_old);
+      const double u_next = u[i] + (dt * v[i] + du * (a_new + 2.0 * a_old));
+      const double v_next = v[i] + dv * (a_new + a_old);
+      u[i] = u_next;
+      v[i] = v_next;
+      check.add(u_next);
+      check.add(v_next);
+      check.add(a_new);
     }
+    state.a.swap(a_theta_);
+    check.require_finite();
   }
-  state.a.swap(a_theta_);
-  check_finite(state);
   state.t += dt;
   ++state.step;
 }
