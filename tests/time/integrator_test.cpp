@@ -1,6 +1,6 @@
-// The integrators' own finiteness check (vbi/time/integrator.hpp): a step that leaves a value of
-// the state not finite throws, and the time loop names the integrator, the step and the time, for
-// Newmark-β, Wilson-θ and IDA alike (the loop itself no longer looks).
+// The integrators' own finiteness check (vbi/time/integrator.hpp: check_finite, FiniteCheck): a
+// step that leaves a value of the state not finite throws, and the time loop names the integrator,
+// the step and the time, for Newmark-β, Wilson-θ and IDA alike (the loop itself does not look).
 #include "vbi/time/integrator.hpp"
 
 #include <catch2/catch.hpp>
@@ -39,6 +39,24 @@ TEST_CASE("check_finite: a NaN or an infinity in u, v or a throws, a finite stat
       CHECK_THROWS_WITH(check_finite(s), "the state is no longer finite");
       (*part)[1] = kept;
     }
+  }
+}
+
+TEST_CASE("FiniteCheck: finite however large or small, not for a NaN or an infinity", "[time]") {
+  using limits = std::numeric_limits<double>;
+  FiniteCheck finite;
+  for (const double x : {0.0, -0.0, 1.0, -limits::max(), limits::max(), limits::min(),
+                         limits::denorm_min(), -limits::denorm_min(), 1e308 * 1.7})
+    finite.add(x);
+  CHECK(finite.all_finite());
+  CHECK_NOTHROW(finite.require_finite());
+  for (const double bad : {limits::infinity(), -limits::infinity(), limits::quiet_NaN(),
+                           -limits::quiet_NaN(), limits::signaling_NaN()}) {
+    FiniteCheck check = finite;
+    check.add(bad);
+    check.add(1.0);  // a finite value after it does not hide it
+    CHECK_FALSE(check.all_finite());
+    CHECK_THROWS_WITH(check.require_finite(), "the state is no longer finite");
   }
 }
 
