@@ -21,9 +21,12 @@ bool FusedStepIntegrator::takes_fused_steps(const SecondOrderSystem& system) {
 }
 
 void FusedStepIntegrator::resume(SecondOrderSystem& system, State& state) {
-  plain_->resume(system, state);
   fused_system_ = takes_fused_steps(system) ? static_cast<VehicleBridgeSystem*>(&system) : nullptr;
+  // The fused step's vectors first, where the plain integrator's own would be: the first pass
+  // streams them beside the state, and its speed depends on their offsets within their pages
+  // (the sweep's loads and stores, docs/theory.md §4.8).
   work_ = fused_system_ ? std::make_unique<FusedStepWorkspace>(*fused_system_) : nullptr;
+  plain_->resume(system, state);
 }
 
 void FusedStepIntegrator::step(SecondOrderSystem& system, double dt, State& state) {
