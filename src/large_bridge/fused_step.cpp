@@ -1,4 +1,5 @@
-// The fused step (docs/theory.md §4.8): Newmark-β's or Wilson-θ's whole step on a
+// The fused step (docs/theory.md §4.8), and the plain step beside it for the steps it does not
+// take (a bridge at rest with no wheel on it): Newmark-β's or Wilson-θ's whole step on a
 // VehicleBridgeSystem with a band bridge solver in three passes over the bridge instead of the
 // seven of the integrator's passes (predictor, forces, forward sweep, backward sweep, wheel update,
 // corrector, finiteness check), with the same operations on each value in the same order:
@@ -201,11 +202,43 @@ bool take_fused_step(VehicleBridgeSystem& system, double t, const EffectiveCoeff
   return true;
 }
 
+template <class Corrector>
+void take_plain_step(VehicleBridgeSystem& system, double t, const EffectiveCoefficients& c,
+                     const LinearPredictor& predictor, const Corrector& corrector,
+                     FusedStepWorkspace& work, State& state) {
+  predict_linear(state, predictor, work.u_predicted, work.v_predicted);
+  system.residual(t, work.u_predicted, work.v_predicted, work.zero, work.rhs);
+  // a* into u_predicted, which the corrector no longer reads (it recomputes ũ, ṽ).
+  Vector& solved = work.u_predicted;
+  system.solve(c, t, work.rhs, solved);
+  FiniteCheck check;
+  for (Index i = 0; i < state.u.size(); ++i) {
+    corrector.correct(state.u[i], state.v[i], state.a[i], solved[i]);
+    check.add(state.u[i]);
+    check.add(state.v[i]);
+    check.add(state.a[i]);
+  }
+  check.require_finite();
+}
+
 template bool take_fused_step<NewmarkCorrector>(VehicleBridgeSystem&, double,
                                                 const EffectiveCoefficients&,
                                                 const LinearPredictor&, const NewmarkCorrector&,
                                                 FusedStepWorkspace&, State&);
 template bool take_fused_step<WilsonCorrector>(VehicleBridgeSystem&, double,
+                                               const EffectiveCoefficients&,
+                                               const LinearPredictor&, const WilsonCorrector&,
+                                               FusedStepWorkspace&, State&);
+
+}  // namespace vbi
+
+namespace vbi {
+
+template void take_plain_step<NewmarkCorrector>(VehicleBridgeSystem&, double,
+                                                const EffectiveCoefficients&,
+                                                const LinearPredictor&, const NewmarkCorrector&,
+                                                FusedStepWorkspace&, State&);
+template void take_plain_step<WilsonCorrector>(VehicleBridgeSystem&, double,
                                                const EffectiveCoefficients&,
                                                const LinearPredictor&, const WilsonCorrector&,
                                                FusedStepWorkspace&, State&);

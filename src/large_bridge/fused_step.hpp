@@ -10,7 +10,8 @@ namespace vbi {
 
 /// The fused step's work space for one system, sized once (no allocation in the time loop): the
 /// solve's right-hand side and the predictor where the residual's wheel terms read it (n_dofs
-/// each: at 10⁶ DOFs 8 MB a vector), the sweeps' entries and columns.
+/// each: at 10⁶ DOFs 8 MB a vector; the plain steps use the same), the sweeps' entries and
+/// columns.
 struct FusedStepWorkspace {
   explicit FusedStepWorkspace(const VehicleBridgeSystem& system);
   Vector u_predicted, v_predicted;
@@ -29,6 +30,14 @@ struct FusedStepWorkspace {
 /// (FusedStepIntegrator::takes_fused_steps).
 template <class Corrector>
 bool take_fused_step(VehicleBridgeSystem& system, double t, const EffectiveCoefficients& c,
+                     const LinearPredictor& predictor, const Corrector& corrector,
+                     FusedStepWorkspace& work, State& state);
+
+/// The same step through the system's residual() and solve() and the corrector entry by entry:
+/// the plain integrator's passes in their order (the same bits as Newmark::step and
+/// WilsonTheta::step), with the work space's vectors, for a step take_fused_step() does not take.
+template <class Corrector>
+void take_plain_step(VehicleBridgeSystem& system, double t, const EffectiveCoefficients& c,
                      const LinearPredictor& predictor, const Corrector& corrector,
                      FusedStepWorkspace& work, State& state);
 

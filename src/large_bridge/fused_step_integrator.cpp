@@ -22,38 +22,41 @@ bool FusedStepIntegrator::takes_fused_steps(const SecondOrderSystem& system) {
 
 void FusedStepIntegrator::resume(SecondOrderSystem& system, State& state) {
   fused_system_ = takes_fused_steps(system) ? static_cast<VehicleBridgeSystem*>(&system) : nullptr;
-  // The fused step's vectors first, where the plain integrator's own would be: the first pass
-  // streams them beside the state, and its speed depends on their offsets within their pages
-  // (the sweep's loads and stores, docs/theory.md §4.8).
-  work_ = fused_system_ ? std::make_unique<FusedStepWorkspace>(*fused_system_) : nullptr;
-  plain_->resume(system, state);
+  // On a system that takes fused steps, the work space serves the plain steps too: one set of
+  // vectors (at 10⁶ DOFs four vectors are 32 MB), where Newmark's own would be (the first pass
+  // streams them beside the state, and its speed depends on their offsets within their pages,
+  // docs/theory.md §4.8).
+  if (fused_system_ != nullptr)
+    work_ = std::make_unique<FusedStepWorkspace>(*fused_system_);
+  else
+    plain_->resume(system, state);
 }
 
 void FusedStepIntegrator::step(SecondOrderSystem& system, double dt, State& state) {
-  if (fused_system_ != nullptr && &system == fused_system_) {
-    // The plain integrator's predictor, coefficients and corrector; the system is evaluated at
-    // t + h (Newmark: h = Δt, Wilson-θ: h = θΔt), as in their own steps.
-    bool fused;
-    if (newmark_) {
-      const LinearPredictor predictor = newmark_->predictor(dt);
-      const EffectiveCoefficients c = newmark_->coefficients(dt);
-      fused = take_fused_step(*fused_system_, state.t + predictor.h, c, predictor,
-                              NewmarkCorrector{predictor, c.stiffness, c.damping}, *work_, state);
-    } else {
-      const LinearPredictor predictor = wilson_->predictor(dt);
-      fused = take_fused_step(*fused_system_, state.t + predictor.h, wilson_->coefficients(dt),
-                              predictor,
-                              WilsonCorrector{dt, wilson_->theta(), dt * dt / 6.0, dt / 2.0},
-                              *work_, state);
-    }
-    if (fused) {
-      state.t += dt;
-      ++state.step;
-      ++n_fused_steps_;
-      return;
-    }
+  if (fused_system_ == nullptr || &system != fused_system_) {
+    plain_->step(system, dt, state);
+    return;
   }
-  plain_->step(system, dt, state);
+  // The plain integrator's predictor, coefficients and corrector; the system is evaluated at
+  // t + h (Newmark: h = Δt, Wilson-θ: h = θΔt), as in their own steps.
+  const auto take = [&](const LinearPredictor& predictor, const EffectiveCoefficients& c,
+                        const auto& corrector) {
+    const double t = state.t + predictor.h;
+    if (take_fused_step(*fused_system_, t, c, predictor, corrector, *work_, state))
+      ++n_fused_steps_;
+    else
+      take_plain_step(*fused_system_, t, c, predictor, corrector, *work_, state);
+  };
+  if (newmark_) {
+    const LinearPredictor predictor = newmark_->predictor(dt);
+    const EffectiveCoefficients c = newmark_->coefficients(dt);
+    take(predictor, c, NewmarkCorrector{predictor, c.stiffness, c.damping});
+  } else {
+    take(wilson_->predictor(dt), wilson_->coefficients(dt),
+         WilsonCorrector{dt, wilson_->theta(), dt * dt / 6.0, dt / 2.0});
+  }
+  state.t += dt;
+  ++state.step;
 }
 
 }  // namespace vbi

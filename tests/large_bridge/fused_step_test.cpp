@@ -95,11 +95,16 @@ long compare_crossing(const Bridge& bridge, const Traffic& traffic, const RoadPr
   general_integrator->initialize(general, b);
   Scale u, v, acc;
   for (long k = 0; k < n_steps; ++k) {
+    const long fused_before = fused_integrator.n_fused_steps();
     fused_integrator.step(fused, dt, a);
     general_integrator->step(general, dt, b);
     INFO("step " << k + 1);
     REQUIRE(a.t == b.t);  // the same time arithmetic on both paths
     REQUIRE(a.step == b.step);
+    // Until the first fused step (the bridge at rest before a wheel arrives), the plain steps
+    // from the same state: the integrator's own passes, to the bit.
+    if (fused_before == 0 && fused_integrator.n_fused_steps() == 0)
+      REQUIRE((same_bits(a.u, b.u) && same_bits(a.v, b.v) && same_bits(a.a, b.a)));
     REQUIRE(u.within(a.u, b.u));
     REQUIRE(v.within(a.v, b.v));
     REQUIRE(acc.within(a.a, b.a));
