@@ -226,9 +226,8 @@ template bool take_fused_step<NewmarkCorrector>(VehicleBridgeSystem&, double,
                                                 const LinearPredictor&, const NewmarkCorrector&,
                                                 FusedStepWorkspace&, State&);
 template bool take_fused_step<WilsonCorrector>(VehicleBridgeSystem&, double,
-                                               const EffectiveCoefficients&,
-                                               const LinearPredictor&, const WilsonCorrector&,
-                                               FusedStepWorkspace&, State&);
+                                               const EffectiveCoefficients&, const LinearPredictor&,
+                                               const WilsonCorrector&, FusedStepWorkspace&, State&);
 
 }  // namespace vbi
 
@@ -239,8 +238,7 @@ template void take_plain_step<NewmarkCorrector>(VehicleBridgeSystem&, double,
                                                 const LinearPredictor&, const NewmarkCorrector&,
                                                 FusedStepWorkspace&, State&);
 template void take_plain_step<WilsonCorrector>(VehicleBridgeSystem&, double,
-                                               const EffectiveCoefficients&,
-                                               const LinearPredictor&, const WilsonCorrector&,
-                                               FusedStepWorkspace&, State&);
+                                               const EffectiveCoefficients&, const LinearPredictor&,
+                                               const WilsonCorrector&, FusedStepWorkspace&, State&);
 
 }  // namespace vbi

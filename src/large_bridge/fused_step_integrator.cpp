@@ -16,8 +16,7 @@ bool FusedStepIntegrator::takes_fused_steps(const SecondOrderSystem& system) {
   const auto* coupled = dynamic_cast<const VehicleBridgeSystem*>(&system);
   if (coupled == nullptr) return false;
   const BridgeSolver& solver = coupled->bridge_solver();
-  return solver.band() != nullptr && solver.band()->fused_sweeps() &&
-         !solver.keeps_dense_inverse();
+  return solver.band() != nullptr && solver.band()->fused_sweeps() && !solver.keeps_dense_inverse();
 }
 
 void FusedStepIntegrator::resume(SecondOrderSystem& system, State& state) {

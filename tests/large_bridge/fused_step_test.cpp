@@ -13,13 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "vbi/large_bridge/fused_step_integrator.hpp"
-
 #include "../support/vehicles.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/coupling/moving_force_system.hpp"
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/coupling/vehicle_on_road_system.hpp"
+#include "vbi/large_bridge/fused_step_integrator.hpp"
 #include "vbi/large_bridge/large_bridge_integrator.hpp"
 #include "vbi/road/iso8608.hpp"
 #include "vbi/time/time_loop.hpp"
@@ -125,8 +124,8 @@ TEST_CASE("fused step: a quarter car across one span, Newmark's passes to roundi
   const SampledProfile road = class_a_road(-10.0, 40.0);
   // Starts 2 m before the bridge (the bridge at rest: the general path's vehicle-only solve),
   // crosses in 1.1 s and vibrates freely 0.4 s more (no wheel on, the bridge moving).
-  const long n_fused =
-      compare_crossing<NewmarkOptions>(bridge, Traffic(car, VehicleMotion{20.0, -2.0}), road, 1e-3, 1500);
+  const long n_fused = compare_crossing<NewmarkOptions>(
+      bridge, Traffic(car, VehicleMotion{20.0, -2.0}), road, 1e-3, 1500);
   CHECK(n_fused > 1300);
   CHECK(n_fused < 1500);
 }
@@ -138,8 +137,8 @@ TEST_CASE("fused step: a half car over three spans with Wilson-theta", "[fused_s
   const Bridge bridge(spec, RayleighSpec{0.02, 1, 3});
   const Vehicle car(find_vehicle_preset("half_car")->spec);
   const SampledProfile road = class_a_road(-10.0, 60.0);
-  const long n_fused = compare_crossing<WilsonOptions>(bridge, Traffic(car, VehicleMotion{25.0, 0.0}),
-                                                     road, 1e-3, 1600);
+  const long n_fused = compare_crossing<WilsonOptions>(
+      bridge, Traffic(car, VehicleMotion{25.0, 0.0}), road, 1e-3, 1600);
   CHECK(n_fused == 1600);
 }
 
@@ -235,8 +234,8 @@ TEST_CASE("fused step: each build of the first sweep (SSE2, AVX2, AVX-512) gives
     INFO("kernel " << static_cast<int>(kernel));
     CHECK(BandBridgeSolver(bridge, kernel).sweep_kernel() == kernel);
     std::vector<State> trajectory;
-    CHECK(compare_crossing<NewmarkOptions>(bridge, traffic, road, 1e-3, 1500, kernel, &trajectory) ==
-          1500);
+    CHECK(compare_crossing<NewmarkOptions>(bridge, traffic, road, 1e-3, 1500, kernel,
+                                           &trajectory) == 1500);
     if (first.empty()) {
       first = std::move(trajectory);
       continue;
@@ -275,8 +274,7 @@ TEST_CASE("fused step: taken from fused_step_min_dofs bridge DOFs on, by Newmark
   }
 }
 
-TEST_CASE("fused step: not for a dense inverse, CHOLMOD or another system, which take the "
-          "plain steps",
+TEST_CASE("fused step: none with a dense inverse, CHOLMOD or another system: plain steps",
           "[fused_step]") {
   const Vehicle car(find_vehicle_preset("quarter_car")->spec);
   const SmoothRoad road;

@@ -32,8 +32,8 @@ TEST_CASE("check_finite: a NaN or an infinity in u, v or a throws, a finite stat
   s.a = Vector::Zero(3);
   CHECK_NOTHROW(check_finite(s));
   for (Vector* part : {&s.u, &s.v, &s.a}) {
-    for (const double bad : {std::numeric_limits<double>::quiet_NaN(),
-                             -std::numeric_limits<double>::infinity()}) {
+    for (const double bad :
+         {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity()}) {
       const double kept = (*part)[1];
       (*part)[1] = bad;
       CHECK_THROWS_WITH(check_finite(s), "the state is no longer finite");

@@ -26,7 +26,7 @@ class CholmodBridgeSolver final : public BridgeSolver {
  private:
   void refactorize(const EffectiveCoefficients& c) override;
 
-  double alpha_, beta_;  ///< Rayleigh coefficients [1/s], [s]
+  double alpha_, beta_;      ///< Rayleigh coefficients [1/s], [s]
   SparseMatrix pattern_;     ///< upper triangle of the effective matrix; values: factorize()
   Vector mass_, stiffness_;  ///< upper-triangle values on pattern_'s nonzeros
   CholmodFactor factor_;

@@ -236,7 +236,7 @@ class VehicleBridgeSystem final : public CrossingSystem {
   /// bridge_solver_.band() (every beam's), whose products and solves the hot path calls
   /// directly: no virtual call a step.
   BandBridgeSolver* band_solver_;
-  long factorizations_before_;           ///< the shared solver's count at construction
+  long factorizations_before_;  ///< the shared solver's count at construction
   std::vector<Probe> probes_;
   mutable DeckResponse deck_;  ///< under-wheel and static columns (workspace updated per row)
   mutable std::vector<double> row_positions_;  ///< axle positions of the row being written [m]

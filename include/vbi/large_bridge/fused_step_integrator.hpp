@@ -1,18 +1,21 @@
 #pragma once
 /// \file
 /// Newmark-β or Wilson-θ that takes a large bridge's steps in three passes over the bridge
-/// instead of the seven of the integrator's own passes and the time loop's check
-/// (docs/theory.md §4.8): the predictor, the force product and the forward sweep in one
-/// (BandBridgeSolver::forward_sweep), the backward sweep in another, the wheels' update, the
-/// corrector and the finiteness check in a third. It drives VehicleBridgeSystem's coupled solve in
-/// parts, with the operations of Newmark's or WilsonTheta's own step in their order, so its
-/// states are theirs to rounding (tests/large_bridge/fused_step_test.cpp).
+/// instead of the seven of the integrator's own step (predictor, force product, forward and
+/// backward sweeps, wheel update, corrector, finiteness check; docs/theory.md §4.8): the
+/// predictor, the force product and the forward sweep in one (BandBridgeSolver::forward_sweep),
+/// the backward sweep in another, the wheels' update, the corrector and the finiteness check in a
+/// third. It drives VehicleBridgeSystem's coupled solve in parts, with the operations of
+/// Newmark's or WilsonTheta's own step in their order, so its states are theirs to rounding
+/// (tests/large_bridge/fused_step_test.cpp).
 ///
-/// A step the fused passes do not take is the plain integrator's own: on any other system (the
-/// vehicles alone on the approach, the approach recurrence's probe), on a vehicle–bridge system
-/// whose bridge solver has no band sweeps (takes_fused_steps), and while the bridge is at rest with
-/// no wheel on it (the plain solve then moves only the vehicles). make_large_bridge_integrator
-/// (large_bridge_integrator.hpp) decides where it is worth taking.
+/// A step the fused passes do not take is the plain integrator's: on any other system (the
+/// vehicles alone on the approach, the approach recurrence's probe) and on a vehicle–bridge
+/// system whose bridge solver has no band sweeps (takes_fused_steps), by the plain integrator
+/// itself; while the bridge is at rest with no wheel on it, by its passes through the system's
+/// residual() and solve() (which then move only the vehicles) with this integrator's work
+/// vectors, the same bits. make_large_bridge_integrator (large_bridge_integrator.hpp) decides
+/// where the fused step is worth taking.
 
 #include <memory>
 #include <string>
@@ -46,11 +49,11 @@ class FusedStepIntegrator final : public Integrator {
   long n_fused_steps() const { return n_fused_steps_; }
 
  private:
-  std::unique_ptr<Newmark> newmark_;     ///< exactly one of newmark_ and wilson_ is set
+  std::unique_ptr<Newmark> newmark_;  ///< exactly one of newmark_ and wilson_ is set
   std::unique_ptr<WilsonTheta> wilson_;
-  Integrator* plain_;                    ///< the one that is set
+  Integrator* plain_;                            ///< the one that is set
   VehicleBridgeSystem* fused_system_ = nullptr;  ///< resume()'s system, if it takes fused steps
-  std::unique_ptr<FusedStepWorkspace> work_;     ///< sized for fused_system_
+  std::unique_ptr<FusedStepWorkspace> work_;     ///< sized for fused_system_ (also its plain steps)
   long n_fused_steps_ = 0;
 };
 
