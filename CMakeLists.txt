@@ -166,7 +166,7 @@ set_source_files_properties(src/coupling/band_bridge_solver_sweeps.cpp PROPERTIE
   COMPILE_OPTIONS -ffp-contract=off)
 # The fused step of large bridges (src/large_bridge/): an integrator of its own over the coupled
 # system's solve in parts. Optional: without it a crossing takes the integrators' own passes at any
-# size (the same results to rounding, ~30 % slower a step at 10^6 DOFs).
+# size (the same results to rounding, about 1.4 times as long a step at 10^6 DOFs).
 option(VBI_LARGE_BRIDGE "Build the fused step of large bridges (module large_bridge)" ON)
 set(VBI_ANALYSIS_DEPENDS core linalg signal road structure vehicle time coupling)
 if(VBI_LARGE_BRIDGE)
