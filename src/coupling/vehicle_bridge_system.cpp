@@ -54,9 +54,6 @@ VehicleBridgeSystem::VehicleBridgeSystem(const Bridge& bridge, const Traffic& tr
   column_outputs_.resize(1 + n_wheels);
   term_scales_.resize(4 * n_wheels);
   term_columns_.resize(4 * n_wheels);
-  sweep_entries_.reserve(8 * n_wheels);  // a load and a column entry on each of a wheel's 4 DOFs
-  group_entries_.reserve(8 * n_wheels);
-  sweep_columns_.resize(1 + n_wheels);
 
   // Growth bounds: the deck under the whole weight (every vehicle on it at once), the largest
   // static compression of a wheel and the road.
@@ -185,6 +182,8 @@ void VehicleBridgeSystem::residual_with(Algebra& algebra, double t, ConstVectorR
                               a.head(n_bridge_).isZero(0.0);
   if (bridge_at_rest)
     r_b.setZero();
+  else if (band_solver_ != nullptr)
+    band_solver_->negated_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
   else
     bridge_solver_.negated_forces(u.head(n_bridge_), v.head(n_bridge_), a.head(n_bridge_), r_b);
   vehicle_residual(algebra, t, u, v, a, r.tail(traffic_.n_dofs()), r_b, nullptr);
@@ -275,7 +274,10 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
       column_inputs_[j] = rhs_columns_.col(j).data();
       column_outputs_[j] = solution_columns_.col(j).data();
     }
-    bridge_solver_.solve(column_inputs_.data(), column_outputs_.data(), n_columns);
+    if (band_solver_ != nullptr)
+      band_solver_->solve(column_inputs_.data(), column_outputs_.data(), n_columns);
+    else
+      bridge_solver_.solve(column_inputs_.data(), column_outputs_.data(), n_columns);
   } else {
     bridge_solver_.solve(rhs_columns_.data(), solution_columns_.data(), n_columns);
   }
