@@ -228,11 +228,6 @@ template bool take_fused_step<NewmarkCorrector>(VehicleBridgeSystem&, double,
 template bool take_fused_step<WilsonCorrector>(VehicleBridgeSystem&, double,
                                                const EffectiveCoefficients&, const LinearPredictor&,
                                                const WilsonCorrector&, FusedStepWorkspace&, State&);
-
-}  // namespace vbi
-
-namespace vbi {
-
 template void take_plain_step<NewmarkCorrector>(VehicleBridgeSystem&, double,
                                                 const EffectiveCoefficients&,
                                                 const LinearPredictor&, const NewmarkCorrector&,
