@@ -1,8 +1,8 @@
 // The fused step (docs/theory.md §4.8), and the plain step beside it for the steps it does not
 // take (a bridge at rest with no wheel on it): Newmark-β's or Wilson-θ's whole step on a
 // VehicleBridgeSystem with a band bridge solver in three passes over the bridge instead of the
-// seven of the integrator's passes (predictor, forces, forward sweep, backward sweep, wheel update,
-// corrector, finiteness check), with the same operations on each value in the same order:
+// six of the integrator's passes (predictor, forces, forward sweep, backward sweep, wheel update,
+// corrector with the finiteness check), with the same operations on each value in the same order:
 //
 //   1. ũ, ṽ only where the wheel terms of the residual read them (the vehicles' DOFs and each
 //      wheel's four bridge DOFs), the vehicles' residual and the wheels' loads on the deck

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// Newmark-β or Wilson-θ that takes a large bridge's steps in three passes over the bridge
-/// instead of the seven of the integrator's own step (predictor, force product, forward and
-/// backward sweeps, wheel update, corrector, finiteness check; docs/theory.md §4.8): the
+/// instead of the six of the integrator's own step (predictor, force product, forward and
+/// backward sweeps, wheel update, corrector with the finiteness check; docs/theory.md §4.8): the
 /// predictor, the force product and the forward sweep in one (BandBridgeSolver::forward_sweep),
 /// the backward sweep in another, the wheels' update, the corrector and the finiteness check in a
 /// third. It drives VehicleBridgeSystem's coupled solve in parts, with the operations of
