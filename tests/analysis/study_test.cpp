@@ -10,12 +10,15 @@
 #include <random>
 #include <set>
 
+#include "../support/study_runs.hpp"
 #include "vbi/analysis/study_summary.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/study_parameters.hpp"
 #include "vbi/structure/bridge.hpp"
 
 using namespace vbi;
+using vbi::test::run_all;
+using vbi::test::run_samples;
 
 namespace {
 
@@ -26,24 +29,6 @@ Config config_of(const Keys& keys) {
   Config c;
   for (const auto& [k, v] : keys) c.set(k, v);
   return c;
-}
-
-/// Runs every sample of the study (2 threads) and returns the results in index order.
-std::vector<SampleResult> run_all(const Study& study) {
-  std::vector<std::size_t> all(study.plan().n_samples());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  std::vector<SampleResult> results;
-  const std::atomic<bool> stop{false};
-  study.run(
-      all, 2,
-      [&](std::vector<SampleResult>& chunk) {
-        for (auto& r : chunk) results.push_back(std::move(r));
-      },
-      stop);
-  // Delivered in the order run() takes them (Study::road_order), not by index.
-  std::sort(results.begin(), results.end(),
-            [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
-  return results;
 }
 
 }  // namespace
@@ -265,31 +250,16 @@ TEST_CASE("study: identical results for 1 and 2 threads and for two halves joine
     return a.index == b.index && a.status == b.status && same_values(a.indicators, b.indicators) &&
            a.draws == b.draws && a.psd == b.psd && a.driven_speed == b.driven_speed;
   };
-  std::vector<SampleResult> one;
-  std::vector<std::size_t> all(n);
-  for (std::size_t i = 0; i < n; ++i) all[i] = i;
-  const std::atomic<bool> stop{false};
-  study.run(
-      all, 1,
-      [&](std::vector<SampleResult>& chunk) {
-        for (auto& r : chunk) one.push_back(std::move(r));
-      },
-      stop);
-  std::sort(one.begin(), one.end(),
-            [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
+  const std::vector<SampleResult> one = run_all(study, 1);
   const std::vector<SampleResult> two = run_all(study);
-  // Two halves, each run by its own Study (as two processes would), joined.
+  // Two halves, each run by its own Study (as two processes would), joined (the second half
+  // first).
   std::vector<SampleResult> halves;
   for (const auto& part : {std::pair<std::size_t, std::size_t>{n / 2, n}, {0, n / 2}}) {
     const Study own = make_study(read_study(c));
     std::vector<std::size_t> indices;
     for (std::size_t i = part.first; i < part.second; ++i) indices.push_back(i);
-    own.run(
-        indices, 2,
-        [&](std::vector<SampleResult>& chunk) {
-          for (auto& r : chunk) halves.push_back(std::move(r));
-        },
-        stop);
+    for (SampleResult& r : run_samples(own, indices, 2)) halves.push_back(std::move(r));
   }
   std::sort(halves.begin(), halves.end(),
             [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
@@ -377,25 +347,10 @@ TEST_CASE("study: shared approaches give the bits of approaches of their own on 
     CHECK(alone.approach_class(cell) != alone.approach_class(0));
   const std::size_t n = shared.plan().n_samples();
   REQUIRE(n == 18);
-  std::vector<std::size_t> all(n);
-  for (std::size_t i = 0; i < n; ++i) all[i] = i;
-  const auto run_on = [&](const Study& study, int threads) {
-    std::vector<SampleResult> out;
-    const std::atomic<bool> stop{false};
-    study.run(
-        all, threads,
-        [&](std::vector<SampleResult>& chunk) {
-          for (auto& r : chunk) out.push_back(std::move(r));
-        },
-        stop);
-    std::sort(out.begin(), out.end(),
-              [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
-    return out;
-  };
-  const std::vector<SampleResult> reference = run_on(alone, 1);
+  const std::vector<SampleResult> reference = run_all(alone, 1);
   for (const auto& [study, threads] :
        {std::pair<const Study*, int>{&shared, 1}, {&shared, 2}, {&alone, 2}}) {
-    const std::vector<SampleResult> results = run_on(*study, threads);
+    const std::vector<SampleResult> results = run_all(*study, threads);
     REQUIRE(results.size() == n);
     for (std::size_t i = 0; i < n; ++i) {
       INFO("sample " << i << " on " << threads << " threads: " << results[i].message);

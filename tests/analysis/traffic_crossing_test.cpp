@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "../support/input_error.hpp"
+#include "../support/study_runs.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/analysis/study.hpp"
 #include "vbi/io/parameters.hpp"
@@ -161,23 +162,9 @@ TEST_CASE("study: traffic.count as an axis, traffic.headway and traffic.count as
   REQUIRE(in.cells.size() == 4);
   CHECK(in.cells[0].traffic.empty());
   CHECK(in.cells[2].traffic.size() == 1);
-  const auto run = [](const Study& study, int threads) {
-    std::vector<std::size_t> all(study.plan().n_samples());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    std::vector<SampleResult> out;
-    const std::atomic<bool> stop{false};
-    study.run(
-        all, threads,
-        [&](std::vector<SampleResult>& chunk) {
-          for (auto& r : chunk) out.push_back(std::move(r));
-        },
-        stop);
-    std::sort(out.begin(), out.end(),
-              [](const SampleResult& a, const SampleResult& b) { return a.index < b.index; });
-    return out;
-  };
   const Study study = make_study(in);
-  const std::vector<SampleResult> one = run(study, 1), two = run(study, 2);
+  const std::vector<SampleResult> one = vbi::test::run_all(study, 1),
+                                  two = vbi::test::run_all(study, 2);
   REQUIRE(one.size() == 8);
   for (std::size_t i = 0; i < one.size(); ++i) {
     INFO("sample " << i << ": " << one[i].message);
@@ -221,7 +208,8 @@ TEST_CASE("study: traffic.count as an axis, traffic.headway and traffic.count as
                               {"study.draw.traffic.count", "uniform(0, 2)"},
                               {"study.signals", "axle1_acc"}});
   const Study drawn = make_study(read_study(d));
-  const std::vector<SampleResult> r1 = run(drawn, 1), r2 = run(drawn, 2);
+  const std::vector<SampleResult> r1 = vbi::test::run_all(drawn, 1),
+                                  r2 = vbi::test::run_all(drawn, 2);
   bool zero = false, present = false;
   for (std::size_t i = 0; i < r1.size(); ++i) {
     INFO("sample " << i << ": " << r1[i].message);

@@ -5,24 +5,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "../support/input_error.hpp"
 #include "vbi/core/error.hpp"
 
 using namespace vbi;
 
-namespace {
-
-/// The message of the InputError `f` throws, or "" if it throws none.
-template <class F>
-std::string refusal(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
+using vbi::test::input_error_message;
 
 TEST_CASE("parameter list: set_number checks what the text would be checked for",
           "[io][parameters]") {
@@ -58,19 +46,19 @@ TEST_CASE("parameter list: set_number checks what the text would be checked for"
     CHECK(list.number("vehicle.axle_mass") == 700.0);
   }
   SECTION("the text's checks refuse the same values, naming the key") {
-    CHECK_THAT(refusal([&] { list.set_number("vehicle.speed", -1.0); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("vehicle.speed", -1.0); }),
                Catch::StartsWith("vehicle.speed = '-1'") && Catch::Contains("> 0"));
-    CHECK_THAT(refusal([&] { list.set_number("vehicle.speed", std::nan("")); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("vehicle.speed", std::nan("")); }),
                Catch::StartsWith("vehicle.speed") && Catch::Contains("finite"));
-    CHECK_THAT(refusal([&] { list.set_number("solver.max_order", 2.5); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("solver.max_order", 2.5); }),
                Catch::StartsWith("solver.max_order = '2.5'") && Catch::Contains("integer"));
-    CHECK_THAT(refusal([&] { list.set_number("solver.max_order", 6.0); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("solver.max_order", 6.0); }),
                Catch::Contains("integer 1 .. 5"));
-    CHECK_THAT(refusal([&] { list.set_number("study.replicates", 1e30); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("study.replicates", 1e30); }),
                Catch::Contains("at most"));
-    CHECK_THAT(refusal([&] { list.set_number("vehicle.axle_mass", 0.0); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("vehicle.axle_mass", 0.0); }),
                Catch::Contains("every value must be > 0"));
-    CHECK_THAT(refusal([&] { list.set_number("ensemble.damping_ratios", 0.02); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("ensemble.damping_ratios", 0.02); }),
                Catch::Contains("at least 2 values"));
     CHECK(speed == 15.0);  // a refused value changes nothing
     CHECK(order == 3);
@@ -78,10 +66,10 @@ TEST_CASE("parameter list: set_number checks what the text would be checked for"
   SECTION("a key that takes no number says what it takes") {
     CHECK_FALSE(list.takes_number("vehicle.model"));
     CHECK(list.takes_number("vehicle.speed"));
-    CHECK_THAT(refusal([&] { list.set_number("vehicle.model", 2.0); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("vehicle.model", 2.0); }),
                Catch::StartsWith("vehicle.model") &&
                    Catch::Contains("takes no number (it is quarter_car | half_car)"));
-    CHECK_THAT(refusal([&] { list.set_number("vehicle.mass", 2.0); }),
+    CHECK_THAT(input_error_message([&] { list.set_number("vehicle.mass", 2.0); }),
                Catch::Contains("unknown key"));
     CHECK_FALSE(list.number("vehicle.model").has_value());
   }
