@@ -76,8 +76,7 @@ std::string unknown_key_reason(const std::string& key) {
     return "unknown key: vbi has no section " + section + did_you_mean(section, sections) +
            " (vbi --help lists the keys)";
   // vehicle.3.sped: the nearest of the vehicle.<n>.* keys, with its number.
-  if (const std::string numbered = numbered_vehicle_key(key); numbered != key) {
-    const std::string number = key.substr(8, key.find('.', 8) - 8);
+  if (const std::string number = further_vehicle_number(key); !number.empty()) {
     std::vector<std::string> further;
     for (const std::string& k : keys)
       if (k.rfind("vehicle.<n>.", 0) == 0) further.push_back("vehicle." + number + k.substr(11));

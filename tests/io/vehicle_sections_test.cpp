@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "../support/input_error.hpp"
 #include "vbi/analysis/crossing.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/io/parameters.hpp"
@@ -23,12 +24,16 @@ Scenario scenario_of(const Keys& keys) {
 
 /// The message of the InputError reading `keys` throws, or "" if it throws none.
 std::string refusal(const Keys& keys) {
-  try {
-    (void)scenario_of(keys);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return vbi::test::input_error_message([&] { (void)scenario_of(keys); });
+}
+
+/// The message of the error a crossing of `keys` ends in (the library's checks, named as the
+/// configuration gave the key), or "" if it runs.
+std::string crossing_refusal(const Keys& keys) {
+  Config c;
+  for (const auto& [k, v] : keys) c.set(k, v);
+  return vbi::test::input_error_message(
+      [&] { (void)with_key_locations(c, [&] { return simulate_crossing(read_scenario(c)); }); });
 }
 
 const VehicleSpec& vehicle_spec(const Load& load) { return std::get<VehicleSpec>(load); }
@@ -147,6 +152,10 @@ TEST_CASE("vehicle sections: vehicle.gravity reaches a further vehicle of anothe
 TEST_CASE("vehicle sections: bad sections are one line naming the key", "[io][traffic]") {
   CHECK_THAT(refusal({{"vehicle.3.model", "quarter_car"}, {"traffic.headway", "20"}}),
              Catch::StartsWith("vehicle.3") && Catch::Contains("no [vehicle.2]"));
+  CHECK_THAT(refusal({{"vehicle.02.speed", "10"}}),
+             Catch::StartsWith("vehicle.02.speed") && Catch::Contains("leading zero"));
+  CHECK_THAT(refusal({{"vehicle.123456789012345678901.speed", "10"}}),
+             Catch::Contains("at most 1000 further vehicles"));
   CHECK_THAT(refusal({{"vehicle.1.speed", "10"}}),
              Catch::StartsWith("vehicle.1.speed") && Catch::Contains("[vehicle]"));
   CHECK_THAT(refusal({{"vehicle.2.model", "quarter_car"}, {"traffic.speeds", "10"}}),
@@ -161,27 +170,15 @@ TEST_CASE("vehicle sections: bad sections are one line naming the key", "[io][tr
              Catch::StartsWith("vehicle.2.model") && Catch::Contains("not a mix"));
   // The library's checks of a further vehicle name its list entry; a section's own key is named.
   {
-    Config c;
-    c.set("vehicle.model", "moving_force");
-    c.set("vehicle.2.model", "moving_force");
-    c.set("vehicle.2.start", "5");
-    try {
-      (void)with_key_locations(c, [&] { return simulate_crossing(read_scenario(c)); });
-      FAIL("accepted");
-    } catch (const InputError& e) {
-      CHECK_THAT(e.what(), Catch::StartsWith("vehicle.2.start = '5'") &&
-                               Catch::Contains("starts off the bridge"));
-    }
-    Config lists;
-    lists.set("vehicle.model", "moving_force");
-    lists.set("traffic.models", "moving_force");
-    lists.set("traffic.starts", "5");
-    try {
-      (void)with_key_locations(lists, [&] { return simulate_crossing(read_scenario(lists)); });
-      FAIL("accepted");
-    } catch (const InputError& e) {
-      CHECK_THAT(e.what(), Catch::StartsWith("traffic.starts = 'vehicle 2: 5'"));
-    }
+    CHECK_THAT(crossing_refusal({{"vehicle.model", "moving_force"},
+                                 {"vehicle.2.model", "moving_force"},
+                                 {"vehicle.2.start", "5"}}),
+               Catch::StartsWith("vehicle.2.start = '5'") &&
+                   Catch::Contains("starts off the bridge"));
+    CHECK_THAT(crossing_refusal({{"vehicle.model", "moving_force"},
+                                 {"traffic.models", "moving_force"},
+                                 {"traffic.starts", "5"}}),
+               Catch::StartsWith("traffic.starts = 'vehicle 2: 5'"));
   }
   try {
     Config c;

@@ -128,6 +128,9 @@ void declare_parameters(ParameterList& list, RunParameters& p);
 
 /// The declarations of the default parameters (for --help and the key tables).
 const std::vector<ParameterInfo>& parameter_infos();
+/// The number of the further vehicle whose key `key` is ("3" of vehicle.3.speed), or "" for a
+/// key of no numbered vehicle.
+std::string further_vehicle_number(const std::string& key);
 /// `key` with the number of a further vehicle as <n> (vehicle.3.speed -> vehicle.<n>.speed, the
 /// spelling of its declaration); any other key as it is.
 std::string numbered_vehicle_key(const std::string& key);
