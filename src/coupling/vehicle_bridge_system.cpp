@@ -365,4 +365,11 @@ double VehicleBridgeSystem::highest_circular_frequency() const {
   return std::sqrt(omega2);
 }
 
+// Both algebras, with every member defined above: the coupled solve in parts
+// (vehicle_bridge_split_solve.cpp) calls them from another translation unit, which GCC's inlining
+// hid and clang's link does not.
+template struct VehicleBridgeSystem::DenseAlgebra<VehicleBridgeSystem::SmallMatrix,
+                                                  VehicleBridgeSystem::SmallVector>;
+template struct VehicleBridgeSystem::DenseAlgebra<Matrix, Vector>;
+
 }  // namespace vbi
