@@ -180,7 +180,7 @@ vbi_add_module(NAME analysis DEPENDS ${VBI_ANALYSIS_DEPENDS}
 if(VBI_LARGE_BRIDGE)
   target_compile_definitions(vbi_analysis PRIVATE VBI_LARGE_BRIDGE=1)
 endif()
-vbi_add_module(NAME io DEPENDS core signal road structure vehicle time analysis
+vbi_add_module(NAME io DEPENDS core signal road structure vehicle time recording analysis
                PRIVATE_LIBRARIES vbi_solvers OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
                                  ZLIB::ZLIB  # HDF5, Boost.Program_options, nlohmann_json, zlib
                THIRD_PARTY_INCLUDE_DIRECTORIES ${VBI_IO_INCLUDE_DIRS}

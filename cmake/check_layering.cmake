@@ -38,6 +38,8 @@ set(file_exceptions
     src/core/data_file.cpp          # whether a data file is a regular file of sane size, for the
                                     # readers of io and vehicle
     src/vehicle/multibody_file.cpp  # vehicle.file's INI reader (docs/layers.md)
+    src/core/xy_file.cpp            # the two-column CSV of road.file and of the factor and speed
+                                    # profiles, read where their keys are declared
 )
 set(file_headers_regex "[<\"](fstream|iostream|filesystem|boost/program_options[^>\"]*)[>\"]")
 

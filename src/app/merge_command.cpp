@@ -65,7 +65,7 @@ int merge_command(const CommandLine& cl) {
   StudyManifest m;
   m.plan_hash = hash;
   m.study_seed = study.plan().seed;
-  m.road_seed = input.parameters.iso.seed;
+  m.road_seed = input.parameters.road.iso.seed;
   m.n_samples_planned = all.size();
   m.n_threads = cl.threads;
   m.hosts = {host_name()};

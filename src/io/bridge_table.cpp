@@ -6,7 +6,7 @@
 #include "bridge_table_data.hpp"
 #include "vbi/core/data_file.hpp"
 #include "vbi/core/error.hpp"
-#include "vbi/io/parameter_list.hpp"
+#include "vbi/core/parameter_list.hpp"
 
 namespace vbi {
 namespace {

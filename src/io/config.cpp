@@ -7,7 +7,7 @@
 
 #include "vbi/core/error.hpp"
 #include "vbi/core/text.hpp"
-#include "vbi/io/parameter_list.hpp"
+#include "vbi/core/parameter_list.hpp"
 #include "vbi/io/parameters.hpp"
 #include "vbi/io/study_parameters.hpp"
 

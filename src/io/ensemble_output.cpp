@@ -57,8 +57,8 @@ std::string answer_csv(const StudyAnswer& answer) {
 }
 
 /// The road's label in a cell: its ISO class, or its profile kind.
-std::string road_label(const RunParameters& p) {
-  return p.road_profile == "iso8608" ? p.road_class : p.road_profile;
+std::string road_label(const RunSpec& p) {
+  return p.road.profile == "iso8608" ? p.road.road_class : p.road.profile;
 }
 
 }  // namespace
@@ -124,7 +124,7 @@ std::vector<SampleColumn> sample_columns(const Study& study, const StudyInput& i
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const SampleResult& r : results) {
     const SampleCoordinates s = study.sample(r.index);
-    const RunParameters& cp = input.cell_parameters[s.cell];
+    const RunSpec& cp = input.cell_parameters[s.cell];
     std::size_t c = 0;
     const auto text = [&](const std::string& v) { columns[c++].texts.push_back(v); };
     const auto integer = [&](std::uint64_t v) { columns[c++].integers.push_back(v); };
@@ -135,10 +135,10 @@ std::vector<SampleColumn> sample_columns(const Study& study, const StudyInput& i
     text(p.condition.values[s.level]);
     integer(s.replicate);
     for (std::size_t a = 0; a < p.axes.size(); ++a) text(p.axes[a].values[s.axis_levels[a]]);
-    text(cp.vehicle_model);
+    text(cp.vehicle.model);
     text(road_label(cp));
-    integer(cp.iso.seed + s.replicate);
-    numeric(cp.motion.speed);
+    integer(cp.road.iso.seed + s.replicate);
+    numeric(cp.vehicle.motion.speed);
     numeric(r.driven_speed);
     integer(p.seed);
     for (std::size_t d = 0; d < p.draws.size(); ++d) numeric(d < r.draws.size() ? r.draws[d] : nan);

@@ -33,25 +33,25 @@ struct Spelled {
 
 /// Without study.condition: the condition bridge.damping_ratio at the levels
 /// ensemble.damping_ratios (which must increase); with it, nothing.
-std::optional<ShorthandLevels> shorthand_condition(const RunParameters& p);
+std::optional<ShorthandLevels> shorthand_condition(const RunSpec& p);
 
 /// The axes of ensemble.vehicles, ensemble.road_classes, ensemble.speeds, in the seed study's
 /// order (vehicle, road class, speed). Without study.condition they are always there, one level
 /// each (vehicle.model, road.class on an ISO road, vehicle.speed) so that every group is labelled
 /// by them, unless a study.axis entry over the key (`user_axes`) replaces one.
-std::vector<ShorthandLevels> shorthand_axes(const RunParameters& p,
+std::vector<ShorthandLevels> shorthand_axes(const RunSpec& p,
                                             const std::set<std::string>& user_axes);
 
 /// study.replicates, else ensemble.profiles (each replicate a road realisation). Throws
 /// InputError for a study.replicates that is not an integer.
-Spelled<unsigned long> replicates_of(const RunParameters& p);
+Spelled<unsigned long> replicates_of(const RunSpec& p);
 /// study.seed, else ensemble.seed. Throws InputError for a study.seed that is not an integer.
-Spelled<unsigned long> seed_of(const RunParameters& p);
+Spelled<unsigned long> seed_of(const RunSpec& p);
 /// study.signals, else ensemble.signals (empty: the default signals, named as ensemble.signals).
-Spelled<std::vector<std::string>> signals_of(const RunParameters& p);
+Spelled<std::vector<std::string>> signals_of(const RunSpec& p);
 /// ensemble.noise: the RMS of white noise on every acceleration, study.noise.acc (0: none).
-Spelled<double> acceleration_noise_of(const RunParameters& p);
+Spelled<double> acceleration_noise_of(const RunSpec& p);
 /// ensemble.speed_scatter: study.scatter.vehicle.speed = normal(0, it); nothing at 0.
-std::optional<Spelled<Distribution>> speed_scatter_of(const RunParameters& p);
+std::optional<Spelled<Distribution>> speed_scatter_of(const RunSpec& p);
 
 }  // namespace vbi

@@ -12,8 +12,8 @@
 #include <type_traits>
 
 #include "vbi/io/bridge_table.hpp"
-#include "vbi/io/road_file.hpp"
 #include "vbi/road/iso8608.hpp"
+#include "vbi/road/road_file.hpp"
 #include "vbi/structure/modal_analysis.hpp"
 #include "vbi/time/integrator_registry.hpp"
 #include "vbi/vehicle/multibody_file.hpp"
@@ -69,25 +69,25 @@ std::size_t vehicle_section_count(const Config& config) {
   return numbers.size();
 }
 
-RunParameters read_parameters(const Config& config) {
-  RunParameters p;
+RunSpec read_parameters(const Config& config) {
+  RunSpec p;
   p.further_vehicles.resize(vehicle_section_count(config));
   ParameterList list;
   declare_parameters(list, p);
   // In declaration order, so that the first bad key reported is the same whatever the source.
   for (const ParameterInfo& info : list.infos())
     if (config.has(info.key)) list.set(info.key, config.text(info.key));
-  if (p.motion.profile && config.has("vehicle.speed"))
-    throw InputError("vehicle.speed_profile", p.motion.profile->source(),
+  if (p.vehicle.motion.profile && config.has("vehicle.speed"))
+    throw InputError("vehicle.speed_profile", p.vehicle.motion.profile->source(),
                      "not together with vehicle.speed = '" + config.text("vehicle.speed") +
                          "' (the speed at t = 0 is the profile's at vehicle.start): remove "
                          "vehicle.speed or set vehicle.speed_profile = none");
-  apply_speed_profile(p.motion);
+  apply_speed_profile(p.vehicle.motion);
   return p;
 }
 
 std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& config) {
-  RunParameters p;
+  RunSpec p;
   p.further_vehicles.resize(vehicle_section_count(config));
   ParameterList list;
   declare_parameters(list, p);
@@ -95,10 +95,10 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
     if (config.has(info.key)) list.set(info.key, config.text(info.key));
   // A bridge preset changes the defaults of the keys it sets: report what was used.
   std::vector<std::pair<std::string, std::string>> used;
-  if (!p.bridge_preset.empty()) used = list.values();
+  if (!p.bridge_table.preset.empty()) used = list.values();
   const auto preset_value = [&](const std::string& k) -> const std::string* {
-    for (const char* set :
-         {"bridge.spans", "bridge.youngs_modulus", "bridge.second_moment_of_area", "bridge.mass_per_length"})
+    for (const char* set : {"bridge.spans", "bridge.youngs_modulus", "bridge.second_moment_of_area",
+                            "bridge.mass_per_length"})
       if (k == set)
         for (const auto& [name, text] : used)
           if (name == k) return &text;
@@ -106,8 +106,9 @@ std::vector<std::pair<std::string, std::string>> resolved_keys(const Config& con
   };
   std::vector<std::pair<std::string, std::string>> out;
   for (const ParameterInfo& info : list.infos()) {
-    if (info.key == "vehicle.speed" && p.motion.profile && !config.has(info.key))
-      out.emplace_back(info.key, format_number(p.motion.profile->speed_at(p.motion.start)));
+    if (info.key == "vehicle.speed" && p.vehicle.motion.profile && !config.has(info.key))
+      out.emplace_back(info.key,
+                       format_number(p.vehicle.motion.profile->speed_at(p.vehicle.motion.start)));
     else if (config.has(info.key))
       out.emplace_back(info.key, config.text(info.key));  // as the user wrote it
     else if (const std::string* text = preset_value(info.key))
@@ -134,48 +135,18 @@ auto keyed(F&& f) {
   }
 }
 
-IntegratorOptions integrator_options(const RunParameters& p) {
-  if (p.integrator == "newmark") return p.newmark;
-  if (p.integrator == "ida") return p.ida;
-  return p.wilson;
-}
-
-RoadSpec to_road(const RunParameters& p) {
-  RoadSpec road;
-  road.footprint = p.road_footprint;
-  if (!(p.iso.n_min < p.iso.n_max))
-    throw InputError("road.n_min", format_number(p.iso.n_min),
-                     "needs 0 < road.n_min < road.n_max [cycles/m]");
-  if (p.road_profile == "iso8608") {
-    Iso8608RoadSource iso{p.iso};
-    iso.iso.psd_level =
-        p.road_psd_level ? *p.road_psd_level : iso8608_class_level(p.road_class.front());
-    road.source = iso;
-  } else if (p.road_profile == "file") {
-    if (p.road_file.empty())
-      throw InputError("road.file", "", "road.profile = file needs road.file (CSV x_m,elevation_m)");
-    try {
-      road.source = MeasuredRoadSource{
-          std::make_shared<const MeasuredProfile>(read_road_file(p.road_file)), p.iso.dx};
-    } catch (const RoadFileError& e) {
-      throw InputError("road.file", p.road_file, e.what());
-    }
-  }
-  return road;
-}
-
 }  // namespace
 
-Scenario to_scenario(const RunParameters& p, const RoadSpec& reuse_road) {
-  if (p.road_profile != "file") return to_scenario(p);
-  RunParameters smooth = p;
-  smooth.road_profile = "smooth";
+Scenario to_scenario(const RunSpec& p, const RoadSpec& reuse_road) {
+  if (p.road.profile != "file") return to_scenario(p);
+  RunSpec smooth = p;
+  smooth.road.profile = "smooth";
   Scenario s = to_scenario(smooth);
   s.road.source = reuse_road.source;
   return s;
 }
 
-Scenario to_scenario(const RunParameters& p) {
+Scenario to_scenario(const RunSpec& p) {
   Scenario s;
   s.beam = p.beam;
   s.damping = p.damping;
@@ -184,25 +155,16 @@ Scenario to_scenario(const RunParameters& p) {
     validate(s.damping);
     return 0;
   });
-  if (p.vehicle_model == "moving_force")
-    s.load = p.force;
+  if (p.vehicle.model == "moving_force")
+    s.load = p.vehicle.force;
   else
-    s.load = to_vehicle(p, p.vehicle_model);
-  s.motion = p.motion;
+    s.load = to_vehicle(p, p.vehicle.model);
+  s.motion = p.vehicle.motion;
   apply_speed_profile(s.motion);
   s.traffic = to_traffic(p, s.load, s.motion, s.beam.total_length());
-  s.road = to_road(p);
-  s.solver.integrator = integrator_options(p);
-  s.solver.dt = p.dt;
-  if (p.end_time) s.solver.end_time = *p.end_time;
+  s.road = to_road_spec(p.road);
+  s.solver = to_solver_spec(p.solver);
   s.sensors = p.sensors;
-  s.sensors.all_vehicle_dofs = p.vehicle_dofs == "all";
-  s.sensors.quantities.clear();
-  for (const std::string& name : p.sensor_quantities)
-    for (SensorQuantity q : all_sensor_quantities)
-      if (name == suffix(q) && std::find(s.sensors.quantities.begin(), s.sensors.quantities.end(),
-                                         q) == s.sensors.quantities.end())
-        s.sensors.quantities.push_back(q);
   const bool strain = std::find(s.sensors.quantities.begin(), s.sensors.quantities.end(),
                                 SensorQuantity::strain) != s.sensors.quantities.end();
   if (strain && !p.sensors.sensors.empty() && !(p.sensors.fibre_distance != 0.0))
@@ -217,7 +179,7 @@ Scenario to_scenario(const RunParameters& p) {
   return s;
 }
 
-std::vector<std::string> output_signals(const RunParameters& p) { return p.output_psd; }
+std::vector<std::string> output_signals(const RunSpec& p) { return p.output_psd; }
 
 Scenario read_scenario(const Config& config) { return to_scenario(read_parameters(config)); }
 

@@ -55,7 +55,7 @@ void check_study_results_fit(const RunLimits& limits, const Study& study, const 
   const double bytes = per_sample * static_cast<double>(plan.n_samples());
   if (bytes > limits.max_memory_bytes)
     throw InputError(
-        input.parameters.study_replicates ? "study.replicates" : "ensemble.profiles",
+        input.parameters.study.replicates ? "study.replicates" : "ensemble.profiles",
         std::to_string(plan.replicates),
         "the per-sample values of " + std::to_string(plan.n_samples()) +
             " samples would need about " + gib(bytes) + " GiB (" +

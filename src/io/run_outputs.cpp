@@ -12,7 +12,7 @@ namespace vbi {
 
 RunOutputs run_outputs(const Config& config,
                        const std::function<void(const Scenario&)>& before_build) {
-  const RunParameters parameters = read_parameters(config);
+  const RunSpec parameters = read_parameters(config);
   // A key given that does nothing in this configuration (road.file on a smooth road, road.class
   // on a measured one, traffic keys without traffic) is a mistake, not a silent no-op.
   for (const auto& [key, value] : config.given())

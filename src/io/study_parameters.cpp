@@ -62,8 +62,8 @@ FrequencyBand parse_band(const std::string& k, const std::string& text) {
 }
 
 /// The road keys of `a` and `b` make the same road source (a measured file can be reused).
-bool same_road_keys(const RunParameters& a, const RunParameters& b) {
-  return a.road_profile == b.road_profile && a.road_file == b.road_file && a.iso.dx == b.iso.dx;
+bool same_road_keys(const RunSpec& a, const RunSpec& b) {
+  return a.road.profile == b.road.profile && a.road.file == b.road.file && a.road.iso.dx == b.road.iso.dx;
 }
 
 }  // namespace
@@ -144,7 +144,7 @@ std::optional<double> exact_level(const ExactLevels& exact, const std::string& k
   return level->second;
 }
 
-StudyCondition read_condition(const Config& config, const RunParameters& p, ExactLevels& exact) {
+StudyCondition read_condition(const Config& config, const RunSpec& p, ExactLevels& exact) {
   StudyCondition c;
   std::string levels_key = "study.levels";  // the key the levels were written as
   if (const std::optional<ShorthandLevels> shorthand = shorthand_condition(p)) {
@@ -157,7 +157,7 @@ StudyCondition read_condition(const Config& config, const RunParameters& p, Exac
       if (shorthand->exact[i]) exact[c.key][i] = *shorthand->exact[i];
     levels_key = shorthand->written_as;
   } else {
-    c.key = p.study_condition;
+    c.key = p.study.condition;
     if (!is_declared(c.key))
       throw InputError("study.condition", c.key, "is not a key" + nearest_keys_hint(c.key));
     if (is_study_setting(c.key))
@@ -167,18 +167,18 @@ StudyCondition read_condition(const Config& config, const RunParameters& p, Exac
       throw InputError("study.levels", "",
                        "give the condition's levels, the reference first, e.g. none | "
                        "6.75:8.25:0.8");
-    c.values = split_levels("study.levels", p.study_levels);
+    c.values = split_levels("study.levels", p.study.levels);
   }
   if (c.values.size() < 2)
     throw InputError(levels_key, c.values.front(),
                      "a condition needs at least two levels: the reference first, then the "
                      "changes to tell from it");
-  c.labels = p.study_labels.empty() ? c.values : p.study_labels;
+  c.labels = p.study.labels.empty() ? c.values : p.study.labels;
   if (c.labels.size() != c.values.size())
     throw InputError("study.labels", std::to_string(c.labels.size()) + " labels",
                      "give one label per level (" + std::to_string(c.values.size()) + ")");
   if (std::set<std::string>(c.labels.begin(), c.labels.end()).size() != c.labels.size())
-    throw InputError(p.study_labels.empty() ? "study.levels" : "study.labels", "",
+    throw InputError(p.study.labels.empty() ? "study.levels" : "study.labels", "",
                      "two levels have the same label; give study.labels to tell them apart");
   // A numeric condition (a damping ratio, a modulus) is measured from the reference.
   std::vector<double> numbers;
@@ -192,7 +192,7 @@ StudyCondition read_condition(const Config& config, const RunParameters& p, Exac
   return c;
 }
 
-std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
+std::vector<StudyAxis> read_axes(const Config& config, const RunSpec& p,
                                  const StudyCondition& condition, ExactLevels& exact) {
   std::vector<StudyAxis> axes;
   std::set<std::string> taken{condition.key};
@@ -219,7 +219,7 @@ std::vector<StudyAxis> read_axes(const Config& config, const RunParameters& p,
   return axes;
 }
 
-std::map<std::string, NoiseSpec> read_noise(const Config& config, const RunParameters& p) {
+std::map<std::string, NoiseSpec> read_noise(const Config& config, const RunSpec& p) {
   std::map<std::string, NoiseSpec> noise;
   for (const auto& [entry, text] : config.given()) {
     const bool rms = entry.rfind("study.noise.", 0) == 0;
@@ -260,8 +260,8 @@ namespace {
 /// a smooth road, a traffic key without traffic): its levels would be copies of one another. A key
 /// whose effect a draw decides (traffic.count drawn) is left alone: only a provable no-op is
 /// refused. One line naming the entry, its value, and what to set.
-void check_varied_keys_have_effect(const Config& config, const RunParameters& p,
-                                   const std::vector<RunParameters>& cells, const StudyPlan& plan) {
+void check_varied_keys_have_effect(const Config& config, const RunSpec& p,
+                                   const std::vector<RunSpec>& cells, const StudyPlan& plan) {
   std::set<std::string> drawn;
   for (const StudyDraw& d : plan.draws) drawn.insert(d.key);
   const auto check = [&](const std::string& entry, const std::string& value, const std::string& k,
@@ -269,15 +269,15 @@ void check_varied_keys_have_effect(const Config& config, const RunParameters& p,
     for (const std::string& decider : keys_deciding_effect(k))
       if (drawn.count(decider)) return;
     std::string why;
-    for (const RunParameters& cp : cells) {
+    for (const RunSpec& cp : cells) {
       why = key_without_effect(k, cp);
       if (why.empty()) return;  // it has an effect in this cell
     }
     if (cells.empty()) return;
     throw InputError(entry, value, k + " " + why + " or " + way_out);
   };
-  if (!p.study_condition.empty())
-    check("study.condition", p.study_condition, p.study_condition,
+  if (!p.study.condition.empty())
+    check("study.condition", p.study.condition, p.study.condition,
           "choose another condition");
   for (const auto& [entry, text] : config.given()) {
     for (const auto& [prefix, way_out] :
@@ -292,7 +292,7 @@ void check_varied_keys_have_effect(const Config& config, const RunParameters& p,
 /// Refuses replicates that would be copies of one another: only the ISO 8608 road (seed +
 /// replicate), the draws and the sensor noise (seeded by the sample index) differ between the
 /// replicates of a cell (analysis/study.cpp).
-void check_replicates_differ(const RunParameters& p, const std::vector<Scenario>& cells,
+void check_replicates_differ(const RunSpec& p, const std::vector<Scenario>& cells,
                              const StudyPlan& plan) {
   if (plan.replicates <= 1 || !plan.draws.empty()) return;
   for (const auto& [name, n] : plan.sensors.noise)
@@ -300,7 +300,7 @@ void check_replicates_differ(const RunParameters& p, const std::vector<Scenario>
   for (const Scenario& s : cells)
     if (std::holds_alternative<Iso8608RoadSource>(s.road.source)) return;
   const std::string k = replicates_of(p).written_as;
-  const std::string road = p.road_profile == "file" ? "a measured road" : "a smooth road";
+  const std::string road = p.road.profile == "file" ? "a measured road" : "a smooth road";
   throw InputError(k, std::to_string(plan.replicates),
                    "every replicate would be identical: nothing random varies between them (" +
                        road + ", no draws, no noise); set " + k +
@@ -323,9 +323,9 @@ struct CellValue {
 /// by its number (no text round trip), any other by the level's text. A key that sets others as
 /// it is read (bridge.table, bridge.preset: ParameterInfo::sets_other_keys) is read in the order a
 /// configuration is: the given keys declared after it are set again, so that they still win.
-RunParameters cell_with(const RunParameters& base, const Config& config,
+RunSpec cell_with(const RunSpec& base, const Config& config,
                         const std::vector<CellValue>& values) {
-  RunParameters cp = base;
+  RunSpec cp = base;
   ParameterList list;
   declare_parameters(list, cp);
   const auto value_of = [&](const std::string& k) -> const CellValue* {
@@ -350,7 +350,7 @@ RunParameters cell_with(const RunParameters& base, const Config& config,
       list.set(info.key, config.text(info.key));
     }
   }
-  if (cp.motion.profile) throw_speed_profile_in_study(cp.motion);
+  if (cp.vehicle.motion.profile) throw_speed_profile_in_study(cp.vehicle.motion);
   return cp;
 }
 
@@ -367,8 +367,8 @@ InputError naming_entry(const InputError& error, const std::vector<CellValue>& v
 StudyInput read_study(const Config& config) {
   StudyInput in;
   in.parameters = read_parameters(config);
-  const RunParameters& p = in.parameters;
-  if (p.motion.profile) throw_speed_profile_in_study(p.motion);
+  const RunSpec& p = in.parameters;
+  if (p.vehicle.motion.profile) throw_speed_profile_in_study(p.vehicle.motion);
   StudyPlan& plan = in.plan;
 ExactLevels exact;
   plan.condition = read_condition(config, p, exact);
@@ -378,33 +378,33 @@ ExactLevels exact;
 
   plan.replicates = replicates_of(p).value;
   plan.seed = seed_of(p).value;
-  plan.keep_histories = p.ensemble_keep_histories;
+  plan.keep_histories = p.ensemble.keep_histories;
   plan.indicators.clear();
-  for (const std::string& name : p.study_indicators)  // names checked by the declaration
+  for (const std::string& name : p.study.indicators)  // names checked by the declaration
     for (Indicator i : all_indicators)
       if (name == to_string(i)) plan.indicators.push_back(i);
   if (plan.indicators.empty())
     throw InputError("study.indicators", "", "give at least one indicator");
-  if (!p.study_band.empty()) plan.band = parse_band("study.band", p.study_band);
-  if (!p.study_search_band.empty())
-    plan.search_band = parse_band("study.search_band", p.study_search_band);
-  plan.sensors.sampling_rate_hz = p.study_sampling_rate;
-  plan.sensors.anti_alias_hz = p.study_anti_alias;
-  if (p.study_anti_alias > 0 && p.study_sampling_rate > 0 &&
-      !(p.study_anti_alias < 0.5 * p.study_sampling_rate))
-    throw InputError("study.anti_alias", format_number(p.study_anti_alias),
+  if (!p.study.band.empty()) plan.band = parse_band("study.band", p.study.band);
+  if (!p.study.search_band.empty())
+    plan.search_band = parse_band("study.search_band", p.study.search_band);
+  plan.sensors.sampling_rate_hz = p.study.sampling_rate;
+  plan.sensors.anti_alias_hz = p.study.anti_alias;
+  if (p.study.anti_alias > 0 && p.study.sampling_rate > 0 &&
+      !(p.study.anti_alias < 0.5 * p.study.sampling_rate))
+    throw InputError("study.anti_alias", format_number(p.study.anti_alias),
                      "must lie below the sensors' Nyquist frequency study.sampling_rate / 2 = " +
-                         format_number(0.5 * p.study_sampling_rate) + " Hz");
+                         format_number(0.5 * p.study.sampling_rate) + " Hz");
   plan.sensors.noise = read_noise(config, p);
   plan.power.crossings.clear();
-  for (double n : p.study_crossings) {
+  for (double n : p.study.crossings) {
     if (n != std::floor(n) || n > 9e15)
       throw InputError("study.crossings", format_number(n), "must be an integer");
     plan.power.crossings.push_back(static_cast<std::size_t>(n));
   }
-  plan.power.target_auc = p.study_target_auc;
-  plan.power.false_alarm_rate = p.study_false_alarm_rate;
-  plan.power.false_detection = p.study_false_detection;
+  plan.power.target_auc = p.study.target_auc;
+  plan.power.false_alarm_rate = p.study.false_alarm_rate;
+  plan.power.false_detection = p.study.false_detection;
 
   // The plan's size, in floating point so that a product that would wrap cannot pass.
   double n_cells = static_cast<double>(plan.n_levels());
@@ -421,10 +421,10 @@ ExactLevels exact;
   // Every cell: the given keys with the axis and condition values set, typed where the key
   // takes a number. Reads a road file once. Without its traffic: a traffic key may get its value
   // from an axis only (study.axis.traffic.headway), and each cell checks its own traffic.
-  RunParameters base_parameters = p;
-  base_parameters.traffic_count = 0;
+  RunSpec base_parameters = p;
+  base_parameters.traffic.count = 0;
   const Scenario base = to_scenario(base_parameters);
-  auto cell_parameters = std::make_shared<std::vector<RunParameters>>();
+  auto cell_parameters = std::make_shared<std::vector<RunSpec>>();
   for (std::size_t g = 0; g < plan.n_groups(); ++g) {
     const std::vector<std::size_t> levels = plan.axis_levels(g);
     for (std::size_t l = 0; l < plan.n_levels(); ++l) {
@@ -433,14 +433,14 @@ ExactLevels exact;
         values.push_back({"study.axis." + plan.axes[a].key, plan.axes[a].key,
                           plan.axes[a].values[levels[a]],
                           exact_level(exact, plan.axes[a].key, levels[a])});
-      values.push_back({p.study_condition.empty() ? "ensemble.damping_ratios" : "study.levels",
+      values.push_back({p.study.condition.empty() ? "ensemble.damping_ratios" : "study.levels",
                         plan.condition.key, plan.condition.values[l],
                         exact_level(exact, plan.condition.key, l)});
       try {
-        RunParameters cp = cell_with(p, config, values);
+        RunSpec cp = cell_with(p, config, values);
         Scenario s = same_road_keys(cp, p) ? to_scenario(cp, base.road) : to_scenario(cp);
         if (vehicle_of(s) == nullptr)
-          throw InputError("vehicle.model", cp.vehicle_model,
+          throw InputError("vehicle.model", cp.vehicle.model,
                            "a study needs a vehicle preset, not a moving force");
         in.cells.push_back(std::move(s));
         cell_parameters->push_back(std::move(cp));
@@ -526,12 +526,12 @@ ExactLevels exact;
     // The nominal value of each draw's key in each cell (a scatter needs a number there), and
     // a check that every key takes a typical drawn value.
     auto nominal = std::make_shared<std::vector<std::vector<double>>>();
-    for (const RunParameters& cp : *cell_parameters) {
+    for (const RunSpec& cp : *cell_parameters) {
       std::vector<double> row;
       for (const StudyDraw& d : plan.draws) {
         const std::string entry =
             (d.additive ? "study.scatter." : "study.draw.") + d.key;
-        RunParameters trial = cp;
+        RunSpec trial = cp;
         ParameterList list;
         declare_parameters(list, trial);
         if (!list.takes_number(d.key))
@@ -559,7 +559,7 @@ ExactLevels exact;
     const std::vector<Scenario> cells = in.cells;
     in.drawn = [cell_parameters, draws, cells](std::size_t cell,
                                                const std::vector<double>& values) {
-      RunParameters cp = (*cell_parameters)[cell];
+      RunSpec cp = (*cell_parameters)[cell];
       {
         ParameterList list;
         declare_parameters(list, cp);

@@ -63,12 +63,12 @@ PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, cons
 std::unique_ptr<StudyStoreWriter> make_study_store(const std::string& folder,
                                                    const std::string& writer, const Study& study,
                                                    const StudyInput& input, int threads) {
-  const RunParameters& sp = input.parameters;
+  const RunSpec& sp = input.parameters;
   return std::make_unique<StudyStoreWriter>(
       folder, writer, study, Study::chunk_size(threads),
-      HistoryOptions{sp.ensemble_history_format == "csv" ? HistoryFormat::csv : HistoryFormat::hdf5,
-                     sp.ensemble_history_compression, threads},
-      sp.ensemble_spectra_compression);
+      HistoryOptions{sp.ensemble.history_format == "csv" ? HistoryFormat::csv : HistoryFormat::hdf5,
+                     sp.ensemble.history_compression, threads},
+      sp.ensemble.spectra_compression);
 }
 
 StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const Study& study,
@@ -88,7 +88,7 @@ StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const S
   m.plan_hash = plan_hash(plan_json);
   m.selection = options.selection;
   m.study_seed = plan.seed;
-  m.road_seed = input.parameters.iso.seed;
+  m.road_seed = input.parameters.road.iso.seed;
   m.n_samples_planned = plan.n_samples();
   count_samples(samples, selected, m);
   m.n_ranks = writers.n_ranks;

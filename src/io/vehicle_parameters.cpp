@@ -36,16 +36,6 @@ std::vector<double> per_axle(const char* k, const std::vector<double>& values,
   return values;
 }
 
-}  // namespace
-
-bool VehicleChanges::changes_rigid_preset() const {
-  return body_mass || body_pitch_inertia || axle_spacing || !axle_offsets.empty() ||
-         !axle_mass.empty() || !suspension_stiffness.empty() || !suspension_damping.empty() ||
-         !tyre_stiffness.empty() || !tyre_damping.empty();
-}
-
-namespace {
-
 /// A multibody vehicle (a preset's data or a vehicle file): only gravity changes it; the rigid
 /// presets' keys are refused (its values are in its file). `prefix`: vehicle. or vehicle.N.
 VehicleSpec to_multibody_vehicle(const VehicleChanges& c, const std::string& prefix,
@@ -82,15 +72,16 @@ VehicleSpec vehicle_with(const VehicleChanges& c, const std::string& prefix,
                          const std::string& model, const std::string& file) {
   if (model == "file") {
     if (file.empty())
-      throw InputError(prefix + "file", "",
-                       prefix + "model = file needs " + prefix +
-                           "file (an INI file of the vehicle)");
-    return to_multibody_vehicle(c, prefix, model, keyed_for(prefix, [&] { return read_multibody_file(file); }));
+      throw InputError(
+          prefix + "file", "",
+          prefix + "model = file needs " + prefix + "file (an INI file of the vehicle)");
+    return to_multibody_vehicle(c, prefix, model,
+                                keyed_for(prefix, [&] { return read_multibody_file(file); }));
   }
   if (!file.empty())
-    throw InputError(prefix + "file", file,
-                     "is read only with " + prefix + "model = file (" + prefix + "model is " +
-                         model + ")");
+    throw InputError(
+        prefix + "file", file,
+        "is read only with " + prefix + "model = file (" + prefix + "model is " + model + ")");
   const VehiclePreset* preset = find_vehicle_preset(model);
   if (preset == nullptr) throw InputError(prefix + "model", model, "is not a vehicle preset");
   if (const auto multibody = multibody_of(*preset))
@@ -141,14 +132,14 @@ VehicleSpec vehicle_with(const VehicleChanges& c, const std::string& prefix,
 
 }  // namespace
 
-VehicleSpec to_vehicle(const RunParameters& p, const std::string& model) {
-  return vehicle_with(p.vehicle_changes, "vehicle.", model, p.vehicle_file);
+VehicleSpec to_vehicle(const RunSpec& p, const std::string& model) {
+  return vehicle_with(p.vehicle.changes, "vehicle.", model, p.vehicle.file);
 }
 
 namespace {
 
 /// The further vehicles of the traffic.* lists, one entry each (the shorthand of the sections).
-std::vector<FurtherVehicleKeys> listed_vehicles(const RunParameters& p) {
+std::vector<FurtherVehicleKeys> listed_vehicles(const RunSpec& p) {
   // How many vehicles are listed: the longest list; lists of one value (or none) with
   // traffic.count give that many.
   std::size_t n_list = 0;
@@ -159,20 +150,20 @@ std::vector<FurtherVehicleKeys> listed_vehicles(const RunParameters& p) {
       longest = k;
     }
   };
-  consider("traffic.models", p.traffic_models.size());
-  consider("traffic.forces", p.traffic_forces.size());
-  consider("traffic.speeds", p.traffic_speeds.size());
-  consider("traffic.starts", p.traffic_starts.size());
-  consider("traffic.start_times", p.traffic_start_times.size());
-  consider("traffic.directions", p.traffic_directions.size());
-  consider("traffic.accelerations", p.traffic_accelerations.size());
+  consider("traffic.models", p.traffic.models.size());
+  consider("traffic.forces", p.traffic.forces.size());
+  consider("traffic.speeds", p.traffic.speeds.size());
+  consider("traffic.starts", p.traffic.starts.size());
+  consider("traffic.start_times", p.traffic.start_times.size());
+  consider("traffic.directions", p.traffic.directions.size());
+  consider("traffic.accelerations", p.traffic.accelerations.size());
   const std::size_t n =
-      n_list > 1 ? n_list : (p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n_list);
-  if (p.traffic_count && static_cast<std::size_t>(*p.traffic_count) > n)
+      n_list > 1 ? n_list : (p.traffic.count ? static_cast<std::size_t>(*p.traffic.count) : n_list);
+  if (p.traffic.count && static_cast<std::size_t>(*p.traffic.count) > n)
     throw InputError(
-        "traffic.count", std::to_string(*p.traffic_count),
+        "traffic.count", std::to_string(*p.traffic.count),
         "at most the " + std::to_string(n) + " further vehicles listed (" + longest + ")");
-  const std::size_t present = p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
+  const std::size_t present = p.traffic.count ? static_cast<std::size_t>(*p.traffic.count) : n;
 
   // Each list: one value for every vehicle or one per vehicle.
   const auto check = [&](const char* k, const auto& list) {
@@ -187,13 +178,13 @@ std::vector<FurtherVehicleKeys> listed_vehicles(const RunParameters& p) {
                            " listed: " + longest + ")");
     }
   };
-  check("traffic.models", p.traffic_models);
-  check("traffic.forces", p.traffic_forces);
-  check("traffic.speeds", p.traffic_speeds);
-  check("traffic.starts", p.traffic_starts);
-  check("traffic.start_times", p.traffic_start_times);
-  check("traffic.directions", p.traffic_directions);
-  check("traffic.accelerations", p.traffic_accelerations);
+  check("traffic.models", p.traffic.models);
+  check("traffic.forces", p.traffic.forces);
+  check("traffic.speeds", p.traffic.speeds);
+  check("traffic.starts", p.traffic.starts);
+  check("traffic.start_times", p.traffic.start_times);
+  check("traffic.directions", p.traffic.directions);
+  check("traffic.accelerations", p.traffic.accelerations);
   const auto at = [](const auto& list, std::size_t j) -> std::optional<double> {
     if (list.empty()) return std::nullopt;
     return list.size() == 1 ? list.front() : list[j];
@@ -204,13 +195,13 @@ std::vector<FurtherVehicleKeys> listed_vehicles(const RunParameters& p) {
   std::vector<FurtherVehicleKeys> out(present);
   for (std::size_t j = 0; j < present; ++j) {
     FurtherVehicleKeys& v = out[j];
-    v.model = word_at(p.traffic_models, j);
-    v.force = at(p.traffic_forces, j);
-    v.speed = at(p.traffic_speeds, j);
-    v.start = at(p.traffic_starts, j);
-    v.start_time = at(p.traffic_start_times, j);
-    v.acceleration = at(p.traffic_accelerations, j);
-    v.direction = word_at(p.traffic_directions, j);
+    v.model = word_at(p.traffic.models, j);
+    v.force = at(p.traffic.forces, j);
+    v.speed = at(p.traffic.speeds, j);
+    v.start = at(p.traffic.starts, j);
+    v.start_time = at(p.traffic.start_times, j);
+    v.acceleration = at(p.traffic.accelerations, j);
+    v.direction = word_at(p.traffic.directions, j);
   }
   return out;
 }
@@ -234,31 +225,26 @@ VehicleChanges over(const VehicleChanges& base, const VehicleChanges& own) {
   return c;
 }
 
-bool any_traffic_list(const RunParameters& p) {
-  return !p.traffic_models.empty() || !p.traffic_forces.empty() || !p.traffic_speeds.empty() ||
-         !p.traffic_starts.empty() || !p.traffic_start_times.empty() ||
-         !p.traffic_directions.empty() || !p.traffic_accelerations.empty();
-}
-
 }  // namespace
 
-std::vector<FurtherVehicleKeys> further_vehicles(const RunParameters& p) {
+std::vector<FurtherVehicleKeys> further_vehicles(const RunSpec& p) {
   if (p.further_vehicles.empty()) return listed_vehicles(p);
-  if (any_traffic_list(p))
+  if (p.traffic.any_list())
     throw InputError("traffic.models", "",
                      "the further vehicles are [vehicle.N] sections here: give each one's "
                      "values there (vehicle.N.model, vehicle.N.speed, ...), not also as the "
                      "traffic.* lists");
   const std::size_t n = p.further_vehicles.size();
-  if (p.traffic_count && static_cast<std::size_t>(*p.traffic_count) > n)
-    throw InputError("traffic.count", std::to_string(*p.traffic_count),
-                     "at most the " + std::to_string(n) + " further vehicles given ([vehicle.2] .. " +
-                         "[vehicle." + std::to_string(n + 1) + "])");
-  const std::size_t present = p.traffic_count ? static_cast<std::size_t>(*p.traffic_count) : n;
+  if (p.traffic.count && static_cast<std::size_t>(*p.traffic.count) > n)
+    throw InputError("traffic.count", std::to_string(*p.traffic.count),
+                     "at most the " + std::to_string(n) +
+                         " further vehicles given ([vehicle.2] .. " + "[vehicle." +
+                         std::to_string(n + 1) + "])");
+  const std::size_t present = p.traffic.count ? static_cast<std::size_t>(*p.traffic.count) : n;
   return {p.further_vehicles.begin(), p.further_vehicles.begin() + static_cast<long>(present)};
 }
 
-std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicle1,
+std::vector<TrafficMember> to_traffic(const RunSpec& p, const Load& vehicle1,
                                       const VehicleMotion& motion1, double bridge_length) {
   const std::vector<FurtherVehicleKeys> further = further_vehicles(p);
   // An error names the key the user wrote: vehicle.N.<field>, or its list (the value labelled).
@@ -274,28 +260,28 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
   double longest_vehicle = load_length(vehicle1);
   for (std::size_t j = 0; j < further.size(); ++j) {
     const FurtherVehicleKeys& v = further[j];
-    const std::string model = v.model.empty() ? p.vehicle_model : v.model;
+    const std::string model = v.model.empty() ? p.vehicle.model : v.model;
     if (!forces && v.force)
-      throw InputError(key_for(j, "force", "traffic.forces"),
-                       value_for(j, format_number(*v.force)),
+      throw InputError(key_for(j, "force", "traffic.forces"), value_for(j, format_number(*v.force)),
                        "is for moving forces (vehicle.model = moving_force); vehicles weigh what "
                        "their preset weighs");
     if ((model == "moving_force") != forces)
       throw InputError(
           key_for(j, "model", "traffic.models"), value_for(j, model),
-          "all vehicles or all moving forces, not a mix (vehicle.model = " + p.vehicle_model + ")");
+          "all vehicles or all moving forces, not a mix (vehicle.model = " + p.vehicle.model + ")");
     TrafficMember m;
-    const bool as_vehicle1 = model == p.vehicle_model && (v.file.empty() || v.file == p.vehicle_file);
+    const bool as_vehicle1 =
+        model == p.vehicle.model && (v.file.empty() || v.file == p.vehicle.file);
     if (forces) {
-      m.load = MovingForceLoad{v.force.value_or(p.force.force)};
+      m.load = MovingForceLoad{v.force.value_or(p.vehicle.force.force)};
     } else if (as_vehicle1 && !v.changes.changes_rigid_preset() && !v.changes.gravity) {
       m.load = vehicle1;  // the same vehicle, with the vehicle.* changes
     } else {
       // Its preset or file with its own changes (vehicle 1's too where it is vehicle 1's model);
       // gravity is vehicle 1's unless its own is given.
-      VehicleChanges c = as_vehicle1 ? over(p.vehicle_changes, v.changes) : v.changes;
-      if (!c.gravity) c.gravity = p.vehicle_changes.gravity;
-      const std::string file = !v.file.empty() ? v.file : model == "file" ? p.vehicle_file : "";
+      VehicleChanges c = as_vehicle1 ? over(p.vehicle.changes, v.changes) : v.changes;
+      if (!c.gravity) c.gravity = p.vehicle.changes.gravity;
+      const std::string file = !v.file.empty() ? v.file : model == "file" ? p.vehicle.file : "";
       const VehiclePreset* preset = model == "file" ? nullptr : find_vehicle_preset(model);
       if (!sections && preset != nullptr && preset->multibody_data == nullptr &&
           preset->spec.axles.empty())
@@ -318,17 +304,17 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
   for (std::size_t j = 0; j < out.size(); ++j)
     if (!further[j].start)
       (out[j].motion.direction == Direction::forward ? n_forward : n_backward) += 1;
-  if ((n_forward > 0 || n_backward > 1) && !p.traffic_headway)
+  if ((n_forward > 0 || n_backward > 1) && !p.traffic.headway)
     throw InputError("traffic.headway", "",
                      sections ? "give each further vehicle's vehicle.N.start, or traffic.headway "
                                 "(the front-to-front distance of a convoy) [m]"
                               : "give traffic.starts or traffic.headway (the front-to-front "
                                 "distance of a convoy) [m]");
-  if (n_forward + n_backward > 0 && p.traffic_headway && !(*p.traffic_headway > longest_vehicle))
-    throw InputError("traffic.headway", format_number(*p.traffic_headway),
+  if (n_forward + n_backward > 0 && p.traffic.headway && !(*p.traffic.headway > longest_vehicle))
+    throw InputError("traffic.headway", format_number(*p.traffic.headway),
                      "must exceed the longest vehicle, " + format_number(longest_vehicle) +
                          " m front to last axle (the vehicles of a convoy must not overlap) [m]");
-  const double headway = p.traffic_headway.value_or(0.0);
+  const double headway = p.traffic.headway.value_or(0.0);
   std::size_t forward = 0, backward = 0;
   for (std::size_t j = 0; j < out.size(); ++j) {
     VehicleMotion& motion = out[j].motion;
@@ -344,9 +330,12 @@ std::vector<TrafficMember> to_traffic(const RunParameters& p, const Load& vehicl
 
 SpecError as_written(const SpecError& error, const Config& config) {
   static const std::pair<const char*, const char*> list_fields[] = {
-      {"traffic.models", "model"},        {"traffic.forces", "force"},
-      {"traffic.speeds", "speed"},        {"traffic.starts", "start"},
-      {"traffic.start_times", "start_time"}, {"traffic.directions", "direction"},
+      {"traffic.models", "model"},
+      {"traffic.forces", "force"},
+      {"traffic.speeds", "speed"},
+      {"traffic.starts", "start"},
+      {"traffic.start_times", "start_time"},
+      {"traffic.directions", "direction"},
       {"traffic.accelerations", "acceleration"}};
   const std::string label = "vehicle ";
   const std::string& value = error.value();
@@ -358,7 +347,8 @@ SpecError as_written(const SpecError& error, const Config& config) {
   for (const auto& [k, text] : config.given()) given_as_section |= k.rfind(section, 0) == 0;
   if (!given_as_section) return error;
   for (const auto& [list, field] : list_fields)
-    if (error.key() == list) return SpecError(section + field, value.substr(colon + 2), error.allowed());
+    if (error.key() == list)
+      return SpecError(section + field, value.substr(colon + 2), error.allowed());
   return error;
 }
 

@@ -28,7 +28,7 @@ TEST_CASE("the shipped table holds the seed bridge and the Li (2006) T-beams", "
 TEST_CASE("bridge.preset sets spans and section, explicit keys override it", "[io][bridges]") {
   Config c;
   c.set("bridge.preset", "tbeam_21m");
-  RunParameters p = read_parameters(c);
+  RunSpec p = read_parameters(c);
   CHECK(p.beam.span_lengths == std::vector<double>{21});
   CHECK(p.beam.second_moment_of_area == 1.4470);
   CHECK(p.beam.mass_per_length == 39375);
@@ -55,7 +55,7 @@ TEST_CASE("a user's bridge table: read, searched first, bad rows refused with th
   Config c;
   c.set("bridge.table", path);
   c.set("bridge.preset", "mine");
-  const RunParameters p = read_parameters(c);
+  const RunSpec p = read_parameters(c);
   CHECK(p.beam.span_lengths == std::vector<double>{20, 25});
   CHECK(p.beam.youngs_modulus == 3e10);
   const auto refused = [](const std::string& text) {

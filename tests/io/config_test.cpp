@@ -36,7 +36,7 @@ TEST_CASE("config: defaults, file, command line wins", "[io]") {
     out << "[bridge]\nspans = 10, 12\nelements_per_span = 8\n";
   }
   const Config config = Config::from_sources(path, {{"bridge.elements_per_span", "4"}});
-  const RunParameters p = read_parameters(config);
+  const RunSpec p = read_parameters(config);
   CHECK(p.beam.span_lengths == std::vector<double>{10, 12});
   CHECK(p.beam.elements_per_span == 4);
   CHECK(p.beam.youngs_modulus == BeamSpec{}.youngs_modulus);  // the default is the spec's

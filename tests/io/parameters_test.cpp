@@ -14,7 +14,7 @@ using namespace vbi;
 namespace {
 
 /// Every key's value as text (a key without one is left out).
-std::map<std::string, std::string> texts_of(RunParameters& p) {
+std::map<std::string, std::string> texts_of(RunSpec& p) {
   ParameterList list;
   declare_parameters(list, p);
   std::map<std::string, std::string> texts;
@@ -55,7 +55,7 @@ TEST_CASE("parameters: a bridge key changes no key but the bridge's", "[io]") {
       {"bridge.mass_profile", profile.string()},
       {"bridge.support_damage", "1:vertical:0.5"},
   };
-  RunParameters defaults;
+  RunSpec defaults;
   const std::map<std::string, std::string> before = texts_of(defaults);
   const std::vector<std::string> bridge = bridge_keys();
   CHECK(bridge.size() == other.size());
@@ -63,7 +63,7 @@ TEST_CASE("parameters: a bridge key changes no key but the bridge's", "[io]") {
     INFO(k);
     REQUIRE(other.count(k) == 1);
     CHECK(is_bridge_key(k));
-    RunParameters p;
+    RunSpec p;
     ParameterList list;
     declare_parameters(list, p);
     list.set(k, other.at(k));

@@ -57,13 +57,13 @@ Scenario make_scenario(const std::string& integrator, double dt, bool articulate
   config.set("solver.integrator", integrator);
   config.set("solver.dt", format_number(dt));
   if (!articulated) return read_scenario(config);
-  RunParameters p = read_parameters(config);
-  p.vehicle_model = "file";
-  p.vehicle_file = std::string(VBI_SOURCE_DIR) + "/validation/energy/tractor_semitrailer_undamped.ini";
+  RunSpec p = read_parameters(config);
+  p.vehicle.model = "file";
+  p.vehicle.file = std::string(VBI_SOURCE_DIR) + "/validation/energy/tractor_semitrailer_undamped.ini";
   // The file's values, not the quarter car's changes; the same gravity.
-  const std::optional<double> gravity = p.vehicle_changes.gravity;
-  p.vehicle_changes = VehicleChanges{};
-  p.vehicle_changes.gravity = gravity;
+  const std::optional<double> gravity = p.vehicle.changes.gravity;
+  p.vehicle.changes = VehicleChanges{};
+  p.vehicle.changes.gravity = gravity;
   return to_scenario(p);
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// One crossing, fully specified as typed values: bridge, load (a moving force or a vehicle),
-/// motion, road, solver, and any further vehicles on the road at the same time (traffic). Built from the keys by io/ (read_scenario) or directly in code
-/// (validation, benchmarks, ensembles). The library never sees a key.
+/// motion, road, solver, and any further vehicles on the road at the same time (traffic). Assembled
+/// by io/ (read_scenario) from the specs the keys set, each declared beside its spec in its own
+/// module, or built directly in code (validation, benchmarks, ensembles).
 
 #include <memory>
 #include <string>
@@ -16,15 +17,11 @@
 #include "vbi/structure/beam_spec.hpp"
 #include "vbi/structure/rayleigh_damping.hpp"
 #include "vbi/time/solver_spec.hpp"
+#include "vbi/vehicle/moving_force_load.hpp"
 #include "vbi/vehicle/vehicle.hpp"
 #include "vbi/vehicle/vehicle_presets.hpp"
 
 namespace vbi {
-
-/// A constant force P crossing at the scenario's motion (Frýba's reference case).
-struct MovingForceLoad {
-  double force = 1e5;  ///< P [N], downward positive
-};
 
 /// What crosses the bridge.
 using Load = std::variant<MovingForceLoad, VehicleSpec>;

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// Reading numbers and items from text, without a parameter key: what the configuration keys
-/// (io/parameter_list.hpp) and the data files of other layers (vehicle/multibody_file.hpp, road
-/// files) share. The keyed forms that throw the one-line InputError live in io/parameter_list.
+/// (core/parameter_list.hpp) and the data files of other layers (vehicle/multibody_file.hpp, road
+/// files) share. The keyed forms that throw the one-line InputError live in core/parameter_list.
 
 #include <optional>
 #include <string>

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "vbi/core/parameter_list.hpp"
+#include "vbi/structure/beam_spec.hpp"
+
 namespace vbi {
 
 struct BridgePreset {
@@ -28,5 +31,16 @@ const std::vector<BridgePreset>& builtin_bridge_presets();
 
 /// Reads a user's table file. Throws InputError(key, path, ...).
 std::vector<BridgePreset> read_bridge_table(const std::string& key, const std::string& path);
+
+/// The keys bridge.table and bridge.preset: a table of the user's and the property set applied.
+struct BridgeTableKeys {
+  std::string file;                ///< bridge.table; empty = vbi's table only
+  std::vector<BridgePreset> rows;  ///< its rows
+  std::string preset;              ///< the property set applied, empty = none
+};
+
+/// Binds bridge.table and bridge.preset to `keys`; the preset sets the spans, E, J and mu of
+/// `beam` as it is read (the beam's own keys, declared after it, override it).
+void declare_bridge_table_keys(ParameterList& list, BridgeTableKeys& keys, BeamSpec& beam);
 
 }  // namespace vbi

@@ -15,10 +15,10 @@
 namespace vbi {
 
 struct StudyInput {
-  RunParameters parameters;  ///< the keys as given (the base of every cell)
+  RunSpec parameters;  ///< the keys as given (the base of every cell)
   StudyPlan plan;
   std::vector<Scenario> cells;                 ///< one per plan cell
-  std::vector<RunParameters> cell_parameters;  ///< the keys of each cell (labels of the outputs)
+  std::vector<RunSpec> cell_parameters;  ///< the keys of each cell (labels of the outputs)
   Study::DrawnScenario drawn;                  ///< set when the plan has draws
   Study::NominalValue nominal;
 };

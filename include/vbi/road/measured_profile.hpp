@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// A measured road profile: elevation samples at increasing (possibly non-uniform) positions, as
-/// read from a file by io/road_file, and its resampling onto the uniform grid the time loop uses.
+/// read from a file by road/road_file, and its resampling onto the uniform grid the time loop uses.
 
 #include <string>
 #include <vector>

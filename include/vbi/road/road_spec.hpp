@@ -21,7 +21,7 @@ struct Iso8608RoadSource {
   Iso8608Spec iso;
 };
 
-/// A measured profile (read by io/road_file), resampled onto a grid of spacing dx.
+/// A measured profile (read by road/road_file), resampled onto a grid of spacing dx.
 struct MeasuredRoadSource {
   std::shared_ptr<const MeasuredProfile> profile;
   double dx = 0.01;  ///< resampling step [m]

@@ -5,7 +5,7 @@
 ///
 /// Adding an integrator: its class and options struct (time/), one alternative in
 /// IntegratorOptions and one entry in integrator_registry() (src/time/integrator_registry.cpp),
-/// and its option keys in io/ (src/io/parameter_declarations.cpp, solver section).
+/// and its option keys in solver_keys.cpp.
 
 #include <memory>
 #include <string>

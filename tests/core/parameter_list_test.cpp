@@ -1,6 +1,6 @@
 // ParameterList's typed access: a number set directly is checked as its text would be, so a
 // study's axes and draws need no text round trip.
-#include "vbi/io/parameter_list.hpp"
+#include "vbi/core/parameter_list.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "vbi/io/road_file.hpp"
+#include "vbi/core/xy_file.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -9,6 +9,7 @@
 
 #include "vbi/core/data_file.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/number_format.hpp"
 
 namespace vbi {
 
@@ -45,12 +46,12 @@ XyData read_xy_file(const std::string& path, const std::string& x_name, const st
   const std::string expected = x_name + "," + y_name;
   if (const std::string problem = data_file_problem(path, std::uintmax_t{1} << 30);
       !problem.empty())
-    throw RoadFileError(problem);
+    throw XyFileError(problem);
 
   std::ifstream in(path);
-  if (!in) throw RoadFileError("cannot open the file (missing or unreadable)");
+  if (!in) throw XyFileError("cannot open the file (missing or unreadable)");
   const auto fail = [&](std::size_t line, const std::string& what) {
-    throw RoadFileError("line " + std::to_string(line) + ": " + what);
+    throw XyFileError("line " + std::to_string(line) + ": " + what);
   };
 
   std::string line;
@@ -94,11 +95,6 @@ XyData read_xy_file(const std::string& path, const std::string& x_name, const st
   if (in.bad()) fail(line_number, "read error");
 
   return {std::move(xs), std::move(rs)};
-}
-
-MeasuredProfile read_road_file(const std::string& path) {
-  XyData data = read_xy_file(path, "x_m", "elevation_m");
-  return MeasuredProfile{path, std::move(data.x), std::move(data.y)};
 }
 
 }  // namespace vbi

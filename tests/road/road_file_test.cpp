@@ -1,6 +1,6 @@
-// Measured road profiles: the CSV reader (io/road_file) and the library's resampling
+// Measured road profiles: the CSV reader (road/road_file) and the library's resampling
 // (road/measured_profile), with the errors as a user sees them (InputError naming road.file).
-#include "vbi/io/road_file.hpp"
+#include "vbi/road/road_file.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -35,7 +35,7 @@ class TempFile {
 vbi::SampledProfile read_profile_file(const std::string& path, double x0, double x1, double dx) {
   try {
     return vbi::resample(vbi::read_road_file(path), x0, x1, dx);
-  } catch (const vbi::RoadFileError& e) {
+  } catch (const vbi::XyFileError& e) {
     throw vbi::InputError("road.file", path, e.what());
   } catch (const vbi::SpecError& e) {
     throw vbi::with_key(e);

@@ -1,4 +1,4 @@
-#include "vbi/io/parameter_list.hpp"
+#include "vbi/core/parameter_list.hpp"
 
 #include <cerrno>
 #include <cmath>

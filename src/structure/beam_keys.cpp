@@ -1,15 +1,15 @@
-// The bridge's keys (bridge.*: the beam, its supports, damage and presets), declared as in
-// parameter_declarations.cpp, with the parsers of their list values (damage ranges, support
-// conditions, support damage, stiffness profiles).
+// The beam's keys (bridge.spans .. bridge.support_damage) and its damping's, declared once beside
+// the specs they set (BeamSpec, RayleighSpec), with the parsers of their list values: damage
+// ranges, support conditions, support damage and factor profiles along the deck.
+#include "vbi/structure/beam_keys.hpp"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "parameter_declarations.hpp"
-#include "vbi/io/bridge_table.hpp"
-#include "vbi/io/parameters.hpp"
-#include "vbi/io/road_file.hpp"
-#include "vbi/structure/modal_analysis.hpp"
+#include "vbi/core/error.hpp"
+#include "vbi/core/number_format.hpp"
+#include "vbi/core/xy_file.hpp"
 
 namespace vbi {
 
@@ -145,11 +145,11 @@ FactorProfile read_profile(const char* k, const std::string& path) {
   if (trim(path).empty() || trim(path) == "none") return profile;
   try {
     XyData data = read_xy_file(path, "x_m", "factor");
-    if (data.x.empty()) throw RoadFileError("the file has no data rows");
+    if (data.x.empty()) throw XyFileError("the file has no data rows");
     profile.source = path;
     profile.x = std::move(data.x);
     profile.factor = std::move(data.y);
-  } catch (const RoadFileError& e) {
+  } catch (const XyFileError& e) {
     throw InputError(k, path, e.what());
   }
   for (std::size_t i = 0; i < profile.factor.size(); ++i)
@@ -160,77 +160,26 @@ FactorProfile read_profile(const char* k, const std::string& path) {
   return profile;
 }
 
-std::vector<std::string> preset_bridge_names(const std::vector<BridgePreset>& table) {
-  std::vector<std::string> names;
-  for (const BridgePreset& b : table) names.push_back(b.name);
-  return names;
-}
-
 }  // namespace
 
-void declare_bridge(ParameterList& l, RunParameters& p) {
-  ParameterInfo table{"bridge.table", "", "", "a CSV file in the format of data/bridges.csv",
-                      "your own table of bridge property sets for bridge.preset (searched "
-                      "before vbi's)"};
-  table.is_file_path = true;
-  table.sets_other_keys = true;
-  l.declare(
-      std::move(table),
-      [&p](const std::string& text) {
-        p.bridge_table_file = trim(text);
-        p.bridge_table = p.bridge_table_file.empty()
-                             ? std::vector<BridgePreset>{}
-                             : read_bridge_table("bridge.table", p.bridge_table_file);
-      },
-      [&p] { return p.bridge_table_file; });
-  {
-    std::string names;
-    for (const std::string& n : preset_bridge_names(builtin_bridge_presets()))
-      names += (names.empty() ? "" : " | ") + n;
-    ParameterInfo preset{"bridge.preset", "", "", names + " (or a name of bridge.table)",
-                         "a bridge property set: spans, E, J and mu from the table (the keys "
-                         "below, if given, override it)"};
-    preset.sets_other_keys = true;
-    l.declare(
-        std::move(preset),
-        [&p](const std::string& text) {
-          const std::string name = trim(text);
-          const BridgePreset* found = nullptr;
-          const std::vector<BridgePreset>* tables[] = {&p.bridge_table, &builtin_bridge_presets()};
-          for (const auto* table : tables)
-            for (const BridgePreset& b : *table)
-              if (!found && b.name == name) found = &b;
-          if (found == nullptr) {
-            std::string known;
-            for (const auto* table : tables)
-              for (const BridgePreset& b : *table) known += (known.empty() ? "" : ", ") + b.name;
-            throw InputError("bridge.preset", text, "is not a bridge preset (" + known + ")");
-          }
-          p.bridge_preset = found->name;
-          p.beam.span_lengths = found->span_lengths;
-          p.beam.youngs_modulus = found->youngs_modulus;
-          p.beam.second_moment_of_area = found->second_moment_of_area;
-          p.beam.mass_per_length = found->mass_per_length;
-        },
-        [&p] { return p.bridge_preset; });
-  }
-  l.add("bridge.spans", p.beam.span_lengths, "m",
+void declare_beam_keys(ParameterList& l, BeamSpec& beam, RayleighSpec& damping) {
+  l.add("bridge.spans", beam.span_lengths, "m",
         "span lengths, comma list for a continuous beam (the default supports are pinned at "
         "every span end)",
         Range::positive(), 1);
-  l.add("bridge.elements_per_span", p.beam.elements_per_span, "",
+  l.add("bridge.elements_per_span", beam.elements_per_span, "",
         "Euler-Bernoulli elements per span (a span split by a support shares them by length)",
         Range::at_least(1));
-  l.add("bridge.youngs_modulus", p.beam.youngs_modulus, "Pa", "Young's modulus E", Range::positive());
-  l.add("bridge.second_moment_of_area", p.beam.second_moment_of_area, "m^4", "second moment of area J",
+  l.add("bridge.youngs_modulus", beam.youngs_modulus, "Pa", "Young's modulus E", Range::positive());
+  l.add("bridge.second_moment_of_area", beam.second_moment_of_area, "m^4", "second moment of area J",
         Range::positive());
-  l.add("bridge.mass_per_length", p.beam.mass_per_length, "kg/m", "mass per unit length mu",
+  l.add("bridge.mass_per_length", beam.mass_per_length, "kg/m", "mass per unit length mu",
         Range::positive());
-  l.add("bridge.damping_ratio", p.damping.damping_ratio, "",
+  l.add("bridge.damping_ratio", damping.damping_ratio, "",
         "Rayleigh damping ratio zeta, equal on the two modes below", {0.0, 1.0, false, true});
   l.declare(
       {"bridge.damping_modes", "", "", "two different integers >= 1", "the two modes that get zeta"},
-      [&p](const std::string& text) {
+      [&damping](const std::string& text) {
         const auto items = split_list("bridge.damping_modes", text);
         long modes[2] = {0, 0};
         bool ok = items.size() == 2;
@@ -245,34 +194,34 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
         if (!ok || modes[0] == modes[1])
           throw InputError("bridge.damping_modes", text,
                            "must be two different mode numbers i,j (integers >= 1)");
-        p.damping.mode_i = static_cast<int>(modes[0]);
-        p.damping.mode_j = static_cast<int>(modes[1]);
+        damping.mode_i = static_cast<int>(modes[0]);
+        damping.mode_j = static_cast<int>(modes[1]);
       },
-      [&p] { return std::to_string(p.damping.mode_i) + "," + std::to_string(p.damping.mode_j); });
+      [&damping] { return std::to_string(damping.mode_i) + "," + std::to_string(damping.mode_j); });
   l.declare(
       {"bridge.supports", "m, N/m, N m/rad", "",
        "default, or x:pinned | x:clamped | x:V:R,... with V, R each fixed, free or a spring "
        "stiffness > 0; 0 <= x <= L, distinct, not a mechanism",
        "the supports (default: pinned at both ends and at every joint between spans); a "
        "node is placed at each"},
-      [&p](const std::string& text) { p.beam.supports = parse_supports(text); },
-      [&p] { return supports_text(p.beam.supports); });
+      [&beam](const std::string& text) { beam.supports = parse_supports(text); },
+      [&beam] { return supports_text(beam.supports); });
   l.declare(
       {"bridge.damage", "m", "",
        "none, or x0:x1:factor,... with 0 <= x0 < x1 <= L, 1e-6 <= factor <= 1e6",
        "EJ times factor over [x0, x1] m; an element partly inside gets 1 + (factor-1) x the "
        "fraction of its length inside"},
-      [&p](const std::string& text) { p.beam.damage = parse_ranges("bridge.damage", text, "EJ"); },
-      [&p] { return damage_text(p.beam.damage); });
+      [&beam](const std::string& text) { beam.damage = parse_ranges("bridge.damage", text, "EJ"); },
+      [&beam] { return damage_text(beam.damage); });
   l.declare(
       {"bridge.mass_damage", "m", "",
        "none, or x0:x1:factor,... with 0 <= x0 < x1 <= L, 1e-6 <= factor <= 1e6",
        "mass per length mu times factor over [x0, x1] m (overlap fractions as "
        "bridge.damage)"},
-      [&p](const std::string& text) {
-        p.beam.mass_damage = parse_ranges("bridge.mass_damage", text, "mu");
+      [&beam](const std::string& text) {
+        beam.mass_damage = parse_ranges("bridge.mass_damage", text, "mu");
       },
-      [&p] { return damage_text(p.beam.mass_damage); });
+      [&beam] { return damage_text(beam.mass_damage); });
   // A factor profile along the deck (a CSV file), for EJ or for mu.
   const auto declare_profile = [&l](const char* k, FactorProfile& field, const char* quantity) {
     l.declare(
@@ -282,15 +231,15 @@ void declare_bridge(ParameterList& l, RunParameters& p) {
         [k, &field](const std::string& text) { field = read_profile(k, text); },
         [&field] { return field.source; });
   };
-  declare_profile("bridge.stiffness_profile", p.beam.stiffness_profile, "EJ");
-  declare_profile("bridge.mass_profile", p.beam.mass_profile, "mu");
+  declare_profile("bridge.stiffness_profile", beam.stiffness_profile, "EJ");
+  declare_profile("bridge.mass_profile", beam.mass_profile, "mu");
   l.declare(
       {"bridge.support_damage", "", "",
        "none, or N:vertical:factor | N:rotational:factor,... on a spring of bridge.supports "
        "(N = 1.. from the left), factor > 0",
        "a bearing's stiffness change: that spring times factor"},
-      [&p](const std::string& text) { p.beam.support_damage = parse_support_damage(text); },
-      [&p] { return support_damage_text(p.beam.support_damage); });
+      [&beam](const std::string& text) { beam.support_damage = parse_support_damage(text); },
+      [&beam] { return support_damage_text(beam.support_damage); });
 }
 
 }  // namespace vbi
