@@ -30,7 +30,7 @@ po::options_description command_options(const std::string& command) {
                        "refuse a run estimated to need more memory [GiB] (default 8)")(
         "max-time", po::value<std::string>(),
         "refuse a crossing estimated to take longer [s] (default 86400)");
-  const bool study = command == "study" || command == "ensemble";
+  const bool study = command == "study";
   if (command == "run" || study || command == "merge")
     desc.add_options()("out", po::value<std::string>(),
                        ("output folder (default " + default_out_dir(command) + "/)").c_str());
@@ -68,7 +68,7 @@ po::options_description key_options() {
 
 std::string default_out_dir(const std::string& command) {
   if (command == "run") return "out/run";
-  if (command == "study" || command == "ensemble") return "out/study";
+  if (command == "study") return "out/study";
   if (command == "merge") return "out/merge";
   return "out";
 }
@@ -112,7 +112,9 @@ CommandLine parse_command_line(int argc, const char* const argv[]) {
   CommandLine cl;
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && is_command(args.front())) {
-    cl.command = args.front();
+    // `ensemble` is the old name of `study`, translated here, once (its keys, ensemble.*, are
+    // translated by io's ensemble_shorthand).
+    cl.command = args.front() == "ensemble" ? "study" : args.front();
     args.erase(args.begin());
   } else if (!args.empty() && args.front().rfind("-", 0) != 0) {
     throw InputError("command", args.front(), "must be one of run, study, ensemble, merge, modes");

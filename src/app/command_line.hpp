@@ -12,7 +12,7 @@
 namespace vbi::app {
 
 struct CommandLine {
-  std::string command;  ///< run, study (or its old name ensemble), merge, modes ("" for top level)
+  std::string command;  ///< run, study (also given as its old name ensemble), merge, modes ("" for top level)
   bool help = false;
   bool version = false;
   std::string help_keys;  ///< --help-keys=markdown|text: print the key table

@@ -17,9 +17,9 @@ namespace vbi::app {
 int run_command(const CommandLine& cl) {
   if (cl.command == "modes") return modes_command(cl);
   if (cl.command == "run") return run_crossing_command(cl);
-  if (cl.command == "study" || cl.command == "ensemble") return study_command(cl);
+  if (cl.command == "study") return study_command(cl);
   if (cl.command == "merge") return merge_command(cl);
-  throw InputError("command", cl.command, "must be one of run, study, ensemble, merge, modes");
+  throw InputError("command", cl.command, "must be one of run, study, merge, modes");
 }
 
 int modes_command(const CommandLine& cl) {
