@@ -24,18 +24,19 @@ Iso8608Generator& RoadBank::generator(const Iso8608Spec& source) {
 }
 
 const SampledProfile& RoadBank::road(const Iso8608Spec& source, unsigned long seed,
-                                     double footprint) {
+                                     double footprint, const std::vector<RoadFeature>& features) {
   Iso8608Generator& g = generator(source);
   const auto hit = std::find_if(kept_.begin(), kept_.end(), [&](const Kept& k) {
-    return k.generator == &g && k.seed == seed && k.footprint == footprint;
+    return k.generator == &g && k.seed == seed && k.footprint == footprint &&
+           k.features == features;
   });
   if (hit != kept_.end()) return *hit->profile;
   SampledProfile profile = g.generate(seed);
-  auto made = footprint > 0
-                  ? std::make_unique<const SampledProfile>(moving_average(profile, footprint))
-                  : std::make_unique<const SampledProfile>(std::move(profile));
+  if (footprint > 0) profile = moving_average(profile, footprint);
+  if (!features.empty()) profile = with_features(profile, features, footprint);
+  auto made = std::make_unique<const SampledProfile>(std::move(profile));
   if (kept_.size() == capacity) kept_.erase(kept_.begin());
-  kept_.push_back({&g, seed, footprint, std::move(made)});
+  kept_.push_back({&g, seed, footprint, features, std::move(made)});
   return *kept_.back().profile;
 }
 

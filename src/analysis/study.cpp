@@ -283,7 +283,8 @@ Study::SampleRoad Study::sample_road(const Scenario& s, std::size_t replicate,
   SampleRoad road;
   if (const auto* iso = std::get_if<Iso8608RoadSource>(&s.road.source)) {
     // The replicate's realisation of the cell's source, shared by its levels and cells.
-    road.profile = &workspace.roads.road(iso->iso, iso->iso.seed + replicate, s.road.footprint);
+    road.profile = &workspace.roads.road(iso->iso, iso->iso.seed + replicate, s.road.footprint,
+                                         s.road.features);
   } else {
     road.own = make_road_profile(s.road, path_begin_, path_end_);
     road.profile = road.own.get();

@@ -63,12 +63,12 @@ const std::vector<KeyScope>& key_scopes() {
          return std::string();
        }},
       {{"road.dx", "road.footprint"},
-       {"road.profile"},
+       {"road.profile", "road.features"},
        [](const RunSpec& p) {
-         return p.road.profile != "smooth"
+         return p.road.profile != "smooth" || !p.road.features.empty()
                     ? std::string()
-                    : "has no effect on " + road_text(p) + "; set road.profile" +
-                          " = iso8608 or file";
+                    : "has no effect on " + road_text(p) + " without road.features; set " +
+                          "road.profile = iso8608 or file, or give road.features";
        }},
       {{"road.file"},
        {"road.profile"},

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vbi/road/iso8608.hpp"
+#include "vbi/road/road_features.hpp"
 
 namespace vbi {
 
@@ -19,9 +20,10 @@ class RoadBank {
   RoadBank(double x_begin, double x_end) : x_begin_(x_begin), x_end_(x_end) {}
 
   /// The realisation `seed` of the spectrum of `source` (its seed and coverage not used), moving-
-  /// averaged over `footprint` [m] (0 = none): kept, or generated now. Valid while the bank keeps
-  /// it (until `capacity` newer roads).
-  const SampledProfile& road(const Iso8608Spec& source, unsigned long seed, double footprint);
+  /// averaged over `footprint` [m] (0 = none), with `features` added: kept, or generated now.
+  /// Valid while the bank keeps it (until `capacity` newer roads).
+  const SampledProfile& road(const Iso8608Spec& source, unsigned long seed, double footprint,
+                             const std::vector<RoadFeature>& features = {});
 
   /// Roads kept at most (the oldest goes first).
   static constexpr std::size_t capacity = 16;
@@ -33,6 +35,7 @@ class RoadBank {
     const Iso8608Generator* generator;
     unsigned long seed;
     double footprint;  ///< [m]
+    std::vector<RoadFeature> features;
     std::unique_ptr<const SampledProfile> profile;
   };
   double x_begin_, x_end_;  ///< [m]

@@ -21,6 +21,7 @@ struct RoadKeys {
   Iso8608Spec iso;                          ///< seed, n_min, n_max [cycles/m], dx [m]
   std::string file;                         ///< profile = file: CSV x_m,elevation_m
   double footprint = RoadSpec{}.footprint;  ///< tyre-patch averaging length [m]
+  std::vector<RoadFeature> features;        ///< steps, ramps, bumps, potholes, gaps
 };
 
 /// The ISO 8608 classes of road.class, A .. H.

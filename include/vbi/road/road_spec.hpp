@@ -6,9 +6,11 @@
 #include <memory>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "vbi/road/iso8608.hpp"
 #include "vbi/road/measured_profile.hpp"
+#include "vbi/road/road_features.hpp"
 #include "vbi/road/road_profile.hpp"
 
 namespace vbi {
@@ -32,6 +34,11 @@ using RoadSource = std::variant<SmoothRoadSource, Iso8608RoadSource, MeasuredRoa
 struct RoadSpec {
   RoadSource source;       ///< default: smooth
   double footprint = 0.0;  ///< tyre-patch moving-average length [m] (0: point contact)
+  /// Local features added to the source's profile, averaged over the footprint.
+  std::vector<RoadFeature> features;
+  /// The sample spacing of the features on a smooth road [m] (an ISO 8608 or measured road
+  /// samples them on its own grid).
+  double feature_dx = 0.01;
 };
 
 /// The name of the source kind: smooth, iso8608, file.
