@@ -2,7 +2,7 @@
 /// \file
 /// Local road features added to any profile (smooth, ISO 8608, measured): a step (an expansion
 /// joint's height difference), a ramp, a cosine bump, a pothole and a gap, at positions in bridge
-/// coordinates. Each is averaged over the tyre patch in closed form (docs/theory.md §2.4), so that
+/// coordinates. Each is averaged over the tyre patch in closed form (docs/theory.md §5.4), so that
 /// the road under a wheel is continuous in the feature's position, size and the patch width: a
 /// step becomes a ramp the patch's length long, as a tyre rolls onto it.
 
