@@ -123,12 +123,14 @@ void ApproachPropagator::advance_fixed(State& state, long n_steps, double observ
     state.v = x.segment(n, n);
     state.a = x.tail(n);
   };
+  // The time loop's grid: t_n = origin + n dt, never accumulated (time_loop.hpp).
+  const double origin = time_origin(state, dt_);
   for (long i = 0; i < n_steps; ++i) {
     system_.road_forces(state.t + offset_, g.data());
     next.noalias() = phi.lazyProduct(x) + gamma.lazyProduct(g);
     x = next;
-    state.t += dt_;
     ++state.step;
+    state.t = origin + static_cast<double>(state.step) * dt_;
     // One pass: a NaN or an infinity anywhere makes the sum non-finite.
     if (!std::isfinite(x.sum())) {
       write_back();

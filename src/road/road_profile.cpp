@@ -66,7 +66,16 @@ double SampledProfile::slope(double x) const {
   std::size_t i = 0;
   double t = 0.0;
   locate(x, i, t);
-  return (elevations_[i + 1] - elevations_[i]) / dx_;
+  // The slope at sample j is the backward difference d_j = (r_j - r_{j-1}) / dx (d_0 = d_1), and
+  // between samples it is interpolated linearly, as VBI-2D does: continuous in x, so that the tyre
+  // damper's rate v r'(x) does not jump when rounding puts a wheel on one side of a sample or the
+  // other (the interpolant's own slope, constant on each interval, jumps at every sample, which a
+  // wheel whose v t_n lands on the grid meets at every step).
+  const auto backward = [&](std::size_t j) {
+    const std::size_t k = j == 0 ? 1 : j;
+    return (elevations_[k] - elevations_[k - 1]) / dx_;
+  };
+  return (1.0 - t) * backward(i) + t * backward(i + 1);
 }
 
 }  // namespace vbi

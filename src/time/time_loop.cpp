@@ -22,15 +22,24 @@ void integrate(SecondOrderSystem& system, Integrator& integrator, State& state, 
 
 void integrate_steps(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
                      long n_steps, Observer& observer) {
+  // t_n = origin + n dt, computed, never accumulated (t += dt drifts: 2.1729999999998717 after
+  // 2 173 steps of 1 ms), so that the time of a step, and every position computed from it, is the
+  // same whatever the path to that step; origin is 0 for a run that starts at t = 0.
+  const double origin = time_origin(state, dt);
   for (long i = 0; i < n_steps; ++i) {
     try {
       integrator.step(system, dt, state);
     } catch (const NumericalError& e) {
       throw NumericalError(std::string(integrator.name()) + ": " + e.what(), state.step + 1,
-                           state.t + dt);
+                           origin + static_cast<double>(state.step + 1) * dt);
     }
+    state.t = origin + static_cast<double>(state.step) * dt;
     observer.observe(state);
   }
+}
+
+double time_origin(const State& state, double dt) {
+  return state.t - static_cast<double>(state.step) * dt;
 }
 
 }  // namespace vbi

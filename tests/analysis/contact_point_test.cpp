@@ -98,12 +98,18 @@ TEST_CASE("contact point: displacement and acceleration against the deck under t
     // The same window of the independent series: rows while axle 1 is on the bridge.
     const std::size_t first = static_cast<std::size_t>(std::ceil((-g.start / g.speed) / dt - 1e-9));
     REQUIRE(first + disp.size() + 1 < r.contact.size());
-    std::vector<double> disp_error(disp.size()), acc_error(acc.size()), reference_acc(acc.size());
+    std::vector<double> disp_error(disp.size()), acc_error, reference_acc;
+    // The axle's entry and exit instants lie on the time grid here (t = k dt exactly): there the
+    // contact velocity jumps by v w'(0 or L) with tyre damping, and a second difference across the
+    // jump is not an acceleration, so those samples' accelerations are not compared.
+    const double entry = -g.start / g.speed, exit = (g.bridge_length - g.start) / g.speed;
     for (std::size_t i = 0; i < disp.size(); ++i) {
       const std::size_t k = first + i;
       disp_error[i] = disp[i] - r.contact[k];
-      reference_acc[i] = (r.contact[k - 1] - 2 * r.contact[k] + r.contact[k + 1]) / (dt * dt);
-      acc_error[i] = acc[i] - reference_acc[i];
+      const double t = static_cast<double>(k) * dt;
+      if (c_t > 0 && (std::abs(t - entry) < 1e-9 || std::abs(t - exit) < 1e-9)) continue;
+      reference_acc.push_back((r.contact[k - 1] - 2 * r.contact[k] + r.contact[k + 1]) / (dt * dt));
+      acc_error.push_back(acc[i] - reference_acc.back());
     }
     std::vector<double> reference_disp(r.contact.begin() + first,
                                        r.contact.begin() + first + disp.size());

@@ -48,9 +48,15 @@ TEST_CASE("SampledProfile interpolates linearly and reports its grid", "[road]")
   const double x = 0.8;  // in [0.5, 1.0]
   const double chord = r[3] + (x - 0.5) / 0.5 * (r[4] - r[3]);
   CHECK(p.elevation(x) == Approx(chord).epsilon(1e-14));
-  CHECK(p.slope(x) == Approx((r[4] - r[3]) / 0.5).epsilon(1e-14));
-  // At a sample the right interval's slope, at x_end the last interval's.
-  CHECK(p.slope(0.5) == Approx((r[4] - r[3]) / 0.5).epsilon(1e-12));
+  // The slope: the backward differences d_i = (r_i - r_{i-1}) / dx at the samples, linear
+  // between them, continuous in x (within rounding of a sample, either side gives d_i).
+  const double d3 = (r[3] - r[2]) / 0.5, d4 = (r[4] - r[3]) / 0.5;
+  CHECK(p.slope(x) == Approx(d3 + (x - 0.5) / 0.5 * (d4 - d3)).epsilon(1e-12));
+  CHECK(p.slope(0.5) == Approx(d3).epsilon(1e-12));
+  CHECK(p.slope(std::nextafter(0.5, 1.0)) == Approx(d3).epsilon(1e-12));
+  CHECK(p.slope(std::nextafter(0.5, 0.0)) == Approx(d3).epsilon(1e-12));
+  CHECK(p.slope(0.5 + 1e-9) - p.slope(0.5) == Approx(1e-9 / 0.5 * (d4 - d3)).margin(1e-15));
+  CHECK(p.slope(-1.0) == Approx((r[1] - r[0]) / 0.5).epsilon(1e-12));
   CHECK(p.slope(2.0) == Approx((r[6] - r[5]) / 0.5).epsilon(1e-12));
 }
 

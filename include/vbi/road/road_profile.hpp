@@ -42,8 +42,9 @@ class SampledProfile final : public RoadProfile {
 
   /// Linear interpolation of the samples [m].
   double elevation(double x) const override;
-  /// Slope of the linear interpolant [-]: constant on each interval; at a sample point the
-  /// interval to its right is used (the left one at x_end).
+  /// Slope [-]: the backward difference (r_i - r_{i-1}) / dx at sample i (the first interval's at
+  /// x_begin), linear between samples, as VBI-2D's profile rate (continuous in x; the tyre
+  /// damper acts on v times it).
   double slope(double x) const override;
   double amplitude() const override { return amplitude_; }  ///< max |r_i| [m]
 

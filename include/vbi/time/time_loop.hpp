@@ -30,8 +30,12 @@ void start_integration(SecondOrderSystem& system, Integrator& integrator, State&
 /// with loops that step a state their own way, e.g. the approach recurrence).
 [[noreturn]] void throw_non_finite_state(const std::string& integrator_name, long step, double t);
 
+/// The time of step 0 of `state` on a grid of step `dt` [s]: t_n = origin + n dt. 0 for a state
+/// that started at t = 0 and whose time was computed so (the time loop's rule).
+double time_origin(const State& state, double dt);
+
 /// The loop alone: `n_steps` steps of an integrator already initialised (or resumed) on `system`,
-/// observing after each.
+/// observing after each. The time after step n is origin + n dt (time_origin), not a sum.
 void integrate_steps(SecondOrderSystem& system, Integrator& integrator, State& state, double dt,
                      long n_steps, Observer& observer);
 
