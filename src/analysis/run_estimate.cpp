@@ -33,10 +33,15 @@ RunEstimate estimate_run(const Scenario& s) {
                     "the crossing to t = " + format_number(end) + " s would take " +
                         format_number(e.n_steps) + " steps; at most 1e12");
   // Each vehicle's columns (a further one's with its v<k>_x_front); a force adds only that.
+  // The columns depend on the spans, supports and sensors, not on how finely the spans are
+  // meshed: counted on a mesh of one element a span, so that the estimate of a bridge too large
+  // to run is not paid by assembling it (10^7 elements took 14 s and 2.2 GB to be refused).
+  BeamSpec coarse = s.beam;
+  coarse.elements_per_span = 1;
   e.n_columns =
       vehicle_of(s) != nullptr
           ? static_cast<double>(
-                vehicle_crossing_probes(BeamStructure(s.beam), vehicle_specs(s), s.sensors).size())
+                vehicle_crossing_probes(BeamStructure(coarse), vehicle_specs(s), s.sensors).size())
           : 6.0 + (n_vehicles(s) - 1);
   e.bridge_bytes = 700.0 * e.n_bridge_dofs;
   e.history_bytes = 8.0 * (e.n_steps + 1.0) * e.n_columns;
