@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   const std::uintmax_t store_bytes = bytes_in(folder);
 
   // Phase 2, as the end of a run or vbi merge: collect the store, write the outputs.
-  const vbi::CollectedSamples samples = vbi::collect_samples({folder}, study, false);
+  const vbi::CollectedSamples samples = vbi::collect_samples({folder}, study, false, false);
   const double rss_collected = peak_rss_mib();
   vbi::CollectedSpectra spectra(samples, study);
   vbi::write_study_outputs(

@@ -58,7 +58,7 @@ int merge_command(const CommandLine& cl) {
   }
 
   PhaseProgress phases("merge");
-  const CollectedSamples samples = collect_samples(cl.folders, study, false, std::ref(phases));
+  const CollectedSamples samples = collect_samples(cl.folders, study, false, true, std::ref(phases));
   for (const std::string& problem : samples.problems) std::cerr << "vbi merge: " << problem << "\n";
   std::vector<std::size_t> all(study.plan().n_samples());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
@@ -84,7 +84,8 @@ int merge_command(const CommandLine& cl) {
     write_file_atomically((fs::path(cl.out_dir) / "missing_indices.txt").string(), ranges + "\n");
     throw NumericalError(
         std::to_string(m.missing.size()) + " of " + std::to_string(all.size()) +
-        " samples are in none of the folders (" + cl.out_dir +
+        " samples are in none of the folders" +
+        (samples.n_damaged > 0 ? " intact (damaged records: above)" : "") + " (" + cl.out_dir +
         "/missing_indices.txt); run them with the study's keys (" + cl.folders.front() +
         "/keys.json) and --indices " + (ranges.size() > 200 ? "$(cat " + cl.out_dir +
         "/missing_indices.txt)" : ranges) + " --out NEW_FOLDER, then merge NEW_FOLDER too");

@@ -2,9 +2,12 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
+#include <cinttypes>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +24,48 @@ using json = nlohmann::ordered_json;
 }  // namespace
 
 namespace {
+
+/// A record's checksum is its line's last member, `,"crc32":"<8 lower-case hex digits>"}`: the
+/// CRC-32 (zlib's) of the bytes before it. Over the text, not the parsed values, so that any
+/// edited byte (a digit, a repeated key, white space) fails it, and a line is checked before it is
+/// parsed.
+constexpr char checksum_member[] = ",\"crc32\":\"";
+constexpr std::size_t checksum_member_size = sizeof checksum_member - 1;
+constexpr std::size_t checksum_tail_size = checksum_member_size + 8 + 2;  // + hex + "}
+
+std::uint32_t text_crc32(const char* data, std::size_t size) {
+  return static_cast<std::uint32_t>(
+      crc32_z(crc32_z(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(data), size));
+}
+
+/// `object` (a JSON object's text, `{...}`) with its checksum as the last member.
+std::string with_checksum(std::string object) {
+  object.pop_back();  // the closing brace
+  char tail[checksum_tail_size + 1];
+  std::snprintf(tail, sizeof tail, "%s%08" PRIx32 "\"}", checksum_member,
+                text_crc32(object.data(), object.size()));
+  return object + tail;
+}
+
+enum class LineCheck { valid, missing, failed };
+
+/// Whether `line` ends in a checksum member and the checksum holds.
+LineCheck check_line(const std::string& line) {
+  if (line.size() < checksum_tail_size + 1 || line.back() != '}' ||
+      line.compare(line.size() - checksum_tail_size, checksum_member_size, checksum_member) != 0)
+    return line.find(checksum_member) == std::string::npos ? LineCheck::missing
+                                                            : LineCheck::failed;
+  const std::size_t body = line.size() - checksum_tail_size;
+  std::uint32_t stored = 0;
+  for (std::size_t k = body + checksum_member_size; k < line.size() - 2; ++k) {
+    const char c = line[k];
+    const int digit = c >= '0' && c <= '9' ? c - '0' : (c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1);
+    if (digit < 0) return LineCheck::failed;
+    stored = stored << 4 | static_cast<std::uint32_t>(digit);
+  }
+  if (line[line.size() - 2] != '"') return LineCheck::failed;
+  return stored == text_crc32(line.data(), body) ? LineCheck::valid : LineCheck::failed;
+}
 
 /// JSON has no NaN or infinity: the journal writes them as the strings "nan", "inf", "-inf" so
 /// that every value reads back as it was.
@@ -128,11 +173,23 @@ void check_plan_file(const std::string& folder, const std::string& plan_json,
                      "holds an ensemble of another plan (plan.json differs from these keys)");
 }
 
-void for_each_journal_record(
+std::string damaged_records_note(const std::string& path, const JournalReading& reading) {
+  if (reading.n_damaged == 0) return "";
+  std::string note = path + ": " + std::to_string(reading.n_damaged) +
+                     (reading.n_damaged == 1 ? " record fails its" : " records fail their") +
+                     " checksum (damaged): line" + (reading.n_damaged == 1 ? " " : "s ");
+  for (std::size_t k = 0; k < reading.damaged_lines.size(); ++k)
+    note += (k ? ", " : "") + std::to_string(reading.damaged_lines[k]);
+  if (reading.n_damaged > reading.damaged_lines.size()) note += ", ...";
+  return note;
+}
+
+JournalReading for_each_journal_record(
     const std::string& path, const JournalShape& shape, bool repair,
     const std::function<void(SampleResult&, const std::string&, std::uint64_t)>& record) {
+  JournalReading reading;
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return;
+  if (!std::filesystem::exists(path, ec)) return reading;
   // A directory (or a device, a FIFO) in its place would read as an endless or empty stream.
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(repair ? "--resume" : "journal", path,
@@ -164,13 +221,46 @@ void for_each_journal_record(
   }
   std::ifstream lines(path, std::ios::binary);
   std::string line, spectra_file;
-  std::uint64_t spectra_row = 0;
+  std::uint64_t spectra_row = 0, line_number = 0;
+  std::size_t n_unchecked = 0;  // records that would be valid but carry no checksum
+  bool any_checksum = false;
+  const auto damaged = [&] {
+    ++reading.n_damaged;
+    if (reading.damaged_lines.size() < 5) reading.damaged_lines.push_back(line_number);
+  };
   while (std::getline(lines, line)) {
     if (lines.eof()) break;  // a last line without its newline is not complete
+    ++line_number;
     SampleResult r;
-    if (!parse_journal_line(line, shape, r, spectra_file, spectra_row)) continue;
+    const LineCheck check = check_line(line);
+    any_checksum = any_checksum || check != LineCheck::missing;
+    if (check == LineCheck::failed) {
+      damaged();
+      continue;
+    }
+    if (!parse_journal_line(line, shape, r, spectra_file, spectra_row)) {
+      ++reading.n_invalid;
+      continue;
+    }
+    if (check == LineCheck::missing) {
+      // Never passed on: in a journal of checked records it is a damaged one, and a journal
+      // without any is refused below.
+      ++n_unchecked;
+      damaged();
+      continue;
+    }
+    ++reading.n_records;
     record(r, spectra_file, spectra_row);
   }
+  if (n_unchecked > 0 && !any_checksum)
+    throw InputError(repair ? "--resume" : "vbi merge", path,
+                     std::string("its records carry no checksum: a journal of a vbi before "
+                                 "records were checksummed; ") +
+                         (repair ? "finish the study with the vbi that began it, or start it "
+                                   "anew with --overwrite"
+                                 : "merge it with the vbi that wrote it, or run it again with "
+                                   "this one"));
+  return reading;
 }
 
 std::vector<SampleResult> read_journal(const std::string& folder, const std::string& plan_json,
@@ -178,8 +268,8 @@ std::vector<SampleResult> read_journal(const std::string& folder, const std::str
   check_plan_file(folder, plan_json, "--resume");
   std::vector<SampleResult> done;
   std::vector<bool> seen(shape.n_samples, false);
-  // An invalid line (tampered, another plan's) or a repeated index is skipped: that sample is
-  // simply run again, and the rest of the journal still counts.
+  // An invalid or damaged line (tampered, another plan's) or a repeated index is skipped: that
+  // sample is simply run again, and the rest of the journal still counts.
   for_each_journal_record(
       (std::filesystem::path(folder) / "journal.jsonl").string(), shape, true,
       [&](SampleResult& r, const std::string&, std::uint64_t) {
@@ -221,7 +311,7 @@ void append_journal_file(const std::string& path, const std::vector<SampleResult
     } else {
       j["spectra"] = {spectra_file, first_row + k};
     }
-    text += j.dump() + "\n";
+    text += with_checksum(j.dump()) + "\n";
   }
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(path, "", std::string("cannot append: ") + std::strerror(errno));

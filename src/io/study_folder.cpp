@@ -92,11 +92,15 @@ void remove_study_files(const std::string& folder) {
   }
 }
 
-void write_plan_files(const std::string& folder, const std::string& plan_json,
-                      const Config& config) {
+void write_keys_file(const std::string& folder, const Config& config) {
   nlohmann::ordered_json keys = nlohmann::ordered_json::object();
   for (const auto& [key, value] : config.given()) keys[key] = value;
   write_file_atomically((fs::path(folder) / "keys.json").string(), keys.dump(2) + "\n");
+}
+
+void write_plan_files(const std::string& folder, const std::string& plan_json,
+                      const Config& config) {
+  write_keys_file(folder, config);
   write_file_atomically((fs::path(folder) / "plan.json").string(), plan_json);
 }
 
@@ -115,6 +119,14 @@ Config read_keys_file(const std::string& folder) {
     keys[key] = value.get<std::string>();
   }
   return Config::from_sources(std::nullopt, keys);
+}
+
+bool keys_file_gives_plan(const std::string& folder, const std::string& plan_json) {
+  try {
+    return ensemble_plan_json(read_keys_file(folder)) == plan_json;
+  } catch (const std::exception&) {
+    return false;  // unreadable, not JSON, an unknown key, a value the keys refuse
+  }
 }
 
 void count_samples(const CollectedSamples& samples, const std::vector<std::size_t>& selected,

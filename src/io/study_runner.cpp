@@ -35,9 +35,16 @@ PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, cons
     check_plan_file(folder, plan_json, "--resume");
     p.lock = std::make_unique<FolderLock>(folder);
     check_plan_file(folder, plan_json, "--resume");
-    const CollectedSamples done = collect_samples({folder}, study, true);
+    // keys.json is what vbi merge rebuilds the plan from: one that no longer gives this plan
+    // (missing, damaged, edited) is written again from these keys, which give it.
+    if (!keys_file_gives_plan(folder, plan_json)) {
+      write_keys_file(folder, config);
+      if (note) note(folder + "/keys.json did not give the folder's plan (missing or damaged): "
+                     "written again from these keys");
+    }
+    const CollectedSamples done = collect_samples({folder}, study, true, true);
     for (const std::string& problem : done.problems)
-      if (note) note(problem + "; its samples run again");
+      if (note) note(problem + "; skipped (a sample without an intact record runs again)");
     for (std::size_t i : selected)
       if (done.table.done(i))
         ++p.already_done;
@@ -79,7 +86,10 @@ StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const S
   const std::vector<std::size_t> selected = selection_of(options, study);
   const StudyPlan& plan = study.plan();
   StudyFolderReport report;
-  const CollectedSamples samples = collect_samples({options.folder}, study, false, phases);
+  // A resumed folder holds the stores of earlier sessions: verified again, so that a record the
+  // preparation found damaged (and ran again) is not the one the outputs read.
+  const CollectedSamples samples =
+      collect_samples({options.folder}, study, false, options.resume, phases);
   if (whole(options)) {
     report.texts = write_outputs(options.folder, study, input, samples, options.threads, phases);
     report.wrote_outputs = true;

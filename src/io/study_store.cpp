@@ -68,60 +68,121 @@ std::vector<std::string> journal_files(const std::string& folder) {
   return files;
 }
 
+namespace {
+
+/// "0-63, 128-191": row ranges [first, end) for a note.
+std::string row_ranges(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& ranges) {
+  std::string text;
+  for (const auto& [first, end] : ranges)
+    text += (text.empty() ? "" : ", ") + std::to_string(first) +
+            (end - first > 1 ? "-" + std::to_string(end - 1) : "");
+  return text;
+}
+
+/// The rows of `index` that have no index (their /index chunk fails its checksum), as ranges.
+std::vector<std::pair<std::uint64_t, std::uint64_t>> rows_without_index(
+    const std::vector<std::uint64_t>& index) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
+  for (std::uint64_t row = 0; row < index.size(); ++row) {
+    if (index[row] != SpectraReader::unknown_index) continue;
+    if (!ranges.empty() && ranges.back().second == row)
+      ++ranges.back().second;
+    else
+      ranges.emplace_back(row, row + 1);
+  }
+  return ranges;
+}
+
+}  // namespace
+
 CollectedSamples collect_samples(const std::vector<std::string>& folders, const Study& study,
-                                 bool repair, const ProgressCallback& progress) {
+                                 bool repair, bool verify, const ProgressCallback& progress) {
   const StudyPlan& plan = study.plan();
   const JournalShape shape = journal_shape(study);
   CollectedSamples c(plan);
   c.file_of.assign(plan.n_samples(), CollectedSamples::none);
   c.row_of.assign(plan.n_samples(), 0);
-  // Each spectra file's /index, read once: a record's row must hold its own sample.
+  // Each spectra file's /index, read once: a record's row must hold its own sample; and, when
+  // verifying, the rows whose chunks fail their checksum.
   std::map<std::string, std::uint32_t> file_number;
   std::vector<std::vector<std::uint64_t>> file_index;
+  std::vector<std::vector<std::pair<std::uint64_t, std::uint64_t>>> file_damage;
   const auto spectra_file = [&](const std::string& path) -> std::uint32_t {
     const auto found = file_number.find(path);
     if (found != file_number.end()) return found->second;
     const auto number = static_cast<std::uint32_t>(c.spectra_files.size());
     c.spectra_files.push_back(path);
+    file_index.emplace_back();
+    file_damage.emplace_back();
     try {
       SpectraReader reader(path, plan.signals, study.frequency_grid().size());
-      file_index.push_back(reader.indices());
+      if (!reader.checksummed()) {
+        c.problems.push_back(path + ": its rows carry no checksums (a store of a vbi before the "
+                                    "store's checksums): its samples do not count");
+      } else {
+        file_index.back() = reader.indices();
+        auto damage = rows_without_index(file_index.back());
+        if (verify) {
+          const auto psd_damage = reader.damaged_rows();
+          damage.insert(damage.end(), psd_damage.begin(), psd_damage.end());
+          std::sort(damage.begin(), damage.end());
+        }
+        if (!damage.empty())
+          c.problems.push_back(path + ": rows " + row_ranges(damage) +
+                               " fail their checksum (damaged)");
+        file_damage.back() = std::move(damage);
+      }
     } catch (const std::exception& e) {
       c.problems.push_back(e.what());
-      file_index.emplace_back();
     }
     file_number[path] = number;
     return number;
   };
+  const auto damaged_row = [&](std::uint32_t file, std::uint64_t row) {
+    const auto& damage = file_damage[file];
+    const auto after = std::upper_bound(
+        damage.begin(), damage.end(), row,
+        [](std::uint64_t r, const std::pair<std::uint64_t, std::uint64_t>& d) { return r < d.first; });
+    return after != damage.begin() && row < std::prev(after)->second;
+  };
   for (const std::string& folder : folders)
-    for (const std::string& journal : journal_files(folder))
-      for_each_journal_record(journal, shape, repair,
-                              [&](SampleResult& r, const std::string& spectra, std::uint64_t row) {
-                                ++c.n_records;
-                                if (progress && c.n_records % 4096 == 0)
-                                  progress("reading the records", c.n_records, plan.n_samples());
-                                std::uint32_t file = CollectedSamples::none;
-                                if (!spectra.empty()) {
-                                  file = spectra_file((fs::path(folder) / spectra).string());
-                                  const auto& index = file_index[file];
-                                  if (row >= index.size() || index[row] != r.index) {
-                                    ++c.n_unreadable;
-                                    return;
-                                  }
-                                }
-                                const bool was_done = c.table.done(r.index);
-                                if (!c.table.add(r)) {
-                                  ++c.n_duplicates;
-                                  return;
-                                }
-                                if (was_done) ++c.n_duplicates;
-                                c.file_of[r.index] = file;
-                                c.row_of[r.index] = row;
-                                if (file == CollectedSamples::none)
-                                  c.inline_psd[r.index] = std::move(r.psd);
-                                else
-                                  c.inline_psd.erase(r.index);
-                              });
+    for (const std::string& journal : journal_files(folder)) {
+      const JournalReading reading = for_each_journal_record(
+          journal, shape, repair,
+          [&](SampleResult& r, const std::string& spectra, std::uint64_t row) {
+            ++c.n_records;
+            if (progress && c.n_records % 4096 == 0)
+              progress("reading the records", c.n_records, plan.n_samples());
+            std::uint32_t file = CollectedSamples::none;
+            if (!spectra.empty()) {
+              file = spectra_file((fs::path(folder) / spectra).string());
+              if (damaged_row(file, row)) {
+                ++c.n_damaged;
+                return;
+              }
+              const auto& index = file_index[file];
+              if (row >= index.size() || index[row] != r.index) {
+                ++c.n_unreadable;
+                return;
+              }
+            }
+            const bool was_done = c.table.done(r.index);
+            if (!c.table.add(r)) {
+              ++c.n_duplicates;
+              return;
+            }
+            if (was_done) ++c.n_duplicates;
+            c.file_of[r.index] = file;
+            c.row_of[r.index] = row;
+            if (file == CollectedSamples::none)
+              c.inline_psd[r.index] = std::move(r.psd);
+            else
+              c.inline_psd.erase(r.index);
+          });
+      c.n_damaged += reading.n_damaged;
+      const std::string note = damaged_records_note(journal, reading);
+      if (!note.empty()) c.problems.push_back(note);
+    }
   if (progress) progress("reading the records", plan.n_samples(), plan.n_samples());
   return c;
 }

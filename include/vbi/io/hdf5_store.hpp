@@ -8,7 +8,9 @@
 ///                                                NaN where the signal does not apply or the
 ///                                                sample failed
 /// Datasets are chunked (as many rows as a run's chunk of samples, so that every append fills
-/// whole chunks and no chunk is rewritten) and compressed (shuffle + deflate 4); rows are
+/// whole chunks and no chunk is rewritten), /index deflated, /psd plain or shuffled and deflated,
+/// and every chunk carries HDF5's Fletcher-32 checksum, which HDF5 verifies on every read: a
+/// chunk whose bytes were overwritten fails to read instead of giving other numbers. Rows are
 /// appended a chunk of samples at a time in the order the samples finished. The file is written in HDF5's
 /// single-writer/multiple-reader mode and flushed after every chunk: a process killed at any
 /// moment leaves a file whose flushed rows can be read (open it with SWMR read, as SpectraReader
@@ -17,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vbi/analysis/study.hpp"
@@ -63,17 +66,32 @@ class SpectraReader {
   SpectraReader& operator=(const SpectraReader&) = delete;
 
   std::uint64_t n_rows() const { return n_rows_; }
-  /// The global sample index of each row.
+  /// Whether /index and every /psd dataset carry Fletcher-32 checksums (a file of a vbi before
+  /// the store's checksums does not: its rows cannot be verified).
+  bool checksummed() const { return checksummed_; }
+  /// The global sample index of each row; `unknown_index` for a row whose /index chunk fails
+  /// its checksum.
   std::vector<std::uint64_t> indices() const;
+  static constexpr std::uint64_t unknown_index = ~std::uint64_t{0};
+  /// The rows, as ascending disjoint ranges [first, end), of which a stored chunk of some
+  /// /psd dataset fails its checksum or cannot be read: every chunk is read once.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> damaged_rows();
   /// Row `row` of signal `signal` (n_bins values; NaN where there is no spectrum). Valid until
-  /// the next call.
+  /// the next call. InputError naming the file and the rows when their chunk fails its checksum.
   const std::vector<double>& row(std::uint64_t row, std::size_t signal);
 
  private:
+  /// Reads rows [start, start + count) of signal `signal` into `values`; false if HDF5 cannot
+  /// (a checksum that fails, a damaged chunk).
+  bool read_rows(std::size_t signal, std::uint64_t start, std::uint64_t count,
+                 std::vector<double>& values) const;
+
   struct Handles;
   std::unique_ptr<Handles> h_;
   std::string path_;
+  std::vector<std::string> signals_;
   std::size_t n_bins_;
+  bool checksummed_ = false;
   std::uint64_t n_rows_ = 0;
   std::uint64_t rows_per_block_ = 64;       ///< the file's chunk rows
   std::vector<std::uint64_t> block_start_;  ///< per signal: first row of the cached block

@@ -39,8 +39,13 @@ void remove_study_files(const std::string& folder);
 /// Writes plan.json and keys.json (the keys as given: vbi merge rebuilds the plan from them).
 void write_plan_files(const std::string& folder, const std::string& plan_json,
                       const Config& config);
+/// Writes keys.json alone.
+void write_keys_file(const std::string& folder, const Config& config);
 /// The keys a folder's keys.json holds (InputError naming the folder if it has none).
 Config read_keys_file(const std::string& folder);
+/// Whether the folder's keys.json reads and gives the plan `plan_json` (false for a missing,
+/// damaged or edited one).
+bool keys_file_gives_plan(const std::string& folder, const std::string& plan_json);
 
 /// The samples done, ok, failed and missing (of `selected`) in `samples`, into `m`.
 void count_samples(const CollectedSamples& samples, const std::vector<std::size_t>& selected,

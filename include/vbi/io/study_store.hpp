@@ -61,8 +61,9 @@ class StudyStoreWriter {
 
 /// Every finished sample in the stores of `folders` (in the order given; within a folder
 /// journal.jsonl, then journal.rank<r>.jsonl by r). A sample found twice keeps its first ok
-/// record. A record whose spectra cannot be read (a missing or damaged file, a row past its
-/// end, a row of another sample) does not count: that sample runs again.
+/// record. A record whose checksum fails, or whose spectra cannot be read (a missing file, one
+/// without checksums, a row past its end, a row of another sample, a row whose chunk fails its
+/// checksum) does not count: that sample runs again.
 struct CollectedSamples {
   explicit CollectedSamples(const StudyPlan& plan) : table(plan) {}
   StudyTable table;
@@ -73,13 +74,19 @@ struct CollectedSamples {
   std::size_t n_records = 0;          ///< valid journal records read
   std::size_t n_duplicates = 0;       ///< records of a sample already collected
   std::size_t n_unreadable = 0;       ///< records whose spectra could not be read
-  std::vector<std::string> problems;  ///< one line per unreadable spectra file
+  std::size_t n_damaged = 0;          ///< records whose line or spectra row fails its checksum
+  std::vector<std::string> problems;  ///< one line per unreadable spectra file, per journal or
+                                      ///< spectra file with damaged records
   static constexpr std::uint32_t none = 0xffffffffu;
 };
 /// `repair`: cut back a last journal line cut by a kill (a folder this process will append to).
+/// `verify`: read every spectra chunk once to verify its checksum, for folders that hold stores
+/// of earlier sessions (a resumed folder, the folders of a merge): the outputs then read only rows
+/// that passed. Without it (a folder this session wrote alone) a damaged chunk fails when the
+/// outputs read it. Every journal line's checksum is verified either way.
 /// `progress`: "reading the records", the records read of the plan's samples.
 CollectedSamples collect_samples(const std::vector<std::string>& folders, const Study& study,
-                                 bool repair, const ProgressCallback& progress = {});
+                                 bool repair, bool verify, const ProgressCallback& progress = {});
 
 /// The spectra of collected samples, read on demand (one open reader a file): the
 /// SpectrumFetch the summary reads them through.
