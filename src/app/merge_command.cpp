@@ -18,9 +18,32 @@
 #include "vbi/io/history_store.hpp"
 #include "vbi/io/run_limits.hpp"
 #include "vbi/io/study_folder.hpp"
+#include "vbi/io/study_runner.hpp"
 #include "vbi/io/journal.hpp"
 
 namespace vbi::app {
+namespace {
+
+/// Every finished sample's kept history must be in some folder intact (its checksum holds): the
+/// merged folder gathers them as they are. Refused before --out is touched, naming the file.
+void check_kept_histories(const std::vector<std::string>& folders,
+                          const CollectedSamples& samples) {
+  const KeptHistories kept = kept_histories(folders, samples.table.n_samples());
+  for (std::size_t i = 0; i < kept.intact.size(); ++i) {
+    if (kept.intact[i] || samples.table.status(i) != SampleStatus::ok) continue;
+    const auto damaged = kept.damaged.find(i);
+    const std::string why =
+        damaged != kept.damaged.end()
+            ? damaged->second
+            : "the kept history of sample " + std::to_string(i) + " is in no folder's histories/" +
+                  (kept.unreadable.empty() ? "" : " (" + kept.unreadable.front() + ")");
+    throw InputError("vbi merge", "sample " + std::to_string(i),
+                     why + ": continue its folder with vbi study --resume (the sample runs "
+                           "again), then merge");
+  }
+}
+
+}  // namespace
 
 int merge_command(const CommandLine& cl) {
   namespace fs = std::filesystem;
@@ -60,6 +83,8 @@ int merge_command(const CommandLine& cl) {
   PhaseProgress phases("merge");
   const CollectedSamples samples = collect_samples(cl.folders, study, false, true, std::ref(phases));
   for (const std::string& problem : samples.problems) std::cerr << "vbi merge: " << problem << "\n";
+  if (study.plan().keep_histories && history_options(input, 1).format == HistoryFormat::hdf5)
+    check_kept_histories(cl.folders, samples);
   std::vector<std::size_t> all(study.plan().n_samples());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   StudyManifest m;

@@ -220,7 +220,7 @@ int study_command(const CommandLine& cl) {
     std::string failure;
     if (rank == 0) {
       try {
-        prepared = prepare_study_folder(options, config, plan_json, study, [](const std::string& l) {
+        prepared = prepare_study_folder(options, config, plan_json, study, input, [](const std::string& l) {
           std::cerr << "vbi study: " << l << "\n";
         });
       } catch (const std::exception& e) {

@@ -5,7 +5,10 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
+#include <iterator>
+#include <optional>
 
 #include "hdf5_handle.hpp"
 #include "vbi/core/error.hpp"
@@ -59,8 +62,28 @@ std::vector<unsigned char> encode_chunk(const HistoryTable& h, hsize_t c, int le
 /// Whether chunks encoded in memory are the file's bytes: the file type is little-endian float64.
 bool native_is_file_type() { return H5Tequal(H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE) > 0; }
 
+/// CRC-32 (zlib's) of `n` values as the file stores them, little-endian float64, continuing
+/// `crc`. `little_endian`: whether memory holds them so (native_is_file_type()).
+uLong values_crc32(uLong crc, const double* values, std::size_t n, bool little_endian) {
+  if (little_endian) return crc32_z(crc, reinterpret_cast<const Bytef*>(values), n * sizeof(double));
+  for (std::size_t i = 0; i < n; ++i) {
+    unsigned char bytes[sizeof(double)];
+    std::memcpy(bytes, values + i, sizeof(double));
+    std::reverse(std::begin(bytes), std::end(bytes));
+    crc = crc32_z(crc, bytes, sizeof(double));
+  }
+  return crc;
+}
+
+/// The checksum of a history's values (rows × columns, row by row), the `crc32` attribute.
+std::uint32_t history_crc32(const HistoryTable& h, bool little_endian) {
+  return static_cast<std::uint32_t>(
+      values_crc32(crc32_z(0L, Z_NULL, 0), h.data(), h.n_rows() * h.n_columns(), little_endian));
+}
+
 void write_sample(hid_t file, const std::string& path, std::size_t index,
-                  const HistoryTable& history, int level, const EncodedChunks& encoded) {
+                  const HistoryTable& history, int level, const EncodedChunks& encoded,
+                  std::uint32_t checksum) {
   const hsize_t n_rows = history.n_rows(), n_columns = history.n_columns();
   const hsize_t dims[2] = {n_rows, n_columns};
   const Id space = check_id(H5Screate_simple(2, dims, nullptr), H5Sclose, path, "create a space");
@@ -109,6 +132,11 @@ void write_sample(hid_t file, const std::string& path, std::size_t index,
                H5Aclose, path, "create the index attribute");
   const std::uint64_t value = index;
   check(H5Awrite(index_attribute, H5T_NATIVE_UINT64, &value), path, "write the index attribute");
+  const Id checksum_attribute =
+      check_id(H5Acreate2(dataset, "crc32", H5T_STD_U32LE, scalar, H5P_DEFAULT, H5P_DEFAULT),
+               H5Aclose, path, "create the crc32 attribute");
+  check(H5Awrite(checksum_attribute, H5T_NATIVE_UINT32, &checksum), path,
+        "write the crc32 attribute");
 }
 
 }  // namespace
@@ -123,27 +151,48 @@ void write_history_file(const std::string& path, const std::vector<SampleResult>
     throw PreconditionError("write_history_file", std::to_string(compression),
                             "the compression level must be 0 to 9");
   hdf5::quiet();
-  // The chunks compressed first, on `n_threads` threads.
+  // The chunks compressed first, on `n_threads` threads, with the checksum of each chunk's rows;
+  // a history's checksum is theirs combined.
+  const bool little_endian = native_is_file_type();
+  const bool encode = compression > 0 && little_endian;
   std::vector<EncodedChunks> encoded(samples.size());
+  std::vector<std::vector<uLong>> chunk_crc(samples.size());
   std::vector<std::pair<std::size_t, hsize_t>> tasks;  // (sample, chunk)
-  if (compression > 0 && native_is_file_type())
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-      const HistoryTable* h = samples[k].history.get();
-      if (!h || h->n_rows() == 0 || h->n_columns() == 0) continue;
-      const hsize_t n_chunks = (h->n_rows() + chunk_rows_of(*h) - 1) / chunk_rows_of(*h);
-      encoded[k].resize(n_chunks);
-      for (hsize_t c = 0; c < n_chunks; ++c) tasks.emplace_back(k, c);
-    }
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const HistoryTable* h = samples[k].history.get();
+    if (!h || h->n_rows() == 0 || h->n_columns() == 0) continue;
+    const hsize_t n_chunks = (h->n_rows() + chunk_rows_of(*h) - 1) / chunk_rows_of(*h);
+    chunk_crc[k].resize(n_chunks);
+    if (encode) encoded[k].resize(n_chunks);
+    for (hsize_t c = 0; c < n_chunks; ++c) tasks.emplace_back(k, c);
+  }
   bool encode_failed = false;
 #pragma omp parallel for schedule(dynamic) num_threads(std::max(1, n_threads))
   for (long t = 0; t < static_cast<long>(tasks.size()); ++t) {
     const auto [k, c] = tasks[static_cast<std::size_t>(t)];
+    const HistoryTable& h = *samples[k].history;
+    const hsize_t first = c * chunk_rows_of(h), rows = std::min(chunk_rows_of(h), h.n_rows() - first);
+    chunk_crc[k][c] = values_crc32(crc32_z(0L, Z_NULL, 0), h.data() + first * h.n_columns(),
+                                   rows * h.n_columns(), little_endian);
+    if (!encode) continue;
     try {
-      encoded[k][c] = encode_chunk(*samples[k].history, c, compression);
+      encoded[k][c] = encode_chunk(h, c, compression);
     } catch (const std::exception&) {
 #pragma omp atomic write
       encode_failed = true;
     }
+  }
+  std::vector<std::uint32_t> checksum(samples.size(), 0);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (chunk_crc[k].empty()) continue;
+    const HistoryTable& h = *samples[k].history;
+    uLong crc = chunk_crc[k].front();
+    for (hsize_t c = 1; c < chunk_crc[k].size(); ++c) {
+      const hsize_t rows = std::min(chunk_rows_of(h), h.n_rows() - c * chunk_rows_of(h));
+      crc = crc32_combine(crc, chunk_crc[k][c],
+                          static_cast<z_off_t>(rows * h.n_columns() * sizeof(double)));
+    }
+    checksum[k] = static_cast<std::uint32_t>(crc);
   }
   if (encode_failed) fail(path, "zlib could not compress a history");
   const std::string temporary = path + ".partial." + std::to_string(::getpid());
@@ -154,7 +203,8 @@ void write_history_file(const std::string& path, const std::vector<SampleResult>
                    path, "create the file (can the folder be written?)");
       for (std::size_t k = 0; k < samples.size(); ++k)
         if (samples[k].history)
-          write_sample(file, path, samples[k].index, *samples[k].history, compression, encoded[k]);
+          write_sample(file, path, samples[k].index, *samples[k].history, compression, encoded[k],
+                       checksum[k]);
       check(H5Fflush(file, H5F_SCOPE_GLOBAL), path, "flush the file (disk full?)");
     }  // closed
     sync_file(temporary);
@@ -220,11 +270,21 @@ HistoryTable read_sample(const Id& file, const std::string& path, std::size_t in
 
   HistoryTable table(columns, dims[0]);
   std::vector<double> values(dims[0] * dims[1]);
-  if (!values.empty())
-    check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), path,
-          "read a history (damaged file?)");
+  if (!values.empty() &&
+      H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    fail(path, "/" + name + " cannot be read (damaged)");
   for (hsize_t i = 0; i < dims[0]; ++i)
     std::copy_n(values.begin() + static_cast<long>(i * dims[1]), dims[1], table.append_row());
+  // A history of a vbi before the checksums has none: read as it is.
+  if (H5Aexists(dataset, "crc32") > 0) {
+    const Id checksum_attribute = check_id(H5Aopen(dataset, "crc32", H5P_DEFAULT), H5Aclose, path,
+                                           "read the crc32 attribute");
+    std::uint32_t stored = 0;
+    check(H5Aread(checksum_attribute, H5T_NATIVE_UINT32, &stored), path,
+          "read the crc32 attribute");
+    if (stored != history_crc32(table, native_is_file_type()))
+      fail(path, "/" + name + " fails its checksum (damaged)");
+  }
   return table;
 }
 
@@ -247,14 +307,58 @@ HistoryTable read_history(const std::string& folder, std::size_t index) {
   std::sort(files.begin(), files.end());
   hdf5::quiet();
   const std::string name = dataset_name(index);
+  // A sample run again (after a kill, or because its kept history was damaged) is in two files:
+  // the first copy that passes its checksum.
+  std::optional<InputError> damaged;
   for (const std::string& path : files) {
     const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (file.valid() && H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0)
+    if (!file.valid() || H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) continue;
+    try {
       return read_sample(file, path, index);  // the file already open, not opened again
+    } catch (const InputError& e) {
+      if (!damaged) damaged = e;
+    }
   }
+  if (damaged) throw *damaged;
   throw InputError(folder, std::to_string(index),
                    "no kept history of this sample in its histories/ (was "
                    "ensemble.keep_histories true, with ensemble.history_format hdf5?)");
+}
+
+KeptHistories kept_histories(const std::vector<std::string>& folders, std::size_t n_samples) {
+  KeptHistories kept;
+  kept.intact.assign(n_samples, false);
+  hdf5::quiet();
+  for (const std::string& folder : folders) {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(fs::path(folder) / "histories", ec))
+      if (entry.path().extension() == ".h5" &&
+          entry.path().filename().string().find(".partial.") == std::string::npos)
+        files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());
+    for (const std::string& path : files) {
+      std::vector<std::size_t> indices;
+      try {
+        indices = history_file_indices(path);
+      } catch (const InputError& e) {
+        kept.unreadable.push_back(e.what());
+        continue;
+      }
+      const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+      for (std::size_t index : indices) {
+        if (index >= n_samples || kept.intact[index]) continue;
+        try {
+          read_sample(file, path, index);
+          kept.intact[index] = true;
+          kept.damaged.erase(index);
+        } catch (const InputError& e) {
+          kept.damaged.emplace(index, e.what());
+        }
+      }
+    }
+  }
+  return kept;
 }
 
 std::size_t gather_histories(const std::vector<std::string>& folders, const std::string& out) {

@@ -21,8 +21,16 @@ bool whole(const StudyFolderOptions& options) { return options.selection == "all
 
 }  // namespace
 
+HistoryOptions history_options(const StudyInput& input, int threads) {
+  const RunParameters& sp = input.parameters;
+  return HistoryOptions{
+      sp.ensemble_history_format == "csv" ? HistoryFormat::csv : HistoryFormat::hdf5,
+      sp.ensemble_history_compression, threads};
+}
+
 PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, const Config& config,
                                          const std::string& plan_json, const Study& study,
+                                         const StudyInput& input,
                                          const std::function<void(const std::string&)>& note) {
   const std::string& folder = options.folder;
   const std::vector<std::size_t> selected = selection_of(options, study);
@@ -45,8 +53,34 @@ PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, cons
     const CollectedSamples done = collect_samples({folder}, study, true, true);
     for (const std::string& problem : done.problems)
       if (note) note(problem + "; skipped (a sample without an intact record runs again)");
+    // The journal counts a sample as finished only with its kept history on disk: a finished
+    // sample whose history no file holds intact runs again (its record stays the one counted;
+    // the run again gives the same values and a history that reads).
+    std::vector<bool> history_intact;
+    if (study.plan().keep_histories && history_options(input, 1).format == HistoryFormat::hdf5) {
+      KeptHistories kept = kept_histories({folder}, study.plan().n_samples());
+      for (const std::string& problem : kept.unreadable)
+        if (note) note(problem + "; skipped");
+      std::size_t n_lost = 0;
+      std::string first_lost;
+      for (std::size_t i : selected)
+        if (done.table.status(i) == SampleStatus::ok && !kept.intact[i] && n_lost++ == 0) {
+          const auto why = kept.damaged.find(i);
+          first_lost = why != kept.damaged.end() ? why->second
+                                                 : "sample " + std::to_string(i) + ": in no file";
+        }
+      if (n_lost > 0 && note)
+        note(folder + "/histories: " +
+             (n_lost == 1 ? "the kept history of 1 finished sample is"
+                          : "the kept histories of " + std::to_string(n_lost) +
+                                " finished samples are") +
+             " damaged or missing (" + first_lost + "); " + (n_lost == 1 ? "it runs" : "they run") +
+             " again");
+      history_intact = std::move(kept.intact);
+    }
     for (std::size_t i : selected)
-      if (done.table.done(i))
+      if (done.table.done(i) && (history_intact.empty() || history_intact[i] ||
+                                 done.table.status(i) != SampleStatus::ok))
         ++p.already_done;
       else
         p.todo.push_back(i);
@@ -70,12 +104,9 @@ PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, cons
 std::unique_ptr<StudyStoreWriter> make_study_store(const std::string& folder,
                                                    const std::string& writer, const Study& study,
                                                    const StudyInput& input, int threads) {
-  const RunParameters& sp = input.parameters;
-  return std::make_unique<StudyStoreWriter>(
-      folder, writer, study, Study::chunk_size(threads),
-      HistoryOptions{sp.ensemble_history_format == "csv" ? HistoryFormat::csv : HistoryFormat::hdf5,
-                     sp.ensemble_history_compression, threads},
-      sp.ensemble_spectra_compression);
+  return std::make_unique<StudyStoreWriter>(folder, writer, study, Study::chunk_size(threads),
+                                            history_options(input, threads),
+                                            input.parameters.ensemble_spectra_compression);
 }
 
 StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const Study& study,
@@ -127,7 +158,7 @@ StudyFolderReport run_study_folder(const StudyFolderOptions& options, const Conf
   const double cpu_start = process_cpu_seconds();
   const std::string plan_json = ensemble_plan_json(config);
   const PreparedStudyFolder prepared =
-      prepare_study_folder(options, config, plan_json, study, hooks.note);
+      prepare_study_folder(options, config, plan_json, study, input, hooks.note);
   const std::size_t n_selected =
       options.selected.empty() ? study.plan().n_samples() : options.selected.size();
   if (hooks.started) hooks.started(prepared.todo.size(), n_selected, prepared.already_done);

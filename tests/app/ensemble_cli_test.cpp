@@ -247,16 +247,16 @@ TEST_CASE("ensemble --resume: damaged plan.json and journal lines are refused or
     CHECK(r.status == 2);
     CHECK_THAT(r.out, Catch::Contains("plan.json is not a valid plan"));
   }
-  // Tampered lines ({}, an index past the plan, a spectra reference to another sample's row, a
-  // duplicate) are skipped and those samples run again; a line cut mid-way is cut back. The
-  // result equals the uninterrupted run.
+  // Tampered lines ({}, an index past the plan, a spectra reference edited to another sample's
+  // row: its checksum fails, a duplicate) are skipped and those samples run again; a line cut
+  // mid-way is cut back. The result equals the uninterrupted run.
   fresh_copy();
   std::system(
       "head -n 5 ens_ref/journal.jsonl > ens_tamper/journal.jsonl && "
       "echo '{}' >> ens_tamper/journal.jsonl && "
       "echo '{\"index\":99999,\"status\":\"ok\",\"message\":\"\",\"speed\":20,"
       "\"indicators\":[1,1,1,1],\"draws\":[20],\"psd\":[[],[]]}' >> ens_tamper/journal.jsonl && "
-      "sed -n 6p ens_ref/journal.jsonl | sed 's/,[0-9]*\\]}$/,0]}/' >> "
+      "sed -n 6p ens_ref/journal.jsonl | sed 's/,[0-9]*\\],\"crc32\"/,0],\"crc32\"/' >> "
       "ens_tamper/journal.jsonl && "
       "head -n 2 ens_ref/journal.jsonl >> ens_tamper/journal.jsonl && "
       "sed -n 7p ens_ref/journal.jsonl | head -c 40 >> ens_tamper/journal.jsonl");

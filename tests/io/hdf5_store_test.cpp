@@ -1,6 +1,7 @@
 // The spectra store (io/hdf5_store): rows read back bit for bit, in any order and across the
 // chunk boundaries of the file; a store whose writer was killed without closing it still reads
-// up to its last flushed chunk; a file of other signals or bins is refused naming the path.
+// up to its last flushed chunk; a file of other signals or bins is refused naming the path; a
+// chunk whose bytes were overwritten fails its checksum and is never read as spectra.
 #include "vbi/io/hdf5_store.hpp"
 
 #include <sys/wait.h>
@@ -9,7 +10,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 
 #include "vbi/core/error.hpp"
 
@@ -129,5 +133,52 @@ TEST_CASE("spectra store: a writer killed without closing leaves its flushed row
   REQUIRE(r.n_rows() == 3);
   CHECK(r.indices() == std::vector<std::uint64_t>{3, 4, 5});
   CHECK(r.row(2, 0) == sample(5, 3).psd[0]);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("spectra store: overwritten bytes of a row fail its chunk's checksum, never read",
+          "[io]") {
+  const fs::path dir = fs::temp_directory_path() / "vbi_hdf5_damage_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "d.h5").string();
+  const std::size_t n_bins = 7;
+  {
+    vbi::SpectraWriter w(path, {"a", "b"}, {0, 1, 2, 3, 4, 5, 6}, 64, 0);
+    std::vector<vbi::SampleResult> rows;
+    for (std::size_t i = 0; i < 150; ++i) rows.push_back(sample(i, n_bins));
+    w.append(rows);
+  }
+  {
+    vbi::SpectraReader r(path, {"a", "b"}, n_bins);
+    CHECK(r.checksummed());
+    CHECK(r.damaged_rows().empty());
+  }
+  // The bytes of row 70's value at bin 3 of signal b (stored plain), overwritten by those of 1.0:
+  // still a number, another one.
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const double value = sample(70, n_bins).psd[1][3], one = 1.0;
+  const std::string pattern(reinterpret_cast<const char*>(&value), sizeof value);
+  const std::size_t at = bytes.find(pattern);
+  REQUIRE(at != std::string::npos);
+  REQUIRE(bytes.find(pattern, at + 1) == std::string::npos);
+  {
+    std::fstream out(path, std::ios::binary | std::ios::in | std::ios::out);
+    out.seekp(static_cast<std::streamoff>(at));
+    out.write(reinterpret_cast<const char*>(&one), sizeof one);
+  }
+  vbi::SpectraReader r(path, {"a", "b"}, n_bins);
+  // The chunk of rows 64-127 fails; the others read as they were written.
+  CHECK(r.damaged_rows() == std::vector<std::pair<std::uint64_t, std::uint64_t>>{{64, 128}});
+  CHECK_THROWS_WITH(r.row(70, 1), Catch::Contains("d.h5") &&
+                                      Catch::Contains("rows 64-127 of /psd/b fail their checksum"));
+  CHECK(r.row(62, 1) == sample(62, n_bins).psd[1]);
+  CHECK(r.row(128, 1) == sample(128, n_bins).psd[1]);
+  CHECK(r.row(70, 0) == sample(70, n_bins).psd[0]);  // signal a's chunk is intact
+  CHECK(r.indices().size() == 150);
   fs::remove_all(dir);
 }

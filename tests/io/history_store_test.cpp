@@ -2,7 +2,8 @@
 // names, at any compression level (chunks deflated on several threads and written as they are);
 // a sample without a history (failed) is not written; the file appears whole or not at
 // all; `vbi merge`'s gathering names the parts' files apart; and a study that keeps histories
-// records, in its parallel run, exactly what a serial rerun of each sample records.
+// records, in its parallel run, exactly what a serial rerun of each sample records. A history
+// whose stored bytes were overwritten fails its checksum: never read as a history.
 #include "vbi/io/history_store.hpp"
 
 #include <catch2/catch.hpp>
@@ -10,7 +11,9 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 
 #include "vbi/core/error.hpp"
 #include "vbi/io/study_parameters.hpp"
@@ -149,4 +152,45 @@ TEST_CASE("kept histories: the parallel run records what a serial rerun of each 
     CHECK(r.history->columns().front() == "t");
     CHECK((*r.history)(0, 0) == 0.0);  // from t = 0, the approach included
   }
+}
+
+TEST_CASE("history store: a history whose bytes were overwritten fails its checksum", "[io]") {
+  const fs::path dir = fresh_folder("vbi_history_damage_test");
+  fs::create_directories(dir / "histories");
+  const std::string path = (dir / "histories" / "main.1.1.h5").string();
+  // Stored plain, so that the bytes of a value can be found: row 1 500 (the second chunk).
+  write_history_file(path, {sample_with_history(7, 2500), sample_with_history(3, 10)}, 0, 2);
+  CHECK(kept_histories({dir.string()}, 10).intact ==
+        std::vector<bool>{false, false, false, true, false, false, false, true, false, false});
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const double value = (*sample_with_history(7, 2500).history)(1500, 1), other = 0.25;
+  const std::string pattern(reinterpret_cast<const char*>(&value), sizeof value);
+  const std::size_t at = bytes.find(pattern);
+  REQUIRE(at != std::string::npos);
+  REQUIRE(bytes.find(pattern, at + 1) == std::string::npos);
+  {
+    std::fstream out(path, std::ios::binary | std::ios::in | std::ios::out);
+    out.seekp(static_cast<std::streamoff>(at));
+    out.write(reinterpret_cast<const char*>(&other), sizeof other);
+  }
+  CHECK_THROWS_WITH(read_history_file(path, 7),
+                    Catch::Contains("main.1.1.h5") && Catch::Contains("/sample_7 fails its checksum"));
+  CHECK_THROWS_WITH(read_history(dir.string(), 7), Catch::Contains("/sample_7 fails its checksum"));
+  CHECK(same_table(read_history_file(path, 3), *sample_with_history(3, 10).history));
+  KeptHistories kept = kept_histories({dir.string()}, 10);
+  CHECK(kept.intact[3]);
+  CHECK_FALSE(kept.intact[7]);
+  REQUIRE(kept.damaged.count(7) == 1);
+  CHECK_THAT(kept.damaged.at(7), Catch::Contains("/sample_7 fails its checksum"));
+  // The sample run again into a later file: that copy is read, and counts as intact.
+  write_history_file((dir / "histories" / "main.2.1.h5").string(), {sample_with_history(7, 2500)});
+  CHECK(same_table(read_history(dir.string(), 7), *sample_with_history(7, 2500).history));
+  kept = kept_histories({dir.string()}, 10);
+  CHECK(kept.intact[7]);
+  CHECK(kept.damaged.empty());
+  fs::remove_all(dir);
 }

@@ -17,6 +17,7 @@
 /// two files, with the same values: a sample's history depends only on the plan and its index.
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -44,12 +45,24 @@ void write_history_file(const std::string& path, const std::vector<SampleResult>
 /// The global sample indices an HDF5 history file holds, in increasing order.
 std::vector<std::size_t> history_file_indices(const std::string& path);
 /// The history of sample `index` from the HDF5 history file `path`; InputError naming the file
-/// when it is not there.
+/// when it is not there, or when its values fail their checksum (the dataset's `crc32`
+/// attribute: zlib's CRC-32 of the values as little-endian float64, row by row; a history of a
+/// vbi before the checksums has none and is read as it is).
 HistoryTable read_history_file(const std::string& path, std::size_t index);
 
 /// The history of sample `index` in the HDF5 history files of the study folder `folder`
-/// (histories/*.h5); InputError naming the folder and the index when none holds it.
+/// (histories/*.h5): the first copy that passes its checksum; InputError naming the folder and
+/// the index when none holds it, naming the file when every copy fails.
 HistoryTable read_history(const std::string& folder, std::size_t index);
+
+/// Which samples the HDF5 history files of `folders` hold intact (for --resume and vbi merge:
+/// every history is read and checked once).
+struct KeptHistories {
+  std::vector<bool> intact;                     ///< by global index: a copy passes its checksum
+  std::map<std::size_t, std::string> damaged;   ///< a sample without one: why its copy fails
+  std::vector<std::string> unreadable;          ///< files that are no history file (one line each)
+};
+KeptHistories kept_histories(const std::vector<std::string>& folders, std::size_t n_samples);
 
 /// `vbi merge`: the kept history files of `folders` into `out`/histories/, hard-linked where
 /// the file system allows (else copied); HDF5 files renamed part<k>.<name> (k: the folder's

@@ -67,14 +67,21 @@ struct PreparedStudyFolder {
   std::size_t already_done = 0;   ///< of the selection, done before (resume)
 };
 
-/// Checks and prepares `options.folder` for `study` (plan text `plan_json`, keys `config`): a new
-/// study refuses a folder holding a study (unless `overwrite`) or a run, before anything is
-/// created in it, then removes an older study's files and writes plan.json and keys.json; a
-/// resume refuses a folder without this plan, and collects what its stores hold (a cut last
-/// journal line repaired; unreadable spectra files reported to `note`: their samples run again).
+/// Checks and prepares `options.folder` for `study` (plan text `plan_json`, keys `config`, read
+/// as `input`): a new study refuses a folder holding a study (unless `overwrite`) or a run,
+/// before anything is created in it, then removes an older study's files and writes plan.json
+/// and keys.json; a resume refuses a folder without this plan, writes keys.json again if it no
+/// longer gives the plan, and collects what its stores hold, every record verified (a cut last
+/// journal line repaired; damaged records, unreadable spectra files and kept histories that fail
+/// their checksum reported to `note`: those samples run again).
 PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, const Config& config,
                                          const std::string& plan_json, const Study& study,
+                                         const StudyInput& input,
                                          const std::function<void(const std::string&)>& note);
+
+/// How the plan keeps its histories: `ensemble.history_format`, `.history_compression`, on
+/// `threads` threads.
+HistoryOptions history_options(const StudyInput& input, int threads);
 
 /// The store one process writes into the folder (`writer`: "main", or "rank<r>" under MPI), with
 /// the plan's history and spectra options.
