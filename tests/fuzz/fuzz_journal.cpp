@@ -1,5 +1,6 @@
 // libFuzzer target: the study journal reader (io/journal), as --resume meets a damaged
-// journal.jsonl. Any input must end in a list of valid records (or an InputError).
+// journal.jsonl. Any input must end in a list of valid records (or an InputError: a journal
+// whose records carry no checksum is refused). The seeds: checked records, and unchecked ones.
 #include <unistd.h>
 
 #include <cstddef>
