@@ -36,6 +36,15 @@ sed 's/^tyre_stiffness = 1.75e6$/tyre_stifness = 1.75e6/' good_vehicle.ini > mis
 sed 's/^mass = 700$/mass = heavy/' good_vehicle.ini > bad_number.ini
 mkdir -p bad_part empty_part && echo garbage > bad_part/keys.json
 mkfifo fifo  # a FIFO as a vehicle file would block a reader forever
+# Study parts whose records were damaged: a journal without checksums (a vbi before them), a kept
+# history whose stored bytes were overwritten; vbi merge refuses each in one line naming it.
+part_keys="--road.profile iso8608 --vehicle.start -20 --ensemble.damping_ratios 0,0.05 --ensemble.signals axle1_acc --ensemble.profiles 2 --ensemble.keep_histories true --ensemble.history_compression 0"
+# shellcheck disable=SC2086
+"$vbi" study $part_keys --part 1/1 --out unchecked_part > /dev/null 2>&1
+sed -i 's/,"crc32":"[0-9a-f]*"}$/}/' unchecked_part/journal.jsonl
+# shellcheck disable=SC2086
+"$vbi" study $part_keys --part 1/1 --out damaged_history_part > /dev/null 2>&1
+printf 'damaged!' | dd of="$(ls damaged_history_part/histories/*.h5 | head -n 1)" bs=1 seek=20000 conv=notrunc 2> /dev/null
 cases=(
   "run --bridge.spans -15"
   "run --bridge.spans 0"
@@ -230,6 +239,8 @@ cases=(
   "merge no_such_folder"
   "merge empty_part"
   "merge bad_part"
+  "merge unchecked_part"
+  "merge damaged_history_part"
 )
 n=0; clear=0; crash=0; hang=0; partial=0; accepted=0; long_message=0
 printf '| # | input | exit | first line |\n|---|---|---|---|\n' > cases.md
