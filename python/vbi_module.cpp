@@ -463,5 +463,6 @@ PYBIND11_MODULE(_vbi, m) {
         py::arg("max_time") = 86400.0,
         "A study of `keys` into the folder `out`, as `vbi study --out`.");
   m.def("read_history", &read_history, py::arg("folder"), py::arg("index"),
-        "The kept history of sample `index` of a `vbi study` folder (histories/*.h5).");
+        "The kept history of sample `index` of a `vbi study` folder (histories/*.h5): the first "
+        "copy that passes its checksum.");
 }

@@ -146,3 +146,26 @@ def test_kept_histories_in_memory_and_from_a_study_folder(vbi_exe, tmp_path):
     with pytest.raises(vbi.InputError, match="no kept history"):
         vbi.read_history(tmp_path, 99)
     assert "histories" not in vbi.study(STUDY, threads=1)
+
+
+def test_kept_history_checksum_as_documented_and_damage_refused(vbi_exe, tmp_path):
+    """A kept history's `crc32` attribute is zlib.crc32 of its values as little-endian float64
+    (docs/interface.md, Files); a history whose stored bytes were overwritten fails it and is not
+    read."""
+    h5py = pytest.importorskip("h5py")
+    import zlib
+    keys = dict(STUDY, **{"ensemble.keep_histories": "true",
+                          "ensemble.history_compression": "0"})
+    run_cli(vbi_exe, "study", "--out", tmp_path, "--threads", "1", *cli_args(keys))
+    path = sorted((tmp_path / "histories").glob("*.h5"))[0]
+    with h5py.File(path, "r") as f:
+        name = sorted(f)[0]
+        values = f[name][:]
+        assert int(f[name].attrs["crc32"]) == zlib.crc32(values.astype("<f8").tobytes())
+        index = int(f[name].attrs["index"])
+        offset = f[name].id.get_chunk_info(0).byte_offset
+    with open(path, "r+b") as f:
+        f.seek(offset + 8 * values.shape[1] * 10)  # a value of the eleventh row
+        f.write(np.float64(1.5).tobytes())
+    with pytest.raises(vbi.InputError, match="fails its checksum"):
+        vbi.read_history(tmp_path, index)
