@@ -19,6 +19,38 @@ std::vector<std::size_t> selection_of(const StudyFolderOptions& options, const S
 
 bool whole(const StudyFolderOptions& options) { return options.selection == "all"; }
 
+/// For a resume: by global index, whether a kept history of the sample is intact in `folder`
+/// (empty when the plan keeps none in HDF5). The journal counts a sample as finished only with
+/// its kept history on disk: a finished sample whose history no file holds intact runs again (its
+/// record stays the one counted; the run again gives the same values and a history that reads).
+std::vector<bool> intact_histories(const std::string& folder, const Study& study,
+                                   const StudyInput& input, const CollectedSamples& done,
+                                   const std::vector<std::size_t>& selected,
+                                   const std::function<void(const std::string&)>& note) {
+  if (!study.plan().keep_histories || history_options(input, 1).format != HistoryFormat::hdf5)
+    return {};
+  KeptHistories kept = kept_histories({folder}, study.plan().n_samples());
+  for (const std::string& problem : kept.unreadable)
+    if (note) note(problem + "; skipped");
+  std::size_t n_lost = 0;
+  std::string first_lost;
+  for (std::size_t i : selected) {
+    if (done.table.status(i) != SampleStatus::ok || kept.intact[i]) continue;
+    if (n_lost++ > 0) continue;
+    const auto why = kept.damaged.find(i);
+    first_lost =
+        why != kept.damaged.end() ? why->second : "sample " + std::to_string(i) + ": in no file";
+  }
+  if (n_lost > 0 && note)
+    note(folder + "/histories: " +
+         (n_lost == 1 ? "the kept history of 1 finished sample is"
+                      : "the kept histories of " + std::to_string(n_lost) +
+                            " finished samples are") +
+         " damaged or missing (" + first_lost + "); " + (n_lost == 1 ? "it runs" : "they run") +
+         " again");
+  return std::move(kept.intact);
+}
+
 }  // namespace
 
 HistoryOptions history_options(const StudyInput& input, int threads) {
@@ -43,47 +75,25 @@ PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, cons
     check_plan_file(folder, plan_json, "--resume");
     p.lock = std::make_unique<FolderLock>(folder);
     check_plan_file(folder, plan_json, "--resume");
-    // keys.json is what vbi merge rebuilds the plan from: one that no longer gives this plan
-    // (missing, damaged, edited) is written again from these keys, which give it.
-    if (!keys_file_gives_plan(folder, plan_json)) {
-      write_keys_file(folder, config);
-      if (note) note(folder + "/keys.json did not give the folder's plan (missing or damaged): "
-                     "written again from these keys");
-    }
     const CollectedSamples done = collect_samples({folder}, study, true, true);
     for (const std::string& problem : done.problems)
       if (note) note(problem + "; skipped (a sample without an intact record runs again)");
-    // The journal counts a sample as finished only with its kept history on disk: a finished
-    // sample whose history no file holds intact runs again (its record stays the one counted;
-    // the run again gives the same values and a history that reads).
-    std::vector<bool> history_intact;
-    if (study.plan().keep_histories && history_options(input, 1).format == HistoryFormat::hdf5) {
-      KeptHistories kept = kept_histories({folder}, study.plan().n_samples());
-      for (const std::string& problem : kept.unreadable)
-        if (note) note(problem + "; skipped");
-      std::size_t n_lost = 0;
-      std::string first_lost;
-      for (std::size_t i : selected)
-        if (done.table.status(i) == SampleStatus::ok && !kept.intact[i] && n_lost++ == 0) {
-          const auto why = kept.damaged.find(i);
-          first_lost = why != kept.damaged.end() ? why->second
-                                                 : "sample " + std::to_string(i) + ": in no file";
-        }
-      if (n_lost > 0 && note)
-        note(folder + "/histories: " +
-             (n_lost == 1 ? "the kept history of 1 finished sample is"
-                          : "the kept histories of " + std::to_string(n_lost) +
-                                " finished samples are") +
-             " damaged or missing (" + first_lost + "); " + (n_lost == 1 ? "it runs" : "they run") +
-             " again");
-      history_intact = std::move(kept.intact);
-    }
+    const std::vector<bool> history_intact =
+        intact_histories(folder, study, input, done, selected, note);
     for (std::size_t i : selected)
       if (done.table.done(i) && (history_intact.empty() || history_intact[i] ||
                                  done.table.status(i) != SampleStatus::ok))
         ++p.already_done;
       else
         p.todo.push_back(i);
+    // keys.json is what vbi merge rebuilds the plan from: one that no longer gives this plan
+    // (missing, damaged, edited) is written again from these keys, which give it. Last, so that
+    // a resume refused above leaves it as it was.
+    if (!keys_file_gives_plan(folder, plan_json)) {
+      write_keys_file(folder, config);
+      if (note) note(folder + "/keys.json did not give the folder's plan (missing or damaged): "
+                     "written again from these keys");
+    }
   } else {
     // Finished work is never lost: a folder holding a study (or a run) is refused, before
     // anything is created in it, unless overwrite replaces the study.

@@ -295,6 +295,7 @@ TEST_CASE("damaged folders: a refused resume leaves no .vbi.lock, a journal with
   std::vector<std::string> lines = lines_of("ldmg/journal.kept");
   for (std::string& line : lines) line = line.substr(0, line.rfind(",\"crc32\"")) + "}";
   write_lines("ldmg/journal.jsonl", lines);
+  std::ofstream("ldmg/keys.json") << "garbage\n";
   r = run("study" + plan + " --resume --out ldmg");
   INFO(r.out);
   CHECK(r.status == 2);
@@ -302,6 +303,7 @@ TEST_CASE("damaged folders: a refused resume leaves no .vbi.lock, a journal with
   CHECK_THAT(r.out, Catch::StartsWith("vbi: error: --resume = 'ldmg/journal.jsonl': its records "
                                       "carry no checksum"));
   CHECK_FALSE(fs::exists("ldmg/.vbi.lock"));
+  CHECK(slurp("ldmg/keys.json") == "garbage\n");  // a refused resume writes nothing
   // A lock file that was there before a refusal stays.
   std::ofstream("ldmg/.vbi.lock").flush();
   r = run("study" + plan + " --resume --out ldmg");
