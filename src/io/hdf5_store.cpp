@@ -241,7 +241,7 @@ bool SpectraReader::read_rows(std::size_t signal, std::uint64_t start, std::uint
                                    H5P_DEFAULT, values.data()) >= 0;
 }
 
-std::vector<std::pair<std::uint64_t, std::uint64_t>> SpectraReader::damaged_rows() {
+std::vector<std::pair<std::uint64_t, std::uint64_t>> SpectraReader::damaged_rows() const {
   std::vector<bool> damaged_block((n_rows_ + rows_per_block_ - 1) / rows_per_block_, false);
   std::vector<double> values;
   for (std::size_t signal = 0; signal < h_->psd.size(); ++signal)

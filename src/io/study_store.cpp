@@ -93,6 +93,19 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> rows_without_index(
   return ranges;
 }
 
+/// `ranges` sorted and joined where they overlap or touch.
+std::vector<std::pair<std::uint64_t, std::uint64_t>> disjoint(
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges) {
+  std::sort(ranges.begin(), ranges.end());
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> joined;
+  for (const auto& range : ranges)
+    if (!joined.empty() && range.first <= joined.back().second)
+      joined.back().second = std::max(joined.back().second, range.second);
+    else
+      joined.push_back(range);
+  return joined;
+}
+
 }  // namespace
 
 CollectedSamples collect_samples(const std::vector<std::string>& folders, const Study& study,
@@ -125,7 +138,7 @@ CollectedSamples collect_samples(const std::vector<std::string>& folders, const 
         if (verify) {
           const auto psd_damage = reader.damaged_rows();
           damage.insert(damage.end(), psd_damage.begin(), psd_damage.end());
-          std::sort(damage.begin(), damage.end());
+          damage = disjoint(std::move(damage));
         }
         if (!damage.empty())
           c.problems.push_back(path + ": rows " + row_ranges(damage) +

@@ -75,7 +75,7 @@ class SpectraReader {
   static constexpr std::uint64_t unknown_index = ~std::uint64_t{0};
   /// The rows, as ascending disjoint ranges [first, end), of which a stored chunk of some
   /// /psd dataset fails its checksum or cannot be read: every chunk is read once.
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> damaged_rows();
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> damaged_rows() const;
   /// Row `row` of signal `signal` (n_bins values; NaN where there is no spectrum). Valid until
   /// the next call. InputError naming the file and the rows when their chunk fails its checksum.
   const std::vector<double>& row(std::uint64_t row, std::size_t signal);
