@@ -91,7 +91,10 @@ TEST_CASE("ensemble: SIGINT stops cleanly with what is done written, then --resu
           "ens_int", static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // Interrupted once its first chunk is stored: its handlers are installed by then (a fixed delay
+  // can end before a sanitized build on a loaded machine has started its samples).
+  for (int wait = 0; wait < 6000 && count_lines(slurp("ens_int/journal.jsonl")) == 0; ++wait)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
