@@ -19,10 +19,50 @@ std::vector<std::size_t> selection_of(const StudyFolderOptions& options, const S
 
 bool whole(const StudyFolderOptions& options) { return options.selection == "all"; }
 
+/// For a resume: by global index, whether a kept history of the sample is intact in `folder`
+/// (empty when the plan keeps none in HDF5). The journal counts a sample as finished only with
+/// its kept history on disk: a finished sample whose history no file holds intact runs again (its
+/// record stays the one counted; the run again gives the same values and a history that reads).
+std::vector<bool> intact_histories(const std::string& folder, const Study& study,
+                                   const StudyInput& input, const CollectedSamples& done,
+                                   const std::vector<std::size_t>& selected,
+                                   const std::function<void(const std::string&)>& note) {
+  if (!study.plan().keep_histories || history_options(input, 1).format != HistoryFormat::hdf5)
+    return {};
+  KeptHistories kept = kept_histories({folder}, study.plan().n_samples());
+  for (const std::string& problem : kept.unreadable)
+    if (note) note(problem + "; skipped");
+  std::size_t n_lost = 0;
+  std::string first_lost;
+  for (std::size_t i : selected) {
+    if (done.table.status(i) != SampleStatus::ok || kept.intact[i]) continue;
+    if (n_lost++ > 0) continue;
+    const auto why = kept.damaged.find(i);
+    first_lost =
+        why != kept.damaged.end() ? why->second : "sample " + std::to_string(i) + ": in no file";
+  }
+  if (n_lost > 0 && note)
+    note(folder + "/histories: " +
+         (n_lost == 1 ? "the kept history of 1 finished sample is"
+                      : "the kept histories of " + std::to_string(n_lost) +
+                            " finished samples are") +
+         " damaged or missing (" + first_lost + "); " + (n_lost == 1 ? "it runs" : "they run") +
+         " again");
+  return std::move(kept.intact);
+}
+
 }  // namespace
+
+HistoryOptions history_options(const StudyInput& input, int threads) {
+  const RunSpec& sp = input.parameters;
+  return HistoryOptions{
+      sp.ensemble.history_format == "csv" ? HistoryFormat::csv : HistoryFormat::hdf5,
+      sp.ensemble.history_compression, threads};
+}
 
 PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, const Config& config,
                                          const std::string& plan_json, const Study& study,
+                                         const StudyInput& input,
                                          const std::function<void(const std::string&)>& note) {
   const std::string& folder = options.folder;
   const std::vector<std::size_t> selected = selection_of(options, study);
@@ -35,14 +75,25 @@ PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, cons
     check_plan_file(folder, plan_json, "--resume");
     p.lock = std::make_unique<FolderLock>(folder);
     check_plan_file(folder, plan_json, "--resume");
-    const CollectedSamples done = collect_samples({folder}, study, true);
+    const CollectedSamples done = collect_samples({folder}, study, true, true);
     for (const std::string& problem : done.problems)
-      if (note) note(problem + "; its samples run again");
+      if (note) note(problem + "; skipped (a sample without an intact record runs again)");
+    const std::vector<bool> history_intact =
+        intact_histories(folder, study, input, done, selected, note);
     for (std::size_t i : selected)
-      if (done.table.done(i))
+      if (done.table.done(i) && (history_intact.empty() || history_intact[i] ||
+                                 done.table.status(i) != SampleStatus::ok))
         ++p.already_done;
       else
         p.todo.push_back(i);
+    // keys.json is what vbi merge rebuilds the plan from: one that no longer gives this plan
+    // (missing, damaged, edited) is written again from these keys, which give it. Last, so that
+    // a resume refused above leaves it as it was.
+    if (!keys_file_gives_plan(folder, plan_json)) {
+      write_keys_file(folder, config);
+      if (note) note(folder + "/keys.json did not give the folder's plan (missing or damaged): "
+                     "written again from these keys");
+    }
   } else {
     // Finished work is never lost: a folder holding a study (or a run) is refused, before
     // anything is created in it, unless overwrite replaces the study.
@@ -63,12 +114,9 @@ PreparedStudyFolder prepare_study_folder(const StudyFolderOptions& options, cons
 std::unique_ptr<StudyStoreWriter> make_study_store(const std::string& folder,
                                                    const std::string& writer, const Study& study,
                                                    const StudyInput& input, int threads) {
-  const RunSpec& sp = input.parameters;
-  return std::make_unique<StudyStoreWriter>(
-      folder, writer, study, Study::chunk_size(threads),
-      HistoryOptions{sp.ensemble.history_format == "csv" ? HistoryFormat::csv : HistoryFormat::hdf5,
-                     sp.ensemble.history_compression, threads},
-      sp.ensemble.spectra_compression);
+  return std::make_unique<StudyStoreWriter>(folder, writer, study, Study::chunk_size(threads),
+                                            history_options(input, threads),
+                                            input.parameters.ensemble.spectra_compression);
 }
 
 StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const Study& study,
@@ -79,7 +127,10 @@ StudyFolderReport finish_study_folder(const StudyFolderOptions& options, const S
   const std::vector<std::size_t> selected = selection_of(options, study);
   const StudyPlan& plan = study.plan();
   StudyFolderReport report;
-  const CollectedSamples samples = collect_samples({options.folder}, study, false, phases);
+  // A resumed folder holds the stores of earlier sessions: verified again, so that a record the
+  // preparation found damaged (and ran again) is not the one the outputs read.
+  const CollectedSamples samples =
+      collect_samples({options.folder}, study, false, options.resume, phases);
   if (whole(options)) {
     report.texts = write_outputs(options.folder, study, input, samples, options.threads, phases);
     report.wrote_outputs = true;
@@ -117,7 +168,7 @@ StudyFolderReport run_study_folder(const StudyFolderOptions& options, const Conf
   const double cpu_start = process_cpu_seconds();
   const std::string plan_json = ensemble_plan_json(config);
   const PreparedStudyFolder prepared =
-      prepare_study_folder(options, config, plan_json, study, hooks.note);
+      prepare_study_folder(options, config, plan_json, study, input, hooks.note);
   const std::size_t n_selected =
       options.selected.empty() ? study.plan().n_samples() : options.selected.size();
   if (hooks.started) hooks.started(prepared.todo.size(), n_selected, prepared.already_done);

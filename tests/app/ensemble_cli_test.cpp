@@ -91,7 +91,10 @@ TEST_CASE("ensemble: SIGINT stops cleanly with what is done written, then --resu
           "ens_int", static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // Interrupted once its first chunk is stored: its handlers are installed by then (a fixed delay
+  // can end before a sanitized build on a loaded machine has started its samples).
+  for (int wait = 0; wait < 6000 && count_lines(slurp("ens_int/journal.jsonl")) == 0; ++wait)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -247,16 +250,16 @@ TEST_CASE("ensemble --resume: damaged plan.json and journal lines are refused or
     CHECK(r.status == 2);
     CHECK_THAT(r.out, Catch::Contains("plan.json is not a valid plan"));
   }
-  // Tampered lines ({}, an index past the plan, a spectra reference to another sample's row, a
-  // duplicate) are skipped and those samples run again; a line cut mid-way is cut back. The
-  // result equals the uninterrupted run.
+  // Tampered lines ({}, an index past the plan, a spectra reference edited to another sample's
+  // row: its checksum fails, a duplicate) are skipped and those samples run again; a line cut
+  // mid-way is cut back. The result equals the uninterrupted run.
   fresh_copy();
   std::system(
       "head -n 5 ens_ref/journal.jsonl > ens_tamper/journal.jsonl && "
       "echo '{}' >> ens_tamper/journal.jsonl && "
       "echo '{\"index\":99999,\"status\":\"ok\",\"message\":\"\",\"speed\":20,"
       "\"indicators\":[1,1,1,1],\"draws\":[20],\"psd\":[[],[]]}' >> ens_tamper/journal.jsonl && "
-      "sed -n 6p ens_ref/journal.jsonl | sed 's/,[0-9]*\\]}$/,0]}/' >> "
+      "sed -n 6p ens_ref/journal.jsonl | sed 's/,[0-9]*\\],\"crc32\"/,0],\"crc32\"/' >> "
       "ens_tamper/journal.jsonl && "
       "head -n 2 ens_ref/journal.jsonl >> ens_tamper/journal.jsonl && "
       "sed -n 7p ens_ref/journal.jsonl | head -c 40 >> ens_tamper/journal.jsonl");
