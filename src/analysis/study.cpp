@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
 #include <random>
+#include <unordered_map>
 
 #include "vbi/analysis/approach.hpp"
 #include "vbi/analysis/crossing.hpp"
@@ -28,6 +30,16 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 bool same_beam(const BeamSpec& a, const BeamSpec& b) { return a == b; }
 
+/// Equal for cells of the same structure (same_structure): the beam's hash with the damping's.
+std::size_t structure_hash(const Scenario& s) {
+  std::size_t h = structure_hash(s.beam);
+  const double zeta = s.damping.damping_ratio == 0.0 ? 0.0 : s.damping.damping_ratio;  // -0 as +0
+  for (const std::size_t v : {std::hash<double>{}(zeta), static_cast<std::size_t>(s.damping.mode_i),
+                              static_cast<std::size_t>(s.damping.mode_j)})
+    h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h;
+}
+
 }  // namespace
 
 bool same_structure(const Scenario& a, const Scenario& b) {
@@ -36,12 +48,23 @@ bool same_structure(const Scenario& a, const Scenario& b) {
 }
 
 std::vector<std::size_t> structure_indices(const std::vector<Scenario>& cells) {
+  // Each cell is compared only with the first cell of each structure of its hash, not with every
+  // cell before it: linear in the cells for any number of distinct structures.
+  std::unordered_map<std::size_t, std::vector<std::size_t>> first_cells;  // hash -> first cells
   std::vector<std::size_t> index;
+  index.reserve(cells.size());
   std::size_t n_distinct = 0;
   for (std::size_t c = 0; c < cells.size(); ++c) {
-    std::size_t k = 0;
-    while (k < c && !same_structure(cells[k], cells[c])) ++k;
-    index.push_back(k < c ? index[k] : n_distinct++);
+    std::vector<std::size_t>& candidates = first_cells[structure_hash(cells[c])];
+    const auto same = std::find_if(candidates.begin(), candidates.end(), [&](std::size_t k) {
+      return same_structure(cells[k], cells[c]);
+    });
+    if (same != candidates.end()) {
+      index.push_back(index[*same]);
+    } else {
+      candidates.push_back(c);
+      index.push_back(n_distinct++);
+    }
   }
   return index;
 }

@@ -346,7 +346,7 @@ RunParameters cell_with(const RunParameters& base, const Config& config,
     if (const CellValue* v = value_of(info.key)) {
       set(*v);
       reread = reread || info.sets_other_keys;
-    } else if (reread && config.has(info.key)) {
+    } else if (reread && config.has(info.key) && !is_study_setting(info.key)) {
       list.set(info.key, config.text(info.key));
     }
   }
@@ -424,7 +424,19 @@ ExactLevels exact;
   RunParameters base_parameters = p;
   base_parameters.traffic_count = 0;
   const Scenario base = to_scenario(base_parameters);
+  // A cell's keys are its crossing's: without the study's lists (the levels, their labels, the
+  // ensemble.* shorthand's), each of which grows with the plan, so that the cells' keys grow
+  // linearly with the cells, not with their square.
+  RunParameters crossing_keys = p;
+  crossing_keys.study_levels.clear();
+  crossing_keys.study_labels.clear();
+  crossing_keys.ensemble_damping_ratios.clear();
+  crossing_keys.ensemble_speeds.clear();
+  crossing_keys.ensemble_vehicles.clear();
+  crossing_keys.ensemble_road_classes.clear();
   auto cell_parameters = std::make_shared<std::vector<RunParameters>>();
+  cell_parameters->reserve(static_cast<std::size_t>(n_cells));
+  in.cells.reserve(static_cast<std::size_t>(n_cells));
   for (std::size_t g = 0; g < plan.n_groups(); ++g) {
     const std::vector<std::size_t> levels = plan.axis_levels(g);
     for (std::size_t l = 0; l < plan.n_levels(); ++l) {
@@ -437,7 +449,7 @@ ExactLevels exact;
                         plan.condition.key, plan.condition.values[l],
                         exact_level(exact, plan.condition.key, l)});
       try {
-        RunParameters cp = cell_with(p, config, values);
+        RunParameters cp = cell_with(crossing_keys, config, values);
         Scenario s = same_road_keys(cp, p) ? to_scenario(cp, base.road) : to_scenario(cp);
         if (vehicle_of(s) == nullptr)
           throw InputError("vehicle.model", cp.vehicle_model,

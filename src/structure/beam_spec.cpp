@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <string>
 
@@ -75,6 +76,64 @@ bool operator==(const BeamSpec& a, const BeamSpec& b) {
          same_list(a.damage, b.damage) && same_list(a.mass_damage, b.mass_damage) &&
          same(a.stiffness_profile, b.stiffness_profile) && same(a.mass_profile, b.mass_profile) &&
          same_list(a.support_damage, b.support_damage);
+}
+
+namespace {
+/// Folds values into a 64-bit hash (the boost::hash_combine mixing, widened to 64 bits).
+class HashFold {
+ public:
+  void add(std::size_t v) { h_ ^= v + 0x9e3779b97f4a7c15ULL + (h_ << 6) + (h_ >> 2); }
+  // Equal doubles must hash alike: -0 == +0, so both fold as +0.
+  void add(double x) { add(std::hash<double>{}(x == 0.0 ? 0.0 : x)); }
+  void add(const std::vector<double>& xs) {
+    add(xs.size());
+    for (double x : xs) add(x);
+  }
+  void add(const SupportCondition& c) {
+    add(static_cast<std::size_t>(c.kind));
+    add(c.stiffness);
+  }
+  void add(const std::vector<DamageRange>& ranges) {
+    add(ranges.size());
+    for (const DamageRange& r : ranges) {
+      add(r.x_begin);
+      add(r.x_end);
+      add(r.stiffness_factor);
+    }
+  }
+  std::size_t value() const { return h_; }
+
+ private:
+  std::size_t h_ = 0;
+};
+}  // namespace
+
+std::size_t structure_hash(const BeamSpec& spec) {
+  HashFold h;
+  h.add(spec.span_lengths);
+  h.add(static_cast<std::size_t>(spec.elements_per_span));
+  h.add(spec.youngs_modulus);
+  h.add(spec.second_moment_of_area);
+  h.add(spec.mass_per_length);
+  h.add(spec.supports.size());
+  for (const Support& s : spec.supports) {
+    h.add(s.x);
+    h.add(s.vertical);
+    h.add(s.rotational);
+  }
+  h.add(spec.damage);
+  h.add(spec.mass_damage);
+  for (const FactorProfile* profile : {&spec.stiffness_profile, &spec.mass_profile}) {
+    h.add(profile->x);
+    h.add(profile->factor);
+  }
+  h.add(spec.support_damage.size());
+  for (const SupportDamage& d : spec.support_damage) {
+    h.add(static_cast<std::size_t>(d.support));
+    h.add(static_cast<std::size_t>(d.rotational));
+    h.add(d.factor);
+  }
+  return h.value();
 }
 
 double FactorProfile::mean(double a, double b) const {

@@ -21,10 +21,15 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
   node_x_.push_back(0.0);
   bool split = false;
   double x0 = 0.0;
+  const auto support_after = [](double x, const Support& s) { return x < s.x; };
   for (double span : spec_.span_lengths) {
     std::vector<double> breaks{x0};
-    for (const Support& s : supports_)
-      if (s.x > x0 + coincident && s.x < x0 + span - coincident) breaks.push_back(s.x);
+    // The supports are ordered by x: those strictly inside the span are one run of them, found
+    // by bisection, so that many spans and supports mesh in O(S log S), not O(S^2).
+    for (auto s = std::upper_bound(supports_.begin(), supports_.end(), x0 + coincident,
+                                   support_after);
+         s != supports_.end() && s->x < x0 + span - coincident; ++s)
+      breaks.push_back(s->x);
     breaks.push_back(x0 + span);
     split = split || breaks.size() > 2;
     for (std::size_t p = 0; p + 1 < breaks.size(); ++p) {
@@ -54,14 +59,21 @@ BeamStructure::BeamStructure(const BeamSpec& spec) : spec_(spec) {
                                                             node_x_[e], node_x_[e + 1]);
   }
 
-  // The node of each support (supports are ordered and distinct, so nodes are too).
+  // The node of each support (supports are ordered and distinct, so nodes are too): the nearest
+  // by bisection of the ordered nodes. |node - x| falls to the first node >= x and rises after
+  // it, so the nearest is that node or the one before; on equal distances the leftmost, the node
+  // a scan from the left would keep.
   std::vector<int>& support_node = support_node_;
   support_node.assign(supports_.size(), 0);
   for (std::size_t i = 0; i < supports_.size(); ++i) {
-    const auto it = std::min_element(node_x_.begin(), node_x_.end(), [&](double a, double b) {
-      return std::abs(a - supports_[i].x) < std::abs(b - supports_[i].x);
-    });
-    support_node[i] = static_cast<int>(it - node_x_.begin());
+    const double x = supports_[i].x;
+    const auto distance = [x](std::vector<double>::const_iterator node) {
+      return std::abs(*node - x);
+    };
+    auto it = std::lower_bound(node_x_.cbegin(), node_x_.cend(), x);
+    if (it == node_x_.cend() || (it != node_x_.cbegin() && distance(it - 1) <= distance(it))) --it;
+    while (it != node_x_.cbegin() && distance(it - 1) == distance(it)) --it;
+    support_node[i] = static_cast<int>(it - node_x_.cbegin());
   }
 
   // DOF map: a fixed direction removes its DOF; free and spring directions keep it.

@@ -5,6 +5,7 @@
 /// rotational condition; damage as factors on EJ and μ over ranges or as profiles of x, and as
 /// changes of a bearing's stiffness. docs/theory.md §2.4–2.5.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -100,5 +101,9 @@ std::string to_string(const SupportCondition& condition);
 /// Field-by-field equality (two specs that build the same structure).
 bool operator==(const BeamSpec& a, const BeamSpec& b);
 inline bool operator!=(const BeamSpec& a, const BeamSpec& b) { return !(a == b); }
+
+/// A hash of every field operator== compares, equal for equal specs (+0 and -0 hash alike), so
+/// that many specs are told apart in one pass instead of each compared with every other.
+std::size_t structure_hash(const BeamSpec& spec);
 
 }  // namespace vbi
