@@ -4,6 +4,7 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "command_line.hpp"
 #include "commands.hpp"
@@ -57,8 +58,16 @@ int main(int argc, char* argv[]) {
   } catch (const vbi::NumericalError& e) {
     std::cerr << "vbi: numerical failure: " << e.what() << "\n";
     return 3;
+  } catch (const std::bad_alloc&) {
+    // Every input whose cost can be known is refused before it is paid (exit 2): running out of
+    // memory is a cost vbi did not foresee.
+    std::cerr << "vbi: internal error: out of memory (std::bad_alloc), a cost vbi did not "
+                 "estimate before paying it; please report the command that caused it\n";
+    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "vbi: error: " << e.what() << "\n";
+    // Input errors are InputError or SpecError (exit 2): anything else is a bug in vbi.
+    std::cerr << "vbi: internal error: " << e.what()
+              << " (a fault of vbi, not of the input; please report the command that caused it)\n";
     return 1;
   }
 }

@@ -31,7 +31,7 @@ int merge_command(const CommandLine& cl) {
       throw InputError("vbi merge", folder, "is not a folder (a study folder to merge)");
   // The plan, from the first folder's keys; every folder must hold the same plan and version.
   const Config config = read_keys_file(cl.folders.front());
-  const StudyInput input = read_study(config);
+  const StudyInput input = read_study(config, cl.limits.max_memory_bytes);
   check_study_fits(cl.limits, input, cl.threads);
   const Study study = make_study(input);
   check_study_results_fit(cl.limits, study, input);

@@ -157,7 +157,11 @@ Config Config::from_sources(const std::optional<std::string>& config_file,
       std::string value = o.value.empty() ? std::string() : trim(o.value.front());
       if (const ParameterInfo* info = parameter_info(key); info && info->is_file_path)
         value = path_from_config_folder(key, value, *config_file, location);
-      config.set(key, value);
+      try {
+        config.set(key, value);
+      } catch (const InputError& e) {
+        throw e.at(location);
+      }
       config.origins_[key] = {*config_file, line};
     }
   }
@@ -201,11 +205,38 @@ std::string removed_key_reason(const std::string& key) {
   return "";
 }
 
+namespace {
+
+/// `text` with every byte past ASCII shown as \xNN: a value that is not UTF-8 cannot be echoed.
+std::string ascii_escaped(const std::string& text) {
+  static const char* const hex = "0123456789abcdef";
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x80) {
+      out += c;
+    } else {
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void Config::set(const std::string& key, const std::string& value) {
   // Keys that were removed, with what replaced them: one line that says so, not "unknown".
   if (const std::string reason = removed_key_reason(key); !reason.empty())
     throw InputError(key, value, reason);
   if (!is_key(key)) throw InputError(key, value, unknown_key_reason(key));
+  // Every value is recorded in keys.json and run.json, which are UTF-8 (a file name in another
+  // encoding failed there, after the run, with the JSON library's text).
+  if (!is_utf8(value))
+    throw InputError(key, ascii_escaped(value),
+                     "is not UTF-8 text: every value is recorded in keys.json and run.json, which "
+                     "are UTF-8; give the value (a file name: rename the file) in UTF-8");
   // An empty value is kept: the key's declaration decides what it means (an empty list is refused
   // where levels are needed, an optional number is unset), never a silent default.
   values_[key] = trim(value);

@@ -242,8 +242,9 @@ void declare_road(ParameterList& l, RunParameters& p) {
   l.add_choice("road.class", p.road_class,
                "ISO 8608 class (geometric-mean G_d(n0) of the class unless road.psd_level is set)",
                road_classes);
-  l.add("road.psd_level", p.road_psd_level, "m^3", "G_d(n0 = 0.1 cycles/m), overrides the class",
-        Range::positive(), "");
+  l.add("road.psd_level", p.road_psd_level, "m^3",
+        "G_d(n0 = 0.1 cycles/m), overrides the class (class H: 0.262 m^3)", {0.0, 1.0, true},
+        "");
   l.add("road.seed", p.iso.seed, "", "random seed of the profile (std::mt19937_64)",
         Range::non_negative());
   l.add("road.n_min", p.iso.n_min, "cycles/m", "lowest spatial frequency of the ISO profile",
@@ -255,7 +256,7 @@ void declare_road(ParameterList& l, RunParameters& p) {
   l.add_file("road.file", p.road_file,
         "CSV with header x_m,elevation_m, x in bridge coordinates, linear interpolation");
   l.add("road.footprint", p.road_footprint, "m", "tyre-patch moving-average length (0.24 is usual)",
-        Range::non_negative());
+        {0.0, 10.0});
 }
 
 void declare_solver(ParameterList& l, RunParameters& p) {
@@ -266,7 +267,7 @@ void declare_solver(ParameterList& l, RunParameters& p) {
   l.add("solver.dt", p.dt, "s", "time step (for ida: output interval)", Range::positive());
   l.add("solver.theta", p.wilson.theta, "",
         "Wilson theta (>= (1+sqrt(3))/2 for unconditional stability; 1.420815 is optimal)",
-        Range::at_least(WilsonTheta::stability_limit()));
+        Range{WilsonTheta::stability_limit(), WilsonTheta::largest_theta()});
   l.add("solver.newmark_beta", p.newmark.beta, "", "Newmark beta", {0.0, 1.0});
   l.add("solver.newmark_gamma", p.newmark.gamma, "", "Newmark gamma (gamma < 1/2 is unstable)",
         {0.5, 1.0});

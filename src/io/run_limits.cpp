@@ -66,7 +66,7 @@ void check_study_results_fit(const RunLimits& limits, const Study& study, const 
 namespace {
 
 StudyInput read_fitting_study(const Config& config, const RunLimits& limits, int threads) {
-  StudyInput input = with_key_locations(config, [&] { return read_study(config); });
+  StudyInput input = with_key_locations(config, [&] { return read_study(config, limits.max_memory_bytes); });
   check_study_fits(limits, input, threads);
   return input;
 }

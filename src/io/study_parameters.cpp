@@ -11,6 +11,7 @@
 
 #include "ensemble_shorthand.hpp"
 #include "vbi/analysis/recorded_columns.hpp"
+#include "vbi/analysis/run_estimate.hpp"
 #include "vbi/core/number_format.hpp"
 
 namespace vbi {
@@ -354,6 +355,42 @@ RunParameters cell_with(const RunParameters& base, const Config& config,
   return cp;
 }
 
+/// Refuses, before any cell is built, a plan whose cells and bridges would not fit in
+/// `max_memory_bytes` [B] (planning_bytes), naming the entry with the most values. The bridges
+/// are counted as the cells that differ in a bridge key (an upper bound of the distinct ones),
+/// each of the size of `base`'s.
+void check_planning_fits(const RunParameters& p, const StudyPlan& plan, const Scenario& base,
+                         double n_cells, double max_memory_bytes) {
+  double structures = plan.condition.bridge_only ? static_cast<double>(plan.n_levels()) : 1.0;
+  std::string entry = p.study_condition.empty() ? "ensemble.damping_ratios" : "study.levels";
+  std::size_t most = plan.n_levels();
+  for (const StudyAxis& a : plan.axes) {
+    if (a.bridge_only) structures *= static_cast<double>(a.values.size());
+    if (a.values.size() > most) {
+      most = a.values.size();
+      entry = "study.axis." + a.key;
+    }
+  }
+  double bridge_bytes = 0.0;
+  try {
+    bridge_bytes = estimate_run(base).bridge_bytes;
+  } catch (const SpecError&) {
+    // A step the base's crossing refuses: each cell's own checks name it; its bridge is then
+    // counted by the cells' check (check_study_fits).
+  }
+  const double bytes = planning_bytes(n_cells, structures, bridge_bytes);
+  if (bytes <= max_memory_bytes) return;
+  const auto gib = [](double b) { return format_number(std::round(b / (1u << 30) * 100) / 100); };
+  throw InputError(entry, std::to_string(most) + " values",
+                   "planning the study's " + std::to_string(static_cast<std::size_t>(n_cells)) +
+                       " cells would need about " + gib(bytes) + " GiB (8 KiB a cell; " +
+                       std::to_string(static_cast<std::size_t>(structures)) +
+                       " bridges x " + format_number(std::round(bridge_bytes / 1024)) +
+                       " KiB) before any crossing runs; the limit is " + gib(max_memory_bytes) +
+                       " GiB (--max-memory): give fewer values or a smaller bridge, or raise "
+                       "--max-memory");
+}
+
 /// `error` naming the study entry that set the refused value, if one of `values` did.
 InputError naming_entry(const InputError& error, const std::vector<CellValue>& values) {
   for (const CellValue& v : values)
@@ -364,7 +401,11 @@ InputError naming_entry(const InputError& error, const std::vector<CellValue>& v
 
 }  // namespace
 
-StudyInput read_study(const Config& config) {
+double planning_bytes(double cells, double structures, double bridge_bytes) {
+  return 8192.0 * cells + structures * bridge_bytes;
+}
+
+StudyInput read_study(const Config& config, double max_memory_bytes) {
   StudyInput in;
   in.parameters = read_parameters(config);
   const RunParameters& p = in.parameters;
@@ -424,6 +465,7 @@ ExactLevels exact;
   RunParameters base_parameters = p;
   base_parameters.traffic_count = 0;
   const Scenario base = to_scenario(base_parameters);
+  check_planning_fits(p, plan, base, n_cells, max_memory_bytes);
   // A cell's keys are its crossing's: without the study's lists (the levels, their labels, the
   // ensemble.* shorthand's), each of which grows with the plan, so that the cells' keys grow
   // linearly with the cells, not with their square.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string_view>
@@ -28,7 +29,10 @@ constexpr std::size_t max_period_samples = std::size_t{1} << 26;
 /// Number of samples x_begin + i dx, i = 0 .. n-1, whose last one reaches x_end. The tolerance
 /// keeps a range that is a multiple of dx from getting an extra sample through rounding.
 std::size_t samples_covering(double span, double dx) {
-  return static_cast<std::size_t>(std::ceil(span / dx - 1e-9)) + 1;
+  const double n = std::ceil(span / dx - 1e-9) + 1.0;
+  // Past 2^53 the count is not representable (a 1e308 m footprint's range came back as 1 sample);
+  // any such count is past max_period_samples, which the callers refuse.
+  return n < 9e15 ? static_cast<std::size_t>(n) : std::numeric_limits<std::size_t>::max();
 }
 
 void check_range(double x_begin, double x_end) {

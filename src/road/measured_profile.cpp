@@ -29,7 +29,17 @@ SampledProfile resample(const MeasuredProfile& profile, double x_begin, double x
   const double span = x_end - x_begin;
   // Samples x_begin + i dx whose last one reaches x_end; the tolerance keeps a range that is a
   // multiple of dx from getting an extra sample through rounding.
-  const std::size_t n_intervals = static_cast<std::size_t>(std::ceil(span / dx - 1e-9));
+  const double intervals = std::ceil(span / dx - 1e-9);
+  // As many samples as an ISO 8608 period may hold (2^26, 512 MiB): road.dx = 1e-9 m over a
+  // crossing's road asked for 10^10 of them (bad_alloc).
+  constexpr double max_samples = 67108864.0;
+  if (!(intervals + 1.0 <= max_samples))
+    throw SpecError("road.dx", format_number(dx),
+                    "the measured road resampled over the run's " + format_number(span) +
+                        " m would need " + format_number(intervals + 1.0) +
+                        " samples; at most 67108864 (road.dx >= " +
+                        format_number(span / (max_samples - 1.0)) + " m)");
+  const std::size_t n_intervals = static_cast<std::size_t>(intervals);
   const double grid_dx = span / static_cast<double>(n_intervals);
   std::vector<double> resampled(n_intervals + 1);
   std::size_t j = 0;  // data interval [xs[j], xs[j+1]] holding the current grid point

@@ -9,11 +9,12 @@ namespace vbi {
 double WilsonTheta::stability_limit() { return 0.5 * (1.0 + std::sqrt(3.0)); }
 
 WilsonTheta::WilsonTheta(double theta) : theta_(theta) {
-  if (!(theta >= stability_limit()) || !std::isfinite(theta))
+  if (!(theta >= stability_limit() && theta <= largest_theta()))
     throw PreconditionError(
         "WilsonTheta", format_number(theta),
         "Wilson-theta is unconditionally stable only for theta >= (1+sqrt(3))/2 = " +
-            format_number(stability_limit()) + " (1.420815 is optimal)");
+            format_number(stability_limit()) + " (1.420815 is optimal), and theta <= " +
+            format_number(largest_theta()));
 }
 
 void WilsonTheta::resume(SecondOrderSystem& system, State& state) {

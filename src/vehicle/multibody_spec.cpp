@@ -61,6 +61,14 @@ void check_positive(const MultibodySpec& spec, const std::string& section, const
                 std::string("must be > 0 [") + unit + "]");
 }
 
+/// A mass [kg] or inertia [kg m^2] whose weight is a finite number (vehicle.hpp).
+void check_mass(const MultibodySpec& spec, const std::string& section, const char* key,
+                double value, const char* unit) {
+  if (!(value <= max_vehicle_mass))
+    throw fault(spec, section, std::string(key) + " = " + format_number(value),
+                std::string("must be <= ") + format_number(max_vehicle_mass) + " [" + unit + "]");
+}
+
 void check_non_negative(const MultibodySpec& spec, const std::string& section, const char* key,
                         double value, const char* unit) {
   if (!(value >= 0.0) || !std::isfinite(value))
@@ -124,13 +132,18 @@ void validate(const MultibodySpec& spec) {
     throw fault(spec, "body.*", "", "the vehicle needs at least one [body.NAME] section");
   if (spec.axles.empty())
     throw fault(spec, "axle.*", "", "the vehicle needs at least one [axle.NAME] section");
+  if (spec.axles.size() > max_vehicle_axles)
+    throw fault(spec, "axle.*", std::to_string(spec.axles.size()) + " axles",
+                "at most " + std::to_string(max_vehicle_axles) + " axles");
   std::set<std::string> names;
   for (const BodySpec& b : spec.bodies) {
     const std::string section = "body." + b.name;
     if (!names.insert(b.name).second)
       throw fault(spec, section, "", "a second body of that name: names must be unique");
     check_positive(spec, section, "mass", b.mass, "kg");
+    check_mass(spec, section, "mass", b.mass, "kg");
     check_non_negative(spec, section, "pitch_inertia", b.pitch_inertia, "kg m^2");
+    check_mass(spec, section, "pitch_inertia", b.pitch_inertia, "kg m^2");
     if (!(b.rear <= b.x && b.x <= b.front))
       throw fault(spec, section, "x = " + format_number(b.x),
                   "the centre of mass must lie within the body: rear <= x <= front (" +
@@ -140,6 +153,7 @@ void validate(const MultibodySpec& spec) {
     const std::string section = "axle." + a.name;
     check_on_body(spec, section, a.body, a.x, "body");
     check_positive(spec, section, "mass", a.mass, "kg");
+    check_mass(spec, section, "mass", a.mass, "kg");
     check_positive(spec, section, "suspension_stiffness", a.suspension_stiffness, "N/m");
     check_non_negative(spec, section, "suspension_damping", a.suspension_damping, "N s/m");
     check_positive(spec, section, "tyre_stiffness", a.tyre_stiffness, "N/m");

@@ -21,6 +21,37 @@ void validate(const VehicleSpec& spec) {
     return SpecError("vehicle.axle_offsets", value, allowed);
   };
   if (spec.axles.empty()) throw offsets_error("", "the vehicle needs at least one axle");
+  // The vehicle's matrices are dense: 10^5 axles would take 80 GB each (bad_alloc).
+  if (spec.axles.size() > max_vehicle_axles)
+    throw offsets_error(std::to_string(spec.axles.size()) + " axles",
+                        "at most " + std::to_string(max_vehicle_axles) + " axles");
+  // Masses whose weight is a finite number, so that the static loads are too (a 1e308 kg body
+  // made them NaN).
+  const auto check_mass = [](const char* key, double m, const char* unit) {
+    if (!(m <= max_vehicle_mass))
+      throw SpecError(key, format_number(m),
+                      std::string("must be > 0 and <= ") + format_number(max_vehicle_mass) +
+                          " [" + unit + "]");
+  };
+  check_mass("vehicle.body_mass", spec.body_mass, "kg");
+  if (spec.pitch) check_mass("vehicle.body_pitch_inertia", spec.body_pitch_inertia, "kg m^2");
+  for (const Axle& a : spec.axles) {
+    check_mass("vehicle.axle_mass", a.unsprung_mass, "kg");
+    // A tyre and its suspension in series: K_v's eigenvalues are then about k_t and k_s, and the
+    // mechanism test (the smallest above 1e-10 of the largest) would take a ratio past 1e10 for a
+    // body free to move. Within 1e9 that test keeps a decade of margin.
+    const double ratio = a.tyre_stiffness / a.suspension_stiffness;
+    if (!(ratio <= max_stiffness_ratio && ratio >= 1.0 / max_stiffness_ratio)) {
+      const bool tyre = ratio > 1.0;
+      throw SpecError(tyre ? "vehicle.tyre_stiffness" : "vehicle.suspension_stiffness",
+                      format_number(tyre ? a.tyre_stiffness : a.suspension_stiffness),
+                      std::string("is ") + format_number(tyre ? ratio : 1.0 / ratio) +
+                          " times the " + (tyre ? "suspension" : "tyre") + " stiffness (" +
+                          format_number(tyre ? a.suspension_stiffness : a.tyre_stiffness) +
+                          " N/m); the two must lie within a factor 1e9 of each other, past which "
+                          "the vehicle's stiffness matrix is singular to double precision [N/m]");
+    }
+  }
   if (!spec.pitch && spec.axles.size() != 1)
     throw offsets_error(std::to_string(spec.axles.size()) + " axles",
                         "a vehicle without pitch has exactly one axle");

@@ -13,6 +13,10 @@ namespace vbi {
 /// `text` without leading and trailing blanks (space, tab, CR, LF).
 std::string trim(const std::string& text);
 
+/// Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or code points past
+/// U+10FFFF), as JSON text must be.
+bool is_utf8(const std::string& text);
+
 /// The trimmed `text` as a finite decimal number (std::strtod, hexadecimal refused), or nullopt.
 std::optional<double> as_finite_number(const std::string& text);
 

@@ -5,6 +5,7 @@
 /// `[study.noise_density]` (each entry names a key or a signal), and the `ensemble.*` shorthands.
 /// Every cell's scenario is made here from the keys, so an axis can be any declared key.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,17 @@ struct StudyInput {
 
 /// Reads the study of `config`. Throws InputError naming the key for anything the plan cannot
 /// be: an axis over an unknown key or a value the key refuses, a condition with one level, a
-/// distribution with invalid parameters, a draw over a key that is not a number, ...
-StudyInput read_study(const Config& config);
+/// distribution with invalid parameters, a draw over a key that is not a number, ... and, before
+/// any cell is built, for a plan whose cells and bridges are estimated (planning_bytes) above
+/// `max_memory_bytes` [B], with the estimate.
+StudyInput read_study(const Config& config,
+                      double max_memory_bytes = std::numeric_limits<double>::infinity());
+
+/// What planning a study holds in memory until it ends [B]: per cell its keys, scenario and
+/// signal catalogue (8 KiB, measured on the seed study: 1.5 GiB for 10^5 cells of as many
+/// bridges), and one bridge per distinct structure (estimate_run's bytes of the bridge).
+/// `structures` is the number of distinct bridges (at most the cells).
+double planning_bytes(double cells, double structures, double bridge_bytes);
 
 /// The Study of `input` (its cells, draws and PSD settings). A SpecError of the plan becomes the
 /// InputError naming the key the user wrote (ensemble.signals when the signals came from the

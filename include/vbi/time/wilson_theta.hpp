@@ -19,6 +19,9 @@ class WilsonTheta final : public Integrator {
  public:
   static constexpr double default_theta = 1.420815;  ///< = WilsonOptions{}.theta
   static double stability_limit();                   ///< (1 + √3)/2
+  /// 10: past θ ≈ 2 the method only loses accuracy (its period error grows with θ), and a θ of
+  /// 1e308 made τ = θΔt infinite; a larger θ is a typing error.
+  static double largest_theta() { return 10.0; }
 
   /// Precondition (PreconditionError): θ at or above the stability limit.
   explicit WilsonTheta(double theta = default_theta);

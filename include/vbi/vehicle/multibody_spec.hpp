@@ -85,6 +85,11 @@ struct MultibodySpec {
   double gravity = 9.81;  ///< g [m/s^2]
 };
 
+/// The most axles (or wheels) of a vehicle: its matrices are dense and grow with their square.
+constexpr std::size_t max_vehicle_axles = 1000;
+/// The largest mass [kg] or pitch inertia [kg m^2] of a vehicle: its weight stays finite.
+constexpr double max_vehicle_mass = 1e12;
+
 /// Checks what the fields cannot say alone: names unique and resolvable, a hinge or spring
 /// within the extent of both its bodies, an axle on a known body, positive masses and
 /// stiffnesses, at least one axle, no two axles at the same x. Throws

@@ -44,9 +44,15 @@ struct VehicleSpec {
   std::shared_ptr<const MultibodySpec> multibody;
 };
 
+/// The largest ratio of an axle's tyre and suspension stiffnesses (either way round).
+constexpr double max_stiffness_ratio = 1e9;
+
 /// The invariants between the fields (axle count and pitch, offsets decreasing, centre of mass
-/// between the axles): SpecError(vehicle_axle_offsets); a multibody vehicle: validate() of
-/// multibody_spec.hpp. Single values are checked by io/.
+/// between the axles): SpecError(vehicle_axle_offsets); masses within max_vehicle_mass
+/// (vehicle.body_mass, vehicle.body_pitch_inertia, vehicle.axle_mass); an axle's tyre and
+/// suspension within max_stiffness_ratio of each other (vehicle.tyre_stiffness or
+/// vehicle.suspension_stiffness); a multibody vehicle: validate() of multibody_spec.hpp. Single
+/// values are checked by io/.
 void validate(const VehicleSpec& spec);
 
 /// The rigid body on N axles as multibody data: body "body" with its centre of mass at x = 0,
