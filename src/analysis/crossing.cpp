@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "vbi/analysis/approach.hpp"
+#include "vbi/analysis/contact_accuracy.hpp"
 #include "vbi/analysis/growth_guard.hpp"
 #include "vbi/analysis/static_start.hpp"
 #include "vbi/core/error.hpp"
@@ -275,6 +276,7 @@ CrossingResult simulate_crossing(const Bridge& bridge, const Scenario& s, const 
   }
   result.end_time = crossing_end_time(s);
   wheel_path(s, result.end_time);  // refuses a run that outlasts a braking vehicle's stop
+  if (traffic != nullptr) check_contact_resolved(s, *traffic, result.end_time);
   const long n_steps = step_count(result.end_time, s.solver.dt);
   std::unique_ptr<Integrator> integrator = checked_integrator(s, *system);
 
