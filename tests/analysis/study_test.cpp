@@ -194,6 +194,40 @@ TEST_CASE("study: bad plans are one line naming the study key", "[analysis][stud
   CHECK_THAT(refused(Keys{{"study.band", "6:4"}}), Catch::StartsWith("study.band"));
 }
 
+TEST_CASE("study: the structures of cells in order of first appearance, -0 as +0",
+          "[analysis][study]") {
+  std::vector<Scenario> cells(6);
+  cells[0].damping.damping_ratio = 0.0;
+  cells[1].damping.damping_ratio = 0.05;
+  cells[2].damping.damping_ratio = -0.0;  // == 0.0: the first cell's structure
+  cells[3].beam.damage = {{1.0, 2.0, 0.5}};
+  cells[4].damping.damping_ratio = 0.05;
+  cells[5].beam.span_lengths = {15.0, 15.0};
+  CHECK(structure_indices(cells) == std::vector<std::size_t>{0, 1, 0, 2, 1, 3});
+}
+
+TEST_CASE("study: planning past --max-memory is refused before any cell is built, with the "
+          "estimate",
+          "[analysis][study]") {
+  std::string levels = "0";
+  for (int i = 1; i < 1000; ++i) levels += " | " + std::to_string(i * 1e-4);
+  const Config config =
+      config_of({{"study.condition", "bridge.damping_ratio"}, {"study.levels", levels}});
+  // 1000 cells of as many bridges: 8 KiB a cell and 40 DOFs x 700 B a bridge, 35 MiB.
+  CHECK(planning_bytes(1000, 1000, 700.0 * 40) == Approx(1000 * (8192.0 + 28000.0)));
+  std::string message;
+  try {
+    read_study(config, 16.0 * (1u << 20));
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Catch::StartsWith("study.levels") &&
+                          Catch::Contains("planning the study's 1000 cells would need about 0.03 "
+                                          "GiB") &&
+                          Catch::Contains("--max-memory"));
+  CHECK(read_study(config, 64.0 * (1u << 20)).cells.size() == 1000);
+}
+
 TEST_CASE("study: the run order groups the samples of one road (replicate), then by index",
           "[analysis][study]") {
   const Study study = make_study(read_study(config_of(

@@ -36,6 +36,13 @@ sed 's/^tyre_stiffness = 1.75e6$/tyre_stifness = 1.75e6/' good_vehicle.ini > mis
 sed 's/^mass = 700$/mass = heavy/' good_vehicle.ini > bad_number.ini
 mkdir -p bad_part empty_part && echo garbage > bad_part/keys.json
 mkfifo fifo  # a FIFO as a vehicle file would block a reader forever
+printf 'x_m,elevation_m\n-50,0\n100,0\n200,0.001\n' > covering_road.csv
+not_utf8=$'\xff\xfe.csv'  # a file name that is not UTF-8 (run.json is)
+cp covering_road.csv "$not_utf8"
+sed 's/^mass = 20000$/mass = 1e308/' good_vehicle.ini > heavy_body.ini
+# 10^5 axles (dense vehicle matrices of 80 GB) and 1000 condition levels (a plan past 10 MiB).
+awk 'BEGIN { printf "[vehicle]\nmodel = multi_axle\naxle_offsets = 50"; for (i = 1; i < 100000; i++) printf ",%g", 50 - 0.001 * i; print "" }' > many_axles.ini
+awk 'BEGIN { printf "[study]\ncondition = bridge.damping_ratio\nlevels = 0"; for (i = 1; i < 1000; i++) printf " | %g", i * 1e-4; print "" }' > many_levels.ini
 cases=(
   "run --bridge.spans -15"
   "run --bridge.spans 0"
@@ -230,6 +237,18 @@ cases=(
   "merge no_such_folder"
   "merge empty_part"
   "merge bad_part"
+  "run --road.profile file --road.file $not_utf8"
+  "run --config many_axles.ini"
+  "run --road.profile file --road.file covering_road.csv --road.dx 1e-9"
+  "run --road.profile iso8608 --road.footprint 1e308"
+  "run --road.profile iso8608 --road.psd_level 1e308"
+  "run --solver.theta 1e308"
+  "run --vehicle.tyre_stiffness 1e16"
+  "run --vehicle.body_mass 1e308"
+  "run --vehicle.axle_mass 1e308"
+  "run --vehicle.model file --vehicle.file heavy_body.ini"
+  "run --vehicle.tyre_stiffness 1e14"
+  "study --config many_levels.ini --max-memory 0.01"
 )
 n=0; clear=0; crash=0; hang=0; partial=0; accepted=0; long_message=0
 printf '| # | input | exit | first line |\n|---|---|---|---|\n' > cases.md

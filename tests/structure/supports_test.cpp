@@ -51,6 +51,30 @@ TEST_CASE("a support inside a span puts a node there and shares the span's eleme
   CHECK(beam.free_dof(8, 1) >= 0);
 }
 
+TEST_CASE("many spans and supports: each support on its node, a support near a node on it",
+          "[structure][supports]") {
+  BeamSpec spec;
+  spec.span_lengths.assign(10000, 10.0);
+  spec.elements_per_span = 2;
+  const BeamStructure beam(spec);
+  CHECK(beam.n_elements() == 20000);
+  const std::vector<double> supports = beam.support_positions();
+  REQUIRE(supports.size() == 10001);
+  for (std::size_t i = 0; i < supports.size(); i += 997) {
+    INFO("support " << i);
+    const int node = static_cast<int>(2 * i);
+    CHECK(beam.node_positions()[node] == supports[i]);
+    CHECK(beam.free_dof(node, 0) == -1);
+    CHECK(beam.free_dof(node, 1) >= 0);
+  }
+  // A support within the coincidence tolerance (1e-9 of the length) of a node goes on that node.
+  BeamSpec near;  // 15 m, 20 elements of 0.75 m
+  near.supports = {{0, fixed, free_}, {7.5 + 1e-12, fixed, free_}, {15, fixed, free_}};
+  const BeamStructure on_node(near);
+  CHECK(on_node.n_elements() == 20);
+  CHECK(on_node.free_dof(10, 0) == -1);
+}
+
 TEST_CASE("springs add their stiffness on the support's DOF", "[structure][supports]") {
   BeamSpec pinned;
   BeamSpec sprung = pinned;
