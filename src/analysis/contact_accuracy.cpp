@@ -17,9 +17,10 @@ double wilson_kink_overshoot(double theta, double omega_dt) {
   const double a0 = 6.0 / (tau * tau), a2 = 6.0 / tau;
   const double a4 = a0 / theta, a5 = -a2 / theta, a6 = 1.0 - 3.0 / theta;
   // Past the first few steps the overshoot has decayed (ρ∞ < 1) or a resolved mode has run two
-  // periods; capped for very slow modes, which do not overshoot.
-  const int n_steps = static_cast<int>(std::min(20000.0, 16.0 + 4.0 * M_PI / omega_dt));
-  constexpr int n_phases = 32;
+  // periods; 80 steps hold a slow mode's first peak (π/2 over ω: Ω = 0.05 at the seed's tyres
+  // peaks at step 31), and the check runs before every crossing.
+  const int n_steps = static_cast<int>(std::min(80.0, 16.0 + 4.0 * M_PI / omega_dt));
+  constexpr int n_phases = 16;
   double largest = 0.0;
   for (int p = 0; p < n_phases; ++p) {
     const double t0 = 1.0 + static_cast<double>(p) / n_phases;

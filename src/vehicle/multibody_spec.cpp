@@ -61,12 +61,12 @@ void check_positive(const MultibodySpec& spec, const std::string& section, const
                 std::string("must be > 0 [") + unit + "]");
 }
 
-/// A mass [kg] or inertia [kg m^2] whose weight is a finite number (vehicle.hpp).
+/// A mass [kg] or inertia [kg m^2] within its bound (`largest`, multibody_spec.hpp).
 void check_mass(const MultibodySpec& spec, const std::string& section, const char* key,
-                double value, const char* unit) {
-  if (!(value <= max_vehicle_mass))
+                double value, double largest, const char* unit) {
+  if (!(value <= largest))
     throw fault(spec, section, std::string(key) + " = " + format_number(value),
-                std::string("must be <= ") + format_number(max_vehicle_mass) + " [" + unit + "]");
+                std::string("must be <= ") + format_number(largest) + " [" + unit + "]");
 }
 
 void check_non_negative(const MultibodySpec& spec, const std::string& section, const char* key,
@@ -141,9 +141,10 @@ void validate(const MultibodySpec& spec) {
     if (!names.insert(b.name).second)
       throw fault(spec, section, "", "a second body of that name: names must be unique");
     check_positive(spec, section, "mass", b.mass, "kg");
-    check_mass(spec, section, "mass", b.mass, "kg");
+    check_mass(spec, section, "mass", b.mass, max_vehicle_mass, "kg");
     check_non_negative(spec, section, "pitch_inertia", b.pitch_inertia, "kg m^2");
-    check_mass(spec, section, "pitch_inertia", b.pitch_inertia, "kg m^2");
+    check_mass(spec, section, "pitch_inertia", b.pitch_inertia, max_vehicle_inertia,
+               "kg m^2");
     if (!(b.rear <= b.x && b.x <= b.front))
       throw fault(spec, section, "x = " + format_number(b.x),
                   "the centre of mass must lie within the body: rear <= x <= front (" +
@@ -153,7 +154,7 @@ void validate(const MultibodySpec& spec) {
     const std::string section = "axle." + a.name;
     check_on_body(spec, section, a.body, a.x, "body");
     check_positive(spec, section, "mass", a.mass, "kg");
-    check_mass(spec, section, "mass", a.mass, "kg");
+    check_mass(spec, section, "mass", a.mass, max_vehicle_mass, "kg");
     check_positive(spec, section, "suspension_stiffness", a.suspension_stiffness, "N/m");
     check_non_negative(spec, section, "suspension_damping", a.suspension_damping, "N s/m");
     check_positive(spec, section, "tyre_stiffness", a.tyre_stiffness, "N/m");

@@ -27,16 +27,18 @@ void validate(const VehicleSpec& spec) {
                         "at most " + std::to_string(max_vehicle_axles) + " axles");
   // Masses whose weight is a finite number, so that the static loads are too (a 1e308 kg body
   // made them NaN).
-  const auto check_mass = [](const char* key, double m, const char* unit) {
-    if (!(m <= max_vehicle_mass))
+  const auto check_mass = [](const char* key, double m, double largest, const char* unit) {
+    if (!(m <= largest))
       throw SpecError(key, format_number(m),
-                      std::string("must be > 0 and <= ") + format_number(max_vehicle_mass) +
-                          " [" + unit + "]");
+                      std::string("must be > 0 and <= ") + format_number(largest) + " [" + unit +
+                          "]");
   };
-  check_mass("vehicle.body_mass", spec.body_mass, "kg");
-  if (spec.pitch) check_mass("vehicle.body_pitch_inertia", spec.body_pitch_inertia, "kg m^2");
+  check_mass("vehicle.body_mass", spec.body_mass, max_vehicle_mass, "kg");
+  if (spec.pitch)
+    check_mass("vehicle.body_pitch_inertia", spec.body_pitch_inertia, max_vehicle_inertia,
+               "kg m^2");
   for (const Axle& a : spec.axles) {
-    check_mass("vehicle.axle_mass", a.unsprung_mass, "kg");
+    check_mass("vehicle.axle_mass", a.unsprung_mass, max_vehicle_mass, "kg");
     // A tyre and its suspension in series: K_v's eigenvalues are then about k_t and k_s, and the
     // mechanism test (the smallest above 1e-10 of the largest) would take a ratio past 1e10 for a
     // body free to move. Within 1e9 that test keeps a decade of margin.

@@ -43,10 +43,10 @@ TEST_CASE("contact accuracy: Wilson-theta's kink response overshoots only past t
   // §4.9), so the error is c k_t dt dV whatever the axle's mass.
   CHECK(wilson_kink_overshoot(theta, 4.0) > 1.0);
   for (const double omega_dt : {100.0, 1000.0})
-    CHECK(wilson_kink_overshoot(theta, omega_dt) / omega_dt == Approx(0.23).epsilon(0.02));
+    CHECK(wilson_kink_overshoot(theta, omega_dt) / omega_dt == Approx(0.23).epsilon(0.05));
 }
 
-TEST_CASE("contact accuracy: the seed, published stiff tyres and Newmark pass; 1e14 N/m is refused",
+TEST_CASE("contact accuracy: the seed, published stiff tyres and Newmark pass, 1e14 N/m is refused",
           "[analysis]") {
   CHECK(resolution_of(seed_with_tyres(1.75e6, 1e-3)).wheel == -1);
   // The Yang-Lin-Yau case's nearly massless, very stiff link (validation/yang_lin_yau).

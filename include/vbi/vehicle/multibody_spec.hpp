@@ -87,8 +87,11 @@ struct MultibodySpec {
 
 /// The most axles (or wheels) of a vehicle: its matrices are dense and grow with their square.
 constexpr std::size_t max_vehicle_axles = 1000;
-/// The largest mass [kg] or pitch inertia [kg m^2] of a vehicle: its weight stays finite.
-constexpr double max_vehicle_mass = 1e12;
+/// The largest mass of a vehicle's body or axle [kg]: its weight and the static loads stay finite
+/// (a 1e308 kg body made them NaN); a test's immovable body is 1e12 kg.
+constexpr double max_vehicle_mass = 1e15;
+/// The largest pitch inertia [kg m^2]: the largest mass at 100 m.
+constexpr double max_vehicle_inertia = 1e19;
 
 /// Checks what the fields cannot say alone: names unique and resolvable, a hinge or spring
 /// within the extent of both its bodies, an axle on a known body, positive masses and

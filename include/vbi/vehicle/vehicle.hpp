@@ -48,8 +48,9 @@ struct VehicleSpec {
 constexpr double max_stiffness_ratio = 1e9;
 
 /// The invariants between the fields (axle count and pitch, offsets decreasing, centre of mass
-/// between the axles): SpecError(vehicle_axle_offsets); masses within max_vehicle_mass
-/// (vehicle.body_mass, vehicle.body_pitch_inertia, vehicle.axle_mass); an axle's tyre and
+/// between the axles): SpecError(vehicle_axle_offsets); masses within max_vehicle_mass and
+/// max_vehicle_inertia (vehicle.body_mass, vehicle.body_pitch_inertia, vehicle.axle_mass); an
+/// axle's tyre and
 /// suspension within max_stiffness_ratio of each other (vehicle.tyre_stiffness or
 /// vehicle.suspension_stiffness); a multibody vehicle: validate() of multibody_spec.hpp. Single
 /// values are checked by io/.
