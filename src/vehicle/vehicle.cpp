@@ -318,7 +318,10 @@ void Vehicle::check_stiffness(const std::string& source) const {
     throw SpecError("vehicle.file", source,
                     "the vehicle is a mechanism: a body or a chain of hinged bodies can move "
                     "without straining a spring or a tyre (its stiffness matrix is singular); "
-                    "every body needs axles, springs or hinges that hold its bounce and pitch");
+                    "every body needs axles, springs or hinges that hold its bounce and pitch. "
+                    "Or its stiffnesses lie too far apart for double precision (the smallest "
+                    "eigenvalue below 1e-10 of the largest, as with a tyre more than 1e9 times "
+                    "its suspension)");
 }
 
 void Vehicle::set_static_loads(const Vector& weight, const std::vector<std::string>& axle_names,
