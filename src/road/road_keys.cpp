@@ -99,8 +99,9 @@ void declare_road_keys(ParameterList& l, RoadKeys& road) {
   l.add_choice("road.class", road.road_class,
                "ISO 8608 class (geometric-mean G_d(n0) of the class unless road.psd_level is set)",
                road_class_names());
-  l.add("road.psd_level", road.psd_level, "m^3", "G_d(n0 = 0.1 cycles/m), overrides the class",
-        Range::positive(), "");
+  l.add("road.psd_level", road.psd_level, "m^3",
+        "G_d(n0 = 0.1 cycles/m), overrides the class (class H: 0.262 m^3)", {0.0, 1.0, true},
+        "");
   l.add("road.seed", road.iso.seed, "", "random seed of the profile (std::mt19937_64)",
         Range::non_negative());
   l.add("road.n_min", road.iso.n_min, "cycles/m", "lowest spatial frequency of the ISO profile",
@@ -113,7 +114,7 @@ void declare_road_keys(ParameterList& l, RoadKeys& road) {
   l.add_file("road.file", road.file,
              "CSV with header x_m,elevation_m, x in bridge coordinates, linear interpolation");
   l.add("road.footprint", road.footprint, "m", "tyre-patch moving-average length (0.24 is usual)",
-        Range::non_negative());
+        {0.0, 10.0});
   l.declare({"road.features", "m", "", features_allowed,
              "local features added to the profile (any road.profile), each averaged over "
              "road.footprint in closed form: a step (an expansion joint), a ramp that rises and "

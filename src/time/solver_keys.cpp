@@ -25,7 +25,7 @@ void declare_solver_keys(ParameterList& l, SolverKeys& solver) {
   l.add("solver.dt", solver.dt, "s", "time step (for ida: output interval)", Range::positive());
   l.add("solver.theta", solver.wilson.theta, "",
         "Wilson theta (>= (1+sqrt(3))/2 for unconditional stability; 1.420815 is optimal)",
-        Range::at_least(WilsonTheta::stability_limit()));
+        Range{WilsonTheta::stability_limit(), WilsonTheta::largest_theta()});
   l.add("solver.newmark_beta", solver.newmark.beta, "", "Newmark beta", {0.0, 1.0});
   l.add("solver.newmark_gamma", solver.newmark.gamma, "", "Newmark gamma (gamma < 1/2 is unstable)",
         {0.5, 1.0});
