@@ -178,11 +178,10 @@ std::unique_ptr<Integrator> checked_integrator(const Scenario& s, const Crossing
     const double limit = max_stable_step(options, omega_max);
     if (s.solver.dt > limit)
       throw SpecError("solver.dt", format_number(s.solver.dt),
-                      integrator_name(options) +
-                          " with these parameters is only conditionally stable: for the highest "
-                          "mode (" +
-                          format_number(omega_max / (2 * M_PI)) +
-                          " Hz) dt must be <= " + format_number(limit) + " s");
+                      integrator_name(options) + " " + stability_condition(options) +
+                          ": for the highest mode (" + format_number(omega_max / (2 * M_PI)) +
+                          " Hz, omega_max = " + format_number(omega_max) +
+                          " rad/s) dt must be <= " + format_number(limit) + " s");
   }
 #ifdef VBI_LARGE_BRIDGE
   if (auto fused = make_large_bridge_integrator(options, system)) return fused;

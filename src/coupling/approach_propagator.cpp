@@ -33,6 +33,7 @@ class ForcedProbe final : public SecondOrderSystem {
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override {
     system_.solve(c, t, b, x);
   }
+  void keep_coefficient_sets(int count) override { system_.keep_coefficient_sets(count); }
 
   Vector& force() { return force_; }
   int n_evaluations() const { return n_evaluations_; }

@@ -75,8 +75,10 @@ BandBridgeSolver::BandBridgeSolver(const Bridge& bridge, SweepKernel kernel)
   if (!runs_sweep_kernel(kernel))
     throw PreconditionError("BandBridgeSolver", kernel == SweepKernel::avx512 ? "avx512" : "avx2",
                             "this processor does not run that build of the sweep");
-  factor_band_ = Band(n_dofs(), b);
+  factor_bands_[0] = Band(n_dofs(), b);
 }
+
+void BandBridgeSolver::add_second_factor() { factor_bands_[1] = Band(n_dofs(), factor_bands_[0].b()); }
 
 void BandBridgeSolver::apply(const EffectiveCoefficients& c, ConstVectorRef x, VectorRef y) const {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
@@ -117,13 +119,14 @@ void BandBridgeSolver::subtract_forces(ConstVectorRef u, ConstVectorRef v, Const
 
 void BandBridgeSolver::refactorize(const EffectiveCoefficients& c) {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
-  const Index n = n_dofs(), b = factor_band_.b();
+  Band& factor = factor_bands_[active_factor()];
+  const Index n = n_dofs(), b = factor.b();
   for (Index j = 0; j < n; ++j)
     for (Index d = 0; d <= b; ++d)
-      factor_band_.at(d, j) =
+      factor.at(d, j) =
           d <= j ? cm * mass_diagonals_->at(d, j) + ck * stiffness_diagonals_->at(d, j) : 0.0;
   try {
-    band_ldlt_in_place(factor_band_);
+    band_ldlt_in_place(factor);
   } catch (const NumericalError& e) {
     // cm M + ck K is positive definite in exact arithmetic; a failed pivot means round-off:
     // K's entries grow as EJ/a³ and M's shrink as μa, so on elements short enough their ratio
@@ -136,11 +139,11 @@ void BandBridgeSolver::refactorize(const EffectiveCoefficients& c) {
 }
 
 void BandBridgeSolver::solve(const double* const* rhs, double* const* solution, int n_rhs) {
-  band_ldlt_solve(factor_band_, rhs, solution, n_rhs);
+  band_ldlt_solve(factor_bands_[active_factor()], rhs, solution, n_rhs);
 }
 
 void BandBridgeSolver::solve(const double* rhs, double* solution, int n_rhs) {
-  band_ldlt_solve(factor_band_, rhs, solution, n_rhs);
+  band_ldlt_solve(factor_bands_[active_factor()], rhs, solution, n_rhs);
 }
 
 }  // namespace vbi

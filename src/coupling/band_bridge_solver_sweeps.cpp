@@ -498,7 +498,7 @@ void BandBridgeSolver::forward_sweep(const LinearPredictor* forces, const double
                             u,
                             v,
                             a,
-                            factor_band_,
+                            factor_band(),
                             entries,
                             n_entries,
                             columns};
@@ -512,7 +512,7 @@ void BandBridgeSolver::forward_sweep(const LinearPredictor* forces, const double
     }
   };
   const auto points = [&](auto n) {
-    forward_point_columns<decltype(n)::value>(factor_band_, entries, n_entries, columns);
+    forward_point_columns<decltype(n)::value>(factor_band(), entries, n_entries, columns);
   };
   switch (n_columns * (forces != nullptr ? 1 : -1)) {
     case 1:
@@ -540,13 +540,13 @@ void BandBridgeSolver::forward_sweep(const LinearPredictor* forces, const double
 void BandBridgeSolver::backward_sweep(const SweepColumn* columns, int n_columns) const {
   switch (n_columns) {
     case 1:
-      return backward_columns<1>(factor_band_, columns);
+      return backward_columns<1>(factor_band(), columns);
     case 2:
-      return backward_columns<2>(factor_band_, columns);
+      return backward_columns<2>(factor_band(), columns);
     case 3:
-      return backward_columns<3>(factor_band_, columns);
+      return backward_columns<3>(factor_band(), columns);
     case 4:
-      return backward_columns<4>(factor_band_, columns);
+      return backward_columns<4>(factor_band(), columns);
     default:
       throw PreconditionError("BandBridgeSolver::backward_sweep", std::to_string(n_columns),
                               "1 to 4 columns a sweep");

@@ -1,5 +1,8 @@
 #include "vbi/coupling/bridge_solver.hpp"
 
+#include <algorithm>
+#include <string>
+
 #include "vbi/core/error.hpp"
 #include "vbi/coupling/band_bridge_solver.hpp"
 #include "vbi/coupling/cholmod_bridge_solver.hpp"
@@ -8,10 +11,27 @@
 namespace vbi {
 
 void BridgeSolver::refactorize_for(const EffectiveCoefficients& c) {
-  factorized_for_ = {-1.0, -1.0, -1.0};  // until the factorisation has succeeded
+  if (kept_ == 2) {
+    // The other factor: it holds c (a switch, no refactorisation), or it is the one used longer
+    // ago and takes c.
+    active_ = 1 - active_;
+    if (c == factorized_for_[active_]) {
+      factor_switched(c);
+      return;
+    }
+  }
+  factorized_for_[active_] = {-1.0, -1.0, -1.0};  // until the factorisation has succeeded
   refactorize(c);
-  factorized_for_ = c;
+  factorized_for_[active_] = c;
   ++n_factorizations_;
+}
+
+void BridgeSolver::keep_factorizations(int count) {
+  if (count < 1 || count > 2)
+    throw PreconditionError("BridgeSolver::keep_factorizations", std::to_string(count),
+                            "keeps 1 or 2 factorisations");
+  if (count == 2 && kept_ == 1) add_second_factor();
+  kept_ = std::max(kept_, count);
 }
 
 std::unique_ptr<BridgeSolver> make_bridge_solver(const Bridge& bridge,

@@ -26,8 +26,10 @@ CholmodBridgeSolver::CholmodBridgeSolver(const Bridge& bridge)
   pattern_.makeCompressed();
   mass_ = values_on(pattern_, mass);
   stiffness_ = values_on(pattern_, stiffness);
-  factor_.analyze(pattern_);
+  factors_[0].analyze(pattern_);
 }
+
+void CholmodBridgeSolver::add_second_factor() { factors_[1].analyze(pattern_); }
 
 // The products below read the upper triangle once and apply each off-diagonal
 // entry twice, (i, j) and (j, i). They add the terms into y[i] (or r[i]) in the same order as a
@@ -87,15 +89,16 @@ void CholmodBridgeSolver::subtract_forces(ConstVectorRef u, ConstVectorRef v, Co
 void CholmodBridgeSolver::refactorize(const EffectiveCoefficients& c) {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
   Eigen::Map<Vector>(pattern_.valuePtr(), pattern_.nonZeros()) = cm * mass_ + ck * stiffness_;
-  factor_.factorize(pattern_);
+  factor().factorize(pattern_);
 }
 
 void CholmodBridgeSolver::solve(const double* const* rhs, double* const* solution, int n_rhs) {
-  for (int c = 0; c < n_rhs; ++c) factor_.solve(rhs[c], solution[c], 1);
+  CholmodFactor& active = factor();
+  for (int c = 0; c < n_rhs; ++c) active.solve(rhs[c], solution[c], 1);
 }
 
 void CholmodBridgeSolver::solve(const double* rhs, double* solution, int n_rhs) {
-  factor_.solve(rhs, solution, n_rhs);
+  factor().solve(rhs, solution, n_rhs);
 }
 
 }  // namespace vbi

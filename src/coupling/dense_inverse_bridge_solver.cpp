@@ -24,14 +24,27 @@ void DenseInverseBridgeSolver::refactorize(const EffectiveCoefficients& c) {
   // and refactorises now.
   factor_->factorize(c);
   const Index n = n_dofs();
-  inverse_ = Matrix::Identity(n, n);
+  Matrix& inverse = inverses_[active_factor()];
+  inverse = Matrix::Identity(n, n);
   if (factor_->solves_in_place()) {
-    factor_->solve(inverse_.data(), inverse_.data(), static_cast<int>(n));
+    factor_->solve(inverse.data(), inverse.data(), static_cast<int>(n));
   } else {
-    const Matrix columns = inverse_;
-    factor_->solve(columns.data(), inverse_.data(), static_cast<int>(n));
+    const Matrix columns = inverse;
+    factor_->solve(columns.data(), inverse.data(), static_cast<int>(n));
   }
-  set_dense_inverse(&inverse_);
+  set_dense_inverse(&inverse);
+}
+
+void DenseInverseBridgeSolver::add_second_factor() {
+  factor_->keep_factorizations(2);
+  inverses_[1] = Matrix::Zero(n_dofs(), n_dofs());
+}
+
+void DenseInverseBridgeSolver::factor_switched(const EffectiveCoefficients& c) {
+  // The wrapped solver keeps the same two coefficient sets (each of this solver's
+  // factorisations was one of its own): a switch there too, no refactorisation.
+  factor_->factorize(c);
+  set_dense_inverse(&inverses_[active_factor()]);
 }
 
 }  // namespace vbi

@@ -103,7 +103,7 @@ inline const typename Algebra::Column& VehicleBridgeSystem::solve_wheels(
   auto& q = algebra.wheel_solution[n_on];
   if (reduced) {
     // The k × k wheel block on A'_v⁻¹ (file comment): row j reads A'_v⁻¹ at wheel j's DOF.
-    const auto& inv = algebra.reduced_inverse;
+    const auto& inv = algebra.reduced_inverse();
     auto& y = algebra.reduced_solution;
     y.noalias() = inv.lazyProduct(b_v);
     auto& w = algebra.wheel_block[n_on];

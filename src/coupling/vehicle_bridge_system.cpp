@@ -96,35 +96,64 @@ VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::DenseAlgebra(const 
     wheel_rhs.push_back(DenseVector::Zero(k));
     wheel_solution.push_back(DenseVector::Zero(k));
   }
+  reduced[0].size(traffic);
+  reduced_solution = DenseVector::Zero(traffic.n_dofs());
+}
+
+template <class DenseMatrix, class DenseVector>
+void VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::Reduced::size(
+    const Traffic& traffic) {
   const Index nv = traffic.n_dofs();
-  reduced_matrix = DenseMatrix::Zero(nv, nv);
-  reduced_inverse = DenseMatrix::Zero(nv, nv);
-  reduced_lu = Eigen::PartialPivLU<DenseMatrix>(nv);
-  reduced_solution = DenseVector::Zero(nv);
-  reduced_wheels.reserve(traffic.n_wheels());
+  matrix = DenseMatrix::Zero(nv, nv);
+  inverse = DenseMatrix::Zero(nv, nv);
+  lu = Eigen::PartialPivLU<DenseMatrix>(nv);
+  wheels.reserve(traffic.n_wheels());
+}
+
+template <class DenseMatrix, class DenseVector>
+void VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::keep_two_reduced(
+    const Traffic& traffic) {
+  if (reduced_two) return;
+  reduced[1].size(traffic);
+  reduced_two = true;
 }
 
 template <class DenseMatrix, class DenseVector>
 bool VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::prepare_reduced(
     const EffectiveCoefficients& c, const Traffic& traffic, const std::vector<int>& on) {
-  if (c == reduced_for && on == reduced_wheels) return reduced_usable;
-  reduced_for = c;
-  reduced_wheels.assign(on.begin(), on.end());  // capacity reserved: no allocation
-  reduced_matrix = effective(c);
+  Reduced* r = &reduced[reduced_active];
+  if (c == r->made_for && on == r->wheels) return r->usable;
+  if (reduced_two) {  // the other one: it is for (c, on), or it was used longer ago
+    reduced_active = 1 - reduced_active;
+    r = &reduced[reduced_active];
+    if (c == r->made_for && on == r->wheels) return r->usable;
+  }
+  r->made_for = c;
+  r->wheels.assign(on.begin(), on.end());  // capacity reserved: no allocation
+  r->matrix = effective(c);
   for (int i : on) {
     const TrafficWheel& wheel = traffic.wheel(i);
-    reduced_matrix(wheel.dof, wheel.dof) -= vehicle_bridge_detail::tyre_coefficient(c, wheel);
+    r->matrix(wheel.dof, wheel.dof) -= vehicle_bridge_detail::tyre_coefficient(c, wheel);
   }
-  reduced_lu.compute(reduced_matrix);
-  reduced_inverse = reduced_lu.inverse();
+  r->lu.compute(r->matrix);
+  r->inverse = r->lu.inverse();
   // The 1-norm condition number from the matrix and its inverse (no estimator workspace). Below
   // 1e8 the reduction loses at most ~1e-8 relative. Measured: 23 for the seed quarter car, 132
   // for the half car and the multi-axle truck, with Wilson-θ, Newmark and IDA alike (A'_v is
   // mass-dominated: the body-to-axle mass ratio); a static step's A'_v is singular.
-  const double norm = reduced_matrix.cwiseAbs().colwise().sum().maxCoeff();
-  const double inverse_norm = reduced_inverse.cwiseAbs().colwise().sum().maxCoeff();
-  reduced_usable = std::isfinite(inverse_norm) && norm * inverse_norm < reduced_condition_limit;
-  return reduced_usable;
+  const double norm = r->matrix.cwiseAbs().colwise().sum().maxCoeff();
+  const double inverse_norm = r->inverse.cwiseAbs().colwise().sum().maxCoeff();
+  r->usable = std::isfinite(inverse_norm) && norm * inverse_norm < reduced_condition_limit;
+  return r->usable;
+}
+
+void VehicleBridgeSystem::keep_coefficient_sets(int count) {
+  if (count < 2) return;
+  bridge_solver_.keep_factorizations(2);
+  if (small_)
+    small_->keep_two_reduced(traffic_);
+  else
+    large_->keep_two_reduced(traffic_);
 }
 
 template <class DenseMatrix, class DenseVector>
@@ -241,7 +270,7 @@ void VehicleBridgeSystem::solve_with(Algebra& algebra, const EffectiveCoefficien
     ++n_vehicle_only_solves_;
     x.head(n_bridge_).setZero();
     if (reduced) {
-      x.tail(nv).noalias() = algebra.reduced_inverse.lazyProduct(b.tail(nv));
+      x.tail(nv).noalias() = algebra.reduced_inverse().lazyProduct(b.tail(nv));
       return;
     }
     auto& lu = algebra.lu[n_on];

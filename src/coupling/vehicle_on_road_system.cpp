@@ -64,12 +64,16 @@ void VehicleOnRoadSystem::apply(const EffectiveCoefficients& c, double, ConstVec
 
 void VehicleOnRoadSystem::solve(const EffectiveCoefficients& c, double, ConstVectorRef b,
                                 VectorRef x) {
-  if (c != factorized_for_) {
-    const SmallMatrix effective = c.mass * mass_ + c.damping * damping_ + c.stiffness * stiffness_;
-    inverse_ = effective.partialPivLu().inverse();
-    factorized_for_ = c;
+  if (c != factorized_for_[active_]) {
+    if (keeps_two_) active_ = 1 - active_;  // the other: for c, or the one used longer ago
+    if (c != factorized_for_[active_]) {
+      const SmallMatrix effective =
+          c.mass * mass_ + c.damping * damping_ + c.stiffness * stiffness_;
+      inverses_[active_] = effective.partialPivLu().inverse();
+      factorized_for_[active_] = c;
+    }
   }
-  const SmallVector solution = inverse_.lazyProduct(b);
+  const SmallVector solution = inverses_[active_].lazyProduct(b);
   x = solution;
 }
 

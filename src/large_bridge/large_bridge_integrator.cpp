@@ -18,7 +18,9 @@ std::unique_ptr<Integrator> make_large_bridge_integrator(const IntegratorOptions
                  [](const NewmarkOptions& o) -> std::unique_ptr<Integrator> {
                    return std::make_unique<FusedStepIntegrator>(o);
                  },
-                 [](const IdaOptions&) -> std::unique_ptr<Integrator> { return nullptr; }},
+                 // IDA and the α-family, Bathe and the central difference have no fused form: a
+                 // crossing takes their own passes.
+                 [](const auto&) -> std::unique_ptr<Integrator> { return nullptr; }},
       options);
 }
 

@@ -29,6 +29,15 @@ void declare_solver_keys(ParameterList& l, SolverKeys& solver) {
   l.add("solver.newmark_beta", solver.newmark.beta, "", "Newmark beta", {0.0, 1.0});
   l.add("solver.newmark_gamma", solver.newmark.gamma, "", "Newmark gamma (gamma < 1/2 is unstable)",
         {0.5, 1.0});
+  l.add("solver.rho_inf", solver.generalized_alpha.rho_inf, "",
+        "generalized-alpha spectral radius at infinite frequency (1: no damping; 0: the most)",
+        {0.0, 1.0});
+  l.add("solver.hht_alpha", solver.hht.alpha, "",
+        "HHT alpha (0: average acceleration; -1/3: the most high-frequency damping)",
+        {-1.0 / 3.0, 0.0});
+  l.add("solver.bathe_gamma", solver.bathe.gamma, "",
+        "Bathe's composite scheme: the trapezoidal sub-step's fraction of dt",
+        {0.0, 1.0, true, true});
   l.add("solver.rtol", solver.ida.rtol, "", "IDA relative tolerance", Range::positive());
   l.add("solver.atol", solver.ida.atol, "m, m/s", "IDA absolute tolerance", Range::positive());
   l.add("solver.max_order", solver.ida.max_order, "", "IDA maximum BDF order", {1.0, 5.0});
@@ -65,6 +74,14 @@ SolverSpec to_solver_spec(const SolverKeys& solver) {
     spec.integrator = solver.newmark;
   else if (solver.integrator == "ida")
     spec.integrator = solver.ida;
+  else if (solver.integrator == "generalized_alpha")
+    spec.integrator = solver.generalized_alpha;
+  else if (solver.integrator == "hht")
+    spec.integrator = solver.hht;
+  else if (solver.integrator == "bathe")
+    spec.integrator = solver.bathe;
+  else if (solver.integrator == "central_difference")
+    spec.integrator = CentralDifferenceOptions{};
   else
     spec.integrator = solver.wilson;
   spec.dt = solver.dt;

@@ -41,6 +41,26 @@ TEST_CASE("crossing: approach only where the integrator can resume, probes name 
   CHECK(simulate_crossing(s).n_approach_steps == 0);
 }
 
+TEST_CASE("crossing: the central difference above 2/omega_max is refused before it runs",
+          "[analysis]") {
+  // The seed bridge's highest FE mode (0.75 m elements) is near 11.5 kHz: 2/omega_max ≈ 27.7 µs.
+  Scenario s;
+  s.load = MovingForceLoad{};
+  s.solver.integrator = CentralDifferenceOptions{};
+  s.solver.dt = 3e-5;
+  try {
+    simulate_crossing(s);
+    FAIL("no exception");
+  } catch (const SpecError& e) {
+    CHECK(e.key() == "solver.dt");
+    CHECK_THAT(e.allowed(), Catch::Contains("central_difference is explicit") &&
+                                Catch::Contains("dt must be <= 2.7"));
+  }
+  s.solver.dt = 2.5e-5;  // within the limit it runs
+  s.solver.end_time = 0.01;
+  CHECK(simulate_crossing(s).n_steps == 400);
+}
+
 TEST_CASE("crossing: a conditionally stable step above its limit names solver.dt", "[analysis]") {
   Scenario s;
   s.load = MovingForceLoad{};

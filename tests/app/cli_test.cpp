@@ -96,6 +96,13 @@ TEST_CASE("vbi run: bad solver and vehicle input is one clear line, and no outpu
        "--vehicle.tyre_stiffness 3.5e12",
        "solver.dt"},
       {"--solver.integrator ida --solver.rtol 0", "solver.rtol"},
+      // The explicit central difference at the default 1 ms, far above 2/omega_max.
+      {"--solver.integrator central_difference", "solver.dt"},
+      {"--solver.integrator generalized_alpha --solver.rho_inf 1.5", "solver.rho_inf"},
+      {"--solver.integrator hht --solver.hht_alpha -0.5", "solver.hht_alpha"},
+      {"--solver.integrator hht --solver.hht_alpha 0.1", "solver.hht_alpha"},
+      {"--solver.integrator bathe --solver.bathe_gamma 1", "solver.bathe_gamma"},
+      {"--solver.integrator bathe --solver.bathe_gamma 0", "solver.bathe_gamma"},
       {"--solver.integrator euler", "solver.integrator"},
       {"--solver.end soon", "solver.end"},
       {"--vehicle.model bicycle", "vehicle.model"},

@@ -11,6 +11,10 @@
 #include "vbi/coupling/vehicle_bridge_system.hpp"
 #include "vbi/recording/moving_force_recorder.hpp"
 #include "vbi/recording/vehicle_crossing_recorder.hpp"
+#include "vbi/time/bathe.hpp"
+#include "vbi/time/central_difference.hpp"
+#include "vbi/time/generalized_alpha.hpp"
+#include "vbi/time/hht_alpha.hpp"
 #include "vbi/time/ida.hpp"
 #include "vbi/time/newmark.hpp"
 #include "vbi/time/wilson_theta.hpp"
@@ -139,6 +143,47 @@ TEST_CASE("the time loop allocates nothing and factorises the bridge once", "[ti
     VehicleBridgeSystem system(bridge, train, road, VehicleMotion{20.0, -2.0});
     Newmark newmark;
     CHECK(allocations_while_stepping(system, newmark, 1300, 500, 1e-3) == 0);
+    CHECK(system.counters().n_factorizations == 1);
+  }
+  SECTION("generalized-alpha and HHT-alpha, half car") {
+    for (const bool hht : {false, true}) {
+      VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -2.0});
+      GeneralizedAlpha alpha(hht ? hht_parameters(-0.1) : chung_hulbert_parameters(0.8));
+      CHECK(allocations_while_stepping(system, alpha, 450, 500, 1e-3) == 0);
+      CHECK(system.counters().n_factorizations == 1);
+    }
+  }
+  SECTION("Bathe, half car: its two matrices factorised once each, on the band and on CHOLMOD") {
+    BeamSpec spec;
+    spec.elements_per_span = 60;
+    const Bridge fine(spec, RayleighSpec{});
+    for (const auto factor : {BridgeSolverOptions::Factor::automatic,
+                              BridgeSolverOptions::Factor::band,
+                              BridgeSolverOptions::Factor::cholmod}) {
+      for (const Bridge* b : {&bridge, &fine}) {
+        BridgeSolverOptions options;
+        options.factor = factor;
+        const auto solver = make_bridge_solver(*b, options);
+        VehicleBridgeSystem system(*b, vehicle, road, VehicleMotion{20.0, -2.0}, solver.get());
+        BatheComposite bathe;
+        CHECK(allocations_while_stepping(system, bathe, 450, 500, 1e-3) == 0);
+        CHECK(system.counters().n_factorizations == 2);
+      }
+    }
+  }
+  SECTION("Bathe, moving force") {
+    MovingForceSystem system(bridge, MovingForce{1e5, 20.0, 0.0});
+    BatheComposite bathe;
+    CHECK(allocations_while_stepping(system, bathe, 50, 500, 1e-3) == 0);
+    CHECK(system.counters().n_factorizations == 2);
+  }
+  SECTION("central difference, half car, within its stability limit") {
+    // From 0.1 m before the bridge: both axles (5.5 m apart) enter in the warm-up.
+    VehicleBridgeSystem system(bridge, vehicle, road, VehicleMotion{20.0, -0.1});
+    CentralDifference central;
+    const double dt = 0.9 * CentralDifference::max_stable_step(system.highest_circular_frequency());
+    REQUIRE(12000 * dt * 20.0 > 5.6);
+    CHECK(allocations_while_stepping(system, central, 12000, 2000, dt) == 0);
     CHECK(system.counters().n_factorizations == 1);
   }
   SECTION(

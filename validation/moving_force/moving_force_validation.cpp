@@ -5,11 +5,13 @@
 //     time of the maximum within 1 ms — Wilson-θ, Newmark, IDA;
 //   * measured order of convergence in Δt of the midspan deflection ≥ 1.95 (Wilson, Newmark);
 //     IDA's error falls as rtol falls;
-//   * free vibration after the load leaves: amplitude against the series / Frýba's formula.
+//   * free vibration after the load leaves: amplitude against the series / Frýba's formula;
+//   * generalized-α, HHT-α, Bathe and the central difference: the same maximum and order checks.
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "common/fryba_series.hpp"
 #include "vbi/analysis/crossing.hpp"
@@ -111,6 +113,78 @@ TEST_CASE("moving force: measured order of convergence in dt >= 1.95", "[validat
     INFO(integrator << ": errors " << errors[0] << " " << errors[1] << " " << errors[2]);
     CHECK(order >= 1.95);
   }
+}
+
+// The α-family, Bathe's composite scheme and the central difference against the same series
+// (docs/theory.md §4.3, §4.9, §4.10): the implicit three at Δt = 1 ms with the tolerances above
+// and the order of the same error in Δt (5 → 2.5 → 1.25 ms, ζ = 3 %) ≥ 1.95; the central
+// difference within its stability limit (ω_max Δt ≤ 2: Δt ≤ 27.7 µs for the 20 elements, run at
+// 25 µs) with the same tolerances, and its order against the same mesh integrated at Δt/32 (the
+// series' mesh error, 2e-4, is far above its time error at such steps).
+TEST_CASE("moving force: the alpha family and Bathe at dt = 1 ms, and their order in dt",
+          "[validation]") {
+  for (const std::string integrator : {"generalized_alpha", "hht", "bathe"}) {
+    for (const double zeta : {0.0, 0.03}) {
+      const Scenario s = case_scenario(zeta, integrator, 1e-3);
+      const Bridge bridge(s.beam, s.damping);
+      const CrossingResult r = simulate_crossing(bridge, s, SmoothRoad());
+      const Comparison c = compare(r, series(bridge, zeta));
+      const double tolerance = zeta == 0.0 ? 3e-3 : 5e-4;
+      INFO(integrator << " zeta " << zeta << ": max FE " << c.max_fe << " ref " << c.max_ref
+                      << " t " << c.t_max_fe << " vs " << c.t_max_ref);
+      CHECK(std::abs(c.max_fe - c.max_ref) / c.max_ref < tolerance);
+      CHECK(std::abs(c.t_max_fe - c.t_max_ref) <= 1e-3 + 1e-9);
+      // Bathe's two sub-steps: one factorisation each for the whole run.
+      CHECK(r.counters.n_factorizations == (integrator == "bathe" ? 2 : 1));
+    }
+    std::vector<double> errors;
+    for (const double dt : {0.005, 0.0025, 0.00125}) {
+      const Scenario s = case_scenario(0.03, integrator, dt);
+      const Bridge bridge(s.beam, s.damping);
+      errors.push_back(compare(simulate_crossing(bridge, s, SmoothRoad()), series(bridge, 0.03))
+                           .max_error_relative);
+    }
+    INFO(integrator << ": errors " << errors[0] << " " << errors[1] << " " << errors[2]);
+    CHECK(std::log2(errors[0] / errors[1]) >= 1.95);
+  }
+}
+
+TEST_CASE("moving force: the central difference within its stability limit, and its order",
+          "[validation]") {
+  for (const double zeta : {0.0, 0.03}) {
+    const Scenario s = case_scenario(zeta, "central_difference", 2.5e-5);
+    const Bridge bridge(s.beam, s.damping);
+    const CrossingResult r = simulate_crossing(bridge, s, SmoothRoad());
+    const Comparison c = compare(r, series(bridge, zeta));
+    const double tolerance = zeta == 0.0 ? 3e-3 : 5e-4;
+    INFO("zeta " << zeta << ": max FE " << c.max_fe << " ref " << c.max_ref);
+    CHECK(std::abs(c.max_fe - c.max_ref) / c.max_ref < tolerance);
+    CHECK(std::abs(c.t_max_fe - c.t_max_ref) <= 1e-3 + 1e-9);
+    CHECK(r.counters.n_factorizations == 1);
+  }
+  // Order: max_t |w − w_fine| / max |w_fine| at the steps of the coarsest run, w_fine the same
+  // mesh at 25 µs/32 (its own error ~1/1024 of the coarsest, 1/64 of the finest compared).
+  const auto midspan = [](double dt) {
+    Scenario s = case_scenario(0.03, "central_difference", dt);
+    const Bridge bridge(s.beam, s.damping);
+    return simulate_crossing(bridge, s, SmoothRoad()).history.column("bridge_mid_disp");
+  };
+  const double coarse = 2.5e-5;
+  const std::vector<double> fine = midspan(coarse / 32);
+  std::vector<double> errors;
+  for (const int divisor : {1, 2, 4}) {
+    const std::vector<double> w = midspan(coarse / divisor);
+    const std::size_t stride = static_cast<std::size_t>(32 / divisor);
+    double d = 0, peak = 0;
+    for (std::size_t k = 0; k * stride < fine.size() && k < w.size(); ++k) {
+      d = std::max(d, std::abs(w[k] - fine[k * stride]));
+      peak = std::max(peak, std::abs(fine[k * stride]));
+    }
+    errors.push_back(d / peak);
+  }
+  INFO("central difference errors " << errors[0] << " " << errors[1] << " " << errors[2]);
+  CHECK(std::log2(errors[0] / errors[1]) >= 1.9);
+  CHECK(std::log2(errors[1] / errors[2]) >= 1.9);
 }
 
 TEST_CASE("moving force: IDA error falls as rtol falls", "[validation]") {

@@ -32,7 +32,7 @@ class BandBridgeSolver final : public BridgeSolver {
   void solve(const double* const* rhs, double* const* solution, int n_rhs) override;
 
   /// Whether the fused sweeps below are available (half-bandwidth 3).
-  bool fused_sweeps() const { return factor_band_.b() == 3; }
+  bool fused_sweeps() const { return factor_band().b() == 3; }
   /// The build forward_sweep() runs (never `automatic`).
   SweepKernel sweep_kernel() const { return sweep_kernel_; }
 
@@ -68,6 +68,9 @@ class BandBridgeSolver final : public BridgeSolver {
   template <bool Overwrite>
   void band_forces(ConstVectorRef u, ConstVectorRef v, ConstVectorRef a, VectorRef r) const;
   void refactorize(const EffectiveCoefficients& c) override;
+  void add_second_factor() override;
+  /// The active factor (BridgeSolver::active_factor()).
+  const Band& factor_band() const { return factor_bands_[active_factor()]; }
 
   double alpha_, beta_;  ///< Rayleigh coefficients [1/s], [s]
   SweepKernel sweep_kernel_;
@@ -76,7 +79,8 @@ class BandBridgeSolver final : public BridgeSolver {
   std::shared_ptr<const BeamStructure> beam_;
   const BandDiagonals* mass_diagonals_ = nullptr;
   const BandDiagonals* stiffness_diagonals_ = nullptr;
-  Band factor_band_;  ///< A = Uᵀ D U (band_ldlt_in_place; factorize)
+  /// A = Uᵀ D U (band_ldlt_in_place; factorize): the first, and a second where two are kept.
+  Band factor_bands_[2];
 };
 
 }  // namespace vbi

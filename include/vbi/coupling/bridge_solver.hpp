@@ -6,8 +6,9 @@
 /// K, and M a + C v + K u = M (a + α v) + K (u + β v), so a step reads two value arrays, not three.
 ///
 /// A is symmetric positive definite and constant for a fixed step, so it is factorised once per
-/// run (once per coefficient set: IDA changes cj now and then) — never in the time loop of
-/// Wilson-θ or Newmark. A refactorisation allocates nothing.
+/// run (once per coefficient set: IDA changes cj now and then) — never in the time loop of the
+/// fixed-step integrators. Bathe's composite scheme solves with two coefficient sets in turn:
+/// keep_factorizations(2) keeps a factor for each. A refactorisation allocates nothing.
 ///
 /// Three implementations, one file each, chosen by make_bridge_solver():
 /// - BandBridgeSolver (band_bridge_solver.hpp): M, K and the factor A = Uᵀ D U in band form, for
@@ -47,12 +48,17 @@ class BridgeSolver {
                               VectorRef r) const = 0;
 
   /// Makes the factor hold cm M + cc C + ck K, with a numeric refactorisation only if c differs
-  /// from the last one. The comparison is here, inline: a step with the coefficients of the step
-  /// before (every step of Wilson-θ and Newmark) costs no call. Throws NumericalError if that
-  /// matrix is not positive definite (and refactorises again at the next call).
+  /// from the last one (and, where two are kept, from the other kept one too). The comparison is
+  /// here, inline: a step with the coefficients of the step before (every step of Wilson-θ and
+  /// Newmark) costs no call. Throws NumericalError if that matrix is not positive definite (and
+  /// refactorises again at the next call).
   void factorize(const EffectiveCoefficients& c) {
-    if (c != factorized_for_) refactorize_for(c);
+    if (c != factorized_for_[active_]) refactorize_for(c);
   }
+  /// Keeps up to `count` factorisations (1 or 2; 2 from the call on, sizing the second factor
+  /// now): factorize() then switches between the two sets last used without refactorising, and a
+  /// third set replaces the one used longer ago.
+  void keep_factorizations(int count);
   /// X = A⁻¹ B for n_rhs column-major right-hand sides (after factorize; X may be B only where
   /// solves_in_place()).
   virtual void solve(const double* rhs, double* solution, int n_rhs) = 0;
@@ -80,8 +86,16 @@ class BridgeSolver {
   /// `band`: the band implementation of the products and solves, if there is one (band()).
   BridgeSolver(Index n_dofs, bool solves_in_place, BandBridgeSolver* band)
       : n_(n_dofs), solves_in_place_(solves_in_place), band_(band) {}
-  /// Makes the factor hold cm M + cc C + ck K for coefficients other than the last ones.
+  /// Makes the factor active_factor() hold cm M + cc C + ck K for coefficients other than the
+  /// ones it held.
   virtual void refactorize(const EffectiveCoefficients& c) = 0;
+  /// Sizes a second factor (slot 1) beside the first, so that refactorize() may write either.
+  virtual void add_second_factor() = 0;
+  /// factorize() made the other kept factor active without refactorising: a solver that holds
+  /// more than its factor for it (a dense inverse, a wrapped solver) follows.
+  virtual void factor_switched(const EffectiveCoefficients& c) { (void)c; }
+  /// The factor (0 or 1) that solves read and refactorize() writes.
+  int active_factor() const { return active_; }
   /// What dense_inverse() returns (an implementation that keeps A⁻¹).
   void set_dense_inverse(const Matrix* inverse) { dense_inverse_ = inverse; }
 
@@ -92,7 +106,10 @@ class BridgeSolver {
   bool solves_in_place_;
   BandBridgeSolver* band_;
   const Matrix* dense_inverse_ = nullptr;
-  EffectiveCoefficients factorized_for_{-1.0, -1.0, -1.0};  ///< none yet
+  /// The coefficients each factor holds ({-1, -1, -1}: none yet).
+  EffectiveCoefficients factorized_for_[2] = {{-1.0, -1.0, -1.0}, {-1.0, -1.0, -1.0}};
+  int active_ = 0;
+  int kept_ = 1;  ///< factorisations kept
   long n_factorizations_ = 0;
 };
 

@@ -25,11 +25,13 @@ class CholmodBridgeSolver final : public BridgeSolver {
 
  private:
   void refactorize(const EffectiveCoefficients& c) override;
+  void add_second_factor() override;
+  CholmodFactor& factor() { return factors_[active_factor()]; }
 
   double alpha_, beta_;      ///< Rayleigh coefficients [1/s], [s]
   SparseMatrix pattern_;     ///< upper triangle of the effective matrix; values: factorize()
   Vector mass_, stiffness_;  ///< upper-triangle values on pattern_'s nonzeros
-  CholmodFactor factor_;
+  CholmodFactor factors_[2];  ///< the first, and a second where two are kept (one pattern)
 };
 
 }  // namespace vbi

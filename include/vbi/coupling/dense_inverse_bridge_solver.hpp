@@ -37,9 +37,13 @@ class DenseInverseBridgeSolver final : public BridgeSolver {
  private:
   /// The wrapped factorisation, then A⁻¹ from n solves.
   void refactorize(const EffectiveCoefficients& c) override;
+  /// The wrapped solver keeps two factors too, and a second A⁻¹ is sized.
+  void add_second_factor() override;
+  /// The wrapped solver switches to the factor of c, and dense_inverse() to its A⁻¹.
+  void factor_switched(const EffectiveCoefficients& c) override;
 
   std::unique_ptr<BridgeSolver> factor_;
-  Matrix inverse_;  ///< A⁻¹ after the first factorize()
+  Matrix inverses_[2];  ///< A⁻¹ of each kept factor, after its first factorize()
 };
 
 }  // namespace vbi

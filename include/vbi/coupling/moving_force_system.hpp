@@ -43,6 +43,10 @@ class MovingForceSystem final : public CrossingSystem {
                 VectorRef r) override;
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
+  /// Two: the bridge's solver keeps two factorisations.
+  void keep_coefficient_sets(int count) override {
+    if (count >= 2) bridge_solver_->keep_factorizations(2);
+  }
 
   const MovingForce& load() const { return loads_.front(); }
   const std::vector<MovingForce>& loads() const { return loads_; }

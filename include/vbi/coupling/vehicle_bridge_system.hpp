@@ -73,6 +73,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
                 VectorRef r) override;
   void apply(const EffectiveCoefficients& c, double t, ConstVectorRef x, VectorRef y) override;
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
+  /// Two: the bridge's solver keeps two factorisations and the vehicles two reduced inverses.
+  void keep_coefficient_sets(int count) override;
   /// The coupled solve in parts, for a caller that takes the bridge's solves with A_b into passes
   /// of its own (the fused step of large_bridge/, docs/theory.md §4.8): the operations of
   /// residual() and solve() in their order, so the same bits.
@@ -158,15 +160,26 @@ class VehicleBridgeSystem final : public CrossingSystem {
     std::vector<DenseVector> rhs, solution;            ///< [k]: n_v + k
     DenseVector vehicle_force;                         ///< n_v
 
-    /// Makes reduced_inverse A'_v⁻¹ for the wheels `on` (global wheel indices) and c; false
+    /// Makes reduced_inverse() A'_v⁻¹ for the wheels `on` (global wheel indices) and c; false
     /// when A'_v is too ill-conditioned for the reduced solve (then the full LU is used).
     bool prepare_reduced(const EffectiveCoefficients& c, const Traffic& traffic,
                          const std::vector<int>& on);
-    DenseMatrix reduced_matrix, reduced_inverse;    ///< A'_v and its inverse (n_v × n_v)
-    Eigen::PartialPivLU<DenseMatrix> reduced_lu;    ///< of A'_v, sized n_v
-    EffectiveCoefficients reduced_for{-1, -1, -1};  ///< c of reduced_inverse
-    std::vector<int> reduced_wheels;                ///< the wheels on of reduced_inverse
-    bool reduced_usable = false;
+    /// A'_v for one coefficient set and one set of wheels on the bridge.
+    struct Reduced {
+      DenseMatrix matrix, inverse;                ///< A'_v and its inverse (n_v × n_v)
+      Eigen::PartialPivLU<DenseMatrix> lu;        ///< of A'_v, sized n_v
+      EffectiveCoefficients made_for{-1, -1, -1};  ///< c of inverse
+      std::vector<int> wheels;                    ///< the wheels on of inverse
+      bool usable = false;
+      void size(const Traffic& traffic);
+    };
+    /// The last A'_v, and where two coefficient sets are kept (keep_two_reduced) the one
+    /// before: prepare_reduced switches between them as the sets alternate.
+    Reduced reduced[2];
+    int reduced_active = 0;
+    bool reduced_two = false;
+    void keep_two_reduced(const Traffic& traffic);
+    const DenseMatrix& reduced_inverse() const { return reduced[reduced_active].inverse; }
     DenseVector reduced_solution;                            ///< A'_v⁻¹ b_v (n_v)
     std::vector<DenseMatrix> wheel_block;                    ///< [k]: k × k
     std::vector<Eigen::PartialPivLU<DenseMatrix>> wheel_lu;  ///< [k]

@@ -29,8 +29,10 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   void road_forces(double t, double* g) const;
   const Traffic& traffic() const { return traffic_; }
   const RoadProfile& road() const { return road_; }
-  /// Dense LU of cm M + cc C + ck K, kept between calls with the same coefficients.
+  /// Dense LU of cm M + cc C + ck K, kept between calls with the same coefficients (and, where
+  /// two sets are kept, with the set before).
   void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) override;
+  void keep_coefficient_sets(int count) override { keeps_two_ = keeps_two_ || count >= 2; }
 
  private:
   /// f(wheel index, wheel, road elevation r [m], convective rate v r' [m/s]) for each wheel at t.
@@ -43,9 +45,12 @@ class VehicleOnRoadSystem final : public SecondOrderSystem {
   Traffic traffic_;
   const RoadProfile& road_;
   SmallMatrix mass_, damping_, stiffness_, suspension_damping_, suspension_stiffness_;
-  EffectiveCoefficients factorized_for_{-1, -1, -1};
-  SmallMatrix
-      inverse_;  ///< (cm M + cc C + ck K)⁻¹ for factorized_for_ (a few DOFs, well conditioned)
+  /// (cm M + cc C + ck K)⁻¹ for factorized_for_ (a few DOFs, well conditioned): the last, and
+  /// where two sets are kept the one before.
+  EffectiveCoefficients factorized_for_[2] = {{-1, -1, -1}, {-1, -1, -1}};
+  SmallMatrix inverses_[2];
+  int active_ = 0;
+  bool keeps_two_ = false;
 };
 
 }  // namespace vbi

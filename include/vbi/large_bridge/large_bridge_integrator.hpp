@@ -18,7 +18,8 @@ constexpr Index fused_step_min_dofs = 100000;
 
 /// A FusedStepIntegrator for `options` where it pays: Newmark-β or Wilson-θ on a system that
 /// takes fused steps (FusedStepIntegrator::takes_fused_steps) with at least fused_step_min_dofs
-/// bridge DOFs. Otherwise nullptr: make_integrator(options) is the integrator to use.
+/// bridge DOFs. Otherwise nullptr (any other integrator, or a smaller bridge):
+/// make_integrator(options) is the integrator to use.
 std::unique_ptr<Integrator> make_large_bridge_integrator(const IntegratorOptions& options,
                                                          const SecondOrderSystem& system);
 

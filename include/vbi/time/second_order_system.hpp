@@ -37,6 +37,12 @@ class SecondOrderSystem {
   /// Solves (cm M + cc C(t) + ck K(t)) x = b. A system factorises its constant part once per
   /// coefficient set and keeps it; with the same coefficients it must not allocate.
   virtual void solve(const EffectiveCoefficients& c, double t, ConstVectorRef b, VectorRef x) = 0;
+
+  /// An integrator whose step solves with `count` coefficient sets in turn (Bathe's composite
+  /// scheme: 2, one a sub-step) says so before it steps: a system that factorises then keeps that
+  /// many factorisations, one a set, so that none is refactorised in the time loop. A system
+  /// that keeps nothing ignores it (the default). At most 2 are kept.
+  virtual void keep_coefficient_sets(int count) { (void)count; }
 };
 
 }  // namespace vbi

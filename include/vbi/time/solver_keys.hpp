@@ -18,6 +18,9 @@ struct SolverKeys {
   WilsonOptions wilson;
   NewmarkOptions newmark;
   IdaOptions ida;
+  GeneralizedAlphaOptions generalized_alpha;
+  HhtOptions hht;
+  BatheOptions bathe;
   double dt = SolverSpec{}.dt;     ///< [s]
   std::optional<double> end_time;  ///< solver.end [s]; unset = exit (the last axle leaves)
 };
