@@ -1,5 +1,8 @@
-// Work-precision of the time integrators (Wilson-θ, Newmark, IDA) on Frýba's moving-force case:
-// 100 kN at 20 m/s over the seed bridge (15 m, 20 elements), ζ = 0 and ζ = 3 % Rayleigh.
+// Work-precision of the time integrators (Wilson-θ, Newmark, generalized-α, HHT-α, Bathe, the
+// central difference, IDA) on Frýba's moving-force case: 100 kN at 20 m/s over the seed bridge
+// (15 m, 20 elements), ζ = 0 and ζ = 3 % Rayleigh. The implicit fixed-step schemes at their
+// defaults on one Δt ladder; the central difference, stable only for Δt ≤ 2/ω_max = 27.7 µs
+// here, on its own (multiples of the reference step); IDA over rtol.
 //
 // For every run: the maximum over the output samples of |w_fe − w_ref| / max|w_ref| at midspan,
 //   * w_ref = Frýba's modal series (60 modes; validation/common/fryba_series.hpp) — the error a
@@ -45,6 +48,8 @@ constexpr int n_dt = 8;
 // FE mode (7.2e4 rad/s) is in Newmark's asymptotic range (ω Δt ≈ 0.14); every Δt above is a
 // multiple of it.
 constexpr double reference_dt = 0.000125 / 64;  // [s]
+// The central difference at 12, 6 and 3 reference steps (23.4, 11.7, 5.9 µs): below its limit.
+constexpr int central_difference_strides[] = {12, 6, 3};
 // Long enough for the last sample of the coarsest Δt (47 steps of 16 ms = 0.752 s).
 constexpr double reference_end = 0.77;  // [s]
 
@@ -199,9 +204,11 @@ int main(int argc, char** argv) {
       double rtol;  // 0: not IDA
     };
     std::vector<Case> cases;
-    for (const std::string integrator : {"wilson", "newmark"})
+    for (const std::string integrator : {"wilson", "newmark", "generalized_alpha", "hht", "bathe"})
       for (int k = 0; k < n_dt; ++k)
         cases.push_back({integrator, coarsest_dt / std::pow(2.0, k), 0});
+    for (const int stride : central_difference_strides)
+      cases.push_back({"central_difference", stride * reference_dt, 0});
     for (int e = 3; e <= 10; ++e) cases.push_back({"ida", ida_output_dt, std::pow(10.0, -e)});
 
     for (const Case& c : cases) {

@@ -78,7 +78,13 @@ BandBridgeSolver::BandBridgeSolver(const Bridge& bridge, SweepKernel kernel)
   factor_bands_[0] = Band(n_dofs(), b);
 }
 
-void BandBridgeSolver::add_second_factor() { factor_bands_[1] = Band(n_dofs(), factor_bands_[0].b()); }
+void BandBridgeSolver::add_second_factor() {
+  factor_bands_[1] = Band(n_dofs(), factor_bands_[0].b());
+}
+
+void BandBridgeSolver::factor_switched(const EffectiveCoefficients&) {
+  factor_ = &factor_bands_[active_factor()];
+}
 
 void BandBridgeSolver::apply(const EffectiveCoefficients& c, ConstVectorRef x, VectorRef y) const {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
@@ -119,7 +125,8 @@ void BandBridgeSolver::subtract_forces(ConstVectorRef u, ConstVectorRef v, Const
 
 void BandBridgeSolver::refactorize(const EffectiveCoefficients& c) {
   const double cm = c.mass + c.damping * alpha_, ck = c.stiffness + c.damping * beta_;
-  Band& factor = factor_bands_[active_factor()];
+  factor_ = &factor_bands_[active_factor()];
+  Band& factor = *factor_;
   const Index n = n_dofs(), b = factor.b();
   for (Index j = 0; j < n; ++j)
     for (Index d = 0; d <= b; ++d)
@@ -139,11 +146,11 @@ void BandBridgeSolver::refactorize(const EffectiveCoefficients& c) {
 }
 
 void BandBridgeSolver::solve(const double* const* rhs, double* const* solution, int n_rhs) {
-  band_ldlt_solve(factor_bands_[active_factor()], rhs, solution, n_rhs);
+  band_ldlt_solve(*factor_, rhs, solution, n_rhs);
 }
 
 void BandBridgeSolver::solve(const double* rhs, double* solution, int n_rhs) {
-  band_ldlt_solve(factor_bands_[active_factor()], rhs, solution, n_rhs);
+  band_ldlt_solve(*factor_, rhs, solution, n_rhs);
 }
 
 }  // namespace vbi

@@ -16,13 +16,14 @@ void BridgeSolver::refactorize_for(const EffectiveCoefficients& c) {
     // ago and takes c.
     active_ = 1 - active_;
     if (c == factorized_for_[active_]) {
+      active_for_ = c;
       factor_switched(c);
       return;
     }
   }
-  factorized_for_[active_] = {-1.0, -1.0, -1.0};  // until the factorisation has succeeded
+  factorized_for_[active_] = active_for_ = {-1.0, -1.0, -1.0};  // until it has succeeded
   refactorize(c);
-  factorized_for_[active_] = c;
+  factorized_for_[active_] = active_for_ = c;
   ++n_factorizations_;
 }
 

@@ -121,11 +121,10 @@ void VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::keep_two_reduc
 template <class DenseMatrix, class DenseVector>
 bool VehicleBridgeSystem::DenseAlgebra<DenseMatrix, DenseVector>::prepare_reduced(
     const EffectiveCoefficients& c, const Traffic& traffic, const std::vector<int>& on) {
-  Reduced* r = &reduced[reduced_active];
+  Reduced* r = reduced_active;
   if (c == r->made_for && on == r->wheels) return r->usable;
   if (reduced_two) {  // the other one: it is for (c, on), or it was used longer ago
-    reduced_active = 1 - reduced_active;
-    r = &reduced[reduced_active];
+    reduced_active = r = r == &reduced[0] ? &reduced[1] : &reduced[0];
     if (c == r->made_for && on == r->wheels) return r->usable;
   }
   r->made_for = c;

@@ -271,6 +271,11 @@ TEST_CASE("fused step: taken from fused_step_min_dofs bridge DOFs on, by Newmark
       if (chosen) CHECK(chosen->name() == integrator_name(options));
     }
     CHECK(make_large_bridge_integrator(IdaOptions{}, system) == nullptr);
+    // No fused form: the crossing takes their own passes on any bridge.
+    for (const IntegratorOptions& options :
+         {IntegratorOptions{GeneralizedAlphaOptions{}}, IntegratorOptions{HhtOptions{}},
+          IntegratorOptions{BatheOptions{}}, IntegratorOptions{CentralDifferenceOptions{}}})
+      CHECK(make_large_bridge_integrator(options, system) == nullptr);
   }
 }
 

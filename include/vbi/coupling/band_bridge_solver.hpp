@@ -70,7 +70,8 @@ class BandBridgeSolver final : public BridgeSolver {
   void refactorize(const EffectiveCoefficients& c) override;
   void add_second_factor() override;
   /// The active factor (BridgeSolver::active_factor()).
-  const Band& factor_band() const { return factor_bands_[active_factor()]; }
+  const Band& factor_band() const { return *factor_; }
+  void factor_switched(const EffectiveCoefficients& c) override;
 
   double alpha_, beta_;  ///< Rayleigh coefficients [1/s], [s]
   SweepKernel sweep_kernel_;
@@ -81,6 +82,7 @@ class BandBridgeSolver final : public BridgeSolver {
   const BandDiagonals* stiffness_diagonals_ = nullptr;
   /// A = Uᵀ D U (band_ldlt_in_place; factorize): the first, and a second where two are kept.
   Band factor_bands_[2];
+  Band* factor_ = &factor_bands_[0];  ///< the active one
 };
 
 }  // namespace vbi

@@ -53,7 +53,7 @@ class BridgeSolver {
   /// Newmark) costs no call. Throws NumericalError if that matrix is not positive definite (and
   /// refactorises again at the next call).
   void factorize(const EffectiveCoefficients& c) {
-    if (c != factorized_for_[active_]) refactorize_for(c);
+    if (c != active_for_) refactorize_for(c);
   }
   /// Keeps up to `count` factorisations (1 or 2; 2 from the call on, sizing the second factor
   /// now): factorize() then switches between the two sets last used without refactorising, and a
@@ -106,8 +106,10 @@ class BridgeSolver {
   bool solves_in_place_;
   BandBridgeSolver* band_;
   const Matrix* dense_inverse_ = nullptr;
-  /// The coefficients each factor holds ({-1, -1, -1}: none yet).
+  /// The coefficients each factor holds ({-1, -1, -1}: none yet), and a copy of the active
+  /// one's for factorize()'s inline test (one comparison with a member, as with one factor).
   EffectiveCoefficients factorized_for_[2] = {{-1.0, -1.0, -1.0}, {-1.0, -1.0, -1.0}};
+  EffectiveCoefficients active_for_{-1.0, -1.0, -1.0};
   int active_ = 0;
   int kept_ = 1;  ///< factorisations kept
   long n_factorizations_ = 0;

@@ -150,6 +150,8 @@ class VehicleBridgeSystem final : public CrossingSystem {
   struct DenseAlgebra {
     using Column = DenseVector;
     explicit DenseAlgebra(const Traffic& traffic);
+    DenseAlgebra(const DenseAlgebra&) = delete;  // reduced_active points into it
+    DenseAlgebra& operator=(const DenseAlgebra&) = delete;
     /// A_v = cm M_v + cc C_v + ck K_v, recomputed only when c changes.
     const DenseMatrix& effective(const EffectiveCoefficients& c);
     DenseMatrix mass, damping, stiffness, suspension_damping, suspension_stiffness;
@@ -176,10 +178,10 @@ class VehicleBridgeSystem final : public CrossingSystem {
     /// The last A'_v, and where two coefficient sets are kept (keep_two_reduced) the one
     /// before: prepare_reduced switches between them as the sets alternate.
     Reduced reduced[2];
-    int reduced_active = 0;
+    Reduced* reduced_active = &reduced[0];
     bool reduced_two = false;
     void keep_two_reduced(const Traffic& traffic);
-    const DenseMatrix& reduced_inverse() const { return reduced[reduced_active].inverse; }
+    const DenseMatrix& reduced_inverse() const { return reduced_active->inverse; }
     DenseVector reduced_solution;                            ///< A'_v⁻¹ b_v (n_v)
     std::vector<DenseMatrix> wheel_block;                    ///< [k]: k × k
     std::vector<Eigen::PartialPivLU<DenseMatrix>> wheel_lu;  ///< [k]
