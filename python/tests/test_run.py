@@ -26,6 +26,12 @@ CASES = {
          "bridge.damage": "4:6:0.7", "solver.dt": "0.002"},
         {"vehicle.model": "moving_force", "solver.integrator": "newmark", "bridge.spans": [10, 12],
          "bridge.damage": "4:6:0.7", "solver.dt": 0.002}),
+    "quarter_car_bathe": (
+        {"vehicle.model": "quarter_car", "solver.integrator": "bathe", "solver.bathe_gamma": "0.4"},
+        {"vehicle.model": "quarter_car", "solver.integrator": "bathe", "solver.bathe_gamma": 0.4}),
+    "half_car_generalized_alpha": (
+        {"solver.integrator": "generalized_alpha", "solver.rho_inf": "0.6"},
+        {"solver.integrator": "generalized_alpha", "solver.rho_inf": 0.6}),
 }
 
 
@@ -95,6 +101,7 @@ def cli_error(exe, tmp_path, keys):
     ({"vehicle.model": "quarter_car", "output.psd": "axle_difference"}, "output.psd"),  # SpecError
     ({"solver.integrator": "newmark", "solver.newmark_beta": "0.1666666667", "solver.dt": "0.01"},
      None),                                                      # unstable explicit step
+    ({"solver.integrator": "central_difference"}, "solver.dt"),  # above 2/omega_max
     ({"bridge.elements_per_span": "10000000"}, None),            # refused by --max-memory
 ])
 def test_input_error_is_value_error_naming_the_key(keys, key, vbi_exe, tmp_path):
