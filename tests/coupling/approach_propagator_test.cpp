@@ -8,6 +8,10 @@
 #include "../support/vehicles.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/road/iso8608.hpp"
+#include "vbi/time/bathe.hpp"
+#include "vbi/time/central_difference.hpp"
+#include "vbi/time/generalized_alpha.hpp"
+#include "vbi/time/hht_alpha.hpp"
 #include "vbi/time/newmark.hpp"
 #include "vbi/time/wilson_theta.hpp"
 #include "vbi/vehicle/vehicle_presets.hpp"
@@ -136,6 +140,24 @@ TEST_CASE("approach propagator: Wilson-theta and Newmark to rounding, fixed and 
   }
 }
 
+TEST_CASE("approach propagator: generalized-alpha, HHT-alpha and the central difference too",
+          "[approach]") {
+  const std::vector<Vehicle> vehicles = {Vehicle(find_vehicle_preset("quarter_car")->spec),
+                                         Vehicle(vbi::test::three_axle_truck(2e3))};
+  for (const Vehicle& vehicle : vehicles) {
+    INFO(vehicle.n_dofs() << " DOFs");
+    GeneralizedAlpha alpha_a(chung_hulbert_parameters(0.8)), alpha_b(chung_hulbert_parameters(0.8));
+    CHECK(propagated_against_stepped(vehicle, alpha_a, alpha_b) < 1e-11);
+    GeneralizedAlpha hht_a(hht_parameters(-0.2), "hht"), hht_b(hht_parameters(-0.2), "hht");
+    CHECK(propagated_against_stepped(vehicle, hht_a, hht_b) < 1e-11);
+  }
+  // The central difference within its limit (the quarter car's stiffest mode, the tyre, is below
+  // 2/Δt = 2000 rad/s at 1 ms).
+  CentralDifference central_a, central_b;
+  CHECK(propagated_against_stepped(Vehicle(find_vehicle_preset("quarter_car")->spec), central_a,
+                                   central_b) < 1e-11);
+}
+
 TEST_CASE("approach propagator: the evaluation time is the integrator's", "[approach]") {
   OnRoad car("half_car");
   WilsonTheta wilson(1.5);
@@ -145,6 +167,11 @@ TEST_CASE("approach propagator: the evaluation time is the integrator's", "[appr
   Newmark newmark(0.25, 0.5);
   newmark.initialize(car.system, car.state);
   CHECK(ApproachPropagator::extract(car.system, newmark, 2e-3)->evaluation_offset() == 2e-3);
+  // Generalized-α at t + (1 − α_f)Δt: ρ∞ = 0.8 gives α_f = 4/9.
+  GeneralizedAlpha alpha(chung_hulbert_parameters(0.8));
+  alpha.initialize(car.system, car.state);
+  CHECK(ApproachPropagator::extract(car.system, alpha, 2e-3)->evaluation_offset() ==
+        Approx(2e-3 * 5.0 / 9.0).epsilon(1e-14));
 }
 
 TEST_CASE("approach propagator: refused for a step that evaluates the system twice",
@@ -153,6 +180,9 @@ TEST_CASE("approach propagator: refused for a step that evaluates the system twi
   TwoEvaluations two;
   two.resume(car.system, car.state);
   CHECK(ApproachPropagator::extract(car.system, two, 1e-3) == nullptr);
+  BatheComposite bathe;  // its two sub-steps
+  bathe.initialize(car.system, car.state);
+  CHECK(ApproachPropagator::extract(car.system, bathe, 1e-3) == nullptr);
 }
 
 TEST_CASE("approach propagator: observes from a time on, and any state past the bounds",

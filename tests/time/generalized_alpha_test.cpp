@@ -35,10 +35,12 @@ TEST_CASE("generalized-alpha: Chung and Hulbert's parameters from rho_inf", "[ti
 }
 
 TEST_CASE("generalized-alpha: second order in dt for every rho_inf", "[time]") {
+  // Measured 1.953, 1.993, 1.999, 1.999: at ρ∞ = 0 the 100-step run is not yet asymptotic (its
+  // damping ξ̄ = Ω³/2 is the family's largest).
   for (const double rho : {0.0, 0.5, 0.8, 1.0}) {
     GeneralizedAlpha integrator(chung_hulbert_parameters(rho));
     INFO("rho_inf " << rho);
-    CHECK(test::observed_order(integrator) > 1.95);
+    CHECK(test::observed_order(integrator) > (rho == 0.0 ? 1.9 : 1.95));
     CHECK(test::observed_order(integrator) < 2.05);
   }
 }
