@@ -125,7 +125,7 @@ void check_contact_resolved(const Scenario& s, const Traffic& traffic, double en
           format_number(std::round(r.omega_dt * 100) / 100) +
           "): its contact force can be off by about " + format_number(std::round(r.force_error)) +
           " N, more than the axle's static load of " + format_number(std::round(r.static_load)) +
-          " N (docs/theory.md §4.9); dt <= " + format_number(r.largest_step) +
+          " N (docs/theory.md §4.11); dt <= " + format_number(r.largest_step) +
           " s resolves it, or solver.integrator = newmark");
 }
 

@@ -40,7 +40,7 @@ TEST_CASE("contact accuracy: Wilson-theta's kink response overshoots only past t
     CHECK(wilson_kink_overshoot(theta, omega_dt) <= 1.0);
   }
   // Unresolved: the force grows like c omega dt, c = 0.23 at the optimal theta (docs/theory.md
-  // §4.9), so the error is c k_t dt dV whatever the axle's mass.
+  // §4.11), so the error is c k_t dt dV whatever the axle's mass.
   CHECK(wilson_kink_overshoot(theta, 4.0) > 1.0);
   for (const double omega_dt : {100.0, 1000.0})
     CHECK(wilson_kink_overshoot(theta, omega_dt) / omega_dt == Approx(0.23).epsilon(0.05));

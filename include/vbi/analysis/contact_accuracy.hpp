@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Whether Wilson-θ's step resolves the contact of a stiff tyre (docs/theory.md §4.9). Wilson-θ
+/// Whether Wilson-θ's step resolves the contact of a stiff tyre (docs/theory.md §4.11). Wilson-θ
 /// is stable for any step, but where a tyre's mode sqrt(k_t / m_u) is far faster than the step,
 /// the contact force it reports at t + Δt is extrapolated from equilibrium at t + θΔt: at a kink
 /// of the wheel's path (the deflected deck's slope where a wheel rolls onto it, a jump ΔV of the
