@@ -60,25 +60,8 @@ void BatheComposite::step(SecondOrderSystem& system, double dt, State& state) {
   }
   system.residual(t_next, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve(second, t_next, rhs_, a_between_);
-  {
-    const double bu = second.stiffness, bv = h;
-    double* __restrict u = state.u.data();
-    double* __restrict v = state.v.data();
-    const double* __restrict a = a_between_.data();
-    const double* __restrict u_predicted = u_predicted_.data();
-    const double* __restrict v_predicted = v_predicted_.data();
-    FiniteCheck check;  // in this pass: the new values are in registers
-    for (Index i = 0; i < n; ++i) {
-      const double u_next = u_predicted[i] + bu * a[i], v_next = v_predicted[i] + bv * a[i];
-      u[i] = u_next;
-      v[i] = v_next;
-      check.add(u_next);
-      check.add(v_next);
-      check.add(a[i]);
-    }
-    state.a.swap(a_between_);
-    check.require_finite();
-  }
+  correct_linear(u_predicted_, v_predicted_, a_between_, second.stiffness, h, state.u, state.v);
+  state.a.swap(a_between_);
   state.t = t_next;
   ++state.step;
 }

@@ -34,30 +34,13 @@ void Newmark::step(SecondOrderSystem& system, double dt, State& state) {
   // Each update is one pass over its vectors (at 10⁶ DOFs the step streams them from memory).
   // Through restrict pointers: the vectors are distinct, so the compiler may vectorise the loops
   // (the same operations on each entry: the same bits).
-  const Index n = state.u.size();
   const LinearPredictor predictor = this->predictor(dt);
   const EffectiveCoefficients c = coefficients(dt);
   const double bu = c.stiffness, bv = c.damping;
   predict_linear(state, predictor, u_predicted_, v_predicted_);
   system.residual(t_next, u_predicted_, v_predicted_, zero_, rhs_);
   system.solve(c, t_next, rhs_, state.a);
-  {
-    double* __restrict u = state.u.data();
-    double* __restrict v = state.v.data();
-    const double* __restrict a = state.a.data();
-    const double* __restrict u_predicted = u_predicted_.data();
-    const double* __restrict v_predicted = v_predicted_.data();
-    FiniteCheck check;  // in this pass: the new values are in registers
-    for (Index i = 0; i < n; ++i) {
-      const double u_next = u_predicted[i] + bu * a[i], v_next = v_predicted[i] + bv * a[i];
-      u[i] = u_next;
-      v[i] = v_next;
-      check.add(u_next);
-      check.add(v_next);
-      check.add(a[i]);
-    }
-    check.require_finite();
-  }
+  correct_linear(u_predicted_, v_predicted_, state.a, bu, bv, state.u, state.v);
   state.t = t_next;
   ++state.step;
 }
